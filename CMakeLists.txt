@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.18)
+project(psoplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PSOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PSOPLAN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(PSOPLAN_BUILD_BENCH "Build the bench/ programs" ON)
+
+# CGAL's lazy-exact kernel needs a well-defined FPU rounding mode; keep floating-point
+# semantics strict everywhere (no -ffast-math) because the filters rely on IEEE rounding.
+add_compile_options(-Wall -Wextra -Wshadow=local -Wno-unused-parameter)
+if(PSOPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(geometry)
+add_subdirectory(planner)
+add_subdirectory(io)
+add_subdirectory(cli)
+
+if(PSOPLAN_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PSOPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,140 @@
+#include "commands.h"
+
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "psoplan/geometry.h"
+#include "psoplan/io.h"
+#include "psoplan/planner.h"
+
+namespace psoplan::cli {
+namespace {
+
+struct Loaded {
+  Scenario scenario;
+  ConfigurationSpace cspace;
+};
+
+Scenario load(const CommonOptions& o) {
+  Scenario s = load_scenario(o.scenario);
+  complete_scenario(s, o.overrides);
+  return s;
+}
+
+ConfigurationSpace build_cspace(const Scenario& s, int disk_sides) {
+  CSpaceOptions co;
+  co.robot_radius = *s.robot_radius;
+  co.disk_sides = disk_sides;
+  co.bounds = s.bounds;
+  return ConfigurationSpace(s.obstacles, co);
+}
+
+// Every requested file's content is computed first, then each is written whole.
+struct Outputs {
+  std::vector<std::pair<std::string, std::string>> files;
+  void add(const std::string& path, std::string content) {
+    if (!path.empty()) files.emplace_back(path, std::move(content));
+  }
+  void write() const {
+    for (const auto& [path, content] : files) write_file_atomically(path, content);
+  }
+  bool uses_stdout() const {
+    for (const auto& f : files)
+      if (f.first == "-") return true;
+    return false;
+  }
+};
+
+std::string fixed(double v, int digits = 6) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+int run_plan(const PlanOptions& o) {
+  Scenario s = load(o.common);
+  ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
+  const PaperPlanner planner(o.paper);
+  PlanResult result;
+  for (const auto& [name, p] : {std::pair{"start", *s.start}, std::pair{"goal", *s.goal}})
+    if (!cs.point_free(p) && result.reason.empty())
+      result.reason = std::string(name) + " is clear of the true disk but inside the k-gon C-space "
+                      "margin; try a larger --disk-sides";
+  if (result.reason.empty()) result = planner.plan({*s.start, *s.goal, &cs});
+
+  std::optional<ValidationResult> validation;
+  if (result.status == PlanStatus::ok) {
+    validation = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, result.path);
+    if (!validation->valid) {  // the C-space is conservative, so this is a bug, never hidden
+      result.status = PlanStatus::no_path;
+      result.reason = "internal error: the planned path failed exact validation: " +
+                      validation->violation->message();
+    }
+  }
+  const bool ok = result.status == PlanStatus::ok;
+
+  Outputs out;
+  PlanReport report{&s, &planner, &result, ok ? validation : std::nullopt, o.paper.seed,
+                    cs.build_ms(), cs.cells().size(), o.common.disk_sides};
+  out.add(o.json, plan_report_json(report));
+  if (ok) out.add(o.wkt, format_linestring(result.path));
+  if (!o.cspace_wkt.empty()) out.add(o.cspace_wkt, format_multipolygon(cs.exact_union()));
+  if (!o.svg.empty()) {
+    std::string title = s.name + " \xE2\x80\x94 " + planner.name() + " planner, " +
+                        (ok ? "length " + fixed(validation->length, 4) : "no path");
+    Figure f{&s, &cs, ok ? &result.path : nullptr, o.show_grid ? &result.grid_lines : nullptr, title};
+    out.add(o.svg, render_svg(f));
+  }
+  out.write();
+  if (!ok) {
+    std::cerr << "psoplan: no path: " << s.source << ": " << result.reason << "\n";
+    if (!o.wkt.empty()) std::cerr << "psoplan: " << o.wkt << " not written (no path)\n";
+    return kNoPath;
+  }
+  if (!out.uses_stdout())
+    std::cout << s.name << ": ok, length " << fixed(validation->length) << ", clearance "
+              << (validation->has_clearance ? fixed(validation->clearance) : std::string("n/a"))
+              << ", valid (exact), " << result.path.size() << " points, " << fixed(result.time_ms, 1)
+              << " ms planning + " << fixed(cs.build_ms(), 1) << " ms C-space, "
+              << result.evaluations << " evaluations, planner " << planner.name() << ", seed "
+              << o.paper.seed << "\n";
+  return kOk;
+}
+
+int run_validate(const ValidateOptions& o) {
+  Scenario s = load(o.common);
+  std::vector<Point> path = read_path_file(o.path_file);
+  ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, path);
+  Outputs out;
+  out.add(o.json, validation_report_json(s, o.path_file, v));
+  out.write();
+  if (!out.uses_stdout()) {
+    std::cout << (v.valid ? "valid" : "invalid: " + v.violation->message()) << "\n";
+    std::cout << "length: " << fixed(v.length, 12) << "\n";
+    std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
+              << " (robot radius " << *s.robot_radius << ")\n";
+  }
+  if (!v.valid) std::cerr << "psoplan: invalid: " << o.path_file << ": " << v.violation->message() << "\n";
+  return v.valid ? kOk : kNoPath;
+}
+
+int run_render(const RenderOptions& o) {
+  Scenario s = load(o.common);
+  std::vector<Point> path;
+  if (!o.path_file.empty()) path = read_path_file(o.path_file);
+  ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
+  std::vector<GridLine> grid;
+  if (o.show_grid)
+    grid = make_grid_lines(*s.start, *s.goal, o.waypoints,
+                           grid_clip_box(*s.start, *s.goal, cs.free_box(), cs.extent()));
+  Figure f{&s, &cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
+  Outputs out;
+  out.add(o.svg, render_svg(f));
+  out.write();
+  return kOk;
+}
+
+}  // namespace psoplan::cli

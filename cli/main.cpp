@@ -1,0 +1,133 @@
+// psoplan: exact path planning for a disk robot among polygons and circles.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+
+#include "commands.h"
+#include "psoplan/io/errors.h"
+
+namespace {
+using namespace psoplan;
+using namespace psoplan::cli;
+
+std::optional<Point> parse_point(const std::string& text, const std::string& flag) {
+  if (text.empty()) return std::nullopt;
+  std::size_t comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("");
+    std::size_t used_x = 0, used_y = 0;
+    std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
+    Point p{std::stod(xs, &used_x), std::stod(ys, &used_y)};
+    if (used_x != xs.size() || used_y != ys.size() || !std::isfinite(p.x) || !std::isfinite(p.y))
+      throw std::invalid_argument("");
+    return p;
+  } catch (const std::exception&) {
+    throw InputError(flag + " " + text + ": expected X,Y with finite numbers");
+  }
+}
+
+struct CommonFlags {
+  std::string start, goal;
+  std::optional<double> radius;
+};
+
+void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f) {
+  app->add_option("scenario", o.scenario, "scenario JSON file, or a WKT polygon file")->required();
+  app->add_option("--start", f.start, "start X,Y (overrides the scenario)");
+  app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario)");
+  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)");
+  app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk")
+      ->check(CLI::Range(3, 4096));
+}
+
+void finish_common(CommonOptions& o, const CommonFlags& f) {
+  o.overrides.start = parse_point(f.start, "--start");
+  o.overrides.goal = parse_point(f.goal, "--goal");
+  o.overrides.robot_radius = f.radius;
+}
+
+void add_paper_flags(CLI::App* app, PaperParameters& p) {
+  SwarmParameters& s = p.swarm;
+  app->add_option("--seed", p.seed, "random seed (default 1)");
+  app->add_option("--particles", s.particles, "swarm size N (default 500)")->check(CLI::Range(1, 100000000));
+  app->add_option("--iterations", s.iterations, "PSO iterations (default 100)")->check(CLI::Range(1, 100000000));
+  app->add_option("--waypoints", p.waypoints, "grid lines / waypoints n (default 100)")->check(CLI::Range(0, 1000000));
+  app->add_option("--w-max", s.w_max, "initial inertia weight (default 0.9)");
+  app->add_option("--w-min", s.w_min, "final inertia weight (default 0.4)");
+  app->add_option("--c1", s.c1, "cognitive learning factor (default 2)");
+  app->add_option("--c2", s.c2, "social learning factor (default 2)");
+  app->add_option("--v-max", s.v_max, "velocity clamp and eq. 5 maximum (default 200)")->check(CLI::PositiveNumber);
+  app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (default 0)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
+               "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input or "
+               "unwritable output, 3 internal error."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "psoplan 0.1.0");
+
+  PlanOptions plan;
+  CommonFlags plan_flags;
+  CLI::App* plan_cmd = app.add_subcommand("plan", "plan a path and write its figure, WKT and report");
+  add_common(plan_cmd, plan.common, plan_flags);
+  plan_cmd->add_option("--planner", plan.planner, "planner (default paper)")
+      ->check(CLI::IsMember({"paper"}));
+  add_paper_flags(plan_cmd, plan.paper);
+  plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
+  plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING");
+  plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
+  plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt, "write the C-space as a WKT MULTIPOLYGON");
+  plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines in the figure");
+
+  ValidateOptions validate;
+  CommonFlags validate_flags;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "check a WKT LINESTRING exactly against the true disk");
+  add_common(validate_cmd, validate.common, validate_flags);
+  validate_cmd->add_option("path", validate.path_file, "path file (one WKT LINESTRING)")->required();
+  validate_cmd->add_option("--json", validate.json, "write the JSON verdict ('-' for stdout)");
+
+  RenderOptions render;
+  CommonFlags render_flags;
+  CLI::App* render_cmd = app.add_subcommand("render", "draw a scenario (and a path) without planning");
+  add_common(render_cmd, render.common, render_flags);
+  render_cmd->add_option("--path", render.path_file, "path file to draw (WKT LINESTRING)");
+  render_cmd->add_option("--svg", render.svg, "output figure")->required();
+  render_cmd->add_flag("--show-grid", render.show_grid, "draw the paper's grid lines");
+  render_cmd->add_option("--waypoints", render.waypoints, "grid lines for --show-grid (default 100)")
+      ->check(CLI::Range(0, 1000000));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  try {
+    if (*plan_cmd) {
+      finish_common(plan.common, plan_flags);
+      return run_plan(plan);
+    }
+    if (*validate_cmd) {
+      finish_common(validate.common, validate_flags);
+      return run_validate(validate);
+    }
+    finish_common(render.common, render_flags);
+    return run_render(render);
+  } catch (const InputError& e) {
+    std::cerr << "psoplan: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "psoplan: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "psoplan: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "psoplan: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}

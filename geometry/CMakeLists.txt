@@ -1,0 +1,11 @@
+# geometry: obstacles, the exact configuration space and the exact path validator.
+# CGAL stays inside src/; the public headers under include/ are plain C++.
+add_library(psoplan_geometry
+  src/polygon_validity.cpp
+  src/disk_polygon.cpp
+  src/convex_cells.cpp
+  src/cspace_union.cpp
+  src/configuration_space.cpp
+  src/path_validator.cpp)
+target_include_directories(psoplan_geometry PUBLIC include PRIVATE src)
+target_link_libraries(psoplan_geometry PRIVATE CGAL::CGAL)

@@ -1,0 +1,60 @@
+#pragma once
+// The configuration space of a disk robot among obstacles: every obstacle grown by a regular
+// k-gon that contains the robot disk (so the C-space is conservative), joined exactly.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct CSpaceOptions {
+  double robot_radius = 0;
+  int disk_sides = 32;
+  std::optional<Box> bounds;  // the whole disk must stay inside
+};
+
+// A convex polygon with double vertices, certified in exact arithmetic to contain one convex
+// piece of one obstacle grown by the k-gon. The planner's tests run on these cells.
+struct ConvexCell {
+  std::vector<Point> vertices;  // counter-clockwise, no three collinear
+  Box box;
+  std::size_t obstacle = 0;  // index in the obstacle list
+};
+
+class ConfigurationSpace {
+ public:
+  // Obstacles must already be normalised (see polygon_validity.h).
+  ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options);
+  ~ConfigurationSpace();
+  ConfigurationSpace(ConfigurationSpace&&) noexcept;
+  ConfigurationSpace& operator=(ConfigurationSpace&&) noexcept;
+
+  // Exact tests against the open interior of the cells, plus the bounds shrunk by r.
+  // "free" is conservative: a free point or segment keeps distance >= r from every obstacle.
+  bool point_free(Point p) const;
+  bool segment_free(Point a, Point b) const;
+
+  const std::vector<ConvexCell>& cells() const;
+  const CSpaceOptions& options() const;
+  // Bounding box of all cells (and of the free box when bounds are given); empty if none.
+  std::optional<Box> extent() const;
+  // The region the robot centre must stay in (bounds shrunk by r, rounded inward exactly).
+  std::optional<Box> free_box() const;
+  // The polygon that replaces the disk of radius r (vertices relative to the centre).
+  const std::vector<Point>& disk_polygon() const;
+
+  // The exact C-space, computed on first use: CGAL minkowski_sum_2 of every obstacle with the
+  // k-gon, joined with Boolean set operations. Vertices rounded to the nearest double.
+  const std::vector<Polygon>& exact_union() const;
+
+  double build_ms() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace psoplan

@@ -1,0 +1,44 @@
+#pragma once
+// Exact validation of a polyline against the TRUE disk robot, independent of the C-space:
+// squared distances compared with r^2 in rational arithmetic. Touching at exactly r is valid.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct ValidationProblem {
+  const std::vector<Obstacle>* obstacles = nullptr;
+  double robot_radius = 0;
+  std::optional<Box> bounds;
+  Point start, goal;
+};
+
+struct Violation {
+  enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle };
+  Kind kind = Kind::obstacle;
+  std::size_t segment = 0;   // index of the offending segment (vertex index for bounds)
+  std::size_t obstacle = 0;  // index in the obstacle list (kind == obstacle)
+  std::string shortfall;     // r^2 (or (R+r)^2) minus the squared distance, as a decimal
+  std::string shortfall_exact;  // the same as an exact fraction p/q
+  std::string message() const;
+};
+
+struct ValidationResult {
+  bool valid = false;
+  std::optional<Violation> violation;  // the first one found, in segment order
+  double length = 0;                   // Euclidean length, rounded to double
+  double clearance = 0;  // min distance from the path to any obstacle's surface (rounded)
+  bool has_clearance = false;  // false when there are no obstacles
+};
+
+ValidationResult validate_path(const ValidationProblem& problem, const std::vector<Point>& path);
+
+// The first obstacle whose surface is closer than r to p, if any (exact).
+std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles,
+                                              double robot_radius, Point p);
+
+}  // namespace psoplan

@@ -1,0 +1,154 @@
+#include "convex_cells.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Partition_traits_2.h>
+#include <CGAL/Polygon_triangulation_decomposition_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/partition_2.h>
+
+#include <algorithm>
+#include <list>
+#include <stdexcept>
+
+#include "disk_polygon.h"
+#include "epick.h"
+
+namespace psoplan::detail {
+namespace {
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+
+// Collinear vertices carry no shape and trouble CGAL's partition preconditions.
+Ring without_collinear(const Ring& ring) {
+  Ring out;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (orient(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]) != 0) out.push_back(ring[i]);
+  return out;
+}
+
+bool convex(const Ring& ring) {
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (orient(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]) < 0) return false;
+  return true;
+}
+
+std::vector<Piece> partition_simple(const Ring& ring) {
+  using Traits = CGAL::Partition_traits_2<Epick>;
+  std::vector<Traits::Point_2> pts;
+  for (Point p : ring) pts.push_back(to_cgal(p));
+  std::list<Traits::Polygon_2> parts;
+  CGAL::approx_convex_partition_2(pts.begin(), pts.end(), std::back_inserter(parts), Traits());
+  std::vector<Piece> out;
+  for (const auto& part : parts) {
+    Piece piece;
+    for (auto v = part.vertices_begin(); v != part.vertices_end(); ++v)
+      piece.push_back({v->x(), v->y()});
+    out.push_back(piece);
+  }
+  return out;
+}
+
+Epeck::Point_2 exact(Point p) { return Epeck::Point_2(p.x, p.y); }
+
+// Triangles of a polygon with holes; no Steiner points, so vertices stay the input doubles.
+std::vector<Piece> triangulate_with_holes(const Polygon& polygon) {
+  auto ring_polygon = [](const Ring& ring) {
+    CGAL::Polygon_2<Epeck> p;
+    for (Point q : ring) p.push_back(exact(q));
+    return p;
+  };
+  CGAL::Polygon_with_holes_2<Epeck> pwh(ring_polygon(polygon.outer));
+  for (const Ring& h : polygon.holes) pwh.add_hole(ring_polygon(h));
+  std::list<CGAL::Polygon_2<Epeck>> triangles;
+  CGAL::Polygon_triangulation_decomposition_2<Epeck>()(pwh, std::back_inserter(triangles));
+  std::vector<Piece> out;
+  for (const auto& t : triangles) {
+    Piece piece;
+    for (auto v = t.vertices_begin(); v != t.vertices_end(); ++v) {
+      std::pair<double, double> x = CGAL::to_interval(v->x()), y = CGAL::to_interval(v->y());
+      if (x.first != x.second || y.first != y.second)
+        throw std::logic_error("triangulation introduced a non-input vertex");
+      piece.push_back({x.first, y.first});
+    }
+    out.push_back(piece);
+  }
+  return out;
+}
+
+// The four double corners around an exact point (one when it is a double already).
+void outward_corners(const Epeck::Point_2& p, std::vector<EPoint>& out) {
+  std::pair<double, double> x = CGAL::to_interval(p.x()), y = CGAL::to_interval(p.y());
+  out.emplace_back(x.first, y.first);
+  if (x.first != x.second) out.emplace_back(x.second, y.first);
+  if (y.first != y.second) out.emplace_back(x.first, y.second);
+  if (x.first != x.second && y.first != y.second) out.emplace_back(x.second, y.second);
+}
+
+// Every exact vertex on the closed inner side of every edge of the double polygon.
+bool contains(const std::vector<Point>& cell, const std::vector<Epeck::Point_2>& exact_vertices) {
+  for (std::size_t i = 0; i < cell.size(); ++i) {
+    Epeck::Point_2 a = exact(cell[i]), b = exact(cell[(i + 1) % cell.size()]);
+    for (const auto& v : exact_vertices)
+      if (CGAL::orientation(a, b, v) == CGAL::RIGHT_TURN) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Piece> convex_pieces(const Polygon& polygon) {
+  if (!polygon.holes.empty()) return triangulate_with_holes(polygon);
+  Ring ring = without_collinear(polygon.outer);
+  if (convex(ring)) return {ring};
+  return partition_simple(ring);
+}
+
+bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& cell) {
+  std::vector<Epeck::Point_2> sums;
+  for (Point v : piece)
+    for (Point k : kgon)
+      sums.emplace_back(Epeck::FT(v.x) + Epeck::FT(k.x), Epeck::FT(v.y) + Epeck::FT(k.y));
+  std::vector<Epeck::Point_2> hull;
+  CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull));
+  std::vector<EPoint> corners;
+  for (const auto& p : hull) outward_corners(p, corners);
+  std::vector<EPoint> rounded;
+  CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(rounded));
+  if (rounded.size() < 3) return false;
+  cell.vertices.clear();
+  for (const auto& p : rounded) cell.vertices.push_back({p.x(), p.y()});
+  if (!contains(cell.vertices, hull))
+    throw std::logic_error("outward-rounded cell does not contain its exact piece");
+  cell.box = {cell.vertices[0].x, cell.vertices[0].y, cell.vertices[0].x, cell.vertices[0].y};
+  for (Point p : cell.vertices) {
+    cell.box.xmin = std::min(cell.box.xmin, p.x);
+    cell.box.ymin = std::min(cell.box.ymin, p.y);
+    cell.box.xmax = std::max(cell.box.xmax, p.x);
+    cell.box.ymax = std::max(cell.box.ymax, p.y);
+  }
+  return true;
+}
+
+std::vector<ConvexCell> build_cells(const std::vector<Obstacle>& obstacles, double robot_radius,
+                                    int disk_sides) {
+  const std::vector<Point> kgon = disk_polygon(robot_radius, 0, disk_sides);
+  std::vector<ConvexCell> cells;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    ConvexCell cell;
+    cell.obstacle = i;
+    if (o.kind == Obstacle::Kind::circle) {
+      if (grow_piece({o.circle.center}, disk_polygon(o.circle.radius, robot_radius, disk_sides),
+                     cell))
+        cells.push_back(cell);
+      continue;
+    }
+    for (const Polygon& polygon : o.polygons)
+      for (const Piece& piece : convex_pieces(polygon))
+        if (grow_piece(piece, kgon, cell)) cells.push_back(cell);
+  }
+  return cells;
+}
+
+}  // namespace psoplan::detail

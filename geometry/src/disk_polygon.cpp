@@ -1,0 +1,47 @@
+#include "disk_polygon.h"
+
+#include <CGAL/Gmpq.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace psoplan::detail {
+namespace {
+
+// Every edge line at squared distance >= R^2 from the origin, and the polygon strictly convex
+// around it: cross(q_i, q_{i+1})^2 >= R^2 |q_{i+1} - q_i|^2 with cross > 0.
+bool contains_disk(const std::vector<Point>& q, const CGAL::Gmpq& radius) {
+  const CGAL::Gmpq r2 = radius * radius;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    Point a = q[i], b = q[(i + 1) % q.size()];
+    CGAL::Gmpq ax(a.x), ay(a.y), bx(b.x), by(b.y);
+    CGAL::Gmpq cross = ax * by - ay * bx;
+    CGAL::Gmpq dx = bx - ax, dy = by - ay;
+    if (cross <= 0 || cross * cross < r2 * (dx * dx + dy * dy)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<Point> disk_polygon(double a, double b, int sides) {
+  if (sides < 3) throw std::invalid_argument("disk polygon needs at least 3 sides");
+  const CGAL::Gmpq radius = CGAL::Gmpq(a) + CGAL::Gmpq(b);
+  if (radius == 0) return {Point{0, 0}};
+  const double pi = std::acos(-1.0);
+  // Circumradius of the regular k-gon whose inscribed circle has radius a + b; doubles round,
+  // so grow it by a relative 2^-40 and retry until the exact check passes.
+  double circumradius = (a + b) / std::cos(pi / sides);
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    circumradius *= 1 + std::ldexp(1.0, -40 + attempt);
+    std::vector<Point> q;
+    for (int j = 0; j < sides; ++j) {
+      double angle = (2 * j + 1) * pi / sides;
+      q.push_back({circumradius * std::cos(angle), circumradius * std::sin(angle)});
+    }
+    if (contains_disk(q, radius)) return q;
+  }
+  throw std::logic_error("could not certify a disk polygon");
+}
+
+}  // namespace psoplan::detail

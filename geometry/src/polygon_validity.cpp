@@ -1,0 +1,128 @@
+#include "psoplan/geometry/polygon_validity.h"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <utility>
+
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include "epick.h"
+
+namespace psoplan {
+namespace {
+using detail::orient;
+using detail::to_cgal;
+
+void drop_repeated_vertices(Ring& ring) {
+  Ring out;
+  for (Point p : ring)
+    if (out.empty() || out.back() != p) out.push_back(p);
+  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  ring.swap(out);
+}
+
+std::size_t distinct_vertices(const Ring& ring) {
+  std::set<std::pair<double, double>> s;
+  for (Point p : ring) s.insert({p.x, p.y});
+  return s.size();
+}
+
+struct Edge {
+  std::size_t ring, index;
+  Point a, b;
+  double xmin() const { return std::min(a.x, b.x); }
+  double xmax() const { return std::max(a.x, b.x); }
+  double ymin() const { return std::min(a.y, b.y); }
+  double ymax() const { return std::max(a.y, b.y); }
+};
+
+std::string ring_name(std::size_t ring) {
+  return ring == 0 ? "outer ring" : "hole " + std::to_string(ring - 1);
+}
+
+// Edges a-b and b-c of one ring meet at b; they overlap iff collinear and c doubles back.
+bool spike(Point a, Point b, Point c) {
+  return orient(a, b, c) == 0 && CGAL::angle(to_cgal(a), to_cgal(b), to_cgal(c)) == CGAL::ACUTE;
+}
+
+// Checks one pair of edges; returns a fault or "".
+std::string check_pair(const Edge& e, const Edge& f, const std::vector<Ring>& rings) {
+  const std::size_t n = rings[e.ring].size();
+  if (e.ring == f.ring && ((e.index + 1) % n == f.index || (f.index + 1) % n == e.index)) {
+    const Edge& first = (e.index + 1) % n == f.index ? e : f;
+    const Edge& second = &first == &e ? f : e;
+    if (!spike(first.a, first.b, second.b)) return "";
+    return ring_name(e.ring) + " doubles back on itself at vertex " + std::to_string(second.index);
+  }
+  detail::Epick::Segment_2 s(to_cgal(e.a), to_cgal(e.b)), t(to_cgal(f.a), to_cgal(f.b));
+  if (!CGAL::do_intersect(s, t)) return "";
+  if (e.ring == f.ring)
+    return ring_name(e.ring) + " is self-intersecting (edges " +
+           std::to_string(std::min(e.index, f.index)) + " and " +
+           std::to_string(std::max(e.index, f.index)) + ")";
+  return ring_name(std::min(e.ring, f.ring)) + " touches or crosses " +
+         ring_name(std::max(e.ring, f.ring));
+}
+
+// Sweep over x: only edges whose x-ranges overlap are compared.
+std::string first_crossing(const std::vector<Ring>& rings) {
+  std::vector<Edge> edges;
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    for (std::size_t i = 0; i < rings[r].size(); ++i)
+      edges.push_back({r, i, rings[r][i], rings[r][(i + 1) % rings[r].size()]});
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& e, const Edge& f) { return e.xmin() < f.xmin(); });
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    for (std::size_t j = i + 1; j < edges.size() && edges[j].xmin() <= edges[i].xmax(); ++j) {
+      if (edges[j].ymin() > edges[i].ymax() || edges[j].ymax() < edges[i].ymin()) continue;
+      std::string fault = check_pair(edges[i], edges[j], rings);
+      if (!fault.empty()) return fault;
+    }
+  }
+  return "";
+}
+
+CGAL::Bounded_side side_of(const Ring& ring, Point p) {
+  std::vector<detail::EPoint> pts;
+  pts.reserve(ring.size());
+  for (Point q : ring) pts.push_back(to_cgal(q));
+  return CGAL::bounded_side_2(pts.begin(), pts.end(), to_cgal(p), detail::Epick());
+}
+
+// Orientation of a simple ring, read at its lexicographically smallest vertex (exact).
+bool counter_clockwise(const Ring& ring) {
+  auto lower = [](Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  std::size_t m = std::min_element(ring.begin(), ring.end(), lower) - ring.begin();
+  std::size_t n = ring.size();
+  return orient(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]) > 0;
+}
+
+}  // namespace
+
+std::string normalise_polygon(Polygon& polygon) {
+  std::vector<Ring> rings;
+  rings.push_back(polygon.outer);
+  for (const Ring& h : polygon.holes) rings.push_back(h);
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    drop_repeated_vertices(rings[r]);
+    if (distinct_vertices(rings[r]) < 3)
+      return ring_name(r) + " has fewer than 3 distinct vertices";
+  }
+  std::string fault = first_crossing(rings);
+  if (!fault.empty()) return fault;
+  for (std::size_t h = 1; h < rings.size(); ++h) {
+    if (side_of(rings[0], rings[h][0]) != CGAL::ON_BOUNDED_SIDE)
+      return ring_name(h) + " lies outside the outer ring";
+    for (std::size_t g = 1; g < rings.size(); ++g)
+      if (g != h && side_of(rings[g], rings[h][0]) == CGAL::ON_BOUNDED_SIDE)
+        return ring_name(h) + " lies inside " + ring_name(g);
+  }
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    if (counter_clockwise(rings[r]) != (r == 0)) std::reverse(rings[r].begin(), rings[r].end());
+  polygon.outer = rings[0];
+  polygon.holes.assign(rings.begin() + 1, rings.end());
+  return "";
+}
+
+}  // namespace psoplan

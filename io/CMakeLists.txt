@@ -1,0 +1,9 @@
+# io: reading scenarios, polygon files and paths; writing WKT, SVG figures and JSON reports.
+add_library(psoplan_io
+  src/files.cpp
+  src/wkt.cpp
+  src/scenario.cpp
+  src/svg.cpp
+  src/report.cpp)
+target_include_directories(psoplan_io PUBLIC include)
+target_link_libraries(psoplan_io PUBLIC psoplan_geometry psoplan_planner PRIVATE nlohmann_json::nlohmann_json)

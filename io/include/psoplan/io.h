@@ -1,0 +1,8 @@
+#pragma once
+// psoplan io: scenarios in, WKT / SVG / JSON out.
+#include "psoplan/io/errors.h"
+#include "psoplan/io/files.h"
+#include "psoplan/io/report.h"
+#include "psoplan/io/scenario.h"
+#include "psoplan/io/svg.h"
+#include "psoplan/io/wkt.h"

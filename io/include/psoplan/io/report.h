@@ -1,0 +1,28 @@
+#pragma once
+// JSON reports of plan and validate.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/io/scenario.h"
+#include "psoplan/planner/planner.h"
+
+namespace psoplan {
+
+struct PlanReport {
+  const Scenario* scenario = nullptr;
+  const Planner* planner = nullptr;
+  const PlanResult* result = nullptr;
+  std::optional<ValidationResult> validation;  // present when a path was found
+  std::uint64_t seed = 0;
+  double cspace_ms = 0;
+  std::size_t cspace_cells = 0;
+  int disk_sides = 0;
+};
+
+std::string plan_report_json(const PlanReport& report);
+std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
+                                   const ValidationResult& result);
+
+}  // namespace psoplan

@@ -1,0 +1,35 @@
+#pragma once
+// A scenario: start, goal, robot radius, optional bounds and the obstacles.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct Scenario {
+  std::string name;
+  std::string source;  // the file it was read from
+  std::optional<Point> start, goal;
+  std::optional<double> robot_radius;
+  std::optional<Box> bounds;
+  std::vector<Obstacle> obstacles;  // normalised
+};
+
+// Values given on the command line; each replaces the scenario's own.
+struct ScenarioOverrides {
+  std::optional<Point> start, goal;
+  std::optional<double> robot_radius;
+};
+
+// Reads a JSON scenario, or a WKT polygon file (anything not starting with '{'), whose
+// start, goal and radius must then come from overrides. Throws InputError.
+Scenario load_scenario(const std::string& path);
+
+// Applies overrides, then checks what planning needs: start, goal and radius present and
+// finite, radius >= 0, start and goal inside the bounds and at distance >= r from every
+// obstacle (exact). Throws InputError naming the file and the fault.
+void complete_scenario(Scenario& scenario, const ScenarioOverrides& overrides);
+
+}  // namespace psoplan

@@ -1,0 +1,35 @@
+#pragma once
+// A strict WKT reader for the geometries psoplan uses, and round-trip exact writers.
+// Coordinates are read to the nearest double and written with %.17g, which reads back equal.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct WktError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// One POLYGON or MULTIPOLYGON (rings as written: closure checked, then dropped; not yet
+// normalised). GEOMETRYCOLLECTION is rejected here; see parse_polygon_collection.
+std::vector<Polygon> parse_polygonal(std::string_view text);
+// A GEOMETRYCOLLECTION of POLYGON/MULTIPOLYGON members, one member per entry.
+std::vector<std::vector<Polygon>> parse_polygon_collection(std::string_view text);
+// One LINESTRING with at least two points.
+std::vector<Point> parse_linestring(std::string_view text);
+
+std::string format_linestring(const std::vector<Point>& path);
+std::string format_multipolygon(const std::vector<Polygon>& polygons);
+
+// A polygon file: one POLYGON or MULTIPOLYGON per non-blank line, or one GEOMETRYCOLLECTION.
+// Each line (member) is one obstacle, validated and normalised. Throws InputError
+// "<path>:<line>: <fault>" (or "<path>: member <i>: <fault>").
+std::vector<Obstacle> read_polygon_file(const std::string& path);
+// A path file holding one LINESTRING. Throws InputError.
+std::vector<Point> read_path_file(const std::string& path);
+
+}  // namespace psoplan

@@ -1,0 +1,74 @@
+#include "psoplan/io/report.h"
+
+#include <nlohmann/json.hpp>
+
+namespace psoplan {
+namespace {
+using nlohmann::json;
+
+json points(const std::vector<Point>& path) {
+  json a = json::array();
+  for (Point p : path) a.push_back({p.x, p.y});
+  return a;
+}
+
+json violation_json(const Violation& v) {
+  static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle"};
+  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message()}};
+  if (v.kind == Violation::Kind::obstacle) {
+    j["segment"] = v.segment;
+    j["obstacle"] = v.obstacle;
+  }
+  if (v.kind == Violation::Kind::out_of_bounds) j["vertex"] = v.segment;
+  if (!v.shortfall.empty()) {
+    j["shortfall"] = v.shortfall;
+    j["shortfall_exact"] = v.shortfall_exact;
+  }
+  return j;
+}
+
+json clearance(const ValidationResult& v) { return v.has_clearance ? json(v.clearance) : json(nullptr); }
+
+}  // namespace
+
+std::string plan_report_json(const PlanReport& r) {
+  const PlanResult& res = *r.result;
+  const bool ok = res.status == PlanStatus::ok;
+  json params = json::object();
+  for (const auto& [k, v] : r.planner->parameters()) params[k] = v;
+  params["disk_sides"] = r.disk_sides;
+  json j{{"scenario", r.scenario->name},
+         {"source", r.scenario->source},
+         {"planner", r.planner->name()},
+         {"status", ok ? "ok" : "no_path"},
+         {"seed", r.seed},
+         {"robot_radius", *r.scenario->robot_radius},
+         {"time_ms", res.time_ms},
+         {"cspace_ms", r.cspace_ms},
+         {"cspace_cells", r.cspace_cells},
+         {"evaluations", res.evaluations},
+         {"parameters", params}};
+  if (ok && r.validation) {
+    j["length"] = r.validation->length;
+    j["valid"] = r.validation->valid;
+    j["clearance"] = clearance(*r.validation);
+    j["waypoints"] = points(res.path);
+  } else {
+    j["length"] = nullptr;
+    j["valid"] = false;
+    j["clearance"] = nullptr;
+    j["waypoints"] = json::array();
+    j["reason"] = res.reason;
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
+                                   const ValidationResult& v) {
+  json j{{"scenario", scenario.name}, {"path", path_file}, {"valid", v.valid},
+         {"length", v.length}, {"clearance", clearance(v)}};
+  if (v.violation) j["violation"] = violation_json(*v.violation);
+  return j.dump(2) + "\n";
+}
+
+}  // namespace psoplan

@@ -1,0 +1,161 @@
+#include "psoplan/io/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/io/errors.h"
+#include "psoplan/io/files.h"
+#include "psoplan/io/wkt.h"
+
+namespace psoplan {
+namespace {
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& file, const std::string& element, const std::string& fault) {
+  throw InputError(file + ": " + element + ": " + fault);
+}
+
+double finite_number(const json& v, const std::string& file, const std::string& element) {
+  if (!v.is_number()) bad(file, element, "expected a number, found " + std::string(v.type_name()));
+  double d = v.get<double>();
+  if (!std::isfinite(d)) bad(file, element, "number is not finite");
+  return d;
+}
+
+std::vector<double> numbers(const json& v, std::size_t count, const std::string& file,
+                            const std::string& element) {
+  if (!v.is_array() || v.size() != count)
+    bad(file, element, "expected an array of " + std::to_string(count) + " numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i)
+    out.push_back(finite_number(v[i], file, element + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+Point point(const json& v, const std::string& file, const std::string& element) {
+  std::vector<double> xy = numbers(v, 2, file, element);
+  return {xy[0], xy[1]};
+}
+
+Obstacle obstacle_item(const json& item, const std::string& file, const std::string& element) {
+  if (item.is_string()) {
+    std::vector<Polygon> polygons;
+    try {
+      polygons = parse_polygonal(item.get<std::string>());
+    } catch (const WktError& e) {
+      bad(file, element, e.what());
+    }
+    Obstacle o;
+    for (std::size_t j = 0; j < polygons.size(); ++j) {
+      std::string fault = normalise_polygon(polygons[j]);
+      if (!fault.empty())
+        bad(file, element + (polygons.size() > 1 ? " polygon " + std::to_string(j) : ""), fault);
+    }
+    o.polygons = std::move(polygons);
+    return o;
+  }
+  if (item.is_object() && item.size() == 1 && item.contains("circle")) {
+    std::vector<double> c = numbers(item["circle"], 3, file, element + ".circle");
+    if (!(c[2] > 0)) bad(file, element + ".circle", "radius must be > 0");
+    Obstacle o;
+    o.kind = Obstacle::Kind::circle;
+    o.circle = {{c[0], c[1]}, c[2]};
+    return o;
+  }
+  bad(file, element, "expected a WKT string or {\"circle\": [x, y, R]}");
+}
+
+Scenario from_json(const std::string& path, const std::string& text) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": not valid JSON: " + std::string(e.what()).substr(std::string(e.what()).find(']') + 2));
+  }
+  if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
+  static const std::set<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
+  for (const auto& [key, value] : doc.items())
+    if (!known.count(key)) std::cerr << "warning: " << path << ": unknown field \"" << key << "\" ignored\n";
+  Scenario s;
+  s.source = path;
+  s.name = std::filesystem::path(path).stem().string();
+  if (doc.contains("name")) {
+    if (!doc["name"].is_string()) bad(path, "name", "expected a string");
+    s.name = doc["name"].get<std::string>();
+  }
+  if (doc.contains("start")) s.start = point(doc["start"], path, "start");
+  if (doc.contains("goal")) s.goal = point(doc["goal"], path, "goal");
+  if (doc.contains("robot_radius")) s.robot_radius = finite_number(doc["robot_radius"], path, "robot_radius");
+  if (doc.contains("bounds")) {
+    std::vector<double> b = numbers(doc["bounds"], 4, path, "bounds");
+    if (!(b[0] < b[2] && b[1] < b[3])) bad(path, "bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+    s.bounds = Box{b[0], b[1], b[2], b[3]};
+  }
+  if (!doc.contains("obstacles")) return s;
+  const json& obstacles = doc["obstacles"];
+  if (obstacles.is_string()) {
+    std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
+    s.obstacles = read_polygon_file(file.lexically_normal().string());
+    return s;
+  }
+  if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    s.obstacles.push_back(obstacle_item(obstacles[i], path, "obstacles[" + std::to_string(i) + "]"));
+  return s;
+}
+
+std::string describe(Point p) {
+  std::ostringstream o;
+  o.precision(17);
+  o << '(' << p.x << ", " << p.y << ')';
+  return o.str();
+}
+
+void check_endpoint(const Scenario& s, Point p, const std::string& what) {
+  double r = *s.robot_radius;
+  if (s.bounds) {
+    ValidationProblem vp{&s.obstacles, r, s.bounds, p, p};
+    ValidationResult v = validate_path(vp, {p});
+    if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
+      bad(s.source, what, describe(p) + " puts the robot disk outside the bounds");
+  }
+  if (auto i = obstacle_too_close(s.obstacles, r, p))
+    bad(s.source, what, describe(p) + " is closer than the robot radius to obstacle " + std::to_string(*i));
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  const std::string text = read_text_file(path);
+  std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) throw InputError(path + ": file is empty");
+  if (text[first] == '{' || text[first] == '[') return from_json(path, text);
+  Scenario s;
+  s.source = path;
+  s.name = std::filesystem::path(path).stem().string();
+  s.obstacles = read_polygon_file(path);
+  return s;
+}
+
+void complete_scenario(Scenario& s, const ScenarioOverrides& o) {
+  if (o.start) s.start = o.start;
+  if (o.goal) s.goal = o.goal;
+  if (o.robot_radius) s.robot_radius = o.robot_radius;
+  if (!s.start) bad(s.source, "start", "missing (give it in the scenario or with --start X,Y)");
+  if (!s.goal) bad(s.source, "goal", "missing (give it in the scenario or with --goal X,Y)");
+  if (!s.robot_radius) bad(s.source, "robot_radius", "missing (give it in the scenario or with --radius R)");
+  if (!std::isfinite(s.start->x) || !std::isfinite(s.start->y)) bad(s.source, "start", "not finite");
+  if (!std::isfinite(s.goal->x) || !std::isfinite(s.goal->y)) bad(s.source, "goal", "not finite");
+  if (!(*s.robot_radius >= 0) || !std::isfinite(*s.robot_radius))
+    bad(s.source, "robot_radius", "must be a finite number >= 0");
+  check_endpoint(s, *s.start, "start");
+  check_endpoint(s, *s.goal, "goal");
+}
+
+}  // namespace psoplan

@@ -1,0 +1,198 @@
+#include "psoplan/io/svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace psoplan {
+namespace {
+
+constexpr double kPlot = 560;  // the longer side of the plot area, in px
+constexpr double kLeft = 64, kRight = 24, kTop = 48, kBottom = 48;
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+void grow(Box& b, Point p) {
+  b.xmin = std::min(b.xmin, p.x);
+  b.ymin = std::min(b.ymin, p.y);
+  b.xmax = std::max(b.xmax, p.x);
+  b.ymax = std::max(b.ymax, p.y);
+}
+
+// The world window: the bounds, or everything drawn plus a 5 % margin.
+Box world_box(const Figure& f) {
+  const Scenario& s = *f.scenario;
+  if (s.bounds) return *s.bounds;
+  Point seed = s.start ? *s.start : Point{0, 0};
+  Box b{seed.x, seed.y, seed.x, seed.y};
+  if (s.goal) grow(b, *s.goal);
+  for (const Obstacle& o : s.obstacles) {
+    if (o.kind == Obstacle::Kind::circle) {
+      grow(b, {o.circle.center.x - o.circle.radius, o.circle.center.y - o.circle.radius});
+      grow(b, {o.circle.center.x + o.circle.radius, o.circle.center.y + o.circle.radius});
+    }
+    for (const Polygon& p : o.polygons)
+      for (Point q : p.outer) grow(b, q);
+  }
+  if (f.cspace && f.cspace->extent()) {
+    grow(b, {f.cspace->extent()->xmin, f.cspace->extent()->ymin});
+    grow(b, {f.cspace->extent()->xmax, f.cspace->extent()->ymax});
+  }
+  if (f.path)
+    for (Point p : *f.path) grow(b, p);
+  double m = 0.05 * std::max({b.xmax - b.xmin, b.ymax - b.ymin, 1e-9});
+  return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
+}
+
+// 1, 2 or 5 times a power of ten, about eight ticks across the range.
+double tick_step(double range) {
+  double raw = range / 8, p = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+class Canvas {
+ public:
+  Canvas(const Box& world) : w_(world) {
+    double sx = w_.xmax - w_.xmin, sy = w_.ymax - w_.ymin;
+    scale_ = kPlot / std::max(sx, sy);
+    width_ = sx * scale_;
+    height_ = sy * scale_;
+  }
+  double X(double x) const { return kLeft + (x - w_.xmin) * scale_; }
+  double Y(double y) const { return kTop + (w_.ymax - y) * scale_; }  // y points up
+  double scale() const { return scale_; }
+  double width() const { return width_; }
+  double height() const { return height_; }
+  const Box& world() const { return w_; }
+
+  std::string ring_path(const Ring& ring) const {
+    std::string d;
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      d += (i ? " L" : "M") + num(X(ring[i].x)) + " " + num(Y(ring[i].y));
+    return d + " Z ";
+  }
+  std::string polygon_path(const Polygon& p) const {
+    std::string d = ring_path(p.outer);
+    for (const Ring& h : p.holes) d += ring_path(h);
+    return d;
+  }
+
+ private:
+  Box w_;
+  double scale_, width_, height_;
+};
+
+void axes(std::ostringstream& o, const Canvas& c) {
+  const Box& w = c.world();
+  o << "<g font-family=\"Helvetica, Arial, sans-serif\" font-size=\"11\" fill=\"#000\">\n";
+  auto ticks = [&](double lo, double hi, bool x_axis) {
+    double step = tick_step(hi - lo);
+    for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
+      double v = std::abs(t) < 1e-12 * step ? 0 : t;
+      char label[32];
+      std::snprintf(label, sizeof label, "%g", v);
+      if (x_axis) {
+        double X = c.X(v), Y = kTop + c.height();
+        o << "<line x1=\"" << num(X) << "\" y1=\"" << num(Y) << "\" x2=\"" << num(X) << "\" y2=\""
+          << num(Y + 5) << "\" stroke=\"#000\"/>\n<text x=\"" << num(X) << "\" y=\"" << num(Y + 18)
+          << "\" text-anchor=\"middle\">" << label << "</text>\n";
+      } else {
+        double X = kLeft, Y = c.Y(v);
+        o << "<line x1=\"" << num(X - 5) << "\" y1=\"" << num(Y) << "\" x2=\"" << num(X) << "\" y2=\""
+          << num(Y) << "\" stroke=\"#000\"/>\n<text x=\"" << num(X - 8) << "\" y=\"" << num(Y + 4)
+          << "\" text-anchor=\"end\">" << label << "</text>\n";
+      }
+    }
+  };
+  ticks(w.xmin, w.xmax, true);
+  ticks(w.ymin, w.ymax, false);
+  o << "<text x=\"" << num(kLeft + c.width() / 2) << "\" y=\"" << num(kTop + c.height() + 38)
+    << "\" text-anchor=\"middle\">x</text>\n";
+  o << "<text x=\"" << num(kLeft - 44) << "\" y=\"" << num(kTop + c.height() / 2)
+    << "\" text-anchor=\"middle\">y</text>\n</g>\n";
+}
+
+void marker(std::ostringstream& o, const Canvas& c, Point p, const char* label, const char* color) {
+  o << "<circle cx=\"" << num(c.X(p.x)) << "\" cy=\"" << num(c.Y(p.y)) << "\" r=\"5\" fill=\""
+    << color << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+  o << "<text x=\"" << num(c.X(p.x) + 8) << "\" y=\"" << num(c.Y(p.y) - 8)
+    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\" font-weight=\"bold\">"
+    << label << "</text>\n";
+}
+
+}  // namespace
+
+std::string render_svg(const Figure& f) {
+  const Scenario& s = *f.scenario;
+  const Canvas c(world_box(f));
+  const double W = kLeft + c.width() + kRight, H = kTop + c.height() + kBottom;
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(W)
+    << "\" height=\"" << num(H) << "\" viewBox=\"0 0 " << num(W) << " " << num(H) << "\">\n"
+    << "<title>" << escape(f.title) << "</title>\n"
+    << "<defs><clipPath id=\"plot\"><rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop)
+    << "\" width=\"" << num(c.width()) << "\" height=\"" << num(c.height())
+    << "\"/></clipPath></defs>\n"
+    << "<rect x=\"0\" y=\"0\" width=\"" << num(W) << "\" height=\"" << num(H) << "\" fill=\"#fff\"/>\n"
+    << "<text x=\"" << num(W / 2) << "\" y=\"28\" text-anchor=\"middle\" font-family=\"Helvetica, "
+       "Arial, sans-serif\" font-size=\"15\">" << escape(f.title) << "</text>\n"
+    << "<g clip-path=\"url(#plot)\">\n";
+  if (f.grid)
+    for (const GridLine& g : *f.grid) {
+      if (!(g.lo <= g.hi)) continue;
+      Point a = g.at(g.lo), b = g.at(g.hi);
+      o << "<line x1=\"" << num(c.X(a.x)) << "\" y1=\"" << num(c.Y(a.y)) << "\" x2=\"" << num(c.X(b.x))
+        << "\" y2=\"" << num(c.Y(b.y)) << "\" stroke=\"#8fb3d9\" stroke-width=\"0.5\"/>\n";
+    }
+  if (f.cspace)
+    for (const Polygon& p : f.cspace->exact_union())
+      o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"#d9d9d9\" fill-rule=\"evenodd\" "
+        << "stroke=\"#555\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
+  for (const Obstacle& ob : s.obstacles) {
+    if (ob.kind == Obstacle::Kind::circle) {
+      o << "<circle cx=\"" << num(c.X(ob.circle.center.x)) << "\" cy=\"" << num(c.Y(ob.circle.center.y))
+        << "\" r=\"" << num(ob.circle.radius * c.scale()) << "\" fill=\"#222\"/>\n";
+      continue;
+    }
+    for (const Polygon& p : ob.polygons)
+      o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"#222\" fill-rule=\"evenodd\"/>\n";
+  }
+  if (f.path && !f.path->empty()) {
+    o << "<polyline fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" stroke-linejoin=\"round\" points=\"";
+    for (Point p : *f.path) o << num(c.X(p.x)) << "," << num(c.Y(p.y)) << " ";
+    o << "\"/>\n";
+  }
+  if (s.start && s.robot_radius && *s.robot_radius > 0)
+    o << "<circle cx=\"" << num(c.X(s.start->x)) << "\" cy=\"" << num(c.Y(s.start->y)) << "\" r=\""
+      << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"#1a9641\" stroke-width=\"1\"/>\n";
+  o << "</g>\n";
+  o << "<rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(c.width())
+    << "\" height=\"" << num(c.height()) << "\" fill=\"none\" stroke=\"#000\"/>\n";
+  axes(o, c);
+  if (s.start) marker(o, c, *s.start, "SP", "#1a9641");
+  if (s.goal) marker(o, c, *s.goal, "GP", "#2c7bb6");
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace psoplan

@@ -1,0 +1,7 @@
+# planner: how we search the configuration space. Knows nothing of files or formats.
+add_library(psoplan_planner
+  src/grid_lines.cpp
+  src/swarm_optimizer.cpp
+  src/paper_planner.cpp)
+target_include_directories(psoplan_planner PUBLIC include)
+target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)

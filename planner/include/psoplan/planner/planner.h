@@ -1,0 +1,39 @@
+#pragma once
+// The planner interface: a planner turns a start, a goal and a configuration space into a path.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "psoplan/geometry/configuration_space.h"
+#include "psoplan/planner/grid_lines.h"
+
+namespace psoplan {
+
+struct PlanProblem {
+  Point start, goal;
+  const ConfigurationSpace* cspace = nullptr;
+};
+
+enum class PlanStatus { ok, no_path };
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::no_path;
+  std::vector<Point> path;  // start ... goal when ok
+  std::string reason;       // why, when no_path
+  long long evaluations = 0;  // fitness evaluations
+  double time_ms = 0;
+  std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
+};
+
+using ParameterList = std::vector<std::pair<std::string, double>>;
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  virtual ParameterList parameters() const = 0;
+  virtual PlanResult plan(const PlanProblem& problem) const = 0;
+};
+
+}  // namespace psoplan

@@ -1,0 +1,41 @@
+#pragma once
+// Particle swarm optimisation as the paper's Algorithm 1, eqs. 1-5, over a box in R^D.
+#include <functional>
+#include <vector>
+
+#include "psoplan/planner/random.h"
+
+namespace psoplan {
+
+struct SwarmParameters {
+  int particles = 500;    // N
+  int iterations = 100;   // it_max
+  double w_max = 0.9, w_min = 0.4;  // eq. 3
+  double c1 = 2, c2 = 2;            // eq. 1
+  double v_max = 200, v_min = 0;    // eq. 5 and the velocity clamp [-v_max, v_max]
+};
+
+// Eq. 3: linearly decreasing inertia weight, w(0) = w_max, w(it_max) = w_min.
+double inertia_weight(int it, int it_max, double w_max, double w_min);
+
+// Fitness of a position (D values); +infinity marks an invalid position.
+using Fitness = std::function<double(const std::vector<double>&)>;
+
+struct SwarmResult {
+  std::vector<double> best;  // gbest
+  double fitness = 0;        // f(gbest); +infinity if no valid position was seen
+  long long evaluations = 0;
+  std::vector<double> history;  // f(gbest) after each iteration
+};
+
+class SwarmOptimizer {
+ public:
+  explicit SwarmOptimizer(const SwarmParameters& parameters) : p_(parameters) {}
+  SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
+                       const Fitness& fitness, Random& random) const;
+
+ private:
+  SwarmParameters p_;
+};
+
+}  // namespace psoplan

@@ -1,0 +1,78 @@
+#include "psoplan/planner/paper_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace psoplan {
+namespace {
+
+double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+PlanResult no_path(PlanResult r, std::string reason) {
+  r.status = PlanStatus::no_path;
+  r.reason = std::move(reason);
+  r.path.clear();
+  return r;
+}
+
+}  // namespace
+
+ParameterList PaperPlanner::parameters() const {
+  const SwarmParameters& s = p_.swarm;
+  return {{"particles", s.particles}, {"iterations", s.iterations},
+          {"waypoints", p_.waypoints}, {"w_max", s.w_max},
+          {"w_min", s.w_min},          {"c1", s.c1},
+          {"c2", s.c2},                {"v_max", s.v_max},
+          {"v_min", s.v_min},          {"seed", static_cast<double>(p_.seed)}};
+}
+
+// Algorithm 2: for i = 1..n, PSO picks the point on grid line i that minimises eq. 12 for
+// that waypoint, delta = beta + d(wp_i, GP) with beta = d(wp_{i-1}, wp_i) (eqs. 9 and 11 read
+// per waypoint). Invalid candidates (inside the C-space, or seen from wp_{i-1} through it)
+// score +infinity; on the last line the candidate must also see the goal.
+PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ConfigurationSpace& cs = *problem.cspace;
+  const Point goal = problem.goal;
+  PlanResult result;
+  const Box clip = grid_clip_box(problem.start, goal, cs.free_box(), cs.extent());
+  result.grid_lines = make_grid_lines(problem.start, goal, p_.waypoints, clip);
+  auto finish = [&](PlanResult r) {
+    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count();
+    return r;
+  };
+
+  Random random(p_.seed);
+  const SwarmOptimizer swarm(p_.swarm);
+  std::vector<Point> path{problem.start};
+  const std::size_t n = result.grid_lines.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const GridLine& line = result.grid_lines[i];
+    if (!(line.lo <= line.hi))
+      return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));
+    const Point previous = path.back();
+    const bool last = i + 1 == n;
+    Fitness fitness = [&](const std::vector<double>& s) {
+      const Point p = line.at(s[0]);
+      if (!cs.point_free(p) || !cs.segment_free(previous, p)) return std::numeric_limits<double>::infinity();
+      if (last && !cs.segment_free(p, goal)) return std::numeric_limits<double>::infinity();
+      return distance(previous, p) + distance(p, goal);
+    };
+    SwarmResult best = swarm.minimise({line.lo}, {line.hi}, fitness, random);
+    result.evaluations += best.evaluations;
+    if (!std::isfinite(best.fitness))
+      return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) +
+                                        " of " + std::to_string(n)));
+    path.push_back(line.at(best.best[0]));
+  }
+  if (n == 0 && !cs.segment_free(problem.start, goal))
+    return finish(no_path(result, "the straight segment is blocked and there are no grid lines"));
+  path.push_back(goal);
+  result.path = path;
+  result.status = PlanStatus::ok;
+  return finish(result);
+}
+
+}  // namespace psoplan
