@@ -101,7 +101,11 @@ Scenario from_json(const std::string& path, const std::string& text) {
   const json& obstacles = doc["obstacles"];
   if (obstacles.is_string()) {
     std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
-    s.obstacles = read_polygon_file(file.lexically_normal().string());
+    try {
+      s.obstacles = read_polygon_file(file.lexically_normal().string());
+    } catch (const InputError& e) {
+      bad(path, "obstacles", e.what());
+    }
     return s;
   }
   if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");

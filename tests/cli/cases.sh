@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# End-to-end tests of the psoplan executable, one case per ctest entry:
+#   cases.sh PSOPLAN DATA_DIR WORK_DIR CASE
+set -u
+PSOPLAN=$1 DATA=$2 WORK=$3/$4 CASE=$4
+rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
+FAST="--particles 40 --iterations 20 --waypoints 20"
+
+fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
+expect_exit() {  # expect_exit CODE command...
+  local want=$1; shift
+  "$@" >out.txt 2>err.txt; local got=$?
+  [ "$got" = "$want" ] || { cat out.txt err.txt >&2; fail "exit $got, wanted $want: $*"; }
+}
+one_line_error() {  # the message is one line and names the file
+  [ "$(wc -l <err.txt)" = 1 ] || { cat err.txt >&2; fail "stderr is not one line"; }
+  grep -q -- "$1" err.txt || { cat err.txt >&2; fail "stderr does not name $1"; }
+}
+no_outputs() { ls ./*.svg ./*.json.out ./*.wkt.out ./*tmp* 2>/dev/null | grep -q . && fail "output written: $(ls)"; return 0; }
+
+scenario() {  # scenario NAME BODY-JSON
+  printf '%s\n' "$2" >"$1"
+}
+SQUARE='"POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"'
+
+case $CASE in
+plan_outputs)
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --svg e.svg --wkt e.wkt --json e.json --cspace-wkt c.wkt --show-grid
+  for f in e.svg e.wkt e.json c.wkt; do [ -s $f ] || fail "$f missing"; done
+  grep -q '^LINESTRING(0 0, ' e.wkt || fail "wkt does not start at the start"
+  grep -q '^MULTIPOLYGON(((' c.wkt || fail "cspace wkt"
+  for k in scenario planner status length valid clearance waypoints seed time_ms cspace_ms evaluations parameters; do
+    grep -q "\"$k\"" e.json || fail "json lacks $k"
+  done
+  grep -q '"status": "ok"' e.json || fail "status"
+  grep -q '"valid": true' e.json || fail "valid"
+  xmllint --noout e.svg || fail "svg is not well-formed XML"
+  rsvg-convert e.svg -o e.png && [ -s e.png ] || fail "rsvg-convert cannot render the svg"
+  expect_exit 0 "$PSOPLAN" validate "$DATA/env1.json" e.wkt
+  grep -q '^valid' out.txt || fail "validate does not agree with plan"
+  ;;
+json_stdout)
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env4.json" $FAST --json -
+  head -c1 out.txt | grep -q '{' || fail "stdout is not the JSON report"
+  ;;
+same_seed_same_path)
+  "$PSOPLAN" plan "$DATA/env2.json" $FAST --seed 7 --wkt a.wkt >/dev/null || fail "plan a"
+  "$PSOPLAN" plan "$DATA/env2.json" $FAST --seed 7 --wkt b.wkt >/dev/null || fail "plan b"
+  "$PSOPLAN" plan "$DATA/env2.json" $FAST --seed 8 --wkt c.wkt >/dev/null || fail "plan c"
+  cmp -s a.wkt b.wkt || fail "same seed, different path"
+  cmp -s a.wkt c.wkt && fail "different seed, same path"
+  true
+  ;;
+polygon_file_direct)
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >obs.wkt
+  expect_exit 0 "$PSOPLAN" plan obs.wkt --start 0,0 --goal 5,2.5 --radius 0.1 $FAST --wkt p.wkt
+  expect_exit 0 "$PSOPLAN" validate obs.wkt p.wkt --start 0,0 --goal 5,2.5 --radius 0.1
+  expect_exit 2 "$PSOPLAN" plan obs.wkt --goal 5,2.5 --radius 0.1
+  one_line_error "obs.wkt"
+  grep -q -- "--start" err.txt || fail "does not say how to give the start"
+  ;;
+overrides)
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --start=-0.5,-0.5 --radius 0.1 --wkt p.wkt
+  grep -q '^LINESTRING(-0.5 -0.5, ' p.wkt || fail "--start not applied"
+  ;;
+validate_verdicts)
+  scenario s.json "{\"start\": [0, 0], \"goal\": [3, 3], \"robot_radius\": 0.25, \"obstacles\": [$SQUARE]}"
+  echo 'LINESTRING(0 0, 0.75 0.75, 3 3)' >cross.wkt
+  echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 3)' >around.wkt
+  expect_exit 1 "$PSOPLAN" validate s.json cross.wkt
+  grep -q 'segment 1 comes closer than r to obstacle 0' err.txt || fail "violation not named"
+  grep -q 'shortfall' err.txt || fail "no shortfall"
+  expect_exit 0 "$PSOPLAN" validate s.json around.wkt   # x = 0.75 and y = 2.25 are exactly r away
+  grep -q '^clearance: 0.25' out.txt || fail "clearance"
+  expect_exit 0 "$PSOPLAN" validate s.json around.wkt --json v.json
+  grep -q '"valid": true' v.json || fail "json verdict"
+  echo 'LINESTRING(0 0, 0.74999999999999989 0, 0.75 2.25, 2.25 2.25, 3 3)' >ulp.wkt
+  expect_exit 0 "$PSOPLAN" validate s.json ulp.wkt   # one ulp farther from the square: valid
+  echo 'LINESTRING(0 0, 0.75000000000000011 0, 0.75 2.25, 2.25 2.25, 3 3)' >ulp_in.wkt
+  expect_exit 1 "$PSOPLAN" validate s.json ulp_in.wkt  # one ulp closer: invalid
+  echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 2.9)' >goal.wkt
+  expect_exit 1 "$PSOPLAN" validate s.json goal.wkt
+  grep -q 'does not end at the goal' err.txt || fail "goal mismatch"
+  ;;
+validate_bad_paths)
+  scenario s.json "{\"start\": [0, 0], \"goal\": [3, 3], \"robot_radius\": 0.25, \"obstacles\": [$SQUARE]}"
+  echo 'LINESTRING(0 0)' >one.wkt
+  expect_exit 2 "$PSOPLAN" validate s.json one.wkt; one_line_error one.wkt
+  echo 'POLYGON((0 0, 1 0, 1 1, 0 0))' >poly.wkt
+  expect_exit 2 "$PSOPLAN" validate s.json poly.wkt; one_line_error poly.wkt
+  echo 'LINESTRING(0 0, 1 x)' >junk.wkt
+  expect_exit 2 "$PSOPLAN" validate s.json junk.wkt; one_line_error junk.wkt
+  expect_exit 2 "$PSOPLAN" validate s.json missing.wkt; one_line_error missing.wkt
+  ;;
+bad_scenarios)
+  check_bad() {  # check_bad FILE FRAGMENT
+    expect_exit 2 "$PSOPLAN" plan "$1" --svg o.svg --json o.json.out --wkt o.wkt.out
+    one_line_error "$1"
+    grep -q -- "$2" err.txt || { cat err.txt >&2; fail "$1: message lacks '$2'"; }
+    no_outputs
+  }
+  check_bad missing.json "cannot read file"
+  printf '' >empty.json; check_bad empty.json "empty"
+  printf '{"start": [0, 0], ' >trunc.json; check_bad trunc.json "not valid JSON"
+  scenario self.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2 2, 2 1, 1 2, 1 1))"]}'
+  check_bad self.json "obstacles\[0\]: outer ring is self-intersecting"
+  scenario open.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2 1, 2 2))"]}'
+  check_bad open.json "not closed"
+  scenario nan.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, NaN 1, 2 2, 1 1))"]}'
+  check_bad nan.json "not a finite"
+  scenario big.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 1e309 1, 2 2, 1 1))"]}'
+  check_bad big.json "not a finite"
+  scenario inside.json "{\"start\": [1.5, 1.5], \"goal\": [3, 3], \"robot_radius\": 0.1, \"obstacles\": [$SQUARE]}"
+  check_bad inside.json "start: (1.5, 1.5) is closer than the robot radius to obstacle 0"
+  scenario neg.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": -0.1}'
+  check_bad neg.json "robot_radius"
+  scenario type.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": "big"}'
+  check_bad type.json "robot_radius: expected a number"
+  scenario hole.json '{"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1), (5 5, 6 5, 6 6, 5 5))"]}'
+  check_bad hole.json "hole 0 lies outside"
+  scenario nofile.json '{"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1, "obstacles": "nope.wkt"}'
+  check_bad nofile.json "nope.wkt"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --start 1,x
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --no-such-flag
+  ;;
+no_path)
+  scenario wall.json '{"start": [0, 0], "goal": [4, 0], "robot_radius": 0.1, "bounds": [-1, -2, 5, 2],
+    "obstacles": ["POLYGON((2 -3, 2.5 -3, 2.5 3, 2 3, 2 -3))"]}'
+  expect_exit 1 "$PSOPLAN" plan wall.json $FAST --json r.json --wkt p.wkt --svg f.svg
+  grep -q '"status": "no_path"' r.json || fail "status"
+  grep -q '"reason"' r.json || fail "reason"
+  [ -e p.wkt ] && fail "a path file was written for no path"
+  grep -q 'not written' err.txt || fail "the unwritten wkt is not reported"
+  xmllint --noout f.svg || fail "svg"
+  ;;
+unwritable_output)
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --wkt /nonexistent/dir/p.wkt
+  one_line_error "/nonexistent/dir/p.wkt"
+  ;;
+render)
+  echo 'LINESTRING(0 0, 3.5 9)' >p.wkt
+  expect_exit 0 "$PSOPLAN" render "$DATA/env3.json" --path p.wkt --svg r.svg --show-grid --waypoints 10
+  xmllint --noout r.svg || fail "svg"
+  rsvg-convert r.svg -o r.png || fail "render"
+  grep -q '<polyline' r.svg || fail "path not drawn"
+  ;;
+help)
+  expect_exit 0 "$PSOPLAN" --help
+  expect_exit 0 "$PSOPLAN" plan --help
+  grep -q -- "--cspace-wkt" out.txt || fail "plan --help lacks --cspace-wkt"
+  expect_exit 2 "$PSOPLAN"
+  ;;
+*) fail "unknown case" ;;
+esac
+echo "ok [$CASE]"

@@ -1,0 +1,140 @@
+// Reading scenarios, polygon files and paths: strict, with one-line errors naming the fault.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
+
+#include "psoplan/geometry.h"
+#include "psoplan/io.h"
+
+using namespace psoplan;
+
+namespace {
+
+std::string temp_file(const std::string& name, const std::string& content) {
+  std::string path = std::string(PSOPLAN_TEST_TMP) + "/" + name;
+  std::ofstream(path) << content;
+  return path;
+}
+
+std::string load_error(const std::string& name, const std::string& content) {
+  std::string path = temp_file(name, content);
+  try {
+    Scenario s = load_scenario(path);
+    complete_scenario(s, {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+double signed_area(const Ring& r) {
+  double a = 0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    a += r[i].x * r[(i + 1) % r.size()].y - r[(i + 1) % r.size()].x * r[i].y;
+  return a / 2;
+}
+
+}  // namespace
+
+TEST_CASE("WKT polygons: rings must be closed, finite, simple", "[wkt]") {
+  REQUIRE(parse_polygonal("POLYGON((0 0, 1 0, 1 1, 0 0))").size() == 1);
+  REQUIRE(parse_polygonal(" polygon ( (0 0,1 0,1 1,0 0) , (0.1 0.1, 0.2 0.1, 0.2 0.2, 0.1 0.1)) ")[0].holes.size() == 1);
+  REQUIRE(parse_polygonal("MULTIPOLYGON(((0 0, 1 0, 1 1, 0 0)), ((5 5, 6 5, 6 6, 5 5)))").size() == 2);
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0, 1 0, 1 1))"), Catch::Contains("not closed"));
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0, nan 0, 1 1, 0 0))"), Catch::Contains("not a finite"));
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0, 1e309 0, 1 1, 0 0))"), Catch::Contains("not a finite"));
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON EMPTY"), Catch::Contains("empty"));
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON(())"), Catch::Contains("coordinate"));
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0, 1 0, 1 1, 0 0)) x"), Catch::Contains("unexpected"));
+  REQUIRE_THROWS_WITH(parse_polygonal("LINESTRING(0 0, 1 1)"), Catch::Contains("expected POLYGON"));
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0 0, 1 0 0, 1 1 0, 0 0 0))"), Catch::Contains("expected"));
+  REQUIRE_THROWS(parse_polygonal(""));
+  REQUIRE_THROWS(parse_polygonal("POLYGON((0 0, 1 0, 1 1, 0 0)"));
+}
+
+TEST_CASE("polygon validity: self-intersections, holes, orientation, duplicates", "[wkt]") {
+  Polygon bowtie{{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}};
+  REQUIRE_THAT(normalise_polygon(bowtie), Catch::Contains("self-intersecting"));
+  Polygon spike{{{0, 0}, {2, 0}, {1, 0}, {1, 1}}, {}};
+  REQUIRE_FALSE(normalise_polygon(spike).empty());
+  Polygon two{{{0, 0}, {1, 1}, {0, 0}, {1, 1}}, {}};
+  REQUIRE_THAT(normalise_polygon(two), Catch::Contains("fewer than 3"));
+  Polygon hole_out{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{{2, 2}, {3, 2}, {3, 3}}}};
+  REQUIRE_THAT(normalise_polygon(hole_out), Catch::Contains("outside"));
+  Polygon hole_cross{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {5, 1}, {1, 3}}}};
+  REQUIRE_THAT(normalise_polygon(hole_cross), Catch::Contains("crosses"));
+  Polygon cw{{{0, 0}, {0, 1}, {1, 1}, {1, 0}, {1, 0}, {0, 0}}, {{{0.2, 0.2}, {0.8, 0.2}, {0.5, 0.8}}}};
+  REQUIRE(normalise_polygon(cw).empty());
+  REQUIRE(cw.outer.size() == 4);  // the repeated vertex is dropped
+  REQUIRE(signed_area(cw.outer) > 0);     // shell now counter-clockwise
+  REQUIRE(signed_area(cw.holes[0]) < 0);  // hole clockwise
+  Polygon collinear{{{0, 0}, {1, 0}, {2, 0}, {2, 1}}, {}};
+  REQUIRE(normalise_polygon(collinear).empty());
+}
+
+TEST_CASE("LINESTRING paths", "[wkt]") {
+  std::vector<Point> p = parse_linestring("LINESTRING(0 0, 1.5 -2e-3)");
+  REQUIRE(p.size() == 2);
+  REQUIRE(p[1].y == -2e-3);
+  REQUIRE_THROWS_WITH(parse_linestring("LINESTRING(0 0)"), Catch::Contains("at least 2"));
+  REQUIRE_THROWS_WITH(parse_linestring("POLYGON((0 0, 1 0, 1 1, 0 0))"), Catch::Contains("expected LINESTRING"));
+  REQUIRE_THROWS(parse_linestring("LINESTRING(0 0, 1)"));
+}
+
+TEST_CASE("WKT output reads back bit for bit", "[wkt]") {
+  std::vector<Point> path{{0.1, 1.0 / 3}, {1e-300, -7.123456789012345e22}, {std::nextafter(1.0, 2.0), 5}};
+  REQUIRE(parse_linestring(format_linestring(path)) == path);
+  Polygon poly{{{0, 0}, {0.3, 0}, {0.3, 1.0 / 7}}, {}};
+  std::vector<Polygon> back = parse_polygonal(format_multipolygon({poly}));
+  REQUIRE(back[0].outer == poly.outer);
+}
+
+TEST_CASE("scenario JSON: fields, types and positions are checked", "[scenario]") {
+  const std::string good = R"J({"name": "t", "start": [0, 0], "goal": [5, 5], "robot_radius": 0.2,
+    "bounds": [-1, -1, 6, 6],
+    "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))", {"circle": [4, 3, 0.5]}]})J";
+  Scenario s = load_scenario(temp_file("good.json", good));
+  complete_scenario(s, {});
+  REQUIRE(s.obstacles.size() == 2);
+  REQUIRE(s.obstacles[1].kind == Obstacle::Kind::circle);
+  REQUIRE(s.bounds->xmax == 6);
+
+  REQUIRE_THAT(load_error("notjson.json", "{ nope"), Catch::Contains("not valid JSON"));
+  REQUIRE_THAT(load_error("nostart.json", R"J({"goal": [1, 1], "robot_radius": 0.1})J"),
+               Catch::Contains("start: missing"));
+  REQUIRE_THAT(load_error("badtype.json", R"J({"start": "0,0", "goal": [1, 1], "robot_radius": 0.1})J"),
+               Catch::Contains("start: expected an array of 2 numbers"));
+  REQUIRE_THAT(load_error("negr.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": -1})J"),
+               Catch::Contains("robot_radius"));
+  REQUIRE_THAT(load_error("bowtie.json", R"J({"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1,
+      "obstacles": ["POLYGON((0 0, 1 0, 1 1, 0 0))", "POLYGON((3 3, 4 4, 4 3, 3 4, 3 3))"]})J"),
+               Catch::Contains("obstacles[1]: outer ring is self-intersecting"));
+  REQUIRE_THAT(load_error("inside.json", R"J({"start": [1.5, 1.5], "goal": [9, 9], "robot_radius": 0.1,
+      "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]})J"),
+               Catch::Contains("start: (1.5, 1.5) is closer than the robot radius to obstacle 0"));
+  REQUIRE_THAT(load_error("oob.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0.5,
+      "bounds": [0, 0, 5, 5]})J"), Catch::Contains("outside the bounds"));
+  REQUIRE_THAT(load_error("circle.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0.5,
+      "obstacles": [{"circle": [3, 3]}]})J"), Catch::Contains("obstacles[0].circle"));
+  REQUIRE_THAT(load_error("missingfile.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0.5,
+      "obstacles": "no_such_file.wkt"})J"), Catch::Contains("no_such_file.wkt: cannot read file"));
+  REQUIRE_THAT(load_error("empty.json", ""), Catch::Contains("file is empty"));
+}
+
+TEST_CASE("polygon files: one obstacle per line, or one GEOMETRYCOLLECTION", "[scenario]") {
+  std::string lines = temp_file("obs.wkt", "POLYGON((0 0, 1 0, 1 1, 0 0))\n\nMULTIPOLYGON(((5 5, 6 5, 6 6, 5 5)), ((8 8, 9 8, 9 9, 8 8)))\n");
+  std::vector<Obstacle> o = read_polygon_file(lines);
+  REQUIRE(o.size() == 2);
+  REQUIRE(o[1].polygons.size() == 2);
+  std::string gc = temp_file("gc.wkt", "GEOMETRYCOLLECTION(POLYGON((0 0, 1 0, 1 1, 0 0)), POLYGON((5 5, 6 5, 6 6, 5 5)))");
+  REQUIRE(read_polygon_file(gc).size() == 2);
+  std::string bad = temp_file("bad.wkt", "POLYGON((0 0, 1 0, 1 1, 0 0))\nPOLYGON((0 0, 1 0, 1 1))\n");
+  REQUIRE_THROWS_WITH(read_polygon_file(bad), Catch::Contains("bad.wkt:2: obstacle 1: ring is not closed"));
+  Scenario s = load_scenario(lines);
+  ScenarioOverrides ov;
+  ov.start = Point{-1, -1};
+  ov.goal = Point{10, 10};
+  ov.robot_radius = 0.1;
+  complete_scenario(s, ov);
+  REQUIRE(s.start->x == -1);
+}

@@ -1,0 +1,119 @@
+// The paper's PSO (Algorithm 1, eqs. 1-5) and planner (Algorithm 2).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "psoplan/geometry.h"
+#include "psoplan/planner.h"
+
+using namespace psoplan;
+
+namespace {
+
+std::vector<Obstacle> wall_scene() {
+  Obstacle wall;
+  Polygon p{{{2, -1}, {3, -1}, {3, 2}, {2, 2}}, {}};
+  REQUIRE(normalise_polygon(p).empty());
+  wall.polygons.push_back(p);
+  Obstacle c;
+  c.kind = Obstacle::Kind::circle;
+  c.circle = {{6, 0.5}, 0.8};
+  return {wall, c};
+}
+
+PaperParameters small() {
+  PaperParameters p;
+  p.swarm.particles = 40;
+  p.swarm.iterations = 20;
+  p.waypoints = 15;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("eq. 3: inertia weight falls linearly from w_max to w_min", "[pso]") {
+  REQUIRE(inertia_weight(0, 100, 0.9, 0.4) == Approx(0.9));
+  REQUIRE(inertia_weight(100, 100, 0.9, 0.4) == Approx(0.4));
+  REQUIRE(inertia_weight(50, 100, 0.9, 0.4) == Approx(0.65));
+  REQUIRE(inertia_weight(99, 100, 0.9, 0.4) < inertia_weight(98, 100, 0.9, 0.4));
+}
+
+TEST_CASE("the swarm minimises and stays in its box", "[pso]") {
+  SwarmParameters sp;
+  sp.particles = 30;
+  sp.iterations = 60;
+  sp.v_max = 2;
+  Random random(3);
+  bool outside = false;
+  SwarmResult r = SwarmOptimizer(sp).minimise(
+      {-5, -5}, {5, 5},
+      [&](const std::vector<double>& x) {
+        outside = outside || std::abs(x[0]) > 5 || std::abs(x[1]) > 5;
+        return (x[0] - 1.25) * (x[0] - 1.25) + (x[1] + 2) * (x[1] + 2);
+      },
+      random);
+  REQUIRE_FALSE(outside);
+  REQUIRE(r.evaluations == 30 * 60);
+  REQUIRE(r.history.size() == 60);
+  REQUIRE(r.best[0] == Approx(1.25).margin(1e-3));
+  REQUIRE(r.best[1] == Approx(-2).margin(1e-3));
+  for (std::size_t i = 1; i < r.history.size(); ++i) REQUIRE(r.history[i] <= r.history[i - 1]);
+}
+
+TEST_CASE("infeasible everywhere gives an infinite best", "[pso]") {
+  Random random(1);
+  SwarmParameters sp;
+  sp.particles = 5;
+  sp.iterations = 3;
+  SwarmResult r = SwarmOptimizer(sp).minimise(
+      {0}, {1}, [](const std::vector<double>&) { return std::numeric_limits<double>::infinity(); }, random);
+  REQUIRE(std::isinf(r.fitness));
+}
+
+TEST_CASE("grid lines: n lines through the n + 1 division points, perpendicular", "[pso]") {
+  std::vector<GridLine> g = make_grid_lines({0, 0}, {4, 0}, 3, Box{-1, -2, 5, 3});
+  REQUIRE(g.size() == 3);
+  REQUIRE(g[0].origin.x == Approx(1));
+  REQUIRE(g[2].origin.x == Approx(3));
+  REQUIRE(g[1].direction.x == Approx(0).margin(1e-15));
+  REQUIRE(g[1].at(g[1].lo).y == Approx(-2));
+  REQUIRE(g[1].at(g[1].hi).y == Approx(3));
+}
+
+TEST_CASE("paper planner: a valid path, the same for the same seed", "[pso][planner]") {
+  const std::vector<Obstacle> obs = wall_scene();
+  CSpaceOptions co;
+  co.robot_radius = 0.2;
+  co.bounds = Box{-1, -3, 9, 4};
+  ConfigurationSpace cs(obs, co);
+  PaperPlanner planner(small());
+  PlanProblem problem{{0, 0}, {8, 0.5}, &cs};
+  PlanResult a = planner.plan(problem);
+  REQUIRE(a.status == PlanStatus::ok);
+  REQUIRE(a.path.size() == 17);
+  REQUIRE(a.evaluations == 15LL * 40 * 20);
+  ValidationResult v = validate_path({&obs, 0.2, co.bounds, {0, 0}, {8, 0.5}}, a.path);
+  REQUIRE(v.valid);
+  REQUIRE(v.clearance >= 0.2);
+  PlanResult b = planner.plan(problem);
+  REQUIRE(a.path == b.path);
+  PaperParameters other = small();
+  other.seed = 2;
+  PlanResult c = PaperPlanner(other).plan(problem);
+  REQUIRE(c.status == PlanStatus::ok);
+  REQUIRE(c.path != a.path);
+}
+
+TEST_CASE("paper planner reports the blocked grid line", "[pso][planner]") {
+  // a cup around the goal side: every line near the goal is covered
+  Obstacle box;
+  Polygon p{{{3, -10}, {4, -10}, {4, 10}, {3, 10}}, {}};
+  REQUIRE(normalise_polygon(p).empty());
+  box.polygons.push_back(p);
+  CSpaceOptions co;
+  co.robot_radius = 0.1;
+  co.bounds = Box{-1, -10, 9, 10};
+  ConfigurationSpace cs({box}, co);
+  PlanResult r = PaperPlanner(small()).plan({{0, 0}, {8, 0}, &cs});
+  REQUIRE(r.status == PlanStatus::no_path);
+  REQUIRE_THAT(r.reason, Catch::Contains("grid line"));
+}

@@ -1,0 +1,100 @@
+// The planner's exact point and segment tests against the open interior of the cells.
+#include <CGAL/Gmpq.h>
+
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "psoplan/geometry.h"
+
+using namespace psoplan;
+using Q = CGAL::Gmpq;
+
+namespace {
+
+// r = 0: the cells are the obstacle's convex pieces themselves, so boundaries are known exactly.
+ConfigurationSpace point_robot(const std::vector<Ring>& convex_polygons) {
+  std::vector<Obstacle> obs;
+  for (const Ring& r : convex_polygons) {
+    Obstacle o;
+    Polygon p{r, {}};
+    REQUIRE(normalise_polygon(p).empty());
+    o.polygons.push_back(p);
+    obs.push_back(o);
+  }
+  return ConfigurationSpace(obs, CSpaceOptions{});
+}
+
+Q orient(Point a, Point b, Q cx, Q cy) {
+  return (Q(b.x) - Q(a.x)) * (cy - Q(a.y)) - (Q(b.y) - Q(a.y)) * (cx - Q(a.x));
+}
+
+// Independent reference: does some t in [0,1] put a + t(b - a) strictly inside every edge's
+// left half-plane? Each constraint is linear in t; intersect the intervals in rationals.
+bool reference_meets_interior(const Ring& ccw, Point a, Point b) {
+  Q lo = 0, hi = 1;
+  bool lo_open = false, hi_open = false;
+  for (std::size_t i = 0; i < ccw.size(); ++i) {
+    Point p = ccw[i], q = ccw[(i + 1) % ccw.size()];
+    Q f0 = orient(p, q, Q(a.x), Q(a.y)), f1 = orient(p, q, Q(b.x), Q(b.y));
+    Q slope = f1 - f0;  // f(t) = f0 + t * slope > 0
+    if (slope == 0) {
+      if (!(f0 > 0)) return false;
+      continue;
+    }
+    Q t = -f0 / slope;
+    if (slope > 0) {  // t > root
+      if (t > lo || (t == lo && !lo_open)) lo = t, lo_open = true;
+    } else {  // t < root
+      if (t < hi || (t == hi && !hi_open)) hi = t, hi_open = true;
+    }
+  }
+  return lo < hi || (lo == hi && !lo_open && !hi_open);
+}
+
+}  // namespace
+
+TEST_CASE("touching an edge or a vertex is free; crossing is not", "[predicates]") {
+  ConfigurationSpace cs = point_robot({{{0, 0}, {2, 0}, {2, 2}, {0, 2}}});
+  SECTION("points") {
+    REQUIRE_FALSE(cs.point_free({1, 1}));
+    REQUIRE(cs.point_free({2, 1}));  // on an edge
+    REQUIRE(cs.point_free({2, 2}));  // on a vertex
+    REQUIRE(cs.point_free({2.5, 1}));
+    REQUIRE_FALSE(cs.point_free({std::nextafter(2.0, 0.0), 1}));  // one ulp inside
+  }
+  SECTION("segments") {
+    REQUIRE(cs.segment_free({-1, 2}, {3, 2}));    // runs along the top edge (collinear)
+    REQUIRE(cs.segment_free({0.5, 2}, {1.5, 2}));  // inside the top edge
+    REQUIRE(cs.segment_free({1, 3}, {3, 1}));     // touches the corner (2,2)
+    REQUIRE(cs.segment_free({2, 2}, {4, 5}));     // starts on the corner, leaves outward
+    REQUIRE_FALSE(cs.segment_free({-1, 1}, {3, 1}));  // crosses
+    REQUIRE_FALSE(cs.segment_free({2, 2}, {1, 1}));   // from the corner into the interior
+    REQUIRE_FALSE(cs.segment_free({0, 0}, {2, 2}));   // the diagonal, vertex to vertex
+    REQUIRE_FALSE(cs.segment_free({-1, 3}, {3, -1}));  // through two corners and the inside
+    REQUIRE_FALSE(cs.segment_free({1, 3}, {1, 1.5}));  // ends inside
+  }
+}
+
+TEST_CASE("segment test agrees with an exact reference on degenerate random cases",
+          "[predicates]") {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> coord(0, 6);  // a small grid: many touching cases
+  int blocked = 0, free = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Ring tri{{double(coord(rng)), double(coord(rng))},
+             {double(coord(rng)), double(coord(rng))},
+             {double(coord(rng)), double(coord(rng))}};
+    Polygon p{tri, {}};
+    if (!normalise_polygon(p).empty()) continue;  // collinear: not a polygon
+    ConfigurationSpace cs = point_robot({p.outer});
+    for (int s = 0; s < 60; ++s) {
+      Point a{double(coord(rng)), double(coord(rng))}, b{double(coord(rng)), double(coord(rng))};
+      bool reference = reference_meets_interior(p.outer, a, b);
+      INFO("triangle trial " << trial << " segment " << s);
+      REQUIRE(cs.segment_free(a, b) == !reference);
+      (reference ? blocked : free)++;
+    }
+  }
+  REQUIRE(blocked > 1000);
+  REQUIRE(free > 1000);
+}

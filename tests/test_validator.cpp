@@ -1,0 +1,112 @@
+// The exact validator against the true disk: distance exactly r is valid, one ulp closer is not.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "psoplan/geometry.h"
+
+using namespace psoplan;
+
+namespace {
+
+Obstacle square(double x0, double y0, double x1, double y1) {
+  Obstacle o;
+  Polygon p{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}};
+  REQUIRE(normalise_polygon(p).empty());
+  o.polygons.push_back(p);
+  return o;
+}
+
+Obstacle circle(double x, double y, double r) {
+  Obstacle o;
+  o.kind = Obstacle::Kind::circle;
+  o.circle = {{x, y}, r};
+  return o;
+}
+
+ValidationResult check(const std::vector<Obstacle>& obs, double r, std::vector<Point> path,
+                       std::optional<Box> bounds = std::nullopt) {
+  return validate_path({&obs, r, bounds, path.front(), path.back()}, path);
+}
+
+}  // namespace
+
+TEST_CASE("a path at distance exactly r from a polygon is valid; one ulp closer is not", "[validator]") {
+  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  const double r = 0.25, y = 1.25;  // dyadic: the distance is exactly r
+  ValidationResult touching = check(obs, r, {{-2, y}, {3, y}});
+  REQUIRE(touching.valid);
+  REQUIRE(touching.clearance == Approx(0.25));
+  REQUIRE(touching.length == Approx(5));
+
+  ValidationResult closer = check(obs, r, {{-2, y}, {0.5, std::nextafter(y, 0.0)}, {3, y}});
+  REQUIRE_FALSE(closer.valid);
+  REQUIRE(closer.violation->kind == Violation::Kind::obstacle);
+  REQUIRE(closer.violation->segment == 0);
+  REQUIRE(closer.violation->obstacle == 0);
+  // r^2 - (y - 1 - ulp)^2 > 0, tiny but exact
+  REQUIRE(std::stod(closer.violation->shortfall) > 0);
+  REQUIRE(std::stod(closer.violation->shortfall) < 1e-15);
+}
+
+TEST_CASE("passing a corner at exactly r is valid", "[validator]") {
+  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  ValidationResult v = check(obs, 0.5, {{1.5, -1}, {1.5, 3}});
+  REQUIRE(v.valid);
+  ValidationResult w = check(obs, 0.5, {{std::nextafter(1.5, 0.0), -1}, {1.5, 3}});
+  REQUIRE_FALSE(w.valid);
+  // the corner (0,0) is at distance exactly 5 from the line through (3,4) along (4,-3)
+  const std::vector<Obstacle> tilted{square(-10, -10, 0, 0)};
+  REQUIRE(check(tilted, 5, {{-5, 10}, {11, -2}}).valid);
+  REQUIRE_FALSE(check(tilted, 5, {{-5, std::nextafter(10.0, 0.0)}, {11, -2}}).valid);
+}
+
+TEST_CASE("circles: distance exactly R + r is valid, closer is not", "[validator]") {
+  const std::vector<Obstacle> obs{circle(0, 0, 1)};
+  REQUIRE(check(obs, 0.5, {{-3, 1.5}, {3, 1.5}}).valid);
+  REQUIRE_FALSE(check(obs, 0.5, {{-3, std::nextafter(1.5, 0.0)}, {3, 1.5}}).valid);
+  // passing through a point exactly R + r from the centre (3-4-5 triangle, scaled)
+  REQUIRE(check({circle(0, 0, 4)}, 1, {{3, 4}, {3, 9}}).valid);
+}
+
+TEST_CASE("crossing, inside and bounds violations", "[validator]") {
+  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  ValidationResult crossing = check(obs, 0.1, {{-1, 0.5}, {2, 0.5}});
+  REQUIRE_FALSE(crossing.valid);
+  REQUIRE(crossing.clearance == 0);
+  // a segment wholly inside the obstacle touches no edge but is still invalid
+  ValidationResult inside = check(obs, 0.1, {{0.4, 0.4}, {0.6, 0.6}});
+  REQUIRE_FALSE(inside.valid);
+  ValidationResult out = check({}, 0.5, {{0, 0}, {9.75, 0}}, Box{-1, -1, 10, 10});
+  REQUIRE_FALSE(out.valid);
+  REQUIRE(out.violation->kind == Violation::Kind::out_of_bounds);
+  REQUIRE(check({}, 0.25, {{0, 0}, {9.75, 0}}, Box{-1, -1, 10, 10}).valid);  // touches the wall
+}
+
+TEST_CASE("start and goal must match", "[validator]") {
+  std::vector<Obstacle> none;
+  std::vector<Point> path{{0, 0}, {1, 1}};
+  ValidationResult v = validate_path({&none, 0.1, std::nullopt, {0, 0}, {1, 2}}, path);
+  REQUIRE_FALSE(v.valid);
+  REQUIRE(v.violation->kind == Violation::Kind::goal_mismatch);
+  ValidationResult s = validate_path({&none, 0.1, std::nullopt, {0, 1e-300}, {1, 1}}, path);
+  REQUIRE(s.violation->kind == Violation::Kind::start_mismatch);
+}
+
+TEST_CASE("a point robot may touch but not enter", "[validator]") {
+  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  REQUIRE(check(obs, 0, {{-1, 1}, {2, 1}}).valid);          // along the top edge
+  REQUIRE(check(obs, 0, {{0, 2}, {2, 0}}).valid);           // through the corner (1,1)
+  REQUIRE_FALSE(check(obs, 0, {{0, 0}, {1, 1}}).valid);     // the diagonal
+  REQUIRE_FALSE(check(obs, 0, {{-1, 0.5}, {2, 0.5}}).valid);
+}
+
+TEST_CASE("a path through a hole is valid when it clears the hole's walls", "[validator]") {
+  Obstacle frame;
+  Polygon p{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}}};
+  REQUIRE(normalise_polygon(p).empty());
+  frame.polygons.push_back(p);
+  REQUIRE(check({frame}, 0.5, {{1.5, 1.5}, {2.5, 2.5}}).valid);
+  REQUIRE_FALSE(check({frame}, 0.5, {{1.5, 1.5}, {2.5, std::nextafter(2.5, 3.0)}}).valid);
+  REQUIRE(obstacle_too_close({frame}, 0.5, {2, 2}) == std::nullopt);
+  REQUIRE(obstacle_too_close({frame}, 0.5, {0.5, 2}) == std::size_t(0));
+}
