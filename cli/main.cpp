@@ -37,7 +37,7 @@ void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f) {
   app->add_option("--start", f.start, "start X,Y (overrides the scenario)");
   app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario)");
   app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)");
-  app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk")
+  app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk (default 32)")
       ->check(CLI::Range(3, 4096));
 }
 

@@ -98,3 +98,35 @@ TEST_CASE("segment test agrees with an exact reference on degenerate random case
   REQUIRE(blocked > 1000);
   REQUIRE(free > 1000);
 }
+
+TEST_CASE("point robot: no segment through a concave obstacle slips along a partition seam",
+          "[predicates]") {
+  std::vector<Obstacle> obs;
+  auto add = [&](Ring outer, std::vector<Ring> holes) {
+    Obstacle o;
+    Polygon p{std::move(outer), std::move(holes)};
+    REQUIRE(normalise_polygon(p).empty());
+    o.polygons.push_back(p);
+    obs.push_back(o);
+  };
+  add({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}}, {});                         // L
+  add({{6, 0}, {10, 0}, {10, 4}, {6, 4}}, {{{7, 1}, {9, 1}, {9, 3}, {7, 3}}});       // frame
+  add({{0, 6}, {2, 6.5}, {4, 6}, {4, 10}, {3, 7}, {2, 10}, {1, 7}, {0, 10}}, {});      // comb
+  ConfigurationSpace cs(obs, CSpaceOptions{});
+  std::vector<Point> vertices;
+  for (const Obstacle& o : obs)
+    for (const Polygon& p : o.polygons) {
+      vertices.insert(vertices.end(), p.outer.begin(), p.outer.end());
+      for (const Ring& h : p.holes) vertices.insert(vertices.end(), h.begin(), h.end());
+    }
+  int accepted = 0;
+  for (Point a : vertices)
+    for (Point b : vertices) {
+      bool free = cs.segment_free(a, b);
+      bool valid = validate_path({&obs, 0, std::nullopt, a, b}, {a, b}).valid;
+      INFO("(" << a.x << "," << a.y << ") -> (" << b.x << "," << b.y << ")");
+      if (free) REQUIRE(valid);  // the planner's test is never more permissive than the judge
+      accepted += free;
+    }
+  REQUIRE(accepted > 50);
+}

@@ -68,6 +68,25 @@ bool meets_interior(const ConvexCell& c, Point a, Point b) {
   return left && right;
 }
 
+// Point robot: a seam's relative interior is inside its obstacle.
+bool on_seam_interior(const detail::Seam& s, Point p) {
+  if (orient(s.a, s.b, p) != 0 || p == s.a || p == s.b) return false;
+  return std::min(s.a.x, s.b.x) <= p.x && p.x <= std::max(s.a.x, s.b.x) &&
+         std::min(s.a.y, s.b.y) <= p.y && p.y <= std::max(s.a.y, s.b.y);
+}
+
+// Position along the seam's dominant axis; exact for collinear double points.
+double along(const detail::Seam& s, Point p) {
+  return std::abs(s.b.x - s.a.x) >= std::abs(s.b.y - s.a.y) ? p.x : p.y;
+}
+
+// Does ab share a piece of positive length with the seam?
+bool overlaps_seam(const detail::Seam& s, Point a, Point b) {
+  if (orient(s.a, s.b, a) != 0 || orient(s.a, s.b, b) != 0) return false;
+  double s0 = along(s, s.a), s1 = along(s, s.b), t0 = along(s, a), t1 = along(s, b);
+  return std::max(std::min(s0, s1), std::min(t0, t1)) < std::min(std::max(s0, s1), std::max(t0, t1));
+}
+
 Box bounding_box(const std::vector<ConvexCell>& cells, const std::optional<Box>& free) {
   Box e = free ? *free : cells.front().box;
   for (const ConvexCell& c : cells) {
@@ -85,6 +104,7 @@ struct ConfigurationSpace::Impl {
   std::vector<Obstacle> obstacles;
   CSpaceOptions options;
   std::vector<ConvexCell> cells;
+  std::vector<detail::Seam> seams;
   std::vector<Point> kgon;
   std::optional<Box> free_box;
   bool bounds_empty = false;  // bounds too small for the disk: nothing is free
@@ -104,7 +124,9 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles,
   impl_->obstacles = obstacles;
   impl_->options = options;
   impl_->kgon = detail::disk_polygon(options.robot_radius, 0, options.disk_sides);
-  impl_->cells = detail::build_cells(obstacles, options.robot_radius, options.disk_sides);
+  detail::CellSet set = detail::build_cells(obstacles, options.robot_radius, options.disk_sides);
+  impl_->cells = std::move(set.cells);
+  impl_->seams = std::move(set.seams);
   if (options.bounds) {
     impl_->free_box = shrink_exactly(*options.bounds, options.robot_radius);
     impl_->bounds_empty = !impl_->free_box;
@@ -124,6 +146,8 @@ bool ConfigurationSpace::point_free(Point p) const {
   if (impl_->free_box && !inside_closed(*impl_->free_box, p)) return false;
   for (const ConvexCell& c : impl_->cells)
     if (inside_open(c, p)) return false;
+  for (const detail::Seam& s : impl_->seams)
+    if (on_seam_interior(s, p)) return false;
   return true;
 }
 
@@ -134,6 +158,8 @@ bool ConfigurationSpace::segment_free(Point a, Point b) const {
     return false;
   for (const ConvexCell& c : impl_->cells)
     if (meets_interior(c, a, b)) return false;
+  for (const detail::Seam& s : impl_->seams)
+    if (overlaps_seam(s, a, b)) return false;
   return true;
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <list>
+#include <set>
 #include <stdexcept>
 
 #include "disk_polygon.h"
@@ -95,6 +96,36 @@ bool contains(const std::vector<Point>& cell, const std::vector<Epeck::Point_2>&
   return true;
 }
 
+// The rings the pieces were cut from, after the same simplification.
+std::vector<Ring> partitioned_rings(const Polygon& polygon) {
+  if (!polygon.holes.empty()) {
+    std::vector<Ring> rings{polygon.outer};
+    rings.insert(rings.end(), polygon.holes.begin(), polygon.holes.end());
+    return rings;
+  }
+  return {without_collinear(polygon.outer)};
+}
+
+using Key = std::pair<std::pair<double, double>, std::pair<double, double>>;
+Key edge_key(Point a, Point b) {
+  std::pair<double, double> u{a.x, a.y}, v{b.x, b.y};
+  return u < v ? Key{u, v} : Key{v, u};
+}
+
+// Piece edges that are not boundary edges of the polygon, each once.
+void add_seams(const Polygon& polygon, const std::vector<Piece>& pieces, std::vector<Seam>& out) {
+  std::set<Key> boundary, seen;
+  for (const Ring& ring : partitioned_rings(polygon))
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      boundary.insert(edge_key(ring[i], ring[(i + 1) % ring.size()]));
+  for (const Piece& piece : pieces)
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      Point a = piece[i], b = piece[(i + 1) % piece.size()];
+      Key k = edge_key(a, b);
+      if (!boundary.count(k) && seen.insert(k).second) out.push_back({a, b});
+    }
+}
+
 }  // namespace
 
 std::vector<Piece> convex_pieces(const Polygon& polygon) {
@@ -130,10 +161,10 @@ bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& 
   return true;
 }
 
-std::vector<ConvexCell> build_cells(const std::vector<Obstacle>& obstacles, double robot_radius,
-                                    int disk_sides) {
+CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides) {
   const std::vector<Point> kgon = disk_polygon(robot_radius, 0, disk_sides);
-  std::vector<ConvexCell> cells;
+  CellSet set;
+  std::vector<ConvexCell>& cells = set.cells;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
     ConvexCell cell;
@@ -144,11 +175,14 @@ std::vector<ConvexCell> build_cells(const std::vector<Obstacle>& obstacles, doub
         cells.push_back(cell);
       continue;
     }
-    for (const Polygon& polygon : o.polygons)
-      for (const Piece& piece : convex_pieces(polygon))
+    for (const Polygon& polygon : o.polygons) {
+      const std::vector<Piece> pieces = convex_pieces(polygon);
+      for (const Piece& piece : pieces)
         if (grow_piece(piece, kgon, cell)) cells.push_back(cell);
+      if (kgon.size() == 1) add_seams(polygon, pieces, set.seams);
+    }
   }
-  return cells;
+  return set;
 }
 
 }  // namespace psoplan::detail

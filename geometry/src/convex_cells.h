@@ -14,8 +14,18 @@ std::vector<Piece> convex_pieces(const Polygon& polygon);
 // exact arithmetic to contain it. Returns false when the result has no interior.
 bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& cell);
 
+struct Seam {
+  Point a, b;
+};
+
+struct CellSet {
+  std::vector<ConvexCell> cells;
+  // Point robot only: piece edges inside an obstacle (partition diagonals). Their relative
+  // interiors lie in the obstacle's interior but on no cell's open interior.
+  std::vector<Seam> seams;
+};
+
 // One cell per convex piece of every obstacle (circles: the k-gon around radius R + r).
-std::vector<ConvexCell> build_cells(const std::vector<Obstacle>& obstacles, double robot_radius,
-                                    int disk_sides);
+CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides);
 
 }  // namespace psoplan::detail

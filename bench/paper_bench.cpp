@@ -1,0 +1,65 @@
+// The paper's planner on the paper's four environments with the paper's parameters.
+// Usage: paper_bench [runs=5] [data_dir]
+// Prints, per environment: median planning time over `runs` seeds, C-space build time,
+// evaluations, median path length and its ratio to the straight start-goal distance (the
+// trivial lower bound measured in the same run), and how many paths the exact validator passed.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry.h"
+#include "psoplan/io.h"
+#include "psoplan/planner.h"
+
+using namespace psoplan;
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const std::string dir = argc > 2 ? argv[2] : PSOPLAN_DATA_DIR;
+  std::printf("paper planner, paper parameters (N=500, 100 iterations, n=100, w 0.9->0.4, c1=c2=2, "
+              "Vmax=200), seeds 1..%d, r and bounds from each scenario\n\n", runs);
+  std::printf("| env  | obstacles | cells | C-space ms | median plan ms | min..max ms | evaluations "
+              "| ok/valid | median length | straight | length/straight |\n");
+  std::printf("|------|-----------|-------|------------|----------------|-------------|-------------"
+              "|----------|---------------|----------|-----------------|\n");
+  for (int e = 1; e <= 4; ++e) {
+    Scenario s = load_scenario(dir + "/env" + std::to_string(e) + ".json");
+    complete_scenario(s, {});
+    CSpaceOptions co;
+    co.robot_radius = *s.robot_radius;
+    co.bounds = s.bounds;
+    ConfigurationSpace cs(s.obstacles, co);
+    std::vector<double> times, lengths;
+    long long evaluations = 0;
+    int ok = 0, valid = 0;
+    for (int seed = 1; seed <= runs; ++seed) {
+      PaperParameters p;
+      p.seed = seed;
+      PlanResult r = PaperPlanner(p).plan({*s.start, *s.goal, &cs});
+      times.push_back(r.time_ms);
+      evaluations = r.evaluations;
+      if (r.status != PlanStatus::ok) continue;
+      ++ok;
+      ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, r.path);
+      valid += v.valid;
+      lengths.push_back(v.length);
+    }
+    double straight = std::hypot(s.goal->x - s.start->x, s.goal->y - s.start->y);
+    std::printf("| %-4s | %9zu | %5zu | %10.2f | %14.1f | %5.0f..%-5.0f | %11lld | %3d/%-4d | %13.4f | %8.4f | %15.4f |\n",
+                s.name.c_str(), s.obstacles.size(), cs.cells().size(), cs.build_ms(), median(times),
+                *std::min_element(times.begin(), times.end()), *std::max_element(times.begin(), times.end()),
+                evaluations, ok, valid, median(lengths), straight, median(lengths) / straight);
+  }
+  return 0;
+}

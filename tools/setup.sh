@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# psoplan set-up on Debian 12: installs what is missing, builds, then
+#   tools/setup.sh run    plans the paper's four environments into out/ (SVG, WKT, JSON)
+#   tools/setup.sh test   runs the whole test suite
+# BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-run}
+BUILD_DIR=${BUILD_DIR:-build}
+BUILD_TYPE=${BUILD_TYPE:-Release}
+
+packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
+          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" = 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${CMAKE_ARGS:-} >/dev/null
+cmake --build "$BUILD_DIR" -j "$jobs"
+
+case $mode in
+run)
+  mkdir -p out
+  for scenario in data/env1.json data/env2.json data/env3.json data/env4.json; do
+    name=$(basename "$scenario" .json)
+    "$BUILD_DIR"/cli/psoplan plan "$scenario" --svg "out/$name.svg" --wkt "out/$name.wkt" \
+      --json "out/$name.json" --cspace-wkt "out/$name.cspace.wkt"
+  done
+  echo "setup: figures, paths and reports are in out/"
+  ;;
+test)
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
+  ;;
+*)
+  echo "usage: tools/setup.sh run|test" >&2
+  exit 2
+  ;;
+esac
