@@ -1,6 +1,8 @@
 #include "commands.h"
 
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <iostream>
 #include <vector>
 
@@ -46,6 +48,40 @@ struct Outputs {
   }
 };
 
+template <class P>
+void apply(const SwarmFlags& f, SwarmParameters& s, P& p) {
+  if (f.particles) s.particles = *f.particles;
+  if (f.iterations) s.iterations = *f.iterations;
+  if (f.waypoints) p.waypoints = *f.waypoints;
+  if (f.w_max) s.w_max = *f.w_max;
+  if (f.w_min) s.w_min = *f.w_min;
+  if (f.c1) s.c1 = *f.c1;
+  if (f.c2) s.c2 = *f.c2;
+  if (f.v_max) s.v_max = *f.v_max;
+  if (f.v_min) s.v_min = *f.v_min;
+}
+
+std::unique_ptr<Planner> make_planner(const PlanOptions& o) {
+  if (o.planner == "visibility") return std::make_unique<VisibilityPlanner>();
+  if (o.planner == "paper") {
+    PaperParameters p;
+    p.seed = o.seed;
+    apply(o.swarm, p.swarm, p);
+    return std::make_unique<PaperPlanner>(p);
+  }
+  PsoParameters p = o.pso;
+  p.seed = o.seed;
+  apply(o.swarm, p.swarm, p);
+  return std::make_unique<PsoPlanner>(p);
+}
+
+double path_length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  return l;
+}
+
 std::string fixed(double v, int digits = 6) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -57,13 +93,20 @@ std::string fixed(double v, int digits = 6) {
 int run_plan(const PlanOptions& o) {
   Scenario s = load(o.common);
   ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
-  const PaperPlanner planner(o.paper);
+  const std::unique_ptr<Planner> planner_ptr = make_planner(o);
+  const Planner& planner = *planner_ptr;
   PlanResult result;
   for (const auto& [name, p] : {std::pair{"start", *s.start}, std::pair{"goal", *s.goal}})
     if (!cs.point_free(p) && result.reason.empty())
       result.reason = std::string(name) + " is clear of the true disk but inside the k-gon C-space "
                       "margin; try a larger --disk-sides";
   if (result.reason.empty()) result = planner.plan({*s.start, *s.goal, &cs});
+  std::optional<double> optimal;
+  if (o.planner == "visibility" && result.status == PlanStatus::ok) optimal = path_length(result.path);
+  else if (o.compare_optimal && result.reason.find("margin") == std::string::npos) {
+    PlanResult best = VisibilityPlanner().plan({*s.start, *s.goal, &cs});
+    if (best.status == PlanStatus::ok) optimal = path_length(best.path);
+  }
 
   std::optional<ValidationResult> validation;
   if (result.status == PlanStatus::ok) {
@@ -77,10 +120,12 @@ int run_plan(const PlanOptions& o) {
   const bool ok = result.status == PlanStatus::ok;
 
   Outputs out;
-  PlanReport report{&s, &planner, &result, ok ? validation : std::nullopt, o.paper.seed,
-                    cs.build_ms(), cs.cells().size(), o.common.disk_sides};
-  out.add(o.json, plan_report_json(report));
+  PlanReport report{&s, &planner, &result, ok ? validation : std::nullopt, o.seed,
+                    cs.build_ms(), cs.cells().size(), o.common.disk_sides, optimal};
   if (ok) out.add(o.wkt, format_linestring(result.path));
+  if (!o.convergence_svg.empty())
+    out.add(o.convergence_svg, render_convergence_svg(result.convergence, s.name + " \xE2\x80\x94 " +
+                                                      planner.name() + " convergence", o.convergence_log));
   if (!o.cspace_wkt.empty()) out.add(o.cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) {
     std::string title = s.name + " \xE2\x80\x94 " + planner.name() + " planner, " +
@@ -88,6 +133,7 @@ int run_plan(const PlanOptions& o) {
     Figure f{&s, &cs, ok ? &result.path : nullptr, o.show_grid ? &result.grid_lines : nullptr, title};
     out.add(o.svg, render_svg(f));
   }
+  out.add(o.json, plan_report_json(report));  // last: it reports the lazily built C-space too
   out.write();
   if (!ok) {
     std::cerr << "psoplan: no path: " << s.source << ": " << result.reason << "\n";
@@ -100,7 +146,9 @@ int run_plan(const PlanOptions& o) {
               << ", valid (exact), " << result.path.size() << " points, " << fixed(result.time_ms, 1)
               << " ms planning + " << fixed(cs.build_ms(), 1) << " ms C-space, "
               << result.evaluations << " evaluations, planner " << planner.name() << ", seed "
-              << o.paper.seed << "\n";
+              << o.seed
+              << (optimal ? ", gap " + fixed(100 * (validation->length / *optimal - 1), 4) + " %" : "")
+              << "\n";
   return kOk;
 }
 

@@ -5,6 +5,7 @@
 
 #include "psoplan/io/scenario.h"
 #include "psoplan/planner/paper_planner.h"
+#include "psoplan/planner/pso_planner.h"
 
 namespace psoplan::cli {
 
@@ -16,12 +17,20 @@ struct CommonOptions {
   int disk_sides = 32;
 };
 
+// Swarm flags shared by the PSO planners; unset ones keep each planner's own default.
+struct SwarmFlags {
+  std::optional<int> particles, iterations, waypoints;
+  std::optional<double> w_max, w_min, c1, c2, v_max, v_min;
+};
+
 struct PlanOptions {
   CommonOptions common;
-  std::string planner = "paper";
-  PaperParameters paper;
-  std::string svg, wkt, json, cspace_wkt;
-  bool show_grid = false;
+  std::string planner = "pso";
+  std::uint64_t seed = 1;
+  SwarmFlags swarm;
+  PsoParameters pso;  // weights and switches; swarm values come from SwarmFlags
+  std::string svg, wkt, json, cspace_wkt, convergence_svg;
+  bool show_grid = false, compare_optimal = false, convergence_log = false;
 };
 
 struct ValidateOptions {

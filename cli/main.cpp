@@ -47,18 +47,31 @@ void finish_common(CommonOptions& o, const CommonFlags& f) {
   o.overrides.robot_radius = f.radius;
 }
 
-void add_paper_flags(CLI::App* app, PaperParameters& p) {
-  SwarmParameters& s = p.swarm;
-  app->add_option("--seed", p.seed, "random seed (default 1)");
-  app->add_option("--particles", s.particles, "swarm size N (default 500)")->check(CLI::Range(1, 100000000));
-  app->add_option("--iterations", s.iterations, "PSO iterations (default 100)")->check(CLI::Range(1, 100000000));
-  app->add_option("--waypoints", p.waypoints, "grid lines / waypoints n (default 100)")->check(CLI::Range(0, 1000000));
-  app->add_option("--w-max", s.w_max, "initial inertia weight (default 0.9)");
-  app->add_option("--w-min", s.w_min, "final inertia weight (default 0.4)");
-  app->add_option("--c1", s.c1, "cognitive learning factor (default 2)");
-  app->add_option("--c2", s.c2, "social learning factor (default 2)");
-  app->add_option("--v-max", s.v_max, "velocity clamp and eq. 5 maximum (default 200)")->check(CLI::PositiveNumber);
-  app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (default 0)");
+void add_planner_flags(CLI::App* app, PlanOptions& o) {
+  SwarmFlags& s = o.swarm;
+  app->add_option("--planner", o.planner, "pso (default), visibility (the exact optimum), or paper")
+      ->check(CLI::IsMember({"pso", "visibility", "paper"}));
+  app->add_option("--seed", o.seed, "random seed (default 1)");
+  app->add_option("--particles", s.particles, "swarm size N (paper 500, pso 30)")->check(CLI::Range(1, 100000000));
+  app->add_option("--iterations", s.iterations, "PSO iterations (paper 100, pso 60)")->check(CLI::Range(1, 100000000));
+  app->add_option("--waypoints", s.waypoints, "grid lines / waypoints n (paper 100, pso 12)")->check(CLI::Range(0, 1000000));
+  app->add_option("--w-max", s.w_max, "initial inertia weight (0.9)");
+  app->add_option("--w-min", s.w_min, "final inertia weight (0.4)");
+  app->add_option("--c1", s.c1, "cognitive learning factor (paper 2, pso 1.5)");
+  app->add_option("--c2", s.c2, "social learning factor (paper 2, pso 1.5)");
+  app->add_option("--v-max", s.v_max, "velocity clamp and eq. 5 maximum (paper 200 world units; pso 0.05 of a line)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (paper 0, pso -0.05)");
+  app->add_option("--clearance-weight", o.pso.clearance_weight, "pso: reward per unit of clearance above r (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--clearance-cap", o.pso.clearance_cap, "pso: clearance above r that still earns reward (default r)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--smoothness-weight", o.pso.smoothness_weight, "pso: cost per radian of total turning (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_flag("!--no-tighten", o.pso.tighten, "pso: skip the exact tightening post-pass");
+  app->add_flag("--compare-optimal", o.compare_optimal, "also run the visibility planner; report optimal_length and gap");
+  app->add_option("--convergence-svg", o.convergence_svg, "pso/paper: plot best cost per iteration");
+  app->add_flag("--convergence-log", o.convergence_log, "log scale for --convergence-svg");
 }
 
 }  // namespace
@@ -74,9 +87,7 @@ int main(int argc, char** argv) {
   CommonFlags plan_flags;
   CLI::App* plan_cmd = app.add_subcommand("plan", "plan a path and write its figure, WKT and report");
   add_common(plan_cmd, plan.common, plan_flags);
-  plan_cmd->add_option("--planner", plan.planner, "planner (default paper)")
-      ->check(CLI::IsMember({"paper"}));
-  add_paper_flags(plan_cmd, plan.paper);
+  add_planner_flags(plan_cmd, plan);
   plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
   plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING");
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");

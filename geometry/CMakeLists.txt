@@ -6,6 +6,7 @@ add_library(psoplan_geometry
   src/convex_cells.cpp
   src/cspace_union.cpp
   src/configuration_space.cpp
-  src/path_validator.cpp)
+  src/path_validator.cpp
+  src/predicates.cpp)
 target_include_directories(psoplan_geometry PUBLIC include PRIVATE src)
 target_link_libraries(psoplan_geometry PRIVATE CGAL::CGAL)

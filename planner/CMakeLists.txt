@@ -2,6 +2,8 @@
 add_library(psoplan_planner
   src/grid_lines.cpp
   src/swarm_optimizer.cpp
-  src/paper_planner.cpp)
+  src/paper_planner.cpp
+  src/visibility_planner.cpp
+  src/pso_planner.cpp)
 target_include_directories(psoplan_planner PUBLIC include)
 target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)

@@ -7,7 +7,8 @@ add_executable(psoplan_tests
   test_predicates.cpp
   test_validator.cpp
   test_io.cpp
-  test_planner.cpp)
+  test_planner.cpp
+  test_optimal.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")
@@ -17,7 +18,7 @@ include(${Catch2_DIR}/Catch.cmake)
 catch_discover_tests(psoplan_tests)
 
 foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct overrides
-        validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render help)
+        validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render planners help)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})

@@ -48,7 +48,7 @@ TEST_CASE("the swarm minimises and stays in its box", "[pso]") {
       {-5, -5}, {5, 5},
       [&](const std::vector<double>& x) {
         outside = outside || std::abs(x[0]) > 5 || std::abs(x[1]) > 5;
-        return (x[0] - 1.25) * (x[0] - 1.25) + (x[1] + 2) * (x[1] + 2);
+        return Score{0, (x[0] - 1.25) * (x[0] - 1.25) + (x[1] + 2) * (x[1] + 2)};
       },
       random);
   REQUIRE_FALSE(outside);
@@ -56,17 +56,31 @@ TEST_CASE("the swarm minimises and stays in its box", "[pso]") {
   REQUIRE(r.history.size() == 60);
   REQUIRE(r.best[0] == Approx(1.25).margin(1e-3));
   REQUIRE(r.best[1] == Approx(-2).margin(1e-3));
-  for (std::size_t i = 1; i < r.history.size(); ++i) REQUIRE(r.history[i] <= r.history[i - 1]);
+  for (std::size_t i = 1; i < r.history.size(); ++i) REQUIRE_FALSE(r.history[i - 1] < r.history[i]);
 }
 
-TEST_CASE("infeasible everywhere gives an infinite best", "[pso]") {
+TEST_CASE("feasibility rule: feasible beats infeasible, less violation wins", "[pso]") {
+  REQUIRE(Score{0, 100} < Score{0.5, 1});
+  REQUIRE(Score{0.5, 100} < Score{1, 1});
+  REQUIRE(Score{0, 1} < Score{0, 2});
   Random random(1);
   SwarmParameters sp;
-  sp.particles = 5;
-  sp.iterations = 3;
+  sp.particles = 20;
+  sp.iterations = 30;
+  sp.v_max = 0.2;
+  // feasible only for x > 0.8; violation shrinks towards it; cost prefers small x
   SwarmResult r = SwarmOptimizer(sp).minimise(
-      {0}, {1}, [](const std::vector<double>&) { return std::numeric_limits<double>::infinity(); }, random);
-  REQUIRE(std::isinf(r.fitness));
+      {0}, {1},
+      [](const std::vector<double>& x) {
+        return x[0] > 0.8 ? Score{0, x[0]} : Score{0.8 - x[0], x[0]};
+      },
+      random);
+  REQUIRE(r.score.feasible());
+  REQUIRE(r.best[0] == Approx(0.8).margin(0.01));
+  Random again(1);
+  SwarmResult none = SwarmOptimizer(sp).minimise(
+      {0}, {1}, [](const std::vector<double>&) { return Score{1, 0}; }, again);
+  REQUIRE_FALSE(none.score.feasible());
 }
 
 TEST_CASE("grid lines: n lines through the n + 1 division points, perpendicular", "[pso]") {

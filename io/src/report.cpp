@@ -48,8 +48,16 @@ std::string plan_report_json(const PlanReport& r) {
          {"cspace_cells", r.cspace_cells},
          {"evaluations", res.evaluations},
          {"parameters", params}};
+  if (!res.cost_terms.empty()) {
+    json terms = json::object();
+    for (const auto& [k, v] : res.cost_terms) terms[k] = v;
+    j["cost_terms"] = terms;
+  }
+  if (!res.convergence.empty()) j["convergence"] = res.convergence;  // NaN (no feasible yet) -> null
+  if (r.optimal_length) j["optimal_length"] = *r.optimal_length;
   if (ok && r.validation) {
     j["length"] = r.validation->length;
+    if (r.optimal_length) j["gap"] = r.validation->length / *r.optimal_length - 1;
     j["valid"] = r.validation->valid;
     j["clearance"] = clearance(*r.validation);
     j["waypoints"] = points(res.path);

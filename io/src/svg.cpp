@@ -1,6 +1,7 @@
 #include "psoplan/io/svg.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -192,6 +193,63 @@ std::string render_svg(const Figure& f) {
   if (s.start) marker(o, c, *s.start, "SP", "#1a9641");
   if (s.goal) marker(o, c, *s.goal, "GP", "#2c7bb6");
   o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace psoplan
+
+namespace psoplan {
+
+std::string render_convergence_svg(const std::vector<double>& series, const std::string& title,
+                                   bool log_scale) {
+  constexpr double W = 640, H = 400, L = 80, R = 24, T = 48, B = 56;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double v : series)
+    if (std::isfinite(v) && (!log_scale || v > 0)) lo = std::min(lo, v), hi = std::max(hi, v);
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+       "version=\"1.1\" width=\"640\" height=\"400\" viewBox=\"0 0 640 400\">\n<title>"
+    << escape(title) << "</title>\n<rect width=\"640\" height=\"400\" fill=\"#fff\"/>\n"
+    << "<text x=\"320\" y=\"28\" text-anchor=\"middle\" font-family=\"Helvetica, Arial, sans-serif\" "
+       "font-size=\"15\">" << escape(title) << "</text>\n"
+    << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\"" << H - T - B
+    << "\" fill=\"none\" stroke=\"#000\"/>\n";
+  o << "<g font-family=\"Helvetica, Arial, sans-serif\" font-size=\"11\">\n";
+  o << "<text x=\"" << num(L + (W - L - R) / 2) << "\" y=\"" << H - 14
+    << "\" text-anchor=\"middle\">iteration</text>\n<text x=\"18\" y=\"" << num(T + (H - T - B) / 2)
+    << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " << num(T + (H - T - B) / 2) << ")\">best cost"
+    << (log_scale ? " (log scale)" : "") << "</text>\n";
+  if (std::isfinite(lo) && series.size() > 0) {
+    auto f = [&](double v) { return log_scale ? std::log10(v) : v; };
+    double flo = f(lo), fhi = f(hi);
+    if (fhi - flo < 1e-12 * std::max(1.0, std::abs(fhi))) flo -= 0.5, fhi += 0.5;
+    const double n = std::max<double>(1, series.size() - 1);
+    auto X = [&](double i) { return L + i / n * (W - L - R); };
+    auto Y = [&](double v) { return T + (fhi - f(v)) / (fhi - flo) * (H - T - B); };
+    for (int k = 0; k <= 4; ++k) {
+      double fv = flo + (fhi - flo) * k / 4, v = log_scale ? std::pow(10, fv) : fv;
+      char label[32];
+      std::snprintf(label, sizeof label, "%.6g", v);
+      double y = T + (fhi - fv) / (fhi - flo) * (H - T - B);
+      o << "<line x1=\"" << L - 5 << "\" y1=\"" << num(y) << "\" x2=\"" << L << "\" y2=\"" << num(y)
+        << "\" stroke=\"#000\"/><text x=\"" << L - 8 << "\" y=\"" << num(y + 4)
+        << "\" text-anchor=\"end\">" << label << "</text>\n";
+    }
+    for (int k = 0; k <= 4; ++k) {
+      double i = n * k / 4;
+      o << "<line x1=\"" << num(X(i)) << "\" y1=\"" << H - B << "\" x2=\"" << num(X(i)) << "\" y2=\""
+        << H - B + 5 << "\" stroke=\"#000\"/><text x=\"" << num(X(i)) << "\" y=\"" << H - B + 18
+        << "\" text-anchor=\"middle\">" << std::lround(i + 1) << "</text>\n";
+    }
+    o << "<polyline fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" points=\"";
+    for (std::size_t i = 0; i < series.size(); ++i)
+      if (std::isfinite(series[i]) && (!log_scale || series[i] > 0))
+        o << num(X(i)) << "," << num(Y(series[i])) << " ";
+    o << "\"/>\n";
+  } else {
+    o << "<text x=\"320\" y=\"200\" text-anchor=\"middle\">no feasible particle</text>\n";
+  }
+  o << "</g>\n</svg>\n";
   return o.str();
 }
 

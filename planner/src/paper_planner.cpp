@@ -54,15 +54,17 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
       return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));
     const Point previous = path.back();
     const bool last = i + 1 == n;
+    // The paper's "worst fitness" for invalid points: every invalid candidate scores the same.
+    const Score invalid{1, 0};
     Fitness fitness = [&](const std::vector<double>& s) {
       const Point p = line.at(s[0]);
-      if (!cs.point_free(p) || !cs.segment_free(previous, p)) return std::numeric_limits<double>::infinity();
-      if (last && !cs.segment_free(p, goal)) return std::numeric_limits<double>::infinity();
-      return distance(previous, p) + distance(p, goal);
+      if (!cs.point_free(p) || !cs.segment_free(previous, p)) return invalid;
+      if (last && !cs.segment_free(p, goal)) return invalid;
+      return Score{0, distance(previous, p) + distance(p, goal)};
     };
     SwarmResult best = swarm.minimise({line.lo}, {line.hi}, fitness, random);
     result.evaluations += best.evaluations;
-    if (!std::isfinite(best.fitness))
+    if (!best.score.feasible())
       return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) +
                                         " of " + std::to_string(n)));
     path.push_back(line.at(best.best[0]));

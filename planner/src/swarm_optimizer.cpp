@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace psoplan {
 
@@ -17,7 +18,8 @@ double inertia_weight(int it, int it_max, double w_max, double w_min) {
 // A position leaving [lo, hi] is put back on the bound and that velocity component is zeroed
 // ("absorbing wall"); without it, Vmax = 200 on a 10-unit line pins the swarm to the ends.
 SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
-                                     const Fitness& fitness, Random& random) const {
+                                     const Fitness& fitness, Random& random,
+                                     const std::vector<std::vector<double>>& seeds) const {
   const std::size_t d = lo.size();
   const int n = std::max(1, p_.particles);
   const double inf = std::numeric_limits<double>::infinity();
@@ -27,18 +29,20 @@ SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::v
       x[i][k] = random.uniform(lo[k], hi[k]);       // eq. 4
       v[i][k] = random.uniform(p_.v_min, p_.v_max);  // eq. 5
     }
+  for (std::size_t i = 0; i < seeds.size() && i < x.size(); ++i) x[i] = seeds[i];
   pbest = x;
-  std::vector<double> pbest_f(n, inf);
+  const Score worst{inf, inf};
+  std::vector<Score> pbest_f(n, worst);
   SwarmResult result;
   result.best = x[0];
-  result.fitness = inf;
+  result.score = worst;
   for (int it = 0; it < p_.iterations; ++it) {
     const double w = inertia_weight(it, p_.iterations, p_.w_max, p_.w_min);
     for (int i = 0; i < n; ++i) {
-      const double f = fitness(x[i]);
+      const Score f = fitness(x[i]);
       ++result.evaluations;
       if (f < pbest_f[i]) pbest_f[i] = f, pbest[i] = x[i];
-      if (f < result.fitness) result.fitness = f, result.best = x[i];
+      if (f < result.score) result.score = f, result.best = x[i];
       for (std::size_t k = 0; k < d; ++k) {
         double vk = w * v[i][k] + p_.c1 * random.uniform() * (pbest[i][k] - x[i][k]) +
                     p_.c2 * random.uniform() * (result.best[k] - x[i][k]);  // eq. 1
@@ -49,7 +53,7 @@ SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::v
         v[i][k] = vk;
       }
     }
-    result.history.push_back(result.fitness);
+    result.history.push_back(result.score);
   }
   return result;
 }

@@ -5,6 +5,7 @@ set -u
 PSOPLAN=$1 DATA=$2 WORK=$3/$4 CASE=$4
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
 FAST="--particles 40 --iterations 20 --waypoints 20"
+PAPER="--planner paper $FAST"
 
 fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
 expect_exit() {  # expect_exit CODE command...
@@ -44,9 +45,9 @@ json_stdout)
   head -c1 out.txt | grep -q '{' || fail "stdout is not the JSON report"
   ;;
 same_seed_same_path)
-  "$PSOPLAN" plan "$DATA/env2.json" $FAST --seed 7 --wkt a.wkt >/dev/null || fail "plan a"
-  "$PSOPLAN" plan "$DATA/env2.json" $FAST --seed 7 --wkt b.wkt >/dev/null || fail "plan b"
-  "$PSOPLAN" plan "$DATA/env2.json" $FAST --seed 8 --wkt c.wkt >/dev/null || fail "plan c"
+  "$PSOPLAN" plan "$DATA/env2.json" $PAPER --seed 7 --wkt a.wkt >/dev/null || fail "plan a"
+  "$PSOPLAN" plan "$DATA/env2.json" $PAPER --seed 7 --wkt b.wkt >/dev/null || fail "plan b"
+  "$PSOPLAN" plan "$DATA/env2.json" $PAPER --seed 8 --wkt c.wkt >/dev/null || fail "plan c"
   cmp -s a.wkt b.wkt || fail "same seed, different path"
   cmp -s a.wkt c.wkt && fail "different seed, same path"
   true
@@ -143,6 +144,23 @@ render)
   xmllint --noout r.svg || fail "svg"
   rsvg-convert r.svg -o r.png || fail "render"
   grep -q '<polyline' r.svg || fail "path not drawn"
+  ;;
+planners)
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env2.json" --planner visibility --json v.json
+  grep -q '"optimal_length"' v.json || fail "visibility reports its own optimum"
+  grep -q '"gap": 0' v.json || fail "visibility gap"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env2.json" --compare-optimal --json p.json --convergence-svg c.svg --convergence-log --wkt p.wkt
+  grep -q '"planner": "pso"' p.json || fail "pso is not the default"
+  grep -q '"gap"' p.json || fail "no gap with --compare-optimal"
+  grep -q '"convergence"' p.json || fail "no convergence series"
+  grep -q '"cost_terms"' p.json || fail "no cost terms"
+  xmllint --noout c.svg || fail "convergence svg"
+  expect_exit 0 "$PSOPLAN" validate "$DATA/env2.json" p.wkt
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env2.json" --planner paper $FAST --compare-optimal --json q.json
+  grep -q '"planner": "paper"' q.json || fail "paper planner"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env4.json" --clearance-weight 20 --clearance-cap 0.5 --smoothness-weight 0.1 --json w.json
+  grep -q '"clearance_reward"' w.json || fail "weights"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env4.json" --planner rrt
   ;;
 help)
   expect_exit 0 "$PSOPLAN" --help

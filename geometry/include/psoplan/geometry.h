@@ -3,4 +3,5 @@
 #include "psoplan/geometry/configuration_space.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/geometry/predicates.h"
 #include "psoplan/geometry/primitives.h"

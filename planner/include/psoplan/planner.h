@@ -3,5 +3,7 @@
 #include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/paper_planner.h"
 #include "psoplan/planner/planner.h"
+#include "psoplan/planner/pso_planner.h"
 #include "psoplan/planner/random.h"
 #include "psoplan/planner/swarm_optimizer.h"
+#include "psoplan/planner/visibility_planner.h"

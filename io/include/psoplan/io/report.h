@@ -19,6 +19,7 @@ struct PlanReport {
   double cspace_ms = 0;
   std::size_t cspace_cells = 0;
   int disk_sides = 0;
+  std::optional<double> optimal_length;  // the visibility optimum, with --compare-optimal
 };
 
 std::string plan_report_json(const PlanReport& report);

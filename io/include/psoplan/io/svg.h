@@ -19,4 +19,8 @@ struct Figure {
 
 std::string render_svg(const Figure& figure);
 
+// Best cost per iteration (NaN: no feasible particle yet), optionally on a log scale.
+std::string render_convergence_svg(const std::vector<double>& series, const std::string& title,
+                                   bool log_scale);
+
 }  // namespace psoplan

@@ -15,6 +15,8 @@ struct PlanProblem {
   const ConfigurationSpace* cspace = nullptr;
 };
 
+using ParameterList = std::vector<std::pair<std::string, double>>;
+
 enum class PlanStatus { ok, no_path };
 
 struct PlanResult {
@@ -24,9 +26,9 @@ struct PlanResult {
   long long evaluations = 0;  // fitness evaluations
   double time_ms = 0;
   std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
+  std::vector<double> convergence;   // best feasible cost after each PSO iteration (NaN: none yet)
+  ParameterList cost_terms;          // the objective's terms for the returned path
 };
-
-using ParameterList = std::vector<std::pair<std::string, double>>;
 
 class Planner {
  public:

@@ -18,21 +18,33 @@ struct SwarmParameters {
 // Eq. 3: linearly decreasing inertia weight, w(0) = w_max, w(it_max) = w_min.
 double inertia_weight(int it, int it_max, double w_max, double w_min);
 
-// Fitness of a position (D values); +infinity marks an invalid position.
-using Fitness = std::function<double(const std::vector<double>&)>;
+// A fitness compared lexicographically: feasibility first (less violation wins), then cost.
+// No penalty constant trades one against the other.
+struct Score {
+  double violation = 0;  // 0 for a feasible position
+  double cost = 0;
+  bool feasible() const { return violation == 0; }
+};
+inline bool operator<(const Score& a, const Score& b) {
+  return a.violation < b.violation || (a.violation == b.violation && a.cost < b.cost);
+}
+
+using Fitness = std::function<Score(const std::vector<double>&)>;
 
 struct SwarmResult {
   std::vector<double> best;  // gbest
-  double fitness = 0;        // f(gbest); +infinity if no valid position was seen
+  Score score;               // f(gbest)
   long long evaluations = 0;
-  std::vector<double> history;  // f(gbest) after each iteration
+  std::vector<Score> history;  // f(gbest) after each iteration
 };
 
 class SwarmOptimizer {
  public:
   explicit SwarmOptimizer(const SwarmParameters& parameters) : p_(parameters) {}
+  // `seeds` replace the first particles' initial positions (e.g. a known route).
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
-                       const Fitness& fitness, Random& random) const;
+                       const Fitness& fitness, Random& random,
+                       const std::vector<std::vector<double>>& seeds = {}) const;
 
  private:
   SwarmParameters p_;

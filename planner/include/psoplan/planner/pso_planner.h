@@ -1,0 +1,46 @@
+#pragma once
+// psoplan's own PSO planner: the paper's idea (PSO over offsets along grid lines), made to
+// reach the optimum. One swarm moves all n waypoints at once; the grid lines cross a guide
+// route through free space (the visibility route), so cups and mazes are solved; fitness is the
+// true cost with the feasibility rule (see Score); an exact post-pass makes the path taut.
+#include <cstdint>
+
+#include "psoplan/planner/planner.h"
+#include "psoplan/planner/swarm_optimizer.h"
+
+namespace psoplan {
+
+struct PsoParameters {
+  SwarmParameters swarm = default_swarm();
+  int waypoints = 12;              // grid lines across the guide (at least one per guide bend)
+  double clearance_weight = 0;     // reward per unit of clearance above r (capped)
+  double clearance_cap = 0;        // cap of the rewarded clearance; 0 means r (or 1 if r = 0)
+  double smoothness_weight = 0;    // cost per radian of total turning
+  bool tighten = true;             // exact post-pass (only when both weights are 0)
+  std::uint64_t seed = 1;
+
+  // Positions live in [0, 1] per line, so v_max is a fraction of a line's extent.
+  static SwarmParameters default_swarm() {
+    SwarmParameters s;
+    s.particles = 30;
+    s.iterations = 60;
+    s.c1 = 1.5;
+    s.c2 = 1.5;
+    s.v_max = 0.05;
+    s.v_min = -0.05;
+    return s;
+  }
+};
+
+class PsoPlanner : public Planner {
+ public:
+  explicit PsoPlanner(const PsoParameters& parameters) : p_(parameters) {}
+  std::string name() const override { return "pso"; }
+  ParameterList parameters() const override;
+  PlanResult plan(const PlanProblem& problem) const override;
+
+ private:
+  PsoParameters p_;
+};
+
+}  // namespace psoplan

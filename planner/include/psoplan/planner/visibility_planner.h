@@ -1,0 +1,18 @@
+#pragma once
+// The exact optimum in the C-space: shortest path over the visibility graph of the C-space's
+// convex vertices (cell vertices outside every other cell) plus start and goal, edges tested
+// with the same exact predicates as every planner, searched with Boost.Graph A*.
+#include <vector>
+
+#include "psoplan/planner/planner.h"
+
+namespace psoplan {
+
+class VisibilityPlanner : public Planner {
+ public:
+  std::string name() const override { return "visibility"; }
+  ParameterList parameters() const override { return {}; }
+  PlanResult plan(const PlanProblem& problem) const override;
+};
+
+}  // namespace psoplan

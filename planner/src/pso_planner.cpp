@@ -1,0 +1,228 @@
+#include "psoplan/planner/pso_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "psoplan/geometry/predicates.h"
+#include "psoplan/planner/visibility_planner.h"
+
+namespace psoplan {
+namespace {
+
+double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+double path_length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(path[i], path[i + 1]);
+  return l;
+}
+
+// Total turning angle at the interior vertices, in radians.
+double turning(const std::vector<Point>& path) {
+  double t = 0;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    double ax = path[i].x - path[i - 1].x, ay = path[i].y - path[i - 1].y;
+    double bx = path[i + 1].x - path[i].x, by = path[i + 1].y - path[i].y;
+    if ((ax == 0 && ay == 0) || (bx == 0 && by == 0)) continue;
+    t += std::abs(std::atan2(ax * by - ay * bx, ax * bx + ay * by));
+  }
+  return t;
+}
+
+double point_segment_distance(Point p, Point a, Point b) {
+  double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0;
+  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+}
+
+double segment_distance(Point a, Point b, Point c, Point d) {
+  if (orientation(a, b, c) * orientation(a, b, d) < 0 && orientation(c, d, a) * orientation(c, d, b) < 0)
+    return 0;
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+}
+
+// Distance from segment ab to the C-space cells (rounded, at most cap): an objective term
+// only; the reported clearance comes from the exact validator.
+double segment_clearance(Point a, Point b, const ConfigurationSpace& cs, double cap) {
+  double best = cap;
+  for (const ConvexCell& c : cs.cells()) {
+    if (std::min(a.x, b.x) - c.box.xmax > best || c.box.xmin - std::max(a.x, b.x) > best ||
+        std::min(a.y, b.y) - c.box.ymax > best || c.box.ymin - std::max(a.y, b.y) > best)
+      continue;
+    for (std::size_t k = 0; k < c.vertices.size(); ++k)
+      best = std::min(best, segment_distance(a, b, c.vertices[k], c.vertices[(k + 1) % c.vertices.size()]));
+  }
+  return best;
+}
+
+// The clearance reward: the length-weighted mean over segments of their capped clearance.
+double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace& cs, double cap) {
+  double sum = 0, total = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    double l = distance(path[i], path[i + 1]);
+    sum += l * segment_clearance(path[i], path[i + 1], cs, cap);
+    total += l;
+  }
+  return total > 0 ? sum / total : 0;
+}
+
+// Where the grid lines cross the guide: one at every bend (along the bisector's normal), the
+// rest spread over the guide's segments in proportion to their length.
+std::vector<GridLine> guide_lines(const std::vector<Point>& guide, int wanted, const Box& clip,
+                                  double half_width) {
+  const std::size_t bends = guide.size() - 2;
+  const std::size_t extra = wanted > static_cast<int>(bends) ? wanted - bends : 0;
+  const double total = path_length(guide);
+  auto unit_normal = [](Point a, Point b) {
+    double l = distance(a, b);
+    return Point{-(b.y - a.y) / l, (b.x - a.x) / l};
+  };
+  std::vector<GridLine> lines;
+  auto add = [&](Point origin, Point dir) {
+    GridLine g;
+    g.origin = origin;
+    g.direction = dir;
+    g.lo = -std::numeric_limits<double>::infinity();
+    g.hi = std::numeric_limits<double>::infinity();
+    auto axis = [&](double o, double d, double lo, double hi) {
+      if (d == 0) return;
+      double s0 = (lo - o) / d, s1 = (hi - o) / d;
+      g.lo = std::max(g.lo, std::min(s0, s1));
+      g.hi = std::min(g.hi, std::max(s0, s1));
+    };
+    axis(origin.x, dir.x, clip.xmin, clip.xmax);
+    axis(origin.y, dir.y, clip.ymin, clip.ymax);
+    g.lo = std::min(std::max(g.lo, -half_width), 0.0);
+    g.hi = std::max(std::min(g.hi, half_width), 0.0);
+    lines.push_back(g);
+  };
+  for (std::size_t s = 0; s + 1 < guide.size(); ++s) {
+    Point a = guide[s], b = guide[s + 1];
+    if (s > 0) {  // the bend at a; +s points away from the inside of the turn
+      Point n1 = unit_normal(guide[s - 1], a), n2 = unit_normal(a, b);
+      double side = orientation(guide[s - 1], a, b) > 0 ? -1 : 1;
+      Point m{side * (n1.x + n2.x), side * (n1.y + n2.y)};
+      double l = std::hypot(m.x, m.y);
+      add(a, l > 1e-12 ? Point{m.x / l, m.y / l} : n2);
+    }
+    int k = total > 0 ? static_cast<int>(std::lround(extra * distance(a, b) / total)) : 0;
+    for (int j = 1; j <= k; ++j) {
+      double t = static_cast<double>(j) / (k + 1);
+      add({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, unit_normal(a, b));
+    }
+  }
+  return lines;
+}
+
+// Drops every waypoint whose neighbours see each other (greedy farthest-visible), exactly.
+std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationSpace& cs, long long& tests) {
+  std::vector<Point> out{path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t j = path.size() - 1;
+    while (j > i + 1) {
+      ++tests;
+      if (cs.segment_free(path[i], path[j])) break;
+      --j;
+    }
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
+ParameterList PsoPlanner::parameters() const {
+  const SwarmParameters& s = p_.swarm;
+  return {{"particles", s.particles}, {"iterations", s.iterations}, {"waypoints", p_.waypoints},
+          {"w_max", s.w_max}, {"w_min", s.w_min}, {"c1", s.c1}, {"c2", s.c2},
+          {"v_max", s.v_max}, {"v_min", s.v_min}, {"clearance_weight", p_.clearance_weight},
+          {"clearance_cap", p_.clearance_cap}, {"smoothness_weight", p_.smoothness_weight},
+          {"tighten", p_.tighten ? 1.0 : 0.0}, {"seed", static_cast<double>(p_.seed)}};
+}
+
+PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ConfigurationSpace& cs = *problem.cspace;
+  auto finish = [&](PlanResult r) {
+    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+
+  PlanResult guide = VisibilityPlanner().plan(problem);
+  PlanResult result;
+  result.evaluations = guide.evaluations;
+  if (guide.status != PlanStatus::ok) {
+    result.reason = guide.reason;
+    return finish(result);
+  }
+  const double r = cs.options().robot_radius;
+  const double cap = p_.clearance_cap > 0 ? p_.clearance_cap : (r > 0 ? r : 1.0);
+  const bool length_only = p_.clearance_weight == 0 && p_.smoothness_weight == 0;
+  auto cost = [&](const std::vector<Point>& path) {
+    double c = path_length(path);
+    if (p_.smoothness_weight != 0) c += p_.smoothness_weight * turning(path);
+    if (p_.clearance_weight != 0) c -= p_.clearance_weight * clearance_reward(path, cs, cap);
+    return c;
+  };
+
+  std::vector<Point> best_path = guide.path;
+  if (guide.path.size() > 2 || !length_only) {
+    const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
+    // The swarm searches a band around the guide: wide enough to trade length for clearance,
+    // narrow enough that a random particle is not hopelessly infeasible.
+    const double spacing = path_length(guide.path) / (std::max(p_.waypoints, 1) + 1);
+    std::vector<GridLine> lines = guide_lines(guide.path, p_.waypoints, clip, std::max(4 * r, spacing));
+    result.grid_lines = lines;
+    auto points = [&](const std::vector<double>& u) {
+      std::vector<Point> path{problem.start};
+      for (std::size_t k = 0; k < lines.size(); ++k)
+        path.push_back(lines[k].at(lines[k].lo + u[k] * (lines[k].hi - lines[k].lo)));
+      path.push_back(problem.goal);
+      return path;
+    };
+    // Violation: the blocked share of the path's segments and waypoints; feasible when 0.
+    Fitness fitness = [&](const std::vector<double>& u) {
+      std::vector<Point> path = points(u);
+      double blocked = 0;
+      for (std::size_t i = 1; i + 1 < path.size(); ++i) blocked += !cs.point_free(path[i]);
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !cs.segment_free(path[i], path[i + 1]);
+      return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, cost(path)};
+    };
+    std::vector<double> lo(lines.size(), 0.0), hi(lines.size(), 1.0), on_guide(lines.size());
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      on_guide[k] = lines[k].hi > lines[k].lo ? -lines[k].lo / (lines[k].hi - lines[k].lo) : 0;
+    // Particle 0 starts on the guide; the others start pushed off it, every bend away from the
+    // inside of its turn, by amounts growing with the particle's index, so the swarm starts
+    // feasible and spread between the taut route and routes with more clearance.
+    Random random(p_.seed);
+    std::vector<std::vector<double>> seeds{on_guide};
+    for (int i = 1; i < p_.swarm.particles; ++i) {
+      const double push = static_cast<double>(i) / p_.swarm.particles;
+      std::vector<double> u = on_guide;
+      for (double& x : u) x = std::clamp(x + push * random.uniform(0.2, 1.0) * (1 - x), 0.0, 1.0);
+      seeds.push_back(u);
+    }
+    SwarmResult swarm = SwarmOptimizer(p_.swarm).minimise(lo, hi, fitness, random, seeds);
+    result.evaluations += swarm.evaluations;
+    for (const Score& s : swarm.history)
+      result.convergence.push_back(s.feasible() ? s.cost : std::nan(""));
+    std::vector<Point> candidate = points(swarm.best);
+    if (swarm.score.feasible() && !(cost(best_path) < cost(candidate))) best_path = candidate;
+  }
+  if (p_.tighten && length_only) best_path = shortcut(best_path, cs, result.evaluations);
+
+  result.path = best_path;
+  result.status = PlanStatus::ok;
+  result.cost_terms = {{"length", path_length(best_path)},
+                       {"turning", turning(best_path)},
+                       {"clearance_reward", clearance_reward(best_path, cs, cap)},
+                       {"cost", cost(best_path)}};
+  return finish(result);
+}
+
+}  // namespace psoplan

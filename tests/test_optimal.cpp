@@ -1,0 +1,122 @@
+// The visibility optimum and the PSO planner that reaches it.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "psoplan/geometry.h"
+#include "psoplan/planner.h"
+
+using namespace psoplan;
+
+namespace {
+
+Obstacle polygon(Ring outer) {
+  Obstacle o;
+  Polygon p{std::move(outer), {}};
+  REQUIRE(normalise_polygon(p).empty());
+  o.polygons.push_back(p);
+  return o;
+}
+
+double length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  return l;
+}
+
+// A cup around the start that opens away from the goal: the paper's planner cannot leave it.
+std::vector<Obstacle> cup_scene() {
+  return {polygon({{-1, -2}, {1.5, -2}, {1.5, 2}, {-1, 2}, {-1, 1.5}, {1, 1.5}, {1, -1.5}, {-1, -1.5}})};
+}
+
+}  // namespace
+
+TEST_CASE("visibility: the shortest path around a square for a point robot", "[visibility]") {
+  std::vector<Obstacle> obs{polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}})};
+  ConfigurationSpace cs(obs, CSpaceOptions{});
+  PlanResult r = VisibilityPlanner().plan({{-1, 0.5}, {2, 0.5}, &cs});
+  REQUIRE(r.status == PlanStatus::ok);
+  REQUIRE(r.path.size() == 4);
+  REQUIRE(length(r.path) == Approx(2 * std::sqrt(1.25) + 1).epsilon(1e-12));
+  REQUIRE(validate_path({&obs, 0, std::nullopt, {-1, 0.5}, {2, 0.5}}, r.path).valid);
+}
+
+TEST_CASE("visibility length is an upper bound that shrinks to the disk optimum", "[visibility]") {
+  // One circle of radius R, robot radius r; start and goal at distance d on opposite sides.
+  const double R = 1, r = 0.25, d = 3, rho = R + r;
+  const double exact = 2 * std::sqrt(d * d - rho * rho) + rho * (std::acos(-1.0) - 2 * std::acos(rho / d));
+  Obstacle c;
+  c.kind = Obstacle::Kind::circle;
+  c.circle = {{0, 0}, R};
+  std::vector<Obstacle> obs{c};
+  double previous = std::numeric_limits<double>::infinity();
+  for (int sides : {8, 16, 32, 64, 128, 256}) {
+    CSpaceOptions o;
+    o.robot_radius = r;
+    o.disk_sides = sides;
+    ConfigurationSpace cs(obs, o);
+    PlanResult p = VisibilityPlanner().plan({{-d, 0}, {d, 0}, &cs});
+    REQUIRE(p.status == PlanStatus::ok);
+    const double l = length(p.path);
+    INFO("sides " << sides << " length " << l << " exact " << exact);
+    REQUIRE(l >= exact);       // the k-gon contains the disk
+    REQUIRE(l <= previous);    // and a finer k-gon is never worse here
+    previous = l;
+  }
+  REQUIRE(previous / exact - 1 < 1e-4);
+}
+
+TEST_CASE("a cup that opens away from the goal: paper fails, visibility and pso solve it",
+          "[pso][visibility]") {
+  const std::vector<Obstacle> obs = cup_scene();
+  CSpaceOptions o;
+  o.robot_radius = 0.1;
+  o.bounds = Box{-3, -4, 5, 4};
+  ConfigurationSpace cs(obs, o);
+  const PlanProblem problem{{0, 0}, {4, 0}, &cs};
+  PaperParameters paper;
+  paper.swarm.particles = 50;
+  paper.swarm.iterations = 20;
+  paper.waypoints = 20;
+  REQUIRE(PaperPlanner(paper).plan(problem).status == PlanStatus::no_path);
+  PlanResult best = VisibilityPlanner().plan(problem);
+  REQUIRE(best.status == PlanStatus::ok);
+  PlanResult pso = PsoPlanner(PsoParameters{}).plan(problem);
+  REQUIRE(pso.status == PlanStatus::ok);
+  ValidationProblem vp{&obs, 0.1, o.bounds, problem.start, problem.goal};
+  REQUIRE(validate_path(vp, best.path).valid);
+  REQUIRE(validate_path(vp, pso.path).valid);
+  REQUIRE(length(pso.path) >= length(best.path) * (1 - 1e-12));
+  REQUIRE(length(pso.path) <= length(best.path) * (1 + 5e-4));
+  REQUIRE(pso.path == PsoPlanner(PsoParameters{}).plan(problem).path);  // same seed, same path
+}
+
+TEST_CASE("pso cost terms: a clearance weight buys clearance with length", "[pso]") {
+  std::vector<Obstacle> obs{polygon({{2, -1}, {3, -1}, {3, 1}, {2, 1}}),
+                            polygon({{5, -0.5}, {6, -0.5}, {6, 2}, {5, 2}})};
+  CSpaceOptions o;
+  o.robot_radius = 0.2;
+  o.bounds = Box{-1, -3, 9, 4};
+  ConfigurationSpace cs(obs, o);
+  const PlanProblem problem{{0, 0}, {8, 0.5}, &cs};
+  PlanResult taut = PsoPlanner(PsoParameters{}).plan(problem);
+  PsoParameters wide;
+  wide.clearance_weight = 20;
+  wide.clearance_cap = 0.5;
+  PlanResult safe = PsoPlanner(wide).plan(problem);
+  REQUIRE(taut.status == PlanStatus::ok);
+  REQUIRE(safe.status == PlanStatus::ok);
+  ValidationProblem vp{&obs, 0.2, o.bounds, problem.start, problem.goal};
+  ValidationResult vt = validate_path(vp, taut.path), vs = validate_path(vp, safe.path);
+  REQUIRE(vt.valid);
+  REQUIRE(vs.valid);
+  REQUIRE(vs.length > vt.length);
+  auto term = [](const PlanResult& r, const std::string& k) {
+    for (const auto& [name, v] : r.cost_terms)
+      if (name == k) return v;
+    return std::nan("");
+  };
+  REQUIRE(term(safe, "clearance_reward") > term(taut, "clearance_reward"));
+  REQUIRE(safe.convergence.size() == static_cast<std::size_t>(wide.swarm.iterations));
+  REQUIRE(safe.convergence.back() <= safe.convergence.front());
+}
