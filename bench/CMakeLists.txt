@@ -1,4 +1,25 @@
 # bench: programs that measure and print tables. Never run as tests.
+add_library(psoplan_bench_scenes STATIC scene_generator.cpp)
+target_link_libraries(psoplan_bench_scenes PUBLIC psoplan_io psoplan_planner psoplan_geometry)
+
 add_executable(paper_bench paper_bench.cpp)
 target_compile_definitions(paper_bench PRIVATE PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(paper_bench PRIVATE psoplan_io psoplan_planner psoplan_geometry)
+
+add_executable(optimal_bench optimal_bench.cpp)
+target_compile_definitions(optimal_bench PRIVATE PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(optimal_bench PRIVATE psoplan_bench_scenes)
+
+# OMPL (Debian libompl-dev) is optional and linked only here: `tools/setup.sh bench` installs it.
+find_path(OMPL_INCLUDE_DIR ompl/config.h PATHS /usr/include/ompl-1.5 /usr/local/include/ompl-1.5)
+find_library(OMPL_LIBRARY ompl)
+find_path(EIGEN3_INCLUDE_DIR Eigen/Core PATHS /usr/include/eigen3)
+if(OMPL_INCLUDE_DIR AND OMPL_LIBRARY AND EIGEN3_INCLUDE_DIR)
+  message(STATUS "OMPL found: optimal_bench compares against RRT* and BIT*")
+  target_sources(optimal_bench PRIVATE ompl_runner.cpp)
+  target_include_directories(optimal_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIR})
+  target_compile_definitions(optimal_bench PRIVATE PSOPLAN_WITH_OMPL)
+  target_link_libraries(optimal_bench PRIVATE ${OMPL_LIBRARY})
+else()
+  message(STATUS "OMPL not found: optimal_bench runs without RRT*/BIT*")
+endif()

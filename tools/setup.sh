@@ -2,6 +2,7 @@
 # psoplan set-up on Debian 12: installs what is missing, builds, then
 #   tools/setup.sh run    plans the paper's four environments into out/ (SVG, WKT, JSON)
 #   tools/setup.sh test   runs the whole test suite
+#   tools/setup.sh bench  also installs OMPL (for the comparison) and prints the bench tables
 # BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,11 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
           nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -32,16 +38,20 @@ run)
   mkdir -p out
   for scenario in data/env1.json data/env2.json data/env3.json data/env4.json; do
     name=$(basename "$scenario" .json)
-    "$BUILD_DIR"/cli/psoplan plan "$scenario" --svg "out/$name.svg" --wkt "out/$name.wkt" \
+    "$BUILD_DIR"/cli/psoplan plan "$scenario" --planner paper --compare-optimal --svg "out/$name.svg" --wkt "out/$name.wkt" \
       --json "out/$name.json" --cspace-wkt "out/$name.cspace.wkt"
   done
   echo "setup: figures, paths and reports are in out/"
+  ;;
+bench)
+  "$BUILD_DIR"/bench/paper_bench 5
+  "$BUILD_DIR"/bench/optimal_bench 20 5 1
   ;;
 test)
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
   ;;
 *)
-  echo "usage: tools/setup.sh run|test" >&2
+  echo "usage: tools/setup.sh run|test|bench" >&2
   exit 2
   ;;
 esac

@@ -1,0 +1,133 @@
+// Planners against the exact optimum (visibility) on the paper's four environments and seeded
+// random scenes; with OMPL available, RRT* and BIT* on the same scenes.
+// Usage: optimal_bench [random_scenes=20] [pso_seeds=5] [ompl=1] [data_dir]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry.h"
+#include "psoplan/planner.h"
+#include "scene_generator.h"
+#ifdef PSOPLAN_WITH_OMPL
+#include "ompl_runner.h"
+#endif
+
+using namespace psoplan;
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+double maximum(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+
+struct Tally {
+  std::vector<double> gaps, times;
+  int runs = 0, found = 0, valid = 0, invalid = 0;
+};
+
+// Validates a planner's path exactly and returns its gap (NaN without a valid path).
+double record(Tally& t, const Scenario& s, const std::vector<Point>* path, double ms, double optimal) {
+  ++t.runs;
+  t.times.push_back(ms);
+  if (!path) return NAN;
+  ++t.found;
+  ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, *path);
+  if (!v.valid) {
+    ++t.invalid;
+    return NAN;
+  }
+  ++t.valid;
+  t.gaps.push_back(v.length / optimal - 1);
+  return t.gaps.back();
+}
+
+double length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  return l;
+}
+
+void row(const char* name, const Tally& t, double baseline_time) {
+  std::printf("| %-14s | %5d | %5d | %5d | %7d | %11.4f | %9.4f | %11.3f | %8.3f | %9.1f |\n", name, t.runs,
+              t.found, t.valid, t.invalid, 100 * median(t.gaps), 100 * maximum(t.gaps), median(t.times),
+              maximum(t.times), median(t.times) / baseline_time);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int random_count = argc > 1 ? std::atoi(argv[1]) : 20;
+  const int seeds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const bool with_ompl = argc > 3 ? std::atoi(argv[3]) != 0 : true;
+  const std::string dir = argc > 4 ? argv[4] : PSOPLAN_DATA_DIR;
+  std::vector<Scenario> scenes = bench::paper_scenes(dir);
+  for (Scenario& s : bench::random_scenes(random_count, 2026)) scenes.push_back(s);
+
+  Tally paper, pso, visibility;
+#ifdef PSOPLAN_WITH_OMPL
+  std::vector<bench::OmplSetting> ompl_settings = bench::ompl_settings();
+  std::vector<Tally> ompl(ompl_settings.size());
+#endif
+  int solvable = 0;
+  std::printf("| scene | obstacles | cells | optimum | paper gap %% | pso median gap %% | pso ms |\n|---|---|---|---|---|---|---|\n");
+  for (const Scenario& s : scenes) {
+    CSpaceOptions co;
+    co.robot_radius = *s.robot_radius;
+    co.bounds = s.bounds;
+    ConfigurationSpace cs(s.obstacles, co);
+    const PlanProblem problem{*s.start, *s.goal, &cs};
+    PlanResult best = VisibilityPlanner().plan(problem);
+    const bool ok = best.status == PlanStatus::ok;
+    const double optimal = ok ? length(best.path) : NAN;
+    record(visibility, s, ok ? &best.path : nullptr, best.time_ms, optimal);
+    if (!ok) {
+      std::printf("| %s | %zu | %zu | unsolvable | | | |\n", s.name.c_str(), s.obstacles.size(), cs.cells().size());
+      continue;
+    }
+    ++solvable;
+
+    PlanResult pr = PaperPlanner(PaperParameters{}).plan(problem);
+    const double pg = record(paper, s, pr.status == PlanStatus::ok ? &pr.path : nullptr, pr.time_ms, optimal);
+    std::vector<double> scene_gaps, scene_times;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      PsoParameters p;
+      p.seed = seed;
+      PlanResult r = PsoPlanner(p).plan(problem);
+      double g = record(pso, s, r.status == PlanStatus::ok ? &r.path : nullptr, r.time_ms, optimal);
+      if (!std::isnan(g)) scene_gaps.push_back(g);
+      scene_times.push_back(r.time_ms);
+    }
+    char paper_gap[32] = "no path";
+    if (!std::isnan(pg)) std::snprintf(paper_gap, sizeof paper_gap, "%.3f", 100 * pg);
+    std::printf("| %s | %zu | %zu | %.4f | %s | %.5f | %.2f |\n", s.name.c_str(), s.obstacles.size(),
+                cs.cells().size(), optimal, paper_gap, 100 * median(scene_gaps), median(scene_times));
+#ifdef PSOPLAN_WITH_OMPL
+    if (with_ompl)
+      for (std::size_t k = 0; k < ompl_settings.size(); ++k) {
+        bench::OmplRun run = bench::run_ompl(s, ompl_settings[k], 1);
+        record(ompl[k], s, run.solved ? &run.path : nullptr, run.ms, optimal);
+      }
+#endif
+  }
+  const double base = median(pso.times);
+  std::printf("\n%zu scenes (%d solvable), pso over %d seeds each; gaps against the visibility optimum; "
+              "time ratio = median time / pso median time\n\n", scenes.size(), solvable, seeds);
+  std::printf("| planner        |  runs | found | valid | invalid | median gap%% |  max gap%% | median ms   |   max ms | time/pso  |\n");
+  std::printf("|----------------|-------|-------|-------|---------|-------------|-----------|-------------|----------|-----------|\n");
+  row("visibility", visibility, base);
+  row("pso", pso, base);
+  row("paper", paper, base);
+#ifdef PSOPLAN_WITH_OMPL
+  if (with_ompl)
+    for (std::size_t k = 0; k < ompl_settings.size(); ++k) row(ompl_settings[k].label.c_str(), ompl[k], base);
+#endif
+  return 0;
+}

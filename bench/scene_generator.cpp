@@ -1,0 +1,109 @@
+#include "scene_generator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "psoplan/geometry.h"
+#include "psoplan/planner/random.h"
+
+namespace psoplan::bench {
+namespace {
+
+// Andrew's monotone chain on a handful of random points (doubles; collinear points dropped by
+// the exact orientation test).
+Ring convex_hull(std::vector<Point> p) {
+  std::sort(p.begin(), p.end(), [](Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  Ring h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && orientation(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && orientation(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+Obstacle polygon(Ring ring) {
+  Obstacle o;
+  Polygon p{std::move(ring), {}};
+  if (!normalise_polygon(p).empty()) return o;
+  o.polygons.push_back(p);
+  return o;
+}
+
+Ring transformed(const Ring& shape, Point at, double scale, double angle) {
+  Ring out;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (Point q : shape) out.push_back({at.x + scale * (c * q.x - s * q.y), at.y + scale * (s * q.x + c * q.y)});
+  return out;
+}
+
+const Ring kL{{0, 0}, {1, 0}, {1, 0.3}, {0.3, 0.3}, {0.3, 1}, {0, 1}};
+const Ring kU{{0, 0}, {1, 0}, {1, 1}, {0.75, 1}, {0.75, 0.25}, {0.25, 0.25}, {0.25, 1}, {0, 1}};
+
+Obstacle random_obstacle(Random& rnd, Point at) {
+  const double kind = rnd.uniform();
+  if (kind < 0.35) {
+    std::vector<Point> pts;
+    double size = rnd.uniform(0.4, 1.2);
+    for (int i = 0; i < 7; ++i) pts.push_back({at.x + rnd.uniform(-size, size), at.y + rnd.uniform(-size, size)});
+    return polygon(convex_hull(pts));
+  }
+  if (kind < 0.65) {
+    Obstacle c;
+    c.kind = Obstacle::Kind::circle;
+    c.circle = {at, rnd.uniform(0.3, 0.9)};
+    return c;
+  }
+  const Ring& shape = kind < 0.85 ? kL : kU;
+  return polygon(transformed(shape, at, rnd.uniform(1.0, 2.2), rnd.uniform(0, 2 * std::acos(-1.0))));
+}
+
+}  // namespace
+
+std::vector<Scenario> random_scenes(int count, std::uint64_t seed) {
+  Random rnd(seed);
+  std::vector<Scenario> scenes;
+  while (static_cast<int>(scenes.size()) < count) {
+    Scenario s;
+    s.name = "random" + std::to_string(scenes.size() + 1);
+    s.source = "bench seed " + std::to_string(seed);
+    s.robot_radius = rnd.uniform(0.05, 0.25);
+    s.bounds = Box{0, 0, 12, 12};
+    s.start = Point{rnd.uniform(1.5, 2.5), rnd.uniform(0.5, 11.5)};
+    s.goal = Point{rnd.uniform(9.5, 11.5), rnd.uniform(0.5, 11.5)};
+    const int n = 8 + static_cast<int>(rnd.uniform() * 8);
+    for (int i = 0; i < n; ++i) {
+      Obstacle o = random_obstacle(rnd, {rnd.uniform(2.5, 9.5), rnd.uniform(1, 11)});
+      if (o.kind == Obstacle::Kind::circle || !o.polygons.empty()) s.obstacles.push_back(o);
+    }
+    if (scenes.size() % 4 == 3) {  // a cup around the start, open away from the goal
+      Point st = *s.start;
+      s.obstacles.push_back(polygon(transformed(kU, {st.x + 0.9, st.y - 0.9}, 1.8, std::acos(-1.0) / 2)));
+      s.name += "-cup";
+    }
+    try {
+      complete_scenario(s, {});
+    } catch (const std::exception&) {
+      continue;  // start or goal too close to an obstacle: draw again
+    }
+    scenes.push_back(s);
+  }
+  return scenes;
+}
+
+std::vector<Scenario> paper_scenes(const std::string& dir) {
+  std::vector<Scenario> out;
+  for (int e = 1; e <= 4; ++e) {
+    Scenario s = load_scenario(dir + "/env" + std::to_string(e) + ".json");
+    complete_scenario(s, {});
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace psoplan::bench
