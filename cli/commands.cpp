@@ -38,9 +38,7 @@ struct Outputs {
   void add(const std::string& path, std::string content) {
     if (!path.empty()) files.emplace_back(path, std::move(content));
   }
-  void write() const {
-    for (const auto& [path, content] : files) write_file_atomically(path, content);
-  }
+  void write() const { write_files_atomically(files); }
   bool uses_stdout() const {
     for (const auto& f : files)
       if (f.first == "-") return true;
@@ -98,8 +96,9 @@ int run_plan(const PlanOptions& o) {
   PlanResult result;
   for (const auto& [name, p] : {std::pair{"start", *s.start}, std::pair{"goal", *s.goal}})
     if (!cs.point_free(p) && result.reason.empty())
-      result.reason = std::string(name) + " is clear of the true disk but inside the k-gon C-space "
-                      "margin; try a larger --disk-sides";
+      result.reason = std::string(name) + " keeps distance >= r from every obstacle but lies inside "
+                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r); move it "
+                      "farther than r from the obstacles or use a larger --disk-sides";
   if (result.reason.empty()) result = planner.plan({*s.start, *s.goal, &cs});
   std::optional<double> optimal;
   if (o.planner == "visibility" && result.status == PlanStatus::ok) optimal = path_length(result.path);
@@ -114,7 +113,7 @@ int run_plan(const PlanOptions& o) {
     if (!validation->valid) {  // the C-space is conservative, so this is a bug, never hidden
       result.status = PlanStatus::no_path;
       result.reason = "internal error: the planned path failed exact validation: " +
-                      validation->violation->message();
+                      validation->violation->message(s.describe_obstacle(validation->violation->obstacle));
     }
   }
   const bool ok = result.status == PlanStatus::ok;
@@ -160,12 +159,14 @@ int run_validate(const ValidateOptions& o) {
   out.add(o.json, validation_report_json(s, o.path_file, v));
   out.write();
   if (!out.uses_stdout()) {
-    std::cout << (v.valid ? "valid" : "invalid: " + v.violation->message()) << "\n";
+    std::cout << (v.valid ? "valid" : "invalid: " + v.violation->message(s.describe_obstacle(v.violation->obstacle))) << "\n";
     std::cout << "length: " << fixed(v.length, 12) << "\n";
     std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
               << " (robot radius " << *s.robot_radius << ")\n";
   }
-  if (!v.valid) std::cerr << "psoplan: invalid: " << o.path_file << ": " << v.violation->message() << "\n";
+  if (!v.valid)
+    std::cerr << "psoplan: invalid: " << o.path_file << ": "
+              << v.violation->message(s.describe_obstacle(v.violation->obstacle)) << "\n";
   return v.valid ? kOk : kNoPath;
 }
 

@@ -1,31 +1,44 @@
 // psoplan: exact path planning for a disk robot among polygons and circles.
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.h"
+#include "psoplan/geometry/primitives.h"
 #include "psoplan/io/errors.h"
 
 namespace {
 using namespace psoplan;
 using namespace psoplan::cli;
 
+// strtod, not stod: an underflowing value (1e-310) is a number, not an error.
+bool parse_number(const std::string& s, double& v) {
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && acceptable_magnitude(v);
+}
+
 std::optional<Point> parse_point(const std::string& text, const std::string& flag) {
   if (text.empty()) return std::nullopt;
   std::size_t comma = text.find(',');
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("");
-    std::size_t used_x = 0, used_y = 0;
-    std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
-    Point p{std::stod(xs, &used_x), std::stod(ys, &used_y)};
-    if (used_x != xs.size() || used_y != ys.size() || !std::isfinite(p.x) || !std::isfinite(p.y))
-      throw std::invalid_argument("");
-    return p;
-  } catch (const std::exception&) {
-    throw InputError(flag + " " + text + ": expected X,Y with finite numbers");
-  }
+  Point p;
+  if (comma == std::string::npos || !parse_number(text.substr(0, comma), p.x) ||
+      !parse_number(text.substr(comma + 1), p.y))
+    throw InputError(flag + " " + text + ": expected X,Y with finite numbers of magnitude at most 1e150");
+  return p;
 }
+
+// Rejects NaN and infinities for every numeric flag.
+const CLI::Validator kFinite(
+    [](std::string& s) {
+      double v;
+      return parse_number(s, v) ? std::string() : "expected a finite number, got " + s;
+    },
+    "FINITE");
 
 struct CommonFlags {
   std::string start, goal;
@@ -36,7 +49,7 @@ void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f) {
   app->add_option("scenario", o.scenario, "scenario JSON file, or a WKT polygon file")->required();
   app->add_option("--start", f.start, "start X,Y (overrides the scenario)");
   app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario)");
-  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)");
+  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kFinite);
   app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk (default 32)")
       ->check(CLI::Range(3, 4096));
 }
@@ -52,22 +65,24 @@ void add_planner_flags(CLI::App* app, PlanOptions& o) {
   app->add_option("--planner", o.planner, "pso (default), visibility (the exact optimum), or paper")
       ->check(CLI::IsMember({"pso", "visibility", "paper"}));
   app->add_option("--seed", o.seed, "random seed (default 1)");
-  app->add_option("--particles", s.particles, "swarm size N (paper 500, pso 30)")->check(CLI::Range(1, 100000000));
-  app->add_option("--iterations", s.iterations, "PSO iterations (paper 100, pso 60)")->check(CLI::Range(1, 100000000));
-  app->add_option("--waypoints", s.waypoints, "grid lines / waypoints n (paper 100, pso 12)")->check(CLI::Range(0, 1000000));
-  app->add_option("--w-max", s.w_max, "initial inertia weight (0.9)");
-  app->add_option("--w-min", s.w_min, "final inertia weight (0.4)");
-  app->add_option("--c1", s.c1, "cognitive learning factor (paper 2, pso 1.5)");
-  app->add_option("--c2", s.c2, "social learning factor (paper 2, pso 1.5)");
+  app->add_option("--particles", s.particles, "swarm size N (paper 500, pso 30)")->check(CLI::Range(1, 1000000));
+  app->add_option("--iterations", s.iterations, "PSO iterations (paper 100, pso 60)")->check(CLI::Range(1, 1000000));
+  app->add_option("--waypoints", s.waypoints, "grid lines / waypoints n (paper 100, pso 12)")->check(CLI::Range(0, 100000));
+  app->add_option("--w-max", s.w_max, "initial inertia weight (0.9)")->check(kFinite);
+  app->add_option("--w-min", s.w_min, "final inertia weight (0.4)")->check(kFinite);
+  app->add_option("--c1", s.c1, "cognitive learning factor (paper 2, pso 1.5)")->check(kFinite);
+  app->add_option("--c2", s.c2, "social learning factor (paper 2, pso 1.5)")->check(kFinite);
   app->add_option("--v-max", s.v_max, "velocity clamp and eq. 5 maximum (paper 200 world units; pso 0.05 of a line)")
-      ->check(CLI::PositiveNumber);
-  app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (paper 0, pso -0.05)");
+      ->check(kFinite & CLI::Validator([](std::string& v) {
+        return std::strtod(v.c_str(), nullptr) > 0 ? std::string() : "must be > 0";
+      }, "POSITIVE"));
+  app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (paper 0, pso -0.05)")->check(kFinite);
   app->add_option("--clearance-weight", o.pso.clearance_weight, "pso: reward per unit of clearance above r (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kFinite & CLI::NonNegativeNumber);
   app->add_option("--clearance-cap", o.pso.clearance_cap, "pso: clearance above r that still earns reward (default r)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kFinite & CLI::NonNegativeNumber);
   app->add_option("--smoothness-weight", o.pso.smoothness_weight, "pso: cost per radian of total turning (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kFinite & CLI::NonNegativeNumber);
   app->add_flag("!--no-tighten", o.pso.tighten, "pso: skip the exact tightening post-pass");
   app->add_flag("--compare-optimal", o.compare_optimal, "also run the visibility planner; report optimal_length and gap");
   app->add_option("--convergence-svg", o.convergence_svg, "pso/paper: plot best cost per iteration");
@@ -114,8 +129,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? kOk : kBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "psoplan: error: " << e.what() << " (see psoplan --help)\n";
+    return kBadInput;
   }
   try {
     if (*plan_cmd) {

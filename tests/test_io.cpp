@@ -72,6 +72,25 @@ TEST_CASE("polygon validity: self-intersections, holes, orientation, duplicates"
   REQUIRE(normalise_polygon(collinear).empty());
 }
 
+TEST_CASE("multipolygon members may touch at points but not overlap or share edges", "[wkt]") {
+  auto members = [](std::vector<Ring> rings) {
+    std::vector<Polygon> ps;
+    for (Ring& r : rings) {
+      Polygon p{r, {}};
+      REQUIRE(normalise_polygon(p).empty());
+      ps.push_back(p);
+    }
+    return ps;
+  };
+  REQUIRE(multipolygon_fault(members({{{0, 0}, {1, 0}, {1, 1}}, {{1, 1}, {2, 1}, {2, 2}}})).empty());
+  REQUIRE_THAT(multipolygon_fault(members({{{0, 0}, {1, 0}, {1, 2}, {0, 2}}, {{1, 0}, {2, 0}, {2, 2}, {1, 2}}})),
+               Catch::Contains("share a piece of edge"));
+  REQUIRE_THAT(multipolygon_fault(members({{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {{1, 1}, {3, 1}, {3, 3}}})),
+               Catch::Contains("overlap"));
+  REQUIRE_THAT(multipolygon_fault(members({{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{1, 1}, {2, 1}, {2, 2}}})),
+               Catch::Contains("overlap"));  // one inside the other
+}
+
 TEST_CASE("LINESTRING paths", "[wkt]") {
   std::vector<Point> p = parse_linestring("LINESTRING(0 0, 1.5 -2e-3)");
   REQUIRE(p.size() == 2);

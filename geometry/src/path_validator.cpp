@@ -219,7 +219,7 @@ std::optional<Violation> bounds_violation(const Box& b, double r, const std::vec
 
 }  // namespace
 
-std::string Violation::message() const {
+std::string Violation::message(const std::string& obstacle_name) const {
   switch (kind) {
     case Kind::start_mismatch: return "the path does not begin at the start";
     case Kind::goal_mismatch: return "the path does not end at the goal";
@@ -227,8 +227,9 @@ std::string Violation::message() const {
       return "vertex " + std::to_string(segment) + " puts the disk outside the bounds by " +
              shortfall;
     case Kind::obstacle:
-      return "segment " + std::to_string(segment) + " comes closer than r to obstacle " +
-             std::to_string(obstacle) + ": squared-distance shortfall " + shortfall;
+      return "segment " + std::to_string(segment) + " comes closer than r to " +
+             (obstacle_name.empty() ? "obstacle " + std::to_string(obstacle) : obstacle_name) +
+             ": squared-distance shortfall " + shortfall;
   }
   return "";
 }

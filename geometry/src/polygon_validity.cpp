@@ -1,6 +1,7 @@
 #include "psoplan/geometry/polygon_validity.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 #include <utility>
@@ -98,7 +99,77 @@ bool counter_clockwise(const Ring& ring) {
   return orient(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]) > 0;
 }
 
+Box ring_box(const Ring& r) {
+  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
+  for (Point p : r) {
+    b.xmin = std::min(b.xmin, p.x);
+    b.ymin = std::min(b.ymin, p.y);
+    b.xmax = std::max(b.xmax, p.x);
+    b.ymax = std::max(b.ymax, p.y);
+  }
+  return b;
+}
+
+bool boxes_meet(const Box& a, const Box& b) {
+  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
+}
+
+std::vector<Edge> all_edges(const Polygon& p) {
+  std::vector<Edge> out;
+  std::vector<const Ring*> rings{&p.outer};
+  for (const Ring& h : p.holes) rings.push_back(&h);
+  for (std::size_t r = 0; r < rings.size(); ++r)
+    for (std::size_t i = 0; i < rings[r]->size(); ++i)
+      out.push_back({r, i, (*rings[r])[i], (*rings[r])[(i + 1) % rings[r]->size()]});
+  return out;
+}
+
+// "" when e and f meet at most in points that do not cross; else what they do.
+std::string contact(const Edge& e, const Edge& f) {
+  int o1 = orient(e.a, e.b, f.a), o2 = orient(e.a, e.b, f.b);
+  int o3 = orient(f.a, f.b, e.a), o4 = orient(f.a, f.b, e.b);
+  if (o1 == 0 && o2 == 0) {  // collinear: overlapping for a positive length?
+    const bool by_x = e.a.x != e.b.x;  // compare along x unless the common line is vertical
+    auto key = [by_x](Point p) { return by_x ? p.x : p.y; };
+    double lo = std::max(std::min(key(e.a), key(e.b)), std::min(key(f.a), key(f.b)));
+    double hi = std::min(std::max(key(e.a), key(e.b)), std::max(key(f.a), key(f.b)));
+    return lo < hi ? "share a piece of edge" : "";
+  }
+  if (o1 * o2 < 0 && o3 * o4 < 0) return "overlap (their edges cross)";
+  return "";
+}
+
+// Strictly inside the region (inside the shell, outside every hole's closure).
+bool region_contains(const Polygon& p, Point q) {
+  if (side_of(p.outer, q) != CGAL::ON_BOUNDED_SIDE) return false;
+  for (const Ring& h : p.holes)
+    if (side_of(h, q) != CGAL::ON_UNBOUNDED_SIDE) return false;
+  return true;
+}
+
 }  // namespace
+
+std::string multipolygon_fault(const std::vector<Polygon>& members) {
+  for (std::size_t i = 0; i < members.size(); ++i)
+    for (std::size_t j = i + 1; j < members.size(); ++j) {
+      const std::string pair = "polygons " + std::to_string(i) + " and " + std::to_string(j) + " ";
+      if (!boxes_meet(ring_box(members[i].outer), ring_box(members[j].outer))) continue;
+      const std::vector<Edge> ei = all_edges(members[i]), ej = all_edges(members[j]);
+      for (const Edge& e : ei)
+        for (const Edge& f : ej) {
+          if (std::max(e.a.x, e.b.x) < std::min(f.a.x, f.b.x) || std::max(f.a.x, f.b.x) < std::min(e.a.x, e.b.x) ||
+              std::max(e.a.y, e.b.y) < std::min(f.a.y, f.b.y) || std::max(f.a.y, f.b.y) < std::min(e.a.y, e.b.y))
+            continue;
+          std::string c = contact(e, f);
+          if (!c.empty()) return pair + c;
+        }
+      for (Point q : members[i].outer)
+        if (region_contains(members[j], q)) return pair + "overlap";
+      for (Point q : members[j].outer)
+        if (region_contains(members[i], q)) return pair + "overlap";
+    }
+  return "";
+}
 
 std::string normalise_polygon(Polygon& polygon) {
   std::vector<Ring> rings;

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -26,22 +27,82 @@ std::string read_text_file(const std::string& path) {
   return s.str();
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  if (path == "-") {
-    std::cout << content << std::flush;
-    return;
-  }
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw OutputError(path + ": cannot write file: " + std::strerror(errno));
+namespace {
+
+struct Pending {
+  std::string target, temporary, content;
+  bool direct = false;  // stdout, FIFO or device: no rename possible
+};
+
+[[noreturn]] void fail(const std::string& path, int e) {
+  throw OutputError(path + ": cannot write file: " + std::strerror(e));
+}
+
+Pending plan_write(const std::string& path, std::string content) {
+  Pending p{path, "", std::move(content)};
+  if (path == "-") return p.direct = true, p;
+  std::error_code ec;
+  std::filesystem::path target(path);
+  if (std::filesystem::is_symlink(target, ec)) target = std::filesystem::weakly_canonical(target, ec);
+  auto st = std::filesystem::status(target, ec);
+  if (std::filesystem::exists(st) && std::filesystem::is_directory(st)) fail(path, EISDIR);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return p.direct = true, p;
+  p.target = target.string();
+  p.temporary = p.target + ".tmp." + std::to_string(getpid());
+  return p;
+}
+
+bool write_all(FILE* f, const std::string& content) {
   bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  ok = (std::fflush(f) == 0) && ok;
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    int e = errno;
-    std::remove(tmp.c_str());
-    throw OutputError(path + ": cannot write file: " + std::strerror(e));
+  return (std::fflush(f) == 0) && ok;
+}
+
+}  // namespace
+
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<Pending> pending;
+  for (const auto& [path, content] : files) pending.push_back(plan_write(path, content));
+  auto discard = [&] {
+    for (const Pending& p : pending)
+      if (!p.direct) std::remove(p.temporary.c_str());
+  };
+  for (const Pending& p : pending) {
+    if (p.direct) continue;
+    FILE* f = std::fopen(p.temporary.c_str(), "wb");
+    if (!f) {
+      int e = errno;
+      discard();
+      fail(p.target, e);
+    }
+    bool ok = write_all(f, p.content);
+    ok = (std::fclose(f) == 0) && ok;
+    if (!ok) {
+      int e = errno;
+      discard();
+      fail(p.target, e);
+    }
   }
+  for (const Pending& p : pending) {
+    if (!p.direct) continue;
+    if (p.target == "-") {
+      std::cout << p.content << std::flush;
+      continue;
+    }
+    FILE* f = std::fopen(p.target.c_str(), "wb");
+    if (!f || !write_all(f, p.content)) {
+      int e = errno;
+      if (f) std::fclose(f);
+      discard();
+      fail(p.target, e);
+    }
+    std::fclose(f);
+  }
+  for (const Pending& p : pending)
+    if (!p.direct && std::rename(p.temporary.c_str(), p.target.c_str()) != 0) {
+      int e = errno;
+      discard();
+      fail(p.target, e);
+    }
 }
 
 }  // namespace psoplan

@@ -12,12 +12,13 @@ json points(const std::vector<Point>& path) {
   return a;
 }
 
-json violation_json(const Violation& v) {
+json violation_json(const Violation& v, const Scenario& s) {
   static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle"};
-  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message()}};
+  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message(s.describe_obstacle(v.obstacle))}};
   if (v.kind == Violation::Kind::obstacle) {
     j["segment"] = v.segment;
     j["obstacle"] = v.obstacle;
+    if (v.obstacle < s.obstacle_names.size()) j["obstacle_name"] = s.obstacle_names[v.obstacle];
   }
   if (v.kind == Violation::Kind::out_of_bounds) j["vertex"] = v.segment;
   if (!v.shortfall.empty()) {
@@ -68,15 +69,15 @@ std::string plan_report_json(const PlanReport& r) {
     j["waypoints"] = json::array();
     j["reason"] = res.reason;
   }
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
                                    const ValidationResult& v) {
   json j{{"scenario", scenario.name}, {"path", path_file}, {"valid", v.valid},
          {"length", v.length}, {"clearance", clearance(v)}};
-  if (v.violation) j["violation"] = violation_json(*v.violation);
-  return j.dump(2) + "\n";
+  if (v.violation) j["violation"] = violation_json(*v.violation, scenario);
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace psoplan

@@ -25,6 +25,7 @@ double finite_number(const json& v, const std::string& file, const std::string& 
   if (!v.is_number()) bad(file, element, "expected a number, found " + std::string(v.type_name()));
   double d = v.get<double>();
   if (!std::isfinite(d)) bad(file, element, "number is not finite");
+  if (!acceptable_magnitude(d)) bad(file, element, "number is larger in magnitude than 1e150");
   return d;
 }
 
@@ -45,20 +46,11 @@ Point point(const json& v, const std::string& file, const std::string& element) 
 
 Obstacle obstacle_item(const json& item, const std::string& file, const std::string& element) {
   if (item.is_string()) {
-    std::vector<Polygon> polygons;
     try {
-      polygons = parse_polygonal(item.get<std::string>());
+      return polygon_obstacle(parse_polygonal(item.get<std::string>()), file + ": " + element);
     } catch (const WktError& e) {
       bad(file, element, e.what());
     }
-    Obstacle o;
-    for (std::size_t j = 0; j < polygons.size(); ++j) {
-      std::string fault = normalise_polygon(polygons[j]);
-      if (!fault.empty())
-        bad(file, element + (polygons.size() > 1 ? " polygon " + std::to_string(j) : ""), fault);
-    }
-    o.polygons = std::move(polygons);
-    return o;
   }
   if (item.is_object() && item.size() == 1 && item.contains("circle")) {
     std::vector<double> c = numbers(item["circle"], 3, file, element + ".circle");
@@ -75,8 +67,9 @@ Scenario from_json(const std::string& path, const std::string& text) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + std::string(e.what()).substr(std::string(e.what()).find(']') + 2));
+  } catch (const json::exception& e) {  // parse errors, and numbers that overflow a double
+    std::string what = e.what();
+    throw InputError(path + ": not valid JSON: " + what.substr(what.find(']') + 2));
   }
   if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
   static const std::set<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
@@ -102,15 +95,17 @@ Scenario from_json(const std::string& path, const std::string& text) {
   if (obstacles.is_string()) {
     std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
     try {
-      s.obstacles = read_polygon_file(file.lexically_normal().string());
+      s.obstacles = read_polygon_file(file.lexically_normal().string(), &s.obstacle_names);
     } catch (const InputError& e) {
       bad(path, "obstacles", e.what());
     }
     return s;
   }
   if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");
-  for (std::size_t i = 0; i < obstacles.size(); ++i)
-    s.obstacles.push_back(obstacle_item(obstacles[i], path, "obstacles[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    s.obstacle_names.push_back("obstacles[" + std::to_string(i) + "]");
+    s.obstacles.push_back(obstacle_item(obstacles[i], path, s.obstacle_names.back()));
+  }
   return s;
 }
 
@@ -130,7 +125,7 @@ void check_endpoint(const Scenario& s, Point p, const std::string& what) {
       bad(s.source, what, describe(p) + " puts the robot disk outside the bounds");
   }
   if (auto i = obstacle_too_close(s.obstacles, r, p))
-    bad(s.source, what, describe(p) + " is closer than the robot radius to obstacle " + std::to_string(*i));
+    bad(s.source, what, describe(p) + " is closer than the robot radius to " + s.describe_obstacle(*i));
 }
 
 }  // namespace
@@ -143,8 +138,14 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
-  s.obstacles = read_polygon_file(path);
+  s.obstacles = read_polygon_file(path, &s.obstacle_names);
   return s;
+}
+
+std::string Scenario::describe_obstacle(std::size_t i) const {
+  std::string d = "obstacle " + std::to_string(i);
+  if (i < obstacle_names.size()) d += " (" + obstacle_names[i] + ")";
+  return d;
 }
 
 void complete_scenario(Scenario& s, const ScenarioOverrides& o) {
@@ -154,10 +155,11 @@ void complete_scenario(Scenario& s, const ScenarioOverrides& o) {
   if (!s.start) bad(s.source, "start", "missing (give it in the scenario or with --start X,Y)");
   if (!s.goal) bad(s.source, "goal", "missing (give it in the scenario or with --goal X,Y)");
   if (!s.robot_radius) bad(s.source, "robot_radius", "missing (give it in the scenario or with --radius R)");
-  if (!std::isfinite(s.start->x) || !std::isfinite(s.start->y)) bad(s.source, "start", "not finite");
-  if (!std::isfinite(s.goal->x) || !std::isfinite(s.goal->y)) bad(s.source, "goal", "not finite");
-  if (!(*s.robot_radius >= 0) || !std::isfinite(*s.robot_radius))
-    bad(s.source, "robot_radius", "must be a finite number >= 0");
+  auto ok = [](Point p) { return acceptable_magnitude(p.x) && acceptable_magnitude(p.y); };
+  if (!ok(*s.start)) bad(s.source, "start", "not a finite point within 1e150 of the origin");
+  if (!ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
+  if (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius))
+    bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
   check_endpoint(s, *s.start, "start");
   check_endpoint(s, *s.goal, "goal");
 }

@@ -19,6 +19,7 @@ std::string escape(const std::string& s) {
     else if (c == '<') o += "&lt;";
     else if (c == '>') o += "&gt;";
     else if (c == '"') o += "&quot;";
+    else if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') o += '?';
     else o += c;
   }
   return o;
@@ -107,7 +108,10 @@ void axes(std::ostringstream& o, const Canvas& c) {
   o << "<g font-family=\"Helvetica, Arial, sans-serif\" font-size=\"11\" fill=\"#000\">\n";
   auto ticks = [&](double lo, double hi, bool x_axis) {
     double step = tick_step(hi - lo);
-    for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
+    const double first = std::ceil(lo / step);
+    for (int k = 0; k <= 40; ++k) {  // by index: a step below an ulp of lo must not loop forever
+      double t = (first + k) * step;
+      if (!(t <= hi + 1e-9 * step)) break;
       double v = std::abs(t) < 1e-12 * step ? 0 : t;
       char label[32];
       std::snprintf(label, sizeof label, "%g", v);

@@ -79,6 +79,7 @@ class Reader {
     errno = 0;
     double v = std::strtod(token.c_str(), nullptr);
     if (!std::isfinite(v)) fail("coordinate " + token + " is not a finite double");
+    if (!acceptable_magnitude(v)) fail("coordinate " + token + " is larger in magnitude than 1e150");
     return v;
   }
 
@@ -160,20 +161,22 @@ void format_ring(std::ostringstream& o, const Ring& ring) {
   o << ')';
 }
 
-Obstacle make_obstacle(std::vector<Polygon> polygons, const std::string& where) {
+}  // namespace
+
+Obstacle polygon_obstacle(std::vector<Polygon> polygons, const std::string& where) {
   for (std::size_t j = 0; j < polygons.size(); ++j) {
     std::string fault = normalise_polygon(polygons[j]);
     if (!fault.empty())
       throw InputError(where + (polygons.size() > 1 ? ": polygon " + std::to_string(j) : "") +
                        ": " + fault);
   }
+  std::string fault = multipolygon_fault(polygons);
+  if (!fault.empty()) throw InputError(where + ": " + fault);
   Obstacle o;
   o.kind = Obstacle::Kind::polygons;
   o.polygons = std::move(polygons);
   return o;
 }
-
-}  // namespace
 
 std::vector<Polygon> parse_polygonal(std::string_view text) {
   Reader r(text);
@@ -229,20 +232,28 @@ std::string format_multipolygon(const std::vector<Polygon>& polygons) {
   return o.str();
 }
 
-std::vector<Obstacle> read_polygon_file(const std::string& path) {
+std::vector<Obstacle> read_polygon_file(const std::string& path, std::vector<std::string>* names) {
   const std::string text = read_text_file(path);
   std::vector<Obstacle> obstacles;
   std::size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && (text.compare(first, 18, "GEOMETRYCOLLECTION") == 0 ||
-                                     text.compare(first, 18, "geometrycollection") == 0)) {
+  auto starts_collection = [&] {
+    static const std::string kw = "GEOMETRYCOLLECTION";
+    if (first == std::string::npos || text.size() < first + kw.size()) return false;
+    for (std::size_t i = 0; i < kw.size(); ++i)
+      if (std::toupper(static_cast<unsigned char>(text[first + i])) != kw[i]) return false;
+    return true;
+  };
+  if (starts_collection()) {
     std::vector<std::vector<Polygon>> members;
     try {
       members = parse_polygon_collection(text);
     } catch (const WktError& e) {
       throw InputError(path + ": " + e.what());
     }
-    for (std::size_t i = 0; i < members.size(); ++i)
-      obstacles.push_back(make_obstacle(members[i], path + ": obstacle " + std::to_string(i)));
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      obstacles.push_back(polygon_obstacle(members[i], path + ": obstacle " + std::to_string(i)));
+      if (names) names->push_back(path + " member " + std::to_string(i));
+    }
     return obstacles;
   }
   std::istringstream lines(text);
@@ -252,7 +263,8 @@ std::vector<Obstacle> read_polygon_file(const std::string& path) {
     const std::string where = path + ":" + std::to_string(number) + ": obstacle " +
                               std::to_string(obstacles.size());
     try {
-      obstacles.push_back(make_obstacle(parse_polygonal(line), where));
+      obstacles.push_back(polygon_obstacle(parse_polygonal(line), where));
+      if (names) names->push_back(path + ":" + std::to_string(number));
     } catch (const WktError& e) {
       throw InputError(where + ": " + e.what());
     }

@@ -13,7 +13,8 @@ expect_exit() {  # expect_exit CODE command...
   "$@" >out.txt 2>err.txt; local got=$?
   [ "$got" = "$want" ] || { cat out.txt err.txt >&2; fail "exit $got, wanted $want: $*"; }
 }
-one_line_error() {  # the message is one line and names the file
+one_line_error() {  # the message is one line and names the file (or flag)
+  [ "$1" = "--" ] && shift
   [ "$(wc -l <err.txt)" = 1 ] || { cat err.txt >&2; fail "stderr is not one line"; }
   grep -q -- "$1" err.txt || { cat err.txt >&2; fail "stderr does not name $1"; }
 }
@@ -121,8 +122,49 @@ bad_scenarios)
   check_bad hole.json "hole 0 lies outside"
   scenario nofile.json '{"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1, "obstacles": "nope.wkt"}'
   check_bad nofile.json "nope.wkt"
+  scenario shared.json '{"start": [1, -1], "goal": [1, 3], "robot_radius": 0, "obstacles": ["MULTIPOLYGON(((0 0, 1 0, 1 2, 0 2, 0 0)), ((1 0, 2 0, 2 2, 1 2, 1 0)))"]}'
+  check_bad shared.json "polygons 0 and 1 share a piece of edge"
+  scenario overflow.json '{"start": [1e309, 0], "goal": [3, 3], "robot_radius": 0.1}'
+  check_bad overflow.json "not valid JSON"
+  scenario huge.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 1e151}'
+  check_bad huge.json "robot_radius"
+  scenario hugewkt.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2e151 1, 2 2, 1 1))"]}'
+  check_bad hugewkt.json "larger in magnitude than 1e150"
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --start 1,x
+  one_line_error -- "--start"
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --no-such-flag
+  one_line_error "no-such-flag"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --disk-sides 2
+  one_line_error "disk-sides"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --c1 nan
+  one_line_error "c1"
+  ;;
+hardening)
+  # all outputs or none: an unwritable WKT leaves the JSON unwritten too
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --json r.json --wkt /nonexistent/p.wkt
+  [ -e r.json ] && fail "partial output left behind"
+  ls | grep -q tmp && fail "temporary file left behind"
+  # a symlinked output is followed, not replaced
+  : >target.json && ln -s target.json link.json
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --json link.json
+  [ -L link.json ] || fail "symlink replaced"
+  grep -q '"status"' target.json || fail "symlink target not written"
+  # tiny (underflowing) coordinates are numbers, not errors
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --start 1e-310,-0.5
+  # mixed-case GEOMETRYCOLLECTION, and obstacles named by file:line
+  printf 'GeometryCollection(POLYGON((1 1, 2 1, 2 2, 1 2, 1 1)), POLYGON((4 0, 5 0, 5 1, 4 0)))\n' >gc.wkt
+  expect_exit 0 "$PSOPLAN" plan gc.wkt --start 0,0 --goal 6,2 --radius 0.1 $FAST
+  printf '\nPOLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >lines.wkt
+  echo 'LINESTRING(0 1.5, 3 1.5)' >through.wkt
+  expect_exit 1 "$PSOPLAN" validate lines.wkt through.wkt --start 0,1.5 --goal 3,1.5 --radius 0.1
+  grep -q 'obstacle 0 (lines.wkt:2)' err.txt || fail "obstacle not named by file:line"
+  # control characters in a name still give valid XML
+  printf '{"name": "a\\u0001b", "start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\n' >ctl.json
+  expect_exit 0 "$PSOPLAN" render ctl.json --svg ctl.svg
+  xmllint --noout ctl.svg || fail "control character breaks the SVG"
+  # an axis whose tick step is below an ulp does not hang
+  printf '{"start": [1.00000000000000016e17, 10], "goal": [1.00000000000000016e17, 20], "robot_radius": 1, "bounds": [1e17, 0, 1.00000000000000032e17, 32]}\n' >far.json
+  expect_exit 0 timeout 20 "$PSOPLAN" render far.json --svg far.svg
   ;;
 no_path)
   scenario wall.json '{"start": [0, 0], "goal": [4, 0], "robot_radius": 0.1, "bounds": [-1, -2, 5, 2],

@@ -13,4 +13,8 @@ namespace psoplan {
 // otherwise returns a short description of the first fault found.
 std::string normalise_polygon(Polygon& polygon);
 
+// The members of one MULTIPOLYGON (each already normalised) must not overlap or share a piece
+// of edge; they may touch at points (as OGC requires). Returns "" or the first fault.
+std::string multipolygon_fault(const std::vector<Polygon>& members);
+
 }  // namespace psoplan

@@ -39,3 +39,12 @@ struct Box {
 };
 
 }  // namespace psoplan
+
+namespace psoplan {
+
+// The largest coordinate or radius magnitude psoplan accepts. Squared distances of such values
+// (and the doubles' interval filters on them) stay far from overflow.
+inline constexpr double kMaxCoordinate = 1e150;
+inline bool acceptable_magnitude(double v) { return v == v && v >= -kMaxCoordinate && v <= kMaxCoordinate; }
+
+}  // namespace psoplan

@@ -15,6 +15,10 @@ struct Scenario {
   std::optional<double> robot_radius;
   std::optional<Box> bounds;
   std::vector<Obstacle> obstacles;  // normalised
+  std::vector<std::string> obstacle_names;  // "obstacles[3]" or "file.wkt:4", one per obstacle
+
+  // "obstacle 3 (file.wkt:4)": how messages name an obstacle.
+  std::string describe_obstacle(std::size_t i) const;
 };
 
 // Values given on the command line; each replaces the scenario's own.

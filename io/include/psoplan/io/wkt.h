@@ -25,10 +25,16 @@ std::vector<Point> parse_linestring(std::string_view text);
 std::string format_linestring(const std::vector<Point>& path);
 std::string format_multipolygon(const std::vector<Polygon>& polygons);
 
+// Normalises every member and checks them together (see multipolygon_fault); throws
+// InputError("<where>: <fault>").
+Obstacle polygon_obstacle(std::vector<Polygon> polygons, const std::string& where);
+
 // A polygon file: one POLYGON or MULTIPOLYGON per non-blank line, or one GEOMETRYCOLLECTION.
 // Each line (member) is one obstacle, validated and normalised. Throws InputError
 // "<path>:<line>: <fault>" (or "<path>: member <i>: <fault>").
-std::vector<Obstacle> read_polygon_file(const std::string& path);
+// `names` (optional) receives "<path>:<line>" (or "<path> member <i>") per obstacle.
+std::vector<Obstacle> read_polygon_file(const std::string& path,
+                                        std::vector<std::string>* names = nullptr);
 // A path file holding one LINESTRING. Throws InputError.
 std::vector<Point> read_path_file(const std::string& path);
 
