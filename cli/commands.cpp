@@ -89,6 +89,8 @@ std::string fixed(double v, int digits = 6) {
 }  // namespace
 
 int run_plan(const PlanOptions& o) {
+  if (!o.convergence_svg.empty() && o.planner != "pso")
+    throw InputError("--convergence-svg: only the pso planner runs one swarm to plot (use --planner pso)");
   Scenario s = load(o.common);
   ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
   const std::unique_ptr<Planner> planner_ptr = make_planner(o);

@@ -62,7 +62,11 @@ TEST_CASE("polygon validity: self-intersections, holes, orientation, duplicates"
   Polygon hole_out{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{{2, 2}, {3, 2}, {3, 3}}}};
   REQUIRE_THAT(normalise_polygon(hole_out), Catch::Contains("outside"));
   Polygon hole_cross{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {5, 1}, {1, 3}}}};
-  REQUIRE_THAT(normalise_polygon(hole_cross), Catch::Contains("crosses"));
+  REQUIRE_THAT(normalise_polygon(hole_cross), Catch::Contains("cross"));
+  Polygon hole_touch{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{0, 2}, {2, 1}, {2, 3}}, {{2, 3}, {2.5, 1}, {3, 2}}}};
+  REQUIRE(normalise_polygon(hole_touch).empty());  // rings may touch at points (OGC)
+  Polygon hole_edge{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 1}, {2, 2}}, {{2, 1}, {3, 1}, {2, 2}}}};
+  REQUIRE_THAT(normalise_polygon(hole_edge), Catch::Contains("share a piece of edge"));
   Polygon cw{{{0, 0}, {0, 1}, {1, 1}, {1, 0}, {1, 0}, {0, 0}}, {{{0.2, 0.2}, {0.8, 0.2}, {0.5, 0.8}}}};
   REQUIRE(normalise_polygon(cw).empty());
   REQUIRE(cw.outer.size() == 4);  // the repeated vertex is dropped

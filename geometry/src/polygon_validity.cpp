@@ -47,6 +47,21 @@ bool spike(Point a, Point b, Point c) {
   return orient(a, b, c) == 0 && CGAL::angle(to_cgal(a), to_cgal(b), to_cgal(c)) == CGAL::ACUTE;
 }
 
+// "" when e and f meet at most in points that do not cross; else what they do.
+std::string contact(const Edge& e, const Edge& f) {
+  int o1 = orient(e.a, e.b, f.a), o2 = orient(e.a, e.b, f.b);
+  int o3 = orient(f.a, f.b, e.a), o4 = orient(f.a, f.b, e.b);
+  if (o1 == 0 && o2 == 0) {  // collinear: overlapping for a positive length?
+    const bool by_x = e.a.x != e.b.x;  // compare along x unless the common line is vertical
+    auto key = [by_x](Point p) { return by_x ? p.x : p.y; };
+    double lo = std::max(std::min(key(e.a), key(e.b)), std::min(key(f.a), key(f.b)));
+    double hi = std::min(std::max(key(e.a), key(e.b)), std::max(key(f.a), key(f.b)));
+    return lo < hi ? "share a piece of edge" : "";
+  }
+  if (o1 * o2 < 0 && o3 * o4 < 0) return "overlap (their edges cross)";
+  return "";
+}
+
 // Checks one pair of edges; returns a fault or "".
 std::string check_pair(const Edge& e, const Edge& f, const std::vector<Ring>& rings) {
   const std::size_t n = rings[e.ring].size();
@@ -56,14 +71,17 @@ std::string check_pair(const Edge& e, const Edge& f, const std::vector<Ring>& ri
     if (!spike(first.a, first.b, second.b)) return "";
     return ring_name(e.ring) + " doubles back on itself at vertex " + std::to_string(second.index);
   }
+  if (e.ring != f.ring) {  // rings may touch at points (OGC), not cross or share an edge
+    std::string c = contact(e, f);
+    if (c.empty()) return "";
+    return ring_name(std::min(e.ring, f.ring)) + " and " + ring_name(std::max(e.ring, f.ring)) +
+           (c[0] == 's' ? " share a piece of edge" : " cross");
+  }
   detail::Epick::Segment_2 s(to_cgal(e.a), to_cgal(e.b)), t(to_cgal(f.a), to_cgal(f.b));
   if (!CGAL::do_intersect(s, t)) return "";
-  if (e.ring == f.ring)
-    return ring_name(e.ring) + " is self-intersecting (edges " +
-           std::to_string(std::min(e.index, f.index)) + " and " +
-           std::to_string(std::max(e.index, f.index)) + ")";
-  return ring_name(std::min(e.ring, f.ring)) + " touches or crosses " +
-         ring_name(std::max(e.ring, f.ring));
+  return ring_name(e.ring) + " is self-intersecting (edges " +
+         std::to_string(std::min(e.index, f.index)) + " and " +
+         std::to_string(std::max(e.index, f.index)) + ")";
 }
 
 // Sweep over x: only edges whose x-ranges overlap are compared.
@@ -124,21 +142,6 @@ std::vector<Edge> all_edges(const Polygon& p) {
   return out;
 }
 
-// "" when e and f meet at most in points that do not cross; else what they do.
-std::string contact(const Edge& e, const Edge& f) {
-  int o1 = orient(e.a, e.b, f.a), o2 = orient(e.a, e.b, f.b);
-  int o3 = orient(f.a, f.b, e.a), o4 = orient(f.a, f.b, e.b);
-  if (o1 == 0 && o2 == 0) {  // collinear: overlapping for a positive length?
-    const bool by_x = e.a.x != e.b.x;  // compare along x unless the common line is vertical
-    auto key = [by_x](Point p) { return by_x ? p.x : p.y; };
-    double lo = std::max(std::min(key(e.a), key(e.b)), std::min(key(f.a), key(f.b)));
-    double hi = std::min(std::max(key(e.a), key(e.b)), std::max(key(f.a), key(f.b)));
-    return lo < hi ? "share a piece of edge" : "";
-  }
-  if (o1 * o2 < 0 && o3 * o4 < 0) return "overlap (their edges cross)";
-  return "";
-}
-
 // Strictly inside the region (inside the shell, outside every hole's closure).
 bool region_contains(const Polygon& p, Point q) {
   if (side_of(p.outer, q) != CGAL::ON_BOUNDED_SIDE) return false;
@@ -182,11 +185,18 @@ std::string normalise_polygon(Polygon& polygon) {
   }
   std::string fault = first_crossing(rings);
   if (!fault.empty()) return fault;
+  // Rings cross nowhere, so one vertex off a ring's boundary tells on which side all of them are.
+  auto side_of_ring = [&](std::size_t of, std::size_t ring) {
+    for (Point q : rings[ring]) {
+      CGAL::Bounded_side b = side_of(rings[of], q);
+      if (b != CGAL::ON_BOUNDARY) return b;
+    }
+    return CGAL::ON_BOUNDARY;
+  };
   for (std::size_t h = 1; h < rings.size(); ++h) {
-    if (side_of(rings[0], rings[h][0]) != CGAL::ON_BOUNDED_SIDE)
-      return ring_name(h) + " lies outside the outer ring";
+    if (side_of_ring(0, h) != CGAL::ON_BOUNDED_SIDE) return ring_name(h) + " lies outside the outer ring";
     for (std::size_t g = 1; g < rings.size(); ++g)
-      if (g != h && side_of(rings[g], rings[h][0]) == CGAL::ON_BOUNDED_SIDE)
+      if (g != h && side_of_ring(g, h) != CGAL::ON_UNBOUNDED_SIDE)
         return ring_name(h) + " lies inside " + ring_name(g);
   }
   for (std::size_t r = 0; r < rings.size(); ++r)

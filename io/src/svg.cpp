@@ -251,7 +251,9 @@ std::string render_convergence_svg(const std::vector<double>& series, const std:
         o << num(X(i)) << "," << num(Y(series[i])) << " ";
     o << "\"/>\n";
   } else {
-    o << "<text x=\"320\" y=\"200\" text-anchor=\"middle\">no feasible particle</text>\n";
+    o << "<text x=\"320\" y=\"200\" text-anchor=\"middle\">"
+      << (series.empty() ? "no PSO iterations ran: the guide route needed no search" : "no feasible particle")
+      << "</text>\n";
   }
   o << "</g>\n</svg>\n";
   return o.str();
