@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "plan_pipeline.h"
 
 #include <cmath>
 #include <cstdio>
@@ -12,11 +13,6 @@
 
 namespace psoplan::cli {
 namespace {
-
-struct Loaded {
-  Scenario scenario;
-  ConfigurationSpace cspace;
-};
 
 Scenario load(const CommonOptions& o) {
   Scenario s = load_scenario(o.scenario);
@@ -73,13 +69,6 @@ std::unique_ptr<Planner> make_planner(const PlanOptions& o) {
   return std::make_unique<PsoPlanner>(p);
 }
 
-double path_length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-  return l;
-}
-
 std::string fixed(double v, int digits = 6) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -95,34 +84,14 @@ int run_plan(const PlanOptions& o) {
   ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
   const std::unique_ptr<Planner> planner_ptr = make_planner(o);
   const Planner& planner = *planner_ptr;
-  PlanResult result;
-  for (const auto& [name, p] : {std::pair{"start", *s.start}, std::pair{"goal", *s.goal}})
-    if (!cs.point_free(p) && result.reason.empty())
-      result.reason = std::string(name) + " keeps distance >= r from every obstacle but lies inside "
-                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r); move it "
-                      "farther than r from the obstacles or use a larger --disk-sides";
-  if (result.reason.empty()) result = planner.plan({*s.start, *s.goal, &cs});
-  std::optional<double> optimal;
-  if (o.planner == "visibility" && result.status == PlanStatus::ok) optimal = path_length(result.path);
-  else if (o.compare_optimal && result.reason.find("margin") == std::string::npos) {
-    PlanResult best = VisibilityPlanner().plan({*s.start, *s.goal, &cs});
-    if (best.status == PlanStatus::ok) optimal = path_length(best.path);
-  }
-
-  std::optional<ValidationResult> validation;
-  if (result.status == PlanStatus::ok) {
-    validation = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, result.path);
-    if (!validation->valid) {  // the C-space is conservative, so this is a bug, never hidden
-      result.status = PlanStatus::no_path;
-      result.reason = "internal error: the planned path failed exact validation: " +
-                      validation->violation->message(s.describe_obstacle(validation->violation->obstacle));
-    }
-  }
-  const bool ok = result.status == PlanStatus::ok;
+  PlanOutcome outcome = plan_and_validate(s, cs, planner, o.compare_optimal);
+  const PlanResult& result = outcome.result;
+  const std::optional<ValidationResult>& validation = outcome.validation;
+  const std::optional<double>& optimal = outcome.optimal_length;
+  const bool ok = outcome.ok();
 
   Outputs out;
-  PlanReport report{&s, &planner, &result, ok ? validation : std::nullopt, o.seed,
-                    cs.build_ms(), cs.cells().size(), o.common.disk_sides, optimal};
+  const PlanReport report = make_report(s, planner, outcome, o.seed, cs, o.common.disk_sides);
   if (ok) out.add(o.wkt, format_linestring(result.path));
   if (!o.convergence_svg.empty())
     out.add(o.convergence_svg, render_convergence_svg(result.convergence, s.name + " \xE2\x80\x94 " +

@@ -1,7 +1,13 @@
 #include "psoplan/geometry/configuration_space.h"
 
 #include <CGAL/Gmpq.h>
+#include <CGAL/Interval_nt.h>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <algorithm>
+#include <boost/function_output_iterator.hpp>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -98,6 +104,33 @@ Box bounding_box(const std::vector<ConvexCell>& cells, const std::optional<Box>&
   return e;
 }
 
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using IndexPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using IndexBox = bg::model::box<IndexPoint>;
+using IndexValue = std::pair<IndexBox, std::size_t>;
+using CellIndex = bgi::rtree<IndexValue, bgi::quadratic<16>>;
+
+IndexBox index_box(const Box& b) { return {{b.xmin, b.ymin}, {b.xmax, b.ymax}}; }
+
+// Boxes that together contain segment ab exactly: it is cut at parameters t_i (doubles) and
+// each piece's end points are bounded with interval arithmetic, so no piece is missed.
+std::vector<IndexBox> covering_boxes(Point a, Point b, std::size_t pieces) {
+  using I = CGAL::Interval_nt<>;
+  std::vector<IndexBox> out;
+  auto at = [&](double t) {
+    return std::pair{I(a.x) + I(t) * (I(b.x) - I(a.x)), I(a.y) + I(t) * (I(b.y) - I(a.y))};
+  };
+  std::pair<I, I> previous{I(a.x), I(a.y)};
+  for (std::size_t i = 1; i <= pieces; ++i) {
+    auto next = i == pieces ? std::pair{I(b.x), I(b.y)} : at(static_cast<double>(i) / pieces);
+    out.push_back({{std::min(previous.first.inf(), next.first.inf()), std::min(previous.second.inf(), next.second.inf())},
+                   {std::max(previous.first.sup(), next.first.sup()), std::max(previous.second.sup(), next.second.sup())}});
+    previous = next;
+  }
+  return out;
+}
+
 }  // namespace
 
 struct ConfigurationSpace::Impl {
@@ -109,7 +142,32 @@ struct ConfigurationSpace::Impl {
   std::optional<Box> free_box;
   bool bounds_empty = false;  // bounds too small for the disk: nothing is free
   std::optional<Box> extent;
+  CellIndex index;
+  double typical_cell_size = 1;  // median box diagonal: how finely long segments are cut
   double build_ms = 0;
+
+  template <class F>
+  void for_cells_near(Point a, Point b, F f) const {
+    if (cells.size() <= 64) {  // a scan with the box reject beats the tree here
+      for (const ConvexCell& c : cells)
+        if (f(c)) return;
+      return;
+    }
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    const std::size_t pieces = std::clamp<std::size_t>(
+        static_cast<std::size_t>(length / (2 * typical_cell_size)) + 1, 1, 64);
+    thread_local std::vector<std::size_t> hits;  // reused: no allocation per test
+    hits.clear();
+    for (const IndexBox& box : covering_boxes(a, b, pieces))
+      index.query(bgi::intersects(box), boost::make_function_output_iterator(
+                                            [&](const IndexValue& v) { hits.push_back(v.second); }));
+    if (pieces > 1) {
+      std::sort(hits.begin(), hits.end());
+      hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+    }
+    for (std::size_t i : hits)
+      if (f(cells[i])) return;
+  }
   mutable std::once_flag union_once;
   mutable std::vector<Polygon> exact_union;
 };
@@ -133,6 +191,18 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles,
   }
   if (!impl_->cells.empty() || impl_->free_box)
     impl_->extent = bounding_box(impl_->cells, impl_->free_box);
+  std::vector<IndexValue> values;
+  std::vector<double> sizes;
+  for (std::size_t i = 0; i < impl_->cells.size(); ++i) {
+    const Box& b = impl_->cells[i].box;
+    values.emplace_back(index_box(b), i);
+    sizes.push_back(std::hypot(b.xmax - b.xmin, b.ymax - b.ymin));
+  }
+  impl_->index = CellIndex(values.begin(), values.end());  // packed (STR) bulk load
+  if (!sizes.empty()) {
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    impl_->typical_cell_size = std::max(sizes[sizes.size() / 2], 1e-300);
+  }
   impl_->build_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -144,8 +214,9 @@ ConfigurationSpace& ConfigurationSpace::operator=(ConfigurationSpace&&) noexcept
 bool ConfigurationSpace::point_free(Point p) const {
   if (impl_->bounds_empty) return false;
   if (impl_->free_box && !inside_closed(*impl_->free_box, p)) return false;
-  for (const ConvexCell& c : impl_->cells)
-    if (inside_open(c, p)) return false;
+  bool blocked = false;
+  impl_->for_cells_near(p, p, [&](const ConvexCell& c) { return blocked = inside_open(c, p); });
+  if (blocked) return false;
   for (const detail::Seam& s : impl_->seams)
     if (on_seam_interior(s, p)) return false;
   return true;
@@ -156,8 +227,9 @@ bool ConfigurationSpace::segment_free(Point a, Point b) const {
   if (impl_->bounds_empty) return false;
   if (impl_->free_box && !(inside_closed(*impl_->free_box, a) && inside_closed(*impl_->free_box, b)))
     return false;
-  for (const ConvexCell& c : impl_->cells)
-    if (meets_interior(c, a, b)) return false;
+  bool blocked = false;
+  impl_->for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = meets_interior(c, a, b); });
+  if (blocked) return false;
   for (const detail::Seam& s : impl_->seams)
     if (overlaps_seam(s, a, b)) return false;
   return true;

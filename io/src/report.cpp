@@ -30,9 +30,26 @@ json violation_json(const Violation& v, const Scenario& s) {
 
 json clearance(const ValidationResult& v) { return v.has_clearance ? json(v.clearance) : json(nullptr); }
 
+std::string dump(const json& j, bool one_line) {
+  return j.dump(one_line ? -1 : 2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+json columns_json(const std::vector<std::pair<std::string, std::string>>& columns) {
+  json c = json::object();
+  for (const auto& [k, v] : columns) c[k] = v;
+  return c;
+}
+
 }  // namespace
 
-std::string plan_report_json(const PlanReport& r) {
+std::string bad_input_json(const std::string& id, std::size_t index, const std::string& message,
+                           const std::vector<std::pair<std::string, std::string>>& columns) {
+  json j{{"id", id}, {"index", index}, {"status", "bad_input"}, {"message", message}};
+  if (!columns.empty()) j["columns"] = columns_json(columns);
+  return dump(j, true);
+}
+
+std::string plan_report_json(const PlanReport& r, bool one_line) {
   const PlanResult& res = *r.result;
   const bool ok = res.status == PlanStatus::ok;
   json params = json::object();
@@ -69,7 +86,10 @@ std::string plan_report_json(const PlanReport& r) {
     j["waypoints"] = json::array();
     j["reason"] = res.reason;
   }
-  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  if (!r.id.empty()) j["id"] = r.id;
+  if (r.index) j["index"] = *r.index;
+  if (!r.columns.empty()) j["columns"] = columns_json(r.columns);
+  return dump(j, one_line);
 }
 
 std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
@@ -77,7 +97,7 @@ std::string validation_report_json(const Scenario& scenario, const std::string& 
   json j{{"scenario", scenario.name}, {"path", path_file}, {"valid", v.valid},
          {"length", v.length}, {"clearance", clearance(v)}};
   if (v.violation) j["violation"] = violation_json(*v.violation, scenario);
-  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  return dump(j, false);
 }
 
 }  // namespace psoplan

@@ -95,7 +95,8 @@ Scenario from_json(const std::string& path, const std::string& text) {
   if (obstacles.is_string()) {
     std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
     try {
-      s.obstacles = read_polygon_file(file.lexically_normal().string(), &s.obstacle_names);
+      s.obstacles_file = file.lexically_normal().string();
+      s.obstacles = read_polygon_file(s.obstacles_file, &s.obstacle_names);
     } catch (const InputError& e) {
       bad(path, "obstacles", e.what());
     }
@@ -117,18 +118,28 @@ std::string describe(Point p) {
 }
 
 void check_endpoint(const Scenario& s, Point p, const std::string& what) {
-  double r = *s.robot_radius;
-  if (s.bounds) {
-    ValidationProblem vp{&s.obstacles, r, s.bounds, p, p};
-    ValidationResult v = validate_path(vp, {p});
-    if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
-      bad(s.source, what, describe(p) + " puts the robot disk outside the bounds");
-  }
-  if (auto i = obstacle_too_close(s.obstacles, r, p))
-    bad(s.source, what, describe(p) + " is closer than the robot radius to " + s.describe_obstacle(*i));
+  std::string fault = endpoint_fault(s.obstacles, s.obstacle_names, *s.robot_radius, s.bounds, p);
+  if (!fault.empty()) bad(s.source, what, fault);
 }
 
 }  // namespace
+
+std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
+                           const std::vector<std::string>& names, double r,
+                           const std::optional<Box>& bounds, Point p) {
+  if (bounds) {
+    static const std::vector<Obstacle> none;
+    ValidationResult v = validate_path({&none, r, bounds, p, p}, {p});
+    if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
+      return describe(p) + " puts the robot disk outside the bounds";
+  }
+  if (auto i = obstacle_too_close(obstacles, r, p)) {
+    std::string name = "obstacle " + std::to_string(*i);
+    if (*i < names.size()) name += " (" + names[*i] + ")";
+    return describe(p) + " is closer than the robot radius to " + name;
+  }
+  return "";
+}
 
 Scenario load_scenario(const std::string& path) {
   const std::string text = read_text_file(path);
@@ -138,6 +149,7 @@ Scenario load_scenario(const std::string& path) {
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
+  s.obstacles_file = path;
   s.obstacles = read_polygon_file(path, &s.obstacle_names);
   return s;
 }

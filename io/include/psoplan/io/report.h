@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/io/scenario.h"
@@ -20,9 +22,17 @@ struct PlanReport {
   std::size_t cspace_cells = 0;
   int disk_sides = 0;
   std::optional<double> optimal_length;  // the visibility optimum, with --compare-optimal
+  // batch only: the item's id, its position in the input, and carried CSV columns
+  std::string id;
+  std::optional<std::size_t> index;
+  std::vector<std::pair<std::string, std::string>> columns;
 };
 
-std::string plan_report_json(const PlanReport& report);
+// Pretty-printed, or one line (for results.jsonl).
+std::string plan_report_json(const PlanReport& report, bool one_line = false);
+// A batch item that could not be planned because its input was bad.
+std::string bad_input_json(const std::string& id, std::size_t index, const std::string& message,
+                           const std::vector<std::pair<std::string, std::string>>& columns);
 std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
                                    const ValidationResult& result);
 

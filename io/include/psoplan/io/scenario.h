@@ -16,6 +16,7 @@ struct Scenario {
   std::optional<Box> bounds;
   std::vector<Obstacle> obstacles;  // normalised
   std::vector<std::string> obstacle_names;  // "obstacles[3]" or "file.wkt:4", one per obstacle
+  std::string obstacles_file;  // the polygon file the obstacles came from, if any
 
   // "obstacle 3 (file.wkt:4)": how messages name an obstacle.
   std::string describe_obstacle(std::size_t i) const;
@@ -35,5 +36,11 @@ Scenario load_scenario(const std::string& path);
 // finite, radius >= 0, start and goal inside the bounds and at distance >= r from every
 // obstacle (exact). Throws InputError naming the file and the fault.
 void complete_scenario(Scenario& scenario, const ScenarioOverrides& overrides);
+
+// What is wrong with p as a start or goal (outside the bounds, or closer than r to an
+// obstacle, decided exactly), or "" when nothing is. `names` may be empty.
+std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
+                           const std::vector<std::string>& names, double r,
+                           const std::optional<Box>& bounds, Point p);
 
 }  // namespace psoplan

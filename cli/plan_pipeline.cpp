@@ -1,0 +1,57 @@
+#include "plan_pipeline.h"
+
+#include <cmath>
+
+#include "psoplan/planner/visibility_planner.h"
+
+namespace psoplan::cli {
+
+double path_length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  return l;
+}
+
+PlanReport make_report(const Scenario& s, const Planner& planner, const PlanOutcome& outcome,
+                       std::uint64_t seed, const ConfigurationSpace& cs, int disk_sides) {
+  PlanReport r;
+  r.scenario = &s;
+  r.planner = &planner;
+  r.result = &outcome.result;
+  if (outcome.ok()) r.validation = outcome.validation;
+  r.seed = seed;
+  r.cspace_ms = cs.build_ms();
+  r.cspace_cells = cs.cells().size();
+  r.disk_sides = disk_sides;
+  r.optimal_length = outcome.optimal_length;
+  return r;
+}
+
+PlanOutcome plan_and_validate(const Scenario& s, const ConfigurationSpace& cs,
+                              const Planner& planner, bool compare_optimal) {
+  PlanOutcome out;
+  PlanResult& result = out.result;
+  for (const auto& [name, p] : {std::pair{"start", *s.start}, std::pair{"goal", *s.goal}})
+    if (!cs.point_free(p) && result.reason.empty())
+      result.reason = std::string(name) + " keeps distance >= r from every obstacle but lies inside "
+                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r); move it "
+                      "farther than r from the obstacles or use a larger --disk-sides";
+  if (!result.reason.empty()) return out;
+  result = planner.plan({*s.start, *s.goal, &cs});
+  if (planner.name() == "visibility" && out.ok()) out.optimal_length = path_length(result.path);
+  else if (compare_optimal) {
+    PlanResult best = VisibilityPlanner().plan({*s.start, *s.goal, &cs});
+    if (best.status == PlanStatus::ok) out.optimal_length = path_length(best.path);
+  }
+  if (!out.ok()) return out;
+  out.validation = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, result.path);
+  if (!out.validation->valid) {
+    result.status = PlanStatus::no_path;
+    result.reason = "internal error: the planned path failed exact validation: " +
+                    out.validation->violation->message(s.describe_obstacle(out.validation->violation->obstacle));
+  }
+  return out;
+}
+
+}  // namespace psoplan::cli

@@ -1,0 +1,33 @@
+#pragma once
+// Plan, then judge: what `plan` and every `batch` item do between the C-space and the report.
+#include <optional>
+#include <string>
+
+#include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/io/report.h"
+#include "psoplan/io/scenario.h"
+#include "psoplan/planner/planner.h"
+
+namespace psoplan::cli {
+
+struct PlanOutcome {
+  PlanResult result;
+  std::optional<ValidationResult> validation;  // present when status is ok
+  std::optional<double> optimal_length;        // visibility optimum (compare_optimal, or itself)
+  bool ok() const { return result.status == PlanStatus::ok; }
+};
+
+// `scenario` must be complete (start, goal, radius checked). A start or goal inside the
+// C-space's k-gon margin is reported as no_path; a planned path that fails exact validation
+// (a bug: the C-space is conservative) as no_path with an internal-error reason.
+PlanOutcome plan_and_validate(const Scenario& scenario, const ConfigurationSpace& cspace,
+                              const Planner& planner, bool compare_optimal);
+
+// The report of one outcome (plan's --json, a batch result line).
+PlanReport make_report(const Scenario& scenario, const Planner& planner, const PlanOutcome& outcome,
+                       std::uint64_t seed, const ConfigurationSpace& cspace, int disk_sides);
+
+double path_length(const std::vector<Point>& path);
+
+}  // namespace psoplan::cli
