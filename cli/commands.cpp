@@ -42,33 +42,6 @@ struct Outputs {
   }
 };
 
-template <class P>
-void apply(const SwarmFlags& f, SwarmParameters& s, P& p) {
-  if (f.particles) s.particles = *f.particles;
-  if (f.iterations) s.iterations = *f.iterations;
-  if (f.waypoints) p.waypoints = *f.waypoints;
-  if (f.w_max) s.w_max = *f.w_max;
-  if (f.w_min) s.w_min = *f.w_min;
-  if (f.c1) s.c1 = *f.c1;
-  if (f.c2) s.c2 = *f.c2;
-  if (f.v_max) s.v_max = *f.v_max;
-  if (f.v_min) s.v_min = *f.v_min;
-}
-
-std::unique_ptr<Planner> make_planner(const PlanOptions& o) {
-  if (o.planner == "visibility") return std::make_unique<VisibilityPlanner>();
-  if (o.planner == "paper") {
-    PaperParameters p;
-    p.seed = o.seed;
-    apply(o.swarm, p.swarm, p);
-    return std::make_unique<PaperPlanner>(p);
-  }
-  PsoParameters p = o.pso;
-  p.seed = o.seed;
-  apply(o.swarm, p.swarm, p);
-  return std::make_unique<PsoPlanner>(p);
-}
-
 std::string fixed(double v, int digits = 6) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);

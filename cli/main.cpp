@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "batch.h"
 #include "commands.h"
 #include "psoplan/geometry/primitives.h"
 #include "psoplan/io/errors.h"
@@ -126,6 +127,24 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--waypoints", render.waypoints, "grid lines for --show-grid (default 100)")
       ->check(CLI::Range(0, 1000000));
 
+  BatchOptions batch;
+  CLI::App* batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
+  batch_cmd->add_option("inputs", batch.inputs, "scenario files, folders of *.json scenarios, queries *.csv")
+      ->required();
+  batch_cmd->add_option("--out", batch.out_dir, "output folder: results.jsonl, <id>.wkt, <id>.svg")->required();
+  batch_cmd->add_option("--jobs", batch.jobs, "worker threads (default: the cores)")->check(CLI::Range(1, 1024));
+  batch_cmd->add_flag("--resume", batch.resume, "skip items already in results.jsonl");
+  batch_cmd->add_option("--shard", batch.shard, "run the K-th of N disjoint slices, K/N with 0 <= K < N");
+  batch_cmd->add_flag("--svg", batch.svg, "also write <id>.svg per item");
+  batch_cmd->add_option("--disk-sides", batch.plan.common.disk_sides, "sides of the polygon that replaces the disk (default 32)")
+      ->check(CLI::Range(3, 4096));
+  add_planner_flags(batch_cmd, batch.plan);
+
+  MergeOptions merge;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "merge the results.jsonl of batch shards");
+  merge_cmd->add_option("dirs", merge.dirs, "batch output folders")->required();
+  merge_cmd->add_option("--out", merge.out_dir, "folder for the merged results.jsonl")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -138,6 +157,11 @@ int main(int argc, char** argv) {
       finish_common(plan.common, plan_flags);
       return run_plan(plan);
     }
+    if (*batch_cmd) {
+      if (!batch.plan.convergence_svg.empty()) throw InputError("--convergence-svg: not available in batch");
+      return run_batch(batch);
+    }
+    if (*merge_cmd) return run_merge(merge);
     if (*validate_cmd) {
       finish_common(validate.common, validate_flags);
       return run_validate(validate);

@@ -2,9 +2,42 @@
 
 #include <cmath>
 
+#include "psoplan/planner/paper_planner.h"
+#include "psoplan/planner/pso_planner.h"
 #include "psoplan/planner/visibility_planner.h"
 
 namespace psoplan::cli {
+
+namespace {
+template <class P>
+void apply(const SwarmFlags& f, SwarmParameters& s, P& p) {
+  if (f.particles) s.particles = *f.particles;
+  if (f.iterations) s.iterations = *f.iterations;
+  if (f.waypoints) p.waypoints = *f.waypoints;
+  if (f.w_max) s.w_max = *f.w_max;
+  if (f.w_min) s.w_min = *f.w_min;
+  if (f.c1) s.c1 = *f.c1;
+  if (f.c2) s.c2 = *f.c2;
+  if (f.v_max) s.v_max = *f.v_max;
+  if (f.v_min) s.v_min = *f.v_min;
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> make_planner(const PlanOptions& o) {
+  if (o.planner == "visibility") return std::make_unique<VisibilityPlanner>();
+  if (o.planner == "paper") {
+    PaperParameters p;
+    p.seed = o.seed;
+    apply(o.swarm, p.swarm, p);
+    return std::make_unique<PaperPlanner>(p);
+  }
+  PsoParameters p = o.pso;
+  p.seed = o.seed;
+  apply(o.swarm, p.swarm, p);
+  return std::make_unique<PsoPlanner>(p);
+}
+
 
 double path_length(const std::vector<Point>& path) {
   double l = 0;

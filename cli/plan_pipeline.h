@@ -1,8 +1,10 @@
 #pragma once
 // Plan, then judge: what `plan` and every `batch` item do between the C-space and the report.
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "commands.h"
 #include "psoplan/geometry/configuration_space.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/io/report.h"
@@ -29,5 +31,8 @@ PlanReport make_report(const Scenario& scenario, const Planner& planner, const P
                        std::uint64_t seed, const ConfigurationSpace& cspace, int disk_sides);
 
 double path_length(const std::vector<Point>& path);
+
+// The planner the options name, with the options' seed and swarm flags applied.
+std::unique_ptr<Planner> make_planner(const PlanOptions& options);
 
 }  // namespace psoplan::cli

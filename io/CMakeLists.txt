@@ -4,6 +4,7 @@ add_library(psoplan_io
   src/wkt.cpp
   src/scenario.cpp
   src/svg.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/batch_input.cpp)
 target_include_directories(psoplan_io PUBLIC include)
 target_link_libraries(psoplan_io PUBLIC psoplan_geometry psoplan_planner PRIVATE nlohmann_json::nlohmann_json)

@@ -18,7 +18,7 @@ include(${Catch2_DIR}/Catch.cmake)
 catch_discover_tests(psoplan_tests)
 
 foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct overrides
-        validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render planners hardening help)
+        validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render planners hardening batch help)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})

@@ -11,7 +11,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin)
+          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
@@ -168,7 +169,8 @@ struct ConfigurationSpace::Impl {
     for (std::size_t i : hits)
       if (f(cells[i])) return;
   }
-  mutable std::once_flag union_once;
+  mutable std::once_flag union_once, corners_once;
+  mutable std::vector<ConfigurationSpace::Corner> corners;
   mutable std::vector<Polygon> exact_union;
 };
 
@@ -241,6 +243,25 @@ std::optional<Box> ConfigurationSpace::extent() const { return impl_->extent; }
 std::optional<Box> ConfigurationSpace::free_box() const { return impl_->free_box; }
 const std::vector<Point>& ConfigurationSpace::disk_polygon() const { return impl_->kgon; }
 double ConfigurationSpace::build_ms() const { return impl_->build_ms; }
+
+const std::vector<ConfigurationSpace::Corner>& ConfigurationSpace::corners() const {
+  std::call_once(impl_->corners_once, [this] {
+    std::map<std::pair<double, double>, std::size_t> index;
+    std::vector<Corner> all;
+    for (const ConvexCell& cell : impl_->cells) {
+      const std::size_t n = cell.vertices.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Point v = cell.vertices[i];
+        auto [it, fresh] = index.try_emplace({v.x, v.y}, all.size());
+        if (fresh) all.push_back({v, {}});
+        all[it->second].neighbours.emplace_back(cell.vertices[(i + n - 1) % n], cell.vertices[(i + 1) % n]);
+      }
+    }
+    for (Corner& c : all)
+      if (point_free(c.p)) impl_->corners.push_back(std::move(c));
+  });
+  return impl_->corners;
+}
 
 const std::vector<Polygon>& ConfigurationSpace::exact_union() const {
   std::call_once(impl_->union_once, [this] {

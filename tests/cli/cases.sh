@@ -204,6 +204,41 @@ planners)
   grep -q '"clearance_reward"' w.json || fail "weights"
   expect_exit 2 "$PSOPLAN" plan "$DATA/env4.json" --planner rrt
   ;;
+batch)
+  mkdir in
+  cp "$DATA/env1.json" "$DATA/env3.json" in/
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius,note\nobs.wkt,0,0,5,2.5,0.1,a\nobs.wkt,0,0,5,x,0.1,b\nobs.wkt,0,0,5,2.5,0.2,c\nobs.wkt,-1,0,5,1,0.05,d\n' >q.csv
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,5,2.5,0.1\nobs.wkt,0.5,0,5,2.5,0.1\n' >good.csv
+  expect_exit 0 "$PSOPLAN" batch in good.csv --out ok --jobs 2
+  expect_exit 2 "$PSOPLAN" batch in q.csv --out all --jobs 2 --svg --compare-optimal
+  grep -q '| items | ok | no path | bad input' out.txt || fail "no summary table"
+  [ "$(wc -l <all/results.jsonl)" = 6 ] || fail "results.jsonl does not hold one line per item"
+  [ "$(grep -o '"index":[0-9]*' all/results.jsonl | tr -d '"index:' | tr '\n' ' ')" = "0 1 2 3 4 5 " ] || fail "not in input order"
+  grep -q '"status":"bad_input"' all/results.jsonl || fail "bad row not reported"
+  grep -q '"note":"b"' all/results.jsonl || fail "extra columns not carried"
+  grep -q '"gap"' all/results.jsonl || fail "no gap with --compare-optimal"
+  ls all/*.wkt | grep -q q.csv_2.wkt || fail "per-item wkt missing"
+  ls all/*.svg | grep -q q.csv_2.svg || fail "per-item svg missing"
+  # interrupted: drop the last two lines, leave a torn one; --resume completes without loss
+  head -n 4 all/results.jsonl >cut.jsonl && printf '{"id":"torn' >>cut.jsonl && mv cut.jsonl all/results.jsonl
+  expect_exit 2 "$PSOPLAN" batch in q.csv --out all --resume --jobs 2
+  grep -q '4 items already' err.txt || fail "resume did not skip the finished items"
+  [ "$(wc -l <all/results.jsonl)" = 6 ] || fail "resume lost or duplicated items"
+  grep -q torn all/results.jsonl && fail "torn line kept"
+  # shards with GNU parallel, then merge: the same items as one run
+  parallel --will-cite "$PSOPLAN" batch in q.csv --out s{} --shard {}/3 ::: 0 1 2 >/dev/null 2>&1
+  expect_exit 2 "$PSOPLAN" merge s0 s1 s2 --out merged
+  grep -o '"id":"[^"]*","index":[0-9]*' all/results.jsonl >one.txt || grep -o '"index":[0-9]*' all/results.jsonl >one.txt
+  grep -o '"index":[0-9]*' all/results.jsonl >a.txt
+  grep -o '"index":[0-9]*' merged/results.jsonl >b.txt
+  cmp -s a.txt b.txt || fail "merged shards differ from one run"
+  grep -o '"status":"[a-z_]*"' all/results.jsonl >sa.txt
+  grep -o '"status":"[a-z_]*"' merged/results.jsonl >sb.txt
+  cmp -s sa.txt sb.txt || fail "merged statuses differ"
+  expect_exit 2 "$PSOPLAN" batch in --out x --shard 3/3
+  one_line_error "shard"
+  ;;
 help)
   expect_exit 0 "$PSOPLAN" --help
   expect_exit 0 "$PSOPLAN" plan --help

@@ -1,5 +1,6 @@
 #pragma once
 // psoplan io: scenarios in, WKT / SVG / JSON out.
+#include "psoplan/io/batch_input.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
 #include "psoplan/io/report.h"

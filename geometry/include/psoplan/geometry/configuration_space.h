@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
@@ -49,6 +50,14 @@ class ConfigurationSpace {
   // The exact C-space, computed on first use: CGAL minkowski_sum_2 of every obstacle with the
   // k-gon, joined with Boolean set operations. Vertices rounded to the nearest double.
   const std::vector<Polygon>& exact_union() const;
+
+  // The C-space's convex vertices: every cell vertex outside every other cell, with its
+  // neighbours in each cell it belongs to. Computed once, on first use (thread-safe).
+  struct Corner {
+    Point p;
+    std::vector<std::pair<Point, Point>> neighbours;  // (previous, next) in each cell
+  };
+  const std::vector<Corner>& corners() const;
 
   double build_ms() const;
 
