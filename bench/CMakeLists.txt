@@ -23,3 +23,6 @@ if(OMPL_INCLUDE_DIR AND OMPL_LIBRARY AND EIGEN3_INCLUDE_DIR)
 else()
   message(STATUS "OMPL not found: optimal_bench runs without RRT*/BIT*")
 endif()
+
+add_executable(scale_bench scale_bench.cpp)
+target_link_libraries(scale_bench PRIVATE psoplan_planner psoplan_geometry)

@@ -123,7 +123,13 @@ class BatchRunner {
       if (!s.obstacles_file.empty())
         world = worlds_.get(fs::absolute(s.obstacles_file).lexically_normal().string(), *s.robot_radius, sides, s.bounds);
       else
-        own.emplace(s.obstacles, CSpaceOptions{*s.robot_radius, sides, s.bounds});
+      {
+        CSpaceOptions co;
+        co.robot_radius = *s.robot_radius;
+        co.disk_sides = sides;
+        co.bounds = s.bounds;
+        own.emplace(s.obstacles, co);
+      }
     } else {
       world = worlds_.get(fs::absolute(item.obstacles).lexically_normal().string(), item.radius, sides, std::nullopt);
       if (!world->error.empty()) throw InputError(item.id + ": " + world->error);

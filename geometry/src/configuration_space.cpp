@@ -149,7 +149,7 @@ struct ConfigurationSpace::Impl {
 
   template <class F>
   void for_cells_near(Point a, Point b, F f) const {
-    if (cells.size() <= 64) {  // a scan with the box reject beats the tree here
+    if (cells.size() <= 64 || !options.spatial_index) {  // a scan with the box reject beats the tree here
       for (const ConvexCell& c : cells)
         if (f(c)) return;
       return;

@@ -15,6 +15,7 @@ struct CSpaceOptions {
   double robot_radius = 0;
   int disk_sides = 32;
   std::optional<Box> bounds;  // the whole disk must stay inside
+  bool spatial_index = true;  // R-tree over the cells; false scans them all (a baseline)
 };
 
 // A convex polygon with double vertices, certified in exact arithmetic to contain one convex
