@@ -1,21 +1,22 @@
 #include "psoplan/planner/visibility_planner.h"
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/astar_search.hpp>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
-#include <map>
+#include <limits>
+#include <optional>
+#include <queue>
 
 #include "psoplan/geometry/predicates.h"
 
 namespace psoplan {
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>>;
-using Vertex = Graph::vertex_descriptor;
-
-double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
+// sqrt, not hypot: this runs for every corner at every expansion (coordinates stay <= 1e150)
+double distance(Point a, Point b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 using Corner = ConfigurationSpace::Corner;
 
@@ -27,89 +28,112 @@ bool tangent(const Corner& v, Point w) {
   return true;
 }
 
-struct GoalReached {};
+// A* over the visibility graph without building it, testing edges lazily. Expanding u gives
+// every corner w that is tangent at both ends a tentative cost g(u) + |uw| (no segment test
+// yet) when that improves w. Only when w is taken from the
+// queue is its edge tested exactly; if it is blocked, w's best parent among the expanded nodes
+// is found by testing them in order of cost. The Euclidean heuristic is consistent, so a node's
+// cost is final when it is taken with a free edge, and the goal's is the optimum.
+struct LazyAStar {
+  const ConfigurationSpace& cs;
+  std::vector<const Corner*> nodes;  // 0 start, 1 goal, then the corners
+  long long& tests;
 
-class GoalVisitor : public boost::default_astar_visitor {
- public:
-  explicit GoalVisitor(Vertex goal) : goal_(goal) {}
-  void examine_vertex(Vertex u, const Graph&) const {
-    if (u == goal_) throw GoalReached();
+  bool visible(std::size_t a, std::size_t b) {
+    ++tests;
+    return cs.segment_free(nodes[a]->p, nodes[b]->p);
   }
 
- private:
-  Vertex goal_;
-};
-
-}  // namespace
-
-namespace {
-
-struct Search {
-  bool reached = false;
-  std::vector<Point> path;
-  double length = 0;
-};
-
-// A* over the visibility graph of `nodes` (0 = start, 1 = goal).
-Search shortest(const std::vector<const Corner*>& nodes, const ConfigurationSpace& cs, long long& tests) {
-  Graph g(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    for (std::size_t j = i + 1; j < nodes.size(); ++j) {
-      if (!tangent(*nodes[i], nodes[j]->p) || !tangent(*nodes[j], nodes[i]->p)) continue;
-      ++tests;
-      if (cs.segment_free(nodes[i]->p, nodes[j]->p))
-        boost::add_edge(i, j, distance(nodes[i]->p, nodes[j]->p), g);
+  std::optional<std::vector<Point>> run() {
+    const std::size_t n = nodes.size();
+    const Point goal = nodes[1]->p;
+    auto h = [&](std::size_t v) { return distance(nodes[v]->p, goal); };
+    auto d = [&](std::size_t a, std::size_t b) { return distance(nodes[a]->p, nodes[b]->p); };
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> g(n, inf);
+    std::vector<std::size_t> parent(n, n), expanded;
+    std::vector<char> closed(n, 0);
+    using Entry = std::pair<double, std::size_t>;  // (f, node)
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    g[0] = 0;
+    parent[0] = 0;
+    open.push({h(0), 0});
+    while (!open.empty()) {
+      auto [f, u] = open.top();
+      open.pop();
+      if (closed[u] || f != g[u] + h(u)) continue;  // stale
+      if (u != 0 && !visible(parent[u], u)) {
+        // the tentative edge is blocked: the best expanded parent whose edge is free, if any
+        std::vector<std::pair<double, std::size_t>> options;
+        for (std::size_t c : expanded)
+          if (tangent(*nodes[c], nodes[u]->p) && tangent(*nodes[u], nodes[c]->p))
+            options.push_back({g[c] + d(c, u), c});
+        std::sort(options.begin(), options.end());
+        g[u] = inf;
+        for (const auto& [cost, c] : options)
+          if (c != parent[u] && visible(c, u)) {
+            g[u] = cost;
+            parent[u] = c;
+            break;
+          }
+        if (g[u] < inf) open.push({g[u] + h(u), u});
+        continue;
+      }
+      closed[u] = 1;
+      expanded.push_back(u);
+      if (u == 1) break;
+      const Corner& cu = *nodes[u];
+      for (std::size_t w = 1; w < n; ++w) {
+        if (closed[w]) continue;
+        const double ng = g[u] + d(u, w);
+        if (!(ng < g[w])) continue;  // (g[1] is tentative too: it cannot prune)
+        if (!tangent(cu, nodes[w]->p) || !tangent(*nodes[w], cu.p)) continue;
+        g[w] = ng;
+        parent[w] = u;
+        open.push({ng + h(w), w});
+      }
     }
-  const Point goal = nodes[1]->p;
-  std::vector<Vertex> predecessor(nodes.size());
-  std::vector<double> cost(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) predecessor[i] = i;
-  Search s;
-  try {
-    boost::astar_search(
-        g, 0, [&](Vertex v) { return distance(nodes[v]->p, goal); },
-        boost::predecessor_map(predecessor.data()).distance_map(cost.data()).visitor(GoalVisitor(1)));
-  } catch (const GoalReached&) {
-    s.reached = true;
+    if (!closed[1]) return std::nullopt;
+    std::vector<Point> reversed;
+    for (std::size_t v = 1;; v = parent[v]) {
+      reversed.push_back(nodes[v]->p);
+      if (v == 0) break;
+    }
+    return std::vector<Point>(reversed.rbegin(), reversed.rend());
   }
-  if (!s.reached) return s;
-  std::vector<Point> reversed;
-  for (Vertex v = 1;; v = predecessor[v]) {
-    reversed.push_back(nodes[v]->p);
-    if (v == 0) break;
-  }
-  s.path.assign(reversed.rbegin(), reversed.rend());
-  s.length = cost[1];
-  return s;
+};
+
+double length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(path[i], path[i + 1]);
+  return l;
 }
 
 }  // namespace
 
-// Exact and local: a path of length <= L has every vertex in the ellipse
-// |s - v| + |v - g| <= L, so the search runs on the corners inside it; a path found with
-// length <= L is the optimum, otherwise L grows (to the length found, or doubles) until the
+// Local first, still exact: every vertex of a path of length <= L lies in the ellipse
+// |s - v| + |v - g| <= L, so the search runs on the corners inside it. A path found with
+// length <= L is the optimum; otherwise L grows (to the length found, or doubles) until the
 // ellipse holds every corner.
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
-  const ConfigurationSpace& cs = *problem.cspace;
-  const std::vector<Corner>& corners = cs.corners();
   const Corner start{problem.start, {}}, goal{problem.goal, {}};
-  const double direct = distance(problem.start, problem.goal);
+  const std::vector<Corner>& corners = problem.cspace->corners();
+  auto through = [&](Point p) { return distance(problem.start, p) + distance(p, problem.goal); };
   double farthest = 0;
-  for (const Corner& c : corners)
-    farthest = std::max(farthest, distance(problem.start, c.p) + distance(c.p, problem.goal));
-  double limit = std::max(direct * 1.05, direct + 1e-9);
+  for (const Corner& c : corners) farthest = std::max(farthest, through(c.p));
+  const double direct = distance(problem.start, problem.goal);
+  double limit = std::max(1.05 * direct, direct + 1e-9);
   for (;;) {
     const bool everything = limit >= farthest;
-    std::vector<const Corner*> nodes{&start, &goal};
+    LazyAStar search{*problem.cspace, {&start, &goal}, result.evaluations};
+    // the 1e-12 slack keeps rounding in the sum from dropping a corner that belongs inside
     for (const Corner& c : corners)
-      // the 1e-12 slack keeps rounding in the sum from dropping a corner that belongs inside
-      if (everything || distance(problem.start, c.p) + distance(c.p, problem.goal) <= limit * (1 + 1e-12))
-        nodes.push_back(&c);
-    Search s = shortest(nodes, cs, result.evaluations);
-    if (s.reached && (s.length <= limit || everything)) {
-      result.path = s.path;
+      if (everything || through(c.p) <= limit * (1 + 1e-12)) search.nodes.push_back(&c);
+    std::optional<std::vector<Point>> path = search.run();
+    if (path && (everything || length(*path) <= limit)) {
+      result.path = *path;
       result.status = PlanStatus::ok;
       break;
     }
@@ -117,7 +141,7 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
       result.reason = "the goal is not reachable from the start in the C-space";
       break;
     }
-    limit = s.reached ? std::max(s.length, limit * 1.0000001) : std::max(2 * limit, direct + 1e-9);
+    limit = path ? std::max(length(*path), limit * (1 + 1e-9)) : 2 * limit;
   }
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
