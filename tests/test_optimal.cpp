@@ -120,3 +120,50 @@ TEST_CASE("pso cost terms: a clearance weight buys clearance with length", "[pso
   REQUIRE(safe.convergence.size() == static_cast<std::size_t>(wide.swarm.iterations));
   REQUIRE(safe.convergence.back() <= safe.convergence.front());
 }
+
+TEST_CASE("the lazy, ellipse-bounded visibility search equals a brute-force shortest path",
+          "[visibility]") {
+  Random rnd(99);
+  for (int scene = 0; scene < 12; ++scene) {
+    std::vector<Obstacle> obs;
+    for (int i = 0; i < 6; ++i) {
+      double x = rnd.uniform(1.5, 8.5), y = rnd.uniform(1.5, 8.5), h = rnd.uniform(0.3, 1.2);
+      if (i % 2) {
+        Obstacle c;
+        c.kind = Obstacle::Kind::circle;
+        c.circle = {{x, y}, h};
+        obs.push_back(c);
+      } else {
+        obs.push_back(polygon({{x - h, y - h / 2}, {x + h, y - h}, {x + h / 2, y + h}, {x - h, y + h / 3}}));
+      }
+    }
+    CSpaceOptions o;
+    o.robot_radius = 0.1;
+    o.disk_sides = 8;
+    o.bounds = Box{0, 0, 10, 10};
+    ConfigurationSpace cs(obs, o);
+    Point s{0.5, rnd.uniform(0.5, 9.5)}, g{9.5, rnd.uniform(0.5, 9.5)};
+    if (!cs.point_free(s) || !cs.point_free(g)) continue;
+    // reference: every pair of nodes, no tangent pruning, no ellipse, Dijkstra in O(V^2)
+    std::vector<Point> nodes{s, g};
+    for (const auto& c : cs.corners()) nodes.push_back(c.p);
+    const std::size_t n = nodes.size();
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<char> done(n, 0);
+    dist[0] = 0;
+    for (std::size_t it = 0; it < n; ++it) {
+      std::size_t u = n;
+      for (std::size_t v = 0; v < n; ++v)
+        if (!done[v] && (u == n || dist[v] < dist[u])) u = v;
+      if (u == n || !std::isfinite(dist[u])) break;
+      done[u] = 1;
+      for (std::size_t v = 0; v < n; ++v)
+        if (!done[v] && cs.segment_free(nodes[u], nodes[v]))
+          dist[v] = std::min(dist[v], dist[u] + std::hypot(nodes[v].x - nodes[u].x, nodes[v].y - nodes[u].y));
+    }
+    PlanResult r = VisibilityPlanner().plan({s, g, &cs});
+    INFO("scene " << scene);
+    REQUIRE((r.status == PlanStatus::ok) == std::isfinite(dist[1]));
+    if (r.status == PlanStatus::ok) REQUIRE(length(r.path) == Approx(dist[1]).epsilon(1e-12));
+  }
+}
