@@ -130,3 +130,22 @@ TEST_CASE("point robot: no segment through a concave obstacle slips along a part
     }
   REQUIRE(accepted > 50);
 }
+
+TEST_CASE("the inline orientation filter agrees with the exact predicate", "[predicates]") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int near_degenerate = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double scale = std::ldexp(1.0, static_cast<int>(rng() % 200) - 100);
+    Point a{u(rng) * scale, u(rng) * scale}, b{u(rng) * scale, u(rng) * scale};
+    // c on (or within a few ulps of) the line ab: the filter must defer to the exact test
+    double t = u(rng);
+    Point c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    if (i % 3 == 0) c.x = std::nextafter(c.x, c.x + 1);
+    if (i % 5 == 0) c = {u(rng) * scale, u(rng) * scale};
+    near_degenerate += i % 5 != 0;
+    REQUIRE(orientation(a, b, c) == orientation_exact(a, b, c));
+  }
+  REQUIRE(orientation({0, 0}, {1e-300, 0}, {2e-300, 1e-310}) == orientation_exact({0, 0}, {1e-300, 0}, {2e-300, 1e-310}));
+  REQUIRE(near_degenerate > 100000);
+}

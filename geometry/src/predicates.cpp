@@ -4,6 +4,8 @@
 
 namespace psoplan {
 
-int orientation(Point a, Point b, Point c) { return detail::orient(a, b, c); }
+int orientation_exact(Point a, Point b, Point c) {
+  return static_cast<int>(CGAL::orientation(detail::to_cgal(a), detail::to_cgal(b), detail::to_cgal(c)));
+}
 
 }  // namespace psoplan
