@@ -8,25 +8,12 @@
 #include "cspace_union.h"
 #include "disk_polygon.h"
 #include "psoplan/geometry.h"
+#include "scene_helpers.h"
 
 using namespace psoplan;
+using namespace psoplan::test;
 
 namespace {
-
-Obstacle polygon_obstacle(Ring outer, std::vector<Ring> holes = {}) {
-  Obstacle o;
-  Polygon p{std::move(outer), std::move(holes)};
-  REQUIRE(normalise_polygon(p).empty());
-  o.polygons.push_back(p);
-  return o;
-}
-
-Obstacle circle_obstacle(double x, double y, double r) {
-  Obstacle o;
-  o.kind = Obstacle::Kind::circle;
-  o.circle = {{x, y}, r};
-  return o;
-}
 
 ConfigurationSpace make(const std::vector<Obstacle>& obs, double r, int sides = 32) {
   CSpaceOptions o;

@@ -4,40 +4,27 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "scene_helpers.h"
 
 using namespace psoplan;
+using namespace psoplan::test;
 
 namespace {
 
-Obstacle polygon(Ring outer) {
-  Obstacle o;
-  Polygon p{std::move(outer), {}};
-  REQUIRE(normalise_polygon(p).empty());
-  o.polygons.push_back(p);
-  return o;
-}
-
-double length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-  return l;
-}
-
 // A cup around the start that opens away from the goal: the paper's planner cannot leave it.
 std::vector<Obstacle> cup_scene() {
-  return {polygon({{-1, -2}, {1.5, -2}, {1.5, 2}, {-1, 2}, {-1, 1.5}, {1, 1.5}, {1, -1.5}, {-1, -1.5}})};
+  return {polygon_obstacle({{-1, -2}, {1.5, -2}, {1.5, 2}, {-1, 2}, {-1, 1.5}, {1, 1.5}, {1, -1.5}, {-1, -1.5}})};
 }
 
 }  // namespace
 
 TEST_CASE("visibility: the shortest path around a square for a point robot", "[visibility]") {
-  std::vector<Obstacle> obs{polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}})};
+  std::vector<Obstacle> obs{polygon_obstacle({{0, 0}, {1, 0}, {1, 1}, {0, 1}})};
   ConfigurationSpace cs(obs, CSpaceOptions{});
   PlanResult r = VisibilityPlanner().plan({{-1, 0.5}, {2, 0.5}, &cs});
   REQUIRE(r.status == PlanStatus::ok);
   REQUIRE(r.path.size() == 4);
-  REQUIRE(length(r.path) == Approx(2 * std::sqrt(1.25) + 1).epsilon(1e-12));
+  REQUIRE(path_length(r.path) == Approx(2 * std::sqrt(1.25) + 1).epsilon(1e-12));
   REQUIRE(validate_path({&obs, 0, std::nullopt, {-1, 0.5}, {2, 0.5}}, r.path).valid);
 }
 
@@ -57,7 +44,7 @@ TEST_CASE("visibility length is an upper bound that shrinks to the disk optimum"
     ConfigurationSpace cs(obs, o);
     PlanResult p = VisibilityPlanner().plan({{-d, 0}, {d, 0}, &cs});
     REQUIRE(p.status == PlanStatus::ok);
-    const double l = length(p.path);
+    const double l = path_length(p.path);
     INFO("sides " << sides << " length " << l << " exact " << exact);
     REQUIRE(l >= exact);       // the k-gon contains the disk
     REQUIRE(l <= previous);    // and a finer k-gon is never worse here
@@ -86,14 +73,14 @@ TEST_CASE("a cup that opens away from the goal: paper fails, visibility and pso 
   ValidationProblem vp{&obs, 0.1, o.bounds, problem.start, problem.goal};
   REQUIRE(validate_path(vp, best.path).valid);
   REQUIRE(validate_path(vp, pso.path).valid);
-  REQUIRE(length(pso.path) >= length(best.path) * (1 - 1e-12));
-  REQUIRE(length(pso.path) <= length(best.path) * (1 + 5e-4));
+  REQUIRE(path_length(pso.path) >= path_length(best.path) * (1 - 1e-12));
+  REQUIRE(path_length(pso.path) <= path_length(best.path) * (1 + 5e-4));
   REQUIRE(pso.path == PsoPlanner(PsoParameters{}).plan(problem).path);  // same seed, same path
 }
 
 TEST_CASE("pso cost terms: a clearance weight buys clearance with length", "[pso]") {
-  std::vector<Obstacle> obs{polygon({{2, -1}, {3, -1}, {3, 1}, {2, 1}}),
-                            polygon({{5, -0.5}, {6, -0.5}, {6, 2}, {5, 2}})};
+  std::vector<Obstacle> obs{polygon_obstacle({{2, -1}, {3, -1}, {3, 1}, {2, 1}}),
+                            polygon_obstacle({{5, -0.5}, {6, -0.5}, {6, 2}, {5, 2}})};
   CSpaceOptions o;
   o.robot_radius = 0.2;
   o.bounds = Box{-1, -3, 9, 4};
@@ -134,7 +121,7 @@ TEST_CASE("the lazy, ellipse-bounded visibility search equals a brute-force shor
         c.circle = {{x, y}, h};
         obs.push_back(c);
       } else {
-        obs.push_back(polygon({{x - h, y - h / 2}, {x + h, y - h}, {x + h / 2, y + h}, {x - h, y + h / 3}}));
+        obs.push_back(polygon_obstacle({{x - h, y - h / 2}, {x + h, y - h}, {x + h / 2, y + h}, {x - h, y + h / 3}}));
       }
     }
     CSpaceOptions o;
@@ -164,6 +151,6 @@ TEST_CASE("the lazy, ellipse-bounded visibility search equals a brute-force shor
     PlanResult r = VisibilityPlanner().plan({s, g, &cs});
     INFO("scene " << scene);
     REQUIRE((r.status == PlanStatus::ok) == std::isfinite(dist[1]));
-    if (r.status == PlanStatus::ok) REQUIRE(length(r.path) == Approx(dist[1]).epsilon(1e-12));
+    if (r.status == PlanStatus::ok) REQUIRE(path_length(r.path) == Approx(dist[1]).epsilon(1e-12));
   }
 }

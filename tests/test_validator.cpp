@@ -3,25 +3,12 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
+#include "scene_helpers.h"
 
 using namespace psoplan;
+using namespace psoplan::test;
 
 namespace {
-
-Obstacle square(double x0, double y0, double x1, double y1) {
-  Obstacle o;
-  Polygon p{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}};
-  REQUIRE(normalise_polygon(p).empty());
-  o.polygons.push_back(p);
-  return o;
-}
-
-Obstacle circle(double x, double y, double r) {
-  Obstacle o;
-  o.kind = Obstacle::Kind::circle;
-  o.circle = {{x, y}, r};
-  return o;
-}
 
 ValidationResult check(const std::vector<Obstacle>& obs, double r, std::vector<Point> path,
                        std::optional<Box> bounds = std::nullopt) {
@@ -31,7 +18,7 @@ ValidationResult check(const std::vector<Obstacle>& obs, double r, std::vector<P
 }  // namespace
 
 TEST_CASE("a path at distance exactly r from a polygon is valid; one ulp closer is not", "[validator]") {
-  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
   const double r = 0.25, y = 1.25;  // dyadic: the distance is exactly r
   ValidationResult touching = check(obs, r, {{-2, y}, {3, y}});
   REQUIRE(touching.valid);
@@ -49,27 +36,27 @@ TEST_CASE("a path at distance exactly r from a polygon is valid; one ulp closer 
 }
 
 TEST_CASE("passing a corner at exactly r is valid", "[validator]") {
-  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
   ValidationResult v = check(obs, 0.5, {{1.5, -1}, {1.5, 3}});
   REQUIRE(v.valid);
   ValidationResult w = check(obs, 0.5, {{std::nextafter(1.5, 0.0), -1}, {1.5, 3}});
   REQUIRE_FALSE(w.valid);
   // the corner (0,0) is at distance exactly 5 from the line through (3,4) along (4,-3)
-  const std::vector<Obstacle> tilted{square(-10, -10, 0, 0)};
+  const std::vector<Obstacle> tilted{square_obstacle(-10, -10, 0, 0)};
   REQUIRE(check(tilted, 5, {{-5, 10}, {11, -2}}).valid);
   REQUIRE_FALSE(check(tilted, 5, {{-5, std::nextafter(10.0, 0.0)}, {11, -2}}).valid);
 }
 
 TEST_CASE("circles: distance exactly R + r is valid, closer is not", "[validator]") {
-  const std::vector<Obstacle> obs{circle(0, 0, 1)};
+  const std::vector<Obstacle> obs{circle_obstacle(0, 0, 1)};
   REQUIRE(check(obs, 0.5, {{-3, 1.5}, {3, 1.5}}).valid);
   REQUIRE_FALSE(check(obs, 0.5, {{-3, std::nextafter(1.5, 0.0)}, {3, 1.5}}).valid);
   // passing through a point exactly R + r from the centre (3-4-5 triangle, scaled)
-  REQUIRE(check({circle(0, 0, 4)}, 1, {{3, 4}, {3, 9}}).valid);
+  REQUIRE(check({circle_obstacle(0, 0, 4)}, 1, {{3, 4}, {3, 9}}).valid);
 }
 
 TEST_CASE("crossing, inside and bounds violations", "[validator]") {
-  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
   ValidationResult crossing = check(obs, 0.1, {{-1, 0.5}, {2, 0.5}});
   REQUIRE_FALSE(crossing.valid);
   REQUIRE(crossing.clearance == 0);
@@ -93,7 +80,7 @@ TEST_CASE("start and goal must match", "[validator]") {
 }
 
 TEST_CASE("a point robot may touch but not enter", "[validator]") {
-  const std::vector<Obstacle> obs{square(0, 0, 1, 1)};
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
   REQUIRE(check(obs, 0, {{-1, 1}, {2, 1}}).valid);          // along the top edge
   REQUIRE(check(obs, 0, {{0, 2}, {2, 0}}).valid);           // through the corner (1,1)
   REQUIRE_FALSE(check(obs, 0, {{0, 0}, {1, 1}}).valid);     // the diagonal
