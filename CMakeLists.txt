@@ -16,8 +16,11 @@ option(PSOPLAN_BUILD_BENCH "Build the bench/ programs" ON)
 # semantics strict everywhere (no -ffast-math) because the filters rely on IEEE rounding.
 add_compile_options(-Wall -Wextra -Wshadow=local -Wno-unused-parameter)
 if(PSOPLAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr is left out: CGAL's arrangement iterators downcast their own base faces and vertices
+  # (no data added), which UBSan's vptr check reports inside CGAL's headers (CGAL/cgal#9140).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 find_package(CGAL REQUIRED)
