@@ -66,7 +66,7 @@ void row(const char* name, const Tally& t, double baseline_time) {
 int main(int argc, char** argv) {
   const int random_count = argc > 1 ? std::atoi(argv[1]) : 20;
   const int seeds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
-  const bool with_ompl = argc > 3 ? std::atoi(argv[3]) != 0 : true;
+  [[maybe_unused]] const bool with_ompl = argc > 3 ? std::atoi(argv[3]) != 0 : true;
   const std::string dir = argc > 4 ? argv[4] : PSOPLAN_DATA_DIR;
   std::vector<Scenario> scenes = bench::paper_scenes(dir);
   for (Scenario& s : bench::random_scenes(random_count, 2026)) scenes.push_back(s);
