@@ -113,7 +113,7 @@ double length(const std::vector<Point>& path) {
 
 // Local first, still exact: every vertex of a path of length <= L lies in the ellipse
 // |s - v| + |v - g| <= L, so the search runs on the corners inside it. A path found with
-// length <= L is the optimum; otherwise L grows (to the length found, or doubles) until the
+// length <= L is the optimum; otherwise L grows (to the length found, or by 25 %) until the
 // ellipse holds every corner.
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
@@ -141,7 +141,9 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
       result.reason = "the goal is not reachable from the start in the C-space";
       break;
     }
-    limit = path ? std::max(length(*path), limit * (1 + 1e-9)) : 2 * limit;
+    // growth by 1.25 measured against 2 and 1.12 on the Iron Harvest map: median 274 vs 434 and
+    // 271 ms, p90 1.57 vs 1.74 and 2.15 s
+    limit = path ? std::max(length(*path), limit * (1 + 1e-9)) : 1.25 * limit;
   }
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
