@@ -7,7 +7,7 @@
 #include <boost/geometry/index/rtree.hpp>
 
 #include <algorithm>
-#include <boost/function_output_iterator.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <chrono>
 #include <cmath>
 #include <limits>
