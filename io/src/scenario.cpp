@@ -145,6 +145,8 @@ Scenario load_scenario(const std::string& path) {
   const std::string text = read_text_file(path);
   std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(path + ": file is empty");
+  if (text.find('\0') != std::string::npos)
+    throw InputError(path + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) + " (not a text file)");
   if (text[first] == '{' || text[first] == '[') return from_json(path, text);
   Scenario s;
   s.source = path;

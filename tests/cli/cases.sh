@@ -122,6 +122,8 @@ bad_scenarios)
   check_bad hole.json "hole 0 lies outside"
   scenario nofile.json '{"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1, "obstacles": "nope.wkt"}'
   check_bad nofile.json "nope.wkt"
+  printf '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\0garbage' >nul.json
+  check_bad nul.json "NUL byte"
   scenario shared.json '{"start": [1, -1], "goal": [1, 3], "robot_radius": 0, "obstacles": ["MULTIPOLYGON(((0 0, 1 0, 1 2, 0 2, 0 0)), ((1 0, 2 0, 2 2, 1 2, 1 0)))"]}'
   check_bad shared.json "polygons 0 and 1 share a piece of edge"
   scenario overflow.json '{"start": [1e309, 0], "goal": [3, 3], "robot_radius": 0.1}'
