@@ -117,9 +117,9 @@ IndexBox index_box(const Box& b) { return {{b.xmin, b.ymin}, {b.xmax, b.ymax}}; 
 
 // Boxes that together contain segment ab exactly: it is cut at parameters t_i (doubles) and
 // each piece's end points are bounded with interval arithmetic, so no piece is missed.
-std::vector<IndexBox> covering_boxes(Point a, Point b, std::size_t pieces) {
+void covering_boxes(Point a, Point b, std::size_t pieces, std::vector<IndexBox>& out) {
   using I = CGAL::Interval_nt<>;
-  std::vector<IndexBox> out;
+  out.clear();
   auto at = [&](double t) {
     return std::pair{I(a.x) + I(t) * (I(b.x) - I(a.x)), I(a.y) + I(t) * (I(b.y) - I(a.y))};
   };
@@ -130,7 +130,6 @@ std::vector<IndexBox> covering_boxes(Point a, Point b, std::size_t pieces) {
                    {std::max(previous.first.sup(), next.first.sup()), std::max(previous.second.sup(), next.second.sup())}});
     previous = next;
   }
-  return out;
 }
 
 }  // namespace
@@ -159,8 +158,10 @@ struct ConfigurationSpace::Impl {
     const std::size_t pieces = std::clamp<std::size_t>(
         static_cast<std::size_t>(length / (2 * typical_cell_size)) + 1, 1, 64);
     thread_local std::vector<std::size_t> hits;  // reused: no allocation per test
+    thread_local std::vector<IndexBox> boxes;
     hits.clear();
-    for (const IndexBox& box : covering_boxes(a, b, pieces))
+    covering_boxes(a, b, pieces, boxes);
+    for (const IndexBox& box : boxes)
       index.query(bgi::intersects(box), boost::make_function_output_iterator(
                                             [&](const IndexValue& v) { hits.push_back(v.second); }));
     if (pieces > 1) {
