@@ -48,12 +48,7 @@ double record(Tally& t, const Scenario& s, const std::vector<Point>* path, doubl
   return t.gaps.back();
 }
 
-double length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-  return l;
-}
+
 
 void row(const char* name, const Tally& t, double baseline_time) {
   std::printf("| %-14s | %5d | %5d | %5d | %7d | %11.4f | %9.4f | %11.3f | %8.3f | %9.1f |\n", name, t.runs,
@@ -86,7 +81,7 @@ int main(int argc, char** argv) {
     const PlanProblem problem{*s.start, *s.goal, &cs};
     PlanResult best = VisibilityPlanner().plan(problem);
     const bool ok = best.status == PlanStatus::ok;
-    const double optimal = ok ? length(best.path) : NAN;
+    const double optimal = ok ? path_length(best.path) : NAN;
     record(visibility, s, ok ? &best.path : nullptr, best.time_ms, optimal);
     if (!ok) {
       std::printf("| %s | %zu | %zu | unsolvable | | | |\n", s.name.c_str(), s.obstacles.size(), cs.cells().size());

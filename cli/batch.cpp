@@ -111,6 +111,15 @@ class BatchRunner {
   }
 
  private:
+  // The cached obstacles and C-space of a polygon file; its read error makes the item bad input.
+  std::shared_ptr<const World> shared_world(const BatchItem& item, const std::string& file, double r,
+                                            const std::optional<Box>& bounds) {
+    auto world = worlds_.get(fs::absolute(file).lexically_normal().string(), r,
+                             o_.plan.common.disk_sides, bounds);
+    if (!world->error.empty()) throw InputError(item.id + ": " + world->error);
+    return world;
+  }
+
   ItemResult plan_item(const BatchItem& item) {
     if (!item.error.empty()) throw InputError(item.error);
     Scenario s;
@@ -121,18 +130,11 @@ class BatchRunner {
       s = load_scenario(item.scenario);
       complete_scenario(s, o_.plan.common.overrides);
       if (!s.obstacles_file.empty())
-        world = worlds_.get(fs::absolute(s.obstacles_file).lexically_normal().string(), *s.robot_radius, sides, s.bounds);
+        world = shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
       else
-      {
-        CSpaceOptions co;
-        co.robot_radius = *s.robot_radius;
-        co.disk_sides = sides;
-        co.bounds = s.bounds;
-        own.emplace(s.obstacles, co);
-      }
+        own.emplace(build_cspace(s, sides));
     } else {
-      world = worlds_.get(fs::absolute(item.obstacles).lexically_normal().string(), item.radius, sides, std::nullopt);
-      if (!world->error.empty()) throw InputError(item.id + ": " + world->error);
+      world = shared_world(item, item.obstacles, item.radius, std::nullopt);
       s.name = item.id;
       s.source = item.id;
       s.start = item.start;
@@ -145,7 +147,6 @@ class BatchRunner {
         if (!fault.empty()) throw InputError(item.id + ": " + what + ": " + fault);
       }
     }
-    if (world && !world->error.empty()) throw InputError(item.id + ": " + world->error);
     const ConfigurationSpace& cs = own ? *own : *world->cspace;
     PlanOutcome outcome = plan_and_validate(s, cs, *planner_, o_.plan.compare_optimal);
     PlanReport report = make_report(s, *planner_, outcome, o_.plan.seed, cs, sides);

@@ -20,13 +20,6 @@ Scenario load(const CommonOptions& o) {
   return s;
 }
 
-ConfigurationSpace build_cspace(const Scenario& s, int disk_sides) {
-  CSpaceOptions co;
-  co.robot_radius = *s.robot_radius;
-  co.disk_sides = disk_sides;
-  co.bounds = s.bounds;
-  return ConfigurationSpace(s.obstacles, co);
-}
 
 // Every requested file's content is computed first, then each is written whole.
 struct Outputs {

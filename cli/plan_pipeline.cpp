@@ -39,11 +39,12 @@ std::unique_ptr<Planner> make_planner(const PlanOptions& o) {
 }
 
 
-double path_length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-  return l;
+ConfigurationSpace build_cspace(const Scenario& s, int disk_sides) {
+  CSpaceOptions co;
+  co.robot_radius = *s.robot_radius;
+  co.disk_sides = disk_sides;
+  co.bounds = s.bounds;
+  return ConfigurationSpace(s.obstacles, co);
 }
 
 PlanReport make_report(const Scenario& s, const Planner& planner, const PlanOutcome& outcome,

@@ -26,11 +26,12 @@ struct PlanOutcome {
 PlanOutcome plan_and_validate(const Scenario& scenario, const ConfigurationSpace& cspace,
                               const Planner& planner, bool compare_optimal);
 
+// The scenario's C-space (radius and bounds from the scenario).
+ConfigurationSpace build_cspace(const Scenario& scenario, int disk_sides);
+
 // The report of one outcome (plan's --json, a batch result line).
 PlanReport make_report(const Scenario& scenario, const Planner& planner, const PlanOutcome& outcome,
                        std::uint64_t seed, const ConfigurationSpace& cspace, int disk_sides);
-
-double path_length(const std::vector<Point>& path);
 
 // The planner the options name, with the options' seed and swarm flags applied.
 std::unique_ptr<Planner> make_planner(const PlanOptions& options);

@@ -29,11 +29,4 @@ inline Obstacle circle_obstacle(double x, double y, double radius) {
   return o;
 }
 
-inline double path_length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    l += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-  return l;
-}
-
 }  // namespace psoplan::test

@@ -97,12 +97,7 @@ bool overlaps_seam(const detail::Seam& s, Point a, Point b) {
 
 Box bounding_box(const std::vector<ConvexCell>& cells, const std::optional<Box>& free) {
   Box e = free ? *free : cells.front().box;
-  for (const ConvexCell& c : cells) {
-    e.xmin = std::min(e.xmin, c.box.xmin);
-    e.ymin = std::min(e.ymin, c.box.ymin);
-    e.xmax = std::max(e.xmax, c.box.xmax);
-    e.ymax = std::max(e.ymax, c.box.ymax);
-  }
+  for (const ConvexCell& c : cells) extend(e, c.box);
   return e;
 }
 

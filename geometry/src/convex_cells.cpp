@@ -151,13 +151,7 @@ bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& 
   for (const auto& p : rounded) cell.vertices.push_back({p.x(), p.y()});
   if (!contains(cell.vertices, hull))
     throw std::logic_error("outward-rounded cell does not contain its exact piece");
-  cell.box = {cell.vertices[0].x, cell.vertices[0].y, cell.vertices[0].x, cell.vertices[0].y};
-  for (Point p : cell.vertices) {
-    cell.box.xmin = std::min(cell.box.xmin, p.x);
-    cell.box.ymin = std::min(cell.box.ymin, p.y);
-    cell.box.xmax = std::max(cell.box.xmax, p.x);
-    cell.box.ymax = std::max(cell.box.ymax, p.y);
-  }
+  cell.box = bounding_box(cell.vertices);
   return true;
 }
 

@@ -236,8 +236,7 @@ std::string Violation::message(const std::string& obstacle_name) const {
 
 ValidationResult validate_path(const ValidationProblem& problem, const std::vector<Point>& path) {
   ValidationResult result;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    result.length += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  result.length = path_length(path);
   std::optional<Violation> first;
   auto record = [&](Violation v) {
     if (!first) first = v;

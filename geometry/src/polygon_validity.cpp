@@ -117,17 +117,6 @@ bool counter_clockwise(const Ring& ring) {
   return orient(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]) > 0;
 }
 
-Box ring_box(const Ring& r) {
-  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
-  for (Point p : r) {
-    b.xmin = std::min(b.xmin, p.x);
-    b.ymin = std::min(b.ymin, p.y);
-    b.xmax = std::max(b.xmax, p.x);
-    b.ymax = std::max(b.ymax, p.y);
-  }
-  return b;
-}
-
 bool boxes_meet(const Box& a, const Box& b) {
   return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
 }
@@ -156,7 +145,7 @@ std::string multipolygon_fault(const std::vector<Polygon>& members) {
   for (std::size_t i = 0; i < members.size(); ++i)
     for (std::size_t j = i + 1; j < members.size(); ++j) {
       const std::string pair = "polygons " + std::to_string(i) + " and " + std::to_string(j) + " ";
-      if (!boxes_meet(ring_box(members[i].outer), ring_box(members[j].outer))) continue;
+      if (!boxes_meet(bounding_box(members[i].outer), bounding_box(members[j].outer))) continue;
       const std::vector<Edge> ei = all_edges(members[i]), ej = all_edges(members[j]);
       for (const Edge& e : ei)
         for (const Edge& f : ej) {

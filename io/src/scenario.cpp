@@ -133,11 +133,8 @@ std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
     if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
       return describe(p) + " puts the robot disk outside the bounds";
   }
-  if (auto i = obstacle_too_close(obstacles, r, p)) {
-    std::string name = "obstacle " + std::to_string(*i);
-    if (*i < names.size()) name += " (" + names[*i] + ")";
-    return describe(p) + " is closer than the robot radius to " + name;
-  }
+  if (auto i = obstacle_too_close(obstacles, r, p))
+    return describe(p) + " is closer than the robot radius to " + describe_obstacle(*i, names);
   return "";
 }
 
@@ -156,10 +153,14 @@ Scenario load_scenario(const std::string& path) {
   return s;
 }
 
-std::string Scenario::describe_obstacle(std::size_t i) const {
+std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names) {
   std::string d = "obstacle " + std::to_string(i);
-  if (i < obstacle_names.size()) d += " (" + obstacle_names[i] + ")";
+  if (i < names.size()) d += " (" + names[i] + ")";
   return d;
+}
+
+std::string Scenario::describe_obstacle(std::size_t i) const {
+  return psoplan::describe_obstacle(i, obstacle_names);
 }
 
 void complete_scenario(Scenario& s, const ScenarioOverrides& o) {

@@ -31,34 +31,26 @@ std::string num(double v) {
   return buf;
 }
 
-void grow(Box& b, Point p) {
-  b.xmin = std::min(b.xmin, p.x);
-  b.ymin = std::min(b.ymin, p.y);
-  b.xmax = std::max(b.xmax, p.x);
-  b.ymax = std::max(b.ymax, p.y);
-}
-
 // The world window: the bounds, or everything drawn plus a 5 % margin.
 Box world_box(const Figure& f) {
   const Scenario& s = *f.scenario;
   if (s.bounds) return *s.bounds;
   Point seed = s.start ? *s.start : Point{0, 0};
   Box b{seed.x, seed.y, seed.x, seed.y};
-  if (s.goal) grow(b, *s.goal);
+  if (s.goal) extend(b, *s.goal);
   for (const Obstacle& o : s.obstacles) {
     if (o.kind == Obstacle::Kind::circle) {
-      grow(b, {o.circle.center.x - o.circle.radius, o.circle.center.y - o.circle.radius});
-      grow(b, {o.circle.center.x + o.circle.radius, o.circle.center.y + o.circle.radius});
+      extend(b, Point{o.circle.center.x - o.circle.radius, o.circle.center.y - o.circle.radius});
+      extend(b, Point{o.circle.center.x + o.circle.radius, o.circle.center.y + o.circle.radius});
     }
     for (const Polygon& p : o.polygons)
-      for (Point q : p.outer) grow(b, q);
+      for (Point q : p.outer) extend(b, q);
   }
   if (f.cspace && f.cspace->extent()) {
-    grow(b, {f.cspace->extent()->xmin, f.cspace->extent()->ymin});
-    grow(b, {f.cspace->extent()->xmax, f.cspace->extent()->ymax});
+    extend(b, *f.cspace->extent());
   }
   if (f.path)
-    for (Point p : *f.path) grow(b, p);
+    for (Point p : *f.path) extend(b, p);
   double m = 0.05 * std::max({b.xmax - b.xmin, b.ymax - b.ymin, 1e-9});
   return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
 }

@@ -20,6 +20,17 @@ void clip_axis(double origin, double dir, double lo, double hi, double& s_lo, do
 
 }  // namespace
 
+GridLine clipped_line(Point origin, Point direction, const Box& clip) {
+  GridLine line;
+  line.origin = origin;
+  line.direction = direction;
+  line.lo = -std::numeric_limits<double>::infinity();
+  line.hi = std::numeric_limits<double>::infinity();
+  clip_axis(origin.x, direction.x, clip.xmin, clip.xmax, line.lo, line.hi);
+  clip_axis(origin.y, direction.y, clip.ymin, clip.ymax, line.lo, line.hi);
+  return line;
+}
+
 std::vector<GridLine> make_grid_lines(Point start, Point goal, int n, const Box& clip) {
   std::vector<GridLine> lines;
   const double dx = goal.x - start.x, dy = goal.y - start.y;
@@ -28,14 +39,7 @@ std::vector<GridLine> make_grid_lines(Point start, Point goal, int n, const Box&
   const Point normal{-dy / length, dx / length};
   for (int i = 1; i <= n; ++i) {
     const double t = static_cast<double>(i) / (n + 1);  // eq. 6: n + 1 equal parts
-    GridLine line;
-    line.origin = {start.x + t * dx, start.y + t * dy};
-    line.direction = normal;
-    line.lo = -std::numeric_limits<double>::infinity();
-    line.hi = std::numeric_limits<double>::infinity();
-    clip_axis(line.origin.x, normal.x, clip.xmin, clip.xmax, line.lo, line.hi);
-    clip_axis(line.origin.y, normal.y, clip.ymin, clip.ymax, line.lo, line.hi);
-    lines.push_back(line);
+    lines.push_back(clipped_line({start.x + t * dx, start.y + t * dy}, normal, clip));
   }
   return lines;
 }
@@ -45,12 +49,7 @@ Box grid_clip_box(Point start, Point goal, const std::optional<Box>& free_box,
   if (free_box) return *free_box;
   Box b{std::min(start.x, goal.x), std::min(start.y, goal.y), std::max(start.x, goal.x),
         std::max(start.y, goal.y)};
-  if (cspace_extent) {
-    b.xmin = std::min(b.xmin, cspace_extent->xmin);
-    b.ymin = std::min(b.ymin, cspace_extent->ymin);
-    b.xmax = std::max(b.xmax, cspace_extent->xmax);
-    b.ymax = std::max(b.ymax, cspace_extent->ymax);
-  }
+  if (cspace_extent) extend(b, *cspace_extent);
   double margin = 0.1 * std::max({b.xmax - b.xmin, b.ymax - b.ymin, 1e-9});
   return {b.xmin - margin, b.ymin - margin, b.xmax + margin, b.ymax + margin};
 }

@@ -7,8 +7,6 @@
 namespace psoplan {
 namespace {
 
-double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
-
 PlanResult no_path(PlanResult r, std::string reason) {
   r.status = PlanStatus::no_path;
   r.reason = std::move(reason);

@@ -11,14 +11,6 @@
 namespace psoplan {
 namespace {
 
-double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
-
-double path_length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(path[i], path[i + 1]);
-  return l;
-}
-
 // Total turning angle at the interior vertices, in radians.
 double turning(const std::vector<Point>& path) {
   double t = 0;
@@ -82,19 +74,8 @@ std::vector<GridLine> guide_lines(const std::vector<Point>& guide, int wanted, c
   };
   std::vector<GridLine> lines;
   auto add = [&](Point origin, Point dir) {
-    GridLine g;
-    g.origin = origin;
-    g.direction = dir;
-    g.lo = -std::numeric_limits<double>::infinity();
-    g.hi = std::numeric_limits<double>::infinity();
-    auto axis = [&](double o, double d, double lo, double hi) {
-      if (d == 0) return;
-      double s0 = (lo - o) / d, s1 = (hi - o) / d;
-      g.lo = std::max(g.lo, std::min(s0, s1));
-      g.hi = std::min(g.hi, std::max(s0, s1));
-    };
-    axis(origin.x, dir.x, clip.xmin, clip.xmax);
-    axis(origin.y, dir.y, clip.ymin, clip.ymax);
+    // guide points are free, hence inside the clip box: the clipped line holds s = 0
+    GridLine g = clipped_line(origin, dir, clip);
     g.lo = std::min(std::max(g.lo, -half_width), 0.0);
     g.hi = std::max(std::min(g.hi, half_width), 0.0);
     lines.push_back(g);

@@ -13,7 +13,7 @@ namespace psoplan {
 namespace {
 
 // sqrt, not hypot: this runs for every corner at every expansion (coordinates stay <= 1e150)
-double distance(Point a, Point b) {
+double fast_distance(Point a, Point b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   return std::sqrt(dx * dx + dy * dy);
 }
@@ -47,8 +47,8 @@ struct LazyAStar {
   std::optional<std::vector<Point>> run() {
     const std::size_t n = nodes.size();
     const Point goal = nodes[1]->p;
-    auto h = [&](std::size_t v) { return distance(nodes[v]->p, goal); };
-    auto d = [&](std::size_t a, std::size_t b) { return distance(nodes[a]->p, nodes[b]->p); };
+    auto h = [&](std::size_t v) { return fast_distance(nodes[v]->p, goal); };
+    auto d = [&](std::size_t a, std::size_t b) { return fast_distance(nodes[a]->p, nodes[b]->p); };
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> g(n, inf);
     std::vector<std::size_t> parent(n, n), expanded;
@@ -103,12 +103,6 @@ struct LazyAStar {
   }
 };
 
-double length(const std::vector<Point>& path) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(path[i], path[i + 1]);
-  return l;
-}
-
 }  // namespace
 
 // Local first, still exact: every vertex of a path of length <= L lies in the ellipse
@@ -120,10 +114,10 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   PlanResult result;
   const Corner start{problem.start, {}}, goal{problem.goal, {}};
   const std::vector<Corner>& corners = problem.cspace->corners();
-  auto through = [&](Point p) { return distance(problem.start, p) + distance(p, problem.goal); };
+  auto through = [&](Point p) { return fast_distance(problem.start, p) + fast_distance(p, problem.goal); };
   double farthest = 0;
   for (const Corner& c : corners) farthest = std::max(farthest, through(c.p));
-  const double direct = distance(problem.start, problem.goal);
+  const double direct = fast_distance(problem.start, problem.goal);
   double limit = std::max(1.05 * direct, direct + 1e-9);
   for (;;) {
     const bool everything = limit >= farthest;
@@ -132,7 +126,7 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
     for (const Corner& c : corners)
       if (everything || through(c.p) <= limit * (1 + 1e-12)) search.nodes.push_back(&c);
     std::optional<std::vector<Point>> path = search.run();
-    if (path && (everything || length(*path) <= limit)) {
+    if (path && (everything || path_length(*path) <= limit)) {
       result.path = *path;
       result.status = PlanStatus::ok;
       break;
@@ -143,7 +137,7 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
     }
     // growth by 1.25 measured against 2 and 1.12 on the Iron Harvest map: median 274 vs 434 and
     // 271 ms, p90 1.57 vs 1.74 and 2.15 s
-    limit = path ? std::max(length(*path), limit * (1 + 1e-9)) : 1.25 * limit;
+    limit = path ? std::max(path_length(*path), limit * (1 + 1e-9)) : 1.25 * limit;
   }
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

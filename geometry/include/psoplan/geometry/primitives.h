@@ -1,6 +1,7 @@
 #pragma once
 // Plain value types shared by every psoplan library. Coordinates are IEEE doubles: every
 // geometric decision made on them is exact (the doubles are taken as the rationals they are).
+#include <cmath>
 #include <vector>
 
 namespace psoplan {
@@ -37,6 +38,32 @@ struct Obstacle {
 struct Box {
   double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
 };
+
+// Grows b to hold p, or another box.
+inline void extend(Box& b, Point p) {
+  b.xmin = p.x < b.xmin ? p.x : b.xmin;
+  b.ymin = p.y < b.ymin ? p.y : b.ymin;
+  b.xmax = p.x > b.xmax ? p.x : b.xmax;
+  b.ymax = p.y > b.ymax ? p.y : b.ymax;
+}
+inline void extend(Box& b, const Box& other) {
+  extend(b, Point{other.xmin, other.ymin});
+  extend(b, Point{other.xmax, other.ymax});
+}
+// The bounding box of a non-empty list of points.
+inline Box bounding_box(const std::vector<Point>& points) {
+  Box b{points[0].x, points[0].y, points[0].x, points[0].y};
+  for (Point p : points) extend(b, p);
+  return b;
+}
+
+// Euclidean lengths, rounded to double: for costs and reports, never for a validity decision.
+inline double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
+inline double path_length(const std::vector<Point>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(path[i], path[i + 1]);
+  return l;
+}
 
 }  // namespace psoplan
 

@@ -22,6 +22,9 @@ struct Scenario {
   std::string describe_obstacle(std::size_t i) const;
 };
 
+// The same naming from a list of names (which may be empty).
+std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names);
+
 // Values given on the command line; each replaces the scenario's own.
 struct ScenarioOverrides {
   std::optional<Point> start, goal;

@@ -15,6 +15,9 @@ struct GridLine {
   Point at(double s) const { return {origin.x + s * direction.x, origin.y + s * direction.y}; }
 };
 
+// The line origin + s * direction clipped to `clip`; lo > hi when it misses the box.
+GridLine clipped_line(Point origin, Point direction, const Box& clip);
+
 // Lines clipped to `clip`. A line that misses the box gets lo > hi.
 std::vector<GridLine> make_grid_lines(Point start, Point goal, int n, const Box& clip);
 
