@@ -26,3 +26,6 @@ endif()
 
 add_executable(scale_bench scale_bench.cpp)
 target_link_libraries(scale_bench PRIVATE psoplan_planner psoplan_geometry)
+
+add_executable(map_bench map_bench.cpp)
+target_link_libraries(map_bench PRIVATE psoplan_io psoplan_planner psoplan_geometry)

@@ -6,6 +6,7 @@ add_library(psoplan_geometry
   src/convex_cells.cpp
   src/cspace_union.cpp
   src/configuration_space.cpp
+  src/corner_graph.cpp
   src/path_validator.cpp
   src/predicates.cpp)
 target_include_directories(psoplan_geometry PUBLIC include PRIVATE src)

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "psoplan/geometry/corner_graph.h"
 #include "convex_cells.h"
 #include "cspace_union.h"
 #include "disk_polygon.h"
@@ -166,8 +167,12 @@ struct ConfigurationSpace::Impl {
     for (std::size_t i : hits)
       if (f(cells[i])) return;
   }
-  mutable std::once_flag union_once, corners_once;
+  bool point_free(Point p) const;
+  bool segment_free(Point a, Point b) const;
+
+  mutable std::once_flag union_once, corners_once, graph_once;
   mutable std::vector<ConfigurationSpace::Corner> corners;
+  mutable std::unique_ptr<CornerGraph> graph;
   mutable std::vector<Polygon> exact_union;
 };
 
@@ -210,39 +215,42 @@ ConfigurationSpace::~ConfigurationSpace() = default;
 ConfigurationSpace::ConfigurationSpace(ConfigurationSpace&&) noexcept = default;
 ConfigurationSpace& ConfigurationSpace::operator=(ConfigurationSpace&&) noexcept = default;
 
-bool ConfigurationSpace::point_free(Point p) const {
-  if (impl_->bounds_empty) return false;
-  if (impl_->free_box && !inside_closed(*impl_->free_box, p)) return false;
-  if (impl_->scan()) {
-    for (const ConvexCell& c : impl_->cells)
+bool ConfigurationSpace::Impl::point_free(Point p) const {
+  if (bounds_empty) return false;
+  if (free_box && !inside_closed(*free_box, p)) return false;
+  if (scan()) {
+    for (const ConvexCell& c : cells)
       if (inside_open(c, p)) return false;
   } else {
     bool blocked = false;
-    impl_->for_cells_near(p, p, [&](const ConvexCell& c) { return blocked = inside_open(c, p); });
+    for_cells_near(p, p, [&](const ConvexCell& c) { return blocked = inside_open(c, p); });
     if (blocked) return false;
   }
-  for (const detail::Seam& s : impl_->seams)
+  for (const detail::Seam& s : seams)
     if (on_seam_interior(s, p)) return false;
   return true;
 }
 
-bool ConfigurationSpace::segment_free(Point a, Point b) const {
+bool ConfigurationSpace::Impl::segment_free(Point a, Point b) const {
   if (a == b) return point_free(a);
-  if (impl_->bounds_empty) return false;
-  if (impl_->free_box && !(inside_closed(*impl_->free_box, a) && inside_closed(*impl_->free_box, b)))
+  if (bounds_empty) return false;
+  if (free_box && !(inside_closed(*free_box, a) && inside_closed(*free_box, b)))
     return false;
-  if (impl_->scan()) {
-    for (const ConvexCell& c : impl_->cells)
+  if (scan()) {
+    for (const ConvexCell& c : cells)
       if (meets_interior(c, a, b)) return false;
   } else {
     bool blocked = false;
-    impl_->for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = meets_interior(c, a, b); });
+    for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = meets_interior(c, a, b); });
     if (blocked) return false;
   }
-  for (const detail::Seam& s : impl_->seams)
+  for (const detail::Seam& s : seams)
     if (overlaps_seam(s, a, b)) return false;
   return true;
 }
+
+bool ConfigurationSpace::point_free(Point p) const { return impl_->point_free(p); }
+bool ConfigurationSpace::segment_free(Point a, Point b) const { return impl_->segment_free(a, b); }
 
 const std::vector<ConvexCell>& ConfigurationSpace::cells() const { return impl_->cells; }
 const CSpaceOptions& ConfigurationSpace::options() const { return impl_->options; }
@@ -268,6 +276,15 @@ const std::vector<ConfigurationSpace::Corner>& ConfigurationSpace::corners() con
       if (point_free(c.p)) impl_->corners.push_back(std::move(c));
   });
   return impl_->corners;
+}
+
+const CornerGraph& ConfigurationSpace::corner_graph() const {
+  std::call_once(impl_->graph_once, [this] {
+    // the Impl, not *this: it stays put when the ConfigurationSpace is moved
+    const Impl* impl = impl_.get();
+    impl_->graph = std::make_unique<CornerGraph>(corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); });
+  });
+  return *impl_->graph;
 }
 
 const std::vector<Polygon>& ConfigurationSpace::exact_union() const {

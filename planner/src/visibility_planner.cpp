@@ -1,144 +1,160 @@
 #include "psoplan/planner/visibility_planner.h"
 
 #include <chrono>
-#include <algorithm>
 #include <cmath>
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <queue>
+#include <vector>
 
-#include "psoplan/geometry/predicates.h"
+#include "psoplan/geometry/corner_graph.h"
 
 namespace psoplan {
 namespace {
 
-// sqrt, not hypot: this runs for every corner at every expansion (coordinates stay <= 1e150)
+// sqrt, not hypot: this runs for every edge relaxed (coordinates stay <= 1e150)
 double fast_distance(Point a, Point b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   return std::sqrt(dx * dx + dy * dy);
 }
 
-using Corner = ConfigurationSpace::Corner;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-// The line from v towards w leaves every cell at v on one side. A shortest path bends only at
-// vertices where both its edges are tangent this way, so other edges can be left out.
-bool tangent(const Corner& v, Point w) {
-  for (const auto& [prev, next] : v.neighbours)
-    if (orientation(v.p, w, prev) * orientation(v.p, w, next) < 0) return false;
-  return true;
-}
-
-// A* over the visibility graph without building it, testing edges lazily. Expanding u gives
-// every corner w that is tangent at both ends a tentative cost g(u) + |uw| (no segment test
-// yet) when that improves w. Only when w is taken from the
-// queue is its edge tested exactly; if it is blocked, w's best parent among the expanded nodes
-// is found by testing them in order of cost. The Euclidean heuristic is consistent, so a node's
-// cost is final when it is taken with a free edge, and the goal's is the optimum.
-struct LazyAStar {
-  const ConfigurationSpace& cs;
-  std::vector<const Corner*> nodes;  // 0 start, 1 goal, then the corners
-  long long& tests;
-
-  bool visible(std::size_t a, std::size_t b) {
-    ++tests;
-    return cs.segment_free(nodes[a]->p, nodes[b]->p);
+// A* over the bitangent visibility graph (corner_graph.h) plus start and goal, testing edges
+// lazily. Expanding u gives each partner w a tentative cost g(u) + |uw| when that improves it,
+// with no segment test yet; only when w is taken from the queue is that edge tested (exactly,
+// and kept in the graph for later queries). If it is blocked, w takes its best expanded
+// partner whose edge is free. The Euclidean heuristic is consistent, so a node's cost is final
+// when it is taken with a free edge, and the goal's is the optimum.
+class LazyAStar {
+ public:
+  LazyAStar(const ConfigurationSpace& cs, Point start, Point goal)
+      : cs_(cs), graph_(cs.corner_graph()), n_(graph_.size()), start_(n_), goal_(n_ + 1),
+        g_(n_ + 2, kInf), parent_(n_ + 2, kNone), slot_(n_ + 2, kNone), closed_(n_ + 2, 0),
+        from_start_(n_ + 2, 0), known_free_(n_ + 2, 0) {
+    at_[0] = start;
+    at_[1] = goal;
+    graph_.tangent_towards(start, start_partners_);
+    for (std::uint32_t w : start_partners_) from_start_[w] = 1;
   }
 
+  long long tests() const { return tests_; }
+
   std::optional<std::vector<Point>> run() {
-    const std::size_t n = nodes.size();
-    const Point goal = nodes[1]->p;
-    auto h = [&](std::size_t v) { return fast_distance(nodes[v]->p, goal); };
-    auto d = [&](std::size_t a, std::size_t b) { return fast_distance(nodes[a]->p, nodes[b]->p); };
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> g(n, inf);
-    std::vector<std::size_t> parent(n, n), expanded;
-    std::vector<char> closed(n, 0);
-    using Entry = std::pair<double, std::size_t>;  // (f, node)
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    g[0] = 0;
-    parent[0] = 0;
-    open.push({h(0), 0});
-    while (!open.empty()) {
-      auto [f, u] = open.top();
-      open.pop();
-      if (closed[u] || f != g[u] + h(u)) continue;  // stale
-      if (u != 0 && !visible(parent[u], u)) {
-        // the tentative edge is blocked: the best expanded parent whose edge is free, if any
-        std::vector<std::pair<double, std::size_t>> options;
-        for (std::size_t c : expanded)
-          if (tangent(*nodes[c], nodes[u]->p) && tangent(*nodes[u], nodes[c]->p))
-            options.push_back({g[c] + d(c, u), c});
-        std::sort(options.begin(), options.end());
-        g[u] = inf;
-        for (const auto& [cost, c] : options)
-          if (c != parent[u] && visible(c, u)) {
-            g[u] = cost;
-            parent[u] = c;
-            break;
-          }
-        if (g[u] < inf) open.push({g[u] + h(u), u});
+    g_[start_] = 0;
+    open_.push({h(start_), start_});
+    while (!open_.empty()) {
+      auto [f, u] = open_.top();
+      open_.pop();
+      if (closed_[u] || f != g_[u] + h(u)) continue;  // stale
+      if (u != start_ && u != goal_ && !known_free_[u] && !edge_free(parent_[u], u, slot_[u])) {
+        reparent(u);
         continue;
       }
-      closed[u] = 1;
-      expanded.push_back(u);
-      if (u == 1) break;
-      const Corner& cu = *nodes[u];
-      for (std::size_t w = 1; w < n; ++w) {
-        if (closed[w]) continue;
-        const double ng = g[u] + d(u, w);
-        if (!(ng < g[w])) continue;  // (g[1] is tentative too: it cannot prune)
-        if (!tangent(cu, nodes[w]->p) || !tangent(*nodes[w], cu.p)) continue;
-        g[w] = ng;
-        parent[w] = u;
-        open.push({ng + h(w), w});
-      }
+      closed_[u] = 1;
+      if (u == goal_) break;
+      expand(u);
     }
-    if (!closed[1]) return std::nullopt;
+    if (!closed_[goal_]) return std::nullopt;
     std::vector<Point> reversed;
-    for (std::size_t v = 1;; v = parent[v]) {
-      reversed.push_back(nodes[v]->p);
-      if (v == 0) break;
+    for (std::uint32_t v = goal_;; v = parent_[v]) {
+      reversed.push_back(at(v));
+      if (v == start_) break;
     }
     return std::vector<Point>(reversed.rbegin(), reversed.rend());
   }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  using Entry = std::pair<double, std::uint32_t>;  // (f, node)
+
+  Point at(std::uint32_t v) const { return v < n_ ? graph_.point(v) : at_[v - n_]; }
+  double h(std::uint32_t v) const { return fast_distance(at(v), at_[1]); }
+
+  // slot: the edge's index in the corner u's partner list (both corners), else kNone
+  bool edge_free(std::uint32_t u, std::uint32_t w, std::uint32_t slot) {
+    ++tests_;
+    return slot != kNone ? graph_.visible(u, slot) : cs_.segment_free(at(u), at(w));
+  }
+
+  void relax(std::uint32_t u, std::uint32_t w, std::uint32_t slot) {
+    if (closed_[w]) return;
+    const double ng = g_[u] + fast_distance(at(u), at(w));
+    if (!(ng < g_[w])) return;  // (the goal's cost is tentative too: it cannot prune)
+    g_[w] = ng;
+    parent_[w] = u;
+    slot_[w] = slot;
+    known_free_[w] = 0;
+    open_.push({ng + h(w), w});
+  }
+
+  void expand(std::uint32_t u) {
+    if (u == start_) {
+      for (std::uint32_t w : start_partners_) relax(u, w, kNone);
+    } else {
+      const auto& partners = graph_.partners(u);
+      for (std::uint32_t k = 0; k < partners.size(); ++k) relax(u, partners[k], k);
+      if (!graph_.tangent_at(u, at_[1])) return;
+    }
+    // tested now, not when popped: otherwise the goal is popped again and again with blocked
+    // edges, each time searching every expanded corner for a better one
+    ++tests_;
+    if (cs_.segment_free(at(u), at_[1])) relax(u, goal_, kNone);
+  }
+
+  // w's tentative edge is blocked: its cheapest expanded neighbour with a free edge, if any.
+  // Partnership is symmetric, so w's own partner list holds every corner that could reach it.
+  // (The goal is never here: its edges are tested before they are offered.)
+  void reparent(std::uint32_t w) {
+    std::vector<std::pair<double, std::pair<std::uint32_t, std::uint32_t>>> options;  // (g, (c, slot))
+    auto offer = [&](std::uint32_t c, std::uint32_t slot) {
+      if (c != parent_[w] && closed_[c]) options.push_back({g_[c] + fast_distance(at(c), at(w)), {c, slot}});
+    };
+    if (from_start_[w]) offer(start_, kNone);
+    const auto& partners = graph_.partners(w);
+    for (std::uint32_t k = 0; k < partners.size(); ++k) offer(partners[k], k);
+    std::sort(options.begin(), options.end());
+    g_[w] = kInf;
+    for (const auto& [cost, edge] : options) {
+      const auto [c, slot] = edge;
+      // a corner-to-corner edge is looked up from w's side: the same segment
+      if (slot != kNone ? (++tests_, graph_.visible(w, slot)) : edge_free(c, w, kNone)) {
+        g_[w] = cost;
+        parent_[w] = c;
+        known_free_[w] = 1;
+        open_.push({g_[w] + h(w), w});
+        return;
+      }
+    }
+  }
+
+  const ConfigurationSpace& cs_;
+  const CornerGraph& graph_;
+  const std::uint32_t n_, start_, goal_;
+  Point at_[2];
+  std::vector<double> g_;
+  std::vector<std::uint32_t> parent_, slot_;
+  std::vector<char> closed_, from_start_, known_free_;  // known_free_: parent edge tested free
+  std::vector<std::uint32_t> start_partners_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  long long tests_ = 0;
 };
 
 }  // namespace
 
-// Local first, still exact: every vertex of a path of length <= L lies in the ellipse
-// |s - v| + |v - g| <= L, so the search runs on the corners inside it. A path found with
-// length <= L is the optimum; otherwise L grows (to the length found, or by 25 %) until the
-// ellipse holds every corner.
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
-  const Corner start{problem.start, {}}, goal{problem.goal, {}};
-  const std::vector<Corner>& corners = problem.cspace->corners();
-  auto through = [&](Point p) { return fast_distance(problem.start, p) + fast_distance(p, problem.goal); };
-  double farthest = 0;
-  for (const Corner& c : corners) farthest = std::max(farthest, through(c.p));
-  const double direct = fast_distance(problem.start, problem.goal);
-  double limit = std::max(1.05 * direct, direct + 1e-9);
-  for (;;) {
-    const bool everything = limit >= farthest;
-    LazyAStar search{*problem.cspace, {&start, &goal}, result.evaluations};
-    // the 1e-12 slack keeps rounding in the sum from dropping a corner that belongs inside
-    for (const Corner& c : corners)
-      if (everything || through(c.p) <= limit * (1 + 1e-12)) search.nodes.push_back(&c);
-    std::optional<std::vector<Point>> path = search.run();
-    if (path && (everything || path_length(*path) <= limit)) {
-      result.path = *path;
-      result.status = PlanStatus::ok;
-      break;
-    }
-    if (everything) {
-      result.reason = "the goal is not reachable from the start in the C-space";
-      break;
-    }
-    // growth by 1.25 measured against 2 and 1.12 on the Iron Harvest map: median 274 vs 434 and
-    // 271 ms, p90 1.57 vs 1.74 and 2.15 s
-    limit = path ? std::max(path_length(*path), limit * (1 + 1e-9)) : 1.25 * limit;
+  LazyAStar search(*problem.cspace, problem.start, problem.goal);
+  if (std::optional<std::vector<Point>> path = search.run()) {
+    result.path = std::move(*path);
+    result.status = PlanStatus::ok;
+  } else {
+    result.reason = "the goal is not reachable from the start in the C-space";
   }
+  result.evaluations = search.tests();
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -11,6 +11,8 @@
 
 namespace psoplan {
 
+class CornerGraph;
+
 struct CSpaceOptions {
   double robot_radius = 0;
   int disk_sides = 32;
@@ -59,6 +61,9 @@ class ConfigurationSpace {
     std::vector<std::pair<Point, Point>> neighbours;  // (previous, next) in each cell
   };
   const std::vector<Corner>& corners() const;
+  // The bitangent visibility graph of the corners, created on first use (thread-safe) and
+  // filled lazily by the queries that use it (see corner_graph.h).
+  const CornerGraph& corner_graph() const;
 
   double build_ms() const;
 

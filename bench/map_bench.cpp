@@ -1,0 +1,112 @@
+// Per-query planning time on one map: the C-space is built once, then every STEP-th query of a
+// queries CSV (start_x,start_y,goal_x,goal_y[,point_robot_optimum]) is planned by the visibility
+// and pso planners in this process. Prints medians and percentiles, and the gap to the CSV's
+// optimum when it has one.
+// Usage: map_bench OBSTACLES.wkt QUERIES.csv [step=7] [radius=0.03]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry.h"
+#include "psoplan/io.h"
+#include "psoplan/planner.h"
+
+using namespace psoplan;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * (v.size() - 1))];
+}
+
+struct Query {
+  Point start, goal;
+  double optimum = NAN;
+};
+
+std::vector<Query> read_queries(const std::string& path, int step) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<Query> out;
+  for (int row = 0; std::getline(in, line); ++row) {
+    if (row % step) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    Query q;
+    fields >> q.start.x >> q.start.y >> q.goal.x >> q.goal.y;
+    if (!(fields >> q.optimum)) q.optimum = NAN;
+    out.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: map_bench OBSTACLES.wkt QUERIES.csv [step=7] [radius=0.03]\n");
+    return 2;
+  }
+  const int step = argc > 3 ? std::atoi(argv[3]) : 7;
+  const double radius = argc > 4 ? std::atof(argv[4]) : 0.03;
+  const std::vector<Obstacle> obstacles = read_polygon_file(argv[1]);
+  CSpaceOptions options;
+  options.robot_radius = radius;
+  auto t = Clock::now();
+  ConfigurationSpace cs(obstacles, options);
+  const double build = ms_since(t);
+  t = Clock::now();
+  const std::size_t corners = cs.corners().size();
+  const double corner_ms = ms_since(t);
+  std::printf("%zu obstacles, %zu cells, %zu corners; C-space %.0f ms, corners %.0f ms\n\n",
+              obstacles.size(), cs.cells().size(), corners, build, corner_ms);
+
+  VisibilityPlanner visibility;
+  PsoPlanner pso{PsoParameters{}};
+  struct Row { std::vector<double> ms, gap; int ok = 0, skipped = 0, below = 0; long long tests = 0; };
+  Row vis_row, warm_row, pso_row;
+  for (const Query& q : read_queries(argv[2], step)) {
+    if (!cs.point_free(q.start) || !cs.point_free(q.goal)) {
+      ++vis_row.skipped;
+      ++pso_row.skipped;
+      ++warm_row.skipped;
+      continue;
+    }
+    PlanProblem problem{q.start, q.goal, &cs};
+    for (auto [planner, row] : {std::pair<const Planner*, Row*>{&visibility, &vis_row}, {&visibility, &warm_row}, {&pso, &pso_row}}) {
+      t = Clock::now();
+      PlanResult r = planner->plan(problem);
+      row->ms.push_back(ms_since(t));
+      row->tests += r.evaluations;
+      if (r.status != PlanStatus::ok) continue;
+      ++row->ok;
+      const double len = path_length(r.path);
+      if (std::isfinite(q.optimum)) {
+        row->gap.push_back(100 * (len / q.optimum - 1));
+        if (len < q.optimum) ++row->below;
+      }
+    }
+  }
+  std::printf("| planner | queries | ok | skipped (endpoint in C-space) | median ms | p90 ms | max ms | median gap %% | max gap %% | below optimum |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (auto [name, row] : {std::pair<const char*, Row*>{"visibility", &vis_row}, {"visibility, again", &warm_row}, {"pso", &pso_row}})
+    std::printf("| %s | %zu | %d | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %d |\n", name, row->ms.size(), row->ok,
+                row->skipped, quantile(row->ms, 0.5), quantile(row->ms, 0.9), quantile(row->ms, 1),
+                quantile(row->gap, 0.5), quantile(row->gap, 1), row->below);
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  std::printf("\npeak RSS %ld MB\n", u.ru_maxrss / 1024);
+}
