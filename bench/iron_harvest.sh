@@ -23,10 +23,13 @@ grep '"status":"ok"' "$work/out/results.jsonl" | awk '
     match($0, /"time_ms":[-0-9.e+]+/); t = substr($0, RSTART + 10, RLENGTH - 10)
     match($0, /"cspace_ms":[-0-9.e+]+/); c = substr($0, RSTART + 12, RLENGTH - 12)
     valid = ($0 ~ /"valid":true/)
-    printf "%.12g %.6f %d %d %.3f\n", len / opt - 1, t, valid, (len < opt), c }' >"$work/stats.txt"
+    # the CSV prints optima rounded to a fixed number of decimals: shorter than the optimum
+    # means shorter than the printed value minus half its last digit
+    dot = index(opt, "."); decimals = dot ? length(opt) - dot : 0; tol = 0.5 * 10 ^ (-decimals)
+    printf "%.12g %.6f %d %d %.3f\n", len / opt - 1, t, valid, (len + 0 < opt - tol), c }' >"$work/stats.txt"
 n=$(wc -l <"$work/stats.txt")
 pick() { sort -g -k"$1","$1" "$work/stats.txt" | awk -v k="$1" -v q="$2" -v n="$n" 'NR == int(q * (n - 1)) + 1 { print $k }'; }
-echo "ok paths: $n, exactly valid: $(awk '{s += $3} END {print s}' "$work/stats.txt"), shorter than the point-robot optimum: $(awk '{s += $4} END {print s}' "$work/stats.txt")"
+echo "ok paths: $n, exactly valid: $(awk '{s += $3} END {print s}' "$work/stats.txt"), shorter than the point-robot optimum (beyond the CSV's rounding): $(awk '{s += $4} END {print s}' "$work/stats.txt")"
 echo "gap to point-robot optimum: median $(pick 1 0.5 | awk '{printf "%.4f %%", 100 * $1}'), max $(pick 1 1 | awk '{printf "%.4f %%", 100 * $1}')"
 echo "planning ms per query: median $(pick 2 0.5), p90 $(pick 2 0.9), max $(pick 2 1); C-space built once in $(head -1 "$work/stats.txt" | awk '{print $5}') ms"
 echo "work folder: $work"

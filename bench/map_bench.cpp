@@ -1,7 +1,8 @@
 // Per-query planning time on one map: the C-space is built once, then every STEP-th query of a
 // queries CSV (start_x,start_y,goal_x,goal_y[,point_robot_optimum]) is planned by the visibility
-// and pso planners in this process. Prints medians and percentiles, and the gap to the CSV's
-// optimum when it has one.
+// and pso planners in this process, in that order: pso first (what a batch runs), then
+// visibility on the same query twice (its edges now known). Prints medians and percentiles, and
+// the gap to the CSV's optimum when it has one.
 // Usage: map_bench OBSTACLES.wkt QUERIES.csv [step=7] [radius=0.03]
 #include <sys/resource.h>
 
@@ -87,7 +88,7 @@ int main(int argc, char** argv) {
       continue;
     }
     PlanProblem problem{q.start, q.goal, &cs};
-    for (auto [planner, row] : {std::pair<const Planner*, Row*>{&visibility, &vis_row}, {&visibility, &warm_row}, {&pso, &pso_row}}) {
+    for (auto [planner, row] : {std::pair<const Planner*, Row*>{&pso, &pso_row}, {&visibility, &vis_row}, {&visibility, &warm_row}}) {
       t = Clock::now();
       PlanResult r = planner->plan(problem);
       row->ms.push_back(ms_since(t));
@@ -101,8 +102,11 @@ int main(int argc, char** argv) {
       }
     }
   }
+  std::printf("first query on the fresh C-space (corner graph empty): pso %.1f ms\n"
+              "later queries find the corner lists and edge tests of earlier ones in the shared graph\n\n",
+              pso_row.ms.empty() ? NAN : pso_row.ms.front());
   std::printf("| planner | queries | ok | skipped (endpoint in C-space) | median ms | p90 ms | max ms | median gap %% | max gap %% | below optimum |\n|---|---|---|---|---|---|---|---|---|---|\n");
-  for (auto [name, row] : {std::pair<const char*, Row*>{"visibility", &vis_row}, {"visibility, again", &warm_row}, {"pso", &pso_row}})
+  for (auto [name, row] : {std::pair<const char*, Row*>{"pso (default)", &pso_row}, {"visibility, after pso", &vis_row}, {"visibility, again", &warm_row}})
     std::printf("| %s | %zu | %d | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %d |\n", name, row->ms.size(), row->ok,
                 row->skipped, quantile(row->ms, 0.5), quantile(row->ms, 0.9), quantile(row->ms, 1),
                 quantile(row->gap, 0.5), quantile(row->gap, 1), row->below);

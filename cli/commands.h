@@ -21,6 +21,7 @@ struct CommonOptions {
 struct SwarmFlags {
   std::optional<int> particles, iterations, waypoints;
   std::optional<double> w_max, w_min, c1, c2, v_max, v_min;
+  std::optional<int> stall_iterations;
 };
 
 struct PlanOptions {

@@ -68,6 +68,9 @@ void add_planner_flags(CLI::App* app, PlanOptions& o) {
   app->add_option("--seed", o.seed, "random seed (default 1)");
   app->add_option("--particles", s.particles, "swarm size N (paper 500, pso 30)")->check(CLI::Range(1, 1000000));
   app->add_option("--iterations", s.iterations, "PSO iterations (paper 100, pso 60)")->check(CLI::Range(1, 1000000));
+  app->add_option("--stall-iterations", s.stall_iterations,
+                  "stop after this many iterations without improvement, 0 never (paper 0, pso 20)")
+      ->check(CLI::Range(0, 1000000));
   app->add_option("--waypoints", s.waypoints, "grid lines / waypoints n (paper 100, pso 12)")->check(CLI::Range(0, 100000));
   app->add_option("--w-max", s.w_max, "initial inertia weight (0.9)")->check(kFinite);
   app->add_option("--w-min", s.w_min, "final inertia weight (0.4)")->check(kFinite);

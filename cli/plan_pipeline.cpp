@@ -20,6 +20,7 @@ void apply(const SwarmFlags& f, SwarmParameters& s, P& p) {
   if (f.c2) s.c2 = *f.c2;
   if (f.v_max) s.v_max = *f.v_max;
   if (f.v_min) s.v_min = *f.v_min;
+  if (f.stall_iterations) s.stall_iterations = *f.stall_iterations;
 }
 
 }  // namespace

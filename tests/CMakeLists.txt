@@ -8,7 +8,8 @@ add_executable(psoplan_tests
   test_validator.cpp
   test_io.cpp
   test_planner.cpp
-  test_optimal.cpp)
+  test_optimal.cpp
+  test_corner_graph.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")

@@ -104,11 +104,11 @@ TEST_CASE("pso cost terms: a clearance weight buys clearance with length", "[pso
     return std::nan("");
   };
   REQUIRE(term(safe, "clearance_reward") > term(taut, "clearance_reward"));
-  REQUIRE(safe.convergence.size() == static_cast<std::size_t>(wide.swarm.iterations));
+  REQUIRE(safe.convergence.size() <= static_cast<std::size_t>(wide.swarm.iterations));
   REQUIRE(safe.convergence.back() <= safe.convergence.front());
 }
 
-TEST_CASE("the lazy, ellipse-bounded visibility search equals a brute-force shortest path",
+TEST_CASE("the lazy visibility search over the corner graph equals a brute-force shortest path",
           "[visibility]") {
   Random rnd(99);
   for (int scene = 0; scene < 12; ++scene) {

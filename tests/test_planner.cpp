@@ -59,6 +59,26 @@ TEST_CASE("the swarm minimises and stays in its box", "[pso]") {
   for (std::size_t i = 1; i < r.history.size(); ++i) REQUIRE_FALSE(r.history[i - 1] < r.history[i]);
 }
 
+TEST_CASE("the swarm stops after stall_iterations without improvement, and only then", "[pso]") {
+  SwarmParameters sp;
+  sp.particles = 10;
+  sp.iterations = 200;
+  sp.stall_iterations = 7;
+  Random random(5);
+  // a flat fitness never improves after the first iteration: 1 + 7 iterations
+  SwarmResult flat = SwarmOptimizer(sp).minimise({0}, {1}, [](const std::vector<double>&) { return Score{0, 1}; }, random);
+  REQUIRE(flat.history.size() == 8);
+  REQUIRE(flat.evaluations == 80);
+  // a fitness that improves every iteration runs them all
+  int calls = 0;
+  SwarmResult falling = SwarmOptimizer(sp).minimise(
+      {0}, {1}, [&](const std::vector<double>&) { return Score{0, -static_cast<double>(++calls)}; }, random);
+  REQUIRE(falling.history.size() == 200);
+  sp.stall_iterations = 0;  // never stop early
+  SwarmResult all = SwarmOptimizer(sp).minimise({0}, {1}, [](const std::vector<double>&) { return Score{0, 1}; }, random);
+  REQUIRE(all.history.size() == 200);
+}
+
 TEST_CASE("feasibility rule: feasible beats infeasible, less violation wins", "[pso]") {
   REQUIRE(Score{0, 100} < Score{0.5, 1});
   REQUIRE(Score{0.5, 100} < Score{1, 1});

@@ -147,25 +147,35 @@ struct ConfigurationSpace::Impl {
   // 1.5x faster on the paper's scenes than going through the callback below).
   bool scan() const { return cells.size() <= 64 || !options.spatial_index; }
 
-  // Calls f on every cell whose box may meet segment ab (R-tree); stops when f returns true.
+  // Calls f on every cell whose box may meet segment ab (R-tree), piece by piece from a to b,
+  // each cell once; stops when f returns true (a blocked segment usually stops early).
   template <class F>
   void for_cells_near(Point a, Point b, F f) const {
     const double length = std::hypot(b.x - a.x, b.y - a.y);
     const std::size_t pieces = std::clamp<std::size_t>(
         static_cast<std::size_t>(length / (2 * typical_cell_size)) + 1, 1, 64);
-    thread_local std::vector<std::size_t> hits;  // reused: no allocation per test
+    // reused: no allocation per test. A cell met by several pieces is tested once: `seen`
+    // holds the call's stamp (stamps grow per call, so another C-space's marks never match).
+    thread_local std::vector<std::size_t> hits;
     thread_local std::vector<IndexBox> boxes;
-    hits.clear();
+    thread_local std::vector<unsigned> seen;
+    thread_local unsigned stamp = 0;
+    if (seen.size() < cells.size()) seen.resize(cells.size(), 0);
+    if (++stamp == 0) {
+      std::fill(seen.begin(), seen.end(), 0);
+      stamp = 1;
+    }
     covering_boxes(a, b, pieces, boxes);
-    for (const IndexBox& box : boxes)
+    for (const IndexBox& box : boxes) {
+      hits.clear();
       index.query(bgi::intersects(box), boost::make_function_output_iterator(
                                             [&](const IndexValue& v) { hits.push_back(v.second); }));
-    if (pieces > 1) {
-      std::sort(hits.begin(), hits.end());
-      hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+      for (std::size_t i : hits) {
+        if (seen[i] == stamp) continue;
+        seen[i] = stamp;
+        if (f(cells[i])) return;
+      }
     }
-    for (std::size_t i : hits)
-      if (f(cells[i])) return;
   }
   bool point_free(Point p) const;
   bool segment_free(Point a, Point b) const;

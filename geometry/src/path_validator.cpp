@@ -18,6 +18,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include "epick.h"
+#include "psoplan/geometry/predicates.h"
 
 namespace psoplan {
 namespace {
@@ -64,15 +65,81 @@ double box_distance_lower_bound(Point a, Point b, Point c, Point d) {
   return (I(gx) * I(gx) + I(gy) * I(gy)).inf();
 }
 
-bool strictly_inside(const Polygon& polygon, Point p) {
-  auto side = [p](const Ring& ring) {
-    std::vector<detail::EPoint> pts;
-    for (Point q : ring) pts.push_back(detail::to_cgal(q));
-    return CGAL::bounded_side_2(pts.begin(), pts.end(), detail::to_cgal(p), detail::Epick());
+// Do the closed segments ab and cd (either possibly a point) share a point? Exact.
+bool segments_meet(Point a, Point b, Point c, Point d) {
+  auto within = [](Point p, Point q, Point x) {  // x collinear with pq: inside its box?
+    return std::min(p.x, q.x) <= x.x && x.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= x.y &&
+           x.y <= std::max(p.y, q.y);
   };
-  if (side(polygon.outer) != CGAL::ON_BOUNDED_SIDE) return false;
+  if (a == b && c == d) return a == c;
+  if (a == b) return orientation(c, d, a) == 0 && within(c, d, a);
+  if (c == d) return orientation(a, b, c) == 0 && within(a, b, c);
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
+         (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+}
+
+// Certified bounds on an exact squared distance, from interval arithmetic.
+struct DistanceBounds {
+  double lower, upper;
+};
+
+// Squared distance from p to segment cd: at least the distance to cd's line, at most the
+// distance to either end, and equal to the line's when p's foot certainly lies on cd.
+DistanceBounds point_segment_bounds(Point p, Point c, Point d) {
+  const I wx = I(p.x) - I(c.x), wy = I(p.y) - I(c.y);
+  const I to_c = CGAL::square(wx) + CGAL::square(wy);
+  const I to_d = CGAL::square(I(p.x) - I(d.x)) + CGAL::square(I(p.y) - I(d.y));
+  DistanceBounds b{0, std::min(to_c.sup(), to_d.sup())};
+  if (c == d) return {to_c.inf(), to_c.sup()};
+  const I ex = I(d.x) - I(c.x), ey = I(d.y) - I(c.y);
+  const I len2 = CGAL::square(ex) + CGAL::square(ey);
+  if (!(len2.inf() > 0)) return b;  // underflow: keep the trivial bounds
+  const I line = CGAL::square(wx * ey - wy * ex) / len2;
+  b.lower = std::max(0.0, line.inf());
+  const I dot = wx * ex + wy * ey;
+  if (dot.inf() >= 0 && (len2 - dot).inf() >= 0) b.upper = std::min(b.upper, line.sup());
+  return b;
+}
+
+// Bounds on the squared distance between segments ab and cd that do not meet: the minimum of
+// the four end-to-segment distances.
+DistanceBounds segment_bounds(Point a, Point b, Point c, Point d) {
+  DistanceBounds out{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  auto take = [&](DistanceBounds x) {
+    out.lower = std::min(out.lower, x.lower);
+    out.upper = std::min(out.upper, x.upper);
+  };
+  take(point_segment_bounds(a, c, d));
+  take(point_segment_bounds(b, c, d));
+  take(point_segment_bounds(c, a, b));
+  take(point_segment_bounds(d, a, b));
+  return out;
+}
+
+// Which side of a ring p lies on: 1 inside, 0 on it, -1 outside. Exact (crossing count with
+// exact orientations; no allocation, as this runs for every segment and polygon).
+int ring_side(const Ring& ring, Point p) {
+  bool inside = false;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point u = ring[i], v = ring[(i + 1) % ring.size()];
+    const bool in_box = std::min(u.x, v.x) <= p.x && p.x <= std::max(u.x, v.x) &&
+                        std::min(u.y, v.y) <= p.y && p.y <= std::max(u.y, v.y);
+    const bool straddles = (u.y > p.y) != (v.y > p.y);
+    if (!in_box && !straddles) continue;
+    const int o = orientation(u, v, p);
+    if (o == 0 && in_box) return 0;
+    if (straddles && (v.y > u.y ? o > 0 : o < 0)) inside = !inside;  // crosses right of p
+  }
+  return inside ? 1 : -1;
+}
+
+bool strictly_inside(const Polygon& polygon, Point p) {
+  if (ring_side(polygon.outer, p) != 1) return false;
   for (const Ring& h : polygon.holes)
-    if (side(h) != CGAL::ON_UNBOUNDED_SIDE) return false;
+    if (ring_side(h, p) != -1) return false;
   return true;
 }
 
@@ -136,13 +203,34 @@ struct ObstacleMinimum {
 // when every edge's certified lower bound exceeds prune_above (it cannot lower the minimum).
 std::optional<Q> segment_polygon_distance(const Polygon& polygon, Point a, Point b,
                                           double prune_above) {
-  std::optional<Q> best;
+  // Interval bounds first; the exact distance only for edges whose lower bound does not
+  // exceed the smallest upper bound (one of them is the minimum). Edges that meet ab: 0.
+  struct Candidate {
+    double lower;
+    Point c, d;
+  };
+  thread_local std::vector<Candidate> candidates;
+  candidates.clear();
+  double bound = prune_above;
+  bool meets = false;
   for_each_edge(polygon, [&](Point c, Point d) {
-    if (box_distance_lower_bound(a, b, c, d) > prune_above) return;
-    Q d2 = squared_distance(a, b, c, d);
-    if (!best || d2 < *best) best = d2;
+    if (meets || box_distance_lower_bound(a, b, c, d) > bound) return;
+    if (segments_meet(a, b, c, d)) {
+      meets = true;
+      return;
+    }
+    const DistanceBounds e = segment_bounds(a, b, c, d);
+    if (e.lower > bound) return;
+    bound = std::min(bound, e.upper);
+    candidates.push_back({e.lower, c, d});
   });
-  if (best && *best == 0) return best;
+  if (meets) return Q(0);
+  std::optional<Q> best;
+  for (const Candidate& e : candidates) {
+    if (e.lower > bound) continue;
+    Q d2 = squared_distance(a, b, e.c, e.d);
+    if (!best || d2 < *best) best = d2;
+  }
   if (strictly_inside(polygon, a)) return Q(0);  // no boundary contact: all inside or all out
   return best;
 }
@@ -157,35 +245,71 @@ struct Judge {
   double r;
   std::vector<ObstacleMinimum> minimum;
   std::vector<bool> entered;  // point robot only: the path enters this obstacle's interior
+  std::vector<Box> boxes;     // each obstacle's box (a circle's centre)
+  std::vector<double> required_upper;  // certified upper bounds of required(i)
+  // Certified upper bound on the smallest clearance found so far. A segment-obstacle pair
+  // whose lower bound exceeds both what obstacle i requires and this cannot decide a
+  // violation, nor the reported clearance: it is skipped without exact arithmetic.
+  double clearance_upper = std::numeric_limits<double>::infinity();
 
   Judge(const std::vector<Obstacle>& o, double radius)
-      : obstacles(o), r(radius), minimum(o.size()), entered(o.size(), false) {}
+      : obstacles(o), r(radius), minimum(o.size()), entered(o.size(), false) {
+    for (std::size_t i = 0; i < o.size(); ++i) {
+      if (is_circle(i)) {
+        const Point c = o[i].circle.center;
+        boxes.push_back({c.x, c.y, c.x, c.y});
+      } else {
+        Box b = bounding_box(o[i].polygons.front().outer);
+        for (const Polygon& p : o[i].polygons) extend(b, bounding_box(p.outer));
+        boxes.push_back(b);
+      }
+      required_upper.push_back(CGAL::to_interval(required(i)).second);
+    }
+  }
 
   bool is_circle(std::size_t i) const { return obstacles[i].kind == Obstacle::Kind::circle; }
+  double circle_radius(std::size_t i) const { return is_circle(i) ? obstacles[i].circle.radius : 0; }
 
   Q required(std::size_t i) const {
-    Q reach = Q(r) + (is_circle(i) ? Q(obstacles[i].circle.radius) : Q(0));
+    Q reach = Q(r) + Q(circle_radius(i));
     return reach * reach;
+  }
+
+  // Above this squared distance to obstacle i nothing can change the verdict or the report.
+  double prune_above(std::size_t i) const {
+    const I reach = I(clearance_upper) + I(circle_radius(i));
+    const double global = std::isfinite(clearance_upper) ? CGAL::square(reach).sup() : clearance_upper;
+    return std::min(minimum[i].upper, std::max(required_upper[i], global));
+  }
+
+  void offer(std::size_t i, const Q& d) {
+    minimum[i].offer(d);
+    const I c = CGAL::sqrt(I(minimum[i].upper)) - I(circle_radius(i));
+    clearance_upper = std::min(clearance_upper, c.sup());
   }
 
   // Checks ab against obstacle i, updating its minimum; returns true on a violation.
   bool check(std::size_t i, Point a, Point b) {
     const Obstacle& o = obstacles[i];
+    const double prune = prune_above(i);
+    const Box& box = boxes[i];
+    if (box_distance_lower_bound(a, b, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return false;
     if (is_circle(i)) {
+      if (point_segment_bounds(o.circle.center, a, b).lower > prune) return false;
       Q d = squared_distance(a, b, o.circle.center, o.circle.center);
-      minimum[i].offer(d);
+      offer(i, d);
       return d < required(i);
     }
     std::optional<Q> best;
     bool in = false;
     for (const Polygon& p : o.polygons) {
-      std::optional<Q> d = segment_polygon_distance(p, a, b, minimum[i].upper);
+      std::optional<Q> d = segment_polygon_distance(p, a, b, prune);
       if (!d) continue;
       if (r == 0 && *d == 0) in = in || enters(p, a, b);
       if (!best || *d < *best) best = d;
     }
     if (!best) return false;  // pruned: no closer than a minimum already checked
-    minimum[i].offer(*best);
+    offer(i, *best);
     entered[i] = entered[i] || in;
     return r == 0 ? in : *best < required(i);
   }

@@ -121,7 +121,8 @@ ParameterList PsoPlanner::parameters() const {
   const SwarmParameters& s = p_.swarm;
   return {{"particles", s.particles}, {"iterations", s.iterations}, {"waypoints", p_.waypoints},
           {"w_max", s.w_max}, {"w_min", s.w_min}, {"c1", s.c1}, {"c2", s.c2},
-          {"v_max", s.v_max}, {"v_min", s.v_min}, {"clearance_weight", p_.clearance_weight},
+          {"v_max", s.v_max}, {"v_min", s.v_min}, {"stall_iterations", s.stall_iterations},
+          {"clearance_weight", p_.clearance_weight},
           {"clearance_cap", p_.clearance_cap}, {"smoothness_weight", p_.smoothness_weight},
           {"tighten", p_.tighten ? 1.0 : 0.0}, {"seed", static_cast<double>(p_.seed)}};
 }

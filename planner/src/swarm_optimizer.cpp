@@ -1,6 +1,7 @@
 #include "psoplan/planner/swarm_optimizer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -36,7 +37,9 @@ SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::v
   SwarmResult result;
   result.best = x[0];
   result.score = worst;
+  int stalled = 0;
   for (int it = 0; it < p_.iterations; ++it) {
+    const Score before = result.score;
     const double w = inertia_weight(it, p_.iterations, p_.w_max, p_.w_min);
     for (int i = 0; i < n; ++i) {
       const Score f = fitness(x[i]);
@@ -54,6 +57,10 @@ SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::v
       }
     }
     result.history.push_back(result.score);
+    const bool improved = result.score.violation < before.violation ||
+                          result.score.cost < before.cost - 1e-9 * std::abs(before.cost);
+    stalled = improved ? 0 : stalled + 1;
+    if (p_.stall_iterations > 0 && stalled >= p_.stall_iterations) break;
   }
   return result;
 }

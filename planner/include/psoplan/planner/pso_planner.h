@@ -28,6 +28,10 @@ struct PsoParameters {
     s.c2 = 1.5;
     s.v_max = 0.05;
     s.v_min = -0.05;
+    // seeded on the optimal guide, a length-only swarm has nothing to find: it stops after
+    // 20 quiet iterations (measured on the Iron Harvest map: the swarm's share of a query
+    // went from ~28 ms to ~9 ms; weighted objectives keep improving and run longer)
+    s.stall_iterations = 20;
     return s;
   }
 };

@@ -13,6 +13,9 @@ struct SwarmParameters {
   double w_max = 0.9, w_min = 0.4;  // eq. 3
   double c1 = 2, c2 = 2;            // eq. 1
   double v_max = 200, v_min = 0;    // eq. 5 and the velocity clamp [-v_max, v_max]
+  // Stop once gbest has not improved (by more than a part in 1e9) for this many iterations;
+  // 0 runs all it_max, as the paper does. The inertia schedule still spans it_max.
+  int stall_iterations = 0;
 };
 
 // Eq. 3: linearly decreasing inertia weight, w(0) = w_max, w(it_max) = w_min.

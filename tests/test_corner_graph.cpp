@@ -1,0 +1,126 @@
+// The bitangent corner graph: complete (the k-d pruning drops no pair), exact, and the same
+// whatever earlier queries or other threads left in it.
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+#include "psoplan/geometry.h"
+#include "psoplan/planner.h"
+#include "scene_helpers.h"
+
+using namespace psoplan;
+using namespace psoplan::test;
+
+namespace {
+
+// Concave polygons (several cells, corners shared by cells), convex ones and circles.
+std::vector<Obstacle> random_scene(Random& rnd, int count) {
+  std::vector<Obstacle> obs;
+  for (int i = 0; i < count; ++i) {
+    const double x = rnd.uniform(1.5, 8.5), y = rnd.uniform(1.5, 8.5), h = rnd.uniform(0.3, 1.0);
+    switch (i % 3) {
+      case 0: obs.push_back(circle_obstacle(x, y, h)); break;
+      case 1: obs.push_back(polygon_obstacle({{x - h, y - h / 2}, {x + h, y - h}, {x + h / 2, y + h}, {x - h, y + h / 3}})); break;
+      default:  // an L
+        obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h}, {x + h, y - h / 2}, {x - h / 2, y - h / 2},
+                                        {x - h / 2, y + h}, {x - h, y + h}}));
+    }
+  }
+  return obs;
+}
+
+// The reference: the tangency condition written again, over every pair.
+bool tangent(const ConfigurationSpace::Corner& v, Point w) {
+  for (const auto& [prev, next] : v.neighbours)
+    if (orientation_exact(v.p, w, prev) * orientation_exact(v.p, w, next) < 0) return false;
+  return true;
+}
+
+ConfigurationSpace make_cspace(const std::vector<Obstacle>& obs, int sides) {
+  CSpaceOptions o;
+  o.robot_radius = 0.1;
+  o.disk_sides = sides;
+  o.bounds = Box{0, 0, 10, 10};
+  return ConfigurationSpace(obs, o);
+}
+
+}  // namespace
+
+TEST_CASE("corner graph: partners are exactly the bitangent pairs, symmetric", "[visibility]") {
+  Random rnd(7);
+  for (int scene = 0; scene < 6; ++scene) {
+    const std::vector<Obstacle> obs = random_scene(rnd, 9);
+    ConfigurationSpace cs = make_cspace(obs, scene % 2 ? 8 : 32);
+    const auto& corners = cs.corners();
+    const CornerGraph& graph = cs.corner_graph();
+    REQUIRE(graph.size() == corners.size());
+    long long pairs = 0;
+    for (std::size_t u = 0; u < corners.size(); ++u) {
+      std::vector<std::uint32_t> expected;
+      for (std::size_t w = 0; w < corners.size(); ++w)
+        if (w != u && tangent(corners[u], corners[w].p) && tangent(corners[w], corners[u].p))
+          expected.push_back(static_cast<std::uint32_t>(w));
+      INFO("scene " << scene << " corner " << u);
+      REQUIRE(graph.partners(u) == expected);
+      pairs += static_cast<long long>(expected.size());
+    }
+    REQUIRE(pairs > 0);
+  }
+}
+
+TEST_CASE("corner graph: edge answers are the exact segment test, asked once or twice", "[visibility]") {
+  Random rnd(8);
+  const std::vector<Obstacle> obs = random_scene(rnd, 9);
+  ConfigurationSpace cs = make_cspace(obs, 16);
+  const CornerGraph& graph = cs.corner_graph();
+  int free = 0, blocked = 0;
+  for (std::size_t u = 0; u < graph.size(); u += 3) {
+    const auto& partners = graph.partners(u);
+    for (std::size_t k = 0; k < partners.size(); ++k) {
+      const bool expected = cs.segment_free(graph.point(u), graph.point(partners[k]));
+      REQUIRE(graph.visible(u, k) == expected);
+      REQUIRE(graph.visible(u, k) == expected);  // now from the cache
+      (expected ? free : blocked)++;
+    }
+  }
+  REQUIRE(free > 0);
+  REQUIRE(blocked > 0);
+}
+
+TEST_CASE("visibility: paths do not depend on what earlier queries or other threads cached",
+          "[visibility]") {
+  Random rnd(9);
+  const std::vector<Obstacle> obs = random_scene(rnd, 12);
+  std::vector<std::pair<Point, Point>> queries;
+  for (int i = 0; i < 16; ++i)
+    queries.push_back({{rnd.uniform(0.2, 9.8), rnd.uniform(0.2, 9.8)}, {rnd.uniform(0.2, 9.8), rnd.uniform(0.2, 9.8)}});
+  // each query alone, on a fresh C-space
+  std::vector<PlanResult> alone;
+  for (const auto& [s, g] : queries) {
+    ConfigurationSpace fresh = make_cspace(obs, 32);
+    alone.push_back(VisibilityPlanner().plan({s, g, &fresh}));
+  }
+  // all on one shared C-space, two threads, in opposite orders
+  ConfigurationSpace shared = make_cspace(obs, 32);
+  std::vector<PlanResult> forward(queries.size()), backward(queries.size());
+  std::thread t1([&] {
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      forward[i] = VisibilityPlanner().plan({queries[i].first, queries[i].second, &shared});
+  });
+  std::thread t2([&] {
+    for (std::size_t i = queries.size(); i-- > 0;)
+      backward[i] = VisibilityPlanner().plan({queries[i].first, queries[i].second, &shared});
+  });
+  t1.join();
+  t2.join();
+  int solved = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    INFO("query " << i);
+    REQUIRE(forward[i].status == alone[i].status);
+    REQUIRE(backward[i].status == alone[i].status);
+    REQUIRE(forward[i].path == alone[i].path);
+    REQUIRE(backward[i].path == alone[i].path);
+    solved += alone[i].status == PlanStatus::ok;
+  }
+  REQUIRE(solved >= 4);
+}
