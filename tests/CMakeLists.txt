@@ -9,11 +9,13 @@ add_executable(psoplan_tests
   test_io.cpp
   test_planner.cpp
   test_optimal.cpp
-  test_corner_graph.cpp)
+  test_corner_graph.cpp
+  test_properties.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")
-target_link_libraries(psoplan_tests PRIVATE psoplan_io psoplan_planner psoplan_geometry CGAL::CGAL Catch2::Catch2)
+# gmpxx: the independent rational judge of tests/reference_check.h
+target_link_libraries(psoplan_tests PRIVATE psoplan_io psoplan_planner psoplan_geometry CGAL::CGAL Catch2::Catch2 gmpxx gmp)
 
 include(${Catch2_DIR}/Catch.cmake)
 catch_discover_tests(psoplan_tests)

@@ -1,0 +1,131 @@
+// Property tests on seeded random scenes: the validator agrees with a second exact judge
+// (tests/reference_check.h), planners only report paths that judge accepts, the same seed gives
+// the same output, and no planner beats the visibility optimum.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "psoplan/geometry.h"
+#include "psoplan/planner.h"
+#include "reference_check.h"
+#include "scene_helpers.h"
+
+using namespace psoplan;
+using namespace psoplan::test;
+
+namespace {
+
+std::vector<Obstacle> random_obstacles(Random& rnd, int count) {
+  std::vector<Obstacle> obs;
+  for (int i = 0; i < count; ++i) {
+    const double x = rnd.uniform(1, 9), y = rnd.uniform(1, 9), h = rnd.uniform(0.2, 0.9);
+    if (i % 3 == 0) {
+      obs.push_back(circle_obstacle(x, y, h));
+    } else if (i % 3 == 1) {
+      obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h / 3}, {x, y + h}}));
+    } else {  // concave, axis-aligned: edges that paths can run along exactly
+      obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x, y + h}, {x, y}, {x - h, y}}));
+    }
+  }
+  return obs;
+}
+
+// Points at about distance r (times 1 + jitter) outside a random obstacle's boundary: paths
+// through them decide on the last bits. Two points come from the same edge and jitter, so the
+// segment between them runs along the edge at about r (one point for a circle).
+std::vector<Point> near_boundary(const std::vector<Obstacle>& obs, double r, Random& rnd) {
+  const Obstacle& o = obs[static_cast<std::size_t>(rnd.uniform(0, static_cast<double>(obs.size()) - 1e-9))];
+  const double jitter = std::array<double, 5>{0, 1e-15, -1e-15, 1e-9, -1e-9}[static_cast<std::size_t>(rnd.uniform(0, 5 - 1e-9))];
+  if (o.kind == Obstacle::Kind::circle) {
+    const double a = rnd.uniform(0, 6.283185307179586), d = (o.circle.radius + r) * (1 + jitter);
+    return {{o.circle.center.x + d * std::cos(a), o.circle.center.y + d * std::sin(a)}};
+  }
+  const Ring& ring = o.polygons.front().outer;
+  const std::size_t i = static_cast<std::size_t>(rnd.uniform(0, static_cast<double>(ring.size()) - 1e-9));
+  const Point c = ring[i], d = ring[(i + 1) % ring.size()];
+  const double len = distance(c, d);
+  // outer rings are counter-clockwise: the outward normal is on the right
+  const Point n{(d.y - c.y) / len, -(d.x - c.x) / len};
+  const double off = r * (1 + jitter);
+  std::vector<Point> out;
+  for (double t : {rnd.uniform(0, 1), rnd.uniform(0, 1)})
+    out.push_back({c.x + t * (d.x - c.x) + off * n.x, c.y + t * (d.y - c.y) + off * n.y});
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("validate agrees with an independent GMP judge on random paths near obstacles",
+          "[validator][property]") {
+  Random rnd(2024);
+  int valid = 0, invalid = 0;
+  for (int scene = 0; scene < 100; ++scene) {
+    const std::vector<Obstacle> obs = random_obstacles(rnd, 6);
+    const double r = rnd.uniform(0.05, 0.4);
+    for (int k = 0; k < 20; ++k) {
+      std::vector<Point> path;
+      const int pieces = 1 + static_cast<int>(rnd.uniform(0, 3));
+      for (int i = 0; i < pieces || path.size() < 2; ++i) {
+        if (rnd.uniform(0, 1) < 0.8) {
+          for (Point p : near_boundary(obs, r, rnd)) path.push_back(p);
+        } else {
+          path.push_back({rnd.uniform(0, 10), rnd.uniform(0, 10)});
+        }
+      }
+      const ReferenceVerdict expected = reference_check(obs, r, path);
+      const ValidationResult got = validate_path({&obs, r, std::nullopt, path.front(), path.back()}, path);
+      INFO("scene " << scene << " path " << k);
+      REQUIRE(got.valid == expected.valid);
+      REQUIRE(got.has_clearance);
+      REQUIRE(got.clearance == Approx(expected.clearance).epsilon(1e-9).margin(1e-12));
+      (expected.valid ? valid : invalid)++;
+    }
+  }
+  // both verdicts occur often enough for the agreement to mean something
+  REQUIRE(valid >= 150);
+  REQUIRE(invalid >= 200);
+}
+
+TEST_CASE("every planner's reported path passes the independent judge; none beats the optimum; "
+          "same seed, same path", "[planner][property]") {
+  Random rnd(77);
+  int solved = 0;
+  for (int scene = 0; scene < 10; ++scene) {
+    const std::vector<Obstacle> obs = random_obstacles(rnd, 7);
+    CSpaceOptions o;
+    o.robot_radius = rnd.uniform(0.05, 0.25);
+    o.bounds = Box{0, 0, 10, 10};
+    ConfigurationSpace cs(obs, o);
+    const Point s{rnd.uniform(0.3, 9.7), rnd.uniform(0.3, 9.7)}, g{rnd.uniform(0.3, 9.7), rnd.uniform(0.3, 9.7)};
+    if (!cs.point_free(s) || !cs.point_free(g)) continue;
+    const PlanProblem problem{s, g, &cs};
+    const PlanResult best = VisibilityPlanner().plan(problem);
+    if (best.status != PlanStatus::ok) continue;
+    ++solved;
+    const double optimum = path_length(best.path);
+    PsoParameters weighted;
+    weighted.clearance_weight = 2;
+    weighted.seed = 5;
+    PaperParameters paper;
+    paper.swarm.particles = 60;
+    paper.swarm.iterations = 30;
+    paper.waypoints = 20;
+    const std::vector<std::shared_ptr<Planner>> planners{
+        std::make_shared<VisibilityPlanner>(), std::make_shared<PsoPlanner>(PsoParameters{}),
+        std::make_shared<PsoPlanner>(weighted), std::make_shared<PaperPlanner>(paper)};
+    for (const auto& planner : planners) {
+      const PlanResult a = planner->plan(problem), b = planner->plan(problem);
+      INFO("scene " << scene << " planner " << planner->name());
+      REQUIRE(a.status == b.status);
+      REQUIRE(a.path == b.path);
+      if (a.status != PlanStatus::ok) continue;
+      REQUIRE(reference_check(obs, o.robot_radius, a.path).valid);
+      REQUIRE(a.path.front() == s);
+      REQUIRE(a.path.back() == g);
+      REQUIRE(path_length(a.path) >= optimum * (1 - 1e-12));
+    }
+  }
+  REQUIRE(solved >= 5);
+}
