@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
       const double len = path_length(r.path);
       if (std::isfinite(q.optimum)) {
         row->gap.push_back(100 * (len / q.optimum - 1));
-        if (len < q.optimum) ++row->below;
+        // the CSV prints optima to 13-14 significant digits: below means beyond that rounding
+        if (len < q.optimum * (1 - 1e-12)) ++row->below;
       }
     }
   }

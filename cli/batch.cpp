@@ -1,5 +1,7 @@
 #include "batch.h"
 
+#include <sys/resource.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -172,9 +174,10 @@ class BatchRunner {
 
 struct Summary {
   std::size_t items = 0, ok = 0, no_path = 0, bad = 0;
-  std::vector<double> gaps;
+  std::vector<double> gaps, plan_ms;
   void add(const json& j) {
     ++items;
+    if (j.contains("time_ms") && j["time_ms"].is_number()) plan_ms.push_back(j["time_ms"].get<double>());
     std::string status = j.value("status", "");
     if (status == "ok") ++ok;
     else if (status == "no_path") ++no_path;
@@ -182,19 +185,28 @@ struct Summary {
     if (j.contains("gap") && j["gap"].is_number()) gaps.push_back(j["gap"].get<double>());
   }
   int exit_code() const { return bad ? kBadInput : no_path ? kNoPath : kOk; }
-  void print(double seconds) const {
-    std::vector<double> g = gaps;
+  // peak_rss_mb < 0: not measured (merge)
+  void print(double seconds, double peak_rss_mb) const {
+    std::vector<double> g = gaps, t = plan_ms;
     std::sort(g.begin(), g.end());
+    std::sort(t.begin(), t.end());
     auto pct = [](double v) {
       char b[32];
       std::snprintf(b, sizeof b, "%.4f %%", 100 * v);
       return std::string(b);
     };
-    std::cout << "| items | ok | no path | bad input | median gap | max gap | time s | items/s |\n"
-              << "|---|---|---|---|---|---|---|---|\n"
+    auto number = [](double v, const char* format) {
+      char b[32];
+      std::snprintf(b, sizeof b, format, v);
+      return std::string(b);
+    };
+    std::cout << "| items | ok | no path | bad input | median gap | max gap | median plan ms | time s | items/s | peak RSS MB |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|\n"
               << "| " << items << " | " << ok << " | " << no_path << " | " << bad << " | "
               << (g.empty() ? "n/a" : pct(g[g.size() / 2])) << " | " << (g.empty() ? "n/a" : pct(g.back()))
-              << " | " << seconds << " | " << (seconds > 0 ? items / seconds : 0) << " |\n";
+              << " | " << (t.empty() ? "n/a" : number(t[t.size() / 2], "%.2f")) << " | " << seconds << " | "
+              << (seconds > 0 ? items / seconds : 0) << " | "
+              << (peak_rss_mb < 0 ? "n/a" : number(peak_rss_mb, "%.1f")) << " |\n";
   }
 };
 
@@ -328,7 +340,9 @@ int run_batch(const BatchOptions& o) {
   for (std::thread& t : workers) t.join();
   out.close();
   write_sorted(results, previous);
-  summary.print(std::chrono::duration<double>(Clock::now() - t0).count());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  summary.print(std::chrono::duration<double>(Clock::now() - t0).count(), usage.ru_maxrss / 1024.0);
   if (!done.empty()) std::cerr << "batch: " << done.size() << " items already in " << results.string() << " were skipped (--resume)\n";
   if (!output_error.empty()) throw OutputError(output_error);
   return summary.exit_code();
@@ -348,7 +362,7 @@ int run_merge(const MergeOptions& o) {
   write_sorted(fs::path(o.out_dir) / "results.jsonl", all);
   Summary summary;
   for (const json& j : all) summary.add(j);
-  summary.print(0);
+  summary.print(0, -1);
   return summary.exit_code();
 }
 
