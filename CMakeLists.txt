@@ -11,15 +11,29 @@ endif()
 option(PSOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PSOPLAN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(PSOPLAN_BUILD_BENCH "Build the bench/ programs" ON)
+option(PSOPLAN_FUZZ "Build the tests/fuzz targets with libFuzzer (clang; see tools/fuzz.sh)" OFF)
 
 # CGAL's lazy-exact kernel needs a well-defined FPU rounding mode; keep floating-point
 # semantics strict everywhere (no -ffast-math) because the filters rely on IEEE rounding.
-add_compile_options(-Wall -Wextra -Wshadow=local -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wshadow=local)  # clang's -Wshadow is broader and noisier on CGAL
+endif()
 if(PSOPLAN_SANITIZE)
   # vptr is left out: CGAL's arrangement iterators downcast their own base faces and vertices
   # (no data added), which UBSan's vptr check reports inside CGAL's headers (CGAL/cgal#9140).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
+if(PSOPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PSOPLAN_FUZZ needs clang (CXX=clang++)")
+  endif()
+  # every library is instrumented for coverage; only the fuzz targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 

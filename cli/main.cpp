@@ -41,6 +41,14 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+// CLI11's NonNegativeNumber names the whole double range in its message; this says it plainly.
+const CLI::Validator kNonNegative(
+    [](std::string& s) {
+      double v;
+      return parse_number(s, v) && v >= 0 ? std::string() : "must be a number >= 0, got " + s;
+    },
+    "NONNEGATIVE");
+
 struct CommonFlags {
   std::string start, goal;
   std::optional<double> radius;
@@ -50,7 +58,7 @@ void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f) {
   app->add_option("scenario", o.scenario, "scenario JSON file, or a WKT polygon file")->required();
   app->add_option("--start", f.start, "start X,Y (overrides the scenario)");
   app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario)");
-  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kFinite);
+  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kFinite & kNonNegative);
   app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk (default 32)")
       ->check(CLI::Range(3, 4096));
 }
@@ -82,11 +90,11 @@ void add_planner_flags(CLI::App* app, PlanOptions& o) {
       }, "POSITIVE"));
   app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (paper 0, pso -0.05)")->check(kFinite);
   app->add_option("--clearance-weight", o.pso.clearance_weight, "pso: reward per unit of clearance above r (default 0)")
-      ->check(kFinite & CLI::NonNegativeNumber);
+      ->check(kFinite & kNonNegative);
   app->add_option("--clearance-cap", o.pso.clearance_cap, "pso: clearance above r that still earns reward (default r)")
-      ->check(kFinite & CLI::NonNegativeNumber);
+      ->check(kFinite & kNonNegative);
   app->add_option("--smoothness-weight", o.pso.smoothness_weight, "pso: cost per radian of total turning (default 0)")
-      ->check(kFinite & CLI::NonNegativeNumber);
+      ->check(kFinite & kNonNegative);
   app->add_flag("!--no-tighten", o.pso.tighten, "pso: skip the exact tightening post-pass");
   app->add_flag("--compare-optimal", o.compare_optimal, "also run the visibility planner; report optimal_length and gap");
   app->add_option("--convergence-svg", o.convergence_svg, "pso/paper: plot best cost per iteration");

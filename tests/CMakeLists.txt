@@ -10,7 +10,8 @@ add_executable(psoplan_tests
   test_planner.cpp
   test_optimal.cpp
   test_corner_graph.cpp
-  test_properties.cpp)
+  test_properties.cpp
+  test_degenerate.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")
@@ -26,3 +27,4 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})
 endforeach()
+add_subdirectory(fuzz)

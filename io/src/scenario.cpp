@@ -138,18 +138,21 @@ std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
   return "";
 }
 
-Scenario load_scenario(const std::string& path) {
-  const std::string text = read_text_file(path);
+Scenario load_scenario(const std::string& path) { return parse_scenario(path, read_text_file(path)); }
+
+Scenario parse_scenario(const std::string& path, const std::string& text) {
   std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(path + ": file is empty");
   if (text.find('\0') != std::string::npos)
     throw InputError(path + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) + " (not a text file)");
-  if (text[first] == '{' || text[first] == '[') return from_json(path, text);
+  // a .json file is JSON whatever it starts with: "not valid JSON" says more than a WKT error
+  if (text[first] == '{' || text[first] == '[' || std::filesystem::path(path).extension() == ".json")
+    return from_json(path, text);
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   s.obstacles_file = path;
-  s.obstacles = read_polygon_file(path, &s.obstacle_names);
+  s.obstacles = parse_polygon_file(path, text, &s.obstacle_names);
   return s;
 }
 

@@ -233,7 +233,11 @@ std::string format_multipolygon(const std::vector<Polygon>& polygons) {
 }
 
 std::vector<Obstacle> read_polygon_file(const std::string& path, std::vector<std::string>* names) {
-  const std::string text = read_text_file(path);
+  return parse_polygon_file(path, read_text_file(path), names);
+}
+
+std::vector<Obstacle> parse_polygon_file(const std::string& path, const std::string& text,
+                                         std::vector<std::string>* names) {
   std::vector<Obstacle> obstacles;
   std::size_t first = text.find_first_not_of(" \t\r\n");
   auto starts_collection = [&] {
@@ -276,7 +280,10 @@ std::vector<Obstacle> read_polygon_file(const std::string& path, std::vector<std
 }
 
 std::vector<Point> read_path_file(const std::string& path) {
-  const std::string text = read_text_file(path);
+  return parse_path_file(path, read_text_file(path));
+}
+
+std::vector<Point> parse_path_file(const std::string& path, const std::string& text) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(path + ": file is empty");
   try {

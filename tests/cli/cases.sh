@@ -132,6 +132,42 @@ bad_scenarios)
   check_bad huge.json "robot_radius"
   scenario hugewkt.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2e151 1, 2 2, 1 1))"]}'
   check_bad hugewkt.json "larger in magnitude than 1e150"
+  echo 'hello world' >words.json; check_bad words.json "not valid JSON"
+  echo '[1, 2]' >array.json; check_bad array.json "top level: expected a JSON object"
+  scenario nostart.json '{"goal": [3, 3], "robot_radius": 0.1}'
+  check_bad nostart.json "start: missing"
+  scenario strstart.json '{"start": "here", "goal": [3, 3], "robot_radius": 0.1}'
+  check_bad strstart.json "start: expected an array of 2 numbers"
+  scenario obstype.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": [42]}'
+  check_bad obstype.json "obstacles\[0\]: expected a WKT string"
+  scenario few.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2 2, 1 1, 1 1))"]}'
+  check_bad few.json "obstacles\[0\]: outer ring has fewer than 3 distinct vertices"
+  scenario inf.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, inf 2, 1 3, 1 1))"]}'
+  check_bad inf.json "obstacles\[0\]: coordinate 'inf' is not a finite number"
+  scenario junk.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2 x"]}'
+  check_bad junk.json "obstacles\[0\]: coordinate 'x'"
+  scenario negc.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": [{"circle": [1, 1, -1]}]}'
+  check_bad negc.json "obstacles\[0\].circle: radius must be > 0"
+  scenario nanr.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": NaN}'
+  check_bad nanr.json "not valid JSON"
+  scenario oob.json '{"start": [0, 0], "goal": [30, 3], "robot_radius": 0.1, "bounds": [-1, -1, 10, 10]}'
+  check_bad oob.json "goal: (30, 3) puts the robot disk outside the bounds"
+  scenario goalin.json "{\"start\": [0, 0], \"goal\": [1.5, 1.5], \"robot_radius\": 0.1, \"obstacles\": [$SQUARE]}"
+  check_bad goalin.json "goal: (1.5, 1.5) is closer than the robot radius"
+  # deeply nested JSON: an error, not a stack overflow
+  awk 'BEGIN { printf "{\"start\": "; for (i = 0; i < 100000; i++) printf "["; for (i = 0; i < 100000; i++) printf "]"; print "}" }' >deep.json
+  check_bad deep.json "start: expected an array of 2 numbers"
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((0 0, 1 1, 1 0, 0 1, 0 0))\n' >bad.wkt
+  expect_exit 2 "$PSOPLAN" plan bad.wkt --start 3,3 --goal 4,4 --radius 0.1 --json o.json.out
+  one_line_error "bad.wkt:2: obstacle 1: outer ring is self-intersecting"; no_outputs
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --radius nan
+  one_line_error -- "--radius"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --radius -1
+  one_line_error -- "--radius"
+  # validate answers a bad scenario the same way, and writes no report
+  echo 'LINESTRING(0 0, 3 3)' >p.wkt
+  expect_exit 2 "$PSOPLAN" validate few.json p.wkt --json v.json.out
+  one_line_error "few.json"; no_outputs
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --start 1,x
   one_line_error -- "--start"
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --no-such-flag

@@ -34,6 +34,8 @@ struct ScenarioOverrides {
 // Reads a JSON scenario, or a WKT polygon file (anything not starting with '{'), whose
 // start, goal and radius must then come from overrides. Throws InputError.
 Scenario load_scenario(const std::string& path);
+// The same on text already read; `path` names it in messages and anchors relative file names.
+Scenario parse_scenario(const std::string& path, const std::string& text);
 
 // Applies overrides, then checks what planning needs: start, goal and radius present and
 // finite, radius >= 0, start and goal inside the bounds and at distance >= r from every

@@ -38,4 +38,9 @@ std::vector<Obstacle> read_polygon_file(const std::string& path,
 // A path file holding one LINESTRING. Throws InputError.
 std::vector<Point> read_path_file(const std::string& path);
 
+// The same two readers on text already read; `path` only names it in messages (fuzzers, tests).
+std::vector<Obstacle> parse_polygon_file(const std::string& path, const std::string& text,
+                                         std::vector<std::string>* names = nullptr);
+std::vector<Point> parse_path_file(const std::string& path, const std::string& text);
+
 }  // namespace psoplan
