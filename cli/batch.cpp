@@ -130,6 +130,7 @@ class BatchRunner {
     const int sides = o_.plan.common.disk_sides;
     if (!item.scenario.empty()) {
       s = load_scenario(item.scenario);
+      for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
       complete_scenario(s, o_.plan.common.overrides);
       if (!s.obstacles_file.empty())
         world = shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);

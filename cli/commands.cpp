@@ -16,6 +16,7 @@ namespace {
 
 Scenario load(const CommonOptions& o) {
   Scenario s = load_scenario(o.scenario);
+  for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
   complete_scenario(s, o.overrides);
   return s;
 }

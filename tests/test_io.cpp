@@ -121,6 +121,10 @@ TEST_CASE("scenario JSON: fields, types and positions are checked", "[scenario]"
   REQUIRE(s.obstacles.size() == 2);
   REQUIRE(s.obstacles[1].kind == Obstacle::Kind::circle);
   REQUIRE(s.bounds->xmax == 6);
+  REQUIRE(s.warnings.empty());
+  const Scenario extra = parse_scenario("extra.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0, "colour": 3})J");
+  REQUIRE(extra.warnings.size() == 1);
+  REQUIRE_THAT(extra.warnings[0], Catch::Contains("extra.json: unknown field \"colour\" ignored"));
 
   REQUIRE_THAT(load_error("notjson.json", "{ nope"), Catch::Contains("not valid JSON"));
   REQUIRE_THAT(load_error("nostart.json", R"J({"goal": [1, 1], "robot_radius": 0.1})J"),

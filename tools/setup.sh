@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # psoplan set-up on Debian 12: installs what is missing, builds, then
 #   tools/setup.sh run    plans the paper's four environments into out/ (SVG, WKT, JSON)
-#   tools/setup.sh test   runs the whole test suite
-#   tools/setup.sh bench  also installs OMPL (for the comparison) and prints the bench tables
-# BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment.
+#   tools/setup.sh test      runs the whole test suite, then again under ASan + UBSan (build-asan/)
+#   tools/setup.sh sanitize  only the ASan + UBSan build and run of the suite
+#   tools/setup.sh bench     also installs OMPL (for the comparison) and prints the bench tables
+# BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment;
+# PSOPLAN_SKIP_SANITIZE=1 leaves the sanitizer pass out of `test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-run}
@@ -12,10 +14,6 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
           nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 missing=()
 for p in "${packages[@]}"; do
@@ -30,6 +28,16 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
+sanitized_suite() {  # the whole suite (unit, CLI, fuzz corpus replay) under ASan + UBSan
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOPLAN_SANITIZE=ON \
+    -DPSOPLAN_BUILD_BENCH=OFF >/dev/null
+  cmake --build build-asan -j "$jobs"
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+}
+if [ "$mode" = sanitize ]; then
+  sanitized_suite
+  exit 0
+fi
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j "$jobs"
 
@@ -49,9 +57,10 @@ bench)
   ;;
 test)
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
+  [ "${PSOPLAN_SKIP_SANITIZE:-0}" = 1 ] || sanitized_suite
   ;;
 *)
-  echo "usage: tools/setup.sh run|test|bench" >&2
+  echo "usage: tools/setup.sh run|test|sanitize|bench" >&2
   exit 2
   ;;
 esac

@@ -73,9 +73,9 @@ Scenario from_json(const std::string& path, const std::string& text) {
   }
   if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
   static const std::set<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
-  for (const auto& [key, value] : doc.items())
-    if (!known.count(key)) std::cerr << "warning: " << path << ": unknown field \"" << key << "\" ignored\n";
   Scenario s;
+  for (const auto& [key, value] : doc.items())
+    if (!known.count(key)) s.warnings.push_back(path + ": unknown field \"" + key + "\" ignored");
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   if (doc.contains("name")) {

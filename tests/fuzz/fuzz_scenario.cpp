@@ -48,10 +48,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.bounds = s.bounds;
   options.disk_sides = 8;
   const ConfigurationSpace cs(s.obstacles, options);
-  const PlanResult r = VisibilityPlanner().plan({*s.start, *s.goal, &cs});
-  if (r.status != PlanStatus::ok) return 0;
-  const ValidationResult v =
-      validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, r.path);
-  if (!v.valid) __builtin_trap();  // the planner returned a path the exact judge rejects
+  PsoParameters small;  // a small swarm: the code paths, not the optimisation, are under test
+  small.swarm.particles = 5;
+  small.swarm.iterations = 5;
+  small.clearance_weight = size % 2;
+  const PsoPlanner pso(small);
+  const VisibilityPlanner visibility;
+  for (const Planner* planner : {static_cast<const Planner*>(&visibility), static_cast<const Planner*>(&pso)}) {
+    const PlanResult r = planner->plan({*s.start, *s.goal, &cs});
+    if (r.status != PlanStatus::ok) continue;
+    const ValidationResult v =
+        validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, r.path);
+    if (!v.valid) __builtin_trap();  // a planner returned a path the exact judge rejects
+  }
   return 0;
 }

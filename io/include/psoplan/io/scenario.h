@@ -17,6 +17,7 @@ struct Scenario {
   std::vector<Obstacle> obstacles;  // normalised
   std::vector<std::string> obstacle_names;  // "obstacles[3]" or "file.wkt:4", one per obstacle
   std::string obstacles_file;  // the polygon file the obstacles came from, if any
+  std::vector<std::string> warnings;  // e.g. unknown JSON fields (ignored); the caller shows them
 
   // "obstacle 3 (file.wkt:4)": how messages name an obstacle.
   std::string describe_obstacle(std::size_t i) const;
