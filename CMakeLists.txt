@@ -25,6 +25,11 @@ if(PSOPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 with ASan reports "may be used uninitialized" inside libstdc++'s std::pair as
+    # instantiated by CGAL and Boost.Geometry; the Release build shows none. Not ours to fix.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 if(PSOPLAN_FUZZ)

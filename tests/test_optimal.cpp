@@ -131,7 +131,7 @@ TEST_CASE("the lazy visibility search over the corner graph equals a brute-force
     ConfigurationSpace cs(obs, o);
     Point s{0.5, rnd.uniform(0.5, 9.5)}, g{9.5, rnd.uniform(0.5, 9.5)};
     if (!cs.point_free(s) || !cs.point_free(g)) continue;
-    // reference: every pair of nodes, no tangent pruning, no ellipse, Dijkstra in O(V^2)
+    // reference: every pair of nodes, no tangent pruning, no corner graph, Dijkstra in O(V^2)
     std::vector<Point> nodes{s, g};
     for (const auto& c : cs.corners()) nodes.push_back(c.p);
     const std::size_t n = nodes.size();

@@ -276,6 +276,13 @@ batch)
   cmp -s sa.txt sb.txt || fail "merged statuses differ"
   expect_exit 2 "$PSOPLAN" batch in --out x --shard 3/3
   one_line_error "shard"
+  # the shared corner graph: one worker or two, the same paths
+  for j in 1 2; do
+    expect_exit 2 "$PSOPLAN" batch q.csv --out j$j --jobs $j
+    sed -n 's/.*"waypoints":\(\[\[[^"]*\]\]\).*/\1/p' j$j/results.jsonl >w$j.txt
+  done
+  [ -s w1.txt ] || fail "no paths"
+  cmp -s w1.txt w2.txt || fail "paths depend on the number of workers"
   ;;
 help)
   expect_exit 0 "$PSOPLAN" --help

@@ -1,7 +1,8 @@
 #pragma once
 // The exact optimum in the C-space: shortest path over the visibility graph of the C-space's
-// convex vertices (cell vertices outside every other cell) plus start and goal, edges tested
-// with the same exact predicates as every planner, searched with Boost.Graph A*.
+// convex vertices (cell vertices outside every other cell) plus start and goal, kept to
+// bitangent edges (geometry/corner_graph.h), edges tested with the same exact predicates as
+// every planner, searched with lazy A*. Shares the C-space's corner graph with other queries.
 #include <vector>
 
 #include "psoplan/planner/planner.h"
