@@ -152,9 +152,10 @@ struct ConfigurationSpace::Impl {
   template <class F>
   void for_cells_near(Point a, Point b, F f) const {
     const double length = std::hypot(b.x - a.x, b.y - a.y);
-    const std::size_t pieces = std::clamp<std::size_t>(
-        static_cast<std::size_t>(length / (2 * typical_cell_size)) + 1, 1, 64);
-    // reused: no allocation per test. A cell met by several pieces is tested once: `seen`
+    // clamped as a double: the ratio may exceed any integer (tiny cells, a long segment)
+    const std::size_t pieces =
+        static_cast<std::size_t>(std::min(length / (2 * typical_cell_size), 63.0)) + 1;
+    // Not reentrant: f must not test points or segments itself. Reused: no allocation per test. A cell met by several pieces is tested once: `seen`
     // holds the call's stamp (stamps grow per call, so another C-space's marks never match).
     thread_local std::vector<std::size_t> hits;
     thread_local std::vector<IndexBox> boxes;

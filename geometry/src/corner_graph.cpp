@@ -36,6 +36,7 @@ bool certainly_positive(const Box& b, Point u, Point c, double sign) {
   for (double x : {b.xmin, b.xmax})
     for (double y : {b.ymin, b.ymax}) {
       const double l = (x - u.x) * ay, r = (y - u.y) * ax;
+      if (!std::isfinite(l) || !std::isfinite(r)) return false;  // (coordinates <= 1e150: never)
       lowest = std::min(lowest, sign * (l - r));
       scale = std::max(scale, std::abs(l) + std::abs(r));
     }

@@ -240,6 +240,9 @@ bool enters(const Polygon& p, Point a, Point b) {
   return strictly_inside(p, a) || strictly_inside(p, b) || (a != b && enters_interior(p, a, b));
 }
 
+// Per obstacle, `minimum` is exact where it matters: for the obstacle that sets the clearance
+// and for any violation. Elsewhere pruning may leave it above the true minimum, so it must not
+// be reported per obstacle.
 struct Judge {
   const std::vector<Obstacle>& obstacles;
   double r;
@@ -258,6 +261,8 @@ struct Judge {
       if (is_circle(i)) {
         const Point c = o[i].circle.center;
         boxes.push_back({c.x, c.y, c.x, c.y});
+      } else if (o[i].polygons.empty()) {  // (the readers never make one)
+        boxes.push_back({INFINITY, INFINITY, INFINITY, INFINITY});
       } else {
         Box b = bounding_box(o[i].polygons.front().outer);
         for (const Polygon& p : o[i].polygons) extend(b, bounding_box(p.outer));

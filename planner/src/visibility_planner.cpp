@@ -14,10 +14,11 @@
 namespace psoplan {
 namespace {
 
-// sqrt, not hypot: this runs for every edge relaxed (coordinates stay <= 1e150)
+// sqrt, not hypot: this runs for every edge relaxed (coordinates stay <= 1e150, so no
+// overflow); hypot only where the squares may have underflowed
 double fast_distance(Point a, Point b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return std::sqrt(dx * dx + dy * dy);
+  const double dx = b.x - a.x, dy = b.y - a.y, d2 = dx * dx + dy * dy;
+  return d2 > 1e-280 ? std::sqrt(d2) : std::hypot(dx, dy);
 }
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
