@@ -4,6 +4,7 @@
 #   tools/setup.sh test      runs the whole test suite, then again under ASan + UBSan (build-asan/)
 #   tools/setup.sh sanitize  only the ASan + UBSan build and run of the suite
 #   tools/setup.sh bench     also installs OMPL (for the comparison) and prints the bench tables
+#   tools/setup.sh fuzz [SECONDS] [TARGET...]  also installs clang, then runs tools/fuzz.sh
 # BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment;
 # PSOPLAN_SKIP_SANITIZE=1 leaves the sanitizer pass out of `test`.
 set -euo pipefail
@@ -15,6 +16,7 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
           nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel)
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
+[ "$mode" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -27,6 +29,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+if [ "$mode" = fuzz ]; then
+  shift
+  exec tools/fuzz.sh "$@"
+fi
 jobs=$(nproc 2>/dev/null || echo 2)
 sanitized_suite() {  # the whole suite (unit, CLI, fuzz corpus replay) under ASan + UBSan
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOPLAN_SANITIZE=ON \
@@ -60,7 +66,7 @@ test)
   [ "${PSOPLAN_SKIP_SANITIZE:-0}" = 1 ] || sanitized_suite
   ;;
 *)
-  echo "usage: tools/setup.sh run|test|sanitize|bench" >&2
+  echo "usage: tools/setup.sh run|test|sanitize|bench|fuzz" >&2
   exit 2
   ;;
 esac
