@@ -154,3 +154,19 @@ TEST_CASE("the lazy visibility search over the corner graph equals a brute-force
     if (r.status == PlanStatus::ok) REQUIRE(path_length(r.path) == Approx(dist[1]).epsilon(1e-12));
   }
 }
+
+TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iteration", "[pso]") {
+  // a route around a square's rounded corner: a waypoint a rounding error off the guide's bend
+  // would fall just inside a cell
+  const std::vector<Obstacle> obs{square_obstacle(2, 2, 8, 8)};
+  CSpaceOptions o;
+  o.robot_radius = 0.5;
+  o.bounds = Box{0, 0, 10, 10};
+  ConfigurationSpace cs(obs, o);
+  const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
+  const double optimum = path_length(VisibilityPlanner().plan(problem).path);
+  const PlanResult r = PsoPlanner(PsoParameters{}).plan(problem);
+  REQUIRE(r.status == PlanStatus::ok);
+  REQUIRE_FALSE(r.convergence.empty());
+  REQUIRE(r.convergence.front() == Approx(optimum).epsilon(1e-12));
+}

@@ -126,6 +126,9 @@ TEST_CASE("every planner's reported path passes the independent judge; none beat
       REQUIRE(a.path.back() == g);
       REQUIRE(path_length(a.path) >= optimum * (1 - 1e-12));
     }
+    // the default swarm's particle 0 is the guide itself, so it is feasible from the start
+    const PlanResult p = PsoPlanner(PsoParameters{}).plan(problem);
+    if (!p.convergence.empty()) REQUIRE(p.convergence.front() == Approx(optimum).epsilon(1e-12));
   }
   REQUIRE(solved >= 5);
 }

@@ -160,10 +160,15 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
     const double spacing = path_length(guide.path) / (std::max(p_.waypoints, 1) + 1);
     std::vector<GridLine> lines = guide_lines(guide.path, p_.waypoints, clip, std::max(4 * r, spacing));
     result.grid_lines = lines;
+    std::vector<double> lo(lines.size(), 0.0), hi(lines.size(), 1.0), on_guide(lines.size());
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      on_guide[k] = lines[k].hi > lines[k].lo ? -lines[k].lo / (lines[k].hi - lines[k].lo) : 0;
+    // A position exactly on the guide maps to the guide's own point: lo + u (hi - lo) rounds to
+    // a hair off it, which can put a waypoint just inside a cell at a bend.
     auto points = [&](const std::vector<double>& u) {
       std::vector<Point> path{problem.start};
       for (std::size_t k = 0; k < lines.size(); ++k)
-        path.push_back(lines[k].at(lines[k].lo + u[k] * (lines[k].hi - lines[k].lo)));
+        path.push_back(lines[k].at(u[k] == on_guide[k] ? 0.0 : lines[k].lo + u[k] * (lines[k].hi - lines[k].lo)));
       path.push_back(problem.goal);
       return path;
     };
@@ -175,9 +180,6 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
       for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !cs.segment_free(path[i], path[i + 1]);
       return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, cost(path)};
     };
-    std::vector<double> lo(lines.size(), 0.0), hi(lines.size(), 1.0), on_guide(lines.size());
-    for (std::size_t k = 0; k < lines.size(); ++k)
-      on_guide[k] = lines[k].hi > lines[k].lo ? -lines[k].lo / (lines[k].hi - lines[k].lo) : 0;
     // Particle 0 starts on the guide; the others start pushed off it, every bend away from the
     // inside of its turn, by amounts growing with the particle's index, so the swarm starts
     // feasible and spread between the taut route and routes with more clearance.
