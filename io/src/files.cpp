@@ -24,7 +24,10 @@ std::string read_text_file(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw InputError(path + ": cannot read file: read error");
-  return s.str();
+  std::string text = s.str();
+  // a UTF-8 byte order mark (spreadsheets write one) is not part of the text
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  return text;
 }
 
 namespace {

@@ -276,6 +276,12 @@ batch)
   cmp -s sa.txt sb.txt || fail "merged statuses differ"
   expect_exit 2 "$PSOPLAN" batch in --out x --shard 3/3
   one_line_error "shard"
+  # Windows line endings, a quoted field with a comma, and a UTF-8 byte order mark
+  printf '\xef\xbb\xbfobstacles,start_x,start_y,goal_x,goal_y,radius,note\r\nobs.wkt,0,0,5,2.5,0.1,"b, c"\r\n' >excel.csv
+  expect_exit 0 "$PSOPLAN" batch excel.csv --out excel
+  grep -q '"note":"b, c"' excel/results.jsonl || fail "quoted CSV field"
+  printf '\xef\xbb\xbf{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\r\n' >bom.json
+  expect_exit 0 "$PSOPLAN" plan bom.json $FAST
   # the shared corner graph: one worker or two, the same paths
   for j in 1 2; do
     expect_exit 2 "$PSOPLAN" batch q.csv --out j$j --jobs $j

@@ -5,7 +5,8 @@
 
 namespace psoplan {
 
-// The whole file; throws InputError("<path>: cannot read file") when missing or unreadable.
+// The whole file, without a leading UTF-8 byte order mark; throws InputError("<path>: cannot
+// read file") when missing or unreadable.
 std::string read_text_file(const std::string& path);
 
 // Writes every (path, content): first each to a temporary file next to its target, then, when
