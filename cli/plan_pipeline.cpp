@@ -1,7 +1,9 @@
 #include "plan_pipeline.h"
 
 #include <cmath>
+#include <tuple>
 
+#include "psoplan/geometry/margin_escape.h"
 #include "psoplan/planner/paper_planner.h"
 #include "psoplan/planner/pso_planner.h"
 #include "psoplan/planner/visibility_planner.h"
@@ -67,17 +69,34 @@ PlanOutcome plan_and_validate(const Scenario& s, const ConfigurationSpace& cs,
                               const Planner& planner, bool compare_optimal) {
   PlanOutcome out;
   PlanResult& result = out.result;
-  for (const auto& [name, p] : {std::pair{"start", *s.start}, std::pair{"goal", *s.goal}})
-    if (!cs.point_free(p) && result.reason.empty())
+  // An endpoint in the K-gon's margin (valid for the true disk, blocked in the C-space) is
+  // left along an exactly validated short segment; the planners run between the free points.
+  const ValidationProblem truth{&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal};
+  Point from = *s.start, to = *s.goal;
+  for (const auto& [name, p, other, free] : {std::tuple{"start", *s.start, *s.goal, &from},
+                                             std::tuple{"goal", *s.goal, *s.start, &to}}) {
+    if (cs.point_free(p)) continue;
+    if (std::optional<Point> q = escape_point(cs, truth, p, other)) {
+      *free = *q;
+      continue;
+    }
+    if (result.reason.empty())
       result.reason = std::string(name) + " keeps distance >= r from every obstacle but lies inside "
-                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r); move it "
-                      "farther than r from the obstacles or use a larger --disk-sides";
+                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r) with no exactly "
+                      "valid way out of it; move it farther than r from the obstacles or use a larger --disk-sides";
+  }
   if (!result.reason.empty()) return out;
-  result = planner.plan({*s.start, *s.goal, &cs});
+  auto with_endpoints = [&](std::vector<Point> path) {
+    if (from != *s.start) path.insert(path.begin(), *s.start);
+    if (to != *s.goal) path.push_back(*s.goal);
+    return path;
+  };
+  result = planner.plan({from, to, &cs});
+  if (result.status == PlanStatus::ok) result.path = with_endpoints(result.path);
   if (planner.name() == "visibility" && out.ok()) out.optimal_length = path_length(result.path);
   else if (compare_optimal) {
-    PlanResult best = VisibilityPlanner().plan({*s.start, *s.goal, &cs});
-    if (best.status == PlanStatus::ok) out.optimal_length = path_length(best.path);
+    PlanResult best = VisibilityPlanner().plan({from, to, &cs});
+    if (best.status == PlanStatus::ok) out.optimal_length = path_length(with_endpoints(best.path));
   }
   if (!out.ok()) return out;
   out.validation = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, result.path);

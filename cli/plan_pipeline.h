@@ -21,7 +21,8 @@ struct PlanOutcome {
 };
 
 // `scenario` must be complete (start, goal, radius checked). A start or goal inside the
-// C-space's k-gon margin is reported as no_path; a planned path that fails exact validation
+// C-space's k-gon margin is first left along a short exactly validated segment
+// (margin_escape.h), else reported as no_path; a planned path that fails exact validation
 // (a bug: the C-space is conservative) as no_path with an internal-error reason.
 PlanOutcome plan_and_validate(const Scenario& scenario, const ConfigurationSpace& cspace,
                               const Planner& planner, bool compare_optimal);

@@ -189,3 +189,26 @@ TEST_CASE("coordinates around 1e6 and around 1e-6: the same plans, scaled", "[de
   REQUIRE(plan(1, 1e6) == Approx(unit).epsilon(1e-6));    // small features far from the origin
   REQUIRE(plan(1e-6, 1e-6) == Approx(unit).epsilon(1e-9));
 }
+
+TEST_CASE("an endpoint in the K-gon's margin: a short exactly valid way out, or none", "[degenerate]") {
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 2, 1)};
+  const double r = 0.25;
+  ConfigurationSpace cs = make(obs, r);
+  const ValidationProblem truth{&obs, r, std::nullopt, {}, {}};
+  const Point parked{1, 1.25};  // exactly r above the top edge: valid, but inside the 32-gon
+  REQUIRE(valid(obs, r, {parked, parked}));
+  REQUIRE_FALSE(cs.point_free(parked));
+  const std::optional<Point> q = escape_point(cs, truth, parked, {5, 5});
+  REQUIRE(q);
+  REQUIRE(cs.point_free(*q));
+  REQUIRE(valid(obs, r, {parked, *q}));
+  REQUIRE(reference_check(obs, r, {parked, *q}).valid);
+  REQUIRE(distance(parked, *q) < 0.05 * r);
+  REQUIRE_FALSE(escape_point(cs, truth, {5, 5}, parked));  // free already: nothing to do
+  // a corridor exactly 2r wide: valid inside, closed in the C-space, no way out
+  const std::vector<Obstacle> walls{square_obstacle(-5, -1, 5, 0), square_obstacle(-5, 0.5, 5, 1)};
+  ConfigurationSpace corridor = make(walls, r);
+  const ValidationProblem walls_truth{&walls, r, std::nullopt, {}, {}};
+  REQUIRE(valid(walls, r, {{1, 0.25}, {2, 0.25}}));
+  REQUIRE_FALSE(escape_point(corridor, walls_truth, {1, 0.25}, {3, 3}));
+}

@@ -213,6 +213,21 @@ no_path)
   [ -e p.wkt ] && fail "a path file was written for no path"
   grep -q 'not written' err.txt || fail "the unwritten wkt is not reported"
   xmllint --noout f.svg || fail "svg"
+  # a start touching an obstacle at exactly r (in the 32-gon's margin) is left along a short,
+  # exactly validated segment, with every planner and in batch
+  scenario touch.json '{"start": [0, 1.25], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((0 0, 2 0, 2 1, 0 1, 0 0))"]}'
+  for planner in pso visibility paper; do
+    expect_exit 0 "$PSOPLAN" plan touch.json --planner $planner $FAST --json t.json
+    grep -q '"valid": true' t.json || fail "$planner: touching start"
+    tr -d ' \n' <t.json | grep -q '"waypoints":\[\[0.0,1.25\],' || fail "$planner: path does not begin at the start"
+  done
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nbox.wkt,0,1.25,3,3,0.25\n' >touch.csv
+  echo 'POLYGON((0 0, 2 0, 2 1, 0 1, 0 0))' >box.wkt
+  expect_exit 0 "$PSOPLAN" batch touch.csv --out touch
+  # in a corridor exactly 2r wide the 32-gon C-space is closed: no way out, no path
+  scenario corridor.json '{"start": [1, 0.25], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((-5 -1, 5 -1, 5 0, -5 0, -5 -1))", "POLYGON((-5 0.5, 5 0.5, 5 1, -5 1, -5 0.5))"]}'
+  expect_exit 1 "$PSOPLAN" plan corridor.json --json c.json
+  grep -q 'no exactly valid way out' c.json || fail "corridor reason"
   ;;
 unwritable_output)
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --wkt /nonexistent/dir/p.wkt
