@@ -1,5 +1,6 @@
 // Fuzz target: the scenario reader (JSON or polygon file), then, for small scenes, the whole
-// pipeline: C-space, the visibility planner, and the exact validator on what it returns. Bad
+// pipeline: C-space, the margin escape, visibility and a small pso, and the exact validator on
+// what they return. Bad
 // input must come back as InputError; a planned path the validator rejects is a bug (trap).
 #include <cstddef>
 #include <cstdint>
@@ -54,12 +55,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   small.clearance_weight = size % 2;
   const PsoPlanner pso(small);
   const VisibilityPlanner visibility;
+  // as `plan` does: an endpoint in the K-gon's margin is left along an exactly valid segment
+  const ValidationProblem truth{&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal};
+  const Point from = escape_point(cs, truth, *s.start, *s.goal).value_or(*s.start);
+  const Point to = escape_point(cs, truth, *s.goal, *s.start).value_or(*s.goal);
   for (const Planner* planner : {static_cast<const Planner*>(&visibility), static_cast<const Planner*>(&pso)}) {
-    const PlanResult r = planner->plan({*s.start, *s.goal, &cs});
+    PlanResult r = planner->plan({from, to, &cs});
     if (r.status != PlanStatus::ok) continue;
-    const ValidationResult v =
-        validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, r.path);
-    if (!v.valid) __builtin_trap();  // a planner returned a path the exact judge rejects
+    if (from != *s.start) r.path.insert(r.path.begin(), *s.start);
+    if (to != *s.goal) r.path.push_back(*s.goal);
+    if (!validate_path(truth, r.path).valid) __builtin_trap();  // a path the exact judge rejects
   }
   return 0;
 }
