@@ -6,6 +6,7 @@
 
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/geometry/primitives.h"
+#include "psoplan/planner/random.h"
 
 namespace psoplan::test {
 
@@ -27,6 +28,24 @@ inline Obstacle circle_obstacle(double x, double y, double radius) {
   o.kind = Obstacle::Kind::circle;
   o.circle = {{x, y}, radius};
   return o;
+}
+
+// Seeded random obstacles with centres in [lo, hi]^2 and sizes h in [h_min, h_max], in turn a
+// circle, a convex quadrilateral and an axis-aligned L (concave: several cells, corners shared
+// by cells, edges a path can run along exactly).
+inline std::vector<Obstacle> random_obstacles(Random& rnd, int count, double lo, double hi, double h_min,
+                                              double h_max) {
+  std::vector<Obstacle> obs;
+  for (int i = 0; i < count; ++i) {
+    const double x = rnd.uniform(lo, hi), y = rnd.uniform(lo, hi), h = rnd.uniform(h_min, h_max);
+    if (i % 3 == 0)
+      obs.push_back(circle_obstacle(x, y, h));
+    else if (i % 3 == 1)
+      obs.push_back(polygon_obstacle({{x - h, y - h / 2}, {x + h, y - h}, {x + h / 2, y + h}, {x - h, y + h / 3}}));
+    else
+      obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x, y + h}, {x, y}, {x - h, y}}));
+  }
+  return obs;
 }
 
 }  // namespace psoplan::test

@@ -13,21 +13,7 @@ using namespace psoplan::test;
 
 namespace {
 
-// Concave polygons (several cells, corners shared by cells), convex ones and circles.
-std::vector<Obstacle> random_scene(Random& rnd, int count) {
-  std::vector<Obstacle> obs;
-  for (int i = 0; i < count; ++i) {
-    const double x = rnd.uniform(1.5, 8.5), y = rnd.uniform(1.5, 8.5), h = rnd.uniform(0.3, 1.0);
-    switch (i % 3) {
-      case 0: obs.push_back(circle_obstacle(x, y, h)); break;
-      case 1: obs.push_back(polygon_obstacle({{x - h, y - h / 2}, {x + h, y - h}, {x + h / 2, y + h}, {x - h, y + h / 3}})); break;
-      default:  // an L
-        obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h}, {x + h, y - h / 2}, {x - h / 2, y - h / 2},
-                                        {x - h / 2, y + h}, {x - h, y + h}}));
-    }
-  }
-  return obs;
-}
+std::vector<Obstacle> random_scene(Random& rnd, int count) { return random_obstacles(rnd, count, 1.5, 8.5, 0.3, 1.0); }
 
 // The reference: the tangency condition written again, over every pair.
 bool tangent(const ConfigurationSpace::Corner& v, Point w) {

@@ -17,20 +17,7 @@ using namespace psoplan::test;
 
 namespace {
 
-std::vector<Obstacle> random_obstacles(Random& rnd, int count) {
-  std::vector<Obstacle> obs;
-  for (int i = 0; i < count; ++i) {
-    const double x = rnd.uniform(1, 9), y = rnd.uniform(1, 9), h = rnd.uniform(0.2, 0.9);
-    if (i % 3 == 0) {
-      obs.push_back(circle_obstacle(x, y, h));
-    } else if (i % 3 == 1) {
-      obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h / 3}, {x, y + h}}));
-    } else {  // concave, axis-aligned: edges that paths can run along exactly
-      obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x, y + h}, {x, y}, {x - h, y}}));
-    }
-  }
-  return obs;
-}
+std::vector<Obstacle> random_scene(Random& rnd, int count) { return random_obstacles(rnd, count, 1, 9, 0.2, 0.9); }
 
 // Points at about distance r (times 1 + jitter) outside a random obstacle's boundary: paths
 // through them decide on the last bits. Two points come from the same edge and jitter, so the
@@ -62,7 +49,7 @@ TEST_CASE("validate agrees with an independent GMP judge on random paths near ob
   Random rnd(2024);
   int valid = 0, invalid = 0;
   for (int scene = 0; scene < 100; ++scene) {
-    const std::vector<Obstacle> obs = random_obstacles(rnd, 6);
+    const std::vector<Obstacle> obs = random_scene(rnd, 6);
     const double r = rnd.uniform(0.05, 0.4);
     for (int k = 0; k < 20; ++k) {
       std::vector<Point> path;
@@ -93,7 +80,7 @@ TEST_CASE("every planner's reported path passes the independent judge; none beat
   Random rnd(77);
   int solved = 0;
   for (int scene = 0; scene < 10; ++scene) {
-    const std::vector<Obstacle> obs = random_obstacles(rnd, 7);
+    const std::vector<Obstacle> obs = random_scene(rnd, 7);
     CSpaceOptions o;
     o.robot_radius = rnd.uniform(0.05, 0.25);
     o.bounds = Box{0, 0, 10, 10};
