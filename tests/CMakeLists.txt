@@ -19,7 +19,8 @@ target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TES
 target_link_libraries(psoplan_tests PRIVATE psoplan_io psoplan_planner psoplan_geometry CGAL::CGAL Catch2::Catch2 gmpxx gmp)
 
 include(${Catch2_DIR}/Catch.cmake)
-catch_discover_tests(psoplan_tests)
+# --warn NoTests: a test name that matches nothing (a ";" splits names in CTest) fails
+catch_discover_tests(psoplan_tests EXTRA_ARGS --warn NoTests)
 
 foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct overrides
         validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render planners hardening batch help)

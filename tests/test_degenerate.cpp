@@ -142,7 +142,7 @@ TEST_CASE("a path along a C-space edge is free and valid", "[degenerate]") {
   REQUIRE(edges > 40);
 }
 
-TEST_CASE("a pinch exactly 2r wide: the true disk fits (valid), an ulp narrower it does not; "
+TEST_CASE("a pinch exactly 2r wide: the true disk fits (valid), an ulp narrower it does not, "
           "the conservative C-space may close it", "[degenerate]") {
   const double r = 0.25;
   const std::vector<Obstacle> exact{square_obstacle(0, 0, 1, 1), square_obstacle(1.5, 0, 2.5, 1)};

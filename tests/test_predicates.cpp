@@ -53,7 +53,7 @@ bool reference_meets_interior(const Ring& ccw, Point a, Point b) {
 
 }  // namespace
 
-TEST_CASE("touching an edge or a vertex is free; crossing is not", "[predicates]") {
+TEST_CASE("touching an edge or a vertex is free, crossing is not", "[predicates]") {
   ConfigurationSpace cs = point_robot({{{0, 0}, {2, 0}, {2, 2}, {0, 2}}});
   SECTION("points") {
     REQUIRE_FALSE(cs.point_free({1, 1}));

@@ -75,7 +75,7 @@ TEST_CASE("validate agrees with an independent GMP judge on random paths near ob
   REQUIRE(invalid >= 200);
 }
 
-TEST_CASE("every planner's reported path passes the independent judge; none beats the optimum; "
+TEST_CASE("every planner's reported path passes the independent judge, none beats the optimum, "
           "same seed, same path", "[planner][property]") {
   Random rnd(77);
   int solved = 0;

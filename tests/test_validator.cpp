@@ -17,7 +17,7 @@ ValidationResult check(const std::vector<Obstacle>& obs, double r, std::vector<P
 
 }  // namespace
 
-TEST_CASE("a path at distance exactly r from a polygon is valid; one ulp closer is not", "[validator]") {
+TEST_CASE("a path at distance exactly r from a polygon is valid, one ulp closer is not", "[validator]") {
   const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
   const double r = 0.25, y = 1.25;  // dyadic: the distance is exactly r
   ValidationResult touching = check(obs, r, {{-2, y}, {3, y}});
