@@ -70,6 +70,7 @@ class LazyAStar {
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   using Entry = std::pair<double, std::uint32_t>;  // (f, node)
+  using Option = std::pair<double, std::pair<std::uint32_t, std::uint32_t>>;  // (g, (node, slot))
 
   Point at(std::uint32_t v) const { return v < n_ ? graph_.point(v) : at_[v - n_]; }
   double h(std::uint32_t v) const { return fast_distance(at(v), at_[1]); }
@@ -109,7 +110,8 @@ class LazyAStar {
   // Partnership is symmetric, so w's own partner list holds every corner that could reach it.
   // (The goal is never here: its edges are tested before they are offered.)
   void reparent(std::uint32_t w) {
-    std::vector<std::pair<double, std::pair<std::uint32_t, std::uint32_t>>> options;  // (g, (c, slot))
+    std::vector<Option>& options = options_;  // reused: no allocation per blocked edge
+    options.clear();
     auto offer = [&](std::uint32_t c, std::uint32_t slot) {
       if (c != parent_[w] && closed_[c]) options.push_back({g_[c] + fast_distance(at(c), at(w)), {c, slot}});
     };
@@ -139,6 +141,7 @@ class LazyAStar {
   std::vector<std::uint32_t> parent_, slot_;
   std::vector<char> closed_, from_start_, known_free_;  // known_free_: parent edge tested free
   std::vector<std::uint32_t> start_partners_;
+  std::vector<Option> options_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
   long long tests_ = 0;
 };
