@@ -14,6 +14,7 @@
 #include <fstream>
 #include <future>
 #include <iostream>
+#include <list>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -41,25 +42,39 @@ struct World {
   std::string error;  // the obstacle file was bad: every item using it is bad input
 };
 
+// Worlds (obstacles + C-space + its corner graph) shared by the items that use the same
+// (polygon file, r, disk sides, bounds). Only the most recently used ones are kept (4 per
+// worker, plus 8), so a batch
+// over thousands of polygon files does not hold them all; a world needed again after eviction
+// is rebuilt, with the same results (workers keep theirs alive through the shared_ptr).
 class WorldCache {
  public:
+  explicit WorldCache(std::size_t capacity) : capacity_(capacity) {}
+
   std::shared_ptr<const World> get(const std::string& file, double r, int sides, const std::optional<Box>& bounds) {
-    std::ostringstream key;
-    key.precision(17);
-    key << file << '|' << r << '|' << sides;
-    if (bounds) key << '|' << bounds->xmin << ',' << bounds->ymin << ',' << bounds->xmax << ',' << bounds->ymax;
+    std::ostringstream text;
+    text.precision(17);
+    text << file << '|' << r << '|' << sides;
+    if (bounds) text << '|' << bounds->xmin << ',' << bounds->ymin << ',' << bounds->xmax << ',' << bounds->ymax;
+    const std::string key = text.str();
     std::promise<std::shared_ptr<const World>> promise;
     std::shared_future<std::shared_ptr<const World>> future;
     bool builder = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      auto it = cache_.find(key.str());
+      auto it = cache_.find(key);
       if (it == cache_.end()) {
         future = promise.get_future().share();
-        cache_.emplace(key.str(), future);
+        recent_.push_front(key);
+        cache_.emplace(key, Entry{future, recent_.begin()});
         builder = true;
+        if (cache_.size() > capacity_) {  // drop the least recently used
+          cache_.erase(recent_.back());
+          recent_.pop_back();
+        }
       } else {
-        future = it->second;
+        future = it->second.world;
+        recent_.splice(recent_.begin(), recent_, it->second.position);
       }
     }
     if (builder) promise.set_value(build(file, r, sides, bounds));
@@ -82,8 +97,14 @@ class WorldCache {
     }
     return w;
   }
+  struct Entry {
+    std::shared_future<std::shared_ptr<const World>> world;
+    std::list<std::string>::iterator position;  // in recent_
+  };
+  const std::size_t capacity_;
   std::mutex mutex_;
-  std::map<std::string, std::shared_future<std::shared_ptr<const World>>> cache_;
+  std::map<std::string, Entry> cache_;
+  std::list<std::string> recent_;  // most recently used first
 };
 
 std::string safe_name(const std::string& id) {
@@ -100,7 +121,9 @@ struct ItemResult {
 
 class BatchRunner {
  public:
-  BatchRunner(const BatchOptions& o) : o_(o), planner_(make_planner(o.plan)) {}
+  // jobs workers use at most jobs worlds at a time; a few more kept help inputs that alternate
+  BatchRunner(const BatchOptions& o, unsigned jobs)
+      : o_(o), planner_(make_planner(o.plan)), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {}
 
   ItemResult run(const BatchItem& item) {
     try {
@@ -299,8 +322,8 @@ int run_batch(const BatchOptions& o) {
   std::ofstream out(results, std::ios::app | std::ios::binary);
   if (!out) throw OutputError(results.string() + ": cannot write file");
 
-  BatchRunner runner(o);
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  BatchRunner runner(o, jobs);
   std::vector<std::optional<ItemResult>> finished(todo.size());
   std::mutex mutex;
   std::condition_variable ready;

@@ -297,6 +297,16 @@ batch)
   grep -q '"note":"b, c"' excel/results.jsonl || fail "quoted CSV field"
   printf '\xef\xbb\xbf{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\r\n' >bom.json
   expect_exit 0 "$PSOPLAN" plan bom.json $FAST
+  # more polygon files than the world cache keeps (16 with 2 jobs): the first is rebuilt at the
+  # end, same path
+  mkdir many
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\n' >many.csv
+  for i in $(seq 0 69); do cp obs.wkt many/f$i.wkt; echo "many/f$i.wkt,0,0,5,2.5,0.1" >>many.csv; done
+  echo "many/f0.wkt,0,0,5,2.5,0.1" >>many.csv
+  expect_exit 0 "$PSOPLAN" batch many.csv --out manyout --jobs 2
+  [ "$(wc -l <manyout/results.jsonl)" = 71 ] || fail "items lost with many worlds"
+  sed -n 's/.*"waypoints":\(\[\[[^"]*\]\]\).*/\1/p' manyout/results.jsonl | sort -u >paths.txt
+  [ "$(wc -l <paths.txt)" = 1 ] || fail "a rebuilt world gave another path"
   # the shared corner graph: one worker or two, the same paths
   for j in 1 2; do
     expect_exit 2 "$PSOPLAN" batch q.csv --out j$j --jobs $j
