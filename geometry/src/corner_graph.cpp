@@ -11,10 +11,6 @@
 namespace psoplan {
 namespace {
 
-struct Cone {  // a corner's (previous, next) vertices in one cell
-  Point prev, next;
-};
-
 // Partners of one corner and what is known of each edge: 0 not tested, 1 free, 2 blocked.
 struct PartnerList {
   std::vector<std::uint32_t> ids;
@@ -46,45 +42,39 @@ bool certainly_positive(const Box& b, Point u, Point c, double sign) {
 }  // namespace
 
 struct CornerGraph::Impl {
+  const std::vector<ConfigurationSpace::Corner>& corners;
   std::function<bool(Point, Point)> segment_free;
-  std::vector<Point> points;
-  std::vector<std::uint32_t> cone_begin;  // corner i's cones: [cone_begin[i], cone_begin[i + 1])
-  std::vector<Cone> cones;
   std::vector<std::uint32_t> order;  // corners permuted into k-d tree leaves
   std::vector<KdNode> nodes;
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;
 
-  Impl(const std::vector<ConfigurationSpace::Corner>& corners, std::function<bool(Point, Point)> test)
-      : segment_free(std::move(test)) {
-    cone_begin.push_back(0);
-    for (const auto& c : corners) {
-      points.push_back(c.p);
-      for (const auto& [prev, next] : c.neighbours) cones.push_back({prev, next});
-      cone_begin.push_back(static_cast<std::uint32_t>(cones.size()));
-    }
-    lists = std::make_unique<std::atomic<PartnerList*>[]>(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) lists[i].store(nullptr);
-    order.resize(points.size());
+  Impl(const std::vector<ConfigurationSpace::Corner>& all, std::function<bool(Point, Point)> test)
+      : corners(all), segment_free(std::move(test)) {
+    lists = std::make_unique<std::atomic<PartnerList*>[]>(corners.size());
+    for (std::size_t i = 0; i < corners.size(); ++i) lists[i].store(nullptr);
+    order.resize(corners.size());
     for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    if (!points.empty()) build(0, static_cast<std::uint32_t>(order.size()));
+    if (!corners.empty()) build(0, static_cast<std::uint32_t>(order.size()));
   }
 
   ~Impl() {
-    for (std::size_t i = 0; i < points.size(); ++i) delete lists[i].load();
+    for (std::size_t i = 0; i < corners.size(); ++i) delete lists[i].load();
   }
+
+  Point point(std::uint32_t corner) const { return corners[corner].p; }
 
   std::uint32_t build(std::uint32_t begin, std::uint32_t end) {
     const std::uint32_t id = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back({Box{INFINITY, INFINITY, -INFINITY, -INFINITY}, begin, end, 0, 0});
     Box box = nodes[id].box;
-    for (std::uint32_t i = begin; i < end; ++i) extend(box, points[order[i]]);
+    for (std::uint32_t i = begin; i < end; ++i) extend(box, point(order[i]));
     nodes[id].box = box;
     if (end - begin <= 8) return id;
     const bool by_x = box.xmax - box.xmin >= box.ymax - box.ymin;
     const std::uint32_t mid = begin + (end - begin) / 2;
     std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
                      [&](std::uint32_t a, std::uint32_t b) {
-                       const Point p = points[a], q = points[b];
+                       const Point p = point(a), q = point(b);
                        return by_x ? (p.x < q.x || (p.x == q.x && a < b)) : (p.y < q.y || (p.y == q.y && a < b));
                      });
     const std::uint32_t left = build(begin, mid), right = build(mid, end);
@@ -94,21 +84,19 @@ struct CornerGraph::Impl {
   }
 
   bool tangent(std::uint32_t corner, Point w) const {
-    const Point v = points[corner];
-    for (std::uint32_t k = cone_begin[corner]; k < cone_begin[corner + 1]; ++k)
-      if (orientation(v, w, cones[k].prev) * orientation(v, w, cones[k].next) < 0) return false;
+    const ConfigurationSpace::Corner& c = corners[corner];
+    for (const auto& [prev, next] : c.neighbours)
+      if (orientation(c.p, w, prev) * orientation(c.p, w, next) < 0) return false;
     return true;
   }
 
-  // Every point of the box sees one cone's previous and next vertex strictly on opposite sides:
-  // no corner in it can be tangent from u.
+  // Every point of the box sees one cell's previous and next vertex of u strictly on opposite
+  // sides: no corner in it can be tangent from u.
   bool region_excluded(std::uint32_t u, const Box& box) const {
-    const Point p = points[u];
-    for (std::uint32_t k = cone_begin[u]; k < cone_begin[u + 1]; ++k) {
-      const Cone& c = cones[k];
+    const ConfigurationSpace::Corner& c = corners[u];
+    for (const auto& [prev, next] : c.neighbours)
       for (double s : {1.0, -1.0})
-        if (certainly_positive(box, p, c.prev, s) && certainly_positive(box, p, c.next, -s)) return true;
-    }
+        if (certainly_positive(box, c.p, prev, s) && certainly_positive(box, c.p, next, -s)) return true;
     return false;
   }
 
@@ -118,7 +106,7 @@ struct CornerGraph::Impl {
     if (!n.left) {
       for (std::uint32_t i = n.begin; i < n.end; ++i) {
         const std::uint32_t w = order[i];
-        if (w != u && tangent(u, points[w]) && tangent(w, points[u])) out.push_back(w);
+        if (w != u && tangent(u, point(w)) && tangent(w, point(u))) out.push_back(w);
       }
       return;
     }
@@ -146,8 +134,8 @@ CornerGraph::CornerGraph(const std::vector<ConfigurationSpace::Corner>& corners,
     : impl_(std::make_unique<Impl>(corners, std::move(segment_free))) {}
 CornerGraph::~CornerGraph() = default;
 
-std::size_t CornerGraph::size() const { return impl_->points.size(); }
-Point CornerGraph::point(std::size_t corner) const { return impl_->points[corner]; }
+std::size_t CornerGraph::size() const { return impl_->corners.size(); }
+Point CornerGraph::point(std::size_t corner) const { return impl_->corners[corner].p; }
 
 const std::vector<std::uint32_t>& CornerGraph::partners(std::size_t corner) const {
   return impl_->list(corner).ids;
@@ -158,7 +146,7 @@ bool CornerGraph::visible(std::size_t corner, std::size_t k) const {
   const std::uint8_t known = l.state[k].load(std::memory_order_relaxed);
   if (known) return known == 1;
   const std::uint32_t w = l.ids[k];
-  const bool free = impl_->segment_free(impl_->points[corner], impl_->points[w]);
+  const bool free = impl_->segment_free(impl_->corners[corner].p, impl_->corners[w].p);
   l.state[k].store(free ? 1 : 2, std::memory_order_relaxed);
   // the same edge seen from its other end, if that list exists already
   if (const PartnerList* other = impl_->lists[w].load(std::memory_order_acquire)) {
@@ -175,7 +163,7 @@ bool CornerGraph::tangent_at(std::size_t corner, Point p) const {
 
 void CornerGraph::tangent_towards(Point p, std::vector<std::uint32_t>& out) const {
   out.clear();
-  for (std::uint32_t i = 0; i < impl_->points.size(); ++i)
+  for (std::uint32_t i = 0; i < impl_->corners.size(); ++i)
     if (impl_->tangent(i, p)) out.push_back(i);
 }
 
