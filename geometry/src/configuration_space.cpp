@@ -80,8 +80,7 @@ bool inside_closed(const Box& b, Point p) {
 // Point robot: a seam's relative interior is inside its obstacle.
 bool on_seam_interior(const detail::Seam& s, Point p) {
   if (orient(s.a, s.b, p) != 0 || p == s.a || p == s.b) return false;
-  return std::min(s.a.x, s.b.x) <= p.x && p.x <= std::max(s.a.x, s.b.x) &&
-         std::min(s.a.y, s.b.y) <= p.y && p.y <= std::max(s.a.y, s.b.y);
+  return within_segment_box(s.a, s.b, p);
 }
 
 // Position along the seam's dominant axis; exact for collinear double points.
@@ -155,8 +154,9 @@ struct ConfigurationSpace::Impl {
     // clamped as a double: the ratio may exceed any integer (tiny cells, a long segment)
     const std::size_t pieces =
         static_cast<std::size_t>(std::min(length / (2 * typical_cell_size), 63.0)) + 1;
-    // Not reentrant: f must not test points or segments itself. Reused: no allocation per test. A cell met by several pieces is tested once: `seen`
-    // holds the call's stamp (stamps grow per call, so another C-space's marks never match).
+    // Not reentrant: f must not test points or segments itself. The buffers are reused (no
+    // allocation per test). A cell met by several pieces is tested once: `seen` holds the
+    // call's stamp (stamps grow per call, so another C-space's marks never match).
     thread_local std::vector<std::size_t> hits;
     thread_local std::vector<IndexBox> boxes;
     thread_local std::vector<unsigned> seen;

@@ -67,18 +67,14 @@ double box_distance_lower_bound(Point a, Point b, Point c, Point d) {
 
 // Do the closed segments ab and cd (either possibly a point) share a point? Exact.
 bool segments_meet(Point a, Point b, Point c, Point d) {
-  auto within = [](Point p, Point q, Point x) {  // x collinear with pq: inside its box?
-    return std::min(p.x, q.x) <= x.x && x.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= x.y &&
-           x.y <= std::max(p.y, q.y);
-  };
   if (a == b && c == d) return a == c;
-  if (a == b) return orientation(c, d, a) == 0 && within(c, d, a);
-  if (c == d) return orientation(a, b, c) == 0 && within(a, b, c);
+  if (a == b) return orientation(c, d, a) == 0 && within_segment_box(c, d, a);
+  if (c == d) return orientation(a, b, c) == 0 && within_segment_box(a, b, c);
   const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
   const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
-         (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+  return (o1 == 0 && within_segment_box(a, b, c)) || (o2 == 0 && within_segment_box(a, b, d)) ||
+         (o3 == 0 && within_segment_box(c, d, a)) || (o4 == 0 && within_segment_box(c, d, b));
 }
 
 // Certified bounds on an exact squared distance, from interval arithmetic.
@@ -125,8 +121,7 @@ int ring_side(const Ring& ring, Point p) {
   bool inside = false;
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const Point u = ring[i], v = ring[(i + 1) % ring.size()];
-    const bool in_box = std::min(u.x, v.x) <= p.x && p.x <= std::max(u.x, v.x) &&
-                        std::min(u.y, v.y) <= p.y && p.y <= std::max(u.y, v.y);
+    const bool in_box = within_segment_box(u, v, p);
     const bool straddles = (u.y > p.y) != (v.y > p.y);
     if (!in_box && !straddles) continue;
     const int o = orientation(u, v, p);

@@ -50,6 +50,11 @@ inline void extend(Box& b, const Box& other) {
   extend(b, Point{other.xmin, other.ymin});
   extend(b, Point{other.xmax, other.ymax});
 }
+// Is p inside the closed bounding box of segment ab? For p collinear with ab: is p on ab?
+inline bool within_segment_box(Point a, Point b, Point p) {
+  return (a.x < b.x ? a.x : b.x) <= p.x && p.x <= (a.x < b.x ? b.x : a.x) &&
+         (a.y < b.y ? a.y : b.y) <= p.y && p.y <= (a.y < b.y ? b.y : a.y);
+}
 // The bounding box of a non-empty list of points.
 inline Box bounding_box(const std::vector<Point>& points) {
   Box b{points[0].x, points[0].y, points[0].x, points[0].y};
@@ -64,10 +69,6 @@ inline double path_length(const std::vector<Point>& path) {
   for (std::size_t i = 0; i + 1 < path.size(); ++i) l += distance(path[i], path[i + 1]);
   return l;
 }
-
-}  // namespace psoplan
-
-namespace psoplan {
 
 // The largest coordinate or radius magnitude psoplan accepts. Squared distances of such values
 // (and the doubles' interval filters on them) stay far from overflow.
