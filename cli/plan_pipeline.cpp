@@ -1,9 +1,8 @@
 #include "plan_pipeline.h"
 
 #include <cmath>
-#include <tuple>
 
-#include "psoplan/geometry/margin_escape.h"
+#include "psoplan/planner/margin_escape_plan.h"
 #include "psoplan/planner/paper_planner.h"
 #include "psoplan/planner/pso_planner.h"
 #include "psoplan/planner/visibility_planner.h"
@@ -69,37 +68,16 @@ PlanOutcome plan_and_validate(const Scenario& s, const ConfigurationSpace& cs,
                               const Planner& planner, bool compare_optimal) {
   PlanOutcome out;
   PlanResult& result = out.result;
-  // An endpoint in the K-gon's margin (valid for the true disk, blocked in the C-space) is
-  // left along an exactly validated short segment; the planners run between the free points.
   const ValidationProblem truth{&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal};
-  Point from = *s.start, to = *s.goal;
-  for (const auto& [name, p, other, free] : {std::tuple{"start", *s.start, *s.goal, &from},
-                                             std::tuple{"goal", *s.goal, *s.start, &to}}) {
-    if (cs.point_free(p)) continue;
-    if (std::optional<Point> q = escape_point(cs, truth, p, other)) {
-      *free = *q;
-      continue;
-    }
-    if (result.reason.empty())
-      result.reason = std::string(name) + " keeps distance >= r from every obstacle but lies inside "
-                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r) with no exactly "
-                      "valid way out of it; move it farther than r from the obstacles or use a larger --disk-sides";
-  }
-  if (!result.reason.empty()) return out;
-  auto with_endpoints = [&](std::vector<Point> path) {
-    if (from != *s.start) path.insert(path.begin(), *s.start);
-    if (to != *s.goal) path.push_back(*s.goal);
-    return path;
-  };
-  result = planner.plan({from, to, &cs});
-  if (result.status == PlanStatus::ok) result.path = with_endpoints(result.path);
+  const PlanProblem problem{*s.start, *s.goal, &cs};
+  result = plan_with_margin_escape(planner, problem, truth);
   if (planner.name() == "visibility" && out.ok()) out.optimal_length = path_length(result.path);
   else if (compare_optimal) {
-    PlanResult best = VisibilityPlanner().plan({from, to, &cs});
-    if (best.status == PlanStatus::ok) out.optimal_length = path_length(with_endpoints(best.path));
+    PlanResult best = plan_with_margin_escape(VisibilityPlanner(), problem, truth);
+    if (best.status == PlanStatus::ok) out.optimal_length = path_length(best.path);
   }
   if (!out.ok()) return out;
-  out.validation = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, result.path);
+  out.validation = validate_path(truth, result.path);
   if (!out.validation->valid) {
     result.status = PlanStatus::no_path;
     result.reason = "internal error: the planned path failed exact validation: " +

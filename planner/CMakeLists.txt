@@ -4,6 +4,7 @@ add_library(psoplan_planner
   src/swarm_optimizer.cpp
   src/paper_planner.cpp
   src/visibility_planner.cpp
-  src/pso_planner.cpp)
+  src/pso_planner.cpp
+  src/margin_escape_plan.cpp)
 target_include_directories(psoplan_planner PUBLIC include)
 target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)

@@ -57,14 +57,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const VisibilityPlanner visibility;
   // as `plan` does: an endpoint in the K-gon's margin is left along an exactly valid segment
   const ValidationProblem truth{&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal};
-  const Point from = escape_point(cs, truth, *s.start, *s.goal).value_or(*s.start);
-  const Point to = escape_point(cs, truth, *s.goal, *s.start).value_or(*s.goal);
   for (const Planner* planner : {static_cast<const Planner*>(&visibility), static_cast<const Planner*>(&pso)}) {
-    PlanResult r = planner->plan({from, to, &cs});
-    if (r.status != PlanStatus::ok) continue;
-    if (from != *s.start) r.path.insert(r.path.begin(), *s.start);
-    if (to != *s.goal) r.path.push_back(*s.goal);
-    if (!validate_path(truth, r.path).valid) __builtin_trap();  // a path the exact judge rejects
+    const PlanResult r = plan_with_margin_escape(*planner, {*s.start, *s.goal, &cs}, truth);
+    if (r.status == PlanStatus::ok && !validate_path(truth, r.path).valid) __builtin_trap();  // a path the judge rejects
   }
   return 0;
 }
