@@ -214,11 +214,6 @@ struct Summary {
     std::vector<double> g = gaps, t = plan_ms;
     std::sort(g.begin(), g.end());
     std::sort(t.begin(), t.end());
-    auto pct = [](double v) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.4f %%", 100 * v);
-      return std::string(b);
-    };
     auto number = [](double v, const char* format) {
       char b[32];
       std::snprintf(b, sizeof b, format, v);
@@ -227,7 +222,8 @@ struct Summary {
     std::cout << "| items | ok | no path | bad input | median gap | max gap | median plan ms | time s | items/s | peak RSS MB |\n"
               << "|---|---|---|---|---|---|---|---|---|---|\n"
               << "| " << items << " | " << ok << " | " << no_path << " | " << bad << " | "
-              << (g.empty() ? "n/a" : pct(g[g.size() / 2])) << " | " << (g.empty() ? "n/a" : pct(g.back()))
+              << (g.empty() ? "n/a" : number(100 * g[g.size() / 2], "%.4f %%")) << " | "
+              << (g.empty() ? "n/a" : number(100 * g.back(), "%.4f %%"))
               << " | " << (t.empty() ? "n/a" : number(t[t.size() / 2], "%.2f")) << " | " << seconds << " | "
               << (seconds > 0 ? items / seconds : 0) << " | "
               << (peak_rss_mb < 0 ? "n/a" : number(peak_rss_mb, "%.1f")) << " |\n";
