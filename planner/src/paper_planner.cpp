@@ -1,5 +1,6 @@
 #include "psoplan/planner/paper_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,15 +15,32 @@ PlanResult no_path(PlanResult r, std::string reason) {
   return r;
 }
 
+// The convergence series of a plan: after iteration t, the sum over the lines searched of each
+// line's best fitness delta_i (a line that stopped early keeps its last value); NaN while some
+// line has no valid point yet.
+std::vector<double> summed_convergence(const std::vector<std::vector<Score>>& histories) {
+  std::size_t iterations = 0;
+  for (const auto& h : histories) iterations = std::max(iterations, h.size());
+  std::vector<double> series(iterations, 0.0);
+  for (const auto& h : histories)
+    for (std::size_t t = 0; t < iterations && !h.empty(); ++t) {
+      const Score& s = h[std::min(t, h.size() - 1)];
+      series[t] += s.feasible() ? s.cost : std::numeric_limits<double>::quiet_NaN();
+    }
+  return series;
+}
+
 }  // namespace
 
-ParameterList PaperPlanner::parameters() const {
+ParameterList PaperPlanner::parameters(double) const {
   const SwarmParameters& s = p_.swarm;
-  return {{"particles", s.particles}, {"iterations", s.iterations},
-          {"waypoints", p_.waypoints}, {"w_max", s.w_max},
+  using I = std::int64_t;
+  return {{"particles", I{s.particles}}, {"iterations", I{s.iterations}},
+          {"waypoints", I{p_.waypoints}}, {"w_max", s.w_max},
           {"w_min", s.w_min},          {"c1", s.c1},
           {"c2", s.c2},                {"v_max", s.v_max},
-          {"v_min", s.v_min},          {"seed", static_cast<double>(p_.seed)}};
+          {"v_min", s.v_min},          {"stall_iterations", I{s.stall_iterations}},
+          {"seed", p_.seed}};
 }
 
 // Algorithm 2: for i = 1..n, PSO picks the point on grid line i that minimises eq. 12 for
@@ -36,7 +54,9 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   PlanResult result;
   const Box clip = grid_clip_box(problem.start, goal, cs.free_box(), cs.extent());
   result.grid_lines = make_grid_lines(problem.start, goal, p_.waypoints, clip);
+  std::vector<std::vector<Score>> histories;  // per line searched, for the convergence series
   auto finish = [&](PlanResult r) {
+    r.convergence = summed_convergence(histories);
     r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                     .count();
     return r;
@@ -62,6 +82,7 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     };
     SwarmResult best = swarm.minimise({line.lo}, {line.hi}, fitness, random);
     result.evaluations += best.evaluations;
+    histories.push_back(std::move(best.history));
     if (!best.score.feasible())
       return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) +
                                         " of " + std::to_string(n)));

@@ -117,14 +117,19 @@ std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationS
 
 }  // namespace
 
-ParameterList PsoPlanner::parameters() const {
+double PsoParameters::clearance_cap_for(double robot_radius) const {
+  return clearance_cap > 0 ? clearance_cap : (robot_radius > 0 ? robot_radius : 1.0);
+}
+
+ParameterList PsoPlanner::parameters(double robot_radius) const {
   const SwarmParameters& s = p_.swarm;
-  return {{"particles", s.particles}, {"iterations", s.iterations}, {"waypoints", p_.waypoints},
+  using I = std::int64_t;
+  return {{"particles", I{s.particles}}, {"iterations", I{s.iterations}}, {"waypoints", I{p_.waypoints}},
           {"w_max", s.w_max}, {"w_min", s.w_min}, {"c1", s.c1}, {"c2", s.c2},
-          {"v_max", s.v_max}, {"v_min", s.v_min}, {"stall_iterations", s.stall_iterations},
+          {"v_max", s.v_max}, {"v_min", s.v_min}, {"stall_iterations", I{s.stall_iterations}},
           {"clearance_weight", p_.clearance_weight},
-          {"clearance_cap", p_.clearance_cap}, {"smoothness_weight", p_.smoothness_weight},
-          {"tighten", p_.tighten ? 1.0 : 0.0}, {"seed", static_cast<double>(p_.seed)}};
+          {"clearance_cap", p_.clearance_cap_for(robot_radius)}, {"smoothness_weight", p_.smoothness_weight},
+          {"tighten", p_.tighten}, {"seed", p_.seed}};
 }
 
 PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
@@ -143,7 +148,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
     return finish(result);
   }
   const double r = cs.options().robot_radius;
-  const double cap = p_.clearance_cap > 0 ? p_.clearance_cap : (r > 0 ? r : 1.0);
+  const double cap = p_.clearance_cap_for(r);
   const bool length_only = p_.clearance_weight == 0 && p_.smoothness_weight == 0;
   auto cost = [&](const std::vector<Point>& path) {
     double c = path_length(path);

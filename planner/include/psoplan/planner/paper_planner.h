@@ -17,7 +17,7 @@ class PaperPlanner : public Planner {
  public:
   explicit PaperPlanner(const PaperParameters& parameters) : p_(parameters) {}
   std::string name() const override { return "paper"; }
-  ParameterList parameters() const override;
+  ParameterList parameters(double robot_radius) const override;
   PlanResult plan(const PlanProblem& problem) const override;
 
  private:

@@ -1,8 +1,10 @@
 #pragma once
 // The planner interface: a planner turns a start, a goal and a configuration space into a path.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
@@ -15,7 +17,11 @@ struct PlanProblem {
   const ConfigurationSpace* cspace = nullptr;
 };
 
-using ParameterList = std::vector<std::pair<std::string, double>>;
+// A planner parameter's value: integers stay integers (the seed an unsigned 64-bit one) and
+// switches booleans in reports.
+using ParameterValue = std::variant<bool, std::int64_t, std::uint64_t, double>;
+using ParameterList = std::vector<std::pair<std::string, ParameterValue>>;
+using CostTerms = std::vector<std::pair<std::string, double>>;
 
 enum class PlanStatus { ok, no_path };
 
@@ -27,14 +33,15 @@ struct PlanResult {
   double time_ms = 0;
   std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
   std::vector<double> convergence;   // best feasible cost after each PSO iteration (NaN: none yet)
-  ParameterList cost_terms;          // the objective's terms for the returned path
+  CostTerms cost_terms;              // the objective's terms for the returned path
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
-  virtual ParameterList parameters() const = 0;
+  // Every parameter as used on a robot of radius r (defaults that depend on r resolved).
+  virtual ParameterList parameters(double robot_radius) const = 0;
   virtual PlanResult plan(const PlanProblem& problem) const = 0;
 };
 

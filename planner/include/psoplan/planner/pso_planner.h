@@ -19,6 +19,9 @@ struct PsoParameters {
   bool tighten = true;             // exact post-pass (only when both weights are 0)
   std::uint64_t seed = 1;
 
+  // The cap used for a robot of radius r: clearance_cap, or r when it is 0 (1 when r is 0 too).
+  double clearance_cap_for(double robot_radius) const;
+
   // Positions live in [0, 1] per line, so v_max is a fraction of a line's extent.
   static SwarmParameters default_swarm() {
     SwarmParameters s;
@@ -40,7 +43,7 @@ class PsoPlanner : public Planner {
  public:
   explicit PsoPlanner(const PsoParameters& parameters) : p_(parameters) {}
   std::string name() const override { return "pso"; }
-  ParameterList parameters() const override;
+  ParameterList parameters(double robot_radius) const override;
   PlanResult plan(const PlanProblem& problem) const override;
 
  private:

@@ -12,7 +12,7 @@ namespace psoplan {
 class VisibilityPlanner : public Planner {
  public:
   std::string name() const override { return "visibility"; }
-  ParameterList parameters() const override { return {}; }
+  ParameterList parameters(double) const override { return {}; }
   PlanResult plan(const PlanProblem& problem) const override;
 };
 
