@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -341,12 +342,20 @@ std::optional<Violation> bounds_violation(const Box& b, double r, const std::vec
   return std::nullopt;
 }
 
+// "ends at (3, 2.999), not at the goal (3, 3), 0.001 away": both points, to the last bit.
+std::string endpoint_mismatch(Point at, Point expected, const char* verb, const char* what) {
+  char b[256];
+  std::snprintf(b, sizeof b, "%s at (%.17g, %.17g), not at the %s (%.17g, %.17g), %.17g away", verb, at.x,
+                at.y, what, expected.x, expected.y, std::hypot(at.x - expected.x, at.y - expected.y));
+  return b;
+}
+
 }  // namespace
 
 std::string Violation::message(const std::string& obstacle_name) const {
   switch (kind) {
-    case Kind::start_mismatch: return "the path does not begin at the start";
-    case Kind::goal_mismatch: return "the path does not end at the goal";
+    case Kind::start_mismatch: return "the path " + endpoint_mismatch(path_end, expected, "begins", "start");
+    case Kind::goal_mismatch: return "the path " + endpoint_mismatch(path_end, expected, "ends", "goal");
     case Kind::out_of_bounds:
       return "vertex " + std::to_string(segment) + " puts the disk outside the bounds by " +
              shortfall;
@@ -368,12 +377,16 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   if (path.empty() || path.front() != problem.start) {
     Violation v;
     v.kind = Violation::Kind::start_mismatch;
+    if (!path.empty()) v.path_end = path.front();
+    v.expected = problem.start;
     record(v);
   }
   if (path.empty() || path.back() != problem.goal) {
     Violation v;
     v.kind = Violation::Kind::goal_mismatch;
     v.segment = path.empty() ? 0 : path.size() - 1;
+    if (!path.empty()) v.path_end = path.back();
+    v.expected = problem.goal;
     record(v);
   }
   if (problem.bounds)

@@ -24,6 +24,7 @@ struct Violation {
   std::size_t obstacle = 0;  // index in the obstacle list (kind == obstacle)
   std::string shortfall;     // r^2 (or (R+r)^2) minus the squared distance, as a decimal
   std::string shortfall_exact;  // the same as an exact fraction p/q
+  Point path_end, expected;  // start/goal mismatch: the path's end point and the one it must equal
   // `obstacle_name` (optional) names the obstacle, e.g. "obstacle 3 (file.wkt:4)".
   std::string message(const std::string& obstacle_name = "") const;
 };
