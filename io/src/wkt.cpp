@@ -1,5 +1,6 @@
 #include "psoplan/io/wkt.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -13,6 +14,58 @@
 
 namespace psoplan {
 namespace {
+
+// A geometry keyword and its dimension tag: "POLYGON Z (...)", or EWKT's "POLYGONZ (...)".
+struct Header {
+  std::string kw;   // without the tag
+  std::string tag;  // "", "Z", "M" or "ZM"
+};
+
+bool is_tag(const std::string& word) { return word == "Z" || word == "M" || word == "ZM"; }
+
+// What a reading left out to stay in 2-D, gathered so that a call or a file warns once.
+struct Dropped {
+  bool z = false, m = false;
+  std::string form;       // the first geometry that had them: "POLYGON Z", "POLYGON with 3 values per point"
+  std::size_t first = 0;  // where it was: its line, or its member
+  std::size_t more = 0;   // how many further lines or members had them
+
+  void note(bool has_z, bool has_m, const std::string& geometry, std::size_t at) {
+    if (!has_z && !has_m) return;
+    if (form.empty()) form = geometry, first = at;
+    else ++more;
+    z = z || has_z;
+    m = m || has_m;
+  }
+  void note(const Dropped& line, std::size_t number) {
+    if (line.any()) note(line.z, line.m, line.form, number);
+  }
+  bool any() const { return !form.empty(); }
+  // `unit`: "line" or "member" to say where; "" for a single geometry.
+  std::string fault(const std::string& unit) const {
+    std::string where = form;
+    if (!unit.empty()) {
+      where += (unit == "line" ? " at line " : " in member ") + std::to_string(first);
+      if (more) where += " and " + std::to_string(more) + " more " + unit + (more > 1 ? "s" : "");
+    }
+    const char* what = z && m ? "z coordinates and m values" : z ? "z coordinates" : "m values";
+    return std::string(what) + " ignored (" + where + "): psoplan plans in 2-D";
+  }
+};
+
+// A point as read. z (0 when there is none) is kept only to check that a ring closes in 3-D
+// too: a ring whose last point is above its first is not closed, whatever its shadow does.
+struct Vertex {
+  Point p;
+  double z = 0;
+};
+
+std::vector<Point> points_of(const std::vector<Vertex>& vertices) {
+  std::vector<Point> points;
+  points.reserve(vertices.size());
+  for (const Vertex& v : vertices) points.push_back(v.p);
+  return points;
+}
 
 // A hand-written recursive-descent reader: CGAL's and Boost's WKT readers crash or loop on
 // some malformed input, and accept NaN and unclosed rings silently.
@@ -28,6 +81,34 @@ class Reader {
     std::string w(s_.substr(b, i_ - b));
     for (char& c : w) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     return w;
+  }
+
+  // A keyword with its tag, if any. Only the keywords psoplan reads lose a glued-on tag, so an
+  // unknown "POINTZ" is named as written in the error.
+  Header header() {
+    Header h{keyword(), ""};
+    for (const char* name : {"MULTIPOLYGON", "POLYGON", "LINESTRING", "GEOMETRYCOLLECTION"}) {
+      const std::string base = name;
+      if (h.kw.size() > base.size() && h.kw.compare(0, base.size(), base) == 0 && is_tag(h.kw.substr(base.size())))
+        return {base, h.kw.substr(base.size())};
+    }
+    skip_space();
+    const std::size_t save = i_;
+    if (i_ < s_.size() && std::isalpha(static_cast<unsigned char>(s_[i_]))) {
+      std::string word = keyword();
+      if (is_tag(word)) return {h.kw, word};
+    }
+    i_ = save;  // "EMPTY", or not ours to read here
+    return h;
+  }
+
+  // A collection member's header: without a tag it takes the collection's.
+  Header member_header(const std::string& collection_tag) {
+    Header h = header();
+    if (h.tag.empty()) h.tag = collection_tag;
+    else if (!collection_tag.empty() && h.tag != collection_tag)
+      fail(h.kw + " " + h.tag + " member in a GEOMETRYCOLLECTION " + collection_tag);
+    return h;
   }
 
   void expect(char c) {
@@ -52,7 +133,9 @@ class Reader {
     return false;
   }
 
-  double number() {
+  // A number as written; `what` names it in messages. x and y must be within 1e150 as
+  // everywhere in psoplan; z and m, which are dropped, need only be finite.
+  double number(const std::string& what, bool coordinate) {
     skip_space();
     std::size_t b = i_;
     if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
@@ -72,39 +155,52 @@ class Reader {
     if (digits == 0) {
       std::size_t e = i_;
       while (e < s_.size() && std::isalnum(static_cast<unsigned char>(s_[e]))) ++e;
-      if (e > i_) fail("coordinate '" + std::string(s_.substr(b, e - b)) + "' is not a finite number");
-      fail("expected a coordinate");
+      if (e > i_) fail(what + " '" + std::string(s_.substr(b, e - b)) + "' is not a finite number");
+      fail("expected a " + what);
     }
     std::string token(s_.substr(b, i_ - b));
     errno = 0;
     double v = std::strtod(token.c_str(), nullptr);
-    if (!std::isfinite(v)) fail("coordinate " + token + " is not a finite double");
-    if (!acceptable_magnitude(v)) fail("coordinate " + token + " is larger in magnitude than 1e150");
+    if (!std::isfinite(v)) fail(what + " " + token + " is not a finite double");
+    if (coordinate && !acceptable_magnitude(v)) fail(what + " " + token + " is larger in magnitude than 1e150");
     return v;
   }
 
-  Point point() {
-    Point p;
-    p.x = number();
-    p.y = number();
-    return p;
+  // "x y", then the z and/or m values the geometry's tag (or first point) says it has.
+  Vertex point() {
+    skip_space();
+    const std::size_t at = i_;
+    Vertex v;
+    v.p.x = number("coordinate", true);
+    v.p.y = number("coordinate", true);
+    double extra[2] = {0, 0};
+    std::size_t n = 2;
+    for (; more_values(); ++n) {
+      if (n == 4) fail_at(at, "point has more than 4 values (x y z m at most)");
+      extra[n - 2] = number(n == 2 && tag_ != "M" ? "z value" : "m value", false);
+    }
+    check_value_count(n, at);
+    if (has_z()) v.z = extra[0];
+    return v;
   }
 
-  // "(x y, x y, ...)"; a ring must be closed.
-  std::vector<Point> point_list() {
+  // "(x y, x y, ...)"
+  std::vector<Vertex> vertex_list() {
     expect('(');
-    std::vector<Point> pts{point()};
-    while (accept(',')) pts.push_back(point());
+    std::vector<Vertex> vs{point()};
+    while (accept(',')) vs.push_back(point());
     expect(')');
-    return pts;
+    return vs;
   }
 
+  // A ring must be closed.
   Ring ring() {
     std::size_t at = i_;
-    std::vector<Point> pts = point_list();
-    if (pts.front() != pts.back()) fail_at(at, "ring is not closed (first point differs from last)");
-    pts.pop_back();
-    return pts;
+    std::vector<Vertex> vs = vertex_list();
+    if (vs.front().p != vs.back().p) fail_at(at, "ring is not closed (first point differs from last)");
+    if (vs.front().z != vs.back().z) fail_at(at, "ring is not closed (first point differs from last in z)");
+    vs.pop_back();
+    return points_of(vs);
   }
 
   Polygon polygon_body() {
@@ -117,9 +213,7 @@ class Reader {
     return p;
   }
 
-  std::vector<Polygon> polygonal(const std::string& kw) {
-    if (kw == "POLYGON") return {polygon_body()};
-    if (kw != "MULTIPOLYGON") fail("expected POLYGON or MULTIPOLYGON, found " + kw);
+  std::vector<Polygon> multipolygon_body() {
     if (peek_empty()) fail("empty multipolygon");
     expect('(');
     std::vector<Polygon> ps{polygon_body()};
@@ -128,10 +222,31 @@ class Reader {
     return ps;
   }
 
+  std::vector<Polygon> polygonal(const Header& h) {
+    begin(h);
+    std::vector<Polygon> ps;
+    if (h.kw == "POLYGON") ps.push_back(polygon_body());
+    else if (h.kw == "MULTIPOLYGON") ps = multipolygon_body();
+    else fail("expected POLYGON or MULTIPOLYGON, found " + h.kw);
+    finish();
+    return ps;
+  }
+
+  std::vector<Point> linestring(const Header& h) {
+    if (h.kw != "LINESTRING") fail_at(0, "expected LINESTRING, found " + h.kw);
+    begin(h);
+    if (peek_empty()) fail("empty linestring");
+    std::vector<Point> pts = points_of(vertex_list());
+    finish();
+    return pts;
+  }
+
   void end() {
     skip_space();
     if (i_ < s_.size()) fail("unexpected text after the geometry");
   }
+
+  const Dropped& dropped() const { return dropped_; }
 
   [[noreturn]] void fail(const std::string& what) const { fail_at(i_, what); }
   [[noreturn]] void fail_at(std::size_t at, const std::string& what) const {
@@ -142,8 +257,46 @@ class Reader {
   void skip_space() {
     while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
   }
+
+  // Another value of the current point follows (not its end, nor the list's).
+  bool more_values() {
+    skip_space();
+    return i_ < s_.size() && s_[i_] != ',' && s_[i_] != ')';
+  }
+
+  // A geometry starts: its tag fixes the values per point, or else its first point will.
+  void begin(const Header& h) {
+    kw_ = h.kw;
+    tag_ = h.tag;
+    values_ = tag_.empty() ? 0 : tag_ == "ZM" ? 4 : 3;
+  }
+
+  // A geometry ends: note what its points carried beyond x and y.
+  void finish() {
+    const std::string form = tag_.empty() ? kw_ + " with " + std::to_string(values_) + " values per point"
+                                          : kw_ + " " + tag_;
+    dropped_.note(has_z(), has_m(), form, geometries_++);
+  }
+
+  // Every point of a geometry has as many values as its tag says, or as its first point has.
+  void check_value_count(std::size_t n, std::size_t at) {
+    if (values_ == 0) values_ = n;
+    if (n == values_) return;
+    const std::string layout = tag_ == "M" ? "x y m" : tag_ == "Z" ? "x y z" : "x y z m";
+    fail_at(at, "point has " + std::to_string(n) + " values, expected " + std::to_string(values_) +
+                    (tag_.empty() ? " as the first point has" : " (" + layout + ") for " + kw_ + " " + tag_));
+  }
+
+  // Untagged, a third value is z (as old PostGIS and OGR write 3-D) and a fourth m.
+  bool has_z() const { return tag_ == "Z" || tag_ == "ZM" || (tag_.empty() && values_ >= 3); }
+  bool has_m() const { return tag_ == "M" || tag_ == "ZM" || (tag_.empty() && values_ == 4); }
+
   std::string_view s_;
   std::size_t i_ = 0;
+  std::string kw_, tag_;     // the geometry being read
+  std::size_t values_ = 0;   // per point in it; 0 until its first point when untagged
+  std::size_t geometries_ = 0;
+  Dropped dropped_;
 };
 
 std::string format_number(double v) {
@@ -161,7 +314,133 @@ void format_ring(std::ostringstream& o, const Ring& ring) {
   o << ')';
 }
 
+std::vector<Polygon> read_polygonal(std::string_view text, Dropped& dropped) {
+  Reader r(text);
+  std::vector<Polygon> ps = r.polygonal(r.header());
+  r.end();
+  dropped = r.dropped();
+  return ps;
+}
+
+std::vector<std::vector<Polygon>> read_collection(std::string_view text, Dropped& dropped) {
+  Reader r(text);
+  const Header collection = r.header();
+  if (collection.kw != "GEOMETRYCOLLECTION") r.fail_at(0, "expected GEOMETRYCOLLECTION");
+  std::vector<std::vector<Polygon>> members;
+  if (!r.peek_empty()) {
+    r.expect('(');
+    do members.push_back(r.polygonal(r.member_header(collection.tag)));
+    while (r.accept(','));
+    r.expect(')');
+  }
+  r.end();
+  dropped = r.dropped();
+  return members;
+}
+
+std::vector<Point> read_linestring(std::string_view text, Dropped& dropped) {
+  Reader r(text);
+  std::vector<Point> pts = r.linestring(r.header());
+  r.end();
+  if (pts.size() < 2) r.fail_at(0, "a path needs at least 2 points");
+  dropped = r.dropped();
+  return pts;
+}
+
+void warn(const Dropped& dropped, const std::string& unit, const std::string& prefix,
+          std::vector<std::string>* warnings) {
+  if (warnings && dropped.any()) warnings->push_back(prefix + dropped.fault(unit));
+}
+
+// One polygon file being read: what it gave so far, and what was wrong with it.
+struct PolygonFile {
+  explicit PolygonFile(const std::string& p) : path(p), faults(p) {}
+  std::string path;
+  std::vector<Obstacle> obstacles;
+  std::vector<std::string> names;
+  FaultList faults;
+  Dropped dropped;
+
+  // Validates one obstacle; a fault is kept for the report and the reading goes on.
+  void add(std::vector<Polygon> polygons, const std::string& where, std::string name) {
+    try {
+      obstacles.push_back(polygon_obstacle(std::move(polygons), where));
+      names.push_back(std::move(name));
+    } catch (const InputError& e) {
+      faults.add(e.what());
+    }
+  }
+};
+
+// The text with each comment line ('#' its first non-blank character) turned to spaces, so
+// that line numbers and the character offsets in messages stay those of the file.
+std::string blank_comments(std::string text) {
+  for (std::size_t b = 0; b < text.size();) {
+    const std::size_t e = std::min(text.find('\n', b), text.size());
+    const std::size_t first = text.find_first_not_of(" \t\r", b);
+    if (first < e && text[first] == '#') std::fill(text.begin() + first, text.begin() + e, ' ');
+    b = e + 1;
+  }
+  return text;
+}
+
+bool starts_with_collection(const std::string& text) {
+  static const std::string kw = "GEOMETRYCOLLECTION";
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text.size() < first + kw.size()) return false;
+  for (std::size_t i = 0; i < kw.size(); ++i)
+    if (std::toupper(static_cast<unsigned char>(text[first + i])) != kw[i]) return false;
+  return true;
+}
+
+// A syntax error stops the collection (nothing after it can be trusted to be where it seems);
+// the members that parse are each validated.
+void read_collection_file(PolygonFile& f, const std::string& text) {
+  std::vector<std::vector<Polygon>> members;
+  try {
+    members = read_collection(text, f.dropped);
+  } catch (const WktError& e) {
+    throw InputError(f.path + ": " + e.what());
+  }
+  for (std::size_t i = 0; i < members.size(); ++i)
+    f.add(std::move(members[i]), f.path + ": obstacle " + std::to_string(i), f.path + " member " + std::to_string(i));
+}
+
+// Obstacle k is the k-th polygon line, bad ones counted, so a message names the line's place
+// whether or not the lines before it were good.
+void read_line_file(PolygonFile& f, const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  std::size_t index = 0;
+  for (std::size_t number = 1; std::getline(lines, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string at = f.path + ":" + std::to_string(number);
+    const std::string where = at + ": obstacle " + std::to_string(index++);
+    try {
+      Dropped dropped;
+      std::vector<Polygon> polygons = read_polygonal(line, dropped);
+      f.dropped.note(dropped, number);
+      f.add(std::move(polygons), where, at);
+    } catch (const WktError& e) {
+      f.faults.add(where + ": " + e.what());
+    }
+  }
+}
+
 }  // namespace
+
+void FaultList::add(std::string fault) {
+  if (listed_.size() < kListed) listed_.push_back(std::move(fault));
+  else ++more_;
+}
+
+void FaultList::throw_if_any() const {
+  if (listed_.empty()) return;
+  std::string all = listed_[0];
+  for (std::size_t i = 1; i < listed_.size(); ++i) all += "\n" + listed_[i];
+  if (more_) all += "\n" + path_ + ": ... and " + std::to_string(more_) + " more bad polygon" + (more_ > 1 ? "s" : "");
+  throw InputError(all);
+}
 
 Obstacle polygon_obstacle(std::vector<Polygon> polygons, const std::string& where) {
   for (std::size_t j = 0; j < polygons.size(); ++j) {
@@ -178,34 +457,25 @@ Obstacle polygon_obstacle(std::vector<Polygon> polygons, const std::string& wher
   return o;
 }
 
-std::vector<Polygon> parse_polygonal(std::string_view text) {
-  Reader r(text);
-  std::vector<Polygon> ps = r.polygonal(r.keyword());
-  r.end();
+std::vector<Polygon> parse_polygonal(std::string_view text, std::vector<std::string>* warnings) {
+  Dropped dropped;
+  std::vector<Polygon> ps = read_polygonal(text, dropped);
+  warn(dropped, "", "", warnings);
   return ps;
 }
 
-std::vector<std::vector<Polygon>> parse_polygon_collection(std::string_view text) {
-  Reader r(text);
-  if (r.keyword() != "GEOMETRYCOLLECTION") r.fail_at(0, "expected GEOMETRYCOLLECTION");
-  std::vector<std::vector<Polygon>> members;
-  if (r.peek_empty()) return members;
-  r.expect('(');
-  do members.push_back(r.polygonal(r.keyword()));
-  while (r.accept(','));
-  r.expect(')');
-  r.end();
+std::vector<std::vector<Polygon>> parse_polygon_collection(std::string_view text,
+                                                           std::vector<std::string>* warnings) {
+  Dropped dropped;
+  std::vector<std::vector<Polygon>> members = read_collection(text, dropped);
+  warn(dropped, "member", "", warnings);
   return members;
 }
 
-std::vector<Point> parse_linestring(std::string_view text) {
-  Reader r(text);
-  std::string kw = r.keyword();
-  if (kw != "LINESTRING") r.fail_at(0, "expected LINESTRING, found " + kw);
-  if (r.peek_empty()) r.fail("empty linestring");
-  std::vector<Point> pts = r.point_list();
-  r.end();
-  if (pts.size() < 2) r.fail_at(0, "a path needs at least 2 points");
+std::vector<Point> parse_linestring(std::string_view text, std::vector<std::string>* warnings) {
+  Dropped dropped;
+  std::vector<Point> pts = read_linestring(text, dropped);
+  warn(dropped, "", "", warnings);
   return pts;
 }
 
@@ -232,62 +502,40 @@ std::string format_multipolygon(const std::vector<Polygon>& polygons) {
   return o.str();
 }
 
-std::vector<Obstacle> read_polygon_file(const std::string& path, std::vector<std::string>* names) {
-  return parse_polygon_file(path, read_text_file(path), names);
+std::vector<Obstacle> read_polygon_file(const std::string& path, std::vector<std::string>* names,
+                                        std::vector<std::string>* warnings) {
+  return parse_polygon_file(path, read_text_file(path), names, warnings);
 }
 
 std::vector<Obstacle> parse_polygon_file(const std::string& path, const std::string& text,
-                                         std::vector<std::string>* names) {
-  std::vector<Obstacle> obstacles;
-  std::size_t first = text.find_first_not_of(" \t\r\n");
-  auto starts_collection = [&] {
-    static const std::string kw = "GEOMETRYCOLLECTION";
-    if (first == std::string::npos || text.size() < first + kw.size()) return false;
-    for (std::size_t i = 0; i < kw.size(); ++i)
-      if (std::toupper(static_cast<unsigned char>(text[first + i])) != kw[i]) return false;
-    return true;
-  };
-  if (starts_collection()) {
-    std::vector<std::vector<Polygon>> members;
-    try {
-      members = parse_polygon_collection(text);
-    } catch (const WktError& e) {
-      throw InputError(path + ": " + e.what());
-    }
-    for (std::size_t i = 0; i < members.size(); ++i) {
-      obstacles.push_back(polygon_obstacle(members[i], path + ": obstacle " + std::to_string(i)));
-      if (names) names->push_back(path + " member " + std::to_string(i));
-    }
-    return obstacles;
-  }
-  std::istringstream lines(text);
-  std::string line;
-  for (std::size_t number = 1; std::getline(lines, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(number) + ": obstacle " +
-                              std::to_string(obstacles.size());
-    try {
-      obstacles.push_back(polygon_obstacle(parse_polygonal(line), where));
-      if (names) names->push_back(path + ":" + std::to_string(number));
-    } catch (const WktError& e) {
-      throw InputError(where + ": " + e.what());
-    }
-  }
-  if (obstacles.empty() && first != std::string::npos)
-    throw InputError(path + ": no polygons found");
-  if (first == std::string::npos) throw InputError(path + ": file is empty");
-  return obstacles;
+                                         std::vector<std::string>* names,
+                                         std::vector<std::string>* warnings) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty");
+  const std::string body = blank_comments(text);
+  const bool collection = starts_with_collection(body);
+  PolygonFile f(path);
+  if (collection) read_collection_file(f, body);
+  else read_line_file(f, body);
+  f.faults.throw_if_any();
+  if (f.obstacles.empty()) throw InputError(path + ": no polygons found");
+  if (names) names->insert(names->end(), f.names.begin(), f.names.end());
+  warn(f.dropped, collection ? "member" : "line", path + ": ", warnings);
+  return std::move(f.obstacles);
 }
 
-std::vector<Point> read_path_file(const std::string& path) {
-  return parse_path_file(path, read_text_file(path));
+std::vector<Point> read_path_file(const std::string& path, std::vector<std::string>* warnings) {
+  return parse_path_file(path, read_text_file(path), warnings);
 }
 
-std::vector<Point> parse_path_file(const std::string& path, const std::string& text) {
+std::vector<Point> parse_path_file(const std::string& path, const std::string& text,
+                                   std::vector<std::string>* warnings) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(path + ": file is empty");
   try {
-    return parse_linestring(text);
+    Dropped dropped;
+    std::vector<Point> pts = read_linestring(text, dropped);
+    warn(dropped, "", path + ": ", warnings);
+    return pts;
   } catch (const WktError& e) {
     throw InputError(path + ": " + e.what());
   }
