@@ -2,9 +2,12 @@
 add_library(psoplan_io
   src/files.cpp
   src/wkt.cpp
+  src/geojson.cpp
   src/scenario.cpp
   src/svg.cpp
   src/report.cpp
-  src/batch_input.cpp)
+  src/batch_input.cpp
+  src/obstacle_file.cpp
+  src/suggest.cpp)
 target_include_directories(psoplan_io PUBLIC include)
 target_link_libraries(psoplan_io PUBLIC psoplan_geometry psoplan_planner PRIVATE nlohmann_json::nlohmann_json)

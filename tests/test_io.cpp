@@ -5,16 +5,14 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
+#include "temp_files.h"
+#include "psoplan/io/suggest.h"
 
 using namespace psoplan;
 
 namespace {
 
-std::string temp_file(const std::string& name, const std::string& content) {
-  std::string path = std::string(PSOPLAN_TEST_TMP) + "/" + name;
-  std::ofstream(path) << content;
-  return path;
-}
+using test::temp_file;
 
 std::string load_error(const std::string& name, const std::string& content) {
   std::string path = temp_file(name, content);
@@ -47,7 +45,8 @@ TEST_CASE("WKT polygons: rings must be closed, finite, simple", "[wkt]") {
   REQUIRE_THROWS_WITH(parse_polygonal("POLYGON(())"), Catch::Contains("coordinate"));
   REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0, 1 0, 1 1, 0 0)) x"), Catch::Contains("unexpected"));
   REQUIRE_THROWS_WITH(parse_polygonal("LINESTRING(0 0, 1 1)"), Catch::Contains("expected POLYGON"));
-  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0 0, 1 0 0, 1 1 0, 0 0 0))"), Catch::Contains("expected"));
+  // untagged, the first point fixes the values per point (3-D is read as x, y: tests/test_gis_input.cpp)
+  REQUIRE_THROWS_WITH(parse_polygonal("POLYGON((0 0 0, 1 0, 1 1 0, 0 0 0))"), Catch::Contains("point has 2 values, expected 3"));
   REQUIRE_THROWS(parse_polygonal(""));
   REQUIRE_THROWS(parse_polygonal("POLYGON((0 0, 1 0, 1 1, 0 0)"));
 }
@@ -122,16 +121,16 @@ TEST_CASE("scenario JSON: fields, types and positions are checked", "[scenario]"
   REQUIRE(s.obstacles[1].kind == Obstacle::Kind::circle);
   REQUIRE(s.bounds->xmax == 6);
   REQUIRE(s.warnings.empty());
-  const Scenario extra = parse_scenario("extra.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0, "colour": 3})J");
+  const Scenario extra = parse_scenario("extra.json", R"J({"obstacles": [], "start": [0, 0], "goal": [1, 1], "robot_radius": 0, "colour": 3})J");
   REQUIRE(extra.warnings.size() == 1);
   REQUIRE_THAT(extra.warnings[0], Catch::Contains("extra.json: unknown field \"colour\" ignored"));
 
   REQUIRE_THAT(load_error("notjson.json", "{ nope"), Catch::Contains("not valid JSON"));
-  REQUIRE_THAT(load_error("nostart.json", R"J({"goal": [1, 1], "robot_radius": 0.1})J"),
+  REQUIRE_THAT(load_error("nostart.json", R"J({"obstacles": [], "goal": [1, 1], "robot_radius": 0.1})J"),
                Catch::Contains("start: missing"));
-  REQUIRE_THAT(load_error("badtype.json", R"J({"start": "0,0", "goal": [1, 1], "robot_radius": 0.1})J"),
+  REQUIRE_THAT(load_error("badtype.json", R"J({"obstacles": [], "start": "0,0", "goal": [1, 1], "robot_radius": 0.1})J"),
                Catch::Contains("start: expected an array of 2 numbers"));
-  REQUIRE_THAT(load_error("negr.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": -1})J"),
+  REQUIRE_THAT(load_error("negr.json", R"J({"obstacles": [], "start": [0, 0], "goal": [1, 1], "robot_radius": -1})J"),
                Catch::Contains("robot_radius"));
   REQUIRE_THAT(load_error("bowtie.json", R"J({"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1,
       "obstacles": ["POLYGON((0 0, 1 0, 1 1, 0 0))", "POLYGON((3 3, 4 4, 4 3, 3 4, 3 3))"]})J"),
@@ -139,7 +138,7 @@ TEST_CASE("scenario JSON: fields, types and positions are checked", "[scenario]"
   REQUIRE_THAT(load_error("inside.json", R"J({"start": [1.5, 1.5], "goal": [9, 9], "robot_radius": 0.1,
       "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]})J"),
                Catch::Contains("start: (1.5, 1.5) is closer than the robot radius to obstacle 0"));
-  REQUIRE_THAT(load_error("oob.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0.5,
+  REQUIRE_THAT(load_error("oob.json", R"J({"obstacles": [], "start": [0, 0], "goal": [1, 1], "robot_radius": 0.5,
       "bounds": [0, 0, 5, 5]})J"), Catch::Contains("outside the bounds"));
   REQUIRE_THAT(load_error("circle.json", R"J({"start": [0, 0], "goal": [1, 1], "robot_radius": 0.5,
       "obstacles": [{"circle": [3, 3]}]})J"), Catch::Contains("obstacles[0].circle"));
@@ -164,4 +163,55 @@ TEST_CASE("polygon files: one obstacle per line, or one GEOMETRYCOLLECTION", "[s
   ov.robot_radius = 0.1;
   complete_scenario(s, ov);
   REQUIRE(s.start->x == -1);
+}
+
+TEST_CASE("a scenario names its obstacles, and a misspelt field names the closest known one", "[scenario]") {
+  // the field left out, or misspelt, used to plan the straight segment through every wall
+  REQUIRE_THAT(load_error("noobs.json", R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1})J"),
+               Catch::Contains("noobs.json: obstacles: missing"));
+  const std::string typo = temp_file("typo.json", R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1,
+    "obstacle": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]})J");
+  REQUIRE_THROWS_WITH(load_scenario(typo), Catch::Contains("obstacles: missing"));
+  const Scenario s = parse_scenario("t.json", R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1,
+    "obstacles": [], "robot_raduis": 1, "robot_radius_m": 2, "colour": 3})J");
+  REQUIRE(s.obstacles.empty());  // [] still means none
+  REQUIRE(s.warnings.size() == 3);
+  REQUIRE_THAT(s.warnings[0], Catch::Contains("unknown field \"colour\" ignored") && !Catch::Contains("did you mean"));
+  // JSON keys come sorted: colour, robot_radius_m, robot_raduis
+  REQUIRE_THAT(s.warnings[1], Catch::Contains("\"robot_radius_m\" ignored (did you mean \"robot_radius\"?)"));
+  REQUIRE_THAT(s.warnings[2], Catch::Contains("\"robot_raduis\" ignored (did you mean \"robot_radius\"?)"));
+  REQUIRE(closest_match("obstacle", {"name", "start", "obstacles"}) == "obstacles");
+  REQUIRE(closest_match("--planer", {"--planner", "--seed"}) == "--planner");
+  REQUIRE(closest_match("xyz", {"plan", "batch"}).empty());
+}
+
+TEST_CASE("a file whose content contradicts its extension is an error that says so", "[scenario]") {
+  const std::string scenario = R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": []})J";
+  REQUIRE_THROWS_WITH(parse_scenario("s.wkt", scenario), Catch::Contains("s.wkt: the file is named .wkt but holds JSON"));
+  REQUIRE_THROWS_WITH(parse_scenario("s.geojson", scenario), Catch::Contains("s.geojson: not GeoJSON"));
+  REQUIRE_THROWS_WITH(parse_scenario("p.json", "POLYGON((1 1, 2 1, 2 2, 1 1))"),
+                      Catch::Contains("not valid JSON") && Catch::Contains("holds WKT"));
+  REQUIRE_THROWS_WITH(parse_scenario("q.csv", "obstacles,start_x\n"), Catch::Contains("psoplan batch"));
+  // a scenario that names a scenario instead of an obstacle file
+  temp_file("other.json", scenario);
+  REQUIRE_THROWS_WITH(load_scenario(temp_file("names.json", R"J({"start": [0, 0], "goal": [3, 3],
+    "robot_radius": 0.1, "obstacles": "other.json"})J")), Catch::Contains("not an obstacle file"));
+}
+
+TEST_CASE("GeoJSON given as a scenario is read as its obstacles", "[scenario][geojson]") {
+  const std::string fc = R"J({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+    "geometry": {"type": "Polygon", "coordinates": [[[1, 1], [2, 1], [2, 2], [1, 2], [1, 1]]]}}]})J";
+  for (const char* name : {"map.geojson", "map.json", "map"}) {
+    Scenario s = parse_scenario(name, fc);
+    REQUIRE(s.obstacles.size() == 1);
+    REQUIRE_THROWS_WITH(complete_scenario(s, {}), Catch::Contains("start: missing"));
+    ScenarioOverrides o;
+    o.start = Point{0, 0};
+    o.goal = Point{3, 3};
+    o.robot_radius = 0.1;
+    Scenario t = parse_scenario(name, fc);
+    complete_scenario(t, o);
+    const ValidationResult straight = validate_path({&t.obstacles, 0.1, std::nullopt, {0, 0}, {3, 3}}, {{0, 0}, {3, 3}});
+    REQUIRE_FALSE(straight.valid);  // the wall is there
+  }
 }

@@ -1,5 +1,7 @@
 #include "psoplan/io/scenario.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +13,9 @@
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
+#include "psoplan/io/geojson.h"
+#include "psoplan/io/obstacle_file.h"
+#include "psoplan/io/suggest.h"
 #include "psoplan/io/wkt.h"
 
 namespace psoplan {
@@ -44,10 +49,14 @@ Point point(const json& v, const std::string& file, const std::string& element) 
   return {xy[0], xy[1]};
 }
 
-Obstacle obstacle_item(const json& item, const std::string& file, const std::string& element) {
+Obstacle obstacle_item(const json& item, const std::string& file, const std::string& element,
+                       std::vector<std::string>& warnings) {
   if (item.is_string()) {
     try {
-      return polygon_obstacle(parse_polygonal(item.get<std::string>()), file + ": " + element);
+      std::vector<std::string> ignored;
+      Obstacle o = polygon_obstacle(parse_polygonal(item.get<std::string>(), &ignored), file + ": " + element);
+      for (const std::string& w : ignored) warnings.push_back(file + ": " + element + ": " + w);
+      return o;
     } catch (const WktError& e) {
       bad(file, element, e.what());
     }
@@ -63,19 +72,30 @@ Obstacle obstacle_item(const json& item, const std::string& file, const std::str
   bad(file, element, "expected a WKT string or {\"circle\": [x, y, R]}");
 }
 
+// True when the text begins with a WKT geometry keyword (a polygon file under a .json name).
+bool starts_like_wkt(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  std::string word;
+  for (std::size_t i = first; i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); ++i)
+    word += static_cast<char>(std::toupper(static_cast<unsigned char>(text[i])));
+  return word == "POLYGON" || word == "MULTIPOLYGON" || word == "GEOMETRYCOLLECTION";
+}
+
 Scenario from_json(const std::string& path, const std::string& text) {
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse errors, and numbers that overflow a double
     std::string what = e.what();
-    throw InputError(path + ": not valid JSON: " + what.substr(what.find(']') + 2));
+    throw InputError(path + ": not valid JSON: " + what.substr(what.find(']') + 2) +
+                     (starts_like_wkt(text) ? " (the file holds WKT: name a polygon file .wkt)" : ""));
   }
   if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
-  static const std::set<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
+  static const std::vector<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
   Scenario s;
   for (const auto& [key, value] : doc.items())
-    if (!known.count(key)) s.warnings.push_back(path + ": unknown field \"" + key + "\" ignored");
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      s.warnings.push_back(path + ": unknown field \"" + key + "\" ignored" + did_you_mean(key, known));
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   if (doc.contains("name")) {
@@ -90,22 +110,32 @@ Scenario from_json(const std::string& path, const std::string& text) {
     if (!(b[0] < b[2] && b[1] < b[3])) bad(path, "bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
     s.bounds = Box{b[0], b[1], b[2], b[3]};
   }
-  if (!doc.contains("obstacles")) return s;
+  // Without the field a typo ("obstacle") or a foreign file would plan through every wall.
+  if (!doc.contains("obstacles")) {
+    for (const auto& [key, value] : doc.items())
+      if (closest_match(key, known) == "obstacles")
+        bad(path, "obstacles", "missing (found \"" + key + "\": did you mean \"obstacles\"?)");
+    bad(path, "obstacles", "missing (write \"obstacles\": [] for a scene without obstacles)");
+  }
   const json& obstacles = doc["obstacles"];
   if (obstacles.is_string()) {
     std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
     try {
       s.obstacles_file = file.lexically_normal().string();
-      s.obstacles = read_polygon_file(s.obstacles_file, &s.obstacle_names);
-    } catch (const InputError& e) {
-      bad(path, "obstacles", e.what());
+      s.obstacles = read_obstacle_file(s.obstacles_file, &s.obstacle_names, &s.warnings);
+    } catch (const InputError& e) {  // one line per bad polygon, each under this scenario
+      std::istringstream lines(e.what());
+      std::string message;
+      for (std::string line; std::getline(lines, line);)
+        message += (message.empty() ? "" : "\n") + path + ": obstacles: " + line;
+      throw InputError(message);
     }
     return s;
   }
   if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     s.obstacle_names.push_back("obstacles[" + std::to_string(i) + "]");
-    s.obstacles.push_back(obstacle_item(obstacles[i], path, s.obstacle_names.back()));
+    s.obstacles.push_back(obstacle_item(obstacles[i], path, s.obstacle_names.back(), s.warnings));
   }
   return s;
 }
@@ -145,14 +175,20 @@ Scenario parse_scenario(const std::string& path, const std::string& text) {
   if (first == std::string::npos) throw InputError(path + ": file is empty");
   if (text.find('\0') != std::string::npos)
     throw InputError(path + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) + " (not a text file)");
-  // a .json file is JSON whatever it starts with: "not valid JSON" says more than a WKT error
-  if (text[first] == '{' || text[first] == '[' || std::filesystem::path(path).extension() == ".json")
-    return from_json(path, text);
+  const FileKind kind = kind_from_extension(path);
+  if (kind == FileKind::csv)
+    throw InputError(path + ": a queries CSV holds many queries: plan them with psoplan batch");
+  // A .json file is a scenario (or GeoJSON) whatever it starts with: "not valid JSON" says
+  // more than a WKT error. A .wkt or .geojson file, or one that is not JSON, is obstacles only.
+  const bool json_text = starts_like_json(text);
+  const bool obstacles_only = kind == FileKind::wkt || kind == FileKind::geojson ||
+                              (kind != FileKind::json && !json_text) || is_geojson_text(text);
+  if (!obstacles_only) return from_json(path, text);
   Scenario s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   s.obstacles_file = path;
-  s.obstacles = parse_polygon_file(path, text, &s.obstacle_names);
+  s.obstacles = parse_obstacle_file(path, text, &s.obstacle_names, &s.warnings);
   return s;
 }
 
@@ -166,6 +202,20 @@ std::string Scenario::describe_obstacle(std::size_t i) const {
   return psoplan::describe_obstacle(i, obstacle_names);
 }
 
+void complete_scenario_for_figure(Scenario& s, const ScenarioOverrides& o) {
+  if (o.start) s.start = o.start;
+  if (o.goal) s.goal = o.goal;
+  if (o.robot_radius) s.robot_radius = o.robot_radius;
+  auto ok = [](Point p) { return acceptable_magnitude(p.x) && acceptable_magnitude(p.y); };
+  if (s.start && !ok(*s.start)) bad(s.source, "start", "not a finite point within 1e150 of the origin");
+  if (s.goal && !ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
+  if (s.robot_radius && (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius)))
+    bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
+  if (!s.robot_radius) return;
+  if (s.start) check_endpoint(s, *s.start, "start");
+  if (s.goal) check_endpoint(s, *s.goal, "goal");
+}
+
 void complete_scenario(Scenario& s, const ScenarioOverrides& o) {
   if (o.start) s.start = o.start;
   if (o.goal) s.goal = o.goal;
@@ -173,13 +223,7 @@ void complete_scenario(Scenario& s, const ScenarioOverrides& o) {
   if (!s.start) bad(s.source, "start", "missing (give it in the scenario or with --start X,Y)");
   if (!s.goal) bad(s.source, "goal", "missing (give it in the scenario or with --goal X,Y)");
   if (!s.robot_radius) bad(s.source, "robot_radius", "missing (give it in the scenario or with --radius R)");
-  auto ok = [](Point p) { return acceptable_magnitude(p.x) && acceptable_magnitude(p.y); };
-  if (!ok(*s.start)) bad(s.source, "start", "not a finite point within 1e150 of the origin");
-  if (!ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
-  if (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius))
-    bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
-  check_endpoint(s, *s.start, "start");
-  check_endpoint(s, *s.goal, "goal");
+  complete_scenario_for_figure(s, {});
 }
 
 }  // namespace psoplan

@@ -43,6 +43,10 @@ Scenario parse_scenario(const std::string& path, const std::string& text);
 // obstacle (exact). Throws InputError naming the file and the fault.
 void complete_scenario(Scenario& scenario, const ScenarioOverrides& overrides);
 
+// For a figure, where start, goal and radius are optional: applies overrides and checks the
+// values that are present as complete_scenario does (endpoints only when the radius is known).
+void complete_scenario_for_figure(Scenario& scenario, const ScenarioOverrides& overrides);
+
 // What is wrong with p as a start or goal (outside the bounds, or closer than r to an
 // obstacle, decided exactly), or "" when nothing is. `names` may be empty.
 std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
