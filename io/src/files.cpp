@@ -62,7 +62,47 @@ bool write_all(FILE* f, const std::string& content) {
 
 }  // namespace
 
+bool same_file(const std::string& a, const std::string& b) {
+  if (a == "-" || b == "-") return a == b;
+  std::error_code ec, ec2;
+  if (std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec2)) {
+    const bool same = std::filesystem::equivalent(a, b, ec);
+    if (!ec) return same;
+  }
+  auto normal = [](const std::string& p) {
+    std::error_code e;
+    std::filesystem::path absolute = std::filesystem::absolute(p, e).lexically_normal();
+    // a link to a file not written yet is still its target
+    for (int hops = 0; hops < 40 && std::filesystem::is_symlink(absolute, e); ++hops) {
+      const std::filesystem::path t = std::filesystem::read_symlink(absolute, e);
+      absolute = (t.is_absolute() ? t : absolute.parent_path() / t).lexically_normal();
+    }
+    std::filesystem::path c = std::filesystem::weakly_canonical(absolute, e);  // links followed
+    return e ? absolute : c.lexically_normal();
+  };
+  return normal(a) == normal(b);
+}
+
+void check_output_paths(const std::vector<std::pair<std::string, std::string>>& outputs,
+                        const std::vector<std::string>& inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [flag, path] = outputs[i];
+    if (path.empty()) continue;
+    for (const std::string& input : inputs)
+      if (!input.empty() && same_file(path, input))
+        throw InputError(flag + " " + path + ": names the input " + input + " (it would be overwritten)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (!outputs[j].second.empty() && same_file(path, outputs[j].second))
+        throw InputError(outputs[j].first + " " + outputs[j].second + " and " + flag + " " + path +
+                         " name the same file");
+  }
+}
+
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (same_file(files[i].first, files[j].first))
+        throw OutputError(files[i].first + ": cannot write file: named twice (as " + files[j].first + ")");
   std::vector<Pending> pending;
   for (const auto& [path, content] : files) pending.push_back(plan_write(path, content));
   auto discard = [&] {

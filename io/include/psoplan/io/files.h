@@ -13,6 +13,17 @@ std::string read_text_file(const std::string& path);
 // all succeeded, renames them over their targets, so a failure leaves no file half-written and
 // none of the requested files changed. "-" is standard output; a symlink is followed (its target
 // is replaced); a FIFO or device is written directly. Throws OutputError.
+// Two files in `files` naming one target are an OutputError (their temporary files would collide).
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
+
+// True when a and b name one file: the same existing file (links followed), or the same path
+// once made absolute and normalised. "-" (standard output) is only itself.
+bool same_file(const std::string& a, const std::string& b);
+
+// A usage check before anything is computed: `outputs` (flag, path; empty paths skipped) must
+// name different files, none of them one of `inputs`. Throws InputError, e.g.
+// "--svg same.out and --wkt same.out name the same file".
+void check_output_paths(const std::vector<std::pair<std::string, std::string>>& outputs,
+                        const std::vector<std::string>& inputs);
 
 }  // namespace psoplan
