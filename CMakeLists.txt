@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.18)
 project(psoplan VERSION 0.1.0 LANGUAGES CXX)
+add_compile_definitions(PSOPLAN_VERSION="${PROJECT_VERSION}")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

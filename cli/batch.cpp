@@ -25,6 +25,7 @@
 #include "plan_pipeline.h"
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
+#include "psoplan/io/obstacle_file.h"
 #include "psoplan/planner.h"
 
 namespace psoplan::cli {
@@ -42,6 +43,15 @@ struct World {
   std::string error;  // the obstacle file was bad: every item using it is bad input
 };
 
+// Batch worlds are keyed by absolute path, but messages name the file as the user gave it.
+std::string world_key(const std::string& file, double r, int sides, const std::optional<Box>& bounds) {
+  std::ostringstream text;
+  text.precision(17);
+  text << fs::absolute(file).lexically_normal().string() << '|' << r << '|' << sides;
+  if (bounds) text << '|' << bounds->xmin << ',' << bounds->ymin << ',' << bounds->xmax << ',' << bounds->ymax;
+  return text.str();
+}
+
 // Worlds (obstacles + C-space + its corner graph) shared by the items that use the same
 // (polygon file, r, disk sides, bounds). Only the most recently used ones are kept (4 per
 // worker, plus 8), so a batch
@@ -52,11 +62,7 @@ class WorldCache {
   explicit WorldCache(std::size_t capacity) : capacity_(capacity) {}
 
   std::shared_ptr<const World> get(const std::string& file, double r, int sides, const std::optional<Box>& bounds) {
-    std::ostringstream text;
-    text.precision(17);
-    text << file << '|' << r << '|' << sides;
-    if (bounds) text << '|' << bounds->xmin << ',' << bounds->ymin << ',' << bounds->xmax << ',' << bounds->ymax;
-    const std::string key = text.str();
+    const std::string key = world_key(file, r, sides, bounds);
     std::promise<std::shared_ptr<const World>> promise;
     std::shared_future<std::shared_ptr<const World>> future;
     bool builder = false;
@@ -86,7 +92,9 @@ class WorldCache {
                                             const std::optional<Box>& bounds) {
     auto w = std::make_shared<World>();
     try {
-      w->obstacles = read_polygon_file(file, &w->names);
+      std::vector<std::string> warnings;
+      w->obstacles = read_obstacle_file(file, &w->names, &warnings);
+      for (const std::string& warning : warnings) std::cerr << "psoplan: warning: " << warning << "\n";
       CSpaceOptions co;
       co.robot_radius = r;
       co.disk_sides = sides;
@@ -107,17 +115,63 @@ class WorldCache {
   std::list<std::string> recent_;  // most recently used first
 };
 
-std::string safe_name(const std::string& id) {
-  std::string s;
-  for (char c : id) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
-  while (!s.empty() && s.front() == '.') s.erase(s.begin());
-  return s.empty() ? "item" : s;
-}
-
 struct ItemResult {
   std::string line;  // one results.jsonl line, newline included
   std::vector<std::pair<std::string, std::string>> files;
 };
+
+// FNV-1a, 64 bits: a change detector for --resume (inputs are not adversarial).
+class ContentHash {
+ public:
+  void add(std::string_view text) {
+    for (unsigned char c : text) h_ = (h_ ^ c) * 0x100000001b3ULL;
+    h_ = (h_ ^ 0xff) * 0x100000001b3ULL;  // a separator: ("ab", "c") differs from ("a", "bc")
+  }
+  std::string hex() const {
+    char b[32];
+    std::snprintf(b, sizeof b, "fnv1a64:%016llx", static_cast<unsigned long long>(h_));
+    return b;
+  }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+// What an item's plan depends on besides the settings: its scenario file (and the obstacle
+// file a scenario names), or its CSV row and obstacle file. A missing file hashes as missing.
+class InputHasher {
+ public:
+  std::string hash(const BatchItem& item) {
+    ContentHash h;
+    if (item.scenario.empty()) {
+      h.add(item.row_text);
+      h.add(file_text(item.obstacles));
+      return h.hex();
+    }
+    const std::string text = file_text(item.scenario);
+    h.add(text);
+    const json doc = json::parse(text, nullptr, false);
+    if (doc.is_object() && doc.contains("obstacles") && doc["obstacles"].is_string())
+      h.add(file_text((fs::path(item.scenario).parent_path() / doc["obstacles"].get<std::string>()).string()));
+    return h.hex();
+  }
+
+ private:
+  const std::string& file_text(const std::string& path) {  // a map read once for 2,000 rows
+    auto it = texts_.find(path);
+    if (it != texts_.end()) return it->second;
+    std::string text;
+    try {
+      text = read_text_file(path);
+    } catch (const InputError&) {
+      text = "\x01missing";
+    }
+    return texts_.emplace(path, std::move(text)).first->second;
+  }
+  std::map<std::string, std::string> texts_;
+};
+
+json point_json(Point p) { return json::array({p.x, p.y}); }
 
 class BatchRunner {
  public:
@@ -125,70 +179,99 @@ class BatchRunner {
   BatchRunner(const BatchOptions& o, unsigned jobs)
       : o_(o), planner_(make_planner(o.plan)), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {}
 
-  ItemResult run(const BatchItem& item) {
+  ItemResult run(const BatchItem& item, const std::string& input_hash) {
+    ItemResult r;
+    json line;
     try {
-      return plan_item(item);
+      line = plan_item(item, r.files);
     } catch (const InputError& e) {
-      return {bad_input_json(item.id, item.index, e.what(), item.columns), {}};
+      line = bad_input(item, e.what());
     } catch (const std::invalid_argument& e) {
-      return {bad_input_json(item.id, item.index, item.id + ": " + e.what(), item.columns), {}};
+      line = bad_input(item, item.id + ": " + std::string(e.what()));
     }
+    line["input_hash"] = input_hash;
+    r.line = line.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+    return r;
   }
 
  private:
+  // A bad item's line repeats what it asked for, as far as it could be read.
+  static json bad_input(const BatchItem& item, const std::string& message) {
+    json j = json::parse(bad_input_json(item.id, item.index, message, item.columns));
+    if (item.parsed) {
+      j["start"] = point_json(item.start);
+      j["goal"] = point_json(item.goal);
+      j["robot_radius"] = item.radius;
+    }
+    return j;
+  }
+
   // The cached obstacles and C-space of a polygon file; its read error makes the item bad input.
   std::shared_ptr<const World> shared_world(const BatchItem& item, const std::string& file, double r,
                                             const std::optional<Box>& bounds) {
-    auto world = worlds_.get(fs::absolute(file).lexically_normal().string(), r,
-                             o_.plan.common.disk_sides, bounds);
+    auto world = worlds_.get(file, r, o_.plan.common.disk_sides, bounds);
     if (!world->error.empty()) throw InputError(item.id + ": " + world->error);
     return world;
   }
 
-  ItemResult plan_item(const BatchItem& item) {
+  // A scenario file (or polygon / GeoJSON file with --start --goal --radius).
+  std::shared_ptr<const World> load_scenario_item(const BatchItem& item, Scenario& s,
+                                                  std::optional<ConfigurationSpace>& own) {
+    s = load_scenario(item.scenario);
+    for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
+    complete_scenario(s, o_.plan.common.overrides);
+    if (s.obstacles_file.empty()) {
+      own.emplace(build_cspace(s, o_.plan.common.disk_sides));
+      return nullptr;
+    }
+    return shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
+  }
+
+  // A queries-CSV row: the shared world of its obstacle file, radius and bounds.
+  std::shared_ptr<const World> load_query_item(const BatchItem& item, Scenario& s) {
+    auto world = shared_world(item, item.obstacles, item.radius, item.bounds);
+    s.name = s.source = item.id;
+    s.start = item.start;
+    s.goal = item.goal;
+    s.robot_radius = item.radius;
+    s.bounds = item.bounds;
+    s.obstacles = world->obstacles;
+    s.obstacle_names = world->names;
+    for (const auto& [what, p] : {std::pair{"start", item.start}, std::pair{"goal", item.goal}}) {
+      std::string fault = endpoint_fault(s.obstacles, s.obstacle_names, item.radius, item.bounds, p);
+      if (!fault.empty()) throw InputError(item.id + ": " + what + ": " + fault);
+    }
+    return world;
+  }
+
+  json plan_item(const BatchItem& item, std::vector<std::pair<std::string, std::string>>& files) {
     if (!item.error.empty()) throw InputError(item.error);
     Scenario s;
-    std::shared_ptr<const World> world;
     std::optional<ConfigurationSpace> own;
-    const int sides = o_.plan.common.disk_sides;
-    if (!item.scenario.empty()) {
-      s = load_scenario(item.scenario);
-      for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
-      complete_scenario(s, o_.plan.common.overrides);
-      if (!s.obstacles_file.empty())
-        world = shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
-      else
-        own.emplace(build_cspace(s, sides));
-    } else {
-      world = shared_world(item, item.obstacles, item.radius, std::nullopt);
-      s.name = item.id;
-      s.source = item.id;
-      s.start = item.start;
-      s.goal = item.goal;
-      s.robot_radius = item.radius;
-      s.obstacles = world->obstacles;
-      s.obstacle_names = world->names;
-      for (const auto& [what, p] : {std::pair{"start", item.start}, std::pair{"goal", item.goal}}) {
-        std::string fault = endpoint_fault(s.obstacles, s.obstacle_names, item.radius, std::nullopt, p);
-        if (!fault.empty()) throw InputError(item.id + ": " + what + ": " + fault);
-      }
-    }
+    const std::shared_ptr<const World> world =
+        item.scenario.empty() ? load_query_item(item, s) : load_scenario_item(item, s, own);
     const ConfigurationSpace& cs = own ? *own : *world->cspace;
     PlanOutcome outcome = plan_and_validate(s, cs, *planner_, o_.plan.compare_optimal);
-    PlanReport report = make_report(s, *planner_, outcome, o_.plan.seed, cs, sides);
+    PlanReport report = make_report(s, *planner_, outcome, o_.plan.seed, cs, o_.plan.common.disk_sides);
     report.id = item.id;
     report.index = item.index;
     report.columns = item.columns;
-    ItemResult r{plan_report_json(report, true), {}};
-    const std::string base = (fs::path(o_.out_dir) / safe_name(item.id)).string();
-    if (outcome.ok()) r.files.emplace_back(base + ".wkt", format_linestring(outcome.result.path));
-    if (o_.svg) {
-      std::string title = s.name + " \xE2\x80\x94 " + planner_->name() + " planner, " +
-                          (outcome.ok() ? "length " + std::to_string(outcome.validation->length) : "no path");
-      Figure f{&s, &cs, outcome.ok() ? &outcome.result.path : nullptr, nullptr, title};
-      r.files.emplace_back(base + ".svg", render_svg(f));
+    json line = json::parse(plan_report_json(report, true));
+    const fs::path base = fs::path(o_.out_dir) / item.name;
+    if (outcome.ok()) {
+      files.emplace_back(base.string() + ".wkt", format_linestring(outcome.result.path));
+      line["wkt"] = item.name + ".wkt";
     }
-    return r;
+    if (o_.svg) {
+      char length[32];
+      std::snprintf(length, sizeof length, "%.4f", outcome.ok() ? outcome.validation->length : 0.0);
+      std::string title = s.name + " \xE2\x80\x94 " + planner_->name() + " planner, " +
+                          (outcome.ok() ? std::string("length ") + length : std::string("no path"));
+      Figure f{&s, &cs, outcome.ok() ? &outcome.result.path : nullptr, nullptr, title};
+      files.emplace_back(base.string() + ".svg", render_svg(f));
+      line["svg"] = item.name + ".svg";
+    }
+    return line;
   }
 
   const BatchOptions& o_;
@@ -224,8 +307,9 @@ struct Summary {
               << "| " << items << " | " << ok << " | " << no_path << " | " << bad << " | "
               << (g.empty() ? "n/a" : number(100 * g[g.size() / 2], "%.4f %%")) << " | "
               << (g.empty() ? "n/a" : number(100 * g.back(), "%.4f %%"))
-              << " | " << (t.empty() ? "n/a" : number(t[t.size() / 2], "%.2f")) << " | " << seconds << " | "
-              << (seconds > 0 ? items / seconds : 0) << " | "
+              << " | " << (t.empty() ? "n/a" : number(t[t.size() / 2], "%.2f")) << " | "
+              << (seconds > 0 ? number(seconds, "%.2f") : "n/a") << " | "
+              << (seconds > 0 ? number(items / seconds, "%.1f") : "n/a") << " | "
               << (peak_rss_mb < 0 ? "n/a" : number(peak_rss_mb, "%.1f")) << " |\n";
   }
 };
@@ -290,29 +374,128 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
   return {static_cast<std::size_t>(k), static_cast<std::size_t>(n)};
 }
 
+
+// What a batch ran with: results made with other settings are not mixed (--resume, merge).
+json settings_json(const BatchOptions& o) {
+  const PlanOptions& p = o.plan;
+  auto maybe = [](const auto& v) { return v ? json(*v) : json(nullptr); };
+  json parameters{{"seed", p.seed},
+                  {"particles", maybe(p.swarm.particles)},
+                  {"iterations", maybe(p.swarm.iterations)},
+                  {"stall_iterations", maybe(p.swarm.stall_iterations)},
+                  {"waypoints", maybe(p.swarm.waypoints)},
+                  {"w_max", maybe(p.swarm.w_max)},
+                  {"w_min", maybe(p.swarm.w_min)},
+                  {"c1", maybe(p.swarm.c1)},
+                  {"c2", maybe(p.swarm.c2)},
+                  {"v_max", maybe(p.swarm.v_max)},
+                  {"v_min", maybe(p.swarm.v_min)},
+                  {"clearance_weight", p.pso.clearance_weight},
+                  {"clearance_cap", p.pso.clearance_cap > 0 ? json(p.pso.clearance_cap) : json("r")},
+                  {"smoothness_weight", p.pso.smoothness_weight},
+                  {"tighten", p.pso.tighten},
+                  {"disk_sides", p.common.disk_sides},
+                  {"compare_optimal", p.compare_optimal}};
+  const ScenarioOverrides& v = p.common.overrides;
+  json overrides{{"start", v.start ? point_json(*v.start) : json(nullptr)},
+                 {"goal", v.goal ? point_json(*v.goal) : json(nullptr)},
+                 {"radius", maybe(v.robot_radius)}};
+  return {{"psoplan_version", PSOPLAN_VERSION}, {"planner", p.planner}, {"parameters", parameters},
+          {"overrides", overrides}};
+}
+
+// "parameters.seed: 1 there, 2 here" for the first setting that differs, or "".
+std::string first_difference(const json& there, const json& here, const std::string& prefix = "") {
+  std::set<std::string> keys;
+  for (const auto& [k, v] : there.items()) keys.insert(k);
+  for (const auto& [k, v] : here.items()) keys.insert(k);
+  for (const std::string& k : keys) {
+    const json a = there.contains(k) ? there[k] : json(nullptr), b = here.contains(k) ? here[k] : json(nullptr);
+    if (a.is_object() && b.is_object()) {
+      std::string d = first_difference(a, b, prefix + k + ".");
+      if (!d.empty()) return d;
+    } else if (a != b) {
+      return prefix + k + " was " + a.dump() + ", now " + b.dump();
+    }
+  }
+  return "";
+}
+
+// DIR/batch.json, or null when there is none; one that does not parse is bad input.
+json read_batch_json(const fs::path& dir) {
+  const fs::path file = dir / "batch.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return nullptr;
+  json j = json::parse(read_text_file(file.string()), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("settings"))
+    throw InputError(file.string() + ": not a batch record (expected an object with \"settings\")");
+  return j;
+}
+
+void write_batch_json(const fs::path& dir, const json& settings, const json& inputs) {
+  const json record{{"settings", settings}, {"inputs", inputs}};
+  write_files_atomically({{(dir / "batch.json").string(), record.dump(2) + "\n"}});
+}
+
+// The earlier lines --resume keeps: made with these settings (else a usage error naming the
+// difference), for an item of this run whose input hash is unchanged, and not bad input.
+std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
+                                  const std::map<std::string, std::string>& hashes, std::size_t& dropped) {
+  const fs::path results = dir / "results.jsonl";
+  std::vector<json> previous = read_results(results);
+  const json record = read_batch_json(dir);
+  if (previous.empty()) return previous;
+  if (record.is_null())
+    throw InputError((dir / "batch.json").string() + ": missing, so the results in " + results.string() +
+                     " cannot be matched to these settings (run without --resume to plan them again)");
+  const std::string diff = first_difference(record["settings"], settings);
+  if (!diff.empty())
+    throw InputError("--resume: " + (dir / "batch.json").string() + ": planned with other settings: " + diff +
+                     " (run without --resume, or with the same flags)");
+  std::vector<json> kept;
+  for (json& j : previous) {
+    auto it = hashes.find(j["id"].get<std::string>());
+    const bool same_input = it != hashes.end() && j.value("input_hash", "") == it->second;
+    if (same_input && j.value("status", "") != "bad_input") kept.push_back(std::move(j));
+    else ++dropped;
+  }
+  return kept;
+}
+
+std::vector<BatchItem> my_items(const BatchOptions& o) {
+  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.plan.common.overrides);
+  if (o.shard.empty()) return items;
+  auto [k, n] = parse_shard(o.shard);
+  std::vector<BatchItem> mine;
+  for (BatchItem& it : items)
+    if (it.index % n == k) mine.push_back(std::move(it));
+  return mine;
+}
+
 }  // namespace
 
 int run_batch(const BatchOptions& o) {
   const auto t0 = Clock::now();
-  std::vector<BatchItem> items = expand_batch_inputs(o.inputs);
-  if (!o.shard.empty()) {
-    auto [k, n] = parse_shard(o.shard);
-    std::vector<BatchItem> mine;
-    for (BatchItem& it : items)
-      if (it.index % n == k) mine.push_back(std::move(it));
-    items.swap(mine);
-  }
+  std::vector<BatchItem> items = my_items(o);
+  for (const std::string& input : o.inputs)
+    if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
+  std::map<std::string, std::string> hashes;
+  InputHasher hasher;
+  for (const BatchItem& it : items) hashes[it.id] = hasher.hash(it);
+  const json settings = settings_json(o);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
   const fs::path results = fs::path(o.out_dir) / "results.jsonl";
+  std::size_t replanned = 0;
   std::vector<json> previous;
-  if (o.resume) previous = read_results(results);
+  if (o.resume) previous = resumable_lines(o.out_dir, settings, hashes, replanned);
   std::set<std::string> done;
   for (const json& j : previous) done.insert(j["id"].get<std::string>());
   std::vector<BatchItem> todo;
   for (BatchItem& it : items)
     if (!done.count(it.id)) todo.push_back(std::move(it));
+  write_batch_json(o.out_dir, settings, json(hashes));
   // Keep the whole earlier lines (a torn one is dropped), then append as items finish.
   write_sorted(results, previous);
   std::ofstream out(results, std::ios::app | std::ios::binary);
@@ -328,7 +511,7 @@ int run_batch(const BatchOptions& o) {
   for (unsigned w = 0; w < std::min<std::size_t>(jobs, std::max<std::size_t>(todo.size(), 1)); ++w)
     workers.emplace_back([&] {
       for (std::size_t i; (i = next++) < todo.size();) {
-        ItemResult r = runner.run(todo[i]);
+        ItemResult r = runner.run(todo[i], hashes.at(todo[i].id));
         std::lock_guard<std::mutex> lock(mutex);
         finished[i] = std::move(r);
         ready.notify_one();
@@ -363,7 +546,10 @@ int run_batch(const BatchOptions& o) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   summary.print(std::chrono::duration<double>(Clock::now() - t0).count(), usage.ru_maxrss / 1024.0);
-  if (!done.empty()) std::cerr << "batch: " << done.size() << " items already in " << results.string() << " were skipped (--resume)\n";
+  if (!done.empty() || replanned)
+    std::cerr << "batch: " << done.size() << " items already in " << results.string()
+              << " were skipped (--resume); " << replanned
+              << " earlier results were planned again (input changed, bad input, or no longer an input)\n";
   if (!output_error.empty()) throw OutputError(output_error);
   return summary.exit_code();
 }
@@ -371,14 +557,31 @@ int run_batch(const BatchOptions& o) {
 int run_merge(const MergeOptions& o) {
   std::vector<json> all;
   std::set<std::string> seen;
+  json settings, inputs = json::object();
+  std::string first_record;
   for (const std::string& dir : o.dirs) {
     const fs::path file = fs::path(dir) / "results.jsonl";
     if (!fs::exists(file)) throw InputError(file.string() + ": cannot read file: no results here");
+    const json record = read_batch_json(dir);
+    const std::string record_file = (fs::path(dir) / "batch.json").string();
+    if (record.is_null())
+      throw InputError(record_file + ": missing, so the settings of " + dir + " are unknown (plan it again)");
+    if (settings.is_null()) {
+      settings = record["settings"];
+      first_record = record_file;
+    } else if (std::string d = first_difference(settings, record["settings"]); !d.empty()) {
+      throw InputError(record_file + ": planned with other settings than " + first_record + ": " + d);
+    }
+    if (record.contains("inputs") && record["inputs"].is_object()) inputs.update(record["inputs"]);
     for (json& j : read_results(file))
       if (seen.insert(j["id"].get<std::string>()).second) all.push_back(std::move(j));
   }
+  if (all.empty()) throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
+                                    ": every results.jsonl is empty (nothing merged)");
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
+  if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
+  write_batch_json(o.out_dir, settings, inputs);
   write_sorted(fs::path(o.out_dir) / "results.jsonl", all);
   Summary summary;
   for (const json& j : all) summary.add(j);

@@ -14,9 +14,14 @@
 namespace psoplan::cli {
 namespace {
 
-Scenario load(const CommonOptions& o) {
+Scenario read(const CommonOptions& o) {
   Scenario s = load_scenario(o.scenario);
-  for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
+  return s;
+}
+
+Scenario load(const CommonOptions& o) {
+  Scenario s = read(o);
   complete_scenario(s, o.overrides);
   return s;
 }
@@ -36,6 +41,21 @@ struct Outputs {
   }
 };
 
+// The obstacles' bounding box (for grid lines drawn without a radius, so without a C-space).
+std::optional<Box> obstacles_extent(const std::vector<Obstacle>& obstacles) {
+  std::vector<Point> points;
+  for (const Obstacle& o : obstacles) {
+    if (o.kind == Obstacle::Kind::circle) {
+      const Circle& c = o.circle;
+      points.push_back({c.center.x - c.radius, c.center.y - c.radius});
+      points.push_back({c.center.x + c.radius, c.center.y + c.radius});
+    }
+    for (const Polygon& p : o.polygons) points.insert(points.end(), p.outer.begin(), p.outer.end());
+  }
+  if (points.empty()) return std::nullopt;
+  return bounding_box(points);
+}
+
 std::string fixed(double v, int digits = 6) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -45,9 +65,12 @@ std::string fixed(double v, int digits = 6) {
 }  // namespace
 
 int run_plan(const PlanOptions& o) {
-  if (!o.convergence_svg.empty() && o.planner != "pso")
-    throw InputError("--convergence-svg: only the pso planner runs one swarm to plot (use --planner pso)");
+  if (!o.convergence_svg.empty() && o.planner == "visibility")
+    throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
   Scenario s = load(o.common);
+  check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
+                      {"--convergence-svg", o.convergence_svg}},
+                     {o.common.scenario, s.obstacles_file});
   ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
   const std::unique_ptr<Planner> planner_ptr = make_planner(o);
   const Planner& planner = *planner_ptr;
@@ -62,7 +85,9 @@ int run_plan(const PlanOptions& o) {
   if (ok) out.add(o.wkt, format_linestring(result.path));
   if (!o.convergence_svg.empty())
     out.add(o.convergence_svg, render_convergence_svg(result.convergence, s.name + " \xE2\x80\x94 " +
-                                                      planner.name() + " convergence", o.convergence_log));
+                                                      planner.name() + " convergence" +
+                                                      (o.planner == "paper" ? " (sum over grid lines)" : ""),
+                                                      o.convergence_log));
   if (!o.cspace_wkt.empty()) out.add(o.cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) {
     std::string title = s.name + " \xE2\x80\x94 " + planner.name() + " planner, " +
@@ -91,13 +116,14 @@ int run_plan(const PlanOptions& o) {
 
 int run_validate(const ValidateOptions& o) {
   Scenario s = load(o.common);
+  check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
   std::vector<Point> path = read_path_file(o.path_file);
   ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, path);
   Outputs out;
   out.add(o.json, validation_report_json(s, o.path_file, v));
   out.write();
-  if (!out.uses_stdout()) {
-    std::cout << (v.valid ? "valid" : "invalid: " + v.violation->message(s.describe_obstacle(v.violation->obstacle))) << "\n";
+  if (!out.uses_stdout()) {  // the verdict here, its detail once, on stderr
+    std::cout << (v.valid ? "valid" : "invalid") << "\n";
     std::cout << "length: " << fixed(v.length, 12) << "\n";
     std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
               << " (robot radius " << *s.robot_radius << ")\n";
@@ -109,15 +135,23 @@ int run_validate(const ValidateOptions& o) {
 }
 
 int run_render(const RenderOptions& o) {
-  Scenario s = load(o.common);
+  // A figure needs no start, goal or radius: it draws what is given (the C-space with a radius).
+  Scenario s = read(o.common);
+  complete_scenario_for_figure(s, o.common.overrides);
+  check_output_paths({{"--svg", o.svg}}, {o.common.scenario, s.obstacles_file, o.path_file});
+  if (o.show_grid && !(s.start && s.goal))
+    throw InputError(s.source + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
   std::vector<Point> path;
   if (!o.path_file.empty()) path = read_path_file(o.path_file);
-  ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
+  std::optional<ConfigurationSpace> cs;
+  if (s.robot_radius) cs.emplace(build_cspace(s, o.common.disk_sides));
   std::vector<GridLine> grid;
-  if (o.show_grid)
-    grid = make_grid_lines(*s.start, *s.goal, o.waypoints,
-                           grid_clip_box(*s.start, *s.goal, cs.free_box(), cs.extent()));
-  Figure f{&s, &cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
+  if (o.show_grid) {
+    std::optional<Box> free_box = cs ? cs->free_box() : s.bounds;
+    std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.obstacles);
+    grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
+  }
+  Figure f{&s, cs ? &*cs : nullptr, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
   Outputs out;
   out.add(o.svg, render_svg(f));
   out.write();

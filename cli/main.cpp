@@ -2,18 +2,26 @@
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "batch.h"
 #include "commands.h"
 #include "psoplan/geometry/primitives.h"
 #include "psoplan/io/errors.h"
+#include "psoplan/io/suggest.h"
 
 namespace {
 using namespace psoplan;
 using namespace psoplan::cli;
+
+// A usage error: the command line itself is wrong (exit 2, like bad input).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // strtod, not stod: an underflowing value (1e-310) is a number, not an error.
 bool parse_number(const std::string& s, double& v) {
@@ -29,38 +37,53 @@ std::optional<Point> parse_point(const std::string& text, const std::string& fla
   Point p;
   if (comma == std::string::npos || !parse_number(text.substr(0, comma), p.x) ||
       !parse_number(text.substr(comma + 1), p.y))
-    throw InputError(flag + " " + text + ": expected X,Y with finite numbers of magnitude at most 1e150");
+    throw UsageError(flag + " " + text + ": expected X,Y with finite numbers of magnitude at most 1e150");
   return p;
 }
 
-// Rejects NaN and infinities for every numeric flag.
-const CLI::Validator kFinite(
-    [](std::string& s) {
-      double v;
-      return parse_number(s, v) ? std::string() : "expected a finite number, got " + s;
-    },
-    "FINITE");
+// One message that names every limit, whatever is wrong with the value (NaN, 1e200, -1).
+CLI::Validator number_at_least(double min, bool strictly, const std::string& what) {
+  return CLI::Validator(
+      [=](std::string& s) {
+        double v;
+        const bool ok = parse_number(s, v) && (strictly ? v > min : v >= min);
+        return ok ? std::string() : "expected " + what + " of magnitude at most 1e150, got " + s;
+      },
+      "NUMBER");
+}
+const CLI::Validator kFinite = number_at_least(-HUGE_VAL, false, "a finite number");
+const CLI::Validator kNonNegative = number_at_least(0, false, "a finite number >= 0");
+const CLI::Validator kPositive = number_at_least(0, true, "a finite number > 0");
 
-// CLI11's NonNegativeNumber names the whole double range in its message; this says it plainly.
-const CLI::Validator kNonNegative(
-    [](std::string& s) {
-      double v;
-      return parse_number(s, v) && v >= 0 ? std::string() : "must be a number >= 0, got " + s;
-    },
-    "NONNEGATIVE");
+// The seed is an unsigned 64-bit integer: "-1" must not wrap around to 2^64 - 1.
+std::uint64_t parse_seed(const std::string& s) {
+  bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long v = digits ? std::strtoull(s.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE)
+    throw UsageError("--seed " + s + ": expected an integer from 0 to 18446744073709551615");
+  return v;
+}
 
 struct CommonFlags {
   std::string start, goal;
   std::optional<double> radius;
 };
 
-void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f) {
-  app->add_option("scenario", o.scenario, "scenario JSON file, or a WKT polygon file")->required();
-  app->add_option("--start", f.start, "start X,Y (overrides the scenario)");
-  app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario)");
-  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kFinite & kNonNegative);
-  app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk (default 32)")
-      ->check(CLI::Range(3, 4096));
+// --start --goal --radius (every subcommand that reads scenarios) and, where the C-space is
+// built, --disk-sides.
+void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_sides) {
+  app->add_option("--start", f.start, "start X,Y (overrides the scenario; required for a polygon file)");
+  app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario; required for a polygon file)");
+  app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kNonNegative);
+  if (disk_sides)
+    app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk (default 32)")
+        ->check(CLI::Range(3, 4096));
+}
+
+void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_sides) {
+  app->add_option("scenario", o.scenario, "scenario JSON, WKT polygon file or GeoJSON file")->required();
+  add_overrides(app, o, f, disk_sides);
 }
 
 void finish_common(CommonOptions& o, const CommonFlags& f) {
@@ -69,11 +92,11 @@ void finish_common(CommonOptions& o, const CommonFlags& f) {
   o.overrides.robot_radius = f.radius;
 }
 
-void add_planner_flags(CLI::App* app, PlanOptions& o) {
+void add_planner_flags(CLI::App* app, PlanOptions& o, std::string& seed) {
   SwarmFlags& s = o.swarm;
   app->add_option("--planner", o.planner, "pso (default), visibility (the exact optimum), or paper")
       ->check(CLI::IsMember({"pso", "visibility", "paper"}));
-  app->add_option("--seed", o.seed, "random seed (default 1)");
+  app->add_option("--seed", seed, "random seed, an integer 0 ... 2^64 - 1 (default 1)");
   app->add_option("--particles", s.particles, "swarm size N (paper 500, pso 30)")->check(CLI::Range(1, 1000000));
   app->add_option("--iterations", s.iterations, "PSO iterations (paper 100, pso 60)")->check(CLI::Range(1, 1000000));
   app->add_option("--stall-iterations", s.stall_iterations,
@@ -85,36 +108,87 @@ void add_planner_flags(CLI::App* app, PlanOptions& o) {
   app->add_option("--c1", s.c1, "cognitive learning factor (paper 2, pso 1.5)")->check(kFinite);
   app->add_option("--c2", s.c2, "social learning factor (paper 2, pso 1.5)")->check(kFinite);
   app->add_option("--v-max", s.v_max, "velocity clamp and eq. 5 maximum (paper 200 world units; pso 0.05 of a line)")
-      ->check(kFinite & CLI::Validator([](std::string& v) {
-        return std::strtod(v.c_str(), nullptr) > 0 ? std::string() : "must be > 0";
-      }, "POSITIVE"));
+      ->check(kPositive);
   app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (paper 0, pso -0.05)")->check(kFinite);
   app->add_option("--clearance-weight", o.pso.clearance_weight, "pso: reward per unit of clearance above r (default 0)")
-      ->check(kFinite & kNonNegative);
+      ->check(kNonNegative);
   app->add_option("--clearance-cap", o.pso.clearance_cap, "pso: clearance above r that still earns reward (default r)")
-      ->check(kFinite & kNonNegative);
+      ->check(kPositive);
   app->add_option("--smoothness-weight", o.pso.smoothness_weight, "pso: cost per radian of total turning (default 0)")
-      ->check(kFinite & kNonNegative);
+      ->check(kNonNegative);
   app->add_flag("!--no-tighten", o.pso.tighten, "pso: skip the exact tightening post-pass");
   app->add_flag("--compare-optimal", o.compare_optimal, "also run the visibility planner; report optimal_length and gap");
-  app->add_option("--convergence-svg", o.convergence_svg, "pso/paper: plot best cost per iteration");
-  app->add_flag("--convergence-log", o.convergence_log, "log scale for --convergence-svg");
+}
+
+const std::vector<std::string> kSubcommands{"plan", "validate", "render", "batch", "merge"};
+
+std::vector<std::string> flag_names(const CLI::App* app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : app->get_options()) {
+    for (const std::string& n : opt->get_lnames()) names.push_back("--" + n);
+    for (const std::string& n : opt->get_snames()) names.push_back("-" + n);
+  }
+  return names;
+}
+
+bool looks_like_number(const std::string& s) {
+  double v;
+  return parse_number(s, v);
+}
+
+// What CLI11 would say badly, said plainly before it parses: no or an unknown subcommand, an
+// unknown flag with the nearest known one, and a point given as two words.
+void check_command_line(int argc, char** argv, const CLI::App& app) {
+  if (argc < 2) throw UsageError("a subcommand is required: plan, validate, render, batch or merge (see psoplan --help)");
+  const std::string sub = argv[1];
+  if (sub.empty() || sub[0] == '-') return;  // --help, --version, or CLI11's own message
+  if (std::find(kSubcommands.begin(), kSubcommands.end(), sub) == kSubcommands.end())
+    throw UsageError("unknown subcommand " + sub + did_you_mean(sub, kSubcommands, "") + " (see psoplan --help)");
+  const CLI::App* cmd = app.get_subcommand(sub);
+  const std::vector<std::string> known = flag_names(cmd);
+  const std::string help = " (see psoplan " + sub + " --help)";
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    const bool flag = arg.size() > 1 && arg[0] == '-' && !looks_like_number(arg.substr(0, arg.find(',')));
+    if (flag) {
+      const std::string name = arg.substr(0, arg.find('='));
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw UsageError("unknown flag " + name + did_you_mean(name, known, "") + help);
+    }
+    if ((arg == "--start" || arg == "--goal") && i + 2 < argc && looks_like_number(argv[i + 1]) &&
+        looks_like_number(argv[i + 2]))
+      throw UsageError(arg + " " + argv[i + 1] + " " + argv[i + 2] + ": write the point as " + arg + " " +
+                       argv[i + 1] + "," + argv[i + 2] + help);
+  }
+}
+
+// Positional words no argument takes (extras are allowed so that this message, not CLI11's,
+// names them).
+void check_extras(const CLI::App* cmd) {
+  const std::vector<std::string> extra = cmd->remaining();
+  if (!extra.empty())
+    throw UsageError("unexpected argument " + extra.front() + " (see psoplan " + cmd->get_name() + " --help)");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
-               "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input or "
+               "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input, usage or "
                "unwritable output, 3 internal error."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "psoplan 0.1.0");
+  app.set_version_flag("--version", "psoplan " PSOPLAN_VERSION);
 
   PlanOptions plan;
   CommonFlags plan_flags;
+  std::string plan_seed = "1";
   CLI::App* plan_cmd = app.add_subcommand("plan", "plan a path and write its figure, WKT and report");
-  add_common(plan_cmd, plan.common, plan_flags);
-  add_planner_flags(plan_cmd, plan);
+  add_common(plan_cmd, plan.common, plan_flags, true);
+  add_planner_flags(plan_cmd, plan, plan_seed);
+  plan_cmd->add_option("--convergence-svg", plan.convergence_svg,
+                       "pso and paper: plot the best cost per iteration (paper: summed over its grid lines)");
+  plan_cmd->add_flag("--convergence-log", plan.convergence_log, "log scale for --convergence-svg");
   plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
   plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING");
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
@@ -124,52 +198,61 @@ int main(int argc, char** argv) {
   ValidateOptions validate;
   CommonFlags validate_flags;
   CLI::App* validate_cmd = app.add_subcommand("validate", "check a WKT LINESTRING exactly against the true disk");
-  add_common(validate_cmd, validate.common, validate_flags);
+  add_common(validate_cmd, validate.common, validate_flags, false);  // the true disk: no K-gon
   validate_cmd->add_option("path", validate.path_file, "path file (one WKT LINESTRING)")->required();
   validate_cmd->add_option("--json", validate.json, "write the JSON verdict ('-' for stdout)");
 
   RenderOptions render;
   CommonFlags render_flags;
   CLI::App* render_cmd = app.add_subcommand("render", "draw a scenario (and a path) without planning");
-  add_common(render_cmd, render.common, render_flags);
+  add_common(render_cmd, render.common, render_flags, true);
   render_cmd->add_option("--path", render.path_file, "path file to draw (WKT LINESTRING)");
   render_cmd->add_option("--svg", render.svg, "output figure")->required();
-  render_cmd->add_flag("--show-grid", render.show_grid, "draw the paper's grid lines");
+  render_cmd->add_flag("--show-grid", render.show_grid, "draw the paper's grid lines (needs start and goal)");
   render_cmd->add_option("--waypoints", render.waypoints, "grid lines for --show-grid (default 100)")
       ->check(CLI::Range(0, 1000000));
 
   BatchOptions batch;
+  CommonFlags batch_flags;
+  std::string batch_seed = "1";
   CLI::App* batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
-  batch_cmd->add_option("inputs", batch.inputs, "scenario files, folders of *.json scenarios, queries *.csv")
+  batch_cmd->add_option("inputs", batch.inputs,
+                        "scenario files, polygon or GeoJSON files (with --start --goal --radius), folders "
+                        "of *.json scenarios, queries *.csv")
       ->required();
-  batch_cmd->add_option("--out", batch.out_dir, "output folder: results.jsonl, <id>.wkt, <id>.svg")->required();
+  batch_cmd->add_option("--out", batch.out_dir, "output folder: results.jsonl, batch.json, <name>.wkt, <name>.svg")->required();
   batch_cmd->add_option("--jobs", batch.jobs, "worker threads (default: the cores)")->check(CLI::Range(1, 1024));
-  batch_cmd->add_flag("--resume", batch.resume, "skip items already in results.jsonl");
+  batch_cmd->add_flag("--resume", batch.resume, "skip items already in results.jsonl with unchanged input and settings");
   batch_cmd->add_option("--shard", batch.shard, "run the K-th of N disjoint slices, K/N with 0 <= K < N");
-  batch_cmd->add_flag("--svg", batch.svg, "also write <id>.svg per item");
-  batch_cmd->add_option("--disk-sides", batch.plan.common.disk_sides, "sides of the polygon that replaces the disk (default 32)")
-      ->check(CLI::Range(3, 4096));
-  add_planner_flags(batch_cmd, batch.plan);
+  batch_cmd->add_flag("--svg", batch.svg, "also write <name>.svg per item");
+  add_overrides(batch_cmd, batch.plan.common, batch_flags, true);
+  add_planner_flags(batch_cmd, batch.plan, batch_seed);
 
   MergeOptions merge;
   CLI::App* merge_cmd = app.add_subcommand("merge", "merge the results.jsonl of batch shards");
   merge_cmd->add_option("dirs", merge.dirs, "batch output folders")->required();
   merge_cmd->add_option("--out", merge.out_dir, "folder for the merged results.jsonl")->required();
 
+  for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd}) cmd->allow_extras();
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "psoplan: error: " << e.what() << " (see psoplan --help)\n";
-    return kBadInput;
-  }
-  try {
+    check_command_line(argc, argv, app);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+      const bool sub = argc > 1 && std::find(kSubcommands.begin(), kSubcommands.end(), argv[1]) != kSubcommands.end();
+      throw UsageError(e.what() + std::string(" (see psoplan ") + (sub ? std::string(argv[1]) + " " : "") + "--help)");
+    }
+    for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd})
+      if (*cmd) check_extras(cmd);
     if (*plan_cmd) {
       finish_common(plan.common, plan_flags);
+      plan.seed = parse_seed(plan_seed);
       return run_plan(plan);
     }
     if (*batch_cmd) {
-      if (!batch.plan.convergence_svg.empty()) throw InputError("--convergence-svg: not available in batch");
+      finish_common(batch.plan.common, batch_flags);
+      batch.plan.seed = parse_seed(batch_seed);
       return run_batch(batch);
     }
     if (*merge_cmd) return run_merge(merge);
@@ -179,8 +262,13 @@ int main(int argc, char** argv) {
     }
     finish_common(render.common, render_flags);
     return run_render(render);
-  } catch (const InputError& e) {
+  } catch (const UsageError& e) {
     std::cerr << "psoplan: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const InputError& e) {
+    // a polygon file reports each of its bad polygons: one error line each
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::cerr << "psoplan: error: " << line << "\n";
     return kBadInput;
   } catch (const OutputError& e) {
     std::cerr << "psoplan: error: " << e.what() << "\n";

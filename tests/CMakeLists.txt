@@ -7,6 +7,7 @@ add_executable(psoplan_tests
   test_predicates.cpp
   test_validator.cpp
   test_io.cpp
+  test_gis_input.cpp
   test_planner.cpp
   test_optimal.cpp
   test_corner_graph.cpp
@@ -23,7 +24,9 @@ include(${Catch2_DIR}/Catch.cmake)
 catch_discover_tests(psoplan_tests EXTRA_ARGS --warn NoTests)
 
 foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct overrides
-        validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render planners hardening batch help)
+        validate_verdicts validate_bad_paths bad_scenarios no_path unwritable_output render planners hardening batch help
+        scenario_kinds output_collisions usage_errors report_fields validate_detail batch_inputs batch_output
+        batch_settings gis_input readme_examples)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})

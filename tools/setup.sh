@@ -14,7 +14,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel)
+          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel python3)
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 [ "$mode" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 missing=()

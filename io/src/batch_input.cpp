@@ -1,10 +1,12 @@
 #include "psoplan/io/batch_input.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "psoplan/io/errors.h"
@@ -44,40 +46,86 @@ bool number(const std::string& s, double& v) {
   return end == s.c_str() + s.size() && acceptable_magnitude(v);
 }
 
-void expand_csv(const std::string& path, std::vector<BatchItem>& items) {
+// The value of a numeric column, or the command line's; "" when it is fine, else the fault.
+std::string read_number(const std::vector<std::string>& fields, const std::map<std::string, std::size_t>& col,
+                        const std::string& name, double& target) {
+  const std::string& text = fields[col.at(name)];
+  if (number(text, target)) return "";
+  return name + ": \"" + text + "\" is not a finite number of magnitude at most 1e150";
+}
+
+// One data row (`row` counts data rows from 1) into `item`; a fault goes into item.error.
+void read_row(const std::vector<std::string>& f, const std::vector<std::string>& header,
+              std::map<std::string, std::size_t>& col, const fs::path& folder,
+              const ScenarioOverrides& o, BatchItem& item) {
+  static const std::vector<std::string> known{"obstacles", "start_x", "start_y", "goal_x", "goal_y",
+                                              "radius", "xmin", "ymin", "xmax", "ymax"};
+  for (std::size_t i = 0; i < header.size() && i < f.size(); ++i)
+    if (std::find(known.begin(), known.end(), header[i]) == known.end()) item.columns.emplace_back(header[i], f[i]);
+  if (f.size() != header.size()) {
+    item.error = item.id + ": expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size());
+    return;
+  }
+  item.obstacles = (folder / f[col["obstacles"]]).lexically_normal().string();
+  std::string fault;
+  auto take = [&](const char* name, double& target, bool given) {
+    if (fault.empty() && !given) fault = read_number(f, col, name, target);
+  };
+  take("start_x", item.start.x, bool(o.start));
+  take("start_y", item.start.y, bool(o.start));
+  take("goal_x", item.goal.x, bool(o.goal));
+  take("goal_y", item.goal.y, bool(o.goal));
+  take("radius", item.radius, bool(o.robot_radius));
+  if (o.start) item.start = *o.start;
+  if (o.goal) item.goal = *o.goal;
+  if (o.robot_radius) item.radius = *o.robot_radius;
+  if (fault.empty() && !(item.radius >= 0)) fault = "radius: must be >= 0";
+  const bool bounds_given = col.count("xmin") && !(f[col["xmin"]].empty() && f[col["ymin"]].empty() &&
+                                                   f[col["xmax"]].empty() && f[col["ymax"]].empty());
+  if (fault.empty() && bounds_given) {
+    Box b;
+    take("xmin", b.xmin, false);
+    take("ymin", b.ymin, false);
+    take("xmax", b.xmax, false);
+    take("ymax", b.ymax, false);
+    if (fault.empty() && !(b.xmin < b.xmax && b.ymin < b.ymax))
+      fault = "bounds: expected xmin < xmax and ymin < ymax";
+    item.bounds = b;
+  }
+  if (!fault.empty()) item.error = item.id + ": " + fault;
+  item.parsed = fault.empty();
+}
+
+void expand_csv(const std::string& path, const ScenarioOverrides& o, std::vector<BatchItem>& items) {
   std::istringstream in(read_text_file(path));
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty queries file");
   const std::vector<std::string> header = split_csv_line(line);
-  static const char* required[] = {"obstacles", "start_x", "start_y", "goal_x", "goal_y", "radius"};
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
-  for (const char* r : required)
-    if (!col.count(r))
-      throw InputError(path + ": header: missing column \"" + r +
-                       "\" (need obstacles,start_x,start_y,goal_x,goal_y,radius)");
+  // a column the command line gives may be left out
+  const std::vector<std::pair<const char*, bool>> required{
+      {"obstacles", false}, {"start_x", bool(o.start)}, {"start_y", bool(o.start)},
+      {"goal_x", bool(o.goal)}, {"goal_y", bool(o.goal)}, {"radius", bool(o.robot_radius)}};
+  for (const auto& [name, given] : required)
+    if (!given && !col.count(name))
+      throw InputError(path + ": header: missing column \"" + name +
+                       "\" (need obstacles,start_x,start_y,goal_x,goal_y,radius; --start, --goal and "
+                       "--radius may stand in for their columns)");
+  const int bound_columns = int(col.count("xmin") + col.count("ymin") + col.count("xmax") + col.count("ymax"));
+  if (bound_columns != 0 && bound_columns != 4)
+    throw InputError(path + ": header: bounds need all four columns xmin,ymin,xmax,ymax");
   const fs::path folder = fs::path(path).parent_path();
-  for (std::size_t row = 2; std::getline(in, line); ++row) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> f = split_csv_line(line);
+  const std::string stem = fs::path(path).stem().string();
+  for (std::size_t row = 1; std::getline(in, line);) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank lines are not rows
     BatchItem item;
     item.id = path + ":" + std::to_string(row);
-    for (std::size_t i = 0; i < header.size() && i < f.size(); ++i)
-      if (std::find(std::begin(required), std::end(required), header[i]) == std::end(required))
-        item.columns.emplace_back(header[i], f[i]);
-    if (f.size() != header.size()) {
-      item.error = item.id + ": expected " + std::to_string(header.size()) + " fields, found " +
-                   std::to_string(f.size());
-    } else {
-      item.obstacles = (folder / f[col["obstacles"]]).lexically_normal().string();
-      double* targets[] = {&item.start.x, &item.start.y, &item.goal.x, &item.goal.y, &item.radius};
-      for (int k = 0; k < 5 && item.error.empty(); ++k)
-        if (!number(f[col[required[k + 1]]], *targets[k]))
-          item.error = item.id + ": " + required[k + 1] + ": \"" + f[col[required[k + 1]]] +
-                       "\" is not a finite number of magnitude at most 1e150";
-      if (item.error.empty() && !(item.radius >= 0)) item.error = item.id + ": radius: must be >= 0";
-    }
+    item.name = stem + "-" + std::to_string(row);
+    item.row_text = line;
+    read_row(split_csv_line(line), header, col, folder, o, item);
     items.push_back(item);
+    ++row;
   }
 }
 
@@ -85,9 +133,37 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+BatchItem file_item(const std::string& path) {
+  BatchItem item;
+  item.id = item.scenario = path;
+  item.name = fs::path(path).stem().string();
+  return item;
+}
+
+// Output names unique over the whole input (so shards agree): a repeated name gets _2, _3, ...
+// A file name any file system takes: letters, digits and . - _ only, no leading dot.
+std::string safe_name(const std::string& name) {
+  std::string s;
+  for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
+  while (!s.empty() && s.front() == '.') s.erase(s.begin());
+  return s.empty() ? "item" : s;
+}
+
+void assign_unique_names(std::vector<BatchItem>& items) {
+  std::set<std::string> used;
+  for (BatchItem& item : items) {
+    const std::string base = safe_name(item.name);
+    std::string name = base;
+    for (int k = 2; used.count(name); ++k) name = base + "_" + std::to_string(k);
+    used.insert(name);
+    item.name = name;
+  }
+}
+
 }  // namespace
 
-std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs) {
+std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
+                                           const ScenarioOverrides& overrides) {
   std::vector<BatchItem> items;
   for (const std::string& input : inputs) {
     std::error_code ec;
@@ -97,20 +173,15 @@ std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& input
         if (e.is_regular_file() && e.path().extension() == ".json")
           files.push_back(e.path().lexically_normal().string());
       std::sort(files.begin(), files.end());
-      for (const std::string& f : files) {
-        BatchItem item;
-        item.id = item.scenario = f;
-        items.push_back(item);
-      }
+      for (const std::string& f : files) items.push_back(file_item(f));
     } else if (ends_with(input, ".csv")) {
-      expand_csv(input, items);
+      expand_csv(input, overrides, items);
     } else {
-      BatchItem item;
-      item.id = item.scenario = input;
-      items.push_back(item);
+      items.push_back(file_item(input));
     }
   }
   for (std::size_t i = 0; i < items.size(); ++i) items[i].index = i;
+  assign_unique_names(items);
   return items;
 }
 

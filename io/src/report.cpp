@@ -1,6 +1,7 @@
 #include "psoplan/io/report.h"
 
 #include <nlohmann/json.hpp>
+#include <variant>
 
 namespace psoplan {
 namespace {
@@ -53,13 +54,16 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
   const PlanResult& res = *r.result;
   const bool ok = res.status == PlanStatus::ok;
   json params = json::object();
-  for (const auto& [k, v] : r.planner->parameters()) params[k] = v;
+  for (const auto& [k, v] : r.planner->parameters(*r.scenario->robot_radius))
+    std::visit([&, key = k](const auto& value) { params[key] = value; }, v);
   params["disk_sides"] = r.disk_sides;
   json j{{"scenario", r.scenario->name},
          {"source", r.scenario->source},
          {"planner", r.planner->name()},
          {"status", ok ? "ok" : "no_path"},
          {"seed", r.seed},
+         {"start", {r.scenario->start->x, r.scenario->start->y}},
+         {"goal", {r.scenario->goal->x, r.scenario->goal->y}},
          {"robot_radius", *r.scenario->robot_radius},
          {"time_ms", res.time_ms},
          {"cspace_ms", r.cspace_ms},

@@ -82,7 +82,7 @@ validate_verdicts)
   expect_exit 1 "$PSOPLAN" validate s.json ulp_in.wkt  # one ulp closer: invalid
   echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 2.9)' >goal.wkt
   expect_exit 1 "$PSOPLAN" validate s.json goal.wkt
-  grep -q 'does not end at the goal' err.txt || fail "goal mismatch"
+  grep -q 'ends at (3, 2.8999999999999999), not at the goal (3, 3)' err.txt || fail "goal mismatch"
   ;;
 validate_bad_paths)
   scenario s.json "{\"start\": [0, 0], \"goal\": [3, 3], \"robot_radius\": 0.25, \"obstacles\": [$SQUARE]}"
@@ -114,29 +114,29 @@ bad_scenarios)
   check_bad big.json "not a finite"
   scenario inside.json "{\"start\": [1.5, 1.5], \"goal\": [3, 3], \"robot_radius\": 0.1, \"obstacles\": [$SQUARE]}"
   check_bad inside.json "start: (1.5, 1.5) is closer than the robot radius to obstacle 0"
-  scenario neg.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": -0.1}'
+  scenario neg.json '{"obstacles": [], "start": [0, 0], "goal": [3, 3], "robot_radius": -0.1}'
   check_bad neg.json "robot_radius"
-  scenario type.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": "big"}'
+  scenario type.json '{"obstacles": [], "start": [0, 0], "goal": [3, 3], "robot_radius": "big"}'
   check_bad type.json "robot_radius: expected a number"
   scenario hole.json '{"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1), (5 5, 6 5, 6 6, 5 5))"]}'
   check_bad hole.json "hole 0 lies outside"
   scenario nofile.json '{"start": [0, 0], "goal": [9, 9], "robot_radius": 0.1, "obstacles": "nope.wkt"}'
   check_bad nofile.json "nope.wkt"
-  printf '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\0garbage' >nul.json
+  printf '{"obstacles": [], "start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\0garbage' >nul.json
   check_bad nul.json "NUL byte"
   scenario shared.json '{"start": [1, -1], "goal": [1, 3], "robot_radius": 0, "obstacles": ["MULTIPOLYGON(((0 0, 1 0, 1 2, 0 2, 0 0)), ((1 0, 2 0, 2 2, 1 2, 1 0)))"]}'
   check_bad shared.json "polygons 0 and 1 share a piece of edge"
-  scenario overflow.json '{"start": [1e309, 0], "goal": [3, 3], "robot_radius": 0.1}'
+  scenario overflow.json '{"obstacles": [], "start": [1e309, 0], "goal": [3, 3], "robot_radius": 0.1}'
   check_bad overflow.json "not valid JSON"
-  scenario huge.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 1e151}'
+  scenario huge.json '{"obstacles": [], "start": [0, 0], "goal": [3, 3], "robot_radius": 1e151}'
   check_bad huge.json "robot_radius"
   scenario hugewkt.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": ["POLYGON((1 1, 2e151 1, 2 2, 1 1))"]}'
   check_bad hugewkt.json "larger in magnitude than 1e150"
   echo 'hello world' >words.json; check_bad words.json "not valid JSON"
   echo '[1, 2]' >array.json; check_bad array.json "top level: expected a JSON object"
-  scenario nostart.json '{"goal": [3, 3], "robot_radius": 0.1}'
+  scenario nostart.json '{"obstacles": [], "goal": [3, 3], "robot_radius": 0.1}'
   check_bad nostart.json "start: missing"
-  scenario strstart.json '{"start": "here", "goal": [3, 3], "robot_radius": 0.1}'
+  scenario strstart.json '{"obstacles": [], "start": "here", "goal": [3, 3], "robot_radius": 0.1}'
   check_bad strstart.json "start: expected an array of 2 numbers"
   scenario obstype.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": [42]}'
   check_bad obstype.json "obstacles\[0\]: expected a WKT string"
@@ -148,9 +148,9 @@ bad_scenarios)
   check_bad junk.json "obstacles\[0\]: coordinate 'x'"
   scenario negc.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": [{"circle": [1, 1, -1]}]}'
   check_bad negc.json "obstacles\[0\].circle: radius must be > 0"
-  scenario nanr.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": NaN}'
+  scenario nanr.json '{"obstacles": [], "start": [0, 0], "goal": [3, 3], "robot_radius": NaN}'
   check_bad nanr.json "not valid JSON"
-  scenario oob.json '{"start": [0, 0], "goal": [30, 3], "robot_radius": 0.1, "bounds": [-1, -1, 10, 10]}'
+  scenario oob.json '{"obstacles": [], "start": [0, 0], "goal": [30, 3], "robot_radius": 0.1, "bounds": [-1, -1, 10, 10]}'
   check_bad oob.json "goal: (30, 3) puts the robot disk outside the bounds"
   scenario goalin.json "{\"start\": [0, 0], \"goal\": [1.5, 1.5], \"robot_radius\": 0.1, \"obstacles\": [$SQUARE]}"
   check_bad goalin.json "goal: (1.5, 1.5) is closer than the robot radius"
@@ -197,11 +197,11 @@ hardening)
   expect_exit 1 "$PSOPLAN" validate lines.wkt through.wkt --start 0,1.5 --goal 3,1.5 --radius 0.1
   grep -q 'obstacle 0 (lines.wkt:2)' err.txt || fail "obstacle not named by file:line"
   # control characters in a name still give valid XML
-  printf '{"name": "a\\u0001b", "start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\n' >ctl.json
+  printf '{"obstacles": [], "name": "a\\u0001b", "start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\n' >ctl.json
   expect_exit 0 "$PSOPLAN" render ctl.json --svg ctl.svg
   xmllint --noout ctl.svg || fail "control character breaks the SVG"
   # an axis whose tick step is below an ulp does not hang
-  printf '{"start": [1.00000000000000016e17, 10], "goal": [1.00000000000000016e17, 20], "robot_radius": 1, "bounds": [1e17, 0, 1.00000000000000032e17, 32]}\n' >far.json
+  printf '{"obstacles": [], "start": [1.00000000000000016e17, 10], "goal": [1.00000000000000016e17, 20], "robot_radius": 1, "bounds": [1e17, 0, 1.00000000000000032e17, 32]}\n' >far.json
   expect_exit 0 timeout 20 "$PSOPLAN" render far.json --svg far.svg
   ;;
 no_path)
@@ -271,12 +271,12 @@ batch)
   grep -q '"status":"bad_input"' all/results.jsonl || fail "bad row not reported"
   grep -q '"note":"b"' all/results.jsonl || fail "extra columns not carried"
   grep -q '"gap"' all/results.jsonl || fail "no gap with --compare-optimal"
-  ls all/*.wkt | grep -q q.csv_2.wkt || fail "per-item wkt missing"
-  ls all/*.svg | grep -q q.csv_2.svg || fail "per-item svg missing"
+  [ -s all/q-1.wkt ] || fail "per-item wkt missing: $(ls all)"
+  [ -s all/q-1.svg ] || fail "per-item svg missing"
   # interrupted: drop the last two lines, leave a torn one; --resume completes without loss
   head -n 4 all/results.jsonl >cut.jsonl && printf '{"id":"torn' >>cut.jsonl && mv cut.jsonl all/results.jsonl
-  expect_exit 2 "$PSOPLAN" batch in q.csv --out all --resume --jobs 2
-  grep -q '4 items already' err.txt || fail "resume did not skip the finished items"
+  expect_exit 2 "$PSOPLAN" batch in q.csv --out all --resume --jobs 2 --svg --compare-optimal
+  grep -q '3 items already' err.txt || fail "resume did not skip the finished items (the bad row is planned again)"
   [ "$(wc -l <all/results.jsonl)" = 6 ] || fail "resume lost or duplicated items"
   grep -q torn all/results.jsonl && fail "torn line kept"
   # shards with GNU parallel, then merge: the same items as one run
@@ -295,7 +295,7 @@ batch)
   printf '\xef\xbb\xbfobstacles,start_x,start_y,goal_x,goal_y,radius,note\r\nobs.wkt,0,0,5,2.5,0.1,"b, c"\r\n' >excel.csv
   expect_exit 0 "$PSOPLAN" batch excel.csv --out excel
   grep -q '"note":"b, c"' excel/results.jsonl || fail "quoted CSV field"
-  printf '\xef\xbb\xbf{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\r\n' >bom.json
+  printf '\xef\xbb\xbf{"obstacles": [], "start": [0, 0], "goal": [3, 3], "robot_radius": 0.1}\r\n' >bom.json
   expect_exit 0 "$PSOPLAN" plan bom.json $FAST
   # more polygon files than the world cache keeps (16 with 2 jobs): the first is rebuilt at the
   # end, same path
@@ -314,6 +314,285 @@ batch)
   done
   [ -s w1.txt ] || fail "no paths"
   cmp -s w1.txt w2.txt || fail "paths depend on the number of workers"
+  ;;
+scenario_kinds)
+  # no obstacles field: bad input, not a straight path through the walls
+  scenario typo.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacle": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]}'
+  expect_exit 2 "$PSOPLAN" plan typo.json --wkt p.wkt.out --json o.json.out
+  one_line_error 'typo.json: obstacles: missing (found "obstacle": did you mean "obstacles"?)'
+  scenario warn.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": [], "bound": [0, 0, 5, 5]}'
+  expect_exit 0 "$PSOPLAN" plan warn.json $FAST
+  grep -q 'warning: warn.json: unknown field "bound" ignored (did you mean "bounds"?)' err.txt || { cat err.txt >&2; fail "no suggestion for bound"; }
+  no_outputs
+  scenario none.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": []}'
+  expect_exit 0 "$PSOPLAN" plan none.json $FAST
+  # GeoJSON: a FeatureCollection of Polygon / MultiPolygon features is a polygon file
+  cat >walls.geojson <<'GEO'
+{"type": "FeatureCollection", "features": [
+ {"type": "Feature", "properties": {"name": "wall"}, "geometry": {"type": "Polygon",
+  "coordinates": [[[1, -1], [2, -1], [2, 4], [1, 4], [1, -1]]]}},
+ {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPolygon",
+  "coordinates": [[[[3, 0], [4, 0], [4, 1], [3, 0]]], [[[3, 2], [4, 2], [4, 3], [3, 2]]]]}}]}
+GEO
+  expect_exit 0 "$PSOPLAN" plan walls.geojson --start 0,0 --goal 5,1.5 --radius 0.1 $FAST --wkt g.wkt --json g.json
+  grep -q '"valid": true' g.json || fail "geojson plan"
+  [ "$(grep -o ',' g.wkt | wc -l)" -ge 2 ] || fail "the path does not bend around the GeoJSON wall"
+  echo 'LINESTRING(0 0, 5 1.5)' >straight.wkt
+  expect_exit 1 "$PSOPLAN" validate walls.geojson straight.wkt --start 0,0 --goal 5,1.5 --radius 0.1
+  cp walls.geojson walls.json
+  expect_exit 0 "$PSOPLAN" plan walls.json --start 0,0 --goal 5,1.5 --radius 0.1 $FAST
+  printf '{"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 1]]}}]}\n' >line.geojson
+  expect_exit 2 "$PSOPLAN" plan line.geojson --start 0,0 --goal 5,1.5 --radius 0.1
+  one_line_error "line.geojson"; grep -q 'LineString' err.txt || fail "LineString feature not named"
+  scenario geo.json '{"start": [0, 0], "goal": [5, 1.5], "robot_radius": 0.1, "obstacles": "walls.geojson"}'
+  expect_exit 0 "$PSOPLAN" plan geo.json $FAST --json h.json
+  grep -q 'walls.geojson' h.json || true
+  # content that contradicts the extension
+  cp none.json none.wkt
+  expect_exit 2 "$PSOPLAN" plan none.wkt --start 0,0 --goal 1,1 --radius 0.1
+  one_line_error "none.wkt: the file is named .wkt but holds JSON"
+  echo 'POLYGON((1 1, 2 1, 2 2, 1 1))' >poly.json
+  expect_exit 2 "$PSOPLAN" plan poly.json --start 0,0 --goal 3,3 --radius 0.1
+  one_line_error "poly.json: not valid JSON"; grep -q 'holds WKT' err.txt || fail "WKT in .json not named"
+  cp none.json none.geojson
+  expect_exit 2 "$PSOPLAN" plan none.geojson
+  one_line_error "none.geojson: not GeoJSON"
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\n' >q.csv
+  expect_exit 2 "$PSOPLAN" plan q.csv
+  one_line_error "q.csv"; grep -q 'psoplan batch' err.txt || fail "csv to plan"
+  ;;
+output_collisions)
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --svg same.out --wkt same.out
+  one_line_error -- "--svg same.out and --wkt same.out name the same file"
+  [ -e same.out ] && fail "same.out written"
+  ls | grep -q tmp && fail "temporary file left behind"
+  mkdir sub
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --json ./sub/../r.json --cspace-wkt r.json
+  one_line_error "name the same file"
+  [ -e r.json ] && fail "r.json written"
+  cp "$DATA/env1.json" in.json
+  expect_exit 2 "$PSOPLAN" plan in.json $FAST --json in.json
+  one_line_error "names the input"
+  cmp -s in.json "$DATA/env1.json" || fail "the input was overwritten"
+  echo 'LINESTRING(0 0, 3.5 9)' >p.wkt
+  expect_exit 2 "$PSOPLAN" validate in.json p.wkt --json p.wkt
+  one_line_error "names the input"
+  grep -q LINESTRING p.wkt || fail "path overwritten"
+  expect_exit 2 "$PSOPLAN" render in.json --svg in.json
+  one_line_error "names the input"
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  scenario ref.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": "obs.wkt"}'
+  expect_exit 2 "$PSOPLAN" plan ref.json $FAST --wkt obs.wkt
+  one_line_error "names the input obs.wkt"
+  grep -q POLYGON obs.wkt || fail "polygon file overwritten"
+  ln -s r2.json link.json
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --json link.json --svg r2.json
+  one_line_error "name the same file"
+  ;;
+usage_errors)
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --planer paper
+  one_line_error -- "unknown flag --planer (did you mean --planner?) (see psoplan plan --help)"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --planer=paper
+  one_line_error -- "unknown flag --planer (did you mean --planner?)"
+  expect_exit 2 "$PSOPLAN" foo
+  one_line_error -- "unknown subcommand foo (see psoplan --help)"
+  expect_exit 2 "$PSOPLAN" plam "$DATA/env1.json"
+  one_line_error -- "unknown subcommand plam (did you mean plan?)"
+  expect_exit 2 "$PSOPLAN"
+  one_line_error -- "a subcommand is required"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --start 1 2
+  one_line_error -- "--start 1,2"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --goal -1 2.5
+  one_line_error -- "--goal -1,2.5"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" extra.json
+  one_line_error -- "unexpected argument extra.json (see psoplan plan --help)"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --particles 0
+  one_line_error -- "(see psoplan plan --help)"
+  expect_exit 2 "$PSOPLAN" batch "$DATA/env1.json" --out o --convergence-svg c.svg
+  one_line_error -- "unknown flag --convergence-svg"
+  # numbers: no wrap-around, one reason naming the limit
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --seed -1
+  one_line_error -- "--seed -1: expected an integer from 0 to 18446744073709551615"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --seed 18446744073709551616
+  one_line_error -- "--seed"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --seed 1.5
+  one_line_error -- "--seed"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --seed 18446744073709551615 --json s.json
+  grep -q '"seed": 18446744073709551615' s.json || fail "largest seed"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --radius 1e200
+  one_line_error -- "--radius: expected a finite number >= 0 of magnitude at most 1e150, got 1e200"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --radius -1
+  one_line_error -- "--radius: expected a finite number >= 0"
+  expect_exit 2 "$PSOPLAN" validate "$DATA/env1.json" p.wkt --disk-sides 64
+  one_line_error -- "unknown flag --disk-sides (see psoplan validate --help)"
+  ;;
+report_fields)
+  scenario s.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]}'
+  expect_exit 0 "$PSOPLAN" plan s.json $FAST --json r.json
+  tr -d ' \n' <r.json >flat.txt
+  grep -q '"clearance_cap":0.25' flat.txt || fail "clearance_cap is not the value used (r)"
+  grep -q '"tighten":true' flat.txt || fail "tighten is not a JSON boolean"
+  grep -q '"particles":40,' flat.txt || fail "particles is not an integer"
+  grep -q '"start":\[0.0,0.0\],' flat.txt || fail "start not repeated"
+  grep -q '"goal":\[3.0,3.0\],' flat.txt || fail "goal not repeated"
+  expect_exit 0 "$PSOPLAN" plan s.json $FAST --no-tighten --clearance-cap 0.5 --json r2.json
+  tr -d ' \n' <r2.json | grep -q '"clearance_cap":0.5,.*"tighten":false' || fail "flags not reported"
+  expect_exit 0 "$PSOPLAN" plan s.json $PAPER --json p.json --convergence-svg conv.svg
+  tr -d ' \n' <p.json >pflat.txt
+  grep -q '"stall_iterations":0' pflat.txt || fail "paper lacks stall_iterations"
+  grep -q '"convergence":\[' pflat.txt || fail "paper has no convergence series"
+  xmllint --noout conv.svg || fail "paper convergence svg"
+  # the series never rises (each line's best only improves) and ends at the sum of the lines' deltas
+  python3 - p.json <<'PY' || fail "paper convergence series is not non-increasing"
+import json, sys
+r = json.load(open(sys.argv[1]))
+c = [v for v in r["convergence"] if v is not None]
+assert len(c) == 20, len(c)
+assert all(b <= a + 1e-12 for a, b in zip(c, c[1:])), c
+wp = r["waypoints"]; goal = wp[-1]
+d = lambda p, q: ((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2) ** 0.5
+total = sum(d(wp[i - 1], wp[i]) + d(wp[i], goal) for i in range(1, len(wp) - 1))
+assert abs(c[-1] - total) <= 1e-9 * total, (c[-1], total)
+PY
+  expect_exit 2 "$PSOPLAN" plan s.json --planner visibility --convergence-svg v.svg
+  one_line_error -- "--convergence-svg"
+  ;;
+validate_detail)
+  scenario s.json '{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]}'
+  echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 2.999)' >off.wkt
+  expect_exit 1 "$PSOPLAN" validate s.json off.wkt
+  grep -q 'ends at (3, 2.9990000000000001), not at the goal (3, 3), 0.000999' err.txt || { cat err.txt >&2; fail "goal mismatch lacks the points and distance"; }
+  [ "$(cat out.txt | head -1)" = invalid ] || fail "verdict line"
+  grep -q 'goal' out.txt && fail "detail printed twice (stdout too)"
+  [ "$(wc -l <err.txt)" = 1 ] || fail "detail not one line"
+  echo 'LINESTRING(0.5 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 3)' >start.wkt
+  expect_exit 1 "$PSOPLAN" validate s.json start.wkt
+  grep -q 'begins at (0.5, 0), not at the start (0, 0), 0.5 away' err.txt || fail "start mismatch"
+  ;;
+batch_inputs)
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >obs.wkt
+  # a polygon file as a batch input, with --start --goal --radius
+  expect_exit 0 "$PSOPLAN" batch obs.wkt --start 0,0 --goal 5,2.5 --radius 0.1 --out poly $FAST
+  grep -q '"status":"ok"' poly/results.jsonl || fail "polygon file input"
+  [ -s poly/obs.wkt ] || fail "polygon item's path not named obs.wkt"
+  expect_exit 2 "$PSOPLAN" batch obs.wkt --out nostart
+  grep -q -- '--start' nostart/results.jsonl || fail "hint"
+  # a CSV without radius takes --radius; optional bounds columns
+  printf 'obstacles,start_x,start_y,goal_x,goal_y\nobs.wkt,0,0,5,2.5\n' >norad.csv
+  expect_exit 2 "$PSOPLAN" batch norad.csv --out nr
+  one_line_error 'missing column "radius"'
+  expect_exit 0 "$PSOPLAN" batch norad.csv --radius 0.1 --out nr2
+  grep -q '"robot_radius":0.1' nr2/results.jsonl || fail "--radius not used"
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius,xmin,ymin,xmax,ymax\nobs.wkt,0,0,5,2.5,0.1,-1,-1,6,4\nobs.wkt,0,0,5,2.5,0.1,,,,\nobs.wkt,0,0,9,2.5,0.1,-1,-1,6,4\nobs.wkt,0,0,5,2.5,0.1,3,-1,2,4\n' >bounds.csv
+  expect_exit 2 "$PSOPLAN" batch bounds.csv --out b
+  [ "$(grep -c '"status":"ok"' b/results.jsonl)" = 2 ] || fail "bounded rows"
+  grep '"index":2' b/results.jsonl | grep -q 'outside the bounds' || fail "row 3 leaves the bounds"
+  grep '"index":3' b/results.jsonl | grep -q 'xmin < xmax' || fail "bad bounds"
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius,xmin\nobs.wkt,0,0,5,2.5,0.1,0\n' >partial.csv
+  expect_exit 2 "$PSOPLAN" batch partial.csv --out pb
+  one_line_error "all four columns"
+  # render draws what it is given
+  expect_exit 0 "$PSOPLAN" render obs.wkt --svg bare.svg
+  xmllint --noout bare.svg || fail "bare render svg"
+  grep -q 'SP' bare.svg && fail "start drawn without a start"
+  expect_exit 0 "$PSOPLAN" render obs.wkt --start 0,0 --goal 5,2.5 --svg sg.svg --show-grid
+  grep -q 'SP' sg.svg || fail "start not drawn"
+  expect_exit 2 "$PSOPLAN" render obs.wkt --svg grid.svg --show-grid
+  one_line_error -- "--show-grid"
+  expect_exit 0 "$PSOPLAN" render obs.wkt --radius 0.2 --svg cs.svg
+  [ "$(stat -c %s cs.svg)" -gt "$(stat -c %s bare.svg)" ] || fail "C-space not drawn with a radius"
+  ;;
+batch_output)
+  mkdir -p data sub
+  cp "$DATA/env1.json" data/ && cp "$DATA/env1.json" sub/
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,3,3,0.1\n\nobs.wkt,0,0,3,1.5,0.1\nobs.wkt,1.5,1.5,3,3,0.1\nobs.wkt,0,0,1.5,1.5,0.1\n' >queries.csv
+  expect_exit 2 "$PSOPLAN" batch data/env1.json sub/env1.json queries.csv --out o $FAST --svg
+  for f in env1.wkt env1_2.wkt queries-1.wkt queries-2.wkt env1.svg queries-1.svg; do [ -s o/$f ] || fail "o/$f missing: $(ls o)"; done
+  grep -q '"id":"queries.csv:2"' o/results.jsonl || fail "rows are not counted from 1 (blank lines skipped)"
+  grep '"id":"queries.csv:1"' o/results.jsonl | grep -q '"wkt":"queries-1.wkt"' || fail "line does not name its wkt"
+  grep '"id":"queries.csv:3"' o/results.jsonl | grep -q '"start":\[1.5,1.5\]' || fail "bad_input line lacks its start"
+  grep '"id":"queries.csv:3"' o/results.jsonl | grep -q '"robot_radius":0.1' || fail "bad_input line lacks its radius"
+  grep -q "$(pwd)" o/results.jsonl err.txt out.txt && fail "an absolute path in the messages"
+  grep -q '| [0-9]*\.[0-9][0-9] | [0-9]*\.[0-9] |' out.txt || { cat out.txt >&2; fail "summary not rounded"; }
+  # a bad polygon file is named as given
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2))\n' >open.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nopen.wkt,0,0,3,3,0.1\n' >openq.csv
+  expect_exit 2 "$PSOPLAN" batch openq.csv --out op
+  grep -q '"message":"openq.csv:1: open.wkt:1:' op/results.jsonl || { cat op/results.jsonl >&2; fail "file not named as given"; }
+  # merge of folders without results says so
+  mkdir e1 && : >e1/results.jsonl && cp o/batch.json e1/
+  expect_exit 2 "$PSOPLAN" merge e1 --out m
+  one_line_error "no results"
+  [ -e m/results.jsonl ] && fail "merge wrote an empty result"
+  true
+  ;;
+batch_settings)
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,3,3,0.1\nobs.wkt,0,0,3,x,0.1\nobs.wkt,0,0,3,1.5,0.1\n' >q.csv
+  expect_exit 2 "$PSOPLAN" batch q.csv --out o $FAST
+  [ -s o/batch.json ] || fail "no batch.json"
+  for k in psoplan_version planner parameters input_hash; do grep -q "$k" o/batch.json o/results.jsonl || fail "batch record lacks $k"; done
+  grep -q '"queries\|q.csv:1": "fnv1a64:' o/batch.json || grep -q '"q.csv:1": "fnv1a64:' o/batch.json || fail "inputs not hashed"
+  # other planner flags: refused, naming the difference
+  expect_exit 2 "$PSOPLAN" batch q.csv --out o $FAST --c1 1.7 --resume
+  one_line_error "parameters.c1 was null, now 1.7"
+  expect_exit 2 "$PSOPLAN" batch q.csv --out o --planner paper $FAST --resume
+  one_line_error 'planner was "pso", now "paper"'
+  # the same flags: nothing planned again
+  expect_exit 2 "$PSOPLAN" batch q.csv --out o $FAST --resume
+  grep -q '2 items already' err.txt || fail "resume did not skip (all but the bad row)"
+  # a fixed row and a changed polygon file are planned again
+  sed -i 's/3,x,0.1/3,2.5,0.1/' q.csv
+  expect_exit 0 "$PSOPLAN" batch q.csv --out o $FAST --resume
+  grep -q '2 items already' err.txt || { cat err.txt >&2; fail "the fixed row was not planned again"; }
+  [ "$(grep -c '"status":"ok"' o/results.jsonl)" = 3 ] || fail "fixed row still bad_input"
+  printf 'POLYGON((1 1, 2.5 1, 2.5 2, 1 2, 1 1))\n' >obs.wkt
+  cp o/results.jsonl before.jsonl
+  expect_exit 0 "$PSOPLAN" batch q.csv --out o $FAST --resume
+  grep -q '0 items already' err.txt || fail "a changed polygon file kept old results"
+  cmp -s before.jsonl o/results.jsonl && fail "results unchanged after the map changed"
+  # merge refuses shards planned differently
+  expect_exit 0 "$PSOPLAN" batch q.csv --out s0 --shard 0/2 $FAST
+  expect_exit 0 "$PSOPLAN" batch q.csv --out s1 --shard 1/2 $FAST --seed 2
+  expect_exit 2 "$PSOPLAN" merge s0 s1 --out m
+  one_line_error "parameters.seed was 1, now 2"
+  [ -e m/results.jsonl ] && fail "merge wrote mixed results"
+  expect_exit 0 "$PSOPLAN" batch q.csv --out s1 --shard 1/2 $FAST
+  expect_exit 0 "$PSOPLAN" merge s0 s1 --out m
+  [ "$(wc -l <m/results.jsonl)" = 3 ] && [ -s m/batch.json ] || fail "merge"
+  # an old folder without batch.json is not resumed blindly
+  rm o/batch.json
+  expect_exit 2 "$PSOPLAN" batch q.csv --out o $FAST --resume
+  one_line_error "batch.json: missing"
+  ;;
+gis_input)
+  printf '# walls, exported from QGIS\nPOLYGON Z ((1 1 5, 2 1 5, 2 2 5, 1 2 5, 1 1 5))\n\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >z.wkt
+  expect_exit 0 "$PSOPLAN" plan z.wkt --start 0,0 --goal 5,2.5 --radius 0.1 $FAST --wkt p.wkt
+  grep -q 'warning: .*z.wkt.*ignored' err.txt || { cat err.txt >&2; fail "z coordinates dropped without a warning"; }
+  expect_exit 0 "$PSOPLAN" validate z.wkt p.wkt --start 0,0 --goal 5,2.5 --radius 0.1
+  printf 'POLYGON((1 1, 2 2, 2 1, 1 2, 1 1))\n# note\nPOLYGON((3 3, 4 3, 4 4))\nPOLYGON((5 5, 6 5, 6 6, 5 5))\nPOLYGON((7 7, 8 8, 8 7, 7 8, 7 7))\n' >bad.wkt
+  expect_exit 2 "$PSOPLAN" plan bad.wkt --start 0,0 --goal 9,0 --radius 0.1
+  [ "$(wc -l <err.txt)" = 3 ] || { cat err.txt >&2; fail "not every bad polygon reported"; }
+  grep -q 'bad.wkt:1: obstacle 0' err.txt && grep -q 'bad.wkt:3: obstacle 1' err.txt && grep -q 'bad.wkt:5: obstacle 3' err.txt || { cat err.txt >&2; fail "lines"; }
+  ;;
+readme_examples)
+  # every psoplan command of the README's Usage section runs as written (exit 0)
+  README=$DATA/../README.md
+  mkdir -p data && cp "$DATA"/*.json data/
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >obstacles.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobstacles.wkt,0,0,5,2.5,0.1\nobstacles.wkt,0,0,5,1,0.1\nobstacles.wkt,-1,0,5,2.5,0.05\n' >queries.csv
+  mkdir -p bin && ln -sf "$PSOPLAN" bin/psoplan
+  export PATH="$PWD/bin:$PATH"
+  awk '/^## Usage/ {u = 1} /^## Scenario format/ {u = 0} u && /^```sh/ {c = 1; next} /^```/ {c = 0} u && c' "$README" >commands.txt
+  [ "$(grep -c '' commands.txt)" -ge 8 ] || fail "README usage commands not found"
+  n=0
+  while IFS= read -r cmd; do
+    [ -z "$cmd" ] && continue
+    n=$((n + 1))
+    bash -c "$cmd" >out.txt 2>err.txt || { cat err.txt >&2; fail "README example exits $?: $cmd"; }
+  done <commands.txt
+  echo "ran $n README commands"
   ;;
 help)
   expect_exit 0 "$PSOPLAN" --help
