@@ -590,7 +590,9 @@ readme_examples)
   while IFS= read -r cmd; do
     [ -z "$cmd" ] && continue
     n=$((n + 1))
-    bash -c "$cmd" >out.txt 2>err.txt || { cat err.txt >&2; fail "README example exits $?: $cmd"; }
+    bash -c "$cmd" >out.txt 2>err.txt
+    rc=$?
+    [ $rc = 0 ] || { cat err.txt >&2; fail "README example exits $rc: $cmd"; }
   done <commands.txt
   echo "ran $n README commands"
   ;;
