@@ -16,9 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "psoplan/geometry.h"
-#include "psoplan/io.h"
-#include "psoplan/planner.h"
+#include "psoplan/psoplan.h"
 
 using namespace psoplan;
 using Clock = std::chrono::steady_clock;
@@ -33,21 +31,21 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * (v.size() - 1))];
 }
 
-struct Query {
+struct BenchQuery {
   Point start, goal;
   double optimum = NAN;
 };
 
-std::vector<Query> read_queries(const std::string& path, int step) {
+std::vector<BenchQuery> read_queries(const std::string& path, int step) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);  // header
-  std::vector<Query> out;
+  std::vector<BenchQuery> out;
   for (int row = 0; std::getline(in, line); ++row) {
     if (row % step) continue;
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream fields(line);
-    Query q;
+    BenchQuery q;
     fields >> q.start.x >> q.start.y >> q.goal.x >> q.goal.y;
     if (!(fields >> q.optimum)) q.optimum = NAN;
     out.push_back(q);
@@ -64,38 +62,38 @@ int main(int argc, char** argv) {
   }
   const int step = argc > 3 ? std::atoi(argv[3]) : 7;
   const double radius = argc > 4 ? std::atof(argv[4]) : 0.03;
-  const std::vector<Obstacle> obstacles = read_polygon_file(argv[1]);
-  CSpaceOptions options;
+  WorldOptions options;
   options.robot_radius = radius;
+  const World world = load_world(argv[1], options);
   auto t = Clock::now();
-  ConfigurationSpace cs(obstacles, options);
+  const ConfigurationSpace& cs = world.cspace();
   const double build = ms_since(t);
   t = Clock::now();
   const std::size_t corners = cs.corners().size();
   const double corner_ms = ms_since(t);
   std::printf("%zu obstacles, %zu cells, %zu corners; C-space %.0f ms, corners %.0f ms\n\n",
-              obstacles.size(), cs.cells().size(), corners, build, corner_ms);
+              world.obstacles().size(), cs.cells().size(), corners, build, corner_ms);
 
-  VisibilityPlanner visibility;
-  PsoPlanner pso{PsoParameters{}};
-  struct Row { std::vector<double> ms, gap; int ok = 0, skipped = 0, below = 0; long long tests = 0; };
+  SolveOptions pso, visibility;  // pso with its defaults, as a batch runs it
+  visibility.planner = "visibility";
+  struct Row { std::vector<double> ms, solve_ms, gap; int ok = 0, skipped = 0, below = 0; long long tests = 0; };
   Row vis_row, warm_row, pso_row;
-  for (const Query& q : read_queries(argv[2], step)) {
+  for (const BenchQuery& q : read_queries(argv[2], step)) {
     if (!cs.point_free(q.start) || !cs.point_free(q.goal)) {
       ++vis_row.skipped;
       ++pso_row.skipped;
       ++warm_row.skipped;
       continue;
     }
-    PlanProblem problem{q.start, q.goal, &cs};
-    for (auto [planner, row] : {std::pair<const Planner*, Row*>{&pso, &pso_row}, {&visibility, &vis_row}, {&visibility, &warm_row}}) {
+    for (auto [options, row] : {std::pair<const SolveOptions*, Row*>{&pso, &pso_row}, {&visibility, &vis_row}, {&visibility, &warm_row}}) {
       t = Clock::now();
-      PlanResult r = planner->plan(problem);
-      row->ms.push_back(ms_since(t));
+      const Solution r = solve(world, {q.start, q.goal}, *options);
+      row->solve_ms.push_back(ms_since(t));  // with the endpoint checks and the exact validation
+      row->ms.push_back(r.plan_ms);  // planning alone, as the batch's median reports it
       row->tests += r.evaluations;
-      if (r.status != PlanStatus::ok) continue;
+      if (!r.ok()) continue;
       ++row->ok;
-      const double len = path_length(r.path);
+      const double len = r.validation->length;
       if (std::isfinite(q.optimum)) {
         row->gap.push_back(100 * (len / q.optimum - 1));
         // the CSV prints optima to 13-14 significant digits: below means beyond that rounding
@@ -106,10 +104,10 @@ int main(int argc, char** argv) {
   std::printf("first query on the fresh C-space (corner graph empty): pso %.1f ms\n"
               "later queries find the corner lists and edge tests of earlier ones in the shared graph\n\n",
               pso_row.ms.empty() ? NAN : pso_row.ms.front());
-  std::printf("| planner | queries | ok | skipped (endpoint in C-space) | median ms | p90 ms | max ms | median gap %% | max gap %% | below optimum |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| planner | queries | ok | skipped (endpoint in C-space) | median ms | p90 ms | max ms | median solve ms | median gap %% | max gap %% | below optimum |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (auto [name, row] : {std::pair<const char*, Row*>{"pso (default)", &pso_row}, {"visibility, after pso", &vis_row}, {"visibility, again", &warm_row}})
-    std::printf("| %s | %zu | %d | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %d |\n", name, row->ms.size(), row->ok,
-                row->skipped, quantile(row->ms, 0.5), quantile(row->ms, 0.9), quantile(row->ms, 1),
+    std::printf("| %s | %zu | %d | %d | %.2f | %.2f | %.2f | %.2f | %.4f | %.4f | %d |\n", name, row->ms.size(), row->ok,
+                row->skipped, quantile(row->ms, 0.5), quantile(row->ms, 0.9), quantile(row->ms, 1), quantile(row->solve_ms, 0.5),
                 quantile(row->gap, 0.5), quantile(row->gap, 1), row->below);
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

@@ -1,3 +1,3 @@
 # cli: the psoplan executable.
-add_executable(psoplan main.cpp commands.cpp plan_pipeline.cpp batch.cpp)
+add_executable(psoplan main.cpp commands.cpp batch.cpp)
 target_link_libraries(psoplan PRIVATE psoplan_io psoplan_planner psoplan_geometry CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

@@ -22,10 +22,10 @@
 #include <sstream>
 #include <thread>
 
-#include "plan_pipeline.h"
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
 #include "psoplan/io/obstacle_file.h"
+#include "psoplan/io/world_io.h"
 #include "psoplan/planner.h"
 
 namespace psoplan::cli {
@@ -33,87 +33,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-// Obstacles and C-space shared read-only by every item with the same
-// (obstacle file, radius, disk sides, bounds); built once, by the first item that needs it.
-struct World {
-  std::vector<Obstacle> obstacles;
-  std::vector<std::string> names;
-  std::optional<ConfigurationSpace> cspace;
-  std::string error;  // the obstacle file was bad: every item using it is bad input
-};
-
-// Batch worlds are keyed by absolute path, but messages name the file as the user gave it.
-std::string world_key(const std::string& file, double r, int sides, const std::optional<Box>& bounds) {
-  std::ostringstream text;
-  text.precision(17);
-  text << fs::absolute(file).lexically_normal().string() << '|' << r << '|' << sides;
-  if (bounds) text << '|' << bounds->xmin << ',' << bounds->ymin << ',' << bounds->xmax << ',' << bounds->ymax;
-  return text.str();
-}
-
-// Worlds (obstacles + C-space + its corner graph) shared by the items that use the same
-// (polygon file, r, disk sides, bounds). Only the most recently used ones are kept (4 per
-// worker, plus 8), so a batch
-// over thousands of polygon files does not hold them all; a world needed again after eviction
-// is rebuilt, with the same results (workers keep theirs alive through the shared_ptr).
-class WorldCache {
- public:
-  explicit WorldCache(std::size_t capacity) : capacity_(capacity) {}
-
-  std::shared_ptr<const World> get(const std::string& file, double r, int sides, const std::optional<Box>& bounds) {
-    const std::string key = world_key(file, r, sides, bounds);
-    std::promise<std::shared_ptr<const World>> promise;
-    std::shared_future<std::shared_ptr<const World>> future;
-    bool builder = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto it = cache_.find(key);
-      if (it == cache_.end()) {
-        future = promise.get_future().share();
-        recent_.push_front(key);
-        cache_.emplace(key, Entry{future, recent_.begin()});
-        builder = true;
-        if (cache_.size() > capacity_) {  // drop the least recently used
-          cache_.erase(recent_.back());
-          recent_.pop_back();
-        }
-      } else {
-        future = it->second.world;
-        recent_.splice(recent_.begin(), recent_, it->second.position);
-      }
-    }
-    if (builder) promise.set_value(build(file, r, sides, bounds));
-    return future.get();
-  }
-
- private:
-  static std::shared_ptr<const World> build(const std::string& file, double r, int sides,
-                                            const std::optional<Box>& bounds) {
-    auto w = std::make_shared<World>();
-    try {
-      std::vector<std::string> warnings;
-      w->obstacles = read_obstacle_file(file, &w->names, &warnings);
-      for (const std::string& warning : warnings) std::cerr << "psoplan: warning: " << warning << "\n";
-      CSpaceOptions co;
-      co.robot_radius = r;
-      co.disk_sides = sides;
-      co.bounds = bounds;
-      w->cspace.emplace(w->obstacles, co);
-    } catch (const std::exception& e) {
-      w->error = e.what();
-    }
-    return w;
-  }
-  struct Entry {
-    std::shared_future<std::shared_ptr<const World>> world;
-    std::list<std::string>::iterator position;  // in recent_
-  };
-  const std::size_t capacity_;
-  std::mutex mutex_;
-  std::map<std::string, Entry> cache_;
-  std::list<std::string> recent_;  // most recently used first
-};
 
 struct ItemResult {
   std::string line;  // one results.jsonl line, newline included
@@ -177,7 +96,7 @@ class BatchRunner {
  public:
   // jobs workers use at most jobs worlds at a time; a few more kept help inputs that alternate
   BatchRunner(const BatchOptions& o, unsigned jobs)
-      : o_(o), planner_(make_planner(o.plan)), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {}
+      : o_(o), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {}
 
   ItemResult run(const BatchItem& item, const std::string& input_hash) {
     ItemResult r;
@@ -206,24 +125,27 @@ class BatchRunner {
     return j;
   }
 
-  // The cached obstacles and C-space of a polygon file; its read error makes the item bad input.
+  // The cached world of an obstacle file; its read error makes the item bad input.
   std::shared_ptr<const World> shared_world(const BatchItem& item, const std::string& file, double r,
                                             const std::optional<Box>& bounds) {
-    auto world = worlds_.get(file, r, o_.plan.common.disk_sides, bounds);
-    if (!world->error.empty()) throw InputError(item.id + ": " + world->error);
-    return world;
+    WorldOptions options;
+    options.robot_radius = r;
+    options.bounds = bounds;
+    options.disk_sides = o_.plan.common.disk_sides;
+    try {
+      return worlds_.get(file, options);
+    } catch (const InputError& e) {
+      throw InputError(item.id + ": " + e.what());
+    }
   }
 
-  // A scenario file (or polygon / GeoJSON file with --start --goal --radius).
-  std::shared_ptr<const World> load_scenario_item(const BatchItem& item, Scenario& s,
-                                                  std::optional<ConfigurationSpace>& own) {
+  // A scenario file (or polygon / GeoJSON file with --start --goal --radius): its own world, or
+  // the shared one of the obstacle file it names.
+  std::shared_ptr<const World> load_scenario_item(const BatchItem& item, Scenario& s) {
     s = load_scenario(item.scenario);
     for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
     complete_scenario(s, o_.plan.common.overrides);
-    if (s.obstacles_file.empty()) {
-      own.emplace(build_cspace(s, o_.plan.common.disk_sides));
-      return nullptr;
-    }
+    if (s.obstacles_file.empty()) return std::make_shared<const World>(make_world(s, o_.plan.common.disk_sides));
     return shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
   }
 
@@ -235,39 +157,34 @@ class BatchRunner {
     s.goal = item.goal;
     s.robot_radius = item.radius;
     s.bounds = item.bounds;
-    s.obstacles = world->obstacles;
-    s.obstacle_names = world->names;
-    for (const auto& [what, p] : {std::pair{"start", item.start}, std::pair{"goal", item.goal}}) {
-      std::string fault = endpoint_fault(s.obstacles, s.obstacle_names, item.radius, item.bounds, p);
-      if (!fault.empty()) throw InputError(item.id + ": " + what + ": " + fault);
-    }
     return world;
   }
 
   json plan_item(const BatchItem& item, std::vector<std::pair<std::string, std::string>>& files) {
     if (!item.error.empty()) throw InputError(item.error);
     Scenario s;
-    std::optional<ConfigurationSpace> own;
-    const std::shared_ptr<const World> world =
-        item.scenario.empty() ? load_query_item(item, s) : load_scenario_item(item, s, own);
-    const ConfigurationSpace& cs = own ? *own : *world->cspace;
-    PlanOutcome outcome = plan_and_validate(s, cs, *planner_, o_.plan.compare_optimal);
-    PlanReport report = make_report(s, *planner_, outcome, o_.plan.seed, cs, o_.plan.common.disk_sides);
+    const std::shared_ptr<const World> world = item.scenario.empty() ? load_query_item(item, s) : load_scenario_item(item, s);
+    const Query query{*s.start, *s.goal};
+    const Solution sol = solve(*world, query, o_.plan.solve);
+    if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.message);
+    PlanReport report{&sol, world.get(), s.name, query};
     report.id = item.id;
     report.index = item.index;
     report.columns = item.columns;
     json line = json::parse(plan_report_json(report, true));
     const fs::path base = fs::path(o_.out_dir) / item.name;
-    if (outcome.ok()) {
-      files.emplace_back(base.string() + ".wkt", format_linestring(outcome.result.path));
+    const bool valid = sol.validation && sol.validation->valid;
+    if (valid) {
+      files.emplace_back(base.string() + ".wkt", format_linestring(sol.path));
       line["wkt"] = item.name + ".wkt";
     }
     if (o_.svg) {
       char length[32];
-      std::snprintf(length, sizeof length, "%.4f", outcome.ok() ? outcome.validation->length : 0.0);
-      std::string title = s.name + " \xE2\x80\x94 " + planner_->name() + " planner, " +
-                          (outcome.ok() ? std::string("length ") + length : std::string("no path"));
-      Figure f{&s, &cs, outcome.ok() ? &outcome.result.path : nullptr, nullptr, title};
+      std::snprintf(length, sizeof length, "%.4f", valid ? sol.validation->length : 0.0);
+      std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
+                          (valid ? std::string("length ") + length : std::string("no path"));
+      s.obstacles = world->obstacles();  // the figure draws them
+      Figure f{&s, &world->cspace(), valid ? &sol.path : nullptr, nullptr, title};
       files.emplace_back(base.string() + ".svg", render_svg(f));
       line["svg"] = item.name + ".svg";
     }
@@ -275,12 +192,11 @@ class BatchRunner {
   }
 
   const BatchOptions& o_;
-  std::unique_ptr<Planner> planner_;
   WorldCache worlds_;
 };
 
 struct Summary {
-  std::size_t items = 0, ok = 0, no_path = 0, bad = 0;
+  std::size_t items = 0, ok = 0, no_path = 0, bad = 0, timeout = 0, internal = 0;
   std::vector<double> gaps, plan_ms;
   void add(const json& j) {
     ++items;
@@ -288,10 +204,15 @@ struct Summary {
     std::string status = j.value("status", "");
     if (status == "ok") ++ok;
     else if (status == "no_path") ++no_path;
+    else if (status == "timeout") ++timeout;
+    else if (status == "internal_error") ++internal;
     else ++bad;
     if (j.contains("gap") && j["gap"].is_number()) gaps.push_back(j["gap"].get<double>());
   }
-  int exit_code() const { return bad ? kBadInput : no_path ? kNoPath : kOk; }
+  // the gravest status present: an internal error, bad input, a timeout, no path
+  int exit_code() const {
+    return internal ? kInternal : bad ? kBadInput : timeout ? kTimeout : no_path ? kNoPath : kOk;
+  }
   // peak_rss_mb < 0: not measured (merge)
   void print(double seconds, double peak_rss_mb) const {
     std::vector<double> g = gaps, t = plan_ms;
@@ -302,9 +223,11 @@ struct Summary {
       std::snprintf(b, sizeof b, format, v);
       return std::string(b);
     };
-    std::cout << "| items | ok | no path | bad input | median gap | max gap | median plan ms | time s | items/s | peak RSS MB |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|\n"
-              << "| " << items << " | " << ok << " | " << no_path << " | " << bad << " | "
+    std::cout << "| items | ok | no path | bad input | timeout | internal error | median gap | max gap | median plan ms "
+                 "| time s | items/s | peak RSS MB |\n"
+              << "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+              << "| " << items << " | " << ok << " | " << no_path << " | " << bad << " | " << timeout << " | "
+              << internal << " | "
               << (g.empty() ? "n/a" : number(100 * g[g.size() / 2], "%.4f %%")) << " | "
               << (g.empty() ? "n/a" : number(100 * g.back(), "%.4f %%"))
               << " | " << (t.empty() ? "n/a" : number(t[t.size() / 2], "%.2f")) << " | "
@@ -377,30 +300,21 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
 
 // What a batch ran with: results made with other settings are not mixed (--resume, merge).
 json settings_json(const BatchOptions& o) {
-  const PlanOptions& p = o.plan;
-  auto maybe = [](const auto& v) { return v ? json(*v) : json(nullptr); };
-  json parameters{{"seed", p.seed},
-                  {"particles", maybe(p.swarm.particles)},
-                  {"iterations", maybe(p.swarm.iterations)},
-                  {"stall_iterations", maybe(p.swarm.stall_iterations)},
-                  {"waypoints", maybe(p.swarm.waypoints)},
-                  {"w_max", maybe(p.swarm.w_max)},
-                  {"w_min", maybe(p.swarm.w_min)},
-                  {"c1", maybe(p.swarm.c1)},
-                  {"c2", maybe(p.swarm.c2)},
-                  {"v_max", maybe(p.swarm.v_max)},
-                  {"v_min", maybe(p.swarm.v_min)},
-                  {"clearance_weight", p.pso.clearance_weight},
-                  {"clearance_cap", p.pso.clearance_cap > 0 ? json(p.pso.clearance_cap) : json("r")},
-                  {"smoothness_weight", p.pso.smoothness_weight},
-                  {"tighten", p.pso.tighten},
-                  {"disk_sides", p.common.disk_sides},
-                  {"compare_optimal", p.compare_optimal}};
-  const ScenarioOverrides& v = p.common.overrides;
+  const SolveOptions& p = o.plan.solve;
+  json parameters = json::object();  // only those given: the others are the planner's defaults
+  for (const auto& [name, value] : p.parameters)
+    std::visit([&, key = name](const auto& v) { parameters[key] = v; }, value);
+  const ScenarioOverrides& v = o.plan.common.overrides;
   json overrides{{"start", v.start ? point_json(*v.start) : json(nullptr)},
                  {"goal", v.goal ? point_json(*v.goal) : json(nullptr)},
-                 {"radius", maybe(v.robot_radius)}};
-  return {{"psoplan_version", PSOPLAN_VERSION}, {"planner", p.planner}, {"parameters", parameters},
+                 {"radius", v.robot_radius ? json(*v.robot_radius) : json(nullptr)}};
+  return {{"psoplan_version", PSOPLAN_VERSION},
+          {"planner", p.planner},
+          {"parameters", parameters},
+          {"seed", p.seed},
+          {"time_limit_ms", p.time_limit_ms ? json(*p.time_limit_ms) : json(nullptr)},
+          {"compare_optimal", p.compare_optimal},
+          {"disk_sides", o.plan.common.disk_sides},
           {"overrides", overrides}};
 }
 

@@ -1,5 +1,4 @@
 #include "commands.h"
-#include "plan_pipeline.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +8,8 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
-#include "psoplan/planner.h"
+#include "psoplan/io/world_io.h"
+#include "psoplan/planner/grid_lines.h"
 
 namespace psoplan::cli {
 namespace {
@@ -64,63 +64,79 @@ std::string fixed(double v, int digits = 6) {
 
 }  // namespace
 
+int exit_code(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::ok: return kOk;
+    case SolveStatus::no_path: return kNoPath;
+    case SolveStatus::bad_input: return kBadInput;
+    case SolveStatus::timeout: return kTimeout;
+    case SolveStatus::internal_error: return kInternal;
+  }
+  return kInternal;
+}
+
 int run_plan(const PlanOptions& o) {
-  if (!o.convergence_svg.empty() && o.planner == "visibility")
+  if (!o.convergence_svg.empty() && o.solve.planner == "visibility")
     throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--convergence-svg", o.convergence_svg}},
                      {o.common.scenario, s.obstacles_file});
-  ConfigurationSpace cs = build_cspace(s, o.common.disk_sides);
-  const std::unique_ptr<Planner> planner_ptr = make_planner(o);
-  const Planner& planner = *planner_ptr;
-  PlanOutcome outcome = plan_and_validate(s, cs, planner, o.compare_optimal);
-  const PlanResult& result = outcome.result;
-  const std::optional<ValidationResult>& validation = outcome.validation;
-  const std::optional<double>& optimal = outcome.optimal_length;
-  const bool ok = outcome.ok();
+  const World world = make_world(s, o.common.disk_sides);
+  const Solution sol = solve(world, make_query(s), o.solve);
+  if (sol.status == SolveStatus::bad_input) throw InputError(s.source + ": " + sol.message);
+  const ConfigurationSpace& cs = world.cspace();
+  // a path is written when it runs from start to goal and is exactly valid (ok, or a timeout's)
+  const bool valid = sol.validation && sol.validation->valid;
 
   Outputs out;
-  const PlanReport report = make_report(s, planner, outcome, o.seed, cs, o.common.disk_sides);
-  if (ok) out.add(o.wkt, format_linestring(result.path));
+  if (valid) out.add(o.wkt, format_linestring(sol.path));
   if (!o.convergence_svg.empty())
-    out.add(o.convergence_svg, render_convergence_svg(result.convergence, s.name + " \xE2\x80\x94 " +
-                                                      planner.name() + " convergence" +
-                                                      (o.planner == "paper" ? " (sum over grid lines)" : ""),
+    out.add(o.convergence_svg, render_convergence_svg(sol.convergence, s.name + " \xE2\x80\x94 " + sol.planner +
+                                                      " convergence" +
+                                                      (sol.planner == "paper" ? " (sum over grid lines)" : ""),
                                                       o.convergence_log));
   if (!o.cspace_wkt.empty()) out.add(o.cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) {
-    std::string title = s.name + " \xE2\x80\x94 " + planner.name() + " planner, " +
-                        (ok ? "length " + fixed(validation->length, 4) : "no path");
-    Figure f{&s, &cs, ok ? &result.path : nullptr, o.show_grid ? &result.grid_lines : nullptr, title};
+    std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
+                        (valid ? "length " + fixed(sol.validation->length, 4) : "no path");
+    Figure f{&s, &cs, valid ? &sol.path : nullptr, o.show_grid ? &sol.grid_lines : nullptr, title};
     out.add(o.svg, render_svg(f));
   }
+  PlanReport report{&sol, &world, s.name, make_query(s)};
   out.add(o.json, plan_report_json(report));  // last: it reports the lazily built C-space too
   out.write();
-  if (!ok) {
-    std::cerr << "psoplan: no path: " << s.source << ": " << result.reason << "\n";
-    if (!o.wkt.empty()) std::cerr << "psoplan: " << o.wkt << " not written (no path)\n";
-    return kNoPath;
+  if (sol.status == SolveStatus::internal_error) {
+    std::cerr << "psoplan: internal error (please report it): " << s.source << ": " << sol.message << "\n";
+    return kInternal;
+  }
+  if (!sol.ok()) {
+    std::cerr << "psoplan: " << (sol.status == SolveStatus::timeout ? "time limit" : "no path") << ": "
+              << s.source << ": " << sol.message << "\n";
+    if (!o.wkt.empty() && !valid) std::cerr << "psoplan: " << o.wkt << " not written (no path)\n";
+    if (sol.status == SolveStatus::no_path || !valid) return exit_code(sol.status);
   }
   if (!out.uses_stdout())
-    std::cout << s.name << ": ok, length " << fixed(validation->length) << ", clearance "
-              << (validation->has_clearance ? fixed(validation->clearance) : std::string("n/a"))
-              << ", valid (exact), " << result.path.size() << " points, " << fixed(result.time_ms, 1)
-              << " ms planning + " << fixed(cs.build_ms(), 1) << " ms C-space, "
-              << result.evaluations << " evaluations, planner " << planner.name() << ", seed "
-              << o.seed
-              << (optimal ? ", gap " + fixed(100 * (validation->length / *optimal - 1), 4) + " %" : "")
-              << "\n";
-  return kOk;
+    std::cout << s.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length)
+              << ", clearance "
+              << (sol.validation->has_clearance ? fixed(sol.validation->clearance) : std::string("n/a"))
+              << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
+              << " ms planning + " << fixed(cs.build_ms(), 1) << " ms C-space, " << sol.evaluations
+              << " evaluations, planner " << sol.planner << ", seed " << sol.seed
+              << (sol.gap() ? ", gap " + fixed(100 * *sol.gap(), 4) + " %" : "") << "\n";
+  return exit_code(sol.status);
 }
 
 int run_validate(const ValidateOptions& o) {
   Scenario s = load(o.common);
   check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
-  std::vector<Point> path = read_path_file(o.path_file);
-  ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, path);
+  std::vector<std::string> warnings;
+  std::vector<Point> path = read_path_file(o.path_file, &warnings);
+  for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
+  const World world = make_world(s);
+  ValidationResult v = validate(world, make_query(s), path);
   Outputs out;
-  out.add(o.json, validation_report_json(s, o.path_file, v));
+  out.add(o.json, validation_report_json(s.name, world, o.path_file, v));
   out.write();
   if (!out.uses_stdout()) {  // the verdict here, its detail once, on stderr
     std::cout << (v.valid ? "valid" : "invalid") << "\n";
@@ -143,15 +159,16 @@ int run_render(const RenderOptions& o) {
     throw InputError(s.source + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
   std::vector<Point> path;
   if (!o.path_file.empty()) path = read_path_file(o.path_file);
-  std::optional<ConfigurationSpace> cs;
-  if (s.robot_radius) cs.emplace(build_cspace(s, o.common.disk_sides));
+  std::optional<World> world;
+  if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides));
+  const ConfigurationSpace* cs = world ? &world->cspace() : nullptr;
   std::vector<GridLine> grid;
   if (o.show_grid) {
     std::optional<Box> free_box = cs ? cs->free_box() : s.bounds;
     std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.obstacles);
     grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
   }
-  Figure f{&s, cs ? &*cs : nullptr, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
+  Figure f{&s, cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
   Outputs out;
   out.add(o.svg, render_svg(f));
   out.write();

@@ -4,12 +4,14 @@
 #include <string>
 
 #include "psoplan/io/scenario.h"
-#include "psoplan/planner/paper_planner.h"
-#include "psoplan/planner/pso_planner.h"
+#include "psoplan/planner/solve.h"
 
 namespace psoplan::cli {
 
-enum ExitCode { kOk = 0, kNoPath = 1, kBadInput = 2, kInternal = 3 };
+enum ExitCode { kOk = 0, kNoPath = 1, kBadInput = 2, kInternal = 3, kTimeout = 4 };
+
+// The exit code of a solution's status (bad_input is thrown as InputError before this).
+int exit_code(SolveStatus status);
 
 struct CommonOptions {
   std::string scenario;
@@ -17,21 +19,11 @@ struct CommonOptions {
   int disk_sides = 32;
 };
 
-// Swarm flags shared by the PSO planners; unset ones keep each planner's own default.
-struct SwarmFlags {
-  std::optional<int> particles, iterations, waypoints;
-  std::optional<double> w_max, w_min, c1, c2, v_max, v_min;
-  std::optional<int> stall_iterations;
-};
-
 struct PlanOptions {
   CommonOptions common;
-  std::string planner = "pso";
-  std::uint64_t seed = 1;
-  SwarmFlags swarm;
-  PsoParameters pso;  // weights and switches; swarm values come from SwarmFlags
+  SolveOptions solve;  // planner, its parameters, seed, time limit, --compare-optimal
   std::string svg, wkt, json, cspace_wkt, convergence_svg;
-  bool show_grid = false, compare_optimal = false, convergence_log = false;
+  bool show_grid = false, convergence_log = false;
 };
 
 struct ValidateOptions {

@@ -1,7 +1,9 @@
 // psoplan: exact path planning for a disk robot among polygons and circles.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cctype>
+#include <map>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 #include "psoplan/geometry/primitives.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/suggest.h"
+#include "psoplan/planner/parameters.h"
 
 namespace {
 using namespace psoplan;
@@ -51,7 +54,6 @@ CLI::Validator number_at_least(double min, bool strictly, const std::string& wha
       },
       "NUMBER");
 }
-const CLI::Validator kFinite = number_at_least(-HUGE_VAL, false, "a finite number");
 const CLI::Validator kNonNegative = number_at_least(0, false, "a finite number >= 0");
 const CLI::Validator kPositive = number_at_least(0, true, "a finite number > 0");
 
@@ -92,32 +94,94 @@ void finish_common(CommonOptions& o, const CommonFlags& f) {
   o.overrides.robot_radius = f.radius;
 }
 
-void add_planner_flags(CLI::App* app, PlanOptions& o, std::string& seed) {
-  SwarmFlags& s = o.swarm;
-  app->add_option("--planner", o.planner, "pso (default), visibility (the exact optimum), or paper")
-      ->check(CLI::IsMember({"pso", "visibility", "paper"}));
-  app->add_option("--seed", seed, "random seed, an integer 0 ... 2^64 - 1 (default 1)");
-  app->add_option("--particles", s.particles, "swarm size N (paper 500, pso 30)")->check(CLI::Range(1, 1000000));
-  app->add_option("--iterations", s.iterations, "PSO iterations (paper 100, pso 60)")->check(CLI::Range(1, 1000000));
-  app->add_option("--stall-iterations", s.stall_iterations,
-                  "stop after this many iterations without improvement, 0 never (paper 0, pso 20)")
-      ->check(CLI::Range(0, 1000000));
-  app->add_option("--waypoints", s.waypoints, "grid lines / waypoints n (paper 100, pso 12)")->check(CLI::Range(0, 100000));
-  app->add_option("--w-max", s.w_max, "initial inertia weight (0.9)")->check(kFinite);
-  app->add_option("--w-min", s.w_min, "final inertia weight (0.4)")->check(kFinite);
-  app->add_option("--c1", s.c1, "cognitive learning factor (paper 2, pso 1.5)")->check(kFinite);
-  app->add_option("--c2", s.c2, "social learning factor (paper 2, pso 1.5)")->check(kFinite);
-  app->add_option("--v-max", s.v_max, "velocity clamp and eq. 5 maximum (paper 200 world units; pso 0.05 of a line)")
+// The flag of a registry parameter: --stall-iterations for stall_iterations; a switch that is
+// on by default is turned off with --no-<name>.
+std::string flag_of(const ParameterSpec& spec) {
+  std::string f = spec.name;
+  std::replace(f.begin(), f.end(), '_', '-');
+  const bool off_switch = spec.type == ParameterType::boolean && std::get<bool>(spec.default_value);
+  return (off_switch ? "--no-" : "--") + f;
+}
+
+// "swarm size N (pso 30, paper 500)": the help of the first planner that declares it, with
+// every planner's default.
+std::string flag_help(const std::string& name) {
+  std::string help, defaults;
+  for (const PlannerInfo& p : planner_infos())
+    if (const ParameterSpec* spec = p.find(name)) {
+      if (help.empty()) help = (spec->type == ParameterType::boolean ? "" : format_range(*spec) + ": ") + spec->help;
+      defaults += (defaults.empty() ? "" : ", ") + p.name + " " + format_parameter(spec->default_value);
+    }
+  return help + " (" + defaults + ")";
+}
+
+// The planner flags, made from the registry: every parameter of every planner once, its text
+// kept until the planner is known and the value can be checked against that planner.
+struct PlannerFlags {
+  std::string planner = "pso", seed = "1";
+  std::optional<double> time_limit_ms;
+  bool compare_optimal = false;
+  std::map<std::string, std::string> text;  // parameter -> as given
+  std::map<std::string, bool> switches;     // boolean parameter -> flag given
+  std::map<std::string, CLI::Option*> options;
+};
+
+void add_planner_flags(CLI::App* app, PlannerFlags& f) {
+  std::vector<std::string> names;
+  for (const PlannerInfo& p : planner_infos())
+    names.push_back(p.name);
+  app->add_option("--planner", f.planner, "pso (default), visibility (the exact optimum), or paper (the paper's)")
+      ->check(CLI::IsMember(names));
+  app->add_option("--seed", f.seed, "random seed, an integer 0 ... 2^64 - 1 (default 1)");
+  app->add_option("--time-limit", f.time_limit_ms, "stop planning after this many ms (status timeout, exit 4)")
       ->check(kPositive);
-  app->add_option("--v-min", s.v_min, "eq. 5 minimum initial velocity (paper 0, pso -0.05)")->check(kFinite);
-  app->add_option("--clearance-weight", o.pso.clearance_weight, "pso: reward per unit of clearance above r (default 0)")
-      ->check(kNonNegative);
-  app->add_option("--clearance-cap", o.pso.clearance_cap, "pso: clearance above r that still earns reward (default r)")
-      ->check(kPositive);
-  app->add_option("--smoothness-weight", o.pso.smoothness_weight, "pso: cost per radian of total turning (default 0)")
-      ->check(kNonNegative);
-  app->add_flag("!--no-tighten", o.pso.tighten, "pso: skip the exact tightening post-pass");
-  app->add_flag("--compare-optimal", o.compare_optimal, "also run the visibility planner; report optimal_length and gap");
+  app->add_flag("--compare-optimal", f.compare_optimal, "also run the visibility planner; report optimal_length and gap");
+  for (const PlannerInfo& p : planner_infos())
+    for (const ParameterSpec& spec : p.parameters) {
+      if (f.options.count(spec.name)) continue;
+      f.options[spec.name] = spec.type == ParameterType::boolean
+                                 ? app->add_flag(flag_of(spec), f.switches[spec.name], flag_help(spec.name))
+                                 : app->add_option(flag_of(spec), f.text[spec.name], flag_help(spec.name));
+    }
+}
+
+// A parameter's text as the type its spec declares.
+ParameterValue typed_value(const ParameterSpec& spec, const std::string& text, const std::string& flag) {
+  if (spec.type == ParameterType::integer) {
+    errno = 0;
+    char* end = nullptr;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end || errno == ERANGE) throw UsageError(flag + " " + text + ": expected an integer");
+    return std::int64_t{v};
+  }
+  double v;
+  if (!parse_number(text, v)) throw UsageError(flag + " " + text + ": expected a finite number of magnitude at most 1e150");
+  return v;
+}
+
+// SolveOptions from the flags, each given parameter checked against the chosen planner.
+SolveOptions solve_options(const PlannerFlags& f, const std::string& subcommand) {
+  SolveOptions o;
+  o.planner = f.planner;
+  o.seed = parse_seed(f.seed);
+  o.time_limit_ms = f.time_limit_ms;
+  o.compare_optimal = f.compare_optimal;
+  const PlannerInfo& planner = *find_planner_info(f.planner);
+  for (const auto& [name, option] : f.options) {
+    if (option->count() == 0) continue;
+    const ParameterSpec* spec = planner.find(name);
+    std::string flag = option->get_name();
+    if (!spec)
+      throw UsageError(flag + ": the " + planner.name + " planner has no such parameter (see psoplan " + subcommand +
+                       " --help)");
+    const ParameterValue v = spec->type == ParameterType::boolean ? ParameterValue{!std::get<bool>(spec->default_value)}
+                                                                  : typed_value(*spec, f.text.at(name), flag);
+    const std::string fault = parameter_fault(planner, {{name, v}});
+    if (!fault.empty())
+      throw UsageError(flag + ": " + fault.substr(fault.find(": ") + 2) + " (see psoplan " + subcommand + " --help)");
+    o.parameters[name] = v;
+  }
+  return o;
 }
 
 const std::vector<std::string> kSubcommands{"plan", "validate", "render", "batch", "merge"};
@@ -182,10 +246,10 @@ int main(int argc, char** argv) {
 
   PlanOptions plan;
   CommonFlags plan_flags;
-  std::string plan_seed = "1";
+  PlannerFlags plan_planner;
   CLI::App* plan_cmd = app.add_subcommand("plan", "plan a path and write its figure, WKT and report");
   add_common(plan_cmd, plan.common, plan_flags, true);
-  add_planner_flags(plan_cmd, plan, plan_seed);
+  add_planner_flags(plan_cmd, plan_planner);
   plan_cmd->add_option("--convergence-svg", plan.convergence_svg,
                        "pso and paper: plot the best cost per iteration (paper: summed over its grid lines)");
   plan_cmd->add_flag("--convergence-log", plan.convergence_log, "log scale for --convergence-svg");
@@ -214,7 +278,7 @@ int main(int argc, char** argv) {
 
   BatchOptions batch;
   CommonFlags batch_flags;
-  std::string batch_seed = "1";
+  PlannerFlags batch_planner;
   CLI::App* batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
   batch_cmd->add_option("inputs", batch.inputs,
                         "scenario files, polygon or GeoJSON files (with --start --goal --radius), folders "
@@ -226,7 +290,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--shard", batch.shard, "run the K-th of N disjoint slices, K/N with 0 <= K < N");
   batch_cmd->add_flag("--svg", batch.svg, "also write <name>.svg per item");
   add_overrides(batch_cmd, batch.plan.common, batch_flags, true);
-  add_planner_flags(batch_cmd, batch.plan, batch_seed);
+  add_planner_flags(batch_cmd, batch_planner);
 
   MergeOptions merge;
   CLI::App* merge_cmd = app.add_subcommand("merge", "merge the results.jsonl of batch shards");
@@ -247,12 +311,12 @@ int main(int argc, char** argv) {
       if (*cmd) check_extras(cmd);
     if (*plan_cmd) {
       finish_common(plan.common, plan_flags);
-      plan.seed = parse_seed(plan_seed);
+      plan.solve = solve_options(plan_planner, "plan");
       return run_plan(plan);
     }
     if (*batch_cmd) {
       finish_common(batch.plan.common, batch_flags);
-      batch.plan.seed = parse_seed(batch_seed);
+      batch.plan.solve = solve_options(batch_planner, "batch");
       return run_batch(batch);
     }
     if (*merge_cmd) return run_merge(merge);

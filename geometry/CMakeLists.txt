@@ -9,6 +9,7 @@ add_library(psoplan_geometry
   src/corner_graph.cpp
   src/margin_escape.cpp
   src/path_validator.cpp
-  src/predicates.cpp)
+  src/predicates.cpp
+  src/world.cpp)
 target_include_directories(psoplan_geometry PUBLIC include PRIVATE src)
 target_link_libraries(psoplan_geometry PRIVATE CGAL::CGAL)

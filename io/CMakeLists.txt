@@ -8,6 +8,7 @@ add_library(psoplan_io
   src/report.cpp
   src/batch_input.cpp
   src/obstacle_file.cpp
-  src/suggest.cpp)
+  src/suggest.cpp
+  src/world_io.cpp)
 target_include_directories(psoplan_io PUBLIC include)
 target_link_libraries(psoplan_io PUBLIC psoplan_geometry psoplan_planner PRIVATE nlohmann_json::nlohmann_json)

@@ -5,6 +5,8 @@ add_library(psoplan_planner
   src/paper_planner.cpp
   src/visibility_planner.cpp
   src/pso_planner.cpp
-  src/margin_escape_plan.cpp)
+  src/margin_escape_plan.cpp
+  src/registry.cpp
+  src/solve.cpp)
 target_include_directories(psoplan_planner PUBLIC include)
 target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)

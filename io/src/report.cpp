@@ -13,13 +13,13 @@ json points(const std::vector<Point>& path) {
   return a;
 }
 
-json violation_json(const Violation& v, const Scenario& s) {
+json violation_json(const Violation& v, const World& w) {
   static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle"};
-  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message(s.describe_obstacle(v.obstacle))}};
+  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message(w.describe_obstacle(v.obstacle))}};
   if (v.kind == Violation::Kind::obstacle) {
     j["segment"] = v.segment;
     j["obstacle"] = v.obstacle;
-    if (v.obstacle < s.obstacle_names.size()) j["obstacle_name"] = s.obstacle_names[v.obstacle];
+    if (v.obstacle < w.obstacle_names().size()) j["obstacle_name"] = w.obstacle_names()[v.obstacle];
   }
   if (v.kind == Violation::Kind::out_of_bounds) j["vertex"] = v.segment;
   if (!v.shortfall.empty()) {
@@ -51,56 +51,56 @@ std::string bad_input_json(const std::string& id, std::size_t index, const std::
 }
 
 std::string plan_report_json(const PlanReport& r, bool one_line) {
-  const PlanResult& res = *r.result;
-  const bool ok = res.status == PlanStatus::ok;
+  const Solution& sol = *r.solution;
+  const ConfigurationSpace& cs = r.world->cspace();
   json params = json::object();
-  for (const auto& [k, v] : r.planner->parameters(*r.scenario->robot_radius))
+  for (const auto& [k, v] : sol.parameters)
     std::visit([&, key = k](const auto& value) { params[key] = value; }, v);
-  params["disk_sides"] = r.disk_sides;
-  json j{{"scenario", r.scenario->name},
-         {"source", r.scenario->source},
-         {"planner", r.planner->name()},
-         {"status", ok ? "ok" : "no_path"},
-         {"seed", r.seed},
-         {"start", {r.scenario->start->x, r.scenario->start->y}},
-         {"goal", {r.scenario->goal->x, r.scenario->goal->y}},
-         {"robot_radius", *r.scenario->robot_radius},
-         {"time_ms", res.time_ms},
-         {"cspace_ms", r.cspace_ms},
-         {"cspace_cells", r.cspace_cells},
-         {"evaluations", res.evaluations},
+  params["disk_sides"] = r.world->options().disk_sides;
+  json j{{"scenario", r.name},
+         {"source", r.world->source()},
+         {"planner", sol.planner},
+         {"status", to_string(sol.status)},
+         {"seed", sol.seed},
+         {"start", {r.query.start.x, r.query.start.y}},
+         {"goal", {r.query.goal.x, r.query.goal.y}},
+         {"robot_radius", r.world->robot_radius()},
+         {"time_ms", sol.plan_ms},
+         {"cspace_ms", cs.build_ms()},
+         {"cspace_cells", cs.cells().size()},
+         {"evaluations", sol.evaluations},
          {"parameters", params}};
-  if (!res.cost_terms.empty()) {
+  if (!sol.cost_terms.empty()) {
     json terms = json::object();
-    for (const auto& [k, v] : res.cost_terms) terms[k] = v;
+    for (const auto& [k, v] : sol.cost_terms) terms[k] = v;
     j["cost_terms"] = terms;
   }
-  if (!res.convergence.empty()) j["convergence"] = res.convergence;  // NaN (no feasible yet) -> null
-  if (r.optimal_length) j["optimal_length"] = *r.optimal_length;
-  if (ok && r.validation) {
-    j["length"] = r.validation->length;
-    if (r.optimal_length) j["gap"] = r.validation->length / *r.optimal_length - 1;
-    j["valid"] = r.validation->valid;
-    j["clearance"] = clearance(*r.validation);
-    j["waypoints"] = points(res.path);
+  if (!sol.convergence.empty()) j["convergence"] = sol.convergence;  // NaN (no feasible yet) -> null
+  if (sol.optimal_length) j["optimal_length"] = *sol.optimal_length;
+  if (sol.validation && (sol.ok() || sol.status == SolveStatus::timeout)) {
+    j["length"] = sol.validation->length;
+    if (sol.gap()) j["gap"] = *sol.gap();
+    j["valid"] = sol.validation->valid;
+    j["clearance"] = clearance(*sol.validation);
   } else {
     j["length"] = nullptr;
     j["valid"] = false;
     j["clearance"] = nullptr;
-    j["waypoints"] = json::array();
-    j["reason"] = res.reason;
   }
+  const bool has_path = sol.ok() || sol.status == SolveStatus::timeout;
+  j["waypoints"] = has_path ? points(sol.path) : json::array();
+  if (!sol.ok()) j["reason"] = sol.message;
   if (!r.id.empty()) j["id"] = r.id;
   if (r.index) j["index"] = *r.index;
   if (!r.columns.empty()) j["columns"] = columns_json(r.columns);
   return dump(j, one_line);
 }
 
-std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
+std::string validation_report_json(const std::string& name, const World& world, const std::string& path_file,
                                    const ValidationResult& v) {
-  json j{{"scenario", scenario.name}, {"path", path_file}, {"valid", v.valid},
+  json j{{"scenario", name}, {"path", path_file}, {"valid", v.valid},
          {"length", v.length}, {"clearance", clearance(v)}};
-  if (v.violation) j["violation"] = violation_json(*v.violation, scenario);
+  if (v.violation) j["violation"] = violation_json(*v.violation, world);
   return dump(j, false);
 }
 

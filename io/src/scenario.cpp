@@ -11,6 +11,7 @@
 
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/geometry/world.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
 #include "psoplan/io/geojson.h"
@@ -140,33 +141,12 @@ Scenario from_json(const std::string& path, const std::string& text) {
   return s;
 }
 
-std::string describe(Point p) {
-  std::ostringstream o;
-  o.precision(17);
-  o << '(' << p.x << ", " << p.y << ')';
-  return o.str();
-}
-
 void check_endpoint(const Scenario& s, Point p, const std::string& what) {
   std::string fault = endpoint_fault(s.obstacles, s.obstacle_names, *s.robot_radius, s.bounds, p);
   if (!fault.empty()) bad(s.source, what, fault);
 }
 
 }  // namespace
-
-std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
-                           const std::vector<std::string>& names, double r,
-                           const std::optional<Box>& bounds, Point p) {
-  if (bounds) {
-    static const std::vector<Obstacle> none;
-    ValidationResult v = validate_path({&none, r, bounds, p, p}, {p});
-    if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
-      return describe(p) + " puts the robot disk outside the bounds";
-  }
-  if (auto i = obstacle_too_close(obstacles, r, p))
-    return describe(p) + " is closer than the robot radius to " + describe_obstacle(*i, names);
-  return "";
-}
 
 Scenario load_scenario(const std::string& path) { return parse_scenario(path, read_text_file(path)); }
 
@@ -190,12 +170,6 @@ Scenario parse_scenario(const std::string& path, const std::string& text) {
   s.obstacles_file = path;
   s.obstacles = parse_obstacle_file(path, text, &s.obstacle_names, &s.warnings);
   return s;
-}
-
-std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names) {
-  std::string d = "obstacle " + std::to_string(i);
-  if (i < names.size()) d += " (" + names[i] + ")";
-  return d;
 }
 
 std::string Scenario::describe_obstacle(std::size_t i) const {

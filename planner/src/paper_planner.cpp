@@ -32,6 +32,22 @@ std::vector<double> summed_convergence(const std::vector<std::vector<Score>>& hi
 
 }  // namespace
 
+PlannerRegistration paper_registration() {
+  const PaperParameters d;
+  PlannerInfo info{"paper", "the paper's planner (Alam, Rafique, Khan): one PSO per grid line, greedy, Algorithm 2", {}};
+  info.parameters = swarm_parameter_specs(d.swarm, "world units");
+  info.parameters.insert(info.parameters.begin() + 3,
+                         integer_parameter("waypoints", d.waypoints, 0, 100000,
+                                           "grid lines n (0: the straight segment only)"));
+  return {info, [info](const ParameterValues& v, std::uint64_t seed) -> std::unique_ptr<Planner> {
+            PaperParameters p;
+            p.swarm = read_swarm_parameters(info, v);
+            p.waypoints = parameter<int>(info, v, "waypoints");
+            p.seed = seed;
+            return std::make_unique<PaperPlanner>(p);
+          }};
+}
+
 ParameterList PaperPlanner::parameters(double) const {
   const SwarmParameters& s = p_.swarm;
   using I = std::int64_t;
@@ -67,6 +83,13 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   std::vector<Point> path{problem.start};
   const std::size_t n = result.grid_lines.size();
   for (std::size_t i = 0; i < n; ++i) {
+    if (problem.past_deadline()) {  // what it had: the waypoints of the lines done so far
+      result.path = path;
+      result.status = PlanStatus::timeout;
+      result.reason = "the time limit was reached after " + std::to_string(i) + " of " + std::to_string(n) +
+                      " grid lines (the path ends at the last waypoint found)";
+      return finish(result);
+    }
     const GridLine& line = result.grid_lines[i];
     if (!(line.lo <= line.hi))
       return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));

@@ -117,6 +117,35 @@ std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationS
 
 }  // namespace
 
+PlannerRegistration pso_registration() {
+  const PsoParameters d;
+  const double any = kMaxCoordinate;
+  PlannerInfo info{"pso", "psoplan's PSO: one swarm over grid lines across the optimal guide route, then exact tightening", {}};
+  info.parameters = swarm_parameter_specs(d.swarm, "fractions of a line's extent");
+  info.parameters.insert(info.parameters.begin() + 3,
+                         integer_parameter("waypoints", d.waypoints, 0, 100000,
+                                           "grid lines n (at least one per bend of the guide)"));
+  for (ParameterSpec s : {real_parameter("clearance_weight", d.clearance_weight, 0, any,
+                                         "reward per unit of (capped) clearance above r"),
+                          real_parameter("clearance_cap", d.clearance_cap, 0, any,
+                                         "clearance beyond this earns nothing (0: r, or 1 if r = 0)"),
+                          real_parameter("smoothness_weight", d.smoothness_weight, 0, any,
+                                         "cost per radian of total turning"),
+                          boolean_parameter("tighten", d.tighten, "exact tightening post-pass (when both weights are 0)")})
+    info.parameters.push_back(s);
+  return {info, [info](const ParameterValues& v, std::uint64_t seed) -> std::unique_ptr<Planner> {
+            PsoParameters p;
+            p.swarm = read_swarm_parameters(info, v);
+            p.waypoints = parameter<int>(info, v, "waypoints");
+            p.clearance_weight = parameter<double>(info, v, "clearance_weight");
+            p.clearance_cap = parameter<double>(info, v, "clearance_cap");
+            p.smoothness_weight = parameter<double>(info, v, "smoothness_weight");
+            p.tighten = parameter<bool>(info, v, "tighten");
+            p.seed = seed;
+            return std::make_unique<PsoPlanner>(p);
+          }};
+}
+
 double PsoParameters::clearance_cap_for(double robot_radius) const {
   return clearance_cap > 0 ? clearance_cap : (robot_radius > 0 ? robot_radius : 1.0);
 }
@@ -144,6 +173,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   PlanResult result;
   result.evaluations = guide.evaluations;
   if (guide.status != PlanStatus::ok) {
+    result.status = guide.status;
     result.reason = guide.reason;
     return finish(result);
   }
@@ -196,7 +226,9 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
       for (double& x : u) x = std::clamp(x + push * random.uniform(0.2, 1.0) * (1 - x), 0.0, 1.0);
       seeds.push_back(u);
     }
-    SwarmResult swarm = SwarmOptimizer(p_.swarm).minimise(lo, hi, fitness, random, seeds);
+    SwarmResult swarm = SwarmOptimizer(p_.swarm).minimise(lo, hi, fitness, random, seeds,
+                                                          [&] { return problem.past_deadline(); });
+    if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
     result.evaluations += swarm.evaluations;
     for (const Score& s : swarm.history)
       result.convergence.push_back(s.feasible() ? s.cost : std::nan(""));
@@ -206,7 +238,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   if (p_.tighten && length_only) best_path = shortcut(best_path, cs, result.evaluations);
 
   result.path = best_path;
-  result.status = PlanStatus::ok;
+  result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;
   result.cost_terms = {{"length", path_length(best_path)},
                        {"turning", turning(best_path)},
                        {"clearance_reward", clearance_reward(best_path, cs, cap)},

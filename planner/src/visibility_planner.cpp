@@ -148,6 +148,13 @@ class LazyAStar {
 
 }  // namespace
 
+PlannerRegistration visibility_registration() {
+  return {{"visibility", "the exact optimum in the C-space: lazy A* over the bitangent corner graph", {}},
+          [](const ParameterValues&, std::uint64_t) -> std::unique_ptr<Planner> {
+            return std::make_unique<VisibilityPlanner>();
+          }};
+}
+
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;

@@ -217,7 +217,8 @@ no_path)
   # exactly validated segment, with every planner and in batch
   scenario touch.json '{"start": [0, 1.25], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((0 0, 2 0, 2 1, 0 1, 0 0))"]}'
   for planner in pso visibility paper; do
-    expect_exit 0 "$PSOPLAN" plan touch.json --planner $planner $FAST --json t.json
+    flags=$FAST; [ $planner = visibility ] && flags=""  # it takes no swarm parameters
+    expect_exit 0 "$PSOPLAN" plan touch.json --planner $planner $flags --json t.json
     grep -q '"valid": true' t.json || fail "$planner: touching start"
     tr -d ' \n' <t.json | grep -q '"waypoints":\[\[0.0,1.25\],' || fail "$planner: path does not begin at the start"
   done
@@ -556,7 +557,7 @@ batch_settings)
   expect_exit 0 "$PSOPLAN" batch q.csv --out s0 --shard 0/2 $FAST
   expect_exit 0 "$PSOPLAN" batch q.csv --out s1 --shard 1/2 $FAST --seed 2
   expect_exit 2 "$PSOPLAN" merge s0 s1 --out m
-  one_line_error "parameters.seed was 1, now 2"
+  one_line_error "seed was 1, now 2"
   [ -e m/results.jsonl ] && fail "merge wrote mixed results"
   expect_exit 0 "$PSOPLAN" batch q.csv --out s1 --shard 1/2 $FAST
   expect_exit 0 "$PSOPLAN" merge s0 s1 --out m

@@ -1,12 +1,14 @@
 #pragma once
 // Exact validation of a polyline against the TRUE disk robot, independent of the C-space:
 // squared distances compared with r^2 in rational arithmetic. Touching at exactly r is valid.
+// Internal (not installed): programs call validate() in solve.h.
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
+#include "psoplan/geometry/validation.h"
 
 namespace psoplan {
 
@@ -15,26 +17,6 @@ struct ValidationProblem {
   double robot_radius = 0;
   std::optional<Box> bounds;
   Point start, goal;
-};
-
-struct Violation {
-  enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle };
-  Kind kind = Kind::obstacle;
-  std::size_t segment = 0;   // index of the offending segment (vertex index for bounds)
-  std::size_t obstacle = 0;  // index in the obstacle list (kind == obstacle)
-  std::string shortfall;     // r^2 (or (R+r)^2) minus the squared distance, as a decimal
-  std::string shortfall_exact;  // the same as an exact fraction p/q
-  Point path_end, expected;  // start/goal mismatch: the path's end point and the one it must equal
-  // `obstacle_name` (optional) names the obstacle, e.g. "obstacle 3 (file.wkt:4)".
-  std::string message(const std::string& obstacle_name = "") const;
-};
-
-struct ValidationResult {
-  bool valid = false;
-  std::optional<Violation> violation;  // the first one found, in segment order
-  double length = 0;                   // Euclidean length, rounded to double
-  double clearance = 0;  // min distance from the path to any obstacle's surface (rounded)
-  bool has_clearance = false;  // false when there are no obstacles
 };
 
 ValidationResult validate_path(const ValidationProblem& problem, const std::vector<Point>& path);

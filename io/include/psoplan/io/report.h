@@ -6,26 +6,23 @@
 #include <utility>
 #include <vector>
 
-#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/validation.h"
+#include "psoplan/geometry/world.h"
 #include "psoplan/io/scenario.h"
-#include "psoplan/planner/planner.h"
+#include "psoplan/planner/solve.h"
 
 namespace psoplan {
 
+// What a plan report says: the solution of one query on one world.
 struct PlanReport {
-  const Scenario* scenario = nullptr;
-  const Planner* planner = nullptr;
-  const PlanResult* result = nullptr;
-  std::optional<ValidationResult> validation;  // present when a path was found
-  std::uint64_t seed = 0;
-  double cspace_ms = 0;
-  std::size_t cspace_cells = 0;
-  int disk_sides = 0;
-  std::optional<double> optimal_length;  // the visibility optimum, with --compare-optimal
+  const Solution* solution = nullptr;
+  const World* world = nullptr;  // its C-space is reported (cells, build time)
+  std::string name;              // the scenario's name
+  Query query;
   // batch only: the item's id, its position in the input, and carried CSV columns
-  std::string id;
-  std::optional<std::size_t> index;
-  std::vector<std::pair<std::string, std::string>> columns;
+  std::string id = "";
+  std::optional<std::size_t> index = std::nullopt;
+  std::vector<std::pair<std::string, std::string>> columns = {};
 };
 
 // Pretty-printed, or one line (for results.jsonl).
@@ -33,7 +30,7 @@ std::string plan_report_json(const PlanReport& report, bool one_line = false);
 // A batch item that could not be planned because its input was bad.
 std::string bad_input_json(const std::string& id, std::size_t index, const std::string& message,
                            const std::vector<std::pair<std::string, std::string>>& columns);
-std::string validation_report_json(const Scenario& scenario, const std::string& path_file,
+std::string validation_report_json(const std::string& name, const World& world, const std::string& path_file,
                                    const ValidationResult& result);
 
 }  // namespace psoplan

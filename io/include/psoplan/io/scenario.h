@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
+#include "psoplan/geometry/world.h"
 
 namespace psoplan {
 
@@ -23,8 +24,6 @@ struct Scenario {
   std::string describe_obstacle(std::size_t i) const;
 };
 
-// The same naming from a list of names (which may be empty).
-std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names);
 
 // Values given on the command line; each replaces the scenario's own.
 struct ScenarioOverrides {
@@ -46,11 +45,5 @@ void complete_scenario(Scenario& scenario, const ScenarioOverrides& overrides);
 // For a figure, where start, goal and radius are optional: applies overrides and checks the
 // values that are present as complete_scenario does (endpoints only when the radius is known).
 void complete_scenario_for_figure(Scenario& scenario, const ScenarioOverrides& overrides);
-
-// What is wrong with p as a start or goal (outside the bounds, or closer than r to an
-// obstacle, decided exactly), or "" when nothing is. `names` may be empty.
-std::string endpoint_fault(const std::vector<Obstacle>& obstacles,
-                           const std::vector<std::string>& names, double r,
-                           const std::optional<Box>& bounds, Point p);
 
 }  // namespace psoplan

@@ -1,6 +1,11 @@
 #pragma once
 // The planner interface: a planner turns a start, a goal and a configuration space into a path.
+// Internal (not installed): programs call solve() (solve.h); a new planner implements this
+// interface in one file and registers itself in registry.cpp.
+#include <chrono>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -9,26 +14,25 @@
 
 #include "psoplan/geometry/configuration_space.h"
 #include "psoplan/planner/grid_lines.h"
+#include "psoplan/planner/parameters.h"
+#include "psoplan/planner/solve.h"
 
 namespace psoplan {
 
 struct PlanProblem {
   Point start, goal;
   const ConfigurationSpace* cspace = nullptr;
+  // A wall-clock limit: a planner that reaches it stops with status timeout and what it had.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  bool past_deadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
 };
 
-// A planner parameter's value: integers stay integers (the seed an unsigned 64-bit one) and
-// switches booleans in reports.
-using ParameterValue = std::variant<bool, std::int64_t, std::uint64_t, double>;
-using ParameterList = std::vector<std::pair<std::string, ParameterValue>>;
-using CostTerms = std::vector<std::pair<std::string, double>>;
-
-enum class PlanStatus { ok, no_path };
+enum class PlanStatus { ok, no_path, timeout };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::no_path;
-  std::vector<Point> path;  // start ... goal when ok
-  std::string reason;       // why, when no_path
+  std::vector<Point> path;  // start ... goal when ok; when timeout what the planner had
+  std::string reason;       // why, when not ok
   long long evaluations = 0;  // fitness evaluations
   double time_ms = 0;
   std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
@@ -44,5 +48,40 @@ class Planner {
   virtual ParameterList parameters(double robot_radius) const = 0;
   virtual PlanResult plan(const PlanProblem& problem) const = 0;
 };
+
+// A planner's entry in the registry: what it declares, and how to make it from values that
+// parameter_fault accepted (the seed comes from SolveOptions).
+struct PlannerRegistration {
+  PlannerInfo info;
+  std::function<std::unique_ptr<Planner>(const ParameterValues& values, std::uint64_t seed)> make;
+};
+
+// Declarations for a planner's list (ranges inclusive; kMaxCoordinate is "any finite number").
+inline ParameterSpec integer_parameter(std::string name, std::int64_t fallback, double min, double max,
+                                       std::string help) {
+  return {std::move(name), ParameterType::integer, fallback, min, max, false, std::move(help)};
+}
+inline ParameterSpec real_parameter(std::string name, double fallback, double min, double max, std::string help,
+                                    bool min_exclusive = false) {
+  return {std::move(name), ParameterType::real, fallback, min, max, min_exclusive, std::move(help)};
+}
+inline ParameterSpec boolean_parameter(std::string name, bool fallback, std::string help) {
+  return {std::move(name), ParameterType::boolean, fallback, 0, 1, false, std::move(help)};
+}
+
+// Reads a checked value, or the spec's default.
+template <class T>
+T parameter(const PlannerInfo& info, const ParameterValues& values, const std::string& name) {
+  auto it = values.find(name);
+  const ParameterValue& v = it != values.end() ? it->second : info.find(name)->default_value;
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<T>(*i);
+  if (const auto* u = std::get_if<std::uint64_t>(&v)) return static_cast<T>(*u);
+  if (const auto* d = std::get_if<double>(&v)) return static_cast<T>(*d);
+  return static_cast<T>(std::get<bool>(v));
+}
+
+// Every registered planner (registry.cpp), and the one of that name (nullptr if none).
+const std::vector<PlannerRegistration>& planner_registrations();
+const PlannerRegistration* find_planner_registration(const std::string& name);
 
 }  // namespace psoplan

@@ -3,6 +3,7 @@
 #include <functional>
 #include <vector>
 
+#include "psoplan/planner/parameters.h"
 #include "psoplan/planner/random.h"
 
 namespace psoplan {
@@ -17,6 +18,11 @@ struct SwarmParameters {
   // 0 runs all it_max, as the paper does. The inertia schedule still spans it_max.
   int stall_iterations = 0;
 };
+
+// The swarm's parameters as a planner declares them (defaults from `defaults`; `v_unit` says
+// what a velocity is measured in), and read back from checked values.
+std::vector<ParameterSpec> swarm_parameter_specs(const SwarmParameters& defaults, const std::string& v_unit);
+SwarmParameters read_swarm_parameters(const PlannerInfo& info, const ParameterValues& values);
 
 // Eq. 3: linearly decreasing inertia weight, w(0) = w_max, w(it_max) = w_min.
 double inertia_weight(int it, int it_max, double w_max, double w_min);
@@ -39,15 +45,18 @@ struct SwarmResult {
   Score score;               // f(gbest)
   long long evaluations = 0;
   std::vector<Score> history;  // f(gbest) after each iteration
+  bool stopped = false;        // should_stop ended it before it_max (or the stall rule)
 };
 
 class SwarmOptimizer {
  public:
   explicit SwarmOptimizer(const SwarmParameters& parameters) : p_(parameters) {}
-  // `seeds` replace the first particles' initial positions (e.g. a known route).
+  // `seeds` replace the first particles' initial positions (e.g. a known route);
+  // `should_stop` (optional) is asked after each iteration (a time limit).
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                        const Fitness& fitness, Random& random,
-                       const std::vector<std::vector<double>>& seeds = {}) const;
+                       const std::vector<std::vector<double>>& seeds = {},
+                       const std::function<bool()>& should_stop = {}) const;
 
  private:
   SwarmParameters p_;

@@ -1,0 +1,69 @@
+#pragma once
+// What the world is: the obstacles (with their names and where they came from), the robot's
+// radius, the bounds and the polygon that stands in for the disk. A World owns its C-space
+// (cells, corners, corner graph), built once on first use and shared by every query and thread,
+// and the true obstacles the exact validator judges paths against.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct WorldOptions {
+  double robot_radius = 0;    // r >= 0, finite, at most 1e150
+  std::optional<Box> bounds;  // the whole robot disk must stay inside
+  int disk_sides = 32;        // the K-gon that contains the disk in the C-space (3 ... 4096)
+};
+
+class World {
+ public:
+  // `obstacles` must be normalised: make them with make_polygon / make_circle below or read
+  // them with psoplan/io. `names` (optional, one per obstacle) name them in messages, e.g.
+  // "obs.wkt:4"; `source` names where the world came from (a file). Throws
+  // std::invalid_argument for options out of range or a name list of the wrong length.
+  World(std::vector<Obstacle> obstacles, const WorldOptions& options,
+        std::vector<std::string> names = {}, std::string source = "");
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  World(const World&) = delete;  // a World owns its C-space: share it (std::shared_ptr)
+  World& operator=(const World&) = delete;
+
+  const std::vector<Obstacle>& obstacles() const;
+  const std::vector<std::string>& obstacle_names() const;
+  // "obstacle 3 (obs.wkt:4)": how messages name an obstacle.
+  std::string describe_obstacle(std::size_t i) const;
+  const std::string& source() const;
+  const WorldOptions& options() const;
+  double robot_radius() const { return options().robot_radius; }
+
+  // The C-space, built on first use (thread-safe: concurrent callers wait for one build).
+  const ConfigurationSpace& cspace() const;
+
+  // What is wrong with p as a start or goal, decided exactly: the disk leaves the bounds, or
+  // p is closer than r to an obstacle. "" when p is fine.
+  std::string endpoint_fault(Point p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// A polygon obstacle from point lists (either orientation, closing point optional), cleaned and
+// checked as file input is; throws std::invalid_argument naming the fault.
+Obstacle make_polygon(std::vector<Point> outer, std::vector<std::vector<Point>> holes = {});
+// A circle obstacle; throws std::invalid_argument unless R > 0 and everything is finite.
+Obstacle make_circle(Point center, double radius);
+
+// "obstacle 3 (obs.wkt:4)" from a list of names (which may be empty).
+std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names);
+// World::endpoint_fault on loose parts. `names` may be empty.
+std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& names,
+                           double r, const std::optional<Box>& bounds, Point p);
+
+}  // namespace psoplan

@@ -1,0 +1,125 @@
+#include "psoplan/geometry/world.h"
+
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
+
+namespace psoplan {
+namespace {
+
+std::string describe(Point p) {
+  std::ostringstream o;
+  o.precision(17);
+  o << '(' << p.x << ", " << p.y << ')';
+  return o.str();
+}
+
+}  // namespace
+
+std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names) {
+  std::string d = "obstacle " + std::to_string(i);
+  if (i < names.size()) d += " (" + names[i] + ")";
+  return d;
+}
+
+std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& names,
+                           double r, const std::optional<Box>& bounds, Point p) {
+  if (bounds) {
+    static const std::vector<Obstacle> none;
+    ValidationResult v = validate_path({&none, r, bounds, p, p}, {p});
+    if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
+      return describe(p) + " puts the robot disk outside the bounds";
+  }
+  if (auto i = obstacle_too_close(obstacles, r, p))
+    return describe(p) + " is closer than the robot radius to " + describe_obstacle(*i, names);
+  return "";
+}
+
+struct World::Impl {
+  std::vector<Obstacle> obstacles;
+  std::vector<std::string> names;
+  std::string source;
+  WorldOptions options;
+  mutable std::once_flag built;
+  mutable std::optional<ConfigurationSpace> cspace;
+};
+
+World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::vector<std::string> names,
+             std::string source)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(options.robot_radius >= 0) || !acceptable_magnitude(options.robot_radius))
+    throw std::invalid_argument("robot radius must be a finite number >= 0 (at most 1e150)");
+  if (options.disk_sides < 3 || options.disk_sides > 4096)
+    throw std::invalid_argument("disk sides must be 3 ... 4096");
+  if (options.bounds) {
+    const Box& b = *options.bounds;
+    for (double v : {b.xmin, b.ymin, b.xmax, b.ymax})
+      if (!acceptable_magnitude(v)) throw std::invalid_argument("bounds must be finite numbers (at most 1e150)");
+    if (!(b.xmin < b.xmax && b.ymin < b.ymax)) throw std::invalid_argument("bounds need xmin < xmax and ymin < ymax");
+  }
+  if (!names.empty() && names.size() != obstacles.size())
+    throw std::invalid_argument("one obstacle name per obstacle, or none");
+  impl_->obstacles = std::move(obstacles);
+  impl_->names = std::move(names);
+  impl_->source = std::move(source);
+  impl_->options = options;
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+const std::vector<Obstacle>& World::obstacles() const { return impl_->obstacles; }
+const std::vector<std::string>& World::obstacle_names() const { return impl_->names; }
+std::string World::describe_obstacle(std::size_t i) const { return psoplan::describe_obstacle(i, impl_->names); }
+const std::string& World::source() const { return impl_->source; }
+const WorldOptions& World::options() const { return impl_->options; }
+
+const ConfigurationSpace& World::cspace() const {
+  std::call_once(impl_->built, [this] {
+    CSpaceOptions co;
+    co.robot_radius = impl_->options.robot_radius;
+    co.disk_sides = impl_->options.disk_sides;
+    co.bounds = impl_->options.bounds;
+    impl_->cspace.emplace(impl_->obstacles, co);
+  });
+  return *impl_->cspace;
+}
+
+std::string World::endpoint_fault(Point p) const {
+  return psoplan::endpoint_fault(impl_->obstacles, impl_->names, impl_->options.robot_radius,
+                                 impl_->options.bounds, p);
+}
+
+Obstacle make_polygon(std::vector<Point> outer, std::vector<std::vector<Point>> holes) {
+  auto open = [](std::vector<Point>& ring) {
+    if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    for (Point p : ring)
+      if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y))
+        throw std::invalid_argument("polygon: coordinates must be finite numbers (at most 1e150)");
+  };
+  Polygon polygon{std::move(outer), std::move(holes)};
+  open(polygon.outer);
+  for (Ring& h : polygon.holes) open(h);
+  const std::string fault = normalise_polygon(polygon);
+  if (!fault.empty()) throw std::invalid_argument("polygon: " + fault);
+  Obstacle o;
+  o.kind = Obstacle::Kind::polygons;
+  o.polygons.push_back(std::move(polygon));
+  return o;
+}
+
+Obstacle make_circle(Point center, double radius) {
+  if (!acceptable_magnitude(center.x) || !acceptable_magnitude(center.y) || !acceptable_magnitude(radius) ||
+      !(radius > 0))
+    throw std::invalid_argument("circle: needs a finite centre and a radius R > 0 (at most 1e150)");
+  Obstacle o;
+  o.kind = Obstacle::Kind::circle;
+  o.circle = {center, radius};
+  return o;
+}
+
+}  // namespace psoplan

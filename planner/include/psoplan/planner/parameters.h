@@ -1,0 +1,52 @@
+#pragma once
+// Planner parameters: values that keep their type (an integer stays an integer, a switch a
+// boolean, the seed an unsigned 64-bit integer) and the declarations each planner makes of
+// them, from which the command line, the reports and the README's table are made.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace psoplan {
+
+using ParameterValue = std::variant<bool, std::int64_t, std::uint64_t, double>;
+// Parameters in a planner's own order (reports).
+using ParameterList = std::vector<std::pair<std::string, ParameterValue>>;
+// Parameters given by name (SolveOptions); the ones left out take the planner's defaults.
+using ParameterValues = std::map<std::string, ParameterValue>;
+
+enum class ParameterType { boolean, integer, real };
+
+struct ParameterSpec {
+  std::string name;  // snake_case: the report's key; the command line's flag is --name-with-dashes
+  ParameterType type = ParameterType::real;
+  ParameterValue default_value;
+  double min = 0, max = 0;     // inclusive range of a number
+  bool min_exclusive = false;  // (min, max] instead
+  std::string help;            // one line
+};
+
+struct PlannerInfo {
+  std::string name;     // "pso", "visibility", "paper"
+  std::string summary;  // one line
+  std::vector<ParameterSpec> parameters;
+  const ParameterSpec* find(const std::string& parameter) const;
+};
+
+// Every registered planner, in registration order.
+const std::vector<PlannerInfo>& planner_infos();
+// The planner of that name, or nullptr.
+const PlannerInfo* find_planner_info(const std::string& name);
+
+// What is wrong with `values` for this planner ("" when nothing): a name it does not take
+// (with the closest it does), a value of the wrong type, or one out of range.
+std::string parameter_fault(const PlannerInfo& planner, const ParameterValues& values);
+
+// "30", "0.05", "true": a value as the command line and the README write it.
+std::string format_parameter(const ParameterValue& value);
+// "[1, 1000000]", "(0, 1e150]", "true/false": a spec's range as the README writes it.
+std::string format_range(const ParameterSpec& spec);
+
+}  // namespace psoplan

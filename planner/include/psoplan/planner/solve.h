@@ -1,0 +1,70 @@
+#pragma once
+// The one entry point: solve(world, query, options) checks the endpoints, leaves a start or
+// goal that touches an obstacle at exactly r through the K-gon's margin, plans, validates the
+// path exactly against the true disk, and optionally measures it against the optimum.
+// validate(world, query, path) judges any path, planned here or elsewhere.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "psoplan/geometry/validation.h"
+#include "psoplan/geometry/world.h"
+#include "psoplan/planner/grid_lines.h"
+#include "psoplan/planner/parameters.h"
+
+namespace psoplan {
+
+struct Query {
+  Point start, goal;
+};
+
+struct SolveOptions {
+  std::string planner = "pso";  // a name from planner_infos()
+  ParameterValues parameters;   // by name; the ones left out take the planner's defaults
+  std::uint64_t seed = 1;       // every random choice flows from it
+  std::optional<double> time_limit_ms;  // wall-clock limit on planning (status timeout)
+  bool compare_optimal = false;  // also run visibility: optimal_length and gap
+};
+
+enum class SolveStatus {
+  ok,             // path is exactly valid for the true disk
+  no_path,        // the planner found none (message says why)
+  bad_input,      // an endpoint outside the bounds or closer than r, an unknown planner or parameter
+  timeout,        // the time limit was reached; path is what the planner had (it may be partial)
+  internal_error  // a planned path failed exact validation: a bug, never reported as valid
+};
+const char* to_string(SolveStatus status);  // "ok", "no_path", ...
+
+using CostTerms = std::vector<std::pair<std::string, double>>;
+
+struct Solution {
+  SolveStatus status = SolveStatus::bad_input;
+  std::string message;      // why, when not ok
+  std::vector<Point> path;  // ok: start ... goal
+  std::optional<ValidationResult> validation;  // when the path runs from start to goal
+  std::optional<double> optimal_length;  // the visibility optimum (compare_optimal, or itself)
+  std::string planner;                   // its name
+  ParameterList parameters;              // every parameter as used
+  std::uint64_t seed = 0;
+  long long evaluations = 0;  // fitness evaluations (segment tests for visibility)
+  double plan_ms = 0;         // planning, without building the C-space
+  std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
+  std::vector<double> convergence;   // the planner's convergence series (NaN: nothing feasible yet)
+  CostTerms cost_terms;              // the objective's terms for the path (pso)
+
+  bool ok() const { return status == SolveStatus::ok; }
+  // length / optimal_length - 1, when both are known.
+  std::optional<double> gap() const;
+};
+
+// Thread-safe: any number of threads may solve on one World at once (its C-space and corner
+// graph are built once and shared). Input faults come back as status bad_input, never thrown.
+Solution solve(const World& world, const Query& query, const SolveOptions& options = {});
+
+// The exact verdict on `path` for the true disk: starts at query.start, ends at query.goal,
+// keeps the disk inside the bounds and at distance >= r from every obstacle.
+ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path);
+
+}  // namespace psoplan

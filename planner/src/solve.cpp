@@ -1,0 +1,108 @@
+#include "psoplan/planner/solve.h"
+
+#include <chrono>
+
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/planner/margin_escape_plan.h"
+#include "psoplan/planner/planner.h"
+
+namespace psoplan {
+namespace {
+
+ValidationProblem truth(const World& world, const Query& q) {
+  const WorldOptions& o = world.options();
+  return {&world.obstacles(), o.robot_radius, o.bounds, q.start, q.goal};
+}
+
+Solution refused(Solution s, SolveStatus status, std::string message) {
+  s.status = status;
+  s.message = std::move(message);
+  return s;
+}
+
+// The planner the options name, or the reason there is none.
+std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault) {
+  const PlannerRegistration* r = find_planner_registration(o.planner);
+  if (!r) {
+    std::string known;
+    for (const PlannerInfo& p : planner_infos()) known += (known.empty() ? "" : ", ") + p.name;
+    fault = "unknown planner " + o.planner + " (known: " + known + ")";
+    return nullptr;
+  }
+  fault = parameter_fault(r->info, o.parameters);
+  return fault.empty() ? r->make(o.parameters, o.seed) : nullptr;
+}
+
+void take_plan(Solution& s, PlanResult&& r) {
+  s.path = std::move(r.path);
+  s.evaluations = r.evaluations;
+  s.plan_ms = r.time_ms;
+  s.grid_lines = std::move(r.grid_lines);
+  s.convergence = std::move(r.convergence);
+  s.cost_terms = std::move(r.cost_terms);
+  s.message = std::move(r.reason);
+  s.status = r.status == PlanStatus::ok ? SolveStatus::ok
+             : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::no_path;
+}
+
+}  // namespace
+
+const char* to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::ok: return "ok";
+    case SolveStatus::no_path: return "no_path";
+    case SolveStatus::bad_input: return "bad_input";
+    case SolveStatus::timeout: return "timeout";
+    case SolveStatus::internal_error: return "internal_error";
+  }
+  return "internal_error";
+}
+
+std::optional<double> Solution::gap() const {
+  if (!validation || !validation->valid || !optimal_length) return std::nullopt;
+  return validation->length / *optimal_length - 1;
+}
+
+Solution solve(const World& world, const Query& query, const SolveOptions& options) {
+  Solution s;
+  s.planner = options.planner;
+  s.seed = options.seed;
+  std::string fault;
+  const std::unique_ptr<Planner> planner = make_planner(options, fault);
+  if (!planner) return refused(s, SolveStatus::bad_input, fault);
+  s.parameters = planner->parameters(world.robot_radius());
+  for (const auto& [what, p] : {std::pair{"start", query.start}, std::pair{"goal", query.goal}}) {
+    const std::string f = world.endpoint_fault(p);
+    if (!f.empty()) return refused(s, SolveStatus::bad_input, std::string(what) + ": " + f);
+  }
+  const ValidationProblem judge = truth(world, query);
+  PlanProblem problem{query.start, query.goal, &world.cspace()};
+  if (options.time_limit_ms)
+    problem.deadline = std::chrono::steady_clock::now() +
+                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double, std::milli>(*options.time_limit_ms));
+  take_plan(s, plan_with_margin_escape(*planner, problem, judge));
+  const bool optimum_is_the_plan = options.planner == "visibility";
+  if (optimum_is_the_plan && s.ok()) s.optimal_length = path_length(s.path);
+  if (options.compare_optimal && !optimum_is_the_plan) {
+    PlanProblem exact = problem;
+    exact.deadline.reset();  // the optimum is measured whole (it is fast: see the README)
+    PlanResult best = plan_with_margin_escape(*find_planner_registration("visibility")->make({}, 0), exact, judge);
+    if (best.status == PlanStatus::ok) s.optimal_length = path_length(best.path);
+  }
+  const bool whole = !s.path.empty() && s.path.front() == query.start && s.path.back() == query.goal;
+  if (s.status == SolveStatus::no_path || !whole) return s;
+  s.validation = validate_path(judge, s.path);
+  if (!s.validation->valid) {  // ok or timeout: either way a path the planner stood behind
+    const Violation& v = *s.validation->violation;
+    return refused(s, SolveStatus::internal_error,
+                   "the planned path failed exact validation: " + v.message(world.describe_obstacle(v.obstacle)));
+  }
+  return s;
+}
+
+ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path) {
+  return validate_path(truth(world, query), path);
+}
+
+}  // namespace psoplan
