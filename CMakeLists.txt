@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.18)
-project(psoplan VERSION 0.1.0 LANGUAGES CXX)
-add_compile_definitions(PSOPLAN_VERSION="${PROJECT_VERSION}")
+project(psoplan VERSION 0.2.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,10 +49,20 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Static libraries with position-independent code, so that a shared module (a Python
+# extension, a plugin) can link them too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(io)
 add_subdirectory(cli)
+
+# psoplan::psoplan: the three libraries (the executable is the target "psoplan").
+add_library(psoplan_all INTERFACE)
+set_target_properties(psoplan_all PROPERTIES EXPORT_NAME psoplan)
+target_link_libraries(psoplan_all INTERFACE psoplan_io psoplan_planner psoplan_geometry)
+add_library(psoplan::psoplan ALIAS psoplan_all)
+include(tools/cmake/install.cmake)
 
 if(PSOPLAN_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

@@ -85,9 +85,9 @@ int main(int argc, char** argv) {
       ++warm_row.skipped;
       continue;
     }
-    for (auto [options, row] : {std::pair<const SolveOptions*, Row*>{&pso, &pso_row}, {&visibility, &vis_row}, {&visibility, &warm_row}}) {
+    for (auto [how, row] : {std::pair<const SolveOptions*, Row*>{&pso, &pso_row}, {&visibility, &vis_row}, {&visibility, &warm_row}}) {
       t = Clock::now();
-      const Solution r = solve(world, {q.start, q.goal}, *options);
+      const Solution r = solve(world, {q.start, q.goal}, *how);
       row->solve_ms.push_back(ms_since(t));  // with the endpoint checks and the exact validation
       row->ms.push_back(r.plan_ms);  // planning alone, as the batch's median reports it
       row->tests += r.evaluations;

@@ -26,6 +26,7 @@
 #include "psoplan/io.h"
 #include "psoplan/io/obstacle_file.h"
 #include "psoplan/io/world_io.h"
+#include "psoplan/version.h"
 #include "psoplan/planner.h"
 
 namespace psoplan::cli {

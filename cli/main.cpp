@@ -16,6 +16,7 @@
 #include "psoplan/io/errors.h"
 #include "psoplan/io/suggest.h"
 #include "psoplan/planner/parameters.h"
+#include "psoplan/version.h"
 
 namespace {
 using namespace psoplan;

@@ -8,5 +8,5 @@ add_library(psoplan_planner
   src/margin_escape_plan.cpp
   src/registry.cpp
   src/solve.cpp)
-target_include_directories(psoplan_planner PUBLIC include)
+target_include_directories(psoplan_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)

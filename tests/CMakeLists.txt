@@ -31,4 +31,11 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})
 endforeach()
+# The installed package and the examples built against it (not in sanitizer or fuzz builds,
+# whose instrumented libraries a plain consumer cannot link).
+if(NOT PSOPLAN_SANITIZE AND NOT PSOPLAN_FUZZ)
+  add_test(NAME package.install_and_examples
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package)
+endif()
 add_subdirectory(fuzz)

@@ -23,6 +23,4 @@
 #include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/parameters.h"
 #include "psoplan/planner/solve.h"
-
-// The version of the installed package (also psoplanConfigVersion.cmake).
-#define PSOPLAN_VERSION_STRING "0.2.0"
+#include "psoplan/version.h"  // PSOPLAN_VERSION, "0.2.0"

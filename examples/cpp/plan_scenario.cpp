@@ -1,0 +1,30 @@
+// Plan a scenario file and print its JSON report: what `psoplan plan SCENARIO --json -` does,
+// in a few lines of library calls.
+//   plan_scenario SCENARIO [SEED] [PATH.wkt]
+#include <psoplan/psoplan.h>
+
+#include <cstdlib>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: plan_scenario SCENARIO [SEED] [PATH.wkt]\n";
+    return 2;
+  }
+  try {
+    psoplan::Scenario scenario = psoplan::load_scenario(argv[1]);
+    psoplan::complete_scenario(scenario, {});  // start, goal and radius present and free
+    const psoplan::World world = psoplan::make_world(scenario);
+    psoplan::SolveOptions options;  // pso with its defaults
+    if (argc > 2) options.seed = std::strtoull(argv[2], nullptr, 10);
+    const psoplan::Query query = psoplan::make_query(scenario);
+    const psoplan::Solution solution = psoplan::solve(world, query, options);
+    std::cout << psoplan::plan_report_json({&solution, &world, scenario.name, query});
+    if (argc > 3 && solution.ok())
+      psoplan::write_files_atomically({{argv[3], psoplan::format_linestring(solution.path)}});
+    return solution.ok() ? 0 : 1;
+  } catch (const psoplan::InputError& e) {  // bad files are exceptions; planning outcomes are statuses
+    std::cerr << "plan_scenario: " << e.what() << "\n";
+    return 2;
+  }
+}
