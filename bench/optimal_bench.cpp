@@ -11,6 +11,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "psoplan/io/world_io.h"
 #include "scene_generator.h"
 #ifdef PSOPLAN_WITH_OMPL
 #include "ompl_runner.h"
@@ -33,12 +34,13 @@ struct Tally {
 };
 
 // Validates a planner's path exactly and returns its gap (NaN without a valid path).
-double record(Tally& t, const Scenario& s, const std::vector<Point>* path, double ms, double optimal) {
+double record(Tally& t, const World& world, const Scenario& s, const std::vector<Point>* path, double ms,
+              double optimal) {
   ++t.runs;
   t.times.push_back(ms);
   if (!path) return NAN;
   ++t.found;
-  ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, *path);
+  const ValidationResult v = validate(world, make_query(s), *path);
   if (!v.valid) {
     ++t.invalid;
     return NAN;
@@ -74,31 +76,33 @@ int main(int argc, char** argv) {
   int solvable = 0;
   std::printf("| scene | obstacles | cells | optimum | paper gap %% | pso median gap %% | pso ms |\n|---|---|---|---|---|---|---|\n");
   for (const Scenario& s : scenes) {
-    CSpaceOptions co;
-    co.robot_radius = *s.robot_radius;
-    co.bounds = s.bounds;
-    ConfigurationSpace cs(s.obstacles, co);
-    const PlanProblem problem{*s.start, *s.goal, &cs};
-    PlanResult best = VisibilityPlanner().plan(problem);
-    const bool ok = best.status == PlanStatus::ok;
+    const World world = make_world(s);
+    const ConfigurationSpace& cs = world.cspace();
+    const Query query = make_query(s);
+    SolveOptions exact;
+    exact.planner = "visibility";
+    const Solution best = solve(world, query, exact);
+    const bool ok = best.ok();
     const double optimal = ok ? path_length(best.path) : NAN;
-    record(visibility, s, ok ? &best.path : nullptr, best.time_ms, optimal);
+    record(visibility, world, s, ok ? &best.path : nullptr, best.plan_ms, optimal);
     if (!ok) {
       std::printf("| %s | %zu | %zu | unsolvable | | | |\n", s.name.c_str(), s.obstacles.size(), cs.cells().size());
       continue;
     }
     ++solvable;
 
-    PlanResult pr = PaperPlanner(PaperParameters{}).plan(problem);
-    const double pg = record(paper, s, pr.status == PlanStatus::ok ? &pr.path : nullptr, pr.time_ms, optimal);
+    SolveOptions paper_options;
+    paper_options.planner = "paper";
+    const Solution pr = solve(world, query, paper_options);
+    const double pg = record(paper, world, s, pr.ok() ? &pr.path : nullptr, pr.plan_ms, optimal);
     std::vector<double> scene_gaps, scene_times;
     for (int seed = 1; seed <= seeds; ++seed) {
-      PsoParameters p;
+      SolveOptions p;
       p.seed = seed;
-      PlanResult r = PsoPlanner(p).plan(problem);
-      double g = record(pso, s, r.status == PlanStatus::ok ? &r.path : nullptr, r.time_ms, optimal);
+      const Solution r = solve(world, query, p);
+      double g = record(pso, world, s, r.ok() ? &r.path : nullptr, r.plan_ms, optimal);
       if (!std::isnan(g)) scene_gaps.push_back(g);
-      scene_times.push_back(r.time_ms);
+      scene_times.push_back(r.plan_ms);
     }
     char paper_gap[32] = "no path";
     if (!std::isnan(pg)) std::snprintf(paper_gap, sizeof paper_gap, "%.3f", 100 * pg);
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
     if (with_ompl)
       for (std::size_t k = 0; k < ompl_settings.size(); ++k) {
         bench::OmplRun run = bench::run_ompl(s, ompl_settings[k], 1);
-        record(ompl[k], s, run.solved ? &run.path : nullptr, run.ms, optimal);
+        record(ompl[k], world, s, run.solved ? &run.path : nullptr, run.ms, optimal);
       }
 #endif
   }

@@ -12,6 +12,7 @@
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
 #include "psoplan/planner.h"
+#include "psoplan/io/world_io.h"
 
 using namespace psoplan;
 
@@ -36,24 +37,22 @@ int main(int argc, char** argv) {
   for (int e = 1; e <= 4; ++e) {
     Scenario s = load_scenario(dir + "/env" + std::to_string(e) + ".json");
     complete_scenario(s, {});
-    CSpaceOptions co;
-    co.robot_radius = *s.robot_radius;
-    co.bounds = s.bounds;
-    ConfigurationSpace cs(s.obstacles, co);
+    const World world = make_world(s);
+    const ConfigurationSpace& cs = world.cspace();
     std::vector<double> times, lengths;
     long long evaluations = 0;
     int ok = 0, valid = 0;
     for (int seed = 1; seed <= runs; ++seed) {
-      PaperParameters p;
-      p.seed = seed;
-      PlanResult r = PaperPlanner(p).plan({*s.start, *s.goal, &cs});
-      times.push_back(r.time_ms);
+      SolveOptions paper;  // the paper's parameters are the planner's defaults
+      paper.planner = "paper";
+      paper.seed = seed;
+      const Solution r = solve(world, make_query(s), paper);
+      times.push_back(r.plan_ms);
       evaluations = r.evaluations;
-      if (r.status != PlanStatus::ok) continue;
+      if (!r.ok()) continue;
       ++ok;
-      ValidationResult v = validate_path({&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal}, r.path);
-      valid += v.valid;
-      lengths.push_back(v.length);
+      valid += r.validation->valid;
+      lengths.push_back(r.validation->length);
     }
     double straight = std::hypot(s.goal->x - s.start->x, s.goal->y - s.start->y);
     std::printf("| %-4s | %9zu | %5zu | %10.2f | %14.1f | %5.0f..%-5.0f | %11lld | %3d/%-4d | %13.4f | %8.4f | %15.4f |\n",

@@ -66,16 +66,17 @@ int main(int argc, char** argv) {
     Random rnd(n);
     double side = 0;
     std::vector<Obstacle> obs = scene(n, side, rnd);
-    CSpaceOptions co;
-    co.robot_radius = 0.1;
-    co.bounds = Box{0, 0, side, side};
+    WorldOptions wo;
+    wo.robot_radius = 0.1;
+    wo.bounds = Box{0, 0, side, side};
+    const World world(obs, wo);
     auto t = Clock::now();
-    ConfigurationSpace cs(obs, co);
+    const ConfigurationSpace& cs = world.cspace();
     const double build = ms_since(t);
     t = Clock::now();
     cs.corners();
     const double corners = ms_since(t);
-    CSpaceOptions scan_options = co;
+    CSpaceOptions scan_options = cs.options();  // the baseline: the same cells, scanned
     scan_options.spatial_index = false;
     ConfigurationSpace scan(obs, scan_options);
     std::vector<std::pair<Point, Point>> segments;
@@ -101,10 +102,10 @@ int main(int argc, char** argv) {
         double ang = rnd.uniform(0, 6.283185307179586);
         g = {s.x + reach * std::cos(ang), s.y + reach * std::sin(ang)};
       } while (g.x < 1 || g.y < 1 || g.x > side - 1 || g.y > side - 1 || !cs.point_free(s) || !cs.point_free(g));
-      PlanResult p = PsoPlanner(PsoParameters{}).plan({s, g, &cs});
-      pso_ms.push_back(p.time_ms);
-      PlanResult v = VisibilityPlanner().plan({s, g, &cs});
-      vis_ms.push_back(v.time_ms);
+      SolveOptions pso, visibility;
+      visibility.planner = "visibility";
+      pso_ms.push_back(solve(world, {s, g}, pso).plan_ms);
+      vis_ms.push_back(solve(world, {s, g}, visibility).plan_ms);
     }
     if (agree != static_cast<int>(segments.size())) std::printf("DISAGREEMENT between R-tree and scan: %d of %zu\n", agree, segments.size());
     std::printf("| %d | %zu | %.1f | %.1f | %.3f | %.3f | %.1f | %.1f | %.1f | %ld |\n", n, cs.cells().size(), build, corners,

@@ -9,6 +9,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/solve.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
 
@@ -51,6 +52,9 @@ TEST_CASE("validate agrees with an independent GMP judge on random paths near ob
   for (int scene = 0; scene < 100; ++scene) {
     const std::vector<Obstacle> obs = random_scene(rnd, 6);
     const double r = rnd.uniform(0.05, 0.4);
+    WorldOptions options;
+    options.robot_radius = r;
+    const World world(obs, options);
     for (int k = 0; k < 20; ++k) {
       std::vector<Point> path;
       const int pieces = 1 + static_cast<int>(rnd.uniform(0, 3));
@@ -62,7 +66,7 @@ TEST_CASE("validate agrees with an independent GMP judge on random paths near ob
         }
       }
       const ReferenceVerdict expected = reference_check(obs, r, path);
-      const ValidationResult got = validate_path({&obs, r, std::nullopt, path.front(), path.back()}, path);
+      const ValidationResult got = validate(world, {path.front(), path.back()}, path);
       INFO("scene " << scene << " path " << k);
       REQUIRE(got.valid == expected.valid);
       REQUIRE(got.has_clearance);
@@ -81,40 +85,40 @@ TEST_CASE("every planner's reported path passes the independent judge, none beat
   int solved = 0;
   for (int scene = 0; scene < 10; ++scene) {
     const std::vector<Obstacle> obs = random_scene(rnd, 7);
-    CSpaceOptions o;
+    WorldOptions o;
     o.robot_radius = rnd.uniform(0.05, 0.25);
     o.bounds = Box{0, 0, 10, 10};
-    ConfigurationSpace cs(obs, o);
+    const World world(obs, o);
     const Point s{rnd.uniform(0.3, 9.7), rnd.uniform(0.3, 9.7)}, g{rnd.uniform(0.3, 9.7), rnd.uniform(0.3, 9.7)};
-    if (!cs.point_free(s) || !cs.point_free(g)) continue;
-    const PlanProblem problem{s, g, &cs};
-    const PlanResult best = VisibilityPlanner().plan(problem);
-    if (best.status != PlanStatus::ok) continue;
+    if (!world.cspace().point_free(s) || !world.cspace().point_free(g)) continue;
+    const Query query{s, g};
+    SolveOptions visibility;
+    visibility.planner = "visibility";
+    const Solution best = solve(world, query, visibility);
+    if (!best.ok()) continue;
     ++solved;
     const double optimum = path_length(best.path);
-    PsoParameters weighted;
-    weighted.clearance_weight = 2;
+    REQUIRE(*best.optimal_length == optimum);
+    SolveOptions plain, weighted, paper;
+    weighted.parameters = {{"clearance_weight", 2.0}};
     weighted.seed = 5;
-    PaperParameters paper;
-    paper.swarm.particles = 60;
-    paper.swarm.iterations = 30;
-    paper.waypoints = 20;
-    const std::vector<std::shared_ptr<Planner>> planners{
-        std::make_shared<VisibilityPlanner>(), std::make_shared<PsoPlanner>(PsoParameters{}),
-        std::make_shared<PsoPlanner>(weighted), std::make_shared<PaperPlanner>(paper)};
-    for (const auto& planner : planners) {
-      const PlanResult a = planner->plan(problem), b = planner->plan(problem);
-      INFO("scene " << scene << " planner " << planner->name());
+    paper.planner = "paper";
+    paper.parameters = {{"particles", std::int64_t{60}}, {"iterations", std::int64_t{30}}, {"waypoints", std::int64_t{20}}};
+    for (const SolveOptions* how : {&visibility, &plain, &weighted, &paper}) {
+      const Solution a = solve(world, query, *how), b = solve(world, query, *how);
+      INFO("scene " << scene << " planner " << how->planner);
       REQUIRE(a.status == b.status);
       REQUIRE(a.path == b.path);
-      if (a.status != PlanStatus::ok) continue;
+      REQUIRE(a.status != SolveStatus::internal_error);
+      if (!a.ok()) continue;
+      REQUIRE(a.validation->valid);
       REQUIRE(reference_check(obs, o.robot_radius, a.path).valid);
       REQUIRE(a.path.front() == s);
       REQUIRE(a.path.back() == g);
       REQUIRE(path_length(a.path) >= optimum * (1 - 1e-12));
     }
     // the default swarm's particle 0 is the guide itself, so it is feasible from the start
-    const PlanResult p = PsoPlanner(PsoParameters{}).plan(problem);
+    const Solution p = solve(world, query, plain);
     if (!p.convergence.empty()) REQUIRE(p.convergence.front() == Approx(optimum).epsilon(1e-12));
   }
   REQUIRE(solved >= 5);

@@ -1,14 +1,12 @@
 // Fuzz target: the scenario reader (JSON or polygon file), then, for small scenes, the whole
-// pipeline: C-space, the margin escape, visibility and a small pso, and the exact validator on
-// what they return. Bad
+// pipeline through World and solve: C-space, the margin escape, visibility and a small pso, and
+// the exact validator on what they return. Bad
 // input must come back as InputError; a planned path the validator rejects is a bug (trap).
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "psoplan/geometry.h"
-#include "psoplan/io.h"
-#include "psoplan/planner.h"
+#include "psoplan/psoplan.h"
 
 using namespace psoplan;
 
@@ -44,22 +42,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (s.obstacles.size() > 8 || vertex_count(s) > 96 || *s.robot_radius > 1e6) return 0;
-  CSpaceOptions options;
-  options.robot_radius = *s.robot_radius;
-  options.bounds = s.bounds;
-  options.disk_sides = 8;
-  const ConfigurationSpace cs(s.obstacles, options);
-  PsoParameters small;  // a small swarm: the code paths, not the optimisation, are under test
-  small.swarm.particles = 5;
-  small.swarm.iterations = 5;
-  small.clearance_weight = size % 2;
-  const PsoPlanner pso(small);
-  const VisibilityPlanner visibility;
-  // as `plan` does: an endpoint in the K-gon's margin is left along an exactly valid segment
-  const ValidationProblem truth{&s.obstacles, *s.robot_radius, s.bounds, *s.start, *s.goal};
-  for (const Planner* planner : {static_cast<const Planner*>(&visibility), static_cast<const Planner*>(&pso)}) {
-    const PlanResult r = plan_with_margin_escape(*planner, {*s.start, *s.goal, &cs}, truth);
-    if (r.status == PlanStatus::ok && !validate_path(truth, r.path).valid) __builtin_trap();  // a path the judge rejects
+  // as `plan` does: World and solve (the margin escape, planning, exact validation); a path
+  // solve calls ok must also pass validate, and none may fail validation (internal_error)
+  const World world = make_world(s, 8);
+  const Query query = make_query(s);
+  SolveOptions visibility, pso;
+  visibility.planner = "visibility";
+  pso.parameters = {{"particles", std::int64_t{5}}, {"iterations", std::int64_t{5}},
+                    {"clearance_weight", static_cast<double>(size % 2)}};  // the code paths, not the optimisation
+  for (const SolveOptions* how : {&visibility, &pso}) {
+    const Solution r = solve(world, query, *how);
+    if (r.status == SolveStatus::internal_error) __builtin_trap();  // a path the judge rejects
+    if (r.ok() && !validate(world, query, r.path).valid) __builtin_trap();
   }
   return 0;
 }

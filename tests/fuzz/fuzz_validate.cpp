@@ -8,6 +8,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
+#include "psoplan/planner/solve.h"
 #include "reference_check.h"
 
 using namespace psoplan;
@@ -35,7 +36,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (const Ring& h : p.holes) vertices += h.size();
     }
   if (vertices > 200 || path.size() > 50) return 0;
-  const ValidationResult v = validate_path({&obstacles, r, std::nullopt, path.front(), path.back()}, path);
-  if (r > 0 && v.valid != psoplan::test::reference_check(obstacles, r, path).valid) __builtin_trap();
+  WorldOptions options;
+  options.robot_radius = r;
+  const World world(std::move(obstacles), options);
+  const ValidationResult v = validate(world, {path.front(), path.back()}, path);
+  if (r > 0 && v.valid != psoplan::test::reference_check(world.obstacles(), r, path).valid) __builtin_trap();
   return 0;
 }

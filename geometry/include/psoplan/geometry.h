@@ -7,3 +7,5 @@
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/geometry/predicates.h"
 #include "psoplan/geometry/primitives.h"
+#include "psoplan/geometry/validation.h"
+#include "psoplan/geometry/world.h"
