@@ -185,7 +185,21 @@ SolveOptions solve_options(const PlannerFlags& f, const std::string& subcommand)
   return o;
 }
 
-const std::vector<std::string> kSubcommands{"plan", "validate", "render", "batch", "merge"};
+const std::vector<std::string> kSubcommands{"plan", "validate", "render", "batch", "merge", "planners"};
+
+// `psoplan planners`: the registry as the README's parameter table (a test keeps them equal).
+int print_planners() {
+  std::cout << "| planner | flag | type | default | range | meaning |\n|---|---|---|---|---|---|\n";
+  for (const PlannerInfo& p : planner_infos()) {
+    if (p.parameters.empty()) std::cout << "| `" << p.name << "` | | | | | no parameters: " << p.summary << " |\n";
+    for (const ParameterSpec& s : p.parameters) {
+      const char* type = s.type == ParameterType::boolean ? "switch" : s.type == ParameterType::integer ? "integer" : "number";
+      std::cout << "| `" << p.name << "` | `" << flag_of(s) << "` | " << type << " | "
+                << format_parameter(s.default_value) << " | " << format_range(s) << " | " << s.help << " |\n";
+    }
+  }
+  return kOk;
+}
 
 std::vector<std::string> flag_names(const CLI::App* app) {
   std::vector<std::string> names;
@@ -204,7 +218,8 @@ bool looks_like_number(const std::string& s) {
 // What CLI11 would say badly, said plainly before it parses: no or an unknown subcommand, an
 // unknown flag with the nearest known one, and a point given as two words.
 void check_command_line(int argc, char** argv, const CLI::App& app) {
-  if (argc < 2) throw UsageError("a subcommand is required: plan, validate, render, batch or merge (see psoplan --help)");
+  if (argc < 2)
+    throw UsageError("a subcommand is required: plan, validate, render, batch, merge or planners (see psoplan --help)");
   const std::string sub = argv[1];
   if (sub.empty() || sub[0] == '-') return;  // --help, --version, or CLI11's own message
   if (std::find(kSubcommands.begin(), kSubcommands.end(), sub) == kSubcommands.end())
@@ -298,7 +313,9 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("dirs", merge.dirs, "batch output folders")->required();
   merge_cmd->add_option("--out", merge.out_dir, "folder for the merged results.jsonl")->required();
 
-  for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd}) cmd->allow_extras();
+  CLI::App* planners_cmd = app.add_subcommand("planners", "list every planner and its parameters (a Markdown table)");
+
+  for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd}) cmd->allow_extras();
   try {
     check_command_line(argc, argv, app);
     try {
@@ -308,8 +325,9 @@ int main(int argc, char** argv) {
       const bool sub = argc > 1 && std::find(kSubcommands.begin(), kSubcommands.end(), argv[1]) != kSubcommands.end();
       throw UsageError(e.what() + std::string(" (see psoplan ") + (sub ? std::string(argv[1]) + " " : "") + "--help)");
     }
-    for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd})
+    for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd})
       if (*cmd) check_extras(cmd);
+    if (*planners_cmd) return print_planners();
     if (*plan_cmd) {
       finish_common(plan.common, plan_flags);
       plan.solve = solve_options(plan_planner, "plan");

@@ -12,7 +12,8 @@ add_executable(psoplan_tests
   test_optimal.cpp
   test_corner_graph.cpp
   test_properties.cpp
-  test_degenerate.cpp)
+  test_degenerate.cpp
+  test_solve.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")

@@ -50,6 +50,7 @@ const ParameterSpec* PlannerInfo::find(const std::string& parameter) const {
 namespace {
 
 std::string number(double v) {
+  if (std::abs(v) == kMaxCoordinate) return v < 0 ? "-1e150" : "1e150";
   char b[32];
   std::snprintf(b, sizeof b, "%.15g", v);
   return b;
@@ -101,6 +102,7 @@ std::string format_parameter(const ParameterValue& value) {
 
 std::string format_range(const ParameterSpec& spec) {
   if (spec.type == ParameterType::boolean) return "true/false";
+  if (spec.min <= -kMaxCoordinate && spec.max >= kMaxCoordinate) return "any, of magnitude at most 1e150";
   return (spec.min_exclusive ? "(" : "[") + number(spec.min) + ", " + number(spec.max) + "]";
 }
 

@@ -257,6 +257,13 @@ planners)
   expect_exit 0 "$PSOPLAN" plan "$DATA/env4.json" --clearance-weight 20 --clearance-cap 0.5 --smoothness-weight 0.1 --json w.json
   grep -q '"clearance_reward"' w.json || fail "weights"
   expect_exit 2 "$PSOPLAN" plan "$DATA/env4.json" --planner rrt
+  # a time limit: status timeout, exit 4, the report written, no path file for a partial path
+  expect_exit 4 "$PSOPLAN" plan "$DATA/env1.json" --planner paper --time-limit 1 --json t.json --wkt t.wkt
+  grep -q '"status": "timeout"' t.json || fail "timeout status"
+  [ -e t.wkt ] && fail "a partial path was written as the path"
+  grep -q 'time limit' err.txt || fail "timeout not said"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --planner visibility --particles 5
+  one_line_error -- "--particles: the visibility planner has no such parameter"
   ;;
 batch)
   mkdir in
@@ -598,6 +605,16 @@ readme_examples)
   echo "ran $n README commands"
   ;;
 help)
+  # the README's parameter table is what the registry declares
+  expect_exit 0 "$PSOPLAN" planners
+  awk '/^<!-- psoplan planners -->/ {t = 1; next} /^<!-- \/psoplan planners -->/ {t = 0} t' "$DATA/../README.md" >readme_table.txt
+  cmp -s out.txt readme_table.txt || { diff out.txt readme_table.txt >&2; fail "README parameter table differs from psoplan planners"; }
+  expect_exit 0 "$PSOPLAN" plan --help
+  for flag in $(awk -F'`' '/^\| `(pso|paper)`/ {print $4}' readme_table.txt | sort -u); do
+    grep -q -- "$flag" out.txt || fail "plan --help lacks $flag"
+  done
+  expect_exit 0 "$PSOPLAN" batch --help
+  grep -q -- "--convergence-svg" out.txt && fail "batch --help lists --convergence-svg, which batch rejects"
   expect_exit 0 "$PSOPLAN" --help
   expect_exit 0 "$PSOPLAN" plan --help
   grep -q -- "--cspace-wkt" out.txt || fail "plan --help lacks --cspace-wkt"
