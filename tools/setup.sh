@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # psoplan set-up on Debian 12: installs what is missing, builds, then
-#   tools/setup.sh run    plans the paper's four environments into out/ (SVG, WKT, JSON)
+#   tools/setup.sh run    installs psoplan into PREFIX (default /usr/local) and plans the paper's
+#                         four environments into out/ (SVG, WKT, JSON)
 #   tools/setup.sh test      runs the whole test suite, then again under ASan + UBSan (build-asan/)
 #   tools/setup.sh sanitize  only the ASan + UBSan build and run of the suite
 #   tools/setup.sh bench     also installs OMPL (for the comparison) and prints the bench tables
@@ -49,6 +50,13 @@ cmake --build "$BUILD_DIR" -j "$jobs"
 
 case $mode in
 run)
+  # installed, `psoplan ...` works as the README writes it (PREFIX=... to install elsewhere)
+  prefix=${PREFIX:-/usr/local}
+  if [ -w "$prefix" ] || [ "$(id -u)" = 0 ]; then
+    cmake --install "$BUILD_DIR" --prefix "$prefix" >/dev/null && echo "setup: installed psoplan into $prefix"
+  else
+    echo "setup: $prefix is not writable: not installed (set PREFIX, e.g. PREFIX=\$HOME/.local)"
+  fi
   mkdir -p out
   for scenario in data/env1.json data/env2.json data/env3.json data/env4.json; do
     name=$(basename "$scenario" .json)
