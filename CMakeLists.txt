@@ -13,6 +13,7 @@ option(PSOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(PSOPLAN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(PSOPLAN_BUILD_BENCH "Build the bench/ programs" ON)
 option(PSOPLAN_FUZZ "Build the tests/fuzz targets with libFuzzer (clang; see tools/fuzz.sh)" OFF)
+option(PSOPLAN_BUILD_PYTHON "Build the Python module (python/; pybind11, python3-dev)" OFF)
 
 # CGAL's lazy-exact kernel needs a well-defined FPU rounding mode; keep floating-point
 # semantics strict everywhere (no -ffast-math) because the filters rely on IEEE rounding.
@@ -68,6 +69,9 @@ if(PSOPLAN_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PSOPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(PSOPLAN_BUILD_BENCH)
   add_subdirectory(bench)

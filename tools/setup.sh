@@ -15,7 +15,8 @@ BUILD_DIR=${BUILD_DIR:-build}
 BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel python3)
+          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel python3
+          pybind11-dev python3-dev python3-numpy python3-pip python3-venv python3-pytest python3-shapely)
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 [ "$mode" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 missing=()
@@ -45,7 +46,10 @@ if [ "$mode" = sanitize ]; then
   sanitized_suite
   exit 0
 fi
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${CMAKE_ARGS:-} >/dev/null
+# the Python module is built for Debian's python3, whose numpy, Shapely and pytest set-up installed
+python=/usr/bin/python3
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DPSOPLAN_BUILD_PYTHON=ON \
+  -DPython3_EXECUTABLE="$python" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j "$jobs"
 
 case $mode in
@@ -57,6 +61,9 @@ run)
   else
     echo "setup: $prefix is not writable: not installed (set PREFIX, e.g. PREFIX=\$HOME/.local)"
   fi
+  # `import psoplan` for Debian's python3 (the user site; the build above is reused)
+  PSOPLAN_BUILD_DIR="$BUILD_DIR" "$python" -m pip install --quiet --user --break-system-packages --no-index \
+    --no-deps --force-reinstall ./python && echo "setup: psoplan importable from $python"
   mkdir -p out
   for scenario in data/env1.json data/env2.json data/env3.json data/env4.json; do
     name=$(basename "$scenario" .json)

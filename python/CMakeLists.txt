@@ -1,0 +1,22 @@
+# The Python module: psoplan/_psoplan (pybind11) next to psoplan/__init__.py. Built into
+# BUILD/python/psoplan/, which is importable as it is (PYTHONPATH=BUILD/python); pip installs it
+# through python/psoplan_build.py, which calls this CMake.
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+pybind11_add_module(_psoplan MODULE src/module.cpp)
+target_link_libraries(_psoplan PRIVATE psoplan::psoplan)
+set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/psoplan)
+set_target_properties(_psoplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+# the pure-Python part and the type stubs, copied beside the module on every build
+add_custom_command(TARGET _psoplan POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/__init__.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/__init__.pyi ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/py.typed ${package_dir})
+
+if(PSOPLAN_BUILD_TESTS)
+  # pytest exits 5 when it collects nothing: that is a failure here too
+  add_test(NAME python.pytest
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PSOPLAN_CLI=$<TARGET_FILE:psoplan>
+                   PSOPLAN_DATA=${PROJECT_SOURCE_DIR}/data
+                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+endif()

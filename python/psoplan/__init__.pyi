@@ -1,0 +1,75 @@
+"""Type stubs of psoplan (see __init__.py for the documentation of each call)."""
+from fractions import Fraction
+from typing import Any, Iterable, Iterator, List, Optional, Sequence, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+Point = Tuple[float, float]
+Bounds = Tuple[float, float, float, float]
+
+class InputError(ValueError): ...
+
+class Circle:
+    x: float
+    y: float
+    R: float
+    def __init__(self, x: float, y: float, R: float) -> None: ...
+    def __iter__(self) -> Iterator[float]: ...
+
+class Plan:
+    report: dict
+    status: str  # "ok" | "no_path" | "timeout"
+    path: npt.NDArray[np.float64]  # shape (k, 2)
+    convergence: npt.NDArray[np.float64]
+    length: Optional[float]
+    clearance: Optional[float]
+    valid: bool
+    time_ms: float
+    reason: Optional[str]
+    optimal_length: Optional[float]
+    gap: Optional[float]
+    @property
+    def ok(self) -> bool: ...
+    def linestring(self) -> Any: ...  # shapely.geometry.LineString
+
+class Check:
+    valid: bool
+    length: float
+    clearance: Optional[float]
+    violation: Optional[str]
+    shortfall: Optional[Fraction]
+    def __bool__(self) -> bool: ...
+
+class World:
+    def __init__(self, obstacles: Iterable[Any] = ..., robot_radius: float = ..., bounds: Optional[Sequence[float]] = ...,
+                 disk_sides: int = ...) -> None: ...
+    @classmethod
+    def from_file(cls, path: str, robot_radius: float = ..., bounds: Optional[Sequence[float]] = ...,
+                  disk_sides: int = ...) -> World: ...
+    @property
+    def robot_radius(self) -> float: ...
+    @property
+    def bounds(self) -> Optional[Bounds]: ...
+    @property
+    def disk_sides(self) -> int: ...
+    def __len__(self) -> int: ...
+    def plan(self, start: Sequence[float], goal: Sequence[float], planner: str = ..., seed: int = ...,
+             time_limit: Optional[float] = ..., compare_optimal: bool = ..., **planner_parameters: Any) -> Plan: ...
+    def validate(self, path: Any, start: Optional[Sequence[float]] = ..., goal: Optional[Sequence[float]] = ...) -> Check: ...
+    def svg(self, path: Any = ..., show_grid: bool = ..., title: Optional[str] = ...) -> str: ...
+    def write_svg(self, filename: str, path: Any = ..., show_grid: bool = ..., title: Optional[str] = ...) -> None: ...
+    def prepare(self) -> None: ...
+    def cspace_wkt(self) -> str: ...
+
+class Scenario:
+    world: World
+    start: Point
+    goal: Point
+    name: str
+    warnings: List[str]
+    def plan(self, **options: Any) -> Plan: ...
+
+def load_scenario(path: str, disk_sides: int = ...) -> Scenario: ...
+def planners() -> List[dict]: ...

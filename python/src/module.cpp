@@ -1,0 +1,265 @@
+// _psoplan: the C++ side of the Python module (python/psoplan/__init__.py wraps it). Thin: every
+// call goes to the library's World / solve / validate; planning and validation release the GIL.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "psoplan/psoplan.h"
+
+namespace py = pybind11;
+using namespace psoplan;
+
+namespace {
+
+// An obstacle given from Python: WKT text, or a circle (x, y, R).
+using ObstacleItem = std::variant<std::string, std::tuple<double, double, double>>;
+
+std::optional<Box> to_box(const std::optional<std::tuple<double, double, double, double>>& b) {
+  if (!b) return std::nullopt;
+  return Box{std::get<0>(*b), std::get<1>(*b), std::get<2>(*b), std::get<3>(*b)};
+}
+
+WorldOptions options(double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
+  WorldOptions o;
+  o.robot_radius = r;
+  o.bounds = to_box(bounds);
+  o.disk_sides = sides;
+  return o;
+}
+
+// std::invalid_argument from World's checks is bad input too, with the CLI's kind of message.
+template <class F>
+auto as_input_error(const std::string& where, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+std::shared_ptr<World> world_from_items(const std::vector<ObstacleItem>& items, double r,
+                                              const std::optional<std::tuple<double, double, double, double>>& bounds,
+                                              int sides) {
+  std::vector<Obstacle> obstacles;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    names.push_back("obstacles[" + std::to_string(i) + "]");
+    if (const auto* wkt = std::get_if<std::string>(&items[i])) {
+      try {
+        obstacles.push_back(polygon_obstacle(parse_polygonal(*wkt), names.back()));
+      } catch (const WktError& e) {
+        throw InputError(names.back() + ": " + e.what());
+      }
+    } else {
+      const auto& [x, y, radius] = std::get<1>(items[i]);
+      obstacles.push_back(as_input_error(names.back(), [&] { return make_circle({x, y}, radius); }));
+    }
+  }
+  return as_input_error("World", [&] {
+    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides), std::move(names), "python");
+  });
+}
+
+py::array_t<double> points_array(const std::vector<Point>& path) {
+  py::array_t<double> a({static_cast<py::ssize_t>(path.size()), py::ssize_t{2}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < path.size(); ++i) m(i, 0) = path[i].x, m(i, 1) = path[i].y;
+  return a;
+}
+
+std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 2 || a.shape(1) != 2) throw InputError("path: expected an array of shape (k, 2)");
+  std::vector<Point> path;
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < r.shape(0); ++i) path.push_back({r(i, 0), r(i, 1)});
+  for (Point p : path)
+    if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y))
+      throw InputError("path: coordinates must be finite numbers of magnitude at most 1e150");
+  return path;
+}
+
+Point to_point(const std::tuple<double, double>& p) { return {std::get<0>(p), std::get<1>(p)}; }
+
+// Python values as the registry's: bool before int (a Python bool is an int).
+ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwargs) {
+  ParameterValues values;
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = py::cast<std::string>(key);
+    if (!planner.find(name)) {
+      std::string known;
+      for (const ParameterSpec& s : planner.parameters) known += (known.empty() ? "" : ", ") + s.name;
+      throw py::type_error("plan() got an unexpected keyword argument '" + name + "': the " + planner.name +
+                           " planner takes " + (known.empty() ? "no parameters" : known));
+    }
+    if (py::isinstance<py::bool_>(value)) values[name] = py::cast<bool>(value);
+    else if (py::isinstance<py::int_>(value)) values[name] = py::cast<std::int64_t>(value);
+    else if (py::isinstance<py::float_>(value)) values[name] = py::cast<double>(value);
+    else throw py::type_error(name + ": expected a bool, int or float");
+  }
+  const std::string fault = parameter_fault(planner, values);
+  if (!fault.empty()) throw InputError(fault);
+  return values;
+}
+
+// The scenario a figure draws: the world's obstacles, its radius, and the endpoints if known.
+Scenario figure_scenario(const World& w, std::optional<Point> start, std::optional<Point> goal) {
+  Scenario s;
+  s.name = w.source();
+  s.source = w.source();
+  s.obstacles = w.obstacles();
+  s.obstacle_names = w.obstacle_names();
+  s.robot_radius = w.robot_radius();
+  s.bounds = w.options().bounds;
+  s.start = start;
+  s.goal = goal;
+  return s;
+}
+
+py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> start,
+              std::tuple<double, double> goal, const std::string& planner, std::uint64_t seed,
+              std::optional<double> time_limit_s, bool compare_optimal, const py::dict& kwargs) {
+  const PlannerInfo* info = find_planner_info(planner);
+  if (!info) {
+    std::string known;
+    for (const PlannerInfo& p : planner_infos()) known += (known.empty() ? "" : ", ") + p.name;
+    throw InputError("planner: unknown planner " + planner + " (known: " + known + ")");
+  }
+  SolveOptions o;
+  o.planner = planner;
+  o.parameters = parameter_values(*info, kwargs);
+  o.seed = seed;
+  if (time_limit_s) o.time_limit_ms = *time_limit_s * 1000;
+  o.compare_optimal = compare_optimal;
+  const Query q{to_point(start), to_point(goal)};
+  Solution s;
+  {
+    py::gil_scoped_release free;  // other threads plan on the same World meanwhile
+    s = solve(*world, q, o);
+  }
+  if (s.status == SolveStatus::bad_input) throw InputError(s.message);
+  if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.message);
+  const std::string report = plan_report_json({&s, world.get(), world->source(), q});
+  py::dict d;
+  d["status"] = to_string(s.status);
+  d["path"] = points_array(s.path);
+  d["report"] = report;
+  d["convergence"] = py::array_t<double>(static_cast<py::ssize_t>(s.convergence.size()), s.convergence.data());
+  return d;
+}
+
+py::dict check(const std::shared_ptr<World>& world, const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
+               std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal) {
+  const std::vector<Point> path = to_points(array);
+  if (path.size() < 2) throw InputError("path: a path needs at least 2 points");
+  const Query q{start ? to_point(*start) : path.front(), goal ? to_point(*goal) : path.back()};
+  ValidationResult v;
+  {
+    py::gil_scoped_release free;
+    v = validate(*world, q, path);
+  }
+  py::dict d;
+  d["valid"] = v.valid;
+  d["length"] = v.length;
+  d["clearance"] = v.has_clearance ? py::cast(v.clearance) : py::none();
+  d["violation"] = v.violation ? py::cast(v.violation->message(world->describe_obstacle(v.violation->obstacle))) : py::none();
+  d["shortfall"] = v.violation && !v.violation->shortfall_exact.empty() ? py::cast(v.violation->shortfall_exact) : py::none();
+  return d;
+}
+
+std::string svg(const std::shared_ptr<World>& world,
+                std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> array, bool show_grid,
+                std::optional<std::string> title, std::optional<std::tuple<double, double>> start,
+                std::optional<std::tuple<double, double>> goal) {
+  std::vector<Point> path;
+  if (array) path = to_points(*array);
+  std::optional<Point> s = start ? std::optional<Point>(to_point(*start)) : std::nullopt;
+  std::optional<Point> g = goal ? std::optional<Point>(to_point(*goal)) : std::nullopt;
+  if (!s && !path.empty()) s = path.front();
+  if (!g && !path.empty()) g = path.back();
+  if (show_grid && !(s && g)) throw InputError("show_grid: the grid lines need a start and a goal (or a path)");
+  const Scenario scenario = figure_scenario(*world, s, g);
+  const ConfigurationSpace& cs = world->cspace();
+  std::vector<GridLine> grid;
+  if (show_grid) grid = make_grid_lines(*s, *g, 100, grid_clip_box(*s, *g, cs.free_box(), cs.extent()));
+  Figure f{&scenario, &cs, path.empty() ? nullptr : &path, show_grid ? &grid : nullptr, title.value_or(world->source())};
+  return render_svg(f);
+}
+
+py::list planners() {
+  py::list out;
+  for (const PlannerInfo& p : planner_infos()) {
+    py::list parameters;
+    for (const ParameterSpec& s : p.parameters) {
+      py::dict d;
+      d["name"] = s.name;
+      d["type"] = s.type == ParameterType::boolean ? "bool" : s.type == ParameterType::integer ? "int" : "float";
+      std::visit([&](const auto& v) { d["default"] = v; }, s.default_value);
+      d["range"] = format_range(s);
+      d["help"] = s.help;
+      parameters.append(d);
+    }
+    py::dict d;
+    d["name"] = p.name;
+    d["summary"] = p.summary;
+    d["parameters"] = parameters;
+    out.append(d);
+  }
+  return out;
+}
+
+py::dict load(const std::string& path, int sides) {
+  Scenario s = load_scenario(path);
+  complete_scenario(s, {});
+  py::dict d;
+  d["world"] = std::make_shared<World>(make_world(s, sides));
+  d["start"] = py::make_tuple(s.start->x, s.start->y);
+  d["goal"] = py::make_tuple(s.goal->x, s.goal->y);
+  d["name"] = s.name;
+  d["warnings"] = s.warnings;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_psoplan, m) {
+  m.doc() = "psoplan's C++ core; use the psoplan package";
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::class_<World, std::shared_ptr<World>>(m, "World")
+      .def_property_readonly("robot_radius", &World::robot_radius)
+      .def_property_readonly("disk_sides", [](const World& w) { return w.options().disk_sides; })
+      .def_property_readonly("bounds", [](const World& w) -> py::object {
+        if (!w.options().bounds) return py::none();
+        const Box& b = *w.options().bounds;
+        return py::make_tuple(b.xmin, b.ymin, b.xmax, b.ymax);
+      })
+      .def_property_readonly("obstacle_count", [](const World& w) { return w.obstacles().size(); })
+      .def_property_readonly("source", &World::source)
+      .def("cspace_wkt", [](const World& w) { return format_multipolygon(w.cspace().exact_union()); })
+      .def("prepare", [](const World& w) {
+        py::gil_scoped_release free;
+        w.cspace();
+      });
+  m.def("make_world", &world_from_items);
+  m.def("load_world", [](const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
+    return std::make_shared<World>(as_input_error(path, [&] { return load_world(path, options(r, bounds, sides)); }));
+  });
+  m.def("plan", &plan);
+  m.def("validate", &check);
+  m.def("svg", &svg);
+  m.def("planners", &planners);
+  m.def("parse_linestring", [](const std::string& text) {
+    try {
+      return points_array(parse_linestring(text));
+    } catch (const WktError& e) {
+      throw InputError(std::string("path: ") + e.what());
+    }
+  });
+  m.def("load_scenario", &load);
+  m.attr("version") = PSOPLAN_VERSION;
+}

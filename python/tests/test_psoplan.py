@@ -1,0 +1,202 @@
+"""The Python module against the CLI and against itself: same paths, same verdicts, same errors."""
+import json
+import os
+import subprocess
+import threading
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import psoplan
+
+CLI = os.environ.get("PSOPLAN_CLI", "psoplan")
+DATA = os.environ.get("PSOPLAN_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "data"))
+SQUARE = "POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"
+
+
+def cli(*args, cwd=None):
+    return subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, cwd=cwd)
+
+
+def read_wkt_points(path):
+    text = open(path).read().strip()
+    inner = text[text.index("(") + 1:text.rindex(")")]
+    return [tuple(float(v) for v in p.split()) for p in inner.split(",")]
+
+
+# ---- the same paths as the CLI, bit for bit ----
+
+@pytest.mark.parametrize("env", ["env1", "env2", "env3", "env4"])
+@pytest.mark.parametrize("planner,seed,extra", [("pso", 1, {}), ("pso", 9, {}), ("visibility", 1, {}),
+                                                 ("paper", 2, {"particles": 40, "iterations": 20, "waypoints": 20})])
+def test_paths_equal_the_cli(tmp_path, env, planner, seed, extra):
+    scenario = os.path.join(DATA, env + ".json")
+    plan = psoplan.load_scenario(scenario).plan(planner=planner, seed=seed, **extra)
+    flags = [f"--{k.replace('_', '-')}={v}" for k, v in extra.items()]
+    out = tmp_path / "p.wkt"
+    seed_flags = [] if planner == "visibility" else ["--seed", seed]
+    r = cli("plan", scenario, "--planner", planner, *seed_flags, *flags, "--wkt", out, "--json", tmp_path / "r.json")
+    assert r.returncode == {"ok": 0, "no_path": 1}[plan.status], r.stderr  # the paper's planner may fail
+    if plan.status != "ok":
+        assert plan.reason in r.stderr
+        return
+    assert np.array_equal(plan.path, np.array(read_wkt_points(out)))  # every bit: %.17g reads back
+    report = json.load(open(tmp_path / "r.json"))
+    assert plan.length == report["length"] and plan.clearance == report["clearance"]
+    assert plan.report["parameters"] == report["parameters"]
+
+
+# ---- verdicts equal to `psoplan validate`, at exactly r and one ulp closer ----
+
+def scenario_file(tmp_path):
+    s = {"start": [0, 0], "goal": [3, 3], "robot_radius": 0.25, "obstacles": [SQUARE]}
+    path = tmp_path / "s.json"
+    path.write_text(json.dumps(s))
+    return path
+
+
+@pytest.mark.parametrize("x,valid", [(0.75, True), (np.nextafter(0.75, 0), True), (np.nextafter(0.75, 1), False)])
+def test_verdicts_equal_the_cli_at_exactly_r(tmp_path, x, valid):
+    world = psoplan.World([SQUARE], robot_radius=0.25)
+    path = np.array([(0, 0), (x, 0), (0.75, 2.25), (2.25, 2.25), (3, 3)])
+    check = world.validate(path, start=(0, 0), goal=(3, 3))
+    wkt = tmp_path / "p.wkt"
+    wkt.write_text("LINESTRING(" + ", ".join(f"{a!r} {b!r}" for a, b in path) + ")\n")
+    r = cli("validate", scenario_file(tmp_path), wkt)
+    assert check.valid is valid
+    assert r.returncode == (0 if valid else 1), r.stderr
+    if valid:
+        assert check.clearance == pytest.approx(0.25, abs=1e-15) and check.violation is None
+    else:
+        assert check.violation in r.stderr  # the same first violation, word for word
+        assert isinstance(check.shortfall, Fraction) and check.shortfall > 0
+    # the three input forms agree
+    assert world.validate(path.tolist(), (0, 0), (3, 3)).valid is valid
+    assert world.validate(wkt.read_text(), (0, 0), (3, 3)).valid is valid
+
+
+def test_validate_checks_the_endpoints():
+    world = psoplan.World([SQUARE], robot_radius=0.25)
+    path = [(0, 0), (0.75, 0), (0.75, 2.25), (2.25, 2.25), (3, 3)]
+    assert world.validate(path).valid  # no endpoints given: the path's own
+    check = world.validate(path, start=(0, 0), goal=(3, 3.001))
+    assert not check.valid and "not at the goal" in check.violation
+
+
+# ---- Shapely round trips ----
+
+def test_shapely_round_trips():
+    shapely = pytest.importorskip("shapely.geometry")
+    poly = shapely.Polygon([(1, 1), (2, 1), (2, 2), (1, 2)], holes=[[(1.25, 1.25), (1.75, 1.25), (1.75, 1.75)]])
+    multi = shapely.MultiPolygon([shapely.Polygon([(4, 0), (5, 0), (5, 1)]), shapely.Polygon([(4, 3), (5, 3), (5, 4)])])
+    from_shapely = psoplan.World([poly, multi, psoplan.Circle(7, 2, 0.5)], robot_radius=0.1)
+    from_wkt = psoplan.World([poly.wkt, multi.wkt, (7, 2, 0.5)], robot_radius=0.1)
+    assert len(from_shapely) == 3
+    a, b = from_shapely.plan((0, 0), (9, 2)), from_wkt.plan((0, 0), (9, 2))
+    assert a.status == "ok" and np.array_equal(a.path, b.path)
+    line = a.linestring()
+    assert isinstance(line, shapely.LineString)
+    assert np.array_equal(np.asarray(line.coords), a.path)
+    assert from_shapely.validate(line).valid  # a LineString goes back in as it came out
+    assert not line.intersects(poly)
+    # exact doubles survive: a coordinate that %.6g would round
+    fine = shapely.Polygon([(1, 1), (2.000000000000001, 1), (2, 2)])
+    assert psoplan.World([fine]).validate([(0, 0), (3, 0)]).valid
+
+
+# ---- bad input ----
+
+def test_bad_input_raises_input_error_with_the_cli_message(tmp_path):
+    with pytest.raises(psoplan.InputError, match=r"obstacles\[1\]: ring is not closed"):
+        psoplan.World([SQUARE, "POLYGON((1 1, 2 1, 2 2))"])
+    assert issubclass(psoplan.InputError, ValueError)
+    with pytest.raises(psoplan.InputError, match="radius"):
+        psoplan.World([SQUARE], robot_radius=-1)
+    with pytest.raises(psoplan.InputError, match=r"obstacles\[0\]: geometry type LineString"):
+        shapely = pytest.importorskip("shapely.geometry")
+        psoplan.World([shapely.LineString([(0, 0), (1, 1)])])
+    world = psoplan.World([SQUARE], robot_radius=0.25)
+    with pytest.raises(psoplan.InputError, match=r"start: \(1.5, 1.5\) is closer than the robot radius"):
+        world.plan((1.5, 1.5), (3, 3))
+    with pytest.raises(TypeError, match="partcles"):
+        world.plan((0, 0), (3, 3), partcles=5)
+    with pytest.raises(TypeError, match="clearance_weight"):
+        world.plan((0, 0), (3, 3), planner="paper", clearance_weight=1.0)
+    with pytest.raises(psoplan.InputError, match=r"particles: 0 is outside \[1, 1000000\]"):
+        world.plan((0, 0), (3, 3), particles=0)
+    with pytest.raises(psoplan.InputError, match="unknown planner rrt"):
+        world.plan((0, 0), (3, 3), planner="rrt")
+    with pytest.raises(psoplan.InputError, match="seed"):
+        world.plan((0, 0), (3, 3), seed=-1)
+    bad = tmp_path / "bad.wkt"
+    bad.write_text("POLYGON((1 1, 2 1, 2 2))\n")
+    r = cli("plan", bad, "--start", "0,0", "--goal", "3,3", "--radius", "0.1")
+    with pytest.raises(psoplan.InputError) as e:
+        psoplan.World.from_file(str(bad), robot_radius=0.1)
+    assert str(e.value) in r.stderr  # the CLI's one-line message
+    with pytest.raises(psoplan.InputError, match="obstacles: missing"):
+        p = tmp_path / "noobs.json"
+        p.write_text('{"start": [0, 0], "goal": [1, 1], "robot_radius": 0.1}')
+        psoplan.load_scenario(str(p))
+
+
+def test_the_module_prints_nothing(capfd):
+    world = psoplan.World([SQUARE], robot_radius=0.25)
+    world.plan((0, 0), (3, 3), compare_optimal=True)
+    world.validate([(0, 0), (3, 3)])
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
+
+
+# ---- statuses and the report ----
+
+def test_statuses_and_report():
+    wall = psoplan.World(["POLYGON((2 -3, 2.5 -3, 2.5 3, 2 3, 2 -3))"], robot_radius=0.1, bounds=(-1, -2, 5, 2))
+    none = wall.plan((0, 0), (4, 0))
+    assert none.status == "no_path" and none.reason and len(none.path) == 0
+    world = psoplan.World([SQUARE], robot_radius=0.25)
+    cut = world.plan((0, 0), (3, 3), planner="paper", time_limit=0.001)
+    assert cut.status == "timeout" and "time limit" in cut.reason
+    ok = world.plan((0, 0), (3, 3), compare_optimal=True)
+    assert ok.ok and ok.valid and ok.gap == pytest.approx(0, abs=1e-12) and ok.optimal_length == pytest.approx(ok.length)
+    assert ok.report["status"] == "ok" and ok.report["start"] == [0, 0]
+    assert isinstance(ok.report["parameters"]["particles"], int) and ok.report["parameters"]["tighten"] is True
+    assert ok.convergence.dtype == np.float64 and len(ok.convergence) > 0
+    names = [p["name"] for p in psoplan.planners()]
+    assert names == ["pso", "visibility", "paper"]
+    paper = psoplan.planners()[2]
+    assert {p["name"]: p["default"] for p in paper["parameters"]}["particles"] == 500
+
+
+def test_svg_and_cspace():
+    world = psoplan.World([SQUARE], robot_radius=0.25, bounds=(-1, -1, 4, 4))
+    plan = world.plan((0, 0), (3, 3))
+    svg = world.svg(plan.path, show_grid=True, title="t")
+    assert svg.startswith("<?xml") and "<polyline" in svg and ">t<" in svg
+    assert world.cspace_wkt().startswith("MULTIPOLYGON(((")
+
+
+# ---- threads: the same answers as one thread, on one shared World ----
+
+def test_threads_give_the_same_answers_as_one_thread():
+    rng = np.random.default_rng(5)
+    obstacles = [psoplan.Circle(x, y, 0.3) for x in range(1, 10, 2) for y in range(1, 10, 2)]
+    world = psoplan.World(obstacles, robot_radius=0.1, bounds=(0, 0, 10, 10))
+    queries = [((float(a), float(b)), (float(c), float(d)))
+               for a, b, c, d in rng.choice(np.arange(0.5, 10, 2.0), size=(40, 4))]
+    alone = [world.plan(s, g, seed=3).path for s, g in queries]
+    together = [None] * len(queries)
+
+    def work(k):
+        for i in range(k, len(queries), 4):
+            s, g = queries[i]
+            together[i] = world.plan(s, g, seed=3).path
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(a, b) for a, b in zip(alone, together))
+    assert all(len(a) >= 2 for a in alone)
