@@ -592,7 +592,7 @@ readme_examples)
   printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobstacles.wkt,0,0,5,2.5,0.1\nobstacles.wkt,0,0,5,1,0.1\nobstacles.wkt,-1,0,5,2.5,0.05\n' >queries.csv
   mkdir -p bin && ln -sf "$PSOPLAN" bin/psoplan
   export PATH="$PWD/bin:$PATH"
-  awk '/^## Usage/ {u = 1} /^## Scenario format/ {u = 0} u && /^```sh/ {c = 1; next} /^```/ {c = 0} u && c' "$README" >commands.txt
+  awk '/^## / {u = ($0 ~ /^## Usage/)} u && /^```sh/ {c = 1; next} /^```/ {c = 0} u && c' "$README" >commands.txt
   [ "$(grep -c '' commands.txt)" -ge 8 ] || fail "README usage commands not found"
   n=0
   while IFS= read -r cmd; do
