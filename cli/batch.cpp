@@ -168,7 +168,7 @@ class BatchRunner {
     const Query query{*s.start, *s.goal};
     const Solution sol = solve(*world, query, o_.plan.solve);
     if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.message);
-    PlanReport report{&sol, world.get(), s.name, query};
+    PlanReport report{&sol, world.get(), s.name, query, s.source};  // a CSV row is its own source
     report.id = item.id;
     report.index = item.index;
     report.columns = item.columns;

@@ -103,7 +103,7 @@ int run_plan(const PlanOptions& o) {
     Figure f{&s, &cs, valid ? &sol.path : nullptr, o.show_grid ? &sol.grid_lines : nullptr, title};
     out.add(o.svg, render_svg(f));
   }
-  PlanReport report{&sol, &world, s.name, make_query(s)};
+  PlanReport report{&sol, &world, s.name, make_query(s), s.source};
   out.add(o.json, plan_report_json(report));  // last: it reports the lazily built C-space too
   out.write();
   if (sol.status == SolveStatus::internal_error) {

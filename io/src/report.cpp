@@ -58,7 +58,7 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
     std::visit([&, key = k](const auto& value) { params[key] = value; }, v);
   params["disk_sides"] = r.world->options().disk_sides;
   json j{{"scenario", r.name},
-         {"source", r.world->source()},
+         {"source", r.source.empty() ? r.world->source() : r.source},
          {"planner", sol.planner},
          {"status", to_string(sol.status)},
          {"seed", sol.seed},

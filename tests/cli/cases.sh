@@ -519,6 +519,7 @@ batch_output)
   for f in env1.wkt env1_2.wkt queries-1.wkt queries-2.wkt env1.svg queries-1.svg; do [ -s o/$f ] || fail "o/$f missing: $(ls o)"; done
   grep -q '"id":"queries.csv:2"' o/results.jsonl || fail "rows are not counted from 1 (blank lines skipped)"
   grep '"id":"queries.csv:1"' o/results.jsonl | grep -q '"wkt":"queries-1.wkt"' || fail "line does not name its wkt"
+  grep '"id":"queries.csv:1"' o/results.jsonl | grep -q '"source":"queries.csv:1"' || fail "a row's source is not the row"
   grep '"id":"queries.csv:3"' o/results.jsonl | grep -q '"start":\[1.5,1.5\]' || fail "bad_input line lacks its start"
   grep '"id":"queries.csv:3"' o/results.jsonl | grep -q '"robot_radius":0.1' || fail "bad_input line lacks its radius"
   grep -q "$(pwd)" o/results.jsonl err.txt out.txt && fail "an absolute path in the messages"

@@ -19,6 +19,7 @@ struct PlanReport {
   const World* world = nullptr;  // its C-space is reported (cells, build time)
   std::string name;              // the scenario's name
   Query query;
+  std::string source = "";       // the file the query came from; "" for the world's source
   // batch only: the item's id, its position in the input, and carried CSV columns
   std::string id = "";
   std::optional<std::size_t> index = std::nullopt;
