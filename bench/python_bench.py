@@ -2,10 +2,11 @@
 """Python against the CLI on the Iron Harvest map, in one run: the same queries (every STEP-th,
 r = 0.03) planned by `psoplan batch --jobs 1`, by the Python module on one thread, and by the
 module on two threads sharing one World. Prints a table: per-query time (wall time over the
-queries, the C-space built once excluded: the first query pays for it in every row) and
-throughput.
+queries, the C-space built once excluded: the corner lists are built by the queries in every
+row) and throughput. The three runs alternate ROUNDS times (the machine is noisy) and the table
+gives each one's median wall time.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [STEP=4] [PSOPLAN=build/cli/psoplan]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py [STEP=4] [PSOPLAN=build/cli/psoplan] [ROUNDS=3]
 """
 import csv
 import json
@@ -72,13 +73,22 @@ def main():
     cli = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "build", "cli", "psoplan")
     qs = queries(step)
     t = time.perf_counter()
-    psoplan.World.from_file(OBSTACLES, robot_radius=0.03).plan(*qs[0])
+    psoplan.World.from_file(OBSTACLES, robot_radius=0.03).plan(*qs[1])  # qs[0] starts against a wall
     first = time.perf_counter() - t
-    with tempfile.TemporaryDirectory() as work:
-        rows = [("psoplan batch --jobs 1",) + batch(cli, qs, work)]
-    for threads in (1, 2):
-        wall, paths = python_run(qs, threads)
-        rows.append((f"Python, {threads} thread{'s' if threads > 1 else ''}", wall, paths))
+    rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+    walls = {0: [], 1: [], 2: []}
+    paths = {}
+    for _ in range(rounds):
+        with tempfile.TemporaryDirectory() as work:
+            wall, paths[0] = batch(cli, qs, work)
+        walls[0].append(wall)
+        for threads in (1, 2):
+            wall, paths[threads] = python_run(qs, threads)
+            walls[threads].append(wall)
+    names = {0: "psoplan batch --jobs 1", 1: "Python, 1 thread", 2: "Python, 2 threads"}
+    rows = [(names[k], statistics.median(walls[k]), paths[k]) for k in (0, 1, 2)]
+    for k in (0, 1, 2):
+        print(f"{names[k]}: wall s per round " + ", ".join(f"{w:.2f}" for w in walls[k]))
     n = len(qs)
     base = rows[0][1]
     print(f"{n} Iron Harvest queries (every {step}-th), r = 0.03; the first query on a fresh World "

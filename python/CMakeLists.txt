@@ -6,6 +6,10 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 
 pybind11_add_module(_psoplan MODULE src/module.cpp)
 target_link_libraries(_psoplan PRIVATE psoplan::psoplan)
+# The libraries' symbols stay inside the module: calls between them are then direct, not through
+# the PLT as interposable exports of a shared object (that cost ~20 % of planning speed), and
+# they cannot clash with another extension's copy of CGAL or Boost.
+target_link_options(_psoplan PRIVATE -Wl,--exclude-libs,ALL)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/psoplan)
 set_target_properties(_psoplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 # the pure-Python part and the type stubs, copied beside the module on every build

@@ -157,10 +157,16 @@ struct ConfigurationSpace::Impl {
     // Not reentrant: f must not test points or segments itself. The buffers are reused (no
     // allocation per test). A cell met by several pieces is tested once: `seen` holds the
     // call's stamp (stamps grow per call, so another C-space's marks never match).
-    thread_local std::vector<std::size_t> hits;
-    thread_local std::vector<IndexBox> boxes;
-    thread_local std::vector<unsigned> seen;
-    thread_local unsigned stamp = 0;
+    // One thread-local block, initial-exec: in a shared object (the Python module) the default
+    // model looks each variable up through __tls_get_addr on every segment test.
+    struct Scratch {
+      std::vector<std::size_t> hits;
+      std::vector<IndexBox> boxes;
+      std::vector<unsigned> seen;
+      unsigned stamp = 0;
+    };
+    static thread_local Scratch scratch __attribute__((tls_model("initial-exec")));
+    auto& [hits, boxes, seen, stamp] = scratch;
     if (seen.size() < cells.size()) seen.resize(cells.size(), 0);
     if (++stamp == 0) {
       std::fill(seen.begin(), seen.end(), 0);

@@ -205,7 +205,7 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, Point a, Point
     double lower;
     Point c, d;
   };
-  thread_local std::vector<Candidate> candidates;
+  static thread_local std::vector<Candidate> candidates __attribute__((tls_model("initial-exec")));  // see for_cells_near
   candidates.clear();
   double bound = prune_above;
   bool meets = false;

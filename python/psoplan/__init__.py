@@ -24,6 +24,8 @@ import numpy as np
 from . import _psoplan
 from ._psoplan import InputError
 
+InputError.__module__ = "psoplan"  # shown as psoplan.InputError in tracebacks
+
 __version__ = _psoplan.version
 __all__ = ["World", "Circle", "Plan", "Check", "Scenario", "InputError", "load_scenario", "planners",
            "__version__"]
