@@ -29,7 +29,10 @@ def _tag():
 
 def _build_module():
     build = os.environ.get("PSOPLAN_BUILD_DIR", os.path.join(ROOT, "build"))
-    configure = ["cmake", "-S", ROOT, "-B", build, "-DPSOPLAN_BUILD_PYTHON=ON", f"-DPython3_EXECUTABLE={sys.executable}"]
+    # a virtualenv's interpreter is its base interpreter's ABI: build for the base, so that the
+    # project's build folder keeps pointing at a Python that outlives the venv
+    python = getattr(sys, "_base_executable", None) or sys.executable
+    configure = ["cmake", "-S", ROOT, "-B", build, "-DPSOPLAN_BUILD_PYTHON=ON", f"-DPython3_EXECUTABLE={python}"]
     if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
         configure += ["-DCMAKE_BUILD_TYPE=Release", "-DPSOPLAN_BUILD_BENCH=OFF"]
     subprocess.check_call(configure, stdout=sys.stderr)

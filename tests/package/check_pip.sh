@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# `pip install ./python` as the README says, into a fresh virtualenv with nothing from an index:
+# the wheel builds (through the project's CMake, reusing BUILD_DIR), installs, and works from
+# another folder.
+#   check_pip.sh PYTHON SOURCE_DIR BUILD_DIR WORK_DIR
+set -u
+PYTHON=$1 SOURCE=$2 BUILD=$3 WORK=$4
+fail() { echo "FAIL [pip]: $*" >&2; exit 1; }
+rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
+"$PYTHON" -m venv --system-site-packages venv || fail "python3 -m venv"
+PSOPLAN_BUILD_DIR="$BUILD" venv/bin/python -m pip install --no-index --quiet "$SOURCE/python" >pip.log 2>&1 ||
+  { tail -30 pip.log >&2; fail "pip install ./python"; }
+venv/bin/python - "$SOURCE/data/env2.json" <<'PY' || fail "the installed module does not plan"
+import sys
+import psoplan
+assert "site-packages" in psoplan.__file__, psoplan.__file__
+plan = psoplan.load_scenario(sys.argv[1]).plan(seed=3)
+assert plan.status == "ok" and plan.valid, plan
+print("installed psoplan", psoplan.__version__, "plans env2:", round(plan.length, 6))
+PY
+echo "ok [pip]"
