@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import fractions
 import json
+import warnings
 from typing import Any, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -27,8 +28,17 @@ from ._psoplan import InputError
 InputError.__module__ = "psoplan"  # shown as psoplan.InputError in tracebacks
 
 __version__ = _psoplan.version
-__all__ = ["World", "Circle", "Plan", "Check", "Scenario", "InputError", "load_scenario", "planners",
-           "__version__"]
+__all__ = ["World", "Circle", "Plan", "Check", "Scenario", "InputError", "InputWarning", "load_scenario",
+           "planners", "__version__"]
+
+
+class InputWarning(UserWarning):
+    """Input that was read but partly ignored (z / m coordinates, an unknown scenario field)."""
+
+
+def _warn(messages) -> None:
+    for m in messages:
+        warnings.warn(m, InputWarning, stacklevel=3)
 
 Point = Tuple[float, float]
 Bounds = Tuple[float, float, float, float]
@@ -183,14 +193,16 @@ class World:
     def __init__(self, obstacles: Iterable[Any] = (), robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
                  disk_sides: int = 32) -> None:
         items = [_obstacle_item(o, f"obstacles[{i}]") for i, o in enumerate(obstacles)]
-        self._world = _psoplan.make_world(items, float(robot_radius), _bounds(bounds), int(disk_sides))
+        self._world, ignored = _psoplan.make_world(items, float(robot_radius), _bounds(bounds), int(disk_sides))
+        _warn(ignored)
 
     @classmethod
     def from_file(cls, path: str, robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
                   disk_sides: int = 32) -> "World":
         """The obstacles of a WKT polygon file or a GeoJSON file."""
         world = cls.__new__(cls)
-        world._world = _psoplan.load_world(str(path), float(robot_radius), _bounds(bounds), int(disk_sides))
+        world._world, ignored = _psoplan.load_world(str(path), float(robot_radius), _bounds(bounds), int(disk_sides))
+        _warn(ignored)
         return world
 
     @property
@@ -283,7 +295,9 @@ class Scenario:
 
 def load_scenario(path: str, disk_sides: int = 32) -> Scenario:
     """Read a scenario JSON file (start, goal, robot_radius, bounds, obstacles)."""
-    return Scenario(_psoplan.load_scenario(str(path), int(disk_sides)))
+    scenario = Scenario(_psoplan.load_scenario(str(path), int(disk_sides)))
+    _warn(scenario.warnings)
+    return scenario
 
 
 def planners() -> List[dict]:

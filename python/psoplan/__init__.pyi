@@ -10,6 +10,7 @@ Point = Tuple[float, float]
 Bounds = Tuple[float, float, float, float]
 
 class InputError(ValueError): ...
+class InputWarning(UserWarning): ...
 
 class Circle:
     x: float

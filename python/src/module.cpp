@@ -43,16 +43,18 @@ auto as_input_error(const std::string& where, F&& f) {
   }
 }
 
-std::shared_ptr<World> world_from_items(const std::vector<ObstacleItem>& items, double r,
-                                              const std::optional<std::tuple<double, double, double, double>>& bounds,
-                                              int sides) {
+// The world, and what was read but ignored (z coordinates): Python warns with it.
+py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
+                           const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
   std::vector<Obstacle> obstacles;
-  std::vector<std::string> names;
+  std::vector<std::string> names, warnings;
   for (std::size_t i = 0; i < items.size(); ++i) {
     names.push_back("obstacles[" + std::to_string(i) + "]");
     if (const auto* wkt = std::get_if<std::string>(&items[i])) {
       try {
-        obstacles.push_back(polygon_obstacle(parse_polygonal(*wkt), names.back()));
+        std::vector<std::string> ignored;
+        obstacles.push_back(polygon_obstacle(parse_polygonal(*wkt, &ignored), names.back()));
+        for (const std::string& w : ignored) warnings.push_back(names.back() + ": " + w);
       } catch (const WktError& e) {
         throw InputError(names.back() + ": " + e.what());
       }
@@ -61,9 +63,10 @@ std::shared_ptr<World> world_from_items(const std::vector<ObstacleItem>& items, 
       obstacles.push_back(as_input_error(names.back(), [&] { return make_circle({x, y}, radius); }));
     }
   }
-  return as_input_error("World", [&] {
+  auto world = as_input_error("World", [&] {
     return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides), std::move(names), "python");
   });
+  return py::make_tuple(world, warnings);
 }
 
 py::array_t<double> points_array(const std::vector<Point>& path) {
@@ -247,7 +250,9 @@ PYBIND11_MODULE(_psoplan, m) {
       });
   m.def("make_world", &world_from_items);
   m.def("load_world", [](const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
-    return std::make_shared<World>(as_input_error(path, [&] { return load_world(path, options(r, bounds, sides)); }));
+    std::vector<std::string> warnings;
+    auto world = std::make_shared<World>(as_input_error(path, [&] { return load_world(path, options(r, bounds, sides), &warnings); }));
+    return py::make_tuple(world, warnings);
   });
   m.def("plan", &plan);
   m.def("validate", &check);

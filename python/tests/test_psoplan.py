@@ -141,6 +141,20 @@ def test_bad_input_raises_input_error_with_the_cli_message(tmp_path):
         psoplan.load_scenario(str(p))
 
 
+def test_ignored_input_is_a_warning(tmp_path):
+    with pytest.warns(psoplan.InputWarning, match="z coordinates ignored"):
+        world = psoplan.World(["POLYGON Z ((1 1 5, 2 1 5, 2 2 5, 1 2 5, 1 1 5))"], robot_radius=0.1)
+    assert not world.validate([(0, 1.5), (3, 1.5)]).valid  # the wall is there, in 2-D
+    p = tmp_path / "z.wkt"
+    p.write_text("POLYGON Z ((1 1 5, 2 1 5, 2 2 5, 1 2 5, 1 1 5))\n")
+    with pytest.warns(psoplan.InputWarning, match="z.wkt: z coordinates ignored"):
+        psoplan.World.from_file(str(p), robot_radius=0.1)
+    s = tmp_path / "s.json"
+    s.write_text('{"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": [], "bound": [0, 0, 5, 5]}')
+    with pytest.warns(psoplan.InputWarning, match='did you mean "bounds"'):
+        psoplan.load_scenario(str(s))
+
+
 def test_the_module_prints_nothing(capfd):
     world = psoplan.World([SQUARE], robot_radius=0.25)
     world.plan((0, 0), (3, 3), compare_optimal=True)
