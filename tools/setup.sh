@@ -63,7 +63,7 @@ run)
   fi
   # `import psoplan` for Debian's python3 (the user site; the build above is reused)
   PSOPLAN_BUILD_DIR="$BUILD_DIR" "$python" -m pip install --quiet --user --break-system-packages --no-index \
-    --no-deps --force-reinstall ./python && echo "setup: psoplan importable from $python"
+    --no-deps --force-reinstall --root-user-action=ignore ./python && echo "setup: psoplan importable from $python"
   mkdir -p out
   for scenario in data/env1.json data/env2.json data/env3.json data/env4.json; do
     name=$(basename "$scenario" .json)
