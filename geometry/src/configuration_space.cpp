@@ -166,7 +166,11 @@ struct ConfigurationSpace::Impl {
       unsigned stamp = 0;
     };
     static thread_local Scratch scratch __attribute__((tls_model("initial-exec")));
-    auto& [hits, boxes, seen, stamp] = scratch;
+    // references, not a structured binding: a lambda below captures one (C++17 forbids that)
+    std::vector<std::size_t>& hits = scratch.hits;
+    std::vector<IndexBox>& boxes = scratch.boxes;
+    std::vector<unsigned>& seen = scratch.seen;
+    unsigned& stamp = scratch.stamp;
     if (seen.size() < cells.size()) seen.resize(cells.size(), 0);
     if (++stamp == 0) {
       std::fill(seen.begin(), seen.end(), 0);
