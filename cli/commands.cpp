@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <memory>
 #include <iostream>
@@ -43,17 +44,11 @@ struct Outputs {
 
 // The obstacles' bounding box (for grid lines drawn without a radius, so without a C-space).
 std::optional<Box> obstacles_extent(const std::vector<Obstacle>& obstacles) {
-  std::vector<Point> points;
-  for (const Obstacle& o : obstacles) {
-    if (o.kind == Obstacle::Kind::circle) {
-      const Circle& c = o.circle;
-      points.push_back({c.center.x - c.radius, c.center.y - c.radius});
-      points.push_back({c.center.x + c.radius, c.center.y + c.radius});
-    }
-    for (const Polygon& p : o.polygons) points.insert(points.end(), p.outer.begin(), p.outer.end());
-  }
-  if (points.empty()) return std::nullopt;
-  return bounding_box(points);
+  if (obstacles.empty()) return std::nullopt;
+  const double inf = std::numeric_limits<double>::infinity();
+  Box b{inf, inf, -inf, -inf};
+  for (const Obstacle& o : obstacles) extend(b, o);
+  return b;
 }
 
 std::string fixed(double v, int digits = 6) {

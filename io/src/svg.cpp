@@ -38,14 +38,7 @@ Box world_box(const Figure& f) {
   Point seed = s.start ? *s.start : Point{0, 0};
   Box b{seed.x, seed.y, seed.x, seed.y};
   if (s.goal) extend(b, *s.goal);
-  for (const Obstacle& o : s.obstacles) {
-    if (o.kind == Obstacle::Kind::circle) {
-      extend(b, Point{o.circle.center.x - o.circle.radius, o.circle.center.y - o.circle.radius});
-      extend(b, Point{o.circle.center.x + o.circle.radius, o.circle.center.y + o.circle.radius});
-    }
-    for (const Polygon& p : o.polygons)
-      for (Point q : p.outer) extend(b, q);
-  }
+  for (const Obstacle& o : s.obstacles) extend(b, o);
   if (f.cspace && f.cspace->extent()) {
     extend(b, *f.cspace->extent());
   }

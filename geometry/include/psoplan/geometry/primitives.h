@@ -50,6 +50,15 @@ inline void extend(Box& b, const Box& other) {
   extend(b, Point{other.xmin, other.ymin});
   extend(b, Point{other.xmax, other.ymax});
 }
+// ... or an obstacle (a circle's box, a polygon's outer ring: holes lie inside it).
+inline void extend(Box& b, const Obstacle& o) {
+  if (o.kind == Obstacle::Kind::circle) {
+    const Circle& c = o.circle;
+    extend(b, Box{c.center.x - c.radius, c.center.y - c.radius, c.center.x + c.radius, c.center.y + c.radius});
+  }
+  for (const Polygon& p : o.polygons)
+    for (Point q : p.outer) extend(b, q);
+}
 // Is p inside the closed bounding box of segment ab? For p collinear with ab: is p on ab?
 inline bool within_segment_box(Point a, Point b, Point p) {
   return (a.x < b.x ? a.x : b.x) <= p.x && p.x <= (a.x < b.x ? b.x : a.x) &&
