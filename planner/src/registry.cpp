@@ -47,6 +47,18 @@ const ParameterSpec* PlannerInfo::find(const std::string& parameter) const {
   return nullptr;
 }
 
+std::string PlannerInfo::parameter_names() const {
+  std::string names;
+  for (const ParameterSpec& s : parameters) names += (names.empty() ? "" : ", ") + s.name;
+  return names;
+}
+
+std::string unknown_planner_fault(const std::string& name) {
+  std::string known;
+  for (const PlannerInfo& p : planner_infos()) known += (known.empty() ? "" : ", ") + p.name;
+  return "unknown planner " + name + " (known: " + known + ")";
+}
+
 namespace {
 
 std::string number(double v) {
@@ -76,8 +88,7 @@ std::string parameter_fault(const PlannerInfo& planner, const ParameterValues& v
   for (const auto& [name, value] : values) {
     const ParameterSpec* spec = planner.find(name);
     if (!spec) {
-      std::string known;
-      for (const ParameterSpec& s : planner.parameters) known += (known.empty() ? "" : ", ") + s.name;
+      const std::string known = planner.parameter_names();
       return "the " + planner.name + " planner has no parameter " + name +
              (known.empty() ? " (it takes none)" : " (it takes " + known + ")");
     }

@@ -24,9 +24,7 @@ Solution refused(Solution s, SolveStatus status, std::string message) {
 std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault) {
   const PlannerRegistration* r = find_planner_registration(o.planner);
   if (!r) {
-    std::string known;
-    for (const PlannerInfo& p : planner_infos()) known += (known.empty() ? "" : ", ") + p.name;
-    fault = "unknown planner " + o.planner + " (known: " + known + ")";
+    fault = unknown_planner_fault(o.planner);
     return nullptr;
   }
   fault = parameter_fault(r->info, o.parameters);

@@ -33,12 +33,16 @@ struct PlannerInfo {
   std::string summary;  // one line
   std::vector<ParameterSpec> parameters;
   const ParameterSpec* find(const std::string& parameter) const;
+  // "particles, iterations, ...", or "" for a planner without parameters.
+  std::string parameter_names() const;
 };
 
 // Every registered planner, in registration order.
 const std::vector<PlannerInfo>& planner_infos();
 // The planner of that name, or nullptr.
 const PlannerInfo* find_planner_info(const std::string& name);
+// "unknown planner rrt (known: pso, visibility, paper)".
+std::string unknown_planner_fault(const std::string& name);
 
 // What is wrong with `values` for this planner ("" when nothing): a name it does not take
 // (with the closest it does), a value of the wrong type, or one out of range.
