@@ -12,14 +12,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iostream>
-#include <list>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "psoplan/geometry.h"
@@ -184,8 +181,8 @@ class BatchRunner {
       std::snprintf(length, sizeof length, "%.4f", valid ? sol.validation->length : 0.0);
       std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
                           (valid ? std::string("length ") + length : std::string("no path"));
-      s.obstacles = world->obstacles();  // the figure draws them
-      Figure f{&s, &world->cspace(), valid ? &sol.path : nullptr, nullptr, title};
+      const Scenario drawn = figure_scenario(*world, s.start, s.goal);
+      Figure f{&drawn, &world->cspace(), valid ? &sol.path : nullptr, nullptr, title};
       files.emplace_back(base.string() + ".svg", render_svg(f));
       line["svg"] = item.name + ".svg";
     }

@@ -21,6 +21,18 @@ World make_world(const Scenario& s, int disk_sides) {
 
 Query make_query(const Scenario& s) { return {*s.start, *s.goal}; }
 
+Scenario figure_scenario(const World& w, std::optional<Point> start, std::optional<Point> goal) {
+  Scenario s;
+  s.name = s.source = w.source();
+  s.obstacles = w.obstacles();
+  s.obstacle_names = w.obstacle_names();
+  s.robot_radius = w.robot_radius();
+  s.bounds = w.options().bounds;
+  s.start = start;
+  s.goal = goal;
+  return s;
+}
+
 World load_world(const std::string& path, const WorldOptions& options, std::vector<std::string>* warnings) {
   std::vector<std::string> names;
   std::vector<Obstacle> obstacles = read_obstacle_file(path, &names, warnings);

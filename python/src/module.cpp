@@ -95,8 +95,7 @@ ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwa
   for (const auto& [key, value] : kwargs) {
     const std::string name = py::cast<std::string>(key);
     if (!planner.find(name)) {
-      std::string known;
-      for (const ParameterSpec& s : planner.parameters) known += (known.empty() ? "" : ", ") + s.name;
+      const std::string known = planner.parameter_names();
       throw py::type_error("plan() got an unexpected keyword argument '" + name + "': the " + planner.name +
                            " planner takes " + (known.empty() ? "no parameters" : known));
     }
@@ -110,29 +109,11 @@ ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwa
   return values;
 }
 
-// The scenario a figure draws: the world's obstacles, its radius, and the endpoints if known.
-Scenario figure_scenario(const World& w, std::optional<Point> start, std::optional<Point> goal) {
-  Scenario s;
-  s.name = w.source();
-  s.source = w.source();
-  s.obstacles = w.obstacles();
-  s.obstacle_names = w.obstacle_names();
-  s.robot_radius = w.robot_radius();
-  s.bounds = w.options().bounds;
-  s.start = start;
-  s.goal = goal;
-  return s;
-}
-
 py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> start,
               std::tuple<double, double> goal, const std::string& planner, std::uint64_t seed,
               std::optional<double> time_limit_s, bool compare_optimal, const py::dict& kwargs) {
   const PlannerInfo* info = find_planner_info(planner);
-  if (!info) {
-    std::string known;
-    for (const PlannerInfo& p : planner_infos()) known += (known.empty() ? "" : ", ") + p.name;
-    throw InputError("planner: unknown planner " + planner + " (known: " + known + ")");
-  }
+  if (!info) throw InputError("planner: " + unknown_planner_fault(planner));
   SolveOptions o;
   o.planner = planner;
   o.parameters = parameter_values(*info, kwargs);

@@ -19,6 +19,9 @@ namespace psoplan {
 // The world of a completed scenario (complete_scenario), and its query.
 World make_world(const Scenario& scenario, int disk_sides = 32);
 Query make_query(const Scenario& scenario);
+// The other way: what a figure (svg.h) draws of a world, with the endpoints when given.
+Scenario figure_scenario(const World& world, std::optional<Point> start = std::nullopt,
+                         std::optional<Point> goal = std::nullopt);
 
 // The world of a polygon file or GeoJSON file (see obstacle_file.h); throws InputError.
 // `warnings` (optional) receives what was read but ignored.
