@@ -122,8 +122,7 @@ struct PlannerFlags {
   std::string planner = "pso", seed = "1";
   std::optional<double> time_limit_ms;
   bool compare_optimal = false;
-  std::map<std::string, std::string> text;  // parameter -> as given
-  std::map<std::string, bool> switches;     // boolean parameter -> flag given
+  std::map<std::string, std::string> text;  // parameter -> as given (a switch: its flag's count)
   std::map<std::string, CLI::Option*> options;
 };
 
@@ -141,7 +140,7 @@ void add_planner_flags(CLI::App* app, PlannerFlags& f) {
     for (const ParameterSpec& spec : p.parameters) {
       if (f.options.count(spec.name)) continue;
       f.options[spec.name] = spec.type == ParameterType::boolean
-                                 ? app->add_flag(flag_of(spec), f.switches[spec.name], flag_help(spec.name))
+                                 ? app->add_flag(flag_of(spec))->description(flag_help(spec.name))
                                  : app->add_option(flag_of(spec), f.text[spec.name], flag_help(spec.name));
     }
 }

@@ -140,7 +140,6 @@ BatchItem file_item(const std::string& path) {
   return item;
 }
 
-// Output names unique over the whole input (so shards agree): a repeated name gets _2, _3, ...
 // A file name any file system takes: letters, digits and . - _ only, no leading dot.
 std::string safe_name(const std::string& name) {
   std::string s;
@@ -149,6 +148,7 @@ std::string safe_name(const std::string& name) {
   return s.empty() ? "item" : s;
 }
 
+// Output names unique over the whole input (so shards agree): a repeated name gets _2, _3, ...
 void assign_unique_names(std::vector<BatchItem>& items) {
   std::set<std::string> used;
   for (BatchItem& item : items) {

@@ -77,7 +77,8 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
   }
   if (!sol.convergence.empty()) j["convergence"] = sol.convergence;  // NaN (no feasible yet) -> null
   if (sol.optimal_length) j["optimal_length"] = *sol.optimal_length;
-  if (sol.validation && (sol.ok() || sol.status == SolveStatus::timeout)) {
+  const bool has_path = sol.ok() || sol.status == SolveStatus::timeout;
+  if (sol.validation && has_path) {
     j["length"] = sol.validation->length;
     if (sol.gap()) j["gap"] = *sol.gap();
     j["valid"] = sol.validation->valid;
@@ -87,7 +88,6 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
     j["valid"] = false;
     j["clearance"] = nullptr;
   }
-  const bool has_path = sol.ok() || sol.status == SolveStatus::timeout;
   j["waypoints"] = has_path ? points(sol.path) : json::array();
   if (!sol.ok()) j["reason"] = sol.message;
   if (!r.id.empty()) j["id"] = r.id;

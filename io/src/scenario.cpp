@@ -9,7 +9,6 @@
 #include <set>
 #include <sstream>
 
-#include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/geometry/world.h"
 #include "psoplan/io/errors.h"
