@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "psoplan/geometry/corner_graph.h"
+#include "psoplan/geometry/path_validator.h"
 #include "convex_cells.h"
 #include "cspace_union.h"
 #include "disk_polygon.h"
@@ -146,6 +147,17 @@ struct ConfigurationSpace::Impl {
   // 1.5x faster on the paper's scenes than going through the callback below).
   bool scan() const { return cells.size() <= 64 || !options.spatial_index; }
 
+  // Does cell c block ab (a == b: a point)? The k-gon cell first: outside it is free. Inside
+  // it, model disk asks the exact distance to the cell's own piece (a polygon's k-gon cells are
+  // exact for r = 0; a circle's never are).
+  bool blocks(const ConvexCell& c, Point a, Point b) const {
+    if (!(a == b ? inside_open(c, a) : meets_interior(c, a, b))) return false;
+    if (options.model == CSpaceModel::kgon) return true;
+    const double r = options.robot_radius;
+    if (c.piece.empty()) return !detail::segment_clears_circle(obstacles[c.obstacle].circle, r, a, b);
+    return r == 0 || !detail::segment_clears_piece(c.piece, r, a, b);
+  }
+
   // Calls f on every cell whose box may meet segment ab (R-tree), piece by piece from a to b,
   // each cell once; stops when f returns true (a blocked segment usually stops early).
   template <class F>
@@ -197,6 +209,8 @@ struct ConfigurationSpace::Impl {
   mutable std::vector<Polygon> exact_union;
 };
 
+const char* to_string(CSpaceModel model) { return model == CSpaceModel::disk ? "disk" : "kgon"; }
+
 ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles,
                                        const CSpaceOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -241,10 +255,10 @@ bool ConfigurationSpace::Impl::point_free(Point p) const {
   if (free_box && !inside_closed(*free_box, p)) return false;
   if (scan()) {
     for (const ConvexCell& c : cells)
-      if (inside_open(c, p)) return false;
+      if (blocks(c, p, p)) return false;
   } else {
     bool blocked = false;
-    for_cells_near(p, p, [&](const ConvexCell& c) { return blocked = inside_open(c, p); });
+    for_cells_near(p, p, [&](const ConvexCell& c) { return blocked = blocks(c, p, p); });
     if (blocked) return false;
   }
   for (const detail::Seam& s : seams)
@@ -259,10 +273,10 @@ bool ConfigurationSpace::Impl::segment_free(Point a, Point b) const {
     return false;
   if (scan()) {
     for (const ConvexCell& c : cells)
-      if (meets_interior(c, a, b)) return false;
+      if (blocks(c, a, b)) return false;
   } else {
     bool blocked = false;
-    for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = meets_interior(c, a, b); });
+    for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = blocks(c, a, b); });
     if (blocked) return false;
   }
   for (const detail::Seam& s : seams)

@@ -172,7 +172,10 @@ CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius,
     for (const Polygon& polygon : o.polygons) {
       const std::vector<Piece> pieces = convex_pieces(polygon);
       for (const Piece& piece : pieces)
-        if (grow_piece(piece, kgon, cell)) cells.push_back(cell);
+        if (grow_piece(piece, kgon, cell)) {
+          cell.piece = piece;
+          cells.push_back(cell);
+        }
       if (kgon.size() == 1) add_seams(polygon, pieces, set.seams);
     }
   }

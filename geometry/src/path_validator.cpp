@@ -429,3 +429,36 @@ std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obsta
 }
 
 }  // namespace psoplan
+
+namespace psoplan::detail {
+
+bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Point b) {
+  const Q required = Q(r) * Q(r);
+  const double required_upper = CGAL::to_interval(required).second;
+  const double required_lower = CGAL::to_interval(required).first;
+  const std::size_t n = piece.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point c = piece[i], d = piece[(i + 1) % n];
+    if (box_distance_lower_bound(a, b, c, d) > required_upper) continue;
+    if (segments_meet(a, b, c, d)) return false;
+    const DistanceBounds e = segment_bounds(a, b, c, d);
+    if (e.lower >= required_upper) continue;
+    if (e.upper < required_lower) return false;
+    if (squared_distance(a, b, c, d) < required) return false;
+  }
+  // no edge closer than r: ab lies wholly inside or wholly outside the piece
+  if (n < 3) return true;
+  for (std::size_t i = 0; i < n; ++i)
+    if (orientation(piece[i], piece[(i + 1) % n], a) <= 0) return true;
+  return false;
+}
+
+bool segment_clears_circle(const Circle& circle, double r, Point a, Point b) {
+  const Q reach = Q(r) + Q(circle.radius), required = reach * reach;
+  const DistanceBounds e = point_segment_bounds(circle.center, a, b);
+  if (e.lower >= CGAL::to_interval(required).second) return true;
+  if (e.upper < CGAL::to_interval(required).first) return false;
+  return !(squared_distance(a, b, circle.center, circle.center) < required);
+}
+
+}  // namespace psoplan::detail

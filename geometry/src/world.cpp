@@ -83,6 +83,7 @@ const ConfigurationSpace& World::cspace() const {
     CSpaceOptions co;
     co.robot_radius = impl_->options.robot_radius;
     co.disk_sides = impl_->options.disk_sides;
+    co.model = impl_->options.cspace;
     co.bounds = impl_->options.bounds;
     impl_->cspace.emplace(impl_->obstacles, co);
   });

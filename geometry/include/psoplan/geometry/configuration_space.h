@@ -13,9 +13,17 @@ namespace psoplan {
 
 class CornerGraph;
 
+// What decides a point or segment: `disk`, the true disk (the k-gon cells are a certified filter:
+// free in them is free; where a cell blocks, the exact distance to that cell's piece of the
+// obstacle decides, >= r being free); `kgon`, the k-gon cells alone (conservative: they close
+// gaps up to 2r / cos(pi / k) wide).
+enum class CSpaceModel { disk, kgon };
+const char* to_string(CSpaceModel model);  // "disk", "kgon"
+
 struct CSpaceOptions {
   double robot_radius = 0;
   int disk_sides = 32;
+  CSpaceModel model = CSpaceModel::disk;
   std::optional<Box> bounds;  // the whole disk must stay inside
   bool spatial_index = true;  // R-tree over the cells; false scans them all (a baseline)
 };
@@ -26,6 +34,7 @@ struct ConvexCell {
   std::vector<Point> vertices;  // counter-clockwise, no three collinear
   Box box;
   std::size_t obstacle = 0;  // index in the obstacle list
+  std::vector<Point> piece;  // the convex piece of the polygon it grows (empty for a circle)
 };
 
 class ConfigurationSpace {
@@ -36,8 +45,9 @@ class ConfigurationSpace {
   ConfigurationSpace(ConfigurationSpace&&) noexcept;
   ConfigurationSpace& operator=(ConfigurationSpace&&) noexcept;
 
-  // Exact tests against the open interior of the cells, plus the bounds shrunk by r.
-  // "free" is conservative: a free point or segment keeps distance >= r from every obstacle.
+  // Exact tests, plus the bounds shrunk by r. Model disk: free exactly when the distance to
+  // every obstacle is >= r. Model kgon: against the open interior of the cells (conservative:
+  // a free point or segment keeps distance >= r from every obstacle).
   bool point_free(Point p) const;
   bool segment_free(Point a, Point b) const;
 

@@ -25,4 +25,12 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
 std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles,
                                               double robot_radius, Point p);
 
+namespace detail {
+// The C-space's exact disk tests (configuration_space.cpp), made with the judge's arithmetic so
+// that planners and validate() agree. Is segment ab (a == b: a point) at distance >= r from the
+// closed convex polygon `piece` (counter-clockwise; r > 0)? From the circle grown by r?
+bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Point b);
+bool segment_clears_circle(const Circle& circle, double r, Point a, Point b);
+}  // namespace detail
+
 }  // namespace psoplan

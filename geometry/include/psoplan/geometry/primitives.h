@@ -71,6 +71,18 @@ inline Box bounding_box(const std::vector<Point>& points) {
   return b;
 }
 
+// A path of straight pieces and circular arcs, as WKT's COMPOUNDCURVE holds one: a vertex with
+// `arc_middle` set is the middle point of a circular arc through its two neighbours (a
+// CIRCULARSTRING's three points, the arc running from the previous vertex through this one to
+// the next); every other consecutive pair is joined by a straight segment. The first and last
+// vertices, and two vertices in a row, are never middles. The arc is the exact circle through
+// the three double points.
+struct CurveVertex {
+  Point p;
+  bool arc_middle = false;
+};
+using CurvedPath = std::vector<CurveVertex>;
+
 // Euclidean lengths, rounded to double: for costs and reports, never for a validity decision.
 inline double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
 inline double path_length(const std::vector<Point>& path) {

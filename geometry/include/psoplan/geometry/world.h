@@ -18,6 +18,9 @@ struct WorldOptions {
   double robot_radius = 0;    // r >= 0, finite, at most 1e150
   std::optional<Box> bounds;  // the whole robot disk must stay inside
   int disk_sides = 32;        // the K-gon that contains the disk in the C-space (3 ... 4096)
+  // disk: decisions with the true disk (the K-gon cells a certified filter); kgon: the K-gon
+  // cells decide alone (see configuration_space.h)
+  CSpaceModel cspace = CSpaceModel::disk;
 };
 
 class World {
