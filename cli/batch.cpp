@@ -130,6 +130,7 @@ class BatchRunner {
     options.robot_radius = r;
     options.bounds = bounds;
     options.disk_sides = o_.plan.common.disk_sides;
+    options.cspace = o_.plan.common.cspace;
     try {
       return worlds_.get(file, options);
     } catch (const InputError& e) {
@@ -143,7 +144,7 @@ class BatchRunner {
     s = load_scenario(item.scenario);
     for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
     complete_scenario(s, o_.plan.common.overrides);
-    if (s.obstacles_file.empty()) return std::make_shared<const World>(make_world(s, o_.plan.common.disk_sides));
+    if (s.obstacles_file.empty()) return std::make_shared<const World>(make_world(s, o_.plan.common.disk_sides, o_.plan.common.cspace));
     return shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
   }
 
@@ -313,6 +314,7 @@ json settings_json(const BatchOptions& o) {
           {"time_limit_ms", p.time_limit_ms ? json(*p.time_limit_ms) : json(nullptr)},
           {"compare_optimal", p.compare_optimal},
           {"disk_sides", o.plan.common.disk_sides},
+          {"cspace", to_string(o.plan.common.cspace)},
           {"overrides", overrides}};
 }
 

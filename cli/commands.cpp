@@ -77,7 +77,7 @@ int run_plan(const PlanOptions& o) {
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--convergence-svg", o.convergence_svg}},
                      {o.common.scenario, s.obstacles_file});
-  const World world = make_world(s, o.common.disk_sides);
+  const World world = make_world(s, o.common.disk_sides, o.common.cspace);
   const Solution sol = solve(world, make_query(s), o.solve);
   if (sol.status == SolveStatus::bad_input) throw InputError(s.source + ": " + sol.message);
   const ConfigurationSpace& cs = world.cspace();
@@ -155,7 +155,7 @@ int run_render(const RenderOptions& o) {
   std::vector<Point> path;
   if (!o.path_file.empty()) path = read_path_file(o.path_file);
   std::optional<World> world;
-  if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides));
+  if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides, o.common.cspace));
   const ConfigurationSpace* cs = world ? &world->cspace() : nullptr;
   std::vector<GridLine> grid;
   if (o.show_grid) {

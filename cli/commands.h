@@ -17,6 +17,7 @@ struct CommonOptions {
   std::string scenario;
   ScenarioOverrides overrides;
   int disk_sides = 32;
+  CSpaceModel cspace = CSpaceModel::disk;  // --cspace disk | kgon
 };
 
 struct PlanOptions {

@@ -79,9 +79,16 @@ void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_si
   app->add_option("--start", f.start, "start X,Y (overrides the scenario; required for a polygon file)");
   app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario; required for a polygon file)");
   app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kNonNegative);
-  if (disk_sides)
-    app->add_option("--disk-sides", o.disk_sides, "sides of the polygon that replaces the disk (default 32)")
-        ->check(CLI::Range(3, 4096));
+  if (!disk_sides) return;
+  app->add_option("--disk-sides", o.disk_sides,
+                  "sides of the polygon that contains the disk: the C-space's certified filter (--cspace disk) "
+                  "or the robot itself (--cspace kgon) (default 32)")
+      ->check(CLI::Range(3, 4096));
+  app->add_option("--cspace", o.cspace,
+                  "disk: decide with the true disk, exact (default); kgon: the K-gon alone (conservative: "
+                  "closes gaps up to 2r/cos(pi/K) wide)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, CSpaceModel>{{"disk", CSpaceModel::disk},
+                                                                           {"kgon", CSpaceModel::kgon}}));
 }
 
 void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_sides) {

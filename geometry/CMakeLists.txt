@@ -7,6 +7,7 @@ add_library(psoplan_geometry
   src/cspace_union.cpp
   src/configuration_space.cpp
   src/corner_graph.cpp
+  src/tangent_graph.cpp
   src/margin_escape.cpp
   src/path_validator.cpp
   src/predicates.cpp

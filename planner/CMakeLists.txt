@@ -4,9 +4,11 @@ add_library(psoplan_planner
   src/swarm_optimizer.cpp
   src/paper_planner.cpp
   src/visibility_planner.cpp
+  src/disk_route.cpp
   src/pso_planner.cpp
   src/margin_escape_plan.cpp
   src/registry.cpp
   src/solve.cpp)
 target_include_directories(psoplan_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(psoplan_planner PRIVATE src)
 target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)

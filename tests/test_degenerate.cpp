@@ -16,10 +16,12 @@ using namespace psoplan::test;
 
 namespace {
 
-ConfigurationSpace make(const std::vector<Obstacle>& obs, double r, std::optional<Box> bounds = std::nullopt) {
+ConfigurationSpace make(const std::vector<Obstacle>& obs, double r, std::optional<Box> bounds = std::nullopt,
+                        CSpaceModel model = CSpaceModel::disk) {
   CSpaceOptions o;
   o.robot_radius = r;
   o.bounds = bounds;
+  o.model = model;
   return ConfigurationSpace(obs, o);
 }
 
@@ -193,11 +195,12 @@ TEST_CASE("coordinates around 1e6 and around 1e-6: the same plans, scaled", "[de
 TEST_CASE("an endpoint in the K-gon's margin: a short exactly valid way out, or none", "[degenerate]") {
   const std::vector<Obstacle> obs{square_obstacle(0, 0, 2, 1)};
   const double r = 0.25;
-  ConfigurationSpace cs = make(obs, r);
+  ConfigurationSpace cs = make(obs, r, std::nullopt, CSpaceModel::kgon);
   const ValidationProblem truth{&obs, r, std::nullopt, {}, {}};
   const Point parked{1, 1.25};  // exactly r above the top edge: valid, but inside the 32-gon
   REQUIRE(valid(obs, r, {parked, parked}));
   REQUIRE_FALSE(cs.point_free(parked));
+  REQUIRE(make(obs, r).point_free(parked));  // the true disk: free, nothing to escape
   const std::optional<Point> q = escape_point(cs, truth, parked, {5, 5});
   REQUIRE(q);
   REQUIRE(cs.point_free(*q));
@@ -207,8 +210,9 @@ TEST_CASE("an endpoint in the K-gon's margin: a short exactly valid way out, or 
   REQUIRE_FALSE(escape_point(cs, truth, {5, 5}, parked));  // free already: nothing to do
   // a corridor exactly 2r wide: valid inside, closed in the C-space, no way out
   const std::vector<Obstacle> walls{square_obstacle(-5, -1, 5, 0), square_obstacle(-5, 0.5, 5, 1)};
-  ConfigurationSpace corridor = make(walls, r);
+  ConfigurationSpace corridor = make(walls, r, std::nullopt, CSpaceModel::kgon);
   const ValidationProblem walls_truth{&walls, r, std::nullopt, {}, {}};
   REQUIRE(valid(walls, r, {{1, 0.25}, {2, 0.25}}));
   REQUIRE_FALSE(escape_point(corridor, walls_truth, {1, 0.25}, {3, 3}));
+  REQUIRE(make(walls, r).segment_free({1, 0.25}, {2, 0.25}));  // the true disk: open
 }

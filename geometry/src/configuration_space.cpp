@@ -17,6 +17,7 @@
 
 #include "psoplan/geometry/corner_graph.h"
 #include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/tangent_graph.h"
 #include "convex_cells.h"
 #include "cspace_union.h"
 #include "disk_polygon.h"
@@ -203,7 +204,8 @@ struct ConfigurationSpace::Impl {
   bool point_free(Point p) const;
   bool segment_free(Point a, Point b) const;
 
-  mutable std::once_flag union_once, corners_once, graph_once;
+  mutable std::once_flag union_once, corners_once, graph_once, tangent_once[2];
+  mutable std::unique_ptr<TangentGraph> tangents[2];
   mutable std::vector<ConfigurationSpace::Corner> corners;
   mutable std::unique_ptr<CornerGraph> graph;
   mutable std::vector<Polygon> exact_union;
@@ -320,6 +322,23 @@ const CornerGraph& ConfigurationSpace::corner_graph() const {
     impl_->graph = std::make_unique<CornerGraph>(corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); });
   });
   return *impl_->graph;
+}
+
+const TangentGraph& ConfigurationSpace::tangent_graph(bool exact_radius) const {
+  std::call_once(impl_->tangent_once[exact_radius], [this, exact_radius] {
+    double scale = impl_->options.robot_radius;
+    for (const Obstacle& o : impl_->obstacles) {
+      Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+      extend(b, o);
+      scale = std::max({scale, std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
+    }
+    const double inflation = exact_radius ? 0 : std::ldexp(scale, -40);
+    const Impl* impl = impl_.get();
+    impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
+        disk_circles(impl_->obstacles, impl_->options.robot_radius, inflation),
+        [impl](Point a, Point b) { return impl->segment_free(a, b); });
+  });
+  return *impl_->tangents[exact_radius];
 }
 
 const std::vector<Polygon>& ConfigurationSpace::exact_union() const {

@@ -85,7 +85,11 @@ struct DistanceBounds {
 
 // Squared distance from p to segment cd: at least the distance to cd's line, at most the
 // distance to either end, and equal to the line's when p's foot certainly lies on cd.
+// IT: CGAL::Interval_nt<> (each operation sets the rounding mode), or Interval_nt<false> inside
+// one CGAL::Protect_FPU_rounding (the C-space's hot tests).
+template <class IT = I>
 DistanceBounds point_segment_bounds(Point p, Point c, Point d) {
+  using I = IT;
   const I wx = I(p.x) - I(c.x), wy = I(p.y) - I(c.y);
   const I to_c = CGAL::square(wx) + CGAL::square(wy);
   const I to_d = CGAL::square(I(p.x) - I(d.x)) + CGAL::square(I(p.y) - I(d.y));
@@ -94,25 +98,29 @@ DistanceBounds point_segment_bounds(Point p, Point c, Point d) {
   const I ex = I(d.x) - I(c.x), ey = I(d.y) - I(c.y);
   const I len2 = CGAL::square(ex) + CGAL::square(ey);
   if (!(len2.inf() > 0)) return b;  // underflow: keep the trivial bounds
+  const I dot = wx * ex + wy * ey;
+  // the foot certainly beyond an end: that end is the nearest point
+  if (dot.sup() < 0) return {to_c.inf(), to_c.sup()};
+  if ((len2 - dot).sup() < 0) return {to_d.inf(), to_d.sup()};
   const I line = CGAL::square(wx * ey - wy * ex) / len2;
   b.lower = std::max(0.0, line.inf());
-  const I dot = wx * ex + wy * ey;
   if (dot.inf() >= 0 && (len2 - dot).inf() >= 0) b.upper = std::min(b.upper, line.sup());
   return b;
 }
 
 // Bounds on the squared distance between segments ab and cd that do not meet: the minimum of
 // the four end-to-segment distances.
+template <class IT = I>
 DistanceBounds segment_bounds(Point a, Point b, Point c, Point d) {
   DistanceBounds out{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   auto take = [&](DistanceBounds x) {
     out.lower = std::min(out.lower, x.lower);
     out.upper = std::min(out.upper, x.upper);
   };
-  take(point_segment_bounds(a, c, d));
-  take(point_segment_bounds(b, c, d));
-  take(point_segment_bounds(c, a, b));
-  take(point_segment_bounds(d, a, b));
+  take(point_segment_bounds<IT>(a, c, d));
+  take(point_segment_bounds<IT>(b, c, d));
+  take(point_segment_bounds<IT>(c, a, b));
+  take(point_segment_bounds<IT>(d, a, b));
   return out;
 }
 
@@ -432,33 +440,51 @@ std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obsta
 
 namespace psoplan::detail {
 
+// The C-space's exact disk tests run for every candidate near an obstacle: the exact
+// orientations first (crossing: blocked), then interval bounds under one rounding-mode switch,
+// then rational arithmetic only for an edge the bounds leave undecided.
 bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Point b) {
-  const Q required = Q(r) * Q(r);
-  const double required_upper = CGAL::to_interval(required).second;
-  const double required_lower = CGAL::to_interval(required).first;
   const std::size_t n = piece.size();
+  bool inside = n >= 3;
   for (std::size_t i = 0; i < n; ++i) {
     const Point c = piece[i], d = piece[(i + 1) % n];
-    if (box_distance_lower_bound(a, b, c, d) > required_upper) continue;
     if (segments_meet(a, b, c, d)) return false;
-    const DistanceBounds e = segment_bounds(a, b, c, d);
-    if (e.lower >= required_upper) continue;
-    if (e.upper < required_lower) return false;
-    if (squared_distance(a, b, c, d) < required) return false;
+    inside = inside && orientation(c, d, a) > 0;
   }
-  // no edge closer than r: ab lies wholly inside or wholly outside the piece
-  if (n < 3) return true;
+  if (inside) return false;  // wholly inside: no edge met
+  enum { clear, blocked, undecided } verdict = clear;
+  {
+    using IU = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const IU rr = IU(r) * IU(r);
+    for (std::size_t i = 0; i < n && verdict != blocked; ++i) {
+      const DistanceBounds e = segment_bounds<IU>(a, b, piece[i], piece[(i + 1) % n]);
+      if (e.lower >= rr.sup()) continue;
+      verdict = e.upper < rr.inf() ? blocked : undecided;
+    }
+  }
+  if (verdict != undecided) return verdict == clear;
+  const Q required = Q(r) * Q(r);
   for (std::size_t i = 0; i < n; ++i)
-    if (orientation(piece[i], piece[(i + 1) % n], a) <= 0) return true;
-  return false;
+    if (squared_distance(a, b, piece[i], piece[(i + 1) % n]) < required) return false;
+  return true;
 }
 
 bool segment_clears_circle(const Circle& circle, double r, Point a, Point b) {
-  const Q reach = Q(r) + Q(circle.radius), required = reach * reach;
-  const DistanceBounds e = point_segment_bounds(circle.center, a, b);
-  if (e.lower >= CGAL::to_interval(required).second) return true;
-  if (e.upper < CGAL::to_interval(required).first) return false;
-  return !(squared_distance(a, b, circle.center, circle.center) < required);
+  DistanceBounds e;
+  double lower, upper;
+  {
+    using IU = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const IU reach = IU(r) + IU(circle.radius), required = reach * reach;
+    e = point_segment_bounds<IU>(circle.center, a, b);
+    lower = required.inf();
+    upper = required.sup();
+  }
+  if (e.lower >= upper) return true;
+  if (e.upper < lower) return false;
+  const Q reach = Q(r) + Q(circle.radius);
+  return !(squared_distance(a, b, circle.center, circle.center) < reach * reach);
 }
 
 }  // namespace psoplan::detail

@@ -57,6 +57,7 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
   for (const auto& [k, v] : sol.parameters)
     std::visit([&, key = k](const auto& value) { params[key] = value; }, v);
   params["disk_sides"] = r.world->options().disk_sides;
+  params["cspace"] = to_string(r.world->options().cspace);
   json j{{"scenario", r.name},
          {"source", r.source.empty() ? r.world->source() : r.source},
          {"planner", sol.planner},

@@ -11,8 +11,9 @@
 
 namespace psoplan {
 
-World make_world(const Scenario& s, int disk_sides) {
+World make_world(const Scenario& s, int disk_sides, CSpaceModel cspace) {
   WorldOptions o;
+  o.cspace = cspace;
   o.robot_radius = s.robot_radius.value_or(0);
   o.bounds = s.bounds;
   o.disk_sides = disk_sides;
@@ -78,7 +79,7 @@ std::string world_key(const std::string& file, const WorldOptions& o) {
   std::ostringstream text;
   text.precision(17);
   text << std::filesystem::absolute(file).lexically_normal().string() << '|' << o.robot_radius << '|'
-       << o.disk_sides;
+       << o.disk_sides << '|' << to_string(o.cspace);
   if (o.bounds) text << '|' << o.bounds->xmin << ',' << o.bounds->ymin << ',' << o.bounds->xmax << ',' << o.bounds->ymax;
   return text.str();
 }

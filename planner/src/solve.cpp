@@ -31,6 +31,16 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
   return fault.empty() ? r->make(o.parameters, o.seed) : nullptr;
 }
 
+// The optimum a visibility result stands for: the true-disk route's bounds, or the polyline.
+void take_optimum(Solution& s, const PlanResult& best) {
+  if (best.route_length) {
+    s.optimal_bounds = best.route_length;
+    s.optimal_length = (best.route_length->lower + best.route_length->upper) / 2;
+  } else {
+    s.optimal_length = path_length(best.path);
+  }
+}
+
 void take_plan(Solution& s, PlanResult&& r) {
   s.path = std::move(r.path);
   s.evaluations = r.evaluations;
@@ -38,6 +48,7 @@ void take_plan(Solution& s, PlanResult&& r) {
   s.grid_lines = std::move(r.grid_lines);
   s.convergence = std::move(r.convergence);
   s.cost_terms = std::move(r.cost_terms);
+  s.curve = std::move(r.curve);
   s.message = std::move(r.reason);
   s.status = r.status == PlanStatus::ok ? SolveStatus::ok
              : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::no_path;
@@ -79,14 +90,15 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
     problem.deadline = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                            std::chrono::duration<double, std::milli>(*options.time_limit_ms));
-  take_plan(s, plan_with_margin_escape(*planner, problem, judge));
+  PlanResult plan = plan_with_margin_escape(*planner, problem, judge);
   const bool optimum_is_the_plan = options.planner == "visibility";
-  if (optimum_is_the_plan && s.ok()) s.optimal_length = path_length(s.path);
+  if (optimum_is_the_plan && plan.status == PlanStatus::ok) take_optimum(s, plan);
+  take_plan(s, std::move(plan));
   if (options.compare_optimal && !optimum_is_the_plan) {
     PlanProblem exact = problem;
     exact.deadline.reset();  // the optimum is measured whole (it is fast: see the README)
     PlanResult best = plan_with_margin_escape(*find_planner_registration("visibility")->make({}, 0), exact, judge);
-    if (best.status == PlanStatus::ok) s.optimal_length = path_length(best.path);
+    if (best.status == PlanStatus::ok) take_optimum(s, best);
   }
   const bool whole = !s.path.empty() && s.path.front() == query.start && s.path.back() == query.goal;
   if (s.status == SolveStatus::no_path || !whole) return s;

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "psoplan/geometry/corner_graph.h"
+#include "psoplan/geometry/tangent_graph.h"
+#include "disk_route.h"
 
 namespace psoplan {
 namespace {
@@ -146,17 +148,82 @@ class LazyAStar {
   long long tests_ = 0;
 };
 
+
+// The route as an exactly valid polyline: arcs circumscribed within the tolerance, each piece
+// tested exactly; finer pieces if the first try is blocked (they hug the arcs the search tested).
+std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, const TangentGraph& graph,
+                                                 const DiskRoute& route, Point start, Point goal,
+                                                 double tolerance, long long& tests) {
+  for (double h = half_angle_for(graph, route, tolerance), tries = 0; tries < 3; ++tries, h /= 4) {
+    std::vector<Point> path = route_polyline(graph, route, start, goal, h);
+    bool free = true;
+    for (std::size_t i = 0; free && i + 1 < path.size(); ++i, ++tests) free = cs.segment_free(path[i], path[i + 1]);
+    if (free) return path;
+  }
+  return std::nullopt;
+}
+
+// Model disk: the grown circles first; where they leave no room (a passage exactly 2r wide),
+// the true ones. nullopt: neither found a valid route (the caller falls back to the corners).
+std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance) {
+  const ConfigurationSpace& cs = *problem.cspace;
+  PlanResult result;
+  for (bool exact_radius : {false, true}) {
+    const TangentGraph& graph = cs.tangent_graph(exact_radius);
+    std::optional<DiskRoute> route =
+        shortest_disk_route(cs, graph, problem.start, problem.goal, result.evaluations, problem.deadline);
+    if (problem.past_deadline()) {
+      result.status = PlanStatus::timeout;
+      result.reason = "the time limit was reached during the search";
+      return result;
+    }
+    if (!route) continue;
+    std::optional<std::vector<Point>> path =
+        valid_polyline(cs, graph, *route, problem.start, problem.goal, tolerance, result.evaluations);
+    if (!path) continue;
+    result.path = std::move(*path);
+    result.curve = route_curve(graph, *route, problem.start, problem.goal);
+    result.route_length = true_route_length(graph, *route, problem.start, problem.goal);
+    result.status = PlanStatus::ok;
+    return result;
+  }
+  return std::nullopt;
+}
+
+bool true_disk(const ConfigurationSpace& cs) {
+  if (cs.options().model != CSpaceModel::disk) return false;
+  if (cs.options().robot_radius > 0) return true;
+  const TangentGraph& g = cs.tangent_graph();
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.circle(i).full) return true;  // a point robot among circles
+  return false;
+}
+
 }  // namespace
 
 PlannerRegistration visibility_registration() {
-  return {{"visibility", "the exact optimum in the C-space: lazy A* over the bitangent corner graph", {}},
-          [](const ParameterValues&, std::uint64_t) -> std::unique_ptr<Planner> {
-            return std::make_unique<VisibilityPlanner>();
+  const VisibilityParameters d;
+  PlannerInfo info{"visibility",
+                   "the exact optimum: lazy A* over the true disk's tangent graph (--cspace kgon: the K-gon's corner graph)",
+                   {real_parameter("arc_tolerance", d.arc_tolerance, 0, 1,
+                                   "the returned polyline is at most this much longer (relative) than the curved route "
+                                   "it stands for: arcs circumscribed by tangent pieces",
+                                   true)}};
+  return {info, [info](const ParameterValues& v, std::uint64_t) -> std::unique_ptr<Planner> {
+            VisibilityParameters p;
+            p.arc_tolerance = parameter<double>(info, v, "arc_tolerance");
+            return std::make_unique<VisibilityPlanner>(p);
           }};
 }
 
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
+  auto finish = [&](PlanResult r) {
+    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
+  if (true_disk(*problem.cspace))
+    if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance)) return finish(std::move(*r));
   PlanResult result;
   LazyAStar search(*problem.cspace, problem.start, problem.goal);
   if (std::optional<std::vector<Point>> path = search.run()) {

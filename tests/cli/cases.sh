@@ -225,10 +225,14 @@ no_path)
   printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nbox.wkt,0,1.25,3,3,0.25\n' >touch.csv
   echo 'POLYGON((0 0, 2 0, 2 1, 0 1, 0 0))' >box.wkt
   expect_exit 0 "$PSOPLAN" batch touch.csv --out touch
-  # in a corridor exactly 2r wide the 32-gon C-space is closed: no way out, no path
+  # in a corridor exactly 2r wide the 32-gon C-space is closed: no way out, no path; the true
+  # disk's C-space is open along the corridor's middle line
   scenario corridor.json '{"start": [1, 0.25], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((-5 -1, 5 -1, 5 0, -5 0, -5 -1))", "POLYGON((-5 0.5, 5 0.5, 5 1, -5 1, -5 0.5))"]}'
-  expect_exit 1 "$PSOPLAN" plan corridor.json --json c.json
+  expect_exit 1 "$PSOPLAN" plan corridor.json --cspace kgon --json c.json
   grep -q 'no exactly valid way out' c.json || fail "corridor reason"
+  grep -q '"cspace": *"kgon"' c.json || fail "report names the C-space model"
+  expect_exit 0 "$PSOPLAN" plan corridor.json --planner visibility --wkt c.wkt
+  expect_exit 0 "$PSOPLAN" validate corridor.json --path c.wkt
   ;;
 unwritable_output)
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --wkt /nonexistent/dir/p.wkt

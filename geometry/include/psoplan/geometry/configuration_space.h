@@ -12,6 +12,7 @@
 namespace psoplan {
 
 class CornerGraph;
+class TangentGraph;
 
 // What decides a point or segment: `disk`, the true disk (the k-gon cells are a certified filter:
 // free in them is free; where a cell blocks, the exact distance to that cell's piece of the
@@ -74,6 +75,10 @@ class ConfigurationSpace {
   // The bitangent visibility graph of the corners, created on first use (thread-safe) and
   // filled lazily by the queries that use it (see corner_graph.h).
   const CornerGraph& corner_graph() const;
+  // The true disk's tangent graph (tangent_graph.h), created on first use (thread-safe), on
+  // circles grown by 2^-40 of the obstacles' coordinate scale; with `exact_radius`, on the true
+  // circles (for passages exactly 2r wide, where the grown circles leave no room).
+  const TangentGraph& tangent_graph(bool exact_radius = false) const;
 
   double build_ms() const;
 

@@ -17,7 +17,7 @@
 namespace psoplan {
 
 // The world of a completed scenario (complete_scenario), and its query.
-World make_world(const Scenario& scenario, int disk_sides = 32);
+World make_world(const Scenario& scenario, int disk_sides = 32, CSpaceModel cspace = CSpaceModel::disk);
 Query make_query(const Scenario& scenario);
 // The other way: what a figure (svg.h) draws of a world, with the endpoints when given.
 Scenario figure_scenario(const World& world, std::optional<Point> start = std::nullopt,

@@ -38,6 +38,9 @@ struct PlanResult {
   std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
   std::vector<double> convergence;   // best feasible cost after each PSO iteration (NaN: none yet)
   CostTerms cost_terms;              // the objective's terms for the returned path
+  // The true-disk route (visibility on model disk): its arcs, and bounds on its exact length.
+  CurvedPath curve;
+  std::optional<LengthBounds> route_length;
 };
 
 class Planner {

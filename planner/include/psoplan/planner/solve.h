@@ -39,12 +39,22 @@ const char* to_string(SolveStatus status);  // "ok", "no_path", ...
 
 using CostTerms = std::vector<std::pair<std::string, double>>;
 
+// Certified bounds on an exact length: lower <= exact <= upper.
+struct LengthBounds {
+  double lower = 0, upper = 0;
+};
+
 struct Solution {
   SolveStatus status = SolveStatus::bad_input;
   std::string message;      // why, when not ok
   std::vector<Point> path;  // ok: start ... goal
   std::optional<ValidationResult> validation;  // when the path runs from start to goal
-  std::optional<double> optimal_length;  // the visibility optimum (compare_optimal, or itself)
+  // The visibility optimum (compare_optimal, or the plan itself): the true-disk route's length
+  // (tangent segments and arcs: the midpoint of optimal_bounds), or with --cspace kgon the
+  // K-gon C-space's shortest polyline.
+  std::optional<double> optimal_length;
+  std::optional<LengthBounds> optimal_bounds;
+  CurvedPath curve;  // the true-disk route with its arcs (visibility, pso on its guide); else empty
   std::string planner;                   // its name
   ParameterList parameters;              // every parameter as used
   std::uint64_t seed = 0;

@@ -1,0 +1,81 @@
+#pragma once
+// The true disk's visibility graph. A shortest path for a disk of radius r bends only around
+// circles: radius r around the obstacles' convex vertices, R + r around circle obstacles. It is
+// a chain of segments tangent to two circles (or a circle and the start or goal) and arcs along
+// the circles between them, each arc inside its vertex's exposed cone (between the outward
+// normals of the vertex's two edges). Internal (not installed): the visibility planner uses it.
+//
+// The graph works on circles grown by a tiny `inflation` (2^-40 of the scene's coordinate scale,
+// far above double rounding): tangent points rounded to doubles then stay outside the true
+// circles, and a tangent segment is kept exactly when the C-space's exact test finds that
+// rounded segment free. Partner lists are built on a circle's first use, segment tests on an
+// edge's first use, both kept (thread-safe; no answer depends on what was computed before).
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct DiskCircle {
+  Point center;
+  double radius = 0;       // the true radius: r, or R + r
+  double grown = 0;        // radius + the graph's inflation: what the tangents touch
+  bool full = false;       // a circle obstacle: exposed all round
+  Point cone_from, cone_to;  // unit outward normals of the incoming and outgoing edge (vertices)
+  double cone_start = 0, cone_width = 0;  // the same as angles: cone_from's, and the turn to cone_to
+  std::size_t obstacle = 0;
+};
+
+// One tangent segment: leaving circle `from` turning `from_side` (+1 counter-clockwise round the
+// centre, -1 clockwise), arriving at `to` turning `to_side`. A point end has radius 0.
+struct Tangent {
+  Point from_point, to_point;  // on the grown circles, rounded to double
+  double from_angle = 0, to_angle = 0;  // directions from the centres to those points
+  double length = 0;           // between the grown circles
+};
+
+class TangentGraph {
+ public:
+  // segment_free: the C-space's exact test (model disk).
+  TangentGraph(std::vector<DiskCircle> circles, std::function<bool(Point, Point)> segment_free);
+  ~TangentGraph();
+  TangentGraph(const TangentGraph&) = delete;
+  TangentGraph& operator=(const TangentGraph&) = delete;
+
+  std::size_t size() const;
+  const DiskCircle& circle(std::size_t i) const;
+
+  // Partners of (circle i, side): packed as (j << 1) | (side_j > 0), tangent at both ends.
+  const std::vector<std::uint32_t>& partners(std::size_t i, int side) const;
+  // Exact, kept: is the k-th partner's rounded tangent segment free?
+  bool visible(std::size_t i, int side, std::size_t k) const;
+
+  // The tangent from circle i (side) to circle j (side_j); false when there is none, or an end
+  // falls outside its circle's cone. A point is a circle of radius 0 (pass a DiskCircle).
+  static bool tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out);
+  // The angle swept turning `side` round c from `from` to `to` (radians, >= 0), or -1 when that
+  // leaves c's exposed cone or runs backwards.
+  static double sweep(const DiskCircle& c, int side, double from, double to);
+  // Is the arc free (exactly, as the circumscribed polyline with half-angle <= h that stands
+  // for it)? Kept per circle when the whole exposed arc is free.
+  bool arc_free(std::size_t i, int side, double from, double swept) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The vertices of a polyline circumscribing the arc of c (grown radius) from angle `from`,
+// sweeping `swept` radians towards `side`, each piece tangent to the circle, half-angle <= h:
+// the first lies on the tangent line at the arc's start, the last on the one at its end.
+// No vertex for an arc of (near) zero sweep.
+std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h);
+
+// Circles for every convex vertex (radius r) and circle obstacle (R + r), grown by `inflation`.
+std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation);
+
+}  // namespace psoplan

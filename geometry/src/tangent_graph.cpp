@@ -1,0 +1,221 @@
+#include "psoplan/geometry/tangent_graph.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <utility>
+
+#include "psoplan/geometry/predicates.h"
+
+namespace psoplan {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2 * kPi;
+// Angular slack of the cone and order tests (radians). Loose on purpose: they only pick the
+// candidates; a tangent point a hair outside its cone is judged by the exact segment test, and
+// the planner's whole path by the exact validator.
+constexpr double kSlack = 1e-9;
+// Half-angles of the polylines that stand for arcs in the graph's arc tests: coarse for the
+// whole exposed arc of a circle (tested once), finer for a part of one that is not all free.
+constexpr double kWholeArcStep = 1e-2;
+constexpr double kPartArcStep = 1e-3;
+
+double wrap(double a) {
+  a = std::fmod(a, kTwoPi);
+  return a < 0 ? a + kTwoPi : a;
+}
+
+Point unit(Point v) {
+  const double l = std::hypot(v.x, v.y);
+  return {v.x / l, v.y / l};
+}
+
+// w (a unit direction) inside the circle's exposed cone, within the slack?
+bool in_cone(const DiskCircle& c, Point w) {
+  if (c.full || c.grown == 0) return true;
+  return c.cone_from.x * w.y - c.cone_from.y * w.x >= -kSlack && w.x * c.cone_to.y - w.y * c.cone_to.x >= -kSlack;
+}
+
+// Partners of one (circle, side) and what is known of each edge: 0 not tested, 1 free, 2 blocked.
+struct PartnerList {
+  std::vector<std::uint32_t> ids;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> state;
+};
+
+}  // namespace
+
+bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out) {
+  const double dx = b.center.x - a.center.x, dy = b.center.y - a.center.y;
+  const double l2 = dx * dx + dy * dy;
+  const double k = side_b * b.grown - side_a * a.grown;
+  const double d = l2 - k * k;
+  if (!(l2 > 0) || d < 0) return false;
+  const double root = std::sqrt(d);
+  // n: the unit normal of the tangent line, centres at signed distance side * radius from it
+  const Point n{(root * -dy + k * dx) / l2, (root * dx + k * dy) / l2};
+  const Point wa{-side_a * n.x, -side_a * n.y}, wb{-side_b * n.x, -side_b * n.y};
+  if (!in_cone(a, wa) || !in_cone(b, wb)) return false;
+  out.from_point = {a.center.x + a.grown * wa.x, a.center.y + a.grown * wa.y};
+  out.to_point = {b.center.x + b.grown * wb.x, b.center.y + b.grown * wb.y};
+  out.from_angle = a.grown > 0 ? std::atan2(wa.y, wa.x) : 0;
+  out.to_angle = b.grown > 0 ? std::atan2(wb.y, wb.x) : 0;
+  out.length = root;
+  return true;
+}
+
+double TangentGraph::sweep(const DiskCircle& c, int side, double from, double to) {
+  if (c.grown == 0) return 0;
+  if (c.full) {
+    const double s = side > 0 ? wrap(to - from) : wrap(from - to);
+    return s > kTwoPi - kSlack ? 0 : s;
+  }
+  auto position = [&](double angle) {
+    double p = wrap(angle - c.cone_start);
+    return p > kTwoPi - kSlack ? p - kTwoPi : p;
+  };
+  const double pf = position(from), pt = position(to);
+  if (pf > c.cone_width + kSlack || pt > c.cone_width + kSlack) return -1;
+  const double s = side > 0 ? pt - pf : pf - pt;
+  return s < -kSlack ? -1 : std::max(s, 0.0);
+}
+
+std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h) {
+  std::vector<Point> out;
+  if (!(swept > 1e-15) || c.grown == 0) return out;
+  const int n = static_cast<int>(std::min(std::ceil(swept / (2 * h)), 1e7));
+  const double half = swept / (2 * std::max(n, 1));
+  // every vertex a hair further out than the tangent lines meet: each piece then stays
+  // outside the grown circle after rounding
+  const double reach = c.grown / std::cos(half) * (1 + 0x1p-44);
+  for (int k = 0; k < std::max(n, 1); ++k) {
+    const double angle = from + side * (2 * k + 1) * half;
+    out.push_back({c.center.x + reach * std::cos(angle), c.center.y + reach * std::sin(angle)});
+  }
+  return out;
+}
+
+std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation) {
+  std::vector<DiskCircle> out;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    if (o.kind == Obstacle::Kind::circle) {
+      DiskCircle c;
+      c.center = o.circle.center;
+      c.radius = o.circle.radius + r;
+      c.grown = c.radius + inflation;
+      c.full = true;
+      c.obstacle = i;
+      out.push_back(c);
+      continue;
+    }
+    auto ring_circles = [&](const Ring& ring) {
+      const std::size_t m = ring.size();
+      for (std::size_t k = 0; k < m; ++k) {
+        const Point u = ring[(k + m - 1) % m], v = ring[k], w = ring[(k + 1) % m];
+        if (orientation(u, v, w) <= 0) continue;  // reflex or straight: no path bends there
+        DiskCircle c;
+        c.center = v;
+        c.radius = r;
+        c.grown = r + inflation;
+        c.cone_from = unit({v.y - u.y, u.x - v.x});  // outward (right) normals: material on the left
+        c.cone_to = unit({w.y - v.y, v.x - w.x});
+        c.cone_start = std::atan2(c.cone_from.y, c.cone_from.x);
+        c.cone_width = std::atan2(c.cone_from.x * c.cone_to.y - c.cone_from.y * c.cone_to.x,
+                                  c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
+        c.obstacle = i;
+        out.push_back(c);
+      }
+    };
+    for (const Polygon& p : o.polygons) {
+      ring_circles(p.outer);
+      for (const Ring& h : p.holes) ring_circles(h);
+    }
+  }
+  return out;
+}
+
+struct TangentGraph::Impl {
+  std::vector<DiskCircle> circles;
+  std::function<bool(Point, Point)> segment_free;
+  std::unique_ptr<std::atomic<PartnerList*>[]> lists;  // 2 per circle: side -1, side +1
+  std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
+
+  Impl(std::vector<DiskCircle> c, std::function<bool(Point, Point)> test)
+      : circles(std::move(c)), segment_free(std::move(test)) {
+    lists = std::make_unique<std::atomic<PartnerList*>[]>(2 * circles.size());
+    arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
+    for (std::size_t i = 0; i < 2 * circles.size(); ++i) lists[i].store(nullptr);
+    for (std::size_t i = 0; i < circles.size(); ++i) arc_state[i].store(0);
+  }
+  ~Impl() {
+    for (std::size_t i = 0; i < 2 * circles.size(); ++i) delete lists[i].load();
+  }
+
+  static std::size_t slot(std::size_t i, int side) { return 2 * i + (side > 0); }
+
+  const PartnerList& list(std::size_t i, int side) const {
+    if (PartnerList* known = lists[slot(i, side)].load(std::memory_order_acquire)) return *known;
+    auto fresh = std::make_unique<PartnerList>();
+    Tangent t;
+    for (std::size_t j = 0; j < circles.size(); ++j) {
+      if (j == i) continue;
+      for (int side_j : {-1, 1})
+        if (TangentGraph::tangent(circles[i], side, circles[j], side_j, t))
+          fresh->ids.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
+    }
+    fresh->state = std::make_unique<std::atomic<std::uint8_t>[]>(fresh->ids.size());
+    for (std::size_t k = 0; k < fresh->ids.size(); ++k) fresh->state[k].store(0, std::memory_order_relaxed);
+    PartnerList* expected = nullptr;
+    // another thread may have built the same list meanwhile: keep one, both are equal
+    if (lists[slot(i, side)].compare_exchange_strong(expected, fresh.get(), std::memory_order_acq_rel))
+      return *fresh.release();
+    return *expected;
+  }
+
+  bool polyline_free(const std::vector<Point>& v) const {
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+      if (!segment_free(v[k], v[k + 1])) return false;
+    return v.size() != 1 || segment_free(v[0], v[0]);
+  }
+};
+
+TangentGraph::TangentGraph(std::vector<DiskCircle> circles, std::function<bool(Point, Point)> segment_free)
+    : impl_(std::make_unique<Impl>(std::move(circles), std::move(segment_free))) {}
+TangentGraph::~TangentGraph() = default;
+
+std::size_t TangentGraph::size() const { return impl_->circles.size(); }
+const DiskCircle& TangentGraph::circle(std::size_t i) const { return impl_->circles[i]; }
+
+const std::vector<std::uint32_t>& TangentGraph::partners(std::size_t i, int side) const {
+  return impl_->list(i, side).ids;
+}
+
+bool TangentGraph::visible(std::size_t i, int side, std::size_t k) const {
+  const PartnerList& l = impl_->list(i, side);
+  const std::uint8_t known = l.state[k].load(std::memory_order_relaxed);
+  if (known) return known == 1;
+  const std::uint32_t id = l.ids[k];
+  Tangent t;
+  tangent(impl_->circles[i], side, impl_->circles[id >> 1], (id & 1) ? 1 : -1, t);
+  const bool free = impl_->segment_free(t.from_point, t.to_point);
+  l.state[k].store(free ? 1 : 2, std::memory_order_relaxed);
+  return free;
+}
+
+bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) const {
+  if (!(swept > 1e-15)) return true;
+  const DiskCircle& c = impl_->circles[i];
+  std::uint8_t state = impl_->arc_state[i].load(std::memory_order_relaxed);
+  if (!state) {
+    const std::vector<Point> whole = c.full ? arc_polyline(c, 1, 0, kTwoPi, kWholeArcStep)
+                                            : arc_polyline(c, 1, c.cone_start, c.cone_width, kWholeArcStep);
+    std::vector<Point> ring = whole;
+    if (c.full && !ring.empty()) ring.push_back(ring.front());
+    state = impl_->polyline_free(ring) ? 1 : 2;
+    impl_->arc_state[i].store(state, std::memory_order_relaxed);
+  }
+  return state == 1 || impl_->polyline_free(arc_polyline(c, side, from, swept, kPartArcStep));
+}
+
+}  // namespace psoplan

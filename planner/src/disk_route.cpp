@@ -1,0 +1,271 @@
+#include "disk_route.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace psoplan {
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+DiskCircle point_circle(Point p) {
+  DiskCircle c;
+  c.center = p;
+  return c;
+}
+
+// A search state: arrived at `circle` (turning `side`) by one tangent segment, or the start or
+// the goal (circle kNone).
+struct State {
+  std::uint32_t circle = kNone;
+  int side = 1;
+  double angle = 0;  // arrival direction on the circle
+  Point at;          // arrival point
+  double g = kInf;
+  std::uint32_t parent = kNone;
+  double leave_angle = 0, swept = 0;  // at the parent's circle
+  Point leave;                        // the tangent's start on the parent's circle
+  // the tangent segment: in the partner list of (owner, owner_side) at k; or tested on its
+  // own (start and goal edges)
+  std::uint32_t owner = kNone, k = 0;
+  int owner_side = 1;
+  bool tested = false, closed = false;
+};
+
+class DiskAStar {
+ public:
+  DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
+            std::optional<std::chrono::steady_clock::time_point> deadline)
+      : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline) {
+    states_.resize(2);
+    states_[0].at = start;
+    states_[0].g = 0;
+    states_[0].tested = true;
+    states_[1].at = goal;
+  }
+
+  long long tests() const { return tests_; }
+
+  std::optional<DiskRoute> run() {
+    open_.push({h(0), 0});
+    long long pops = 0;
+    while (!open_.empty()) {
+      const auto [f, u] = open_.top();
+      open_.pop();
+      State& s = states_[u];
+      if (s.closed || f != s.g + h(u)) continue;
+      if (deadline_ && (++pops & 255) == 0 && std::chrono::steady_clock::now() >= *deadline_) return std::nullopt;
+      s.closed = true;
+      if (!s.tested && !edge_free(u)) continue;  // a blocked tangent: no parent can save it
+      if (u == 1) return route();
+      expand(u);
+    }
+    return std::nullopt;
+  }
+
+ private:
+  using Entry = std::pair<double, std::uint32_t>;
+
+  double h(std::uint32_t u) const { return distance(states_[u].at, goal_); }
+
+  bool edge_free(std::uint32_t u) {
+    ++tests_;
+    const State& s = states_[u];
+    return s.owner != kNone ? graph_.visible(s.owner, s.owner_side, s.k) : cs_.segment_free(s.leave, s.at);
+  }
+
+  // Offers a route to the state at `key` (made on first offer) through u.
+  void relax(std::uint64_t key, std::uint32_t u, double g, const Tangent& t, std::uint32_t circle, int side,
+             double swept) {
+    std::uint32_t& slot = ids_.try_emplace(key, kNone).first->second;
+    if (slot == kNone) {
+      slot = static_cast<std::uint32_t>(states_.size());
+      states_.emplace_back();
+    }
+    State& w = states_[slot];
+    if (w.closed || !(g < w.g)) return;
+    w.circle = circle;
+    w.side = side;
+    w.angle = t.to_angle;
+    w.at = t.to_point;
+    w.g = g;
+    w.parent = u;
+    w.leave_angle = t.from_angle;
+    w.leave = t.from_point;
+    w.swept = swept;
+    open_.push({g + h(slot), slot});
+  }
+
+  void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
+    State& w = states_[1];
+    if (w.closed || !(g < w.g)) return;
+    w.g = g;
+    w.parent = u;
+    w.leave_angle = t.from_angle;
+    w.leave = t.from_point;
+    w.swept = swept;
+    w.tested = true;  // goal edges are tested before they are offered
+    open_.push({g, 1});
+  }
+
+  void expand(std::uint32_t u) {
+    const State s = states_[u];
+    const DiskCircle here = s.circle == kNone ? point_circle(start_) : graph_.circle(s.circle);
+    const DiskCircle goal = point_circle(goal_);
+    Tangent t;
+    // the goal first: its edge is tested now (otherwise it is popped again and again)
+    if (TangentGraph::tangent(here, s.side, goal, 1, t)) {
+      const double swept = s.circle == kNone ? 0 : TangentGraph::sweep(here, s.side, s.angle, t.from_angle);
+      const double g = s.g + here.grown * swept + t.length;
+      if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(s, swept))) {
+        ++tests_;
+        if (cs_.segment_free(t.from_point, goal_)) offer_goal(u, g, t, swept);
+      }
+    } else if (s.circle == kNone && start_ == goal_) {
+      offer_goal(u, 0, Tangent{start_, goal_, 0, 0, 0}, 0);
+    }
+    if (s.circle == kNone) {
+      for (std::uint32_t j = 0; j < graph_.size(); ++j)
+        for (int side : {-1, 1})
+          if (TangentGraph::tangent(here, 1, graph_.circle(j), side, t))
+            relax(std::uint64_t{2} * j + (side > 0) + (std::uint64_t{1} << 62), u, t.length, t, j, side, 0);
+      return;
+    }
+    const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
+    const std::uint64_t base = (std::uint64_t{2} * s.circle + (s.side > 0)) << 32;
+    for (std::uint32_t k = 0; k < partners.size(); ++k) {
+      const std::uint32_t j = partners[k] >> 1;
+      const int side = (partners[k] & 1) ? 1 : -1;
+      if (!TangentGraph::tangent(here, s.side, graph_.circle(j), side, t)) continue;
+      const double swept = TangentGraph::sweep(here, s.side, s.angle, t.from_angle);
+      if (swept < 0) continue;
+      const double g = s.g + here.grown * swept + t.length;
+      auto it = ids_.find(base | k);
+      if (it != ids_.end() && (states_[it->second].closed || !(g < states_[it->second].g))) continue;
+      if (!arc_ok(s, swept)) continue;
+      relax(base | k, u, g, t, j, side, swept);
+      State& w = states_[ids_[base | k]];
+      w.owner = s.circle;
+      w.owner_side = s.side;
+      w.k = k;
+    }
+  }
+
+  bool arc_ok(const State& s, double swept) {
+    ++tests_;
+    return graph_.arc_free(s.circle, s.side, s.angle, swept);
+  }
+
+  DiskRoute route() const {
+    DiskRoute r;
+    r.length = states_[1].g;
+    for (std::uint32_t v = 1; states_[v].parent != kNone; v = states_[v].parent) {
+      const State& s = states_[v];
+      const State& p = states_[s.parent];
+      if (p.circle == kNone) break;
+      r.turns.push_back({p.circle, p.side, p.angle, s.swept, p.at, s.leave});
+    }
+    std::reverse(r.turns.begin(), r.turns.end());
+    return r;
+  }
+
+  const ConfigurationSpace& cs_;
+  const TangentGraph& graph_;
+  const Point start_, goal_;
+  const std::optional<std::chrono::steady_clock::time_point> deadline_;
+  std::vector<State> states_;  // 0: start, 1: goal
+  std::unordered_map<std::uint64_t, std::uint32_t> ids_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  long long tests_ = 0;
+};
+
+// The circle as the route's length counts it: the true one (radius r or R + r).
+DiskCircle true_circle(DiskCircle c) {
+  c.grown = c.radius;
+  return c;
+}
+
+}  // namespace
+
+std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
+                                             Point goal, long long& tests,
+                                             std::optional<std::chrono::steady_clock::time_point> deadline) {
+  DiskAStar search(cs, graph, start, goal, deadline);
+  std::optional<DiskRoute> route = search.run();
+  tests += search.tests();
+  return route;
+}
+
+LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal) {
+  // The same chain of circles and sides on the true radii: tangent lengths plus arcs.
+  double length = 0, magnitude = 0;
+  DiskCircle previous = point_circle(start);
+  int previous_side = 1;
+  double arrive = 0;
+  std::size_t terms = 0;
+  auto leg = [&](const DiskCircle& next, int side) {
+    Tangent t;
+    if (!TangentGraph::tangent(previous, previous_side, next, side, t)) {
+      // the true circles touch or overlap where the grown ones did not: no chord is shorter
+      t.length = distance(previous.center, next.center);
+      t.from_angle = t.to_angle = arrive;
+    }
+    if (previous.radius > 0) {
+      const double s = TangentGraph::sweep(previous, previous_side, arrive, t.from_angle);
+      length += previous.radius * std::max(s, 0.0);
+    }
+    length += t.length;
+    magnitude = std::max({magnitude, std::abs(next.center.x), std::abs(next.center.y), next.radius});
+    arrive = t.to_angle;
+    previous = next;
+    previous_side = side;
+    terms += 8;
+  };
+  for (const DiskRoute::Turn& turn : route.turns) leg(true_circle(graph.circle(turn.circle)), turn.side);
+  leg(point_circle(goal), 1);
+  // each term's rounding: a few ulps of the length, and atan2's of an angle times the radius
+  const double error = (terms + 8) * 0x1p-50 * (length + magnitude);
+  return {length - error, length + error};
+}
+
+double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double tolerance) {
+  // extra length of a circumscribed arc: 2 n rho (tan h - h) ~ rho theta h^2 / 3
+  double turned = 0;
+  for (const DiskRoute::Turn& t : route.turns) turned += graph.circle(t.circle).grown * t.swept;
+  if (!(turned > 0)) return 0.1;
+  return std::min(0.1, std::sqrt(3 * tolerance * route.length / turned));
+}
+
+std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
+                                  double h) {
+  std::vector<Point> out{start};
+  for (const DiskRoute::Turn& t : route.turns) {
+    const std::vector<Point> arc = arc_polyline(graph.circle(t.circle), t.side, t.from, t.swept, h);
+    out.insert(out.end(), arc.begin(), arc.end());
+  }
+  out.push_back(goal);
+  return out;
+}
+
+CurvedPath route_curve(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal) {
+  CurvedPath out{{start, false}};
+  for (const DiskRoute::Turn& t : route.turns) {
+    const DiskCircle& c = graph.circle(t.circle);
+    if (t.swept < 1e-4) {  // three points too close to fix a circle well: one tangent vertex
+      for (Point p : arc_polyline(c, t.side, t.from, t.swept, 1)) out.push_back({p, false});
+      continue;
+    }
+    const double mid = t.from + t.side * t.swept / 2, reach = c.grown * (1 + 0x1p-44);
+    out.push_back({t.arrive, false});
+    out.push_back({{c.center.x + reach * std::cos(mid), c.center.y + reach * std::sin(mid)}, true});
+    out.push_back({t.leave, false});
+  }
+  out.push_back({goal, false});
+  return out;
+}
+
+}  // namespace psoplan

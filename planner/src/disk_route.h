@@ -1,0 +1,46 @@
+#pragma once
+// The shortest route for the true disk: A* over the tangent graph (tangent_graph.h), and the
+// exactly valid polyline and curve that stand for it. Internal to the planner library.
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/tangent_graph.h"
+#include "psoplan/planner/solve.h"
+
+namespace psoplan {
+
+// start, then the circles it turns round (each: arrive at `from`, sweep `swept` radians towards
+// `side`), then the goal. Angles on the graph's grown circles.
+struct DiskRoute {
+  struct Turn {
+    std::uint32_t circle = 0;
+    int side = 1;
+    double from = 0, swept = 0;
+    Point arrive, leave;  // the rounded tangent points on the grown circle
+  };
+  std::vector<Turn> turns;
+  double length = 0;  // on the grown circles (the search's cost)
+};
+
+// Lazy A*: a state is the tangent segment the route arrived by; a segment's exact test runs
+// when its state is first taken from the queue, an arc's (when not its circle's whole exposed
+// arc is free) when it is offered. `tests` counts segment and arc tests.
+std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
+                                             Point goal, long long& tests,
+                                             std::optional<std::chrono::steady_clock::time_point> deadline);
+
+// The route on the true circles (radius r, R + r): its exact length lies in [lower, upper].
+LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal);
+
+// Arcs circumscribed by tangent pieces of half-angle <= h: start, arc vertices, goal.
+std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
+                                  double h);
+// The half-angle that keeps route_polyline within `tolerance` (relative) of the route's length.
+double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double tolerance);
+// The route as tangent segments and CIRCULARSTRING-style arcs (tiny arcs as one vertex).
+CurvedPath route_curve(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal);
+
+}  // namespace psoplan
