@@ -8,6 +8,7 @@ add_library(psoplan_geometry
   src/configuration_space.cpp
   src/corner_graph.cpp
   src/margin_escape.cpp
+  src/arc.cpp
   src/path_validator.cpp
   src/predicates.cpp
   src/world.cpp)

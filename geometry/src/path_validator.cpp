@@ -18,6 +18,7 @@
 
 #include <CGAL/Polygon_2_algorithms.h>
 
+#include "arc.h"
 #include "epick.h"
 #include "psoplan/geometry/predicates.h"
 
@@ -323,22 +324,27 @@ struct Judge {
   }
 };
 
+// How far the disk at p leaves the box on its first short side (positive), if it does.
+std::optional<Q> point_bounds_shortfall(const Box& b, double r, Point p) {
+  const Q qr(r), x(p.x), y(p.y);
+  const Q shortfalls[4] = {Q(b.xmin) + qr - x, x + qr - Q(b.xmax), Q(b.ymin) + qr - y, y + qr - Q(b.ymax)};
+  for (const Q& s : shortfalls)
+    if (s > 0) return s;
+  return std::nullopt;
+}
+
+Violation bounds_fault(std::size_t at, const std::string& decimal_value, const std::string& exact_value) {
+  Violation v;
+  v.kind = Violation::Kind::out_of_bounds;
+  v.segment = at;
+  v.shortfall = decimal_value;
+  v.shortfall_exact = exact_value;
+  return v;
+}
+
 std::optional<Violation> bounds_violation(const Box& b, double r, const std::vector<Point>& path) {
-  const Q qr(r);
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const Q x(path[i].x), y(path[i].y);
-    Q shortfalls[4] = {Q(b.xmin) + qr - x, x + qr - Q(b.xmax), Q(b.ymin) + qr - y,
-                       y + qr - Q(b.ymax)};
-    for (const Q& s : shortfalls)
-      if (s > 0) {
-        Violation v;
-        v.kind = Violation::Kind::out_of_bounds;
-        v.segment = i;
-        v.shortfall = decimal(s);
-        v.shortfall_exact = fraction(s);
-        return v;
-      }
-  }
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (auto s = point_bounds_shortfall(b, r, path[i])) return bounds_fault(i, decimal(*s), fraction(*s));
   return std::nullopt;
 }
 
@@ -350,19 +356,62 @@ std::string endpoint_mismatch(Point at, Point expected, const char* verb, const 
   return b;
 }
 
+// Segment s came closer than r to obstacle i: the judge's minimum for i is that segment's.
+Violation segment_violation(const Judge& judge, std::size_t s, std::size_t i) {
+  Violation v;
+  v.segment = s;
+  v.obstacle = i;
+  // For a point robot inside a polygon the distance is 0 and the shortfall is 0 as well.
+  Q shortfall = judge.required(i) - judge.minimum[i].value;
+  v.shortfall = decimal(shortfall);
+  v.shortfall_exact = fraction(shortfall);
+  return v;
+}
+
+void take_clearance(ValidationResult& result, double c) {
+  if (!result.has_clearance || c < result.clearance) result.clearance = c;
+  result.has_clearance = true;
+}
+
+// The first of: the path does not begin at the start, does not end at the goal. `last` is
+// the index reported for the end (its vertex, or a curve's piece).
+std::optional<Violation> endpoint_violation(const ValidationProblem& problem, const Point* front,
+                                            const Point* back, std::size_t last) {
+  Violation v;
+  if (!front || *front != problem.start) {
+    v.kind = Violation::Kind::start_mismatch;
+    if (front) v.path_end = *front;
+    v.expected = problem.start;
+    return v;
+  }
+  if (!back || *back != problem.goal) {
+    v.kind = Violation::Kind::goal_mismatch;
+    v.segment = last;
+    if (back) v.path_end = *back;
+    v.expected = problem.goal;
+    return v;
+  }
+  return std::nullopt;
+}
+
+// "segment 3" in a polyline; "piece 3 (arc)" in a curve, whose pieces are counted instead.
+std::string piece_name(const Violation& v, const char* polyline_word) {
+  if (!v.curve) return polyline_word + (" " + std::to_string(v.segment));
+  return "piece " + std::to_string(v.segment) + (v.arc ? " (arc)" : " (segment)");
+}
+
 }  // namespace
 
 std::string Violation::message(const std::string& obstacle_name) const {
   switch (kind) {
     case Kind::start_mismatch: return "the path " + endpoint_mismatch(path_end, expected, "begins", "start");
     case Kind::goal_mismatch: return "the path " + endpoint_mismatch(path_end, expected, "ends", "goal");
-    case Kind::out_of_bounds:
-      return "vertex " + std::to_string(segment) + " puts the disk outside the bounds by " +
-             shortfall;
+    case Kind::out_of_bounds: return piece_name(*this, "vertex") + " puts the disk outside the bounds by " + shortfall;
     case Kind::obstacle:
-      return "segment " + std::to_string(segment) + " comes closer than r to " +
+      return piece_name(*this, "segment") + " comes closer than r to " +
              (obstacle_name.empty() ? "obstacle " + std::to_string(obstacle) : obstacle_name) +
              ": squared-distance shortfall " + shortfall;
+    case Kind::bad_arc: return "piece " + std::to_string(segment) + ": " + fault;
   }
   return "";
 }
@@ -371,26 +420,9 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   ValidationResult result;
   result.length = path_length(path);
   std::optional<Violation> first;
-  auto record = [&](Violation v) {
-    if (!first) first = v;
-  };
-  if (path.empty() || path.front() != problem.start) {
-    Violation v;
-    v.kind = Violation::Kind::start_mismatch;
-    if (!path.empty()) v.path_end = path.front();
-    v.expected = problem.start;
-    record(v);
-  }
-  if (path.empty() || path.back() != problem.goal) {
-    Violation v;
-    v.kind = Violation::Kind::goal_mismatch;
-    v.segment = path.empty() ? 0 : path.size() - 1;
-    if (!path.empty()) v.path_end = path.back();
-    v.expected = problem.goal;
-    record(v);
-  }
-  if (problem.bounds)
-    if (auto v = bounds_violation(*problem.bounds, problem.robot_radius, path)) record(*v);
+  if (path.empty()) first = endpoint_violation(problem, nullptr, nullptr, 0);
+  else first = endpoint_violation(problem, &path.front(), &path.back(), path.size() - 1);
+  if (problem.bounds && !first) first = bounds_violation(*problem.bounds, problem.robot_radius, path);
 
   const std::vector<Obstacle>& obstacles = *problem.obstacles;
   Judge judge(obstacles, problem.robot_radius);
@@ -398,23 +430,11 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   for (std::size_t s = 0; s < segments; ++s) {
     Point a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (!judge.check(i, a, b) || first) continue;
-      Violation v;
-      v.segment = s;
-      v.obstacle = i;
-      // For a point robot inside a polygon the distance is 0 and the shortfall is 0 as well.
-      Q shortfall = judge.required(i) - judge.minimum[i].value;
-      v.shortfall = decimal(shortfall);
-      v.shortfall_exact = fraction(shortfall);
-      first = v;
+      if (judge.check(i, a, b) && !first) first = segment_violation(judge, s, i);
     }
   }
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    if (!judge.minimum[i].known) continue;
-    double c = judge.clearance(i);
-    if (!result.has_clearance || c < result.clearance) result.clearance = c;
-    result.has_clearance = true;
-  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (judge.minimum[i].known) take_clearance(result, judge.clearance(i));
   result.violation = first;
   result.valid = !first;
   return result;
@@ -426,6 +446,216 @@ std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obsta
   for (std::size_t i = 0; i < obstacles.size(); ++i)
     if (judge.check(i, p, p)) return i;
   return std::nullopt;
+}
+
+// ---- Curves: straight pieces go through the Judge as segments; arcs are judged here with
+// the exact arc distances of arc.h.
+namespace {
+
+struct Piece {
+  Point a, b;                    // its ends, in the curve's order
+  std::optional<arc::Arc> arc;   // set for an arc
+};
+
+Violation bad_piece(std::size_t piece, std::string fault) {
+  Violation v;
+  v.kind = Violation::Kind::bad_arc;
+  v.curve = true;
+  v.arc = true;
+  v.segment = piece;
+  v.fault = std::move(fault);
+  return v;
+}
+
+// The arc of path[i - 1], path[i], path[i + 1] (path[i] its middle), or the reason there is none.
+std::optional<Violation> arc_piece(const CurvedPath& path, std::size_t i, double r, std::vector<Piece>& pieces) {
+  const std::size_t n = pieces.size();
+  if (i + 1 >= path.size()) return bad_piece(n, "the curve ends at an arc's middle point");
+  if (path[i + 1].arc_middle) return bad_piece(n, "two arc middles in a row");
+  std::string fault;
+  std::optional<arc::Arc> arc = arc::make_arc(path[i - 1].p, path[i].p, path[i + 1].p, fault);
+  if (!arc) return bad_piece(n, fault);
+  // A point robot may touch a polygon but not enter it; deciding that along an arc (its
+  // contacts with edges are irrational points) is not implemented.
+  if (r == 0) return bad_piece(n, "an arc is judged only for a robot radius > 0");
+  pieces.push_back({path[i - 1].p, path[i + 1].p, arc});
+  return std::nullopt;
+}
+
+// Splits the curve into pieces (a single vertex: one point piece, as validate_path does);
+// the first structural fault, if any, instead.
+std::optional<Violation> split_pieces(const CurvedPath& path, double r, std::vector<Piece>& pieces) {
+  if (!path.empty() && path.front().arc_middle) return bad_piece(0, "the curve begins with an arc's middle point");
+  if (path.size() == 1) pieces.push_back({path[0].p, path[0].p, std::nullopt});
+  for (std::size_t i = 0; i + 1 < path.size();) {
+    if (path[i + 1].arc_middle) {
+      if (auto fault = arc_piece(path, i + 1, r, pieces)) return fault;
+      i += 2;
+    } else {
+      pieces.push_back({path[i].p, path[i + 1].p, std::nullopt});
+      i += 1;
+    }
+  }
+  return std::nullopt;
+}
+
+double curve_length(const std::vector<Piece>& pieces) {
+  double l = 0;
+  for (const Piece& p : pieces) l += p.arc ? arc::length(*p.arc) : distance(p.a, p.b);
+  return l;
+}
+
+Violation curve_bounds_fault(std::size_t piece, bool is_arc, const arc::Surd& s) {
+  Violation v = bounds_fault(piece, s.decimal(), s.exact());
+  v.curve = true;
+  v.arc = is_arc;
+  return v;
+}
+
+// Piece k answers for its end vertex (piece 0 for the start too) and, for an arc, for its
+// extreme points within its span.
+std::optional<Violation> curve_bounds_violation(const Box& box, double r, const std::vector<Piece>& pieces) {
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const Piece& p = pieces[k];
+    const bool is_arc = p.arc.has_value();
+    if (k == 0)
+      if (auto s = point_bounds_shortfall(box, r, p.a)) return curve_bounds_fault(k, is_arc, arc::Surd(*s));
+    if (is_arc)
+      if (auto s = arc::bounds_shortfall(*p.arc, box, r)) return curve_bounds_fault(k, is_arc, *s);
+    if (auto s = point_bounds_shortfall(box, r, p.b)) return curve_bounds_fault(k, is_arc, arc::Surd(*s));
+  }
+  return std::nullopt;
+}
+
+// Exact minimum squared distance from the arc to a closed polygon region (0 if it meets it),
+// or nothing when every edge's certified lower bound exceeds prune_above.
+std::optional<arc::Surd> arc_polygon_distance(const Polygon& polygon, const arc::Arc& arc, const Box& arc_box,
+                                              double prune_above) {
+  std::optional<arc::Surd> best;
+  double bound = prune_above;
+  const Point lo{arc_box.xmin, arc_box.ymin}, hi{arc_box.xmax, arc_box.ymax};
+  for_each_edge(polygon, [&](Point c, Point d) {
+    if (box_distance_lower_bound(lo, hi, c, d) > bound) return;
+    arc::Surd e = arc::segment_squared_distance(arc, c, d);
+    if (best && arc::compare(e, *best) >= 0) return;
+    bound = std::min(bound, e.interval().second);
+    best = std::move(e);
+  });
+  // no edge met: the arc is wholly inside or wholly outside
+  if (strictly_inside(polygon, arc.start)) return arc::Surd(Q(0));
+  return best;
+}
+
+// Per obstacle, the exact minimum over the curve's arcs (exact where it matters, as the
+// Judge's minimum is), beside the Judge's over its straight pieces.
+struct ArcJudge {
+  Judge& judge;
+  std::vector<std::optional<arc::Surd>> minimum;
+  std::vector<double> upper;
+
+  explicit ArcJudge(Judge& j)
+      : judge(j), minimum(j.obstacles.size()), upper(j.obstacles.size(), std::numeric_limits<double>::infinity()) {}
+
+  void offer(std::size_t i, const arc::Surd& d) {
+    if (minimum[i] && arc::compare(d, *minimum[i]) >= 0) return;
+    minimum[i] = d;
+    upper[i] = d.interval().second;
+    const I c = CGAL::sqrt(I(upper[i])) - I(judge.circle_radius(i));
+    if (std::isfinite(upper[i])) judge.clearance_upper = std::min(judge.clearance_upper, c.sup());
+  }
+
+  // The arc's exact distance to obstacle i, or nothing when it cannot matter.
+  std::optional<arc::Surd> distance(std::size_t i, const arc::Arc& arc, const Box& arc_box) const {
+    const double prune = std::min(judge.prune_above(i), upper[i]);
+    const Box& box = judge.boxes[i];
+    const Point lo{arc_box.xmin, arc_box.ymin}, hi{arc_box.xmax, arc_box.ymax};
+    if (box_distance_lower_bound(lo, hi, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return std::nullopt;
+    const Obstacle& o = judge.obstacles[i];
+    if (judge.is_circle(i)) return arc::point_squared_distance(arc, arc::qpoint(o.circle.center));
+    std::optional<arc::Surd> best;
+    for (const Polygon& p : o.polygons) {
+      std::optional<arc::Surd> d = arc_polygon_distance(p, arc, arc_box, prune);
+      if (d && (!best || arc::compare(*d, *best) < 0)) best = std::move(d);
+    }
+    return best;
+  }
+
+  // Checks the arc against obstacle i; returns the squared-distance shortfall on a violation.
+  std::optional<arc::Surd> check(std::size_t i, const arc::Arc& arc, const Box& arc_box) {
+    std::optional<arc::Surd> d = distance(i, arc, arc_box);
+    if (!d) return std::nullopt;
+    offer(i, *d);
+    const arc::Surd shortfall(judge.required(i) - d->a, -d->b, d->d);
+    if (shortfall.sign() > 0) return shortfall;
+    return std::nullopt;
+  }
+
+  // The smaller of the arcs' and the straight pieces' clearance to obstacle i, if any.
+  std::optional<double> clearance(std::size_t i) const {
+    std::optional<double> c;
+    if (judge.minimum[i].known) c = judge.clearance(i);
+    if (minimum[i]) {
+      const double d = std::sqrt(std::max(0.0, minimum[i]->to_double())) - judge.circle_radius(i);
+      if (!c || d < *c) c = d;
+    }
+    return c;
+  }
+};
+
+Violation arc_violation(std::size_t piece, std::size_t i, const arc::Surd& shortfall) {
+  Violation v;
+  v.curve = true;
+  v.arc = true;
+  v.segment = piece;
+  v.obstacle = i;
+  v.shortfall = shortfall.decimal();
+  v.shortfall_exact = shortfall.exact();
+  return v;
+}
+
+// The first obstacle violation in piece order; every piece is still measured for the clearance.
+std::optional<Violation> curve_obstacle_violation(ArcJudge& arcs, const std::vector<Piece>& pieces) {
+  std::optional<Violation> first;
+  Judge& judge = arcs.judge;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const Piece& p = pieces[k];
+    const Box arc_box = p.arc ? arc::outer_box(*p.arc) : Box{};
+    for (std::size_t i = 0; i < judge.obstacles.size(); ++i) {
+      if (!p.arc) {
+        if (judge.check(i, p.a, p.b) && !first) first = segment_violation(judge, k, i), first->curve = true;
+      } else if (auto shortfall = arcs.check(i, *p.arc, arc_box); shortfall && !first) {
+        first = arc_violation(k, i, *shortfall);
+      }
+    }
+  }
+  return first;
+}
+
+}  // namespace
+
+ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPath& path) {
+  ValidationResult result;
+  std::vector<Piece> pieces;
+  if (auto fault = split_pieces(path, problem.robot_radius, pieces)) {
+    result.violation = fault;
+    return result;
+  }
+  result.length = curve_length(pieces);
+  std::optional<Violation> first;
+  if (path.empty()) first = endpoint_violation(problem, nullptr, nullptr, 0);
+  else first = endpoint_violation(problem, &path.front().p, &path.back().p, pieces.size() - 1);
+  if (first) first->curve = true;
+  if (problem.bounds && !first) first = curve_bounds_violation(*problem.bounds, problem.robot_radius, pieces);
+
+  Judge judge(*problem.obstacles, problem.robot_radius);
+  ArcJudge arcs(judge);
+  std::optional<Violation> obstacle = curve_obstacle_violation(arcs, pieces);
+  if (!first) first = obstacle;
+  for (std::size_t i = 0; i < problem.obstacles->size(); ++i)
+    if (std::optional<double> c = arcs.clearance(i)) take_clearance(result, *c);
+  result.violation = first;
+  result.valid = !first;
+  return result;
 }
 
 }  // namespace psoplan

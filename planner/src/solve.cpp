@@ -103,4 +103,8 @@ ValidationResult validate(const World& world, const Query& query, const std::vec
   return validate_path(truth(world, query), path);
 }
 
+ValidationResult validate(const World& world, const Query& query, const CurvedPath& path) {
+  return validate_curve(truth(world, query), path);
+}
+
 }  // namespace psoplan

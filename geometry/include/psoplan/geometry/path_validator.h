@@ -21,6 +21,15 @@ struct ValidationProblem {
 
 ValidationResult validate_path(const ValidationProblem& problem, const std::vector<Point>& path);
 
+// The same verdict for a curve of straight pieces and circular arcs (see CurvedPath), exactly:
+// an arc's distances to points and segments are numbers a + b*sqrt(d) in rationals, and the
+// disk around an arc must stay in the bounds at the arc's extreme points too. Violation
+// `segment` counts pieces (each straight segment and each arc is one) and `curve` is set. An
+// arc through repeated or collinear points, a middle point at an end or next to another, or
+// an arc with robot radius 0 (a point robot's touching is not decided along arcs) is a
+// bad_arc violation, "piece N: <fault>", reported before anything else is judged.
+ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPath& path);
+
 // The first obstacle whose surface is closer than r to p, if any (exact).
 std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles,
                                               double robot_radius, Point p);

@@ -9,12 +9,21 @@
 namespace psoplan {
 
 struct Violation {
-  enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle };
+  // bad_arc: a curve's arc that is no arc (repeated or collinear points), or a curve that
+  // cannot be judged (see validate_curve); `fault` says which.
+  enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle, bad_arc };
   Kind kind = Kind::obstacle;
   std::size_t segment = 0;   // index of the offending segment (vertex index for bounds)
   std::size_t obstacle = 0;  // index in the obstacle list (kind == obstacle)
   std::string shortfall;     // r^2 (or (R+r)^2) minus the squared distance, as a decimal
-  std::string shortfall_exact;  // the same as an exact fraction p/q
+  // The same exactly: a fraction p/q; for an arc's distance it may be irrational, then
+  // written "p/q + p/q*sqrt(p/q)" (or " - ").
+  std::string shortfall_exact;
+  // A curve's verdict (validate_curve): `segment` counts the curve's pieces (each straight
+  // segment and each arc is one, bounds included), and `arc` says the piece is an arc.
+  bool curve = false;
+  bool arc = false;
+  std::string fault;         // bad_arc: what is wrong
   Point path_end, expected;  // start/goal mismatch: the path's end point and the one it must equal
   // `obstacle_name` (optional) names the obstacle, e.g. "obstacle 3 (file.wkt:4)".
   std::string message(const std::string& obstacle_name = "") const;

@@ -4,6 +4,7 @@
 // path exactly against the true disk, and optionally measures it against the optimum.
 // validate(world, query, path) judges any path, planned here or elsewhere.
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -66,5 +67,13 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
 // The exact verdict on `path` for the true disk: starts at query.start, ends at query.goal,
 // keeps the disk inside the bounds and at distance >= r from every obstacle.
 ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path);
+// The same for a curve of straight pieces and circular arcs, judged exactly (see
+// validate_curve in path_validator.h): Violation::segment counts the curve's pieces.
+ValidationResult validate(const World& world, const Query& query, const CurvedPath& path);
+// A brace list of points, validate(world, query, {{0, 0}, {3, 3}}), could make either path
+// type; it stays a polyline (an initializer_list parameter wins the overload).
+inline ValidationResult validate(const World& world, const Query& query, std::initializer_list<Point> path) {
+  return validate(world, query, std::vector<Point>(path));
+}
 
 }  // namespace psoplan
