@@ -126,10 +126,12 @@ int run_validate(const ValidateOptions& o) {
   Scenario s = load(o.common);
   check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
   std::vector<std::string> warnings;
-  std::vector<Point> path = read_path_file(o.path_file, &warnings);
+  const CurvedPath path = read_curve_file(o.path_file, &warnings);
   for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
   const World world = make_world(s);
-  ValidationResult v = validate(world, make_query(s), path);
+  // without arcs, the polyline's own verdict (its messages count segments and vertices)
+  ValidationResult v = has_arc(path) ? validate(world, make_query(s), path)
+                                     : validate(world, make_query(s), curve_points(path));
   Outputs out;
   out.add(o.json, validation_report_json(s.name, world, o.path_file, v));
   out.write();

@@ -6,6 +6,8 @@
 
 #include "arc.h"
 #include "psoplan/geometry.h"
+#include "psoplan/io/errors.h"
+#include "psoplan/io/wkt.h"
 #include "psoplan/planner/random.h"
 #include "scene_helpers.h"
 
@@ -213,4 +215,58 @@ TEST_CASE("random arcs: a sampled point too close means the arc is invalid", "[c
   REQUIRE(valid > 10);
   REQUIRE(invalid > 10);
   REQUIRE(sampled > 10);
+}
+
+TEST_CASE("curves in WKT: COMPOUNDCURVE round trip, LINESTRING without arcs", "[curves][io]") {
+  const CurvedPath curve{{{5, -2}},        {{5, 0}},       {{3, 4}, true}, {{0, 5}},  {{-0.1, 5.25}, true},
+                         {{-1.0 / 3, 5}}, {{-2, 1e-300}}, {{-3, 7}}};
+  const std::string text = format_curve(curve);
+  REQUIRE(text.rfind("COMPOUNDCURVE((5 -2, 5 0), CIRCULARSTRING(5 0, 3 4, 0 5, -0.10000000000000001 5.25, "
+                     "-0.33333333333333331 5), (-0.33333333333333331 5, -2 1e-300, -3 7))",
+                     0) == 0);
+  const CurvedPath back = parse_curve_file("c.wkt", text);
+  REQUIRE(back.size() == curve.size());
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    REQUIRE(back[i].p == curve[i].p);
+    REQUIRE(back[i].arc_middle == curve[i].arc_middle);
+  }
+  REQUIRE(format_curve({{{0, 0}}, {{1, 2}}}) == "LINESTRING(0 0, 1 2)\n");
+  const CurvedPath bare = parse_curve_file("c.wkt", "CIRCULARSTRING(5 0, 3 4, 0 5)");
+  REQUIRE(bare.size() == 3);
+  REQUIRE(bare[1].arc_middle);
+  REQUIRE(format_curve(bare) == "COMPOUNDCURVE(CIRCULARSTRING(5 0, 3 4, 0 5))\n");
+  REQUIRE_FALSE(has_arc(parse_curve_file("c.wkt", "LINESTRING(0 0, 1 1)")));
+  // z values are dropped with a warning, as for LINESTRING Z
+  std::vector<std::string> warnings;
+  REQUIRE(parse_curve_file("c.wkt", "COMPOUNDCURVE Z ((0 0 1, 5 0 1), CIRCULARSTRING Z (5 0 1, 3 4 1, 0 5 1))",
+                           &warnings).size() == 4);
+  REQUIRE(warnings.size() == 1);
+}
+
+TEST_CASE("malformed curves give one-line errors naming the file", "[curves][io]") {
+  auto error = [](const std::string& text) {
+    try {
+      parse_curve_file("c.wkt", text);
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      REQUIRE(m.find('\n') == std::string::npos);
+      REQUIRE(m.rfind("c.wkt: ", 0) == 0);
+      return m;
+    }
+    FAIL("no error for " << text);
+    return std::string();
+  };
+  REQUIRE_THAT(error("CIRCULARSTRING(0 0, 1 1)"), Catch::Contains("odd number of points, at least 3 (found 2)"));
+  REQUIRE_THAT(error("CIRCULARSTRING(0 0, 1 1, 2 0, 3 1)"), Catch::Contains("(found 4)"));
+  REQUIRE_THAT(error("COMPOUNDCURVE((0 0, 5 0), CIRCULARSTRING(5 1, 3 4, 0 5))"),
+               Catch::Contains("member 1 does not start where member 0 ends"));
+  REQUIRE_THAT(error("COMPOUNDCURVE((0 0, 5 0), LINESTRING(5 0, 6 0))"),
+               Catch::Contains("expected '(' or CIRCULARSTRING in a COMPOUNDCURVE, found LINESTRING"));
+  REQUIRE_THAT(error("COMPOUNDCURVE((0 0))"), Catch::Contains("at least 2 points"));
+  REQUIRE_THAT(error("COMPOUNDCURVE((0 0, 1 1), CIRCULARSTRING(1 1, 2 2, 3 3))"),
+               Catch::Contains("c.wkt: piece 1: the arc's three points are collinear"));
+  REQUIRE_THAT(error("COMPOUNDCURVE((0 0, 1 1)"), Catch::Contains("expected ')'"));
+  REQUIRE_THAT(error("COMPOUNDCURVE EMPTY"), Catch::Contains("empty curve"));
+  REQUIRE_THAT(error("POLYGON((0 0, 1 0, 1 1, 0 0))"), Catch::Contains("expected LINESTRING, CIRCULARSTRING or COMPOUNDCURVE"));
+  REQUIRE_THAT(error("CIRCULARSTRING(0 0, 1 1, 2 0) x"), Catch::Contains("unexpected text"));
 }

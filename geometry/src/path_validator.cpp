@@ -633,6 +633,12 @@ std::optional<Violation> curve_obstacle_violation(ArcJudge& arcs, const std::vec
 
 }  // namespace
 
+std::string curve_fault(const CurvedPath& path) {
+  std::vector<Piece> pieces;
+  const std::optional<Violation> fault = split_pieces(path, 1, pieces);  // any radius > 0
+  return fault ? fault->message() : "";
+}
+
 ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPath& path) {
   ValidationResult result;
   std::vector<Piece> pieces;

@@ -14,7 +14,7 @@ json points(const std::vector<Point>& path) {
 }
 
 json violation_json(const Violation& v, const World& w) {
-  static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle"};
+  static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle", "bad_arc"};
   json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message(w.describe_obstacle(v.obstacle))}};
   if (v.kind == Violation::Kind::obstacle) {
     j["segment"] = v.segment;
@@ -22,6 +22,14 @@ json violation_json(const Violation& v, const World& w) {
     if (v.obstacle < w.obstacle_names().size()) j["obstacle_name"] = w.obstacle_names()[v.obstacle];
   }
   if (v.kind == Violation::Kind::out_of_bounds) j["vertex"] = v.segment;
+  // a curve's index counts pieces (segments and arcs), not segments or vertices
+  if (v.curve && (v.kind == Violation::Kind::obstacle || v.kind == Violation::Kind::out_of_bounds ||
+                  v.kind == Violation::Kind::bad_arc)) {
+    j.erase("segment");
+    j.erase("vertex");
+    j["piece"] = v.segment;
+    j["piece_kind"] = v.arc ? "arc" : "segment";
+  }
   if (!v.shortfall.empty()) {
     j["shortfall"] = v.shortfall;
     j["shortfall_exact"] = v.shortfall_exact;

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
@@ -87,7 +88,7 @@ class Reader {
   // unknown "POINTZ" is named as written in the error.
   Header header() {
     Header h{keyword(), ""};
-    for (const char* name : {"MULTIPOLYGON", "POLYGON", "LINESTRING", "GEOMETRYCOLLECTION"}) {
+    for (const char* name : {"MULTIPOLYGON", "POLYGON", "LINESTRING", "GEOMETRYCOLLECTION", "COMPOUNDCURVE", "CIRCULARSTRING"}) {
       const std::string base = name;
       if (h.kw.size() > base.size() && h.kw.compare(0, base.size(), base) == 0 && is_tag(h.kw.substr(base.size())))
         return {base, h.kw.substr(base.size())};
@@ -241,6 +242,22 @@ class Reader {
     return pts;
   }
 
+  // A LINESTRING, a CIRCULARSTRING (its points 1, 3, ... are arc middles), or a
+  // COMPOUNDCURVE of "(...)" and CIRCULARSTRING(...) members, each starting where the one
+  // before ends.
+  CurvedPath curve(const Header& h) {
+    if (h.kw != "LINESTRING" && h.kw != "CIRCULARSTRING" && h.kw != "COMPOUNDCURVE")
+      fail_at(0, "expected LINESTRING, CIRCULARSTRING or COMPOUNDCURVE, found " + h.kw);
+    begin(h);
+    if (peek_empty()) fail("empty curve");
+    CurvedPath out;
+    if (h.kw == "LINESTRING") append(out, vertex_list(), false, i_, 0);
+    else if (h.kw == "CIRCULARSTRING") append(out, circular_list(), true, i_, 0);
+    else compound_body(out);
+    finish();
+    return out;
+  }
+
   void end() {
     skip_space();
     if (i_ < s_.size()) fail("unexpected text after the geometry");
@@ -256,6 +273,51 @@ class Reader {
  private:
   void skip_space() {
     while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+
+  // A CIRCULARSTRING's points: one arc is three, each further arc two more.
+  std::vector<Vertex> circular_list() {
+    skip_space();
+    const std::size_t at = i_;
+    std::vector<Vertex> vs = vertex_list();
+    if (vs.size() < 3 || vs.size() % 2 == 0)
+      fail_at(at, "a CIRCULARSTRING needs an odd number of points, at least 3 (found " + std::to_string(vs.size()) + ")");
+    return vs;
+  }
+
+  void compound_body(CurvedPath& out) {
+    expect('(');
+    std::size_t member = 0;
+    do {
+      skip_space();
+      const std::size_t at = i_;
+      if (i_ < s_.size() && s_[i_] == '(') {
+        std::vector<Vertex> vs = vertex_list();
+        if (vs.size() < 2) fail_at(at, "a straight member needs at least 2 points");
+        append(out, vs, false, at, member++);
+        continue;
+      }
+      const Header m = header();
+      if (m.kw != "CIRCULARSTRING") fail_at(at, "expected '(' or CIRCULARSTRING in a COMPOUNDCURVE, found " + m.kw);
+      if (!m.tag.empty() && m.tag != tag_)
+        fail_at(at, "CIRCULARSTRING " + m.tag + " member in a COMPOUNDCURVE" + (tag_.empty() ? "" : " " + tag_));
+      append(out, circular_list(), true, at, member++);
+    } while (accept(','));
+    expect(')');
+  }
+
+  // Adds a member's points; after the first member, its first point must be the last one so
+  // far (z too), and is not repeated.
+  void append(CurvedPath& out, const std::vector<Vertex>& vs, bool arcs, std::size_t at, std::size_t member) {
+    std::size_t k = 0;
+    if (!out.empty()) {
+      if (vs.front().p != out.back().p || vs.front().z != last_z_)
+        fail_at(at, "member " + std::to_string(member) + " does not start where member " + std::to_string(member - 1) +
+                        " ends");
+      k = 1;
+    }
+    for (; k < vs.size(); ++k) out.push_back({vs[k].p, arcs && k % 2 == 1});
+    last_z_ = vs.back().z;
   }
 
   // Another value of the current point follows (not its end, nor the list's).
@@ -296,6 +358,7 @@ class Reader {
   std::string kw_, tag_;     // the geometry being read
   std::size_t values_ = 0;   // per point in it; 0 until its first point when untagged
   std::size_t geometries_ = 0;
+  double last_z_ = 0;  // a curve's last point's z, to check that the next member starts there
   Dropped dropped_;
 };
 
@@ -488,6 +551,27 @@ std::string format_linestring(const std::vector<Point>& path) {
   return o.str();
 }
 
+std::string format_curve(const CurvedPath& path) {
+  if (!has_arc(path)) return format_linestring(curve_points(path));
+  const std::string fault = curve_fault(path);
+  if (!fault.empty()) throw std::invalid_argument("format_curve: " + fault);
+  std::ostringstream o;
+  o << "COMPOUNDCURVE(";
+  for (std::size_t i = 0; i + 1 < path.size();) {
+    // a member: the run of arcs, or of straight segments, from vertex i to vertex j
+    const bool arcs = path[i + 1].arc_middle;
+    std::size_t j = i;
+    while (j + 1 < path.size() && path[j + 1].arc_middle == arcs) j += arcs ? 2 : 1;
+    o << (i ? ", " : "") << (arcs ? "CIRCULARSTRING(" : "(");
+    for (std::size_t k = i; k <= j; ++k)
+      o << (k > i ? ", " : "") << format_number(path[k].p.x) << ' ' << format_number(path[k].p.y);
+    o << ')';
+    i = j;
+  }
+  o << ")\n";
+  return o.str();
+}
+
 std::string format_multipolygon(const std::vector<Polygon>& polygons) {
   std::ostringstream o;
   if (polygons.empty()) return "MULTIPOLYGON EMPTY\n";
@@ -539,6 +623,27 @@ std::vector<Point> parse_path_file(const std::string& path, const std::string& t
   } catch (const WktError& e) {
     throw InputError(path + ": " + e.what());
   }
+}
+
+CurvedPath read_curve_file(const std::string& path, std::vector<std::string>* warnings) {
+  return parse_curve_file(path, read_text_file(path), warnings);
+}
+
+CurvedPath parse_curve_file(const std::string& path, const std::string& text, std::vector<std::string>* warnings) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty");
+  CurvedPath curve;
+  try {
+    Reader r(text);
+    curve = r.curve(r.header());
+    r.end();
+    if (curve.size() < 2) r.fail_at(0, "a path needs at least 2 points");
+    warn(r.dropped(), "", path + ": ", warnings);
+  } catch (const WktError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  const std::string fault = curve_fault(curve);
+  if (!fault.empty()) throw InputError(path + ": " + fault);
+  return curve;
 }
 
 }  // namespace psoplan

@@ -94,6 +94,29 @@ validate_bad_paths)
   expect_exit 2 "$PSOPLAN" validate s.json junk.wkt; one_line_error junk.wkt
   expect_exit 2 "$PSOPLAN" validate s.json missing.wkt; one_line_error missing.wkt
   ;;
+validate_curves)
+  # an arc of radius exactly r around the corner (0, 0) of the square below-left of it
+  scenario c.json '{"start": [5, -2], "goal": [-2, 5], "robot_radius": 5, "obstacles": ["POLYGON((-10 -10, 0 -10, 0 0, -10 0, -10 -10))"]}'
+  echo 'COMPOUNDCURVE((5 -2, 5 0), CIRCULARSTRING(5 0, 3 4, 0 5), (0 5, -2 5))' >arc.wkt
+  expect_exit 0 "$PSOPLAN" validate c.json arc.wkt
+  grep -q '^valid$' out.txt || fail "arc not valid"
+  grep -q '^length: 11.853981633974' out.txt || fail "length lacks the arc's 5 pi / 2"
+  grep -q '^clearance: 5.000000000000' out.txt || fail "clearance"
+  # its end one ulp closer to the corner: the arc (piece 1) is too close
+  echo 'COMPOUNDCURVE((5 -2, 5 0), CIRCULARSTRING(5 0, 3 4, 0 4.9999999999999991), (0 4.9999999999999991, -2 5))' >near.wkt
+  expect_exit 1 "$PSOPLAN" validate c.json near.wkt --json v.json
+  grep -q '"valid": false' v.json || fail "json verdict"
+  grep -q '"piece": 1' v.json || fail "json piece"
+  grep -q '"piece_kind": "arc"' v.json || fail "json piece kind"
+  expect_exit 1 "$PSOPLAN" validate c.json near.wkt
+  grep -q 'piece 1 (arc) comes closer than r to obstacle 0' err.txt || fail "arc violation not named"
+  echo 'CIRCULARSTRING(5 -2, 5 0, 5 2)' >line.wkt
+  expect_exit 2 "$PSOPLAN" validate c.json line.wkt; one_line_error line.wkt
+  grep -q "piece 0: the arc's three points are collinear" err.txt || fail "collinear arc"
+  echo 'COMPOUNDCURVE((5 -2, 5 0), CIRCULARSTRING(5 0.5, 3 4, 0 5), (0 5, -2 5))' >gap.wkt
+  expect_exit 2 "$PSOPLAN" validate c.json gap.wkt; one_line_error gap.wkt
+  grep -q "member 1 does not start where member 0 ends" err.txt || fail "gap between members"
+  ;;
 bad_scenarios)
   check_bad() {  # check_bad FILE FRAGMENT
     expect_exit 2 "$PSOPLAN" plan "$1" --svg o.svg --json o.json.out --wkt o.wkt.out

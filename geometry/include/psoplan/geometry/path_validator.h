@@ -29,6 +29,10 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
 // an arc with robot radius 0 (a point robot's touching is not decided along arcs) is a
 // bad_arc violation, "piece N: <fault>", reported before anything else is judged.
 ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPath& path);
+// The curve's first structural fault as validate_curve words it ("piece 2: the arc's three
+// points are collinear"), or "" when its arcs are all arcs: for readers, which report it as
+// bad input.
+std::string curve_fault(const CurvedPath& path);
 
 // The first obstacle whose surface is closer than r to p, if any (exact).
 std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles,

@@ -83,6 +83,19 @@ struct CurveVertex {
 };
 using CurvedPath = std::vector<CurveVertex>;
 
+inline bool has_arc(const CurvedPath& path) {
+  for (const CurveVertex& v : path)
+    if (v.arc_middle) return true;
+  return false;
+}
+// The vertices alone: for a curve without arcs, its polyline.
+inline std::vector<Point> curve_points(const CurvedPath& path) {
+  std::vector<Point> points;
+  points.reserve(path.size());
+  for (const CurveVertex& v : path) points.push_back(v.p);
+  return points;
+}
+
 // Euclidean lengths, rounded to double: for costs and reports, never for a validity decision.
 inline double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
 inline double path_length(const std::vector<Point>& path) {

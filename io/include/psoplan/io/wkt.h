@@ -35,6 +35,10 @@ std::vector<std::vector<Polygon>> parse_polygon_collection(std::string_view text
 std::vector<Point> parse_linestring(std::string_view text, std::vector<std::string>* warnings = nullptr);
 
 std::string format_linestring(const std::vector<Point>& path);
+// A curve with arcs as COMPOUNDCURVE((x y, x y), CIRCULARSTRING(x y, x y, x y), ...): runs of
+// straight segments as "(...)" members, runs of arcs as CIRCULARSTRING members; one without
+// arcs as LINESTRING. Throws std::invalid_argument for a curve with a bad arc (curve_fault).
+std::string format_curve(const CurvedPath& path);
 std::string format_multipolygon(const std::vector<Polygon>& polygons);
 
 // Normalises every member and checks them together (see multipolygon_fault); throws
@@ -72,6 +76,14 @@ std::vector<Obstacle> read_polygon_file(const std::string& path,
                                         std::vector<std::string>* warnings = nullptr);
 // A path file holding one LINESTRING. Throws InputError; `warnings` as for polygon files.
 std::vector<Point> read_path_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+// A path file holding a LINESTRING, a CIRCULARSTRING (an odd number >= 3 of points) or a
+// COMPOUNDCURVE of "(...)" and CIRCULARSTRING(...) members, each starting exactly where the
+// one before ends. An arc through repeated or collinear points is an error,
+// "<path>: piece N: <fault>". Throws InputError; `warnings` as for polygon files.
+CurvedPath read_curve_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+CurvedPath parse_curve_file(const std::string& path, const std::string& text,
+                            std::vector<std::string>* warnings = nullptr);
 
 // The same two readers on text already read; `path` only names it in messages (fuzzers, tests).
 std::vector<Obstacle> parse_polygon_file(const std::string& path, const std::string& text,
