@@ -154,8 +154,9 @@ int run_render(const RenderOptions& o) {
   check_output_paths({{"--svg", o.svg}}, {o.common.scenario, s.obstacles_file, o.path_file});
   if (o.show_grid && !(s.start && s.goal))
     throw InputError(s.source + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
-  std::vector<Point> path;
-  if (!o.path_file.empty()) path = read_path_file(o.path_file);
+  CurvedPath curve;  // a path with arcs is drawn as a curve, one without as before
+  if (!o.path_file.empty()) curve = read_curve_file(o.path_file);
+  const std::vector<Point> path = has_arc(curve) ? std::vector<Point>{} : curve_points(curve);
   std::optional<World> world;
   if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides));
   const ConfigurationSpace* cs = world ? &world->cspace() : nullptr;
@@ -165,7 +166,8 @@ int run_render(const RenderOptions& o) {
     std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.obstacles);
     grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
   }
-  Figure f{&s, cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
+  Figure f{&s, cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name,
+           has_arc(curve) ? &curve : nullptr};
   Outputs out;
   out.add(o.svg, render_svg(f));
   out.write();

@@ -3,13 +3,16 @@
 // points are doubles exactly on the circle.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 
 #include "arc.h"
 #include "psoplan/geometry.h"
 #include "psoplan/io/errors.h"
+#include "psoplan/io/svg.h"
 #include "psoplan/io/wkt.h"
 #include "psoplan/planner/random.h"
 #include "scene_helpers.h"
+#include "temp_files.h"
 
 using namespace psoplan;
 using namespace psoplan::test;
@@ -269,4 +272,41 @@ TEST_CASE("malformed curves give one-line errors naming the file", "[curves][io]
   REQUIRE_THAT(error("COMPOUNDCURVE EMPTY"), Catch::Contains("empty curve"));
   REQUIRE_THAT(error("POLYGON((0 0, 1 0, 1 1, 0 0))"), Catch::Contains("expected LINESTRING, CIRCULARSTRING or COMPOUNDCURVE"));
   REQUIRE_THAT(error("CIRCULARSTRING(0 0, 1 1, 2 0) x"), Catch::Contains("unexpected text"));
+}
+
+TEST_CASE("figures draw a curve's arcs as SVG arc commands", "[curves][io]") {
+  Scenario s;
+  s.name = "corner";
+  s.start = Point{5, -2};
+  s.goal = Point{-2, 5};
+  s.robot_radius = 5;
+  s.obstacles = {square_obstacle(-10, -10, 0, 0)};
+  const CurvedPath curve{{{5, -2}}, {{5, 0}}, {{3, 4}, true}, {{0, 5}}, {{-2, 5}}};
+  const std::vector<Point> polyline = curve_points(curve);
+  Figure plain{&s, nullptr, &polyline, nullptr, "t"};
+  Figure curved = plain;
+  curved.curve = &curve;
+  const std::string with_curve = render_svg(curved), without = render_svg(plain);
+  REQUIRE(without.find("<polyline") != std::string::npos);
+  REQUIRE(with_curve.find("<polyline") == std::string::npos);
+  // the quarter circle: small arc, counter-clockwise as seen (y up), so SVG's sweep flag 0
+  const std::size_t d = with_curve.find("<path fill=\"none\" stroke=\"#d7191c\"");
+  REQUIRE(d != std::string::npos);
+  const std::string element = with_curve.substr(d, with_curve.find('\n', d) - d);
+  INFO(element);
+  REQUIRE(element.find(" L") != std::string::npos);
+  REQUIRE(element.find(" 0 0 0 ") != std::string::npos);
+  REQUIRE(element.find(" A") != std::string::npos);
+  // the other way round: the same arc clockwise, flag 1
+  const CurvedPath back{{{-2, 5}}, {{0, 5}}, {{3, 4}, true}, {{5, 0}}, {{5, -2}}};
+  curved.curve = &back;
+  REQUIRE(render_svg(curved).find(" 0 0 1 ") != std::string::npos);
+  // more than half a circle: the large-arc flag (from (5, 0) the long way round to (4, -3))
+  const CurvedPath large{{{5, 0}}, {{-5, 0}, true}, {{4, -3}}};
+  curved.curve = &large;
+  REQUIRE(render_svg(curved).find(" 0 1 0 ") != std::string::npos);
+  if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
+    const std::string file = temp_file("curve.svg", with_curve);
+    REQUIRE(std::system(("xmllint --noout " + file).c_str()) == 0);
+  }
 }

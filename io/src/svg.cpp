@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "psoplan/geometry/predicates.h"
+
 namespace psoplan {
 namespace {
 
@@ -31,6 +33,56 @@ std::string num(double v) {
   return buf;
 }
 
+// An arc of a curve as drawn (doubles are plenty for a picture): the circle through its three
+// points, and the signed angle from its start to its end (> 0 counter-clockwise).
+struct DrawnArc {
+  Point c;
+  double radius = 0, start = 0, sweep = 0;
+  bool degenerate = false;  // collinear points: drawn as a straight line
+};
+
+DrawnArc drawn_arc(Point a, Point m, Point b) {
+  DrawnArc arc;
+  const int turn = orientation(a, m, b);
+  // the circumcentre, relative to a
+  const double mx = m.x - a.x, my = m.y - a.y, bx = b.x - a.x, by = b.y - a.y;
+  const double d = 2 * (mx * by - my * bx);
+  if (turn == 0 || d == 0) return arc.degenerate = true, arc;
+  const double m2 = mx * mx + my * my, b2 = bx * bx + by * by;
+  arc.c = {a.x + (by * m2 - my * b2) / d, a.y + (mx * b2 - bx * m2) / d};
+  arc.radius = distance(arc.c, a);
+  arc.start = std::atan2(a.y - arc.c.y, a.x - arc.c.x);
+  double sweep = std::atan2(b.y - arc.c.y, b.x - arc.c.x) - arc.start;
+  if (turn > 0 && sweep <= 0) sweep += 2 * M_PI;
+  if (turn < 0 && sweep >= 0) sweep -= 2 * M_PI;
+  arc.sweep = sweep;
+  return arc;
+}
+
+// Calls f(a, m, b, is_arc) for each piece of the curve: (a, -, b) for a segment.
+template <class F>
+void for_each_piece(const CurvedPath& curve, F f) {
+  for (std::size_t i = 0; i + 1 < curve.size();) {
+    const bool arc = curve[i + 1].arc_middle && i + 2 < curve.size();
+    f(curve[i].p, curve[i + 1].p, curve[arc ? i + 2 : i + 1].p, arc);
+    i += arc ? 2 : 1;
+  }
+}
+
+// The curve's vertices, and points along its arcs so that bulges stay in the window.
+void extend_by_curve(Box& b, const CurvedPath& curve) {
+  for (const CurveVertex& v : curve) extend(b, v.p);
+  for_each_piece(curve, [&](Point a, Point m, Point e, bool is_arc) {
+    if (!is_arc) return;
+    const DrawnArc arc = drawn_arc(a, m, e);
+    if (arc.degenerate) return;
+    for (int k = 1; k < 32; ++k) {
+      const double t = arc.start + arc.sweep * k / 32;
+      extend(b, Point{arc.c.x + arc.radius * std::cos(t), arc.c.y + arc.radius * std::sin(t)});
+    }
+  });
+}
+
 // The world window: the bounds, or everything drawn plus a 5 % margin.
 Box world_box(const Figure& f) {
   const Scenario& s = *f.scenario;
@@ -42,7 +94,8 @@ Box world_box(const Figure& f) {
   if (f.cspace && f.cspace->extent()) {
     extend(b, *f.cspace->extent());
   }
-  if (f.path)
+  if (f.curve) extend_by_curve(b, *f.curve);
+  else if (f.path)
     for (Point p : *f.path) extend(b, p);
   double m = 0.05 * std::max({b.xmax - b.xmin, b.ymax - b.ymin, 1e-9});
   return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
@@ -76,6 +129,23 @@ class Canvas {
     for (std::size_t i = 0; i < ring.size(); ++i)
       d += (i ? " L" : "M") + num(X(ring[i].x)) + " " + num(Y(ring[i].y));
     return d + " Z ";
+  }
+  // "M x y L x y A rx ry 0 large sweep x y ...". SVG's sweep flag 1 is the direction of
+  // growing angles in page coordinates, whose y points down: clockwise as seen. The figure
+  // shows the world y up, so a world arc drawn clockwise (sweep < 0) takes flag 1.
+  std::string curve_path(const CurvedPath& curve) const {
+    std::string d = "M" + num(X(curve[0].p.x)) + " " + num(Y(curve[0].p.y));
+    for_each_piece(curve, [&](Point a, Point m, Point b, bool is_arc) {
+      const std::string to = num(X(b.x)) + " " + num(Y(b.y));
+      const DrawnArc arc = is_arc ? drawn_arc(a, m, b) : DrawnArc{};
+      if (!is_arc || arc.degenerate) {
+        d += " L" + to;
+        return;
+      }
+      const std::string r = num(arc.radius * scale_);
+      d += " A" + r + " " + r + " 0 " + (std::abs(arc.sweep) > M_PI ? "1 " : "0 ") + (arc.sweep < 0 ? "1 " : "0 ") + to;
+    });
+    return d;
   }
   std::string polygon_path(const Polygon& p) const {
     std::string d = ring_path(p.outer);
@@ -167,7 +237,10 @@ std::string render_svg(const Figure& f) {
     for (const Polygon& p : ob.polygons)
       o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"#222\" fill-rule=\"evenodd\"/>\n";
   }
-  if (f.path && !f.path->empty()) {
+  if (f.curve && !f.curve->empty()) {
+    o << "<path fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" stroke-linejoin=\"round\" d=\"" << c.curve_path(*f.curve)
+      << "\"/>\n";
+  } else if (f.path && !f.path->empty()) {
     o << "<polyline fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" stroke-linejoin=\"round\" points=\"";
     for (Point p : *f.path) o << num(c.X(p.x)) << "," << num(c.Y(p.y)) << " ";
     o << "\"/>\n";

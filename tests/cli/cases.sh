@@ -263,6 +263,10 @@ render)
   xmllint --noout r.svg || fail "svg"
   rsvg-convert r.svg -o r.png || fail "render"
   grep -q '<polyline' r.svg || fail "path not drawn"
+  echo 'COMPOUNDCURVE((0 0, 1 0), CIRCULARSTRING(1 0, 2 1, 3 0), (3 0, 3.5 9))' >c.wkt
+  expect_exit 0 "$PSOPLAN" render "$DATA/env3.json" --path c.wkt --svg c.svg
+  xmllint --noout c.svg || fail "curve svg"
+  grep -q '<path fill="none" stroke="#d7191c"[^>]* A' c.svg || fail "arc not drawn"
   ;;
 planners)
   expect_exit 0 "$PSOPLAN" plan "$DATA/env2.json" --planner visibility --json v.json

@@ -15,6 +15,8 @@ struct Figure {
   const std::vector<Point>* path = nullptr;    // drawn in red when given
   const std::vector<GridLine>* grid = nullptr;  // drawn when given (--show-grid)
   std::string title;
+  // Drawn in red instead of `path` when given: segments, and arcs as SVG arc commands.
+  const CurvedPath* curve = nullptr;
 };
 
 std::string render_svg(const Figure& figure);
