@@ -2,6 +2,7 @@
 // one ulp closer is not, as for polylines. Arcs are chosen on Pythagorean circles so that their
 // points are doubles exactly on the circle.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -218,6 +219,45 @@ TEST_CASE("random arcs: a sampled point too close means the arc is invalid", "[c
   REQUIRE(valid > 10);
   REQUIRE(invalid > 10);
   REQUIRE(sampled > 10);
+}
+
+namespace {
+// Distance from p to an obstacle's surface, in doubles (p outside it).
+double surface_distance(const Obstacle& o, Point p) {
+  if (o.kind == Obstacle::Kind::circle) return distance(p, o.circle.center) - o.circle.radius;
+  double best = INFINITY;
+  auto edge = [&](Point a, Point b) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    best = std::min(best, distance(p, Point{a.x + t * ex, a.y + t * ey}));
+  };
+  for (const Polygon& polygon : o.polygons)
+    for (std::size_t i = 0; i < polygon.outer.size(); ++i) edge(polygon.outer[i], polygon.outer[(i + 1) % polygon.outer.size()]);
+  return best;
+}
+}  // namespace
+
+TEST_CASE("random arcs: the clearance is the sampled one, within the sample spacing", "[curves][properties]") {
+  Random rnd(5);
+  int compared = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const std::vector<Obstacle> obs = random_obstacles(rnd, 5, 0, 10, 0.3, 1.5);
+    const Point c{rnd.uniform(2, 8), rnd.uniform(2, 8)};
+    const double R = rnd.uniform(0.5, 4), t0 = rnd.uniform(0, 6.3), span = rnd.uniform(0.2, 6) * (trial % 2 ? 1 : -1);
+    auto at = [&](double t) { return Point{c.x + R * std::cos(t), c.y + R * std::sin(t)}; };
+    const ValidationResult v = check(obs, 0.01, arc_path(at(t0), at(t0 + span / 2), at(t0 + span)));
+    if (!v.valid) continue;
+    ++compared;
+    constexpr int n = 2000;
+    double sampled = INFINITY;
+    for (int k = 0; k <= n; ++k)
+      for (const Obstacle& o : obs) sampled = std::min(sampled, surface_distance(o, at(t0 + span * k / n)));
+    // every sample is on the arc (to rounding); the arc's nearest point is within h / 2 of one
+    const double h = R * std::abs(span) / n;
+    REQUIRE(v.clearance <= sampled + 1e-9);
+    REQUIRE(v.clearance >= sampled - h / 2 - 1e-9);
+  }
+  REQUIRE(compared > 30);
 }
 
 TEST_CASE("curves in WKT: COMPOUNDCURVE round trip, LINESTRING without arcs", "[curves][io]") {

@@ -1,6 +1,7 @@
 // Fuzz target: `validate`. Input: a radius on the first line, a polygon file, a line "---", a
 // LINESTRING. For r > 0 the verdict must equal the independent gmpxx judge's
-// (tests/reference_check.h): a disagreement is a bug (trap).
+// (tests/reference_check.h), and validate's on the same points as a CurvedPath: a disagreement
+// is a bug (trap).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -41,5 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const World world(std::move(obstacles), options);
   const ValidationResult v = validate(world, {path.front(), path.back()}, path);
   if (r > 0 && v.valid != psoplan::test::reference_check(world.obstacles(), r, path).valid) __builtin_trap();
+  // the same polyline as a curve without arcs: the curve judge's verdict must be the same
+  CurvedPath curve;
+  for (Point p : path) curve.push_back({p});
+  if (validate(world, {path.front(), path.back()}, curve).valid != v.valid) __builtin_trap();
   return 0;
 }
