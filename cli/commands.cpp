@@ -132,6 +132,9 @@ int run_validate(const ValidateOptions& o) {
   // without arcs, the polyline's own verdict (its messages count segments and vertices)
   ValidationResult v = has_arc(path) ? validate(world, make_query(s), path)
                                      : validate(world, make_query(s), curve_points(path));
+  // a curve the judge cannot take (arcs with radius 0) is bad input, as a bad arc is
+  if (v.violation && v.violation->kind == Violation::Kind::bad_arc)
+    throw InputError(o.path_file + ": " + v.violation->message());
   Outputs out;
   out.add(o.json, validation_report_json(s.name, world, o.path_file, v));
   out.write();

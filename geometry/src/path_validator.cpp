@@ -622,7 +622,9 @@ std::optional<Violation> curve_obstacle_violation(ArcJudge& arcs, const std::vec
     const Box arc_box = p.arc ? arc::outer_box(*p.arc) : Box{};
     for (std::size_t i = 0; i < judge.obstacles.size(); ++i) {
       if (!p.arc) {
-        if (judge.check(i, p.a, p.b) && !first) first = segment_violation(judge, k, i), first->curve = true;
+        if (!judge.check(i, p.a, p.b) || first) continue;
+        first = segment_violation(judge, k, i);
+        first->curve = true;
       } else if (auto shortfall = arcs.check(i, *p.arc, arc_box); shortfall && !first) {
         first = arc_violation(k, i, *shortfall);
       }

@@ -116,6 +116,9 @@ validate_curves)
   echo 'COMPOUNDCURVE((5 -2, 5 0), CIRCULARSTRING(5 0.5, 3 4, 0 5), (0 5, -2 5))' >gap.wkt
   expect_exit 2 "$PSOPLAN" validate c.json gap.wkt; one_line_error gap.wkt
   grep -q "member 1 does not start where member 0 ends" err.txt || fail "gap between members"
+  expect_exit 2 "$PSOPLAN" validate c.json arc.wkt --radius 0 --json r0.json; one_line_error arc.wkt
+  grep -q "piece 1: an arc is judged only for a robot radius > 0" err.txt || fail "radius 0 with arcs"
+  [ -e r0.json ] && fail "json written for bad input"
   ;;
 bad_scenarios)
   check_bad() {  # check_bad FILE FRAGMENT
