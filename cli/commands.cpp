@@ -126,10 +126,15 @@ int run_validate(const ValidateOptions& o) {
   Scenario s = load(o.common);
   check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
   std::vector<std::string> warnings;
-  std::vector<Point> path = read_path_file(o.path_file, &warnings);
+  const CurvedPath path = read_curve_file(o.path_file, &warnings);
   for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
   const World world = make_world(s);
-  ValidationResult v = validate(world, make_query(s), path);
+  // without arcs, the polyline's own verdict (its messages count segments and vertices)
+  ValidationResult v = has_arc(path) ? validate(world, make_query(s), path)
+                                     : validate(world, make_query(s), curve_points(path));
+  // a curve the judge cannot take (arcs with radius 0) is bad input, as a bad arc is
+  if (v.violation && v.violation->kind == Violation::Kind::bad_arc)
+    throw InputError(o.path_file + ": " + v.violation->message());
   Outputs out;
   out.add(o.json, validation_report_json(s.name, world, o.path_file, v));
   out.write();
@@ -152,8 +157,9 @@ int run_render(const RenderOptions& o) {
   check_output_paths({{"--svg", o.svg}}, {o.common.scenario, s.obstacles_file, o.path_file});
   if (o.show_grid && !(s.start && s.goal))
     throw InputError(s.source + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
-  std::vector<Point> path;
-  if (!o.path_file.empty()) path = read_path_file(o.path_file);
+  CurvedPath curve;  // a path with arcs is drawn as a curve, one without as before
+  if (!o.path_file.empty()) curve = read_curve_file(o.path_file);
+  const std::vector<Point> path = has_arc(curve) ? std::vector<Point>{} : curve_points(curve);
   std::optional<World> world;
   if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides, o.common.cspace));
   const ConfigurationSpace* cs = world ? &world->cspace() : nullptr;
@@ -163,7 +169,8 @@ int run_render(const RenderOptions& o) {
     std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.obstacles);
     grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
   }
-  Figure f{&s, cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name};
+  Figure f{&s, cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name,
+           has_arc(curve) ? &curve : nullptr};
   Outputs out;
   out.add(o.svg, render_svg(f));
   out.write();

@@ -9,6 +9,7 @@ add_library(psoplan_geometry
   src/corner_graph.cpp
   src/tangent_graph.cpp
   src/margin_escape.cpp
+  src/arc.cpp
   src/path_validator.cpp
   src/predicates.cpp
   src/world.cpp)
