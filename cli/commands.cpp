@@ -75,7 +75,7 @@ int run_plan(const PlanOptions& o) {
     throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
-                      {"--convergence-svg", o.convergence_svg}},
+                      {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg}},
                      {o.common.scenario, s.obstacles_file});
   const World world = make_world(s, o.common.disk_sides);
   const Solution sol = solve(world, make_query(s), o.solve);
@@ -91,7 +91,11 @@ int run_plan(const PlanOptions& o) {
                                                       " convergence" +
                                                       (sol.planner == "paper" ? " (sum over grid lines)" : ""),
                                                       o.convergence_log));
-  if (!o.cspace_wkt.empty()) out.add(o.cspace_wkt, format_multipolygon(cs.exact_union()));
+  // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
+  if (!o.cspace_wkt.empty())
+    out.add(o.cspace_wkt, cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
+                                                                  : format_multipolygon(cs.exact_union()));
+  if (!o.kgon_cspace_wkt.empty()) out.add(o.kgon_cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) {
     std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
                         (valid ? "length " + fixed(sol.validation->length, 4) : "no path");

@@ -22,7 +22,7 @@ struct CommonOptions {
 struct PlanOptions {
   CommonOptions common;
   SolveOptions solve;  // planner, its parameters, seed, time limit, --compare-optimal
-  std::string svg, wkt, json, cspace_wkt, convergence_svg;
+  std::string svg, wkt, json, cspace_wkt, kgon_cspace_wkt, convergence_svg;
   bool show_grid = false, convergence_log = false;
 };
 

@@ -5,6 +5,7 @@ add_library(psoplan_geometry
   src/disk_polygon.cpp
   src/convex_cells.cpp
   src/cspace_union.cpp
+  src/disk_cspace.cpp
   src/configuration_space.cpp
   src/corner_graph.cpp
   src/margin_escape.cpp

@@ -1,13 +1,19 @@
 // The configuration space: conservative, exact at its boundary, equal to CGAL's Minkowski sum.
 #include <CGAL/Gmpq.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <random>
+#include <string>
 
 #include "cspace_union.h"
 #include "disk_polygon.h"
 #include "psoplan/geometry.h"
+#include "psoplan/io/wkt.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;
@@ -110,4 +116,370 @@ TEST_CASE("bounds shrink by r, exactly", "[cspace]") {
   REQUIRE(CGAL::Gmpq(fb.xmax) <= CGAL::Gmpq(1) - CGAL::Gmpq(0.1));
   REQUIRE(CGAL::Gmpq(std::nextafter(fb.xmin, 0.0)) < CGAL::Gmpq(0.1));
   REQUIRE_FALSE(cs.segment_free({0.5, 0.5}, {0.5, 0.95}));
+}
+
+// ---- the true disk's C-space (curve polygons) ---------------------------------------------
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The circle through three points (double arithmetic: for checks, not decisions).
+struct Arc3 {
+  Point c;
+  double rho = 0, sweep = 0;  // signed: counter-clockwise > 0
+  double start = 0;           // angle of the first point
+};
+Arc3 arc_through(Point a, Point m, Point b) {
+  const double d = 2 * ((m.x - a.x) * (b.y - a.y) - (m.y - a.y) * (b.x - a.x));
+  const double a2 = a.x * a.x + a.y * a.y, m2 = m.x * m.x + m.y * m.y, b2 = b.x * b.x + b.y * b.y;
+  Arc3 r;
+  r.c = {(a2 * (m.y - b.y) + m2 * (b.y - a.y) + b2 * (a.y - m.y)) / d,
+         (a2 * (b.x - m.x) + m2 * (a.x - b.x) + b2 * (m.x - a.x)) / d};
+  r.rho = std::hypot(a.x - r.c.x, a.y - r.c.y);
+  auto turn = [&](Point p, Point q) {  // signed angle from p to q around c, in (-pi, pi]
+    const double px = p.x - r.c.x, py = p.y - r.c.y, qx = q.x - r.c.x, qy = q.y - r.c.y;
+    return std::atan2(px * qy - py * qx, px * qx + py * qy);
+  };
+  r.sweep = turn(a, m) + turn(m, b);
+  r.start = std::atan2(a.y - r.c.y, a.x - r.c.x);
+  return r;
+}
+
+// Calls f(start, middle-or-null, end) for every piece of a closed curve ring.
+template <class F>
+void for_pieces(const CurvedPath& ring, F f) {
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+    if (ring[i + 1].arc_middle) {
+      f(ring[i].p, &ring[i + 1].p, ring[i + 2].p);
+      ++i;
+    } else {
+      f(ring[i].p, nullptr, ring[i + 1].p);
+    }
+  }
+}
+
+// The area a ring encloses (signed: counter-clockwise > 0): the polygon of its piece ends plus,
+// for every arc, the circular segment between the arc and its chord.
+double ring_area(const CurvedPath& ring) {
+  double a = 0;
+  for_pieces(ring, [&](Point s, const Point* m, Point e) {
+    a += (s.x * e.y - e.x * s.y) / 2;
+    if (m) {
+      const Arc3 c = arc_through(s, *m, e);
+      const double t = std::abs(c.sweep);
+      a += (c.sweep > 0 ? 1 : -1) * c.rho * c.rho / 2 * (t - std::sin(t));
+    }
+  });
+  return a;
+}
+
+double curve_area(const std::vector<CurvePolygon>& ps) {
+  double a = 0;
+  for (const CurvePolygon& p : ps) {
+    a += ring_area(p.outer);
+    for (const CurvedPath& h : p.holes) a += ring_area(h);
+  }
+  return a;
+}
+
+struct PieceCount {
+  int arcs = 0, segments = 0;
+};
+PieceCount count_pieces(const CurvedPath& ring) {
+  PieceCount n;
+  for_pieces(ring, [&](Point, const Point* m, Point) { ++(m ? n.arcs : n.segments); });
+  return n;
+}
+
+// Distance from p to the nearest obstacle, in doubles (0 inside one).
+double segment_distance(Point p, Point a, Point b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / l2 : 0;
+  t = std::max(0.0, std::min(1.0, t));
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+bool inside_ring(Point p, const Ring& ring) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+    if ((ring[i].y > p.y) != (ring[j].y > p.y) &&
+        p.x < (ring[j].x - ring[i].x) * (p.y - ring[i].y) / (ring[j].y - ring[i].y) + ring[i].x)
+      in = !in;
+  return in;
+}
+double obstacle_distance(const std::vector<Obstacle>& obs, Point p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : obs) {
+    if (o.kind == Obstacle::Kind::circle) {
+      best = std::min(best, std::max(0.0, std::hypot(p.x - o.circle.center.x, p.y - o.circle.center.y) - o.circle.radius));
+      continue;
+    }
+    for (const Polygon& poly : o.polygons) {
+      bool in = inside_ring(p, poly.outer);
+      for (const Ring& h : poly.holes) in = in && !inside_ring(p, h);
+      if (in) return 0;
+      auto ring_d = [&](const Ring& r) {
+        for (std::size_t i = 0; i < r.size(); ++i) best = std::min(best, segment_distance(p, r[i], r[(i + 1) % r.size()]));
+      };
+      ring_d(poly.outer);
+      for (const Ring& h : poly.holes) ring_d(h);
+    }
+  }
+  return best;
+}
+
+// Points along every piece of every ring: the piece ends, the arcs' middles and samples between.
+std::vector<Point> boundary_samples(const std::vector<CurvePolygon>& ps, int per_piece = 16) {
+  std::vector<Point> out;
+  auto ring = [&](const CurvedPath& r) {
+    for_pieces(r, [&](Point s, const Point* m, Point e) {
+      out.push_back(s);
+      if (m) out.push_back(*m);
+      const Arc3 c = m ? arc_through(s, *m, e) : Arc3{};
+      for (int k = 1; k < per_piece; ++k) {
+        const double t = static_cast<double>(k) / per_piece;
+        if (m) out.push_back({c.c.x + c.rho * std::cos(c.start + t * c.sweep), c.c.y + c.rho * std::sin(c.start + t * c.sweep)});
+        else out.push_back({s.x + t * (e.x - s.x), s.y + t * (e.y - s.y)});
+      }
+    });
+  };
+  for (const CurvePolygon& p : ps) {
+    ring(p.outer);
+    for (const CurvedPath& h : p.holes) ring(h);
+  }
+  return out;
+}
+
+// Every ring closed, never two middles in a row, never a middle first or last.
+void require_well_formed(const std::vector<CurvePolygon>& ps) {
+  auto ring = [](const CurvedPath& r) {
+    REQUIRE(r.size() >= 3);
+    REQUIRE(r.front().p == r.back().p);
+    REQUIRE_FALSE(r.front().arc_middle);
+    REQUIRE_FALSE(r.back().arc_middle);
+    for (std::size_t i = 1; i < r.size(); ++i) {
+      REQUIRE_FALSE((r[i].arc_middle && r[i - 1].arc_middle));
+      REQUIRE(r[i].p != r[i - 1].p);
+    }
+  };
+  for (const CurvePolygon& p : ps) {
+    ring(p.outer);
+    REQUIRE(ring_area(p.outer) > 0);
+    for (const CurvedPath& h : p.holes) {
+      ring(h);
+      REQUIRE(ring_area(h) < 0);
+    }
+  }
+}
+
+// A small reader of format_curve_polygons' output, for the round trip.
+struct CurveWktReader {
+  std::string s;
+  std::size_t i = 0;
+  void space() { while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i; }
+  bool word(const std::string& w) {
+    space();
+    if (s.compare(i, w.size(), w) != 0) return false;
+    i += w.size();
+    return true;
+  }
+  void expect(char c) {
+    space();
+    REQUIRE(i < s.size());
+    REQUIRE(s[i] == c);
+    ++i;
+  }
+  bool accept(char c) {
+    space();
+    if (i < s.size() && s[i] == c) return ++i, true;
+    return false;
+  }
+  Point point() {
+    space();
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str() + i, &end);
+    const double y = std::strtod(end, &end);
+    REQUIRE(end != s.c_str() + i);
+    i = end - s.c_str();
+    return {x, y};
+  }
+  std::vector<Point> points() {
+    std::vector<Point> ps;
+    expect('(');
+    do ps.push_back(point()); while (accept(','));
+    expect(')');
+    return ps;
+  }
+  CurvedPath ring() {
+    REQUIRE(word("COMPOUNDCURVE"));
+    CurvedPath r;
+    expect('(');
+    do {
+      const bool arc = word("CIRCULARSTRING");
+      const std::vector<Point> ps = points();
+      REQUIRE(ps.size() >= 2);
+      if (arc) REQUIRE(ps.size() % 2 == 1);
+      if (!r.empty()) REQUIRE(r.back().p == ps.front());  // components connect
+      for (std::size_t k = r.empty() ? 0 : 1; k < ps.size(); ++k) r.push_back({ps[k], arc && k % 2 == 1});
+    } while (accept(','));
+    expect(')');
+    return r;
+  }
+  std::vector<CurvePolygon> all() {
+    std::vector<CurvePolygon> out;
+    REQUIRE(word("MULTISURFACE"));
+    if (word(" EMPTY") || word("EMPTY")) return out;
+    expect('(');
+    do {
+      REQUIRE(word("CURVEPOLYGON"));
+      CurvePolygon p;
+      expect('(');
+      p.outer = ring();
+      while (accept(',')) p.holes.push_back(ring());
+      expect(')');
+      out.push_back(p);
+    } while (accept(','));
+    expect(')');
+    space();
+    REQUIRE(i == s.size());
+    return out;
+  }
+};
+
+bool same(const std::vector<CurvePolygon>& a, const std::vector<CurvePolygon>& b) {
+  auto ring_eq = [](const CurvedPath& x, const CurvedPath& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k].p != y[k].p || x[k].arc_middle != y[k].arc_middle) return false;
+    return true;
+  };
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!ring_eq(a[k].outer, b[k].outer) || a[k].holes.size() != b[k].holes.size()) return false;
+    for (std::size_t h = 0; h < a[k].holes.size(); ++h)
+      if (!ring_eq(a[k].holes[h], b[k].holes[h])) return false;
+  }
+  return true;
+}
+
+// A convex polygon with edges in general directions, and a concave one.
+std::vector<Obstacle> slanted_scene() {
+  return {polygon_obstacle({{0.1, 0.3}, {1.7, 0.1}, {2.3, 1.37}, {0.9, 2.1}, {-0.2, 1.3}}),
+          polygon_obstacle({{3.1, 0.2}, {5.3, 0.7}, {4.9, 2.9}, {4.1, 1.3}, {3.3, 2.6}}),
+          circle_obstacle(1.3, 4.1, 0.77), polygon_obstacle({{2.5, 3.3}, {3.6, 3.1}, {3.0, 4.4}})};
+}
+
+}  // namespace
+
+TEST_CASE("disk C-space of a unit square: 4 arcs, 4 straight pieces, area 5 + pi", "[cspace][disk]") {
+  ConfigurationSpace cs = make({square_obstacle(0, 0, 1, 1)}, 1.0);
+  const std::vector<CurvePolygon>& u = cs.disk_union();
+  REQUIRE(u.size() == 1);
+  REQUIRE(u[0].holes.empty());
+  require_well_formed(u);
+  const PieceCount n = count_pieces(u[0].outer);
+  REQUIRE(n.arcs == 4);
+  REQUIRE(n.segments == 4);
+  REQUIRE(std::abs(curve_area(u) - (5 + kPi)) < 1e-9);
+  // every arc is a quarter of the circle of radius 1 around a corner
+  for_pieces(u[0].outer, [](Point s, const Point* m, Point e) {
+    if (!m) return;
+    const Arc3 c = arc_through(s, *m, e);
+    REQUIRE(std::abs(c.rho - 1) < 1e-12);
+    REQUIRE(std::abs(c.sweep - kPi / 2) < 1e-12);
+  });
+}
+
+TEST_CASE("disk C-space is outside the true C-space, and hugs it", "[cspace][disk]") {
+  Random rnd(11);
+  for (const auto& obs : {mixed_scene(), slanted_scene(), random_obstacles(rnd, 12, 0, 10, 0.2, 1.0)}) {
+    for (double r : {0.03, 0.2, 0.7}) {
+      ConfigurationSpace cs = make(obs, r);
+      const std::vector<CurvePolygon>& u = cs.disk_union();
+      require_well_formed(u);
+      double excess = 0;
+      for (Point p : boundary_samples(u)) {
+        const double d = obstacle_distance(obs, p);
+        REQUIRE(d >= r * (1 - 1e-9));  // never inside the true C-space
+        excess = std::max(excess, d - r);
+      }
+      REQUIRE(excess <= 1e-7);  // and farther out only by the offset's approximation
+      // smaller than the k-gon's C-space, larger than the obstacles
+      const double disk_area = curve_area(u);
+      double kgon_area = 0;
+      for (const Polygon& p : cs.exact_union()) {
+        auto shoelace = [](const Ring& ring) {
+          double a = 0;
+          for (std::size_t i = 0; i < ring.size(); ++i) {
+            const Point s = ring[i], e = ring[(i + 1) % ring.size()];
+            a += (s.x * e.y - e.x * s.y) / 2;
+          }
+          return a;
+        };
+        kgon_area += shoelace(p.outer);
+        for (const Ring& h : p.holes) kgon_area += shoelace(h);
+      }
+      REQUIRE(disk_area < kgon_area);
+    }
+  }
+}
+
+TEST_CASE("disk C-space: overlapping obstacles join, holes shrink", "[cspace][disk]") {
+  ConfigurationSpace two = make({square_obstacle(0, 0, 2, 1), square_obstacle(1, 0.5, 3, 2)}, 0.25);
+  REQUIRE(two.disk_union().size() == 1);
+  require_well_formed(two.disk_union());
+  // apart by more than 2r: two polygons; closer: one
+  REQUIRE(make({square_obstacle(0, 0, 1, 1), square_obstacle(1.6, 0, 2, 1)}, 0.29).disk_union().size() == 2);
+  REQUIRE(make({square_obstacle(0, 0, 1, 1), square_obstacle(1.6, 0, 2, 1)}, 0.31).disk_union().size() == 1);
+  // a square frame: the hole shrinks by r and keeps its sharp (reflex) corners
+  ConfigurationSpace frame = make({polygon_obstacle({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}})}, 0.5);
+  const std::vector<CurvePolygon>& u = frame.disk_union();
+  REQUIRE(u.size() == 1);
+  REQUIRE(u[0].holes.size() == 1);
+  require_well_formed(u);
+  REQUIRE(count_pieces(u[0].holes[0]).arcs == 0);
+  REQUIRE(std::abs(ring_area(u[0].holes[0]) + 1) < 1e-12);  // the 1 x 1 free square, clockwise
+  // the hole closes when 2r exceeds its width
+  ConfigurationSpace closed = make({polygon_obstacle({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}})}, 1.1);
+  REQUIRE(closed.disk_union().size() == 1);
+  REQUIRE(closed.disk_union()[0].holes.empty());
+}
+
+TEST_CASE("disk C-space of a circle is one circle of radius R + r, and r = 0 gives the obstacles", "[cspace][disk]") {
+  for (double r : {0.0, 0.1, 0.3}) {
+    ConfigurationSpace cs = make({circle_obstacle(2, -1, 0.7)}, r);
+    const std::vector<CurvePolygon>& u = cs.disk_union();
+    REQUIRE(u.size() == 1);
+    require_well_formed(u);
+    const PieceCount n = count_pieces(u[0].outer);
+    REQUIRE(n.arcs == 2);
+    REQUIRE(n.segments == 0);
+    for (const CurveVertex& v : u[0].outer) REQUIRE(std::abs(std::hypot(v.p.x - 2, v.p.y + 1) - (0.7 + r)) < 1e-12);
+    REQUIRE(std::abs(curve_area(u) - kPi * (0.7 + r) * (0.7 + r)) < 1e-9);
+  }
+  ConfigurationSpace point = make(mixed_scene(), 0);
+  const std::vector<CurvePolygon>& u = point.disk_union();
+  REQUIRE(u.size() == 4);
+  require_well_formed(u);
+  // the rectangle, the L, the square with its hole, the circle
+  const double l_area = 2 * 0.5 + 0.5 * 1.5;
+  REQUIRE(std::abs(curve_area(u) - (2 + l_area + 8 + kPi * 0.49)) < 1e-9);
+}
+
+TEST_CASE("disk C-space WKT reads back", "[cspace][disk][wkt]") {
+  REQUIRE(format_curve_polygons({}) == "MULTISURFACE EMPTY\n");
+  for (double r : {0.0, 0.2}) {
+    ConfigurationSpace cs = make(mixed_scene(), r);
+    const std::string wkt = format_curve_polygons(cs.disk_union());
+    REQUIRE(wkt.rfind("MULTISURFACE(CURVEPOLYGON(COMPOUNDCURVE(", 0) == 0);
+    REQUIRE(wkt.back() == '\n');
+    CurveWktReader reader{wkt.substr(0, wkt.size() - 1)};
+    const std::vector<CurvePolygon> back = reader.all();
+    REQUIRE(same(back, cs.disk_union()));  // 17 digits: the same doubles
+    REQUIRE(wkt.find("CIRCULARSTRING(") != std::string::npos);  // the circle, also at r = 0
+  }
+  const std::string square = format_curve_polygons(make({square_obstacle(0, 0, 1, 1)}, 1).disk_union());
+  std::size_t arcs = 0;
+  for (std::size_t at = square.find("CIRCULARSTRING("); at != std::string::npos; at = square.find("CIRCULARSTRING(", at + 1)) ++arcs;
+  REQUIRE(arcs == 4);  // arcs alternate with straight runs
 }

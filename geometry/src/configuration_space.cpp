@@ -19,6 +19,7 @@
 #include "psoplan/geometry/path_validator.h"
 #include "convex_cells.h"
 #include "cspace_union.h"
+#include "disk_cspace.h"
 #include "disk_polygon.h"
 #include "epick.h"
 
@@ -203,10 +204,11 @@ struct ConfigurationSpace::Impl {
   bool point_free(Point p) const;
   bool segment_free(Point a, Point b) const;
 
-  mutable std::once_flag union_once, corners_once, graph_once;
+  mutable std::once_flag union_once, disk_once, corners_once, graph_once;
   mutable std::vector<ConfigurationSpace::Corner> corners;
   mutable std::unique_ptr<CornerGraph> graph;
   mutable std::vector<Polygon> exact_union;
+  mutable std::vector<CurvePolygon> disk_union;
 };
 
 const char* to_string(CSpaceModel model) { return model == CSpaceModel::disk ? "disk" : "kgon"; }
@@ -328,6 +330,13 @@ const std::vector<Polygon>& ConfigurationSpace::exact_union() const {
                                               impl_->options.disk_sides);
   });
   return impl_->exact_union;
+}
+
+const std::vector<CurvePolygon>& ConfigurationSpace::disk_union() const {
+  std::call_once(impl_->disk_once, [this] {
+    impl_->disk_union = detail::disk_cspace_union(impl_->obstacles, impl_->options.robot_radius);
+  });
+  return impl_->disk_union;
 }
 
 }  // namespace psoplan

@@ -82,6 +82,54 @@ class Canvas {
     for (const Ring& h : p.holes) d += ring_path(h);
     return d;
   }
+  // A closed curve ring: L for straight pieces, A (elliptical arc, here a circle) for arcs.
+  std::string curve_ring_path(const CurvedPath& ring) const {
+    std::string d;
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point p = ring[i].p;
+      if (i == 0) {
+        d += "M" + num(X(p.x)) + " " + num(Y(p.y));
+      } else if (ring[i].arc_middle && i + 1 < n) {
+        d += arc(ring[i - 1].p, p, ring[i + 1].p);
+        ++i;
+      } else {
+        d += " L" + num(X(p.x)) + " " + num(Y(p.y));
+      }
+    }
+    return d + " Z ";
+  }
+  std::string curve_polygon_path(const CurvePolygon& p) const {
+    std::string d = curve_ring_path(p.outer);
+    for (const CurvedPath& h : p.holes) d += curve_ring_path(h);
+    return d;
+  }
+
+ private:
+  // " A rx ry 0 large sweep x y" for the arc from a through m to b (world coordinates). The
+  // figure flips y, so a counter-clockwise arc in the world is drawn with sweep-flag 0.
+  std::string arc(Point a, Point m, Point b) const {
+    const double ax = X(a.x), ay = Y(a.y), mx = X(m.x), my = Y(m.y), bx = X(b.x), by = Y(b.y);
+    const double cross = (mx - ax) * (by - ay) - (my - ay) * (bx - ax);  // in screen coordinates
+    const std::string to = num(bx) + " " + num(by);
+    if (cross == 0) return " L" + to;
+    // circumcentre of the three screen points
+    const double d = 2 * cross;
+    const double a2 = ax * ax + ay * ay, m2 = mx * mx + my * my, b2 = bx * bx + by * by;
+    const double cx = (a2 * (my - by) + m2 * (by - ay) + b2 * (ay - my)) / d;
+    const double cy = (a2 * (bx - mx) + m2 * (ax - bx) + b2 * (mx - ax)) / d;
+    const double radius = std::hypot(ax - cx, ay - cy);
+    // the arc is large when the centre lies on the middle point's side of the chord
+    const double side_m = (bx - ax) * (my - ay) - (by - ay) * (mx - ax);
+    const double side_c = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    const bool large = side_m * side_c > 0;
+    // screen y points down: a positive cross product here turns clockwise on the page, which
+    // is SVG's positive-angle direction (sweep-flag 1)
+    const bool sweep = cross > 0;
+    return " A" + num(radius) + " " + num(radius) + " 0 " + (large ? "1 " : "0 ") + (sweep ? "1 " : "0 ") + to;
+  }
+
+ public:
 
  private:
   Box w_;
@@ -154,10 +202,13 @@ std::string render_svg(const Figure& f) {
       o << "<line x1=\"" << num(c.X(a.x)) << "\" y1=\"" << num(c.Y(a.y)) << "\" x2=\"" << num(c.X(b.x))
         << "\" y2=\"" << num(c.Y(b.y)) << "\" stroke=\"#8fb3d9\" stroke-width=\"0.5\"/>\n";
     }
-  if (f.cspace)
-    for (const Polygon& p : f.cspace->exact_union())
-      o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"#d9d9d9\" fill-rule=\"evenodd\" "
-        << "stroke=\"#555\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
+  // the C-space: the true disk's (curve polygons) in model disk, the k-gon's in model kgon
+  const char* cspace_style = "\" fill=\"#d9d9d9\" fill-rule=\"evenodd\" stroke=\"#555\" stroke-width=\"1\" "
+                             "stroke-dasharray=\"4 3\"/>\n";
+  if (f.cspace && f.cspace->options().model == CSpaceModel::disk)
+    for (const CurvePolygon& p : f.cspace->disk_union()) o << "<path d=\"" << c.curve_polygon_path(p) << cspace_style;
+  else if (f.cspace)
+    for (const Polygon& p : f.cspace->exact_union()) o << "<path d=\"" << c.polygon_path(p) << cspace_style;
   for (const Obstacle& ob : s.obstacles) {
     if (ob.kind == Obstacle::Kind::circle) {
       o << "<circle cx=\"" << num(c.X(ob.circle.center.x)) << "\" cy=\"" << num(c.Y(ob.circle.center.y))

@@ -314,6 +314,39 @@ void format_ring(std::ostringstream& o, const Ring& ring) {
   o << ')';
 }
 
+void format_point(std::ostringstream& o, Point p) { o << format_number(p.x) << ' ' << format_number(p.y); }
+
+// A closed curve ring as a COMPOUNDCURVE: runs of straight segments as (x y, ...), runs of arcs
+// as CIRCULARSTRING(start, middle, end, middle, end, ...); each run starts where the last ended.
+void format_curve_ring(std::ostringstream& o, const CurvedPath& ring) {
+  o << "COMPOUNDCURVE(";
+  const std::size_t n = ring.size();
+  std::size_t i = 0;
+  bool first = true;
+  while (i + 1 < n) {
+    o << (first ? "" : ", ");
+    first = false;
+    std::size_t j = i;
+    if (ring[i + 1].arc_middle) {
+      o << "CIRCULARSTRING(";
+      format_point(o, ring[i].p);
+      while (j + 2 < n && ring[j + 1].arc_middle) {
+        o << ", ", format_point(o, ring[j + 1].p);
+        o << ", ", format_point(o, ring[j + 2].p);
+        j += 2;
+      }
+    } else {
+      o << '(';
+      format_point(o, ring[i].p);
+      while (j + 1 < n && !ring[j + 1].arc_middle) o << ", ", format_point(o, ring[++j].p);
+    }
+    o << ')';
+    if (j == i) break;  // malformed (a trailing middle): stop rather than loop
+    i = j;
+  }
+  o << ')';
+}
+
 std::vector<Polygon> read_polygonal(std::string_view text, Dropped& dropped) {
   Reader r(text);
   std::vector<Polygon> ps = r.polygonal(r.header());
@@ -484,6 +517,20 @@ std::string format_linestring(const std::vector<Point>& path) {
   o << "LINESTRING(";
   for (std::size_t i = 0; i < path.size(); ++i)
     o << (i ? ", " : "") << format_number(path[i].x) << ' ' << format_number(path[i].y);
+  o << ")\n";
+  return o.str();
+}
+
+std::string format_curve_polygons(const std::vector<CurvePolygon>& polygons) {
+  if (polygons.empty()) return "MULTISURFACE EMPTY\n";
+  std::ostringstream o;
+  o << "MULTISURFACE(";
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    o << (i ? ", " : "") << "CURVEPOLYGON(";
+    format_curve_ring(o, polygons[i].outer);
+    for (const CurvedPath& h : polygons[i].holes) o << ", ", format_curve_ring(o, h);
+    o << ')';
+  }
   o << ")\n";
   return o.str();
 }

@@ -30,7 +30,7 @@ plan_outputs)
   expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --svg e.svg --wkt e.wkt --json e.json --cspace-wkt c.wkt --show-grid
   for f in e.svg e.wkt e.json c.wkt; do [ -s $f ] || fail "$f missing"; done
   grep -q '^LINESTRING(0 0, ' e.wkt || fail "wkt does not start at the start"
-  grep -q '^MULTIPOLYGON(((' c.wkt || fail "cspace wkt"
+  grep -q '^MULTISURFACE(CURVEPOLYGON(COMPOUNDCURVE(' c.wkt || fail "cspace wkt"
   for k in scenario planner status length valid clearance waypoints seed time_ms cspace_ms evaluations parameters; do
     grep -q "\"$k\"" e.json || fail "json lacks $k"
   done
@@ -368,6 +368,27 @@ GEO
   printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\n' >q.csv
   expect_exit 2 "$PSOPLAN" plan q.csv
   one_line_error "q.csv"; grep -q 'psoplan batch' err.txt || fail "csv to plan"
+  ;;
+cspace_curves)
+  # the true disk's C-space with arcs (--cspace-wkt), the K-gon's polygons (--kgon-cspace-wkt)
+  scenario s.json '{"start": [-3, -3], "goal": [6, 6], "robot_radius": 1, "obstacles": ["POLYGON((0 0, 1 0, 1 1, 0 1, 0 0))", {"circle": [5, 0, 0.5]}]}'
+  expect_exit 0 "$PSOPLAN" plan s.json $FAST --cspace-wkt c.wkt --kgon-cspace-wkt k.wkt --svg s.svg
+  grep -q '^MULTISURFACE(CURVEPOLYGON(COMPOUNDCURVE(' c.wkt || fail "curve cspace wkt: $(cat c.wkt)"
+  grep -q '^MULTIPOLYGON(((' k.wkt || fail "kgon cspace wkt"
+  [ "$(wc -l <c.wkt)" = 1 ] || fail "curve wkt is not one line"
+  # the square: 4 arcs between 4 straight runs; the circle: one CIRCULARSTRING of two arcs
+  [ "$(grep -o 'CIRCULARSTRING(' c.wkt | wc -l)" = 5 ] || fail "arc count: $(cat c.wkt)"
+  [ "$(grep -o 'CURVEPOLYGON(' c.wkt | wc -l)" = 2 ] || fail "polygon count"
+  awk '{ d = 0; for (i = 1; i <= length($0); ++i) { c = substr($0, i, 1); if (c == "(") ++d; if (c == ")") --d; if (d < 0) exit 1 } exit d != 0 }' c.wkt ||
+    fail "unbalanced parentheses"
+  grep -q '1\.70710678118654[0-9]* 1\.70710678118654' c.wkt || fail "the arc around (1, 1) lacks its middle point"
+  grep -q 'd="M[^"]* A[0-9.]* [0-9.]* 0 [01] [01] ' s.svg || fail "svg draws no arcs"
+  xmllint --noout s.svg || fail "svg is not well-formed XML"
+  rsvg-convert s.svg -o s.png && [ -s s.png ] || fail "rsvg-convert cannot render the svg"
+  expect_exit 2 "$PSOPLAN" plan s.json $FAST --cspace-wkt same.wkt --kgon-cspace-wkt same.wkt
+  one_line_error -- "name the same file"
+  expect_exit 0 "$PSOPLAN" plan --help
+  grep -q -- "--kgon-cspace-wkt" out.txt || fail "plan --help lacks --kgon-cspace-wkt"
   ;;
 output_collisions)
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --svg same.out --wkt same.out

@@ -64,6 +64,15 @@ class ConfigurationSpace {
   // k-gon, joined with Boolean set operations. Vertices rounded to the nearest double.
   const std::vector<Polygon>& exact_union() const;
 
+  // The C-space of the true disk, computed on first use (thread-safe): every polygon grown by
+  // the disk of radius r (straight pieces: the edges offset by r, replaced by tangent segments
+  // at most ~1e-10 (edge length + r) farther OUT; arcs: the exact circles of radius r around
+  // the convex vertices), every circle as the exact circle of radius R + r, joined exactly
+  // (CGAL circle-segment Boolean operations). It contains the true C-space. Vertices rounded
+  // to double; an arc is given by its start, a point near its middle and its end, and turns at
+  // most 180 degrees (see CurvePolygon). r = 0: the obstacles themselves.
+  const std::vector<CurvePolygon>& disk_union() const;
+
   // The C-space's convex vertices: every cell vertex outside every other cell, with its
   // neighbours in each cell it belongs to. Computed once, on first use (thread-safe).
   struct Corner {

@@ -83,6 +83,13 @@ struct CurveVertex {
 };
 using CurvedPath = std::vector<CurveVertex>;
 
+// A region bounded by curve rings, as WKT's CURVEPOLYGON holds one. Rings are closed (first
+// vertex == last vertex); the outer ring runs counter-clockwise, holes clockwise.
+struct CurvePolygon {
+  CurvedPath outer;
+  std::vector<CurvedPath> holes;
+};
+
 // Euclidean lengths, rounded to double: for costs and reports, never for a validity decision.
 inline double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
 inline double path_length(const std::vector<Point>& path) {

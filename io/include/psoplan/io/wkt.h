@@ -36,6 +36,10 @@ std::vector<Point> parse_linestring(std::string_view text, std::vector<std::stri
 
 std::string format_linestring(const std::vector<Point>& path);
 std::string format_multipolygon(const std::vector<Polygon>& polygons);
+// Curve polygons as ISO SQL/MM WKT, as PostGIS and GDAL read it: MULTISURFACE(CURVEPOLYGON(
+// COMPOUNDCURVE((x y, x y), CIRCULARSTRING(x y, x y, x y), ...), <holes>), ...), each ring a
+// COMPOUNDCURVE of straight runs and arc runs; "MULTISURFACE EMPTY" for none. 17 digits.
+std::string format_curve_polygons(const std::vector<CurvePolygon>& polygons);
 
 // Normalises every member and checks them together (see multipolygon_fault); throws
 // InputError("<where>: <fault>").

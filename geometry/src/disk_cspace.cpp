@@ -1,0 +1,286 @@
+// The true-disk C-space: circle-segment Boolean operations in Epeck (the second heavy
+// translation unit; the k-gon one is cspace_union.cpp).
+#include "disk_cspace.h"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/General_polygon_set_2.h>
+#include <CGAL/Gps_circle_segment_traits_2.h>
+#include <CGAL/approximated_offset_2.h>
+
+#include <cmath>
+#include <list>
+#include <stdexcept>
+#include <utility>
+
+namespace psoplan::detail {
+namespace {
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using FT = Kernel::FT;
+using Traits = CGAL::Gps_circle_segment_traits_2<Kernel>;
+using CPolygon = Traits::Polygon_2;
+using CPolygonWithHoles = Traits::Polygon_with_holes_2;
+using XCurve = Traits::X_monotone_curve_2;
+using TPoint = Traits::Point_2;
+using CoordNT = Traits::CoordNT;
+using CSet = CGAL::General_polygon_set_2<Traits>;
+using LPolygon = CGAL::Polygon_2<Kernel>;
+using LPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// ---- building -------------------------------------------------------------------------------
+
+Kernel::Point_2 exact(Point p) { return Kernel::Point_2(p.x, p.y); }
+
+LPolygon linear_ring(const Ring& ring) {
+  LPolygon p;
+  for (Point q : ring) p.push_back(exact(q));
+  return p;
+}
+
+// A ring as circle-segment curves (r = 0: the polygon itself). Orientation kept as given.
+CPolygon segment_ring(const Ring& ring) {
+  CPolygon p;
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    p.push_back(XCurve(exact(ring[i]), exact(ring[(i + 1) % ring.size()])));
+  return p;
+}
+
+// The circle of centre c and radius rho (rational), counter-clockwise, as its two x-monotone
+// halves: upper from (cx + rho, cy) to (cx - rho, cy), lower back.
+CPolygon circle_ring(Point c, const FT& rho) {
+  const FT cx(c.x), cy(c.y);
+  const Kernel::Circle_2 circle(Kernel::Point_2(cx, cy), rho * rho);
+  const TPoint east(CoordNT(cx + rho), CoordNT(cy)), west(CoordNT(cx - rho), CoordNT(cy));
+  CPolygon p;
+  p.push_back(XCurve(circle, east, west, CGAL::COUNTERCLOCKWISE));
+  p.push_back(XCurve(circle, west, east, CGAL::COUNTERCLOCKWISE));
+  return p;
+}
+
+std::list<CPolygonWithHoles> grown_obstacles(const std::vector<Obstacle>& obstacles, double r) {
+  const FT fr(r);
+  std::list<CPolygonWithHoles> grown;
+  for (const Obstacle& o : obstacles) {
+    if (o.kind == Obstacle::Kind::circle) {
+      grown.emplace_back(circle_ring(o.circle.center, FT(o.circle.radius) + fr));
+      continue;
+    }
+    for (const Polygon& p : o.polygons) {
+      if (r == 0) {
+        std::vector<CPolygon> holes;
+        for (const Ring& h : p.holes) holes.push_back(segment_ring(h));
+        grown.emplace_back(segment_ring(p.outer), holes.begin(), holes.end());
+        continue;
+      }
+      LPolygonWithHoles pwh(linear_ring(p.outer));
+      for (const Ring& h : p.holes) pwh.add_hole(linear_ring(h));
+      grown.push_back(CGAL::approximated_offset_2(pwh, fr, kDiskOffsetEps));
+    }
+  }
+  return grown;
+}
+
+// ---- rounding -------------------------------------------------------------------------------
+
+// A one-root number a0 + a1 sqrt(root) rounded to a neighbouring double: its interval, then
+// exact bisection (the interval of a cancelling sum can be wide relative to its value).
+double round_coordinate(const CoordNT& v) {
+  if (!v.is_extended()) return CGAL::to_double(v.a0());
+  std::pair<double, double> iv = CGAL::to_interval(v);
+  double lo = iv.first, hi = iv.second;
+  auto cmp = [&](double d) { return CGAL::compare(v, CoordNT(FT(d))); };
+  if (cmp(lo) == CGAL::SMALLER || cmp(hi) == CGAL::LARGER)  // not expected; stay safe
+    return CGAL::to_double(v);
+  for (int i = 0; i < 200 && std::nextafter(lo, hi) < hi; ++i) {
+    double mid = lo / 2 + hi / 2;
+    if (!(lo < mid && mid < hi)) mid = std::nextafter(lo, hi);
+    const CGAL::Comparison_result c = cmp(mid);
+    if (c == CGAL::EQUAL) return mid;
+    (c == CGAL::SMALLER ? hi : lo) = mid;
+  }
+  if (lo == hi) return lo;
+  // lo < v < hi: the nearer one
+  return CGAL::compare(v, CoordNT(FT(lo) / FT(2) + FT(hi) / FT(2))) == CGAL::LARGER ? hi : lo;
+}
+
+Point rounded(const TPoint& p) { return {round_coordinate(p.x()), round_coordinate(p.y())}; }
+
+// ---- boundary conversion --------------------------------------------------------------------
+
+// One boundary curve in traversal order.
+struct Piece {
+  bool circular = false;
+  TPoint s, t;
+  Kernel::Circle_2 circle;  // circular: supporting circle
+  CGAL::Orientation orientation = CGAL::COLLINEAR;
+  Kernel::Line_2 line;  // linear: supporting line
+};
+
+Piece piece_of(const XCurve& c, bool reversed) {
+  Piece p;
+  p.circular = c.is_circular();
+  p.s = reversed ? c.target() : c.source();
+  p.t = reversed ? c.source() : c.target();
+  if (p.circular) {
+    p.circle = c.supporting_circle();
+    p.orientation = c.orientation();
+    if (reversed) p.orientation = p.orientation == CGAL::COUNTERCLOCKWISE ? CGAL::CLOCKWISE : CGAL::COUNTERCLOCKWISE;
+  } else {
+    p.line = c.supporting_line();
+  }
+  return p;
+}
+
+// The curves of a ring, each directed so that it starts where the previous one ends.
+std::vector<Piece> chained(const CPolygon& ring) {
+  std::vector<XCurve> curves(ring.curves_begin(), ring.curves_end());
+  std::vector<Piece> pieces;
+  const std::size_t n = curves.size();
+  if (n == 0) return pieces;
+  if (n == 1) throw std::logic_error("disk C-space: a boundary of one curve");
+  // the first curve's direction: its end must touch the second curve
+  const bool first_reversed = !(curves[0].target() == curves[1].source() || curves[0].target() == curves[1].target());
+  pieces.push_back(piece_of(curves[0], first_reversed));
+  for (std::size_t i = 1; i < n; ++i) {
+    const TPoint& end = pieces.back().t;
+    if (curves[i].source() == end) pieces.push_back(piece_of(curves[i], false));
+    else if (curves[i].target() == end) pieces.push_back(piece_of(curves[i], true));
+    else throw std::logic_error("disk C-space: boundary curves do not chain");
+  }
+  if (!(pieces.back().t == pieces.front().s)) throw std::logic_error("disk C-space: boundary does not close");
+  return pieces;
+}
+
+// Does b continue a on the same circle (same sense) or the same line?
+bool continues(const Piece& a, const Piece& b) {
+  if (a.circular != b.circular) return false;
+  if (a.circular)
+    return a.orientation == b.orientation && a.circle.center() == b.circle.center() &&
+           a.circle.squared_radius() == b.circle.squared_radius();
+  return a.line == b.line || a.line == b.line.opposite();
+}
+
+double angle_of(Point c, Point p) { return std::atan2(p.y - c.y, p.x - c.x); }
+
+// The signed angle of one x-monotone arc (|angle| <= pi), from its rounded end points.
+double piece_sweep(Point c, Point s, Point t, CGAL::Orientation o) {
+  double a = angle_of(c, t) - angle_of(c, s);
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  if (o == CGAL::COUNTERCLOCKWISE) {
+    if (a < 0) a = a < -kPi / 2 ? a + 2 * kPi : -a;  // a half circle rounded past -pi, or a sliver
+  } else if (a > 0) {
+    a = a > kPi / 2 ? a - 2 * kPi : -a;
+  }
+  return a;
+}
+
+bool collinear(Point a, Point b, Point c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) == 0;
+}
+
+// Appends p unless it repeats the last vertex.
+void push(CurvedPath& path, Point p, bool middle = false) {
+  if (!middle && !path.empty() && path.back().p == p) return;
+  path.push_back({p, middle});
+}
+
+// A point where an arc may be split: the exact end of one of its pieces, rounded, and the
+// signed angle from the arc's start to it.
+struct Joint {
+  double turned = 0;
+  Point p;
+};
+
+// One arc (start already in the path): middle and end, or two halves when it turns more than
+// 180 degrees, split at the piece joint nearest its middle when both halves then turn at most
+// 180 degrees (an exact point: a whole circle splits at its leftmost or rightmost point), else at
+// the computed middle. An arc too small to keep three distinct, non-collinear doubles becomes a
+// segment.
+void push_arc(CurvedPath& path, Point c, double rho, double sweep, Point end, const std::vector<Joint>& joints) {
+  const Point start = path.back().p;
+  const double a0 = angle_of(c, start);
+  auto at = [&](double turned) { return Point{c.x + rho * std::cos(a0 + turned), c.y + rho * std::sin(a0 + turned)}; };
+  auto one = [&](Point from, Point mid, Point to) {
+    if (mid == from || mid == to || from == to || collinear(from, mid, to)) return push(path, to);
+    push(path, mid, true);
+    push(path, to);
+  };
+  if (std::abs(sweep) <= kPi) return one(start, at(sweep / 2), end);
+  Joint split{sweep / 2, at(sweep / 2)};
+  double best = kPi;
+  for (const Joint& j : joints) {
+    const double off = std::abs(j.turned - sweep / 2);
+    if (std::abs(j.turned) <= kPi && std::abs(sweep - j.turned) <= kPi && off < best) best = off, split = j;
+  }
+  one(start, at(split.turned / 2), split.p);
+  one(path.back().p, at((split.turned + sweep) / 2), end);
+}
+
+CurvedPath convert_ring(const CPolygon& ring) {
+  const std::vector<Piece> pieces = chained(ring);
+  CurvedPath path;
+  const std::size_t n = pieces.size();
+  if (n == 0) return path;
+  std::size_t start = n;  // the first piece that does not continue its predecessor
+  for (std::size_t i = 0; i < n && start == n; ++i)
+    if (!continues(pieces[(i + n - 1) % n], pieces[i])) start = i;
+  const bool whole_circle = start == n;  // every piece on one circle
+  if (whole_circle) start = 0;
+  const Point first = rounded(pieces[start].s);
+  push(path, first);
+  std::size_t i = 0;
+  while (i < n) {
+    const Piece& head = pieces[(start + i) % n];
+    std::size_t j = i + 1;  // the run [i, j)
+    while (j < n && continues(pieces[(start + j - 1) % n], pieces[(start + j) % n])) ++j;
+    const Point end = j == n ? first : rounded(pieces[(start + j - 1) % n].t);
+    if (!head.circular) {
+      push(path, end);
+    } else {
+      const Point c{CGAL::to_double(head.circle.center().x()), CGAL::to_double(head.circle.center().y())};
+      const double rho = std::sqrt(CGAL::to_double(head.circle.squared_radius()));
+      double sweep = 0;
+      std::vector<Joint> joints;
+      for (std::size_t k = i; k < j; ++k) {
+        const Piece& p = pieces[(start + k) % n];
+        const Point t = rounded(p.t);
+        sweep += piece_sweep(c, rounded(p.s), t, p.orientation);
+        if (k + 1 < j) joints.push_back({sweep, t});
+      }
+      if (whole_circle) sweep = head.orientation == CGAL::COUNTERCLOCKWISE ? 2 * kPi : -2 * kPi;
+      push_arc(path, c, rho, sweep, end, joints);
+    }
+    i = j;
+  }
+  if (path.size() == 1 || path.back().p != first) push(path, first);  // closed ring
+  if (path.size() < 3) path.clear();  // collapsed below double resolution
+  return path;
+}
+
+}  // namespace
+
+std::vector<CurvePolygon> disk_cspace_union(const std::vector<Obstacle>& obstacles, double robot_radius) {
+  if (!(robot_radius >= 0) || !std::isfinite(robot_radius))
+    throw std::invalid_argument("robot radius must be finite and >= 0");
+  std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius);
+  CSet set;
+  set.join(grown.begin(), grown.end());
+  std::list<CPolygonWithHoles> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  std::vector<CurvePolygon> out;
+  for (const CPolygonWithHoles& pwh : parts) {
+    CurvePolygon p;
+    p.outer = convert_ring(pwh.outer_boundary());
+    if (p.outer.empty()) continue;
+    for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) {
+      CurvedPath hole = convert_ring(*h);
+      if (!hole.empty()) p.holes.push_back(std::move(hole));
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace psoplan::detail
