@@ -466,6 +466,26 @@ TEST_CASE("disk C-space of a circle is one circle of radius R + r, and r = 0 giv
   REQUIRE(std::abs(curve_area(u) - (2 + l_area + 8 + kPi * 0.49)) < 1e-9);
 }
 
+TEST_CASE("disk C-space of a polygon with exactly collinear vertices on slanted edges", "[cspace][disk]") {
+  // (3, 1) and (4, 6) lie exactly on their edges: CGAL's approximated_offset_2 left a gap
+  // there and the union dropped the obstacle
+  const std::vector<Obstacle> obs{polygon_obstacle({{0, 0}, {3, 1}, {6, 2}, {4, 6}, {2, 10}, {-1, 3}})};
+  ConfigurationSpace cs = make(obs, 0.25);
+  const std::vector<CurvePolygon>& u = cs.disk_union();
+  REQUIRE(u.size() == 1);
+  require_well_formed(u);
+  for (Point p : boundary_samples(u)) REQUIRE(obstacle_distance(obs, p) >= 0.25 * (1 - 1e-9));
+  // the polygon's area, its perimeter times r and the disk
+  const Ring& ring = obs[0].polygons[0].outer;
+  double area = 0, perimeter = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point s = ring[i], e = ring[(i + 1) % ring.size()];
+    area += (s.x * e.y - e.x * s.y) / 2;
+    perimeter += std::hypot(e.x - s.x, e.y - s.y);
+  }
+  REQUIRE(std::abs(curve_area(u) - (area + perimeter * 0.25 + kPi * 0.0625)) < 1e-8);
+}
+
 TEST_CASE("disk C-space WKT reads back", "[cspace][disk][wkt]") {
   REQUIRE(format_curve_polygons({}) == "MULTISURFACE EMPTY\n");
   for (double r : {0.0, 0.2}) {

@@ -32,14 +32,38 @@ constexpr double kPi = 3.14159265358979323846;
 
 Kernel::Point_2 exact(Point p) { return Kernel::Point_2(p.x, p.y); }
 
+bool collinear_exactly(Point a, Point b, Point c) { return CGAL::collinear(exact(a), exact(b), exact(c)); }
+
+// The ring without its vertices that lie exactly on the segment between their neighbours (the
+// same point set). Needed: approximated_offset_2 joins the offset edges at such a vertex with
+// nothing, so a slanted edge with a collinear vertex left a gap in the boundary, and the Boolean
+// operations then silently dropped the whole obstacle (seen on the Iron Harvest map). In a valid
+// simple ring a collinear vertex lies between its neighbours (no spikes).
+Ring without_collinear(const Ring& ring) {
+  Ring out;
+  for (Point p : ring) {
+    out.push_back(p);
+    while (out.size() >= 3 && collinear_exactly(out[out.size() - 3], out[out.size() - 2], out.back()))
+      out.erase(out.end() - 2);
+  }
+  for (bool changed = true; changed && out.size() >= 3;) {
+    changed = false;
+    const std::size_t n = out.size();
+    if (collinear_exactly(out[n - 2], out[n - 1], out[0])) out.pop_back(), changed = true;
+    else if (collinear_exactly(out[n - 1], out[0], out[1])) out.erase(out.begin()), changed = true;
+  }
+  return out;
+}
+
 LPolygon linear_ring(const Ring& ring) {
   LPolygon p;
-  for (Point q : ring) p.push_back(exact(q));
+  for (Point q : without_collinear(ring)) p.push_back(exact(q));
   return p;
 }
 
 // A ring as circle-segment curves (r = 0: the polygon itself). Orientation kept as given.
-CPolygon segment_ring(const Ring& ring) {
+CPolygon segment_ring(const Ring& input) {
+  const Ring ring = without_collinear(input);
   CPolygon p;
   for (std::size_t i = 0; i < ring.size(); ++i)
     p.push_back(XCurve(exact(ring[i]), exact(ring[(i + 1) % ring.size()])));
@@ -267,6 +291,13 @@ std::vector<CurvePolygon> disk_cspace_union(const std::vector<Obstacle>& obstacl
   std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius);
   CSet set;
   set.join(grown.begin(), grown.end());
+  // A cheap guard against a construction that lost an obstacle (as the collinear vertices
+  // above once did): a vertex of every polygon must lie in the union.
+  for (const Obstacle& o : obstacles) {
+    const Point v = o.kind == Obstacle::Kind::circle ? o.circle.center : o.polygons.front().outer.front();
+    if (set.oriented_side(TPoint(CoordNT(FT(v.x)), CoordNT(FT(v.y)))) == CGAL::ON_NEGATIVE_SIDE)
+      throw std::logic_error("disk C-space: an obstacle is missing from the union (CGAL offset failure)");
+  }
   std::list<CPolygonWithHoles> parts;
   set.polygons_with_holes(std::back_inserter(parts));
   std::vector<CurvePolygon> out;
