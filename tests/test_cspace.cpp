@@ -131,18 +131,19 @@ struct Arc3 {
   double start = 0;           // angle of the first point
 };
 Arc3 arc_through(Point a, Point m, Point b) {
-  const double d = 2 * ((m.x - a.x) * (b.y - a.y) - (m.y - a.y) * (b.x - a.x));
-  const double a2 = a.x * a.x + a.y * a.y, m2 = m.x * m.x + m.y * m.y, b2 = b.x * b.x + b.y * b.y;
+  // relative to a: in absolute coordinates the formula cancels badly for a small arc far out
+  const double mx = m.x - a.x, my = m.y - a.y, bx = b.x - a.x, by = b.y - a.y;
+  const double d = 2 * (mx * by - my * bx), m2 = mx * mx + my * my, b2 = bx * bx + by * by;
+  const double ux = (by * m2 - my * b2) / d, uy = (mx * b2 - bx * m2) / d;
   Arc3 r;
-  r.c = {(a2 * (m.y - b.y) + m2 * (b.y - a.y) + b2 * (a.y - m.y)) / d,
-         (a2 * (b.x - m.x) + m2 * (a.x - b.x) + b2 * (m.x - a.x)) / d};
-  r.rho = std::hypot(a.x - r.c.x, a.y - r.c.y);
+  r.c = {a.x + ux, a.y + uy};
+  r.rho = std::hypot(ux, uy);
   auto turn = [&](Point p, Point q) {  // signed angle from p to q around c, in (-pi, pi]
     const double px = p.x - r.c.x, py = p.y - r.c.y, qx = q.x - r.c.x, qy = q.y - r.c.y;
     return std::atan2(px * qy - py * qx, px * qx + py * qy);
   };
   r.sweep = turn(a, m) + turn(m, b);
-  r.start = std::atan2(a.y - r.c.y, a.x - r.c.x);
+  r.start = std::atan2(-uy, -ux);
   return r;
 }
 
@@ -484,6 +485,19 @@ TEST_CASE("disk C-space of a polygon with exactly collinear vertices on slanted 
     perimeter += std::hypot(e.x - s.x, e.y - s.y);
   }
   REQUIRE(std::abs(curve_area(u) - (area + perimeter * 0.25 + kPi * 0.0625)) < 1e-8);
+}
+
+TEST_CASE("disk C-space vertices are rounded from exact values, not from lazy intervals", "[cspace][disk]") {
+  // A corner of the Iron Harvest map: long nearly collinear 45-degree edges. Epeck's to_double
+  // of a deep lazy number may return an interval midpoint off by 1e-5 relative; a C-space
+  // vertex here came out 5.6e-9 closer than r to the obstacle.
+  const std::vector<Obstacle> obs{polygon_obstacle(
+      {{89.61057, -95.91948}, {89.38128, -95.8316}, {87.11855, -98.09436}, {84.99724, -100.2157}, {85.06795, -100.2864}, {90.5, -99.5}})};
+  for (double r : {0.03, 0.3}) {
+    ConfigurationSpace cs = make(obs, r);
+    require_well_formed(cs.disk_union());
+    for (Point p : boundary_samples(cs.disk_union())) REQUIRE(obstacle_distance(obs, p) >= r * (1 - 1e-12));
+  }
 }
 
 TEST_CASE("disk C-space WKT reads back", "[cspace][disk][wkt]") {

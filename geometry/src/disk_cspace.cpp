@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/General_polygon_set_2.h>
 #include <CGAL/Gps_circle_segment_traits_2.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/approximated_offset_2.h>
 
 #include <cmath>
@@ -107,15 +108,21 @@ std::list<CPolygonWithHoles> grown_obstacles(const std::vector<Obstacle>& obstac
 
 // ---- rounding -------------------------------------------------------------------------------
 
-// A one-root number a0 + a1 sqrt(root) rounded to a neighbouring double: its interval, then
+// A one-root number a0 + a1 sqrt(root) rounded to a neighbouring double, from its EXACT value:
+// Epeck's to_double of a lazy number returns the midpoint of its interval once that is narrower
+// than 1e-5 relative, which left vertices 5.6e-9 inside the C-space on the Iron Harvest map.
+// A rational: the exact quotient rounded. Otherwise a tight interval from the exact parts, then
 // exact bisection (the interval of a cancelling sum can be wide relative to its value).
 double round_coordinate(const CoordNT& v) {
-  if (!v.is_extended()) return CGAL::to_double(v.a0());
-  std::pair<double, double> iv = CGAL::to_interval(v);
-  double lo = iv.first, hi = iv.second;
+  const auto a0 = CGAL::exact(v.a0());
+  if (!v.is_extended()) return CGAL::to_double(a0);
+  const CGAL::Interval_nt<> iv = CGAL::Interval_nt<>(CGAL::to_interval(a0)) +
+                                 CGAL::Interval_nt<>(CGAL::to_interval(CGAL::exact(v.a1()))) *
+                                     CGAL::sqrt(CGAL::Interval_nt<>(CGAL::to_interval(CGAL::exact(v.root()))));
+  double lo = iv.inf(), hi = iv.sup();
   auto cmp = [&](double d) { return CGAL::compare(v, CoordNT(FT(d))); };
-  if (cmp(lo) == CGAL::SMALLER || cmp(hi) == CGAL::LARGER)  // not expected; stay safe
-    return CGAL::to_double(v);
+  if (cmp(lo) == CGAL::SMALLER || cmp(hi) == CGAL::LARGER)  // not expected
+    throw std::logic_error("disk C-space: a coordinate outside its interval");
   for (int i = 0; i < 200 && std::nextafter(lo, hi) < hi; ++i) {
     double mid = lo / 2 + hi / 2;
     if (!(lo < mid && mid < hi)) mid = std::nextafter(lo, hi);
@@ -263,8 +270,11 @@ CurvedPath convert_ring(const CPolygon& ring) {
     if (!head.circular) {
       push(path, end);
     } else {
-      const Point c{CGAL::to_double(head.circle.center().x()), CGAL::to_double(head.circle.center().y())};
-      const double rho = std::sqrt(CGAL::to_double(head.circle.squared_radius()));
+      // from the exact values (see round_coordinate): the centre is a vertex or a circle's
+      // centre (doubles), the squared radius r^2 or (R + r)^2
+      const Point c{CGAL::to_double(CGAL::exact(head.circle.center().x())),
+                    CGAL::to_double(CGAL::exact(head.circle.center().y()))};
+      const double rho = std::sqrt(CGAL::to_double(CGAL::exact(head.circle.squared_radius())));
       double sweep = 0;
       std::vector<Joint> joints;
       for (std::size_t k = i; k < j; ++k) {

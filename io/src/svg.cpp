@@ -113,11 +113,10 @@ class Canvas {
     const double cross = (mx - ax) * (by - ay) - (my - ay) * (bx - ax);  // in screen coordinates
     const std::string to = num(bx) + " " + num(by);
     if (cross == 0) return " L" + to;
-    // circumcentre of the three screen points
-    const double d = 2 * cross;
-    const double a2 = ax * ax + ay * ay, m2 = mx * mx + my * my, b2 = bx * bx + by * by;
-    const double cx = (a2 * (my - by) + m2 * (by - ay) + b2 * (ay - my)) / d;
-    const double cy = (a2 * (bx - mx) + m2 * (ax - bx) + b2 * (mx - ax)) / d;
+    // circumcentre of the three screen points, relative to a
+    const double px = mx - ax, py = my - ay, qx = bx - ax, qy = by - ay;
+    const double d = 2 * cross, p2 = px * px + py * py, q2 = qx * qx + qy * qy;
+    const double cx = ax + (qy * p2 - py * q2) / d, cy = ay + (px * q2 - qx * p2) / d;
     const double radius = std::hypot(ax - cx, ay - cy);
     // the arc is large when the centre lies on the middle point's side of the chord
     const double side_m = (bx - ax) * (my - ay) - (by - ay) * (mx - ax);
