@@ -272,9 +272,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING");
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
   plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt,
-                       "write the C-space the planner decides with: for the true disk (the default model) the "
-                       "obstacles grown by r, arcs exact, straight pieces outward within ~1e-10 relative, as WKT "
-                       "MULTISURFACE(CURVEPOLYGON(COMPOUNDCURVE(...))); for model kgon as --kgon-cspace-wkt");
+                       "write the C-space: the obstacles grown by the true disk (arcs exact, straight pieces outward "
+                       "within ~1e-10) as WKT MULTISURFACE of CURVEPOLYGONs; in the kgon model as --kgon-cspace-wkt");
   plan_cmd->add_option("--kgon-cspace-wkt", plan.kgon_cspace_wkt,
                        "write the C-space of the K-gon that contains the disk (--disk-sides) as a WKT MULTIPOLYGON");
   plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines in the figure");
