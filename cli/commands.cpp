@@ -75,7 +75,7 @@ int run_plan(const PlanOptions& o) {
     throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
-                      {"--convergence-svg", o.convergence_svg}},
+                      {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg}},
                      {o.common.scenario, s.obstacles_file});
   const World world = make_world(s, o.common.disk_sides, o.common.cspace);
   const Solution sol = solve(world, make_query(s), o.solve);
@@ -85,17 +85,25 @@ int run_plan(const PlanOptions& o) {
   const bool valid = sol.validation && sol.validation->valid;
 
   Outputs out;
-  if (valid) out.add(o.wkt, format_linestring(sol.path));
+  const bool curved = !sol.curve.empty();
+  if (o.solve.curves && !curved && !o.wkt.empty() && valid)
+    std::cerr << "psoplan: warning: --curves: " << sol.curve_note << "; " << o.wkt << " holds the polyline\n";
+  if (valid) out.add(o.wkt, curved ? format_curve(sol.curve) : format_linestring(sol.path));
   if (!o.convergence_svg.empty())
     out.add(o.convergence_svg, render_convergence_svg(sol.convergence, s.name + " \xE2\x80\x94 " + sol.planner +
                                                       " convergence" +
                                                       (sol.planner == "paper" ? " (sum over grid lines)" : ""),
                                                       o.convergence_log));
-  if (!o.cspace_wkt.empty()) out.add(o.cspace_wkt, format_multipolygon(cs.exact_union()));
+  // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
+  if (!o.cspace_wkt.empty())
+    out.add(o.cspace_wkt, cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
+                                                                  : format_multipolygon(cs.exact_union()));
+  if (!o.kgon_cspace_wkt.empty()) out.add(o.kgon_cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) {
     std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
                         (valid ? "length " + fixed(sol.validation->length, 4) : "no path");
-    Figure f{&s, &cs, valid ? &sol.path : nullptr, o.show_grid ? &sol.grid_lines : nullptr, title};
+    Figure f{&s, &cs, valid ? &sol.path : nullptr, o.show_grid ? &sol.grid_lines : nullptr, title,
+             valid && curved ? &sol.curve : nullptr};
     out.add(o.svg, render_svg(f));
   }
   PlanReport report{&sol, &world, s.name, make_query(s), s.source};

@@ -276,16 +276,24 @@ int main(int argc, char** argv) {
                        "pso and paper: plot the best cost per iteration (paper: summed over its grid lines)");
   plan_cmd->add_flag("--convergence-log", plan.convergence_log, "log scale for --convergence-svg");
   plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
-  plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING");
+  plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING (with --curves: a COMPOUNDCURVE)");
+  bool curves = false;
+  plan_cmd->add_flag("--curves", curves,
+                     "--wkt and --svg: the true disk's route itself, tangent segments and CIRCULARSTRING arcs "
+                     "(judged exactly as a curve), instead of the polyline that circumscribes its arcs");
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
-  plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt, "write the C-space as a WKT MULTIPOLYGON");
+  plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt,
+                       "write the C-space: the obstacles grown by the true disk (arcs exact, straight pieces outward "
+                       "within ~1e-10) as WKT MULTISURFACE of CURVEPOLYGONs; in the kgon model as --kgon-cspace-wkt");
+  plan_cmd->add_option("--kgon-cspace-wkt", plan.kgon_cspace_wkt,
+                       "write the C-space of the K-gon that contains the disk (--disk-sides) as a WKT MULTIPOLYGON");
   plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines in the figure");
 
   ValidateOptions validate;
   CommonFlags validate_flags;
-  CLI::App* validate_cmd = app.add_subcommand("validate", "check a WKT LINESTRING exactly against the true disk");
+  CLI::App* validate_cmd = app.add_subcommand("validate", "check a WKT path (LINESTRING or curve) exactly against the true disk");
   add_common(validate_cmd, validate.common, validate_flags, false);  // the true disk: no K-gon
-  validate_cmd->add_option("path", validate.path_file, "path file (one WKT LINESTRING)")->required();
+  validate_cmd->add_option("path", validate.path_file, "path file: one WKT LINESTRING, CIRCULARSTRING or COMPOUNDCURVE (arcs judged exactly)")->required();
   validate_cmd->add_option("--json", validate.json, "write the JSON verdict ('-' for stdout)");
 
   RenderOptions render;
@@ -337,6 +345,7 @@ int main(int argc, char** argv) {
     if (*plan_cmd) {
       finish_common(plan.common, plan_flags);
       plan.solve = solve_options(plan_planner, "plan");
+      plan.solve.curves = curves;
       return run_plan(plan);
     }
     if (*batch_cmd) {

@@ -97,8 +97,11 @@ TEST_CASE("every planner's reported path passes the independent judge, none beat
     const Solution best = solve(world, query, visibility);
     if (!best.ok()) continue;
     ++solved;
-    const double optimum = path_length(best.path);
-    REQUIRE(*best.optimal_length == optimum);
+    // the plan stands for the true-disk route: within the arc tolerance of its certified length
+    REQUIRE(best.optimal_bounds);
+    const double optimum = best.optimal_bounds->lower;
+    REQUIRE(path_length(best.path) >= optimum);
+    REQUIRE(path_length(best.path) <= best.optimal_bounds->upper * (1 + 1e-9) * (1 + 1e-14));
     SolveOptions plain, weighted, paper;
     weighted.parameters = {{"clearance_weight", 2.0}};
     weighted.seed = 5;
@@ -115,11 +118,13 @@ TEST_CASE("every planner's reported path passes the independent judge, none beat
       REQUIRE(reference_check(obs, o.robot_radius, a.path).valid);
       REQUIRE(a.path.front() == s);
       REQUIRE(a.path.back() == g);
-      REQUIRE(path_length(a.path) >= optimum * (1 - 1e-12));
+      REQUIRE(path_length(a.path) >= optimum);
     }
     // the default swarm's particle 0 is the guide itself, so it is feasible from the start
     const Solution p = solve(world, query, plain);
-    if (!p.convergence.empty()) REQUIRE(p.convergence.front() == Approx(optimum).epsilon(1e-12));
+    // (the coarse form of the route: a few pieces per arc, at most 2 % beyond r round them)
+    if (!p.convergence.empty()) REQUIRE(p.convergence.front() >= optimum);
+    if (!p.convergence.empty()) REQUIRE(p.convergence.front() <= optimum * 1.02);
   }
   REQUIRE(solved >= 5);
 }

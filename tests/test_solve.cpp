@@ -104,7 +104,8 @@ TEST_CASE("the registry declares every planner's parameters once", "[registry]")
   REQUIRE(std::get<std::int64_t>(paper->find("particles")->default_value) == 500);  // the paper's N
   REQUIRE(std::get<std::int64_t>(paper->find("stall_iterations")->default_value) == 0);
   REQUIRE(std::get<double>(paper->find("v_max")->default_value) == 200);
-  REQUIRE(find_planner_info("visibility")->parameters.empty());
+  REQUIRE(find_planner_info("visibility")->parameters.size() == 1);
+  REQUIRE(std::get<double>(find_planner_info("visibility")->find("arc_tolerance")->default_value) == 1e-9);
   REQUIRE(parameter_fault(*paper, {{"particles", std::int64_t{500}}}).empty());
   REQUIRE_THAT(parameter_fault(*paper, {{"v_max", 0.0}}), Catch::Contains("v_max: 0 is outside (0, 1e150]"));
   REQUIRE_THAT(parameter_fault(*find_planner_info("pso"), {{"tighten", 1.0}}), Catch::Contains("expected a boolean"));

@@ -20,6 +20,7 @@
 #include "psoplan/geometry/tangent_graph.h"
 #include "convex_cells.h"
 #include "cspace_union.h"
+#include "disk_cspace.h"
 #include "disk_polygon.h"
 #include "epick.h"
 
@@ -204,11 +205,12 @@ struct ConfigurationSpace::Impl {
   bool point_free(Point p) const;
   bool segment_free(Point a, Point b) const;
 
-  mutable std::once_flag union_once, corners_once, graph_once, tangent_once[2];
+  mutable std::once_flag union_once, disk_once, corners_once, graph_once, tangent_once[2];
   mutable std::unique_ptr<TangentGraph> tangents[2];
   mutable std::vector<ConfigurationSpace::Corner> corners;
   mutable std::unique_ptr<CornerGraph> graph;
   mutable std::vector<Polygon> exact_union;
+  mutable std::vector<CurvePolygon> disk_union;
 };
 
 const char* to_string(CSpaceModel model) { return model == CSpaceModel::disk ? "disk" : "kgon"; }
@@ -223,7 +225,9 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles,
   impl_->obstacles = obstacles;
   impl_->options = options;
   impl_->kgon = detail::disk_polygon(options.robot_radius, 0, options.disk_sides);
-  detail::CellSet set = detail::build_cells(obstacles, options.robot_radius, options.disk_sides);
+  if (options.inscribed && options.model != CSpaceModel::kgon)
+    throw std::invalid_argument("an inscribed k-gon C-space is a lower bound: model kgon only");
+  detail::CellSet set = detail::build_cells(obstacles, options.robot_radius, options.disk_sides, options.inscribed);
   impl_->cells = std::move(set.cells);
   impl_->seams = std::move(set.seams);
   if (options.bounds) {
@@ -347,6 +351,13 @@ const std::vector<Polygon>& ConfigurationSpace::exact_union() const {
                                               impl_->options.disk_sides);
   });
   return impl_->exact_union;
+}
+
+const std::vector<CurvePolygon>& ConfigurationSpace::disk_union() const {
+  std::call_once(impl_->disk_once, [this] {
+    impl_->disk_union = detail::disk_cspace_union(impl_->obstacles, impl_->options.robot_radius);
+  });
+  return impl_->disk_union;
 }
 
 }  // namespace psoplan

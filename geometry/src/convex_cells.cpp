@@ -155,8 +155,9 @@ bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& 
   return true;
 }
 
-CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides) {
-  const std::vector<Point> kgon = disk_polygon(robot_radius, 0, disk_sides);
+CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides, bool inscribed) {
+  const auto polygon = inscribed ? inscribed_disk_polygon : disk_polygon;
+  const std::vector<Point> kgon = polygon(robot_radius, 0, disk_sides);
   CellSet set;
   std::vector<ConvexCell>& cells = set.cells;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -164,7 +165,7 @@ CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius,
     ConvexCell cell;
     cell.obstacle = i;
     if (o.kind == Obstacle::Kind::circle) {
-      if (grow_piece({o.circle.center}, disk_polygon(o.circle.radius, robot_radius, disk_sides),
+      if (grow_piece({o.circle.center}, polygon(o.circle.radius, robot_radius, disk_sides),
                      cell))
         cells.push_back(cell);
       continue;

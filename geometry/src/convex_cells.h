@@ -26,6 +26,8 @@ struct CellSet {
 };
 
 // One cell per convex piece of every obstacle (circles: the k-gon around radius R + r).
-CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides);
+// inscribed: the k-gon inside the disk instead (a C-space contained in the true one: lower bounds).
+CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides,
+                    bool inscribed = false);
 
 }  // namespace psoplan::detail

@@ -44,4 +44,25 @@ std::vector<Point> disk_polygon(double a, double b, int sides) {
   throw std::logic_error("could not certify a disk polygon");
 }
 
+std::vector<Point> inscribed_disk_polygon(double a, double b, int sides) {
+  if (sides < 3) throw std::invalid_argument("disk polygon needs at least 3 sides");
+  const CGAL::Gmpq radius = CGAL::Gmpq(a) + CGAL::Gmpq(b);
+  if (radius == 0) return {Point{0, 0}};
+  const double pi = std::acos(-1.0);
+  double reach = a + b;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    reach *= 1 - std::ldexp(1.0, -50 + attempt);
+    std::vector<Point> q;
+    bool inside = true;
+    for (int j = 0; j < sides && inside; ++j) {
+      const double angle = 2 * j * pi / sides;
+      q.push_back({reach * std::cos(angle), reach * std::sin(angle)});
+      const CGAL::Gmpq x(q.back().x), y(q.back().y);
+      inside = x * x + y * y <= radius * radius;
+    }
+    if (inside) return q;
+  }
+  throw std::logic_error("could not certify an inscribed disk polygon");
+}
+
 }  // namespace psoplan::detail

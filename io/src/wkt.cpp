@@ -377,6 +377,29 @@ void format_ring(std::ostringstream& o, const Ring& ring) {
   o << ')';
 }
 
+void format_point(std::ostringstream& o, Point p) { o << format_number(p.x) << ' ' << format_number(p.y); }
+
+// A curve's members, as COMPOUNDCURVE holds them: each run of arcs as CIRCULARSTRING(start,
+// middle, end, middle, end, ...), each run of straight segments as (x y, ...), each run starting
+// where the last ended.
+void format_curve_members(std::ostringstream& o, const CurvedPath& path) {
+  for (std::size_t i = 0; i + 1 < path.size();) {
+    const bool arcs = path[i + 1].arc_middle;
+    std::size_t j = i;
+    while (j + 1 < path.size() && path[j + 1].arc_middle == arcs) j += arcs ? 2 : 1;
+    o << (i ? ", " : "") << (arcs ? "CIRCULARSTRING(" : "(");
+    for (std::size_t k = i; k <= j && k < path.size(); ++k) o << (k > i ? ", " : ""), format_point(o, path[k].p);
+    o << ')';
+    i = j;
+  }
+}
+
+void format_curve_ring(std::ostringstream& o, const CurvedPath& ring) {
+  o << "COMPOUNDCURVE(";
+  format_curve_members(o, ring);
+  o << ')';
+}
+
 std::vector<Polygon> read_polygonal(std::string_view text, Dropped& dropped) {
   Reader r(text);
   std::vector<Polygon> ps = r.polygonal(r.header());
@@ -557,16 +580,20 @@ std::string format_curve(const CurvedPath& path) {
   if (!fault.empty()) throw std::invalid_argument("format_curve: " + fault);
   std::ostringstream o;
   o << "COMPOUNDCURVE(";
-  for (std::size_t i = 0; i + 1 < path.size();) {
-    // a member: the run of arcs, or of straight segments, from vertex i to vertex j
-    const bool arcs = path[i + 1].arc_middle;
-    std::size_t j = i;
-    while (j + 1 < path.size() && path[j + 1].arc_middle == arcs) j += arcs ? 2 : 1;
-    o << (i ? ", " : "") << (arcs ? "CIRCULARSTRING(" : "(");
-    for (std::size_t k = i; k <= j; ++k)
-      o << (k > i ? ", " : "") << format_number(path[k].p.x) << ' ' << format_number(path[k].p.y);
+  format_curve_members(o, path);
+  o << ")\n";
+  return o.str();
+}
+
+std::string format_curve_polygons(const std::vector<CurvePolygon>& polygons) {
+  if (polygons.empty()) return "MULTISURFACE EMPTY\n";
+  std::ostringstream o;
+  o << "MULTISURFACE(";
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    o << (i ? ", " : "") << "CURVEPOLYGON(";
+    format_curve_ring(o, polygons[i].outer);
+    for (const CurvedPath& h : polygons[i].holes) o << ", ", format_curve_ring(o, h);
     o << ')';
-    i = j;
   }
   o << ")\n";
   return o.str();

@@ -240,11 +240,33 @@ double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double 
   return std::min(0.1, std::sqrt(3 * tolerance * route.length / turned));
 }
 
+namespace {
+
+// A turn's circumscribed vertices, the first and last put on the tangent lines through the
+// rounded tangent points themselves (along the segments that arrive and leave): in a passage
+// exactly 2r wide those lines are the only free ones, and a vertex found by angle is a hair off.
+std::vector<Point> turn_polyline(const DiskCircle& c, const DiskRoute::Turn& t, double h) {
+  std::vector<Point> v = arc_polyline(c, t.side, t.from, t.swept, h);
+  if (v.size() < 2) return v;
+  const double half = t.swept / (2 * v.size()), step = c.grown * std::tan(half);
+  auto along = [&](Point touch, double direction) {
+    const double dx = touch.x - c.center.x, dy = touch.y - c.center.y, l = std::hypot(dx, dy);
+    // the direction of travel there: the radius turned a quarter towards the side
+    const double ux = -t.side * dy / l, uy = t.side * dx / l;
+    return Point{touch.x + direction * step * ux, touch.y + direction * step * uy};
+  };
+  v.front() = along(t.arrive, 1);
+  v.back() = along(t.leave, -1);
+  return v;
+}
+
+}  // namespace
+
 std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
                                   double h) {
   std::vector<Point> out{start};
   for (const DiskRoute::Turn& t : route.turns) {
-    const std::vector<Point> arc = arc_polyline(graph.circle(t.circle), t.side, t.from, t.swept, h);
+    const std::vector<Point> arc = turn_polyline(graph.circle(t.circle), t, h);
     out.insert(out.end(), arc.begin(), arc.end());
   }
   out.push_back(goal);

@@ -188,12 +188,16 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   };
 
   std::vector<Point> best_path = guide.path;
-  if (guide.path.size() > 2 || !length_only) {
+  // The swarm's lines cross the guide at its bends: on the true disk's route, its coarse form
+  // (the fine one bends every few milliradians round each arc).
+  const std::vector<Point>& route = guide.coarse_path.empty() ? guide.path : guide.coarse_path;
+  bool swarm_won = false;
+  if (route.size() > 2 || !length_only) {
     const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
     // The swarm searches a band around the guide: wide enough to trade length for clearance,
     // narrow enough that a random particle is not hopelessly infeasible.
-    const double spacing = path_length(guide.path) / (std::max(p_.waypoints, 1) + 1);
-    std::vector<GridLine> lines = guide_lines(guide.path, p_.waypoints, clip, std::max(4 * r, spacing));
+    const double spacing = path_length(route) / (std::max(p_.waypoints, 1) + 1);
+    std::vector<GridLine> lines = guide_lines(route, p_.waypoints, clip, std::max(4 * r, spacing));
     result.grid_lines = lines;
     std::vector<double> lo(lines.size(), 0.0), hi(lines.size(), 1.0), on_guide(lines.size());
     for (std::size_t k = 0; k < lines.size(); ++k)
@@ -233,10 +237,15 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
     for (const Score& s : swarm.history)
       result.convergence.push_back(s.feasible() ? s.cost : std::nan(""));
     std::vector<Point> candidate = points(swarm.best);
-    if (swarm.score.feasible() && !(cost(best_path) < cost(candidate))) best_path = candidate;
+    if (swarm.score.feasible() && !(cost(best_path) < cost(candidate))) {
+      best_path = candidate;
+      swarm_won = true;
+    }
   }
-  if (p_.tighten && length_only) best_path = shortcut(best_path, cs, result.evaluations);
+  // (the guide is the optimum already: taut, and too finely cut to shortcut cheaply)
+  if (p_.tighten && length_only && swarm_won) best_path = shortcut(best_path, cs, result.evaluations);
 
+  if (!swarm_won) result.curve = std::move(guide.curve);  // the path is the guide's route
   result.path = best_path;
   result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;
   result.cost_terms = {{"length", path_length(best_path)},

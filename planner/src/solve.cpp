@@ -41,6 +41,22 @@ void take_optimum(Solution& s, const PlanResult& best) {
   }
 }
 
+// A planner returns a curve only when its path is that route's polyline; it is kept only when
+// it passes the judge as a curve.
+void keep_curve(Solution& s, const ValidationProblem& judge, bool wanted) {
+  if (!wanted || s.curve.empty()) {
+    if (wanted) s.curve_note = "the path has no arcs: only the true disk's route has them (visibility, or pso "
+                               "when the swarm keeps its guide)";
+    s.curve.clear();
+    return;
+  }
+  const ValidationResult v = validate_curve(judge, s.curve);
+  if (v.valid) return;
+  s.curve_note = "the route's arcs, rounded to three double points each, failed the exact judge: " +
+                 v.violation->message();
+  s.curve.clear();
+}
+
 void take_plan(Solution& s, PlanResult&& r) {
   s.path = std::move(r.path);
   s.evaluations = r.evaluations;
@@ -103,6 +119,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   const bool whole = !s.path.empty() && s.path.front() == query.start && s.path.back() == query.goal;
   if (s.status == SolveStatus::no_path || !whole) return s;
   s.validation = validate_path(judge, s.path);
+  keep_curve(s, judge, options.curves);
   if (!s.validation->valid) {  // ok or timeout: either way a path the planner stood behind
     const Violation& v = *s.validation->violation;
     return refused(s, SolveStatus::internal_error,

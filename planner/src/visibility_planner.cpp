@@ -153,8 +153,8 @@ class LazyAStar {
 // tested exactly; finer pieces if the first try is blocked (they hug the arcs the search tested).
 std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, const TangentGraph& graph,
                                                  const DiskRoute& route, Point start, Point goal,
-                                                 double tolerance, long long& tests) {
-  for (double h = half_angle_for(graph, route, tolerance), tries = 0; tries < 3; ++tries, h /= 4) {
+                                                 double h, long long& tests) {
+  for (int tries = 0; tries < 3; ++tries, h /= 4) {
     std::vector<Point> path = route_polyline(graph, route, start, goal, h);
     bool free = true;
     for (std::size_t i = 0; free && i + 1 < path.size(); ++i, ++tests) free = cs.segment_free(path[i], path[i + 1]);
@@ -178,12 +178,23 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
       return result;
     }
     if (!route) continue;
-    std::optional<std::vector<Point>> path =
-        valid_polyline(cs, graph, *route, problem.start, problem.goal, tolerance, result.evaluations);
+    const LengthBounds length = true_route_length(graph, *route, problem.start, problem.goal);
+    std::optional<std::vector<Point>> path;
+    // the tolerance's half-angle is first order (tan h - h ~ h^3 / 3): halve it until it holds
+    for (double h = half_angle_for(graph, *route, tolerance), tries = 0; tries < 8; h /= 2, ++tries) {
+      path = valid_polyline(cs, graph, *route, problem.start, problem.goal, h, result.evaluations);
+      if (!path || path_length(*path) <= length.lower * (1 + tolerance)) break;
+    }
     if (!path) continue;
     result.path = std::move(*path);
+    constexpr double kCoarseHalfAngle = 0.2;  // a quarter turn in four pieces, 2 % beyond r at worst
+    if (std::optional<std::vector<Point>> coarse =
+            valid_polyline(cs, graph, *route, problem.start, problem.goal, kCoarseHalfAngle, result.evaluations))
+      result.coarse_path = std::move(*coarse);
+    else
+      result.coarse_path = result.path;
     result.curve = route_curve(graph, *route, problem.start, problem.goal);
-    result.route_length = true_route_length(graph, *route, problem.start, problem.goal);
+    result.route_length = length;
     result.status = PlanStatus::ok;
     return result;
   }
@@ -205,10 +216,9 @@ PlannerRegistration visibility_registration() {
   const VisibilityParameters d;
   PlannerInfo info{"visibility",
                    "the exact optimum: lazy A* over the true disk's tangent graph (--cspace kgon: the K-gon's corner graph)",
-                   {real_parameter("arc_tolerance", d.arc_tolerance, 0, 1,
+                   {real_parameter("arc_tolerance", d.arc_tolerance, 1e-12, 1,
                                    "the returned polyline is at most this much longer (relative) than the curved route "
-                                   "it stands for: arcs circumscribed by tangent pieces",
-                                   true)}};
+                                   "it stands for: arcs circumscribed by tangent pieces")}};
   return {info, [info](const ParameterValues& v, std::uint64_t) -> std::unique_ptr<Planner> {
             VisibilityParameters p;
             p.arc_tolerance = parameter<double>(info, v, "arc_tolerance");

@@ -95,6 +95,12 @@ inline std::vector<Point> curve_points(const CurvedPath& path) {
   for (const CurveVertex& v : path) points.push_back(v.p);
   return points;
 }
+// A region bounded by curve rings, as WKT's CURVEPOLYGON holds one. Rings are closed (first
+// vertex == last vertex); the outer ring runs counter-clockwise, holes clockwise.
+struct CurvePolygon {
+  CurvedPath outer;
+  std::vector<CurvedPath> holes;
+};
 
 // Euclidean lengths, rounded to double: for costs and reports, never for a validity decision.
 inline double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }

@@ -40,6 +40,10 @@ std::string format_linestring(const std::vector<Point>& path);
 // arcs as LINESTRING. Throws std::invalid_argument for a curve with a bad arc (curve_fault).
 std::string format_curve(const CurvedPath& path);
 std::string format_multipolygon(const std::vector<Polygon>& polygons);
+// Curve polygons as ISO SQL/MM WKT, as PostGIS and GDAL read it: MULTISURFACE(CURVEPOLYGON(
+// COMPOUNDCURVE((x y, x y), CIRCULARSTRING(x y, x y, x y), ...), <holes>), ...), each ring a
+// COMPOUNDCURVE of straight runs and arc runs; "MULTISURFACE EMPTY" for none. 17 digits.
+std::string format_curve_polygons(const std::vector<CurvePolygon>& polygons);
 
 // Normalises every member and checks them together (see multipolygon_fault); throws
 // InputError("<where>: <fault>").

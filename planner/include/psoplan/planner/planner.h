@@ -41,6 +41,9 @@ struct PlanResult {
   // The true-disk route (visibility on model disk): its arcs, and bounds on its exact length.
   CurvedPath curve;
   std::optional<LengthBounds> route_length;
+  // The same route with its arcs circumscribed coarsely (a few pieces per arc), exactly valid:
+  // what pso lays its grid lines across (the fine path has a vertex every few milliradians).
+  std::vector<Point> coarse_path;
 };
 
 class Planner {

@@ -27,6 +27,8 @@ struct SolveOptions {
   std::uint64_t seed = 1;       // every random choice flows from it
   std::optional<double> time_limit_ms;  // wall-clock limit on planning (status timeout)
   bool compare_optimal = false;  // also run visibility: optimal_length and gap
+  // Keep the true-disk route's curve (Solution::curve), judged exactly as a curve first.
+  bool curves = false;
 };
 
 enum class SolveStatus {
@@ -55,7 +57,11 @@ struct Solution {
   // K-gon C-space's shortest polyline.
   std::optional<double> optimal_length;
   std::optional<LengthBounds> optimal_bounds;
-  CurvedPath curve;  // the true-disk route with its arcs (visibility, pso on its guide); else empty
+  // With SolveOptions::curves: the true-disk route with its arcs, exactly valid as a curve (its
+  // arcs the circles through three rounded points), when the plan is that route (visibility,
+  // or pso when the swarm kept its guide); else empty, and curve_note says why.
+  CurvedPath curve;
+  std::string curve_note;
   std::string planner;                   // its name
   ParameterList parameters;              // every parameter as used
   std::uint64_t seed = 0;

@@ -1,0 +1,201 @@
+// The true disk: decisions, doors the robot just fits through, the tangent-and-arc optimum
+// against its closed form and against certified bounds from inscribed and circumscribed k-gons.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/planner.h"
+#include "reference_check.h"
+#include "scene_helpers.h"
+
+using namespace psoplan;
+using namespace psoplan::test;
+
+namespace {
+
+const double kPi = std::acos(-1.0);
+
+Point turned(double x, double y, double angle) {
+  return {std::cos(angle) * x - std::sin(angle) * y, std::sin(angle) * x + std::cos(angle) * y};
+}
+
+// Four walls across the x axis at x = 3, 6, 9, 12, each with a door 2r(1 + widening) wide
+// centred on the axis, the scene turned by pi/32 so each door faces a vertex of the 32-gon.
+std::vector<Obstacle> four_doors(double r) {
+  std::vector<Obstacle> obs;
+  const double widening[] = {0.01, 0.0048, 0.001, 0.00001};
+  for (int k = 0; k < 4; ++k) {
+    const double x = 3.0 * (k + 1), half = r * (1 + widening[k]);
+    for (double side : {1.0, -1.0}) {
+      Ring ring;
+      for (auto [dx, dy] : {std::pair{-0.1, half}, {0.1, half}, {0.1, half + 6}, {-0.1, half + 6}})
+        ring.push_back(turned(x + dx, side * dy, kPi / 32));
+      obs.push_back(make_polygon(ring));
+    }
+  }
+  return obs;
+}
+
+double length_of(const World& w, Query q, const std::string& planner, ParameterValues parameters = {}) {
+  SolveOptions o;
+  o.planner = planner;
+  o.parameters = std::move(parameters);
+  const Solution s = solve(w, q, o);
+  if (!s.ok()) return -1;
+  REQUIRE(s.validation->valid);
+  REQUIRE(reference_check(w.obstacles(), w.robot_radius(), s.path).valid);
+  return path_length(s.path);
+}
+
+}  // namespace
+
+TEST_CASE("doors 1 % to 0.001 % wider than the robot, facing a 32-gon vertex: straight through on the true disk",
+          "[true disk]") {
+  const double r = 0.5;
+  WorldOptions disk, kgon;
+  disk.robot_radius = kgon.robot_radius = r;
+  disk.bounds = kgon.bounds = Box{-1, -5, 15, 7};  // the way round the walls is closed
+  kgon.cspace = CSpaceModel::kgon;
+  const World on_disk(four_doors(r), disk), on_kgon(four_doors(r), kgon);
+  const Query q{turned(0, 0, kPi / 32), turned(14, 0, kPi / 32)};
+  const double straight = distance(q.start, q.goal);
+  for (const char* planner : {"visibility", "pso"}) {
+    INFO(planner);
+    REQUIRE(length_of(on_disk, q, planner) == straight);
+    REQUIRE(length_of(on_kgon, q, planner) == -1);  // the 32-gon closes every door
+  }
+  // the paper's planner samples its grid lines at random: no sample lands in a window 1e-5 r
+  // wide, so on its own lines it finds no way; its straight segment (no lines) is open
+  REQUIRE(length_of(on_disk, q, "paper", {{"waypoints", std::int64_t{0}}}) == straight);
+  REQUIRE(length_of(on_kgon, q, "paper", {{"waypoints", std::int64_t{0}}}) == -1);
+  REQUIRE(validate(on_disk, q, {q.start, q.goal}).valid);
+}
+
+TEST_CASE("a door exactly 2r wide is open, an ulp narrower it is shut", "[true disk]") {
+  const double r = 0.5;
+  for (double lower_jamb : {-0.5, std::nextafter(-0.5, 0.0)}) {
+    const std::vector<Obstacle> obs{square_obstacle(3, 0.5, 3.2, 6), square_obstacle(3, -6, 3.2, lower_jamb)};
+    WorldOptions o;
+    o.robot_radius = r;
+    o.bounds = Box{-1, -6, 7, 6};
+    const World w(obs, o);
+    const Query q{{0, 0}, {6, 0}};
+    const bool open = lower_jamb == -0.5;
+    INFO("open " << open);
+    REQUIRE(w.cspace().segment_free(q.start, q.goal) == open);
+    REQUIRE(w.cspace().point_free({3.1, 0}) == open);
+    REQUIRE(validate(w, q, {q.start, q.goal}).valid == open);
+    for (const char* planner : {"visibility", "pso"}) REQUIRE(length_of(w, q, planner) == (open ? 6 : -1));
+    REQUIRE(length_of(w, q, "paper", {{"waypoints", std::int64_t{0}}}) == (open ? 6 : -1));
+  }
+}
+
+TEST_CASE("round one circle: the route's certified length is the closed form (tangents + arc) to 1e-12",
+          "[true disk]") {
+  for (auto [R, r, d] : {std::tuple{1.0, 0.25, 3.0}, {0.3, 0.05, 10.0}, {1e-3, 2e-3, 1e-2}, {5.0, 0.1, 5.2}}) {
+    const double rho = R + r;
+    const double exact = 2 * std::sqrt(d * d - rho * rho) + rho * (kPi - 2 * std::acos(rho / d));
+    WorldOptions o;
+    o.robot_radius = r;
+    const World w({make_circle({0, 0}, R)}, o);
+    SolveOptions v;
+    v.planner = "visibility";
+    const Solution s = solve(w, {{-d, 0}, {d, 0}}, v);
+    INFO("R " << R << " r " << r << " d " << d);
+    REQUIRE(s.ok());
+    REQUIRE(s.optimal_bounds);
+    REQUIRE(s.optimal_bounds->lower <= exact * (1 + 1e-15));
+    REQUIRE(s.optimal_bounds->upper >= exact * (1 - 1e-15));
+    REQUIRE(s.optimal_bounds->upper - s.optimal_bounds->lower <= 1e-12 * exact);
+    REQUIRE(*s.optimal_length == Approx(exact).epsilon(1e-12));
+    const double l = path_length(s.path);
+    REQUIRE(l >= exact * (1 - 1e-15));
+    REQUIRE(l <= exact * (1 + 1e-9) * (1 + 1e-14));  // --arc-tolerance 1e-9
+    REQUIRE(reference_check(w.obstacles(), r, s.path).valid);
+  }
+}
+
+TEST_CASE("the arc tolerance bounds the polyline's extra length, a coarser one needs fewer vertices",
+          "[true disk]") {
+  WorldOptions o;
+  o.robot_radius = 0.2;
+  const World w({make_circle({0, 0}, 1), square_obstacle(2, -2, 3, -0.5)}, o);
+  const Query q{{-3, 0.1}, {4, -1}};
+  std::size_t previous = 0;
+  for (double tolerance : {1e-3, 1e-6, 1e-9}) {
+    SolveOptions v;
+    v.planner = "visibility";
+    v.parameters = {{"arc_tolerance", tolerance}};
+    const Solution s = solve(w, q, v);
+    REQUIRE(s.ok());
+    INFO("tolerance " << tolerance << " vertices " << s.path.size());
+    REQUIRE(path_length(s.path) <= s.optimal_bounds->lower * (1 + tolerance));
+    REQUIRE(path_length(s.path) >= s.optimal_bounds->lower);
+    REQUIRE(s.path.size() > previous);
+    previous = s.path.size();
+  }
+}
+
+TEST_CASE("random scenes: the true disk's route lies between the inscribed and the circumscribed k-gon "
+          "optima, and every planner's path passes the independent judge",
+          "[true disk][property]") {
+  Random rnd(2026);
+  int compared = 0;
+  for (int scene = 0; scene < 24; ++scene) {
+    const std::vector<Obstacle> obs = random_obstacles(rnd, 9, 1.5, 8.5, 0.3, 1.0);
+    const double r = rnd.uniform(0.02, 0.3);
+    const Point s{0.3, rnd.uniform(0.3, 9.7)}, g{9.7, rnd.uniform(0.3, 9.7)};
+    WorldOptions o;
+    o.robot_radius = r;
+    o.bounds = Box{0, 0, 10, 10};
+    const World w(obs, o);
+    if (!w.endpoint_fault(s).empty() || !w.endpoint_fault(g).empty()) continue;
+    SolveOptions v;
+    v.planner = "visibility";
+    const Solution best = solve(w, {s, g}, v);
+    // a lower bound: the shortest path on the C-space of a 64-gon inside the disk
+    CSpaceOptions inner;
+    inner.robot_radius = r;
+    inner.bounds = o.bounds;
+    inner.model = CSpaceModel::kgon;
+    inner.inscribed = true;
+    inner.disk_sides = 64;
+    const ConfigurationSpace inscribed(obs, inner);
+    const PlanResult lower = VisibilityPlanner().plan({s, g, &inscribed});
+    WorldOptions outer = o;
+    outer.cspace = CSpaceModel::kgon;
+    const World circumscribed(obs, outer);
+    const Solution upper = solve(circumscribed, {s, g}, v);
+    INFO("scene " << scene << " r " << r);
+    if (upper.ok()) REQUIRE(best.ok());  // the true disk's free space holds the k-gon's
+    if (!best.ok()) {
+      REQUIRE((lower.status != PlanStatus::ok || best.status == SolveStatus::no_path));
+      continue;
+    }
+    REQUIRE(lower.status == PlanStatus::ok);
+    ++compared;
+    const double l = path_length(best.path);
+    REQUIRE(best.optimal_bounds->lower >= path_length(lower.path) * (1 - 1e-12));
+    if (upper.ok()) REQUIRE(l <= path_length(upper.path) * (1 + 1e-12));
+    REQUIRE(reference_check(obs, r, best.path).valid);
+    // the curve itself: tangent segments and arcs through three rounded points, judged exactly
+    if (!best.curve.empty()) {
+      const ValidationResult c = validate(w, {s, g}, best.curve);
+      REQUIRE(c.valid);
+      REQUIRE(c.length == Approx(*best.optimal_length).epsilon(1e-9));
+    }
+    for (const char* planner : {"pso", "paper"}) {
+      SolveOptions p;
+      p.planner = planner;
+      p.parameters = {{"particles", std::int64_t{30}}, {"iterations", std::int64_t{20}}};
+      const Solution a = solve(w, {s, g}, p);
+      INFO(planner);
+      REQUIRE(a.status != SolveStatus::internal_error);
+      if (!a.ok()) continue;
+      REQUIRE(reference_check(obs, r, a.path).valid);
+      REQUIRE(path_length(a.path) >= path_length(lower.path) * (1 - 1e-12));
+    }
+  }
+  REQUIRE(compared >= 12);
+}
