@@ -339,7 +339,7 @@ const TangentGraph& ConfigurationSpace::tangent_graph(bool exact_radius) const {
     const double inflation = exact_radius ? 0 : std::ldexp(scale, -40);
     const Impl* impl = impl_.get();
     impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
-        disk_circles(impl_->obstacles, impl_->options.robot_radius, inflation),
+        disk_circles(impl_->obstacles, impl_->options.robot_radius, inflation, impl_->free_box),
         [impl](Point a, Point b) { return impl->segment_free(a, b); });
   });
   return *impl_->tangents[exact_radius];

@@ -57,14 +57,14 @@ Q squared_distance(Point a, Point b, Point c, Point d) {
 }
 
 // A certified lower bound on the squared distance between the bounding boxes of ab and cd.
+// Plain doubles, rounded to nearest: five operations each off by at most half an ulp, so
+// shrinking the result by 2^-50 (and a hair for underflow) leaves it below the exact value.
+// (It runs for every segment and obstacle: interval arithmetic here was a third of a batch.)
 double box_distance_lower_bound(Point a, Point b, Point c, Point d) {
-  auto gap = [](double lo1, double hi1, double lo2, double hi2) {
-    double g1 = (I(lo2) - I(hi1)).inf(), g2 = (I(lo1) - I(hi2)).inf();
-    return std::max({0.0, g1, g2});
-  };
-  double gx = gap(std::min(a.x, b.x), std::max(a.x, b.x), std::min(c.x, d.x), std::max(c.x, d.x));
-  double gy = gap(std::min(a.y, b.y), std::max(a.y, b.y), std::min(c.y, d.y), std::max(c.y, d.y));
-  return (I(gx) * I(gx) + I(gy) * I(gy)).inf();
+  auto gap = [](double lo1, double hi1, double lo2, double hi2) { return std::max({0.0, lo2 - hi1, lo1 - hi2}); };
+  const double gx = gap(std::min(a.x, b.x), std::max(a.x, b.x), std::min(c.x, d.x), std::max(c.x, d.x));
+  const double gy = gap(std::min(a.y, b.y), std::max(a.y, b.y), std::min(c.y, d.y), std::max(c.y, d.y));
+  return std::max(0.0, (gx * gx + gy * gy) * (1 - 0x1p-50) - 0x1p-1000);
 }
 
 // Do the closed segments ab and cd (either possibly a point) share a point? Exact.
@@ -216,20 +216,28 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, Point a, Point
   };
   static thread_local std::vector<Candidate> candidates __attribute__((tls_model("initial-exec")));  // see for_cells_near
   candidates.clear();
-  double bound = prune_above;
+  // the exact orientations of segments_meet first, in the default rounding mode; then the
+  // bounds of the edges left, under one rounding-mode switch
   bool meets = false;
   for_each_edge(polygon, [&](Point c, Point d) {
-    if (meets || box_distance_lower_bound(a, b, c, d) > bound) return;
-    if (segments_meet(a, b, c, d)) {
-      meets = true;
-      return;
-    }
-    const DistanceBounds e = segment_bounds(a, b, c, d);
-    if (e.lower > bound) return;
-    bound = std::min(bound, e.upper);
-    candidates.push_back({e.lower, c, d});
+    if (meets || box_distance_lower_bound(a, b, c, d) > prune_above) return;
+    meets = segments_meet(a, b, c, d);
+    candidates.push_back({0, c, d});
   });
   if (meets) return Q(0);
+  double bound = prune_above;
+  {
+    using IU = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> upward;
+    std::size_t kept = 0;
+    for (const Candidate& e : candidates) {
+      const DistanceBounds b2 = segment_bounds<IU>(a, b, e.c, e.d);
+      if (b2.lower > bound) continue;
+      bound = std::min(bound, b2.upper);
+      candidates[kept++] = {b2.lower, e.c, e.d};
+    }
+    candidates.resize(kept);
+  }
   std::optional<Q> best;
   for (const Candidate& e : candidates) {
     if (e.lower > bound) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/predicates.h"
 
 namespace psoplan {
@@ -18,8 +19,8 @@ constexpr double kTwoPi = 2 * kPi;
 constexpr double kSlack = 1e-9;
 // Half-angles of the polylines that stand for arcs in the graph's arc tests: coarse for the
 // whole exposed arc of a circle (tested once), finer for a part of one that is not all free.
-constexpr double kWholeArcStep = 1e-2;
-constexpr double kPartArcStep = 1e-3;
+constexpr double kWholeArcStep = kIsolationHalfAngle;
+constexpr double kPartArcStep = kWholeArcStep;
 
 double wrap(double a) {
   a = std::fmod(a, kTwoPi);
@@ -58,8 +59,8 @@ bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b,
   if (!in_cone(a, wa) || !in_cone(b, wb)) return false;
   out.from_point = {a.center.x + a.grown * wa.x, a.center.y + a.grown * wa.y};
   out.to_point = {b.center.x + b.grown * wb.x, b.center.y + b.grown * wb.y};
-  out.from_angle = a.grown > 0 ? std::atan2(wa.y, wa.x) : 0;
-  out.to_angle = b.grown > 0 ? std::atan2(wb.y, wb.x) : 0;
+  out.from_dir = wa;
+  out.to_dir = wb;
   out.length = root;
   return true;
 }
@@ -80,6 +81,20 @@ double TangentGraph::sweep(const DiskCircle& c, int side, double from, double to
   return s < -kSlack ? -1 : std::max(s, 0.0);
 }
 
+double TangentGraph::sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir) {
+  if (c.grown == 0) return 0;
+  const double cross = side * (from_dir.x * to_dir.y - from_dir.y * to_dir.x);
+  const double dot = from_dir.x * to_dir.x + from_dir.y * to_dir.y;
+  if (c.full) {
+    double s = std::atan2(cross, dot);
+    if (s < 0) s += kTwoPi;
+    return s > kTwoPi - kSlack ? 0 : s;
+  }
+  // both inside a cone narrower than pi (tangent() checked): forward iff the cross is >= 0
+  if (cross < -kSlack) return -1;
+  return std::max(std::atan2(cross, dot), 0.0);
+}
+
 std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h) {
   std::vector<Point> out;
   if (!(swept > 1e-15) || c.grown == 0) return out;
@@ -95,7 +110,50 @@ std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, doub
   return out;
 }
 
-std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation) {
+namespace {
+
+// The certificate of DiskCircle::isolated, decided exactly edge by edge (a box first).
+bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, double r,
+              const std::optional<Box>& free_box, std::size_t own_ring) {
+  const double ring = c.grown / std::cos(kIsolationHalfAngle) * (1 + 0x1p-40);
+  const double reach = (ring + r) * (1 + 0x1p-50);  // a hair up: the sum rounds
+  const Point v = c.center;
+  if (free_box && !(free_box->xmin <= v.x - ring && v.x + ring <= free_box->xmax && free_box->ymin <= v.y - ring &&
+                    v.y + ring <= free_box->ymax))
+    return false;
+  const Circle point{v, 0};
+  for (std::size_t j = 0; j < obstacles.size(); ++j) {
+    const Obstacle& o = obstacles[j];
+    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    extend(b, o);
+    if (b.xmin - v.x > reach || v.x - b.xmax > reach || b.ymin - v.y > reach || v.y - b.ymax > reach) continue;
+    if (o.kind == Obstacle::Kind::circle) {
+      if (j != c.obstacle && !detail::segment_clears_circle(o.circle, reach, v, v)) return false;
+      continue;
+    }
+    std::size_t ring_index = 0;
+    auto ring_clear = [&](const Ring& ring_points) {
+      const bool own = j == c.obstacle && ring_index++ == own_ring;
+      for (std::size_t k = 0; k < ring_points.size(); ++k) {
+        const Point p = ring_points[k], q = ring_points[(k + 1) % ring_points.size()];
+        if (own && (p == v || q == v)) continue;  // the vertex's own two edges
+        if (!detail::segment_clears_circle(point, reach, p, q)) return false;
+      }
+      return true;
+    };
+    for (const Polygon& p : o.polygons) {
+      if (!ring_clear(p.outer)) return false;
+      for (const Ring& h : p.holes)
+        if (!ring_clear(h)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation,
+                                     const std::optional<Box>& free_box) {
   std::vector<DiskCircle> out;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
@@ -106,10 +164,13 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
       c.grown = c.radius + inflation;
       c.full = true;
       c.obstacle = i;
+      c.isolated = inflation > 0 && isolated(c, obstacles, r, free_box, 0);
       out.push_back(c);
       continue;
     }
+    std::size_t ring_index = 0;  // over the obstacle's rings, outer rings and holes in order
     auto ring_circles = [&](const Ring& ring) {
+      const std::size_t this_ring = ring_index++;
       const std::size_t m = ring.size();
       for (std::size_t k = 0; k < m; ++k) {
         const Point u = ring[(k + m - 1) % m], v = ring[k], w = ring[(k + 1) % m];
@@ -124,6 +185,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
         c.cone_width = std::atan2(c.cone_from.x * c.cone_to.y - c.cone_from.y * c.cone_to.x,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
+        c.isolated = inflation > 0 && isolated(c, obstacles, r, free_box, this_ring);
         out.push_back(c);
       }
     };
@@ -204,8 +266,8 @@ bool TangentGraph::visible(std::size_t i, int side, std::size_t k) const {
 }
 
 bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) const {
-  if (!(swept > 1e-15)) return true;
   const DiskCircle& c = impl_->circles[i];
+  if (!(swept > 1e-15) || c.isolated) return true;
   std::uint8_t state = impl_->arc_state[i].load(std::memory_order_relaxed);
   if (!state) {
     const std::vector<Point> whole = c.full ? arc_polyline(c, 1, 0, kTwoPi, kWholeArcStep)

@@ -23,11 +23,11 @@ DiskCircle point_circle(Point p) {
 struct State {
   std::uint32_t circle = kNone;
   int side = 1;
-  double angle = 0;  // arrival direction on the circle
+  Point dir;         // arrival direction on the circle (unit, from its centre)
   Point at;          // arrival point
   double g = kInf;
   std::uint32_t parent = kNone;
-  double leave_angle = 0, swept = 0;  // at the parent's circle
+  double swept = 0;  // at the parent's circle
   Point leave;                        // the tangent's start on the parent's circle
   // the tangent segment: in the partner list of (owner, owner_side) at k; or tested on its
   // own (start and goal edges)
@@ -41,6 +41,8 @@ class DiskAStar {
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
       : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline) {
+    states_.reserve(1 << 12);
+    ids_.reserve(1 << 12);
     states_.resize(2);
     states_[0].at = start;
     states_[0].g = 0;
@@ -62,6 +64,7 @@ class DiskAStar {
       s.closed = true;
       if (!s.tested && !edge_free(u)) continue;  // a blocked tangent: no parent can save it
       if (u == 1) return route();
+      if (dominated(u)) continue;
       expand(u);
     }
     return std::nullopt;
@@ -90,11 +93,10 @@ class DiskAStar {
     if (w.closed || !(g < w.g)) return;
     w.circle = circle;
     w.side = side;
-    w.angle = t.to_angle;
+    w.dir = t.to_dir;
     w.at = t.to_point;
     w.g = g;
     w.parent = u;
-    w.leave_angle = t.from_angle;
     w.leave = t.from_point;
     w.swept = swept;
     open_.push({g + h(slot), slot});
@@ -105,7 +107,6 @@ class DiskAStar {
     if (w.closed || !(g < w.g)) return;
     w.g = g;
     w.parent = u;
-    w.leave_angle = t.from_angle;
     w.leave = t.from_point;
     w.swept = swept;
     w.tested = true;  // goal edges are tested before they are offered
@@ -119,14 +120,14 @@ class DiskAStar {
     Tangent t;
     // the goal first: its edge is tested now (otherwise it is popped again and again)
     if (TangentGraph::tangent(here, s.side, goal, 1, t)) {
-      const double swept = s.circle == kNone ? 0 : TangentGraph::sweep(here, s.side, s.angle, t.from_angle);
+      const double swept = s.circle == kNone ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
       const double g = s.g + here.grown * swept + t.length;
       if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(s, swept))) {
         ++tests_;
         if (cs_.segment_free(t.from_point, goal_)) offer_goal(u, g, t, swept);
       }
     } else if (s.circle == kNone && start_ == goal_) {
-      offer_goal(u, 0, Tangent{start_, goal_, 0, 0, 0}, 0);
+      offer_goal(u, 0, Tangent{start_, goal_, {}, {}, 0}, 0);
     }
     if (s.circle == kNone) {
       for (std::uint32_t j = 0; j < graph_.size(); ++j)
@@ -141,9 +142,10 @@ class DiskAStar {
       const std::uint32_t j = partners[k] >> 1;
       const int side = (partners[k] & 1) ? 1 : -1;
       if (!TangentGraph::tangent(here, s.side, graph_.circle(j), side, t)) continue;
-      const double swept = TangentGraph::sweep(here, s.side, s.angle, t.from_angle);
+      const double swept = TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
       if (swept < 0) continue;
       const double g = s.g + here.grown * swept + t.length;
+      if (!(g + distance(t.to_point, goal_) < states_[1].g)) continue;  // cannot beat the goal's offer
       auto it = ids_.find(base | k);
       if (it != ids_.end() && (states_[it->second].closed || !(g < states_[it->second].g))) continue;
       if (!arc_ok(s, swept)) continue;
@@ -155,9 +157,25 @@ class DiskAStar {
     }
   }
 
+  // Is u's arrival reached as cheaply by an arrival at the same circle and side expanded
+  // before, running along the circle to it? Then that one's expansion offered everything u's
+  // would (every departure after u's is after its, at no more cost): u need not be expanded.
+  bool dominated(std::uint32_t u) {
+    const State& s = states_[u];
+    std::vector<std::uint32_t>& earlier = expanded_at_[2 * s.circle + (s.side > 0)];
+    const DiskCircle& c = graph_.circle(s.circle);
+    for (std::uint32_t a : earlier) {
+      const State& e = states_[a];
+      const double swept = TangentGraph::sweep_between(c, s.side, e.dir, s.dir);
+      if (swept >= 0 && e.g + c.grown * swept <= s.g && arc_ok(e, swept)) return true;
+    }
+    earlier.push_back(u);
+    return false;
+  }
+
   bool arc_ok(const State& s, double swept) {
     ++tests_;
-    return graph_.arc_free(s.circle, s.side, s.angle, swept);
+    return graph_.circle(s.circle).isolated || graph_.arc_free(s.circle, s.side, angle_of(s.dir), swept);
   }
 
   DiskRoute route() const {
@@ -167,7 +185,7 @@ class DiskAStar {
       const State& s = states_[v];
       const State& p = states_[s.parent];
       if (p.circle == kNone) break;
-      r.turns.push_back({p.circle, p.side, p.angle, s.swept, p.at, s.leave});
+      r.turns.push_back({p.circle, p.side, angle_of(p.dir), s.swept, p.at, s.leave});
     }
     std::reverse(r.turns.begin(), r.turns.end());
     return r;
@@ -179,6 +197,7 @@ class DiskAStar {
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
   std::vector<State> states_;  // 0: start, 1: goal
   std::unordered_map<std::uint64_t, std::uint32_t> ids_;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> expanded_at_;  // by (circle, side)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
   long long tests_ = 0;
 };
@@ -205,22 +224,22 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
   double length = 0, magnitude = 0;
   DiskCircle previous = point_circle(start);
   int previous_side = 1;
-  double arrive = 0;
+  Point arrive;
   std::size_t terms = 0;
   auto leg = [&](const DiskCircle& next, int side) {
     Tangent t;
     if (!TangentGraph::tangent(previous, previous_side, next, side, t)) {
       // the true circles touch or overlap where the grown ones did not: no chord is shorter
       t.length = distance(previous.center, next.center);
-      t.from_angle = t.to_angle = arrive;
+      t.from_dir = t.to_dir = arrive;
     }
     if (previous.radius > 0) {
-      const double s = TangentGraph::sweep(previous, previous_side, arrive, t.from_angle);
+      const double s = TangentGraph::sweep_between(previous, previous_side, arrive, t.from_dir);
       length += previous.radius * std::max(s, 0.0);
     }
     length += t.length;
     magnitude = std::max({magnitude, std::abs(next.center.x), std::abs(next.center.y), next.radius});
-    arrive = t.to_angle;
+    arrive = t.to_dir;
     previous = next;
     previous_side = side;
     terms += 8;
@@ -263,13 +282,20 @@ std::vector<Point> turn_polyline(const DiskCircle& c, const DiskRoute::Turn& t, 
 }  // namespace
 
 std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
-                                  double h) {
+                                  double h, std::vector<char>* certified) {
   std::vector<Point> out{start};
+  if (certified) certified->clear();
   for (const DiskRoute::Turn& t : route.turns) {
-    const std::vector<Point> arc = turn_polyline(graph.circle(t.circle), t, h);
+    const DiskCircle& c = graph.circle(t.circle);
+    const std::vector<Point> arc = turn_polyline(c, t, h);
+    if (certified && !arc.empty()) {
+      certified->push_back(0);  // the tangent segment into the arc
+      certified->insert(certified->end(), arc.size() - 1, c.isolated && h <= kIsolationHalfAngle);
+    }
     out.insert(out.end(), arc.begin(), arc.end());
   }
   out.push_back(goal);
+  if (certified) certified->push_back(0);
   return out;
 }
 

@@ -154,10 +154,12 @@ class LazyAStar {
 std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, const TangentGraph& graph,
                                                  const DiskRoute& route, Point start, Point goal,
                                                  double h, long long& tests) {
+  std::vector<char> certified;
   for (int tries = 0; tries < 3; ++tries, h /= 4) {
-    std::vector<Point> path = route_polyline(graph, route, start, goal, h);
+    std::vector<Point> path = route_polyline(graph, route, start, goal, h, &certified);
     bool free = true;
-    for (std::size_t i = 0; free && i + 1 < path.size(); ++i, ++tests) free = cs.segment_free(path[i], path[i + 1]);
+    for (std::size_t i = 0; free && i + 1 < path.size(); ++i)
+      if (!certified[i]) free = (++tests, cs.segment_free(path[i], path[i + 1]));
     if (free) return path;
   }
   return std::nullopt;

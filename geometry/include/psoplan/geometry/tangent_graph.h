@@ -10,10 +10,12 @@
 // circles, and a tangent segment is kept exactly when the C-space's exact test finds that
 // rounded segment free. Partner lists are built on a circle's first use, segment tests on an
 // edge's first use, both kept (thread-safe; no answer depends on what was computed before).
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
@@ -28,15 +30,23 @@ struct DiskCircle {
   Point cone_from, cone_to;  // unit outward normals of the incoming and outgoing edge (vertices)
   double cone_start = 0, cone_width = 0;  // the same as angles: cone_from's, and the turn to cone_to
   std::size_t obstacle = 0;
+  // Certified (exactly): nothing but the circle's own vertex and its two edges (its own circle
+  // obstacle) comes within r of the ring from `grown` out to grown / cos(kIsolationHalfAngle),
+  // and the ring stays inside the bounds. Every arc polyline round it with half-angle at most
+  // that, inside its cone, is then free: no test needed.
+  bool isolated = false;
 };
 
 // One tangent segment: leaving circle `from` turning `from_side` (+1 counter-clockwise round the
 // centre, -1 clockwise), arriving at `to` turning `to_side`. A point end has radius 0.
 struct Tangent {
   Point from_point, to_point;  // on the grown circles, rounded to double
-  double from_angle = 0, to_angle = 0;  // directions from the centres to those points
+  Point from_dir, to_dir;      // unit directions from the centres to those points
   double length = 0;           // between the grown circles
 };
+inline double angle_of(Point unit_dir) { return std::atan2(unit_dir.y, unit_dir.x); }
+
+inline constexpr double kIsolationHalfAngle = 1e-2;
 
 class TangentGraph {
  public:
@@ -60,6 +70,8 @@ class TangentGraph {
   // The angle swept turning `side` round c from `from` to `to` (radians, >= 0), or -1 when that
   // leaves c's exposed cone or runs backwards.
   static double sweep(const DiskCircle& c, int side, double from, double to);
+  // The same from unit directions (the search's: one atan2, and none for a backward turn).
+  static double sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir);
   // Is the arc free (exactly, as the circumscribed polyline with half-angle <= h that stands
   // for it)? Kept per circle when the whole exposed arc is free.
   bool arc_free(std::size_t i, int side, double from, double swept) const;
@@ -75,7 +87,9 @@ class TangentGraph {
 // No vertex for an arc of (near) zero sweep.
 std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h);
 
-// Circles for every convex vertex (radius r) and circle obstacle (R + r), grown by `inflation`.
-std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation);
+// Circles for every convex vertex (radius r) and circle obstacle (R + r), grown by `inflation`,
+// each marked isolated or not (free_box: where the robot's centre must stay, if bounded).
+std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation,
+                                     const std::optional<Box>& free_box);
 
 }  // namespace psoplan
