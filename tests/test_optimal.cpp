@@ -161,14 +161,20 @@ TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iterat
   // a route around a square's rounded corner: a waypoint a rounding error off the guide's bend
   // would fall just inside a cell
   const std::vector<Obstacle> obs{square_obstacle(2, 2, 8, 8)};
-  CSpaceOptions o;
-  o.robot_radius = 0.5;
-  o.bounds = Box{0, 0, 10, 10};
-  ConfigurationSpace cs(obs, o);
-  const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
-  const double optimum = path_length(VisibilityPlanner().plan(problem).path);
-  const PlanResult r = PsoPlanner(PsoParameters{}).plan(problem);
-  REQUIRE(r.status == PlanStatus::ok);
-  REQUIRE_FALSE(r.convergence.empty());
-  REQUIRE(r.convergence.front() == Approx(optimum).epsilon(1e-12));
+  for (CSpaceModel model : {CSpaceModel::kgon, CSpaceModel::disk}) {
+    CSpaceOptions o;
+    o.robot_radius = 0.5;
+    o.bounds = Box{0, 0, 10, 10};
+    o.model = model;
+    ConfigurationSpace cs(obs, o);
+    const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
+    // the guide's lines cross: on the true disk the route's coarse form
+    const PlanResult guide = VisibilityPlanner().plan(problem);
+    const double start = path_length(model == CSpaceModel::disk ? guide.coarse_path : guide.path);
+    const PlanResult r = PsoPlanner(PsoParameters{}).plan(problem);
+    INFO(to_string(model));
+    REQUIRE(r.status == PlanStatus::ok);
+    REQUIRE_FALSE(r.convergence.empty());
+    REQUIRE(r.convergence.front() == Approx(start).epsilon(1e-12));
+  }
 }

@@ -187,21 +187,24 @@ class World:
         holes inside); a fault raises InputError naming obstacles[i].
     robot_radius: r >= 0; the robot is a disk of this radius.
     bounds: None or (xmin, ymin, xmax, ymax); the whole disk must stay inside.
-    disk_sides: the K-gon (3 ... 4096) that contains the disk in the C-space.
+    disk_sides: the K-gon (3 ... 4096) that contains the disk: the certified filter in front of the
+        true disk's exact test (cspace "disk"), or the robot itself (cspace "kgon").
+    cspace: "disk" (decide with the true disk, exact; the default) or "kgon" (the K-gon alone).
     """
 
     def __init__(self, obstacles: Iterable[Any] = (), robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
-                 disk_sides: int = 32) -> None:
+                 disk_sides: int = 32, cspace: str = "disk") -> None:
         items = [_obstacle_item(o, f"obstacles[{i}]") for i, o in enumerate(obstacles)]
-        self._world, ignored = _psoplan.make_world(items, float(robot_radius), _bounds(bounds), int(disk_sides))
+        self._world, ignored = _psoplan.make_world(items, float(robot_radius), _bounds(bounds), int(disk_sides), str(cspace))
         _warn(ignored)
 
     @classmethod
     def from_file(cls, path: str, robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
-                  disk_sides: int = 32) -> "World":
+                  disk_sides: int = 32, cspace: str = "disk") -> "World":
         """The obstacles of a WKT polygon file or a GeoJSON file."""
         world = cls.__new__(cls)
-        world._world, ignored = _psoplan.load_world(str(path), float(robot_radius), _bounds(bounds), int(disk_sides))
+        world._world, ignored = _psoplan.load_world(str(path), float(robot_radius), _bounds(bounds), int(disk_sides),
+                                                    str(cspace))
         _warn(ignored)
         return world
 
@@ -216,6 +219,10 @@ class World:
     @property
     def disk_sides(self) -> int:
         return self._world.disk_sides
+
+    @property
+    def cspace(self) -> str:
+        return self._world.cspace
 
     def __len__(self) -> int:
         return self._world.obstacle_count
@@ -293,9 +300,9 @@ class Scenario:
         return self.world.plan(self.start, self.goal, **options)
 
 
-def load_scenario(path: str, disk_sides: int = 32) -> Scenario:
+def load_scenario(path: str, disk_sides: int = 32, cspace: str = "disk") -> Scenario:
     """Read a scenario JSON file (start, goal, robot_radius, bounds, obstacles)."""
-    scenario = Scenario(_psoplan.load_scenario(str(path), int(disk_sides)))
+    scenario = Scenario(_psoplan.load_scenario(str(path), int(disk_sides), str(cspace)))
     _warn(scenario.warnings)
     return scenario
 

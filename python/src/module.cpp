@@ -25,11 +25,20 @@ std::optional<Box> to_box(const std::optional<std::tuple<double, double, double,
   return Box{std::get<0>(*b), std::get<1>(*b), std::get<2>(*b), std::get<3>(*b)};
 }
 
-WorldOptions options(double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
+// "disk" or "kgon" (the CLI's --cspace); anything else is bad input.
+CSpaceModel cspace_model(const std::string& name) {
+  if (name == "disk") return CSpaceModel::disk;
+  if (name == "kgon") return CSpaceModel::kgon;
+  throw InputError("cspace: \"" + name + "\" is not a C-space model (expected \"disk\" or \"kgon\")");
+}
+
+WorldOptions options(double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
+                     const std::string& cspace) {
   WorldOptions o;
   o.robot_radius = r;
   o.bounds = to_box(bounds);
   o.disk_sides = sides;
+  o.cspace = cspace_model(cspace);
   return o;
 }
 
@@ -45,7 +54,8 @@ auto as_input_error(const std::string& where, F&& f) {
 
 // The world, and what was read but ignored (z coordinates): Python warns with it.
 py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
-                           const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
+                           const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
+                           const std::string& cspace) {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> names, warnings;
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -64,7 +74,7 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
     }
   }
   auto world = as_input_error("World", [&] {
-    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides), std::move(names), "python");
+    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides, cspace), std::move(names), "python");
   });
   return py::make_tuple(world, warnings);
 }
@@ -197,11 +207,11 @@ py::list planners() {
   return out;
 }
 
-py::dict load(const std::string& path, int sides) {
+py::dict load(const std::string& path, int sides, const std::string& cspace) {
   Scenario s = load_scenario(path);
   complete_scenario(s, {});
   py::dict d;
-  d["world"] = std::make_shared<World>(make_world(s, sides));
+  d["world"] = std::make_shared<World>(make_world(s, sides, cspace_model(cspace)));
   d["start"] = py::make_tuple(s.start->x, s.start->y);
   d["goal"] = py::make_tuple(s.goal->x, s.goal->y);
   d["name"] = s.name;
@@ -217,6 +227,7 @@ PYBIND11_MODULE(_psoplan, m) {
   py::class_<World, std::shared_ptr<World>>(m, "World")
       .def_property_readonly("robot_radius", &World::robot_radius)
       .def_property_readonly("disk_sides", [](const World& w) { return w.options().disk_sides; })
+      .def_property_readonly("cspace", [](const World& w) { return std::string(to_string(w.options().cspace)); })
       .def_property_readonly("bounds", [](const World& w) -> py::object {
         if (!w.options().bounds) return py::none();
         const Box& b = *w.options().bounds;
@@ -230,9 +241,10 @@ PYBIND11_MODULE(_psoplan, m) {
         w.cspace();
       });
   m.def("make_world", &world_from_items);
-  m.def("load_world", [](const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides) {
+  m.def("load_world", [](const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
+                         const std::string& cspace) {
     std::vector<std::string> warnings;
-    auto world = std::make_shared<World>(as_input_error(path, [&] { return load_world(path, options(r, bounds, sides), &warnings); }));
+    auto world = std::make_shared<World>(as_input_error(path, [&] { return load_world(path, options(r, bounds, sides, cspace), &warnings); }));
     return py::make_tuple(world, warnings);
   });
   m.def("plan", &plan);

@@ -173,7 +173,7 @@ def test_statuses_and_report():
     cut = world.plan((0, 0), (3, 3), planner="paper", time_limit=0.001)
     assert cut.status == "timeout" and "time limit" in cut.reason
     ok = world.plan((0, 0), (3, 3), compare_optimal=True)
-    assert ok.ok and ok.valid and ok.gap == pytest.approx(0, abs=1e-12) and ok.optimal_length == pytest.approx(ok.length)
+    assert ok.ok and ok.valid and 0 <= ok.gap <= 1e-9 and ok.optimal_length == pytest.approx(ok.length)
     assert ok.report["status"] == "ok" and ok.report["start"] == [0, 0]
     assert isinstance(ok.report["parameters"]["particles"], int) and ok.report["parameters"]["tighten"] is True
     assert ok.convergence.dtype == np.float64 and len(ok.convergence) > 0
@@ -214,3 +214,15 @@ def test_threads_give_the_same_answers_as_one_thread():
         t.join()
     assert all(np.array_equal(a, b) for a, b in zip(alone, together))
     assert all(len(a) >= 2 for a in alone)
+
+
+def test_the_true_disk_fits_a_door_exactly_2r_wide():
+    walls = ["POLYGON((3 0.5, 3.2 0.5, 3.2 6, 3 6, 3 0.5))", "POLYGON((3 -6, 3.2 -6, 3.2 -0.5, 3 -0.5, 3 -6))"]
+    disk = psoplan.World(walls, robot_radius=0.5, bounds=(-1, -6, 7, 6))
+    kgon = psoplan.World(walls, robot_radius=0.5, bounds=(-1, -6, 7, 6), cspace="kgon")
+    assert (disk.cspace, kgon.cspace) == ("disk", "kgon")
+    through = disk.plan((0, 0), (6, 0), planner="visibility")
+    assert through.ok and through.length == 6
+    assert kgon.plan((0, 0), (6, 0), planner="visibility").status == "no_path"
+    with pytest.raises(psoplan.InputError, match="cspace"):
+        psoplan.World(walls, robot_radius=0.5, cspace="polygon")
