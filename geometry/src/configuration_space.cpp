@@ -152,7 +152,7 @@ struct ConfigurationSpace::Impl {
   // Does cell c block ab (a == b: a point)? The k-gon cell first: outside it is free. Inside
   // it, model disk asks the exact distance to the cell's own piece (a polygon's k-gon cells are
   // exact for r = 0; a circle's never are).
-  bool blocks(const ConvexCell& c, Point a, Point b) const {
+  [[gnu::always_inline]] bool blocks(const ConvexCell& c, Point a, Point b) const {
     if (!(a == b ? inside_open(c, a) : meets_interior(c, a, b))) return false;
     if (options.model == CSpaceModel::kgon) return true;
     const double r = options.robot_radius;

@@ -265,6 +265,10 @@ bool TangentGraph::visible(std::size_t i, int side, std::size_t k) const {
   return free;
 }
 
+bool TangentGraph::known_blocked(std::size_t i, int side, std::size_t k) const {
+  return impl_->list(i, side).state[k].load(std::memory_order_relaxed) == 2;
+}
+
 bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) const {
   const DiskCircle& c = impl_->circles[i];
   if (!(swept > 1e-15) || c.isolated) return true;

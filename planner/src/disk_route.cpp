@@ -139,6 +139,7 @@ class DiskAStar {
     const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
     const std::uint64_t base = (std::uint64_t{2} * s.circle + (s.side > 0)) << 32;
     for (std::uint32_t k = 0; k < partners.size(); ++k) {
+      if (graph_.known_blocked(s.circle, s.side, k)) continue;
       const std::uint32_t j = partners[k] >> 1;
       const int side = (partners[k] & 1) ? 1 : -1;
       if (!TangentGraph::tangent(here, s.side, graph_.circle(j), side, t)) continue;

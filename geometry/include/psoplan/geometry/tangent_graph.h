@@ -63,6 +63,8 @@ class TangentGraph {
   const std::vector<std::uint32_t>& partners(std::size_t i, int side) const;
   // Exact, kept: is the k-th partner's rounded tangent segment free?
   bool visible(std::size_t i, int side, std::size_t k) const;
+  // Has an earlier visible() found it blocked? (A search skips it without computing it.)
+  bool known_blocked(std::size_t i, int side, std::size_t k) const;
 
   // The tangent from circle i (side) to circle j (side_j); false when there is none, or an end
   // falls outside its circle's cone. A point is a circle of radius 0 (pass a DiskCircle).
