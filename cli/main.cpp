@@ -69,7 +69,7 @@ std::uint64_t parse_seed(const std::string& s) {
 }
 
 struct CommonFlags {
-  std::string start, goal;
+  std::string start, goal, cspace = "disk";
   std::optional<double> radius;
 };
 
@@ -84,11 +84,10 @@ void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_si
                   "sides of the polygon that contains the disk: the C-space's certified filter (--cspace disk) "
                   "or the robot itself (--cspace kgon) (default 32)")
       ->check(CLI::Range(3, 4096));
-  app->add_option("--cspace", o.cspace,
+  app->add_option("--cspace", f.cspace,
                   "disk: decide with the true disk, exact (default); kgon: the K-gon alone (conservative: "
                   "closes gaps up to 2r/cos(pi/K) wide)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, CSpaceModel>{{"disk", CSpaceModel::disk},
-                                                                           {"kgon", CSpaceModel::kgon}}));
+      ->check(CLI::IsMember({"disk", "kgon"}));
 }
 
 void add_common(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_sides) {
@@ -100,6 +99,7 @@ void finish_common(CommonOptions& o, const CommonFlags& f) {
   o.overrides.start = parse_point(f.start, "--start");
   o.overrides.goal = parse_point(f.goal, "--goal");
   o.overrides.robot_radius = f.radius;
+  o.cspace = f.cspace == "kgon" ? CSpaceModel::kgon : CSpaceModel::disk;
 }
 
 // The flag of a registry parameter: --stall-iterations for stall_iterations; a switch that is

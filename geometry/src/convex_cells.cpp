@@ -156,8 +156,8 @@ bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& 
 }
 
 CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius, int disk_sides, bool inscribed) {
-  const auto polygon = inscribed ? inscribed_disk_polygon : disk_polygon;
-  const std::vector<Point> kgon = polygon(robot_radius, 0, disk_sides);
+  const auto disk_kgon = inscribed ? inscribed_disk_polygon : disk_polygon;
+  const std::vector<Point> kgon = disk_kgon(robot_radius, 0, disk_sides);
   CellSet set;
   std::vector<ConvexCell>& cells = set.cells;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -165,7 +165,7 @@ CellSet build_cells(const std::vector<Obstacle>& obstacles, double robot_radius,
     ConvexCell cell;
     cell.obstacle = i;
     if (o.kind == Obstacle::Kind::circle) {
-      if (grow_piece({o.circle.center}, polygon(o.circle.radius, robot_radius, disk_sides),
+      if (grow_piece({o.circle.center}, disk_kgon(o.circle.radius, robot_radius, disk_sides),
                      cell))
         cells.push_back(cell);
       continue;

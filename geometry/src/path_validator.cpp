@@ -263,6 +263,10 @@ struct Judge {
   std::vector<bool> entered;  // point robot only: the path enters this obstacle's interior
   std::vector<Box> boxes;     // each obstacle's box (a circle's centre)
   std::vector<double> required_upper;  // certified upper bounds of required(i)
+  struct Prune {
+    double clearance = NAN, minimum = NAN, value = 0;  // prune_above(i) for these bounds
+  };
+  std::vector<Prune> prune;
   // Certified upper bound on the smallest clearance found so far. A segment-obstacle pair
   // whose lower bound exceeds both what obstacle i requires and this cannot decide a
   // violation, nor the reported clearance: it is skipped without exact arithmetic.
@@ -270,6 +274,7 @@ struct Judge {
 
   Judge(const std::vector<Obstacle>& o, double radius)
       : obstacles(o), r(radius), minimum(o.size()), entered(o.size(), false) {
+    prune.resize(o.size());
     for (std::size_t i = 0; i < o.size(); ++i) {
       if (is_circle(i)) {
         const Point c = o[i].circle.center;
@@ -294,10 +299,16 @@ struct Judge {
   }
 
   // Above this squared distance to obstacle i nothing can change the verdict or the report.
-  double prune_above(std::size_t i) const {
-    const I reach = I(clearance_upper) + I(circle_radius(i));
-    const double global = std::isfinite(clearance_upper) ? CGAL::square(reach).sup() : clearance_upper;
-    return std::min(minimum[i].upper, std::max(required_upper[i], global));
+  // Kept per obstacle until the clearance bound moves: it is asked for every segment and
+  // obstacle, and the interval square costs more than the box test it feeds.
+  double prune_above(std::size_t i) {
+    Prune& p = prune[i];
+    if (p.clearance != clearance_upper || p.minimum != minimum[i].upper) {
+      const I reach = I(clearance_upper) + I(circle_radius(i));
+      const double global = std::isfinite(clearance_upper) ? CGAL::square(reach).sup() : clearance_upper;
+      p = {clearance_upper, minimum[i].upper, std::min(minimum[i].upper, std::max(required_upper[i], global))};
+    }
+    return p.value;
   }
 
   void offer(std::size_t i, const Q& d) {
