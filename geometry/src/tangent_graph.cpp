@@ -17,15 +17,10 @@ constexpr double kTwoPi = 2 * kPi;
 // candidates; a tangent point a hair outside its cone is judged by the exact segment test, and
 // the planner's whole path by the exact validator.
 constexpr double kSlack = 1e-9;
-// Half-angles of the polylines that stand for arcs in the graph's arc tests: coarse for the
-// whole exposed arc of a circle (tested once), finer for a part of one that is not all free.
-constexpr double kWholeArcStep = kIsolationHalfAngle;
-constexpr double kPartArcStep = kWholeArcStep;
-
-double wrap(double a) {
-  a = std::fmod(a, kTwoPi);
-  return a < 0 ? a + kTwoPi : a;
-}
+// Half-angle of the polylines that stand for arcs in the graph's arc tests (the whole exposed
+// arc of a circle, tested once, and a part of one that is not all free); the planner's own
+// output is tested piece by piece again.
+constexpr double kArcStep = kIsolationHalfAngle;
 
 Point unit(Point v) {
   const double l = std::hypot(v.x, v.y);
@@ -63,22 +58,6 @@ bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b,
   out.to_dir = wb;
   out.length = root;
   return true;
-}
-
-double TangentGraph::sweep(const DiskCircle& c, int side, double from, double to) {
-  if (c.grown == 0) return 0;
-  if (c.full) {
-    const double s = side > 0 ? wrap(to - from) : wrap(from - to);
-    return s > kTwoPi - kSlack ? 0 : s;
-  }
-  auto position = [&](double angle) {
-    double p = wrap(angle - c.cone_start);
-    return p > kTwoPi - kSlack ? p - kTwoPi : p;
-  };
-  const double pf = position(from), pt = position(to);
-  if (pf > c.cone_width + kSlack || pt > c.cone_width + kSlack) return -1;
-  const double s = side > 0 ? pt - pf : pf - pt;
-  return s < -kSlack ? -1 : std::max(s, 0.0);
 }
 
 double TangentGraph::sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir) {
@@ -274,14 +253,14 @@ bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) 
   if (!(swept > 1e-15) || c.isolated) return true;
   std::uint8_t state = impl_->arc_state[i].load(std::memory_order_relaxed);
   if (!state) {
-    const std::vector<Point> whole = c.full ? arc_polyline(c, 1, 0, kTwoPi, kWholeArcStep)
-                                            : arc_polyline(c, 1, c.cone_start, c.cone_width, kWholeArcStep);
+    const std::vector<Point> whole = c.full ? arc_polyline(c, 1, 0, kTwoPi, kArcStep)
+                                            : arc_polyline(c, 1, c.cone_start, c.cone_width, kArcStep);
     std::vector<Point> ring = whole;
     if (c.full && !ring.empty()) ring.push_back(ring.front());
     state = impl_->polyline_free(ring) ? 1 : 2;
     impl_->arc_state[i].store(state, std::memory_order_relaxed);
   }
-  return state == 1 || impl_->polyline_free(arc_polyline(c, side, from, swept, kPartArcStep));
+  return state == 1 || impl_->polyline_free(arc_polyline(c, side, from, swept, kArcStep));
 }
 
 }  // namespace psoplan

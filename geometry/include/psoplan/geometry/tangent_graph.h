@@ -69,10 +69,9 @@ class TangentGraph {
   // The tangent from circle i (side) to circle j (side_j); false when there is none, or an end
   // falls outside its circle's cone. A point is a circle of radius 0 (pass a DiskCircle).
   static bool tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out);
-  // The angle swept turning `side` round c from `from` to `to` (radians, >= 0), or -1 when that
-  // leaves c's exposed cone or runs backwards.
-  static double sweep(const DiskCircle& c, int side, double from, double to);
-  // The same from unit directions (the search's: one atan2, and none for a backward turn).
+  // The angle swept turning `side` round c from direction from_dir to to_dir (unit vectors from
+  // the centre; radians, >= 0), or -1 when that runs backwards through a vertex's cone (both
+  // directions must lie in it: tangent() checks). One atan2, none for a backward turn.
   static double sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir);
   // Is the arc free (exactly, as the circumscribed polyline with half-angle <= h that stands
   // for it)? Kept per circle when the whole exposed arc is free.
