@@ -92,8 +92,8 @@ std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, doub
 namespace {
 
 // The certificate of DiskCircle::isolated, decided exactly edge by edge (a box first).
-bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, double r,
-              const std::optional<Box>& free_box, std::size_t own_ring) {
+bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
+              double r, const std::optional<Box>& free_box, std::size_t own_ring) {
   const double ring = c.grown / std::cos(kIsolationHalfAngle) * (1 + 0x1p-40);
   const double reach = (ring + r) * (1 + 0x1p-50);  // a hair up: the sum rounds
   const Point v = c.center;
@@ -103,8 +103,7 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, doubl
   const Circle point{v, 0};
   for (std::size_t j = 0; j < obstacles.size(); ++j) {
     const Obstacle& o = obstacles[j];
-    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    extend(b, o);
+    const Box& b = boxes[j];
     if (b.xmin - v.x > reach || v.x - b.xmax > reach || b.ymin - v.y > reach || v.y - b.ymax > reach) continue;
     if (o.kind == Obstacle::Kind::circle) {
       if (j != c.obstacle && !detail::segment_clears_circle(o.circle, reach, v, v)) return false;
@@ -134,6 +133,11 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, doubl
 std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation,
                                      const std::optional<Box>& free_box) {
   std::vector<DiskCircle> out;
+  std::vector<Box> boxes;  // each obstacle's, once: every circle's certificate scans them
+  for (const Obstacle& o : obstacles) {
+    boxes.push_back({INFINITY, INFINITY, -INFINITY, -INFINITY});
+    extend(boxes.back(), o);
+  }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
     if (o.kind == Obstacle::Kind::circle) {
@@ -143,7 +147,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
       c.grown = c.radius + inflation;
       c.full = true;
       c.obstacle = i;
-      c.isolated = inflation > 0 && isolated(c, obstacles, r, free_box, 0);
+      c.isolated = inflation > 0 && isolated(c, obstacles, boxes, r, free_box, 0);
       out.push_back(c);
       continue;
     }
@@ -164,7 +168,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
         c.cone_width = std::atan2(c.cone_from.x * c.cone_to.y - c.cone_from.y * c.cone_to.x,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
-        c.isolated = inflation > 0 && isolated(c, obstacles, r, free_box, this_ring);
+        c.isolated = inflation > 0 && isolated(c, obstacles, boxes, r, free_box, this_ring);
         out.push_back(c);
       }
     };

@@ -585,32 +585,33 @@ std::string format_curve(const CurvedPath& path) {
   return o.str();
 }
 
-std::string format_curve_polygons(const std::vector<CurvePolygon>& polygons) {
-  if (polygons.empty()) return "MULTISURFACE EMPTY\n";
+namespace {
+
+// A collection of polygons: KEYWORD(MEMBER(outer, hole, ...), ...), or KEYWORD EMPTY.
+template <class P, class WriteRing>
+std::string format_polygons(const char* keyword, const char* member, const std::vector<P>& polygons,
+                            WriteRing write_ring) {
+  if (polygons.empty()) return std::string(keyword) + " EMPTY\n";
   std::ostringstream o;
-  o << "MULTISURFACE(";
+  o << keyword << '(';
   for (std::size_t i = 0; i < polygons.size(); ++i) {
-    o << (i ? ", " : "") << "CURVEPOLYGON(";
-    format_curve_ring(o, polygons[i].outer);
-    for (const CurvedPath& h : polygons[i].holes) o << ", ", format_curve_ring(o, h);
+    o << (i ? ", " : "") << member;
+    write_ring(o, polygons[i].outer);
+    for (const auto& h : polygons[i].holes) o << ", ", write_ring(o, h);
     o << ')';
   }
   o << ")\n";
   return o.str();
 }
 
+}  // namespace
+
+std::string format_curve_polygons(const std::vector<CurvePolygon>& polygons) {
+  return format_polygons("MULTISURFACE", "CURVEPOLYGON(", polygons, format_curve_ring);
+}
+
 std::string format_multipolygon(const std::vector<Polygon>& polygons) {
-  std::ostringstream o;
-  if (polygons.empty()) return "MULTIPOLYGON EMPTY\n";
-  o << "MULTIPOLYGON(";
-  for (std::size_t i = 0; i < polygons.size(); ++i) {
-    o << (i ? ", " : "") << '(';
-    format_ring(o, polygons[i].outer);
-    for (const Ring& h : polygons[i].holes) o << ", ", format_ring(o, h);
-    o << ')';
-  }
-  o << ")\n";
-  return o.str();
+  return format_polygons("MULTIPOLYGON", "(", polygons, format_ring);
 }
 
 std::vector<Obstacle> read_polygon_file(const std::string& path, std::vector<std::string>* names,

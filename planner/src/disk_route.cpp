@@ -81,16 +81,17 @@ class DiskAStar {
     return s.owner != kNone ? graph_.visible(s.owner, s.owner_side, s.k) : cs_.segment_free(s.leave, s.at);
   }
 
-  // Offers a route to the state at `key` (made on first offer) through u.
-  void relax(std::uint64_t key, std::uint32_t u, double g, const Tangent& t, std::uint32_t circle, int side,
-             double swept) {
+  // Offers a route to the state at `key` (made on first offer) through u; the state, or nullptr
+  // when it is closed or already as cheap.
+  State* relax(std::uint64_t key, std::uint32_t u, double g, const Tangent& t, std::uint32_t circle, int side,
+               double swept) {
     std::uint32_t& slot = ids_.try_emplace(key, kNone).first->second;
     if (slot == kNone) {
       slot = static_cast<std::uint32_t>(states_.size());
       states_.emplace_back();
     }
     State& w = states_[slot];
-    if (w.closed || !(g < w.g)) return;
+    if (w.closed || !(g < w.g)) return nullptr;
     w.circle = circle;
     w.side = side;
     w.dir = t.to_dir;
@@ -100,6 +101,7 @@ class DiskAStar {
     w.leave = t.from_point;
     w.swept = swept;
     open_.push({g + h(slot), slot});
+    return &w;
   }
 
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
@@ -150,11 +152,11 @@ class DiskAStar {
       auto it = ids_.find(base | k);
       if (it != ids_.end() && (states_[it->second].closed || !(g < states_[it->second].g))) continue;
       if (!arc_ok(s, swept)) continue;
-      relax(base | k, u, g, t, j, side, swept);
-      State& w = states_[ids_[base | k]];
-      w.owner = s.circle;
-      w.owner_side = s.side;
-      w.k = k;
+      if (State* w = relax(base | k, u, g, t, j, side, swept)) {
+        w->owner = s.circle;
+        w->owner_side = s.side;
+        w->k = k;
+      }
     }
   }
 
