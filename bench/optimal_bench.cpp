@@ -1,6 +1,6 @@
 // Planners against the exact optimum (visibility) on the paper's four environments and seeded
 // random scenes; with OMPL available, RRT* and BIT* on the same scenes.
-// Usage: optimal_bench [random_scenes=20] [pso_seeds=5] [ompl=1] [data_dir]
+// Usage: optimal_bench [random_scenes=20] [pso_seeds=5] [ompl=1] [data_dir] [with_paper=1]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   const int seeds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   [[maybe_unused]] const bool with_ompl = argc > 3 ? std::atoi(argv[3]) != 0 : true;
   const std::string dir = argc > 4 ? argv[4] : PSOPLAN_DATA_DIR;
+  const bool with_paper = argc > 5 ? std::atoi(argv[5]) != 0 : true;  // 0: profile visibility and pso alone
   std::vector<Scenario> scenes = bench::paper_scenes(dir);
   for (Scenario& s : bench::random_scenes(random_count, 2026)) scenes.push_back(s);
 
@@ -91,10 +92,13 @@ int main(int argc, char** argv) {
     }
     ++solvable;
 
-    SolveOptions paper_options;
-    paper_options.planner = "paper";
-    const Solution pr = solve(world, query, paper_options);
-    const double pg = record(paper, world, s, pr.ok() ? &pr.path : nullptr, pr.plan_ms, optimal);
+    double pg = NAN;
+    if (with_paper) {
+      SolveOptions paper_options;
+      paper_options.planner = "paper";
+      const Solution pr = solve(world, query, paper_options);
+      pg = record(paper, world, s, pr.ok() ? &pr.path : nullptr, pr.plan_ms, optimal);
+    }
     std::vector<double> scene_gaps, scene_times;
     for (int seed = 1; seed <= seeds; ++seed) {
       SolveOptions p;
