@@ -23,40 +23,58 @@ double turning(const std::vector<Point>& path) {
   return t;
 }
 
-double point_segment_distance(Point p, Point a, Point b) {
+double point_segment_distance2(Point p, Point a, Point b) {
   double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
   double t = l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0;
-  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+  double ex = p.x - a.x - t * dx, ey = p.y - a.y - t * dy;
+  return ex * ex + ey * ey;
 }
 
-double segment_distance(Point a, Point b, Point c, Point d) {
-  if (orientation(a, b, c) * orientation(a, b, d) < 0 && orientation(c, d, a) * orientation(c, d, b) < 0)
-    return 0;
-  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
-                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+// Rounded throughout (an objective term: exact predicates here cost more than the swarm).
+double cross(Point o, Point a, Point b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+double segment_distance2(Point a, Point b, Point c, Point d) {
+  if (cross(a, b, c) * cross(a, b, d) < 0 && cross(c, d, a) * cross(c, d, b) < 0) return 0;
+  return std::min({point_segment_distance2(a, c, d), point_segment_distance2(b, c, d),
+                   point_segment_distance2(c, a, b), point_segment_distance2(d, a, b)});
 }
 
-// Distance from segment ab to the C-space cells (rounded, at most cap): an objective term
-// only; the reported clearance comes from the exact validator.
-double segment_clearance(Point a, Point b, const ConfigurationSpace& cs, double cap) {
-  double best = cap;
-  for (const ConvexCell& c : cs.cells()) {
-    if (std::min(a.x, b.x) - c.box.xmax > best || c.box.xmin - std::max(a.x, b.x) > best ||
-        std::min(a.y, b.y) - c.box.ymax > best || c.box.ymin - std::max(a.y, b.y) > best)
+// Distance from segment ab to the given cells (rounded, at most cap): an objective term only;
+// the reported clearance comes from the exact validator. Squared until the end.
+double segment_clearance(Point a, Point b, const std::vector<const ConvexCell*>& cells, double cap) {
+  double best = cap, best2 = cap * cap;
+  for (const ConvexCell* c : cells) {
+    if (std::min(a.x, b.x) - c->box.xmax > best || c->box.xmin - std::max(a.x, b.x) > best ||
+        std::min(a.y, b.y) - c->box.ymax > best || c->box.ymin - std::max(a.y, b.y) > best)
       continue;
-    for (std::size_t k = 0; k < c.vertices.size(); ++k)
-      best = std::min(best, segment_distance(a, b, c.vertices[k], c.vertices[(k + 1) % c.vertices.size()]));
+    for (std::size_t k = 0; k < c->vertices.size(); ++k)
+      best2 = std::min(best2, segment_distance2(a, b, c->vertices[k], c->vertices[(k + 1) % c->vertices.size()]));
+    best = std::sqrt(best2);
   }
   return best;
 }
 
-// The clearance reward: the length-weighted mean over segments of their capped clearance.
+// The clearance reward: the length-weighted mean over segments of their capped clearance. The
+// cells are filtered once per run of segments (the true disk's paths have thousands of pieces,
+// a run of them round one corner), then per segment.
 double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace& cs, double cap) {
+  constexpr std::size_t kRun = 32;
   double sum = 0, total = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    double l = distance(path[i], path[i + 1]);
-    sum += l * segment_clearance(path[i], path[i + 1], cs, cap);
-    total += l;
+  std::vector<const ConvexCell*> near;
+  for (std::size_t first = 0; first + 1 < path.size(); first += kRun) {
+    const std::size_t last = std::min(first + kRun, path.size() - 1);  // the run's final point
+    Box run{path[first].x, path[first].y, path[first].x, path[first].y};
+    for (std::size_t i = first + 1; i <= last; ++i) extend(run, path[i]);
+    near.clear();
+    for (const ConvexCell& c : cs.cells())
+      if (!(run.xmin - c.box.xmax > cap || c.box.xmin - run.xmax > cap || run.ymin - c.box.ymax > cap ||
+            c.box.ymin - run.ymax > cap))
+        near.push_back(&c);
+    for (std::size_t i = first; i < last; ++i) {
+      double l = distance(path[i], path[i + 1]);
+      sum += l * segment_clearance(path[i], path[i + 1], near, cap);
+      total += l;
+    }
   }
   return total > 0 ? sum / total : 0;
 }
