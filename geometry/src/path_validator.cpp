@@ -353,6 +353,11 @@ struct Judge {
 
 // How far the disk at p leaves the box on its first short side (positive), if it does.
 std::optional<Q> point_bounds_shortfall(const Box& b, double r, Point p) {
+  // A filter first: a rounded difference is within 2^-53 relative of the exact one (and keeps
+  // its sign), so one at least r (1 + 2^-50) proves the exact one at least r.
+  const double enough = r * (1 + 0x1p-50);
+  if (p.x - b.xmin >= enough && b.xmax - p.x >= enough && p.y - b.ymin >= enough && b.ymax - p.y >= enough)
+    return std::nullopt;
   const Q qr(r), x(p.x), y(p.y);
   const Q shortfalls[4] = {Q(b.xmin) + qr - x, x + qr - Q(b.xmax), Q(b.ymin) + qr - y, y + qr - Q(b.ymax)};
   for (const Q& s : shortfalls)
