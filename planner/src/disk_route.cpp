@@ -259,7 +259,9 @@ double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double 
   double turned = 0;
   for (const DiskRoute::Turn& t : route.turns) turned += graph.circle(t.circle).grown * t.swept;
   if (!(turned > 0)) return 0.1;
-  return std::min(0.1, std::sqrt(3 * tolerance * route.length / turned));
+  // aimed at 0.9 of the tolerance: the leading term alone leaves no room for the rest (the
+  // tangent pieces, rounding), and a miss costs a second polyline twice as fine
+  return std::min(0.1, std::sqrt(3 * 0.9 * tolerance * route.length / turned));
 }
 
 namespace {
@@ -285,20 +287,19 @@ std::vector<Point> turn_polyline(const DiskCircle& c, const DiskRoute::Turn& t, 
 }  // namespace
 
 std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
-                                  double h, std::vector<char>* certified) {
+                                  double h, std::vector<std::uint32_t>* round_of) {
   std::vector<Point> out{start};
-  if (certified) certified->clear();
+  if (round_of) round_of->clear();
   for (const DiskRoute::Turn& t : route.turns) {
-    const DiskCircle& c = graph.circle(t.circle);
-    const std::vector<Point> arc = turn_polyline(c, t, h);
-    if (certified && !arc.empty()) {
-      certified->push_back(0);  // the tangent segment into the arc
-      certified->insert(certified->end(), arc.size() - 1, c.isolated && h <= kIsolationHalfAngle);
+    const std::vector<Point> arc = turn_polyline(graph.circle(t.circle), t, h);
+    if (round_of && !arc.empty()) {
+      round_of->push_back(0);  // the tangent segment into the arc
+      round_of->insert(round_of->end(), arc.size() - 1, static_cast<std::uint32_t>(t.circle + 1));
     }
     out.insert(out.end(), arc.begin(), arc.end());
   }
   out.push_back(goal);
-  if (certified) certified->push_back(0);
+  if (round_of) round_of->push_back(0);
   return out;
 }
 
