@@ -203,7 +203,7 @@ struct ConfigurationSpace::Impl {
     }
   }
   bool point_free(Point p) const;
-  bool segment_free(Point a, Point b) const;
+  bool segment_free(Point a, Point b, const DiskCircle* round = nullptr) const;
 
   mutable std::once_flag union_once, disk_once, corners_once, graph_once, tangent_once[2];
   mutable std::unique_ptr<TangentGraph> tangents[2];
@@ -272,17 +272,27 @@ bool ConfigurationSpace::Impl::point_free(Point p) const {
   return true;
 }
 
-bool ConfigurationSpace::Impl::segment_free(Point a, Point b) const {
-  if (a == b) return point_free(a);
+namespace {
+// Is c the material of the circle's own (see TangentGraph::SegmentTest)?
+bool owned_by(const ConvexCell& c, const DiskCircle& round) {
+  if (c.obstacle != round.obstacle) return false;
+  if (round.full) return c.piece.empty();
+  return std::find(c.piece.begin(), c.piece.end(), round.center) != c.piece.end();
+}
+}  // namespace
+
+bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* round) const {
+  if (a == b && !round) return point_free(a);
   if (bounds_empty) return false;
   if (free_box && !(inside_closed(*free_box, a) && inside_closed(*free_box, b)))
     return false;
+  auto blocked_by = [&](const ConvexCell& c) { return !(round && owned_by(c, *round)) && blocks(c, a, b); };
   if (scan()) {
     for (const ConvexCell& c : cells)
-      if (blocks(c, a, b)) return false;
+      if (blocked_by(c)) return false;
   } else {
     bool blocked = false;
-    for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = blocks(c, a, b); });
+    for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = blocked_by(c); });
     if (blocked) return false;
   }
   for (const detail::Seam& s : seams)
@@ -337,10 +347,17 @@ const TangentGraph& ConfigurationSpace::tangent_graph(bool exact_radius) const {
       scale = std::max({scale, std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
     }
     const double inflation = exact_radius ? 0 : std::ldexp(scale, -40);
+    std::vector<std::vector<ConvexPiece>> pieces(impl_->obstacles.size());
+    for (const ConvexCell& cell : impl_->cells)
+      if (!cell.piece.empty()) {
+        ConvexPiece p{&cell.piece, {INFINITY, INFINITY, -INFINITY, -INFINITY}};
+        for (Point q : cell.piece) extend(p.box, q);
+        pieces[cell.obstacle].push_back(p);
+      }
     const Impl* impl = impl_.get();
     impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
-        disk_circles(impl_->obstacles, impl_->options.robot_radius, inflation, impl_->free_box),
-        [impl](Point a, Point b) { return impl->segment_free(a, b); });
+        disk_circles(impl_->obstacles, pieces, impl_->options.robot_radius, inflation, impl_->free_box),
+        [impl](Point a, Point b, const DiskCircle* round) { return impl->segment_free(a, b, round); });
   });
   return *impl_->tangents[exact_radius];
 }

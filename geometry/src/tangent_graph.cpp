@@ -91,38 +91,33 @@ std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, doub
 
 namespace {
 
-// The certificate of DiskCircle::isolated, decided exactly edge by edge (a box first).
+// The certificate of DiskCircle::isolated, decided exactly piece by piece (a box first).
+// A convex piece with the vertex among its own is skipped: its angle there is at most the
+// obstacle's, so its normal cone holds the circle's, and from a point in that cone its nearest
+// point is the vertex itself (distance >= the radius). Every other piece and circle must stay
+// r clear of the whole disk out to the ring.
 bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
-              double r, const std::optional<Box>& free_box, std::size_t own_ring) {
+              const std::vector<std::vector<ConvexPiece>>& pieces, double r, const std::optional<Box>& free_box) {
   const double ring = c.grown / std::cos(kIsolationHalfAngle) * (1 + 0x1p-40);
   const double reach = (ring + r) * (1 + 0x1p-50);  // a hair up: the sum rounds
   const Point v = c.center;
   if (free_box && !(free_box->xmin <= v.x - ring && v.x + ring <= free_box->xmax && free_box->ymin <= v.y - ring &&
                     v.y + ring <= free_box->ymax))
     return false;
-  const Circle point{v, 0};
+  auto far = [&](const Box& b) {
+    return b.xmin - v.x > reach || v.x - b.xmax > reach || b.ymin - v.y > reach || v.y - b.ymax > reach;
+  };
   for (std::size_t j = 0; j < obstacles.size(); ++j) {
-    const Obstacle& o = obstacles[j];
-    const Box& b = boxes[j];
-    if (b.xmin - v.x > reach || v.x - b.xmax > reach || b.ymin - v.y > reach || v.y - b.ymax > reach) continue;
-    if (o.kind == Obstacle::Kind::circle) {
-      if (j != c.obstacle && !detail::segment_clears_circle(o.circle, reach, v, v)) return false;
+    if (far(boxes[j])) continue;
+    if (obstacles[j].kind == Obstacle::Kind::circle) {
+      if (j != c.obstacle && !detail::segment_clears_circle(obstacles[j].circle, reach, v, v)) return false;
       continue;
     }
-    std::size_t ring_index = 0;
-    auto ring_clear = [&](const Ring& ring_points) {
-      const bool own = j == c.obstacle && ring_index++ == own_ring;
-      for (std::size_t k = 0; k < ring_points.size(); ++k) {
-        const Point p = ring_points[k], q = ring_points[(k + 1) % ring_points.size()];
-        if (own && (p == v || q == v)) continue;  // the vertex's own two edges
-        if (!detail::segment_clears_circle(point, reach, p, q)) return false;
-      }
-      return true;
-    };
-    for (const Polygon& p : o.polygons) {
-      if (!ring_clear(p.outer)) return false;
-      for (const Ring& h : p.holes)
-        if (!ring_clear(h)) return false;
+    for (const ConvexPiece& piece : pieces[j]) {
+      if (far(piece.box)) continue;
+      const std::vector<Point>& q = *piece.vertices;
+      if (j == c.obstacle && std::find(q.begin(), q.end(), v) != q.end()) continue;
+      if (!detail::segment_clears_piece(q, reach, v, v)) return false;
     }
   }
   return true;
@@ -130,7 +125,8 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
 
 }  // namespace
 
-std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation,
+std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
+                                     const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
                                      const std::optional<Box>& free_box) {
   std::vector<DiskCircle> out;
   std::vector<Box> boxes;  // each obstacle's, once: every circle's certificate scans them
@@ -147,13 +143,11 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
       c.grown = c.radius + inflation;
       c.full = true;
       c.obstacle = i;
-      c.isolated = inflation > 0 && isolated(c, obstacles, boxes, r, free_box, 0);
+      c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
       out.push_back(c);
       continue;
     }
-    std::size_t ring_index = 0;  // over the obstacle's rings, outer rings and holes in order
     auto ring_circles = [&](const Ring& ring) {
-      const std::size_t this_ring = ring_index++;
       const std::size_t m = ring.size();
       for (std::size_t k = 0; k < m; ++k) {
         const Point u = ring[(k + m - 1) % m], v = ring[k], w = ring[(k + 1) % m];
@@ -168,7 +162,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
         c.cone_width = std::atan2(c.cone_from.x * c.cone_to.y - c.cone_from.y * c.cone_to.x,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
-        c.isolated = inflation > 0 && isolated(c, obstacles, boxes, r, free_box, this_ring);
+        c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
         out.push_back(c);
       }
     };
@@ -182,11 +176,11 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, dou
 
 struct TangentGraph::Impl {
   std::vector<DiskCircle> circles;
-  std::function<bool(Point, Point)> segment_free;
+  TangentGraph::SegmentTest segment_free;
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;  // 2 per circle: side -1, side +1
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
 
-  Impl(std::vector<DiskCircle> c, std::function<bool(Point, Point)> test)
+  Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
       : circles(std::move(c)), segment_free(std::move(test)) {
     lists = std::make_unique<std::atomic<PartnerList*>[]>(2 * circles.size());
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
@@ -218,14 +212,16 @@ struct TangentGraph::Impl {
     return *expected;
   }
 
-  bool polyline_free(const std::vector<Point>& v) const {
+  // An arc's circumscribed polyline round circle i.
+  bool polyline_free(std::size_t i, const std::vector<Point>& v) const {
+    const DiskCircle* round = circles[i].grown > circles[i].radius ? &circles[i] : nullptr;
     for (std::size_t k = 0; k + 1 < v.size(); ++k)
-      if (!segment_free(v[k], v[k + 1])) return false;
-    return v.size() != 1 || segment_free(v[0], v[0]);
+      if (!segment_free(v[k], v[k + 1], round)) return false;
+    return v.size() != 1 || segment_free(v[0], v[0], round);
   }
 };
 
-TangentGraph::TangentGraph(std::vector<DiskCircle> circles, std::function<bool(Point, Point)> segment_free)
+TangentGraph::TangentGraph(std::vector<DiskCircle> circles, SegmentTest segment_free)
     : impl_(std::make_unique<Impl>(std::move(circles), std::move(segment_free))) {}
 TangentGraph::~TangentGraph() = default;
 
@@ -243,7 +239,7 @@ bool TangentGraph::visible(std::size_t i, int side, std::size_t k) const {
   const std::uint32_t id = l.ids[k];
   Tangent t;
   tangent(impl_->circles[i], side, impl_->circles[id >> 1], (id & 1) ? 1 : -1, t);
-  const bool free = impl_->segment_free(t.from_point, t.to_point);
+  const bool free = impl_->segment_free(t.from_point, t.to_point, nullptr);
   l.state[k].store(free ? 1 : 2, std::memory_order_relaxed);
   return free;
 }
@@ -261,10 +257,15 @@ bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) 
                                             : arc_polyline(c, 1, c.cone_start, c.cone_width, kArcStep);
     std::vector<Point> ring = whole;
     if (c.full && !ring.empty()) ring.push_back(ring.front());
-    state = impl_->polyline_free(ring) ? 1 : 2;
+    state = impl_->polyline_free(i, ring) ? 1 : 2;
     impl_->arc_state[i].store(state, std::memory_order_relaxed);
   }
-  return state == 1 || impl_->polyline_free(arc_polyline(c, side, from, swept, kArcStep));
+  return state == 1 || impl_->polyline_free(i, arc_polyline(c, side, from, swept, kArcStep));
+}
+
+bool TangentGraph::arc_piece_free(std::size_t i, Point a, Point b) const {
+  const DiskCircle& c = impl_->circles[i];
+  return impl_->segment_free(a, b, c.grown > c.radius ? &c : nullptr);
 }
 
 }  // namespace psoplan

@@ -36,10 +36,11 @@ std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const
 LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal);
 
 // Arcs circumscribed by tangent pieces of half-angle <= h: start, arc vertices, goal.
-// certified (optional): per segment, 1 when it lies inside an isolated circle's ring (free:
-// see DiskCircle::isolated), 0 when it needs the exact test.
+// round_of (optional): per segment, k + 1 when it is a piece of the arc round circle k (the
+// exact test: TangentGraph::arc_piece_free, none inside an isolated circle's ring), 0 for a
+// tangent segment (the exact test: the C-space's).
 std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
-                                  double h, std::vector<char>* certified = nullptr);
+                                  double h, std::vector<std::uint32_t>* round_of = nullptr);
 // The half-angle that keeps route_polyline within `tolerance` (relative) of the route's length.
 double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double tolerance);
 // The route as tangent segments and CIRCULARSTRING-style arcs (tiny arcs as one vertex).

@@ -154,12 +154,17 @@ class LazyAStar {
 std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, const TangentGraph& graph,
                                                  const DiskRoute& route, Point start, Point goal,
                                                  double h, long long& tests) {
-  std::vector<char> certified;
+  std::vector<std::uint32_t> round_of;
+  auto piece_free = [&](std::size_t i, Point a, Point b) {
+    if (!round_of[i]) return ++tests, cs.segment_free(a, b);
+    const std::size_t k = round_of[i] - 1;
+    if (graph.circle(k).isolated && h <= kIsolationHalfAngle) return true;  // inside its ring
+    return ++tests, graph.arc_piece_free(k, a, b);
+  };
   for (int tries = 0; tries < 3; ++tries, h /= 4) {
-    std::vector<Point> path = route_polyline(graph, route, start, goal, h, &certified);
+    std::vector<Point> path = route_polyline(graph, route, start, goal, h, &round_of);
     bool free = true;
-    for (std::size_t i = 0; free && i + 1 < path.size(); ++i)
-      if (!certified[i]) free = (++tests, cs.segment_free(path[i], path[i + 1]));
+    for (std::size_t i = 0; free && i + 1 < path.size(); ++i) free = piece_free(i, path[i], path[i + 1]);
     if (free) return path;
   }
   return std::nullopt;

@@ -30,9 +30,9 @@ struct DiskCircle {
   Point cone_from, cone_to;  // unit outward normals of the incoming and outgoing edge (vertices)
   double cone_start = 0, cone_width = 0;  // the same as angles: cone_from's, and the turn to cone_to
   std::size_t obstacle = 0;
-  // Certified (exactly): nothing but the circle's own vertex and its two edges (its own circle
-  // obstacle) comes within r of the ring from `grown` out to grown / cos(kIsolationHalfAngle),
-  // and the ring stays inside the bounds. Every arc polyline round it with half-angle at most
+  // Certified (exactly): no material but the convex pieces that have the vertex as their own
+  // (its own circle obstacle) comes within r of the disk out to grown / cos(kIsolationHalfAngle),
+  // and that disk stays inside the bounds (the own pieces: see disk_circles). Every arc polyline round it with half-angle at most
   // that, inside its cone, is then free: no test needed.
   bool isolated = false;
 };
@@ -50,8 +50,11 @@ inline constexpr double kIsolationHalfAngle = 1e-2;
 
 class TangentGraph {
  public:
-  // segment_free: the C-space's exact test (model disk).
-  TangentGraph(std::vector<DiskCircle> circles, std::function<bool(Point, Point)> segment_free);
+  // segment_free(a, b, round): the C-space's exact test (model disk); with a circle given, the
+  // material of that circle's own (its convex pieces with its vertex, or its circle obstacle)
+  // is skipped: the caller vouches that ab lies in the circle's cone and outside the circle.
+  using SegmentTest = std::function<bool(Point, Point, const DiskCircle*)>;
+  TangentGraph(std::vector<DiskCircle> circles, SegmentTest segment_free);
   ~TangentGraph();
   TangentGraph(const TangentGraph&) = delete;
   TangentGraph& operator=(const TangentGraph&) = delete;
@@ -76,6 +79,11 @@ class TangentGraph {
   // Is the arc free (exactly, as the circumscribed polyline with half-angle <= h that stands
   // for it)? Kept per circle when the whole exposed arc is free.
   bool arc_free(std::size_t i, int side, double from, double swept) const;
+  // Exact: is ab, a piece of a polyline circumscribing an arc round circle i (both ends in its
+  // cone), free? On grown circles the circle's own material is skipped: from a point in the
+  // cone its nearest point is the vertex, and the piece keeps the inflation's margin beyond r
+  // (far above rounding). On true circles (no margin) the whole test runs.
+  bool arc_piece_free(std::size_t i, Point a, Point b) const;
 
  private:
   struct Impl;
@@ -88,9 +96,17 @@ class TangentGraph {
 // No vertex for an arc of (near) zero sweep.
 std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h);
 
+// A convex piece of a polygon obstacle (its vertices are the obstacle's own) and its box.
+struct ConvexPiece {
+  const std::vector<Point>* vertices = nullptr;
+  Box box;
+};
+
 // Circles for every convex vertex (radius r) and circle obstacle (R + r), grown by `inflation`,
-// each marked isolated or not (free_box: where the robot's centre must stay, if bounded).
-std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles, double r, double inflation,
+// each marked isolated or not (pieces: each obstacle's convex pieces, none for a circle;
+// free_box: where the robot's centre must stay, if bounded).
+std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
+                                     const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
                                      const std::optional<Box>& free_box);
 
 }  // namespace psoplan
