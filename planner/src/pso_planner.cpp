@@ -39,37 +39,49 @@ double segment_distance2(Point a, Point b, Point c, Point d) {
                    point_segment_distance2(c, a, b), point_segment_distance2(d, a, b)});
 }
 
-// Distance from segment ab to the given cells (rounded, at most cap): an objective term only;
-// the reported clearance comes from the exact validator. Squared until the end.
-double segment_clearance(Point a, Point b, const std::vector<const ConvexCell*>& cells, double cap) {
+struct Edge {
+  Point p, q;
+};
+
+// Distance from segment ab to the given cell edges (rounded, at most cap): an objective term
+// only; the reported clearance comes from the exact validator. Squared until the end.
+double segment_clearance(Point a, Point b, const std::vector<Edge>& edges, double cap) {
   double best = cap, best2 = cap * cap;
-  for (const ConvexCell* c : cells) {
-    if (std::min(a.x, b.x) - c->box.xmax > best || c->box.xmin - std::max(a.x, b.x) > best ||
-        std::min(a.y, b.y) - c->box.ymax > best || c->box.ymin - std::max(a.y, b.y) > best)
+  for (const Edge& e : edges) {
+    // boxes apart by more than best: the edge cannot come closer
+    if (std::min(a.x, b.x) - std::max(e.p.x, e.q.x) > best || std::min(e.p.x, e.q.x) - std::max(a.x, b.x) > best ||
+        std::min(a.y, b.y) - std::max(e.p.y, e.q.y) > best || std::min(e.p.y, e.q.y) - std::max(a.y, b.y) > best)
       continue;
-    for (std::size_t k = 0; k < c->vertices.size(); ++k)
-      best2 = std::min(best2, segment_distance2(a, b, c->vertices[k], c->vertices[(k + 1) % c->vertices.size()]));
+    best2 = std::min(best2, segment_distance2(a, b, e.p, e.q));
     best = std::sqrt(best2);
   }
   return best;
 }
 
-// The clearance reward: the length-weighted mean over segments of their capped clearance. The
-// cells are filtered once per run of segments (the true disk's paths have thousands of pieces,
-// a run of them round one corner), then per segment.
+// The clearance reward: the length-weighted mean over segments of their capped clearance to
+// the cells' edges. The edges are filtered once per run of segments (the true disk's paths
+// have thousands of pieces, a run of them round one corner), then per segment.
 double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace& cs, double cap) {
   constexpr std::size_t kRun = 32;
   double sum = 0, total = 0;
-  std::vector<const ConvexCell*> near;
+  std::vector<Edge> near;
+  auto apart = [cap](const Box& u, const Box& v) {
+    return u.xmin - v.xmax > cap || v.xmin - u.xmax > cap || u.ymin - v.ymax > cap || v.ymin - u.ymax > cap;
+  };
   for (std::size_t first = 0; first + 1 < path.size(); first += kRun) {
     const std::size_t last = std::min(first + kRun, path.size() - 1);  // the run's final point
     Box run{path[first].x, path[first].y, path[first].x, path[first].y};
     for (std::size_t i = first + 1; i <= last; ++i) extend(run, path[i]);
     near.clear();
-    for (const ConvexCell& c : cs.cells())
-      if (!(run.xmin - c.box.xmax > cap || c.box.xmin - run.xmax > cap || run.ymin - c.box.ymax > cap ||
-            c.box.ymin - run.ymax > cap))
-        near.push_back(&c);
+    for (const ConvexCell& c : cs.cells()) {
+      if (apart(run, c.box)) continue;
+      for (std::size_t k = 0; k < c.vertices.size(); ++k) {
+        const Edge e{c.vertices[k], c.vertices[(k + 1) % c.vertices.size()]};
+        Box edge_box{e.p.x, e.p.y, e.p.x, e.p.y};
+        extend(edge_box, e.q);
+        if (!apart(run, edge_box)) near.push_back(e);
+      }
+    }
     for (std::size_t i = first; i < last; ++i) {
       double l = distance(path[i], path[i + 1]);
       sum += l * segment_clearance(path[i], path[i + 1], near, cap);
@@ -230,11 +242,26 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
       return path;
     };
     // Violation: the blocked share of the path's segments and waypoints; feasible when 0.
-    Fitness fitness = [&](const std::vector<double>& u) {
+    // A free segment has free ends, so a waypoint is tested only between two blocked segments.
+    // Beside a feasible pbest, a position whose cost cannot be lower (its length, plus its
+    // turning, less the most clearance could earn) needs no test: the swarm keeps pbest.
+    std::vector<char> segment_free;
+    BoundedFitness fitness = [&](const std::vector<double>& u, const Score& pbest) {
       std::vector<Point> path = points(u);
+      if (pbest.feasible()) {
+        double floor = path_length(path);
+        if (p_.smoothness_weight != 0) floor += p_.smoothness_weight * turning(path);
+        if (p_.clearance_weight != 0) floor -= p_.clearance_weight * cap;
+        if (floor >= pbest.cost) return pbest;
+      }
       double blocked = 0;
-      for (std::size_t i = 1; i + 1 < path.size(); ++i) blocked += !cs.point_free(path[i]);
-      for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !cs.segment_free(path[i], path[i + 1]);
+      segment_free.assign(path.size() - 1, 0);
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        segment_free[i] = cs.segment_free(path[i], path[i + 1]);
+        blocked += !segment_free[i];
+      }
+      for (std::size_t i = 1; i + 1 < path.size(); ++i)
+        if (!segment_free[i - 1] && !segment_free[i]) blocked += !cs.point_free(path[i]);
       return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, cost(path)};
     };
     // Particle 0 starts on the guide; the others start pushed off it, every bend away from the

@@ -52,6 +52,14 @@ SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::v
                                      const Fitness& fitness, Random& random,
                                      const std::vector<std::vector<double>>& seeds,
                                      const std::function<bool()>& should_stop) const {
+  return minimise(lo, hi, [&fitness](const std::vector<double>& u, const Score&) { return fitness(u); }, random,
+                  seeds, should_stop);
+}
+
+SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
+                                     const BoundedFitness& fitness, Random& random,
+                                     const std::vector<std::vector<double>>& seeds,
+                                     const std::function<bool()>& should_stop) const {
   const std::size_t d = lo.size();
   const int n = std::max(1, p_.particles);
   const double inf = std::numeric_limits<double>::infinity();
@@ -73,7 +81,7 @@ SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::v
     const Score before = result.score;
     const double w = inertia_weight(it, p_.iterations, p_.w_max, p_.w_min);
     for (int i = 0; i < n; ++i) {
-      const Score f = fitness(x[i]);
+      const Score f = fitness(x[i], pbest_f[i]);
       ++result.evaluations;
       if (f < pbest_f[i]) pbest_f[i] = f, pbest[i] = x[i];
       if (f < result.score) result.score = f, result.best = x[i];

@@ -39,6 +39,10 @@ inline bool operator<(const Score& a, const Score& b) {
 }
 
 using Fitness = std::function<Score(const std::vector<double>&)>;
+// A fitness told the particle's pbest score: when it can prove the position's own score is not
+// below it, it may return any score not below it (neither pbest nor gbest then changes, so the
+// swarm runs exactly as with the true score) and skip the work.
+using BoundedFitness = std::function<Score(const std::vector<double>&, const Score& pbest)>;
 
 struct SwarmResult {
   std::vector<double> best;  // gbest
@@ -55,6 +59,10 @@ class SwarmOptimizer {
   // `should_stop` (optional) is asked after each iteration (a time limit).
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                        const Fitness& fitness, Random& random,
+                       const std::vector<std::vector<double>>& seeds = {},
+                       const std::function<bool()>& should_stop = {}) const;
+  SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
+                       const BoundedFitness& fitness, Random& random,
                        const std::vector<std::vector<double>>& seeds = {},
                        const std::function<bool()>& should_stop = {}) const;
 
