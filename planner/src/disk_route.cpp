@@ -36,13 +36,16 @@ struct State {
   bool tested = false, closed = false;
 };
 
+// A* over arrivals, lazily: an offer (a tangent from an expanded state) is a heap entry only;
+// its state is made when the offer is taken, the first time its arrival is taken (the
+// cheapest: one arrival point, one heuristic value). Most offers are never taken.
 class DiskAStar {
  public:
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
       : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline) {
-    states_.reserve(1 << 12);
-    ids_.reserve(1 << 12);
+    states_.reserve(1 << 10);
+    ids_.reserve(1 << 11);
     states_.resize(2);
     states_[0].at = start;
     states_[0].g = 0;
@@ -53,17 +56,20 @@ class DiskAStar {
   long long tests() const { return tests_; }
 
   std::optional<DiskRoute> run() {
-    open_.push({h(0), 0});
     long long pops = 0;
+    states_[0].closed = true;
+    expand(0);
     while (!open_.empty()) {
-      const auto [f, u] = open_.top();
+      const Offer o = open_.top();
       open_.pop();
-      State& s = states_[u];
-      if (s.closed || f != s.g + h(u)) continue;
       if (deadline_ && (++pops & 255) == 0 && std::chrono::steady_clock::now() >= *deadline_) return std::nullopt;
-      s.closed = true;
-      if (!s.tested && !edge_free(u)) continue;  // a blocked tangent: no parent can save it
-      if (u == 1) return route();
+      if (o.k == kGoalOffer) {
+        if (o.g != states_[1].g) continue;  // a stale offer
+        return route();
+      }
+      const std::uint32_t u = take(o);
+      if (u == kNone) continue;  // taken before
+      if (!edge_free(u)) continue;  // a blocked tangent: no parent can save it
       if (dominated(u)) continue;
       expand(u);
     }
@@ -71,9 +77,52 @@ class DiskAStar {
   }
 
  private:
-  using Entry = std::pair<double, std::uint32_t>;
+  static constexpr std::uint32_t kGoalOffer = kNone;
+  struct Offer {
+    double f, g, swept;  // swept: at the parent's circle
+    std::uint32_t parent;
+    std::uint32_t k;  // in the parent's partner list; from the start, 2 circle + (side > 0)
+    bool operator>(const Offer& o) const { return f > o.f; }
+  };
 
-  double h(std::uint32_t u) const { return distance(states_[u].at, goal_); }
+  double h(Point p) const { return distance(p, goal_); }
+
+  std::uint64_t key(const Offer& o) const {
+    if (o.parent == 0) return (std::uint64_t{1} << 62) + o.k;
+    const State& p = states_[o.parent];
+    return ((std::uint64_t{2} * p.circle + (p.side > 0)) << 32) | o.k;
+  }
+
+  // The offer's state, made now; kNone when its arrival was taken before (at no more cost).
+  std::uint32_t take(const Offer& o) {
+    const auto [it, fresh] = ids_.try_emplace(key(o), static_cast<std::uint32_t>(states_.size()));
+    if (!fresh) return kNone;
+    const State& p = states_[o.parent];
+    State w;
+    if (o.parent == 0) {
+      w.circle = o.k >> 1;
+      w.side = (o.k & 1) ? 1 : -1;
+    } else {
+      const std::uint32_t partner = graph_.partners(p.circle, p.side)[o.k];
+      w.circle = partner >> 1;
+      w.side = (partner & 1) ? 1 : -1;
+      w.owner = p.circle;
+      w.owner_side = p.side;
+      w.k = o.k;
+    }
+    const DiskCircle from = o.parent == 0 ? point_circle(start_) : graph_.circle(p.circle);
+    Tangent t;
+    TangentGraph::tangent(from, o.parent == 0 ? 1 : p.side, graph_.circle(w.circle), w.side, t);  // as offered
+    w.dir = t.to_dir;
+    w.at = t.to_point;
+    w.leave = t.from_point;
+    w.g = o.g;
+    w.parent = o.parent;
+    w.swept = o.swept;
+    w.closed = true;
+    states_.push_back(w);
+    return it->second;
+  }
 
   bool edge_free(std::uint32_t u) {
     ++tests_;
@@ -81,38 +130,14 @@ class DiskAStar {
     return s.owner != kNone ? graph_.visible(s.owner, s.owner_side, s.k) : cs_.segment_free(s.leave, s.at);
   }
 
-  // Offers a route to the state at `key` (made on first offer) through u; the state, or nullptr
-  // when it is closed or already as cheap.
-  State* relax(std::uint64_t key, std::uint32_t u, double g, const Tangent& t, std::uint32_t circle, int side,
-               double swept) {
-    std::uint32_t& slot = ids_.try_emplace(key, kNone).first->second;
-    if (slot == kNone) {
-      slot = static_cast<std::uint32_t>(states_.size());
-      states_.emplace_back();
-    }
-    State& w = states_[slot];
-    if (w.closed || !(g < w.g)) return nullptr;
-    w.circle = circle;
-    w.side = side;
-    w.dir = t.to_dir;
-    w.at = t.to_point;
-    w.g = g;
-    w.parent = u;
-    w.leave = t.from_point;
-    w.swept = swept;
-    open_.push({g + h(slot), slot});
-    return &w;
-  }
-
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
     State& w = states_[1];
-    if (w.closed || !(g < w.g)) return;
+    if (!(g < w.g)) return;
     w.g = g;
     w.parent = u;
     w.leave = t.from_point;
     w.swept = swept;
-    w.tested = true;  // goal edges are tested before they are offered
-    open_.push({g, 1});
+    open_.push({g, g, swept, u, kGoalOffer});  // goal edges are tested before they are offered
   }
 
   void expand(std::uint32_t u) {
@@ -120,7 +145,7 @@ class DiskAStar {
     const DiskCircle here = s.circle == kNone ? point_circle(start_) : graph_.circle(s.circle);
     const DiskCircle goal = point_circle(goal_);
     Tangent t;
-    // the goal first: its edge is tested now (otherwise it is popped again and again)
+    // the goal first: its edge is tested now (otherwise it is taken again and again)
     if (TangentGraph::tangent(here, s.side, goal, 1, t)) {
       const double swept = s.circle == kNone ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
       const double g = s.g + here.grown * swept + t.length;
@@ -135,7 +160,7 @@ class DiskAStar {
       for (std::uint32_t j = 0; j < graph_.size(); ++j)
         for (int side : {-1, 1})
           if (TangentGraph::tangent(here, 1, graph_.circle(j), side, t))
-            relax(std::uint64_t{2} * j + (side > 0) + (std::uint64_t{1} << 62), u, t.length, t, j, side, 0);
+            open_.push({t.length + h(t.to_point), t.length, 0, u, 2 * j + (side > 0)});
       return;
     }
     const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
@@ -145,18 +170,15 @@ class DiskAStar {
       const std::uint32_t j = partners[k] >> 1;
       const int side = (partners[k] & 1) ? 1 : -1;
       if (!TangentGraph::tangent(here, s.side, graph_.circle(j), side, t)) continue;
+      const double rest = h(t.to_point);
+      if (!(s.g + t.length + rest < states_[1].g)) continue;  // cannot beat the goal's offer
       const double swept = TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
       if (swept < 0) continue;
       const double g = s.g + here.grown * swept + t.length;
-      if (!(g + distance(t.to_point, goal_) < states_[1].g)) continue;  // cannot beat the goal's offer
-      auto it = ids_.find(base | k);
-      if (it != ids_.end() && (states_[it->second].closed || !(g < states_[it->second].g))) continue;
+      if (!(g + rest < states_[1].g)) continue;
+      if (ids_.count(base | k)) continue;  // taken already
       if (!arc_ok(s, swept)) continue;
-      if (State* w = relax(base | k, u, g, t, j, side, swept)) {
-        w->owner = s.circle;
-        w->owner_side = s.side;
-        w->k = k;
-      }
+      open_.push({g + rest, g, swept, u, k});
     }
   }
 
@@ -201,7 +223,7 @@ class DiskAStar {
   std::vector<State> states_;  // 0: start, 1: goal
   std::unordered_map<std::uint64_t, std::uint32_t> ids_;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> expanded_at_;  // by (circle, side)
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::priority_queue<Offer, std::vector<Offer>, std::greater<Offer>> open_;
   long long tests_ = 0;
 };
 
