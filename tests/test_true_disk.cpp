@@ -5,6 +5,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/tangent_graph.h"
 #include "psoplan/planner.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
@@ -198,4 +199,73 @@ TEST_CASE("random scenes: the true disk's route lies between the inscribed and t
     }
   }
   REQUIRE(compared >= 12);
+}
+
+TEST_CASE("arc pieces: skipping the circle's own material agrees with the whole exact test and the judge",
+          "[true disk][property]") {
+  Random rnd(77);
+  long long pieces = 0, blocked = 0, isolated_pieces = 0;
+  for (int scene = 0; scene < 12; ++scene) {
+    std::vector<Obstacle> obs = random_obstacles(rnd, 9, 1.5, 8.5, 0.3, 1.0);
+    Ring star;  // concave: its convex pieces meet at vertices (diagonals)
+    const double cx = rnd.uniform(2, 8), cy = rnd.uniform(2, 8);
+    for (int k = 0; k < 14; ++k) {
+      const double a = 2 * kPi * k / 14, radius = k % 2 ? 0.35 : 1.1;
+      star.push_back({cx + radius * std::cos(a), cy + radius * std::sin(a)});
+    }
+    obs.push_back(polygon_obstacle(star));
+    CSpaceOptions o;
+    o.robot_radius = rnd.uniform(0.02, 0.4);
+    // a U whose slot is narrower than 2r: arcs round a prong's inner vertex meet the other prong,
+    // another piece of the same obstacle
+    const double ux = rnd.uniform(1, 7), uy = rnd.uniform(1, 7), w = 0.4, g = o.robot_radius * rnd.uniform(0.5, 1.9);
+    obs.push_back(polygon_obstacle({{ux, uy}, {ux + 2 * w + g, uy}, {ux + 2 * w + g, uy + 2}, {ux + w + g, uy + 2},
+                                    {ux + w + g, uy + 0.5}, {ux + w, uy + 0.5}, {ux + w, uy + 2}, {ux, uy + 2}}));
+    const ConfigurationSpace cs(obs, o);
+    const TangentGraph& graph = cs.tangent_graph();
+    for (std::size_t i = 0; i < graph.size(); ++i) {
+      const DiskCircle& c = graph.circle(i);
+      for (int trial = 0; trial < 3; ++trial) {
+        const double width = c.full ? 2 * kPi : c.cone_width;
+        const double from = rnd.uniform(0, width), swept = rnd.uniform(0, width - from);
+        const double h = trial == 0 ? kIsolationHalfAngle : rnd.uniform(1e-4, 0.2);
+        const int side = trial == 1 ? -1 : 1;
+        const double start = c.full ? from : (side > 0 ? c.cone_start + from : c.cone_start + from + swept);
+        const std::vector<Point> v = arc_polyline(c, side, start, swept, h);
+        for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+          const bool skipping = graph.arc_piece_free(i, v[k], v[k + 1]);
+          INFO("scene " << scene << " circle " << i << " piece " << k);
+          REQUIRE(skipping == cs.segment_free(v[k], v[k + 1]));
+          REQUIRE(skipping == reference_check(obs, o.robot_radius, {v[k], v[k + 1]}).valid);
+          ++pieces;
+          blocked += !skipping;
+          if (c.isolated && h <= kIsolationHalfAngle) {
+            REQUIRE(skipping);  // the certificate's claim
+            ++isolated_pieces;
+          }
+        }
+      }
+    }
+  }
+  REQUIRE(pieces > 1000);
+  REQUIRE(blocked > 50);  // both answers occur
+  REQUIRE(isolated_pieces > 100);
+}
+
+TEST_CASE("a convex polygon with edges much shorter than 2r: its circles are isolated", "[true disk]") {
+  Ring ring;  // a regular 24-gon of radius 0.3: edges ~0.078, the robot's diameter 1
+  for (int k = 0; k < 24; ++k) ring.push_back({0.3 * std::cos(2 * kPi * k / 24), 0.3 * std::sin(2 * kPi * k / 24)});
+  CSpaceOptions o;
+  o.robot_radius = 0.5;
+  const ConfigurationSpace cs({polygon_obstacle(ring)}, o);
+  const TangentGraph& graph = cs.tangent_graph();
+  REQUIRE(graph.size() == 24);
+  for (std::size_t i = 0; i < graph.size(); ++i) REQUIRE(graph.circle(i).isolated);
+  // and a second obstacle within reach spoils the certificate of the circles facing it
+  const ConfigurationSpace crowded({polygon_obstacle(ring), circle_obstacle(1.5, 0, 0.2)}, o);
+  const TangentGraph& g2 = crowded.tangent_graph();
+  int spoiled = 0;
+  for (std::size_t i = 0; i < g2.size(); ++i) spoiled += !g2.circle(i).full && !g2.circle(i).isolated;
+  REQUIRE(spoiled > 0);
+  REQUIRE(spoiled < 24);
 }
