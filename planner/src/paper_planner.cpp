@@ -97,11 +97,15 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     const bool last = i + 1 == n;
     // The paper's "worst fitness" for invalid points: every invalid candidate scores the same.
     const Score invalid{1, 0};
-    Fitness fitness = [&](const std::vector<double>& s) {
+    // Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
+    // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score.
+    BoundedFitness fitness = [&](const std::vector<double>& s, const Score& pbest) {
       const Point p = line.at(s[0]);
+      const Score valid{0, distance(previous, p) + distance(p, goal)};
+      if (pbest.feasible() && !(valid < pbest)) return pbest;
       if (!cs.point_free(p) || !cs.segment_free(previous, p)) return invalid;
       if (last && !cs.segment_free(p, goal)) return invalid;
-      return Score{0, distance(previous, p) + distance(p, goal)};
+      return valid;
     };
     SwarmResult best = swarm.minimise({line.lo}, {line.hi}, fitness, random);
     result.evaluations += best.evaluations;

@@ -3,6 +3,7 @@
 #   cases.sh PSOPLAN DATA_DIR WORK_DIR CASE
 set -u
 PSOPLAN=$1 DATA=$2 WORK=$3/$4 CASE=$4
+HERE=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
 FAST="--particles 40 --iterations 20 --waypoints 20"
 PAPER="--planner paper $FAST"
@@ -639,6 +640,16 @@ gis_input)
   expect_exit 2 "$PSOPLAN" plan bad.wkt --start 0,0 --goal 9,0 --radius 0.1
   [ "$(wc -l <err.txt)" = 3 ] || { cat err.txt >&2; fail "not every bad polygon reported"; }
   grep -q 'bad.wkt:1: obstacle 0' err.txt && grep -q 'bad.wkt:3: obstacle 1' err.txt && grep -q 'bad.wkt:5: obstacle 3' err.txt || { cat err.txt >&2; fail "lines"; }
+  ;;
+paper_reference)
+  # The paper's planner at its defaults, seed 1, against the WKT written by the binary before
+  # its speed-ups (tests/cli/paper_reference): byte-identical, and all 5,000,000 evaluations.
+  REF=$HERE/paper_reference
+  for e in 1 2 3 4; do
+    expect_exit 0 "$PSOPLAN" plan "$DATA/env$e.json" --planner paper --seed 1 --wkt e$e.wkt --json e$e.json
+    cmp -s e$e.wkt "$REF/env$e.wkt" || fail "env$e: the paper planner's path changed"
+    grep -q '"evaluations": 5000000' e$e.json || fail "env$e: evaluations changed"
+  done
   ;;
 readme_examples)
   # every psoplan command of the README's Usage section runs as written (exit 0)
