@@ -4,7 +4,7 @@ target_link_libraries(psoplan_bench_scenes PUBLIC psoplan_io psoplan_planner pso
 
 add_executable(paper_bench paper_bench.cpp)
 target_compile_definitions(paper_bench PRIVATE PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(paper_bench PRIVATE psoplan_io psoplan_planner psoplan_geometry)
+target_link_libraries(paper_bench PRIVATE psoplan_bench_scenes)
 
 add_executable(optimal_bench optimal_bench.cpp)
 target_compile_definitions(optimal_bench PRIVATE PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
