@@ -30,6 +30,13 @@ std::vector<double> summed_convergence(const std::vector<std::vector<Score>>& hi
   return series;
 }
 
+// sqrt(dx^2 + dy^2): cheaper than distance()'s hypot, and within 4 ulps of it (relative) for
+// coordinates up to kMaxCoordinate (no overflow; an underflow is far below what it decides).
+double rough_distance(Point a, Point b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
 }  // namespace
 
 PlannerRegistration paper_registration() {
@@ -101,6 +108,12 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score.
     BoundedFitness fitness = [&](const std::vector<double>& s, const Score& pbest) {
       const Point p = line.at(s[0]);
+      // A certified filter first: the plain square-root formula is within 8 ulps of hypot's
+      // (relative), so a rough cost 2^-48 above pbest's proves the exact one not below it.
+      if (pbest.feasible()) {
+        const double rough = rough_distance(previous, p) + rough_distance(p, goal);
+        if (rough > pbest.cost * (1 + 0x1p-48) && rough > 1e-130) return pbest;
+      }
       const Score valid{0, distance(previous, p) + distance(p, goal)};
       if (pbest.feasible() && !(valid < pbest)) return pbest;
       if (!cs.point_free(p) || !cs.segment_free(previous, p)) return invalid;
