@@ -3,6 +3,7 @@ add_library(psoplan_planner
   src/grid_lines.cpp
   src/swarm_optimizer.cpp
   src/paper_planner.cpp
+  src/line_feasibility.cpp
   src/visibility_planner.cpp
   src/disk_route.cpp
   src/pso_planner.cpp

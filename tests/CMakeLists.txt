@@ -15,9 +15,10 @@ add_executable(psoplan_tests
   test_properties.cpp
   test_degenerate.cpp
   test_solve.cpp
-  test_true_disk.cpp)
+  test_true_disk.cpp
+  test_line_feasibility.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
-target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
+target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src ${PROJECT_SOURCE_DIR}/planner/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")
 # gmpxx: the independent rational judge of tests/reference_check.h
 target_link_libraries(psoplan_tests PRIVATE psoplan_io psoplan_planner psoplan_geometry CGAL::CGAL Catch2::Catch2 gmpxx gmp)

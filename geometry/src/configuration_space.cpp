@@ -304,6 +304,7 @@ bool ConfigurationSpace::point_free(Point p) const { return impl_->point_free(p)
 bool ConfigurationSpace::segment_free(Point a, Point b) const { return impl_->segment_free(a, b); }
 
 const std::vector<ConvexCell>& ConfigurationSpace::cells() const { return impl_->cells; }
+const std::vector<Obstacle>& ConfigurationSpace::obstacles() const { return impl_->obstacles; }
 const CSpaceOptions& ConfigurationSpace::options() const { return impl_->options; }
 std::optional<Box> ConfigurationSpace::extent() const { return impl_->extent; }
 std::optional<Box> ConfigurationSpace::free_box() const { return impl_->free_box; }

@@ -1,5 +1,7 @@
 #include "psoplan/planner/paper_planner.h"
 
+#include "line_feasibility.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -87,6 +89,10 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
 
   Random random(p_.seed);
   const SwarmOptimizer swarm(p_.swarm);
+  const std::optional<Box> free_box = cs.free_box();
+  auto inside_free_box = [&free_box](Point p) {
+    return !free_box || (free_box->xmin <= p.x && p.x <= free_box->xmax && free_box->ymin <= p.y && p.y <= free_box->ymax);
+  };
   std::vector<Point> path{problem.start};
   const std::size_t n = result.grid_lines.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -104,8 +110,13 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     const bool last = i + 1 == n;
     // The paper's "worst fitness" for invalid points: every invalid candidate scores the same.
     const Score invalid{1, 0};
+    using Verdict = LineFeasibility::Verdict;
+    const LineFeasibility seen_from_previous(cs, previous, line);
+    const GridLine none{{}, {}, 1, 0};  // (an empty line: no verdicts to prove)
+    const LineFeasibility seen_from_goal(cs, goal, last ? line : none);
     // Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
-    // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score.
+    // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score. The
+    // others get the line's proven verdicts; only a candidate they leave open gets exact tests.
     BoundedFitness fitness = [&](const std::vector<double>& s, const Score& pbest) {
       const Point p = line.at(s[0]);
       // A certified filter first: the plain square-root formula is within 8 ulps of hypot's
@@ -114,11 +125,17 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
         const double rough = rough_distance(previous, p) + rough_distance(p, goal);
         if (rough > pbest.cost * (1 + 0x1p-48) && rough > 1e-130) return pbest;
       }
-      const Score valid{0, distance(previous, p) + distance(p, goal)};
-      if (pbest.feasible() && !(valid < pbest)) return pbest;
-      if (!cs.point_free(p) || !cs.segment_free(previous, p)) return invalid;
-      if (last && !cs.segment_free(p, goal)) return invalid;
-      return valid;
+      auto feasible = [&] {
+        const Verdict from_previous = seen_from_previous.segment_to(s[0], true);
+        if (from_previous == Verdict::blocked) return false;
+        if (from_previous == Verdict::unsure ? !cs.point_free(p) || !cs.segment_free(previous, p) : !inside_free_box(p))
+          return false;
+        if (!last) return true;
+        const Verdict to_goal = seen_from_goal.segment_to(s[0], true);
+        return to_goal == Verdict::unsure ? cs.segment_free(p, goal) : to_goal == Verdict::free;
+      };
+      if (!feasible()) return invalid;
+      return Score{0, distance(previous, p) + distance(p, goal)};
     };
     SwarmResult best = swarm.minimise({line.lo}, {line.hi}, fitness, random);
     result.evaluations += best.evaluations;

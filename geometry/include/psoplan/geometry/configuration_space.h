@@ -56,6 +56,7 @@ class ConfigurationSpace {
   bool segment_free(Point a, Point b) const;
 
   const std::vector<ConvexCell>& cells() const;
+  const std::vector<Obstacle>& obstacles() const;  // as given (a cell's `obstacle` indexes them)
   const CSpaceOptions& options() const;
   // Bounding box of all cells (and of the free box when bounds are given); empty if none.
   std::optional<Box> extent() const;
