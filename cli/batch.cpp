@@ -248,12 +248,73 @@ std::vector<json> read_results(const fs::path& file) {
   return out;
 }
 
-void write_sorted(const fs::path& file, std::vector<json> lines) {
+// Where one results.jsonl line is: its item's index, the file (of a list), its bytes there.
+struct LineRef {
+  std::size_t index = 0, file = 0;
+  std::uint64_t offset = 0;
+  std::size_t length = 0;  // without the newline
+};
+
+// Writes the lines in index order (stable), returning where each went in the file.
+std::vector<LineRef> write_sorted(const fs::path& file, std::vector<json> lines) {
   std::stable_sort(lines.begin(), lines.end(),
                    [](const json& a, const json& b) { return a["index"].get<std::size_t>() < b["index"].get<std::size_t>(); });
   std::string content;
-  for (const json& j : lines) content += j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+  std::vector<LineRef> refs;
+  for (const json& j : lines) {
+    const std::string line = j.dump(-1, ' ', false, json::error_handler_t::replace);
+    refs.push_back({j["index"].get<std::size_t>(), 0, content.size(), line.size()});
+    content += line + "\n";
+  }
   write_files_atomically({{file.string(), content}});
+  return refs;
+}
+
+// Calls take(line, ref) for every line of the file that parses as a result (a torn last line
+// from a kill does not); one line in memory at a time.
+template <class F>
+void scan_results(const fs::path& file, std::size_t file_id, F take) {
+  std::ifstream in(file, std::ios::binary);
+  std::string text;
+  for (std::uint64_t offset = 0; std::getline(in, text);) {
+    json j = json::parse(text, nullptr, false);
+    if (!j.is_discarded() && j.is_object() && j.contains("id") && j.contains("index") && j["index"].is_number_unsigned())
+      take(j, LineRef{j["index"].get<std::size_t>(), file_id, offset, text.size()});
+    offset += text.size() + 1;
+  }
+}
+
+// The lines, in index order (stable), into `target` through a temporary file renamed over it:
+// copied from their files, so memory holds one line at a time (a 2,000-query batch's results
+// are ~130 MB of paths). A source may be the target itself.
+void write_sorted(const fs::path& target, const std::vector<fs::path>& sources, std::vector<LineRef> refs) {
+  std::stable_sort(refs.begin(), refs.end(), [](const LineRef& a, const LineRef& b) { return a.index < b.index; });
+  const fs::path temporary = target.string() + ".sorting";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    std::vector<std::ifstream> in;
+    for (const fs::path& f : sources) in.emplace_back(f, std::ios::binary);
+    std::string line;
+    for (const LineRef& r : refs) {
+      line.resize(r.length);
+      in[r.file].clear();
+      in[r.file].seekg(static_cast<std::streamoff>(r.offset));
+      in[r.file].read(line.data(), static_cast<std::streamsize>(r.length));
+      if (!in[r.file]) throw OutputError(sources[r.file].string() + ": cannot read back a result line");
+      out << line << '\n';
+    }
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw OutputError(target.string() + ": cannot write file");
+    }
+  }
+  std::error_code ec;
+  fs::rename(temporary, target, ec);
+  if (ec) {
+    std::remove(temporary.c_str());
+    throw OutputError(target.string() + ": cannot write file: " + ec.message());
+  }
 }
 
 class Progress {
@@ -410,8 +471,13 @@ int run_batch(const BatchOptions& o) {
   for (BatchItem& it : items)
     if (!done.count(it.id)) todo.push_back(std::move(it));
   write_batch_json(o.out_dir, settings, json(hashes));
-  // Keep the whole earlier lines (a torn one is dropped), then append as items finish.
-  write_sorted(results, previous);
+  // Keep the whole earlier lines (a torn one is dropped), then append as items finish; only
+  // where each line lies is remembered, for the final order.
+  std::vector<LineRef> lines = write_sorted(results, previous);
+  std::uint64_t end = lines.empty() ? 0 : lines.back().offset + lines.back().length + 1;
+  Summary summary;
+  for (const json& j : previous) summary.add(j);
+  previous = {};
   std::ofstream out(results, std::ios::app | std::ios::binary);
   if (!out) throw OutputError(results.string() + ": cannot write file");
 
@@ -432,8 +498,6 @@ int run_batch(const BatchOptions& o) {
       }
     });
 
-  Summary summary;
-  for (const json& j : previous) summary.add(j);
   Progress progress(todo.size());
   std::string output_error;
   for (std::size_t i = 0; i < todo.size(); ++i) {
@@ -450,13 +514,16 @@ int run_batch(const BatchOptions& o) {
       output_error = e.what();
     }
     out << r.line << std::flush;  // whole lines, in input order, flushed: --resume loses none
-    previous.push_back(json::parse(r.line));
-    summary.add(previous.back());
+    const json j = json::parse(r.line);
+    summary.add(j);
+    lines.push_back({j["index"].get<std::size_t>(), 0, end, r.line.size() - 1});
+    end += r.line.size();
     progress.update(i + 1);
   }
   for (std::thread& t : workers) t.join();
   out.close();
-  write_sorted(results, previous);
+  if (!std::is_sorted(lines.begin(), lines.end(), [](const LineRef& a, const LineRef& b) { return a.index < b.index; }))
+    write_sorted(results, {results}, std::move(lines));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   summary.print(std::chrono::duration<double>(Clock::now() - t0).count(), usage.ru_maxrss / 1024.0);
@@ -469,7 +536,9 @@ int run_batch(const BatchOptions& o) {
 }
 
 int run_merge(const MergeOptions& o) {
-  std::vector<json> all;
+  std::vector<fs::path> files;
+  std::vector<LineRef> all;
+  Summary summary;
   std::set<std::string> seen;
   json settings, inputs = json::object();
   std::string first_record;
@@ -487,8 +556,12 @@ int run_merge(const MergeOptions& o) {
       throw InputError(record_file + ": planned with other settings than " + first_record + ": " + d);
     }
     if (record.contains("inputs") && record["inputs"].is_object()) inputs.update(record["inputs"]);
-    for (json& j : read_results(file))
-      if (seen.insert(j["id"].get<std::string>()).second) all.push_back(std::move(j));
+    files.push_back(file);
+    scan_results(file, files.size() - 1, [&](const json& j, const LineRef& ref) {
+      if (!seen.insert(j["id"].get<std::string>()).second) return;
+      all.push_back(ref);
+      summary.add(j);
+    });
   }
   if (all.empty()) throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
                                     ": every results.jsonl is empty (nothing merged)");
@@ -496,9 +569,7 @@ int run_merge(const MergeOptions& o) {
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
   write_batch_json(o.out_dir, settings, inputs);
-  write_sorted(fs::path(o.out_dir) / "results.jsonl", all);
-  Summary summary;
-  for (const json& j : all) summary.add(j);
+  write_sorted(fs::path(o.out_dir) / "results.jsonl", files, std::move(all));
   summary.print(0, -1);
   return summary.exit_code();
 }
