@@ -117,7 +117,7 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     // Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
     // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score. The
     // others get the line's proven verdicts; only a candidate they leave open gets exact tests.
-    BoundedFitness fitness = [&](const std::vector<double>& s, const Score& pbest) {
+    auto fitness = [&](const std::vector<double>& s, const Score& pbest) {
       const Point p = line.at(s[0]);
       // A certified filter first: the plain square-root formula is within 8 ulps of hypot's
       // (relative), so a rough cost 2^-48 above pbest's proves the exact one not below it.
@@ -137,7 +137,7 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
       if (!feasible()) return invalid;
       return Score{0, distance(previous, p) + distance(p, goal)};
     };
-    SwarmResult best = swarm.minimise({line.lo}, {line.hi}, fitness, random);
+    SwarmResult best = swarm.minimise_inline({line.lo}, {line.hi}, fitness, random);
     result.evaluations += best.evaluations;
     histories.push_back(std::move(best.history));
     if (!best.score.feasible())
