@@ -10,6 +10,10 @@
 #include <random>
 #include <string>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
+#include "convex_cells.h"
 #include "cspace_union.h"
 #include "disk_polygon.h"
 #include "psoplan/geometry.h"
@@ -516,4 +520,35 @@ TEST_CASE("disk C-space WKT reads back", "[cspace][disk][wkt]") {
   std::size_t arcs = 0;
   for (std::size_t at = square.find("CIRCULARSTRING("); at != std::string::npos; at = square.find("CIRCULARSTRING(", at + 1)) ++arcs;
   REQUIRE(arcs == 4);  // arcs alternate with straight runs
+}
+
+TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vertex for vertex", "[cspace]") {
+  std::mt19937_64 rnd(91);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    // a random convex piece: the hull of random points (some on a grid, so edges run parallel to
+    // the k-gon's and sums fall on one line), and a k-gon of random size and side count
+    const bool grid = trial % 2;
+    std::vector<Point> points;
+    const double scale = trial % 3 == 0 ? 100 : 1;
+    for (int k = 0; k < 3 + trial % 9; ++k) {
+      double x = u(rnd), y = u(rnd);
+      if (grid) x = std::round(4 * x) / 4, y = std::round(4 * y) / 4;
+      points.push_back({scale * x + (trial % 5 == 0 ? 73.0625 : 0), scale * y});
+    }
+    std::vector<CGAL::Epick::Point_2> in, hull;
+    for (Point p : points) in.emplace_back(p.x, p.y);
+    CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(hull));
+    std::vector<Point> piece;
+    for (const auto& p : hull) piece.push_back({p.x(), p.y()});
+    if (piece.size() < 3 && trial % 7) continue;  // (a point or a segment now and then too)
+    const int sides = 3 + trial % 40;
+    const double r = trial % 4 == 0 ? 0.03 : 0.5 * (1 + u(rnd));
+    INFO("trial " << trial);
+    REQUIRE(detail::sum_matches_hull(piece, detail::disk_polygon(r, 0, sides)));
+    REQUIRE(detail::sum_matches_hull({piece.front()}, detail::disk_polygon(r, 0.1, sides)));
+    ++checked;
+  }
+  REQUIRE(checked > 150);
 }

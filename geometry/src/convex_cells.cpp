@@ -1,6 +1,8 @@
 #include "convex_cells.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Partition_traits_2.h>
 #include <CGAL/Polygon_triangulation_decomposition_2.h>
 #include <CGAL/convex_hull_2.h>
@@ -86,6 +88,65 @@ void outward_corners(const Epeck::Point_2& p, std::vector<EPoint>& out) {
   if (x.first != x.second && y.first != y.second) out.emplace_back(x.second, y.second);
 }
 
+// Exact sign of (b - a) x (d - c) for double points: intervals first, then rationals.
+int turn(Point a, Point b, Point c, Point d) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    using I = CGAL::Interval_nt<false>;
+    const I t = (I(b.x) - I(a.x)) * (I(d.y) - I(c.y)) - (I(b.y) - I(a.y)) * (I(d.x) - I(c.x));
+    if (t.inf() > 0) return 1;
+    if (t.sup() < 0) return -1;
+  }
+  using Q = CGAL::Gmpq;
+  const Q t = (Q(b.x) - Q(a.x)) * (Q(d.y) - Q(c.y)) - (Q(b.y) - Q(a.y)) * (Q(d.x) - Q(c.x));
+  return CGAL::sign(t);
+}
+
+// Which half of the turn the direction b - a lies in: 0 for angles in [0, pi), 1 for [pi, 2 pi).
+// The signs of the rounded differences are the exact ones.
+int half(Point a, Point b) {
+  const double dy = b.y - a.y, dx = b.x - a.x;
+  return dy > 0 || (dy == 0 && dx > 0) ? 0 : 1;
+}
+
+// The lowest vertex (then the leftmost), where a counter-clockwise walk starts at angle 0.
+std::size_t lowest(const std::vector<Point>& v) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (v[i].y < v[best].y || (v[i].y == v[best].y && v[i].x < v[best].x)) best = i;
+  return best;
+}
+
+// piece (+) kgon exactly, counter-clockwise, without collinear vertices: the two polygons'
+// edges merged by angle (O(n + k); a hull of all n k sums costs ~40x more, its orientation
+// filters failing on the many collinear sums). Both are convex and counter-clockwise; a piece
+// may be a single point (a circle obstacle's centre).
+std::vector<Epeck::Point_2> exact_sum(const std::vector<Point>& piece, const std::vector<Point>& kgon) {
+  auto sum = [](Point p, Point k) { return Epeck::Point_2(Epeck::FT(p.x) + Epeck::FT(k.x), Epeck::FT(p.y) + Epeck::FT(k.y)); };
+  const std::size_t n = piece.size(), m = kgon.size();
+  const std::size_t i0 = lowest(piece), j0 = lowest(kgon);
+  auto p = [&](std::size_t i) { return piece[(i0 + i) % n]; };
+  auto k = [&](std::size_t j) { return kgon[(j0 + j) % m]; };
+  std::vector<Epeck::Point_2> out;
+  const std::size_t edges_p = n > 1 ? n : 0, edges_k = m > 1 ? m : 0;
+  std::size_t i = 0, j = 0;
+  while (i < edges_p || j < edges_k || out.empty()) {
+    out.push_back(sum(p(i), k(j)));
+    if (i == edges_p && j == edges_k) break;  // a point plus a point
+    int order;  // < 0: the piece's edge comes first; > 0: the k-gon's; 0: parallel, both
+    if (i == edges_p) order = 1;
+    else if (j == edges_k) order = -1;
+    else {
+      const int hp = half(p(i), p(i + 1)), hk = half(k(j), k(j + 1));
+      order = hp != hk ? (hp < hk ? -1 : 1) : -turn(p(i), p(i + 1), k(j), k(j + 1));
+    }
+    if (order <= 0) ++i;
+    if (order >= 0) ++j;
+  }
+  if (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  return out;
+}
+
 // Every exact vertex on the closed inner side of every edge of the double polygon.
 bool contains(const std::vector<Point>& cell, const std::vector<Epeck::Point_2>& exact_vertices) {
   for (std::size_t i = 0; i < cell.size(); ++i) {
@@ -136,12 +197,7 @@ std::vector<Piece> convex_pieces(const Polygon& polygon) {
 }
 
 bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& cell) {
-  std::vector<Epeck::Point_2> sums;
-  for (Point v : piece)
-    for (Point k : kgon)
-      sums.emplace_back(Epeck::FT(v.x) + Epeck::FT(k.x), Epeck::FT(v.y) + Epeck::FT(k.y));
-  std::vector<Epeck::Point_2> hull;
-  CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull));
+  const std::vector<Epeck::Point_2> hull = exact_sum(piece, kgon);
   std::vector<EPoint> corners;
   for (const auto& p : hull) outward_corners(p, corners);
   std::vector<EPoint> rounded;
@@ -152,6 +208,21 @@ bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& 
   if (!contains(cell.vertices, hull))
     throw std::logic_error("outward-rounded cell does not contain its exact piece");
   cell.box = bounding_box(cell.vertices);
+  return true;
+}
+
+bool sum_matches_hull(const Piece& piece, const std::vector<Point>& kgon) {
+  std::vector<Epeck::Point_2> sums;
+  for (Point v : piece)
+    for (Point k : kgon) sums.emplace_back(Epeck::FT(v.x) + Epeck::FT(k.x), Epeck::FT(v.y) + Epeck::FT(k.y));
+  std::vector<Epeck::Point_2> hull;
+  CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull));
+  const std::vector<Epeck::Point_2> merged = exact_sum(piece, kgon);
+  if (merged.size() != hull.size()) return false;
+  const auto start = std::find(merged.begin(), merged.end(), hull.front());
+  if (start == merged.end()) return false;
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    if (merged[(start - merged.begin() + i) % merged.size()] != hull[i]) return false;
   return true;
 }
 

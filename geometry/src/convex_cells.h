@@ -14,6 +14,10 @@ std::vector<Piece> convex_pieces(const Polygon& polygon);
 // exact arithmetic to contain it. Returns false when the result has no interior.
 bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& cell);
 
+// Test hook: is grow_piece's exact sum (the edges merged by angle) the convex hull of all the
+// vertex sums, vertex for vertex, counter-clockwise?
+bool sum_matches_hull(const Piece& piece, const std::vector<Point>& kgon);
+
 struct Seam {
   Point a, b;
 };
