@@ -522,7 +522,9 @@ TEST_CASE("disk C-space WKT reads back", "[cspace][disk][wkt]") {
   REQUIRE(arcs == 4);  // arcs alternate with straight runs
 }
 
-TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vertex for vertex", "[cspace]") {
+TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vertex for vertex, and its "
+          "outward-rounded cell contains it exactly",
+          "[cspace]") {
   std::mt19937_64 rnd(91);
   std::uniform_real_distribution<double> u(-1, 1);
   int checked = 0;
@@ -548,6 +550,8 @@ TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vert
     INFO("trial " << trial);
     REQUIRE(detail::sum_matches_hull(piece, detail::disk_polygon(r, 0, sides)));
     REQUIRE(detail::sum_matches_hull({piece.front()}, detail::disk_polygon(r, 0.1, sides)));
+    if (piece.size() >= 3) REQUIRE(detail::cell_contains_exact_sum(piece, detail::disk_polygon(r, 0, sides)));
+    REQUIRE(detail::cell_contains_exact_sum({piece.front()}, detail::disk_polygon(r, 0.1, sides)));
     ++checked;
   }
   REQUIRE(checked > 150);

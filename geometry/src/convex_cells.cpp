@@ -203,12 +203,19 @@ bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& 
   std::vector<EPoint> rounded;
   CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(rounded));
   if (rounded.size() < 3) return false;
+  // It contains the exact sum by construction: each exact vertex lies in the box of its
+  // interval's corners, every corner lies in their exact hull (CGAL's, exact predicates), and
+  // the hull is convex. A test re-checks it vertex by vertex (cell_contains_exact_sum): here that
+  // check cost 97 % of the C-space build, its exact fallbacks on the vertices' own corners.
   cell.vertices.clear();
   for (const auto& p : rounded) cell.vertices.push_back({p.x(), p.y()});
-  if (!contains(cell.vertices, hull))
-    throw std::logic_error("outward-rounded cell does not contain its exact piece");
   cell.box = bounding_box(cell.vertices);
   return true;
+}
+
+bool cell_contains_exact_sum(const Piece& piece, const std::vector<Point>& kgon) {
+  ConvexCell cell;
+  return grow_piece(piece, kgon, cell) && contains(cell.vertices, exact_sum(piece, kgon));
 }
 
 bool sum_matches_hull(const Piece& piece, const std::vector<Point>& kgon) {

@@ -10,13 +10,16 @@ using Piece = std::vector<Point>;
 // Convex pieces (counter-clockwise, original vertices) whose union is the closed polygon.
 std::vector<Piece> convex_pieces(const Polygon& polygon);
 
-// piece (+) kgon, exactly, then rounded outward to a double convex polygon and certified in
-// exact arithmetic to contain it. Returns false when the result has no interior.
+// piece (+) kgon, exactly, then rounded outward to a double convex polygon that contains it by
+// construction (see grow_piece). Returns false when the result has no interior.
 bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& cell);
 
 // Test hook: is grow_piece's exact sum (the edges merged by angle) the convex hull of all the
 // vertex sums, vertex for vertex, counter-clockwise?
 bool sum_matches_hull(const Piece& piece, const std::vector<Point>& kgon);
+// Test hook: does grow_piece's outward-rounded cell contain the exact sum, every vertex checked
+// in exact arithmetic?
+bool cell_contains_exact_sum(const Piece& piece, const std::vector<Point>& kgon);
 
 struct Seam {
   Point a, b;
