@@ -57,8 +57,7 @@ TEST_CASE("line feasibility: proven verdicts and decided ones equal the exact se
         REQUIRE(d != LineFeasibility::Verdict::unsure);
         if (v != LineFeasibility::Verdict::unsure) REQUIRE(v == d);
         if (k < uniform) (v != LineFeasibility::Verdict::unsure ? proven : decided) += 1;
-        const bool in_box = !cs.free_box() || (cs.free_box()->xmin <= p.x && p.x <= cs.free_box()->xmax &&
-                                               cs.free_box()->ymin <= p.y && p.y <= cs.free_box()->ymax);
+        const bool in_box = !cs.free_box() || inside_closed(*cs.free_box(), p);
         REQUIRE((d == LineFeasibility::Verdict::free && in_box) == exact);
         ++checked;
         (exact ? free : blocked) += 1;

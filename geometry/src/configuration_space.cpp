@@ -46,10 +46,6 @@ std::optional<Box> shrink_exactly(const Box& b, double r) {
   return s;
 }
 
-bool inside_closed(const Box& b, Point p) {
-  return b.xmin <= p.x && p.x <= b.xmax && b.ymin <= p.y && p.y <= b.ymax;
-}
-
 // Hot: always inlined (as out-of-line calls the paper planner ran 1.5x slower).
 [[gnu::always_inline]] inline bool inside_open(const ConvexCell& c, Point p) {
   if (!(c.box.xmin < p.x && p.x < c.box.xmax && c.box.ymin < p.y && p.y < c.box.ymax))

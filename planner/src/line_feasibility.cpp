@@ -104,7 +104,7 @@ LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const
   const double r = o.robot_radius;
   if (o.model != CSpaceModel::disk || !(r > 0) || !(line.lo <= line.hi)) return;
   if (const std::optional<Box> box = cs.free_box())
-    if (!(box->xmin <= apex.x && apex.x <= box->xmax && box->ymin <= apex.y && apex.y <= box->ymax)) return;
+    if (!inside_closed(*box, apex)) return;
   if (o.bounds && !cs.free_box()) return;
   usable_ = true;
   apex_ = apex;

@@ -90,9 +90,7 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   Random random(p_.seed);
   const SwarmOptimizer swarm(p_.swarm);
   const std::optional<Box> free_box = cs.free_box();
-  auto inside_free_box = [&free_box](Point p) {
-    return !free_box || (free_box->xmin <= p.x && p.x <= free_box->xmax && free_box->ymin <= p.y && p.y <= free_box->ymax);
-  };
+  auto inside_free_box = [&free_box](Point p) { return !free_box || inside_closed(*free_box, p); };
   std::vector<Point> path{problem.start};
   const std::size_t n = result.grid_lines.size();
   for (std::size_t i = 0; i < n; ++i) {

@@ -39,6 +39,11 @@ struct Box {
   double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
 };
 
+// Is p in the closed box?
+inline bool inside_closed(const Box& b, Point p) {
+  return b.xmin <= p.x && p.x <= b.xmax && b.ymin <= p.y && p.y <= b.ymax;
+}
+
 // Grows b to hold p, or another box.
 inline void extend(Box& b, Point p) {
   b.xmin = p.x < b.xmin ? p.x : b.xmin;
