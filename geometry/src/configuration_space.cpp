@@ -268,21 +268,12 @@ bool ConfigurationSpace::Impl::point_free(Point p) const {
   return true;
 }
 
-namespace {
-// Is c the material of the circle's own (see TangentGraph::SegmentTest)?
-bool owned_by(const ConvexCell& c, const DiskCircle& round) {
-  if (c.obstacle != round.obstacle) return false;
-  if (round.full) return c.piece.empty();
-  return std::find(c.piece.begin(), c.piece.end(), round.center) != c.piece.end();
-}
-}  // namespace
-
 bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* round) const {
   if (a == b && !round) return point_free(a);
   if (bounds_empty) return false;
   if (free_box && !(inside_closed(*free_box, a) && inside_closed(*free_box, b)))
     return false;
-  auto blocked_by = [&](const ConvexCell& c) { return !(round && owned_by(c, *round)) && blocks(c, a, b); };
+  auto blocked_by = [&](const ConvexCell& c) { return !(round && round->owns(c.obstacle, c.piece)) && blocks(c, a, b); };
   if (scan()) {
     for (const ConvexCell& c : cells)
       if (blocked_by(c)) return false;

@@ -110,14 +110,12 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
   for (std::size_t j = 0; j < obstacles.size(); ++j) {
     if (far(boxes[j])) continue;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
-      if (j != c.obstacle && !detail::segment_clears_circle(obstacles[j].circle, reach, v, v)) return false;
+      if (!c.owns(j, {}) && !detail::segment_clears_circle(obstacles[j].circle, reach, v, v)) return false;
       continue;
     }
     for (const ConvexPiece& piece : pieces[j]) {
-      if (far(piece.box)) continue;
-      const std::vector<Point>& q = *piece.vertices;
-      if (j == c.obstacle && std::find(q.begin(), q.end(), v) != q.end()) continue;
-      if (!detail::segment_clears_piece(q, reach, v, v)) return false;
+      if (far(piece.box) || c.owns(j, *piece.vertices)) continue;
+      if (!detail::segment_clears_piece(*piece.vertices, reach, v, v)) return false;
     }
   }
   return true;
@@ -212,9 +210,15 @@ struct TangentGraph::Impl {
     return *expected;
   }
 
+  // The circle whose own material a piece of an arc round circle i may skip: on grown circles
+  // only (see arc_piece_free).
+  const DiskCircle* skippable(std::size_t i) const {
+    return circles[i].grown > circles[i].radius ? &circles[i] : nullptr;
+  }
+
   // An arc's circumscribed polyline round circle i.
   bool polyline_free(std::size_t i, const std::vector<Point>& v) const {
-    const DiskCircle* round = circles[i].grown > circles[i].radius ? &circles[i] : nullptr;
+    const DiskCircle* round = skippable(i);
     for (std::size_t k = 0; k + 1 < v.size(); ++k)
       if (!segment_free(v[k], v[k + 1], round)) return false;
     return v.size() != 1 || segment_free(v[0], v[0], round);
@@ -264,8 +268,7 @@ bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) 
 }
 
 bool TangentGraph::arc_piece_free(std::size_t i, Point a, Point b) const {
-  const DiskCircle& c = impl_->circles[i];
-  return impl_->segment_free(a, b, c.grown > c.radius ? &c : nullptr);
+  return impl_->segment_free(a, b, impl_->skippable(i));
 }
 
 }  // namespace psoplan

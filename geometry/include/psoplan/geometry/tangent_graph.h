@@ -35,6 +35,17 @@ struct DiskCircle {
   // and that disk stays inside the bounds (the own pieces: see disk_circles). Every arc polyline round it with half-angle at most
   // that, inside its cone, is then free: no test needed.
   bool isolated = false;
+
+  // Is this obstacle material the circle's own: its circle obstacle, or a convex piece (of
+  // obstacle `of`) with the circle's vertex among its own? The isolation certificate and the
+  // arc pieces' segment test both skip exactly this (see disk_circles, arc_piece_free).
+  bool owns(std::size_t of, const std::vector<Point>& piece) const {
+    if (of != obstacle) return false;
+    if (full) return piece.empty();
+    for (Point q : piece)
+      if (q == center) return true;
+    return false;
+  }
 };
 
 // One tangent segment: leaving circle `from` turning `from_side` (+1 counter-clockwise round the
