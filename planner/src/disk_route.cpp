@@ -33,7 +33,6 @@ struct State {
   // own (start and goal edges)
   std::uint32_t owner = kNone, k = 0;
   int owner_side = 1;
-  bool tested = false, closed = false;
 };
 
 // A* over arrivals, lazily: an offer (a tangent from an expanded state) is a heap entry only;
@@ -49,7 +48,6 @@ class DiskAStar {
     states_.resize(2);
     states_[0].at = start;
     states_[0].g = 0;
-    states_[0].tested = true;
     states_[1].at = goal;
   }
 
@@ -57,7 +55,6 @@ class DiskAStar {
 
   std::optional<DiskRoute> run() {
     long long pops = 0;
-    states_[0].closed = true;
     expand(0);
     while (!open_.empty()) {
       const Offer o = open_.top();
@@ -87,10 +84,13 @@ class DiskAStar {
 
   double h(Point p) const { return distance(p, goal_); }
 
+  // An arrival's key: the tangent from (circle, side) at partner k, or from the start to k.
+  static std::uint64_t arrival_key(std::uint32_t circle, int side, std::uint32_t k) {
+    return ((std::uint64_t{2} * circle + (side > 0)) << 32) | k;
+  }
   std::uint64_t key(const Offer& o) const {
     if (o.parent == 0) return (std::uint64_t{1} << 62) + o.k;
-    const State& p = states_[o.parent];
-    return ((std::uint64_t{2} * p.circle + (p.side > 0)) << 32) | o.k;
+    return arrival_key(states_[o.parent].circle, states_[o.parent].side, o.k);
   }
 
   // The offer's state, made now; kNone when its arrival was taken before (at no more cost).
@@ -119,7 +119,6 @@ class DiskAStar {
     w.g = o.g;
     w.parent = o.parent;
     w.swept = o.swept;
-    w.closed = true;
     states_.push_back(w);
     return it->second;
   }
@@ -164,7 +163,6 @@ class DiskAStar {
       return;
     }
     const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
-    const std::uint64_t base = (std::uint64_t{2} * s.circle + (s.side > 0)) << 32;
     for (std::uint32_t k = 0; k < partners.size(); ++k) {
       if (graph_.known_blocked(s.circle, s.side, k)) continue;
       const std::uint32_t j = partners[k] >> 1;
@@ -176,7 +174,7 @@ class DiskAStar {
       if (swept < 0) continue;
       const double g = s.g + here.grown * swept + t.length;
       if (!(g + rest < states_[1].g)) continue;
-      if (ids_.count(base | k)) continue;  // taken already
+      if (ids_.count(arrival_key(s.circle, s.side, k))) continue;  // taken already
       if (!arc_ok(s, swept)) continue;
       open_.push({g + rest, g, swept, u, k});
     }
