@@ -236,18 +236,6 @@ struct Summary {
   }
 };
 
-// Lines already in results.jsonl that parse (a torn last line from a kill does not).
-std::vector<json> read_results(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    json j = json::parse(line, nullptr, false);
-    if (!j.is_discarded() && j.is_object() && j.contains("id") && j.contains("index")) out.push_back(j);
-  }
-  return out;
-}
-
 // Where one results.jsonl line is: its item's index, the file (of a list), its bytes there.
 struct LineRef {
   std::size_t index = 0, file = 0;
@@ -270,6 +258,8 @@ std::vector<LineRef> write_sorted(const fs::path& file, std::vector<json> lines)
   return refs;
 }
 
+bool by_index(const LineRef& a, const LineRef& b) { return a.index < b.index; }
+
 // Calls take(line, ref) for every line of the file that parses as a result (a torn last line
 // from a kill does not); one line in memory at a time.
 template <class F>
@@ -278,17 +268,24 @@ void scan_results(const fs::path& file, std::size_t file_id, F take) {
   std::string text;
   for (std::uint64_t offset = 0; std::getline(in, text);) {
     json j = json::parse(text, nullptr, false);
-    if (!j.is_discarded() && j.is_object() && j.contains("id") && j.contains("index") && j["index"].is_number_unsigned())
+    if (!j.is_discarded() && j.is_object() && j.contains("id") && j.contains("index"))
       take(j, LineRef{j["index"].get<std::size_t>(), file_id, offset, text.size()});
     offset += text.size() + 1;
   }
+}
+
+// Lines already in results.jsonl that parse, whole.
+std::vector<json> read_results(const fs::path& file) {
+  std::vector<json> out;
+  scan_results(file, 0, [&out](const json& j, const LineRef&) { out.push_back(j); });
+  return out;
 }
 
 // The lines, in index order (stable), into `target` through a temporary file renamed over it:
 // copied from their files, so memory holds one line at a time (a 2,000-query batch's results
 // are ~130 MB of paths). A source may be the target itself.
 void write_sorted(const fs::path& target, const std::vector<fs::path>& sources, std::vector<LineRef> refs) {
-  std::stable_sort(refs.begin(), refs.end(), [](const LineRef& a, const LineRef& b) { return a.index < b.index; });
+  std::stable_sort(refs.begin(), refs.end(), by_index);
   const fs::path temporary = target.string() + ".sorting";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -522,7 +519,7 @@ int run_batch(const BatchOptions& o) {
   }
   for (std::thread& t : workers) t.join();
   out.close();
-  if (!std::is_sorted(lines.begin(), lines.end(), [](const LineRef& a, const LineRef& b) { return a.index < b.index; }))
+  if (!std::is_sorted(lines.begin(), lines.end(), by_index))
     write_sorted(results, {results}, std::move(lines));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
