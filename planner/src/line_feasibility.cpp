@@ -6,6 +6,7 @@
 
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/predicates.h"
+#include "rounded_distance.h"
 
 namespace psoplan {
 namespace {
@@ -19,17 +20,10 @@ bool clears(const Material& m, double rho, Point a, Point b) {
   return m.piece ? detail::segment_clears_piece(*m.piece, rho, a, b) : detail::segment_clears_circle(m.circle, rho, a, b);
 }
 
-// ---- rounded distances: where to look, never what to decide ----
-double cross(Point o, Point a, Point b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-double point_segment(Point p, Point a, Point b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-  const double t = l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0;
-  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
-}
-
+// Rounded: where to look, never what to decide.
 double rough_distance(const Material& m, Point a, Point b) {
-  if (!m.piece) return point_segment(m.circle.center, a, b) - m.circle.radius;
+  using namespace rounded;
+  if (!m.piece) return std::sqrt(point_segment2(m.circle.center, a, b)) - m.circle.radius;
   const std::vector<Point>& q = *m.piece;
   const std::size_t n = q.size();
   bool inside = true;
@@ -37,10 +31,9 @@ double rough_distance(const Material& m, Point a, Point b) {
   for (std::size_t i = 0; i < n; ++i) {
     const Point c = q[i], d = q[(i + 1) % n];
     inside = inside && cross(c, d, a) >= 0;
-    if (cross(a, b, c) * cross(a, b, d) < 0 && cross(c, d, a) * cross(c, d, b) < 0) return 0;
-    best = std::min({best, point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b)});
+    best = std::min(best, segment_segment2(a, b, c, d));
   }
-  return inside ? 0 : best;
+  return inside ? 0 : std::sqrt(best);
 }
 
 // Where f is least on [lo, hi], roughly: the best of a grid of samples (f may be flat where the

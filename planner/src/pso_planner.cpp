@@ -7,6 +7,7 @@
 
 #include "psoplan/geometry/predicates.h"
 #include "psoplan/planner/visibility_planner.h"
+#include "rounded_distance.h"
 
 namespace psoplan {
 namespace {
@@ -23,22 +24,6 @@ double turning(const std::vector<Point>& path) {
   return t;
 }
 
-double point_segment_distance2(Point p, Point a, Point b) {
-  double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-  double t = l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0;
-  double ex = p.x - a.x - t * dx, ey = p.y - a.y - t * dy;
-  return ex * ex + ey * ey;
-}
-
-// Rounded throughout (an objective term: exact predicates here cost more than the swarm).
-double cross(Point o, Point a, Point b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-double segment_distance2(Point a, Point b, Point c, Point d) {
-  if (cross(a, b, c) * cross(a, b, d) < 0 && cross(c, d, a) * cross(c, d, b) < 0) return 0;
-  return std::min({point_segment_distance2(a, c, d), point_segment_distance2(b, c, d),
-                   point_segment_distance2(c, a, b), point_segment_distance2(d, a, b)});
-}
-
 struct Edge {
   Point p, q;
 };
@@ -52,7 +37,7 @@ double segment_clearance(Point a, Point b, const std::vector<Edge>& edges, doubl
     if (std::min(a.x, b.x) - std::max(e.p.x, e.q.x) > best || std::min(e.p.x, e.q.x) - std::max(a.x, b.x) > best ||
         std::min(a.y, b.y) - std::max(e.p.y, e.q.y) > best || std::min(e.p.y, e.q.y) - std::max(a.y, b.y) > best)
       continue;
-    best2 = std::min(best2, segment_distance2(a, b, e.p, e.q));
+    best2 = std::min(best2, rounded::segment_segment2(a, b, e.p, e.q));
     best = std::sqrt(best2);
   }
   return best;
