@@ -171,10 +171,48 @@ TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iterat
     // the guide's lines cross: on the true disk the route's coarse form
     const PlanResult guide = VisibilityPlanner().plan(problem);
     const double start = path_length(model == CSpaceModel::disk ? guide.coarse_path : guide.path);
-    const PlanResult r = PsoPlanner(PsoParameters{}).plan(problem);
+    PsoParameters run_anyway;  // (by default the swarm is skipped: only length counts, the guide is optimal)
+    run_anyway.swarm_on_optimal_guide = true;
+    const PlanResult r = PsoPlanner(run_anyway).plan(problem);
     INFO(to_string(model));
     REQUIRE(r.status == PlanStatus::ok);
     REQUIRE_FALSE(r.convergence.empty());
     REQUIRE(r.convergence.front() == Approx(start).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("pso skips its swarm only when length alone counts and the guide is proven optimal", "[pso]") {
+  const std::vector<Obstacle> obs{square_obstacle(2, 2, 5, 5), square_obstacle(6, 1, 8, 7)};
+  for (CSpaceModel model : {CSpaceModel::kgon, CSpaceModel::disk}) {
+    CSpaceOptions o;
+    o.robot_radius = 0.3;
+    o.bounds = Box{0, 0, 10, 10};
+    o.model = model;
+    ConfigurationSpace cs(obs, o);
+    const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
+    const PlanResult guide = VisibilityPlanner().plan(problem);
+    INFO(to_string(model));
+    REQUIRE(guide.status == PlanStatus::ok);
+    REQUIRE(guide.optimal);
+    // skipped: the guide itself, no evaluation beyond the guide's tests, one convergence value
+    const PlanResult skipped = PsoPlanner(PsoParameters{}).plan(problem);
+    REQUIRE(skipped.status == PlanStatus::ok);
+    REQUIRE(skipped.path == guide.path);
+    REQUIRE(skipped.evaluations == guide.evaluations);
+    REQUIRE(skipped.convergence == std::vector<double>{path_length(guide.path)});
+    // run anyway: the swarm works, and finds nothing shorter than the arc tolerance allows
+    PsoParameters anyway;
+    anyway.swarm_on_optimal_guide = true;
+    const PlanResult ran = PsoPlanner(anyway).plan(problem);
+    REQUIRE(ran.status == PlanStatus::ok);
+    REQUIRE(ran.evaluations > guide.evaluations);
+    REQUIRE(ran.convergence.size() > 1);
+    REQUIRE(path_length(ran.path) >= path_length(guide.path) * (1 - 1e-9));
+    // a weight: the swarm always runs
+    PsoParameters smooth;
+    smooth.smoothness_weight = 0.1;
+    const PlanResult weighted = PsoPlanner(smooth).plan(problem);
+    REQUIRE(weighted.status == PlanStatus::ok);
+    REQUIRE(weighted.convergence.size() > 1);
   }
 }

@@ -146,7 +146,10 @@ PlannerRegistration pso_registration() {
                                          "clearance beyond this earns nothing (0: r, or 1 if r = 0)"),
                           real_parameter("smoothness_weight", d.smoothness_weight, 0, any,
                                          "cost per radian of total turning"),
-                          boolean_parameter("tighten", d.tighten, "exact tightening post-pass (when both weights are 0)")})
+                          boolean_parameter("tighten", d.tighten, "exact tightening post-pass (when both weights are 0)"),
+                          boolean_parameter("swarm_on_optimal_guide", d.swarm_on_optimal_guide,
+                                            "run the swarm even when only length counts and the guide is already "
+                                            "the optimum (it can gain at most the arc tolerance)")})
     info.parameters.push_back(s);
   return {info, [info](const ParameterValues& v, std::uint64_t seed) -> std::unique_ptr<Planner> {
             PsoParameters p;
@@ -156,6 +159,7 @@ PlannerRegistration pso_registration() {
             p.clearance_cap = parameter<double>(info, v, "clearance_cap");
             p.smoothness_weight = parameter<double>(info, v, "smoothness_weight");
             p.tighten = parameter<bool>(info, v, "tighten");
+            p.swarm_on_optimal_guide = parameter<bool>(info, v, "swarm_on_optimal_guide");
             p.seed = seed;
             return std::make_unique<PsoPlanner>(p);
           }};
@@ -173,7 +177,7 @@ ParameterList PsoPlanner::parameters(double robot_radius) const {
           {"v_max", s.v_max}, {"v_min", s.v_min}, {"stall_iterations", I{s.stall_iterations}},
           {"clearance_weight", p_.clearance_weight},
           {"clearance_cap", p_.clearance_cap_for(robot_radius)}, {"smoothness_weight", p_.smoothness_weight},
-          {"tighten", p_.tighten}, {"seed", p_.seed}};
+          {"tighten", p_.tighten}, {"swarm_on_optimal_guide", p_.swarm_on_optimal_guide}, {"seed", p_.seed}};
 }
 
 PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
@@ -207,7 +211,9 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   // (the fine one bends every few milliradians round each arc).
   const std::vector<Point>& route = guide.coarse_path.empty() ? guide.path : guide.coarse_path;
   bool swarm_won = false;
-  if (route.size() > 2 || !length_only) {
+  // length only: a straight guide, or one proven optimal, leaves the swarm nothing to find
+  const bool nothing_to_find = length_only && (route.size() <= 2 || (guide.optimal && !p_.swarm_on_optimal_guide));
+  if (!nothing_to_find) {
     const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
     // The swarm searches a band around the guide: wide enough to trade length for clearance,
     // narrow enough that a random particle is not hopelessly infeasible.
@@ -275,6 +281,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   // (the guide is the optimum already: taut, and too finely cut to shortcut cheaply)
   if (p_.tighten && length_only && swarm_won) best_path = shortcut(best_path, cs, result.evaluations);
 
+  if (nothing_to_find) result.convergence = {cost(best_path)};  // no iteration: the guide's cost
   if (!swarm_won) result.curve = std::move(guide.curve);  // the path is the guide's route
   result.path = best_path;
   result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;

@@ -202,6 +202,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
       result.coarse_path = result.path;
     result.curve = route_curve(graph, *route, problem.start, problem.goal);
     result.route_length = length;
+    result.optimal = path_length(result.path) <= length.lower * (1 + tolerance);
     result.status = PlanStatus::ok;
     return result;
   }
@@ -239,13 +240,15 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
     r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
-  if (true_disk(*problem.cspace))
+  const bool disk = true_disk(*problem.cspace);
+  if (disk)
     if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance)) return finish(std::move(*r));
   PlanResult result;
   LazyAStar search(*problem.cspace, problem.start, problem.goal);
   if (std::optional<std::vector<Point>> path = search.run()) {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
+    result.optimal = !disk;  // the corner graph's optimum is the true one only without arcs
   } else {
     result.reason = "the goal is not reachable from the start in the C-space";
   }

@@ -44,6 +44,9 @@ struct PlanResult {
   // The same route with its arcs circumscribed coarsely (a few pieces per arc), exactly valid:
   // what pso lays its grid lines across (the fine path has a vertex every few milliradians).
   std::vector<Point> coarse_path;
+  // visibility: the path is a shortest valid path (on the true disk, within the arc tolerance
+  // of the certified lower bound on the route's length); pso skips its length-only swarm then
+  bool optimal = false;
 };
 
 class Planner {

@@ -17,6 +17,9 @@ struct PsoParameters {
   double clearance_cap = 0;        // cap of the rewarded clearance; 0 means r (or 1 if r = 0)
   double smoothness_weight = 0;    // cost per radian of total turning
   bool tighten = true;             // exact post-pass (only when both weights are 0)
+  // When only length counts and the guide is the optimum (visibility's PlanResult::optimal),
+  // the swarm can gain at most the arc tolerance: it is skipped unless this is set.
+  bool swarm_on_optimal_guide = false;
   std::uint64_t seed = 1;
 
   // The cap used for a robot of radius r: clearance_cap, or r when it is 0 (1 when r is 0 too).
@@ -31,7 +34,7 @@ struct PsoParameters {
     s.c2 = 1.5;
     s.v_max = 0.05;
     s.v_min = -0.05;
-    // seeded on the optimal guide, a length-only swarm has nothing to find: it stops after
+    // seeded on an optimal guide (swarm_on_optimal_guide), a length-only swarm has nothing to find: it stops after
     // 20 quiet iterations (measured on the Iron Harvest map: the swarm's share of a query
     // went from ~28 ms to ~9 ms; weighted objectives keep improving and run longer)
     s.stall_iterations = 20;
