@@ -556,3 +556,64 @@ TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vert
   }
   REQUIRE(checked > 150);
 }
+
+TEST_CASE("the R-tree's segment test agrees with a scan over every cell, for long and grazing segments "
+          "and large coordinates",
+          "[cspace][index]") {
+  std::mt19937_64 rnd(13);
+  for (double scale : {1.0, 1e6}) {
+    // a lattice of small squares and circles: hundreds of cells, so the tree is used
+    std::vector<Obstacle> obs;
+    std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+    for (int i = 0; i < 15; ++i)
+      for (int j = 0; j < 15; ++j) {
+        const double x = (3 * i + jitter(rnd)) * scale, y = (3 * j + jitter(rnd)) * scale, h = 0.6 * scale;
+        if ((i + j) % 3)
+          obs.push_back(square_obstacle(x, y, x + h, y + h));
+        else
+          obs.push_back(make_circle({x, y}, h / 2));
+      }
+    for (CSpaceModel model : {CSpaceModel::disk, CSpaceModel::kgon}) {
+      CSpaceOptions tree, scan;
+      tree.robot_radius = scan.robot_radius = 0.3 * scale;
+      tree.model = scan.model = model;
+      scan.spatial_index = false;
+      const ConfigurationSpace a(obs, tree), b(obs, scan);
+      REQUIRE(a.cells().size() > 64);
+      // ends anywhere, or on cell vertices (segments grazing the cells' boxes and corners), some
+      // axis-parallel
+      std::vector<Point> corners;
+      for (const ConvexCell& c : a.cells())
+        for (Point v : c.vertices) corners.push_back(v);
+      std::uniform_real_distribution<double> coordinate(-2 * scale, 46 * scale);
+      std::uniform_int_distribution<std::size_t> corner(0, corners.size() - 1);
+      int disagreements = 0, blocked = 0;
+      for (int k = 0; k < 4000; ++k) {
+        const Point p = k % 2 ? corners[corner(rnd)] : Point{coordinate(rnd), coordinate(rnd)};
+        Point q = k % 3 ? corners[corner(rnd)] : Point{coordinate(rnd), coordinate(rnd)};
+        if (k % 5 == 0) q.y = p.y;  // axis-parallel: a piece's box has no height (or width)
+        if (k % 7 == 0) q.x = p.x;
+        const bool free = a.segment_free(p, q);
+        disagreements += free != b.segment_free(p, q);
+        blocked += !free;
+      }
+      // just below a cell's highest vertex, across it: it meets the cell a hair inside its box
+      std::uniform_int_distribution<std::size_t> cell(0, a.cells().size() - 1);
+      for (int k = 0; k < 2000; ++k) {
+        const ConvexCell& c = a.cells()[cell(rnd)];
+        double y = c.box.ymax;
+        for (int ulps = 1 + k % 40; ulps > 0; --ulps) y = std::nextafter(y, -INFINITY);
+        const double x0 = c.box.xmin - scale * (k % 3), x1 = c.box.xmax + scale * (k % 2);
+        for (const auto& [p, q] : {std::pair{Point{x0, y}, Point{x1, y}}, std::pair{Point{x0, y}, Point{x1, y - (k % 4) * scale}}}) {
+          const bool free = a.segment_free(p, q);
+          disagreements += free != b.segment_free(p, q);
+          blocked += !free;
+        }
+      }
+      INFO("scale " << scale << " model " << to_string(model));
+      REQUIRE(disagreements == 0);
+      REQUIRE(blocked > 100);  // both kinds of answer were asked for
+      REQUIRE(blocked < 7900);
+    }
+  }
+}

@@ -109,22 +109,35 @@ using CellIndex = bgi::rtree<IndexValue, bgi::quadratic<16>>;
 
 IndexBox index_box(const Box& b) { return {{b.xmin, b.ymin}, {b.xmax, b.ymax}}; }
 
-// Boxes that together contain segment ab exactly: it is cut at parameters t_i (doubles) and
-// each piece's end points are bounded with interval arithmetic, so no piece is missed.
-void covering_boxes(Point a, Point b, std::size_t pieces, std::vector<IndexBox>& out) {
-  using I = CGAL::Interval_nt<>;
-  out.clear();
-  auto at = [&](double t) {
-    return std::pair{I(a.x) + I(t) * (I(b.x) - I(a.x)), I(a.y) + I(t) * (I(b.y) - I(a.y))};
-  };
-  std::pair<I, I> previous{I(a.x), I(a.y)};
-  for (std::size_t i = 1; i <= pieces; ++i) {
-    auto next = i == pieces ? std::pair{I(b.x), I(b.y)} : at(static_cast<double>(i) / pieces);
-    out.push_back({{std::min(previous.first.inf(), next.first.inf()), std::min(previous.second.inf(), next.second.inf())},
-                   {std::max(previous.first.sup(), next.first.sup()), std::max(previous.second.sup(), next.second.sup())}});
-    previous = next;
+// The boxes of `pieces` consecutive pieces of segment ab, which together contain it exactly:
+// it is cut at parameters t_i = i / pieces (doubles), each cut point computed in doubles and
+// each box widened by a bound on that rounding, so no piece is missed. Box i (0-based) on call.
+class CoveringBoxes {
+ public:
+  CoveringBoxes(Point a, Point b, std::size_t pieces) : a_(a), b_(b), d_{b.x - a.x, b.y - a.y}, pieces_(pieces) {
+    // fl(a + t fl(b - a)) is within 3 u (|a| + |b|) of a + t (b - a) for t in [0, 1] (u = 2^-53):
+    // one rounding of the difference, of the product and of the sum; 2^-50 is 8 u, and the
+    // floor covers underflow
+    margin_ = {0x1p-50 * (std::abs(a.x) + std::abs(b.x)) + 0x1p-1000,
+               0x1p-50 * (std::abs(a.y) + std::abs(b.y)) + 0x1p-1000};
   }
-}
+  std::size_t size() const { return pieces_; }
+  IndexBox operator[](std::size_t i) const {
+    const Point p = at(i), q = at(i + 1);
+    return {{std::min(p.x, q.x) - margin_.x, std::min(p.y, q.y) - margin_.y},
+            {std::max(p.x, q.x) + margin_.x, std::max(p.y, q.y) + margin_.y}};
+  }
+
+ private:
+  Point at(std::size_t i) const {
+    if (i == 0) return a_;
+    if (i == pieces_) return b_;
+    const double t = static_cast<double>(i) / pieces_;
+    return {a_.x + t * d_.x, a_.y + t * d_.y};
+  }
+  Point a_, b_, d_, margin_;
+  std::size_t pieces_;
+};
 
 }  // namespace
 
@@ -171,14 +184,12 @@ struct ConfigurationSpace::Impl {
     // model looks each variable up through __tls_get_addr on every segment test.
     struct Scratch {
       std::vector<std::size_t> hits;
-      std::vector<IndexBox> boxes;
       std::vector<unsigned> seen;
       unsigned stamp = 0;
     };
     static thread_local Scratch scratch __attribute__((tls_model("initial-exec")));
     // references, not a structured binding: a lambda below captures one (C++17 forbids that)
     std::vector<std::size_t>& hits = scratch.hits;
-    std::vector<IndexBox>& boxes = scratch.boxes;
     std::vector<unsigned>& seen = scratch.seen;
     unsigned& stamp = scratch.stamp;
     if (seen.size() < cells.size()) seen.resize(cells.size(), 0);
@@ -186,10 +197,10 @@ struct ConfigurationSpace::Impl {
       std::fill(seen.begin(), seen.end(), 0);
       stamp = 1;
     }
-    covering_boxes(a, b, pieces, boxes);
-    for (const IndexBox& box : boxes) {
+    const CoveringBoxes boxes(a, b, pieces);  // made one at a time: a blocked segment stops early
+    for (std::size_t piece = 0; piece < boxes.size(); ++piece) {
       hits.clear();
-      index.query(bgi::intersects(box), boost::make_function_output_iterator(
+      index.query(bgi::intersects(boxes[piece]), boost::make_function_output_iterator(
                                             [&](const IndexValue& v) { hits.push_back(v.second); }));
       for (std::size_t i : hits) {
         if (seen[i] == stamp) continue;

@@ -37,14 +37,17 @@ struct State {
 
 // A* over arrivals, lazily: an offer (a tangent from an expanded state) is a heap entry only;
 // its state is made when the offer is taken, the first time its arrival is taken (the
-// cheapest: one arrival point, one heuristic value). Most offers are never taken.
+// cheapest: one arrival point, one heuristic value). Most offers are never taken, so the arc
+// along the parent's circle and the tangent are both tested then, not when offered. An
+// expansion's offers are one stream, a heap of its own whose cheapest is in the queue: the
+// queue holds one entry per expansion instead of thousands, and offers are taken in the same
+// order as from one queue of them all.
 class DiskAStar {
  public:
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
       : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline) {
     states_.reserve(1 << 10);
-    ids_.reserve(1 << 11);
     states_.resize(2);
     states_[0].at = start;
     states_[0].g = 0;
@@ -57,15 +60,18 @@ class DiskAStar {
     long long pops = 0;
     expand(0);
     while (!open_.empty()) {
-      const Offer o = open_.top();
-      open_.pop();
+      const Offer o = pop();
       if (deadline_ && (++pops & 255) == 0 && std::chrono::steady_clock::now() >= *deadline_) return std::nullopt;
       if (o.k == kGoalOffer) {
-        if (o.g != states_[1].g) continue;  // a stale offer
+        if (o.f != states_[1].g) continue;  // a stale offer
         return route();
       }
-      const std::uint32_t u = take(o);
-      if (u == kNone) continue;  // taken before
+      if (taken(o)) continue;
+      const Arrival a = arrival(o);
+      // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
+      // leaves the arrival to a later parent whose arc is free
+      if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) continue;
+      const std::uint32_t u = take(o, a);
       if (!edge_free(u)) continue;  // a blocked tangent: no parent can save it
       if (dominated(u)) continue;
       expand(u);
@@ -75,52 +81,102 @@ class DiskAStar {
 
  private:
   static constexpr std::uint32_t kGoalOffer = kNone;
+  // 16 bytes: a query makes up to millions. What it leads to is computed again when it is taken
+  // (arrival()), by the same operations on the same values, so to the same bits.
   struct Offer {
-    double f, g, swept;  // swept: at the parent's circle
+    double f;  // the goal's offers: f = g
     std::uint32_t parent;
     std::uint32_t k;  // in the parent's partner list; from the start, 2 circle + (side > 0)
     bool operator>(const Offer& o) const { return f > o.f; }
   };
+  struct Arrival {
+    std::uint32_t circle;
+    int side;
+    Tangent tangent;
+    double swept, g;  // swept: at the parent's circle
+  };
+  // The queue's entry: the cheapest offer left in stream `stream` (kNone: a goal offer).
+  struct Head {
+    Offer offer;
+    std::uint32_t stream;
+    bool operator>(const Head& o) const { return offer.f > o.offer.f; }
+  };
+
+  void push_stream(std::vector<Offer> offers) {
+    if (offers.empty()) return;
+    std::make_heap(offers.begin(), offers.end(), std::greater<Offer>());
+    streams_.push_back(std::move(offers));
+    next_of(static_cast<std::uint32_t>(streams_.size() - 1));
+  }
+  // Moves stream i's cheapest offer into the queue (none left: the stream is freed).
+  void next_of(std::uint32_t i) {
+    std::vector<Offer>& v = streams_[i];
+    if (v.empty()) return std::vector<Offer>().swap(v);
+    std::pop_heap(v.begin(), v.end(), std::greater<Offer>());
+    open_.push({v.back(), i});
+    v.pop_back();
+  }
+  Offer pop() {
+    const Head h = open_.top();
+    open_.pop();
+    if (h.stream != kNone) next_of(h.stream);
+    return h.offer;
+  }
 
   double h(Point p) const { return distance(p, goal_); }
 
-  // An arrival's key: the tangent from (circle, side) at partner k, or from the start to k.
-  static std::uint64_t arrival_key(std::uint32_t circle, int side, std::uint32_t k) {
-    return ((std::uint64_t{2} * circle + (side > 0)) << 32) | k;
+  // Which arrivals were taken: a flag per partner of each list (2 circle + (side > 0), or the
+  // start's, indexed 2 circle + (side > 0)), made on the list's first use.
+  static constexpr std::uint32_t kStartList = kNone;
+  static std::uint32_t list_of(const State& p) { return p.circle == kNone ? kStartList : 2 * p.circle + (p.side > 0); }
+  std::vector<char>& taken_flags(std::uint32_t list) {
+    std::vector<char>& flags = taken_[list];
+    if (flags.empty())
+      flags.assign(list == kStartList ? 2 * graph_.size() : graph_.partners(list >> 1, (list & 1) ? 1 : -1).size(), 0);
+    return flags;
   }
-  std::uint64_t key(const Offer& o) const {
-    if (o.parent == 0) return (std::uint64_t{1} << 62) + o.k;
-    return arrival_key(states_[o.parent].circle, states_[o.parent].side, o.k);
+  bool taken(const Offer& o) { return taken_flags(list_of(states_[o.parent]))[o.k]; }
+
+  // Where the offer leads, as expand() computed it.
+  Arrival arrival(const Offer& o) const {
+    const State& p = states_[o.parent];
+    Arrival a;
+    const std::uint32_t partner = o.parent == 0 ? o.k : graph_.partners(p.circle, p.side)[o.k];
+    a.circle = partner >> 1;
+    a.side = (partner & 1) ? 1 : -1;
+    if (o.parent == 0) {
+      TangentGraph::tangent(point_circle(start_), 1, graph_.circle(a.circle), a.side, a.tangent);
+      a.swept = 0;
+      a.g = a.tangent.length;
+      return a;
+    }
+    const DiskCircle& here = graph_.circle(p.circle);
+    TangentGraph::tangent(here, p.side, graph_.circle(a.circle), a.side, a.tangent);
+    a.swept = TangentGraph::sweep_between(here, p.side, p.dir, a.tangent.from_dir);
+    a.g = p.g + here.grown * a.swept + a.tangent.length;
+    return a;
   }
 
-  // The offer's state, made now; kNone when its arrival was taken before (at no more cost).
-  std::uint32_t take(const Offer& o) {
-    const auto [it, fresh] = ids_.try_emplace(key(o), static_cast<std::uint32_t>(states_.size()));
-    if (!fresh) return kNone;
+  // The offer's state, made now (its arrival not taken before).
+  std::uint32_t take(const Offer& o, const Arrival& a) {
+    taken_flags(list_of(states_[o.parent]))[o.k] = 1;
     const State& p = states_[o.parent];
     State w;
-    if (o.parent == 0) {
-      w.circle = o.k >> 1;
-      w.side = (o.k & 1) ? 1 : -1;
-    } else {
-      const std::uint32_t partner = graph_.partners(p.circle, p.side)[o.k];
-      w.circle = partner >> 1;
-      w.side = (partner & 1) ? 1 : -1;
+    w.circle = a.circle;
+    w.side = a.side;
+    if (o.parent != 0) {
       w.owner = p.circle;
       w.owner_side = p.side;
       w.k = o.k;
     }
-    const DiskCircle from = o.parent == 0 ? point_circle(start_) : graph_.circle(p.circle);
-    Tangent t;
-    TangentGraph::tangent(from, o.parent == 0 ? 1 : p.side, graph_.circle(w.circle), w.side, t);  // as offered
-    w.dir = t.to_dir;
-    w.at = t.to_point;
-    w.leave = t.from_point;
-    w.g = o.g;
+    w.dir = a.tangent.to_dir;
+    w.at = a.tangent.to_point;
+    w.leave = a.tangent.from_point;
+    w.g = a.g;
     w.parent = o.parent;
-    w.swept = o.swept;
+    w.swept = a.swept;
     states_.push_back(w);
-    return it->second;
+    return static_cast<std::uint32_t>(states_.size() - 1);
   }
 
   bool edge_free(std::uint32_t u) {
@@ -136,7 +192,7 @@ class DiskAStar {
     w.parent = u;
     w.leave = t.from_point;
     w.swept = swept;
-    open_.push({g, g, swept, u, kGoalOffer});  // goal edges are tested before they are offered
+    open_.push({{g, u, kGoalOffer}, kNone});  // goal edges are tested before they are offered
   }
 
   void expand(std::uint32_t u) {
@@ -155,14 +211,17 @@ class DiskAStar {
     } else if (s.circle == kNone && start_ == goal_) {
       offer_goal(u, 0, Tangent{start_, goal_, {}, {}, 0}, 0);
     }
+    std::vector<Offer> offers;
     if (s.circle == kNone) {
       for (std::uint32_t j = 0; j < graph_.size(); ++j)
         for (int side : {-1, 1})
           if (TangentGraph::tangent(here, 1, graph_.circle(j), side, t))
-            open_.push({t.length + h(t.to_point), t.length, 0, u, 2 * j + (side > 0)});
-      return;
+            offers.push_back({t.length + h(t.to_point), u, 2 * j + (side > 0)});
+      return push_stream(std::move(offers));
     }
     const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
+    offers.reserve(partners.size());
+    const std::vector<char>& taken_here = taken_flags(list_of(s));
     for (std::uint32_t k = 0; k < partners.size(); ++k) {
       if (graph_.known_blocked(s.circle, s.side, k)) continue;
       const std::uint32_t j = partners[k] >> 1;
@@ -174,10 +233,10 @@ class DiskAStar {
       if (swept < 0) continue;
       const double g = s.g + here.grown * swept + t.length;
       if (!(g + rest < states_[1].g)) continue;
-      if (ids_.count(arrival_key(s.circle, s.side, k))) continue;  // taken already
-      if (!arc_ok(s, swept)) continue;
-      open_.push({g + rest, g, swept, u, k});
+      if (taken_here[k]) continue;
+      offers.push_back({g + rest, u, k});
     }
+    push_stream(std::move(offers));
   }
 
   // Is u's arrival reached as cheaply by an arrival at the same circle and side expanded
@@ -219,9 +278,10 @@ class DiskAStar {
   const Point start_, goal_;
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
   std::vector<State> states_;  // 0: start, 1: goal
-  std::unordered_map<std::uint64_t, std::uint32_t> ids_;
+  std::unordered_map<std::uint32_t, std::vector<char>> taken_;  // by list_of
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> expanded_at_;  // by (circle, side)
-  std::priority_queue<Offer, std::vector<Offer>, std::greater<Offer>> open_;
+  std::vector<std::vector<Offer>> streams_;  // one per expansion: offers not yet in the queue
+  std::priority_queue<Head, std::vector<Head>, std::greater<Head>> open_;
   long long tests_ = 0;
 };
 

@@ -25,9 +25,9 @@ struct DiskRoute {
   double length = 0;  // on the grown circles (the search's cost)
 };
 
-// Lazy A*: a state is the tangent segment the route arrived by; a segment's exact test runs
-// when its state is first taken from the queue, an arc's (when not its circle's whole exposed
-// arc is free) when it is offered. `tests` counts segment and arc tests.
+// Lazy A*: a state is the tangent segment the route arrived by; its exact test, and the test of
+// the arc before it (when not its circle's whole exposed arc is free), run when the offer is
+// first taken from the queue. `tests` counts segment and arc tests.
 std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
                                              Point goal, long long& tests,
                                              std::optional<std::chrono::steady_clock::time_point> deadline);
