@@ -269,3 +269,47 @@ TEST_CASE("a convex polygon with edges much shorter than 2r: its circles are iso
   REQUIRE(spoiled > 0);
   REQUIRE(spoiled < 24);
 }
+
+TEST_CASE("partner lists found through the centre grid equal a scan of every circle", "[true disk]") {
+  Random rnd(404);
+  std::size_t partners = 0, pruned = 0;
+  for (int scene = 0; scene < 6; ++scene) {
+    std::vector<Obstacle> obs;
+    const double spread = scene < 3 ? 20 : 2e5;  // large coordinates too
+    for (int i = 0; i < 60; ++i) {
+      const double x = rnd.uniform(0, spread), y = rnd.uniform(0, spread), s = rnd.uniform(0.01, 0.08) * spread;
+      if (i % 4 == 0) {
+        obs.push_back(circle_obstacle(x, y, s / 2));
+        continue;
+      }
+      Ring ring;  // convex, 3-7 vertices, some nearly straight
+      const int k = 3 + i % 5;
+      std::vector<double> angles;
+      for (int j = 0; j < k; ++j) angles.push_back(rnd.uniform(0, 2 * kPi));
+      std::sort(angles.begin(), angles.end());
+      for (double a : angles) ring.push_back({x + s * std::cos(a), y + s * std::sin(a)});
+      obs.push_back(polygon_obstacle(ring));
+    }
+    CSpaceOptions o;
+    o.robot_radius = scene % 3 == 0 ? 0.0 : rnd.uniform(0.001, 0.02) * spread;
+    const ConfigurationSpace cs(obs, o);
+    for (bool exact_radius : {false, true}) {
+      const TangentGraph& graph = cs.tangent_graph(exact_radius);
+      for (std::size_t i = 0; i < graph.size(); ++i)
+        for (int side : {-1, 1}) {
+          std::vector<std::uint32_t> all;
+          Tangent t;
+          for (std::size_t j = 0; j < graph.size(); ++j)
+            for (int side_j : {-1, 1})
+              if (j != i && TangentGraph::tangent(graph.circle(i), side, graph.circle(j), side_j, t))
+                all.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
+          INFO("scene " << scene << " circle " << i << " side " << side << " exact radius " << exact_radius);
+          REQUIRE(graph.partners(i, side) == all);
+          partners += all.size();
+          pruned += 2 * (graph.size() - 1) - all.size();
+        }
+    }
+  }
+  REQUIRE(partners > 10000);
+  REQUIRE(pruned > partners);  // most pairs have no tangent in both cones: the grid skips them
+}

@@ -39,6 +39,69 @@ struct PartnerList {
   std::unique_ptr<std::atomic<std::uint8_t>[]> state;
 };
 
+// The circles' centres in a uniform grid, so a partner list looks only where partners can be.
+// A tangent leaving circle a turning `side` at w (a unit direction in a's cone) runs along
+// side * (w turned a quarter counter-clockwise); the partner's centre is a.center +
+// (a.grown -+ b.grown) w + L times that direction (L >= 0). So every partner's centre lies
+// within a.grown + b.grown of the wedge of those directions from a's centre. A grid cell is
+// skipped only when it lies farther than that (with a wide margin for the cone test's slack
+// and rounding) outside one of the wedge's two edges.
+class CentreGrid {
+ public:
+  explicit CentreGrid(const std::vector<DiskCircle>& circles) {
+    circles_ = circles.size();
+    if (circles.empty()) return;
+    box_ = {circles[0].center.x, circles[0].center.y, circles[0].center.x, circles[0].center.y};
+    for (const DiskCircle& c : circles) {
+      extend(box_, c.center);
+      max_grown_ = std::max(max_grown_, c.grown);
+    }
+    side_ = static_cast<std::size_t>(std::clamp(std::sqrt(circles.size() / 8.0), 1.0, 256.0));
+    cell_w_ = (box_.xmax - box_.xmin) / side_;
+    cell_h_ = (box_.ymax - box_.ymin) / side_;
+    cells_.resize(side_ * side_);
+    for (std::size_t i = 0; i < circles.size(); ++i)
+      cells_[index(circles[i].center)].push_back(static_cast<std::uint32_t>(i));
+    // the slack: far above the cone test's (1e-9 radians over the grid's extent) and rounding
+    slack_ = 1e-6 * (std::hypot(box_.xmax - box_.xmin, box_.ymax - box_.ymin) + std::abs(box_.xmin) +
+                     std::abs(box_.ymin) + std::abs(box_.xmax) + std::abs(box_.ymax));
+  }
+
+  // Marks (1 in `near`, one char per circle) every circle whose centre may be a partner of
+  // (a, side); a scan of the marks then lists them in ascending order, as a scan of all would.
+  void candidates(const DiskCircle& a, int side, std::vector<char>& near) const {
+    near.assign(circles_, 0);
+    const Point u1 = turned(a.cone_from, side), u2 = turned(a.cone_to, side);
+    const double margin = a.grown + max_grown_ + slack_;
+    for (std::size_t gy = 0; gy < side_; ++gy)
+      for (std::size_t gx = 0; gx < side_; ++gx) {
+        const std::vector<std::uint32_t>& here = cells_[gy * side_ + gx];
+        if (here.empty()) continue;
+        const double x0 = box_.xmin + gx * cell_w_ - a.center.x, y0 = box_.ymin + gy * cell_h_ - a.center.y;
+        const double x1 = x0 + cell_w_, y1 = y0 + cell_h_;
+        // the most any corner lies inside each edge: the wedge is cross(u1, p) >= 0, cross(p, u2) >= 0
+        auto most = [&](auto f) { return std::max({f(x0, y0), f(x1, y0), f(x0, y1), f(x1, y1)}); };
+        if (most([&](double x, double y) { return u1.x * y - u1.y * x; }) < -margin) continue;
+        if (most([&](double x, double y) { return x * u2.y - y * u2.x; }) < -margin) continue;
+        for (std::uint32_t j : here) near[j] = 1;
+      }
+  }
+
+ private:
+  static Point turned(Point w, int side) { return {-side * w.y, side * w.x}; }
+  std::size_t index(Point p) const {
+    auto at = [&](double v, double lo, double step) {
+      const double k = step > 0 ? std::floor((v - lo) / step) : 0;
+      return static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(side_ - 1)));
+    };
+    return at(p.y, box_.ymin, cell_h_) * side_ + at(p.x, box_.xmin, cell_w_);
+  }
+  Box box_{};
+  double max_grown_ = 0, cell_w_ = 0, cell_h_ = 0, slack_ = 0;
+  std::size_t side_ = 0, circles_ = 0;
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
 }  // namespace
 
 bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out) {
@@ -174,12 +237,13 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
 
 struct TangentGraph::Impl {
   std::vector<DiskCircle> circles;
+  CentreGrid grid;  // after circles: made from them
   TangentGraph::SegmentTest segment_free;
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;  // 2 per circle: side -1, side +1
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
 
   Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
-      : circles(std::move(c)), segment_free(std::move(test)) {
+      : circles(std::move(c)), grid(circles), segment_free(std::move(test)) {
     lists = std::make_unique<std::atomic<PartnerList*>[]>(2 * circles.size());
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
     for (std::size_t i = 0; i < 2 * circles.size(); ++i) lists[i].store(nullptr);
@@ -195,11 +259,20 @@ struct TangentGraph::Impl {
     if (PartnerList* known = lists[slot(i, side)].load(std::memory_order_acquire)) return *known;
     auto fresh = std::make_unique<PartnerList>();
     Tangent t;
-    for (std::size_t j = 0; j < circles.size(); ++j) {
-      if (j == i) continue;
+    auto consider = [&](std::size_t j) {
+      if (j == i) return;
       for (int side_j : {-1, 1})
         if (TangentGraph::tangent(circles[i], side, circles[j], side_j, t))
           fresh->ids.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
+    };
+    const DiskCircle& c = circles[i];
+    if (c.full || c.grown == 0) {  // exposed all round: partners anywhere
+      for (std::size_t j = 0; j < circles.size(); ++j) consider(j);
+    } else {
+      static thread_local std::vector<char> near;
+      grid.candidates(c, side, near);
+      for (std::size_t j = 0; j < circles.size(); ++j)
+        if (near[j]) consider(j);
     }
     fresh->state = std::make_unique<std::atomic<std::uint8_t>[]>(fresh->ids.size());
     for (std::size_t k = 0; k < fresh->ids.size(); ++k) fresh->state[k].store(0, std::memory_order_relaxed);
