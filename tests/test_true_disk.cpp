@@ -313,3 +313,29 @@ TEST_CASE("partner lists found through the centre grid equal a scan of every cir
   REQUIRE(partners > 10000);
   REQUIRE(pruned > partners);  // most pairs have no tangent in both cones: the grid skips them
 }
+
+TEST_CASE("a query's route does not depend on what earlier queries left in the shared graph, even "
+          "among routes of equal length",
+          "[true disk]") {
+  // a symmetric lattice: many routes tie exactly
+  std::vector<Obstacle> obs;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double x = 2.0 * i + 1, y = 2.0 * j + 1;
+      obs.push_back((i + j) % 2 ? circle_obstacle(x, y, 0.5) : square_obstacle(x - 0.5, y - 0.5, x + 0.5, y + 0.5));
+    }
+  WorldOptions o;
+  o.robot_radius = 0.2;
+  o.bounds = Box{-1, -1, 13, 13};
+  std::vector<Query> queries;
+  for (int k = 0; k < 120; ++k)
+    queries.push_back({{2.0 * (k % 6), 2.0 * ((k / 6) % 6)}, {2.0 * ((k * 5 + 3) % 6), 2.0 * ((k * 7 + 1) % 6) + 2}});
+  const World warmed(obs, o);
+  for (const Query& q : queries) solve(warmed, q);  // fills the shared graph's lists and tests
+  int differ = 0;
+  for (const Query& q : queries) {
+    const World fresh(obs, o);
+    differ += solve(fresh, q).path != solve(warmed, q).path;
+  }
+  REQUIRE(differ == 0);
+}

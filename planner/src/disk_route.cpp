@@ -29,10 +29,6 @@ struct State {
   std::uint32_t parent = kNone;
   double swept = 0;  // at the parent's circle
   Point leave;                        // the tangent's start on the parent's circle
-  // the tangent segment: in the partner list of (owner, owner_side) at k; or tested on its
-  // own (start and goal edges)
-  std::uint32_t owner = kNone, k = 0;
-  int owner_side = 1;
 };
 
 // A* over arrivals, lazily: an offer (a tangent from an expanded state) is a heap entry only;
@@ -71,8 +67,8 @@ class DiskAStar {
       // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
       // leaves the arrival to a later parent whose arc is free
       if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) continue;
+      if (!edge_free(o, a)) continue;  // a blocked tangent: no parent can save it
       const std::uint32_t u = take(o, a);
-      if (!edge_free(u)) continue;  // a blocked tangent: no parent can save it
       if (dominated(u)) continue;
       expand(u);
     }
@@ -83,11 +79,18 @@ class DiskAStar {
   static constexpr std::uint32_t kGoalOffer = kNone;
   // 16 bytes: a query makes up to millions. What it leads to is computed again when it is taken
   // (arrival()), by the same operations on the same values, so to the same bits.
+  // Ordered by f, then by (parent, k): a total order, so offers of equal cost are taken in an
+  // order that does not depend on which blocked offers an earlier query's tests left out.
+  // States are made only for free tangents, so their ids do not either: a query's route is
+  // the same whatever the shared graph knew before.
   struct Offer {
     double f;  // the goal's offers: f = g
     std::uint32_t parent;
     std::uint32_t k;  // in the parent's partner list; from the start, 2 circle + (side > 0)
-    bool operator>(const Offer& o) const { return f > o.f; }
+    bool operator>(const Offer& o) const {
+      if (f != o.f) return f > o.f;
+      return parent != o.parent ? parent > o.parent : k > o.k;
+    }
   };
   struct Arrival {
     std::uint32_t circle;
@@ -99,7 +102,7 @@ class DiskAStar {
   struct Head {
     Offer offer;
     std::uint32_t stream;
-    bool operator>(const Head& o) const { return offer.f > o.offer.f; }
+    bool operator>(const Head& o) const { return offer > o.offer; }
   };
 
   void push_stream(std::vector<Offer> offers) {
@@ -160,15 +163,9 @@ class DiskAStar {
   // The offer's state, made now (its arrival not taken before).
   std::uint32_t take(const Offer& o, const Arrival& a) {
     taken_flags(list_of(states_[o.parent]))[o.k] = 1;
-    const State& p = states_[o.parent];
     State w;
     w.circle = a.circle;
     w.side = a.side;
-    if (o.parent != 0) {
-      w.owner = p.circle;
-      w.owner_side = p.side;
-      w.k = o.k;
-    }
     w.dir = a.tangent.to_dir;
     w.at = a.tangent.to_point;
     w.leave = a.tangent.from_point;
@@ -179,10 +176,10 @@ class DiskAStar {
     return static_cast<std::uint32_t>(states_.size() - 1);
   }
 
-  bool edge_free(std::uint32_t u) {
+  bool edge_free(const Offer& o, const Arrival& a) {
     ++tests_;
-    const State& s = states_[u];
-    return s.owner != kNone ? graph_.visible(s.owner, s.owner_side, s.k) : cs_.segment_free(s.leave, s.at);
+    const State& p = states_[o.parent];
+    return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k) : cs_.segment_free(a.tangent.from_point, a.tangent.to_point);
   }
 
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
