@@ -94,7 +94,10 @@ class BatchRunner {
  public:
   // jobs workers use at most jobs worlds at a time; a few more kept help inputs that alternate
   BatchRunner(const BatchOptions& o, unsigned jobs)
-      : o_(o), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {}
+      : o_(o), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {
+    worlds_.use_prepared(o.world_files);  // (a file that is no prepared world: an error now)
+  }
+  std::vector<std::string> unused_prepared() const { return worlds_.unused_prepared(); }
 
   ItemResult run(const BatchItem& item, const std::string& input_hash) {
     ItemResult r;
@@ -144,7 +147,11 @@ class BatchRunner {
     s = load_scenario(item.scenario);
     for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
     complete_scenario(s, o_.plan.common.overrides);
-    if (s.obstacles_file.empty()) return std::make_shared<const World>(make_world(s, o_.plan.common.disk_sides, o_.plan.common.cspace));
+    if (s.obstacles_file.empty()) {
+      World w = make_world(s, o_.plan.common.disk_sides, o_.plan.common.cspace);
+      worlds_.adopt_prepared(w);
+      return std::make_shared<const World>(std::move(w));
+    }
     return shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
   }
 
@@ -449,6 +456,8 @@ std::vector<BatchItem> my_items(const BatchOptions& o) {
 int run_batch(const BatchOptions& o) {
   const auto t0 = Clock::now();
   std::vector<BatchItem> items = my_items(o);
+  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  BatchRunner runner(o, jobs);
   for (const std::string& input : o.inputs)
     if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
   std::map<std::string, std::string> hashes;
@@ -478,8 +487,6 @@ int run_batch(const BatchOptions& o) {
   std::ofstream out(results, std::ios::app | std::ios::binary);
   if (!out) throw OutputError(results.string() + ": cannot write file");
 
-  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  BatchRunner runner(o, jobs);
   std::vector<std::optional<ItemResult>> finished(todo.size());
   std::mutex mutex;
   std::condition_variable ready;
@@ -519,6 +526,9 @@ int run_batch(const BatchOptions& o) {
   }
   for (std::thread& t : workers) t.join();
   out.close();
+  for (const std::string& f : runner.unused_prepared())
+    std::cerr << "psoplan: warning: --world " << f << ": no item's world was made from it (other obstacles, radius, "
+              << "bounds, disk sides or --cspace); those worlds were built\n";
   if (!std::is_sorted(lines.begin(), lines.end(), by_index))
     write_sorted(results, {results}, std::move(lines));
   rusage usage{};

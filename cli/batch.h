@@ -13,6 +13,7 @@ struct BatchOptions {
   unsigned jobs = 0;  // 0: the machine's cores
   bool resume = false, svg = false;
   std::string shard;  // "K/N", 0 <= K < N
+  std::vector<std::string> world_files;  // --world: prepared worlds for the items' worlds
   PlanOptions plan;   // planner, seed, swarm flags, --compare-optimal, --disk-sides
 };
 

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include "psoplan/io/prepared_world.h"
+
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -77,7 +79,8 @@ int run_plan(const PlanOptions& o) {
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg}},
                      {o.common.scenario, s.obstacles_file});
-  const World world = make_world(s, o.common.disk_sides, o.common.cspace);
+  World world = make_world(s, o.common.disk_sides, o.common.cspace);
+  if (!o.world_file.empty()) load_prepared_world(world, o.world_file);
   const Solution sol = solve(world, make_query(s), o.solve);
   if (sol.status == SolveStatus::bad_input) throw InputError(s.source + ": " + sol.message);
   const ConfigurationSpace& cs = world.cspace();
@@ -156,6 +159,24 @@ int run_validate(const ValidateOptions& o) {
     std::cerr << "psoplan: invalid: " << o.path_file << ": "
               << v.violation->message(s.describe_obstacle(v.violation->obstacle)) << "\n";
   return v.valid ? kOk : kNoPath;
+}
+
+int run_prepare(const PrepareOptions& o) {
+  // start and goal are not needed (a scenario's are ignored); the radius is
+  Scenario s = read(o.common);
+  s.start.reset();
+  s.goal.reset();
+  ScenarioOverrides radius_only;
+  radius_only.robot_radius = o.common.overrides.robot_radius;
+  complete_scenario_for_figure(s, radius_only);
+  if (!s.robot_radius) throw InputError(s.source + ": robot_radius: missing (give it in the scenario or with --radius R)");
+  check_output_paths({{"-o", o.out}}, {o.common.scenario, s.obstacles_file});
+  const World world = make_world(s, o.common.disk_sides, o.common.cspace);
+  write_prepared_world(world, o.out);
+  std::cout << o.out << ": " << world.cspace().cells().size() << " cells of " << world.obstacles().size()
+            << " obstacles, radius " << world.robot_radius() << ", " << world.options().disk_sides << " disk sides, --cspace "
+            << to_string(world.options().cspace) << "; built in " << world.cspace().build_ms() << " ms\n";
+  return kOk;
 }
 
 int run_render(const RenderOptions& o) {

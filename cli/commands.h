@@ -22,9 +22,15 @@ struct CommonOptions {
 
 struct PlanOptions {
   CommonOptions common;
+  std::string world_file;  // --world: a prepared world (psoplan prepare) for the C-space
   SolveOptions solve;  // planner, its parameters, seed, time limit, --compare-optimal
   std::string svg, wkt, json, cspace_wkt, kgon_cspace_wkt, convergence_svg;
   bool show_grid = false, convergence_log = false;
+};
+
+struct PrepareOptions {
+  CommonOptions common;
+  std::string out;  // -o
 };
 
 struct ValidateOptions {
@@ -40,6 +46,7 @@ struct RenderOptions {
 };
 
 int run_plan(const PlanOptions& o);
+int run_prepare(const PrepareOptions& o);
 int run_validate(const ValidateOptions& o);
 int run_render(const RenderOptions& o);
 

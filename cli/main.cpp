@@ -191,7 +191,7 @@ SolveOptions solve_options(const PlannerFlags& f, const std::string& subcommand)
   return o;
 }
 
-const std::vector<std::string> kSubcommands{"plan", "validate", "render", "batch", "merge", "planners"};
+const std::vector<std::string> kSubcommands{"plan", "prepare", "validate", "render", "batch", "merge", "planners"};
 
 // `psoplan planners`: the registry as the README's parameter table (a test keeps them equal).
 int print_planners() {
@@ -225,7 +225,7 @@ bool looks_like_number(const std::string& s) {
 // unknown flag with the nearest known one, and a point given as two words.
 void check_command_line(int argc, char** argv, const CLI::App& app) {
   if (argc < 2)
-    throw UsageError("a subcommand is required: plan, validate, render, batch, merge or planners (see psoplan --help)");
+    throw UsageError("a subcommand is required: plan, prepare, validate, render, batch, merge or planners (see psoplan --help)");
   const std::string sub = argv[1];
   if (sub.empty() || sub[0] == '-') return;  // --help, --version, or CLI11's own message
   if (std::find(kSubcommands.begin(), kSubcommands.end(), sub) == kSubcommands.end())
@@ -288,6 +288,17 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--kgon-cspace-wkt", plan.kgon_cspace_wkt,
                        "write the C-space of the K-gon that contains the disk (--disk-sides) as a WKT MULTIPOLYGON");
   plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines in the figure");
+  plan_cmd->add_option("--world", plan.world_file,
+                       "take the C-space from this prepared world (psoplan prepare) instead of building it; "
+                       "refused unless made from these obstacles, radius, bounds, disk sides and --cspace");
+
+  PrepareOptions prepare;
+  CommonFlags prepare_flags;
+  CLI::App* prepare_cmd =
+      app.add_subcommand("prepare", "build a world's C-space once and write it as a prepared world for plan and batch --world");
+  add_common(prepare_cmd, prepare.common, prepare_flags, true);
+  prepare_cmd->add_option("-o,--out", prepare.out, "the prepared world file to write")->required();
+  for (const char* unused : {"--start", "--goal"}) prepare_cmd->remove_option(prepare_cmd->get_option(unused));
 
   ValidateOptions validate;
   CommonFlags validate_flags;
@@ -319,6 +330,9 @@ int main(int argc, char** argv) {
   batch_cmd->add_flag("--resume", batch.resume, "skip items already in results.jsonl with unchanged input and settings");
   batch_cmd->add_option("--shard", batch.shard, "run the K-th of N disjoint slices, K/N with 0 <= K < N");
   batch_cmd->add_flag("--svg", batch.svg, "also write <name>.svg per item");
+  batch_cmd->add_option("--world", batch.world_files,
+                        "prepared worlds (psoplan prepare, repeatable): an item whose world one was made from takes "
+                        "its C-space from it");
   add_overrides(batch_cmd, batch.plan.common, batch_flags, true);
   add_planner_flags(batch_cmd, batch_planner);
 
@@ -329,7 +343,8 @@ int main(int argc, char** argv) {
 
   CLI::App* planners_cmd = app.add_subcommand("planners", "list every planner and its parameters (a Markdown table)");
 
-  for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd}) cmd->allow_extras();
+  for (CLI::App* cmd : {plan_cmd, prepare_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd})
+    cmd->allow_extras();
   try {
     check_command_line(argc, argv, app);
     try {
@@ -339,7 +354,7 @@ int main(int argc, char** argv) {
       const bool sub = argc > 1 && std::find(kSubcommands.begin(), kSubcommands.end(), argv[1]) != kSubcommands.end();
       throw UsageError(e.what() + std::string(" (see psoplan ") + (sub ? std::string(argv[1]) + " " : "") + "--help)");
     }
-    for (CLI::App* cmd : {plan_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd})
+    for (CLI::App* cmd : {plan_cmd, prepare_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd})
       if (*cmd) check_extras(cmd);
     if (*planners_cmd) return print_planners();
     if (*plan_cmd) {
@@ -354,6 +369,10 @@ int main(int argc, char** argv) {
       return run_batch(batch);
     }
     if (*merge_cmd) return run_merge(merge);
+    if (*prepare_cmd) {
+      finish_common(prepare.common, prepare_flags);
+      return run_prepare(prepare);
+    }
     if (*validate_cmd) {
       finish_common(validate.common, validate_flags);
       return run_validate(validate);

@@ -9,7 +9,8 @@ add_library(psoplan_io
   src/batch_input.cpp
   src/obstacle_file.cpp
   src/suggest.cpp
-  src/world_io.cpp)
+  src/world_io.cpp
+  src/prepared_world.cpp)
 target_include_directories(psoplan_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(psoplan_io PUBLIC psoplan_geometry psoplan_planner PRIVATE nlohmann_json::nlohmann_json)
 # psoplan/version.h, generated from the project's version

@@ -16,7 +16,8 @@ add_executable(psoplan_tests
   test_degenerate.cpp
   test_solve.cpp
   test_true_disk.cpp
-  test_line_feasibility.cpp)
+  test_line_feasibility.cpp
+  test_prepared_world.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src ${PROJECT_SOURCE_DIR}/planner/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")
@@ -30,7 +31,7 @@ catch_discover_tests(psoplan_tests EXTRA_ARGS --warn NoTests)
 foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct overrides
         validate_verdicts validate_bad_paths validate_curves bad_scenarios no_path unwritable_output render planners hardening batch help
         scenario_kinds output_collisions usage_errors report_fields validate_detail batch_inputs batch_output
-        batch_settings gis_input readme_examples cspace_curves paper_reference)
+        batch_settings gis_input readme_examples cspace_curves paper_reference prepared_world)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})

@@ -7,6 +7,7 @@
 #include <boost/geometry/index/rtree.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <boost/iterator/function_output_iterator.hpp>
 #include <chrono>
 #include <cmath>
@@ -222,8 +223,107 @@ struct ConfigurationSpace::Impl {
 
 const char* to_string(CSpaceModel model) { return model == CSpaceModel::disk ? "disk" : "kgon"; }
 
-ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles,
-                                       const CSpaceOptions& options)
+namespace {
+
+// The cells' byte form: counts as uint64, coordinates as host doubles, bit for bit.
+class CellWriter {
+ public:
+  void count(std::size_t n) { raw(static_cast<std::uint64_t>(n)); }
+  void point(Point p) { raw(p.x), raw(p.y); }
+  void points(const std::vector<Point>& v) {
+    count(v.size());
+    for (Point p : v) point(p);
+  }
+  std::string bytes;
+
+ private:
+  template <class T>
+  void raw(T v) {
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+};
+
+class CellReader {
+ public:
+  explicit CellReader(std::string_view bytes) : bytes_(bytes) {}
+  std::size_t count(std::size_t most) {
+    const auto n = raw<std::uint64_t>();
+    if (n > most) throw std::invalid_argument("cells: a count beyond the bytes left");
+    return static_cast<std::size_t>(n);
+  }
+  Point point() {
+    const double x = raw<double>(), y = raw<double>();
+    return {x, y};
+  }
+  std::vector<Point> points() {
+    std::vector<Point> v(count(left() / 16));
+    for (Point& p : v) p = point();
+    return v;
+  }
+  std::size_t left() const { return bytes_.size() - at_; }
+
+ private:
+  template <class T>
+  T raw() {
+    if (left() < sizeof(T)) throw std::invalid_argument("cells: truncated");
+    T v;
+    std::memcpy(&v, bytes_.data() + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
+namespace {
+
+detail::CellSet read_cells(std::string_view bytes, std::size_t obstacles) {
+  CellReader r(bytes);
+  detail::CellSet set;
+  set.cells.resize(r.count(r.left() / 56));  // a cell takes 56 bytes at least
+  for (ConvexCell& c : set.cells) {
+    c.vertices = r.points();
+    const Point lo = r.point(), hi = r.point();
+    c.box = {lo.x, lo.y, hi.x, hi.y};
+    c.obstacle = r.count(obstacles);
+    if (c.obstacle == obstacles) throw std::invalid_argument("cells: an obstacle index out of range");
+    c.piece = r.points();
+  }
+  set.seams.resize(r.count(r.left() / 32));
+  for (detail::Seam& seam : set.seams) seam.a = r.point(), seam.b = r.point();
+  if (r.left()) throw std::invalid_argument("cells: bytes after the last seam");
+  return set;
+}
+
+}  // namespace
+
+std::string ConfigurationSpace::cells_bytes() const {
+  CellWriter w;
+  w.count(impl_->cells.size());
+  for (const ConvexCell& c : impl_->cells) {
+    w.points(c.vertices);
+    w.point({c.box.xmin, c.box.ymin});
+    w.point({c.box.xmax, c.box.ymax});
+    w.count(c.obstacle);
+    w.points(c.piece);
+  }
+  w.count(impl_->seams.size());
+  for (const detail::Seam& seam : impl_->seams) w.point(seam.a), w.point(seam.b);
+  return std::move(w.bytes);
+}
+
+ConfigurationSpace ConfigurationSpace::from_cells_bytes(const std::vector<Obstacle>& obstacles,
+                                                        const CSpaceOptions& options, std::string_view bytes) {
+  return ConfigurationSpace(obstacles, options, &bytes);
+}
+
+ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options)
+    : ConfigurationSpace(obstacles, options, nullptr) {}
+
+ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options,
+                                       const std::string_view* cells)
     : impl_(std::make_unique<Impl>()) {
   if (!(options.robot_radius >= 0) || !std::isfinite(options.robot_radius))
     throw std::invalid_argument("robot radius must be finite and >= 0");
@@ -234,7 +334,8 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles,
   impl_->kgon = detail::disk_polygon(options.robot_radius, 0, options.disk_sides);
   if (options.inscribed && options.model != CSpaceModel::kgon)
     throw std::invalid_argument("an inscribed k-gon C-space is a lower bound: model kgon only");
-  detail::CellSet set = detail::build_cells(obstacles, options.robot_radius, options.disk_sides, options.inscribed);
+  detail::CellSet set = cells ? read_cells(*cells, obstacles.size())
+                              : detail::build_cells(obstacles, options.robot_radius, options.disk_sides, options.inscribed);
   impl_->cells = std::move(set.cells);
   impl_->seams = std::move(set.seams);
   if (options.bounds) {

@@ -78,16 +78,74 @@ std::string World::describe_obstacle(std::size_t i) const { return psoplan::desc
 const std::string& World::source() const { return impl_->source; }
 const WorldOptions& World::options() const { return impl_->options; }
 
+CSpaceOptions World::cspace_options() const {
+  CSpaceOptions co;
+  co.robot_radius = impl_->options.robot_radius;
+  co.disk_sides = impl_->options.disk_sides;
+  co.model = impl_->options.cspace;
+  co.bounds = impl_->options.bounds;
+  return co;
+}
+
 const ConfigurationSpace& World::cspace() const {
-  std::call_once(impl_->built, [this] {
-    CSpaceOptions co;
-    co.robot_radius = impl_->options.robot_radius;
-    co.disk_sides = impl_->options.disk_sides;
-    co.model = impl_->options.cspace;
-    co.bounds = impl_->options.bounds;
-    impl_->cspace.emplace(impl_->obstacles, co);
-  });
+  std::call_once(impl_->built, [this] { impl_->cspace.emplace(impl_->obstacles, cspace_options()); });
   return *impl_->cspace;
+}
+
+bool World::adopt_cspace(ConfigurationSpace cspace) {
+  bool adopted = false;
+  std::call_once(impl_->built, [&] {
+    impl_->cspace.emplace(std::move(cspace));
+    adopted = true;
+  });
+  return adopted;
+}
+
+namespace {
+
+// FNV-1a over the values' bytes, in a fixed order.
+class Fingerprint {
+ public:
+  template <class T>
+  void add(T v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    for (std::size_t i = 0; i < sizeof v; ++i) hash_ = (hash_ ^ p[i]) * 1099511628211ull;
+  }
+  void add(const Ring& ring) {
+    add(static_cast<std::uint64_t>(ring.size()));
+    for (Point p : ring) add(p.x), add(p.y);
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+}  // namespace
+
+std::uint64_t World::fingerprint() const {
+  Fingerprint f;
+  const WorldOptions& o = impl_->options;
+  f.add(o.robot_radius);
+  f.add(static_cast<std::int64_t>(o.disk_sides));
+  f.add(static_cast<std::int32_t>(o.cspace));
+  f.add(static_cast<std::int32_t>(o.bounds.has_value()));
+  if (o.bounds) f.add(o.bounds->xmin), f.add(o.bounds->ymin), f.add(o.bounds->xmax), f.add(o.bounds->ymax);
+  f.add(static_cast<std::uint64_t>(impl_->obstacles.size()));
+  for (const Obstacle& ob : impl_->obstacles) {
+    f.add(static_cast<std::int32_t>(ob.kind));
+    if (ob.kind == Obstacle::Kind::circle) {
+      f.add(ob.circle.center.x), f.add(ob.circle.center.y), f.add(ob.circle.radius);
+      continue;
+    }
+    f.add(static_cast<std::uint64_t>(ob.polygons.size()));
+    for (const Polygon& p : ob.polygons) {
+      f.add(p.outer);
+      f.add(static_cast<std::uint64_t>(p.holes.size()));
+      for (const Ring& h : p.holes) f.add(h);
+    }
+  }
+  return f.value();
 }
 
 std::string World::endpoint_fault(Point p) const {

@@ -21,10 +21,23 @@ std::string read_text_file(const std::string& path) {
   if (S_ISDIR(st.st_mode)) throw InputError(path + ": cannot read file: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read file: " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read file: read error");
-  std::string text = s.str();
+  std::string text;
+  if (S_ISREG(st.st_mode)) {  // one read of the known size (a stream copy is several times slower)
+    text.resize(static_cast<std::size_t>(st.st_size));
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (in.bad()) throw InputError(path + ": cannot read file: read error");
+    if (in.peek() != std::ifstream::traits_type::eof()) {  // it grew meanwhile: the rest too
+      std::ostringstream rest;
+      rest << in.rdbuf();
+      text += rest.str();
+    }
+  } else {  // a pipe or device: no size to go by
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (in.bad()) throw InputError(path + ": cannot read file: read error");
+    text = s.str();
+  }
   // a UTF-8 byte order mark (spreadsheets write one) is not part of the text
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
   return text;

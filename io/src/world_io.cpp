@@ -1,5 +1,7 @@
 #include "psoplan/io/world_io.h"
 
+#include "psoplan/io/prepared_world.h"
+
 #include <filesystem>
 #include <future>
 #include <iostream>
@@ -114,7 +116,9 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
     std::shared_ptr<const World> world;
     try {
       std::vector<std::string> warnings;
-      world = std::make_shared<const World>(load_world(file, options, &warnings));
+      World w = load_world(file, options, &warnings);
+      adopt_prepared(w);
+      world = std::make_shared<const World>(std::move(w));
       for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
     } catch (const std::exception& e) {
       entry->error = e.what();
@@ -124,6 +128,27 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
   std::shared_ptr<const World> world = entry->world.get();
   if (!world) throw InputError(entry->error);
   return world;
+}
+
+void WorldCache::use_prepared(const std::vector<std::string>& files) {
+  for (const std::string& f : files) prepared_[prepared_world_fingerprint(f)] = f;
+}
+
+void WorldCache::adopt_prepared(World& world) {
+  if (prepared_.empty()) return;
+  const auto it = prepared_.find(world.fingerprint());
+  if (it == prepared_.end()) return;
+  load_prepared_world(world, it->second);
+  std::lock_guard<std::mutex> lock(used_mutex_);
+  used_.insert(it->second);
+}
+
+std::vector<std::string> WorldCache::unused_prepared() const {
+  std::lock_guard<std::mutex> lock(used_mutex_);
+  std::vector<std::string> out;
+  for (const auto& [fingerprint, file] : prepared_)
+    if (!used_.count(file)) out.push_back(file);
+  return out;
 }
 
 }  // namespace psoplan

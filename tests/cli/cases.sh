@@ -671,6 +671,52 @@ readme_examples)
   done <commands.txt
   echo "ran $n README commands"
   ;;
+prepared_world)
+  # prepare once; plan and batch with --world give what they give without it
+  expect_exit 0 "$PSOPLAN" prepare "$DATA/env3.json" -o env3.world
+  grep -q 'env3.world: [0-9]* cells of [0-9]* obstacles, radius 0.2' out.txt || fail "prepare reports nothing"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env3.json" --wkt built.wkt --json built.json
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env3.json" --world env3.world --wkt loaded.wkt --json loaded.json
+  cmp -s built.wkt loaded.wkt || fail "a prepared world gave another path"
+  # refused: another radius, disk sides or model; not a prepared world; damaged; one line, exit 2, no output
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --radius 0.25 --world env3.world --wkt r.wkt
+  one_line_error -- "env3.world: world: made for radius 0.2, this world's is 0.25"
+  [ -e r.wkt ] && fail "a refused world wrote output"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --disk-sides 16 --world env3.world
+  one_line_error -- "env3.world: world: made with 32 disk sides"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --cspace kgon --world env3.world
+  one_line_error -- "env3.world: world: made for --cspace disk"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --world env3.world
+  one_line_error -- "env3.world: world:"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --world "$DATA/env3.json"
+  one_line_error -- "env3.json: header: not a psoplan prepared world"
+  python3 - env3.world damaged.world <<'PY'
+import sys
+b = bytearray(open(sys.argv[1], "rb").read())
+b[-9] ^= 0x10  # a bit of the last cell's coordinates
+open(sys.argv[2], "wb").write(b)
+PY
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --world damaged.world
+  one_line_error -- "damaged.world: payload: checksum mismatch"
+  head -c 300 env3.world >short.world
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --world short.world
+  one_line_error -- "short.world: payload:"
+  expect_exit 2 "$PSOPLAN" prepare "$DATA/env3.json" -o "$DATA/env3.json"
+  one_line_error -- "env3.json"
+  # batch: the queries' shared world takes it; results equal a batch without; unused: a warning
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,5,2.5,0.1\nobs.wkt,0.5,0,5,2.5,0.1\nobs.wkt,0,0,5,2,0.2\n' >q.csv
+  expect_exit 0 "$PSOPLAN" prepare obs.wkt --radius 0.1 -o obs.world
+  expect_exit 0 "$PSOPLAN" batch q.csv --out plain --jobs 2
+  expect_exit 0 "$PSOPLAN" batch q.csv --out prepared --jobs 2 --world obs.world --world env3.world
+  grep -q "warning: --world env3.world: no item's world was made from it" err.txt || fail "unused --world not warned"
+  grep -q "obs.world" err.txt && fail "a used --world was warned about"
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//' "$1"; }
+  [ "$(strip plain/results.jsonl)" = "$(strip prepared/results.jsonl)" ] || fail "batch results differ with --world"
+  expect_exit 2 "$PSOPLAN" batch q.csv --out bad --world obs.wkt
+  one_line_error -- "obs.wkt: header: not a psoplan prepared world"
+  [ -e bad ] && fail "a bad --world left an output folder"
+  ;;
 help)
   # the README's parameter table is what the registry declares
   expect_exit 0 "$PSOPLAN" planners

@@ -19,6 +19,7 @@ set(PSOPLAN_PUBLIC_HEADERS
   io/include/psoplan/io/files.h
   io/include/psoplan/io/geojson.h
   io/include/psoplan/io/obstacle_file.h
+  io/include/psoplan/io/prepared_world.h
   io/include/psoplan/io/report.h
   io/include/psoplan/io/scenario.h
   io/include/psoplan/io/svg.h

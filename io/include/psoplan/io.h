@@ -5,6 +5,7 @@
 #include "psoplan/io/files.h"
 #include "psoplan/io/geojson.h"
 #include "psoplan/io/obstacle_file.h"
+#include "psoplan/io/prepared_world.h"
 #include "psoplan/io/report.h"
 #include "psoplan/io/scenario.h"
 #include "psoplan/io/suggest.h"

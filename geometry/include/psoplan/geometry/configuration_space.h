@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -95,7 +97,17 @@ class ConfigurationSpace {
 
   double build_ms() const;
 
+  // The cells (and seams) as bytes: a prepared world's payload (psoplan/io/prepared_world.h).
+  // Host doubles, bit for bit.
+  std::string cells_bytes() const;
+  // A C-space made from cells_bytes() of an earlier one instead of building them: the same
+  // cells, so the same answers, when the obstacles and options are the same (the prepared
+  // world's fingerprint checks that). Throws std::invalid_argument for malformed bytes.
+  static ConfigurationSpace from_cells_bytes(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options,
+                                             std::string_view bytes);
+
  private:
+  ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options, const std::string_view* cells);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

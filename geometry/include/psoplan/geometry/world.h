@@ -4,6 +4,7 @@
 // (cells, corners, corner graph), built once on first use and shared by every query and thread,
 // and the true obstacles the exact validator judges paths against.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,6 +48,14 @@ class World {
 
   // The C-space, built on first use (thread-safe: concurrent callers wait for one build).
   const ConfigurationSpace& cspace() const;
+  // What cspace() builds with: the world's radius, disk sides, model and bounds.
+  CSpaceOptions cspace_options() const;
+  // A hash of everything the C-space is made from: the obstacles bit for bit, the radius, the
+  // bounds, the disk sides and the model. A prepared world carries it (psoplan/io/prepared_world.h).
+  std::uint64_t fingerprint() const;
+  // Takes `cspace` (made for this world's obstacles and cspace_options(), e.g. read from a
+  // prepared world) as the C-space, unless one was built already (then false).
+  bool adopt_cspace(ConfigurationSpace cspace);
 
   // What is wrong with p as a start or goal, decided exactly: the disk leaves the bounds, or
   // p is closer than r to an obstacle. "" when p is fine.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,21 @@ class WorldCache {
   // Warnings of the file are printed to stderr once per build.
   std::shared_ptr<const World> get(const std::string& file, const WorldOptions& options);
 
+  // Prepared worlds (prepared_world.h) for the worlds it builds: a world whose fingerprint is
+  // one of theirs takes its C-space from that file. Throws InputError for a file that is not
+  // a prepared world. Call before the first get().
+  void use_prepared(const std::vector<std::string>& files);
+  // The same for a world made elsewhere (a scenario's own obstacles).
+  void adopt_prepared(World& world);
+  // The prepared files no world matched so far.
+  std::vector<std::string> unused_prepared() const;
+
  private:
   struct Entry;
   std::size_t capacity_;
+  std::map<std::uint64_t, std::string> prepared_;  // by fingerprint
+  mutable std::mutex used_mutex_;
+  std::set<std::string> used_;
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<Entry>> cache_;
   std::list<std::string> recent_;  // most recently used first

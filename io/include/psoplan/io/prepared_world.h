@@ -1,0 +1,35 @@
+#pragma once
+// A prepared world: a world's C-space cells written to disk once (`psoplan prepare`), so that
+// plan, batch and programs load them in milliseconds instead of building them.
+//
+// The file: a magic line, the format version, the world's fingerprint (World::fingerprint: the
+// obstacles bit for bit, radius, bounds, disk sides, model) and those options in the clear (to
+// say which one differs), the payload's size and checksum (FNV-1a 64), then the payload
+// (ConfigurationSpace::cells_bytes). A file is used only for the very world it was made from;
+// paths are still judged exactly against the obstacles themselves.
+#include <cstdint>
+#include <string>
+
+#include "psoplan/geometry/world.h"
+
+namespace psoplan {
+
+inline constexpr std::uint32_t kPreparedWorldVersion = 1;
+
+// The world's C-space (built now if it was not) as a prepared world's bytes.
+std::string prepared_world_bytes(const World& world);
+// Writes them to `path` atomically; throws OutputError.
+void write_prepared_world(const World& world, const std::string& path);
+
+// Gives `world` the C-space of the prepared world in `path`, before its first use. Throws
+// InputError ("<path>: <element>: <fault>") when the file is not a prepared world, has another
+// version, is damaged (size or checksum) or was made from another world (other obstacles,
+// radius, bounds, disk sides or model), and when `world` has built its C-space already.
+void load_prepared_world(World& world, const std::string& path);
+// The same from bytes; `name` names them in messages.
+void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name);
+// The fingerprint of the world a prepared world was made from, from its header alone; throws
+// InputError as load_prepared_world does for a file that is not one (or of another version).
+std::uint64_t prepared_world_fingerprint(const std::string& path);
+
+}  // namespace psoplan

@@ -1,0 +1,154 @@
+#include "psoplan/io/prepared_world.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "psoplan/io/errors.h"
+#include "psoplan/io/files.h"
+
+namespace psoplan {
+namespace {
+
+constexpr char kMagic[] = "psoplan prepared world\n";
+constexpr std::size_t kMagicSize = sizeof kMagic - 1;
+
+std::uint64_t checksum(const char* data, std::size_t n) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
+  return h;
+}
+
+// What the header says besides the magic: written and read field by field, host byte order
+// (a byte-order mark refuses a file from a machine of the other order).
+struct Header {
+  std::uint32_t byte_order = 0x01020304;
+  std::uint32_t version = kPreparedWorldVersion;
+  std::uint64_t fingerprint = 0;
+  double radius = 0;
+  std::int64_t disk_sides = 0;
+  std::int32_t model = 0;
+  std::int32_t bounded = 0;
+  double bounds[4] = {0, 0, 0, 0};
+  std::uint64_t obstacles = 0;
+  std::uint64_t payload_size = 0;
+  std::uint64_t payload_checksum = 0;
+};
+
+Header header_of(const World& w) {
+  Header h;
+  const WorldOptions& o = w.options();
+  h.fingerprint = w.fingerprint();
+  h.radius = o.robot_radius;
+  h.disk_sides = o.disk_sides;
+  h.model = static_cast<std::int32_t>(o.cspace);
+  h.bounded = o.bounds.has_value();
+  if (o.bounds) {
+    h.bounds[0] = o.bounds->xmin, h.bounds[1] = o.bounds->ymin;
+    h.bounds[2] = o.bounds->xmax, h.bounds[3] = o.bounds->ymax;
+  }
+  h.obstacles = w.obstacles().size();
+  return h;
+}
+
+std::string number(double v) {  // the shortest form that reads back as v
+  for (int digits = 1;; ++digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    if (digits == 17 || std::stod(s.str()) == v) return s.str();
+  }
+}
+
+// Which of the world's inputs differ, in words ("" when none does).
+std::string difference(const Header& file, const Header& here) {
+  if (file.radius != here.radius) return "made for radius " + number(file.radius) + ", this world's is " + number(here.radius);
+  if (file.disk_sides != here.disk_sides)
+    return "made with " + std::to_string(file.disk_sides) + " disk sides, this world has " + std::to_string(here.disk_sides);
+  if (file.model != here.model)
+    return std::string("made for --cspace ") + to_string(static_cast<CSpaceModel>(file.model)) + ", this world's is " +
+           to_string(static_cast<CSpaceModel>(here.model));
+  if (file.bounded != here.bounded || std::memcmp(file.bounds, here.bounds, sizeof file.bounds) != 0)
+    return "made for other bounds";
+  if (file.obstacles != here.obstacles)
+    return "made from " + std::to_string(file.obstacles) + " obstacles, this world has " + std::to_string(here.obstacles);
+  if (file.fingerprint != here.fingerprint) return "made from other obstacles (their fingerprint differs)";
+  return "";
+}
+
+}  // namespace
+
+std::string prepared_world_bytes(const World& world) {
+  const std::string payload = world.cspace().cells_bytes();
+  Header h = header_of(world);
+  h.payload_size = payload.size();
+  h.payload_checksum = checksum(payload.data(), payload.size());
+  std::string out(kMagic, kMagicSize);
+  out.append(reinterpret_cast<const char*>(&h), sizeof h);
+  return out + payload;
+}
+
+void write_prepared_world(const World& world, const std::string& path) {
+  write_files_atomically({{path, prepared_world_bytes(world)}});
+}
+
+namespace {
+
+InputError fault(const std::string& name, const std::string& element, const std::string& what) {
+  return InputError(name + ": " + element + ": " + what);
+}
+
+// The header of `bytes` (which may hold the header alone), checked.
+Header read_header(const std::string& bytes, const std::string& name) {
+  if (bytes.compare(0, kMagicSize, kMagic) != 0)
+    throw fault(name, "header", "not a psoplan prepared world (make one with psoplan prepare)");
+  Header h;
+  if (bytes.size() < kMagicSize + sizeof h) throw fault(name, "header", "truncated");
+  std::memcpy(&h, bytes.data() + kMagicSize, sizeof h);
+  if (h.byte_order != Header{}.byte_order) throw fault(name, "header", "written on a machine of the other byte order");
+  if (h.version != kPreparedWorldVersion)
+    throw fault(name, "version", std::to_string(h.version) + ", this psoplan reads version " +
+                                     std::to_string(kPreparedWorldVersion) + " (prepare the world again)");
+  return h;
+}
+
+}  // namespace
+
+std::uint64_t prepared_world_fingerprint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read file: " + std::strerror(errno));
+  std::string head(kMagicSize + sizeof(Header), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return read_header(head, path).fingerprint;
+}
+
+void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name) {
+  auto fault = [&](const std::string& element, const std::string& what) { return psoplan::fault(name, element, what); };
+  const Header h = read_header(bytes, name);
+  const std::size_t start = kMagicSize + sizeof h;
+  if (bytes.size() - start != h.payload_size)
+    throw fault("payload", std::to_string(bytes.size() - start) + " bytes, the header says " +
+                               std::to_string(h.payload_size) + " (the file is truncated or damaged)");
+  if (checksum(bytes.data() + start, h.payload_size) != h.payload_checksum)
+    throw fault("payload", "checksum mismatch (the file is damaged)");
+  const std::string differs = difference(h, header_of(world));
+  if (!differs.empty()) throw fault("world", differs + "; prepare it again for this world");
+  ConfigurationSpace cs = [&] {
+    try {
+      return ConfigurationSpace::from_cells_bytes(world.obstacles(), world.cspace_options(),
+                                                  std::string_view(bytes).substr(start));
+    } catch (const std::invalid_argument& e) {
+      throw fault("payload", e.what());
+    }
+  }();
+  if (!world.adopt_cspace(std::move(cs))) throw fault("world", "this world's C-space was built already");
+}
+
+void load_prepared_world(World& world, const std::string& path) {
+  load_prepared_world_bytes(world, read_text_file(path), path);
+}
+
+}  // namespace psoplan

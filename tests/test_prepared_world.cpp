@@ -1,0 +1,122 @@
+// Prepared worlds: the C-space read back is the one built, and a file is refused for any
+// other world or when damaged.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "psoplan/geometry.h"
+#include "psoplan/io/errors.h"
+#include "psoplan/io/prepared_world.h"
+#include "psoplan/planner.h"
+#include "scene_helpers.h"
+
+using namespace psoplan;
+using namespace psoplan::test;
+
+namespace {
+
+std::vector<Obstacle> scene() {
+  return {polygon_obstacle({{1, 1}, {3, 1.2}, {2.5, 3}, {1.2, 2.6}}),
+          polygon_obstacle({{4, 0}, {6, 0}, {6, 4}, {5.5, 4}, {5.5, 0.5}, {4, 0.5}}),  // not convex: pieces
+          circle_obstacle(3, 5, 0.7)};
+}
+
+World world(double r, CSpaceModel model = CSpaceModel::disk, int sides = 32, std::vector<Obstacle> obs = scene()) {
+  WorldOptions o;
+  o.robot_radius = r;
+  o.cspace = model;
+  o.disk_sides = sides;
+  o.bounds = Box{-1, -1, 8, 7};
+  return World(std::move(obs), o);
+}
+
+std::string message_of(World& w, const std::string& bytes) {
+  try {
+    load_prepared_world_bytes(w, bytes, "w.world");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a prepared world's C-space is the built one, cell for cell, and plans the same paths", "[prepared]") {
+  for (double r : {0.0, 0.15}) {  // r = 0 has seams
+    for (CSpaceModel model : {CSpaceModel::disk, CSpaceModel::kgon}) {
+      World built = world(r, model), loaded = world(r, model);
+      load_prepared_world_bytes(loaded, prepared_world_bytes(built), "w.world");
+      const auto &a = built.cspace().cells(), &b = loaded.cspace().cells();
+      INFO("r " << r << " model " << to_string(model));
+      REQUIRE(a.size() == b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        REQUIRE(a[i].vertices == b[i].vertices);
+        REQUIRE(a[i].piece == b[i].piece);
+        REQUIRE(a[i].obstacle == b[i].obstacle);
+        REQUIRE(std::memcmp(&a[i].box, &b[i].box, sizeof(Box)) == 0);
+      }
+      REQUIRE(loaded.cspace().cells_bytes() == built.cspace().cells_bytes());
+      for (const char* planner : {"visibility", "pso"}) {
+        SolveOptions how;
+        how.planner = planner;
+        for (Query q : {Query{{0, 0}, {7, 6}}, Query{{0, 6}, {7, 0.2}}, Query{{3.2, 1.9}, {6.8, 2}}}) {
+          const Solution x = solve(built, q, how), y = solve(loaded, q, how);
+          REQUIRE(x.status == y.status);
+          REQUIRE(x.path == y.path);
+        }
+      }
+      // the seams too: a point robot's segment along a partition diagonal is blocked either way
+      REQUIRE(built.cspace().segment_free({4.2, 0.2}, {5.8, 3.8}) == loaded.cspace().segment_free({4.2, 0.2}, {5.8, 3.8}));
+    }
+  }
+}
+
+TEST_CASE("a prepared world is refused for another world, another version, and when damaged", "[prepared]") {
+  World w = world(0.15);
+  const std::string bytes = prepared_world_bytes(w);
+  {
+    World other = world(0.2);
+    REQUIRE(message_of(other, bytes) ==
+            "w.world: world: made for radius 0.15, this world's is 0.2; prepare it again for this world");
+  }
+  {
+    World other = world(0.15, CSpaceModel::disk, 16);
+    REQUIRE(message_of(other, bytes).find("w.world: world: made with 32 disk sides, this world has 16") == 0);
+  }
+  {
+    World other = world(0.15, CSpaceModel::kgon);
+    REQUIRE(message_of(other, bytes).find("w.world: world: made for --cspace disk, this world's is kgon") == 0);
+  }
+  {
+    std::vector<Obstacle> moved = scene();  // one vertex an ulp away
+    moved[0].polygons[0].outer[0].x = std::nextafter(moved[0].polygons[0].outer[0].x, 2.0);
+    World other = world(0.15, CSpaceModel::disk, 32, moved);
+    REQUIRE(message_of(other, bytes).find("w.world: world: made from other obstacles") == 0);
+  }
+  {
+    std::vector<Obstacle> fewer = scene();
+    fewer.pop_back();
+    World other = world(0.15, CSpaceModel::disk, 32, fewer);
+    REQUIRE(message_of(other, bytes).find("w.world: world: made from 3 obstacles, this world has 2") == 0);
+  }
+  {
+    World same = world(0.15);
+    std::string damaged = bytes;
+    damaged[damaged.size() - 3] ^= 1;
+    REQUIRE(message_of(same, damaged) == "w.world: payload: checksum mismatch (the file is damaged)");
+    REQUIRE(message_of(same, bytes.substr(0, bytes.size() - 8)).find("w.world: payload: ") == 0);
+    REQUIRE(message_of(same, bytes.substr(0, 40)) == "w.world: header: truncated");
+    REQUIRE(message_of(same, "POLYGON((0 0, 1 0, 1 1, 0 0))").find("w.world: header: not a psoplan prepared world") == 0);
+    std::string later = bytes;
+    later[std::string("psoplan prepared world\n").size() + 4] = 2;  // the version field
+    REQUIRE(message_of(same, later).find("w.world: version: 2, this psoplan reads version 1") == 0);
+    // refused above, so its C-space is still to come: the file is taken now
+    REQUIRE(message_of(same, bytes).empty());
+  }
+  {
+    World built = world(0.15);
+    built.cspace();
+    REQUIRE(message_of(built, bytes) == "w.world: world: this world's C-space was built already");
+  }
+}
