@@ -275,6 +275,17 @@ class World:
         """Build the C-space now (otherwise the first plan does; it is built once either way)."""
         self._world.prepare()
 
+    def write_prepared(self, filename: str) -> None:
+        """Write the world's C-space as a prepared world (as `psoplan prepare` does)."""
+        self._world.write_prepared(filename)
+
+    def load_prepared(self, filename: str) -> None:
+        """Take the C-space from a prepared world instead of building it (before the first plan).
+
+        Raises InputError when the file was made from another world (obstacles, radius, bounds,
+        disk sides or cspace), is damaged, or this world's C-space was built already."""
+        self._world.load_prepared(filename)
+
     def cspace_wkt(self) -> str:
         """The exact C-space (CGAL Minkowski sums, joined) as a WKT MULTIPOLYGON."""
         return self._world.cspace_wkt()

@@ -239,7 +239,12 @@ PYBIND11_MODULE(_psoplan, m) {
       .def("prepare", [](const World& w) {
         py::gil_scoped_release free;
         w.cspace();
-      });
+      })
+      .def("write_prepared", [](const World& w, const std::string& path) {
+        py::gil_scoped_release free;
+        write_prepared_world(w, path);
+      })
+      .def("load_prepared", [](World& w, const std::string& path) { load_prepared_world(w, path); });
   m.def("make_world", &world_from_items);
   m.def("load_world", [](const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
                          const std::string& cspace) {

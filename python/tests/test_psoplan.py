@@ -191,6 +191,23 @@ def test_svg_and_cspace():
     assert world.cspace_wkt().startswith("MULTIPOLYGON(((")
 
 
+def test_prepared_worlds_load_the_same_cspace_and_refuse_another_world(tmp_path):
+    made = psoplan.World([SQUARE, psoplan.Circle(3, 3, 0.5)], robot_radius=0.25, bounds=(-1, -1, 5, 5))
+    made.write_prepared(str(tmp_path / "w.world"))
+    # the CLI's prepare writes the same bytes for the same world
+    (tmp_path / "obs.wkt").write_text(SQUARE + "\n")
+    assert cli("prepare", tmp_path / "obs.wkt", "--radius", 0.25, "-o", tmp_path / "cli.world").returncode == 0
+    same = psoplan.World([SQUARE], robot_radius=0.25)
+    same.load_prepared(str(tmp_path / "cli.world"))
+    assert np.array_equal(same.plan((0, 0), (3, 3)).path, psoplan.World([SQUARE], robot_radius=0.25).plan((0, 0), (3, 3)).path)
+    loaded = psoplan.World([SQUARE, psoplan.Circle(3, 3, 0.5)], robot_radius=0.25, bounds=(-1, -1, 5, 5))
+    loaded.load_prepared(str(tmp_path / "w.world"))
+    assert np.array_equal(loaded.plan((0, 0), (4, 4)).path, made.plan((0, 0), (4, 4)).path)
+    other = psoplan.World([SQUARE, psoplan.Circle(3, 3, 0.5)], robot_radius=0.3, bounds=(-1, -1, 5, 5))
+    with pytest.raises(psoplan.InputError, match="w.world: world: made for radius 0.25, this world's is 0.3"):
+        other.load_prepared(str(tmp_path / "w.world"))
+
+
 # ---- threads: the same answers as one thread, on one shared World ----
 
 def test_threads_give_the_same_answers_as_one_thread():
