@@ -31,5 +31,5 @@ n=$(wc -l <"$work/stats.txt")
 pick() { sort -g -k"$1","$1" "$work/stats.txt" | awk -v k="$1" -v q="$2" -v n="$n" 'NR == int(q * (n - 1)) + 1 { print $k }'; }
 echo "ok paths: $n, exactly valid: $(awk '{s += $3} END {print s}' "$work/stats.txt"), shorter than the point-robot optimum (beyond the CSV's rounding): $(awk '{s += $4} END {print s}' "$work/stats.txt")"
 echo "gap to point-robot optimum: median $(pick 1 0.5 | awk '{printf "%.4f %%", 100 * $1}'), max $(pick 1 1 | awk '{printf "%.4f %%", 100 * $1}')"
-echo "planning ms per query: median $(pick 2 0.5), p90 $(pick 2 0.9), max $(pick 2 1); C-space built once in $(head -1 "$work/stats.txt" | awk '{print $5}') ms"
+echo "planning ms per query: median $(pick 2 0.5), p90 $(pick 2 0.9), p99 $(pick 2 0.99), max $(pick 2 1); C-space built once in $(head -1 "$work/stats.txt" | awk '{print $5}') ms"
 echo "work folder: $work"

@@ -285,6 +285,9 @@ detail::CellSet read_cells(std::string_view bytes, std::size_t obstacles) {
   set.cells.resize(r.count(r.left() / 56));  // a cell takes 56 bytes at least
   for (ConvexCell& c : set.cells) {
     c.vertices = r.points();
+    if (c.vertices.size() < 3) throw std::invalid_argument("cells: a cell with fewer than 3 vertices");
+    for (Point v : c.vertices)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw std::invalid_argument("cells: a vertex that is not finite");
     const Point lo = r.point(), hi = r.point();
     c.box = {lo.x, lo.y, hi.x, hi.y};
     c.obstacle = r.count(obstacles);
