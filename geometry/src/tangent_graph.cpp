@@ -123,6 +123,11 @@ bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b,
   return true;
 }
 
+bool TangentGraph::sweeps_backwards(const DiskCircle& c, int side, Point from_dir, Point to_dir) {
+  if (c.grown == 0 || c.full) return false;
+  return side * (from_dir.x * to_dir.y - from_dir.y * to_dir.x) < -kSlack;  // as sweep_between decides
+}
+
 double TangentGraph::sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir) {
   if (c.grown == 0) return 0;
   const double cross = side * (from_dir.x * to_dir.y - from_dir.y * to_dir.x);

@@ -37,7 +37,9 @@ struct State {
 // along the parent's circle and the tangent are both tested then, not when offered. An
 // expansion's offers are one stream, a heap of its own whose cheapest is in the queue: the
 // queue holds one entry per expansion instead of thousands, and offers are taken in the same
-// order as from one queue of them all.
+// order as from one queue of them all. An offer's key is first a lower bound (its arc left
+// out); when it comes up it is costed and, if dearer, queued again at its cost (kExact), so
+// offers are still taken in the order of their cost.
 class DiskAStar {
  public:
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
@@ -56,7 +58,8 @@ class DiskAStar {
     long long pops = 0;
     expand(0);
     while (!open_.empty()) {
-      const Offer o = pop();
+      const Head head = pop();
+      const Offer& o = head.offer;
       if (deadline_ && (++pops & 255) == 0 && std::chrono::steady_clock::now() >= *deadline_) return std::nullopt;
       if (o.k == kGoalOffer) {
         if (o.f != states_[1].g) continue;  // a stale offer
@@ -64,6 +67,14 @@ class DiskAStar {
       }
       if (taken(o)) continue;
       const Arrival a = arrival(o);
+      if (o.parent != 0 && head.stream != kExact) {  // offered at a lower bound: now its cost
+        const double f = a.g + h(a.tangent.to_point);
+        if (!(f < states_[1].g)) continue;
+        if (f > o.f) {  // back in the queue at its cost (f >= the bound: rounding is monotone)
+          open_.push({{f, o.parent, o.k}, kExact});
+          continue;
+        }
+      }
       // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
       // leaves the arrival to a later parent whose arc is free
       if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) continue;
@@ -98,7 +109,9 @@ class DiskAStar {
     Tangent tangent;
     double swept, g;  // swept: at the parent's circle
   };
-  // The queue's entry: the cheapest offer left in stream `stream` (kNone: a goal offer).
+  // The queue's entry: the cheapest offer left in stream `stream` (kNone: a goal offer;
+  // kExact: an offer back at its exact cost).
+  static constexpr std::uint32_t kExact = kNone - 1;
   struct Head {
     Offer offer;
     std::uint32_t stream;
@@ -119,14 +132,19 @@ class DiskAStar {
     open_.push({v.back(), i});
     v.pop_back();
   }
-  Offer pop() {
+  Head pop() {
     const Head h = open_.top();
     open_.pop();
-    if (h.stream != kNone) next_of(h.stream);
-    return h.offer;
+    if (h.stream < kExact) next_of(h.stream);
+    return h;
   }
 
-  double h(Point p) const { return distance(p, goal_); }
+  // (sqrt, not hypot: a third of an expansion's time went to hypot; coordinates are at most
+  // 1e150, so the squares do not overflow, and an underflow only lowers the bound)
+  double h(Point p) const {
+    const double dx = goal_.x - p.x, dy = goal_.y - p.y;
+    return std::sqrt(dx * dx + dy * dy);
+  }
 
   // Which arrivals were taken: a flag per partner of each list (2 circle + (side > 0), or the
   // start's, indexed 2 circle + (side > 0)), made on the list's first use.
@@ -224,14 +242,11 @@ class DiskAStar {
       const std::uint32_t j = partners[k] >> 1;
       const int side = (partners[k] & 1) ? 1 : -1;
       if (!TangentGraph::tangent(here, s.side, graph_.circle(j), side, t)) continue;
-      const double rest = h(t.to_point);
-      if (!(s.g + t.length + rest < states_[1].g)) continue;  // cannot beat the goal's offer
-      const double swept = TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
-      if (swept < 0) continue;
-      const double g = s.g + here.grown * swept + t.length;
-      if (!(g + rest < states_[1].g)) continue;
-      if (taken_here[k]) continue;
-      offers.push_back({g + rest, u, k});
+      if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
+      // offered at a lower bound (no arc): the arc's atan2 waits until the offer is taken
+      const double bound = s.g + t.length + h(t.to_point);
+      if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
+      offers.push_back({bound, u, k});
     }
     push_stream(std::move(offers));
   }

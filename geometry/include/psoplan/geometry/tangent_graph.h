@@ -87,6 +87,8 @@ class TangentGraph {
   // the centre; radians, >= 0), or -1 when that runs backwards through a vertex's cone (both
   // directions must lie in it: tangent() checks). One atan2, none for a backward turn.
   static double sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir);
+  // sweep_between(...) < 0, without its atan2.
+  static bool sweeps_backwards(const DiskCircle& c, int side, Point from_dir, Point to_dir);
   // Is the arc free (exactly, as the circumscribed polyline with half-angle <= h that stands
   // for it)? Kept per circle when the whole exposed arc is free.
   bool arc_free(std::size_t i, int side, double from, double swept) const;
