@@ -19,6 +19,7 @@
 #include <set>
 #include <thread>
 
+#include "psoplan/geometry/fnv1a.h"
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
 #include "psoplan/io/obstacle_file.h"
@@ -37,21 +38,21 @@ struct ItemResult {
   std::vector<std::pair<std::string, std::string>> files;
 };
 
-// FNV-1a, 64 bits: a change detector for --resume (inputs are not adversarial).
+// A change detector for --resume: FNV-1a over texts, each followed by a separator byte.
 class ContentHash {
  public:
   void add(std::string_view text) {
-    for (unsigned char c : text) h_ = (h_ ^ c) * 0x100000001b3ULL;
-    h_ = (h_ ^ 0xff) * 0x100000001b3ULL;  // a separator: ("ab", "c") differs from ("a", "bc")
+    h_.add_text(text);
+    h_.add_value(static_cast<unsigned char>(0xff));  // a separator: ("ab", "c") differs from ("a", "bc")
   }
   std::string hex() const {
     char b[32];
-    std::snprintf(b, sizeof b, "fnv1a64:%016llx", static_cast<unsigned long long>(h_));
+    std::snprintf(b, sizeof b, "fnv1a64:%016llx", static_cast<unsigned long long>(h_.value()));
     return b;
   }
 
  private:
-  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+  Fnv1a64 h_;
 };
 
 // What an item's plan depends on besides the settings: its scenario file (and the obstacle

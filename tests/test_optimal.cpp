@@ -157,16 +157,25 @@ TEST_CASE("the lazy visibility search over the corner graph equals a brute-force
   }
 }
 
+namespace {
+
+// A C-space in the box [0, 10]^2 for a robot of radius r.
+ConfigurationSpace ten_by_ten(const std::vector<Obstacle>& obs, double r, CSpaceModel model) {
+  CSpaceOptions o;
+  o.robot_radius = r;
+  o.bounds = Box{0, 0, 10, 10};
+  o.model = model;
+  return ConfigurationSpace(obs, o);
+}
+
+}  // namespace
+
 TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iteration", "[pso]") {
   // a route around a square's rounded corner: a waypoint a rounding error off the guide's bend
   // would fall just inside a cell
   const std::vector<Obstacle> obs{square_obstacle(2, 2, 8, 8)};
   for (CSpaceModel model : {CSpaceModel::kgon, CSpaceModel::disk}) {
-    CSpaceOptions o;
-    o.robot_radius = 0.5;
-    o.bounds = Box{0, 0, 10, 10};
-    o.model = model;
-    ConfigurationSpace cs(obs, o);
+    const ConfigurationSpace cs = ten_by_ten(obs, 0.5, model);
     const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
     // the guide's lines cross: on the true disk the route's coarse form
     const PlanResult guide = VisibilityPlanner().plan(problem);
@@ -184,11 +193,7 @@ TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iterat
 TEST_CASE("pso skips its swarm only when length alone counts and the guide is proven optimal", "[pso]") {
   const std::vector<Obstacle> obs{square_obstacle(2, 2, 5, 5), square_obstacle(6, 1, 8, 7)};
   for (CSpaceModel model : {CSpaceModel::kgon, CSpaceModel::disk}) {
-    CSpaceOptions o;
-    o.robot_radius = 0.3;
-    o.bounds = Box{0, 0, 10, 10};
-    o.model = model;
-    ConfigurationSpace cs(obs, o);
+    const ConfigurationSpace cs = ten_by_ten(obs, 0.3, model);
     const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
     const PlanResult guide = VisibilityPlanner().plan(problem);
     INFO(to_string(model));

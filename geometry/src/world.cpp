@@ -1,5 +1,7 @@
 #include "psoplan/geometry/world.h"
 
+#include "psoplan/geometry/fnv1a.h"
+
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -108,17 +110,16 @@ class Fingerprint {
  public:
   template <class T>
   void add(T v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    for (std::size_t i = 0; i < sizeof v; ++i) hash_ = (hash_ ^ p[i]) * 1099511628211ull;
+    hash_.add_value(v);
   }
   void add(const Ring& ring) {
     add(static_cast<std::uint64_t>(ring.size()));
     for (Point p : ring) add(p.x), add(p.y);
   }
-  std::uint64_t value() const { return hash_; }
+  std::uint64_t value() const { return hash_.value(); }
 
  private:
-  std::uint64_t hash_ = 14695981039346656037ull;
+  Fnv1a64 hash_;
 };
 
 }  // namespace

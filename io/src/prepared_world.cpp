@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "psoplan/geometry/fnv1a.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
 
@@ -16,9 +17,9 @@ constexpr char kMagic[] = "psoplan prepared world\n";
 constexpr std::size_t kMagicSize = sizeof kMagic - 1;
 
 std::uint64_t checksum(const char* data, std::size_t n) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
-  return h;
+  Fnv1a64 h;
+  h.add_bytes(data, n);
+  return h.value();
 }
 
 // What the header says besides the magic: written and read field by field, host byte order

@@ -9,6 +9,7 @@ set(PSOPLAN_PUBLIC_HEADERS
   geometry/include/psoplan/geometry/configuration_space.h
   geometry/include/psoplan/geometry/primitives.h
   geometry/include/psoplan/geometry/validation.h
+  geometry/include/psoplan/geometry/fnv1a.h
   geometry/include/psoplan/geometry/world.h
   planner/include/psoplan/planner/grid_lines.h
   planner/include/psoplan/planner/parameters.h
