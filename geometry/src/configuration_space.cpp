@@ -116,9 +116,10 @@ IndexBox index_box(const Box& b) { return {{b.xmin, b.ymin}, {b.xmax, b.ymax}}; 
 class CoveringBoxes {
  public:
   CoveringBoxes(Point a, Point b, std::size_t pieces) : a_(a), b_(b), d_{b.x - a.x, b.y - a.y}, pieces_(pieces) {
-    // fl(a + t fl(b - a)) is within 3 u (|a| + |b|) of a + t (b - a) for t in [0, 1] (u = 2^-53):
-    // one rounding of the difference, of the product and of the sum; 2^-50 is 8 u, and the
-    // floor covers underflow
+    // fl(a + t fl(b - a)) is within 4 u (|a| + |b|) of a + t (b - a) for t in [0, 1] (u = 2^-53,
+    // to first order): u (|a| + |b|) from the difference, as much from the product, and twice
+    // that from the sum (which is at most 2 (|a| + |b|)); 2^-50 is 8 u, and the floor covers
+    // underflow
     margin_ = {0x1p-50 * (std::abs(a.x) + std::abs(b.x)) + 0x1p-1000,
                0x1p-50 * (std::abs(a.y) + std::abs(b.y)) + 0x1p-1000};
   }
@@ -274,10 +275,6 @@ class CellReader {
   std::string_view bytes_;
   std::size_t at_ = 0;
 };
-
-}  // namespace
-
-namespace {
 
 detail::CellSet read_cells(std::string_view bytes, std::size_t obstacles) {
   CellReader r(bytes);
