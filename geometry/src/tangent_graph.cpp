@@ -123,9 +123,11 @@ bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b,
   return true;
 }
 
+// Both directions inside a cone narrower than pi (tangent() checked): forward iff the cross is
+// >= 0 (within the slack). A full circle turns forward all the way round.
 bool TangentGraph::sweeps_backwards(const DiskCircle& c, int side, Point from_dir, Point to_dir) {
   if (c.grown == 0 || c.full) return false;
-  return side * (from_dir.x * to_dir.y - from_dir.y * to_dir.x) < -kSlack;  // as sweep_between decides
+  return side * (from_dir.x * to_dir.y - from_dir.y * to_dir.x) < -kSlack;
 }
 
 double TangentGraph::sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir) {
@@ -137,8 +139,7 @@ double TangentGraph::sweep_between(const DiskCircle& c, int side, Point from_dir
     if (s < 0) s += kTwoPi;
     return s > kTwoPi - kSlack ? 0 : s;
   }
-  // both inside a cone narrower than pi (tangent() checked): forward iff the cross is >= 0
-  if (cross < -kSlack) return -1;
+  if (sweeps_backwards(c, side, from_dir, to_dir)) return -1;
   return std::max(std::atan2(cross, dot), 0.0);
 }
 
