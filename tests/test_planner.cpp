@@ -1,6 +1,7 @@
 // The paper's PSO (Algorithm 1, eqs. 1-5) and planner (Algorithm 2).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
@@ -77,6 +78,22 @@ TEST_CASE("the swarm stops after stall_iterations without improvement, and only 
   sp.stall_iterations = 0;  // never stop early
   SwarmResult all = SwarmOptimizer(sp).minimise({0}, {1}, [](const std::vector<double>&) { return Score{0, 1}; }, random);
   REQUIRE(all.history.size() == 200);
+}
+
+TEST_CASE("random: the same words as std::mt19937_64, and the same uniforms as its conversion", "[pso]") {
+  // Our twister replaces the standard one for speed; a plan's bits depend on every word.
+  for (std::uint64_t seed : {0ull, 1ull, 5489ull, 2026ull, ~0ull}) {
+    std::mt19937_64 reference(seed);
+    Random ours(seed), ours_uniform(seed);
+    for (int i = 0; i < 5 * 312 + 7; ++i) {
+      const std::uint64_t word = reference();
+      REQUIRE(ours.next() == word);
+      REQUIRE(ours_uniform.uniform() == static_cast<double>(word >> 11) * 0x1.0p-53);
+    }
+    reference.discard(1000000);
+    for (int i = 0; i < 1000000; ++i) ours.next();
+    REQUIRE(ours.next() == reference());
+  }
 }
 
 TEST_CASE("feasibility rule: feasible beats infeasible, less violation wins", "[pso]") {
