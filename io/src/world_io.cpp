@@ -119,7 +119,7 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
       World w = load_world(file, options, &warnings);
       adopt_prepared(w);
       world = std::make_shared<const World>(std::move(w));
-      for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
+      for (const std::string& warning : warnings) std::cerr << "psoplan: warning: " << warning << "\n";
     } catch (const std::exception& e) {
       entry->error = e.what();
     }
