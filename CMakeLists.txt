@@ -18,6 +18,8 @@ option(PSOPLAN_BUILD_PYTHON "Build the Python module (python/; pybind11, python3
 # CGAL's lazy-exact kernel needs a well-defined FPU rounding mode; keep floating-point
 # semantics strict everywhere (no -ffast-math) because the filters rely on IEEE rounding.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# IEEE results are unchanged; sqrt no longer needs a call for errno, so loops of it vectorise.
+add_compile_options(-fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wshadow=local)  # clang's -Wshadow is broader and noisier on CGAL
 endif()

@@ -80,7 +80,7 @@ TEST_CASE("the swarm stops after stall_iterations without improvement, and only 
   REQUIRE(all.history.size() == 200);
 }
 
-TEST_CASE("random: the same words as std::mt19937_64, and the same uniforms as its conversion", "[pso]") {
+TEST_CASE("random: the same words as std::mt19937_64, and the same uniforms, one by one and in blocks", "[pso]") {
   // Our twister replaces the standard one for speed; a plan's bits depend on every word.
   for (std::uint64_t seed : {0ull, 1ull, 5489ull, 2026ull, ~0ull}) {
     std::mt19937_64 reference(seed);
@@ -90,8 +90,13 @@ TEST_CASE("random: the same words as std::mt19937_64, and the same uniforms as i
       REQUIRE(ours.next() == word);
       REQUIRE(ours_uniform.uniform() == static_cast<double>(word >> 11) * 0x1.0p-53);
     }
+    std::vector<double> block(1000);
+    ours_uniform.fill(block.data(), block.size());
+    for (double u : block) REQUIRE(u == static_cast<double>(reference() >> 11) * 0x1.0p-53);
+    for (std::uint64_t w : {0ull, 1ull, ~0ull, 1ull << 63, (1ull << 63) - 1, 0x7ffull, 0x800ull})
+      REQUIRE(Random::to_unit(w) == static_cast<double>(w >> 11) * 0x1.0p-53);
     reference.discard(1000000);
-    for (int i = 0; i < 1000000; ++i) ours.next();
+    for (int i = 0; i < 1000000 + 1000; ++i) ours.next();  // (the block above took 1000)
     REQUIRE(ours.next() == reference());
   }
 }

@@ -32,13 +32,6 @@ std::vector<double> summed_convergence(const std::vector<std::vector<Score>>& hi
   return series;
 }
 
-// sqrt(dx^2 + dy^2): cheaper than distance()'s hypot, and within 4 ulps of it (relative) for
-// coordinates up to kMaxCoordinate (no overflow; an underflow is far below what it decides).
-double rough_distance(Point a, Point b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return std::sqrt(dx * dx + dy * dy);
-}
-
 }  // namespace
 
 PlannerRegistration paper_registration() {
@@ -112,30 +105,39 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     const LineFeasibility seen_from_previous(cs, previous, line);
     const GridLine none{{}, {}, 1, 0};  // (an empty line: no verdicts to prove)
     const LineFeasibility seen_from_goal(cs, goal, last ? line : none);
-    // Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
-    // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score. The
-    // others get the line's proven verdicts; only a candidate they leave open gets exact tests.
-    auto fitness = [&](const std::vector<double>& s, const Score& pbest) {
-      const Point p = line.at(s[0]);
-      // A certified filter first: the plain square-root formula is within 8 ulps of hypot's
-      // (relative), so a rough cost 2^-48 above pbest's proves the exact one not below it.
-      if (pbest.feasible()) {
-        const double rough = rough_distance(previous, p) + rough_distance(p, goal);
-        if (rough > pbest.cost * (1 + 0x1p-48) && rough > 1e-130) return pbest;
-      }
+    // A candidate's exact score: the line's proven verdicts, and exact tests where they leave
+    // it open.
+    auto exact_score = [&](double s) {
+      const Point p = line.at(s);
       auto feasible = [&] {
-        const Verdict from_previous = seen_from_previous.segment_to(s[0], true);
+        const Verdict from_previous = seen_from_previous.segment_to(s, true);
         if (from_previous == Verdict::blocked) return false;
         if (from_previous == Verdict::unsure ? !cs.point_free(p) || !cs.segment_free(previous, p) : !inside_free_box(p))
           return false;
         if (!last) return true;
-        const Verdict to_goal = seen_from_goal.segment_to(s[0], true);
+        const Verdict to_goal = seen_from_goal.segment_to(s, true);
         return to_goal == Verdict::unsure ? cs.segment_free(p, goal) : to_goal == Verdict::free;
       };
-      if (!feasible()) return invalid;
-      return Score{0, distance(previous, p) + distance(p, goal)};
+      return feasible() ? Score{0, distance(previous, p) + distance(p, goal)} : invalid;
     };
-    SwarmResult best = swarm.minimise_inline({line.lo}, {line.hi}, fitness, random);
+    // Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
+    // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score. Which
+    // candidates those are is found first, for the whole iteration, in a loop without branches
+    // that the compiler vectorises: a certified filter, the plain square-root formula being
+    // within 8 ulps of hypot's (relative), so a rough cost 2^-48 above pbest's proves the exact
+    // one not below it.
+    std::vector<char> beaten;
+    auto score_all = [&](const double* s, std::size_t count, std::size_t, const Score* pbest, Score* scores) {
+      beaten.resize(count);
+      for (std::size_t j = 0; j < count; ++j) {
+        const double px = line.origin.x + s[j] * line.direction.x, py = line.origin.y + s[j] * line.direction.y;
+        const double ax = px - previous.x, ay = py - previous.y, bx = goal.x - px, by = goal.y - py;
+        const double rough = std::sqrt(ax * ax + ay * ay) + std::sqrt(bx * bx + by * by);
+        beaten[j] = (pbest[j].violation == 0) & (rough > pbest[j].cost * (1 + 0x1p-48)) & (rough > 1e-130);
+      }
+      for (std::size_t j = 0; j < count; ++j) scores[j] = beaten[j] ? pbest[j] : exact_score(s[j]);
+    };
+    SwarmResult best = swarm.minimise_batched({line.lo}, {line.hi}, score_all, random);
     result.evaluations += best.evaluations;
     histories.push_back(std::move(best.history));
     if (!best.score.feasible())

@@ -1,7 +1,9 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace psoplan {
 
@@ -57,7 +59,27 @@ class Random {
     return block_[used_++];
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  // The same value as uniform()'s (w >> 11) * 2^-53, in steps a vector unit has (SSE2 has no
+  // 64-bit integer to double conversion): the low 52 bits through the 2^52 exponent trick, the
+  // top bit as 0.5. Every step is exact.
+  static double to_unit(std::uint64_t w) {
+    const std::uint64_t low = ((w >> 11) & 0xfffffffffffffull) | 0x4330000000000000ull;
+    const std::uint64_t half = (0 - (w >> 63)) & 0x3fe0000000000000ull;
+    double l, h;
+    std::memcpy(&l, &low, sizeof l);
+    std::memcpy(&h, &half, sizeof h);
+    return (l - 0x1p52) * 0x1p-53 + h;
+  }
   double uniform(double lo, double hi) { return lo + uniform() * (hi - lo); }
+  // out[0 .. count) = the next count uniform() values, in order.
+  void fill(double* out, std::size_t count) {
+    while (count > 0) {
+      if (used_ == MersenneTwister64::kWords) refill();
+      const std::size_t take = std::min(count, MersenneTwister64::kWords - used_);
+      for (std::size_t i = 0; i < take; ++i) out[i] = to_unit(block_[used_ + i]);
+      out += take, count -= take, used_ += take;
+    }
+  }
 
  private:
   void refill() {

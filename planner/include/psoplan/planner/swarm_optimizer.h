@@ -73,10 +73,34 @@ class SwarmOptimizer {
   SwarmResult minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi, F&& fitness,
                               Random& random, const std::vector<std::vector<double>>& seeds = {},
                               const std::function<bool()>& should_stop = {}) const;
+  // The same, with each iteration's evaluations asked at once, so a fitness can filter them in
+  // one loop: score_all(x, n, d, pbest, scores) sets scores[i] to the BoundedFitness of the
+  // position x[i*d .. i*d + d) against pbest[i], for i < n. The swarm runs exactly as with one
+  // call per particle: a particle's position and pbest change only at its own update, after its
+  // evaluation.
+  template <class ScoreAll>
+  SwarmResult minimise_batched(const std::vector<double>& lo, const std::vector<double>& hi, ScoreAll&& score_all,
+                               Random& random, const std::vector<std::vector<double>>& seeds = {},
+                               const std::function<bool()>& should_stop = {}) const;
 
  private:
   SwarmParameters p_;
 };
+
+template <class F>
+SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi,
+                                            F&& fitness, Random& random,
+                                            const std::vector<std::vector<double>>& seeds,
+                                            const std::function<bool()>& should_stop) const {
+  std::vector<double> position(lo.size());
+  auto score_all = [&](const double* x, std::size_t n, std::size_t d, const Score* pbest, Score* scores) {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::copy(x + i * d, x + i * d + d, position.begin());
+      scores[i] = fitness(static_cast<const std::vector<double>&>(position), pbest[i]);
+    }
+  };
+  return minimise_batched(lo, hi, score_all, random, seeds, should_stop);
+}
 
 // Algorithm 1 as printed, with two readings written down in the README:
 // - the listing swaps eqs. 1 and 2; the velocity (eq. 1) is updated before the position (eq. 2);
@@ -84,45 +108,68 @@ class SwarmOptimizer {
 //   so later particles of the same iteration already follow an improved gbest.
 // A position leaving [lo, hi] is put back on the bound and that velocity component is zeroed
 // ("absorbing wall"); without it, Vmax = 200 on a 10-unit line pins the swarm to the ends.
-template <class F>
-SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi,
-                                            F&& fitness, Random& random,
-                                            const std::vector<std::vector<double>>& seeds,
-                                            const std::function<bool()>& should_stop) const {
+template <class ScoreAll>
+SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, const std::vector<double>& hi,
+                                             ScoreAll&& score_all, Random& random,
+                                             const std::vector<std::vector<double>>& seeds,
+                                             const std::function<bool()>& should_stop) const {
   const std::size_t d = lo.size();
   const int n = p_.particles > 1 ? p_.particles : 1;
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> x(n, std::vector<double>(d)), v = x, pbest;
-  for (int i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < d; ++k) {
-      x[i][k] = random.uniform(lo[k], hi[k]);       // eq. 4
-      v[i][k] = random.uniform(p_.v_min, p_.v_max);  // eq. 5
-    }
-  for (std::size_t i = 0; i < seeds.size() && i < x.size(); ++i) x[i] = seeds[i];
-  pbest = x;
+  // Particle i's coordinates are x[i * d .. i * d + d), likewise v and pbest: one block each,
+  // no pointer to chase per particle (the paper's planner makes 5 * 10^6 evaluations with d = 1).
+  std::vector<double> x(n * d), v(n * d);
+  for (std::size_t j = 0; j < n * d; ++j) {
+    const std::size_t k = j % d;
+    x[j] = random.uniform(lo[k], hi[k]);        // eq. 4
+    v[j] = random.uniform(p_.v_min, p_.v_max);  // eq. 5
+  }
+  for (std::size_t i = 0; i < seeds.size() && i < static_cast<std::size_t>(n); ++i)
+    std::copy_n(seeds[i].begin(), std::min(d, seeds[i].size()), x.begin() + i * d);
+  std::vector<double> pbest = x, follow(n * d), draws(2 * n * d), low(n * d), high(n * d);
+  for (std::size_t j = 0; j < n * d; ++j) low[j] = lo[j % d], high[j] = hi[j % d];
   const Score worst{inf, inf};
-  std::vector<Score> pbest_f(n, worst);
+  std::vector<Score> pbest_f(n, worst), scores(n);
   SwarmResult result;
-  result.best = x[0];
+  result.best.assign(x.begin(), x.begin() + d);
   result.score = worst;
   int stalled = 0;
   for (int it = 0; it < p_.iterations; ++it) {
     const Score before = result.score;
     const double w = inertia_weight(it, p_.iterations, p_.w_max, p_.w_min);
-    for (int i = 0; i < n; ++i) {
-      const Score f = fitness(x[i], pbest_f[i]);
-      ++result.evaluations;
-      if (f < pbest_f[i]) pbest_f[i] = f, pbest[i] = x[i];
-      if (f < result.score) result.score = f, result.best = x[i];
-      for (std::size_t k = 0; k < d; ++k) {
-        double vk = w * v[i][k] + p_.c1 * random.uniform() * (pbest[i][k] - x[i][k]) +
-                    p_.c2 * random.uniform() * (result.best[k] - x[i][k]);  // eq. 1
-        vk = std::clamp(vk, -p_.v_max, p_.v_max);
-        double xk = x[i][k] + vk;  // eq. 2
-        if (xk < lo[k] || xk > hi[k]) xk = std::clamp(xk, lo[k], hi[k]), vk = 0;
-        x[i][k] = xk;
-        v[i][k] = vk;
+    score_all(x.data(), static_cast<std::size_t>(n), d, pbest_f.data(), scores.data());
+    result.evaluations += n;
+    // Particle by particle: pbest, gbest, and the gbest the particle then follows.
+    if (d == 1) {  // the paper's planner: selects instead of branches on unpredictable outcomes
+      double gbest = result.best[0];
+      for (int i = 0; i < n; ++i) {
+        const bool personal = scores[i] < pbest_f[i], global = scores[i] < result.score;
+        pbest_f[i] = personal ? scores[i] : pbest_f[i];
+        pbest[i] = personal ? x[i] : pbest[i];
+        result.score = global ? scores[i] : result.score;
+        gbest = global ? x[i] : gbest;
+        follow[i] = gbest;
       }
+      result.best[0] = gbest;
+    } else {
+      for (int i = 0; i < n; ++i) {
+        const double* const xi = &x[i * d];
+        if (scores[i] < pbest_f[i]) pbest_f[i] = scores[i], std::copy(xi, xi + d, &pbest[i * d]);
+        if (scores[i] < result.score) result.score = scores[i], std::copy(xi, xi + d, result.best.begin());
+        std::copy(result.best.begin(), result.best.end(), &follow[i * d]);
+      }
+    }
+    // Then every move at once (no branches; the compiler vectorises it), drawing per particle
+    // and coordinate the c1 number, then the c2 number: the order of one loop over both.
+    random.fill(draws.data(), draws.size());
+    const double c1 = p_.c1, c2 = p_.c2, v_max = p_.v_max;
+    for (std::size_t j = 0; j < n * d; ++j) {
+      double vk = w * v[j] + c1 * draws[2 * j] * (pbest[j] - x[j]) + c2 * draws[2 * j + 1] * (follow[j] - x[j]);  // eq. 1
+      vk = std::min(std::max(vk, -v_max), v_max);
+      const double xk = x[j] + vk;  // eq. 2
+      const double kept = std::min(std::max(xk, low[j]), high[j]);
+      x[j] = kept;
+      v[j] = kept == xk ? vk : 0.0;
     }
     result.history.push_back(result.score);
     const bool improved = result.score.violation < before.violation ||
