@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -126,16 +127,19 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     // that the compiler vectorises: a certified filter, the plain square-root formula being
     // within 8 ulps of hypot's (relative), so a rough cost 2^-48 above pbest's proves the exact
     // one not below it.
-    std::vector<char> beaten;
+    std::vector<std::int32_t> beaten;  // (not char, which may alias the doubles read)
     auto score_all = [&](const double* s, std::size_t count, std::size_t, const Score* pbest, Score* scores) {
       beaten.resize(count);
+      std::int32_t* const out = beaten.data();
+      const double ox = line.origin.x, oy = line.origin.y, ux = line.direction.x, uy = line.direction.y;
+      const double fx = previous.x, fy = previous.y, gx = goal.x, gy = goal.y;
       for (std::size_t j = 0; j < count; ++j) {
-        const double px = line.origin.x + s[j] * line.direction.x, py = line.origin.y + s[j] * line.direction.y;
-        const double ax = px - previous.x, ay = py - previous.y, bx = goal.x - px, by = goal.y - py;
+        const double px = ox + s[j] * ux, py = oy + s[j] * uy;
+        const double ax = px - fx, ay = py - fy, bx = gx - px, by = gy - py;
         const double rough = std::sqrt(ax * ax + ay * ay) + std::sqrt(bx * bx + by * by);
-        beaten[j] = (pbest[j].violation == 0) & (rough > pbest[j].cost * (1 + 0x1p-48)) & (rough > 1e-130);
+        out[j] = (pbest[j].violation == 0) & (rough > pbest[j].cost * (1 + 0x1p-48)) & (rough > 1e-130);
       }
-      for (std::size_t j = 0; j < count; ++j) scores[j] = beaten[j] ? pbest[j] : exact_score(s[j]);
+      for (std::size_t j = 0; j < count; ++j) scores[j] = out[j] ? pbest[j] : exact_score(s[j]);
     };
     SwarmResult best = swarm.minimise_batched({line.lo}, {line.hi}, score_all, random);
     result.evaluations += best.evaluations;

@@ -38,7 +38,8 @@ struct Score {
   bool feasible() const { return violation == 0; }
 };
 inline bool operator<(const Score& a, const Score& b) {
-  return a.violation < b.violation || (a.violation == b.violation && a.cost < b.cost);
+  // (bitwise, not short-circuit: no branch on an outcome the swarm makes unpredictable)
+  return (a.violation < b.violation) | ((a.violation == b.violation) & (a.cost < b.cost));
 }
 
 using Fitness = std::function<Score(const std::vector<double>&)>;
