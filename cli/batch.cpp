@@ -191,7 +191,14 @@ class BatchRunner {
       std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
                           (valid ? std::string("length ") + length : std::string("no path"));
       const Scenario drawn = figure_scenario(*world, s.start, s.goal);
-      Figure f{&drawn, &world->cspace(), valid ? &sol.path : nullptr, nullptr, title};
+      Figure f{&drawn, &world->cspace(), nullptr, title, {}, {}};
+      if (valid) {
+        FigurePath p;
+        p.label = sol.planner;
+        p.points = sol.path;
+        p.length = sol.validation->length;
+        f.paths.push_back(std::move(p));
+      }
       files.emplace_back(base.string() + ".svg", render_svg(f));
       line["svg"] = item.name + ".svg";
     }

@@ -3,6 +3,8 @@
 #include "psoplan/io/prepared_world.h"
 
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <limits>
 #include <cstdio>
 #include <memory>
@@ -59,7 +61,78 @@ std::string fixed(double v, int digits = 6) {
   return b;
 }
 
+// The optimum line of --convergence-svg: a given value; or, by default, for pso when its cost is
+// the length alone, the proven visibility optimum.
+std::optional<double> convergence_optimum(const PlanOptions& o, const Solution& sol) {
+  const std::string& v = o.convergence_optimum;
+  if (v == "none") return std::nullopt;
+  if (v != "auto") {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x))
+      throw InputError("--convergence-optimum: '" + v + "' is not auto, none or a number");
+    return x;
+  }
+  if (sol.planner != "pso" || !sol.optimal_length) return std::nullopt;
+  std::optional<double> cost, length;
+  for (const auto& [name, value] : sol.cost_terms) {
+    if (name == "cost") cost = value;
+    if (name == "length") length = value;
+  }
+  if (!cost || !length || *cost != *length) return std::nullopt;  // turning or clearance count too
+  return sol.optimal_length;
+}
+
+// "1-10", "3" or "1,4,7-9": the seeds in the order given.
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  std::vector<std::uint64_t> seeds;
+  auto bad = [&](const std::string& why) { return InputError("--seeds: '" + text + "': " + why + " (give e.g. 1-10 or 1,4,7-9)"); };
+  auto number = [&](const std::string& t) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) throw bad("'" + t + "' is not a seed");
+    return std::stoull(t);
+  };
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string part = text.substr(from, comma - from);
+    const std::size_t dash = part.find('-');
+    const std::uint64_t a = number(part.substr(0, dash)), b = dash == std::string::npos ? a : number(part.substr(dash + 1));
+    if (b < a) throw bad("the range " + part + " runs backwards");
+    if (b - a >= 1000 || seeds.size() + (b - a) >= 1000) throw bad("more than 1000 runs");
+    for (std::uint64_t v = a; v <= b; ++v) seeds.push_back(v);
+    from = comma + 1;
+  }
+  return seeds;
+}
+
+// A --path argument: FILE, or FILE:LABEL when FILE alone does not name a file.
+std::pair<std::string, std::string> path_and_label(const std::string& arg) {
+  const std::size_t colon = arg.rfind(':');
+  if (colon == std::string::npos || colon == 0 || std::ifstream(arg).good()) return {arg, ""};
+  return {arg.substr(0, colon), arg.substr(colon + 1)};
+}
+
+std::string file_stem(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/'), start = slash == std::string::npos ? 0 : slash + 1;
+  const std::size_t dot = path.rfind('.');
+  return path.substr(start, dot == std::string::npos || dot < start ? std::string::npos : dot - start);
+}
+
 }  // namespace
+
+FigureStyle figure_style(const FigureOptions& o) {
+  FigureStyle st;
+  if (!o.width.empty()) st.width = parse_figure_length(o.width, "--width");
+  if (!o.height.empty()) st.height = parse_figure_length(o.height, "--height");
+  const std::optional<Palette> palette = palette_from_string(o.palette);
+  if (!palette) throw InputError("--palette: '" + o.palette + "' is not a palette (okabe-ito, grayscale or classic)");
+  st.palette = *palette;
+  st.show_title = !o.no_title;
+  st.legend = !o.no_legend;
+  st.crop = o.crop;
+  st.units = o.units;
+  return st;
+}
 
 int exit_code(SolveStatus status) {
   switch (status) {
@@ -73,15 +146,24 @@ int exit_code(SolveStatus status) {
 }
 
 int run_plan(const PlanOptions& o) {
+  if (!o.seeds.empty() && o.convergence_svg.empty())
+    throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
   if (!o.convergence_svg.empty() && o.solve.planner == "visibility")
     throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg}},
                      {o.common.scenario, s.obstacles_file});
+  const FigureStyle style = figure_style(o.figure);
+  const std::vector<std::uint64_t> seeds = o.seeds.empty() ? std::vector<std::uint64_t>{o.solve.seed} : parse_seeds(o.seeds);
+  SolveOptions solve_options = o.solve;
+  solve_options.seed = seeds.front();
+  // the optimum line of a pso convergence plot: the visibility optimum, which --compare-optimal computes
+  if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && o.solve.planner == "pso")
+    solve_options.compare_optimal = true;
   World world = make_world(s, o.common.disk_sides, o.common.cspace);
   if (!o.world_file.empty()) load_prepared_world(world, o.world_file);
-  const Solution sol = solve(world, make_query(s), o.solve);
+  const Solution sol = solve(world, make_query(s), solve_options);
   if (sol.status == SolveStatus::bad_input) throw InputError(s.source + ": " + sol.message);
   const ConfigurationSpace& cs = world.cspace();
   // a path is written when it runs from start to goal and is exactly valid (ok, or a timeout's)
@@ -92,21 +174,43 @@ int run_plan(const PlanOptions& o) {
   if (o.solve.curves && !curved && !o.wkt.empty() && valid)
     std::cerr << "psoplan: warning: --curves: " << sol.curve_note << "; " << o.wkt << " holds the polyline\n";
   if (valid) out.add(o.wkt, curved ? format_curve(sol.curve) : format_linestring(sol.path));
-  if (!o.convergence_svg.empty())
-    out.add(o.convergence_svg, render_convergence_svg(sol.convergence, s.name + " \xE2\x80\x94 " + sol.planner +
-                                                      " convergence" +
-                                                      (sol.planner == "paper" ? " (sum over grid lines)" : ""),
-                                                      o.convergence_log));
+  if (!o.convergence_svg.empty()) {
+    ConvergenceFigure cf;
+    cf.runs.push_back(sol.convergence);
+    for (std::size_t i = 1; i < seeds.size(); ++i) {  // the other seeds' runs
+      SolveOptions again = solve_options;
+      again.seed = seeds[i];
+      cf.runs.push_back(solve(world, make_query(s), again).convergence);
+    }
+    cf.optimum = convergence_optimum(o, sol);
+    cf.log_scale = o.convergence_log;
+    cf.style = style;
+    cf.title = o.figure.title ? *o.figure.title
+                              : s.name + " \xE2\x80\x94 " + sol.planner + " convergence" +
+                                    (sol.planner == "paper" ? " (sum over grid lines)" : "") +
+                                    (seeds.size() > 1 ? ", seeds " + o.seeds : "");
+    out.add(o.convergence_svg, render_convergence_svg(cf));
+  }
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
   if (!o.cspace_wkt.empty())
     out.add(o.cspace_wkt, cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
                                                                   : format_multipolygon(cs.exact_union()));
   if (!o.kgon_cspace_wkt.empty()) out.add(o.kgon_cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) {
-    std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
-                        (valid ? "length " + fixed(sol.validation->length, 4) : "no path");
-    Figure f{&s, &cs, valid ? &sol.path : nullptr, o.show_grid ? &sol.grid_lines : nullptr, title,
-             valid && curved ? &sol.curve : nullptr};
+    Figure f{&s, &cs, o.show_grid ? &sol.grid_lines : nullptr,
+             o.figure.title ? *o.figure.title
+                            : s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
+                                  (valid ? "length " + fixed(sol.validation->length, 4) : "no path"),
+             {}, style};
+    if (valid) {
+      FigurePath p;
+      p.label = sol.planner;
+      p.points = sol.path;
+      if (curved) p.curve = sol.curve;
+      p.length = sol.validation->length;
+      p.mark_vertices = o.show_grid;
+      f.paths.push_back(std::move(p));
+    }
     out.add(o.svg, render_svg(f));
   }
   PlanReport report{&sol, &world, s.name, make_query(s), s.source};
@@ -183,12 +287,23 @@ int run_render(const RenderOptions& o) {
   // A figure needs no start, goal or radius: it draws what is given (the C-space with a radius).
   Scenario s = read(o.common);
   complete_scenario_for_figure(s, o.common.overrides);
-  check_output_paths({{"--svg", o.svg}}, {o.common.scenario, s.obstacles_file, o.path_file});
+  const FigureStyle style = figure_style(o.figure);
+  std::vector<std::string> inputs{o.common.scenario, s.obstacles_file};
+  std::vector<std::pair<std::string, std::string>> drawn;  // file, label
+  for (const std::string& arg : o.path_files) drawn.push_back(path_and_label(arg)), inputs.push_back(drawn.back().first);
+  check_output_paths({{"--svg", o.svg}}, inputs);
   if (o.show_grid && !(s.start && s.goal))
     throw InputError(s.source + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
-  CurvedPath curve;  // a path with arcs is drawn as a curve, one without as before
-  if (!o.path_file.empty()) curve = read_curve_file(o.path_file);
-  const std::vector<Point> path = has_arc(curve) ? std::vector<Point>{} : curve_points(curve);
+  std::vector<FigurePath> paths;
+  for (const auto& [file, label] : drawn) {
+    const CurvedPath curve = read_curve_file(file);  // a path with arcs is drawn as a curve
+    FigurePath p;
+    p.label = label.empty() ? file_stem(file) : label;
+    if (has_arc(curve)) p.curve = curve;
+    else p.points = curve_points(curve);
+    p.mark_vertices = o.show_grid;
+    paths.push_back(std::move(p));
+  }
   std::optional<World> world;
   if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides, o.common.cspace));
   const ConfigurationSpace* cs = world ? &world->cspace() : nullptr;
@@ -198,8 +313,7 @@ int run_render(const RenderOptions& o) {
     std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.obstacles);
     grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
   }
-  Figure f{&s, cs, path.empty() ? nullptr : &path, o.show_grid ? &grid : nullptr, s.name,
-           has_arc(curve) ? &curve : nullptr};
+  Figure f{&s, cs, o.show_grid ? &grid : nullptr, o.figure.title ? *o.figure.title : s.name, std::move(paths), style};
   Outputs out;
   out.add(o.svg, render_svg(f));
   out.write();

@@ -2,8 +2,10 @@
 // The subcommands behind `psoplan plan | validate | render`. Each returns the exit code.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "psoplan/io/scenario.h"
+#include "psoplan/io/svg.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan::cli {
@@ -20,12 +22,25 @@ struct CommonOptions {
   CSpaceModel cspace = CSpaceModel::disk;  // --cspace disk | kgon
 };
 
+// How a figure looks: --title / --no-title, --width / --height (px or mm), --palette, --crop,
+// --units, --no-legend.
+struct FigureOptions {
+  std::optional<std::string> title;
+  bool no_title = false, crop = false, no_legend = false;
+  std::string width, height, palette = "okabe-ito", units;
+};
+// The style they ask for; InputError on a bad length or palette.
+FigureStyle figure_style(const FigureOptions& o);
+
 struct PlanOptions {
   CommonOptions common;
   std::string world_file;  // --world: a prepared world (psoplan prepare) for the C-space
   SolveOptions solve;  // planner, its parameters, seed, time limit, --compare-optimal
   std::string svg, wkt, json, cspace_wkt, kgon_cspace_wkt, convergence_svg;
   bool show_grid = false, convergence_log = false;
+  FigureOptions figure;
+  std::string seeds;                        // --seeds 1-10: one run per seed for --convergence-svg
+  std::string convergence_optimum = "auto";  // --convergence-optimum auto | none | VALUE
 };
 
 struct PrepareOptions {
@@ -40,7 +55,9 @@ struct ValidateOptions {
 
 struct RenderOptions {
   CommonOptions common;
-  std::string path_file, svg;
+  std::vector<std::string> path_files;  // --path FILE[:LABEL], repeatable
+  std::string svg;
+  FigureOptions figure;
   bool show_grid = false;
   int waypoints = 100;
 };

@@ -257,6 +257,22 @@ void check_extras(const CLI::App* cmd) {
     throw UsageError("unexpected argument " + extra.front() + " (see psoplan " + cmd->get_name() + " --help)");
 }
 
+// The figure flags of plan and render (--svg; plan's --convergence-svg takes the size,
+// palette and title flags too).
+void add_figure_flags(CLI::App* cmd, FigureOptions& f) {
+  cmd->add_option("--title", f.title, "the figure's title (default: scenario, planner and length)");
+  cmd->add_flag("--no-title", f.no_title, "no title above the figure");
+  cmd->add_option("--width", f.width, "figure width: 85mm (a two-column paper's column), 600px or 600 (default 640 px)");
+  cmd->add_option("--height", f.height, "figure height in px or mm (default: from the width at equal aspect)");
+  cmd->add_option("--palette", f.palette,
+                  "okabe-ito (colour-blind safe; paths also differ by dash and marker), grayscale (for black-and-white "
+                  "print) or classic")
+      ->default_str("okabe-ito");
+  cmd->add_flag("--crop", f.crop, "the window around the path(s), start and goal instead of the whole world");
+  cmd->add_option("--units", f.units, "axis units, e.g. m: the axes read x (m), y (m)");
+  cmd->add_flag("--no-legend", f.no_legend, "no legend");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -275,6 +291,13 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--convergence-svg", plan.convergence_svg,
                        "pso and paper: plot the best cost per iteration (paper: summed over its grid lines)");
   plan_cmd->add_flag("--convergence-log", plan.convergence_log, "log scale for --convergence-svg");
+  plan_cmd->add_option("--seeds", plan.seeds,
+                       "with --convergence-svg: plan once per seed (e.g. 1-10 or 1,4,7-9) and plot every run thin and "
+                       "their median bold; the other outputs are the first seed's");
+  plan_cmd->add_option("--convergence-optimum", plan.convergence_optimum,
+                       "the dashed optimum line of --convergence-svg: auto (pso with only length counting: the proven "
+                       "visibility optimum), none, or a value")
+      ->default_str("auto");
   plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
   plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING (with --curves: a COMPOUNDCURVE)");
   bool curves = false;
@@ -287,7 +310,8 @@ int main(int argc, char** argv) {
                        "within ~1e-10) as WKT MULTISURFACE of CURVEPOLYGONs; in the kgon model as --kgon-cspace-wkt");
   plan_cmd->add_option("--kgon-cspace-wkt", plan.kgon_cspace_wkt,
                        "write the C-space of the K-gon that contains the disk (--disk-sides) as a WKT MULTIPOLYGON");
-  plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines in the figure");
+  plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines (and the path's waypoints) in the figure");
+  add_figure_flags(plan_cmd, plan.figure);
   plan_cmd->add_option("--world", plan.world_file,
                        "take the C-space from this prepared world (psoplan prepare) instead of building it; "
                        "refused unless made from these obstacles, radius, bounds, disk sides and --cspace");
@@ -311,9 +335,12 @@ int main(int argc, char** argv) {
   CommonFlags render_flags;
   CLI::App* render_cmd = app.add_subcommand("render", "draw a scenario (and a path) without planning");
   add_common(render_cmd, render.common, render_flags, true);
-  render_cmd->add_option("--path", render.path_file, "path file to draw (WKT LINESTRING)");
+  render_cmd->add_option("--path", render.path_files,
+                         "a path to draw, FILE or FILE:LABEL (WKT LINESTRING or curve; repeatable: each its own colour, "
+                         "dash and marker, in the legend with its label and length)");
   render_cmd->add_option("--svg", render.svg, "output figure")->required();
   render_cmd->add_flag("--show-grid", render.show_grid, "draw the paper's grid lines (needs start and goal)");
+  add_figure_flags(render_cmd, render.figure);
   render_cmd->add_option("--waypoints", render.waypoints, "grid lines for --show-grid (default 100)")
       ->check(CLI::Range(0, 1000000));
 

@@ -8,6 +8,7 @@ add_executable(psoplan_tests
   test_validator.cpp
   test_curves.cpp
   test_io.cpp
+  test_figures.cpp
   test_gis_input.cpp
   test_planner.cpp
   test_optimal.cpp
@@ -31,11 +32,16 @@ catch_discover_tests(psoplan_tests EXTRA_ARGS --warn NoTests)
 foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct overrides
         validate_verdicts validate_bad_paths validate_curves bad_scenarios no_path unwritable_output render planners hardening batch help
         scenario_kinds output_collisions usage_errors report_fields validate_detail batch_inputs batch_output
-        batch_settings gis_input readme_examples cspace_curves paper_reference prepared_world)
+        batch_settings gis_input readme_examples cspace_curves paper_reference prepared_world figure_flags)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})
 endforeach()
+# Every figure kind: valid SVG 1.1, drawn without warnings, and as its reviewed reference PNG
+# (tests/figures/check_figures.sh ... --update writes new references to review).
+add_test(NAME figures.reference_images
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.sh $<TARGET_FILE:psoplan>
+                 ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/figures)
 # The installed package and the examples built against it (not in sanitizer or fuzz builds,
 # whose instrumented libraries a plain consumer cannot link).
 if(NOT PSOPLAN_SANITIZE AND NOT PSOPLAN_FUZZ)

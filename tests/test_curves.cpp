@@ -323,10 +323,15 @@ TEST_CASE("figures draw a curve's arcs as SVG arc commands", "[curves][io]") {
   s.obstacles = {square_obstacle(-10, -10, 0, 0)};
   const CurvedPath curve{{{5, -2}}, {{5, 0}}, {{3, 4}, true}, {{0, 5}}, {{-2, 5}}};
   const std::vector<Point> polyline = curve_points(curve);
-  Figure plain{&s, nullptr, &polyline, nullptr, "t"};
+  Figure plain{&s, nullptr, nullptr, "t", {}, {}};
+  plain.style.palette = Palette::classic;
+  plain.paths.push_back({"path", polyline, {}, {}, false});
   Figure curved = plain;
-  curved.curve = &curve;
-  const std::string with_curve = render_svg(curved), without = render_svg(plain);
+  auto draw = [&](const CurvedPath& c) {
+    curved.paths[0].curve = c;
+    return render_svg(curved);
+  };
+  const std::string with_curve = draw(curve), without = render_svg(plain);
   REQUIRE(without.find("<polyline") != std::string::npos);
   REQUIRE(with_curve.find("<polyline") == std::string::npos);
   // the quarter circle: small arc, counter-clockwise as seen (y up), so SVG's sweep flag 0
@@ -339,12 +344,10 @@ TEST_CASE("figures draw a curve's arcs as SVG arc commands", "[curves][io]") {
   REQUIRE(element.find(" A") != std::string::npos);
   // the other way round: the same arc clockwise, flag 1
   const CurvedPath back{{{-2, 5}}, {{0, 5}}, {{3, 4}, true}, {{5, 0}}, {{5, -2}}};
-  curved.curve = &back;
-  REQUIRE(render_svg(curved).find(" 0 0 1 ") != std::string::npos);
+  REQUIRE(draw(back).find(" 0 0 1 ") != std::string::npos);
   // more than half a circle: the large-arc flag (from (5, 0) the long way round to (4, -3))
   const CurvedPath large{{{5, 0}}, {{-5, 0}, true}, {{4, -3}}};
-  curved.curve = &large;
-  REQUIRE(render_svg(curved).find(" 0 1 0 ") != std::string::npos);
+  REQUIRE(draw(large).find(" 0 1 0 ") != std::string::npos);
   if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
     const std::string file = temp_file("curve.svg", with_curve);
     REQUIRE(std::system(("xmllint --noout " + file).c_str()) == 0);

@@ -16,7 +16,8 @@ BUILD_TYPE=${BUILD_TYPE:-Release}
 
 packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
           nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel python3
-          pybind11-dev python3-dev python3-numpy python3-pip python3-venv python3-pytest python3-shapely)
+          pybind11-dev python3-dev python3-numpy python3-pip python3-venv python3-pytest python3-shapely
+          w3c-sgml-lib python3-pil fonts-dejavu-core)  # the figures' checks: SVG 1.1 DTD, PNG diff, one font
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 [ "$mode" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 missing=()

@@ -1,18 +1,21 @@
 #include "psoplan/io/svg.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "psoplan/geometry/predicates.h"
+#include "psoplan/io/errors.h"
 
 namespace psoplan {
 namespace {
 
-constexpr double kPlot = 560;  // the longer side of the plot area, in px
-constexpr double kLeft = 64, kRight = 24, kTop = 48, kBottom = 48;
+// Font sizes in px (96 per inch): 10 px is 7.5 pt, legible in an 85 mm column.
+constexpr double kTickFont = 10, kLabelFont = 11, kTitleFont = 13, kLegendFont = 10;
+constexpr const char* kFontFamily = "Helvetica, Arial, sans-serif";
 
 std::string escape(const std::string& s) {
   std::string o;
@@ -83,42 +86,215 @@ void extend_by_curve(Box& b, const CurvedPath& curve) {
   });
 }
 
-// The world window: the bounds, or everything drawn plus a 5 % margin.
+// ---- palettes: a colour per role, and per path a colour, a dash and a marker ----
+
+struct Colours {
+  const char* obstacle;
+  const char* cspace_fill;
+  const char* cspace_stroke;
+  const char* grid;
+  const char* start;
+  const char* goal;
+  const char* robot;
+  std::array<const char*, 8> paths;
+};
+
+const Colours& colours(Palette p) {
+  static const Colours okabe_ito{"#333333", "#dddddd", "#666666", "#56b4e9", "#e69f00", "#56b4e9", "#009e73",
+                                 {"#d55e00", "#0072b2", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#000000", "#f0e442"}};
+  static const Colours grayscale{"#333333", "#e4e4e4", "#777777", "#aaaaaa", "#ffffff", "#000000", "#000000",
+                                 {"#000000", "#000000", "#444444", "#000000", "#444444", "#000000", "#444444", "#000000"}};
+  static const Colours classic{"#222222", "#d9d9d9", "#555555", "#8fb3d9", "#1a9641", "#2c7bb6", "#1a9641",
+                               {"#d7191c", "#2c7bb6", "#1a9641", "#cc79a7", "#e69f00", "#56b4e9", "#000000", "#f0e442"}};
+  switch (p) {
+    case Palette::grayscale: return grayscale;
+    case Palette::classic: return classic;
+    case Palette::okabe_ito: break;
+  }
+  return okabe_ito;
+}
+
+// Dashes and markers tell the paths apart without colour.
+constexpr std::array<const char*, 6> kDashes{"", "7 3", "2 2.5", "9 3 2 3", "4 2", "12 3 3 3"};
+enum class Mark { circle, square, triangle, diamond, cross, triangle_down };
+constexpr std::array<Mark, 6> kMarks{Mark::circle, Mark::square, Mark::triangle, Mark::diamond, Mark::cross,
+                                     Mark::triangle_down};
+
+struct PathStyle {
+  const char* colour;
+  const char* dash;
+  Mark mark;
+};
+PathStyle path_style(Palette p, std::size_t k) {
+  return {colours(p).paths[k % 8], kDashes[k % kDashes.size()], kMarks[k % kMarks.size()]};
+}
+
+std::string dash_attribute(const char* dash) {
+  return *dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : std::string();
+}
+
+// A marker of about 7 px centred on (x, y), in page coordinates.
+std::string mark_svg(Mark m, double x, double y, const char* fill, double size = 3.5) {
+  const double h = size;
+  std::ostringstream o;
+  auto at = [&](double dx, double dy) { return num(x + dx) + " " + num(y + dy); };
+  switch (m) {
+    case Mark::circle:
+      o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"" << num(h) << "\"";
+      break;
+    case Mark::square:
+      o << "<rect x=\"" << num(x - h) << "\" y=\"" << num(y - h) << "\" width=\"" << num(2 * h) << "\" height=\"" << num(2 * h) << "\"";
+      break;
+    case Mark::triangle:
+      o << "<path d=\"M" << at(0, -1.2 * h) << " L" << at(1.1 * h, 0.8 * h) << " L" << at(-1.1 * h, 0.8 * h) << " Z\"";
+      break;
+    case Mark::triangle_down:
+      o << "<path d=\"M" << at(0, 1.2 * h) << " L" << at(1.1 * h, -0.8 * h) << " L" << at(-1.1 * h, -0.8 * h) << " Z\"";
+      break;
+    case Mark::diamond:
+      o << "<path d=\"M" << at(0, -1.3 * h) << " L" << at(1.3 * h, 0) << " L" << at(0, 1.3 * h) << " L" << at(-1.3 * h, 0) << " Z\"";
+      break;
+    case Mark::cross:
+      o << "<path d=\"M" << at(-h, -h) << " L" << at(h, h) << " M" << at(-h, h) << " L" << at(h, -h)
+        << "\" stroke=\"" << fill << "\" stroke-width=\"1.6\" fill=\"none\"/>\n";
+      return o.str();
+  }
+  o << " fill=\"" << fill << "\" stroke=\"#000000\" stroke-width=\"0.6\"/>\n";
+  return o.str();
+}
+
+// ---- ticks ----
+
+std::string fixed_label(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", std::max(0, decimals), v);
+  std::string s = buf;
+  if (s.find_first_not_of("-0.") == std::string::npos) return "0";  // no "-0"
+  return s;
+}
+
+double nice_step(double range, int target) {
+  const double raw = range / std::max(1, target);
+  const double p = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= raw * 0.999) return m * p;
+  return 10 * p;
+}
+
+// ---- the path figure's layout ----
+
+double text_width(const std::string& s, double font) {
+  std::size_t chars = 0;
+  for (unsigned char c : s) chars += (c & 0xc0) != 0x80;  // UTF-8: count characters, not bytes
+  return 0.56 * font * static_cast<double>(chars);
+}
+
+struct LegendEntry {
+  enum Kind { obstacle, cspace, path, start, goal, robot } kind;
+  std::string text;
+  std::size_t path_index = 0;
+};
+
+constexpr double kSwatch = 24, kSwatchGap = 5, kEntryGap = 14, kLegendRow = 15;
+
+// The legend's rows when it may be `width` px wide: indices into the entries.
+std::vector<std::vector<std::size_t>> legend_rows(const std::vector<LegendEntry>& entries, double width) {
+  std::vector<std::vector<std::size_t>> rows;
+  double x = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const double w = kSwatch + kSwatchGap + text_width(entries[i].text, kLegendFont);
+    if (rows.empty() || (x > 0 && x + w > width)) rows.emplace_back(), x = 0;
+    rows.back().push_back(i);
+    x += w + kEntryGap;
+  }
+  return rows;
+}
+
+double curve_length(const CurvedPath& curve) {
+  double total = 0;
+  for_each_piece(curve, [&](Point a, Point m, Point b, bool is_arc) {
+    const DrawnArc arc = is_arc ? drawn_arc(a, m, b) : DrawnArc{};
+    total += is_arc && !arc.degenerate ? arc.radius * std::abs(arc.sweep) : distance(a, b);
+  });
+  return total;
+}
+
+// Points along a path at evenly spaced fractions of its length (its markers' places).
+std::vector<Point> points_along(const std::vector<Point>& path, int count) {
+  std::vector<Point> out;
+  const double total = path_length(path);
+  if (path.size() < 2 || !(total > 0)) return out;
+  double walked = 0;
+  std::size_t i = 0;
+  for (int k = 1; k <= count; ++k) {
+    const double want = total * k / (count + 1);
+    while (i + 1 < path.size() && walked + distance(path[i], path[i + 1]) < want) walked += distance(path[i], path[i + 1]), ++i;
+    if (i + 1 >= path.size()) break;
+    const double seg = distance(path[i], path[i + 1]), t = seg > 0 ? (want - walked) / seg : 0;
+    out.push_back({path[i].x + t * (path[i + 1].x - path[i].x), path[i].y + t * (path[i + 1].y - path[i].y)});
+  }
+  return out;
+}
+
+// A path's shape as drawn: the polyline, or the curve with its arcs cut into short chords.
+std::vector<Point> drawn_points(const FigurePath& p) {
+  if (p.curve.empty()) return p.points;
+  std::vector<Point> out{p.curve.front().p};
+  for_each_piece(p.curve, [&](Point a, Point m, Point b, bool is_arc) {
+    const DrawnArc arc = is_arc ? drawn_arc(a, m, b) : DrawnArc{};
+    if (is_arc && !arc.degenerate)
+      for (int k = 1; k < 16; ++k) {
+        const double t = arc.start + arc.sweep * k / 16;
+        out.push_back({arc.c.x + arc.radius * std::cos(t), arc.c.y + arc.radius * std::sin(t)});
+      }
+    out.push_back(b);
+  });
+  return out;
+}
+
+// The world window: the bounds, or everything drawn plus a 5 % margin; with crop, the paths
+// (and start and goal) plus a margin of 8 % of their extent, at least three robot radii.
 Box world_box(const Figure& f) {
   const Scenario& s = *f.scenario;
+  if (f.style.crop) {
+    Box b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const FigurePath& p : f.paths)
+      for (Point q : drawn_points(p)) extend(b, q);
+    if (s.start) extend(b, *s.start);
+    if (s.goal) extend(b, *s.goal);
+    if (!(b.xmin <= b.xmax)) throw InputError("--crop: there is no path to crop to");
+    const double r = s.robot_radius.value_or(0);
+    const double m = std::max({0.08 * std::max(b.xmax - b.xmin, b.ymax - b.ymin), 3 * r, 1e-9});
+    return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
+  }
   if (s.bounds) return *s.bounds;
   Point seed = s.start ? *s.start : Point{0, 0};
   Box b{seed.x, seed.y, seed.x, seed.y};
   if (s.goal) extend(b, *s.goal);
   for (const Obstacle& o : s.obstacles) extend(b, o);
-  if (f.cspace && f.cspace->extent()) {
-    extend(b, *f.cspace->extent());
+  if (f.cspace && f.cspace->extent()) extend(b, *f.cspace->extent());
+  for (const FigurePath& p : f.paths) {
+    if (!p.curve.empty()) extend_by_curve(b, p.curve);
+    for (Point q : p.points) extend(b, q);
   }
-  if (f.curve) extend_by_curve(b, *f.curve);
-  else if (f.path)
-    for (Point p : *f.path) extend(b, p);
   double m = 0.05 * std::max({b.xmax - b.xmin, b.ymax - b.ymin, 1e-9});
   return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
 }
 
-// 1, 2 or 5 times a power of ten, about eight ticks across the range.
-double tick_step(double range) {
-  double raw = range / 8, p = std::pow(10, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
-}
-
 class Canvas {
  public:
-  Canvas(const Box& world) : w_(world) {
-    double sx = w_.xmax - w_.xmin, sy = w_.ymax - w_.ymin;
-    scale_ = kPlot / std::max(sx, sy);
-    width_ = sx * scale_;
+  // The world box drawn `plot_width` px wide from (left, top), at equal aspect.
+  Canvas(const Box& world, double left, double top, double plot_width) : w_(world), left_(left), top_(top) {
+    const double sx = w_.xmax - w_.xmin, sy = w_.ymax - w_.ymin;
+    scale_ = plot_width / sx;
+    width_ = plot_width;
     height_ = sy * scale_;
   }
-  double X(double x) const { return kLeft + (x - w_.xmin) * scale_; }
-  double Y(double y) const { return kTop + (w_.ymax - y) * scale_; }  // y points up
+  double X(double x) const { return left_ + (x - w_.xmin) * scale_; }
+  double Y(double y) const { return top_ + (w_.ymax - y) * scale_; }  // y points up
+  double left() const { return left_; }
+  double top() const { return top_; }
   double scale() const { return scale_; }
   double width() const { return width_; }
   double height() const { return height_; }
@@ -202,78 +378,281 @@ class Canvas {
 
  private:
   Box w_;
-  double scale_, width_, height_;
+  double left_, top_, scale_, width_, height_;
 };
 
-void axes(std::ostringstream& o, const Canvas& c) {
-  const Box& w = c.world();
-  o << "<g font-family=\"Helvetica, Arial, sans-serif\" font-size=\"11\" fill=\"#000\">\n";
-  auto ticks = [&](double lo, double hi, bool x_axis) {
-    double step = tick_step(hi - lo);
-    const double first = std::ceil(lo / step);
-    for (int k = 0; k <= 40; ++k) {  // by index: a step below an ulp of lo must not loop forever
-      double t = (first + k) * step;
-      if (!(t <= hi + 1e-9 * step)) break;
-      double v = std::abs(t) < 1e-12 * step ? 0 : t;
-      char label[32];
-      std::snprintf(label, sizeof label, "%g", v);
-      if (x_axis) {
-        double X = c.X(v), Y = kTop + c.height();
-        o << "<line x1=\"" << num(X) << "\" y1=\"" << num(Y) << "\" x2=\"" << num(X) << "\" y2=\""
-          << num(Y + 5) << "\" stroke=\"#000\"/>\n<text x=\"" << num(X) << "\" y=\"" << num(Y + 18)
-          << "\" text-anchor=\"middle\">" << label << "</text>\n";
-      } else {
-        double X = kLeft, Y = c.Y(v);
-        o << "<line x1=\"" << num(X - 5) << "\" y1=\"" << num(Y) << "\" x2=\"" << num(X) << "\" y2=\""
-          << num(Y) << "\" stroke=\"#000\"/>\n<text x=\"" << num(X - 8) << "\" y=\"" << num(Y + 4)
-          << "\" text-anchor=\"end\">" << label << "</text>\n";
-      }
-    }
-  };
-  ticks(w.xmin, w.xmax, true);
-  ticks(w.ymin, w.ymax, false);
-  o << "<text x=\"" << num(kLeft + c.width() / 2) << "\" y=\"" << num(kTop + c.height() + 38)
-    << "\" text-anchor=\"middle\">x</text>\n";
-  o << "<text x=\"" << num(kLeft - 44) << "\" y=\"" << num(kTop + c.height() / 2)
-    << "\" text-anchor=\"middle\">y</text>\n</g>\n";
+std::string axis_name(const char* axis, const std::string& units) {
+  return units.empty() ? std::string(axis) : std::string(axis) + " (" + units + ")";
 }
 
-void marker(std::ostringstream& o, const Canvas& c, Point p, const char* label, const char* color) {
-  o << "<circle cx=\"" << num(c.X(p.x)) << "\" cy=\"" << num(c.Y(p.y)) << "\" r=\"5\" fill=\""
-    << color << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
-  o << "<text x=\"" << num(c.X(p.x) + 8) << "\" y=\"" << num(c.Y(p.y) - 8)
-    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\" font-weight=\"bold\">"
-    << label << "</text>\n";
+void axes(std::ostringstream& o, const Canvas& c, const std::string& units) {
+  const Box& w = c.world();
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kTickFont) << "\" fill=\"#000000\">\n";
+  const double bottom = c.top() + c.height();
+  for (const Tick& t : nice_ticks(w.xmin, w.xmax, std::max(2, static_cast<int>(c.width() / 70)))) {
+    const double X = c.X(t.value);
+    o << "<line x1=\"" << num(X) << "\" y1=\"" << num(bottom) << "\" x2=\"" << num(X) << "\" y2=\"" << num(bottom + 4)
+      << "\" stroke=\"#000000\"/>\n<text x=\"" << num(X) << "\" y=\"" << num(bottom + 4 + kTickFont)
+      << "\" text-anchor=\"middle\">" << t.label << "</text>\n";
+  }
+  for (const Tick& t : nice_ticks(w.ymin, w.ymax, std::max(2, static_cast<int>(c.height() / 55)))) {
+    const double Y = c.Y(t.value);
+    o << "<line x1=\"" << num(c.left() - 4) << "\" y1=\"" << num(Y) << "\" x2=\"" << num(c.left()) << "\" y2=\""
+      << num(Y) << "\" stroke=\"#000000\"/>\n<text x=\"" << num(c.left() - 6) << "\" y=\"" << num(Y + 0.35 * kTickFont)
+      << "\" text-anchor=\"end\">" << t.label << "</text>\n";
+  }
+  o << "<text x=\"" << num(c.left() + c.width() / 2) << "\" y=\"" << num(bottom + 8 + kTickFont + kLabelFont)
+    << "\" text-anchor=\"middle\" font-size=\"" << num(kLabelFont) << "\">" << escape(axis_name("x", units)) << "</text>\n";
+  const double yl = c.top() + c.height() / 2, xl = 4 + 0.8 * kLabelFont;
+  o << "<text x=\"" << num(xl) << "\" y=\"" << num(yl) << "\" text-anchor=\"middle\" font-size=\"" << num(kLabelFont)
+    << "\" transform=\"rotate(-90 " << num(xl) << " " << num(yl) << ")\">" << escape(axis_name("y", units))
+    << "</text>\n</g>\n";
+}
+
+void start_goal_marker(std::ostringstream& o, double x, double y, bool start, const Colours& k) {
+  o << mark_svg(start ? Mark::circle : Mark::square, x, y, start ? k.start : k.goal, 4.5);
+}
+
+void draw_legend(std::ostringstream& o, const std::vector<LegendEntry>& entries,
+                 const std::vector<std::vector<std::size_t>>& rows, double left, double top, Palette palette) {
+  const Colours& k = colours(palette);
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLegendFont) << "\" fill=\"#000000\">\n";
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    double x = left;
+    const double y = top + r * kLegendRow + kLegendRow / 2;  // the row's middle
+    for (std::size_t i : rows[r]) {
+      const LegendEntry& e = entries[i];
+      const double mid = x + kSwatch / 2;
+      switch (e.kind) {
+        case LegendEntry::obstacle:
+          o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8)
+            << "\" height=\"10\" fill=\"" << k.obstacle << "\"/>\n";
+          break;
+        case LegendEntry::cspace:
+          o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8) << "\" height=\"10\" fill=\""
+            << k.cspace_fill << "\" stroke=\"" << k.cspace_stroke << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
+          break;
+        case LegendEntry::path: {
+          const PathStyle st = path_style(palette, e.path_index);
+          o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y)
+            << "\" stroke=\"" << st.colour << "\" stroke-width=\"2\"" << dash_attribute(st.dash) << "/>\n"
+            << mark_svg(st.mark, mid, y, st.colour, 3);
+          break;
+        }
+        case LegendEntry::start: start_goal_marker(o, mid, y, true, k); break;
+        case LegendEntry::goal: start_goal_marker(o, mid, y, false, k); break;
+        case LegendEntry::robot:
+          o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << k.robot
+            << "\" stroke-width=\"1\"/>\n";
+          break;
+      }
+      o << "<text x=\"" << num(x + kSwatch + kSwatchGap) << "\" y=\"" << num(y + 0.35 * kLegendFont) << "\">"
+        << escape(e.text) << "</text>\n";
+      x += kSwatch + kSwatchGap + text_width(e.text, kLegendFont) + kEntryGap;
+    }
+  }
+  o << "</g>\n";
+}
+
+std::string length_text(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
+
+std::vector<LegendEntry> legend_entries(const Figure& f) {
+  const Scenario& s = *f.scenario;
+  std::vector<LegendEntry> e;
+  if (!s.obstacles.empty()) e.push_back({LegendEntry::obstacle, "obstacle"});
+  if (f.cspace) {
+    const double r = f.cspace->options().robot_radius;
+    e.push_back({LegendEntry::cspace, "C-space (grown by r = " + fixed_label(r, r >= 1 ? 2 : 3) + ")"});
+  }
+  for (std::size_t i = 0; i < f.paths.size(); ++i) {
+    const FigurePath& p = f.paths[i];
+    std::string text = p.label.empty() ? "path" : p.label;
+    const double length = p.length ? *p.length : p.curve.empty() ? path_length(p.points) : curve_length(p.curve);
+    if (!p.points.empty() || !p.curve.empty()) text += ", length " + length_text(length);
+    e.push_back({LegendEntry::path, text, i});
+  }
+  if (s.start) e.push_back({LegendEntry::start, "start (SP)"});
+  if (s.goal) e.push_back({LegendEntry::goal, "goal (GP)"});
+  if (s.start && s.robot_radius && *s.robot_radius > 0) e.push_back({LegendEntry::robot, "robot disk"});
+  return e;
+}
+
+// The figure's size: the plot at equal aspect, the margins, the title and the legend.
+struct Layout {
+  double width = 0, height = 0, left = 0, top = 0, plot_width = 0, legend_top = 0;
+  std::vector<std::vector<std::size_t>> legend;
+};
+
+Layout layout(const Figure& f, const Box& world, const std::vector<LegendEntry>& entries, double y_label_width) {
+  const FigureStyle& st = f.style;
+  Layout l;
+  l.left = 6 + 1.2 * kLabelFont + y_label_width + 8;
+  const double right = 12;
+  l.top = st.show_title && !f.title.empty() ? 10 + kTitleFont + 8 : 10;
+  const double below = 4 + kTickFont + 8 + kLabelFont + 8;  // tick labels and the x label
+  const double aspect = (world.ymax - world.ymin) / (world.xmax - world.xmin);
+  auto legend_height = [&](double width) {
+    if (!st.legend || entries.empty()) return 0.0;
+    return legend_rows(entries, width - l.left - right).size() * kLegendRow + 6;
+  };
+  if (st.width || !st.height) {
+    l.width = st.width ? st.width->px() : 640;
+    l.plot_width = std::max(10.0, l.width - l.left - right);
+    const double legend = legend_height(l.width);
+    double plot_height = l.plot_width * aspect;
+    if (st.height) {  // both given: the plot shrinks to fit, at equal aspect
+      l.height = st.height->px();
+      const double room = std::max(10.0, l.height - l.top - below - legend);
+      if (plot_height > room) plot_height = room, l.plot_width = room / aspect;
+    } else {
+      l.height = l.top + plot_height + below + legend;
+    }
+    l.legend_top = l.top + plot_height + below;
+  } else {  // only the height: the width follows
+    l.height = st.height->px();
+    double plot_height = std::max(10.0, l.height - l.top - below - 2 * kLegendRow - 6);
+    l.plot_width = plot_height / aspect;
+    l.width = l.left + l.plot_width + right;
+    const double legend = legend_height(std::max(l.width, 240.0));
+    plot_height = std::max(10.0, l.height - l.top - below - legend);
+    l.plot_width = plot_height / aspect;
+    l.width = std::max(l.left + l.plot_width + right, 240.0);
+    l.legend_top = l.top + plot_height + below;
+  }
+  if (st.legend) l.legend = legend_rows(entries, l.width - l.left - right);
+  return l;
+}
+
+// The width/height attributes: mm when the user asked for mm, else px.
+std::string size_attributes(const FigureStyle& st, double width_px, double height_px) {
+  const bool mm = (st.width && st.width->mm) || (!st.width && st.height && st.height->mm);
+  if (!mm) return "width=\"" + num(width_px) + "\" height=\"" + num(height_px) + "\"";
+  return "width=\"" + num(width_px * 25.4 / 96) + "mm\" height=\"" + num(height_px * 25.4 / 96) + "mm\"";
+}
+
+void draw_path(std::ostringstream& o, const Canvas& c, const FigurePath& p, std::size_t index, Palette palette) {
+  const PathStyle st = path_style(palette, index);
+  const std::string stroke = std::string(" fill=\"none\" stroke=\"") + st.colour +
+                             "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" + dash_attribute(st.dash);
+  if (!p.curve.empty()) {
+    o << "<path" << stroke << " d=\"" << c.curve_path(p.curve) << "\"/>\n";
+  } else if (!p.points.empty()) {
+    o << "<polyline" << stroke << " points=\"";
+    for (Point q : p.points) o << num(c.X(q.x)) << "," << num(c.Y(q.y)) << " ";
+    o << "\"/>\n";
+  }
+  if (p.mark_vertices)
+    for (Point q : p.points) o << "<circle cx=\"" << num(c.X(q.x)) << "\" cy=\"" << num(c.Y(q.y)) << "\" r=\"2.4\" fill=\"" << st.colour << "\"/>\n";
+  for (Point q : points_along(drawn_points(p), 4)) o << mark_svg(st.mark, c.X(q.x), c.Y(q.y), st.colour, 3);
 }
 
 }  // namespace
 
+const char* to_string(Palette p) {
+  switch (p) {
+    case Palette::grayscale: return "grayscale";
+    case Palette::classic: return "classic";
+    case Palette::okabe_ito: break;
+  }
+  return "okabe-ito";
+}
+
+std::optional<Palette> palette_from_string(const std::string& name) {
+  for (Palette p : {Palette::okabe_ito, Palette::grayscale, Palette::classic})
+    if (name == to_string(p)) return p;
+  return std::nullopt;
+}
+
+FigureLength parse_figure_length(const std::string& text, const std::string& what) {
+  FigureLength l;
+  std::string number = text;
+  if (text.size() > 2 && text.compare(text.size() - 2, 2, "mm") == 0) number = text.substr(0, text.size() - 2), l.mm = true;
+  else if (text.size() > 2 && text.compare(text.size() - 2, 2, "px") == 0) number = text.substr(0, text.size() - 2);
+  char* end = nullptr;
+  l.value = std::strtod(number.c_str(), &end);
+  if (number.empty() || end != number.c_str() + number.size() || !std::isfinite(l.value))
+    throw InputError(what + ": '" + text + "' is not a length (give e.g. 85mm, 600px or 600)");
+  if (!(l.px() >= 20 && l.px() <= 20000))
+    throw InputError(what + ": " + text + " is outside 20 px .. 20000 px");
+  return l;
+}
+
+std::vector<Tick> nice_ticks(double lo, double hi, int target) {
+  std::vector<Tick> out;
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
+  double step = nice_step(hi - lo, target);
+  const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+  if (last - first > 60) return out;  // a step below the coordinates' resolution
+  const int decimals = static_cast<int>(std::max(0.0, -std::floor(std::log10(step) + 1e-9)));
+  // by index: where a step is below an ulp of lo, first + 1 == first and a "++k" never ends
+  for (int i = 0; i <= static_cast<int>(last - first); ++i) {
+    const double v = (first + i) * step;
+    if (out.empty() || v > out.back().value) out.push_back({v, fixed_label(v, decimals)});
+  }
+  return out;
+}
+
+std::vector<Tick> nice_log_ticks(double lo, double hi, int target) {
+  std::vector<Tick> out;
+  if (!(lo > 0 && lo < hi) || !std::isfinite(hi)) return out;
+  const double a = std::log10(lo), b = std::log10(hi);
+  auto label = [](double v, int k) {
+    char buf[48];
+    if (k >= -4 && k <= 5) return fixed_label(v, std::max(0, -k));
+    std::snprintf(buf, sizeof buf, "%.0e", v);
+    return std::string(buf);
+  };
+  if (b - a >= 1) {
+    const int kmin = static_cast<int>(std::ceil(a - 1e-9)), kmax = static_cast<int>(std::floor(b + 1e-9));
+    const int every = std::max(1, (kmax - kmin + target) / std::max(1, target));
+    for (int k = kmin; k <= kmax; k += every) out.push_back({std::pow(10.0, k), label(std::pow(10.0, k), k)});
+    return out;
+  }
+  for (int k = static_cast<int>(std::floor(a)) - 1; k <= static_cast<int>(std::ceil(b)); ++k)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, k);
+      if (v >= lo * (1 - 1e-12) && v <= hi * (1 + 1e-12)) out.push_back({v, label(v, k)});
+    }
+  if (out.size() >= 2) return out;
+  return nice_ticks(lo, hi, target);
+}
+
 std::string render_svg(const Figure& f) {
   const Scenario& s = *f.scenario;
-  const Canvas c(world_box(f));
-  const double W = kLeft + c.width() + kRight, H = kTop + c.height() + kBottom;
+  const Palette palette = f.style.palette;
+  const Colours& k = colours(palette);
+  const Box world = world_box(f);
+  const std::vector<LegendEntry> entries = legend_entries(f);
+  double y_label_width = 0;
+  for (const Tick& t : nice_ticks(world.ymin, world.ymax, 8)) y_label_width = std::max(y_label_width, text_width(t.label, kTickFont));
+  const Layout l = layout(f, world, entries, y_label_width);
+  const Canvas c(world, l.left, l.top, l.plot_width);
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(W)
-    << "\" height=\"" << num(H) << "\" viewBox=\"0 0 " << num(W) << " " << num(H) << "\">\n"
-    << "<title>" << escape(f.title) << "</title>\n"
-    << "<defs><clipPath id=\"plot\"><rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop)
-    << "\" width=\"" << num(c.width()) << "\" height=\"" << num(c.height())
-    << "\"/></clipPath></defs>\n"
-    << "<rect x=\"0\" y=\"0\" width=\"" << num(W) << "\" height=\"" << num(H) << "\" fill=\"#fff\"/>\n"
-    << "<text x=\"" << num(W / 2) << "\" y=\"28\" text-anchor=\"middle\" font-family=\"Helvetica, "
-       "Arial, sans-serif\" font-size=\"15\">" << escape(f.title) << "</text>\n"
-    << "<g clip-path=\"url(#plot)\">\n";
+    << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" " << size_attributes(f.style, l.width, l.height)
+    << " viewBox=\"0 0 " << num(l.width) << " " << num(l.height) << "\">\n"
+    << "<title>" << escape(f.title.empty() ? s.name : f.title) << "</title>\n"
+    << "<defs><clipPath id=\"plot\"><rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\""
+    << num(c.width()) << "\" height=\"" << num(c.height()) << "\"/></clipPath></defs>\n"
+    << "<rect x=\"0\" y=\"0\" width=\"" << num(l.width) << "\" height=\"" << num(l.height) << "\" fill=\"#ffffff\"/>\n";
+  if (f.style.show_title && !f.title.empty())
+    o << "<text x=\"" << num(c.left() + c.width() / 2) << "\" y=\"" << num(10 + kTitleFont) << "\" text-anchor=\"middle\" font-family=\""
+      << kFontFamily << "\" font-size=\"" << num(kTitleFont) << "\">" << escape(f.title) << "</text>\n";
+  o << "<g clip-path=\"url(#plot)\">\n";
   if (f.grid)
     for (const GridLine& g : *f.grid) {
       if (!(g.lo <= g.hi)) continue;
       Point a = g.at(g.lo), b = g.at(g.hi);
       o << "<line x1=\"" << num(c.X(a.x)) << "\" y1=\"" << num(c.Y(a.y)) << "\" x2=\"" << num(c.X(b.x))
-        << "\" y2=\"" << num(c.Y(b.y)) << "\" stroke=\"#8fb3d9\" stroke-width=\"0.5\"/>\n";
+        << "\" y2=\"" << num(c.Y(b.y)) << "\" stroke=\"" << k.grid << "\" stroke-width=\"0.5\"/>\n";
     }
   // the C-space: the true disk's (curve polygons) in model disk, the k-gon's in model kgon
-  const char* cspace_style = "\" fill=\"#d9d9d9\" fill-rule=\"evenodd\" stroke=\"#555\" stroke-width=\"1\" "
-                             "stroke-dasharray=\"4 3\"/>\n";
+  const std::string cspace_style = std::string("\" fill=\"") + k.cspace_fill + "\" fill-rule=\"evenodd\" stroke=\"" +
+                                   k.cspace_stroke + "\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
   if (f.cspace && f.cspace->options().model == CSpaceModel::disk)
     for (const CurvePolygon& p : f.cspace->disk_union()) o << "<path d=\"" << c.curve_polygon_path(p) << cspace_style;
   else if (f.cspace)
@@ -281,87 +660,166 @@ std::string render_svg(const Figure& f) {
   for (const Obstacle& ob : s.obstacles) {
     if (ob.kind == Obstacle::Kind::circle) {
       o << "<circle cx=\"" << num(c.X(ob.circle.center.x)) << "\" cy=\"" << num(c.Y(ob.circle.center.y))
-        << "\" r=\"" << num(ob.circle.radius * c.scale()) << "\" fill=\"#222\"/>\n";
+        << "\" r=\"" << num(ob.circle.radius * c.scale()) << "\" fill=\"" << k.obstacle << "\"/>\n";
       continue;
     }
     for (const Polygon& p : ob.polygons)
-      o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"#222\" fill-rule=\"evenodd\"/>\n";
+      o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"" << k.obstacle << "\" fill-rule=\"evenodd\"/>\n";
   }
-  if (f.curve && !f.curve->empty()) {
-    o << "<path fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" stroke-linejoin=\"round\" d=\"" << c.curve_path(*f.curve)
-      << "\"/>\n";
-  } else if (f.path && !f.path->empty()) {
-    o << "<polyline fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" stroke-linejoin=\"round\" points=\"";
-    for (Point p : *f.path) o << num(c.X(p.x)) << "," << num(c.Y(p.y)) << " ";
-    o << "\"/>\n";
-  }
+  for (std::size_t i = 0; i < f.paths.size(); ++i) draw_path(o, c, f.paths[i], i, palette);
   if (s.start && s.robot_radius && *s.robot_radius > 0)
     o << "<circle cx=\"" << num(c.X(s.start->x)) << "\" cy=\"" << num(c.Y(s.start->y)) << "\" r=\""
-      << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"#1a9641\" stroke-width=\"1\"/>\n";
+      << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"" << k.robot << "\" stroke-width=\"1\"/>\n";
+  auto label = [&](Point p, const char* text, bool start) {
+    start_goal_marker(o, c.X(p.x), c.Y(p.y), start, k);
+    o << "<text x=\"" << num(c.X(p.x) + 7) << "\" y=\"" << num(c.Y(p.y) - 7) << "\" font-family=\"" << kFontFamily
+      << "\" font-size=\"" << num(kLabelFont) << "\" font-weight=\"bold\">" << text << "</text>\n";
+  };
   o << "</g>\n";
-  o << "<rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(c.width())
-    << "\" height=\"" << num(c.height()) << "\" fill=\"none\" stroke=\"#000\"/>\n";
-  axes(o, c);
-  if (s.start) marker(o, c, *s.start, "SP", "#1a9641");
-  if (s.goal) marker(o, c, *s.goal, "GP", "#2c7bb6");
+  if (s.start) label(*s.start, "SP", true);
+  if (s.goal) label(*s.goal, "GP", false);
+  o << "<rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width())
+    << "\" height=\"" << num(c.height()) << "\" fill=\"none\" stroke=\"#000000\"/>\n";
+  axes(o, c, f.style.units);
+  if (f.style.legend) draw_legend(o, entries, l.legend, c.left(), l.legend_top, palette);
   o << "</svg>\n";
   return o.str();
 }
 
-}  // namespace psoplan
+namespace {
 
-namespace psoplan {
+// Per iteration, the median of the runs that have a finite value there (a run that stopped
+// early keeps its last value).
+std::vector<double> median_series(const std::vector<std::vector<double>>& runs) {
+  std::size_t n = 0;
+  for (const auto& r : runs) n = std::max(n, r.size());
+  std::vector<double> out(n, std::nan(""));
+  std::vector<double> at;
+  for (std::size_t i = 0; i < n; ++i) {
+    at.clear();
+    for (const auto& r : runs)
+      if (!r.empty() && std::isfinite(r[std::min(i, r.size() - 1)])) at.push_back(r[std::min(i, r.size() - 1)]);
+    if (at.empty()) continue;
+    std::sort(at.begin(), at.end());
+    out[i] = at.size() % 2 ? at[at.size() / 2] : (at[at.size() / 2 - 1] + at[at.size() / 2]) / 2;
+  }
+  return out;
+}
 
-std::string render_convergence_svg(const std::vector<double>& series, const std::string& title,
-                                   bool log_scale) {
-  constexpr double W = 640, H = 400, L = 80, R = 24, T = 48, B = 56;
+}  // namespace
+
+std::string render_convergence_svg(const ConvergenceFigure& f) {
+  const FigureStyle& st = f.style;
+  const double W = st.width ? st.width->px() : 640, H = st.height ? st.height->px() : W * 0.6;
+  const bool log = f.log_scale;
+  auto usable = [&](double v) { return std::isfinite(v) && (!log || v > 0); };
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (double v : series)
-    if (std::isfinite(v) && (!log_scale || v > 0)) lo = std::min(lo, v), hi = std::max(hi, v);
+  std::size_t iterations = 0;
+  for (const auto& r : f.runs) {
+    iterations = std::max(iterations, r.size());
+    for (double v : r)
+      if (usable(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  const bool have = std::isfinite(lo);
+  if (have && f.optimum && usable(*f.optimum)) lo = std::min(lo, *f.optimum), hi = std::max(hi, *f.optimum);
+  // A flat series gets a narrow window around its value, and says so: no invented range.
+  const bool flat = have && hi - lo <= 1e-9 * std::max(std::abs(hi), 1e-300);
+  const double flat_value = hi;
+  if (flat) {
+    const double v = hi, half = std::max(std::abs(v) * 1e-3, 1e-12);
+    lo = log ? v / (1 + 1e-3) : v - half;
+    hi = log ? v * (1 + 1e-3) : v + half;
+  } else if (have) {  // a little air above and below
+    if (log) {
+      const double a = std::log10(lo), b = std::log10(hi), m = 0.04 * (b - a);
+      lo = std::pow(10, a - m), hi = std::pow(10, b + m);
+    } else {
+      const double m = 0.04 * (hi - lo);
+      lo -= m, hi += m;
+    }
+  }
+  const Colours& k = colours(st.palette);
+  const bool titled = st.show_title && !f.title.empty();
+  std::vector<Tick> yticks = !have ? std::vector<Tick>{} : log ? nice_log_ticks(lo, hi, 5) : nice_ticks(lo, hi, 5);
+  double y_label_width = 0;
+  for (const Tick& t : yticks) y_label_width = std::max(y_label_width, text_width(t.label, kTickFont));
+  const double L = 6 + 1.2 * kLabelFont + y_label_width + 8, R = 14, T = titled ? 10 + kTitleFont + 8 : 12;
+  const bool many = f.runs.size() > 1;
+  const int legend_rows = have ? 1 : 0;
+  const double B = 4 + kTickFont + 8 + kLabelFont + 8 + legend_rows * kLegendRow + 4;
+  const double pw = W - L - R, ph = H - T - B;
   std::ostringstream o;
-  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
-       "version=\"1.1\" width=\"640\" height=\"400\" viewBox=\"0 0 640 400\">\n<title>"
-    << escape(title) << "</title>\n<rect width=\"640\" height=\"400\" fill=\"#fff\"/>\n"
-    << "<text x=\"320\" y=\"28\" text-anchor=\"middle\" font-family=\"Helvetica, Arial, sans-serif\" "
-       "font-size=\"15\">" << escape(title) << "</text>\n"
-    << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\"" << H - T - B
-    << "\" fill=\"none\" stroke=\"#000\"/>\n";
-  o << "<g font-family=\"Helvetica, Arial, sans-serif\" font-size=\"11\">\n";
-  o << "<text x=\"" << num(L + (W - L - R) / 2) << "\" y=\"" << H - 14
-    << "\" text-anchor=\"middle\">iteration</text>\n<text x=\"18\" y=\"" << num(T + (H - T - B) / 2)
-    << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " << num(T + (H - T - B) / 2) << ")\">best cost"
-    << (log_scale ? " (log scale)" : "") << "</text>\n";
-  if (std::isfinite(lo) && series.size() > 0) {
-    auto f = [&](double v) { return log_scale ? std::log10(v) : v; };
-    double flo = f(lo), fhi = f(hi);
-    if (fhi - flo < 1e-12 * std::max(1.0, std::abs(fhi))) flo -= 0.5, fhi += 0.5;
-    const double n = std::max<double>(1, series.size() - 1);
-    auto X = [&](double i) { return L + i / n * (W - L - R); };
-    auto Y = [&](double v) { return T + (fhi - f(v)) / (fhi - flo) * (H - T - B); };
-    for (int k = 0; k <= 4; ++k) {
-      double fv = flo + (fhi - flo) * k / 4, v = log_scale ? std::pow(10, fv) : fv;
-      char label[32];
-      std::snprintf(label, sizeof label, "%.6g", v);
-      double y = T + (fhi - fv) / (fhi - flo) * (H - T - B);
-      o << "<line x1=\"" << L - 5 << "\" y1=\"" << num(y) << "\" x2=\"" << L << "\" y2=\"" << num(y)
-        << "\" stroke=\"#000\"/><text x=\"" << L - 8 << "\" y=\"" << num(y + 4)
-        << "\" text-anchor=\"end\">" << label << "</text>\n";
-    }
-    for (int k = 0; k <= 4; ++k) {
-      double i = n * k / 4;
-      o << "<line x1=\"" << num(X(i)) << "\" y1=\"" << H - B << "\" x2=\"" << num(X(i)) << "\" y2=\""
-        << H - B + 5 << "\" stroke=\"#000\"/><text x=\"" << num(X(i)) << "\" y=\"" << H - B + 18
-        << "\" text-anchor=\"middle\">" << std::lround(i + 1) << "</text>\n";
-    }
-    o << "<polyline fill=\"none\" stroke=\"#d7191c\" stroke-width=\"2\" points=\"";
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
+    << size_attributes(st, W, H) << " viewBox=\"0 0 " << num(W) << " " << num(H) << "\">\n<title>" << escape(f.title)
+    << "</title>\n<rect width=\"" << num(W) << "\" height=\"" << num(H) << "\" fill=\"#ffffff\"/>\n";
+  if (titled)
+    o << "<text x=\"" << num(L + pw / 2) << "\" y=\"" << num(10 + kTitleFont) << "\" text-anchor=\"middle\" font-family=\""
+      << kFontFamily << "\" font-size=\"" << num(kTitleFont) << "\">" << escape(f.title) << "</text>\n";
+  o << "<rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(pw) << "\" height=\"" << num(ph)
+    << "\" fill=\"none\" stroke=\"#000000\"/>\n";
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kTickFont) << "\" fill=\"#000000\">\n";
+  const double yl = T + ph / 2, xl = 4 + 0.8 * kLabelFont;
+  o << "<text x=\"" << num(L + pw / 2) << "\" y=\"" << num(T + ph + 8 + kTickFont + kLabelFont) << "\" text-anchor=\"middle\" font-size=\""
+    << num(kLabelFont) << "\">iteration</text>\n<text x=\"" << num(xl) << "\" y=\"" << num(yl) << "\" text-anchor=\"middle\" font-size=\""
+    << num(kLabelFont) << "\" transform=\"rotate(-90 " << num(xl) << " " << num(yl) << ")\">best cost"
+    << (log ? " (log scale)" : "") << "</text>\n";
+  if (!have) {
+    o << "<text x=\"" << num(L + pw / 2) << "\" y=\"" << num(T + ph / 2) << "\" text-anchor=\"middle\">"
+      << (iterations == 0 ? "no PSO iterations ran: the guide route needed no search" : "no feasible particle")
+      << "</text>\n</g>\n</svg>\n";
+    return o.str();
+  }
+  auto fy = [&](double v) { return log ? std::log10(v) : v; };
+  const double flo = fy(lo), fhi = fy(hi);
+  const double n = static_cast<double>(std::max<std::size_t>(iterations, 2));
+  auto X = [&](double iteration) { return L + (iteration - 1) / (n - 1) * pw; };  // iterations count from 1
+  auto Y = [&](double v) { return T + (fhi - fy(v)) / (fhi - flo) * ph; };
+  for (const Tick& t : yticks) {
+    const double y = Y(t.value);
+    o << "<line x1=\"" << num(L - 4) << "\" y1=\"" << num(y) << "\" x2=\"" << num(L) << "\" y2=\"" << num(y)
+      << "\" stroke=\"#000000\"/><text x=\"" << num(L - 6) << "\" y=\"" << num(y + 0.35 * kTickFont) << "\" text-anchor=\"end\">"
+      << t.label << "</text>\n";
+  }
+  std::vector<Tick> xticks = nice_ticks(1, n, std::max(2, static_cast<int>(pw / 80)));
+  if (n - 1 < 2) xticks = {{1, "1"}, {n, fixed_label(n, 0)}};
+  for (const Tick& t : xticks) {
+    if (t.value != std::floor(t.value)) continue;  // iterations are whole
+    o << "<line x1=\"" << num(X(t.value)) << "\" y1=\"" << num(T + ph) << "\" x2=\"" << num(X(t.value)) << "\" y2=\""
+      << num(T + ph + 4) << "\" stroke=\"#000000\"/><text x=\"" << num(X(t.value)) << "\" y=\"" << num(T + ph + 4 + kTickFont)
+      << "\" text-anchor=\"middle\">" << t.label << "</text>\n";
+  }
+  o << "</g>\n";
+  auto polyline = [&](const std::vector<double>& series, const char* colour, double width, const char* extra) {
+    o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << num(width) << "\"" << extra << " points=\"";
     for (std::size_t i = 0; i < series.size(); ++i)
-      if (std::isfinite(series[i]) && (!log_scale || series[i] > 0))
-        o << num(X(i)) << "," << num(Y(series[i])) << " ";
+      if (usable(series[i])) o << num(X(static_cast<double>(i + 1))) << "," << num(Y(series[i])) << " ";
+    if (series.size() == 1 && usable(series[0])) o << num(X(n)) << "," << num(Y(series[0])) << " ";  // one value: a level line
     o << "\"/>\n";
-  } else {
-    o << "<text x=\"320\" y=\"200\" text-anchor=\"middle\">"
-      << (series.empty() ? "no PSO iterations ran: the guide route needed no search" : "no feasible particle")
-      << "</text>\n";
+  };
+  const char* run_colour = many ? k.paths[1] : k.paths[0];
+  for (const auto& r : f.runs) polyline(r, run_colour, many ? 0.8 : 2, many ? " stroke-opacity=\"0.55\"" : "");
+  if (many) polyline(median_series(f.runs), k.paths[0], 2.4, "");
+  if (f.optimum && usable(*f.optimum))
+    o << "<line x1=\"" << num(L) << "\" y1=\"" << num(Y(*f.optimum)) << "\" x2=\"" << num(L + pw) << "\" y2=\"" << num(Y(*f.optimum))
+      << "\" stroke=\"#000000\" stroke-width=\"1.2\" stroke-dasharray=\"6 3\"/>\n";
+  // the legend, under the axis label
+  std::vector<std::pair<std::string, int>> items;  // text, 0 run / 1 median / 2 optimum
+  if (many) items.push_back({std::to_string(f.runs.size()) + " runs", 0}), items.push_back({"median", 1});
+  else items.push_back({"best cost", 1});
+  if (f.optimum && usable(*f.optimum)) items.push_back({"optimum " + length_text(*f.optimum), 2});
+  if (flat) items.push_back({"flat: every iteration at " + length_text(flat_value) + " (window \xC2\xB1" "0.1 %)", 3});
+  double x = L;
+  const double y = H - 4 - kLegendRow / 2;
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLegendFont) << "\" fill=\"#000000\">\n";
+  for (const auto& [text, kind] : items) {
+    if (kind <= 2) {
+      const char* colour = kind == 0 ? run_colour : kind == 1 ? k.paths[0] : "#000000";
+      o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y) << "\" stroke=\""
+        << colour << "\" stroke-width=\"" << (kind == 0 ? "0.8" : "2") << "\"" << (kind == 2 ? " stroke-dasharray=\"6 3\"" : "") << "/>\n";
+      x += kSwatch + kSwatchGap;
+    }
+    o << "<text x=\"" << num(x) << "\" y=\"" << num(y + 0.35 * kLegendFont) << "\">" << escape(text) << "</text>\n";
+    x += text_width(text, kLegendFont) + kEntryGap;
   }
   o << "</g>\n</svg>\n";
   return o.str();

@@ -181,7 +181,14 @@ std::string svg(const std::shared_ptr<World>& world,
   const ConfigurationSpace& cs = world->cspace();
   std::vector<GridLine> grid;
   if (show_grid) grid = make_grid_lines(*s, *g, 100, grid_clip_box(*s, *g, cs.free_box(), cs.extent()));
-  Figure f{&scenario, &cs, path.empty() ? nullptr : &path, show_grid ? &grid : nullptr, title.value_or(world->source())};
+  Figure f{&scenario, &cs, show_grid ? &grid : nullptr, title.value_or(world->source()), {}, {}};
+  if (!path.empty()) {
+    FigurePath p;
+    p.label = "path";
+    p.points = path;
+    p.mark_vertices = show_grid;
+    f.paths.push_back(std::move(p));
+  }
   return render_svg(f);
 }
 

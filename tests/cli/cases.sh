@@ -231,6 +231,44 @@ hardening)
   printf '{"obstacles": [], "start": [1.00000000000000016e17, 10], "goal": [1.00000000000000016e17, 20], "robot_radius": 1, "bounds": [1e17, 0, 1.00000000000000032e17, 32]}\n' >far.json
   expect_exit 0 timeout 20 "$PSOPLAN" render far.json --svg far.svg
   ;;
+figure_flags)
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --wkt a.wkt --svg a.svg --title "My title" --width 85mm --palette grayscale
+  grep -q '>My title<' a.svg || fail "--title not drawn"
+  grep -q 'width="85.00mm"' a.svg || fail "--width 85mm"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $FAST --svg b.svg --no-title --no-legend --height 300px
+  grep -q 'text-anchor="middle" font-family="Helvetica, Arial, sans-serif" font-size="13"' b.svg && fail "--no-title drew a title"
+  grep -q '>obstacle<' b.svg && fail "--no-legend drew a legend"
+  grep -q 'height="300.00"' b.svg || fail "--height 300px"
+  # several paths, FILE:LABEL, and a label-less one named by its file
+  cp a.wkt second.wkt
+  expect_exit 0 "$PSOPLAN" render "$DATA/env1.json" --path a.wkt:"run A" --path second.wkt --svg m.svg --crop
+  grep -q '>run A, length ' m.svg || fail "the label of a.wkt:run A"
+  grep -q '>second, length ' m.svg || fail "a path without a label is named by its file"
+  [ "$(grep -c '<polyline' m.svg)" = 2 ] || fail "two paths, two polylines"
+  # bad figure flags: one line naming the flag, exit 2, nothing written
+  for bad in "--width 85cm" "--height -3" "--palette viridis"; do
+    expect_exit 2 "$PSOPLAN" render "$DATA/env1.json" --svg bad.svg $bad
+    one_line_error -- "${bad%% *}"
+  done
+  [ -e bad.svg ] && fail "a bad flag wrote the figure"
+  printf '{"obstacles": [], "robot_radius": 0.1}\n' >empty.json
+  expect_exit 2 "$PSOPLAN" render empty.json --svg bad.svg --crop
+  one_line_error -- "--crop"
+  expect_exit 2 "$PSOPLAN" render "$DATA/env1.json" --svg bad.svg --path nothere.wkt:label
+  one_line_error -- "nothere.wkt"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $FAST --seeds 1-3
+  one_line_error -- "--seeds"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $PAPER --convergence-svg c.svg --seeds 3-1
+  one_line_error -- "--seeds"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" $PAPER --convergence-svg c.svg --convergence-optimum lots
+  one_line_error -- "--convergence-optimum"
+  [ -e c.svg ] && fail "a bad flag wrote the convergence plot"
+  # many seeds: one thin line per run and the median; a given optimum is drawn
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $PAPER --convergence-svg c.svg --seeds 1,3,5-6 --convergence-optimum 500
+  grep -q '>4 runs<' c.svg || fail "--seeds 1,3,5-6 is four runs"
+  [ "$(grep -c '<polyline' c.svg)" = 5 ] || fail "four runs and their median"
+  grep -q '>optimum 500.0000<' c.svg || fail "--convergence-optimum 500"
+  ;;
 no_path)
   scenario wall.json '{"start": [0, 0], "goal": [4, 0], "robot_radius": 0.1, "bounds": [-1, -2, 5, 2],
     "obstacles": ["POLYGON((2 -3, 2.5 -3, 2.5 3, 2 3, 2 -3))"]}'
@@ -274,7 +312,7 @@ render)
   echo 'COMPOUNDCURVE((0 0, 1 0), CIRCULARSTRING(1 0, 2 1, 3 0), (3 0, 3.5 9))' >c.wkt
   expect_exit 0 "$PSOPLAN" render "$DATA/env3.json" --path c.wkt --svg c.svg
   xmllint --noout c.svg || fail "curve svg"
-  grep -q '<path fill="none" stroke="#d7191c"[^>]* A' c.svg || fail "arc not drawn"
+  grep -q '<path fill="none" stroke="#[0-9a-f]*"[^>]* A' c.svg || fail "arc not drawn"
   ;;
 planners)
   expect_exit 0 "$PSOPLAN" plan "$DATA/env2.json" --planner visibility --json v.json

@@ -1,5 +1,7 @@
 #pragma once
-// SVG 1.1 figures in the style of the paper's Figs. 4-7: y up, axes in world units.
+// SVG 1.1 figures for print: the world y up with equal aspect, nice ticks, a legend, a
+// colour-blind-safe palette whose paths also differ by dash and marker, at a size in px or mm.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,20 +11,71 @@
 
 namespace psoplan {
 
+// Okabe-Ito (colour-blind safe; paths also differ by dash and marker), grayscale (black and
+// greys: dashes and markers alone), classic (the red path of earlier figures).
+enum class Palette { okabe_ito, grayscale, classic };
+const char* to_string(Palette p);
+std::optional<Palette> palette_from_string(const std::string& name);
+
+// A length on paper: "85mm", "600px" or "600" (px, at 96 per inch).
+struct FigureLength {
+  double value = 0;
+  bool mm = false;
+  double px() const { return mm ? value * 96 / 25.4 : value; }
+};
+// Throws InputError naming `what` (e.g. "--width") on anything else, or a size outside
+// 20 px .. 20,000 px.
+FigureLength parse_figure_length(const std::string& text, const std::string& what);
+
+struct FigureStyle {
+  std::optional<FigureLength> width, height;  // neither: 640 px wide; one: the other follows
+  Palette palette = Palette::okabe_ito;
+  bool show_title = true;
+  bool legend = true;
+  bool crop = false;   // the window is the paths' neighbourhood, not the whole world
+  std::string units;   // axis units, e.g. "m": "x (m)"; empty: "x"
+};
+
+struct FigurePath {
+  std::string label;                // the legend's entry
+  std::vector<Point> points;        // a polyline, or
+  CurvedPath curve;                 // a curve with arcs (drawn instead when not empty)
+  std::optional<double> length;     // in the legend (when not given: measured as drawn)
+  bool mark_vertices = false;       // a dot at each vertex (the paper's waypoints)
+};
+
 struct Figure {
   const Scenario* scenario = nullptr;
-  const ConfigurationSpace* cspace = nullptr;  // outlined when given
-  const std::vector<Point>* path = nullptr;    // drawn in red when given
+  const ConfigurationSpace* cspace = nullptr;   // drawn (dashed outline) when given
   const std::vector<GridLine>* grid = nullptr;  // drawn when given (--show-grid)
   std::string title;
-  // Drawn in red instead of `path` when given: segments, and arcs as SVG arc commands.
-  const CurvedPath* curve = nullptr;
+  std::vector<FigurePath> paths;                // each its own colour, dash and marker
+  FigureStyle style;
 };
 
 std::string render_svg(const Figure& figure);
 
-// Best cost per iteration (NaN: no feasible particle yet), optionally on a log scale.
-std::string render_convergence_svg(const std::vector<double>& series, const std::string& title,
-                                   bool log_scale);
+// Best cost per iteration of one or more runs (NaN: no feasible particle yet): each run a thin
+// line, their median bold; the optimum, when known, a dashed reference line.
+struct ConvergenceFigure {
+  std::vector<std::vector<double>> runs;
+  std::vector<std::string> run_labels;  // e.g. "seed 3"; only the count is shown when many
+  std::optional<double> optimum;
+  std::string title;
+  bool log_scale = false;
+  FigureStyle style;  // width, height, palette, show_title
+};
+std::string render_convergence_svg(const ConvergenceFigure& figure);
+
+// The ticks of an axis over [lo, hi]: multiples of 1, 2 or 5 x 10^k, about `target` of them
+// (at least two when the range allows), with labels printed to the step's decimals.
+struct Tick {
+  double value;
+  std::string label;
+};
+std::vector<Tick> nice_ticks(double lo, double hi, int target = 6);
+// On a log axis: powers of ten when the range spans a decade or more, else 1, 2, 5 x 10^k,
+// else the linear ticks.
+std::vector<Tick> nice_log_ticks(double lo, double hi, int target = 6);
 
 }  // namespace psoplan

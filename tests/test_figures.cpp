@@ -1,0 +1,182 @@
+// Figures: nice ticks, lengths in px and mm, the legend, the palette's dashes and markers,
+// cropping, and the convergence plot's honest flat series, optimum line and many runs.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "psoplan/geometry.h"
+#include "psoplan/io.h"
+#include "psoplan/io/svg.h"
+
+using namespace psoplan;
+
+namespace {
+
+// Is the step m * 10^k with m in {1, 2, 5}?
+bool nice(double step) {
+  const double k = std::floor(std::log10(step) + 1e-9), m = step / std::pow(10, k);
+  return std::abs(m - 1) < 1e-5 || std::abs(m - 2) < 1e-5 || std::abs(m - 5) < 1e-5;  // (rounding far from 0)
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+Scenario two_squares() {
+  Scenario s;
+  s.name = "squares";
+  s.start = Point{0, 0};
+  s.goal = Point{10, 0};
+  s.robot_radius = 0.2;
+  for (double x : {4.0, 40.0}) {  // the second far away: a crop leaves it out
+    Obstacle o;
+    o.polygons.push_back({{{x, -1}, {x + 2, -1}, {x + 2, 1}, {x, 1}}, {}});
+    s.obstacles.push_back(o);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("nice ticks: 1, 2 or 5 times a power of ten, inside the range, labelled to the step", "[figures]") {
+  const std::vector<std::pair<double, double>> ranges{{0, 10},        {-3.7, 12.2},   {1e-6, 3e-6},   {1e6, 1e6 + 3},
+                                                      {0.1, 0.13},    {-250, -10},    {512.66, 513.2}, {1, 100},
+                                                      {17.1032, 16.6572 + 1}, {-0.5, 0.5}};
+  for (const auto& [lo, hi] : ranges) {
+    INFO(lo << " .. " << hi);
+    const std::vector<Tick> t = nice_ticks(lo, hi, 6);
+    REQUIRE(t.size() >= 2);
+    REQUIRE(t.size() <= 13);
+    const double step = t[1].value - t[0].value;
+    REQUIRE(nice(step));
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      REQUIRE(t[i].value >= lo - 1e-9 * step);
+      REQUIRE(t[i].value <= hi + 1e-9 * step);
+      if (i) REQUIRE(t[i].value - t[i - 1].value == Approx(step).epsilon(1e-6));
+      // the label says the value, to the step's decimals, and no more digits than that
+      REQUIRE(std::stod(t[i].label) == Approx(t[i].value).margin(step * 1e-6));
+      const std::size_t dot = t[i].label.find('.');
+      const int decimals = dot == std::string::npos ? 0 : static_cast<int>(t[i].label.size() - dot - 1);
+      REQUIRE(decimals <= std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))));
+    }
+  }
+  REQUIRE(nice_ticks(0, 10, 6).front().label == "0");
+  REQUIRE(nice_ticks(-1, 1, 4)[1].label != "-0");
+  REQUIRE(nice_ticks(5, 5).empty());
+}
+
+TEST_CASE("nice log ticks: decades across a decade or more, else 1, 2, 5 x 10^k", "[figures]") {
+  std::vector<double> v;
+  for (const Tick& t : nice_log_ticks(1, 1000)) v.push_back(t.value);
+  REQUIRE(v == std::vector<double>{1, 10, 100, 1000});
+  v.clear();
+  for (const Tick& t : nice_log_ticks(1.5, 7)) v.push_back(t.value);
+  REQUIRE(v == std::vector<double>{2, 5});
+  REQUIRE(nice_log_ticks(4.33499, 43.3499).size() >= 2);  // the old axis labelled its ends only
+  REQUIRE(nice_log_ticks(1e-8, 1e8).size() <= 9);
+  REQUIRE(nice_log_ticks(0, 1).empty());
+}
+
+TEST_CASE("figure lengths: mm, px or a bare number, and anything else is refused", "[figures]") {
+  const FigureLength mm = parse_figure_length("85mm", "--width");
+  REQUIRE(mm.mm);
+  REQUIRE(mm.px() == Approx(85 * 96 / 25.4));
+  REQUIRE(parse_figure_length("600px", "--width").px() == 600);
+  REQUIRE(parse_figure_length("600", "--width").px() == 600);
+  for (const char* bad : {"", "85 mm", "85cm", "mm", "-5", "0", "1e9", "nan", "5mmx"}) {
+    INFO(bad);
+    REQUIRE_THROWS_AS(parse_figure_length(bad, "--width"), InputError);
+  }
+  REQUIRE(palette_from_string("okabe-ito") == Palette::okabe_ito);
+  REQUIRE(palette_from_string("grayscale") == Palette::grayscale);
+  REQUIRE_FALSE(palette_from_string("viridis"));
+}
+
+TEST_CASE("path figure: a legend entry per path with its length, each path its own dash and marker", "[figures]") {
+  const Scenario s = two_squares();
+  Figure f{&s, nullptr, nullptr, "three paths", {}, {}};
+  f.paths.push_back({"paper", {{0, 0}, {3, 2}, {7, 2}, {10, 0}}, {}, {}, false});
+  f.paths.push_back({"pso", {{0, 0}, {3, -2}, {7, -2}, {10, 0}}, {}, 12.5, false});
+  f.paths.push_back({"RRT*", {{0, 0}, {4, 3}, {10, 0}}, {}, {}, false});
+  for (Palette p : {Palette::okabe_ito, Palette::grayscale, Palette::classic}) {
+    f.style.palette = p;
+    const std::string svg = render_svg(f);
+    INFO(to_string(p));
+    REQUIRE(svg.find(">paper, length " + std::to_string(path_length(f.paths[0].points)).substr(0, 6)) != std::string::npos);
+    REQUIRE(svg.find(">pso, length 12.5000<") != std::string::npos);  // a given length is shown as given
+    REQUIRE(svg.find(">RRT*, length ") != std::string::npos);
+    for (const char* entry : {">obstacle<", ">start (SP)<", ">goal (GP)<", ">robot disk<"}) REQUIRE(svg.find(entry) != std::string::npos);
+    // three polylines: solid, and two different dash patterns (legible in black and white)
+    std::set<std::string> dashes;
+    std::regex line("<polyline[^>]*>"), dash("stroke-dasharray=\"([^\"]*)\"");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator(); ++it) {
+      const std::string element = it->str();
+      std::smatch m;
+      dashes.insert(std::regex_search(element, m, dash) ? m[1].str() : "solid");
+    }
+    REQUIRE(dashes.size() == 3);
+  }
+  f.style.legend = false;
+  REQUIRE(render_svg(f).find(">pso, length") == std::string::npos);
+}
+
+TEST_CASE("path figure: title, size in mm, crop", "[figures]") {
+  const Scenario s = two_squares();
+  Figure f{&s, nullptr, nullptr, "A title", {}, {}};
+  f.paths.push_back({"p", {{0, 0}, {5, 2}, {10, 0}}, {}, {}, false});
+  REQUIRE(count(render_svg(f), ">A title<") == 2);  // <title> and the drawn title
+  f.style.show_title = false;
+  REQUIRE(count(render_svg(f), ">A title<") == 1);  // <title> only
+  f.style.width = parse_figure_length("85mm", "--width");
+  const std::string mm = render_svg(f);
+  REQUIRE(mm.find("width=\"85.00mm\"") != std::string::npos);
+  REQUIRE(std::regex_search(mm, std::regex("height=\"[0-9.]+mm\"")));
+  REQUIRE(mm.find("viewBox=\"0 0 321.26 ") != std::string::npos);  // user units: px at 96 per inch
+  // uncropped, the far square stretches the window to x = 42 and beyond; cropped, it stops near 10
+  f.style.width.reset();
+  auto ticks_reach = [&](const std::string& svg) {
+    double last = -1e9;
+    std::regex label("text-anchor=\"middle\">(-?[0-9.]+)</text>");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label); it != std::sregex_iterator(); ++it)
+      last = std::max(last, std::stod((*it)[1].str()));
+    return last;
+  };
+  REQUIRE(ticks_reach(render_svg(f)) >= 40);
+  f.style.crop = true;
+  REQUIRE(ticks_reach(render_svg(f)) <= 12);
+  f.paths.clear();
+  Scenario bare = s;
+  bare.start.reset(), bare.goal.reset();
+  f.scenario = &bare;
+  REQUIRE_THROWS_AS(render_svg(f), InputError);  // nothing to crop to
+}
+
+TEST_CASE("convergence plot: a flat series in a labelled narrow window, the optimum dashed, many runs with their median", "[figures]") {
+  ConvergenceFigure c;
+  c.title = "flat";
+  c.runs = {std::vector<double>(30, 17.1032)};
+  std::string svg = render_convergence_svg(c);
+  REQUIRE(svg.find("flat: every iteration at 17.1032") != std::string::npos);
+  // the window is narrow (0.1 %), and its ticks are nice numbers near the value
+  std::regex tick("text-anchor=\"end\">([0-9.]+)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tick); it != std::sregex_iterator(); ++it)
+    REQUIRE(std::abs(std::stod((*it)[1].str()) - 17.1032) < 0.02);
+  c.runs = {{20, 15, 12, 11, 10.5}, {22, 14, 13, 10.8, 10.4}, {19, 16, 11, 10.9, 10.2}};
+  c.optimum = 10;
+  svg = render_convergence_svg(c);
+  REQUIRE(svg.find("flat:") == std::string::npos);
+  REQUIRE(svg.find(">3 runs<") != std::string::npos);
+  REQUIRE(svg.find(">median<") != std::string::npos);
+  REQUIRE(svg.find(">optimum 10.0000<") != std::string::npos);
+  REQUIRE(count(svg, "<polyline") == 4);  // three runs and the median
+  REQUIRE(count(svg, "stroke-dasharray=\"6 3\"") == 2);  // the optimum line and its legend swatch
+  c.log_scale = true;
+  REQUIRE(render_convergence_svg(c).find("(log scale)") != std::string::npos);
+  c.runs = {{}};
+  REQUIRE(render_convergence_svg(c).find("no PSO iterations ran") != std::string::npos);
+}
