@@ -148,11 +148,15 @@ int exit_code(SolveStatus status) {
 int run_plan(const PlanOptions& o) {
   if (!o.seeds.empty() && o.convergence_svg.empty())
     throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
+  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && o.solve.planner == "visibility")
+    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") +
+                     ": the visibility planner runs no swarm to draw (use --planner pso or paper)");
   if (!o.convergence_svg.empty() && o.solve.planner == "visibility")
     throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
-                      {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg}},
+                      {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
+                      {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip}},
                      {o.common.scenario, s.obstacles_file});
   const FigureStyle style = figure_style(o.figure);
   const std::vector<std::uint64_t> seeds = o.seeds.empty() ? std::vector<std::uint64_t>{o.solve.seed} : parse_seeds(o.seeds);
@@ -161,9 +165,12 @@ int run_plan(const PlanOptions& o) {
   // the optimum line of a pso convergence plot: the visibility optimum, which --compare-optimal computes
   if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && o.solve.planner == "pso")
     solve_options.compare_optimal = true;
+  SwarmTrace trace;
+  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) solve_options.swarm_trace = &trace;
   World world = make_world(s, o.common.disk_sides, o.common.cspace);
   if (!o.world_file.empty()) load_prepared_world(world, o.world_file);
   const Solution sol = solve(world, make_query(s), solve_options);
+  solve_options.swarm_trace = nullptr;  // (the other seeds' runs record nothing)
   if (sol.status == SolveStatus::bad_input) throw InputError(s.source + ": " + sol.message);
   const ConfigurationSpace& cs = world.cspace();
   // a path is written when it runs from start to goal and is exactly valid (ok, or a timeout's)
@@ -190,6 +197,12 @@ int run_plan(const PlanOptions& o) {
                                     (sol.planner == "paper" ? " (sum over grid lines)" : "") +
                                     (seeds.size() > 1 ? ", seeds " + o.seeds : "");
     out.add(o.convergence_svg, render_convergence_svg(cf));
+  }
+  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) {
+    SwarmFigure sf{&s, &cs, &trace, o.show_grid ? &sol.grid_lines : nullptr,
+                   o.figure.title ? *o.figure.title : s.name + " \xE2\x80\x94 the " + sol.planner + " swarm at work", style};
+    out.add(o.swarm_svg, render_swarm_animation(sf));
+    out.add(o.swarm_strip, render_swarm_strip(sf));
   }
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
   if (!o.cspace_wkt.empty())

@@ -39,6 +39,7 @@ struct PlanOptions {
   std::string svg, wkt, json, cspace_wkt, kgon_cspace_wkt, convergence_svg;
   bool show_grid = false, convergence_log = false;
   FigureOptions figure;
+  std::string swarm_svg, swarm_strip;       // the swarm at work: animated, and small multiples
   std::string seeds;                        // --seeds 1-10: one run per seed for --convergence-svg
   std::string convergence_optimum = "auto";  // --convergence-optimum auto | none | VALUE
 };

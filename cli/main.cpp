@@ -291,6 +291,11 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--convergence-svg", plan.convergence_svg,
                        "pso and paper: plot the best cost per iteration (paper: summed over its grid lines)");
   plan_cmd->add_flag("--convergence-log", plan.convergence_log, "log scale for --convergence-svg");
+  plan_cmd->add_option("--swarm-svg", plan.swarm_svg,
+                       "pso and paper: an animated SVG of the swarm (a few particles and gbest, iteration by iteration; "
+                       "paper: line by line as the path grows)");
+  plan_cmd->add_option("--swarm-strip", plan.swarm_strip,
+                       "pso and paper: the swarm at iterations 0, 5, 20 and the last, side by side (for print)");
   plan_cmd->add_option("--seeds", plan.seeds,
                        "with --convergence-svg: plan once per seed (e.g. 1-10 or 1,4,7-9) and plot every run thin and "
                        "their median bold; the other outputs are the first seed's");

@@ -10,6 +10,8 @@
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
 #include "psoplan/io/svg.h"
+#include "psoplan/io/world_io.h"
+#include "psoplan/planner.h"
 
 using namespace psoplan;
 
@@ -179,4 +181,62 @@ TEST_CASE("convergence plot: a flat series in a labelled narrow window, the opti
   REQUIRE(render_convergence_svg(c).find("(log scale)") != std::string::npos);
   c.runs = {{}};
   REQUIRE(render_convergence_svg(c).find("no PSO iterations ran") != std::string::npos);
+}
+
+TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is traced line by line", "[figures]") {
+  Scenario s = two_squares();
+  s.bounds = Box{-1, -5, 11, 5};
+  const World world = make_world(s);
+  for (const char* planner : {"paper", "pso"}) {
+    INFO(planner);
+    SolveOptions o;
+    o.planner = planner;
+    o.parameters = {{"particles", std::int64_t{30}}, {"iterations", std::int64_t{12}}};
+    if (std::string(planner) == "paper") o.parameters["waypoints"] = std::int64_t{5};
+    else o.parameters["clearance_weight"] = 2.0;  // so that the swarm runs
+    const Solution plain = solve(world, make_query(s), o);
+    SwarmTrace trace;
+    trace.keep = 7;
+    o.swarm_trace = &trace;
+    const Solution traced = solve(world, make_query(s), o);
+    INFO(traced.message);
+    REQUIRE(traced.ok());
+    REQUIRE(plain.path == traced.path);
+    REQUIRE(plain.evaluations == traced.evaluations);
+    REQUIRE_FALSE(trace.snapshots.empty());
+    for (const SwarmSnapshot& shot : trace.snapshots) {
+      REQUIRE(shot.particles.size() == 7);
+      REQUIRE(shot.iteration < 12);
+      REQUIRE_FALSE(shot.best.empty());
+      REQUIRE(shot.best.front() == *s.start);
+    }
+    if (std::string(planner) == "paper") {
+      REQUIRE(trace.per_line);
+      REQUIRE(trace.snapshots.size() == 5 * 12);  // every line, every iteration
+      // each particle lies on its stage's grid line, and the path so far ends at that line's gbest
+      for (const SwarmSnapshot& shot : trace.snapshots) {
+        const GridLine& line = traced.grid_lines[shot.stage];
+        for (const auto& p : shot.particles) {
+          REQUIRE(p.size() == 1);
+          const double along = (p[0].x - line.origin.x) * line.direction.y - (p[0].y - line.origin.y) * line.direction.x;
+          REQUIRE(std::abs(along) < 1e-9);
+        }
+        REQUIRE(shot.best.size() == static_cast<std::size_t>(shot.stage) + 2);
+      }
+      // the last snapshot of each line's gbest is the plan's waypoint on it
+      REQUIRE(trace.snapshots.back().best.back() == traced.path[traced.path.size() - 2]);
+    } else {
+      REQUIRE_FALSE(trace.per_line);
+      for (const SwarmSnapshot& shot : trace.snapshots) REQUIRE(shot.best.back() == *s.goal);
+    }
+    SwarmFigure f{&s, &world.cspace(), &trace, nullptr, "swarm", {}};
+    const std::string strip = render_swarm_strip(f), animation = render_swarm_animation(f);
+    REQUIRE(count(strip, ">iteration ") == 3);  // 0, 5 and the last (11): 20 is past it
+    REQUIRE(strip.find(">iteration 11 (the last)<") != std::string::npos);
+    REQUIRE(count(animation, "<animate ") >= 2);
+    REQUIRE(count(animation, "<g visibility=\"visible\">") == 1);  // the still picture: the last frame
+  }
+  SwarmTrace none;
+  SwarmFigure f{&s, &world.cspace(), &none, nullptr, "swarm", {}};
+  REQUIRE(render_swarm_strip(f).find("no swarm ran") != std::string::npos);
 }

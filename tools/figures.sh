@@ -17,4 +17,8 @@ done
   --path "$work/visibility.wkt:visibility" --svg $out/env1_planners.svg --width 85mm --title "env1: three planners"
 "$psoplan" plan data/env2.json --planner pso --clearance-weight 5 --seeds 1-10 --convergence-svg $out/env2_convergence.svg >/dev/null
 "$psoplan" plan data/env2.json --planner paper --convergence-svg $out/env2_paper_convergence.svg >/dev/null
+"$psoplan" plan data/env1.json --planner paper --swarm-strip $out/env1_paper_swarm_strip.svg \
+  --swarm-svg $out/env1_paper_swarm.svg >/dev/null
+"$psoplan" plan data/env2.json --planner pso --clearance-weight 5 --swarm-strip $out/env2_pso_swarm_strip.svg \
+  --swarm-svg $out/env2_pso_swarm.svg >/dev/null
 ls $out

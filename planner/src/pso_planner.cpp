@@ -266,8 +266,16 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
       for (double& x : u) x = std::clamp(x + push * random.uniform(0.2, 1.0) * (1 - x), 0.0, 1.0);
       seeds.push_back(u);
     }
+    SwarmObserver record;  // for figures: the first particles' paths, and gbest's
+    if (problem.trace)
+      record = [&](int iteration, const double* x, std::size_t n, std::size_t d, const std::vector<double>& gbest) {
+        SwarmSnapshot shot{0, iteration, {}, points(gbest)};
+        for (std::size_t j = 0; j < n && j < static_cast<std::size_t>(problem.trace->keep); ++j)
+          shot.particles.push_back(points(std::vector<double>(x + j * d, x + j * d + d)));
+        problem.trace->snapshots.push_back(std::move(shot));
+      };
     SwarmResult swarm = SwarmOptimizer(p_.swarm).minimise(lo, hi, fitness, random, seeds,
-                                                          [&] { return problem.past_deadline(); });
+                                                          [&] { return problem.past_deadline(); }, record);
     if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
     result.evaluations += swarm.evaluations;
     for (const Score& s : swarm.history)

@@ -45,16 +45,16 @@ double inertia_weight(int it, int it_max, double w_max, double w_min) {
 SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                                      const Fitness& fitness, Random& random,
                                      const std::vector<std::vector<double>>& seeds,
-                                     const std::function<bool()>& should_stop) const {
+                                     const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
   return minimise_inline(lo, hi, [&fitness](const std::vector<double>& u, const Score&) { return fitness(u); },
-                         random, seeds, should_stop);
+                         random, seeds, should_stop, observe);
 }
 
 SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                                      const BoundedFitness& fitness, Random& random,
                                      const std::vector<std::vector<double>>& seeds,
-                                     const std::function<bool()>& should_stop) const {
-  return minimise_inline(lo, hi, fitness, random, seeds, should_stop);
+                                     const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
+  return minimise_inline(lo, hi, fitness, random, seeds, should_stop, observe);
 }
 
 }  // namespace psoplan

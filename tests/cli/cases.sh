@@ -268,6 +268,13 @@ figure_flags)
   grep -q '>4 runs<' c.svg || fail "--seeds 1,3,5-6 is four runs"
   [ "$(grep -c '<polyline' c.svg)" = 5 ] || fail "four runs and their median"
   grep -q '>optimum 500.0000<' c.svg || fail "--convergence-optimum 500"
+  # the swarm at work: pso and paper only
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $PAPER --swarm-svg sa.svg --swarm-strip ss.svg
+  grep -q '<animate attributeName="visibility"' sa.svg || fail "--swarm-svg is not animated"
+  grep -q '>iteration 19 (the last)<' ss.svg || fail "--swarm-strip lacks the last iteration"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --planner visibility --swarm-strip v.svg
+  one_line_error -- "--swarm-strip"
+  [ -e v.svg ] && fail "visibility wrote a swarm strip"
   ;;
 no_path)
   scenario wall.json '{"start": [0, 0], "goal": [4, 0], "robot_radius": 0.1, "bounds": [-1, -2, 5, 2],

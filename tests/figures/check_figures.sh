@@ -37,6 +37,10 @@ run "$PSOPLAN" plan "$DATA/env2.json" --planner pso --clearance-weight 5 --itera
   --convergence-svg convergence_seeds.svg
 run "$PSOPLAN" plan "$DATA/env2.json" --planner paper $FAST --convergence-svg convergence_paper_log.svg --convergence-log
 run "$PSOPLAN" plan "$DATA/env1.json" --planner pso --convergence-svg convergence_flat.svg
+run "$PSOPLAN" plan "$DATA/env1.json" --planner paper $FAST --swarm-strip swarm_strip_paper.svg --swarm-svg swarm_animation_paper.svg
+run "$PSOPLAN" plan "$DATA/env2.json" --planner pso --clearance-weight 5 --iterations 30 --swarm-strip swarm_strip_pso.svg \
+  --swarm-svg swarm_animation_pso.svg
+grep -q '<animate ' swarm_animation_pso.svg || fail "the swarm animation does not animate"
 
 status=0
 for svg in *.svg; do

@@ -14,6 +14,7 @@ set(PSOPLAN_PUBLIC_HEADERS
   planner/include/psoplan/planner/grid_lines.h
   planner/include/psoplan/planner/parameters.h
   planner/include/psoplan/planner/solve.h
+  planner/include/psoplan/planner/swarm_trace.h
   io/include/psoplan/psoplan.h
   io/include/psoplan/io/batch_input.h
   io/include/psoplan/io/errors.h

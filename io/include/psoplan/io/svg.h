@@ -8,6 +8,7 @@
 #include "psoplan/geometry/configuration_space.h"
 #include "psoplan/io/scenario.h"
 #include "psoplan/planner/grid_lines.h"
+#include "psoplan/planner/swarm_trace.h"
 
 namespace psoplan {
 
@@ -66,6 +67,23 @@ struct ConvergenceFigure {
   FigureStyle style;  // width, height, palette, show_title
 };
 std::string render_convergence_svg(const ConvergenceFigure& figure);
+
+// The swarm at work (plan --swarm-svg, --swarm-strip), from a planner's SwarmTrace: pso's kept
+// particles as paths and gbest's path; the paper's planner line by line, its particles on the
+// line and the path so far ending at gbest.
+struct SwarmFigure {
+  const Scenario* scenario = nullptr;
+  const ConfigurationSpace* cspace = nullptr;
+  const SwarmTrace* trace = nullptr;
+  const std::vector<GridLine>* grid = nullptr;  // drawn faint when given
+  std::string title;
+  FigureStyle style;  // width, palette, show_title, legend, units
+};
+// An animated SVG (SMIL <animate>, looping) with an iteration counter; a viewer without
+// animation shows the last frame.
+std::string render_swarm_animation(const SwarmFigure& figure);
+// Small multiples for print: iterations 0, 5, 20 and the last, side by side.
+std::string render_swarm_strip(const SwarmFigure& figure);
 
 // The ticks of an axis over [lo, hi]: multiples of 1, 2 or 5 x 10^k, about `target` of them
 // (at least two when the range allows), with labels printed to the step's decimals.

@@ -14,6 +14,7 @@
 
 #include "psoplan/geometry/configuration_space.h"
 #include "psoplan/planner/grid_lines.h"
+#include "psoplan/planner/swarm_trace.h"
 #include "psoplan/planner/parameters.h"
 #include "psoplan/planner/solve.h"
 
@@ -25,6 +26,7 @@ struct PlanProblem {
   // A wall-clock limit: a planner that reaches it stops with status timeout and what it had.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
   bool past_deadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
+  SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
 };
 
 enum class PlanStatus { ok, no_path, timeout };

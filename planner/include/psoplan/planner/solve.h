@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "psoplan/planner/swarm_trace.h"
 #include "psoplan/geometry/validation.h"
 #include "psoplan/geometry/world.h"
 #include "psoplan/planner/grid_lines.h"
@@ -29,6 +30,8 @@ struct SolveOptions {
   bool compare_optimal = false;  // also run visibility: optimal_length and gap
   // Keep the true-disk route's curve (Solution::curve), judged exactly as a curve first.
   bool curves = false;
+  // When set, pso and paper record a few particles and gbest per iteration into it (figures).
+  SwarmTrace* swarm_trace = nullptr;
 };
 
 enum class SolveStatus {

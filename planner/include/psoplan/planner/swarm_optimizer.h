@@ -42,6 +42,11 @@ inline bool operator<(const Score& a, const Score& b) {
   return (a.violation < b.violation) | ((a.violation == b.violation) & (a.cost < b.cost));
 }
 
+// Told after each iteration's evaluations, before the moves: the iteration, the positions just
+// evaluated (x[i * d .. i * d + d) for i < n) and gbest. For figures; it changes nothing.
+using SwarmObserver = std::function<void(int iteration, const double* x, std::size_t n, std::size_t d,
+                                         const std::vector<double>& gbest)>;
+
 using Fitness = std::function<Score(const std::vector<double>&)>;
 // A fitness told the particle's pbest score: when it can prove the position's own score is not
 // below it, it may return any score not below it (neither pbest nor gbest then changes, so the
@@ -64,16 +69,16 @@ class SwarmOptimizer {
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                        const Fitness& fitness, Random& random,
                        const std::vector<std::vector<double>>& seeds = {},
-                       const std::function<bool()>& should_stop = {}) const;
+                       const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                        const BoundedFitness& fitness, Random& random,
                        const std::vector<std::vector<double>>& seeds = {},
-                       const std::function<bool()>& should_stop = {}) const;
+                       const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
   // The same, with the fitness called directly (inlined): for millions of cheap evaluations.
   template <class F>
   SwarmResult minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi, F&& fitness,
                               Random& random, const std::vector<std::vector<double>>& seeds = {},
-                              const std::function<bool()>& should_stop = {}) const;
+                              const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
   // The same, with each iteration's evaluations asked at once, so a fitness can filter them in
   // one loop: score_all(x, n, d, pbest, scores) sets scores[i] to the BoundedFitness of the
   // position x[i*d .. i*d + d) against pbest[i], for i < n. The swarm runs exactly as with one
@@ -82,7 +87,7 @@ class SwarmOptimizer {
   template <class ScoreAll>
   SwarmResult minimise_batched(const std::vector<double>& lo, const std::vector<double>& hi, ScoreAll&& score_all,
                                Random& random, const std::vector<std::vector<double>>& seeds = {},
-                               const std::function<bool()>& should_stop = {}) const;
+                               const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
 
  private:
   SwarmParameters p_;
@@ -92,7 +97,7 @@ template <class F>
 SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi,
                                             F&& fitness, Random& random,
                                             const std::vector<std::vector<double>>& seeds,
-                                            const std::function<bool()>& should_stop) const {
+                                            const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
   std::vector<double> position(lo.size());
   auto score_all = [&](const double* x, std::size_t n, std::size_t d, const Score* pbest, Score* scores) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -100,7 +105,7 @@ SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const
       scores[i] = fitness(static_cast<const std::vector<double>&>(position), pbest[i]);
     }
   };
-  return minimise_batched(lo, hi, score_all, random, seeds, should_stop);
+  return minimise_batched(lo, hi, score_all, random, seeds, should_stop, observe);
 }
 
 // Algorithm 1 as printed, with two readings written down in the README:
@@ -113,7 +118,7 @@ template <class ScoreAll>
 SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, const std::vector<double>& hi,
                                              ScoreAll&& score_all, Random& random,
                                              const std::vector<std::vector<double>>& seeds,
-                                             const std::function<bool()>& should_stop) const {
+                                             const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
   const std::size_t d = lo.size();
   const int n = p_.particles > 1 ? p_.particles : 1;
   const double inf = std::numeric_limits<double>::infinity();
@@ -160,6 +165,7 @@ SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, cons
         std::copy(result.best.begin(), result.best.end(), &follow[i * d]);
       }
     }
+    if (observe) observe(it, x.data(), static_cast<std::size_t>(n), d, result.best);
     // Then every move at once (no branches; the compiler vectorises it), drawing per particle
     // and coordinate the c1 number, then the c2 number: the order of one loop over both.
     random.fill(draws.data(), draws.size());

@@ -1,0 +1,27 @@
+#pragma once
+// What a swarm did, for figures (psoplan plan --swarm-svg / --swarm-strip): a few particles and
+// gbest, iteration by iteration, as points and paths in the world. A planner records only when
+// asked (PlanProblem::trace); without a trace the swarm does no extra work.
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct SwarmSnapshot {
+  int stage = 0;      // the paper's planner: the grid line (from 0); pso: 0
+  int iteration = 0;  // 0 .. iterations - 1: the positions evaluated in that iteration
+  // pso: each kept particle's whole path; paper: each kept particle's candidate point (a path
+  // of one point) on the stage's grid line
+  std::vector<std::vector<Point>> particles;
+  // gbest after the iteration: pso its path; paper the path so far ending at gbest's point
+  std::vector<Point> best;
+};
+
+struct SwarmTrace {
+  int keep = 12;          // how many particles to keep (the first ones)
+  bool per_line = false;  // set by the paper's planner: one swarm per grid line (stage)
+  std::vector<SwarmSnapshot> snapshots;
+};
+
+}  // namespace psoplan
