@@ -6,6 +6,8 @@
 #   tools/setup.sh sanitize  only the ASan + UBSan build and run of the suite
 #   tools/setup.sh bench     also installs OMPL (for the comparison) and prints the bench tables
 #   tools/setup.sh fuzz [SECONDS] [TARGET...]  also installs clang, then runs tools/fuzz.sh
+#   tools/setup.sh slurm     also installs slurm-wlm and munge, then runs a real Slurm batch on a
+#                            one-node cluster the test starts and stops (tests/slurm/check_slurm.sh)
 # BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment;
 # PSOPLAN_SKIP_SANITIZE=1 leaves the sanitizer pass out of `test`.
 set -euo pipefail
@@ -20,6 +22,7 @@ packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
           w3c-sgml-lib python3-pil fonts-dejavu-core)  # the figures' checks: SVG 1.1 DTD, PNG diff, one font
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 [ "$mode" = fuzz ] && packages+=(clang libclang-rt-14-dev)
+[ "$mode" = slurm ] && packages+=(slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -81,8 +84,14 @@ test)
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
   [ "${PSOPLAN_SKIP_SANITIZE:-0}" = 1 ] || sanitized_suite
   ;;
+slurm)
+  # the daemons run as root on this machine only, on their own ports; the test stops them
+  [ "$(id -u)" = 0 ] || { echo "setup: slurm: the test starts slurmd, which needs root" >&2; exit 2; }
+  map=${IRON_HARVEST:-../shared/benchmarks/iron-harvest}
+  bash tests/slurm/check_slurm.sh "$BUILD_DIR"/cli/psoplan "$map" "$BUILD_DIR"/slurm-test
+  ;;
 *)
-  echo "usage: tools/setup.sh run|test|sanitize|bench|fuzz" >&2
+  echo "usage: tools/setup.sh run|test|sanitize|bench|fuzz|slurm" >&2
   exit 2
   ;;
 esac
