@@ -5,6 +5,8 @@ add_library(psoplan_io
   src/geojson.cpp
   src/scenario.cpp
   src/svg.cpp
+  src/convergence_svg.cpp
+  src/swarm_svg.cpp
   src/report.cpp
   src/batch_input.cpp
   src/obstacle_file.cpp
