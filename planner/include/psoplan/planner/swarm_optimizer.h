@@ -159,10 +159,10 @@ SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, cons
       result.best[0] = gbest;
     } else {
       for (int i = 0; i < n; ++i) {
-        const double* const xi = &x[i * d];
-        if (scores[i] < pbest_f[i]) pbest_f[i] = scores[i], std::copy(xi, xi + d, &pbest[i * d]);
+        const double* const xi = x.data() + i * d;  // (pointer arithmetic: d may be 0)
+        if (scores[i] < pbest_f[i]) pbest_f[i] = scores[i], std::copy(xi, xi + d, pbest.data() + i * d);
         if (scores[i] < result.score) result.score = scores[i], std::copy(xi, xi + d, result.best.begin());
-        std::copy(result.best.begin(), result.best.end(), &follow[i * d]);
+        std::copy(result.best.begin(), result.best.end(), follow.data() + i * d);
       }
     }
     if (observe) observe(it, x.data(), static_cast<std::size_t>(n), d, result.best);
