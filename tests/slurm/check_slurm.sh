@@ -7,7 +7,8 @@
 # 3. one task cancelled midway (scancel), resubmitted alone with --resume: nothing lost, the
 #    merge again equals the local batch.
 set -u
-PSOPLAN=$(realpath "$1") MAP=$2 WORK=$3
+# (absolute: the test changes folder, and the daemons' configuration needs absolute paths)
+PSOPLAN=$(realpath "$1") MAP=$(realpath "$2") WORK=$(realpath -m "$3")
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 # shellcheck source=slurm_cluster.sh

@@ -32,7 +32,7 @@ cluster_logs() {
 }
 
 cluster_start() {
-  CLUSTER_DIR=$1
+  CLUSTER_DIR=$(realpath -m "$1")  # slurm.conf's paths must be absolute
   local dir=$CLUSTER_DIR
   mkdir -p "$dir"/{run,log,state,spool,munge}
   chmod 700 "$dir/munge"
