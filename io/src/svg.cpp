@@ -129,7 +129,8 @@ Layout layout(const Figure& f, const Box& world, const std::vector<LegendEntry>&
       l.height = st.height->px();
       const double room = std::max(10.0, l.height - l.top - below - legend);
       if (plot_height > room) plot_height = room, l.plot_width = room / aspect;
-    } else {
+    } else {  // a tall world: the plot at most 1.5 times as high as wide, narrower instead
+      if (plot_height > kTallest * l.plot_width) plot_height = kTallest * l.plot_width, l.plot_width = plot_height / aspect;
       l.height = l.top + plot_height + below + legend;
     }
     l.legend_top = l.top + plot_height + below;

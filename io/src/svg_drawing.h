@@ -20,6 +20,9 @@ namespace psoplan::svg_drawing {
 // Font sizes in px (96 per inch): 10 px is 7.5 pt, legible in an 85 mm column.
 constexpr double kTickFont = 10, kLabelFont = 11, kTitleFont = 13, kLegendFont = 10;
 constexpr const char* kFontFamily = "Helvetica, Arial, sans-serif";
+// A plot is at most this many times as high as the width it may take: a tall world's plot is
+// narrower instead (a 1 x 100 corridor would otherwise be 64,000 px high).
+constexpr double kTallest = 1.5;
 
 inline std::string escape(const std::string& s) {
   std::string o;

@@ -120,7 +120,8 @@ std::string render_swarm_strip(const SwarmFigure& f) {
   const double W = f.style.width ? f.style.width->px() : 640, gap = 12, margin = 10;
   const int columns = iterations.size() > 1 ? 2 : 1, rows = static_cast<int>((iterations.size() + 1) / 2);
   const double panel = (W - 2 * margin - (columns - 1) * gap) / columns;
-  const double panel_h = panel * (world.ymax - world.ymin) / (world.xmax - world.xmin);
+  const double aspect = (world.ymax - world.ymin) / (world.xmax - world.xmin);
+  const double panel_h = std::min(panel * aspect, kTallest * panel), panel_w = panel_h / aspect;
   const double top = f.style.show_title && !f.title.empty() ? 10 + kTitleFont + 8 : 10, label = kLabelFont + 6;
   const double H = top + rows * (label + panel_h + gap) + kLegendRow + 8;
   std::ostringstream o;
@@ -131,7 +132,7 @@ std::string render_swarm_strip(const SwarmFigure& f) {
   }
   for (std::size_t p = 0; p < iterations.size(); ++p) {
     const double x0 = margin + (p % 2) * (panel + gap), y0 = top + (p / 2) * (label + panel_h + gap);
-    const Canvas c(world, x0, y0 + label, panel);
+    const Canvas c(world, x0, y0 + label, panel_w);
     const std::string clip = "panel" + std::to_string(p);
     o << "<defs><clipPath id=\"" << clip << "\"><rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width())
       << "\" height=\"" << num(c.height()) << "\"/></clipPath></defs>\n";
@@ -174,7 +175,8 @@ std::string render_swarm_animation(const SwarmFigure& f) {
   const Box world = swarm_world(f);
   const double W = f.style.width ? f.style.width->px() : 640, margin = 10;
   const double top = f.style.show_title && !f.title.empty() ? 10 + kTitleFont + 8 : 10, counter = kLabelFont + 6;
-  const Canvas c(world, margin, top + counter, W - 2 * margin);
+  const double aspect = (world.ymax - world.ymin) / (world.xmax - world.xmin);
+  const Canvas c(world, margin, top + counter, std::min(W - 2 * margin, kTallest * (W - 2 * margin) / aspect));
   const double H = c.top() + c.height() + 8 + kLegendRow + 6;
   std::ostringstream o;
   o << svg_open(f.style, W, H, f.title);
