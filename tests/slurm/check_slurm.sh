@@ -22,6 +22,7 @@ trap 'exit 143' TERM INT HUP
 for tool in munged slurmctld slurmd sbatch; do
   command -v $tool >/dev/null || fail "$tool is missing (tools/setup.sh slurm installs slurm-wlm and munge)"
 done
+[ -f "$MAP/scene_mp_2p_01.queries.csv" ] || fail "$MAP/scene_mp_2p_01.queries.csv: missing (the Iron Harvest benchmark; set IRON_HARVEST)"
 cluster_start "$WORK/cluster" || fail "the cluster did not start"
 export PSOPLAN
 
@@ -33,6 +34,8 @@ FLAGS=(--planner pso --clearance-weight 1)
 "$PSOPLAN" batch queries.csv --out local --jobs 2 "${FLAGS[@]}" >local.txt 2>&1
 case $? in 0|1|2) ;; *) cat local.txt >&2; fail "the local batch failed" ;; esac
 items=$(($(wc -l <queries.csv) - 1))
+[ "$items" -gt 100 ] || fail "queries.csv has $items queries"
+[ "$(wc -l <local/results.jsonl 2>/dev/null)" = "$items" ] || { cat local.txt >&2; fail "the local batch did not plan all $items queries"; }
 
 # the merged results against the local ones: every line's id, index, status, waypoints and
 # length, and each path's WKT file
