@@ -8,7 +8,7 @@
 #    merge again equals the local batch.
 set -u
 # (absolute: the test changes folder, and the daemons' configuration needs absolute paths)
-PSOPLAN=$(realpath "$1") MAP=$(realpath "$2") WORK=$(realpath -m "$3")
+PSOPLAN=$(realpath "$1") MAP=$(realpath -m "$2") WORK=$(realpath -m "$3")
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 # shellcheck source=slurm_cluster.sh
