@@ -142,8 +142,8 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
       for (std::size_t j = 0; j < count; ++j) scores[j] = out[j] ? pbest[j] : exact_score(s[j]);
     };
     SwarmObserver record;  // for figures: the first particles on this line, and the path to gbest
-    if (problem.trace) problem.trace->per_line = true;
-    if (problem.trace)
+    if (problem.trace) {
+      problem.trace->per_line = true;
       record = [&, i](int iteration, const double* s, std::size_t count, std::size_t, const std::vector<double>& gbest) {
         SwarmSnapshot shot{static_cast<int>(i), iteration, {}, path};
         for (std::size_t j = 0; j < count && j < static_cast<std::size_t>(problem.trace->keep); ++j)
@@ -151,6 +151,7 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
         shot.best.push_back(line.at(gbest[0]));
         problem.trace->snapshots.push_back(std::move(shot));
       };
+    }
     SwarmResult best = swarm.minimise_batched({line.lo}, {line.hi}, score_all, random, {}, {}, record);
     result.evaluations += best.evaluations;
     histories.push_back(std::move(best.history));

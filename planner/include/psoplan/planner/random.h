@@ -58,10 +58,10 @@ class Random {
     if (used_ == MersenneTwister64::kWords) refill();
     return block_[used_++];
   }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  // The same value as uniform()'s (w >> 11) * 2^-53, in steps a vector unit has (SSE2 has no
-  // 64-bit integer to double conversion): the low 52 bits through the 2^52 exponent trick, the
-  // top bit as 0.5. Every step is exact.
+  double uniform() { return to_unit(next()); }
+  // (w >> 11) * 2^-53, in steps a vector unit has (SSE2 has no 64-bit integer to double
+  // conversion): the low 52 bits through the 2^52 exponent trick, the top bit as 0.5. Every
+  // step is exact; a test compares it with the plain conversion.
   static double to_unit(std::uint64_t w) {
     const std::uint64_t low = ((w >> 11) & 0xfffffffffffffull) | 0x4330000000000000ull;
     const std::uint64_t half = (0 - (w >> 63)) & 0x3fe0000000000000ull;
