@@ -18,7 +18,8 @@ add_executable(psoplan_tests
   test_solve.cpp
   test_true_disk.cpp
   test_line_feasibility.cpp
-  test_prepared_world.cpp)
+  test_prepared_world.cpp
+  test_api_numbers.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src ${PROJECT_SOURCE_DIR}/planner/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzz psoplan's readers and validator with libFuzzer (clang, ASan + UBSan), keeping the corpus.
-#   tools/fuzz.sh [SECONDS=600] [TARGET...]    (targets: fuzz_scenario fuzz_wkt fuzz_validate)
+#   tools/fuzz.sh [SECONDS=600] [TARGET...]    (targets: fuzz_scenario fuzz_wkt fuzz_validate fuzz_api)
 # Each target runs SECONDS with its kept corpus tests/fuzz/corpus/<target>; new inputs that add
 # coverage are merged back into it (the corpus replays as an ordinary test in every build).
 # Crashes, leaks, hangs (> 10 s per input) and trapped property failures are written to
@@ -8,7 +8,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-600}; shift || true
-targets=("$@"); [ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_wkt fuzz_validate)
+targets=("$@"); [ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_wkt fuzz_validate fuzz_api)
 build=${FUZZ_BUILD:-$here/build-fuzz}
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (tools/setup.sh fuzz installs it)" >&2; exit 2; }
 CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOPLAN_FUZZ=ON \

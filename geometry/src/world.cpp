@@ -27,8 +27,15 @@ std::string describe_obstacle(std::size_t i, const std::vector<std::string>& nam
   return d;
 }
 
+std::string coordinate_fault(Point p) {
+  if (acceptable_magnitude(p.x) && acceptable_magnitude(p.y)) return "";
+  return describe(p) + " is not a point of finite coordinates of magnitude at most 1e150";
+}
+
 std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& names,
                            double r, const std::optional<Box>& bounds, Point p) {
+  // first: the exact tests below need finite coordinates whose squares do not overflow
+  if (std::string f = coordinate_fault(p); !f.empty()) return f;
   if (bounds) {
     static const std::vector<Obstacle> none;
     ValidationResult v = validate_path({&none, r, bounds, p, p}, {p});

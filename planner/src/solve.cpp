@@ -1,7 +1,9 @@
 #include "psoplan/planner/solve.h"
 
 #include <chrono>
+#include <cstdio>
 
+#include "psoplan/geometry/errors.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/planner/margin_escape_plan.h"
 #include "psoplan/planner/planner.h"
@@ -18,6 +20,31 @@ Solution refused(Solution s, SolveStatus status, std::string message) {
   s.status = status;
   s.message = std::move(message);
   return s;
+}
+
+// What is wrong with a time limit: it must be a number of ms in (0, kMaxTimeLimitMs].
+std::string time_limit_fault(const std::optional<double>& ms) {
+  if (!ms || (*ms > 0 && *ms <= kMaxTimeLimitMs)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", *ms);
+  return std::string("time_limit_ms: ") + b + " is not a time limit (expected a number of ms in (0, 1e12])";
+}
+
+// The fault of the first endpoint that is not a finite point within 1e150, or "".
+std::string query_coordinate_fault(const Query& q) {
+  for (const auto& [what, p] : {std::pair{"start", q.start}, std::pair{"goal", q.goal}})
+    if (std::string f = coordinate_fault(p); !f.empty()) return std::string(what) + ": " + f;
+  return "";
+}
+
+// validate()'s input: the query's endpoints and every vertex must be finite points within 1e150
+// (the exact arithmetic squares them); anything else is bad input, not a verdict.
+template <class Vertex, class PointOf>
+void check_validation_input(const Query& q, const std::vector<Vertex>& path, PointOf point_of) {
+  if (std::string f = query_coordinate_fault(q); !f.empty()) throw InputError(f);
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (std::string f = coordinate_fault(point_of(path[i])); !f.empty())
+      throw InputError("path: point " + std::to_string(i) + ": " + f);
 }
 
 // The planner the options name, or the reason there is none.
@@ -95,6 +122,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   std::string fault;
   const std::unique_ptr<Planner> planner = make_planner(options, fault);
   if (!planner) return refused(s, SolveStatus::bad_input, fault);
+  if (fault = time_limit_fault(options.time_limit_ms); !fault.empty()) return refused(s, SolveStatus::bad_input, fault);
   s.parameters = planner->parameters(world.robot_radius());
   for (const auto& [what, p] : {std::pair{"start", query.start}, std::pair{"goal", query.goal}}) {
     const std::string f = world.endpoint_fault(p);
@@ -130,10 +158,12 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
 }
 
 ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path) {
+  check_validation_input(query, path, [](Point p) { return p; });
   return validate_path(truth(world, query), path);
 }
 
 ValidationResult validate(const World& world, const Query& query, const CurvedPath& path) {
+  check_validation_input(query, path, [](const CurveVertex& v) { return v.p; });
   return validate_curve(truth(world, query), path);
 }
 

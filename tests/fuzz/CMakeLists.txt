@@ -1,7 +1,7 @@
-# Fuzz targets for the scenario reader, the WKT readers and validate (tools/fuzz.sh runs them
+# Fuzz targets for the scenario reader, the WKT readers, validate and the in-memory API (tools/fuzz.sh runs them
 # with libFuzzer under clang). In every build each is also linked with a replay driver that runs
 # it on its kept corpus (corpus/<target>/), as an ordinary test.
-foreach(target fuzz_scenario fuzz_wkt fuzz_validate)
+foreach(target fuzz_scenario fuzz_wkt fuzz_validate fuzz_api)
   set(libs psoplan_io psoplan_planner psoplan_geometry)
   if(target STREQUAL fuzz_validate)
     list(APPEND libs gmpxx gmp)

@@ -7,6 +7,7 @@ include(CMakePackageConfigHelpers)
 
 set(PSOPLAN_PUBLIC_HEADERS
   geometry/include/psoplan/geometry/configuration_space.h
+  geometry/include/psoplan/geometry/errors.h
   geometry/include/psoplan/geometry/primitives.h
   geometry/include/psoplan/geometry/validation.h
   geometry/include/psoplan/geometry/fnv1a.h

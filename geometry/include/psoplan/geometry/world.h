@@ -57,8 +57,9 @@ class World {
   // prepared world) as the C-space, unless one was built already (then false).
   bool adopt_cspace(ConfigurationSpace cspace);
 
-  // What is wrong with p as a start or goal, decided exactly: the disk leaves the bounds, or
-  // p is closer than r to an obstacle. "" when p is fine.
+  // What is wrong with p as a start or goal, decided exactly: a coordinate is not finite or
+  // beyond 1e150 (coordinate_fault), the disk leaves the bounds, or p is closer than r to an
+  // obstacle. "" when p is fine.
   std::string endpoint_fault(Point p) const;
 
  private:
@@ -71,6 +72,10 @@ class World {
 Obstacle make_polygon(std::vector<Point> outer, std::vector<std::vector<Point>> holes = {});
 // A circle obstacle; throws std::invalid_argument unless R > 0 and everything is finite.
 Obstacle make_circle(Point center, double radius);
+
+// "(nan, 0) is not a point of finite coordinates of magnitude at most 1e150", or "" when both
+// coordinates are finite and at most 1e150 in magnitude (psoplan's one limit on every number).
+std::string coordinate_fault(Point p);
 
 // "obstacle 3 (obs.wkt:4)" from a list of names (which may be empty).
 std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names);

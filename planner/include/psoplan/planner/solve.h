@@ -22,11 +22,15 @@ struct Query {
   Point start, goal;
 };
 
+// The longest time limit (about 31 years): beyond it a steady clock's deadline could overflow.
+inline constexpr double kMaxTimeLimitMs = 1e12;
+
 struct SolveOptions {
   std::string planner = "pso";  // a name from planner_infos()
   ParameterValues parameters;   // by name; the ones left out take the planner's defaults
   std::uint64_t seed = 1;       // every random choice flows from it
-  std::optional<double> time_limit_ms;  // wall-clock limit on planning (status timeout)
+  // Wall-clock limit on planning, in ms (0, kMaxTimeLimitMs]: status timeout when reached.
+  std::optional<double> time_limit_ms;
   bool compare_optimal = false;  // also run visibility: optimal_length and gap
   // Keep the true-disk route's curve (Solution::curve), judged exactly as a curve first.
   bool curves = false;
@@ -37,7 +41,8 @@ struct SolveOptions {
 enum class SolveStatus {
   ok,             // path is exactly valid for the true disk
   no_path,        // the planner found none (message says why)
-  bad_input,      // an endpoint outside the bounds or closer than r, an unknown planner or parameter
+  bad_input,      // an endpoint that is not a finite point within 1e150, outside the bounds or
+                  // closer than r; an unknown planner or parameter, a value out of its range
   timeout,        // the time limit was reached; path is what the planner had (it may be partial)
   internal_error  // a planned path failed exact validation: a bug, never reported as valid
 };
@@ -80,11 +85,14 @@ struct Solution {
 };
 
 // Thread-safe: any number of threads may solve on one World at once (its C-space and corner
-// graph are built once and shared). Input faults come back as status bad_input, never thrown.
+// graph are built once and shared). Input faults (NaN, inf, a number beyond 1e150 or out of its
+// range, an endpoint in an obstacle) come back as status bad_input, never thrown.
 Solution solve(const World& world, const Query& query, const SolveOptions& options = {});
 
 // The exact verdict on `path` for the true disk: starts at query.start, ends at query.goal,
-// keeps the disk inside the bounds and at distance >= r from every obstacle.
+// keeps the disk inside the bounds and at distance >= r from every obstacle. Throws
+// InputError (psoplan/geometry/errors.h) when an endpoint or a vertex is not a finite point
+// within 1e150: that is bad input, not a verdict.
 ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path);
 // The same for a curve of straight pieces and circular arcs, judged exactly (see
 // validate_curve in path_validator.h): Violation::segment counts the curve's pieces.

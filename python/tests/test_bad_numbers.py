@@ -1,0 +1,91 @@
+"""Every number Python passes is checked by the library: NaN, inf or beyond 1e150 is an
+InputError, never a signal that kills the interpreter, never an answer (issue 22, items 1-3)."""
+import math
+import random
+
+import pytest
+
+import psoplan
+
+SQUARE = "POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"
+NAN, INF = float("nan"), float("inf")
+BAD = [NAN, INF, -INF, 1e200, 1e151, -1e151, 1e300]
+
+
+@pytest.mark.parametrize("planner", ["pso", "visibility", "paper"])
+@pytest.mark.parametrize("bounds", [None, (-1, -1, 6, 6)])
+@pytest.mark.parametrize("bad", BAD)
+def test_plan_refuses_a_bad_start_or_goal(planner, bounds, bad):
+    world = psoplan.World([SQUARE], robot_radius=0.2, bounds=bounds)
+    with pytest.raises(psoplan.InputError, match=r"^start: .* is not a point of finite coordinates"):
+        world.plan((bad, 0), (5, 5), planner=planner)
+    with pytest.raises(psoplan.InputError, match=r"^goal: "):
+        world.plan((0, 0), (5, bad), planner=planner)
+
+
+def test_one_limit_1e150_in_the_library():
+    world = psoplan.World([SQUARE], robot_radius=0.2)
+    assert world.plan((1e150, 0), (5, 5), planner="visibility").status == "ok"
+    for x in (1e200, 1e151):  # once no_path and ok: both are beyond the limit
+        with pytest.raises(psoplan.InputError):
+            world.plan((x, 0), (5, 5))
+
+
+def test_validate_refuses_bad_numbers_instead_of_judging_them():
+    world = psoplan.World([SQUARE], robot_radius=0.2)
+    with pytest.raises(psoplan.InputError, match=r"^start: \(nan, 0\)"):
+        world.validate([(0, 0), (5, 5)], start=(NAN, 0))
+    with pytest.raises(psoplan.InputError):
+        world.validate([(0, 0), (5, 5)], goal=(5, INF))
+    with pytest.raises(psoplan.InputError):
+        world.validate([(0, 0), (NAN, 1), (5, 5)])
+    assert not world.validate([(0, 0), (5, 5)]).valid  # fine numbers: a verdict
+
+
+@pytest.mark.parametrize("value", BAD + [-1.0])
+def test_world_refuses_a_bad_radius_or_bounds(value):
+    with pytest.raises(psoplan.InputError):
+        psoplan.World([SQUARE], robot_radius=value)
+    with pytest.raises(psoplan.InputError):
+        psoplan.World([SQUARE], robot_radius=0.1, bounds=(-1, -1, value, 6))
+    with pytest.raises(psoplan.InputError):
+        psoplan.World([(0, 0, value)], robot_radius=0.1)
+
+
+def test_random_numbers_never_kill_the_interpreter():
+    rng = random.Random(22)
+    special = BAD + [-0.0, 0.0, 5e-324, -5e-324, 2.2e-308, 1e150, -1e150, 1.0]
+
+    def number():
+        u = rng.random()
+        if u < 0.4:
+            return rng.choice(special)
+        if u < 0.8:
+            return rng.uniform(-6, 6)
+        return rng.choice((1, -1)) * 10 ** rng.uniform(-320, 300)
+
+    def fine(v):
+        return math.isfinite(v) and abs(v) <= 1e150
+
+    world = psoplan.World([SQUARE, (4, 4, 0.5)], robot_radius=0.2)
+    for _ in range(150):
+        start, goal = (number(), number()), (number(), number())
+        planner = rng.choice(["pso", "visibility", "paper"])
+        options = {"particles": 6, "iterations": 4} if planner != "visibility" else {}
+        try:
+            plan = world.plan(start, goal, planner=planner, **options)
+        except psoplan.InputError:
+            continue
+        assert all(map(fine, start + goal)), (start, goal)
+        assert plan.status in ("ok", "no_path", "timeout")
+        if plan.ok:
+            assert world.validate(plan.path, start=start, goal=goal).valid
+    for _ in range(150):
+        path = [(number(), number()) for _ in range(rng.randint(2, 4))]
+        try:
+            check = world.validate(path)
+        except psoplan.InputError:
+            assert not all(fine(c) for p in path for c in p), path
+            continue
+        assert all(fine(c) for p in path for c in p), path
+        assert check.valid in (True, False)

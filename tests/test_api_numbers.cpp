@@ -1,0 +1,110 @@
+// The library answers every number it is given in memory: NaN, inf, beyond 1e150 or out of range
+// is bad input (bad_input / InputError / std::invalid_argument), never a signal (issue 22, 1-3).
+#include <catch2/catch.hpp>
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "api_numbers.h"
+#include "psoplan/psoplan.h"
+
+using namespace psoplan;
+
+namespace {
+
+World unit_square_world(std::optional<Box> bounds = std::nullopt) {
+  WorldOptions o;
+  o.robot_radius = 0.2;
+  o.bounds = bounds;
+  return World({make_polygon({{1, 1}, {2, 1}, {2, 2}, {1, 2}})}, o);
+}
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+// The numbers a careless caller passes: special values, ordinary ones, and any magnitude.
+std::vector<double> random_numbers(std::mt19937_64& rng, std::size_t n) {
+  static const double special[] = {kNaN, -kNaN, kInf, -kInf, 1e300, -1e300, 1e200, 1e151, -1e151, 1e150, -1e150,
+                                   DBL_MAX, -DBL_MAX, DBL_MIN, 4.9e-324, -4.9e-324, 2.2e-310, -0.0, 0.0, 1.0, 2.0, 1e12};
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<double> v(n);
+  for (double& x : v) {
+    const double u = unit(rng);
+    if (u < 0.35) x = special[rng() % (sizeof special / sizeof *special)];
+    else if (u < 0.8) x = unit(rng) * 12 - 6;
+    else x = (rng() & 1 ? 1 : -1) * std::pow(10.0, unit(rng) * 620 - 320);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("solve answers NaN, inf and beyond 1e150 with bad_input, for every planner", "[solve][input]") {
+  for (const PlannerInfo& planner : planner_infos())
+    for (const std::optional<Box>& bounds : {std::optional<Box>(), std::optional<Box>(Box{-1, -1, 6, 6})}) {
+      const World world = unit_square_world(bounds);
+      SolveOptions o;
+      o.planner = planner.name;
+      for (double bad : {kNaN, kInf, -kInf, 1e200, 1e151}) {
+        INFO(planner.name << " " << bad << (bounds ? " bounded" : ""));
+        const Solution start = solve(world, {{bad, 0}, {5, 5}}, o);
+        REQUIRE(start.status == SolveStatus::bad_input);
+        REQUIRE_THAT(start.message, Catch::StartsWith("start: ") &&
+                                        Catch::Contains("is not a point of finite coordinates of magnitude at most 1e150"));
+        const Solution goal = solve(world, {{0, 0}, {5, bad}}, o);
+        REQUIRE(goal.status == SolveStatus::bad_input);
+        REQUIRE_THAT(goal.message, Catch::StartsWith("goal: "));
+      }
+      REQUIRE(solve(world, {{0, 0}, {5, 5}}, o).status == SolveStatus::ok);  // 1e150 itself is in range below
+    }
+  REQUIRE(solve(unit_square_world(), {{1e150, 0}, {5, 5}}).status == SolveStatus::ok);
+}
+
+TEST_CASE("solve checks its time limit: (0, 1e12] ms", "[solve][input]") {
+  const World world = unit_square_world();
+  for (double bad : {kNaN, kInf, -kInf, 0.0, -0.0, -1.0, 1e13, 1e300}) {
+    SolveOptions o;
+    o.time_limit_ms = bad;
+    INFO(bad);
+    const Solution s = solve(world, {{0, 0}, {5, 5}}, o);
+    REQUIRE(s.status == SolveStatus::bad_input);
+    REQUIRE_THAT(s.message, Catch::StartsWith("time_limit_ms: "));
+  }
+  SolveOptions tiny;
+  tiny.time_limit_ms = 4.9e-324;  // in range: the deadline has passed before planning starts
+  REQUIRE(solve(world, {{0, 0}, {5, 5}}, tiny).status != SolveStatus::bad_input);
+  SolveOptions longest;
+  longest.time_limit_ms = kMaxTimeLimitMs;
+  REQUIRE(solve(world, {{0, 0}, {5, 5}}, longest).status == SolveStatus::ok);
+}
+
+TEST_CASE("validate throws InputError for a bad number in the query or the path, not a verdict", "[validate][input]") {
+  const World world = unit_square_world();
+  REQUIRE_THROWS_WITH(validate(world, {{kNaN, 0}, {5, 5}}, {{0, 0}, {5, 5}}),
+                      Catch::StartsWith("start: (nan, 0) is not a point"));
+  REQUIRE_THROWS_AS(validate(world, {{0, 0}, {5, -kInf}}, {{0, 0}, {5, 5}}), InputError);
+  REQUIRE_THROWS_WITH(validate(world, {{0, 0}, {5, 5}}, {{0, 0}, {1e151, 3}, {5, 5}}),
+                      Catch::StartsWith("path: point 1: (1e+151, 3) is not a point"));
+  CurvedPath curve{{{0, 0}}, {{2.5, kNaN}, true}, {{5, 5}}};
+  REQUIRE_THROWS_AS(validate(world, {{0, 0}, {5, 5}}, curve), InputError);
+  REQUIRE_FALSE(validate(world, {{0, 0}, {5, 5}}, {{0, 0}, {5, 5}}).valid);  // fine numbers: a verdict
+  REQUIRE_THAT(world.endpoint_fault({kNaN, kNaN}), Catch::Contains("not a point of finite coordinates"));
+}
+
+TEST_CASE("the API on random numbers: bad ones are bad input, fine ones get an answer", "[solve][validate][input]") {
+  std::mt19937_64 rng(20261218);
+  for (int i = 0; i < 400; ++i) {
+    const std::vector<double> numbers = random_numbers(rng, 40);
+    test::NumberFeed feed(numbers.data(), numbers.size());
+    std::string fault;
+    try {
+      fault = test::drive_api(feed);
+    } catch (const std::exception& e) {
+      fault = std::string("unexpected exception: ") + e.what();
+    }
+    INFO("case " << i);
+    REQUIRE(fault == "");
+  }
+}
