@@ -57,6 +57,14 @@ CLI::Validator number_at_least(double min, bool strictly, const std::string& wha
 }
 const CLI::Validator kNonNegative = number_at_least(0, false, "a finite number >= 0");
 const CLI::Validator kPositive = number_at_least(0, true, "a finite number > 0");
+// solve's range for a time limit (kMaxTimeLimitMs), checked here so that the message names the flag
+const CLI::Validator kTimeLimit(
+    [](std::string& s) {
+      double v;
+      const bool ok = parse_number(s, v) && v > 0 && v <= kMaxTimeLimitMs;
+      return ok ? std::string() : "expected a number of ms in (0, 1e12], got " + s;
+    },
+    "MS");
 
 // The seed is an unsigned 64-bit integer: "-1" must not wrap around to 2^64 - 1.
 std::uint64_t parse_seed(const std::string& s) {
@@ -140,8 +148,10 @@ void add_planner_flags(CLI::App* app, PlannerFlags& f) {
   app->add_option("--planner", f.planner, "pso (default), visibility (the exact optimum), or paper (the paper's)")
       ->check(CLI::IsMember(names));
   app->add_option("--seed", f.seed, "random seed, an integer 0 ... 2^64 - 1 (default 1)");
-  app->add_option("--time-limit", f.time_limit_ms, "stop planning after this many ms (status timeout, exit 4)")
-      ->check(kPositive);
+  app->add_option("--time-limit", f.time_limit_ms,
+                  "stop planning after this many ms, in (0, 1e12] (status timeout, exit 4: pso keeps its best "
+                  "path so far, paper the lines done, visibility has none)")
+      ->check(kTimeLimit);
   app->add_flag("--compare-optimal", f.compare_optimal, "also run the visibility planner; report optimal_length and gap");
   for (const PlannerInfo& p : planner_infos())
     for (const ParameterSpec& spec : p.parameters) {

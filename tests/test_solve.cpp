@@ -160,3 +160,33 @@ TEST_CASE("WorldCache: one World per (file, options), errors kept, least recentl
   REQUIRE(again != a);
   REQUIRE(solve(*again, {{0, 0}, {3, 3}}).path == solve(*a, {{0, 0}, {3, 3}}).path);
 }
+
+TEST_CASE("every planner holds a time limit that has passed: timeout, on both C-space models", "[solve][time_limit]") {
+  // a deadline already passed when planning starts (the smallest limit in range): every loop
+  // that asks the clock stops at its first question, so the answer does not depend on timing
+  for (CSpaceModel model : {CSpaceModel::disk, CSpaceModel::kgon}) {
+    WorldOptions o;
+    o.robot_radius = 0.1;
+    o.cspace = model;
+    std::vector<Obstacle> wall;
+    for (int i = 0; i < 6; ++i)  // a row of boxes across the straight line: a search is needed
+      wall.push_back(make_polygon({{2.0 + i, -2.0 + i}, {2.6 + i, -2.0 + i}, {2.6 + i, 3.0 + i}, {2.0 + i, 3.0 + i}}));
+    const World world(std::move(wall), o);
+    for (const PlannerInfo& planner : planner_infos()) {
+      INFO(planner.name << (model == CSpaceModel::kgon ? " kgon" : " disk"));
+      SolveOptions limited;
+      limited.planner = planner.name;
+      limited.time_limit_ms = 4.9e-324;
+      const Solution s = solve(world, {{0, 0}, {10, 5}}, limited);
+      REQUIRE(s.status == SolveStatus::timeout);
+      REQUIRE_THAT(s.message, Catch::Contains("time limit"));
+      if (!s.path.empty() && s.path.back() == Point{10, 5}) REQUIRE(s.validation->valid);  // written only if valid
+      SolveOptions unlimited = limited;
+      unlimited.time_limit_ms.reset();
+      unlimited.parameters = planner.name == "visibility" ? ParameterValues{}
+                                                          : ParameterValues{{"particles", std::int64_t{10}},
+                                                                            {"iterations", std::int64_t{10}}};
+      REQUIRE(solve(world, {{0, 0}, {10, 5}}, unlimited).status == SolveStatus::ok);
+    }
+  }
+}

@@ -53,14 +53,21 @@ class DiskAStar {
   }
 
   long long tests() const { return tests_; }
+  bool timed_out() const { return timed_out_; }
 
+  // The route, or nullopt: none exists, or the deadline passed first (timed_out()).
   std::optional<DiskRoute> run() {
     long long pops = 0;
     expand(0);
     while (!open_.empty()) {
+      // the clock on the first pop and every 16th (a pop may build a circle's partner list, tens
+      // of microseconds on a large map): a limit already passed stops the search at once
+      if (deadline_ && (pops++ & 15) == 0 && std::chrono::steady_clock::now() >= *deadline_) {
+        timed_out_ = true;
+        return std::nullopt;
+      }
       const Head head = pop();
       const Offer& o = head.offer;
-      if (deadline_ && (++pops & 255) == 0 && std::chrono::steady_clock::now() >= *deadline_) return std::nullopt;
       if (o.k == kGoalOffer) {
         if (o.f != states_[1].g) continue;  // a stale offer
         return route();
@@ -289,6 +296,7 @@ class DiskAStar {
   const TangentGraph& graph_;
   const Point start_, goal_;
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
+  bool timed_out_ = false;
   std::vector<State> states_;  // 0: start, 1: goal
   std::unordered_map<std::uint32_t, std::vector<char>> taken_;  // by list_of
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> expanded_at_;  // by (circle, side)
@@ -307,10 +315,12 @@ DiskCircle true_circle(DiskCircle c) {
 
 std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
                                              Point goal, long long& tests,
-                                             std::optional<std::chrono::steady_clock::time_point> deadline) {
+                                             std::optional<std::chrono::steady_clock::time_point> deadline,
+                                             bool& timed_out) {
   DiskAStar search(cs, graph, start, goal, deadline);
   std::optional<DiskRoute> route = search.run();
   tests += search.tests();
+  timed_out = search.timed_out();
   return route;
 }
 

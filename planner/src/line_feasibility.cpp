@@ -92,7 +92,8 @@ bool reaches_into(const Material& m, Point apex, Point a, Point b) {
 //   and no vertex of the material inside, so the material grown by r + 2 delta misses it (a
 //   convex set meeting the triangle but not its sides would lie inside it); every segment
 //   apex-P(s) is within 2e of the triangle.
-LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const GridLine& line) {
+LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const GridLine& line,
+                                 const std::function<bool()>& stop) {
   const CSpaceOptions& o = cs.options();
   const double r = o.robot_radius;
   if (o.model != CSpaceModel::disk || !(r > 0) || !(line.lo <= line.hi)) return;
@@ -111,7 +112,16 @@ LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const
   Box reach = box_of({apex, lo_point, hi_point});
   reach = {reach.xmin - slack, reach.ymin - slack, reach.xmax + slack, reach.ymax + slack};
   const double step0 = 8 * delta;
+  std::size_t seen = 0;
   for (const ConvexCell& cell : cs.cells()) {
+    // on a map of thousands of cells this loop is a grid line's largest cost: a time limit is
+    // asked here too
+    if (stop && (seen++ & 63) == 0 && stop()) {
+      stopped_ = true;
+      usable_ = false;
+      intervals_.clear();
+      return;
+    }
     if (apart(cell.box, reach)) continue;  // the cell holds the piece grown by r
     Material m;
     if (!cell.piece.empty()) m.piece = &cell.piece;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
@@ -19,8 +20,11 @@ class LineFeasibility {
  public:
   enum class Verdict : std::uint8_t { free, blocked, unsure };
 
-  // Usable on the true disk with r > 0; otherwise every verdict is unsure.
-  LineFeasibility(const ConfigurationSpace& cs, Point apex, const GridLine& line);
+  // Usable on the true disk with r > 0; otherwise every verdict is unsure. `stop` (a time
+  // limit), asked every 64 cells, may end the set-up early: then stopped() and nothing is proven.
+  LineFeasibility(const ConfigurationSpace& cs, Point apex, const GridLine& line,
+                  const std::function<bool()>& stop = {});
+  bool stopped() const { return stopped_; }
 
   // The segment from the apex to line.at(s), s in [line.lo, line.hi]: at distance >= r from
   // every obstacle (free), < r from one (blocked), or not decided by the proven parts (unsure).
@@ -42,7 +46,7 @@ class LineFeasibility {
     Material material;
   };
   std::vector<Interval> intervals_;  // blocked ones first
-  bool usable_ = false;
+  bool usable_ = false, stopped_ = false;
   Point apex_;
   GridLine line_;
   double r_ = 0;

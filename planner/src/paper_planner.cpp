@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -16,6 +17,15 @@ PlanResult no_path(PlanResult r, std::string reason) {
   r.reason = std::move(reason);
   r.path.clear();
   return r;
+}
+
+// What the planner had at the time limit: the waypoints of the `done` lines of `n`.
+PlanResult timed_out(PlanResult result, const std::vector<Point>& path, std::size_t done, std::size_t n) {
+  result.path = path;
+  result.status = PlanStatus::timeout;
+  result.reason = "the time limit was reached after " + std::to_string(done) + " of " + std::to_string(n) +
+                  " grid lines (the path ends at the last waypoint found)";
+  return result;
 }
 
 // The convergence series of a plan: after iteration t, the sum over the lines searched of each
@@ -87,14 +97,12 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   auto inside_free_box = [&free_box](Point p) { return !free_box || inside_closed(*free_box, p); };
   std::vector<Point> path{problem.start};
   const std::size_t n = result.grid_lines.size();
+  // a time limit is asked within a line too (its set-up and every swarm iteration): on a large
+  // map one line takes milliseconds
+  std::function<bool()> past_deadline;
+  if (problem.deadline) past_deadline = [&problem] { return problem.past_deadline(); };
   for (std::size_t i = 0; i < n; ++i) {
-    if (problem.past_deadline()) {  // what it had: the waypoints of the lines done so far
-      result.path = path;
-      result.status = PlanStatus::timeout;
-      result.reason = "the time limit was reached after " + std::to_string(i) + " of " + std::to_string(n) +
-                      " grid lines (the path ends at the last waypoint found)";
-      return finish(result);
-    }
+    if (problem.past_deadline()) return finish(timed_out(result, path, i, n));
     const GridLine& line = result.grid_lines[i];
     if (!(line.lo <= line.hi))
       return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));
@@ -103,9 +111,10 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
     // The paper's "worst fitness" for invalid points: every invalid candidate scores the same.
     const Score invalid{1, 0};
     using Verdict = LineFeasibility::Verdict;
-    const LineFeasibility seen_from_previous(cs, previous, line);
+    const LineFeasibility seen_from_previous(cs, previous, line, past_deadline);
     const GridLine none{{}, {}, 1, 0};  // (an empty line: no verdicts to prove)
-    const LineFeasibility seen_from_goal(cs, goal, last ? line : none);
+    const LineFeasibility seen_from_goal(cs, goal, last ? line : none, past_deadline);
+    if (seen_from_previous.stopped() || seen_from_goal.stopped()) return finish(timed_out(result, path, i, n));
     // A candidate's exact score: the line's proven verdicts, and exact tests where they leave
     // it open.
     auto exact_score = [&](double s) {
@@ -152,9 +161,10 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
         problem.trace->snapshots.push_back(std::move(shot));
       };
     }
-    SwarmResult best = swarm.minimise_batched({line.lo}, {line.hi}, score_all, random, {}, {}, record);
+    SwarmResult best = swarm.minimise_batched({line.lo}, {line.hi}, score_all, random, {}, past_deadline, record);
     result.evaluations += best.evaluations;
     histories.push_back(std::move(best.history));
+    if (best.stopped) return finish(timed_out(result, path, i, n));
     if (!best.score.feasible())
       return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) +
                                         " of " + std::to_string(n)));

@@ -180,6 +180,8 @@ ParameterList PsoPlanner::parameters(double robot_radius) const {
           {"tighten", p_.tighten}, {"swarm_on_optimal_guide", p_.swarm_on_optimal_guide}, {"seed", p_.seed}};
 }
 
+void PsoPlanner::prepare(const ConfigurationSpace& cspace) const { VisibilityPlanner().prepare(cspace); }
+
 PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   const ConfigurationSpace& cs = *problem.cspace;
@@ -191,9 +193,11 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   PlanResult guide = VisibilityPlanner().plan(problem);
   PlanResult result;
   result.evaluations = guide.evaluations;
-  if (guide.status != PlanStatus::ok) {
+  if (guide.status != PlanStatus::ok) {  // no_path, or a time limit reached in the guide
     result.status = guide.status;
     result.reason = guide.reason;
+    result.path = guide.path;  // at a time limit, the guide's valid route if it had one
+    result.curve = std::move(guide.curve);
     return finish(result);
   }
   const double r = cs.options().robot_radius;

@@ -131,6 +131,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   const ValidationProblem judge = truth(world, query);
   PlanProblem problem{query.start, query.goal, &world.cspace()};
   problem.trace = options.swarm_trace;
+  planner->prepare(world.cspace());  // the world's one-time graphs: outside the time limit
   if (options.time_limit_ms)
     problem.deadline = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(

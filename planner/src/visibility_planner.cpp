@@ -4,6 +4,7 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -24,6 +25,8 @@ double fast_distance(Point a, Point b) {
 }
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// An A* has no path until it ends: at the deadline it stops with none.
+constexpr const char* kSearchTimedOut = "the time limit was reached during the visibility search, before it had a path";
 
 // A* over the bitangent visibility graph (corner_graph.h) plus start and goal, testing edges
 // lazily. Expanding u gives each partner w a tentative cost g(u) + |uw| when that improves it,
@@ -33,8 +36,9 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // when it is taken with a free edge, and the goal's is the optimum.
 class LazyAStar {
  public:
-  LazyAStar(const ConfigurationSpace& cs, Point start, Point goal)
-      : cs_(cs), graph_(cs.corner_graph()), n_(graph_.size()), start_(n_), goal_(n_ + 1),
+  LazyAStar(const ConfigurationSpace& cs, Point start, Point goal,
+            std::optional<std::chrono::steady_clock::time_point> deadline)
+      : cs_(cs), graph_(cs.corner_graph()), deadline_(deadline), n_(graph_.size()), start_(n_), goal_(n_ + 1),
         g_(n_ + 2, kInf), parent_(n_ + 2, kNone), slot_(n_ + 2, kNone), closed_(n_ + 2, 0),
         from_start_(n_ + 2, 0), known_free_(n_ + 2, 0) {
     at_[0] = start;
@@ -44,11 +48,18 @@ class LazyAStar {
   }
 
   long long tests() const { return tests_; }
+  bool timed_out() const { return timed_out_; }
 
+  // The path, or nullopt when the goal is unreachable or the deadline passed (timed_out()).
   std::optional<std::vector<Point>> run() {
     g_[start_] = 0;
     open_.push({h(start_), start_});
-    while (!open_.empty()) {
+    for (unsigned pops = 0; !open_.empty(); ++pops) {
+      // the clock on the first pop and every 16th (a pop may test a few segments exactly)
+      if (deadline_ && (pops & 15) == 0 && std::chrono::steady_clock::now() >= *deadline_) {
+        timed_out_ = true;
+        return std::nullopt;
+      }
       auto [f, u] = open_.top();
       open_.pop();
       if (closed_[u] || f != g_[u] + h(u)) continue;  // stale
@@ -137,6 +148,7 @@ class LazyAStar {
 
   const ConfigurationSpace& cs_;
   const CornerGraph& graph_;
+  const std::optional<std::chrono::steady_clock::time_point> deadline_;
   const std::uint32_t n_, start_, goal_;
   Point at_[2];
   std::vector<double> g_;
@@ -146,14 +158,17 @@ class LazyAStar {
   std::vector<Option> options_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
   long long tests_ = 0;
+  bool timed_out_ = false;
 };
 
 
 // The route as an exactly valid polyline: arcs circumscribed within the tolerance, each piece
 // tested exactly; finer pieces if the first try is blocked (they hug the arcs the search tested).
+// `stop` (a time limit), asked every 64 pieces, may end it: nullopt with `stopped` set.
 std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, const TangentGraph& graph,
                                                  const DiskRoute& route, Point start, Point goal,
-                                                 double h, long long& tests) {
+                                                 double h, long long& tests,
+                                                 const std::function<bool()>& stop, bool& stopped) {
   std::vector<std::uint32_t> round_of;
   auto piece_free = [&](std::size_t i, Point a, Point b) {
     if (!round_of[i]) return ++tests, cs.segment_free(a, b);
@@ -164,7 +179,10 @@ std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, c
   for (int tries = 0; tries < 3; ++tries, h /= 4) {
     std::vector<Point> path = route_polyline(graph, route, start, goal, h, &round_of);
     bool free = true;
-    for (std::size_t i = 0; free && i + 1 < path.size(); ++i) free = piece_free(i, path[i], path[i + 1]);
+    for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
+      if (stop && (i & 63) == 0 && stop()) return stopped = true, std::nullopt;
+      free = piece_free(i, path[i], path[i + 1]);
+    }
     if (free) return path;
   }
   return std::nullopt;
@@ -177,33 +195,49 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
   PlanResult result;
   for (bool exact_radius : {false, true}) {
     const TangentGraph& graph = cs.tangent_graph(exact_radius);
+    bool timed_out = false;
     std::optional<DiskRoute> route =
-        shortest_disk_route(cs, graph, problem.start, problem.goal, result.evaluations, problem.deadline);
-    if (problem.past_deadline()) {
+        shortest_disk_route(cs, graph, problem.start, problem.goal, result.evaluations, problem.deadline, timed_out);
+    if (timed_out) {
       result.status = PlanStatus::timeout;
-      result.reason = "the time limit was reached during the search";
+      result.reason = kSearchTimedOut;
       return result;
     }
     if (!route) continue;
     const LengthBounds length = true_route_length(graph, *route, problem.start, problem.goal);
+    // The coarse polyline first: a few pieces per arc, and what a time limit reached while the
+    // fine one is cut leaves (valid, up to 2 % longer round each arc).
+    constexpr double kCoarseHalfAngle = 0.2;  // a quarter turn in four pieces, 2 % beyond r at worst
+    bool stopped = false;
+    std::optional<std::vector<Point>> coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal,
+                                                              kCoarseHalfAngle, result.evaluations, {}, stopped);
+    std::function<bool()> past_deadline;
+    if (problem.deadline) past_deadline = [&problem] { return problem.past_deadline(); };
     std::optional<std::vector<Point>> path;
     // the tolerance's half-angle is first order (tan h - h ~ h^3 / 3): halve it until it holds
     for (double h = half_angle_for(graph, *route, tolerance), tries = 0; tries < 8; h /= 2, ++tries) {
-      path = valid_polyline(cs, graph, *route, problem.start, problem.goal, h, result.evaluations);
+      std::optional<std::vector<Point>> finer = valid_polyline(cs, graph, *route, problem.start, problem.goal, h,
+                                                               result.evaluations, past_deadline, stopped);
+      if (stopped) break;  // keeping the finest valid one so far, or the coarse one
+      path = std::move(finer);
       if (!path || path_length(*path) <= length.lower * (1 + tolerance)) break;
     }
-    if (!path) continue;
+    if (stopped && !path) path = coarse;
+    if (!path) {
+      if (!stopped) continue;
+      result.status = PlanStatus::timeout;
+      result.reason = kSearchTimedOut;
+      return result;
+    }
     result.path = std::move(*path);
-    constexpr double kCoarseHalfAngle = 0.2;  // a quarter turn in four pieces, 2 % beyond r at worst
-    if (std::optional<std::vector<Point>> coarse =
-            valid_polyline(cs, graph, *route, problem.start, problem.goal, kCoarseHalfAngle, result.evaluations))
-      result.coarse_path = std::move(*coarse);
-    else
-      result.coarse_path = result.path;
+    result.coarse_path = coarse ? std::move(*coarse) : result.path;
     result.curve = route_curve(graph, *route, problem.start, problem.goal);
     result.route_length = length;
     result.optimal = path_length(result.path) <= length.lower * (1 + tolerance);
-    result.status = PlanStatus::ok;
+    result.status = stopped ? PlanStatus::timeout : PlanStatus::ok;
+    if (stopped)
+      result.reason = "the time limit was reached while the route's arcs were cut to the arc tolerance: the path "
+                      "is the route with coarser arcs (exactly valid, a little longer)";
     return result;
   }
   return std::nullopt;
@@ -234,6 +268,11 @@ PlannerRegistration visibility_registration() {
           }};
 }
 
+void VisibilityPlanner::prepare(const ConfigurationSpace& cspace) const {
+  if (true_disk(cspace)) cspace.tangent_graph();
+  else cspace.corner_graph();
+}
+
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](PlanResult r) {
@@ -244,11 +283,14 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   if (disk)
     if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance)) return finish(std::move(*r));
   PlanResult result;
-  LazyAStar search(*problem.cspace, problem.start, problem.goal);
+  LazyAStar search(*problem.cspace, problem.start, problem.goal, problem.deadline);
   if (std::optional<std::vector<Point>> path = search.run()) {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
     result.optimal = !disk;  // the corner graph's optimum is the true one only without arcs
+  } else if (search.timed_out()) {
+    result.status = PlanStatus::timeout;
+    result.reason = kSearchTimedOut;
   } else {
     result.reason = "the goal is not reachable from the start in the C-space";
   }

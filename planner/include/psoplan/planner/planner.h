@@ -58,6 +58,10 @@ class Planner {
   // Every parameter as used on a robot of radius r (defaults that depend on r resolved).
   virtual ParameterList parameters(double robot_radius) const = 0;
   virtual PlanResult plan(const PlanProblem& problem) const = 0;
+  // Builds what plan() reads that a world makes once for all its queries (the tangent or
+  // corner graph): solve calls it before the time limit's clock starts, so that the limit
+  // counts the query's planning, not the world's one-time set-up.
+  virtual void prepare(const ConfigurationSpace& cspace) const {}
 };
 
 // A planner's entry in the registry: what it declares, and how to make it from values that

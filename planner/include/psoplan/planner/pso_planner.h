@@ -48,6 +48,7 @@ class PsoPlanner : public Planner {
   std::string name() const override { return "pso"; }
   ParameterList parameters(double robot_radius) const override;
   PlanResult plan(const PlanProblem& problem) const override;
+  void prepare(const ConfigurationSpace& cspace) const override;  // its guide's graph
 
  private:
   PsoParameters p_;

@@ -21,6 +21,7 @@ class VisibilityPlanner : public Planner {
   std::string name() const override { return "visibility"; }
   ParameterList parameters(double) const override { return {{"arc_tolerance", p_.arc_tolerance}}; }
   PlanResult plan(const PlanProblem& problem) const override;
+  void prepare(const ConfigurationSpace& cspace) const override;  // the graph plan() searches
 
  private:
   VisibilityParameters p_;
