@@ -697,24 +697,8 @@ paper_reference)
   done
   ;;
 readme_examples)
-  # every psoplan command of the README's Usage section runs as written (exit 0)
-  README=$DATA/../README.md
-  mkdir -p data && cp "$DATA"/*.json data/
-  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >obstacles.wkt
-  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobstacles.wkt,0,0,5,2.5,0.1\nobstacles.wkt,0,0,5,1,0.1\nobstacles.wkt,-1,0,5,2.5,0.05\n' >queries.csv
-  mkdir -p bin && ln -sf "$PSOPLAN" bin/psoplan
-  export PATH="$PWD/bin:$PATH"
-  awk '/^## / {u = ($0 ~ /^## Usage/)} u && /^```sh/ {c = 1; next} /^```/ {c = 0} u && c' "$README" >commands.txt
-  [ "$(grep -c '' commands.txt)" -ge 8 ] || fail "README usage commands not found"
-  n=0
-  while IFS= read -r cmd; do
-    [ -z "$cmd" ] && continue
-    n=$((n + 1))
-    bash -c "$cmd" >out.txt 2>err.txt
-    rc=$?
-    [ $rc = 0 ] || { cat err.txt >&2; fail "README example exits $rc: $cmd"; }
-  done <commands.txt
-  echo "ran $n README commands"
+  # every code block of the README runs as written, from a copy of data/ (tests/readme/)
+  exec bash "$HERE/../readme/check_readme.sh" "$PSOPLAN" "$DATA/.." "$WORK/readme"
   ;;
 prepared_world)
   # prepare once; plan and batch with --world give what they give without it

@@ -34,4 +34,17 @@ echo 'LINESTRING(0 0, 3.5 9)' >straight.wkt
 examples/validate_path "$SOURCE/data/env1.json" straight.wkt >verdict.txt
 [ $? = 1 ] && grep -q '^invalid: segment 0' verdict.txt || fail "validate_path accepts a path through obstacles"
 examples/many_threads 120 3 || fail "many_threads"
+# the README's Library section: its cmake and cpp blocks are a whole program, built as written
+mkdir -p readme && /usr/bin/python3 - "$SOURCE/README.md" readme <<'PY' || fail "README.md: no cmake and cpp blocks in Library"
+import re, sys
+text = open(sys.argv[1], encoding="utf-8").read()
+section = text.split("\n## Library\n", 1)[1].split("\n## ", 1)[0]
+blocks = dict((lang, body) for lang, body in re.findall(r"```(cmake|cpp)\n(.*?)```", section, re.S))
+open(sys.argv[2] + "/CMakeLists.txt", "w").write(blocks["cmake"])
+open(sys.argv[2] + "/main.cpp", "w").write(blocks["cpp"])
+PY
+cmake -S readme -B readme/build -DCMAKE_PREFIX_PATH="$WORK/prefix" -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" \
+  >readme.log 2>&1 && cmake --build readme/build >>readme.log 2>&1 || { tail -30 readme.log >&2; fail "the README's program does not build"; }
+(cd "$SOURCE" && "$WORK/readme/build/app") >readme.out || fail "the README's program fails"
+grep -Eq '^[0-9]+\.[0-9]+$' readme.out || fail "the README's program prints no length: $(cat readme.out)"
 echo "ok [package]"
