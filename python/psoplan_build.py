@@ -1,8 +1,9 @@
 """The PEP 517 backend of python/: builds the _psoplan module with the project's CMake and packs
 it, with psoplan/__init__.py and its type stubs, into a wheel for this interpreter.
 
-The CMake build folder is $PSOPLAN_BUILD_DIR, else the project's build/ (so that after
-`tools/setup.sh run` the install only links the module); CMAKE_BUILD_PARALLEL_LEVEL is honoured.
+The CMake build folder is $PSOPLAN_BUILD_DIR (a relative one from the repository root), else
+the project's build/, so that after `tools/setup.sh run` the install only links the module;
+CMAKE_BUILD_PARALLEL_LEVEL is honoured.
 """
 import base64
 import hashlib
@@ -28,7 +29,9 @@ def _tag():
 
 
 def _build_module():
-    build = os.environ.get("PSOPLAN_BUILD_DIR", os.path.join(ROOT, "build"))
+    # pip runs this backend in python/: a relative folder is taken from the repository root, as
+    # the user who typed it there meant (not python/build, a second whole build)
+    build = os.path.join(ROOT, os.environ.get("PSOPLAN_BUILD_DIR", "build"))
     # a virtualenv's interpreter is its base interpreter's ABI: build for the base, so that the
     # project's build folder keeps pointing at a Python that outlives the venv
     python = getattr(sys, "_base_executable", None) or sys.executable

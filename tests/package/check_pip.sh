@@ -8,8 +8,15 @@ PYTHON=$1 SOURCE=$2 BUILD=$3 WORK=$4
 fail() { echo "FAIL [pip]: $*" >&2; exit 1; }
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
 "$PYTHON" -m venv --system-site-packages venv || fail "python3 -m venv"
-PSOPLAN_BUILD_DIR="$BUILD" venv/bin/python -m pip install --no-index --quiet "$SOURCE/python" >pip.log 2>&1 ||
+# the build folder as `tools/setup.sh run` names it, relative to the repository root when it is
+# inside it: pip runs the backend in python/, which must not make a second build in python/build
+build_dir=$BUILD
+case $BUILD in "$SOURCE"/*) build_dir=${BUILD#"$SOURCE"/} ;; esac
+[ -e "$SOURCE/python/build" ] && had_python_build=1 || had_python_build=0
+PSOPLAN_BUILD_DIR="$build_dir" venv/bin/python -m pip install --no-index --quiet "$SOURCE/python" >pip.log 2>&1 ||
   { tail -30 pip.log >&2; fail "pip install ./python"; }
+[ $had_python_build = 0 ] && [ -e "$SOURCE/python/build" ] &&
+  fail "pip built the library again in python/build (PSOPLAN_BUILD_DIR=$build_dir was not taken from the root)"
 venv/bin/python - "$SOURCE/data/env2.json" <<'PY' || fail "the installed module does not plan"
 import sys
 import psoplan
