@@ -12,6 +12,8 @@ target_link_libraries(_psoplan PRIVATE psoplan::psoplan)
 target_link_options(_psoplan PRIVATE -Wl,--exclude-libs,ALL)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/psoplan)
 set_target_properties(_psoplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+# the interpreter it is built for: `import psoplan` in another one names it (a NumPy it lacks)
+configure_file(psoplan/_build_info.py.in ${package_dir}/_build_info.py @ONLY)
 # the pure-Python part and the type stubs, copied beside the module on every build
 add_custom_command(TARGET _psoplan POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/__init__.py

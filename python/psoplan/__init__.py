@@ -12,17 +12,63 @@ many threads as you like (planning and validation release the GIL).
 
 Valid means distance >= r from every obstacle, decided in exact rational arithmetic: touching
 at exactly r is valid, one ulp closer is not.
+
+Time limits are in milliseconds, as everywhere in psoplan: plan(..., time_limit_ms=50).
+
+One exception per kind of fault:
+
+    psoplan.InputError (a ValueError)  a value psoplan cannot use: bad WKT or GeoJSON, an empty
+                                       polygon, a number out of range, NaN or inf, a start closer
+                                       than r, a scenario without a start, a file's bad contents,
+                                       Plan.linestring() of a plan without a path
+    TypeError                          an argument of the wrong type: a string where a number
+                                       goes, one obstacle where a list of them goes, a keyword
+                                       the call or planner does not take (time_limit=)
+    OSError (FileNotFoundError,        a file that cannot be read or written: a missing file
+      PermissionError,                 or folder, no permission, a folder where a file goes
+      IsADirectoryError, ...)
+    RuntimeError                       psoplan's own fault (a planned path failed validation):
+                                       please report it
+    psoplan.InputWarning (a warning)   input read but partly ignored (z coordinates, an unknown
+                                       scenario field), through Python's warnings
 """
 from __future__ import annotations
 
+import errno
 import fractions
 import json
+import math
+import numbers
+import os
+import sys
 import warnings
 from typing import Any, Iterable, List, Optional, Sequence, Tuple
 
-import numpy as np
+from . import _build_info
 
-from . import _psoplan
+
+def _not_here(missing: str, remedy: str) -> str:
+    """What to do when this interpreter lacks something psoplan needs: the interpreter it was
+    built for (recorded by the build, python/psoplan/_build_info.py.in), or the remedy here."""
+    here = f"{sys.executable} (Python {sys.version.split()[0]})"
+    if os.path.realpath(sys.executable) == os.path.realpath(_build_info.python):
+        return f"psoplan: this Python, {here}, has no {missing}: {remedy}"
+    return (f"psoplan: this Python, {here}, has no {missing}; psoplan was built for {_build_info.python} "
+            f"(Python {_build_info.python_version}): run your program with {_build_info.python}, or {remedy}")
+
+
+try:
+    import numpy as np
+except ImportError as _e:
+    _debian = os.path.realpath(sys.executable).startswith("/usr/bin/")
+    raise ModuleNotFoundError(_not_here("NumPy", f"install NumPy for it ({sys.executable} -m pip install numpy"
+                                        + ("; or apt-get install python3-numpy)" if _debian else ")")),
+                              name=_e.name) from _e
+try:
+    from . import _psoplan
+except ImportError as _e:
+    raise ImportError(_not_here(f"psoplan module built for it ({_e})", f"build psoplan for it ({sys.executable} -m pip "
+                                "install ./python in the psoplan checkout)"), name="psoplan._psoplan") from _e
 from ._psoplan import InputError
 
 InputError.__module__ = "psoplan"  # shown as psoplan.InputError in tracebacks
@@ -40,6 +86,54 @@ def _warn(messages) -> None:
     for m in messages:
         warnings.warn(m, InputWarning, stacklevel=3)
 
+
+def _real(value: Any, name: str) -> float:
+    """A number given from Python as a float; anything else (a string, a bool) is a TypeError."""
+    if isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return float(value)
+    raise TypeError(f"{name}: expected a number, found {type(value).__name__} {value!r}")
+
+
+def _integer(value: Any, name: str) -> int:
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        return int(value)
+    raise TypeError(f"{name}: expected an integer, found {type(value).__name__} {value!r}")
+
+
+def _text(value: Any, name: str) -> str:
+    if isinstance(value, str):
+        return value
+    raise TypeError(f"{name}: expected a string, found {type(value).__name__} {value!r}")
+
+
+def _filename(path: Any) -> str:
+    if isinstance(path, (str, os.PathLike)):
+        return os.fspath(path)
+    raise TypeError(f"expected a file name (str or os.PathLike), found {type(path).__name__} {path!r}")
+
+
+def _readable(path: Any) -> str:
+    """The file name, after open() has said (as FileNotFoundError, PermissionError, ...) why it cannot be read."""
+    name = _filename(path)
+    with open(name, "rb"):
+        pass
+    return name
+
+
+def _writable(path: Any) -> str:
+    """The file name, or the OSError subclass that open(path, "w") would raise for its folder."""
+    name = _filename(path)
+    folder = os.path.dirname(name) or "."
+    if os.path.isdir(name):
+        raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), name)
+    if not os.path.exists(folder):
+        raise FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), name)
+    if not os.path.isdir(folder):
+        raise NotADirectoryError(errno.ENOTDIR, os.strerror(errno.ENOTDIR), name)
+    if not os.access(folder, os.W_OK):
+        raise PermissionError(errno.EACCES, os.strerror(errno.EACCES), name)
+    return name
+
 Point = Tuple[float, float]
 Bounds = Tuple[float, float, float, float]
 
@@ -50,7 +144,7 @@ class Circle:
     __slots__ = ("x", "y", "R")
 
     def __init__(self, x: float, y: float, R: float) -> None:
-        self.x, self.y, self.R = float(x), float(y), float(R)
+        self.x, self.y, self.R = _real(x, "x"), _real(y, "y"), _real(R, "R")
 
     def __iter__(self):
         return iter((self.x, self.y, self.R))
@@ -60,17 +154,23 @@ class Circle:
 
 
 def _ring_wkt(ring: Sequence[Sequence[float]]) -> str:
-    # repr of a float reads back as the same double: the WKT is exact
-    return "(" + ", ".join(f"{float(p[0])!r} {float(p[1])!r}" for p in ring) + ")"
+    # repr of a float reads back as the same double: the WKT is exact. Every value is kept (z
+    # too): the WKT reader checks them and warns that z is ignored, as for WKT text.
+    return "(" + ", ".join(" ".join(repr(float(v)) for v in p) for p in ring) + ")"
 
 
 def _geo_interface_wkt(geo: dict, where: str) -> str:
     kind, coords = geo.get("type"), geo.get("coordinates")
+    if kind not in ("Polygon", "MultiPolygon"):
+        raise InputError(f"{where}: geometry type {kind} is not an obstacle (expected Polygon or MultiPolygon)")
+    polygons = [coords] if kind == "Polygon" else list(coords)
+    if not polygons or any(len(p) == 0 for p in polygons):
+        raise InputError(f"{where}: empty {kind} (an obstacle needs a ring of at least 3 corners)")
+    values = max(len(point) for polygon in polygons for ring in polygon for point in ring)
+    tag = {3: " Z", 4: " ZM"}.get(values, "")
     if kind == "Polygon":
-        return "POLYGON(" + ", ".join(_ring_wkt(r) for r in coords) + ")"
-    if kind == "MultiPolygon":
-        return "MULTIPOLYGON(" + ", ".join("(" + ", ".join(_ring_wkt(r) for r in p) + ")" for p in coords) + ")"
-    raise InputError(f"{where}: geometry type {kind} is not an obstacle (expected Polygon or MultiPolygon)")
+        return f"POLYGON{tag}(" + ", ".join(_ring_wkt(r) for r in coords) + ")"
+    return f"MULTIPOLYGON{tag}(" + ", ".join("(" + ", ".join(_ring_wkt(r) for r in p) + ")" for p in coords) + ")"
 
 
 def _obstacle_item(item: Any, where: str):
@@ -84,107 +184,173 @@ def _obstacle_item(item: Any, where: str):
     if hasattr(item, "wkt"):
         return item.wkt
     if isinstance(item, (tuple, list)) and len(item) == 3:
-        try:
-            return tuple(float(v) for v in item)
-        except (TypeError, ValueError):
-            pass
-    raise InputError(f"{where}: expected WKT text, a Shapely Polygon / MultiPolygon, a Circle or an (x, y, R) tuple, "
-                     f"found {type(item).__name__}")
+        return tuple(_real(v, f"{where}[{k}]") for k, v in enumerate(item))
+    raise TypeError(f"{where}: expected WKT text, a Shapely Polygon / MultiPolygon, a Circle or an (x, y, R) tuple, "
+                    f"found {type(item).__name__}")
+
+
+def _obstacle_items(obstacles: Any) -> list:
+    """The list of obstacles for the C++ side; one obstacle given alone is a TypeError."""
+    if isinstance(obstacles, (str, bytes, Circle)) or hasattr(obstacles, "__geo_interface__") or hasattr(obstacles, "wkt"):
+        raise TypeError(f"obstacles: expected a list of obstacles, found one {type(obstacles).__name__}: "
+                        "give World([obstacle], ...)")
+    try:
+        items = list(obstacles)
+    except TypeError:
+        raise TypeError(f"obstacles: expected a list of obstacles, found {type(obstacles).__name__}") from None
+    return [_obstacle_item(o, f"obstacles[{i}]") for i, o in enumerate(items)]
 
 
 def _bounds(bounds: Optional[Sequence[float]]) -> Optional[Bounds]:
     if bounds is None:
         return None
-    b = tuple(float(v) for v in bounds)
+    if isinstance(bounds, (str, bytes)) or not hasattr(bounds, "__len__"):
+        raise TypeError(f"bounds: expected (xmin, ymin, xmax, ymax), found {type(bounds).__name__}")
+    b = tuple(_real(v, f"bounds[{i}]") for i, v in enumerate(bounds))
     if len(b) != 4:
         raise InputError("bounds: expected (xmin, ymin, xmax, ymax)")
     return b  # type: ignore[return-value]
 
 
 def _point(p: Sequence[float], what: str) -> Point:
-    try:
-        x, y = p
-        return float(x), float(y)
-    except (TypeError, ValueError):
-        raise InputError(f"{what}: expected a point (x, y)") from None
+    if isinstance(p, (str, bytes)) or not hasattr(p, "__len__"):
+        raise TypeError(f"{what}: expected a point (x, y), found {type(p).__name__} {p!r}")
+    if len(p) != 2:
+        raise InputError(f"{what}: expected a point (x, y), found {len(p)} values")
+    return _real(p[0], f"{what}[0]"), _real(p[1], f"{what}[1]")
 
 
-def _path_array(path: Any) -> np.ndarray:
-    """A (k, 2) float64 array from an array-like, a Shapely LineString or WKT text."""
-    if isinstance(path, str):  # the C++ reader: exact, and names the fault as the CLI does
-        return _psoplan.parse_linestring(path)
+def _path(path: Any) -> Tuple[Any, List[str]]:
+    """WKT text (the C++ reader takes it: exact, curves too, the CLI's messages), or a (k, 2)
+    float64 array from an array-like or a Shapely LineString; and what was ignored (z)."""
+    if isinstance(path, str):
+        return path, []
     if hasattr(path, "__geo_interface__") and not isinstance(path, np.ndarray):
         geo = path.__geo_interface__
         if geo.get("type") != "LineString":
             raise InputError(f"path: expected a LineString, found {geo.get('type')}")
-        return np.asarray(geo["coordinates"], dtype=np.float64)[:, :2]
-    a = np.asarray(path, dtype=np.float64)
+        if len(geo["coordinates"]) == 0:
+            return np.zeros((0, 2)), []
+        a = np.asarray(geo["coordinates"], dtype=np.float64)
+        if a.shape[1] == 2:
+            return a, []
+        if not np.isfinite(a[:, 2:]).all():
+            raise InputError("path: z coordinates must be finite numbers")
+        return np.ascontiguousarray(a[:, :2]), ["path: z coordinates ignored (LineString Z): psoplan plans in 2-D"]
+    try:
+        a = np.asarray(path, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"path: expected a (k, 2) array-like, a Shapely LineString or WKT text, "
+                        f"found {type(path).__name__}") from None
     if a.ndim != 2 or a.shape[1] != 2:
         raise InputError(f"path: expected an array of shape (k, 2), found shape {a.shape}")
-    return a
+    return a, []
 
 
 class Plan:
     """The answer to World.plan: what happened and, when ok, the exactly valid path."""
 
+    # the attributes with their documentation (help(psoplan.Plan) lists them)
+    __slots__ = {
+        "status": '"ok" | "no_path" | "timeout"',
+        "path": "the path, start ... goal, numpy array of shape (k, 2), float64 (empty when there is none); "
+                "bit for bit the path `psoplan plan` writes",
+        "length": "the path's length (None without a path)",
+        "clearance": "the least distance from the path to an obstacle's surface (None without a path or obstacles)",
+        "valid": "True when the path is exactly valid for the true disk",
+        "time_ms": "milliseconds of planning (without building the C-space)",
+        "reason": "why, when the status is not ok (else None)",
+        "optimal_length": "with compare_optimal (or the visibility planner): the optimum's length",
+        "gap": "with compare_optimal: length / optimal_length - 1",
+        "curve": "with curves=True: the true disk's route as WKT COMPOUNDCURVE (tangent segments and "
+                 "CIRCULARSTRING arcs), as `psoplan plan --curves --wkt` writes it; None when the path is not "
+                 "that route (curve_note says why) or without curves=True",
+        "curve_note": "with curves=True and no curve: why there is none (else None)",
+        "convergence": "the planner's convergence series, numpy array (NaN: nothing feasible yet)",
+        "report": "the JSON report of `psoplan plan --json`, as a dict",
+    }
+
     def __init__(self, raw: dict) -> None:
-        self.report: dict = json.loads(raw["report"])
-        #: "ok" | "no_path" | "timeout"
-        self.status: str = raw["status"]
-        #: the path, start ... goal, shape (k, 2), float64 (empty when there is none)
-        self.path: np.ndarray = raw["path"] if self.status != "no_path" else np.zeros((0, 2))
-        self.convergence: np.ndarray = raw["convergence"]
+        self.report = json.loads(raw["report"])
+        self.status = raw["status"]
+        self.path = raw["path"] if self.status != "no_path" else np.zeros((0, 2))
+        self.convergence = raw["convergence"]
+        self.curve = raw["curve"]
+        self.curve_note = raw["curve_note"]
         r = self.report
-        self.length: Optional[float] = r.get("length")
-        self.clearance: Optional[float] = r.get("clearance")
-        self.valid: bool = bool(r.get("valid"))
-        self.time_ms: float = r["time_ms"]
-        self.reason: Optional[str] = r.get("reason")
-        self.optimal_length: Optional[float] = r.get("optimal_length")
-        self.gap: Optional[float] = r.get("gap")
+        self.length = r.get("length")
+        self.clearance = r.get("clearance")
+        self.valid = bool(r.get("valid"))
+        self.time_ms = r["time_ms"]
+        self.reason = r.get("reason")
+        self.optimal_length = r.get("optimal_length")
+        self.gap = r.get("gap")
 
     @property
     def ok(self) -> bool:
+        """status == "ok"."""
         return self.status == "ok"
 
     def linestring(self):
-        """The path as a Shapely LineString (needs Shapely)."""
+        """The path as a Shapely LineString (needs Shapely); InputError when the plan has no path."""
+        if len(self.path) < 2:
+            raise InputError(f"linestring: the plan has no path (status {self.status}: {self.reason})")
         from shapely.geometry import LineString
 
         return LineString(self.path)
 
     def __repr__(self) -> str:
-        return f"Plan(status={self.status!r}, length={self.length!r}, points={len(self.path)})"
+        r = self.report
+        why = f", reason={self.reason!r}" if self.reason else ""
+        return (f"Plan(status={self.status!r}, length={self.length!r}, clearance={self.clearance!r}, "
+                f"points={len(self.path)}, planner={r.get('planner')!r}, seed={r.get('seed')!r}{why})")
 
 
 class Check:
     """The exact verdict of World.validate."""
 
+    __slots__ = {
+        "valid": "True when the path is exactly valid: it runs from start to goal, keeps the disk inside the bounds "
+                 "and at distance >= r from every obstacle",
+        "length": "the path's length",
+        "clearance": "the least distance from the path to any obstacle's surface (None without obstacles)",
+        "violation": 'None, or the first violation, e.g. "segment 1 comes closer than r to obstacle 0 ..."',
+        "shortfall": "r^2 - d^2 (or for bounds the excess), exactly, as a fractions.Fraction, for an obstacle or "
+                     "bounds violation (else None)",
+    }
+
     def __init__(self, raw: dict) -> None:
-        self.valid: bool = raw["valid"]
-        self.length: float = raw["length"]
-        #: min distance from the path to any obstacle's surface (None without obstacles)
-        self.clearance: Optional[float] = raw["clearance"]
-        #: None, or the first violation, e.g. "segment 1 comes closer than r to obstacle 0 ..."
-        self.violation: Optional[str] = raw["violation"]
-        #: r^2 - d^2 (or for bounds the excess), exactly, for an obstacle or bounds violation
-        self.shortfall: Optional[fractions.Fraction] = (
-            fractions.Fraction(raw["shortfall"]) if raw["shortfall"] is not None else None)
+        self.valid = raw["valid"]
+        self.length = raw["length"]
+        self.clearance = raw["clearance"]
+        self.violation = raw["violation"]
+        self.shortfall = fractions.Fraction(raw["shortfall"]) if raw["shortfall"] is not None else None
 
     def __bool__(self) -> bool:
         return self.valid
 
     def __repr__(self) -> str:
-        return f"Check(valid={self.valid!r}, clearance={self.clearance!r}, violation={self.violation!r})"
+        return (f"Check(valid={self.valid!r}, length={self.length!r}, clearance={self.clearance!r}, "
+                f"violation={self.violation!r})")
+
+
+def _time_limit_ms(value: Any) -> Optional[float]:
+    if value is None:
+        return None
+    ms = _real(value, "time_limit_ms")
+    if not (math.isfinite(ms) and ms > 0):
+        raise InputError(f"time_limit_ms: {value!r} is not a finite number > 0 (milliseconds)")
+    return ms
 
 
 class World:
     """Obstacles, robot radius and bounds, with the configuration space built once on first use.
 
-    obstacles: an iterable of WKT strings (POLYGON / MULTIPOLYGON), objects with a
+    obstacles: a list (any iterable) of WKT strings (POLYGON / MULTIPOLYGON), objects with a
         __geo_interface__ (Shapely Polygon / MultiPolygon) or a .wkt attribute, and circles as
         Circle(x, y, R) or (x, y, R) tuples. Polygons are checked as files are (closed, simple,
-        holes inside); a fault raises InputError naming obstacles[i].
+        holes inside); a fault raises InputError naming obstacles[i]. z values are ignored with
+        an InputWarning.
     robot_radius: r >= 0; the robot is a disk of this radius.
     bounds: None or (xmin, ymin, xmax, ymax); the whole disk must stay inside.
     disk_sides: the K-gon (3 ... 4096) that contains the disk: the certified filter in front of the
@@ -192,78 +358,110 @@ class World:
     cspace: "disk" (decide with the true disk, exact; the default) or "kgon" (the K-gon alone).
     """
 
+    __slots__ = ("_world",)
+
     def __init__(self, obstacles: Iterable[Any] = (), robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
                  disk_sides: int = 32, cspace: str = "disk") -> None:
-        items = [_obstacle_item(o, f"obstacles[{i}]") for i, o in enumerate(obstacles)]
-        self._world, ignored = _psoplan.make_world(items, float(robot_radius), _bounds(bounds), int(disk_sides), str(cspace))
+        items = _obstacle_items(obstacles)
+        self._world, ignored = _psoplan.make_world(items, _real(robot_radius, "robot_radius"), _bounds(bounds),
+                                                   _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"))
         _warn(ignored)
 
     @classmethod
-    def from_file(cls, path: str, robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
+    def from_file(cls, path: str, robot_radius: float, bounds: Optional[Sequence[float]] = None,
                   disk_sides: int = 32, cspace: str = "disk") -> "World":
-        """The obstacles of a WKT polygon file or a GeoJSON file."""
+        """The obstacles of a WKT polygon file or a GeoJSON file, for a robot of radius robot_radius.
+
+        Such a file holds no radius, so robot_radius is required (as `psoplan plan FILE` requires
+        --radius); a scenario file (start, goal, radius) is read by psoplan.load_scenario."""
         world = cls.__new__(cls)
-        world._world, ignored = _psoplan.load_world(str(path), float(robot_radius), _bounds(bounds), int(disk_sides),
-                                                    str(cspace))
+        world._world, ignored = _psoplan.load_world(_readable(path), _real(robot_radius, "robot_radius"),
+                                                    _bounds(bounds), _integer(disk_sides, "disk_sides"),
+                                                    _text(cspace, "cspace"))
         _warn(ignored)
         return world
 
     @property
     def robot_radius(self) -> float:
+        """The robot's radius r."""
         return self._world.robot_radius
 
     @property
     def bounds(self) -> Optional[Bounds]:
+        """(xmin, ymin, xmax, ymax) the whole disk stays inside, or None."""
         return self._world.bounds
 
     @property
     def disk_sides(self) -> int:
+        """The sides of the K-gon that contains the disk."""
         return self._world.disk_sides
 
     @property
     def cspace(self) -> str:
+        """The C-space model: "disk" (the true disk) or "kgon"."""
         return self._world.cspace
+
+    @property
+    def source(self) -> str:
+        """Where the obstacles came from: the file, or "python"."""
+        return self._world.source
 
     def __len__(self) -> int:
         return self._world.obstacle_count
 
     def plan(self, start: Sequence[float], goal: Sequence[float], planner: str = "pso", seed: int = 1,
-             time_limit: Optional[float] = None, compare_optimal: bool = False, **planner_parameters: Any) -> Plan:
+             time_limit_ms: Optional[float] = None, compare_optimal: bool = False, curves: bool = False,
+             **planner_parameters: Any) -> Plan:
         """Plan a path from start to goal.
 
         planner: "pso" (default), "visibility" (the exact optimum in the C-space) or "paper" (the
             paper's planner); psoplan.planners() lists each one's parameters.
         seed: every random choice flows from it (an integer 0 ... 2**64 - 1); same seed, same
             path, bit for bit the one `psoplan plan --seed` writes.
-        time_limit: seconds of planning at most; reached, the status is "timeout" with what the
-            planner had.
+        time_limit_ms: milliseconds of planning at most (a finite number > 0, as the CLI's
+            --time-limit); reached, the status is "timeout" with what the planner had.
         compare_optimal: also run the visibility planner: plan.optimal_length and plan.gap.
+        curves: also keep the true disk's route with its arcs, plan.curve (WKT COMPOUNDCURVE, as
+            `psoplan plan --curves --wkt` writes it), when the path is that route; else
+            plan.curve is None and plan.curve_note says why. plan.path is the same either way.
         planner_parameters: the planner's parameters by name (particles=40, clearance_weight=2.0,
             ...); a name the planner does not take raises TypeError, a value out of range
             InputError.
         A start or goal outside the bounds or closer than r to an obstacle raises InputError.
         """
-        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2 ** 64:
+        if "time_limit" in planner_parameters:
+            raise TypeError("plan() got an unexpected keyword argument 'time_limit': the time limit is "
+                            "time_limit_ms, in milliseconds (time_limit_ms=50 for 50 ms)")
+        seed = _integer(seed, "seed")
+        if not 0 <= seed < 2 ** 64:
             raise InputError(f"seed: expected an integer from 0 to 18446744073709551615, got {seed!r}")
-        return Plan(_psoplan.plan(self._world, _point(start, "start"), _point(goal, "goal"), planner, seed,
-                                  None if time_limit is None else float(time_limit), bool(compare_optimal),
+        return Plan(_psoplan.plan(self._world, _point(start, "start"), _point(goal, "goal"), _text(planner, "planner"),
+                                  seed, _time_limit_ms(time_limit_ms), bool(compare_optimal), bool(curves),
                                   planner_parameters))
 
     def validate(self, path: Any, start: Optional[Sequence[float]] = None,
                  goal: Optional[Sequence[float]] = None) -> Check:
         """Judge a path exactly against the true disk.
 
-        path: a (k, 2) array-like, a Shapely LineString or WKT LINESTRING text.
+        path: a (k, 2) array-like, a Shapely LineString, or WKT text: a LINESTRING, or a
+            CIRCULARSTRING / COMPOUNDCURVE whose arcs are judged exactly (plan.curve, or what
+            `psoplan plan --curves --wkt` writes), as `psoplan validate` reads a path file.
         start, goal: when given, the path must begin and end exactly there.
         """
-        return Check(_psoplan.validate(self._world, _path_array(path),
-                                       None if start is None else _point(start, "start"),
-                                       None if goal is None else _point(goal, "goal")))
+        points, ignored = _path(path)
+        raw = _psoplan.validate(self._world, points, None if start is None else _point(start, "start"),
+                                None if goal is None else _point(goal, "goal"))
+        _warn(ignored + raw["warnings"])
+        return Check(raw)
 
     def svg(self, path: Any = None, show_grid: bool = False, title: Optional[str] = None) -> str:
-        """The figure (SVG 1.1) of the obstacles, the C-space and, if given, the path."""
-        return _psoplan.svg(self._world, None if path is None else _path_array(path), bool(show_grid), title,
-                            None, None)
+        """The figure (SVG 1.1) of the obstacles, the C-space and, if given, the path (any form
+        validate takes; a curve is drawn with its arcs)."""
+        points, ignored = (None, []) if path is None else _path(path)
+        text, read_ignored = _psoplan.svg(self._world, points, bool(show_grid),
+                                          None if title is None else _text(title, "title"), None, None)
+        _warn(ignored + read_ignored)
+        return text
 
     def write_svg(self, filename: str, path: Any = None, show_grid: bool = False, title: Optional[str] = None) -> None:
         """Write the figure of World.svg to a file."""
@@ -277,43 +475,63 @@ class World:
 
     def write_prepared(self, filename: str) -> None:
         """Write the world's C-space as a prepared world (as `psoplan prepare` does)."""
-        self._world.write_prepared(filename)
+        self._world.write_prepared(_writable(filename))
 
     def load_prepared(self, filename: str) -> None:
         """Take the C-space from a prepared world instead of building it (before the first plan).
 
         Raises InputError when the file was made from another world (obstacles, radius, bounds,
         disk sides or cspace), is damaged, or this world's C-space was built already."""
-        self._world.load_prepared(filename)
+        self._world.load_prepared(_readable(filename))
 
     def cspace_wkt(self) -> str:
-        """The exact C-space (CGAL Minkowski sums, joined) as a WKT MULTIPOLYGON."""
+        """The C-space this world decides with, as `psoplan plan --cspace-wkt` writes it: with
+        cspace "disk" the obstacles grown by the true disk as WKT MULTISURFACE of CURVEPOLYGONs
+        (arcs exact, straight pieces outward within ~1e-10), with "kgon" kgon_cspace_wkt()."""
         return self._world.cspace_wkt()
 
+    def kgon_cspace_wkt(self) -> str:
+        """The C-space of the K-gon that contains the disk (disk_sides) as a WKT MULTIPOLYGON (CGAL
+        Minkowski sums, joined; as `psoplan plan --kgon-cspace-wkt` writes it)."""
+        return self._world.kgon_cspace_wkt()
+
     def __repr__(self) -> str:
-        return f"World({len(self)} obstacles, robot_radius={self.robot_radius!r}, bounds={self.bounds!r})"
+        n = len(self)
+        return (f"World({n} obstacle{'' if n == 1 else 's'} from {self.source!r}, robot_radius={self.robot_radius!r}, "
+                f"bounds={self.bounds!r}, disk_sides={self.disk_sides!r}, cspace={self.cspace!r})")
 
 
 class Scenario:
     """A scenario file: its world, start, goal and name."""
 
+    __slots__ = {
+        "world": "the World of the scenario's obstacles, radius and bounds",
+        "start": "(x, y)",
+        "goal": "(x, y)",
+        "name": "the scenario's name (its \"name\", else the file's stem)",
+        "warnings": "what was read but ignored (unknown fields, z coordinates)",
+    }
+
     def __init__(self, raw: dict) -> None:
         self.world = World.__new__(World)
         self.world._world = raw["world"]
-        self.start: Point = raw["start"]
-        self.goal: Point = raw["goal"]
-        self.name: str = raw["name"]
-        #: what was read but ignored (unknown fields, z coordinates)
-        self.warnings: List[str] = list(raw["warnings"])
+        self.start = raw["start"]
+        self.goal = raw["goal"]
+        self.name = raw["name"]
+        self.warnings = list(raw["warnings"])
 
     def plan(self, **options: Any) -> Plan:
-        """World.plan from the scenario's start to its goal."""
+        """World.plan from the scenario's start to its goal (options as World.plan takes them)."""
         return self.world.plan(self.start, self.goal, **options)
+
+    def __repr__(self) -> str:
+        return f"Scenario({self.name!r}, start={self.start!r}, goal={self.goal!r}, world={self.world!r})"
 
 
 def load_scenario(path: str, disk_sides: int = 32, cspace: str = "disk") -> Scenario:
     """Read a scenario JSON file (start, goal, robot_radius, bounds, obstacles)."""
-    scenario = Scenario(_psoplan.load_scenario(str(path), int(disk_sides), str(cspace)))
+    scenario = Scenario(_psoplan.load_scenario(_readable(path), _integer(disk_sides, "disk_sides"),
+                                               _text(cspace, "cspace")))
     _warn(scenario.warnings)
     return scenario
 

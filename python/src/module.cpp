@@ -79,6 +79,20 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
   return py::make_tuple(world, warnings);
 }
 
+// World.from_file: an obstacle file's world. A scenario file is named as one, with the call that reads it.
+py::tuple world_from_file(const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds,
+                          int sides, const std::string& cspace) {
+  const std::string text = read_text_file(path);
+  if (kind_from_extension(path) == FileKind::json && starts_like_json(text) && !is_geojson_text(text))
+    throw InputError(path + ": a scenario file, not an obstacle file: read it with psoplan.load_scenario(\"" + path + "\")");
+  std::vector<std::string> names, warnings;
+  std::vector<Obstacle> obstacles = parse_obstacle_file(path, text, &names, &warnings);
+  auto world = as_input_error(path, [&] {
+    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides, cspace), std::move(names), path);
+  });
+  return py::make_tuple(world, warnings);
+}
+
 py::array_t<double> points_array(const std::vector<Point>& path) {
   py::array_t<double> a({static_cast<py::ssize_t>(path.size()), py::ssize_t{2}});
   auto m = a.mutable_unchecked<2>();
@@ -95,6 +109,17 @@ std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::
     if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y))
       throw InputError("path: coordinates must be finite numbers of magnitude at most 1e150");
   return path;
+}
+
+// A path from Python: a (k, 2) array, or WKT text (LINESTRING, CIRCULARSTRING or COMPOUNDCURVE,
+// read as `psoplan validate` reads a path file). What the text held but was ignored goes to
+// `warnings`.
+CurvedPath to_curve(const py::object& path, std::vector<std::string>& warnings) {
+  if (py::isinstance<py::str>(path)) return parse_curve_file("path", py::cast<std::string>(path), &warnings);
+  CurvedPath curve;
+  for (Point p : to_points(py::cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(path)))
+    curve.push_back({p, false});
+  return curve;
 }
 
 Point to_point(const std::tuple<double, double>& p) { return {std::get<0>(p), std::get<1>(p)}; }
@@ -121,15 +146,16 @@ ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwa
 
 py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> start,
               std::tuple<double, double> goal, const std::string& planner, std::uint64_t seed,
-              std::optional<double> time_limit_s, bool compare_optimal, const py::dict& kwargs) {
+              std::optional<double> time_limit_ms, bool compare_optimal, bool curves, const py::dict& kwargs) {
   const PlannerInfo* info = find_planner_info(planner);
   if (!info) throw InputError("planner: " + unknown_planner_fault(planner));
   SolveOptions o;
   o.planner = planner;
   o.parameters = parameter_values(*info, kwargs);
   o.seed = seed;
-  if (time_limit_s) o.time_limit_ms = *time_limit_s * 1000;
+  o.time_limit_ms = time_limit_ms;
   o.compare_optimal = compare_optimal;
+  o.curves = curves;
   const Query q{to_point(start), to_point(goal)};
   Solution s;
   {
@@ -144,34 +170,43 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   d["path"] = points_array(s.path);
   d["report"] = report;
   d["convergence"] = py::array_t<double>(static_cast<py::ssize_t>(s.convergence.size()), s.convergence.data());
+  // the COMPOUNDCURVE that `psoplan plan --curves --wkt` writes, or why there is none
+  const bool curved = !s.curve.empty() && s.validation && s.validation->valid;
+  d["curve"] = curved ? py::cast(format_curve(s.curve)) : py::none();
+  d["curve_note"] = curves && !curved ? py::cast(s.curve_note.empty() ? std::string("no path") : s.curve_note) : py::none();
   return d;
 }
 
-py::dict check(const std::shared_ptr<World>& world, const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
+py::dict check(const std::shared_ptr<World>& world, const py::object& path_in,
                std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal) {
-  const std::vector<Point> path = to_points(array);
-  if (path.size() < 2) throw InputError("path: a path needs at least 2 points");
-  const Query q{start ? to_point(*start) : path.front(), goal ? to_point(*goal) : path.back()};
+  std::vector<std::string> warnings;
+  const CurvedPath path = to_curve(path_in, warnings);
+  if (path.size() < 2)
+    throw InputError("path: a path needs at least 2 points, found " + std::to_string(path.size()));
+  const Query q{start ? to_point(*start) : path.front().p, goal ? to_point(*goal) : path.back().p};
   ValidationResult v;
   {
     py::gil_scoped_release free;
-    v = validate(*world, q, path);
+    // without arcs, the polyline's own verdict (its messages count segments and vertices), as the CLI's
+    v = has_arc(path) ? validate(*world, q, path) : validate(*world, q, curve_points(path));
   }
+  if (v.violation && v.violation->kind == Violation::Kind::bad_arc) throw InputError("path: " + v.violation->message());
   py::dict d;
   d["valid"] = v.valid;
   d["length"] = v.length;
   d["clearance"] = v.has_clearance ? py::cast(v.clearance) : py::none();
   d["violation"] = v.violation ? py::cast(v.violation->message(world->describe_obstacle(v.violation->obstacle))) : py::none();
   d["shortfall"] = v.violation && !v.violation->shortfall_exact.empty() ? py::cast(v.violation->shortfall_exact) : py::none();
+  d["warnings"] = warnings;
   return d;
 }
 
-std::string svg(const std::shared_ptr<World>& world,
-                std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> array, bool show_grid,
-                std::optional<std::string> title, std::optional<std::tuple<double, double>> start,
-                std::optional<std::tuple<double, double>> goal) {
-  std::vector<Point> path;
-  if (array) path = to_points(*array);
+py::tuple svg(const std::shared_ptr<World>& world, const py::object& path_in, bool show_grid,
+              std::optional<std::string> title, std::optional<std::tuple<double, double>> start,
+              std::optional<std::tuple<double, double>> goal) {
+  std::vector<std::string> warnings;
+  const CurvedPath curve = path_in.is_none() ? CurvedPath{} : to_curve(path_in, warnings);
+  const std::vector<Point> path = curve_points(curve);
   std::optional<Point> s = start ? std::optional<Point>(to_point(*start)) : std::nullopt;
   std::optional<Point> g = goal ? std::optional<Point>(to_point(*goal)) : std::nullopt;
   if (!s && !path.empty()) s = path.front();
@@ -185,11 +220,12 @@ std::string svg(const std::shared_ptr<World>& world,
   if (!path.empty()) {
     FigurePath p;
     p.label = "path";
-    p.points = path;
+    if (has_arc(curve)) p.curve = curve;  // drawn as the curve, as `psoplan render` draws one
+    else p.points = path;
     p.mark_vertices = show_grid;
     f.paths.push_back(std::move(p));
   }
-  return render_svg(f);
+  return py::make_tuple(render_svg(f), warnings);
 }
 
 py::list planners() {
@@ -214,8 +250,19 @@ py::list planners() {
   return out;
 }
 
+// What a scenario lacks, said the Python way (the library's message names the CLI's flags).
+void check_scenario_complete(const Scenario& s) {
+  const std::string obstacle_file = "an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
+                                    ".plan(start, goal)";
+  if (!s.start) throw InputError(s.source + ": start: missing (give it in the scenario; " + obstacle_file + ")");
+  if (!s.goal) throw InputError(s.source + ": goal: missing (give it in the scenario; " + obstacle_file + ")");
+  if (!s.robot_radius)
+    throw InputError(s.source + ": robot_radius: missing (give it in the scenario; " + obstacle_file + ")");
+}
+
 py::dict load(const std::string& path, int sides, const std::string& cspace) {
   Scenario s = load_scenario(path);
+  check_scenario_complete(s);
   complete_scenario(s, {});
   py::dict d;
   d["world"] = std::make_shared<World>(make_world(s, sides, cspace_model(cspace)));
@@ -231,6 +278,9 @@ py::dict load(const std::string& path, int sides, const std::string& cspace) {
 PYBIND11_MODULE(_psoplan, m) {
   m.doc() = "psoplan's C++ core; use the psoplan package";
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  // a file that cannot be written (psoplan/__init__.py checks the folder first, to raise the
+  // OSError subclass Python's open() would)
+  py::register_exception<OutputError>(m, "OutputError", PyExc_OSError);
   py::class_<World, std::shared_ptr<World>>(m, "World")
       .def_property_readonly("robot_radius", &World::robot_radius)
       .def_property_readonly("disk_sides", [](const World& w) { return w.options().disk_sides; })
@@ -242,7 +292,17 @@ PYBIND11_MODULE(_psoplan, m) {
       })
       .def_property_readonly("obstacle_count", [](const World& w) { return w.obstacles().size(); })
       .def_property_readonly("source", &World::source)
-      .def("cspace_wkt", [](const World& w) { return format_multipolygon(w.cspace().exact_union()); })
+      // as `psoplan plan --cspace-wkt` / `--kgon-cspace-wkt` write them
+      .def("cspace_wkt", [](const World& w) {
+        py::gil_scoped_release free;
+        const ConfigurationSpace& cs = w.cspace();
+        return cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
+                                                       : format_multipolygon(cs.exact_union());
+      })
+      .def("kgon_cspace_wkt", [](const World& w) {
+        py::gil_scoped_release free;
+        return format_multipolygon(w.cspace().exact_union());
+      })
       .def("prepare", [](const World& w) {
         py::gil_scoped_release free;
         w.cspace();
@@ -253,23 +313,11 @@ PYBIND11_MODULE(_psoplan, m) {
       })
       .def("load_prepared", [](World& w, const std::string& path) { load_prepared_world(w, path); });
   m.def("make_world", &world_from_items);
-  m.def("load_world", [](const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
-                         const std::string& cspace) {
-    std::vector<std::string> warnings;
-    auto world = std::make_shared<World>(as_input_error(path, [&] { return load_world(path, options(r, bounds, sides, cspace), &warnings); }));
-    return py::make_tuple(world, warnings);
-  });
+  m.def("load_world", &world_from_file);
   m.def("plan", &plan);
   m.def("validate", &check);
   m.def("svg", &svg);
   m.def("planners", &planners);
-  m.def("parse_linestring", [](const std::string& text) {
-    try {
-      return points_array(parse_linestring(text));
-    } catch (const WktError& e) {
-      throw InputError(std::string("path: ") + e.what());
-    }
-  });
   m.def("load_scenario", &load);
   m.attr("version") = PSOPLAN_VERSION;
 }

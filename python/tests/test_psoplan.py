@@ -170,7 +170,7 @@ def test_statuses_and_report():
     none = wall.plan((0, 0), (4, 0))
     assert none.status == "no_path" and none.reason and len(none.path) == 0
     world = psoplan.World([SQUARE], robot_radius=0.25)
-    cut = world.plan((0, 0), (3, 3), planner="paper", time_limit=0.001)
+    cut = world.plan((0, 0), (3, 3), planner="paper", time_limit_ms=1)
     assert cut.status == "timeout" and "time limit" in cut.reason
     ok = world.plan((0, 0), (3, 3), compare_optimal=True)
     assert ok.ok and ok.valid and 0 <= ok.gap <= 1e-9 and ok.optimal_length == pytest.approx(ok.length)
@@ -188,7 +188,8 @@ def test_svg_and_cspace():
     plan = world.plan((0, 0), (3, 3))
     svg = world.svg(plan.path, show_grid=True, title="t")
     assert svg.startswith("<?xml") and "<polyline" in svg and ">t<" in svg
-    assert world.cspace_wkt().startswith("MULTIPOLYGON(((")
+    assert world.cspace_wkt().startswith("MULTISURFACE(CURVEPOLYGON(")  # the true disk's
+    assert world.kgon_cspace_wkt().startswith("MULTIPOLYGON(((")
 
 
 def test_prepared_worlds_load_the_same_cspace_and_refuse_another_world(tmp_path):
