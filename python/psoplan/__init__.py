@@ -100,6 +100,12 @@ def _integer(value: Any, name: str) -> int:
     raise TypeError(f"{name}: expected an integer, found {type(value).__name__} {value!r}")
 
 
+def _flag(value: Any, name: str) -> bool:
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise TypeError(f"{name}: expected True or False, found {type(value).__name__} {value!r}")
+
+
 def _text(value: Any, name: str) -> str:
     if isinstance(value, str):
         return value
@@ -436,7 +442,8 @@ class World:
         if not 0 <= seed < 2 ** 64:
             raise InputError(f"seed: expected an integer from 0 to 18446744073709551615, got {seed!r}")
         return Plan(_psoplan.plan(self._world, _point(start, "start"), _point(goal, "goal"), _text(planner, "planner"),
-                                  seed, _time_limit_ms(time_limit_ms), bool(compare_optimal), bool(curves),
+                                  seed, _time_limit_ms(time_limit_ms), _flag(compare_optimal, "compare_optimal"),
+                                  _flag(curves, "curves"),
                                   planner_parameters))
 
     def validate(self, path: Any, start: Optional[Sequence[float]] = None,
@@ -458,7 +465,7 @@ class World:
         """The figure (SVG 1.1) of the obstacles, the C-space and, if given, the path (any form
         validate takes; a curve is drawn with its arcs)."""
         points, ignored = (None, []) if path is None else _path(path)
-        text, read_ignored = _psoplan.svg(self._world, points, bool(show_grid),
+        text, read_ignored = _psoplan.svg(self._world, points, _flag(show_grid, "show_grid"),
                                           None if title is None else _text(title, "title"), None, None)
         _warn(ignored + read_ignored)
         return text

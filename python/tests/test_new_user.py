@@ -152,6 +152,15 @@ def test_messages_say_the_python_way(tmp_path):
     env1 = os.path.join(DATA, "env1.json")
     with pytest.raises(psoplan.InputError, match=r"a scenario file, not an obstacle file: read it with psoplan.load_scenario"):
         psoplan.World.from_file(env1, robot_radius=0.2)
+    disk = psoplan.World([SQUARE], robot_radius=0.25)
+    disk.write_prepared(str(tmp_path / "disk.world"))
+    kgon = psoplan.World([SQUARE], robot_radius=0.25, cspace="kgon")
+    with pytest.raises(psoplan.InputError, match="disk.world: world: made for cspace disk, this world's is kgon"):
+        kgon.load_prepared(str(tmp_path / "disk.world"))
+    (tmp_path / "sq.wkt").write_text(SQUARE + "\n")
+    r = cli("plan", tmp_path / "sq.wkt", "--radius", 0.25, "--start", "0,0", "--goal", "3,3", "--cspace", "kgon",
+            "--world", tmp_path / "disk.world")
+    assert "made for --cspace disk" in r.stderr  # the CLI's message stays the CLI's
     with pytest.raises(TypeError, match="obstacles: expected a list of obstacles, found one str"):
         psoplan.World(SQUARE)
     with pytest.raises(TypeError, match="obstacles: expected a list of obstacles, found int"):
@@ -170,6 +179,8 @@ def test_one_exception_per_kind_of_fault(tmp_path):
         psoplan.World([SQUARE], bounds=(0, 0, "5", 5))
     with pytest.raises(TypeError, match=r"start\[0\]: expected a number"):
         world.plan(("a", 0), (3, 3))
+    with pytest.raises(TypeError, match="compare_optimal: expected True or False, found str"):
+        world.plan((0, 0), (3, 3), compare_optimal="no")
     with pytest.raises(TypeError, match="disk_sides: expected an integer"):
         psoplan.World([SQUARE], disk_sides=32.5)
     with pytest.raises(TypeError, match=r"obstacles\[0\]\[2\]: expected a number"):
