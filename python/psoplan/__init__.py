@@ -19,8 +19,10 @@ One exception per kind of fault:
 
     psoplan.InputError (a ValueError)  a value psoplan cannot use: bad WKT or GeoJSON, an empty
                                        polygon, a number out of range, NaN or inf, a start closer
-                                       than r, a scenario without a start, a file's bad contents,
-                                       Plan.linestring() of a plan without a path
+                                       than r, a scenario without a start, a file's bad contents
+                                       (and an obstacle file a scenario names that cannot be read:
+                                       the scenario's fault), Plan.linestring() of a plan without
+                                       a path
     TypeError                          an argument of the wrong type: a string where a number
                                        goes, one obstacle where a list of them goes, a keyword
                                        the call or planner does not take (time_limit=)
