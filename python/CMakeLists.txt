@@ -14,10 +14,17 @@ set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/psoplan)
 set_target_properties(_psoplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 # the interpreter it is built for: `import psoplan` in another one names it (a NumPy it lacks)
 configure_file(psoplan/_build_info.py.in ${package_dir}/_build_info.py @ONLY)
-# the pure-Python part and the type stubs, copied beside the module on every build
-add_custom_command(TARGET _psoplan POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/__init__.py
-          ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/__init__.pyi ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/py.typed ${package_dir})
+# the pure-Python part and the type stubs, copied beside the module whenever they change (also
+# when the module itself is up to date: a POST_BUILD step would run only when it relinks)
+set(python_files)
+foreach(file __init__.py __init__.pyi py.typed)
+  add_custom_command(OUTPUT ${package_dir}/${file}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/${file} ${package_dir}/${file}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/psoplan/${file})
+  list(APPEND python_files ${package_dir}/${file})
+endforeach()
+add_custom_target(psoplan_python_files ALL DEPENDS ${python_files})
+add_dependencies(_psoplan psoplan_python_files)
 
 if(PSOPLAN_BUILD_TESTS)
   # pytest exits 5 when it collects nothing: that is a failure here too

@@ -376,12 +376,17 @@ class World:
         _warn(ignored)
 
     @classmethod
-    def from_file(cls, path: str, robot_radius: float, bounds: Optional[Sequence[float]] = None,
+    def from_file(cls, path: str, robot_radius: Optional[float] = None, bounds: Optional[Sequence[float]] = None,
                   disk_sides: int = 32, cspace: str = "disk") -> "World":
         """The obstacles of a WKT polygon file or a GeoJSON file, for a robot of radius robot_radius.
 
         Such a file holds no radius, so robot_radius is required (as `psoplan plan FILE` requires
-        --radius); a scenario file (start, goal, radius) is read by psoplan.load_scenario."""
+        --radius; without it, TypeError); a scenario file (start, goal, radius) is read by
+        psoplan.load_scenario."""
+        if robot_radius is None:
+            raise TypeError(f"World.from_file({path!r}): robot_radius is required: an obstacle file holds no robot "
+                            "radius (give robot_radius=R; a scenario file, with its radius, is read by "
+                            "psoplan.load_scenario)")
         world = cls.__new__(cls)
         world._world, ignored = _psoplan.load_world(_readable(path), _real(robot_radius, "robot_radius"),
                                                     _bounds(bounds), _integer(disk_sides, "disk_sides"),

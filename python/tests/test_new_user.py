@@ -129,8 +129,10 @@ def test_curves_as_the_cli_writes_them_and_validated_as_curves(tmp_path):
 # ---- item 11: a file's world needs the radius ----
 
 def test_from_file_requires_the_robot_radius(tmp_path):
-    with pytest.raises(TypeError, match="robot_radius"):
+    with pytest.raises(TypeError, match="robot_radius is required: an obstacle file holds no robot radius"):
         psoplan.World.from_file(DOOR)
+    with pytest.raises(TypeError, match="a scenario file, with its radius, is read by psoplan.load_scenario"):
+        psoplan.World.from_file(os.path.join(DATA, "env1.json"))
     assert psoplan.World.from_file(DOOR, robot_radius=0.45).robot_radius == 0.45
     assert psoplan.World.from_file(DOOR, 0.25).robot_radius == 0.25
     assert cli("plan", DOOR, "--start", "0,0", "--goal", "6,0").returncode == 2  # as the CLI wants --radius
