@@ -131,6 +131,8 @@ def _readable(path: Any) -> str:
 def _writable(path: Any) -> str:
     """The file name, or the OSError subclass that open(path, "w") would raise for its folder."""
     name = _filename(path)
+    if name == "-":  # a file of that name, as open() takes it (the library's writer takes "-" for stdout)
+        name = os.path.join(".", name)
     folder = os.path.dirname(name) or "."
     if os.path.isdir(name):
         raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), name)

@@ -173,7 +173,7 @@ def test_messages_say_the_python_way(tmp_path):
 
 # ---- item 13: one documented exception per kind of fault ----
 
-def test_one_exception_per_kind_of_fault(tmp_path):
+def test_one_exception_per_kind_of_fault(tmp_path, monkeypatch, capfd):
     world = psoplan.World([SQUARE], robot_radius=0.25)
     with pytest.raises(TypeError, match="robot_radius: expected a number, found str 'abc'"):
         psoplan.World([SQUARE], robot_radius="abc")
@@ -209,6 +209,10 @@ def test_one_exception_per_kind_of_fault(tmp_path):
         world.write_svg(str(tmp_path / "missing" / "f.svg"))  # as it was: the same kind as write_prepared
     with pytest.raises(IsADirectoryError):
         world.write_prepared(str(tmp_path))
+    monkeypatch.chdir(tmp_path)  # "-" is a file, not stdout: the module prints nothing
+    capfd.readouterr()
+    world.write_prepared("-")
+    assert (tmp_path / "-").stat().st_size > 0 and capfd.readouterr().out == ""
     with pytest.raises(FileNotFoundError):
         psoplan.World.from_file(str(tmp_path / "none.wkt"), robot_radius=0.1)
     with pytest.raises(FileNotFoundError):
