@@ -97,3 +97,85 @@ TEST_CASE("a path through a hole is valid when it clears the hole's walls", "[va
   REQUIRE(obstacle_too_close({frame}, 0.5, {2, 2}) == std::nullopt);
   REQUIRE(obstacle_too_close({frame}, 0.5, {0.5, 2}) == std::size_t(0));
 }
+
+TEST_CASE("a segment that crosses an obstacle says so and where it enters", "[validator][crossing]") {
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
+  ValidationResult through = check(obs, 0.125, {{-1, 2}, {-1, 0.5}, {2, 0.5}});
+  REQUIRE(through.violation->segment == 1);
+  REQUIRE(through.violation->crosses);
+  REQUIRE_FALSE(through.violation->starts_inside);
+  REQUIRE(through.violation->entry.x == 0);
+  REQUIRE(through.violation->entry.y == 0.5);
+  REQUIRE(through.violation->message() == "segment 1 crosses obstacle 0, entering it at (0, 0.5)");
+  REQUIRE(through.violation->message("obstacle 0 (map.wkt:1)") ==
+          "segment 1 crosses obstacle 0 (map.wkt:1), entering it at (0, 0.5)");
+  // the shortfall is still there for the JSON report
+  REQUIRE(through.violation->shortfall_exact == "1/64");
+
+  ValidationResult inside = check(obs, 0.1, {{0.4, 0.4}, {0.6, 0.6}});
+  REQUIRE(inside.violation->crosses);
+  REQUIRE(inside.violation->starts_inside);
+  REQUIRE(inside.violation->message() == "segment 0 crosses obstacle 0, starting inside it at (0.4, 0.4)");
+
+  // a point robot along the diagonal: it begins on the boundary and enters at once
+  ValidationResult diagonal = check(obs, 0, {{0, 0}, {1, 1}});
+  REQUIRE(diagonal.violation->crosses);
+  REQUIRE_FALSE(diagonal.violation->starts_inside);
+  REQUIRE((diagonal.violation->entry == Point{0, 0}));
+}
+
+TEST_CASE("a segment in the r-band only, or along an edge, keeps the old wording", "[validator][crossing]") {
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
+  for (double y : {1.125, 1.0}) {  // above the square, then along its top edge (touching, not entering)
+    ValidationResult graze = check(obs, 0.25, {{-2, y}, {3, y}});
+    REQUIRE_FALSE(graze.valid);
+    REQUIRE_FALSE(graze.violation->crosses);
+    REQUIRE(graze.violation->message().rfind("segment 0 comes closer than r to obstacle 0: squared-distance shortfall ", 0) == 0);
+  }
+  // through the corner (1, 1) exactly: it touches, it does not cross; its end one step lower cuts
+  // the corner off, entering just left of it (decided exactly, though the cut is 2^-21 deep)
+  REQUIRE_FALSE(check(obs, 0.25, {{0, 2}, {2, 0}}).violation->crosses);
+  const double e = 0x1p-20;
+  ValidationResult cut = check(obs, 0.25, {{0, 2}, {2, -e}});
+  REQUIRE(cut.violation->crosses);
+  REQUIRE(cut.violation->entry.y == 1);
+  REQUIRE(cut.violation->entry.x < 1);
+  REQUIRE(cut.violation->entry.x == Approx(1 - e / 2).epsilon(1e-12));
+}
+
+TEST_CASE("crossing a polygon with a hole: the hole is free", "[validator][crossing]") {
+  Obstacle frame;
+  Polygon p{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}}};
+  REQUIRE(normalise_polygon(p).empty());
+  frame.polygons.push_back(p);
+  // inside the hole, too close to its walls: not a crossing
+  ValidationResult near = check({frame}, 0.75, {{1.5, 2}, {2.5, 2}});
+  REQUIRE_FALSE(near.valid);
+  REQUIRE_FALSE(near.violation->crosses);
+  REQUIRE(near.violation->message().find("comes closer than r") != std::string::npos);
+  // out of the hole through its top wall
+  ValidationResult out = check({frame}, 0.25, {{2, 2}, {2, 5}});
+  REQUIRE(out.violation->crosses);
+  REQUIRE((out.violation->entry == Point{2, 3}));
+  // from outside the frame, through it into the hole: it enters at the outer edge
+  ValidationResult in = check({frame}, 0.25, {{-1, 2}, {2, 2}});
+  REQUIRE((in.violation->entry == Point{0, 2}));
+}
+
+TEST_CASE("crossing a circle: the entry point is irrational, rounded", "[validator][crossing]") {
+  const std::vector<Obstacle> obs{circle_obstacle(0, 0, 1)};
+  ValidationResult v = check(obs, 0.125, {{-3, 0.5}, {3, 0.5}});
+  REQUIRE(v.violation->crosses);
+  REQUIRE(v.violation->entry.x == Approx(-std::sqrt(0.75)).epsilon(1e-15));
+  REQUIRE(v.violation->entry.y == 0.5);
+  REQUIRE(v.violation->message() == "segment 0 crosses obstacle 0, entering it at (-0.866025403784, 0.5)");
+  // within R + r of the centre but never within R: the old wording
+  ValidationResult graze = check(obs, 0.125, {{-3, 1.0625}, {3, 1.0625}});
+  REQUIRE_FALSE(graze.violation->crosses);
+  REQUIRE(graze.violation->message().rfind("segment 0 comes closer than r", 0) == 0);
+  // tangent to the circle itself: touching, not crossing
+  REQUIRE_FALSE(check(obs, 0.125, {{-3, 1}, {3, 1}}).violation->crosses);
+  ValidationResult inside = check(obs, 0.125, {{0, 0.5}, {3, 0.5}});
+  REQUIRE(inside.violation->starts_inside);
+  REQUIRE((inside.violation->entry == Point{0, 0.5}));
+}

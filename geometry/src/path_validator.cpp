@@ -157,9 +157,10 @@ void for_each_edge(const Polygon& polygon, F f) {
   for (const Ring& h : polygon.holes) ring_edges(h);
 }
 
-// For a point robot: does segment ab (touching the boundary) enter the polygon's interior?
-// Split ab at every boundary contact and test each piece's midpoint exactly.
-bool enters_interior(const Polygon& polygon, Point a, Point b) {
+// Where segment ab (a != b) first enters the polygon's open interior, as the exact parameter t
+// in [0, 1) along ab, or nothing when it never does. Split ab at every boundary contact and test
+// each piece's midpoint exactly: the first piece inside begins at the entry.
+std::optional<Q> interior_entry(const Polygon& polygon, Point a, Point b) {
   const QPoint qa = qpoint(a), qb = qpoint(b);
   const K::Vector_2 ab = qb - qa;
   const Q len2 = ab.squared_length();
@@ -186,10 +187,13 @@ bool enters_interior(const Polygon& polygon, Point a, Point b) {
     };
     bool in = side(polygon.outer) == CGAL::ON_BOUNDED_SIDE;
     for (const Ring& h : polygon.holes) in = in && side(h) == CGAL::ON_UNBOUNDED_SIDE;
-    if (in) return true;
+    if (in) return cuts[i];
   }
-  return false;
+  return std::nullopt;
 }
+
+// For a point robot: does segment ab (touching the boundary) enter the polygon's interior?
+bool enters_interior(const Polygon& polygon, Point a, Point b) { return interior_entry(polygon, a, b).has_value(); }
 
 // Running exact minimum squared distance from the path to one obstacle.
 struct ObstacleMinimum {
@@ -388,8 +392,69 @@ std::string endpoint_mismatch(Point at, Point expected, const char* verb, const 
   return b;
 }
 
-// Segment s came closer than r to obstacle i: the judge's minimum for i is that segment's.
-Violation segment_violation(const Judge& judge, std::size_t s, std::size_t i) {
+// a + t (b - a), rounded to double.
+Point point_at(Point a, Point b, const Q& t) {
+  const QPoint p = qpoint(a) + (qpoint(b) - qpoint(a)) * t;
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
+
+// The smaller root t of |a + t (b - a) - c|^2 = R^2 when ab enters the open disk (c, R) but
+// begins outside it: t = (-B - sqrt(B^2 - 4AC)) / 2A, irrational in general, so the point is
+// computed to 256 bits and then rounded.
+Point circle_entry(Point a, Point b, const Circle& circle) {
+  const QPoint qa = qpoint(a), c = qpoint(circle.center);
+  const K::Vector_2 ab = qpoint(b) - qa, ca = qa - c;
+  const Q A = ab.squared_length(), B = 2 * (ca * ab), C = ca.squared_length() - Q(circle.radius) * Q(circle.radius);
+  const Q discriminant = B * B - 4 * A * C;
+  mpf_t t, root, x;
+  for (mpf_ptr f : {t, root, x}) mpf_init2(f, 256);
+  mpf_set_q(root, discriminant.mpq());
+  mpf_sqrt(root, root);
+  mpf_set_q(t, Q(-B).mpq());
+  mpf_sub(t, t, root);
+  mpf_set_q(x, Q(2 * A).mpq());
+  mpf_div(t, t, x);
+  auto coordinate = [&](double from, double to) {
+    mpf_set_q(x, (Q(to) - Q(from)).mpq());
+    mpf_mul(x, x, t);
+    mpf_set_q(root, Q(from).mpq());
+    mpf_add(x, x, root);
+    return mpf_get_d(x);
+  };
+  const Point p{coordinate(a.x, b.x), coordinate(a.y, b.y)};
+  for (mpf_ptr f : {t, root, x}) mpf_clear(f);
+  return p;
+}
+
+// Does ab enter obstacle i itself (its open interior), and where first? Exact; only asked for
+// a violation, so its cost does not matter.
+void find_crossing(const Obstacle& o, Point a, Point b, Violation& v) {
+  if (o.kind == Obstacle::Kind::circle) {
+    const Q reach2 = Q(o.circle.radius) * Q(o.circle.radius);
+    if (!(squared_distance(a, b, o.circle.center, o.circle.center) < reach2)) return;
+    v.crosses = true;
+    v.starts_inside = squared_distance(a, a, o.circle.center, o.circle.center) < reach2;
+    v.entry = v.starts_inside ? a : circle_entry(a, b, o.circle);
+    return;
+  }
+  std::optional<Q> first;
+  for (const Polygon& p : o.polygons) {
+    if (strictly_inside(p, a)) {
+      v.crosses = v.starts_inside = true;
+      v.entry = a;
+      return;
+    }
+    if (a == b) continue;
+    std::optional<Q> t = interior_entry(p, a, b);
+    if (t && (!first || *t < *first)) first = t;
+  }
+  if (!first) return;
+  v.crosses = true;
+  v.entry = point_at(a, b, *first);
+}
+
+// Segment s (ab) came closer than r to obstacle i: the judge's minimum for i is that segment's.
+Violation segment_violation(const Judge& judge, std::size_t s, std::size_t i, Point a, Point b) {
   Violation v;
   v.segment = s;
   v.obstacle = i;
@@ -397,6 +462,7 @@ Violation segment_violation(const Judge& judge, std::size_t s, std::size_t i) {
   Q shortfall = judge.required(i) - judge.minimum[i].value;
   v.shortfall = decimal(shortfall);
   v.shortfall_exact = fraction(shortfall);
+  find_crossing(judge.obstacles[i], a, b, v);
   return v;
 }
 
@@ -426,6 +492,13 @@ std::optional<Violation> endpoint_violation(const ValidationProblem& problem, co
   return std::nullopt;
 }
 
+// "(2.5, 1)": a point rounded for reading (12 significant digits).
+std::string rounded_point(Point p) {
+  char b[64];
+  std::snprintf(b, sizeof b, "(%.12g, %.12g)", p.x, p.y);
+  return b;
+}
+
 // "segment 3" in a polyline; "piece 3 (arc)" in a curve, whose pieces are counted instead.
 std::string piece_name(const Violation& v, const char* polyline_word) {
   if (!v.curve) return polyline_word + (" " + std::to_string(v.segment));
@@ -439,10 +512,14 @@ std::string Violation::message(const std::string& obstacle_name) const {
     case Kind::start_mismatch: return "the path " + endpoint_mismatch(path_end, expected, "begins", "start");
     case Kind::goal_mismatch: return "the path " + endpoint_mismatch(path_end, expected, "ends", "goal");
     case Kind::out_of_bounds: return piece_name(*this, "vertex") + " puts the disk outside the bounds by " + shortfall;
-    case Kind::obstacle:
-      return piece_name(*this, "segment") + " comes closer than r to " +
-             (obstacle_name.empty() ? "obstacle " + std::to_string(obstacle) : obstacle_name) +
-             ": squared-distance shortfall " + shortfall;
+    case Kind::obstacle: {
+      const std::string name = obstacle_name.empty() ? "obstacle " + std::to_string(obstacle) : obstacle_name;
+      if (crosses)
+        return piece_name(*this, "segment") + " crosses " + name +
+               (starts_inside ? ", starting inside it at " : ", entering it at ") + rounded_point(entry);
+      return piece_name(*this, "segment") + " comes closer than r to " + name + ": squared-distance shortfall " +
+             shortfall;
+    }
     case Kind::bad_arc: return "piece " + std::to_string(segment) + ": " + fault;
   }
   return "";
@@ -462,7 +539,7 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   for (std::size_t s = 0; s < segments; ++s) {
     Point a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (judge.check(i, a, b) && !first) first = segment_violation(judge, s, i);
+      if (judge.check(i, a, b) && !first) first = segment_violation(judge, s, i, a, b);
     }
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i)
@@ -655,7 +732,7 @@ std::optional<Violation> curve_obstacle_violation(ArcJudge& arcs, const std::vec
     for (std::size_t i = 0; i < judge.obstacles.size(); ++i) {
       if (!p.arc) {
         if (!judge.check(i, p.a, p.b) || first) continue;
-        first = segment_violation(judge, k, i);
+        first = segment_violation(judge, k, i, p.a, p.b);
         first->curve = true;
       } else if (auto shortfall = arcs.check(i, *p.arc, arc_box); shortfall && !first) {
         first = arc_violation(k, i, *shortfall);

@@ -20,6 +20,8 @@ json violation_json(const Violation& v, const World& w) {
     j["segment"] = v.segment;
     j["obstacle"] = v.obstacle;
     if (v.obstacle < w.obstacle_names().size()) j["obstacle_name"] = w.obstacle_names()[v.obstacle];
+    if (!v.arc) j["crosses"] = v.crosses;  // (arcs are not tested for crossing)
+    if (v.crosses) j["entry"] = {v.entry.x, v.entry.y};
   }
   if (v.kind == Violation::Kind::out_of_bounds) j["vertex"] = v.segment;
   // a curve's index counts pieces (segments and arcs), not segments or vertices
@@ -107,9 +109,10 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
 }
 
 std::string validation_report_json(const std::string& name, const World& world, const std::string& path_file,
-                                   const ValidationResult& v) {
+                                   const ValidationResult& v, const std::vector<std::string>& endpoints_from_path) {
   json j{{"scenario", name}, {"path", path_file}, {"valid", v.valid},
          {"length", v.length}, {"clearance", clearance(v)}};
+  if (!endpoints_from_path.empty()) j["endpoints_from_path"] = endpoints_from_path;
   if (v.violation) j["violation"] = violation_json(*v.violation, world);
   return dump(j, false);
 }

@@ -25,6 +25,13 @@ struct Violation {
   bool arc = false;
   std::string fault;         // bad_arc: what is wrong
   Point path_end, expected;  // start/goal mismatch: the path's end point and the one it must equal
+  // kind == obstacle, a straight segment: it enters the obstacle itself (its open interior),
+  // not only the band r around it (decided exactly). `entry` is where it first does, the exact
+  // point rounded to double (for a circle an irrational point, computed to 256 bits first);
+  // `starts_inside`: the segment begins in the interior, and `entry` is its first point.
+  // (Arcs are not tested for crossing: for them `crosses` stays false.)
+  bool crosses = false, starts_inside = false;
+  Point entry;
   // `obstacle_name` (optional) names the obstacle, e.g. "obstacle 3 (file.wkt:4)".
   std::string message(const std::string& obstacle_name = "") const;
 };

@@ -31,7 +31,10 @@ std::string plan_report_json(const PlanReport& report, bool one_line = false);
 // A batch item that could not be planned because its input was bad.
 std::string bad_input_json(const std::string& id, std::size_t index, const std::string& message,
                            const std::vector<std::pair<std::string, std::string>>& columns);
+// `endpoints_from_path` names the endpoints ("start", "goal") the input did not give and the
+// path's own ends stood in for: reported as "endpoints_from_path" when there are any.
 std::string validation_report_json(const std::string& name, const World& world, const std::string& path_file,
-                                   const ValidationResult& result);
+                                   const ValidationResult& result,
+                                   const std::vector<std::string>& endpoints_from_path = {});
 
 }  // namespace psoplan
