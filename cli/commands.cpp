@@ -250,12 +250,27 @@ int run_plan(const PlanOptions& o) {
   return exit_code(sol.status);
 }
 
+// The path's first and last points stand in for a start and goal the input does not give:
+// the names of those taken ("start", "goal").
+std::vector<std::string> take_endpoints_from_path(Scenario& s, const CurvedPath& path) {
+  std::vector<std::string> taken;
+  if (path.empty()) return taken;
+  if (!s.start) s.start = path.front().p, taken.push_back("start");
+  if (!s.goal) s.goal = path.back().p, taken.push_back("goal");
+  return taken;
+}
+
 int run_validate(const ValidateOptions& o) {
-  Scenario s = load(o.common);
+  // start and goal are checked as given (--start, --goal, the scenario's); the path's ends stand in
+  // for those not given, and are then judged as part of the path
+  Scenario s = read(o.common);
+  complete_scenario_for_figure(s, o.common.overrides);
+  if (!s.robot_radius) throw InputError(s.source + ": robot_radius: missing (give it in the scenario or with --radius R)");
   check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
   std::vector<std::string> warnings;
   const CurvedPath path = read_curve_file(o.path_file, &warnings);
   for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
+  const std::vector<std::string> from_path = take_endpoints_from_path(s, path);
   const World world = make_world(s);
   // without arcs, the polyline's own verdict (its messages count segments and vertices)
   ValidationResult v = has_arc(path) ? validate(world, make_query(s), path)
@@ -264,13 +279,16 @@ int run_validate(const ValidateOptions& o) {
   if (v.violation && v.violation->kind == Violation::Kind::bad_arc)
     throw InputError(o.path_file + ": " + v.violation->message());
   Outputs out;
-  out.add(o.json, validation_report_json(s.name, world, o.path_file, v));
+  out.add(o.json, validation_report_json(s.name, world, o.path_file, v, from_path));
   out.write();
   if (!out.uses_stdout()) {  // the verdict here, its detail once, on stderr
     std::cout << (v.valid ? "valid" : "invalid") << "\n";
     std::cout << "length: " << fixed(v.length, 12) << "\n";
     std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
               << " (robot radius " << *s.robot_radius << ")\n";
+    if (!from_path.empty())
+      std::cout << "endpoints: " << (from_path.size() == 2 ? "start and goal" : from_path.front())
+                << " taken from the path (the input gives none)\n";
   }
   if (!v.valid)
     std::cerr << "psoplan: invalid: " << o.path_file << ": "
