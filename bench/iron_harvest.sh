@@ -9,10 +9,11 @@ map=${IRON_HARVEST:-$here/../shared/benchmarks/iron-harvest}
 step=${1:-7}; jobs=${2:-2}; shift $(( $# > 2 ? 2 : $# )) || true
 work=${WORK:-$(mktemp -d)}
 mkdir -p "$work"
-awk -F, -v map="$map/scene_mp_2p_01.obstacles.wkt" -v step="$step" \
-  'NR==1{print "obstacles,start_x,start_y,goal_x,goal_y,radius,point_robot_optimum"; next}
-   (NR-2)%step==0 {print map","$1","$2","$3","$4",0.03,"$5}' "$map/scene_mp_2p_01.queries.csv" >"$work/queries.csv"
-[ "${SKIP_RUN:-0}" = 1 ] || /usr/bin/time -v "$here/build/cli/psoplan" batch "$work/queries.csv" --out "$work/out" --jobs "$jobs" "$@" \
+# the shipped CSV's rows as they are (every STEP-th): --obstacles and --radius stand in for the
+# columns it lacks, and point_robot_optimum is carried into results.jsonl
+awk -v step="$step" 'NR==1 || (NR-2)%step==0' "$map/scene_mp_2p_01.queries.csv" >"$work/queries.csv"
+[ "${SKIP_RUN:-0}" = 1 ] || /usr/bin/time -v "$here/build/cli/psoplan" batch "$work/queries.csv" \
+  --obstacles "$map/scene_mp_2p_01.obstacles.wkt" --radius 0.03 --out "$work/out" --jobs "$jobs" "$@" \
   >"$work/summary.txt" 2>"$work/stderr.txt" || true
 cat "$work/summary.txt"
 grep -E "Maximum resident set size|Elapsed" "$work/stderr.txt" || true

@@ -14,6 +14,7 @@ struct BatchOptions {
   bool resume = false, svg = false;
   std::string shard;  // "K/N", 0 <= K < N
   std::vector<std::string> world_files;  // --world: prepared worlds for the items' worlds
+  std::string obstacles_file;  // --obstacles: the obstacle file of every queries-CSV row
   PlanOptions plan;   // planner, seed, swarm flags, --compare-optimal, --disk-sides
 };
 

@@ -57,7 +57,7 @@ std::string read_number(const std::vector<std::string>& fields, const std::map<s
 // One data row (`row` counts data rows from 1) into `item`; a fault goes into item.error.
 void read_row(const std::vector<std::string>& f, const std::vector<std::string>& header,
               std::map<std::string, std::size_t>& col, const fs::path& folder,
-              const ScenarioOverrides& o, BatchItem& item) {
+              const ScenarioOverrides& o, const std::string& obstacles_file, BatchItem& item) {
   static const std::vector<std::string> known{"obstacles", "start_x", "start_y", "goal_x", "goal_y",
                                               "radius", "xmin", "ymin", "xmax", "ymax"};
   for (std::size_t i = 0; i < header.size() && i < f.size(); ++i)
@@ -66,7 +66,8 @@ void read_row(const std::vector<std::string>& f, const std::vector<std::string>&
     item.error = item.id + ": expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size());
     return;
   }
-  item.obstacles = (folder / f[col["obstacles"]]).lexically_normal().string();
+  item.obstacles = obstacles_file.empty() ? (folder / f[col["obstacles"]]).lexically_normal().string()
+                                          : fs::path(obstacles_file).lexically_normal().string();
   std::string fault;
   auto take = [&](const char* name, double& target, bool given) {
     if (fault.empty() && !given) fault = read_number(f, col, name, target);
@@ -96,22 +97,26 @@ void read_row(const std::vector<std::string>& f, const std::vector<std::string>&
   item.parsed = fault.empty();
 }
 
-void expand_csv(const std::string& path, const ScenarioOverrides& o, std::vector<BatchItem>& items) {
+void expand_csv(const std::string& path, const ScenarioOverrides& o, const std::string& obstacles_file,
+                std::vector<BatchItem>& items) {
   std::istringstream in(read_text_file(path));
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty queries file");
   const std::vector<std::string> header = split_csv_line(line);
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  if (!obstacles_file.empty() && col.count("obstacles"))
+    throw InputError(path + ": header: has an \"obstacles\" column, and --obstacles " + obstacles_file +
+                     " stands in for it: give one of them (leave out --obstacles, or the column)");
   // a column the command line gives may be left out
   const std::vector<std::pair<const char*, bool>> required{
-      {"obstacles", false}, {"start_x", bool(o.start)}, {"start_y", bool(o.start)},
+      {"obstacles", !obstacles_file.empty()}, {"start_x", bool(o.start)}, {"start_y", bool(o.start)},
       {"goal_x", bool(o.goal)}, {"goal_y", bool(o.goal)}, {"radius", bool(o.robot_radius)}};
   for (const auto& [name, given] : required)
     if (!given && !col.count(name))
       throw InputError(path + ": header: missing column \"" + name +
-                       "\" (need obstacles,start_x,start_y,goal_x,goal_y,radius; --start, --goal and "
-                       "--radius may stand in for their columns)");
+                       "\" (need obstacles,start_x,start_y,goal_x,goal_y,radius; --obstacles, --start, --goal "
+                       "and --radius may stand in for their columns)");
   const int bound_columns = int(col.count("xmin") + col.count("ymin") + col.count("xmax") + col.count("ymax"));
   if (bound_columns != 0 && bound_columns != 4)
     throw InputError(path + ": header: bounds need all four columns xmin,ymin,xmax,ymax");
@@ -123,7 +128,7 @@ void expand_csv(const std::string& path, const ScenarioOverrides& o, std::vector
     item.id = path + ":" + std::to_string(row);
     item.name = stem + "-" + std::to_string(row);
     item.row_text = line;
-    read_row(split_csv_line(line), header, col, folder, o, item);
+    read_row(split_csv_line(line), header, col, folder, o, obstacles_file, item);
     items.push_back(item);
     ++row;
   }
@@ -163,7 +168,8 @@ void assign_unique_names(std::vector<BatchItem>& items) {
 }  // namespace
 
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
-                                           const ScenarioOverrides& overrides) {
+                                           const ScenarioOverrides& overrides,
+                                           const std::string& obstacles_file) {
   std::vector<BatchItem> items;
   for (const std::string& input : inputs) {
     std::error_code ec;
@@ -175,7 +181,7 @@ std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& input
       std::sort(files.begin(), files.end());
       for (const std::string& f : files) items.push_back(file_item(f));
     } else if (ends_with(input, ".csv")) {
-      expand_csv(input, overrides, items);
+      expand_csv(input, overrides, obstacles_file, items);
     } else {
       items.push_back(file_item(input));
     }

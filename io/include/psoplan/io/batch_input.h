@@ -31,8 +31,11 @@ struct BatchItem {
 // its rows, anything else is a scenario file (or a polygon / GeoJSON file). A CSV's header
 // needs obstacles,start_x,start_y,goal_x,goal_y,radius, except the columns `overrides` give
 // (their values replace the rows'); xmin,ymin,xmax,ymax (all four) are optional bounds.
+// `obstacles_file` (relative to the working folder) stands in for the obstacles column of
+// every CSV; a CSV that has the column as well is refused, as neither may win silently.
 // Throws InputError for a CSV without the required header or a missing input.
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
-                                           const ScenarioOverrides& overrides = {});
+                                           const ScenarioOverrides& overrides = {},
+                                           const std::string& obstacles_file = {});
 
 }  // namespace psoplan
