@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 
@@ -35,13 +36,28 @@ bool parse_number(const std::string& s, double& v) {
   return end == s.c_str() + s.size() && acceptable_magnitude(v);
 }
 
+// " (write it as --start 1,2)" for "(1, 2)", "1, 2" or "[1 2]": the two numbers without
+// brackets and spaces, when that is what was meant; else "".
+std::string point_suggestion(const std::string& text, const std::string& flag) {
+  std::string spaced = text;
+  for (char& c : spaced)
+    if (c != '\0' && std::strchr("()[],;", c)) c = ' ';
+  std::istringstream in(spaced);
+  std::string x, y, more;
+  double v;
+  if (!(in >> x >> y) || (in >> more) || !parse_number(x, v) || !parse_number(y, v)) return "";
+  const std::string point = x + "," + y;
+  return point == text ? "" : " (write it as " + flag + " " + point + ")";
+}
+
 std::optional<Point> parse_point(const std::string& text, const std::string& flag) {
   if (text.empty()) return std::nullopt;
   std::size_t comma = text.find(',');
   Point p;
   if (comma == std::string::npos || !parse_number(text.substr(0, comma), p.x) ||
       !parse_number(text.substr(comma + 1), p.y))
-    throw UsageError(flag + " " + text + ": expected X,Y with finite numbers of magnitude at most 1e150");
+    throw UsageError(flag + " " + text + ": expected X,Y with finite numbers of magnitude at most 1e150" +
+                     point_suggestion(text, flag));
   return p;
 }
 
@@ -117,8 +133,13 @@ std::string flag_help(const std::string& name) {
   std::string help, defaults;
   for (const PlannerInfo& p : planner_infos())
     if (const ParameterSpec* spec = p.find(name)) {
-      if (help.empty()) help = (spec->type == ParameterType::boolean ? "" : format_range(*spec) + ": ") + spec->help;
-      defaults += (defaults.empty() ? "" : ", ") + p.name + " " + format_parameter(spec->default_value);
+      // a switch on by default is a --no- flag: its help says what giving it turns off
+      const bool off_switch = spec->type == ParameterType::boolean && std::get<bool>(spec->default_value);
+      if (help.empty())
+        help = off_switch ? "turn off the " + spec->help
+                          : (spec->type == ParameterType::boolean ? "" : format_range(*spec) + ": ") + spec->help;
+      defaults += (defaults.empty() ? "" : ", ") + p.name +
+                  (off_switch ? ": on by default" : " " + format_parameter(spec->default_value));
     }
   return help + " (" + defaults + ")";
 }
@@ -278,7 +299,7 @@ void add_figure_flags(CLI::App* cmd, FigureOptions& f) {
 int main(int argc, char** argv) {
   CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
                "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input, usage or "
-               "unwritable output, 3 internal error."};
+               "unwritable output, 3 internal error, 4 time limit reached (--time-limit; status timeout)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "psoplan " PSOPLAN_VERSION);
 
@@ -365,6 +386,9 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--world", batch.world_files,
                         "prepared worlds (psoplan prepare, repeatable): an item whose world one was made from takes "
                         "its C-space from it");
+  batch_cmd->add_option("--obstacles", batch.obstacles_file,
+                        "the obstacle file of every queries-CSV row, standing in for an obstacles column (relative to "
+                        "the working folder; a CSV that has the column as well is an error)");
   add_overrides(batch_cmd, batch.plan.common, batch_flags, true);
   add_planner_flags(batch_cmd, batch_planner);
 
@@ -393,6 +417,9 @@ int main(int argc, char** argv) {
       finish_common(plan.common, plan_flags);
       plan.solve = solve_options(plan_planner, "plan");
       plan.solve.curves = curves;
+      if (curves && plan.wkt.empty() && plan.svg.empty())
+        throw UsageError("--curves: it changes only what --wkt and --svg write, and neither is given (give --wkt FILE "
+                         "or --svg FILE, or leave out --curves)");
       return run_plan(plan);
     }
     if (*batch_cmd) {

@@ -92,13 +92,20 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
     std::vector<Obstacle> moved = scene();  // one vertex an ulp away
     moved[0].polygons[0].outer[0].x = std::nextafter(moved[0].polygons[0].outer[0].x, 2.0);
     World other = world(0.15, CSpaceModel::disk, 32, moved);
-    REQUIRE(message_of(other, bytes).find("w.world: world: made from other obstacles") == 0);
+    REQUIRE(message_of(other, bytes) ==
+            "w.world: world: made from other obstacles: this world's obstacle 0 is not the file's; prepare it again "
+            "for this world");
+    // the obstacles are named before the radius, which differs too
+    World another = world(0.2, CSpaceModel::disk, 32, moved);
+    REQUIRE(message_of(another, bytes).find("w.world: world: made from other obstacles: this world's obstacle 0") == 0);
   }
   {
     std::vector<Obstacle> fewer = scene();
     fewer.pop_back();
     World other = world(0.15, CSpaceModel::disk, 32, fewer);
     REQUIRE(message_of(other, bytes).find("w.world: world: made from 3 obstacles, this world has 2") == 0);
+    World another = world(0.2, CSpaceModel::disk, 32, fewer);  // the count first, not the radius
+    REQUIRE(message_of(another, bytes).find("w.world: world: made from 3 obstacles, this world has 2") == 0);
   }
   {
     World same = world(0.15);
@@ -109,8 +116,8 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
     REQUIRE(message_of(same, bytes.substr(0, 40)) == "w.world: header: truncated");
     REQUIRE(message_of(same, "POLYGON((0 0, 1 0, 1 1, 0 0))").find("w.world: header: not a psoplan prepared world") == 0);
     std::string later = bytes;
-    later[std::string("psoplan prepared world\n").size() + 4] = 2;  // the version field
-    REQUIRE(message_of(same, later).find("w.world: version: 2, this psoplan reads version 1") == 0);
+    later[std::string("psoplan prepared world\n").size() + 4] = 1;  // the version field
+    REQUIRE(message_of(same, later).find("w.world: version: 1, this psoplan reads version 2") == 0);
     // refused above, so its C-space is still to come: the file is taken now
     REQUIRE(message_of(same, bytes).empty());
   }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "psoplan/geometry/fnv1a.h"
 #include "psoplan/io/errors.h"
@@ -63,8 +64,42 @@ std::string number(double v) {  // the shortest form that reads back as v
   }
 }
 
-// Which of the world's inputs differ, in words ("" when none does).
-std::string difference(const Header& file, const Header& here) {
+// One fingerprint per obstacle (its kind and coordinates bit for bit), stored after the header:
+// they name the first obstacle that differs.
+std::vector<std::uint64_t> obstacle_fingerprints(const World& w) {
+  std::vector<std::uint64_t> out;
+  for (const Obstacle& ob : w.obstacles()) {
+    Fnv1a64 h;
+    h.add_value(static_cast<std::int32_t>(ob.kind));
+    if (ob.kind == Obstacle::Kind::circle) {
+      h.add_value(ob.circle.center.x), h.add_value(ob.circle.center.y), h.add_value(ob.circle.radius);
+    } else {
+      auto ring = [&h](const Ring& r) {
+        h.add_value(static_cast<std::uint64_t>(r.size()));
+        for (Point p : r) h.add_value(p.x), h.add_value(p.y);
+      };
+      h.add_value(static_cast<std::uint64_t>(ob.polygons.size()));
+      for (const Polygon& p : ob.polygons) {
+        ring(p.outer);
+        h.add_value(static_cast<std::uint64_t>(p.holes.size()));
+        for (const Ring& r : p.holes) ring(r);
+      }
+    }
+    out.push_back(h.value());
+  }
+  return out;
+}
+
+// Which of the world's inputs differ, in words ("" when none does): the obstacles first (a
+// file made for another map differs in them above all), then the options.
+std::string difference(const Header& file, const std::vector<std::uint64_t>& file_obstacles, const World& world) {
+  const Header here = header_of(world);
+  if (file.obstacles != here.obstacles)
+    return "made from " + std::to_string(file.obstacles) + " obstacles, this world has " + std::to_string(here.obstacles);
+  const std::vector<std::uint64_t> obstacles = obstacle_fingerprints(world);
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (file_obstacles[i] != obstacles[i])
+      return "made from other obstacles: this world's " + world.describe_obstacle(i) + " is not the file's";
   if (file.radius != here.radius) return "made for radius " + number(file.radius) + ", this world's is " + number(here.radius);
   if (file.disk_sides != here.disk_sides)
     return "made with " + std::to_string(file.disk_sides) + " disk sides, this world has " + std::to_string(here.disk_sides);
@@ -73,16 +108,16 @@ std::string difference(const Header& file, const Header& here) {
            to_string(static_cast<CSpaceModel>(here.model));
   if (file.bounded != here.bounded || std::memcmp(file.bounds, here.bounds, sizeof file.bounds) != 0)
     return "made for other bounds";
-  if (file.obstacles != here.obstacles)
-    return "made from " + std::to_string(file.obstacles) + " obstacles, this world has " + std::to_string(here.obstacles);
-  if (file.fingerprint != here.fingerprint) return "made from other obstacles (their fingerprint differs)";
+  if (file.fingerprint != here.fingerprint) return "made from another world (its fingerprint differs)";
   return "";
 }
 
 }  // namespace
 
 std::string prepared_world_bytes(const World& world) {
-  const std::string payload = world.cspace().cells_bytes();
+  const std::vector<std::uint64_t> obstacles = obstacle_fingerprints(world);
+  const std::string payload = std::string(reinterpret_cast<const char*>(obstacles.data()), obstacles.size() * 8) +
+                              world.cspace().cells_bytes();
   Header h = header_of(world);
   h.payload_size = payload.size();
   h.payload_checksum = checksum(payload.data(), payload.size());
@@ -135,12 +170,17 @@ void load_prepared_world_bytes(World& world, const std::string& bytes, const std
                                std::to_string(h.payload_size) + " (the file is truncated or damaged)");
   if (checksum(bytes.data() + start, h.payload_size) != h.payload_checksum)
     throw fault("payload", "checksum mismatch (the file is damaged)");
-  const std::string differs = difference(h, header_of(world));
+  const std::size_t table = h.obstacles * sizeof(std::uint64_t);  // the obstacles' fingerprints
+  if (h.obstacles > h.payload_size / sizeof(std::uint64_t))
+    throw fault("payload", "shorter than its table of " + std::to_string(h.obstacles) + " obstacles (the file is damaged)");
+  std::vector<std::uint64_t> obstacles(h.obstacles);
+  std::memcpy(obstacles.data(), bytes.data() + start, table);
+  const std::string differs = difference(h, obstacles, world);
   if (!differs.empty()) throw fault("world", differs + "; prepare it again for this world");
   ConfigurationSpace cs = [&] {
     try {
       return ConfigurationSpace::from_cells_bytes(world.obstacles(), world.cspace_options(),
-                                                  std::string_view(bytes).substr(start));
+                                                  std::string_view(bytes).substr(start + table));
     } catch (const std::invalid_argument& e) {
       throw fault("payload", e.what());
     }

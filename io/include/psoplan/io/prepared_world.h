@@ -4,8 +4,8 @@
 //
 // The file: a magic line, the format version, the world's fingerprint (World::fingerprint: the
 // obstacles bit for bit, radius, bounds, disk sides, model) and those options in the clear (to
-// say which one differs), the payload's size and checksum (FNV-1a 64), then the payload
-// (ConfigurationSpace::cells_bytes). A file is used only for the very world it was made from;
+// say which one differs), the payload's size and checksum (FNV-1a 64), then the payload: one
+// fingerprint per obstacle (to name the first that differs), then ConfigurationSpace::cells_bytes. A file is used only for the very world it was made from;
 // paths are still judged exactly against the obstacles themselves.
 #include <cstdint>
 #include <string>
@@ -14,7 +14,7 @@
 
 namespace psoplan {
 
-inline constexpr std::uint32_t kPreparedWorldVersion = 1;
+inline constexpr std::uint32_t kPreparedWorldVersion = 2;  // 2: the obstacles' fingerprints
 
 // The world's C-space (built now if it was not) as a prepared world's bytes.
 std::string prepared_world_bytes(const World& world);
