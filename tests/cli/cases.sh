@@ -71,8 +71,7 @@ validate_verdicts)
   echo 'LINESTRING(0 0, 0.75 0.75, 3 3)' >cross.wkt
   echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 3)' >around.wkt
   expect_exit 1 "$PSOPLAN" validate s.json cross.wkt
-  grep -q 'segment 1 comes closer than r to obstacle 0' err.txt || fail "violation not named"
-  grep -q 'shortfall' err.txt || fail "no shortfall"
+  grep -q 'segment 1 crosses obstacle 0 (obstacles\[0\]), entering it at (1, 1)$' err.txt || fail "crossing not named"
   expect_exit 0 "$PSOPLAN" validate s.json around.wkt   # x = 0.75 and y = 2.25 are exactly r away
   grep -q '^clearance: 0.25' out.txt || fail "clearance"
   expect_exit 0 "$PSOPLAN" validate s.json around.wkt --json v.json
@@ -81,6 +80,7 @@ validate_verdicts)
   expect_exit 0 "$PSOPLAN" validate s.json ulp.wkt   # one ulp farther from the square: valid
   echo 'LINESTRING(0 0, 0.75000000000000011 0, 0.75 2.25, 2.25 2.25, 3 3)' >ulp_in.wkt
   expect_exit 1 "$PSOPLAN" validate s.json ulp_in.wkt  # one ulp closer: invalid
+  grep -q 'segment 1 comes closer than r to obstacle 0 (obstacles\[0\]): squared-distance shortfall' err.txt || fail "violation not named"
   echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 2.9)' >goal.wkt
   expect_exit 1 "$PSOPLAN" validate s.json goal.wkt
   grep -q 'ends at (3, 2.8999999999999999), not at the goal (3, 3)' err.txt || fail "goal mismatch"
@@ -120,6 +120,131 @@ validate_curves)
   expect_exit 2 "$PSOPLAN" validate c.json arc.wkt --radius 0 --json r0.json; one_line_error arc.wkt
   grep -q "piece 1: an arc is judged only for a robot radius > 0" err.txt || fail "radius 0 with arcs"
   [ -e r0.json ] && fail "json written for bad input"
+  ;;
+batch_obstacles_flag)
+  # a queries CSV shaped like Iron Harvest's: no obstacles and no radius column, an extra column
+  mkdir -p maps q
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\nPOLYGON((3 0, 4 0, 4 3, 3 0))\n' >maps/obs.wkt
+  printf 'start_x,start_y,goal_x,goal_y,point_robot_optimum\n0,0,5,2.5,5.59\n0.5,0,5,2,4.9\n0,0,2.5,2.5,3.6\n' >q/queries.csv
+  expect_exit 2 "$PSOPLAN" batch q/queries.csv --radius 0.1 --out none
+  one_line_error -- 'missing column "obstacles"'
+  grep -q -- '--obstacles' err.txt || fail "--obstacles not suggested"
+  # the flag's path is relative to the working folder, not to the CSV's
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST
+  [ "$(grep -c '"status":"ok"' o/results.jsonl)" = 3 ] || fail "rows not planned: $(cat o/results.jsonl)"
+  grep -q '"point_robot_optimum":"5.59"' o/results.jsonl || fail "extra column not carried"
+  # the same rows with the column give the same paths
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,point_robot_optimum\n../maps/obs.wkt,0,0,5,2.5,5.59\n../maps/obs.wkt,0.5,0,5,2,4.9\n../maps/obs.wkt,0,0,2.5,2.5,3.6\n' >q/with_column.csv
+  expect_exit 0 "$PSOPLAN" batch q/with_column.csv --radius 0.1 --out c $FAST
+  for k in 1 2 3; do cmp -s o/queries-$k.wkt c/with_column-$k.wkt || fail "row $k: --obstacles and the column differ"; done
+  # both the column and the flag: an error naming both, nothing planned
+  expect_exit 2 "$PSOPLAN" batch q/with_column.csv --obstacles maps/obs.wkt --radius 0.1 --out both $FAST
+  one_line_error -- 'with_column.csv: header: has an "obstacles" column, and --obstacles maps/obs.wkt'
+  [ -e both/results.jsonl ] && fail "results written though the command line was refused"
+  # a missing file, and no CSV to stand in for: errors, not every row bad input
+  expect_exit 2 "$PSOPLAN" batch q/queries.csv --obstacles maps/none.wkt --radius 0.1 --out missing
+  one_line_error -- '--obstacles maps/none.wkt'
+  expect_exit 2 "$PSOPLAN" batch "$DATA/env1.json" --obstacles maps/obs.wkt --out nocsv
+  one_line_error -- '--obstacles maps/obs.wkt: it stands in for a queries CSV'
+  # a prepared world, shards and merge, --resume
+  expect_exit 0 "$PSOPLAN" prepare maps/obs.wkt --radius 0.1 -o obs.world
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --world obs.world --out w $FAST
+  grep -q "warning: --world" err.txt && fail "the prepared world was not used"
+  for k in 1 2 3; do cmp -s o/queries-$k.wkt w/queries-$k.wkt || fail "row $k: --world gave another path"; done
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --shard 0/2 --out s0 $FAST
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --shard 1/2 --out s1 $FAST
+  [ "$(wc -l <s0/results.jsonl)" = 2 ] && [ "$(wc -l <s1/results.jsonl)" = 1 ] || fail "shards"
+  expect_exit 0 "$PSOPLAN" merge s0 s1 --out m
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//' "$1"; }
+  [ "$(strip m/results.jsonl)" = "$(strip o/results.jsonl)" ] || fail "merged shards differ from one batch"
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST --resume
+  grep -q '3 items already in' err.txt || fail "--resume replanned: $(cat err.txt)"
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >maps/obs.wkt  # the map changed: every row again
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST --resume
+  grep -q '0 items already in .* 3 earlier results were planned again' err.txt || fail "a changed map was not replanned: $(cat err.txt)"
+  ;;
+validate_endpoints_from_path)
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  echo 'LINESTRING(0 0, 0.75 0, 0.75 2.25, 2.25 2.25, 3 3)' >around.wkt
+  expect_exit 0 "$PSOPLAN" validate obs.wkt around.wkt --radius 0.25
+  grep -q '^valid$' out.txt || fail "not valid"
+  grep -q '^endpoints: start and goal taken from the path (the input gives none)$' out.txt || fail "not said: $(cat out.txt)"
+  expect_exit 0 "$PSOPLAN" validate obs.wkt around.wkt --radius 0.25 --json v.json
+  grep -q '"endpoints_from_path": \[' v.json || fail "json lacks endpoints_from_path"
+  grep -A3 endpoints_from_path v.json | grep -q '"goal"' || fail "json: goal not listed"
+  # one given: only the other is taken; a given one is still checked
+  expect_exit 0 "$PSOPLAN" validate obs.wkt around.wkt --radius 0.25 --start 0,0
+  grep -q '^endpoints: goal taken from the path' out.txt || fail "goal alone"
+  expect_exit 1 "$PSOPLAN" validate obs.wkt around.wkt --radius 0.25 --goal 3,2.5
+  grep -q 'not at the goal (3, 2.5)' err.txt || fail "a given goal not checked"
+  # both given: as before, nothing said
+  expect_exit 0 "$PSOPLAN" validate obs.wkt around.wkt --radius 0.25 --start 0,0 --goal 3,3 --json both.json
+  grep -q 'endpoints' out.txt both.json && fail "endpoints reported though given"
+  # a path that starts in an obstacle is invalid (exit 1), not bad input
+  echo 'LINESTRING(1.5 1.5, 3 3)' >inside.wkt
+  expect_exit 1 "$PSOPLAN" validate obs.wkt inside.wkt --radius 0.25
+  grep -q 'segment 0 crosses obstacle 0 (obs.wkt:1), starting inside it at (1.5, 1.5)' err.txt || fail "inside start"
+  expect_exit 2 "$PSOPLAN" validate obs.wkt around.wkt
+  one_line_error -- "--radius"
+  ;;
+validate_crossing)
+  # Iron Harvest's wall, small: a frame with a hole, a circle; exact entry points in text and JSON
+  printf 'POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (1 1, 9 1, 9 9, 1 9, 1 1))\nPOLYGON((4 4, 6 4, 6 6, 4 6, 4 4))\n' >walls.wkt
+  scenario c.json '{"start": [2, 2], "goal": [8, 8], "robot_radius": 0.125, "obstacles": [{"circle": [5, 5, 1]}]}'
+  echo 'LINESTRING(2 5, 5 5)' >out.wkt
+  expect_exit 1 "$PSOPLAN" validate walls.wkt out.wkt --radius 0.1 --json v.json
+  grep -q 'segment 0 crosses obstacle 1 (walls.wkt:2), entering it at (4, 5)$' err.txt || fail "polygon crossing: $(cat err.txt)"
+  grep -q '"crosses": true' v.json || fail "json crosses"
+  tr -d ' \n' <v.json | grep -q '"entry":\[4.0,5.0\]' || fail "json entry: $(cat v.json)"
+  grep -q '"shortfall_exact": "' v.json || fail "json lost its shortfall"
+  echo 'LINESTRING(7 5, 12 5)' >hole.wkt  # from the hole through the frame's inner wall
+  expect_exit 1 "$PSOPLAN" validate walls.wkt hole.wkt --radius 0.1
+  grep -q 'segment 0 crosses obstacle 0 (walls.wkt:1), entering it at (9, 5)$' err.txt || fail "hole crossing"
+  echo 'LINESTRING(2 2, 2 5, 8 5.5, 8 8)' >circle.wkt
+  expect_exit 1 "$PSOPLAN" validate c.json circle.wkt --json cv.json
+  grep -q 'segment 1 crosses obstacle 0 (obstacles\[0\]), entering it at (4.01418727258, 5.16784893938)$' err.txt || fail "circle crossing: $(cat err.txt)"
+  # only in the r-band: the old wording, and "crosses": false
+  echo 'LINESTRING(2 2, 2 6.0625, 8 6.0625, 8 8)' >graze.wkt
+  expect_exit 1 "$PSOPLAN" validate c.json graze.wkt --json gv.json
+  grep -q 'segment 1 comes closer than r to obstacle 0 (obstacles\[0\]): squared-distance shortfall' err.txt || fail "graze wording"
+  grep -q '"crosses": false' gv.json || fail "json crosses false"
+  grep -q '"entry"' gv.json && fail "entry for a graze"
+  true
+  ;;
+cli_messages)
+  # --curves with nothing it changes: an error, nothing planned
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --curves --json c.json
+  one_line_error -- "--curves"
+  grep -q -- "--wkt" err.txt || fail "--curves: the flags it needs not named"
+  [ -e c.json ] && fail "output written"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" --planner visibility --curves --wkt c.wkt
+  # --no-tighten's help says it turns the post-pass off
+  "$PSOPLAN" plan --help >help.txt
+  grep -A2 -- '--no-tighten' help.txt | tr -s ' \n' ' ' | grep -q 'turn off the exact tightening post-pass' || fail "--no-tighten help: $(grep -A2 -- --no-tighten help.txt)"
+  "$PSOPLAN" --help >top.txt
+  grep -q '4 time limit reached' top.txt || fail "exit code 4 not in the top-level help"
+  # a point written with brackets or a space: the form it takes is suggested
+  for p in '(1, 2)' '1, 2' '[1 2]' '(1 2)'; do
+    expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --start "$p"
+    one_line_error -- "--start $p"
+    grep -q -- '(write it as --start 1,2)' err.txt || fail "$p: no suggestion: $(cat err.txt)"
+  done
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --goal "(a, 2)"
+  grep -q 'write it as' err.txt && fail "a suggestion that is no point"
+  # a prepared world made for another map: its obstacles named first, before the radius
+  expect_exit 0 "$PSOPLAN" prepare "$DATA/env3.json" -o env3.world
+  n3=$(grep -o 'cells of [0-9]* obstacles' out.txt | grep -o '[0-9][0-9]*')
+  expect_exit 0 "$PSOPLAN" prepare "$DATA/env1.json" -o env1.world
+  n1=$(grep -o 'cells of [0-9]* obstacles' out.txt | grep -o '[0-9][0-9]*')
+  [ "$n1" != "$n3" ] || fail "env1 and env3 have as many obstacles: the case needs others"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --world env3.world
+  one_line_error -- "env3.world: world: made from $n3 obstacles, this world has $n1"
+  # the same count, its last obstacle moved, and another radius: the obstacle is named
+  sed 's/POLYGON((9.0 1.4, 10.4 2.2, 9.8 4.0, 8.8 3.2, 9.0 1.4))/POLYGON((9.0 1.5, 10.4 2.2, 9.8 4.0, 8.8 3.2, 9.0 1.5))/' \
+    "$DATA/env3.json" >moved.json
+  cmp -s moved.json "$DATA/env3.json" && fail "env3's last obstacle not found to move"
+  expect_exit 2 "$PSOPLAN" plan moved.json --radius 0.3 --world env3.world
+  one_line_error -- "env3.world: world: made from other obstacles: this world's obstacle 7 (obstacles\[7\]) is not the file's"
   ;;
 bad_scenarios)
   check_bad() {  # check_bad FILE FRAGMENT
