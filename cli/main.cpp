@@ -329,7 +329,8 @@ int main(int argc, char** argv) {
   bool curves = false;
   plan_cmd->add_flag("--curves", curves,
                      "--wkt and --svg: the true disk's route itself, tangent segments and CIRCULARSTRING arcs "
-                     "(judged exactly as a curve), instead of the polyline that circumscribes its arcs");
+                     "(judged exactly as a curve), instead of the polyline that circumscribes its arcs; an error without "
+                     "--wkt or --svg");
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
   plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt,
                        "write the C-space: the obstacles grown by the true disk (arcs exact, straight pieces outward "
