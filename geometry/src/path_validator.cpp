@@ -399,8 +399,8 @@ Point point_at(Point a, Point b, const Q& t) {
 }
 
 // The smaller root t of |a + t (b - a) - c|^2 = R^2 when ab enters the open disk (c, R) but
-// begins outside it: t = (-B - sqrt(B^2 - 4AC)) / 2A, irrational in general, so the point is
-// computed to 256 bits and then rounded.
+// begins outside it: t = 2C / (-B + sqrt(B^2 - 4AC)) (the form without cancellation, as B < 0
+// and C >= 0), irrational in general, so the point is computed to 256 bits and then rounded.
 Point circle_entry(Point a, Point b, const Circle& circle) {
   const QPoint qa = qpoint(a), c = qpoint(circle.center);
   const K::Vector_2 ab = qpoint(b) - qa, ca = qa - c;
@@ -410,10 +410,10 @@ Point circle_entry(Point a, Point b, const Circle& circle) {
   for (mpf_ptr f : {t, root, x}) mpf_init2(f, 256);
   mpf_set_q(root, discriminant.mpq());
   mpf_sqrt(root, root);
-  mpf_set_q(t, Q(-B).mpq());
-  mpf_sub(t, t, root);
-  mpf_set_q(x, Q(2 * A).mpq());
-  mpf_div(t, t, x);
+  mpf_set_q(x, Q(-B).mpq());
+  mpf_add(root, root, x);
+  mpf_set_q(t, Q(2 * C).mpq());
+  mpf_div(t, t, root);
   auto coordinate = [&](double from, double to) {
     mpf_set_q(x, (Q(to) - Q(from)).mpq());
     mpf_mul(x, x, t);
