@@ -175,12 +175,16 @@ TEST_CASE("crossing a circle: the entry point is irrational, rounded", "[validat
   REQUIRE(graze.violation->message().rfind("segment 0 comes closer than r", 0) == 0);
   // tangent to the circle itself: touching, not crossing
   REQUIRE_FALSE(check(obs, 0.125, {{-3, 1}, {3, 1}}).violation->crosses);
-  // beginning a hair outside the circle: the entry is that close to (-1, 0), not lost to cancellation
-  ValidationResult near = check(obs, 0.125, {{-1 - 0x1p-40, 0}, {3, 0}});
+  // beginning a hair outside the circle, slanted: the entry is still found to full precision,
+  // not lost to cancellation (on the circle, a hair from the start)
+  const Point start{-1 - 0x1p-40, 0};
+  ValidationResult near = check(obs, 0.125, {start, {3, 1}});
   REQUIRE(near.violation->crosses);
   REQUIRE_FALSE(near.violation->starts_inside);
-  REQUIRE(near.violation->entry.x == Approx(-1).epsilon(1e-15));
-  REQUIRE(near.violation->entry.x < -1);
+  const Point e = near.violation->entry;
+  REQUIRE(std::hypot(e.x, e.y) == Approx(1).epsilon(1e-15));
+  REQUIRE(std::hypot(e.x - start.x, e.y - start.y) < 0x1p-39);
+  REQUIRE(e.y > 0);
   ValidationResult inside = check(obs, 0.125, {{0, 0.5}, {3, 0.5}});
   REQUIRE(inside.violation->starts_inside);
   REQUIRE((inside.violation->entry == Point{0, 0.5}));
