@@ -57,12 +57,15 @@ class ContentHash {
 
 // What an item's plan depends on besides the settings: its scenario file (and the obstacle
 // file a scenario names), or its CSV row and obstacle file. A missing file hashes as missing.
+// With --obstacles, its path stands for the row's obstacles column (that the row lacks).
 class InputHasher {
  public:
+  explicit InputHasher(bool obstacles_flag) : obstacles_flag_(obstacles_flag) {}
   std::string hash(const BatchItem& item) {
     ContentHash h;
     if (item.scenario.empty()) {
       h.add(item.row_text);
+      if (obstacles_flag_) h.add("--obstacles " + item.obstacles);
       h.add(file_text(item.obstacles));
       return h.hex();
     }
@@ -86,6 +89,7 @@ class InputHasher {
     }
     return texts_.emplace(path, std::move(text)).first->second;
   }
+  bool obstacles_flag_;
   std::map<std::string, std::string> texts_;
 };
 
@@ -485,7 +489,7 @@ int run_batch(const BatchOptions& o) {
   for (const std::string& input : o.inputs)
     if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
   std::map<std::string, std::string> hashes;
-  InputHasher hasher;
+  InputHasher hasher(!o.obstacles_file.empty());
   for (const BatchItem& it : items) hashes[it.id] = hasher.hash(it);
   const json settings = settings_json(o);
   std::error_code ec;

@@ -159,6 +159,10 @@ batch_obstacles_flag)
   [ "$(strip m/results.jsonl)" = "$(strip o/results.jsonl)" ] || fail "merged shards differ from one batch"
   expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST --resume
   grep -q '3 items already in' err.txt || fail "--resume replanned: $(cat err.txt)"
+  cp maps/obs.wkt maps/same.wkt  # another --obstacles file, as another column would be: every row again
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/same.wkt --radius 0.1 --out o $FAST --resume
+  grep -q '0 items already in .* 3 earlier results were planned again' err.txt || fail "another --obstacles was not replanned: $(cat err.txt)"
+  expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST
   printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >maps/obs.wkt  # the map changed: every row again
   expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST --resume
   grep -q '0 items already in .* 3 earlier results were planned again' err.txt || fail "a changed map was not replanned: $(cat err.txt)"
