@@ -159,7 +159,9 @@ void for_each_edge(const Polygon& polygon, F f) {
 
 // Where segment ab (a != b) first enters the polygon's open interior, as the exact parameter t
 // in [0, 1) along ab, or nothing when it never does. Split ab at every boundary contact and test
-// each piece's midpoint exactly: the first piece inside begins at the entry.
+// each piece's midpoint exactly: the first piece inside begins at the entry. (It runs for every
+// violation, also the margin escape's many short probes: the exact kernel only where ab meets
+// an edge, and the rings converted once.)
 std::optional<Q> interior_entry(const Polygon& polygon, Point a, Point b) {
   const QPoint qa = qpoint(a), qb = qpoint(b);
   const K::Vector_2 ab = qb - qa;
@@ -167,6 +169,7 @@ std::optional<Q> interior_entry(const Polygon& polygon, Point a, Point b) {
   std::vector<Q> cuts{Q(0), Q(1)};
   auto param = [&](const QPoint& p) { return ((p - qa) * ab) / len2; };
   for_each_edge(polygon, [&](Point c, Point d) {
+    if (!segments_meet(a, b, c, d)) return;
     auto hit = CGAL::intersection(QSegment(qa, qb), QSegment(qpoint(c), qpoint(d)));
     if (!hit) return;
     if (const QPoint* p = boost::get<QPoint>(&*hit)) cuts.push_back(param(*p));
@@ -175,18 +178,23 @@ std::optional<Q> interior_entry(const Polygon& polygon, Point a, Point b) {
       cuts.push_back(param(s->target()));
     }
   });
+  if (cuts.size() == 2) return strictly_inside(polygon, a) ? std::optional<Q>(Q(0)) : std::nullopt;  // all in or out
   std::sort(cuts.begin(), cuts.end());
+  auto exact_ring = [](const Ring& ring) {
+    std::vector<QPoint> pts;
+    for (Point q : ring) pts.push_back(qpoint(q));
+    return pts;
+  };
+  const std::vector<QPoint> outer = exact_ring(polygon.outer);
+  std::vector<std::vector<QPoint>> holes;
+  for (const Ring& h : polygon.holes) holes.push_back(exact_ring(h));
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i] == cuts[i + 1]) continue;
-    QPoint m = qa + ab * ((cuts[i] + cuts[i + 1]) / 2);
     // The midpoint is rational, not a double: test it with the exact kernel.
-    auto side = [&](const Ring& ring) {
-      std::vector<QPoint> pts;
-      for (Point q : ring) pts.push_back(qpoint(q));
-      return CGAL::bounded_side_2(pts.begin(), pts.end(), m, K());
-    };
-    bool in = side(polygon.outer) == CGAL::ON_BOUNDED_SIDE;
-    for (const Ring& h : polygon.holes) in = in && side(h) == CGAL::ON_UNBOUNDED_SIDE;
+    const QPoint m = qa + ab * ((cuts[i] + cuts[i + 1]) / 2);
+    bool in = CGAL::bounded_side_2(outer.begin(), outer.end(), m, K()) == CGAL::ON_BOUNDED_SIDE;
+    for (const std::vector<QPoint>& h : holes)
+      in = in && CGAL::bounded_side_2(h.begin(), h.end(), m, K()) == CGAL::ON_UNBOUNDED_SIDE;
     if (in) return cuts[i];
   }
   return std::nullopt;
