@@ -57,12 +57,15 @@ class ContentHash {
 
 // What an item's plan depends on besides the settings: its scenario file (and the obstacle
 // file a scenario names), or its CSV row and obstacle file. A missing file hashes as missing.
+// With --obstacles, its path stands for the row's obstacles column (that the row lacks).
 class InputHasher {
  public:
+  explicit InputHasher(bool obstacles_flag) : obstacles_flag_(obstacles_flag) {}
   std::string hash(const BatchItem& item) {
     ContentHash h;
     if (item.scenario.empty()) {
       h.add(item.row_text);
+      if (obstacles_flag_) h.add("--obstacles " + item.obstacles);
       h.add(file_text(item.obstacles));
       return h.hex();
     }
@@ -86,6 +89,7 @@ class InputHasher {
     }
     return texts_.emplace(path, std::move(text)).first->second;
   }
+  bool obstacles_flag_;
   std::map<std::string, std::string> texts_;
 };
 
@@ -449,8 +453,23 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
   return kept;
 }
 
+// --obstacles stands in for a queries CSV's column: with no CSV among the inputs it would be
+// ignored, and a file it cannot read would make every row bad input.
+void check_obstacles_flag(const BatchOptions& o) {
+  if (o.obstacles_file.empty()) return;
+  auto is_csv = [](const std::string& f) { return f.size() >= 4 && f.compare(f.size() - 4, 4, ".csv") == 0; };
+  if (std::none_of(o.inputs.begin(), o.inputs.end(), is_csv))
+    throw InputError("--obstacles " + o.obstacles_file +
+                     ": it stands in for a queries CSV's obstacles column, and no input is a *.csv");
+  try {
+    read_text_file(o.obstacles_file);
+  } catch (const InputError& e) {
+    throw InputError("--obstacles " + std::string(e.what()));
+  }
+}
+
 std::vector<BatchItem> my_items(const BatchOptions& o) {
-  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.plan.common.overrides);
+  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.plan.common.overrides, o.obstacles_file);
   if (o.shard.empty()) return items;
   auto [k, n] = parse_shard(o.shard);
   std::vector<BatchItem> mine;
@@ -463,13 +482,14 @@ std::vector<BatchItem> my_items(const BatchOptions& o) {
 
 int run_batch(const BatchOptions& o) {
   const auto t0 = Clock::now();
+  check_obstacles_flag(o);
   std::vector<BatchItem> items = my_items(o);
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   BatchRunner runner(o, jobs);
   for (const std::string& input : o.inputs)
     if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
   std::map<std::string, std::string> hashes;
-  InputHasher hasher;
+  InputHasher hasher(!o.obstacles_file.empty());
   for (const BatchItem& it : items) hashes[it.id] = hasher.hash(it);
   const json settings = settings_json(o);
   std::error_code ec;
