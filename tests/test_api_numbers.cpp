@@ -62,7 +62,7 @@ TEST_CASE("solve answers NaN, inf and beyond 1e150 with bad_input, for every pla
   REQUIRE(solve(unit_square_world(), {{1e150, 0}, {5, 5}}).status == SolveStatus::ok);
 }
 
-TEST_CASE("solve checks its time limit: (0, 1e12] ms", "[solve][input]") {
+TEST_CASE("solve checks its time limit: more than 0 ms, at most 1e12", "[solve][input]") {
   const World world = unit_square_world();
   for (double bad : {kNaN, kInf, -kInf, 0.0, -0.0, -1.0, 1e13, 1e300}) {
     SolveOptions o;
