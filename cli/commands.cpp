@@ -112,6 +112,12 @@ std::pair<std::string, std::string> path_and_label(const std::string& arg) {
   return {arg.substr(0, colon), arg.substr(colon + 1)};
 }
 
+// A figure's warnings (text cut to fit, a swarm that never ran), each naming its flag and file.
+void warn_figure(const std::string& flag, const std::string& file, const std::vector<std::string>& warnings,
+                 const std::string& hint = "") {
+  for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << flag << " " << file << ": " << w << hint << "\n";
+}
+
 std::string file_stem(const std::string& path) {
   const std::size_t slash = path.find_last_of('/'), start = slash == std::string::npos ? 0 : slash + 1;
   const std::size_t dot = path.rfind('.');
@@ -125,7 +131,9 @@ FigureStyle figure_style(const FigureOptions& o) {
   if (!o.width.empty()) st.width = parse_figure_length(o.width, "--width");
   if (!o.height.empty()) st.height = parse_figure_length(o.height, "--height");
   const std::optional<Palette> palette = palette_from_string(o.palette);
-  if (!palette) throw InputError("--palette: '" + o.palette + "' is not a palette (okabe-ito, grayscale or classic)");
+  if (!palette)
+    throw InputError("--palette: '" + o.palette + "' is not a palette" +
+                     did_you_mean(o.palette, {"okabe-ito", "grayscale", "classic"}, "") + "; give okabe-ito, grayscale or classic");
   st.palette = *palette;
   st.show_title = !o.no_title;
   st.legend = !o.no_legend;
@@ -196,13 +204,22 @@ int run_plan(const PlanOptions& o) {
                               : s.name + " \xE2\x80\x94 " + sol.planner + " convergence" +
                                     (sol.planner == "paper" ? " (sum over grid lines)" : "") +
                                     (seeds.size() > 1 ? ", seeds " + o.seeds : "");
-    out.add(o.convergence_svg, render_convergence_svg(cf));
+    std::vector<std::string> warnings;
+    out.add(o.convergence_svg, render_convergence_svg(cf, &warnings));
+    warn_figure("--convergence-svg", o.convergence_svg, warnings);
   }
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) {
     SwarmFigure sf{&s, &cs, &trace, o.show_grid ? &sol.grid_lines : nullptr,
                    o.figure.title ? *o.figure.title : s.name + " \xE2\x80\x94 the " + sol.planner + " swarm at work", style};
-    out.add(o.swarm_svg, render_swarm_animation(sf));
-    out.add(o.swarm_strip, render_swarm_strip(sf));
+    // a straight guide: only a cost besides length gives the swarm something to search
+    const std::string hint = trace.skipped == SwarmSkip::straight_guide
+                                 ? " (--clearance-weight or --smoothness-weight gives the swarm a cost to trade against length)"
+                                 : "";
+    std::vector<std::string> animation_warnings, strip_warnings;
+    if (!o.swarm_svg.empty()) out.add(o.swarm_svg, render_swarm_animation(sf, &animation_warnings));
+    if (!o.swarm_strip.empty()) out.add(o.swarm_strip, render_swarm_strip(sf, &strip_warnings));
+    warn_figure("--swarm-svg", o.swarm_svg, animation_warnings, hint);
+    warn_figure("--swarm-strip", o.swarm_strip, strip_warnings, hint);
   }
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
   if (!o.cspace_wkt.empty())
@@ -224,7 +241,9 @@ int run_plan(const PlanOptions& o) {
       p.mark_vertices = o.show_grid;
       f.paths.push_back(std::move(p));
     }
-    out.add(o.svg, render_svg(f));
+    std::vector<std::string> warnings;
+    out.add(o.svg, render_svg(f, &warnings));
+    warn_figure("--svg", o.svg, warnings);
   }
   PlanReport report{&sol, &world, s.name, make_query(s), s.source};
   out.add(o.json, plan_report_json(report));  // last: it reports the lazily built C-space too
@@ -328,7 +347,9 @@ int run_render(const RenderOptions& o) {
   }
   Figure f{&s, cs, o.show_grid ? &grid : nullptr, o.figure.title ? *o.figure.title : s.name, std::move(paths), style};
   Outputs out;
-  out.add(o.svg, render_svg(f));
+  std::vector<std::string> warnings;
+  out.add(o.svg, render_svg(f, &warnings));
+  warn_figure("--svg", o.svg, warnings);
   out.write();
   return kOk;
 }

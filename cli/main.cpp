@@ -260,8 +260,8 @@ void check_extras(const CLI::App* cmd) {
 // The figure flags of plan and render (--svg; plan's --convergence-svg takes the size,
 // palette and title flags too).
 void add_figure_flags(CLI::App* cmd, FigureOptions& f) {
-  cmd->add_option("--title", f.title, "the figure's title (default: scenario, planner and length)");
-  cmd->add_flag("--no-title", f.no_title, "no title above the figure");
+  CLI::Option* title = cmd->add_option("--title", f.title, "the figure's title (default: scenario, planner and length)");
+  cmd->add_flag("--no-title", f.no_title, "no title above the figure (not with --title)")->excludes(title);
   cmd->add_option("--width", f.width, "figure width: 85mm (a two-column paper's column), 600px or 600 (default 640 px)");
   cmd->add_option("--height", f.height, "figure height in px or mm (default: from the width at equal aspect)");
   cmd->add_option("--palette", f.palette,

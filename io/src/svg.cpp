@@ -11,75 +11,88 @@ std::string axis_name(const char* axis, const std::string& units) {
   return units.empty() ? std::string(axis) : std::string(axis) + " (" + units + ")";
 }
 
-void axes(std::ostringstream& o, const Canvas& c, const std::string& units) {
+// The axes, at one step on both (the plot has equal aspect), the tick labels at `font`; the y
+// axis's name at `y_name_x`.
+void axes(std::ostringstream& o, const Canvas& c, const std::string& units, double step, double font, double y_name_x) {
   const Box& w = c.world();
-  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kTickFont) << "\" fill=\"#000000\">\n";
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(font) << "\" fill=\"#000000\">\n";
   const double bottom = c.top() + c.height();
-  for (const Tick& t : nice_ticks(w.xmin, w.xmax, std::max(2, static_cast<int>(c.width() / 70)))) {
+  for (const Tick& t : ticks_at_step(w.xmin, w.xmax, step)) {
     const double X = c.X(t.value);
     o << "<line x1=\"" << num(X) << "\" y1=\"" << num(bottom) << "\" x2=\"" << num(X) << "\" y2=\"" << num(bottom + 4)
-      << "\" stroke=\"#000000\"/>\n<text x=\"" << num(X) << "\" y=\"" << num(bottom + 4 + kTickFont)
+      << "\" stroke=\"#000000\"/>\n<text x=\"" << num(X) << "\" y=\"" << num(bottom + 4 + font)
       << "\" text-anchor=\"middle\">" << t.label << "</text>\n";
   }
-  for (const Tick& t : nice_ticks(w.ymin, w.ymax, std::max(2, static_cast<int>(c.height() / 55)))) {
+  for (const Tick& t : ticks_at_step(w.ymin, w.ymax, step)) {
     const double Y = c.Y(t.value);
     o << "<line x1=\"" << num(c.left() - 4) << "\" y1=\"" << num(Y) << "\" x2=\"" << num(c.left()) << "\" y2=\""
-      << num(Y) << "\" stroke=\"#000000\"/>\n<text x=\"" << num(c.left() - 6) << "\" y=\"" << num(Y + 0.35 * kTickFont)
+      << num(Y) << "\" stroke=\"#000000\"/>\n<text x=\"" << num(c.left() - 6) << "\" y=\"" << num(Y + 0.35 * font)
       << "\" text-anchor=\"end\">" << t.label << "</text>\n";
   }
   o << "<text x=\"" << num(c.left() + c.width() / 2) << "\" y=\"" << num(bottom + 8 + kTickFont + kLabelFont)
     << "\" text-anchor=\"middle\" font-size=\"" << num(kLabelFont) << "\">" << escape(axis_name("x", units)) << "</text>\n";
-  const double yl = c.top() + c.height() / 2, xl = 4 + 0.8 * kLabelFont;
-  o << "<text x=\"" << num(xl) << "\" y=\"" << num(yl) << "\" text-anchor=\"middle\" font-size=\"" << num(kLabelFont)
-    << "\" transform=\"rotate(-90 " << num(xl) << " " << num(yl) << ")\">" << escape(axis_name("y", units))
+  const double yl = c.top() + c.height() / 2;
+  o << "<text x=\"" << num(y_name_x) << "\" y=\"" << num(yl) << "\" text-anchor=\"middle\" font-size=\"" << num(kLabelFont)
+    << "\" transform=\"rotate(-90 " << num(y_name_x) << " " << num(yl) << ")\">" << escape(axis_name("y", units))
     << "</text>\n</g>\n";
+}
+
+// The tick font at which the x labels do not overlap (down to kMinFont), and whether they fit.
+std::pair<double, bool> tick_font(const Canvas& c, double step) {
+  double widest = 0;
+  for (const Tick& t : ticks_at_step(c.world().xmin, c.world().xmax, step)) widest = std::max(widest, fit_width(t.label, 1));
+  const double room = step * c.scale() - 4;  // 4 px between neighbouring labels
+  if (widest * kTickFont <= room) return {kTickFont, true};
+  const double font = std::max(kMinFont, std::floor(2 * room / widest) / 2);
+  return {font, widest * font <= room && 1.2 * font <= step * c.scale()};
 }
 
 void start_goal_marker(std::ostringstream& o, double x, double y, bool start, const Colours& k) {
   o << mark_svg(start ? Mark::circle : Mark::square, x, y, start ? k.start : k.goal, 4.5);
 }
 
-void draw_legend(std::ostringstream& o, const std::vector<LegendEntry>& entries,
-                 const std::vector<std::vector<std::size_t>>& rows, double left, double top, Palette palette) {
+// A legend entry placed on the page: its swatch's left, its first line's middle, its text.
+struct PlacedEntry {
+  std::size_t index;
+  double x, y;
+  FittedText text;
+};
+
+void draw_legend(std::ostringstream& o, const std::vector<LegendEntry>& entries, const std::vector<PlacedEntry>& placed,
+                 double font, Palette palette) {
   const Colours& k = colours(palette);
-  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLegendFont) << "\" fill=\"#000000\">\n";
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    double x = left;
-    const double y = top + r * kLegendRow + kLegendRow / 2;  // the row's middle
-    for (std::size_t i : rows[r]) {
-      const LegendEntry& e = entries[i];
-      const double mid = x + kSwatch / 2;
-      switch (e.kind) {
-        case LegendEntry::obstacle:
-          o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8)
-            << "\" height=\"10\" fill=\"" << k.obstacle << "\"/>\n";
-          break;
-        case LegendEntry::cspace:
-          o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8) << "\" height=\"10\" fill=\""
-            << k.cspace_fill << "\" stroke=\"" << k.cspace_stroke << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
-          break;
-        case LegendEntry::path: {
-          const PathStyle st = path_style(palette, e.path_index);
-          o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y)
-            << "\" stroke=\"" << st.colour << "\" stroke-width=\"2\"" << dash_attribute(st.dash) << "/>\n"
-            << mark_svg(st.mark, mid, y, st.colour, 3);
-          break;
-        }
-        case LegendEntry::start: start_goal_marker(o, mid, y, true, k); break;
-        case LegendEntry::goal: start_goal_marker(o, mid, y, false, k); break;
-        case LegendEntry::robot:
-          o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << k.robot
-            << "\" stroke-width=\"1\"/>\n";
-          break;
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(font) << "\" fill=\"#000000\">\n";
+  for (const PlacedEntry& p : placed) {
+    const LegendEntry& e = entries[p.index];
+    const double x = p.x, y = p.y, mid = x + kSwatch / 2;
+    switch (e.kind) {
+      case LegendEntry::obstacle:
+        o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8)
+          << "\" height=\"10\" fill=\"" << k.obstacle << "\"/>\n";
+        break;
+      case LegendEntry::cspace:
+        o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8) << "\" height=\"10\" fill=\""
+          << k.cspace_fill << "\" stroke=\"" << k.cspace_stroke << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
+        break;
+      case LegendEntry::path: {
+        const PathStyle st = path_style(palette, e.path_index);
+        o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y)
+          << "\" stroke=\"" << st.colour << "\" stroke-width=\"2\"" << dash_attribute(st.dash) << "/>\n"
+          << mark_svg(st.mark, mid, y, st.colour, 3);
+        break;
       }
-      o << "<text x=\"" << num(x + kSwatch + kSwatchGap) << "\" y=\"" << num(y + 0.35 * kLegendFont) << "\">"
-        << escape(e.text) << "</text>\n";
-      x += kSwatch + kSwatchGap + text_width(e.text, kLegendFont) + kEntryGap;
+      case LegendEntry::start: start_goal_marker(o, mid, y, true, k); break;
+      case LegendEntry::goal: start_goal_marker(o, mid, y, false, k); break;
+      case LegendEntry::robot:
+        o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << k.robot
+          << "\" stroke-width=\"1\"/>\n";
+        break;
     }
+    const std::string size = p.text.font != font ? " font-size=\"" + num(p.text.font) + "\"" : std::string();
+    o << text_lines_svg(p.text, x + kSwatch + kSwatchGap, y + 0.35 * p.text.font, "", size);
   }
   o << "</g>\n";
 }
-
 
 std::vector<LegendEntry> legend_entries(const Figure& f) {
   const Scenario& s = *f.scenario;
@@ -102,53 +115,181 @@ std::vector<LegendEntry> legend_entries(const Figure& f) {
   return e;
 }
 
-// The figure's size: the plot at equal aspect, the margins, the title and the legend.
-struct Layout {
-  double width = 0, height = 0, left = 0, top = 0, plot_width = 0, legend_top = 0;
-  std::vector<std::vector<std::size_t>> legend;
+// ---- the layout: the plot as large as the page allows at equal aspect, centred; the legend
+// below it (rows) or beside it (columns), whichever leaves the plot larger ----
+
+double legend_row(double font) { return kLegendRow * font / kLegendFont; }
+// An entry's width: as laid out (`fit` false: the advance to the next entry) or as measured to fit.
+double entry_width(const FittedText& t, bool fit) {
+  double w = 0;
+  for (const std::string& line : t.lines) w = std::max(w, fit ? fit_width(line, t.font) : text_width(line, t.font));
+  return kSwatch + kSwatchGap + w;
+}
+
+struct LegendBlock {
+  std::vector<PlacedEntry> entries;  // relative to the block's top left
+  double width = 0, height = 0, font = kLegendFont;
 };
+
+// Rows, left to right, a new row when the next entry does not fit in `width` (an entry's text
+// wraps to two lines when it alone is too wide); a row is as high as its tallest entry.
+LegendBlock legend_rows(const std::vector<LegendEntry>& entries, double width, double font) {
+  LegendBlock b;
+  b.font = font;
+  const double row = legend_row(font);
+  double x = 0, y = 0;
+  std::size_t lines = 1;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    FittedText t = fit_text(entries[i].text, width - kSwatch - kSwatchGap, font, 2);
+    const double fit = entry_width(t, true), advance = std::max(entry_width(t, false), fit - kEntryGap / 2);
+    if (x > 0 && x + fit > width) y += static_cast<double>(lines) * row, x = 0, lines = 1;
+    b.entries.push_back({i, x, y + row / 2, t});
+    lines = std::max(lines, t.lines.size());
+    b.width = std::max(b.width, x + fit);
+    x += advance + kEntryGap;
+  }
+  b.height = entries.empty() ? 0 : y + static_cast<double>(lines) * row + 6;
+  return b;
+}
+
+// Columns, filled top to bottom: each entry's text at most `text_width` wide (two lines).
+LegendBlock legend_columns(const std::vector<LegendEntry>& entries, std::size_t columns, double max_text, double font) {
+  LegendBlock b;
+  b.font = font;
+  const double row = legend_row(font);
+  const std::size_t per_column = (entries.size() + columns - 1) / columns;
+  double x = 0;
+  for (std::size_t first = 0; first < entries.size(); first += per_column) {
+    double y = 0, w = 0;
+    for (std::size_t i = first; i < std::min(entries.size(), first + per_column); ++i) {
+      FittedText t = fit_text(entries[i].text, max_text, font, 2);
+      w = std::max(w, entry_width(t, true));
+      b.entries.push_back({i, x, y + row / 2, t});
+      y += static_cast<double>(t.lines.size()) * row;
+    }
+    b.height = std::max(b.height, y);
+    x += w + kEntryGap;
+  }
+  b.width = std::max(0.0, x - kEntryGap);
+  return b;
+}
+
+struct Layout {
+  double width = 0, height = 0;
+  double left = 0, top = 0, plot_width = 0;  // the plot (its height: the window's aspect)
+  double y_name_x = 0;                       // the y axis's name
+  Box world;                                 // the window drawn: a crop widens to fill its room
+  FittedText title;
+  double title_x = 0;
+  LegendBlock legend;
+  double legend_left = 0, legend_top = 0;
+};
+
+// A crop's window widened (about its centre) to the aspect of its room: the plot fills it.
+Box widen_to(const Box& b, double aspect) {
+  const double cx = (b.xmin + b.xmax) / 2, cy = (b.ymin + b.ymax) / 2;
+  double w = b.xmax - b.xmin, h = b.ymax - b.ymin;
+  if (h / w > aspect) w = h / aspect;
+  else h = w * aspect;
+  return {cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2};
+}
+
+// The page's width and height both given: the legend below or beside, at the largest font
+// (10 px down to 8 px) that leaves the plot at least 3/4 of its size without a legend.
+void fit_to_page(Layout& l, const Figure& f, const std::vector<LegendEntry>& entries, double margin_left,
+                 double right, double top, double below) {
+  const Box& w = l.world;
+  const double wx = w.xmax - w.xmin, wy = w.ymax - w.ymin;
+  const double room_w = l.width - margin_left - right, room_h = l.height - top - below;
+  auto scale = [&](double rw, double rh) { return rw > 0 && rh > 0 ? std::min(rw / wx, rh / wy) : 0.0; };
+  struct Choice {
+    double scale = -1, rw = 0, rh = 0;
+    bool beside = false;
+    LegendBlock legend;
+  } best;
+  const bool legend = f.style.legend && !entries.empty();
+  for (double font : {kLegendFont, 9.0, kMinFont}) {
+    Choice at;
+    const LegendBlock rows = legend ? legend_rows(entries, room_w, font) : LegendBlock{};
+    at = {scale(room_w, room_h - rows.height), room_w, room_h - rows.height, false, rows};
+    for (std::size_t k = 1; legend && k <= 3; ++k) {
+      LegendBlock cols = legend_columns(entries, k, 0.45 * l.width / static_cast<double>(k), font);
+      if (cols.height > l.height - top - 10) continue;
+      const double rw = room_w - cols.width - 16;
+      if (scale(rw, room_h) > at.scale) at = {scale(rw, room_h), rw, room_h, true, cols};
+      break;
+    }
+    if (at.scale > best.scale) best = at;
+    if (at.scale >= 0.75 * scale(room_w, room_h)) {
+      best = at;
+      break;
+    }
+  }
+  const double rw = std::max(best.rw, 10.0), rh = std::max(best.rh, 10.0);
+  if (f.style.crop) l.world = widen_to(l.world, rh / rw);
+  const double s = scale(rw, rh), plot_w = s * (l.world.xmax - l.world.xmin), plot_h = s * (l.world.ymax - l.world.ymin);
+  l.plot_width = plot_w;
+  l.legend = best.legend;
+  if (best.beside) {
+    l.left = margin_left + (rw - plot_w) / 2;
+    l.top = top + (rh - plot_h) / 2;
+    l.legend_left = l.left + plot_w + 16;
+    l.legend_top = std::max(top, l.top + (plot_h - l.legend.height) / 2);
+  } else {
+    l.left = margin_left + (rw - plot_w) / 2;
+    l.top = top + (rh - plot_h) / 2;
+    l.legend_left = std::clamp(l.left + plot_w / 2 - l.legend.width / 2, margin_left, std::max(margin_left, l.width - right - l.legend.width));
+    l.legend_top = l.top + plot_h + below;
+  }
+}
 
 Layout layout(const Figure& f, const Box& world, const std::vector<LegendEntry>& entries, double y_label_width) {
   const FigureStyle& st = f.style;
   Layout l;
-  l.left = 6 + 1.2 * kLabelFont + y_label_width + 8;
-  const double right = 12;
-  l.top = st.show_title && !f.title.empty() ? 10 + kTitleFont + 8 : 10;
+  l.world = world;
+  const double margin_left = 6 + 1.2 * kLabelFont + y_label_width + 8, right = 12;
   const double below = 4 + kTickFont + 8 + kLabelFont + 8;  // tick labels and the x label
   const double aspect = (world.ymax - world.ymin) / (world.xmax - world.xmin);
-  auto legend_height = [&](double width) {
-    if (!st.legend || entries.empty()) return 0.0;
-    return legend_rows(entries, width - l.left - right).size() * kLegendRow + 6;
-  };
+  const bool titled = st.show_title && !f.title.empty();
+  const bool legend = st.legend && !entries.empty();
   if (st.width || !st.height) {
     l.width = st.width ? st.width->px() : 640;
-    l.plot_width = std::max(10.0, l.width - l.left - right);
-    const double legend = legend_height(l.width);
-    double plot_height = l.plot_width * aspect;
-    if (st.height) {  // both given: the plot shrinks to fit, at equal aspect
-      l.height = st.height->px();
-      const double room = std::max(10.0, l.height - l.top - below - legend);
-      if (plot_height > room) plot_height = room, l.plot_width = room / aspect;
-    } else {  // a tall world: the plot at most 1.5 times as high as wide, narrower instead
-      if (plot_height > kTallest * l.plot_width) plot_height = kTallest * l.plot_width, l.plot_width = plot_height / aspect;
-      l.height = l.top + plot_height + below + legend;
-    }
-    l.legend_top = l.top + plot_height + below;
-  } else {  // only the height: the width follows
-    l.height = st.height->px();
-    double plot_height = std::max(10.0, l.height - l.top - below - 2 * kLegendRow - 6);
-    l.plot_width = plot_height / aspect;
-    l.width = l.left + l.plot_width + right;
-    const double legend = legend_height(std::max(l.width, 240.0));
-    plot_height = std::max(10.0, l.height - l.top - below - legend);
-    l.plot_width = plot_height / aspect;
-    l.width = std::max(l.left + l.plot_width + right, 240.0);
-    l.legend_top = l.top + plot_height + below;
+  } else {  // only the height: the width follows (the plot at its height, the legend in rows below)
+    const double top = titled ? 10 + kTitleFont + 8 : 10;
+    double plot_height = std::max(10.0, st.height->px() - top - below - 2 * kLegendRow - 6);
+    l.width = margin_left + plot_height / aspect + right;
+    const double legend_h = legend ? legend_rows(entries, std::max(l.width, 240.0) - margin_left - right, kLegendFont).height : 0;
+    plot_height = std::max(10.0, st.height->px() - top - below - legend_h);
+    l.width = std::max(margin_left + plot_height / aspect + right, 240.0);
   }
-  if (st.legend) l.legend = legend_rows(entries, l.width - l.left - right);
+  if (titled) l.title = fit_text(f.title, l.width - 20, kTitleFont, 2);
+  const double top = titled ? 10 + l.title.font + static_cast<double>(l.title.lines.size() - 1) * 1.2 * l.title.font + 8 : 10;
+  if (st.height) {
+    l.height = st.height->px();
+    fit_to_page(l, f, entries, margin_left, right, top, below);
+  } else {  // the height follows: the plot as wide as the page, at most 1.5 times as high as wide
+    const double room_w = l.width - margin_left - right;
+    double plot_w = std::max(10.0, room_w), plot_h = plot_w * aspect;
+    if (plot_h > kTallest * plot_w) {
+      plot_h = kTallest * plot_w;
+      if (st.crop) l.world = widen_to(world, kTallest);
+      else plot_w = plot_h / aspect;
+    }
+    if (legend) l.legend = legend_rows(entries, room_w, kLegendFont);
+    l.plot_width = plot_w;
+    l.left = margin_left + (room_w - plot_w) / 2;
+    l.top = top;
+    l.height = top + plot_h + below + l.legend.height;
+    l.legend_left = margin_left;
+    l.legend_top = top + plot_h + below;
+  }
+  l.y_name_x = l.left - margin_left + 4 + 0.8 * kLabelFont;
+  // the title over the plot's middle, moved in where it would leave the page
+  double widest = 0;
+  for (const std::string& line : l.title.lines) widest = std::max(widest, fit_width(line, l.title.font));
+  l.title_x = std::clamp(l.left + l.plot_width / 2, 10 + widest / 2, std::max(10 + widest / 2, l.width - 10 - widest / 2));
   return l;
 }
-
 
 void draw_path(std::ostringstream& o, const Canvas& c, const FigurePath& p, std::size_t index, Palette palette) {
   const PathStyle st = path_style(palette, index);
@@ -200,18 +341,8 @@ FigureLength parse_figure_length(const std::string& text, const std::string& wha
 }
 
 std::vector<Tick> nice_ticks(double lo, double hi, int target) {
-  std::vector<Tick> out;
-  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
-  double step = nice_step(hi - lo, target);
-  const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
-  if (last - first > 60) return out;  // a step below the coordinates' resolution
-  const int decimals = static_cast<int>(std::max(0.0, -std::floor(std::log10(step) + 1e-9)));
-  // by index: where a step is below an ulp of lo, first + 1 == first and a "++k" never ends
-  for (int i = 0; i <= static_cast<int>(last - first); ++i) {
-    const double v = (first + i) * step;
-    if (out.empty() || v > out.back().value) out.push_back({v, fixed_label(v, decimals)});
-  }
-  return out;
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return {};
+  return ticks_at_step(lo, hi, nice_step(hi - lo, target));
 }
 
 std::vector<Tick> nice_log_ticks(double lo, double hi, int target) {
@@ -239,16 +370,54 @@ std::vector<Tick> nice_log_ticks(double lo, double hi, int target) {
   return nice_ticks(lo, hi, target);
 }
 
-std::string render_svg(const Figure& f) {
+namespace {
+
+double widest_label(const std::vector<Tick>& ticks, double font) {
+  double w = 0;
+  for (const Tick& t : ticks) w = std::max(w, text_width(t.label, font));
+  return w;
+}
+
+// "SP" / "GP" beside its marker: above right, or mirrored where that would leave the plot.
+void endpoint_label(std::ostringstream& o, const Canvas& c, Point p, const char* text) {
+  const double x = c.X(p.x), y = c.Y(p.y), w = fit_width(text, kLabelFont, true);
+  const bool left = x + 7 + w > c.left() + c.width(), down = y - 7 - kLabelFont < c.top();
+  o << "<text x=\"" << num(left ? x - 7 : x + 7) << "\" y=\"" << num(down ? y + 7 + kLabelFont : y - 7) << "\""
+    << (left ? " text-anchor=\"end\"" : "") << " font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLabelFont)
+    << "\" font-weight=\"bold\">" << text << "</text>\n";
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
   const Scenario& s = *f.scenario;
   const Palette palette = f.style.palette;
   const Colours& k = colours(palette);
   const Box world = world_box(f);
   const std::vector<LegendEntry> entries = legend_entries(f);
-  double y_label_width = 0;
-  for (const Tick& t : nice_ticks(world.ymin, world.ymax, 8)) y_label_width = std::max(y_label_width, text_width(t.label, kTickFont));
-  const Layout l = layout(f, world, entries, y_label_width);
-  const Canvas c(world, l.left, l.top, l.plot_width);
+  double y_label_width = widest_label(nice_ticks(world.ymin, world.ymax, 8), kTickFont);
+  Layout l = layout(f, world, entries, y_label_width);
+  auto canvas = [&] { return Canvas(l.world, l.left, l.top, l.plot_width); };
+  double step = shared_step(l.world, l.plot_width, canvas().height());
+  // the y labels at the step chosen may be wider than assumed: lay out again with their width
+  const double y_labels = widest_label(ticks_at_step(l.world.ymin, l.world.ymax, step), kTickFont);
+  if (y_labels > y_label_width + 0.5) {
+    l = layout(f, world, entries, y_labels);
+    step = shared_step(l.world, l.plot_width, canvas().height());
+  }
+  const Canvas c = canvas();
+  const auto [tick_size, ticks_fit] = tick_font(c, step);
+  std::vector<std::string> notes;
+  const std::string size = num(l.width) + " x " + num(l.height) + " px";
+  if (l.title.cut) notes.push_back("the title " + quoted(f.title) + " does not fit on two lines of a " + size + " figure even at 6 pt: cut to " + quoted(l.title.lines.back()));
+  for (const PlacedEntry& e : l.legend.entries)
+    if (e.text.cut) notes.push_back("the legend entry " + quoted(entries[e.index].text) + " does not fit on two lines even at 6 pt: cut");
+  if (!ticks_fit) notes.push_back("the x axis's tick labels overlap even at 6 pt: the plot is only " + num(c.width()) + " px wide");
+  if (c.width() < 40 || c.height() < 40)
+    notes.push_back("the plot is only " + num(c.width()) + " x " + num(c.height()) + " px in a " + size + " figure");
+  if (warnings) warnings->insert(warnings->end(), notes.begin(), notes.end());
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" " << size_attributes(f.style, l.width, l.height)
@@ -258,26 +427,25 @@ std::string render_svg(const Figure& f) {
     << num(c.width()) << "\" height=\"" << num(c.height()) << "\"/></clipPath></defs>\n"
     << "<rect x=\"0\" y=\"0\" width=\"" << num(l.width) << "\" height=\"" << num(l.height) << "\" fill=\"#ffffff\"/>\n";
   if (f.style.show_title && !f.title.empty())
-    o << "<text x=\"" << num(c.left() + c.width() / 2) << "\" y=\"" << num(10 + kTitleFont) << "\" text-anchor=\"middle\" font-family=\""
-      << kFontFamily << "\" font-size=\"" << num(kTitleFont) << "\">" << escape(f.title) << "</text>\n";
+    o << text_lines_svg(l.title, l.title_x, 10 + l.title.font, "middle",
+                        std::string(" font-family=\"") + kFontFamily + "\" font-size=\"" + num(l.title.font) + "\"");
   o << "<g clip-path=\"url(#plot)\">\n";
   draw_world(o, c, s, f.cspace, f.grid, k);
   for (std::size_t i = 0; i < f.paths.size(); ++i) draw_path(o, c, f.paths[i], i, palette);
   if (s.start && s.robot_radius && *s.robot_radius > 0)
     o << "<circle cx=\"" << num(c.X(s.start->x)) << "\" cy=\"" << num(c.Y(s.start->y)) << "\" r=\""
       << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"" << k.robot << "\" stroke-width=\"1\"/>\n";
-  auto label = [&](Point p, const char* text, bool start) {
-    start_goal_marker(o, c.X(p.x), c.Y(p.y), start, k);
-    o << "<text x=\"" << num(c.X(p.x) + 7) << "\" y=\"" << num(c.Y(p.y) - 7) << "\" font-family=\"" << kFontFamily
-      << "\" font-size=\"" << num(kLabelFont) << "\" font-weight=\"bold\">" << text << "</text>\n";
-  };
   o << "</g>\n";
-  if (s.start) label(*s.start, "SP", true);
-  if (s.goal) label(*s.goal, "GP", false);
+  if (s.start) start_goal_marker(o, c.X(s.start->x), c.Y(s.start->y), true, k), endpoint_label(o, c, *s.start, "SP");
+  if (s.goal) start_goal_marker(o, c.X(s.goal->x), c.Y(s.goal->y), false, k), endpoint_label(o, c, *s.goal, "GP");
   o << "<rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width())
     << "\" height=\"" << num(c.height()) << "\" fill=\"none\" stroke=\"#000000\"/>\n";
-  axes(o, c, f.style.units);
-  if (f.style.legend) draw_legend(o, entries, l.legend, c.left(), l.legend_top, palette);
+  axes(o, c, f.style.units, step, tick_size, l.y_name_x);
+  if (f.style.legend) {
+    std::vector<PlacedEntry> placed = l.legend.entries;
+    for (PlacedEntry& e : placed) e.x += l.legend_left, e.y += l.legend_top;
+    draw_legend(o, entries, placed, l.legend.font, palette);
+  }
   o << "</svg>\n";
   return o.str();
 }

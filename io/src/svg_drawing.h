@@ -188,12 +188,130 @@ inline double nice_step(double range, int target) {
   return 10 * p;
 }
 
+// The multiples of `step` in [lo, hi], labelled to the step's decimals (empty when the step is
+// below the coordinates' resolution).
+inline std::vector<Tick> ticks_at_step(double lo, double hi, double step) {
+  std::vector<Tick> out;
+  const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+  if (!(last - first <= 60)) return out;
+  const int decimals = static_cast<int>(std::max(0.0, -std::floor(std::log10(step) + 1e-9)));
+  // by index: where a step is below an ulp of lo, first + 1 == first and a "++k" never ends
+  for (int i = 0; i <= static_cast<int>(last - first); ++i) {
+    const double v = (first + i) * step;
+    if (out.empty() || v > out.back().value) out.push_back({v, fixed_label(v, decimals)});
+  }
+  return out;
+}
+
+inline int tick_count(double lo, double hi, double step) {
+  return static_cast<int>(std::floor(hi / step + 1e-9) - std::ceil(lo / step - 1e-9)) + 1;
+}
+
+// The next smaller step of 1, 2, 5 x 10^k: 10 -> 5 -> 2 -> 1.
+inline double smaller_step(double step) {
+  const double p = std::pow(10, std::floor(std::log10(step) + 1e-9)), m = step / p;
+  return m > 4.5 ? 2 * p : m > 1.5 ? p : 0.5 * p;
+}
+
+// One step for both axes of an equal-aspect plot `plot_w` x `plot_h` px: a tick about every
+// 70 px along x and 55 px along y, the finer of the two, and fine enough for at least three
+// labels on each axis.
+inline double shared_step(const Box& w, double plot_w, double plot_h) {
+  double step = std::min(nice_step(w.xmax - w.xmin, std::max(2, static_cast<int>(plot_w / 70))),
+                         nice_step(w.ymax - w.ymin, std::max(2, static_cast<int>(plot_h / 55))));
+  for (int i = 0; i < 12 && (tick_count(w.xmin, w.xmax, step) < 3 || tick_count(w.ymin, w.ymax, step) < 3); ++i)
+    step = smaller_step(step);
+  return step;
+}
+
 // ---- the path figure's layout ----
 
+// DejaVu Sans's advance widths of ASCII 32 .. 126 in 1/1000 em (it is wider than Helvetica and
+// Arial, so text measured with it fits with those too); any other character counts 1 em.
+constexpr std::array<short, 95> kCharWidths{
+    318, 401, 460, 838, 636, 950, 780, 275, 390, 390, 500, 838, 318, 361, 318, 337, 636, 636, 636, 636, 636, 636, 636, 636,
+    636, 636, 337, 337, 838, 838, 838, 531, 1000, 684, 686, 698, 770, 632, 575, 775, 752, 295, 295, 656, 557, 863, 748, 787,
+    603, 787, 695, 635, 611, 732, 684, 989, 685, 611, 685, 390, 337, 390, 838, 500, 500, 613, 635, 550, 635, 615, 352, 635,
+    634, 278, 278, 579, 278, 974, 634, 612, 635, 635, 411, 521, 392, 634, 592, 818, 592, 592, 525, 636, 337, 636, 838};
+
+// The layout's measure of text at a font size (px) since the first figures: 0.56 em a
+// character. Positions follow it, so that figures that fit stay as they were.
 inline double text_width(const std::string& s, double font) {
   std::size_t chars = 0;
   for (unsigned char c : s) chars += (c & 0xc0) != 0x80;  // UTF-8: count characters, not bytes
   return 0.56 * font * static_cast<double>(chars);
+}
+
+// Whether text fits is decided by the larger of that and the font's own widths, so that no
+// text is under-measured (digits and capitals are wider than 0.56 em; bold about 7 % wider).
+inline double fit_width(const std::string& s, double font, bool bold = false) {
+  double ems = 0;
+  for (unsigned char c : s)
+    if ((c & 0xc0) != 0x80) ems += c >= 32 && c < 127 ? kCharWidths[c - 32] / 1000.0 : 1.0;
+  return std::max(text_width(s, font), ems * (bold ? 1.07 : 1.0) * font);
+}
+
+// 6 pt at 96 px per inch: text shrinks to fit down to this size, and no further (then it is
+// wrapped, and what still does not fit is cut with a warning).
+constexpr double kMinFont = 8;
+
+// Text fitted to a width: in lines, at a font size; `cut` when even kMinFont and `max_lines`
+// lines could not hold it all and its end was replaced by "...".
+struct FittedText {
+  std::vector<std::string> lines;
+  double font = 0;
+  bool cut = false;
+  double height(double leading = 1.2) const { return static_cast<double>(lines.size()) * font * leading; }
+};
+
+// Greedy word wrap at spaces; a word wider than the width stays whole on its own line.
+inline std::vector<std::string> wrap_words(const std::string& text, double width, double font) {
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    if (!lines.empty() && fit_width(lines.back() + " " + word, font) <= width) lines.back() += " " + word;
+    else lines.push_back(word);
+  }
+  if (lines.empty()) lines.emplace_back();
+  return lines;
+}
+
+// The text on one line at `font` when it fits; else wrapped into at most `max_lines` lines,
+// at `font` or smaller down to kMinFont; else at kMinFont cut to fit, marked `cut`.
+inline FittedText fit_text(const std::string& text, double width, double font, int max_lines) {
+  if (fit_width(text, font) <= width) return {{text}, font, false};
+  for (double f = font; f >= kMinFont - 1e-9; f -= 0.5) {
+    std::vector<std::string> lines = wrap_words(text, width, f);
+    bool fits = static_cast<int>(lines.size()) <= max_lines;
+    for (const std::string& l : lines) fits = fits && fit_width(l, f) <= width;
+    if (fits) return {lines, f, false};
+  }
+  // cut: fill the lines character by character (UTF-8 whole), the last ending in "..."
+  FittedText t{{}, kMinFont, true};
+  std::size_t at = 0;
+  while (at < text.size() && static_cast<int>(t.lines.size()) < max_lines) {
+    const bool last = static_cast<int>(t.lines.size()) + 1 == max_lines;
+    std::string line;
+    while (at < text.size()) {
+      std::size_t next = at + 1;
+      while (next < text.size() && (static_cast<unsigned char>(text[next]) & 0xc0) == 0x80) ++next;
+      const std::string longer = line + text.substr(at, next - at);
+      if (fit_width(last ? longer + "..." : longer, kMinFont) > width && !line.empty()) break;
+      line = longer, at = next;
+    }
+    t.lines.push_back(last && at < text.size() ? line + "..." : line);
+  }
+  t.cut = at < text.size();
+  return t;
+}
+
+// <text> elements for fitted lines: the first line's baseline at y, the others below it.
+inline std::string text_lines_svg(const FittedText& t, double x, double y, const char* anchor, const std::string& extra = "") {
+  std::string o;
+  for (std::size_t i = 0; i < t.lines.size(); ++i)
+    o += "<text x=\"" + num(x) + "\" y=\"" + num(y + static_cast<double>(i) * 1.2 * t.font) + "\"" +
+         (*anchor ? std::string(" text-anchor=\"") + anchor + "\"" : std::string()) + extra + ">" + escape(t.lines[i]) + "</text>\n";
+  return o;
 }
 
 struct LegendEntry {

@@ -89,10 +89,23 @@ std::string svg_open(const FigureStyle& st, double W, double H, const std::strin
   return o.str();
 }
 
-std::string no_swarm_note(double x, double y) {
-  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" text-anchor=\"middle\" font-family=\"" + kFontFamily +
-         "\" font-size=\"" + num(kLabelFont) +
-         "\">no swarm ran: the guide is proven optimal (pso's --swarm-on-optimal-guide runs it anyway)</text>\n";
+// Why the trace holds no swarm, for the figure's note and its warning.
+std::string no_swarm_reason(const SwarmTrace& t) {
+  switch (t.skipped) {
+    case SwarmSkip::optimal_guide: return "no swarm ran: the guide is proven optimal (pso's --swarm-on-optimal-guide runs it anyway)";
+    case SwarmSkip::straight_guide:
+      return "no swarm ran: only length counts and the straight line from start to goal is free, the shortest path";
+    case SwarmSkip::none: break;
+  }
+  return "no swarm ran: the planner recorded no iteration";
+}
+
+// The page of a trace without a swarm: its reason, centred, wrapped to the page.
+std::string no_swarm_page(const SwarmTrace& t, double width, double top, std::vector<std::string>* warnings) {
+  const FittedText note = fit_text(no_swarm_reason(t), width - 20, kLabelFont, 3);
+  if (warnings) warnings->push_back(no_swarm_reason(t) + "; the figure shows only this note");
+  return text_lines_svg(note, width / 2, top + 40, "middle",
+                        std::string(" font-family=\"") + kFontFamily + "\" font-size=\"" + num(note.font) + "\"") + "</svg>\n";
 }
 
 Box swarm_world(const SwarmFigure& f) {
@@ -107,7 +120,7 @@ Box swarm_world(const SwarmFigure& f) {
 
 }  // namespace
 
-std::string render_swarm_strip(const SwarmFigure& f) {
+std::string render_swarm_strip(const SwarmFigure& f, std::vector<std::string>* warnings) {
   const Scenario& s = *f.scenario;
   const SwarmTrace& trace = *f.trace;
   const Colours& k = colours(f.style.palette);
@@ -127,7 +140,7 @@ std::string render_swarm_strip(const SwarmFigure& f) {
   std::ostringstream o;
   o << svg_open(f.style, W, H, f.title);
   if (trace.snapshots.empty()) {
-    o << no_swarm_note(W / 2, top + 40) << "</svg>\n";
+    o << no_swarm_page(trace, W, top, warnings);
     return o.str();
   }
   for (std::size_t p = 0; p < iterations.size(); ++p) {
@@ -153,7 +166,7 @@ std::string render_swarm_strip(const SwarmFigure& f) {
   return o.str();
 }
 
-std::string render_swarm_animation(const SwarmFigure& f) {
+std::string render_swarm_animation(const SwarmFigure& f, std::vector<std::string>* warnings) {
   const Scenario& s = *f.scenario;
   const SwarmTrace& trace = *f.trace;
   const Colours& k = colours(f.style.palette);
@@ -181,7 +194,7 @@ std::string render_swarm_animation(const SwarmFigure& f) {
   std::ostringstream o;
   o << svg_open(f.style, W, H, f.title);
   if (frames.empty()) {
-    o << no_swarm_note(W / 2, top + 40) << "</svg>\n";
+    o << no_swarm_page(trace, W, top, warnings);
     return o.str();
   }
   o << "<defs><clipPath id=\"plot\"><rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width())

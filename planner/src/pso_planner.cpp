@@ -213,6 +213,8 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   bool swarm_won = false;
   // length only: a straight guide, or one proven optimal, leaves the swarm nothing to find
   const bool nothing_to_find = length_only && (route.size() <= 2 || (guide.optimal && !p_.swarm_on_optimal_guide));
+  if (nothing_to_find && problem.trace)
+    problem.trace->skipped = route.size() <= 2 ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide;
   if (!nothing_to_find) {
     const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
     // The swarm searches a band around the guide: wide enough to trade length for clearance,

@@ -54,7 +54,10 @@ struct Figure {
   FigureStyle style;
 };
 
-std::string render_svg(const Figure& figure);
+// Text that does not fit wraps (a title or a legend entry onto two lines) and shrinks, down to
+// 6 pt; what still does not fit is cut with "...", and each render_* function says so in `warnings`
+// when given (also: overlapping tick labels, a plot too small to read, a swarm that never ran).
+std::string render_svg(const Figure& figure, std::vector<std::string>* warnings = nullptr);
 
 // Best cost per iteration of one or more runs (NaN: no feasible particle yet): each run a thin
 // line, their median bold; the optimum, when known, a dashed reference line.
@@ -66,7 +69,7 @@ struct ConvergenceFigure {
   bool log_scale = false;
   FigureStyle style;  // width, height, palette, show_title
 };
-std::string render_convergence_svg(const ConvergenceFigure& figure);
+std::string render_convergence_svg(const ConvergenceFigure& figure, std::vector<std::string>* warnings = nullptr);
 
 // The swarm at work (plan --swarm-svg, --swarm-strip), from a planner's SwarmTrace: pso's kept
 // particles as paths and gbest's path; the paper's planner line by line, its particles on the
@@ -81,9 +84,9 @@ struct SwarmFigure {
 };
 // An animated SVG (SMIL <animate>, looping) with an iteration counter; a viewer without
 // animation shows the last frame.
-std::string render_swarm_animation(const SwarmFigure& figure);
+std::string render_swarm_animation(const SwarmFigure& figure, std::vector<std::string>* warnings = nullptr);
 // Small multiples for print: iterations 0, 5, 20 and the last, side by side.
-std::string render_swarm_strip(const SwarmFigure& figure);
+std::string render_swarm_strip(const SwarmFigure& figure, std::vector<std::string>* warnings = nullptr);
 
 // The ticks of an axis over [lo, hi]: multiples of 1, 2 or 5 x 10^k, about `target` of them
 // (at least two when the range allows), with labels printed to the step's decimals.

@@ -18,9 +18,14 @@ struct SwarmSnapshot {
   std::vector<Point> best;
 };
 
+// Why a planner ran no swarm (its snapshots are then empty): only length counts and the guide
+// route is a straight segment, or proven optimal (pso's swarm_on_optimal_guide runs it anyway).
+enum class SwarmSkip { none, straight_guide, optimal_guide };
+
 struct SwarmTrace {
   int keep = 12;          // how many particles to keep (the first ones)
   bool per_line = false;  // set by the paper's planner: one swarm per grid line (stage)
+  SwarmSkip skipped = SwarmSkip::none;  // set by pso when it ran no swarm
   std::vector<SwarmSnapshot> snapshots;
 };
 
