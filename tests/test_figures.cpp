@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "psoplan/geometry.h"
@@ -12,6 +13,7 @@
 #include "psoplan/io/svg.h"
 #include "psoplan/io/world_io.h"
 #include "psoplan/planner.h"
+#include "svg_drawing.h"
 
 using namespace psoplan;
 
@@ -239,4 +241,179 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
   SwarmTrace none;
   SwarmFigure f{&s, &world.cspace(), &none, nullptr, "swarm", {}};
   REQUIRE(render_swarm_strip(f).find("no swarm ran") != std::string::npos);
+}
+
+// ---- the layout at given sizes: what a figure for print must hold ----
+namespace {
+
+struct DrawnText {
+  double x, y, font;
+  std::string anchor, text;
+  bool rotated;
+};
+
+struct Drawn {
+  double width = 0, height = 0;
+  double plot_x = 0, plot_y = 0, plot_w = 0, plot_h = 0;
+  std::vector<DrawnText> texts;
+};
+
+double attribute(const std::string& element, const std::string& name, double otherwise = std::nan("")) {
+  std::smatch m;
+  if (std::regex_search(element, m, std::regex("\\s" + name + "=\"([-0-9.]+)")) && m[1].length()) return std::stod(m[1].str());
+  return otherwise;
+}
+
+// The page, the plot's clip rectangle and every text with its font size (its own or its group's).
+Drawn parse(const std::string& svg) {
+  Drawn d;
+  std::smatch m;
+  REQUIRE(std::regex_search(svg, m, std::regex("viewBox=\"0 0 ([0-9.]+) ([0-9.]+)\"")));
+  d.width = std::stod(m[1].str()), d.height = std::stod(m[2].str());
+  REQUIRE(std::regex_search(svg, m, std::regex("<clipPath id=\"plot\"><rect([^>]*)>")));
+  d.plot_x = attribute(m[1].str(), "x"), d.plot_y = attribute(m[1].str(), "y");
+  d.plot_w = attribute(m[1].str(), "width"), d.plot_h = attribute(m[1].str(), "height");
+  std::vector<double> group_font{16};
+  const std::regex token("<g[^>]*>|</g>|<text([^>]*)>([^<]*)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), token); it != std::sregex_iterator(); ++it) {
+    const std::string t = it->str();
+    if (t.rfind("<g", 0) == 0) group_font.push_back(attribute(t, "font-size", group_font.back()));
+    else if (t == "</g>") group_font.pop_back();
+    else {
+      const std::string a = (*it)[1].str();
+      std::smatch anchor;
+      d.texts.push_back({attribute(a, "x"), attribute(a, "y"), attribute(a, "font-size", group_font.back()),
+                         std::regex_search(a, anchor, std::regex("text-anchor=\"(\\w+)\"")) ? anchor[1].str() : "start",
+                         (*it)[2].str(), a.find("rotate(") != std::string::npos});
+    }
+  }
+  return d;
+}
+
+// A text's box on the page, measured with the font's own widths (DejaVu Sans, the widest of
+// the three fonts a figure names).
+Box text_box(const DrawnText& t) {
+  const double w = svg_drawing::fit_width(t.text, t.font, t.text == "SP" || t.text == "GP");  // (the bold ones)
+  if (t.rotated) return {t.x - t.font, t.y - w / 2, t.x + 0.3 * t.font, t.y + w / 2};
+  const double left = t.anchor == "middle" ? t.x - w / 2 : t.anchor == "end" ? t.x - w : t.x;
+  return {left, t.y - 0.8 * t.font, left + w, t.y + 0.25 * t.font};
+}
+
+bool is_number(const std::string& s) { return std::regex_match(s, std::regex("-?[0-9]+(\\.[0-9]+)?")); }
+
+// Checks every property a figure at a given size must have; `aspect` the window's (0: a crop's,
+// not known here: then the ticks' spacing shows it).
+void check_layout(const std::string& svg, double aspect) {
+  const Drawn d = parse(svg);
+  INFO("page " << d.width << " x " << d.height << ", plot " << d.plot_x << ", " << d.plot_y << ", " << d.plot_w << " x " << d.plot_h);
+  // the plot inside the page, filling it in at least one direction
+  REQUIRE(d.plot_x >= 0);
+  REQUIRE(d.plot_y >= 0);
+  REQUIRE(d.plot_x + d.plot_w <= d.width);
+  REQUIRE(d.plot_y + d.plot_h <= d.height);
+  REQUIRE(std::max(d.plot_w / d.width, d.plot_h / d.height) >= 0.5);
+  if (aspect > 0) REQUIRE(d.plot_h / d.plot_w == Approx(aspect).epsilon(0.01));
+  // no text outside the page; what is drawn is centred across it
+  Box content{d.plot_x, d.plot_y, d.plot_x + d.plot_w, d.plot_y + d.plot_h};
+  for (const DrawnText& t : d.texts) {
+    const Box b = text_box(t);
+    INFO("text \"" << t.text << "\" at " << t.x << ", " << t.y << ", " << t.font << " px");
+    REQUIRE(b.xmin >= -0.5);
+    REQUIRE(b.xmax <= d.width + 0.5);
+    REQUIRE(b.ymin >= -0.5);
+    REQUIRE(b.ymax <= d.height + 0.5);
+    REQUIRE(t.font >= 8 - 1e-9);  // 6 pt
+    if (!t.rotated && t.font < 12.5) extend(content, Point{b.xmin, b.ymin}), extend(content, Point{b.xmax, b.ymax});
+  }
+  REQUIRE(std::abs(content.xmin - (d.width - content.xmax)) <= 24);
+  // at least 3 tick labels on each axis, one step on both, as many px per step on both
+  std::vector<std::pair<double, double>> x_ticks, y_ticks;  // value, page position
+  for (const DrawnText& t : d.texts) {
+    if (!is_number(t.text)) continue;
+    if (t.anchor == "middle" && t.y > d.plot_y + d.plot_h) x_ticks.push_back({std::stod(t.text), t.x});
+    if (t.anchor == "end" && t.x < d.plot_x) y_ticks.push_back({std::stod(t.text), t.y});
+  }
+  REQUIRE(x_ticks.size() >= 3);
+  REQUIRE(y_ticks.size() >= 3);
+  const double x_step = x_ticks[1].first - x_ticks[0].first, y_step = y_ticks[1].first - y_ticks[0].first;
+  REQUIRE(nice(x_step));
+  REQUIRE(x_step == Approx(y_step));
+  const double x_px = x_ticks[1].second - x_ticks[0].second, y_px = y_ticks[0].second - y_ticks[1].second;
+  REQUIRE(x_px == Approx(y_px).margin(0.05));
+}
+
+Scenario env(const std::string& name) {
+  Scenario s = load_scenario(std::string(PSOPLAN_DATA_DIR) + "/" + name + ".json");
+  complete_scenario(s, {});
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("figures at given sizes: the plot fills the page at equal aspect, centred, ticks on both axes, no text outside", "[figures]") {
+  const Scenario s4 = env("env4"), s1 = env("env1");
+  const World w4 = make_world(s4), w1 = make_world(s1);
+  const Solution p4 = solve(w4, make_query(s4)), p1 = solve(w1, make_query(s1));
+  REQUIRE(p4.ok());
+  REQUIRE(p1.ok());
+  const std::string title60 = "env1 at 85 mm: three planners compared on the same map, seed";  // 60 characters
+  const std::string label60 = "pso with a smoothness weight of 0.3, the smoothest path found";
+  REQUIRE(title60.size() == 60);
+  struct Case {
+    const char* name;
+    const Scenario* s;
+    const World* w;
+    const Solution* p;
+    const char *width, *height;
+    bool crop;
+    std::string title, label;
+  };
+  const std::vector<Case> cases{
+      {"85 x 50 mm", &s4, &w4, &p4, "85mm", "50mm", false, "env4 (85 x 50 mm)", "pso"},
+      {"170 x 80 mm", &s4, &w4, &p4, "170mm", "80mm", false, "env4 (170 x 80 mm)", "pso"},
+      {"600 px crop", &s1, &w1, &p1, "600px", nullptr, true, "env1", "pso"},
+      {"85 mm crop", &s4, &w4, &p4, "85mm", nullptr, true, "env4", "pso"},
+      {"85 mm, a 60-character title and label", &s1, &w1, &p1, "85mm", nullptr, false, title60, label60},
+      {"85 x 50 mm, a 60-character title and label", &s1, &w1, &p1, "85mm", "50mm", false, title60, label60},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    Figure f{c.s, &c.w->cspace(), nullptr, c.title, {}, {}};
+    f.paths.push_back({c.label, c.p->path, {}, c.p->validation->length, false});
+    f.style.width = parse_figure_length(c.width, "--width");
+    if (c.height) f.style.height = parse_figure_length(c.height, "--height");
+    f.style.crop = c.crop;
+    std::vector<std::string> warnings;
+    const std::string svg = render_svg(f, &warnings);
+    const Box& b = *c.s->bounds;
+    check_layout(svg, c.crop ? 0 : (b.ymax - b.ymin) / (b.xmax - b.xmin));
+    INFO(svg);
+    for (const std::string& w : warnings) INFO(w);
+    REQUIRE(warnings.empty());
+    // the whole title and the path's length are drawn (wrapped, maybe smaller: not cut)
+    std::string drawn;
+    for (const DrawnText& t : parse(svg).texts) drawn += t.text + " ";
+    std::istringstream words(c.title + " " + c.label + ", length " + std::to_string(c.p->validation->length).substr(0, 7));
+    for (std::string word; words >> word;) REQUIRE(drawn.find(word) != std::string::npos);
+  }
+}
+
+TEST_CASE("figures: text that cannot fit even at 6 pt is cut with a warning, never silently", "[figures]") {
+  const Scenario s = two_squares();
+  Figure f{&s, nullptr, nullptr, std::string(150, 'W'), {}, {}};
+  f.paths.push_back({std::string(120, 'M'), {{0, 0}, {5, 2}, {10, 0}}, {}, {}, false});
+  f.style.width = parse_figure_length("85mm", "--width");
+  std::vector<std::string> warnings;
+  const std::string svg = render_svg(f, &warnings);
+  for (const std::string& w : warnings) INFO(w);
+  REQUIRE(warnings.size() >= 2);
+  REQUIRE(warnings[0].find("the title") != std::string::npos);
+  REQUIRE(warnings[1].find("the legend entry") != std::string::npos);
+  REQUIRE(svg.find("...</text>") != std::string::npos);
+  const Drawn d = parse(svg);
+  for (const DrawnText& t : d.texts) {
+    INFO(t.text);
+    REQUIRE(text_box(t).xmax <= d.width + 0.5);
+    REQUIRE(text_box(t).xmin >= -0.5);
+  }
 }

@@ -129,6 +129,7 @@ double entry_width(const FittedText& t, bool fit) {
 struct LegendBlock {
   std::vector<PlacedEntry> entries;  // relative to the block's top left
   double width = 0, height = 0, font = kLegendFont;
+  bool cut = false;  // an entry's text was cut
 };
 
 // Rows, left to right, a new row when the next entry does not fit in `width` (an entry's text
@@ -143,6 +144,7 @@ LegendBlock legend_rows(const std::vector<LegendEntry>& entries, double width, d
     FittedText t = fit_text(entries[i].text, width - kSwatch - kSwatchGap, font, 2);
     const double fit = entry_width(t, true), advance = std::max(entry_width(t, false), fit - kEntryGap / 2);
     if (x > 0 && x + fit > width) y += static_cast<double>(lines) * row, x = 0, lines = 1;
+    b.cut = b.cut || t.cut;
     b.entries.push_back({i, x, y + row / 2, t});
     lines = std::max(lines, t.lines.size());
     b.width = std::max(b.width, x + fit);
@@ -152,7 +154,7 @@ LegendBlock legend_rows(const std::vector<LegendEntry>& entries, double width, d
   return b;
 }
 
-// Columns, filled top to bottom: each entry's text at most `text_width` wide (two lines).
+// Columns, filled top to bottom: each entry's text at most `max_text` wide (three lines).
 LegendBlock legend_columns(const std::vector<LegendEntry>& entries, std::size_t columns, double max_text, double font) {
   LegendBlock b;
   b.font = font;
@@ -162,8 +164,9 @@ LegendBlock legend_columns(const std::vector<LegendEntry>& entries, std::size_t 
   for (std::size_t first = 0; first < entries.size(); first += per_column) {
     double y = 0, w = 0;
     for (std::size_t i = first; i < std::min(entries.size(), first + per_column); ++i) {
-      FittedText t = fit_text(entries[i].text, max_text, font, 2);
+      FittedText t = fit_text(entries[i].text, max_text, font, 3);
       w = std::max(w, entry_width(t, true));
+      b.cut = b.cut || t.cut;
       b.entries.push_back({i, x, y + row / 2, t});
       y += static_cast<double>(t.lines.size()) * row;
     }
@@ -207,20 +210,26 @@ void fit_to_page(Layout& l, const Figure& f, const std::vector<LegendEntry>& ent
     bool beside = false;
     LegendBlock legend;
   } best;
+  // a legend whose text is whole beats one with a larger plot
+  auto better = [](const Choice& a, const Choice& b) {
+    return a.legend.cut != b.legend.cut ? !a.legend.cut : a.scale > b.scale;
+  };
   const bool legend = f.style.legend && !entries.empty();
   for (double font : {kLegendFont, 9.0, kMinFont}) {
     Choice at;
     const LegendBlock rows = legend ? legend_rows(entries, room_w, font) : LegendBlock{};
     at = {scale(room_w, room_h - rows.height), room_w, room_h - rows.height, false, rows};
-    for (std::size_t k = 1; legend && k <= 3; ++k) {
-      LegendBlock cols = legend_columns(entries, k, 0.45 * l.width / static_cast<double>(k), font);
-      if (cols.height > l.height - top - 10) continue;
-      const double rw = room_w - cols.width - 16;
-      if (scale(rw, room_h) > at.scale) at = {scale(rw, room_h), rw, room_h, true, cols};
-      break;
-    }
-    if (at.scale > best.scale) best = at;
-    if (at.scale >= 0.75 * scale(room_w, room_h)) {
+    // beside: in 1 to 3 columns, their text wrapped to a quarter to a half of the page's width
+    for (std::size_t k = 1; legend && k <= 3; ++k)
+      for (double share : {0.5, 0.4, 0.3, 0.25}) {
+        LegendBlock cols = legend_columns(entries, k, share * l.width / static_cast<double>(k), font);
+        if (cols.height > l.height - top - 10) continue;
+        const double rw = room_w - cols.width - 16;
+        const Choice beside{scale(rw, room_h), rw, room_h, true, cols};
+        if (better(beside, at)) at = beside;
+      }
+    if (best.scale < 0 || better(at, best)) best = at;
+    if (!at.legend.cut && at.scale >= 0.75 * scale(room_w, room_h)) {
       best = at;
       break;
     }

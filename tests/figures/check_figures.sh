@@ -33,6 +33,14 @@ run "$PSOPLAN" render "$DATA/env1.json" --path paper.wkt:paper --path pso.wkt:"p
   --svg multi_85mm.svg --width 85mm --title "env1: three planners"
 run "$PSOPLAN" render "$DATA/env1.json" --path paper.wkt:paper --path pso.wkt:pso --svg crop_grayscale.svg \
   --crop --palette grayscale --no-title --width 480
+# at the sizes of a paper: 85 x 50 mm (the legend beside), 170 x 80 mm (centred), a crop 600 px
+# wide (widened to fill it), a 60-character title and label at 85 mm (wrapped, not cut)
+run "$PSOPLAN" plan "$DATA/env4.json" --svg size_85x50mm.svg --width 85mm --height 50mm --title "env4 (85 x 50 mm)"
+run "$PSOPLAN" plan "$DATA/env4.json" --svg size_170x80mm.svg --width 170mm --height 80mm
+run "$PSOPLAN" render "$DATA/env1.json" --path paper.wkt:paper --path pso.wkt:pso --svg crop_600px.svg --crop --width 600px
+run "$PSOPLAN" render "$DATA/env1.json" --path pso.wkt:"pso with a smoothness weight of 0.3, the smoothest path found" \
+  --path visibility.wkt --svg long_text_85mm.svg --width 85mm --title "env1 at 85 mm: three planners compared on the same map, seed"
+grep -q . err.txt && { cat err.txt >&2; fail "a 60-character title and label at 85 mm warned"; }
 run "$PSOPLAN" plan "$DATA/env2.json" --planner pso --clearance-weight 5 --iterations 40 --seeds 1-6 \
   --convergence-svg convergence_seeds.svg
 run "$PSOPLAN" plan "$DATA/env2.json" --planner paper $FAST --convergence-svg convergence_paper_log.svg --convergence-log
