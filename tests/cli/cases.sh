@@ -251,6 +251,17 @@ figure_flags)
     one_line_error -- "${bad%% *}"
   done
   [ -e bad.svg ] && fail "a bad flag wrote the figure"
+  expect_exit 2 "$PSOPLAN" render "$DATA/env1.json" --svg bad.svg --palette greyscale
+  one_line_error -- "did you mean grayscale"
+  expect_exit 2 "$PSOPLAN" render "$DATA/env1.json" --svg bad.svg --title x --no-title
+  one_line_error -- "--no-title"
+  [ -e bad.svg ] && fail "--title with --no-title wrote the figure"
+  # text that cannot fit even at 6 pt is cut, with a warning on stderr (a wrapped one is not)
+  expect_exit 0 "$PSOPLAN" render "$DATA/env1.json" --svg long.svg --width 85mm --title "$(printf 'W%.0s' $(seq 150))"
+  grep -q 'warning: --svg long.svg: the title "WWW.* does not fit' err.txt || { cat err.txt >&2; fail "a cut title did not warn"; }
+  expect_exit 0 "$PSOPLAN" render "$DATA/env1.json" --svg long.svg --width 85mm \
+    --title "env1 at 85 mm: three planners compared on the same map, seed"
+  [ -s err.txt ] && { cat err.txt >&2; fail "a wrapped title warned"; }
   printf '{"obstacles": [], "robot_radius": 0.1}\n' >empty.json
   expect_exit 2 "$PSOPLAN" render empty.json --svg bad.svg --crop
   one_line_error -- "--crop"
@@ -272,6 +283,14 @@ figure_flags)
   expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" $PAPER --swarm-svg sa.svg --swarm-strip ss.svg
   grep -q '<animate attributeName="visibility"' sa.svg || fail "--swarm-svg is not animated"
   grep -q '>iteration 19 (the last)<' ss.svg || fail "--swarm-strip lacks the last iteration"
+  # a length-only pso run on a proven optimal guide runs no swarm: the page says so, and stderr
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" --swarm-strip lo.svg --swarm-svg la.svg
+  grep -q 'warning: --swarm-strip lo.svg: no swarm ran: the guide is proven optimal.*--swarm-on-optimal-guide' err.txt ||
+    { cat err.txt >&2; fail "--swarm-strip of a length-only run did not warn"; }
+  grep -q 'warning: --swarm-svg la.svg: no swarm ran' err.txt || fail "--swarm-svg of a length-only run did not warn"
+  expect_exit 0 "$PSOPLAN" plan "$DATA/env1.json" --swarm-strip lo.svg --swarm-on-optimal-guide
+  [ -s err.txt ] && { cat err.txt >&2; fail "--swarm-on-optimal-guide still warned"; }
+  grep -q '>iteration ' lo.svg || fail "--swarm-on-optimal-guide drew no swarm"
   expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --planner visibility --swarm-strip v.svg
   one_line_error -- "--swarm-strip"
   [ -e v.svg ] && fail "visibility wrote a swarm strip"
