@@ -28,7 +28,8 @@ std::vector<double> median_series(const std::vector<std::vector<double>>& runs) 
 
 }  // namespace
 
-std::string render_convergence_svg(const ConvergenceFigure& f, std::vector<std::string>* warnings) {
+// (no warnings yet: its text is not fitted to a given size)
+std::string render_convergence_svg(const ConvergenceFigure& f, std::vector<std::string>* /*warnings*/) {
   const FigureStyle& st = f.style;
   const double W = st.width ? st.width->px() : 640, H = st.height ? st.height->px() : W * 0.6;
   const bool log = f.log_scale;
