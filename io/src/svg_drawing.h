@@ -276,10 +276,12 @@ inline std::vector<std::string> wrap_words(const std::string& text, double width
   return lines;
 }
 
-// The text on one line at `font` when it fits; else wrapped into at most `max_lines` lines,
-// at `font` or smaller down to kMinFont; else at kMinFont cut to fit, marked `cut`.
+// The text on one line at `font`, or a little smaller (down to 80 %, not below kMinFont), when it
+// fits; else wrapped into at most `max_lines` lines, at `font` or smaller down to kMinFont; else
+// at kMinFont cut to fit, marked `cut`.
 inline FittedText fit_text(const std::string& text, double width, double font, int max_lines) {
-  if (fit_width(text, font) <= width) return {{text}, font, false};
+  for (double f = font; f >= std::max(kMinFont, 0.8 * font) - 1e-9; f -= 0.5)
+    if (fit_width(text, f) <= width) return {{text}, f, false};
   for (double f = font; f >= kMinFont - 1e-9; f -= 0.5) {
     std::vector<std::string> lines = wrap_words(text, width, f);
     bool fits = static_cast<int>(lines.size()) <= max_lines;
