@@ -264,15 +264,9 @@ double attribute(const std::string& element, const std::string& name, double oth
   return otherwise;
 }
 
-// The page, the plot's clip rectangle and every text with its font size (its own or its group's).
-Drawn parse(const std::string& svg) {
-  Drawn d;
-  std::smatch m;
-  REQUIRE(std::regex_search(svg, m, std::regex("viewBox=\"0 0 ([0-9.]+) ([0-9.]+)\"")));
-  d.width = std::stod(m[1].str()), d.height = std::stod(m[2].str());
-  REQUIRE(std::regex_search(svg, m, std::regex("<clipPath id=\"plot\"><rect([^>]*)>")));
-  d.plot_x = attribute(m[1].str(), "x"), d.plot_y = attribute(m[1].str(), "y");
-  d.plot_w = attribute(m[1].str(), "width"), d.plot_h = attribute(m[1].str(), "height");
+// Every text of a page with its font size (a page without a plot too).
+std::vector<DrawnText> parse_texts(const std::string& svg) {
+  std::vector<DrawnText> texts;
   std::vector<double> group_font{16};
   const std::regex token("<g[^>]*>|</g>|<text([^>]*)>([^<]*)</text>");
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), token); it != std::sregex_iterator(); ++it) {
@@ -282,11 +276,24 @@ Drawn parse(const std::string& svg) {
     else {
       const std::string a = (*it)[1].str();
       std::smatch anchor;
-      d.texts.push_back({attribute(a, "x"), attribute(a, "y"), attribute(a, "font-size", group_font.back()),
-                         std::regex_search(a, anchor, std::regex("text-anchor=\"(\\w+)\"")) ? anchor[1].str() : "start",
-                         (*it)[2].str(), a.find("rotate(") != std::string::npos});
+      texts.push_back({attribute(a, "x"), attribute(a, "y"), attribute(a, "font-size", group_font.back()),
+                       std::regex_search(a, anchor, std::regex("text-anchor=\"(\\w+)\"")) ? anchor[1].str() : "start",
+                       (*it)[2].str(), a.find("rotate(") != std::string::npos});
     }
   }
+  return texts;
+}
+
+// The page, the plot's clip rectangle and every text with its font size (its own or its group's).
+Drawn parse(const std::string& svg) {
+  Drawn d;
+  std::smatch m;
+  REQUIRE(std::regex_search(svg, m, std::regex("viewBox=\"0 0 ([0-9.]+) ([0-9.]+)\"")));
+  d.width = std::stod(m[1].str()), d.height = std::stod(m[2].str());
+  REQUIRE(std::regex_search(svg, m, std::regex("<clipPath id=\"plot\"><rect([^>]*)>")));
+  d.plot_x = attribute(m[1].str(), "x"), d.plot_y = attribute(m[1].str(), "y");
+  d.plot_w = attribute(m[1].str(), "width"), d.plot_h = attribute(m[1].str(), "height");
+  d.texts = parse_texts(svg);
   return d;
 }
 
@@ -416,4 +423,44 @@ TEST_CASE("figures: text that cannot fit even at 6 pt is cut with a warning, nev
     REQUIRE(text_box(t).xmax <= d.width + 0.5);
     REQUIRE(text_box(t).xmin >= -0.5);
   }
+}
+
+TEST_CASE("swarm figures of a run without a swarm say why, and warn", "[figures]") {
+  Scenario s = two_squares();
+  s.bounds = Box{-1, -5, 11, 5};
+  Scenario straight = s;
+  straight.obstacles.clear();
+  for (const Scenario* scenario : {&s, &straight}) {
+    const World world = make_world(*scenario);
+    SolveOptions o;  // pso, only length counts: the guide is optimal (a straight line: trivially)
+    SwarmTrace trace;
+    o.swarm_trace = &trace;
+    REQUIRE(solve(world, make_query(*scenario), o).ok());
+    REQUIRE(trace.snapshots.empty());
+    const bool is_straight = scenario == &straight;
+    REQUIRE(trace.skipped == (is_straight ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide));
+    SwarmFigure f{scenario, &world.cspace(), &trace, nullptr, "swarm", {}};
+    f.style.width = parse_figure_length("85mm", "--width");
+    for (int strip = 0; strip < 2; ++strip) {
+      std::vector<std::string> warnings;
+      const std::string svg = strip ? render_swarm_strip(f, &warnings) : render_swarm_animation(f, &warnings);
+      REQUIRE(warnings.size() == 1);
+      const std::string why = is_straight ? "straight line" : "proven optimal";
+      REQUIRE(warnings[0].find("no swarm ran: ") == 0);
+      REQUIRE(warnings[0].find(why) != std::string::npos);
+      REQUIRE(svg.find(why) != std::string::npos);
+      for (const DrawnText& t : parse_texts(svg)) REQUIRE(text_box(t).xmax <= 85 * 96 / 25.4 + 0.5);  // wrapped to the page
+    }
+  }
+  // with a cost besides length the swarm runs: no warning
+  const World world = make_world(s);
+  SolveOptions o;
+  o.parameters = {{"clearance_weight", 2.0}, {"iterations", std::int64_t{5}}};
+  SwarmTrace trace;
+  o.swarm_trace = &trace;
+  REQUIRE(solve(world, make_query(s), o).ok());
+  REQUIRE(trace.skipped == SwarmSkip::none);
+  std::vector<std::string> warnings;
+  render_swarm_strip(SwarmFigure{&s, &world.cspace(), &trace, nullptr, "swarm", {}}, &warnings);
+  REQUIRE(warnings.empty());
 }

@@ -65,27 +65,49 @@ std::vector<Point> paper_path_at(const TraceIndex& t, int iteration, const Scena
   return path;
 }
 
+// The legend's two entries: on one row, or the second on a row of its own when the page is
+// too narrow for both (`rows` says which, from swarm_legend_rows).
+std::string kept_text(const SwarmTrace& t) { return "particles (the first " + std::to_string(t.keep) + ")"; }
+int swarm_legend_rows(double x, double W, const SwarmTrace& t, const std::string& best) {
+  const double first = kSwatch + kSwatchGap + text_width(kept_text(t), kLegendFont) + kEntryGap;
+  return x + first + kSwatch + kSwatchGap + fit_width(best, kLegendFont) > W - 6 ? 2 : 1;
+}
+
+// `y`: the middle of the legend's last row.
 void swarm_legend(std::ostringstream& o, double x, double y, const Colours& k, const SwarmTrace& t, bool points,
-                  const std::string& best) {
+                  const std::string& best, int rows) {
   o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLegendFont) << "\" fill=\"#000000\">\n";
-  const std::string kept = "particles (the first " + std::to_string(t.keep) + ")";
+  const std::string kept = kept_text(t);
+  const double x0 = x;
+  if (rows > 1) y -= kLegendRow;
   if (points) o << "<circle cx=\"" << num(x + kSwatch / 2) << "\" cy=\"" << num(y) << "\" r=\"2.5\" fill=\"" << k.paths[1] << "\"/>\n";
   else o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y) << "\" stroke=\"" << k.paths[1] << "\"/>\n";
   o << "<text x=\"" << num(x + kSwatch + kSwatchGap) << "\" y=\"" << num(y + 0.35 * kLegendFont) << "\">" << escape(kept) << "</text>\n";
-  x += kSwatch + kSwatchGap + text_width(kept, kLegendFont) + kEntryGap;
+  if (rows > 1) x = x0, y += kLegendRow;
+  else x += kSwatch + kSwatchGap + text_width(kept, kLegendFont) + kEntryGap;
   o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y) << "\" stroke=\""
     << k.paths[0] << "\" stroke-width=\"2.2\"/>\n<text x=\"" << num(x + kSwatch + kSwatchGap) << "\" y=\"" << num(y + 0.35 * kLegendFont)
     << "\">" << best << "</text>\n</g>\n";
 }
 
-std::string svg_open(const FigureStyle& st, double W, double H, const std::string& title) {
+// The title, fitted to the page (a warning when it is cut), and the page's top below it.
+FittedText swarm_title(const SwarmFigure& f, double W, std::vector<std::string>* warnings) {
+  if (!f.style.show_title || f.title.empty()) return {};
+  FittedText t = fit_text(f.title, W - 20, kTitleFont, 2);
+  if (t.cut && warnings) warnings->push_back("the title \"" + f.title + "\" does not fit on two lines even at 6 pt: cut");
+  return t;
+}
+double below_title(const FittedText& t) {
+  return t.lines.empty() ? 10 : 10 + t.font + static_cast<double>(t.lines.size() - 1) * 1.2 * t.font + 8;
+}
+
+std::string svg_open(const FigureStyle& st, double W, double H, const std::string& title, const FittedText& drawn) {
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
     << size_attributes(st, W, H) << " viewBox=\"0 0 " << num(W) << " " << num(H) << "\">\n<title>" << escape(title)
     << "</title>\n<rect width=\"" << num(W) << "\" height=\"" << num(H) << "\" fill=\"#ffffff\"/>\n";
-  if (st.show_title && !title.empty())
-    o << "<text x=\"" << num(W / 2) << "\" y=\"" << num(10 + kTitleFont) << "\" text-anchor=\"middle\" font-family=\""
-      << kFontFamily << "\" font-size=\"" << num(kTitleFont) << "\">" << escape(title) << "</text>\n";
+  o << text_lines_svg(drawn, W / 2, 10 + drawn.font, "middle",
+                      std::string(" font-family=\"") + kFontFamily + "\" font-size=\"" + num(drawn.font) + "\"");
   return o.str();
 }
 
@@ -135,10 +157,13 @@ std::string render_swarm_strip(const SwarmFigure& f, std::vector<std::string>* w
   const double panel = (W - 2 * margin - (columns - 1) * gap) / columns;
   const double aspect = (world.ymax - world.ymin) / (world.xmax - world.xmin);
   const double panel_h = std::min(panel * aspect, kTallest * panel), panel_w = panel_h / aspect;
-  const double top = f.style.show_title && !f.title.empty() ? 10 + kTitleFont + 8 : 10, label = kLabelFont + 6;
-  const double H = top + rows * (label + panel_h + gap) + kLegendRow + 8;
+  const FittedText title = swarm_title(f, W, warnings);
+  const double top = below_title(title), label = kLabelFont + 6;
+  const std::string best = paper ? "gbest of each line, joined" : "gbest";
+  const int legend_rows = swarm_legend_rows(margin, W, trace, best);
+  const double H = top + rows * (label + panel_h + gap) + legend_rows * kLegendRow + 8;
   std::ostringstream o;
-  o << svg_open(f.style, W, H, f.title);
+  o << svg_open(f.style, W, H, f.title, title);
   if (trace.snapshots.empty()) {
     o << no_swarm_page(trace, W, top, warnings);
     return o.str();
@@ -161,7 +186,7 @@ std::string render_swarm_strip(const SwarmFigure& f, std::vector<std::string>* w
     o << "</g>\n<rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width()) << "\" height=\""
       << num(c.height()) << "\" fill=\"none\" stroke=\"#000000\"/>\n";
   }
-  swarm_legend(o, margin, H - 4 - kLegendRow / 2, k, trace, paper, paper ? "gbest of each line, joined" : "gbest");
+  swarm_legend(o, margin, H - 4 - kLegendRow / 2, k, trace, paper, best, legend_rows);
   o << "</svg>\n";
   return o.str();
 }
@@ -187,12 +212,15 @@ std::string render_swarm_animation(const SwarmFigure& f, std::vector<std::string
   }
   const Box world = swarm_world(f);
   const double W = f.style.width ? f.style.width->px() : 640, margin = 10;
-  const double top = f.style.show_title && !f.title.empty() ? 10 + kTitleFont + 8 : 10, counter = kLabelFont + 6;
+  const FittedText title = swarm_title(f, W, warnings);
+  const double top = below_title(title), counter = kLabelFont + 6;
+  const std::string best = paper ? "the path so far, to this line's gbest" : "gbest";
+  const int legend_rows = swarm_legend_rows(margin, W, trace, best);
   const double aspect = (world.ymax - world.ymin) / (world.xmax - world.xmin);
   const Canvas c(world, margin, top + counter, std::min(W - 2 * margin, kTallest * (W - 2 * margin) / aspect));
-  const double H = c.top() + c.height() + 8 + kLegendRow + 6;
+  const double H = c.top() + c.height() + 8 + legend_rows * kLegendRow + 6;
   std::ostringstream o;
-  o << svg_open(f.style, W, H, f.title);
+  o << svg_open(f.style, W, H, f.title, title);
   if (frames.empty()) {
     o << no_swarm_page(trace, W, top, warnings);
     return o.str();
@@ -222,7 +250,7 @@ std::string render_swarm_animation(const SwarmFigure& f, std::vector<std::string
   }
   o << "<rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width()) << "\" height=\"" << num(c.height())
     << "\" fill=\"none\" stroke=\"#000000\"/>\n";
-  swarm_legend(o, margin, H - 4 - kLegendRow / 2, k, trace, paper, paper ? "the path so far, to this line's gbest" : "gbest");
+  swarm_legend(o, margin, H - 4 - kLegendRow / 2, k, trace, paper, best, legend_rows);
   o << "</svg>\n";
   return o.str();
 }
