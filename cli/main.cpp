@@ -263,7 +263,9 @@ void add_figure_flags(CLI::App* cmd, FigureOptions& f) {
   CLI::Option* title = cmd->add_option("--title", f.title, "the figure's title (default: scenario, planner and length)");
   cmd->add_flag("--no-title", f.no_title, "no title above the figure (not with --title)")->excludes(title);
   cmd->add_option("--width", f.width, "figure width: 85mm (a two-column paper's column), 600px or 600 (default 640 px)");
-  cmd->add_option("--height", f.height, "figure height in px or mm (default: from the width at equal aspect)");
+  cmd->add_option("--height", f.height,
+                  "figure height in px or mm (default: from the width at equal aspect); with --width the plot fills the "
+                  "box at equal aspect, centred, the legend below or beside it");
   cmd->add_option("--palette", f.palette,
                   "okabe-ito (colour-blind safe; paths also differ by dash and marker), grayscale (for black-and-white "
                   "print) or classic")
