@@ -339,3 +339,83 @@ TEST_CASE("a query's route does not depend on what earlier queries left in the s
   }
   REQUIRE(differ == 0);
 }
+
+namespace {
+
+// Doors exactly 2r wide (r = 0.5, widening 0) or wider, whose door runs along y = -widening / 2
+// from x = x0 to x1; each scene comes with a path through its door (start, two points on the
+// door's line `reach` outside it, goal) that the tests certify with validate. transposed: x and y
+// swapped (the door runs up the y axis instead).
+struct DoorScene {
+  const char* name;
+  std::vector<Obstacle> obstacles;
+  double x0, x1, reach;
+};
+
+std::vector<DoorScene> door_scenes(double widening) {
+  const double low = -0.5 - widening;  // the lower jamb
+  return {
+      {"two walls", {square_obstacle(3, 0.5, 3.2, 6), square_obstacle(3, -6, 3.2, low)}, 3, 3.2, 1},
+      {"two circles", {circle_obstacle(3, 1.5, 1), circle_obstacle(3, low - 1, 1)}, 3, 3, 2},
+      {"a circle and a wall", {circle_obstacle(3, 1.5, 1), square_obstacle(2.5, -6, 3.5, low)}, 2.5, 3.5, 1},
+  };
+}
+
+Point swapped(Point p, bool transposed) { return transposed ? Point{p.y, p.x} : p; }
+
+std::vector<Obstacle> swapped(const std::vector<Obstacle>& obstacles, bool transposed) {
+  std::vector<Obstacle> out;
+  for (const Obstacle& o : obstacles) {
+    if (o.kind == Obstacle::Kind::circle) {
+      out.push_back(circle_obstacle(swapped(o.circle.center, transposed).x, swapped(o.circle.center, transposed).y,
+                                    o.circle.radius));
+      continue;
+    }
+    Ring ring;
+    for (Point p : o.polygons.front().outer) ring.push_back(swapped(p, transposed));
+    out.push_back(polygon_obstacle(ring));
+  }
+  return out;
+}
+
+// Approaches from several angles: (start, goal), the door at x ~ 3 between them.
+const std::pair<Point, Point> kDoorQueries[] = {
+    {{0, 3}, {6, -3}}, {{0, 1}, {6, -1}}, {{0, -2}, {6, 2}}, {{0.5, 4}, {6, -4}}, {{-1, 0.25}, {7, -2}}};
+
+}  // namespace
+
+TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not claim a route round it is the "
+          "shortest; a wider door it goes through, within the length of a valid path through it",
+          "[true disk][optimal][door]") {
+  const double r = 0.5;
+  for (double widening : {0.0, 0.125}) {
+    for (const DoorScene& scene : door_scenes(widening)) {
+      for (bool transposed : {false, true}) {
+        WorldOptions o;
+        o.robot_radius = r;
+        const World w(swapped(scene.obstacles, transposed), o);
+        const ConfigurationSpace& cs = w.cspace();
+        REQUIRE(cs.tangent_graph().near_pinch() == (widening == 0));
+        for (const auto& [s, g] : kDoorQueries) {
+          const Query q{swapped(s, transposed), swapped(g, transposed)};
+          INFO(scene.name << " widening " << widening << " transposed " << transposed << " from (" << s.x << ", "
+                          << s.y << ") to (" << g.x << ", " << g.y << ")");
+          const double door = -widening / 2;
+          const std::vector<Point> through{q.start, swapped({scene.x0 - scene.reach, door}, transposed),
+                                           swapped({scene.x1 + scene.reach, door}, transposed), q.goal};
+          REQUIRE(validate(w, q, through).valid);
+          const PlanResult plan = VisibilityPlanner().plan({q.start, q.goal, &cs});
+          REQUIRE(plan.status == PlanStatus::ok);
+          REQUIRE(validate(w, q, plan.path).valid);
+          REQUIRE(reference_check(w.obstacles(), r, plan.path).valid);
+          if (widening == 0) {
+            REQUIRE_FALSE(plan.optimal);  // the route may go round a door the grown circles close
+          } else {
+            REQUIRE(plan.optimal);
+            REQUIRE(path_length(plan.path) <= path_length(through));
+          }
+        }
+      }
+    }
+  }
+}

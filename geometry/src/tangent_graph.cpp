@@ -190,6 +190,43 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
   return true;
 }
 
+// The certificate of DiskCircle::near_pinch: some material not the circle's own (see
+// isolated), or the free box's edge, at a distance from the centre inside [radius + r - w,
+// radius + r + w). Each side of the window is an exact test; the window itself is wide (2^10
+// inflations, far above rounding), so a passage exactly 2r wide is never left out of it.
+bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
+                const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
+                const std::optional<Box>& free_box) {
+  const double window = std::ldexp(inflation, 10), touch = c.radius + r;
+  const double inner = touch - window, outer = touch + window;
+  const Point v = c.center;
+  if (free_box) {
+    for (double gap : {v.x - free_box->xmin, free_box->xmax - v.x, v.y - free_box->ymin, free_box->ymax - v.y})
+      if (gap >= c.radius - window && gap < c.radius + window) return true;
+  }
+  auto far = [&](const Box& b) {
+    return b.xmin - v.x > outer || v.x - b.xmax > outer || b.ymin - v.y > outer || v.y - b.ymax > outer;
+  };
+  // the material's distance d from v, against the window: inner <= d (inner > 0) and d < outer
+  auto in_window = [&](auto clears) { return (!(inner > 0) || clears(inner)) && !clears(outer); };
+  for (std::size_t j = 0; j < obstacles.size(); ++j) {
+    if (far(boxes[j])) continue;
+    if (obstacles[j].kind == Obstacle::Kind::circle) {
+      if (!c.owns(j, {}) && in_window([&](double reach) {
+            return detail::segment_clears_circle(obstacles[j].circle, reach, v, v);
+          }))
+        return true;
+      continue;
+    }
+    for (const ConvexPiece& piece : pieces[j]) {
+      if (far(piece.box) || c.owns(j, *piece.vertices)) continue;
+      if (in_window([&](double reach) { return detail::segment_clears_piece(*piece.vertices, reach, v, v); }))
+        return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
@@ -211,6 +248,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
       c.full = true;
       c.obstacle = i;
       c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
+      c.near_pinch = inflation > 0 && near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
       out.push_back(c);
       continue;
     }
@@ -230,6 +268,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
         c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
+        c.near_pinch = inflation > 0 && near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
         out.push_back(c);
       }
     };
@@ -247,6 +286,7 @@ struct TangentGraph::Impl {
   TangentGraph::SegmentTest segment_free;
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;  // 2 per circle: side -1, side +1
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
+  bool near_pinch = false;  // any circle's
 
   Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
       : circles(std::move(c)), grid(circles), segment_free(std::move(test)) {
@@ -254,6 +294,7 @@ struct TangentGraph::Impl {
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
     for (std::size_t i = 0; i < 2 * circles.size(); ++i) lists[i].store(nullptr);
     for (std::size_t i = 0; i < circles.size(); ++i) arc_state[i].store(0);
+    near_pinch = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.near_pinch; });
   }
   ~Impl() {
     for (std::size_t i = 0; i < 2 * circles.size(); ++i) delete lists[i].load();
@@ -310,6 +351,8 @@ TangentGraph::~TangentGraph() = default;
 
 std::size_t TangentGraph::size() const { return impl_->circles.size(); }
 const DiskCircle& TangentGraph::circle(std::size_t i) const { return impl_->circles[i]; }
+
+bool TangentGraph::near_pinch() const { return impl_->near_pinch; }
 
 const std::vector<std::uint32_t>& TangentGraph::partners(std::size_t i, int side) const {
   return impl_->list(i, side).ids;

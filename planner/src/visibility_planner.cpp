@@ -202,7 +202,9 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
       result.coarse_path = result.path;
     result.curve = route_curve(graph, *route, problem.start, problem.goal);
     result.route_length = length;
-    result.optimal = path_length(result.path) <= length.lower * (1 + tolerance);
+    // the grown circles close a passage exactly 2r wide, and the true ones open it only where
+    // their rounded tangent points happen to be exact: near one, the route is not proven shortest
+    result.optimal = path_length(result.path) <= length.lower * (1 + tolerance) && !cs.tangent_graph().near_pinch();
     result.status = PlanStatus::ok;
     return result;
   }

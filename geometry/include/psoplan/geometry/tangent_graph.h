@@ -35,6 +35,11 @@ struct DiskCircle {
   // and that disk stays inside the bounds (the own pieces: see disk_circles). Every arc polyline round it with half-angle at most
   // that, inside its cone, is then free: no test needed.
   bool isolated = false;
+  // Certified (exactly, with a wide window): some material not its own, or the bounds, lies
+  // within [radius + r - w, radius + r + w) of the centre (w: 2^10 inflations), so a passage
+  // next to it may be exactly 2r wide (or within the inflation of that). The grown circles close
+  // such a passage; a circle that is not near a pinch has none beside it.
+  bool near_pinch = false;
 
   // Is this obstacle material the circle's own: its circle obstacle, or a convex piece (of
   // obstacle `of`) with the circle's vertex among its own? The isolation certificate and the
@@ -72,6 +77,9 @@ class TangentGraph {
 
   std::size_t size() const;
   const DiskCircle& circle(std::size_t i) const;
+  // Is any circle near a pinch? Then a search on these (grown) circles may miss a passage
+  // exactly 2r wide, and its route is not proven the shortest.
+  bool near_pinch() const;
 
   // Partners of (circle i, side): packed as (j << 1) | (side_j > 0), tangent at both ends.
   const std::vector<std::uint32_t>& partners(std::size_t i, int side) const;
