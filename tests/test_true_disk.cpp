@@ -419,3 +419,19 @@ TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not c
     }
   }
 }
+
+TEST_CASE("near a pinch: a corner exactly 2r from the bounds is, one 1/8 farther is not", "[true disk][door]") {
+  for (double below : {0.0, 0.125}) {
+    WorldOptions o;
+    o.robot_radius = 0.5;
+    o.bounds = Box{-2, -below, 8, 6};  // the square's lower corners 1 + below above the bounds
+    const World w({square_obstacle(3, 1, 4, 2)}, o);
+    INFO("below " << below);
+    REQUIRE(w.cspace().tangent_graph().near_pinch() == (below == 0));
+    const Query q{{0, 3}, {6, 0.5}};
+    const PlanResult plan = VisibilityPlanner().plan({q.start, q.goal, &w.cspace()});
+    REQUIRE(plan.status == PlanStatus::ok);
+    REQUIRE(validate(w, q, plan.path).valid);
+    REQUIRE(plan.optimal == (below != 0));
+  }
+}
