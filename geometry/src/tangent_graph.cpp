@@ -207,8 +207,8 @@ bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, con
   auto far = [&](const Box& b) {
     return b.xmin - v.x > outer || v.x - b.xmax > outer || b.ymin - v.y > outer || v.y - b.ymax > outer;
   };
-  // the material's distance d from v, against the window: inner <= d (inner > 0) and d < outer
-  auto in_window = [&](auto clears) { return (!(inner > 0) || clears(inner)) && !clears(outer); };
+  // the material's distance d from v, against the window: d < outer, and inner <= d (inner > 0)
+  auto in_window = [&](auto clears) { return !clears(outer) && (!(inner > 0) || clears(inner)); };
   for (std::size_t j = 0; j < obstacles.size(); ++j) {
     if (far(boxes[j])) continue;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
@@ -225,6 +225,12 @@ bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, con
     }
   }
   return false;
+}
+
+// An isolated circle has no material within (its ring + r) of its centre, and its ring inside
+// the free box: beyond the pinch window whenever the window is narrower than the ring's margin.
+bool isolation_rules_out_pinch(const DiskCircle& c, double inflation) {
+  return c.isolated && std::ldexp(inflation, 10) < c.grown * (1 / std::cos(kIsolationHalfAngle) - 1) / 2;
 }
 
 }  // namespace
@@ -248,7 +254,8 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
       c.full = true;
       c.obstacle = i;
       c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
-      c.near_pinch = inflation > 0 && near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
+      c.near_pinch = inflation > 0 && !isolation_rules_out_pinch(c, inflation) &&
+                     near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
       out.push_back(c);
       continue;
     }
@@ -268,7 +275,8 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
         c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
-        c.near_pinch = inflation > 0 && near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
+        c.near_pinch = inflation > 0 && !isolation_rules_out_pinch(c, inflation) &&
+                       near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
         out.push_back(c);
       }
     };

@@ -202,9 +202,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
       result.coarse_path = result.path;
     result.curve = route_curve(graph, *route, problem.start, problem.goal);
     result.route_length = length;
-    // the grown circles close a passage exactly 2r wide, and the true ones open it only where
-    // their rounded tangent points happen to be exact: near one, the route is not proven shortest
-    result.optimal = path_length(result.path) <= length.lower * (1 + tolerance) && !cs.tangent_graph().near_pinch();
+    result.optimal = path_length(result.path) <= length.lower * (1 + tolerance);
     result.status = PlanStatus::ok;
     return result;
   }
@@ -218,6 +216,14 @@ bool true_disk(const ConfigurationSpace& cs) {
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.circle(i).full) return true;  // a point robot among circles
   return false;
+}
+
+// The grown circles close a passage exactly 2r wide that a route must bend to enter, and the
+// true ones (searched only when the grown ones find nothing) open it only where their rounded
+// tangent points happen to be exact: near such a passage a route is not proven the shortest.
+PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
+  if (cs.tangent_graph().near_pinch()) r.optimal = false;
+  return r;
 }
 
 }  // namespace
@@ -244,7 +250,8 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   };
   const bool disk = true_disk(*problem.cspace);
   if (disk)
-    if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance)) return finish(std::move(*r));
+    if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance))
+      return finish(unproven_near_pinch(std::move(*r), *problem.cspace));
   PlanResult result;
   LazyAStar search(*problem.cspace, problem.start, problem.goal);
   if (std::optional<std::vector<Point>> path = search.run()) {
