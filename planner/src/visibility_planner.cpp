@@ -252,6 +252,14 @@ bool true_disk(const ConfigurationSpace& cs) {
   return false;
 }
 
+// The grown circles close a passage exactly 2r wide that a route must bend to enter, and the
+// true ones (searched only when the grown ones find nothing) open it only where their rounded
+// tangent points happen to be exact: near such a passage a route is not proven the shortest.
+PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
+  if (cs.tangent_graph().near_pinch()) r.optimal = false;
+  return r;
+}
+
 }  // namespace
 
 PlannerRegistration visibility_registration() {
@@ -281,7 +289,8 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   };
   const bool disk = true_disk(*problem.cspace);
   if (disk)
-    if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance)) return finish(std::move(*r));
+    if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance))
+      return finish(unproven_near_pinch(std::move(*r), *problem.cspace));
   PlanResult result;
   LazyAStar search(*problem.cspace, problem.start, problem.goal, problem.deadline);
   if (std::optional<std::vector<Point>> path = search.run()) {
