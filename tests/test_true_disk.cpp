@@ -385,7 +385,7 @@ const std::pair<Point, Point> kDoorQueries[] = {
 }  // namespace
 
 TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not claim a route round it is the "
-          "shortest; a wider door it goes through, within the length of a valid path through it",
+          "shortest, and a wider door it goes through, within the length of a valid path through it",
           "[true disk][optimal][door]") {
   const double r = 0.5;
   for (double widening : {0.0, 0.125}) {

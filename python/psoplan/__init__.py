@@ -32,7 +32,8 @@ One exception per kind of fault:
     RuntimeError                       psoplan's own fault (a planned path failed validation):
                                        please report it
     psoplan.InputWarning (a warning)   input read but partly ignored (z coordinates, an unknown
-                                       scenario field), through Python's warnings
+                                       scenario field) or a figure's text cut to fit its page,
+                                       through Python's warnings
 """
 from __future__ import annotations
 
@@ -81,7 +82,8 @@ __all__ = ["World", "Circle", "Plan", "Check", "Scenario", "InputError", "InputW
 
 
 class InputWarning(UserWarning):
-    """Input that was read but partly ignored (z / m coordinates, an unknown scenario field)."""
+    """Input that was read but partly ignored (z / m coordinates, an unknown scenario field), or
+    a figure's text that did not fit even at 6 pt and was cut (World.svg)."""
 
 
 def _warn(messages) -> None:

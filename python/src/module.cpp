@@ -236,7 +236,8 @@ py::tuple svg(const std::shared_ptr<World>& world, const py::object& path_in, bo
     p.mark_vertices = show_grid;
     f.paths.push_back(std::move(p));
   }
-  return py::make_tuple(render_svg(f), warnings);
+  const std::string text = render_svg(f, &warnings);  // + text that did not fit (cut, as the CLI warns)
+  return py::make_tuple(text, warnings);
 }
 
 py::list planners() {
