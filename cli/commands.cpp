@@ -265,7 +265,10 @@ int run_plan(const PlanOptions& o) {
               << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
               << " ms planning + " << fixed(cs.build_ms(), 1) << " ms C-space, " << sol.evaluations
               << " evaluations, planner " << sol.planner << ", seed " << sol.seed
-              << (sol.gap() ? ", gap " + fixed(100 * *sol.gap(), 4) + " %" : "") << "\n";
+              << (sol.gap() ? ", gap " + fixed(100 * *sol.gap(), 4) + " %" : "")
+              << (sol.gap() && !sol.optimal_proven ? " (to a route not proven the shortest: a passage exactly 2r wide is near)"
+                                                   : "")
+              << "\n";
   return exit_code(sol.status);
 }
 

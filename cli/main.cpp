@@ -100,8 +100,8 @@ struct CommonFlags {
 // --start --goal --radius (every subcommand that reads scenarios) and, where the C-space is
 // built, --disk-sides.
 void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_sides) {
-  app->add_option("--start", f.start, "start X,Y (overrides the scenario; required for a polygon file)");
-  app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario; required for a polygon file)");
+  app->add_option("--start", f.start, "start X,Y (overrides the scenario; a polygon file has none: plan needs it, validate takes the path's first point)");
+  app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario; a polygon file has none: plan needs it, validate takes the path's last point)");
   app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kNonNegative);
   if (!disk_sides) return;
   app->add_option("--disk-sides", o.disk_sides,
@@ -170,8 +170,8 @@ void add_planner_flags(CLI::App* app, PlannerFlags& f) {
       ->check(CLI::IsMember(names));
   app->add_option("--seed", f.seed, "random seed, an integer 0 ... 2^64 - 1 (default 1)");
   app->add_option("--time-limit", f.time_limit_ms,
-                  "stop planning after this many ms, in (0, 1e12] (status timeout, exit 4: pso keeps its best "
-                  "path so far, paper the lines done, visibility has none)")
+                  "stop planning after this many ms, in (0, 1e12] (status timeout, exit 4; the path is written "
+                  "when whole and valid: pso's best so far, visibility's route once its search ended)")
       ->check(kTimeLimit);
   app->add_flag("--compare-optimal", f.compare_optimal, "also run the visibility planner; report optimal_length and gap");
   for (const PlannerInfo& p : planner_infos())

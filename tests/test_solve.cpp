@@ -190,3 +190,21 @@ TEST_CASE("every planner holds a time limit that has passed: timeout, on both C-
     }
   }
 }
+
+TEST_CASE("an optimum near a passage exactly 2r wide is marked unproven, not reported as certain", "[solve][door]") {
+  // two walls with a door between them, exactly 2r = 1 wide, then 1/8 wider (data/door.wkt)
+  for (double extra : {0.0, 0.125}) {
+    WorldOptions o;
+    o.robot_radius = 0.5;
+    const World world({make_polygon({{3, 0.5 + extra}, {3.2, 0.5 + extra}, {3.2, 6}, {3, 6}}),
+                       make_polygon({{3, -6}, {3.2, -6}, {3.2, -0.5}, {3, -0.5}})},
+                      o);
+    SolveOptions compare;
+    compare.compare_optimal = true;
+    const Solution s = solve(world, {{0, 3}, {6, -3}}, compare);
+    INFO("door 1 + " << extra);
+    REQUIRE(s.ok());
+    REQUIRE(s.optimal_length);
+    REQUIRE(s.optimal_proven == (extra > 0));
+  }
+}

@@ -124,6 +124,20 @@ TEST_CASE("a segment that crosses an obstacle says so and where it enters", "[va
   REQUIRE((diagonal.violation->entry == Point{0, 0}));
 }
 
+TEST_CASE("a segment that grazes one obstacle and crosses a later one names the crossing", "[validator][crossing]") {
+  // obstacle 0 a slab just above the segment (within r), obstacle 1 a box the segment runs through
+  const std::vector<Obstacle> obs{make_polygon({{0, 0.55}, {10, 0.55}, {10, 1}, {0, 1}}),
+                                  make_polygon({{5, -1}, {6, -1}, {6, 0.52}, {5, 0.52}})};
+  const ValidationResult v = check(obs, 0.3, {{-1, 0.3}, {9, 0.3}});
+  REQUIRE(v.violation->obstacle == 1);
+  REQUIRE(v.violation->crosses);
+  REQUIRE(v.violation->message() == "segment 0 crosses obstacle 1, entering it at (5, 0.3)");
+  // only grazing both: the first in the list, as before
+  const ValidationResult graze = check(obs, 0.3, {{-1, 0.5}, {4, 0.25}});
+  REQUIRE_FALSE(graze.violation->crosses);
+  REQUIRE(graze.violation->obstacle == 0);
+}
+
 TEST_CASE("a segment in the r-band only, or along an edge, keeps the old wording", "[validator][crossing]") {
   const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)};
   for (double y : {1.125, 1.0}) {  // above the square, then along its top edge (touching, not entering)

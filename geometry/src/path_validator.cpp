@@ -547,7 +547,16 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   for (std::size_t s = 0; s < segments; ++s) {
     Point a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (judge.check(i, a, b) && !first) first = segment_violation(judge, s, i, a, b);
+      if (!judge.check(i, a, b)) continue;
+      if (!first) {
+        first = segment_violation(judge, s, i, a, b);
+        continue;
+      }
+      // the same segment also too close to a later obstacle: when it crosses that one and only
+      // grazed the first, the crossing is what the message must say
+      const bool grazed = first->kind == Violation::Kind::obstacle && first->segment == s && !first->crosses;
+      if (grazed)
+        if (Violation later = segment_violation(judge, s, i, a, b); later.crosses) first = later;
     }
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i)

@@ -89,6 +89,7 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
   if (!sol.convergence.empty()) j["convergence"] = sol.convergence;  // NaN (no feasible yet) -> null
   if (sol.optimal_length) j["optimal_length"] = *sol.optimal_length;
   if (sol.optimal_bounds) j["optimal_bounds"] = {sol.optimal_bounds->lower, sol.optimal_bounds->upper};
+  if (sol.optimal_length && !sol.optimal_proven) j["optimal_proven"] = false;  // (only then: a 2r passage near)
   const bool has_path = sol.ok() || sol.status == SolveStatus::timeout;
   if (sol.validation && has_path) {
     j["length"] = sol.validation->length;

@@ -58,8 +58,10 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
   return fault.empty() ? r->make(o.parameters, o.seed) : nullptr;
 }
 
-// The optimum a visibility result stands for: the true-disk route's bounds, or the polyline.
+// The optimum a visibility result stands for: the true-disk route's bounds, or the polyline;
+// marked unproven when a passage exactly 2r wide is near (README, Known limits).
 void take_optimum(Solution& s, const PlanResult& best) {
+  s.optimal_proven = !best.optimum_unproven;
   if (best.route_length) {
     s.optimal_bounds = best.route_length;
     s.optimal_length = (best.route_length->lower + best.route_length->upper) / 2;

@@ -256,7 +256,7 @@ bool true_disk(const ConfigurationSpace& cs) {
 // true ones (searched only when the grown ones find nothing) open it only where their rounded
 // tangent points happen to be exact: near such a passage a route is not proven the shortest.
 PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
-  if (cs.tangent_graph().near_pinch()) r.optimal = false;
+  if (cs.tangent_graph().near_pinch()) r.optimal = false, r.optimum_unproven = true;
   return r;
 }
 

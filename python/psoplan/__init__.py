@@ -94,13 +94,20 @@ def _warn(messages) -> None:
 def _real(value: Any, name: str) -> float:
     """A number given from Python as a float; anything else (a string, a bool) is a TypeError."""
     if isinstance(value, numbers.Real) and not isinstance(value, bool):
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:  # an int beyond a double: bad input, as 1e200 is
+            raise InputError(f"{name}: an integer of {len(str(abs(value)))} digits is larger in magnitude "
+                             "than 1e150") from None
     raise TypeError(f"{name}: expected a number, found {type(value).__name__} {value!r}")
 
 
 def _integer(value: Any, name: str) -> int:
     if isinstance(value, numbers.Integral) and not isinstance(value, bool):
-        return int(value)
+        v = int(value)
+        if not -2 ** 63 <= v < 2 ** 64:  # beyond what the C++ side takes: out of every range
+            raise InputError(f"{name}: {v} is out of range")
+        return v
     raise TypeError(f"{name}: expected an integer, found {type(value).__name__} {value!r}")
 
 
@@ -251,6 +258,8 @@ def _path(path: Any) -> Tuple[Any, List[str]]:
         return np.ascontiguousarray(a[:, :2]), ["path: z coordinates ignored (LineString Z): psoplan plans in 2-D"]
     try:
         a = np.asarray(path, dtype=np.float64)
+    except OverflowError:  # an int beyond a double
+        raise InputError("path: a coordinate is larger in magnitude than 1e150") from None
     except (TypeError, ValueError):
         raise TypeError(f"path: expected a (k, 2) array-like, a Shapely LineString or WKT text, "
                         f"found {type(path).__name__}") from None
@@ -349,10 +358,7 @@ class Check:
 def _time_limit_ms(value: Any) -> Optional[float]:
     if value is None:
         return None
-    ms = _real(value, "time_limit_ms")
-    if not (math.isfinite(ms) and ms > 0):
-        raise InputError(f"time_limit_ms: {value!r} is not a finite number > 0 (milliseconds)")
-    return ms
+    return _real(value, "time_limit_ms")  # its range, (0, 1e12] ms, is solve's: one message
 
 
 class World:

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cstring>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,12 +34,16 @@ CSpaceModel cspace_model(const std::string& name) {
   throw InputError("cspace: \"" + name + "\" is not a C-space model (expected \"disk\" or \"kgon\")");
 }
 
-WorldOptions options(double r, const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
+// disk_sides as the World checks it: a Python int of any size, held out of range when it is
+// (World then says "disk sides must be 3 ... 4096"), never a failed conversion.
+int disk_sides(std::int64_t sides) { return static_cast<int>(std::clamp<std::int64_t>(sides, 0, 1 << 20)); }
+
+WorldOptions options(double r, const std::optional<std::tuple<double, double, double, double>>& bounds, std::int64_t sides,
                      const std::string& cspace) {
   WorldOptions o;
   o.robot_radius = r;
   o.bounds = to_box(bounds);
-  o.disk_sides = sides;
+  o.disk_sides = disk_sides(sides);
   o.cspace = cspace_model(cspace);
   return o;
 }
@@ -65,7 +70,7 @@ auto as_input_error(const std::string& where, F&& f) {
 
 // The world, and what was read but ignored (z coordinates): Python warns with it.
 py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
-                           const std::optional<std::tuple<double, double, double, double>>& bounds, int sides,
+                           const std::optional<std::tuple<double, double, double, double>>& bounds, std::int64_t sides,
                            const std::string& cspace) {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> names, warnings;
@@ -92,7 +97,7 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
 
 // World.from_file: an obstacle file's world. A scenario file is named as one, with the call that reads it.
 py::tuple world_from_file(const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds,
-                          int sides, const std::string& cspace) {
+                          std::int64_t sides, const std::string& cspace) {
   const std::string text = read_text_file(path);
   if (kind_from_extension(path) == FileKind::json && starts_like_json(text) && !is_geojson_text(text))
     throw InputError(path + ": a scenario file, not an obstacle file: read it with psoplan.load_scenario(\"" + path + "\")");
@@ -116,9 +121,9 @@ std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::
   std::vector<Point> path;
   auto r = a.unchecked<2>();
   for (py::ssize_t i = 0; i < r.shape(0); ++i) path.push_back({r(i, 0), r(i, 1)});
-  for (Point p : path)
-    if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y))
-      throw InputError("path: coordinates must be finite numbers of magnitude at most 1e150");
+  for (std::size_t i = 0; i < path.size(); ++i)  // worded as the library's validate words it
+    if (std::string f = coordinate_fault(path[i]); !f.empty())
+      throw InputError("path: point " + std::to_string(i) + ": " + f);
   return path;
 }
 
@@ -136,6 +141,36 @@ CurvedPath to_curve(const py::object& path, std::vector<std::string>& warnings) 
 Point to_point(const std::tuple<double, double>& p) { return {std::get<0>(p), std::get<1>(p)}; }
 
 // Python values as the registry's: bool before int (a Python bool is an int).
+// One keyword's value as its spec's type: the wrong type is a TypeError (bool before int: a
+// Python bool is an int), a number the type cannot hold an InputError naming its range.
+ParameterValue parameter_value(const ParameterSpec& spec, const py::handle& value) {
+  const std::string& name = spec.name;
+  const char* wanted = spec.type == ParameterType::boolean ? "True or False"
+                       : spec.type == ParameterType::integer ? "an integer" : "a number";
+  auto wrong_type = [&] {
+    return py::type_error(name + ": expected " + wanted + ", found " +
+                          py::cast<std::string>(py::str(py::type::of(value).attr("__name__"))) + " " +
+                          py::cast<std::string>(py::repr(value)));
+  };
+  const bool is_bool = py::isinstance<py::bool_>(value);
+  if (spec.type == ParameterType::boolean) {
+    if (!is_bool) throw wrong_type();
+    return py::cast<bool>(value);
+  }
+  const bool is_int = py::isinstance<py::int_>(value) && !is_bool, is_float = py::isinstance<py::float_>(value);
+  if (!is_int && !(is_float && spec.type == ParameterType::real)) {
+    // a float with an integer value where an integer goes is still an integer's type fault
+    throw wrong_type();
+  }
+  try {
+    if (spec.type == ParameterType::integer) return py::cast<std::int64_t>(value);
+    return py::cast<double>(py::float_(py::reinterpret_borrow<py::object>(value)));
+  } catch (const py::error_already_set&) {  // an int beyond what a double holds
+  } catch (const py::cast_error&) {         // an int beyond 64 bits
+  }
+  throw InputError(name + ": " + py::cast<std::string>(py::str(value)) + " is outside " + format_range(spec));
+}
+
 ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwargs) {
   ParameterValues values;
   for (const auto& [key, value] : kwargs) {
@@ -145,10 +180,7 @@ ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwa
       throw py::type_error("plan() got an unexpected keyword argument '" + name + "': the " + planner.name +
                            " planner takes " + (known.empty() ? "no parameters" : known));
     }
-    if (py::isinstance<py::bool_>(value)) values[name] = py::cast<bool>(value);
-    else if (py::isinstance<py::int_>(value)) values[name] = py::cast<std::int64_t>(value);
-    else if (py::isinstance<py::float_>(value)) values[name] = py::cast<double>(value);
-    else throw py::type_error(name + ": expected a bool, int or float");
+    values[name] = parameter_value(*planner.find(name), value);
   }
   const std::string fault = parameter_fault(planner, values);
   if (!fault.empty()) throw InputError(fault);
@@ -272,12 +304,12 @@ void check_scenario_complete(const Scenario& s) {
     throw InputError(s.source + ": robot_radius: missing (give it in the scenario; " + obstacle_file + ")");
 }
 
-py::dict load(const std::string& path, int sides, const std::string& cspace) {
+py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace) {
   Scenario s = load_scenario(path);
   check_scenario_complete(s);
   complete_scenario(s, {});
   py::dict d;
-  d["world"] = std::make_shared<World>(make_world(s, sides, cspace_model(cspace)));
+  d["world"] = std::make_shared<World>(make_world(s, disk_sides(sides), cspace_model(cspace)));
   d["start"] = py::make_tuple(s.start->x, s.start->y);
   d["goal"] = py::make_tuple(s.goal->x, s.goal->y);
   d["name"] = s.name;

@@ -65,6 +65,9 @@ struct Solution {
   // K-gon C-space's shortest polyline.
   std::optional<double> optimal_length;
   std::optional<LengthBounds> optimal_bounds;
+  // false when a passage exactly 2r wide is near, which the visibility search can miss: then
+  // optimal_length is its route's length, not proven the shortest, and gap may be too small
+  bool optimal_proven = true;
   // With SolveOptions::curves: the true-disk route with its arcs, exactly valid as a curve (its
   // arcs the circles through three rounded points), when the plan is that route (visibility,
   // or pso when the swarm kept its guide); else empty, and curve_note says why.
