@@ -11,9 +11,7 @@ map=${IRON_HARVEST:-$here/../shared/benchmarks/iron-harvest}
 step=${1:-40}; limits=${2:-0.01 1 5 20}; psoplan=${3:-$here/build/cli/psoplan}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-awk -F, -v map="$map/scene_mp_2p_01.obstacles.wkt" -v step="$step" \
-  'NR==1{print "obstacles,start_x,start_y,goal_x,goal_y,radius"; next}
-   (NR-2)%step==0 {print map","$1","$2","$3","$4",0.03"}' "$map/scene_mp_2p_01.queries.csv" >"$work/ih.csv"
+awk -F, -v step="$step" 'NR==1 || (NR-2)%step==0' "$map/scene_mp_2p_01.queries.csv" >"$work/ih.csv"
 "$psoplan" prepare "$map/scene_mp_2p_01.obstacles.wkt" --radius 0.03 -o "$work/ih.world" >/dev/null
 echo "| inputs | planner | limit ms | items | timeout | ok | past the limit: median ms | max ms |"
 echo "|---|---|---|---|---|---|---|---|"
@@ -21,7 +19,7 @@ for planner in visibility pso paper; do
   for limit in $limits; do
     for inputs in paper iron-harvest; do
       out=$work/$planner-$limit-$inputs
-      if [ $inputs = paper ]; then set -- "$here"/data/env[1-4].json; else set -- "$work/ih.csv" --world "$work/ih.world"; fi
+      if [ $inputs = paper ]; then set -- "$here"/data/env[1-4].json; else set -- "$work/ih.csv" --obstacles "$map/scene_mp_2p_01.obstacles.wkt" --radius 0.03 --world "$work/ih.world"; fi
       "$psoplan" batch "$@" --out "$out" --jobs 1 --planner "$planner" --time-limit "$limit" >/dev/null 2>&1 || true
       /usr/bin/python3 - "$out/results.jsonl" "$limit" "$planner" "$inputs" <<'PY'
 import json, statistics, sys

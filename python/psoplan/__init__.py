@@ -274,7 +274,8 @@ class Plan:
     # the attributes with their documentation (help(psoplan.Plan) lists them)
     __slots__ = {
         "status": '"ok" | "no_path" | "timeout"',
-        "path": "the path, start ... goal, numpy array of shape (k, 2), float64 (empty when there is none); "
+        "path": "the path, start ... goal, numpy array of shape (k, 2), float64 (empty when there is none; "
+                "at a time limit what the planner had, which may stop short of the goal); "
                 "bit for bit the path `psoplan plan` writes",
         "length": "the path's length (None without a path)",
         "clearance": "the least distance from the path to an obstacle's surface (None without a path or obstacles)",
@@ -441,7 +442,7 @@ class World:
             paper's planner); psoplan.planners() lists each one's parameters.
         seed: every random choice flows from it (an integer 0 ... 2**64 - 1); same seed, same
             path, bit for bit the one `psoplan plan --seed` writes.
-        time_limit_ms: milliseconds of planning at most (a finite number > 0, as the CLI's
+        time_limit_ms: milliseconds of planning at most (a number in (0, 1e12], as the CLI's
             --time-limit); reached, the status is "timeout" with what the planner had.
         compare_optimal: also run the visibility planner: plan.optimal_length and plan.gap.
         curves: also keep the true disk's route with its arcs, plan.curve (WKT COMPOUNDCURVE, as

@@ -89,3 +89,35 @@ def test_random_numbers_never_kill_the_interpreter():
             continue
         assert all(fine(c) for p in path for c in p), path
         assert check.valid in (True, False)
+
+
+def test_planner_keywords_one_exception_per_kind():
+    world = psoplan.World([SQUARE], robot_radius=0.2)
+    for name, value in (("particles", 10 ** 30), ("waypoints", 10 ** 20), ("w_max", 10 ** 400), ("particles", 0)):
+        with pytest.raises(psoplan.InputError, match=rf"^{name}: .* is outside "):
+            world.plan((0, 0), (5, 5), **{name: value})
+    for name, value in (("tighten", 1), ("particles", 2.5), ("particles", "5"), ("c1", "1"), ("c1", True)):
+        with pytest.raises(TypeError, match=rf"^{name}: expected "):
+            world.plan((0, 0), (5, 5), **{name: value})
+    assert world.plan((0, 0), (5, 5), c1=10 ** 30, iterations=3).status == "ok"  # a big int is a number
+
+
+def test_integers_beyond_a_double_are_bad_input_not_overflow():
+    huge = 10 ** 400
+    with pytest.raises(psoplan.InputError, match="^robot_radius: "):
+        psoplan.World([SQUARE], robot_radius=huge)
+    with pytest.raises(psoplan.InputError):
+        psoplan.World([SQUARE], robot_radius=0.1, disk_sides=10 ** 30)
+    with pytest.raises(psoplan.InputError):
+        psoplan.World([(0, 0, huge)], robot_radius=0.1)
+    world = psoplan.World([SQUARE], robot_radius=0.2)
+    with pytest.raises(psoplan.InputError, match=r"^start\[0\]: "):
+        world.plan((huge, 0), (5, 5))
+    with pytest.raises(psoplan.InputError, match="^time_limit_ms: "):
+        world.plan((0, 0), (5, 5), time_limit_ms=huge)
+    with pytest.raises(psoplan.InputError, match=r"^time_limit_ms: nan is not a time limit \(expected a number of ms in \(0, 1e12\]\)"):
+        world.plan((0, 0), (5, 5), time_limit_ms=NAN)
+    with pytest.raises(psoplan.InputError, match="^path: "):
+        world.validate([(0, 0), (huge, 0)])
+    with pytest.raises(psoplan.InputError, match=r"^path: point 1: \(nan, 0\) is not a point"):
+        world.validate([(0, 0), (NAN, 0), (5, 5)])

@@ -73,8 +73,8 @@ def test_time_limits_are_milliseconds():
         world.plan((0, 0), (3, 3), time_limit=50)
     with pytest.raises(TypeError, match="time_limit_ms, in milliseconds"):
         psoplan.load_scenario(os.path.join(DATA, "env1.json")).plan(time_limit=50)
-    for bad in (0, -5, float("nan"), float("inf")):
-        with pytest.raises(psoplan.InputError, match="time_limit_ms: .* is not a finite number > 0"):
+    for bad in (0, -5, float("nan"), float("inf"), 1e13):
+        with pytest.raises(psoplan.InputError, match=r"time_limit_ms: .* is not a time limit \(expected a number of ms in \(0, 1e12\]\)"):
             world.plan((0, 0), (3, 3), time_limit_ms=bad)
     with pytest.raises(TypeError, match="time_limit_ms: expected a number, found str"):
         world.plan((0, 0), (3, 3), time_limit_ms="50")

@@ -1,6 +1,7 @@
 #pragma once
-// The library's two exceptions, in the lowest layer so that every layer (the geometry's World,
-// solve / validate, the file readers) throws the same types.
+// The library's two exceptions, in the lowest layer so that every layer that throws them
+// (validate in the planner layer, the file readers and writers in io) throws the same types.
+// (World, make_polygon and make_circle throw std::invalid_argument: see world.h.)
 #include <stdexcept>
 #include <string>
 
