@@ -40,17 +40,6 @@ if [ "$mode" = fuzz ]; then
   exec tools/fuzz.sh "$@"
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
-# Which interpreter has psoplan, and whether `python3` on PATH is that one (a pyenv or venv
-# python3 first on PATH is another interpreter, without psoplan or NumPy).
-say_which_python() {
-  local first
-  first=$(command -v python3 || true)
-  echo "setup: psoplan is importable from $1"
-  if [ -n "$first" ] && [ "$("$first" -c 'import sys; print(sys.executable)' 2>/dev/null)" != "$1" ] \
-     && [ "$(readlink -f "$first")" != "$(readlink -f "$1")" ]; then
-    echo "setup: note: the python3 first on PATH ($first) is another interpreter: run $1 for psoplan"
-  fi
-}
 sanitized_suite() {  # the whole suite (unit, CLI, fuzz corpus replay) under ASan + UBSan
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSOPLAN_SANITIZE=ON \
     -DPSOPLAN_BUILD_BENCH=OFF >/dev/null
@@ -81,7 +70,7 @@ run)
   # made pip build the whole library a second time, in python/build).
   PSOPLAN_BUILD_DIR="$(cd "$BUILD_DIR" && pwd)" "$python" -m pip install --quiet --user --break-system-packages \
     --no-index --no-deps --force-reinstall --root-user-action=ignore ./python
-  say_which_python "$python"
+  tools/which_python.sh "$python"
   mkdir -p out
   for scenario in data/env1.json data/env2.json data/env3.json data/env4.json; do
     name=$(basename "$scenario" .json)

@@ -25,4 +25,13 @@ plan = psoplan.load_scenario(sys.argv[1]).plan(seed=3)
 assert plan.status == "ok" and plan.valid, plan
 print("installed psoplan", psoplan.__version__, "plans env2:", round(plan.length, 6))
 PY
+# set-up names the interpreter that has psoplan, and warns when the python3 first on PATH is
+# another one that cannot import it (here: an isolated interpreter, which sees no venv or user site)
+mkdir -p other && printf '#!/bin/sh\nexec %s -I "$@"\n' "$PYTHON" >other/python3 && chmod +x other/python3
+PATH="$WORK/other:$PATH" bash "$SOURCE/tools/which_python.sh" "$WORK/venv/bin/python" >which.txt
+grep -q "^setup: psoplan is importable from $WORK/venv/bin/python\$" which.txt || fail "which_python: $(cat which.txt)"
+grep -q "^setup: note: the python3 first on PATH ($WORK/other/python3) cannot import psoplan" which.txt ||
+  fail "which_python does not warn of another python3: $(cat which.txt)"
+PATH="$WORK/venv/bin:$PATH" bash "$SOURCE/tools/which_python.sh" "$WORK/venv/bin/python" >which.txt
+grep -q "note" which.txt && fail "which_python warns though python3 on PATH has psoplan: $(cat which.txt)"
 echo "ok [pip]"
