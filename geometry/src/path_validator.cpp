@@ -474,6 +474,23 @@ Violation segment_violation(const Judge& judge, std::size_t s, std::size_t i, Po
   return v;
 }
 
+// Segment (or curve piece) s came closer than r to obstacle i: the first such violation is
+// kept, except that when it only grazed an obstacle and the same segment crosses a later one,
+// the crossing is what the message must say.
+void take_segment_violation(std::optional<Violation>& first, const Judge& judge, std::size_t s, std::size_t i,
+                            Point a, Point b, bool curve = false) {
+  if (first) {
+    const bool grazed = first->kind == Violation::Kind::obstacle && first->segment == s && !first->crosses;
+    if (!grazed) return;
+    Violation later = segment_violation(judge, s, i, a, b);
+    if (!later.crosses) return;
+    first = later;
+  } else {
+    first = segment_violation(judge, s, i, a, b);
+  }
+  first->curve = curve;
+}
+
 void take_clearance(ValidationResult& result, double c) {
   if (!result.has_clearance || c < result.clearance) result.clearance = c;
   result.has_clearance = true;
@@ -546,18 +563,8 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
   for (std::size_t s = 0; s < segments; ++s) {
     Point a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (!judge.check(i, a, b)) continue;
-      if (!first) {
-        first = segment_violation(judge, s, i, a, b);
-        continue;
-      }
-      // the same segment also too close to a later obstacle: when it crosses that one and only
-      // grazed the first, the crossing is what the message must say
-      const bool grazed = first->kind == Violation::Kind::obstacle && first->segment == s && !first->crosses;
-      if (grazed)
-        if (Violation later = segment_violation(judge, s, i, a, b); later.crosses) first = later;
-    }
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+      if (judge.check(i, a, b)) take_segment_violation(first, judge, s, i, a, b);
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i)
     if (judge.minimum[i].known) take_clearance(result, judge.clearance(i));
@@ -748,9 +755,7 @@ std::optional<Violation> curve_obstacle_violation(ArcJudge& arcs, const std::vec
     const Box arc_box = p.arc ? arc::outer_box(*p.arc) : Box{};
     for (std::size_t i = 0; i < judge.obstacles.size(); ++i) {
       if (!p.arc) {
-        if (!judge.check(i, p.a, p.b) || first) continue;
-        first = segment_violation(judge, k, i, p.a, p.b);
-        first->curve = true;
+        if (judge.check(i, p.a, p.b)) take_segment_violation(first, judge, k, i, p.a, p.b, true);
       } else if (auto shortfall = arcs.check(i, *p.arc, arc_box); shortfall && !first) {
         first = arc_violation(k, i, *shortfall);
       }
