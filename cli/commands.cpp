@@ -255,7 +255,7 @@ int run_plan(const PlanOptions& o) {
   if (!sol.ok()) {
     std::cerr << "psoplan: " << (sol.status == SolveStatus::timeout ? "time limit" : "no path") << ": "
               << s.source << ": " << sol.message << "\n";
-    if (!o.wkt.empty() && !valid) std::cerr << "psoplan: " << o.wkt << " not written (no path)\n";
+    if (!o.wkt.empty() && !valid) std::cerr << "psoplan: " << o.wkt << " not written (no exactly valid path from start to goal)\n";
     if (sol.status == SolveStatus::no_path || !valid) return exit_code(sol.status);
   }
   if (!out.uses_stdout())

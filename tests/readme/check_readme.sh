@@ -56,13 +56,15 @@ for block in blocks/*.sh blocks/*.json blocks/*.wkt; do
   where="README.md:$(cat "${block%.*}.line")"
   case $block in
   *.sh)
+    # a line ending in a backslash goes on on the next one: one command
+    sed -e ':a' -e '/\\$/N; s/\\\n//; ta' "$block" >"$block.joined"
     while IFS= read -r cmd; do
       [ -z "${cmd%%#*}" ] && continue
       bash -c "$cmd" >out.txt 2>err.txt
       rc=$?
       [ $rc = 0 ] || { cat err.txt >&2; fail "$where: exits $rc: $cmd"; }
       ran=$((ran + 1))
-    done <"$block" ;;
+    done <"$block.joined" ;;
   *.json)
     psoplan plan "$block" >out.txt 2>err.txt || { cat err.txt >&2; fail "$where: the scenario does not plan"; }
     ran=$((ran + 1)) ;;
@@ -74,6 +76,19 @@ for block in blocks/*.sh blocks/*.json blocks/*.wkt; do
   esac
 done
 # the Usage section alone has more than 10 commands: far fewer means the blocks were not found
-[ $ran -ge 20 ] || fail "only $ran README commands and blocks ran"
+[ -n "${README_SELF_TEST:-}" ] || [ $ran -ge 20 ] || fail "only $ran README commands and blocks ran"
 [ -s skipped.txt ] && sed 's/^/not run here: /' skipped.txt
+# the test can fail: a README whose command does not run, and one with an unknown block, fail it
+if [ -z "${README_SELF_TEST:-}" ]; then
+  for broken in 'psoplan plan data/no-such-file.json' 'psoplan plan data/env1.json \
+  --no-such-flag'; do
+    mkdir -p "$WORK/broken" && cp -r "$SOURCE/data" "$WORK/broken/" 2>/dev/null
+    printf '# x\n\n```sh\npsoplan planners\n%s\n```\n' "$broken" >"$WORK/broken/README.md"
+    README_SELF_TEST=1 bash "$0" "$PSOPLAN" "$WORK/broken" "$WORK/broken-run" >/dev/null 2>&1 &&
+      fail "the README test passes a README whose command fails: $broken"
+  done
+  printf '# x\n\n```bash\npsoplan planners\n```\n' >"$WORK/broken/README.md"
+  README_SELF_TEST=1 bash "$0" "$PSOPLAN" "$WORK/broken" "$WORK/broken-run" >/dev/null 2>&1 &&
+    fail "the README test passes a block of an unknown language"
+fi
 echo "ran $ran README commands and blocks"
