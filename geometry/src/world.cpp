@@ -123,6 +123,20 @@ class Fingerprint {
     add(static_cast<std::uint64_t>(ring.size()));
     for (Point p : ring) add(p.x), add(p.y);
   }
+  // an obstacle's kind and coordinates, bit for bit
+  void add(const Obstacle& ob) {
+    add(static_cast<std::int32_t>(ob.kind));
+    if (ob.kind == Obstacle::Kind::circle) {
+      add(ob.circle.center.x), add(ob.circle.center.y), add(ob.circle.radius);
+      return;
+    }
+    add(static_cast<std::uint64_t>(ob.polygons.size()));
+    for (const Polygon& p : ob.polygons) {
+      add(p.outer);
+      add(static_cast<std::uint64_t>(p.holes.size()));
+      for (const Ring& h : p.holes) add(h);
+    }
+  }
   std::uint64_t value() const { return hash_.value(); }
 
  private:
@@ -140,19 +154,13 @@ std::uint64_t World::fingerprint() const {
   f.add(static_cast<std::int32_t>(o.bounds.has_value()));
   if (o.bounds) f.add(o.bounds->xmin), f.add(o.bounds->ymin), f.add(o.bounds->xmax), f.add(o.bounds->ymax);
   f.add(static_cast<std::uint64_t>(impl_->obstacles.size()));
-  for (const Obstacle& ob : impl_->obstacles) {
-    f.add(static_cast<std::int32_t>(ob.kind));
-    if (ob.kind == Obstacle::Kind::circle) {
-      f.add(ob.circle.center.x), f.add(ob.circle.center.y), f.add(ob.circle.radius);
-      continue;
-    }
-    f.add(static_cast<std::uint64_t>(ob.polygons.size()));
-    for (const Polygon& p : ob.polygons) {
-      f.add(p.outer);
-      f.add(static_cast<std::uint64_t>(p.holes.size()));
-      for (const Ring& h : p.holes) f.add(h);
-    }
-  }
+  for (const Obstacle& ob : impl_->obstacles) f.add(ob);
+  return f.value();
+}
+
+std::uint64_t obstacle_fingerprint(const Obstacle& obstacle) {
+  Fingerprint f;
+  f.add(obstacle);
   return f.value();
 }
 

@@ -68,25 +68,7 @@ std::string number(double v) {  // the shortest form that reads back as v
 // they name the first obstacle that differs.
 std::vector<std::uint64_t> obstacle_fingerprints(const World& w) {
   std::vector<std::uint64_t> out;
-  for (const Obstacle& ob : w.obstacles()) {
-    Fnv1a64 h;
-    h.add_value(static_cast<std::int32_t>(ob.kind));
-    if (ob.kind == Obstacle::Kind::circle) {
-      h.add_value(ob.circle.center.x), h.add_value(ob.circle.center.y), h.add_value(ob.circle.radius);
-    } else {
-      auto ring = [&h](const Ring& r) {
-        h.add_value(static_cast<std::uint64_t>(r.size()));
-        for (Point p : r) h.add_value(p.x), h.add_value(p.y);
-      };
-      h.add_value(static_cast<std::uint64_t>(ob.polygons.size()));
-      for (const Polygon& p : ob.polygons) {
-        ring(p.outer);
-        h.add_value(static_cast<std::uint64_t>(p.holes.size()));
-        for (const Ring& r : p.holes) ring(r);
-      }
-    }
-    out.push_back(h.value());
-  }
+  for (const Obstacle& ob : w.obstacles()) out.push_back(obstacle_fingerprint(ob));
   return out;
 }
 

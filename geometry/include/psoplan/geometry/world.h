@@ -73,6 +73,11 @@ Obstacle make_polygon(std::vector<Point> outer, std::vector<std::vector<Point>> 
 // A circle obstacle; throws std::invalid_argument unless R > 0 and everything is finite.
 Obstacle make_circle(Point center, double radius);
 
+// FNV-1a 64 of one obstacle's kind and coordinates, bit for bit: the bytes World::fingerprint
+// hashes for each obstacle in turn (a prepared world keeps one per obstacle, to name the first
+// that differs).
+std::uint64_t obstacle_fingerprint(const Obstacle& obstacle);
+
 // "(nan, 0) is not a point of finite coordinates of magnitude at most 1e150", or "" when both
 // coordinates are finite and at most 1e150 in magnitude (psoplan's one limit on every number).
 std::string coordinate_fault(Point p);
