@@ -453,21 +453,6 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
   return kept;
 }
 
-// --obstacles stands in for a queries CSV's column: with no CSV among the inputs it would be
-// ignored, and a file it cannot read would make every row bad input.
-void check_obstacles_flag(const BatchOptions& o) {
-  if (o.obstacles_file.empty()) return;
-  auto is_csv = [](const std::string& f) { return f.size() >= 4 && f.compare(f.size() - 4, 4, ".csv") == 0; };
-  if (std::none_of(o.inputs.begin(), o.inputs.end(), is_csv))
-    throw InputError("--obstacles " + o.obstacles_file +
-                     ": it stands in for a queries CSV's obstacles column, and no input is a *.csv");
-  try {
-    read_text_file(o.obstacles_file);
-  } catch (const InputError& e) {
-    throw InputError("--obstacles " + std::string(e.what()));
-  }
-}
-
 std::vector<BatchItem> my_items(const BatchOptions& o) {
   std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.plan.common.overrides, o.obstacles_file);
   if (o.shard.empty()) return items;
@@ -482,7 +467,6 @@ std::vector<BatchItem> my_items(const BatchOptions& o) {
 
 int run_batch(const BatchOptions& o) {
   const auto t0 = Clock::now();
-  check_obstacles_flag(o);
   std::vector<BatchItem> items = my_items(o);
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   BatchRunner runner(o, jobs);

@@ -165,11 +165,25 @@ void assign_unique_names(std::vector<BatchItem>& items) {
   }
 }
 
+// --obstacles stands in for a queries CSV's column: with no CSV among the inputs it would be
+// ignored, and a file it cannot read would make every row bad input.
+void check_obstacles_file(const std::vector<std::string>& inputs, const std::string& obstacles_file) {
+  if (std::none_of(inputs.begin(), inputs.end(), [](const std::string& f) { return ends_with(f, ".csv"); }))
+    throw InputError("--obstacles " + obstacles_file +
+                     ": it stands in for a queries CSV's obstacles column, and no input is a *.csv");
+  try {
+    read_text_file(obstacles_file);
+  } catch (const InputError& e) {
+    throw InputError("--obstacles " + std::string(e.what()));
+  }
+}
+
 }  // namespace
 
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
                                            const ScenarioOverrides& overrides,
                                            const std::string& obstacles_file) {
+  if (!obstacles_file.empty()) check_obstacles_file(inputs, obstacles_file);
   std::vector<BatchItem> items;
   for (const std::string& input : inputs) {
     std::error_code ec;

@@ -32,7 +32,8 @@ struct BatchItem {
 // needs obstacles,start_x,start_y,goal_x,goal_y,radius, except the columns `overrides` give
 // (their values replace the rows'); xmin,ymin,xmax,ymax (all four) are optional bounds.
 // `obstacles_file` (relative to the working folder) stands in for the obstacles column of
-// every CSV; a CSV that has the column as well is refused, as neither may win silently.
+// every CSV; a CSV that has the column as well is refused, as neither may win silently, and so
+// are an `obstacles_file` that cannot be read and one given with no CSV among the inputs.
 // Throws InputError for a CSV without the required header or a missing input.
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
                                            const ScenarioOverrides& overrides = {},
