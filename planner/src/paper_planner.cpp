@@ -99,8 +99,7 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   const std::size_t n = result.grid_lines.size();
   // a time limit is asked within a line too (its set-up and every swarm iteration): on a large
   // map one line takes milliseconds
-  std::function<bool()> past_deadline;
-  if (problem.deadline) past_deadline = [&problem] { return problem.past_deadline(); };
+  const std::function<bool()> past_deadline = problem.stop_rule();
   for (std::size_t i = 0; i < n; ++i) {
     if (problem.past_deadline()) return finish(timed_out(result, path, i, n));
     const GridLine& line = result.grid_lines[i];

@@ -211,8 +211,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
     bool stopped = false;
     std::optional<std::vector<Point>> coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal,
                                                               kCoarseHalfAngle, result.evaluations, {}, stopped);
-    std::function<bool()> past_deadline;
-    if (problem.deadline) past_deadline = [&problem] { return problem.past_deadline(); };
+    const std::function<bool()> past_deadline = problem.stop_rule();
     std::optional<std::vector<Point>> path;
     // the tolerance's half-angle is first order (tan h - h ~ h^3 / 3): halve it until it holds
     for (double h = half_angle_for(graph, *route, tolerance), tries = 0; tries < 8; h /= 2, ++tries) {

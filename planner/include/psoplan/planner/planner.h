@@ -26,6 +26,12 @@ struct PlanProblem {
   // A wall-clock limit: a planner that reaches it stops with status timeout and what it had.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
   bool past_deadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
+  // past_deadline for the loops that take a stop rule (swarms, line set-up, arc cutting): empty
+  // without a deadline, so that they do not ask at all
+  std::function<bool()> stop_rule() const {
+    if (!deadline) return {};
+    return [this] { return past_deadline(); };
+  }
   SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
 };
 
