@@ -32,9 +32,9 @@ if(PSOPLAN_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PSOPLAN_CLI=$<TARGET_FILE:psoplan>
                    PSOPLAN_DATA=${PROJECT_SOURCE_DIR}/data
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  # run alone: pip's build reconfigures this build folder
+  # beside the other tests: pip reuses this build as it is (configured for this Python, nothing to
+  # rebuild after the build ctest runs after) and builds nowhere else
   add_test(NAME python.pip_install
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/check_pip.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip)
-  set_tests_properties(python.pip_install PROPERTIES RUN_SERIAL TRUE)
 endif()
