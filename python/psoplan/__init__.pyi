@@ -1,4 +1,7 @@
-"""Type stubs of psoplan (see __init__.py for the documentation of each call)."""
+"""Type stubs of psoplan (see __init__.py for the documentation of each call).
+
+python/tests/test_stub.py checks them against the module: every public name, class, method,
+property and attribute with the same parameters, both ways; change them with the API."""
 from fractions import Fraction
 from typing import Any, Iterable, Iterator, List, Optional, Sequence, Tuple
 
@@ -33,6 +36,7 @@ class Plan:
     gap: Optional[float]
     curve: Optional[str]  # WKT COMPOUNDCURVE, with curves=True
     curve_note: Optional[str]
+    def __init__(self, raw: dict) -> None: ...  # made by World.plan, from the C++ side's dict
     @property
     def ok(self) -> bool: ...
     def linestring(self) -> Any: ...  # shapely.geometry.LineString
@@ -43,6 +47,7 @@ class Check:
     clearance: Optional[float]
     violation: Optional[str]
     shortfall: Optional[Fraction]
+    def __init__(self, raw: dict) -> None: ...  # made by World.validate
     def __bool__(self) -> bool: ...
 
 class World:
@@ -80,6 +85,7 @@ class Scenario:
     goal: Point
     name: str
     warnings: List[str]
+    def __init__(self, raw: dict) -> None: ...  # made by load_scenario
     def plan(self, **options: Any) -> Plan: ...
 
 def load_scenario(path: str, disk_sides: int = ..., cspace: str = ...) -> Scenario: ...
