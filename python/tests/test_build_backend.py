@@ -4,6 +4,7 @@ whole pip build, wheel and install: tests/package/check_pip.sh.)"""
 import email.parser
 import importlib.util
 import os
+import subprocess
 import sys
 
 import pytest
@@ -55,7 +56,7 @@ NAMED = ['name = "psoplan"', 'description = "d"']
 
 
 @pytest.mark.parametrize("lines, fault", [
-    (NAMED + ['version = "0.2.0"', 'dynamic = ["version"]'], "the version is written once, in the top CMakeLists.txt"),
+    (NAMED + ['version = "9.8.7"', 'dynamic = ["version"]'], "the version is written once, in the top CMakeLists.txt"),
     (NAMED, 'dynamic: expected ["version"]'),
     (NAMED + ['dynamic = ["version"]', 'scripts = { psoplan = "x:y" }'], "[project] scripts: not written into the wheel"),
     (['name = "psoplan"', 'dynamic = ["version"]'], "[project] description: expected a string"),
@@ -94,6 +95,16 @@ def test_the_repositorys_version_is_the_compiled_modules():
     assert backend.cmake_version() == psoplan.__version__
 
 
+def test_the_version_is_written_in_one_file():
+    """Only the top CMakeLists.txt's project() line holds the version (prose, *.md, may quote it):
+    version.h, the wheel and psoplan.__version__ derive it."""
+    found = subprocess.run(["git", "-C", ROOT, "grep", "--untracked", "-lwF", psoplan.__version__],
+                           capture_output=True, text=True)
+    if found.returncode not in (0, 1) or not os.path.exists(os.path.join(ROOT, ".git")):
+        pytest.skip(f"not a git checkout ({found.stderr.strip()})")
+    assert [f for f in found.stdout.split() if not f.endswith(".md")] == ["CMakeLists.txt"], found.stdout
+
+
 def test_the_build_folder_is_the_named_one_or_its_own_outside_the_source_tree(tmp_path):
     assert backend.build_folder({"PSOPLAN_BUILD_DIR": "build"}) == os.path.join(ROOT, "build")  # from the root
     assert backend.build_folder({"PSOPLAN_BUILD_DIR": str(tmp_path)}) == str(tmp_path)
@@ -127,8 +138,8 @@ def test_a_build_of_another_checkout_is_refused(tmp_path):
 
 
 def test_the_cmake_cache_is_read_with_its_types(tmp_path):
-    (tmp_path / "CMakeCache.txt").write_text("// a comment\n# another\nCMAKE_PROJECT_VERSION:STATIC=0.2.0\n"
+    (tmp_path / "CMakeCache.txt").write_text("// a comment\n# another\nCMAKE_PROJECT_VERSION:STATIC=9.8.7\n"
                                              "Python3_EXECUTABLE:UNINITIALIZED=/usr/bin/python3\nNO_TYPE=x=y\n")
     assert backend.read_cmake_cache(str(tmp_path)) == {
-        "CMAKE_PROJECT_VERSION": "0.2.0", "Python3_EXECUTABLE": "/usr/bin/python3", "NO_TYPE": "x=y"}
+        "CMAKE_PROJECT_VERSION": "9.8.7", "Python3_EXECUTABLE": "/usr/bin/python3", "NO_TYPE": "x=y"}
     assert backend.read_cmake_cache(str(tmp_path / "none")) is None

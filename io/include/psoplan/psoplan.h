@@ -24,4 +24,4 @@
 #include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/parameters.h"
 #include "psoplan/planner/solve.h"
-#include "psoplan/version.h"  // PSOPLAN_VERSION, "0.2.0"
+#include "psoplan/version.h"  // PSOPLAN_VERSION, the project() version of CMakeLists.txt
