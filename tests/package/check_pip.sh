@@ -8,6 +8,9 @@ set -u
 PYTHON=$1 SOURCE=$2 BUILD=$3 WORK=$4
 fail() { echo "FAIL [pip]: $*" >&2; exit 1; }
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
+# the venv sees the system's packages (NumPy) but not a user's own: a psoplan of the same version
+# there (tools/setup.sh run puts one) would satisfy the install and be what the checks import
+export PYTHONNOUSERSITE=1
 "$PYTHON" -m venv --system-site-packages venv || fail "python3 -m venv"
 # the build folder as `tools/setup.sh run` names it, relative to the repository root when it is
 # inside it: pip runs the backend in python/, which must not make a second build in python/build
@@ -56,7 +59,7 @@ venv/bin/python -m pip install --no-index --quiet "${wheels[0]}" >>pip.log 2>&1 
 venv/bin/python - "$SOURCE/data/env2.json" "$cmake_version" <<'PY' || fail "the installed module does not plan"
 import importlib.metadata, sys
 import psoplan
-assert "site-packages" in psoplan.__file__, psoplan.__file__
+assert psoplan.__file__.startswith(sys.prefix + "/"), (psoplan.__file__, sys.prefix)  # the venv's, just installed
 assert psoplan.__version__ == importlib.metadata.version("psoplan") == sys.argv[2], psoplan.__version__
 plan = psoplan.load_scenario(sys.argv[1]).plan(seed=3)
 assert plan.status == "ok" and plan.valid, plan
