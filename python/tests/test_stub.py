@@ -19,9 +19,30 @@ STUB = os.path.join(os.path.dirname(psoplan.__file__), "__init__.pyi")
 KINDS = inspect.Parameter
 
 
+class _OneSpelling(ast.NodeTransformer):
+    """Optional[X] as X | None, Union[A, B] as A | B, List / Tuple / Dict / ... as list / tuple / dict."""
+    BUILTIN = {"List": "list", "Tuple": "tuple", "Dict": "dict", "Set": "set", "FrozenSet": "frozenset", "Type": "type"}
+
+    def visit_Name(self, node):
+        return ast.Name(self.BUILTIN.get(node.id, node.id), ast.Load())
+
+    def visit_Subscript(self, node):
+        node = self.generic_visit(node)
+        kind = node.value.id if isinstance(node.value, ast.Name) else None
+        members = node.slice.elts if isinstance(node.slice, ast.Tuple) else [node.slice]
+        if kind == "Optional":
+            members = members + [ast.Constant(None)]
+        elif kind != "Union":
+            return node
+        union = members[0]
+        for member in members[1:]:
+            union = ast.BinOp(union, ast.BitOr(), member)
+        return union
+
+
 def _text(expression):
     """An annotation's text in one spelling: psoplan's names unqualified, typing's bare, a
-    quoted forward reference unquoted."""
+    quoted forward reference unquoted, Optional / Union / List ... as PEP 604 / 585 write them."""
     text = expression if isinstance(expression, str) else _object_text(expression)
     text = re.sub(r"\b(?:psoplan\._psoplan|psoplan|typing)\.", "", text)
     try:
@@ -30,7 +51,7 @@ def _text(expression):
         return text
     if isinstance(tree, ast.Constant) and isinstance(tree.value, str):
         return _text(tree.value)
-    return ast.unparse(tree)
+    return ast.unparse(_OneSpelling().visit(tree))
 
 
 def _object_text(annotation):
@@ -304,14 +325,14 @@ def test_a_stub_that_differs_from_the_module_is_reported():
         # an annotation the module says otherwise, a return type
         ("def load_scenario(path: str,", "def load_scenario(path: bytes,"):
             "load_scenario: parameter path is str in the module, bytes in the stub",
-        ("def planners() -> List[dict]", "def planners() -> dict"): "planners: returns List[dict] in the module",
+        ("def planners() -> List[dict]", "def planners() -> dict"): "planners: returns list[dict] in the module",
         # names: one the module lacks, one the stub lacks, a method in place of a property, a base
         ("def planners()", "def batch() -> None: ...\ndef planners()"): "batch: in the stub, not in the module",
         ("    def prepare(self) -> None: ...\n", ""): "World.prepare: in the module, not in the stub",
         ("    @property\n    def ok(self)", "    def ok(self)"): "Plan.ok: a property in the module, a method",
         ("class InputError(ValueError)", "class InputError(Exception)"): "InputError: bases",
         ("    violation: Optional[str]\n", ""): "Check.violation: in the module, not in the stub",
-        ("Bounds = Tuple[float, float, float, float]", "Bounds = Tuple[float, float]"): "Bounds: Tuple[float, float, fl",
+        ("Bounds = Tuple[float, float, float, float]", "Bounds = Tuple[float, float]"): "Bounds: tuple[float, float, fl",
         ("__version__: str", "__version__: int"): "__version__: str in the module, int in the stub",
     }
     for (old, new), expected in cases.items():
@@ -332,6 +353,13 @@ def test_a_name_the_module_gains_without_a_stub_is_reported():
     stubbed = _edited("def planners()", "def batch(inputs, threads: int = ...) -> dict: ...\ndef planners()")
     assert stub_problems(module, stubbed) == [
         "batch: the module takes (inputs, threads=... (keyword only)), the stub says (inputs, threads=...)"]
+
+
+def test_one_type_spelled_two_ways_is_the_same():
+    assert _text("Optional[List[float]]") == _text("list[float] | None") == _text("typing.Optional[typing.List[float]]")
+    assert _text("Union[int, str, None]") == _text("int | str | None")
+    assert _text("'World'") == _text("psoplan._psoplan.World") == "World"
+    assert _text("Optional[float]") != _text("float")
 
 
 def _pybind_callables():
