@@ -1,5 +1,5 @@
 // Degenerate inputs that are not errors, and degenerate geometry: what psoplan does with them
-// (README "Degenerate input and geometry"). Every planned path is re-checked by the independent
+// (docs/exactness.md, "Degenerate input and geometry"). Every planned path is re-checked by the independent
 // judge of reference_check.h as well as by validate_path.
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates docs/figures/, the README's figures, with the commands written here:
+# Regenerates docs/figures/, the figures of README.md and docs/*.md, with the commands written here:
 #   tools/figures.sh [PSOPLAN=build/cli/psoplan]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,5 +1,7 @@
-"""Every ```python block of README.md runs as written, from a folder holding the repository's
-data/ (as from the repository root, but writing its files elsewhere); one that fails fails."""
+"""Every ```python block of README.md and docs/*.md runs as written, from a folder holding the
+repository's data/ (as from the repository root, but writing its files elsewhere); one that fails
+fails."""
+import glob
 import os
 import re
 import subprocess
@@ -10,7 +12,8 @@ import pytest
 import psoplan
 
 DATA = os.path.abspath(os.environ.get("PSOPLAN_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "data")))
-README = os.path.join(os.path.dirname(DATA), "README.md")
+ROOT = os.path.dirname(DATA)
+MARKDOWN = [os.path.join(ROOT, "README.md")] + sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
 
 
 def python_blocks(markdown):
@@ -26,17 +29,20 @@ def run_block(code, folder):
                           timeout=600)
 
 
-BLOCKS = python_blocks(open(README, encoding="utf-8").read())
+BLOCKS = [(os.path.relpath(path, ROOT), i, code) for path in MARKDOWN
+          for i, code in enumerate(python_blocks(open(path, encoding="utf-8").read()))]
 
 
-def test_the_readme_has_python_blocks():
-    assert len(BLOCKS) >= 1
+def test_the_readme_and_the_python_guide_have_python_blocks():
+    files = {path for path, _, _ in BLOCKS}
+    assert "README.md" in files and os.path.join("docs", "python.md") in files, files
 
 
-@pytest.mark.parametrize("code", BLOCKS, ids=[f"block{i}" for i in range(len(BLOCKS))])
-def test_readme_python_block_runs(tmp_path, code):
+@pytest.mark.parametrize("where,code", [(f"{path}:block{i}", code) for path, i, code in BLOCKS],
+                         ids=[f"{path}:block{i}" for path, i, _ in BLOCKS])
+def test_readme_python_block_runs(tmp_path, where, code):
     r = run_block(code, str(tmp_path))
-    assert r.returncode == 0, f"a README python block fails:\n{r.stderr}"
+    assert r.returncode == 0, f"{where}: a python block fails:\n{r.stderr}"
     assert "Warning" not in r.stderr, r.stderr  # and warns of nothing
 
 

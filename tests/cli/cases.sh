@@ -845,7 +845,7 @@ paper_reference)
   done
   ;;
 readme_examples)
-  # every code block of the README runs as written, from a copy of data/ (tests/readme/)
+  # every code block of README.md and docs/*.md runs as written, from a copy of data/ (tests/readme/)
   exec bash "$HERE/../readme/check_readme.sh" "$PSOPLAN" "$DATA/.." "$WORK/readme"
   ;;
 prepared_world)
@@ -895,10 +895,11 @@ PY
   [ -e bad ] && fail "a bad --world left an output folder"
   ;;
 help)
-  # the README's parameter table is what the registry declares
+  # the parameter table of docs/planners.md is what the registry declares
   expect_exit 0 "$PSOPLAN" planners
-  awk '/^<!-- psoplan planners -->/ {t = 1; next} /^<!-- \/psoplan planners -->/ {t = 0} t' "$DATA/../README.md" >readme_table.txt
-  cmp -s out.txt readme_table.txt || { diff out.txt readme_table.txt >&2; fail "README parameter table differs from psoplan planners"; }
+  awk '/^<!-- psoplan planners -->/ {t = 1; next} /^<!-- \/psoplan planners -->/ {t = 0} t' "$DATA/../docs/planners.md" >readme_table.txt
+  [ -s readme_table.txt ] || fail "docs/planners.md: no parameter table between <!-- psoplan planners --> marks"
+  cmp -s out.txt readme_table.txt || { diff out.txt readme_table.txt >&2; fail "docs/planners.md: the parameter table differs from psoplan planners"; }
   expect_exit 0 "$PSOPLAN" plan --help
   for flag in $(awk -F'`' '/^\| `(pso|paper)`/ {print $4}' readme_table.txt | sort -u); do
     grep -q -- "$flag" out.txt || fail "plan --help lacks $flag"

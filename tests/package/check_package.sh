@@ -34,17 +34,22 @@ echo 'LINESTRING(0 0, 3.5 9)' >straight.wkt
 examples/validate_path "$SOURCE/data/env1.json" straight.wkt >verdict.txt
 [ $? = 1 ] && grep -q '^invalid: segment 0' verdict.txt || fail "validate_path accepts a path through obstacles"
 examples/many_threads 120 3 || fail "many_threads"
-# the README's Library section: its cmake and cpp blocks are a whole program, built as written
-mkdir -p readme && /usr/bin/python3 - "$SOURCE/README.md" readme <<'PY' || fail "README.md: no cmake and cpp blocks in Library"
+# the whole programs of the docs: README.md's example and docs/library.md's, each a cmake and a
+# cpp block, built as written against the installed package and run from the repository root
+for doc in README.md docs/library.md; do
+  dir=program-$(basename "$doc" .md)
+  mkdir -p "$dir" && /usr/bin/python3 - "$SOURCE/$doc" "$dir" <<'PY' || fail "$doc: not one cmake and one cpp block"
 import re, sys
-text = open(sys.argv[1], encoding="utf-8").read()
-section = text.split("\n## Library\n", 1)[1].split("\n## ", 1)[0]
-blocks = dict((lang, body) for lang, body in re.findall(r"```(cmake|cpp)\n(.*?)```", section, re.S))
-open(sys.argv[2] + "/CMakeLists.txt", "w").write(blocks["cmake"])
-open(sys.argv[2] + "/main.cpp", "w").write(blocks["cpp"])
+blocks = re.findall(r"^```(cmake|cpp)\n(.*?)^```", open(sys.argv[1], encoding="utf-8").read(), re.S | re.M)
+langs = sorted(lang for lang, _ in blocks)
+if langs != ["cmake", "cpp"]:
+    sys.exit(f"{sys.argv[1]}: cmake and cpp blocks: {langs}")
+for lang, body in blocks:
+    open(sys.argv[2] + ("/CMakeLists.txt" if lang == "cmake" else "/main.cpp"), "w").write(body)
 PY
-cmake -S readme -B readme/build -DCMAKE_PREFIX_PATH="$WORK/prefix" -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" \
-  >readme.log 2>&1 && cmake --build readme/build >>readme.log 2>&1 || { tail -30 readme.log >&2; fail "the README's program does not build"; }
-(cd "$SOURCE" && "$WORK/readme/build/app") >readme.out || fail "the README's program fails"
-grep -Eq '^[0-9]+\.[0-9]+$' readme.out || fail "the README's program prints no length: $(cat readme.out)"
+  cmake -S "$dir" -B "$dir/build" -DCMAKE_PREFIX_PATH="$WORK/prefix" -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" \
+    >"$dir.log" 2>&1 && cmake --build "$dir/build" >>"$dir.log" 2>&1 || { tail -30 "$dir.log" >&2; fail "$doc: its program does not build"; }
+  (cd "$SOURCE" && "$WORK/$dir/build/app") >"$dir.out" || fail "$doc: its program fails"
+  grep -Eq '^[0-9]+\.[0-9]+$' "$dir.out" || fail "$doc: its program prints no length: $(cat "$dir.out")"
+done
 echo "ok [package]"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `pip install ./python` as the README says, into a fresh virtualenv with nothing from an index:
+# `pip install ./python` as docs/python.md says, into a fresh virtualenv with nothing from an index:
 # the wheel builds (through the project's CMake, reusing BUILD_DIR), installs, and works from
 # another folder.
 #   check_pip.sh PYTHON SOURCE_DIR BUILD_DIR WORK_DIR
