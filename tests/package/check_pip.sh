@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `pip install ./python` as the README says, into a fresh virtualenv with nothing from an index:
+# `pip install ./python` as docs/python.md says, into a fresh virtualenv with nothing from an index:
 # the wheel builds (through the project's CMake, reusing BUILD_DIR, leaving no build in the source
 # tree), says in its METADATA what python/pyproject.toml says with CMake's version, installs, and
 # works from another folder.
