@@ -73,7 +73,8 @@ std::optional<double> convergence_optimum(const PlanOptions& o, const Solution& 
       throw InputError("--convergence-optimum: '" + v + "' is not auto, none or a number");
     return x;
   }
-  if (sol.planner != "pso" || !sol.optimal_length) return std::nullopt;
+  const PlannerInfo* planner = find_planner_info(sol.planner);
+  if (!planner || !planner->capabilities.convergence_is_path_cost || !sol.optimal_length) return std::nullopt;
   std::optional<double> cost, length;
   for (const auto& [name, value] : sol.cost_terms) {
     if (name == "cost") cost = value;
@@ -156,11 +157,14 @@ int exit_code(SolveStatus status) {
 int run_plan(const PlanOptions& o) {
   if (!o.seeds.empty() && o.convergence_svg.empty())
     throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
-  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && o.solve.planner == "visibility")
-    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") +
-                     ": the visibility planner runs no swarm to draw (use --planner pso or paper)");
-  if (!o.convergence_svg.empty() && o.solve.planner == "visibility")
-    throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
+  const PlannerInfo* planner = find_planner_info(o.solve.planner);  // (an unknown one: solve says so)
+  const PlannerCapabilities can = planner ? planner->capabilities : PlannerCapabilities{};
+  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && planner && !can.runs_swarm)
+    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") + ": the " + planner->name +
+                     " planner runs no swarm to draw (use --planner " + planners_that(&PlannerCapabilities::runs_swarm) + ")");
+  if (!o.convergence_svg.empty() && planner && !can.has_convergence)
+    throw InputError("--convergence-svg: the " + planner->name + " planner runs no swarm to plot (use --planner " +
+                     planners_that(&PlannerCapabilities::has_convergence) + ")");
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
@@ -171,7 +175,7 @@ int run_plan(const PlanOptions& o) {
   SolveOptions solve_options = o.solve;
   solve_options.seed = seeds.front();
   // the optimum line of a pso convergence plot: the visibility optimum, which --compare-optimal computes
-  if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && o.solve.planner == "pso")
+  if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && can.convergence_is_path_cost)
     solve_options.compare_optimal = true;
   SwarmTrace trace;
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) solve_options.swarm_trace = &trace;
@@ -202,7 +206,7 @@ int run_plan(const PlanOptions& o) {
     cf.style = style;
     cf.title = o.figure.title ? *o.figure.title
                               : s.name + " \xE2\x80\x94 " + sol.planner + " convergence" +
-                                    (sol.planner == "paper" ? " (sum over grid lines)" : "") +
+                                    (can.convergence_note.empty() ? "" : " (" + can.convergence_note + ")") +
                                     (seeds.size() > 1 ? ", seeds " + o.seeds : "");
     std::vector<std::string> warnings;
     out.add(o.convergence_svg, render_convergence_svg(cf, &warnings));

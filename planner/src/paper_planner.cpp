@@ -43,33 +43,34 @@ std::vector<double> summed_convergence(const std::vector<std::vector<Score>>& hi
   return series;
 }
 
+// Every parameter of the paper's planner, declared once: the registry's specs, make() and
+// parameters(r) come from it.
+const BoundParameters<PaperParameters>& paper_parameters() {
+  static const BoundParameters<PaperParameters> all = [] {
+    const PaperParameters d;
+    const ParameterBinder<PaperParameters> bind{d};
+    using P = PaperParameters;
+    return joined<P>({within(&P::swarm, swarm_run_parameters(d.swarm)),
+                      {bind.integer("waypoints", &P::waypoints, 0, 100000, "grid lines n (0: the straight segment only)")},
+                      within(&P::swarm, swarm_motion_parameters(d.swarm, "world units")),
+                      {bind.seed(&P::seed)}});
+  }();
+  return all;
+}
+
 }  // namespace
 
 PlannerRegistration paper_registration() {
-  const PaperParameters d;
-  PlannerInfo info{"paper", "the paper's planner (Alam, Rafique, Khan): one PSO per grid line, greedy, Algorithm 2", {}};
-  info.parameters = swarm_parameter_specs(d.swarm, "world units");
-  info.parameters.insert(info.parameters.begin() + 3,
-                         integer_parameter("waypoints", d.waypoints, 0, 100000,
-                                           "grid lines n (0: the straight segment only)"));
-  return {info, [info](const ParameterValues& v, std::uint64_t seed) -> std::unique_ptr<Planner> {
-            PaperParameters p;
-            p.swarm = read_swarm_parameters(info, v);
-            p.waypoints = parameter<int>(info, v, "waypoints");
-            p.seed = seed;
-            return std::make_unique<PaperPlanner>(p);
-          }};
+  PlannerCapabilities can;
+  can.runs_swarm = can.has_convergence = can.honours_time_limit = true;
+  can.convergence_note = "sum over grid lines";
+  return bound_registration<PaperPlanner>(
+      {"paper", "the paper's planner (Alam, Rafique, Khan): one PSO per grid line, greedy, Algorithm 2", can, {}},
+      paper_parameters());
 }
 
-ParameterList PaperPlanner::parameters(double) const {
-  const SwarmParameters& s = p_.swarm;
-  using I = std::int64_t;
-  return {{"particles", I{s.particles}}, {"iterations", I{s.iterations}},
-          {"waypoints", I{p_.waypoints}}, {"w_max", s.w_max},
-          {"w_min", s.w_min},          {"c1", s.c1},
-          {"c2", s.c2},                {"v_max", s.v_max},
-          {"v_min", s.v_min},          {"stall_iterations", I{s.stall_iterations}},
-          {"seed", p_.seed}};
+ParameterList PaperPlanner::parameters(double robot_radius) const {
+  return parameters_as_used(paper_parameters(), p_, robot_radius);
 }
 
 // Algorithm 2: for i = 1..n, PSO picks the point on grid line i that minimises eq. 12 for

@@ -132,37 +132,41 @@ std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationS
 
 }  // namespace
 
+namespace {
+
+// Every pso parameter, declared once: the registry's specs, make() and parameters(r) come from it.
+const BoundParameters<PsoParameters>& pso_parameters() {
+  static const BoundParameters<PsoParameters> all = [] {
+    const PsoParameters d;
+    const ParameterBinder<PsoParameters> bind{d};
+    const double any = kMaxCoordinate;
+    using P = PsoParameters;
+    return joined<P>(
+        {within(&P::swarm, swarm_run_parameters(d.swarm)),
+         {bind.integer("waypoints", &P::waypoints, 0, 100000, "grid lines n (at least one per bend of the guide)")},
+         within(&P::swarm, swarm_motion_parameters(d.swarm, "fractions of a line's extent")),
+         {bind.real("clearance_weight", &P::clearance_weight, 0, any, "reward per unit of (capped) clearance above r"),
+          reported_as<P>(bind.real("clearance_cap", &P::clearance_cap, 0, any,
+                                   "clearance beyond this earns nothing (0: r, or 1 if r = 0)"),
+                         [](const P& p, double r) -> ParameterValue { return p.clearance_cap_for(r); }),
+          bind.real("smoothness_weight", &P::smoothness_weight, 0, any, "cost per radian of total turning"),
+          bind.boolean("tighten", &P::tighten, "exact tightening post-pass (when both weights are 0)"),
+          bind.boolean("swarm_on_optimal_guide", &P::swarm_on_optimal_guide,
+                       "run the swarm even when only length counts and the guide is already "
+                       "the optimum (it can gain at most the arc tolerance)"),
+          bind.seed(&P::seed)}});
+  }();
+  return all;
+}
+
+}  // namespace
+
 PlannerRegistration pso_registration() {
-  const PsoParameters d;
-  const double any = kMaxCoordinate;
-  PlannerInfo info{"pso", "psoplan's PSO: one swarm over grid lines across the optimal guide route, then exact tightening", {}};
-  info.parameters = swarm_parameter_specs(d.swarm, "fractions of a line's extent");
-  info.parameters.insert(info.parameters.begin() + 3,
-                         integer_parameter("waypoints", d.waypoints, 0, 100000,
-                                           "grid lines n (at least one per bend of the guide)"));
-  for (ParameterSpec s : {real_parameter("clearance_weight", d.clearance_weight, 0, any,
-                                         "reward per unit of (capped) clearance above r"),
-                          real_parameter("clearance_cap", d.clearance_cap, 0, any,
-                                         "clearance beyond this earns nothing (0: r, or 1 if r = 0)"),
-                          real_parameter("smoothness_weight", d.smoothness_weight, 0, any,
-                                         "cost per radian of total turning"),
-                          boolean_parameter("tighten", d.tighten, "exact tightening post-pass (when both weights are 0)"),
-                          boolean_parameter("swarm_on_optimal_guide", d.swarm_on_optimal_guide,
-                                            "run the swarm even when only length counts and the guide is already "
-                                            "the optimum (it can gain at most the arc tolerance)")})
-    info.parameters.push_back(s);
-  return {info, [info](const ParameterValues& v, std::uint64_t seed) -> std::unique_ptr<Planner> {
-            PsoParameters p;
-            p.swarm = read_swarm_parameters(info, v);
-            p.waypoints = parameter<int>(info, v, "waypoints");
-            p.clearance_weight = parameter<double>(info, v, "clearance_weight");
-            p.clearance_cap = parameter<double>(info, v, "clearance_cap");
-            p.smoothness_weight = parameter<double>(info, v, "smoothness_weight");
-            p.tighten = parameter<bool>(info, v, "tighten");
-            p.swarm_on_optimal_guide = parameter<bool>(info, v, "swarm_on_optimal_guide");
-            p.seed = seed;
-            return std::make_unique<PsoPlanner>(p);
-          }};
+  PlannerCapabilities can;
+  can.runs_swarm = can.has_convergence = can.convergence_is_path_cost = can.honours_time_limit = true;
+  return bound_registration<PsoPlanner>(
+      {"pso", "psoplan's PSO: one swarm over grid lines across the optimal guide route, then exact tightening", can, {}},
+      pso_parameters());
 }
 
 double PsoParameters::clearance_cap_for(double robot_radius) const {
@@ -170,14 +174,7 @@ double PsoParameters::clearance_cap_for(double robot_radius) const {
 }
 
 ParameterList PsoPlanner::parameters(double robot_radius) const {
-  const SwarmParameters& s = p_.swarm;
-  using I = std::int64_t;
-  return {{"particles", I{s.particles}}, {"iterations", I{s.iterations}}, {"waypoints", I{p_.waypoints}},
-          {"w_max", s.w_max}, {"w_min", s.w_min}, {"c1", s.c1}, {"c2", s.c2},
-          {"v_max", s.v_max}, {"v_min", s.v_min}, {"stall_iterations", I{s.stall_iterations}},
-          {"clearance_weight", p_.clearance_weight},
-          {"clearance_cap", p_.clearance_cap_for(robot_radius)}, {"smoothness_weight", p_.smoothness_weight},
-          {"tighten", p_.tighten}, {"swarm_on_optimal_guide", p_.swarm_on_optimal_guide}, {"seed", p_.seed}};
+  return parameters_as_used(pso_parameters(), p_, robot_radius);
 }
 
 void PsoPlanner::prepare(const ConfigurationSpace& cspace) const { VisibilityPlanner().prepare(cspace); }

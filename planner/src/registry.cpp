@@ -27,6 +27,24 @@ const PlannerRegistration* find_planner_registration(const std::string& name) {
   return nullptr;
 }
 
+const PlannerRegistration* optimum_planner_registration() {
+  for (const PlannerRegistration& r : planner_registrations())
+    if (r.info.capabilities.returns_optimum) return &r;
+  return nullptr;
+}
+
+const PlannerInfo* optimum_planner_info() {
+  const PlannerRegistration* r = optimum_planner_registration();
+  return r ? &r->info : nullptr;
+}
+
+std::string planners_that(bool PlannerCapabilities::*capability) {
+  std::string names;
+  for (const PlannerInfo& p : planner_infos())
+    if (p.capabilities.*capability) names += (names.empty() ? "" : " or ") + p.name;
+  return names;
+}
+
 const std::vector<PlannerInfo>& planner_infos() {
   static const std::vector<PlannerInfo> infos = [] {
     std::vector<PlannerInfo> out;

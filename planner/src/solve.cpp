@@ -139,13 +139,13 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                            std::chrono::duration<double, std::milli>(*options.time_limit_ms));
   PlanResult plan = plan_with_margin_escape(*planner, problem, judge);
-  const bool optimum_is_the_plan = options.planner == "visibility";
+  const bool optimum_is_the_plan = find_planner_info(options.planner)->capabilities.returns_optimum;
   if (optimum_is_the_plan && plan.status == PlanStatus::ok) take_optimum(s, plan);
   take_plan(s, std::move(plan));
   if (options.compare_optimal && !optimum_is_the_plan) {
     PlanProblem exact = problem;
     exact.deadline.reset();  // the optimum is measured whole (it is fast: see the README)
-    PlanResult best = plan_with_margin_escape(*find_planner_registration("visibility")->make({}, 0), exact, judge);
+    PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), exact, judge);
     if (best.status == PlanStatus::ok) take_optimum(s, best);
   }
   const bool whole = !s.path.empty() && s.path.front() == query.start && s.path.back() == query.goal;

@@ -9,32 +9,23 @@
 
 namespace psoplan {
 
-std::vector<ParameterSpec> swarm_parameter_specs(const SwarmParameters& d, const std::string& v_unit) {
-  const double any = kMaxCoordinate;
-  return {integer_parameter("particles", d.particles, 1, 1000000, "swarm size N"),
-          integer_parameter("iterations", d.iterations, 1, 1000000, "PSO iterations it_max"),
-          integer_parameter("stall_iterations", d.stall_iterations, 0, 1000000,
-                            "stop after this many iterations without improvement (0: run all it_max)"),
-          real_parameter("w_max", d.w_max, -any, any, "initial inertia weight (eq. 3)"),
-          real_parameter("w_min", d.w_min, -any, any, "final inertia weight (eq. 3)"),
-          real_parameter("c1", d.c1, -any, any, "cognitive learning factor, towards pbest (eq. 1)"),
-          real_parameter("c2", d.c2, -any, any, "social learning factor, towards gbest (eq. 1)"),
-          real_parameter("v_max", d.v_max, 0, any, "velocity clamp and eq. 5's maximum, in " + v_unit, true),
-          real_parameter("v_min", d.v_min, -any, any, "eq. 5's minimum initial velocity, in " + v_unit)};
+BoundParameters<SwarmParameters> swarm_run_parameters(const SwarmParameters& d) {
+  const ParameterBinder<SwarmParameters> bind{d};
+  return {bind.integer("particles", &SwarmParameters::particles, 1, 1000000, "swarm size N"),
+          bind.integer("iterations", &SwarmParameters::iterations, 1, 1000000, "PSO iterations it_max"),
+          bind.integer("stall_iterations", &SwarmParameters::stall_iterations, 0, 1000000,
+                       "stop after this many iterations without improvement (0: run all it_max)")};
 }
 
-SwarmParameters read_swarm_parameters(const PlannerInfo& info, const ParameterValues& values) {
-  SwarmParameters s;
-  s.particles = parameter<int>(info, values, "particles");
-  s.iterations = parameter<int>(info, values, "iterations");
-  s.stall_iterations = parameter<int>(info, values, "stall_iterations");
-  s.w_max = parameter<double>(info, values, "w_max");
-  s.w_min = parameter<double>(info, values, "w_min");
-  s.c1 = parameter<double>(info, values, "c1");
-  s.c2 = parameter<double>(info, values, "c2");
-  s.v_max = parameter<double>(info, values, "v_max");
-  s.v_min = parameter<double>(info, values, "v_min");
-  return s;
+BoundParameters<SwarmParameters> swarm_motion_parameters(const SwarmParameters& d, const std::string& v_unit) {
+  const double any = kMaxCoordinate;
+  const ParameterBinder<SwarmParameters> bind{d};
+  return {bind.real("w_max", &SwarmParameters::w_max, -any, any, "initial inertia weight (eq. 3)"),
+          bind.real("w_min", &SwarmParameters::w_min, -any, any, "final inertia weight (eq. 3)"),
+          bind.real("c1", &SwarmParameters::c1, -any, any, "cognitive learning factor, towards pbest (eq. 1)"),
+          bind.real("c2", &SwarmParameters::c2, -any, any, "social learning factor, towards gbest (eq. 1)"),
+          bind.real("v_max", &SwarmParameters::v_max, 0, any, "velocity clamp and eq. 5's maximum, in " + v_unit, true),
+          bind.real("v_min", &SwarmParameters::v_min, -any, any, "eq. 5's minimum initial velocity, in " + v_unit)};
 }
 
 double inertia_weight(int it, int it_max, double w_max, double w_min) {

@@ -259,20 +259,29 @@ PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
   return r;
 }
 
+// The visibility planner's one parameter, declared once.
+const BoundParameters<VisibilityParameters>& visibility_parameters() {
+  static const BoundParameters<VisibilityParameters> all{ParameterBinder<VisibilityParameters>{{}}.real(
+      "arc_tolerance", &VisibilityParameters::arc_tolerance, 1e-12, 1,
+      "the returned polyline is at most this much longer (relative) than the curved route "
+      "it stands for: arcs circumscribed by tangent pieces")};
+  return all;
+}
+
 }  // namespace
 
 PlannerRegistration visibility_registration() {
-  const VisibilityParameters d;
-  PlannerInfo info{"visibility",
-                   "the exact optimum: lazy A* over the true disk's tangent graph (--cspace kgon: the K-gon's corner graph)",
-                   {real_parameter("arc_tolerance", d.arc_tolerance, 1e-12, 1,
-                                   "the returned polyline is at most this much longer (relative) than the curved route "
-                                   "it stands for: arcs circumscribed by tangent pieces")}};
-  return {info, [info](const ParameterValues& v, std::uint64_t) -> std::unique_ptr<Planner> {
-            VisibilityParameters p;
-            p.arc_tolerance = parameter<double>(info, v, "arc_tolerance");
-            return std::make_unique<VisibilityPlanner>(p);
-          }};
+  PlannerCapabilities can;
+  can.returns_optimum = can.honours_time_limit = true;
+  return bound_registration<VisibilityPlanner>(
+      {"visibility",
+       "the exact optimum: lazy A* over the true disk's tangent graph (--cspace kgon: the K-gon's corner graph)", can,
+       {}},
+      visibility_parameters());
+}
+
+ParameterList VisibilityPlanner::parameters(double robot_radius) const {
+  return parameters_as_used(visibility_parameters(), p_, robot_radius);
 }
 
 void VisibilityPlanner::prepare(const ConfigurationSpace& cspace) const {

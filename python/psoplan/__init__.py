@@ -562,5 +562,9 @@ def load_scenario(path: str, disk_sides: int = 32, cspace: str = "disk") -> Scen
 
 
 def planners() -> List[dict]:
-    """Every planner with its parameters: name, type, default, range and help (the registry's)."""
+    """Every planner with its parameters (name, type, default, range and help) and its
+    capabilities (the registry's): runs_swarm (swarm figures), has_convergence (Plan.convergence),
+    convergence_is_path_cost (else convergence_note says what the series sums), returns_optimum
+    (its path is the certified optimum, what compare_optimal runs), honours_time_limit,
+    takes_moving_obstacles (none yet)."""
     return _psoplan.planners()

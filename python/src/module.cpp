@@ -285,10 +285,20 @@ py::list planners() {
       d["help"] = s.help;
       parameters.append(d);
     }
+    const PlannerCapabilities& c = p.capabilities;
+    py::dict can;
+    can["runs_swarm"] = c.runs_swarm;
+    can["has_convergence"] = c.has_convergence;
+    can["convergence_is_path_cost"] = c.convergence_is_path_cost;
+    can["convergence_note"] = c.convergence_note;
+    can["returns_optimum"] = c.returns_optimum;
+    can["honours_time_limit"] = c.honours_time_limit;
+    can["takes_moving_obstacles"] = c.takes_moving_obstacles;
     py::dict d;
     d["name"] = p.name;
     d["summary"] = p.summary;
     d["parameters"] = parameters;
+    d["capabilities"] = can;
     out.append(d);
   }
   return out;

@@ -28,9 +28,24 @@ struct ParameterSpec {
   std::string help;            // one line
 };
 
+// What a planner does, as data (like OMPL's PlannerSpecs): the CLI, solve and Python ask these
+// instead of comparing planner names.
+struct PlannerCapabilities {
+  bool runs_swarm = false;       // records its swarms into a SwarmTrace (the swarm figures)
+  bool has_convergence = false;  // returns a convergence series, one value per swarm iteration
+  // the series is the returned path's cost, so the optimum's length can be drawn beside it;
+  // else it is what convergence_note says
+  bool convergence_is_path_cost = false;
+  std::string convergence_note;     // what a convergence figure's title adds ("sum over grid lines")
+  bool returns_optimum = false;     // its path is the certified optimum: what compare_optimal runs
+  bool honours_time_limit = false;  // stops at SolveOptions::time_limit_ms with status timeout
+  bool takes_moving_obstacles = false;  // none does yet (moving obstacles come next)
+};
+
 struct PlannerInfo {
   std::string name;     // "pso", "visibility", "paper"
   std::string summary;  // one line
+  PlannerCapabilities capabilities;
   std::vector<ParameterSpec> parameters;
   const ParameterSpec* find(const std::string& parameter) const;
   // "particles, iterations, ...", or "" for a planner without parameters.
@@ -41,6 +56,10 @@ struct PlannerInfo {
 const std::vector<PlannerInfo>& planner_infos();
 // The planner of that name, or nullptr.
 const PlannerInfo* find_planner_info(const std::string& name);
+// The planner whose path is the certified optimum (capabilities.returns_optimum), or nullptr.
+const PlannerInfo* optimum_planner_info();
+// "pso or paper": the planners with a capability, as a hint names them.
+std::string planners_that(bool PlannerCapabilities::*capability);
 // "unknown planner rrt (known: pso, visibility, paper)".
 std::string unknown_planner_fault(const std::string& name);
 

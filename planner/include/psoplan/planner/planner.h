@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <memory>
 #include <string>
@@ -80,32 +81,122 @@ struct PlannerRegistration {
   std::function<std::unique_ptr<Planner>(const ParameterValues& values, std::uint64_t seed)> make;
 };
 
-// Declarations for a planner's list (ranges inclusive; kMaxCoordinate is "any finite number").
-inline ParameterSpec integer_parameter(std::string name, std::int64_t fallback, double min, double max,
-                                       std::string help) {
-  return {std::move(name), ParameterType::integer, fallback, min, max, false, std::move(help)};
-}
-inline ParameterSpec real_parameter(std::string name, double fallback, double min, double max, std::string help,
-                                    bool min_exclusive = false) {
-  return {std::move(name), ParameterType::real, fallback, min, max, min_exclusive, std::move(help)};
-}
-inline ParameterSpec boolean_parameter(std::string name, bool fallback, std::string help) {
-  return {std::move(name), ParameterType::boolean, fallback, 0, 1, false, std::move(help)};
-}
-
-// Reads a checked value, or the spec's default.
+// A checked value (parameter_fault accepted it) as the field's type.
 template <class T>
-T parameter(const PlannerInfo& info, const ParameterValues& values, const std::string& name) {
-  auto it = values.find(name);
-  const ParameterValue& v = it != values.end() ? it->second : info.find(name)->default_value;
+T value_as(const ParameterValue& v) {
   if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<T>(*i);
   if (const auto* u = std::get_if<std::uint64_t>(&v)) return static_cast<T>(*u);
   if (const auto* d = std::get_if<double>(&v)) return static_cast<T>(*d);
   return static_cast<T>(std::get<bool>(v));
 }
 
+// A planner parameter declared once: its spec (name, type, default, range, help) and the field
+// of the planner's settings struct P that it sets. A planner's list of these makes its
+// PlannerInfo::parameters, its make-function and its parameters(r) (bound_registration,
+// parameters_as_used): nothing else names the parameter.
+template <class P>
+struct BoundParameter {
+  ParameterSpec spec;
+  std::function<void(P&, const ParameterValue&)> assign;               // a checked value into the field
+  std::function<ParameterValue(const P&, double robot_radius)> as_used;  // the value a plan on radius r uses
+  bool is_seed = false;  // the seed: set from SolveOptions::seed, reported, not a declared parameter
+};
+template <class P>
+using BoundParameters = std::vector<BoundParameter<P>>;
+
+// Makes a settings struct's bound parameters, their defaults read from `defaults`
+// (ranges inclusive; kMaxCoordinate is "any finite number").
+template <class P>
+struct ParameterBinder {
+  P defaults;
+
+  BoundParameter<P> integer(std::string name, int P::*field, double min, double max, std::string help) const {
+    return {{std::move(name), ParameterType::integer, std::int64_t{defaults.*field}, min, max, false, std::move(help)},
+            [field](P& p, const ParameterValue& v) { p.*field = value_as<int>(v); },
+            [field](const P& p, double) -> ParameterValue { return std::int64_t{p.*field}; }};
+  }
+  BoundParameter<P> real(std::string name, double P::*field, double min, double max, std::string help,
+                         bool min_exclusive = false) const {
+    return {{std::move(name), ParameterType::real, defaults.*field, min, max, min_exclusive, std::move(help)},
+            [field](P& p, const ParameterValue& v) { p.*field = value_as<double>(v); },
+            [field](const P& p, double) -> ParameterValue { return p.*field; }};
+  }
+  BoundParameter<P> boolean(std::string name, bool P::*field, std::string help) const {
+    return {{std::move(name), ParameterType::boolean, defaults.*field, 0, 1, false, std::move(help)},
+            [field](P& p, const ParameterValue& v) { p.*field = value_as<bool>(v); },
+            [field](const P& p, double) -> ParameterValue { return p.*field; }};
+  }
+  BoundParameter<P> seed(std::uint64_t P::*field) const {
+    return {{"seed", ParameterType::integer, defaults.*field, 0, 0, false, ""},
+            [field](P& p, const ParameterValue& v) { p.*field = value_as<std::uint64_t>(v); },
+            [field](const P& p, double) -> ParameterValue { return p.*field; },
+            true};
+  }
+};
+
+// A parameter whose value as used depends on the robot's radius (a default of 0 meaning "r"):
+// `as_used` replaces the field's plain value in parameters(r).
+template <class P>
+BoundParameter<P> reported_as(BoundParameter<P> parameter, std::function<ParameterValue(const P&, double)> as_used) {
+  parameter.as_used = std::move(as_used);
+  return parameter;
+}
+
+// The bound parameters of a struct Q held in P's `member` (the swarm's inside a planner's).
+template <class P, class Q>
+BoundParameters<P> within(Q P::*member, const BoundParameters<Q>& inner) {
+  BoundParameters<P> out;
+  for (const BoundParameter<Q>& b : inner)
+    out.push_back({b.spec, [member, assign = b.assign](P& p, const ParameterValue& v) { assign(p.*member, v); },
+                   [member, as_used = b.as_used](const P& p, double r) { return as_used(p.*member, r); }, b.is_seed});
+  return out;
+}
+
+// Lists of bound parameters, one after the other.
+template <class P>
+BoundParameters<P> joined(std::initializer_list<BoundParameters<P>> lists) {
+  BoundParameters<P> out;
+  for (const BoundParameters<P>& l : lists) out.insert(out.end(), l.begin(), l.end());
+  return out;
+}
+
+// The settings P made from checked values (the ones left out keep P's defaults) and the seed.
+template <class P>
+P read_parameters(const BoundParameters<P>& bindings, const ParameterValues& values, std::uint64_t seed) {
+  P p;
+  for (const BoundParameter<P>& b : bindings) {
+    if (b.is_seed) {
+      b.assign(p, seed);
+    } else if (auto it = values.find(b.spec.name); it != values.end()) {
+      b.assign(p, it->second);
+    }
+  }
+  return p;
+}
+
+// Every parameter (the seed last) as a plan on a robot of radius r uses it: Planner::parameters.
+template <class P>
+ParameterList parameters_as_used(const BoundParameters<P>& bindings, const P& p, double robot_radius) {
+  ParameterList out;
+  for (const BoundParameter<P>& b : bindings) out.emplace_back(b.spec.name, b.as_used(p, robot_radius));
+  return out;
+}
+
+// A planner's registry entry from its info (name, summary, capabilities) and its bound
+// parameters: PlannerT is made from the settings P that read_parameters gives.
+template <class PlannerT, class P>
+PlannerRegistration bound_registration(PlannerInfo info, const BoundParameters<P>& bindings) {
+  for (const BoundParameter<P>& b : bindings)
+    if (!b.is_seed) info.parameters.push_back(b.spec);
+  return {std::move(info), [bindings](const ParameterValues& values, std::uint64_t seed) -> std::unique_ptr<Planner> {
+            return std::make_unique<PlannerT>(read_parameters(bindings, values, seed));
+          }};
+}
+
 // Every registered planner (registry.cpp), and the one of that name (nullptr if none).
 const std::vector<PlannerRegistration>& planner_registrations();
 const PlannerRegistration* find_planner_registration(const std::string& name);
+// The planner whose path is the certified optimum (the one compare_optimal runs), or nullptr.
+const PlannerRegistration* optimum_planner_registration();
 
 }  // namespace psoplan

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "psoplan/planner/parameters.h"
+#include "psoplan/planner/planner.h"
 #include "psoplan/planner/random.h"
 
 namespace psoplan {
@@ -22,10 +23,11 @@ struct SwarmParameters {
   int stall_iterations = 0;
 };
 
-// The swarm's parameters as a planner declares them (defaults from `defaults`; `v_unit` says
-// what a velocity is measured in), and read back from checked values.
-std::vector<ParameterSpec> swarm_parameter_specs(const SwarmParameters& defaults, const std::string& v_unit);
-SwarmParameters read_swarm_parameters(const PlannerInfo& info, const ParameterValues& values);
+// The swarm's parameters, declared once for every planner that runs one (defaults from
+// `defaults`): how long it runs (particles, iterations, stall_iterations), and how its
+// particles move (w_max ... v_min; `v_unit` says what a velocity is measured in).
+BoundParameters<SwarmParameters> swarm_run_parameters(const SwarmParameters& defaults);
+BoundParameters<SwarmParameters> swarm_motion_parameters(const SwarmParameters& defaults, const std::string& v_unit);
 
 // Eq. 3: linearly decreasing inertia weight, w(0) = w_max, w(it_max) = w_min.
 double inertia_weight(int it, int it_max, double w_max, double w_min);

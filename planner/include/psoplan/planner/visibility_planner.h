@@ -19,7 +19,7 @@ class VisibilityPlanner : public Planner {
  public:
   explicit VisibilityPlanner(VisibilityParameters p = {}) : p_(p) {}
   std::string name() const override { return "visibility"; }
-  ParameterList parameters(double) const override { return {{"arc_tolerance", p_.arc_tolerance}}; }
+  ParameterList parameters(double robot_radius) const override;
   PlanResult plan(const PlanProblem& problem) const override;
   void prepare(const ConfigurationSpace& cspace) const override;  // the graph plan() searches
 
