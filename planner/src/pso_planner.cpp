@@ -179,6 +179,142 @@ ParameterList PsoPlanner::parameters(double robot_radius) const {
 
 void PsoPlanner::prepare(const ConfigurationSpace& cspace) const { VisibilityPlanner().prepare(cspace); }
 
+namespace {
+
+// The objective pso minimises: length, plus the weighted turning, less the weighted clearance
+// reward (capped at `cap`).
+struct Objective {
+  const PsoParameters& p;
+  const ConfigurationSpace& cs;
+  double cap;
+
+  bool length_only() const { return p.clearance_weight == 0 && p.smoothness_weight == 0; }
+  double cost(const std::vector<Point>& path) const {
+    double c = path_length(path);
+    if (p.smoothness_weight != 0) c += p.smoothness_weight * turning(path);
+    if (p.clearance_weight != 0) c -= p.clearance_weight * clearance_reward(path, cs, cap);
+    return c;
+  }
+  // No path of this length and turning costs less: the most clearance could earn is the cap.
+  double floor(const std::vector<Point>& path) const {
+    double c = path_length(path);
+    if (p.smoothness_weight != 0) c += p.smoothness_weight * turning(path);
+    if (p.clearance_weight != 0) c -= p.clearance_weight * cap;
+    return c;
+  }
+};
+
+// The swarm's search space: grid lines across the guide, a position u in [0, 1] per line.
+struct GuideGrid {
+  Point start, goal;
+  std::vector<GridLine> lines;
+  std::vector<double> on_guide;  // the position of the guide's own point on each line
+
+  // A position exactly on the guide maps to the guide's own point: lo + u (hi - lo) rounds to
+  // a hair off it, which can put a waypoint just inside a cell at a bend.
+  std::vector<Point> path_at(const std::vector<double>& u) const {
+    std::vector<Point> path{start};
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      path.push_back(lines[k].at(u[k] == on_guide[k] ? 0.0 : lines[k].lo + u[k] * (lines[k].hi - lines[k].lo)));
+    path.push_back(goal);
+    return path;
+  }
+};
+
+// The swarm searches a band around the guide: wide enough to trade length for clearance,
+// narrow enough that a random particle is not hopelessly infeasible.
+GuideGrid grid_across(const PlanProblem& problem, const std::vector<Point>& route, int waypoints) {
+  const ConfigurationSpace& cs = *problem.cspace;
+  const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
+  const double spacing = path_length(route) / (std::max(waypoints, 1) + 1);
+  GuideGrid grid{problem.start, problem.goal,
+                 guide_lines(route, waypoints, clip, std::max(4 * cs.options().robot_radius, spacing)), {}};
+  for (const GridLine& l : grid.lines) grid.on_guide.push_back(l.hi > l.lo ? -l.lo / (l.hi - l.lo) : 0);
+  return grid;
+}
+
+// Violation: the blocked share of the path's segments and waypoints; feasible when 0.
+// A free segment has free ends, so a waypoint is tested only between two blocked segments.
+// Beside a feasible pbest, a position whose cost cannot be lower (Objective::floor) needs no
+// test: the swarm keeps pbest. `segment_free` is the fitness's scratch, reused across calls.
+BoundedFitness path_fitness(const GuideGrid& grid, const Objective& objective, std::vector<char>& segment_free) {
+  return [&grid, &objective, &segment_free](const std::vector<double>& u, const Score& pbest) {
+    const ConfigurationSpace& cs = objective.cs;
+    std::vector<Point> path = grid.path_at(u);
+    if (pbest.feasible() && objective.floor(path) >= pbest.cost) return pbest;
+    double blocked = 0;
+    segment_free.assign(path.size() - 1, 0);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      segment_free[i] = cs.segment_free(path[i], path[i + 1]);
+      blocked += !segment_free[i];
+    }
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+      if (!segment_free[i - 1] && !segment_free[i]) blocked += !cs.point_free(path[i]);
+    return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, objective.cost(path)};
+  };
+}
+
+// Particle 0 starts on the guide; the others start pushed off it, every bend away from the
+// inside of its turn, by amounts growing with the particle's index, so the swarm starts
+// feasible and spread between the taut route and routes with more clearance.
+std::vector<std::vector<double>> starts_off_guide(const GuideGrid& grid, int particles, Random& random) {
+  std::vector<std::vector<double>> seeds{grid.on_guide};
+  for (int i = 1; i < particles; ++i) {
+    const double push = static_cast<double>(i) / particles;
+    std::vector<double> u = grid.on_guide;
+    for (double& x : u) x = std::clamp(x + push * random.uniform(0.2, 1.0) * (1 - x), 0.0, 1.0);
+    seeds.push_back(u);
+  }
+  return seeds;
+}
+
+// For figures: the first particles' paths, and gbest's, after every iteration (none without a trace).
+SwarmObserver swarm_recorder(const GuideGrid& grid, SwarmTrace* trace) {
+  if (!trace) return {};
+  return [&grid, trace](int iteration, const double* x, std::size_t n, std::size_t d, const std::vector<double>& gbest) {
+    SwarmSnapshot shot{0, iteration, {}, grid.path_at(gbest)};
+    for (std::size_t j = 0; j < n && j < static_cast<std::size_t>(trace->keep); ++j)
+      shot.particles.push_back(grid.path_at(std::vector<double>(x + j * d, x + j * d + d)));
+    trace->snapshots.push_back(std::move(shot));
+  };
+}
+
+// Runs the swarm over grid lines across `route` into `result` (its lines, evaluations,
+// convergence, and at a time limit its reason); true when its best path replaces `best_path`.
+bool swarm_improves(const PsoParameters& p, const PlanProblem& problem, const std::vector<Point>& route,
+                    const Objective& objective, PlanResult& result, std::vector<Point>& best_path) {
+  const GuideGrid grid = grid_across(problem, route, p.waypoints);
+  result.grid_lines = grid.lines;
+  std::vector<char> segment_free;
+  const BoundedFitness fitness = path_fitness(grid, objective, segment_free);
+  Random random(p.seed);
+  const std::vector<std::vector<double>> seeds = starts_off_guide(grid, p.swarm.particles, random);
+  const std::vector<double> lo(grid.lines.size(), 0.0), hi(grid.lines.size(), 1.0);
+  const SwarmResult swarm = SwarmOptimizer(p.swarm).minimise(lo, hi, fitness, random, seeds,
+                                                             [&] { return problem.past_deadline(); },
+                                                             swarm_recorder(grid, problem.trace));
+  if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
+  result.evaluations += swarm.evaluations;
+  for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
+  std::vector<Point> candidate = grid.path_at(swarm.best);
+  if (!swarm.score.feasible() || objective.cost(best_path) < objective.cost(candidate)) return false;
+  best_path = std::move(candidate);
+  return true;
+}
+
+// The guide found no path, or reached the time limit: pso returns what it had.
+PlanResult without_swarm(PlanResult guide) {
+  PlanResult result;
+  result.evaluations = guide.evaluations;
+  result.status = guide.status;
+  result.reason = guide.reason;
+  result.path = guide.path;  // at a time limit, the guide's valid route if it had one
+  result.curve = std::move(guide.curve);
+  return result;
+}
+
+}  // namespace
+
 PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   const ConfigurationSpace& cs = *problem.cspace;
@@ -186,120 +322,32 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
     r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
-
   PlanResult guide = VisibilityPlanner().plan(problem);
+  if (guide.status != PlanStatus::ok) return finish(without_swarm(std::move(guide)));  // no_path, or a time limit
+  const Objective objective{p_, cs, p_.clearance_cap_for(cs.options().robot_radius)};
   PlanResult result;
   result.evaluations = guide.evaluations;
-  if (guide.status != PlanStatus::ok) {  // no_path, or a time limit reached in the guide
-    result.status = guide.status;
-    result.reason = guide.reason;
-    result.path = guide.path;  // at a time limit, the guide's valid route if it had one
-    result.curve = std::move(guide.curve);
-    return finish(result);
-  }
-  const double r = cs.options().robot_radius;
-  const double cap = p_.clearance_cap_for(r);
-  const bool length_only = p_.clearance_weight == 0 && p_.smoothness_weight == 0;
-  auto cost = [&](const std::vector<Point>& path) {
-    double c = path_length(path);
-    if (p_.smoothness_weight != 0) c += p_.smoothness_weight * turning(path);
-    if (p_.clearance_weight != 0) c -= p_.clearance_weight * clearance_reward(path, cs, cap);
-    return c;
-  };
-
   std::vector<Point> best_path = guide.path;
   // The swarm's lines cross the guide at its bends: on the true disk's route, its coarse form
   // (the fine one bends every few milliradians round each arc).
   const std::vector<Point>& route = guide.coarse_path.empty() ? guide.path : guide.coarse_path;
-  bool swarm_won = false;
   // length only: a straight guide, or one proven optimal, leaves the swarm nothing to find
-  const bool nothing_to_find = length_only && (route.size() <= 2 || (guide.optimal && !p_.swarm_on_optimal_guide));
+  const bool nothing_to_find =
+      objective.length_only() && (route.size() <= 2 || (guide.optimal && !p_.swarm_on_optimal_guide));
   if (nothing_to_find && problem.trace)
     problem.trace->skipped = route.size() <= 2 ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide;
-  if (!nothing_to_find) {
-    const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
-    // The swarm searches a band around the guide: wide enough to trade length for clearance,
-    // narrow enough that a random particle is not hopelessly infeasible.
-    const double spacing = path_length(route) / (std::max(p_.waypoints, 1) + 1);
-    std::vector<GridLine> lines = guide_lines(route, p_.waypoints, clip, std::max(4 * r, spacing));
-    result.grid_lines = lines;
-    std::vector<double> lo(lines.size(), 0.0), hi(lines.size(), 1.0), on_guide(lines.size());
-    for (std::size_t k = 0; k < lines.size(); ++k)
-      on_guide[k] = lines[k].hi > lines[k].lo ? -lines[k].lo / (lines[k].hi - lines[k].lo) : 0;
-    // A position exactly on the guide maps to the guide's own point: lo + u (hi - lo) rounds to
-    // a hair off it, which can put a waypoint just inside a cell at a bend.
-    auto points = [&](const std::vector<double>& u) {
-      std::vector<Point> path{problem.start};
-      for (std::size_t k = 0; k < lines.size(); ++k)
-        path.push_back(lines[k].at(u[k] == on_guide[k] ? 0.0 : lines[k].lo + u[k] * (lines[k].hi - lines[k].lo)));
-      path.push_back(problem.goal);
-      return path;
-    };
-    // Violation: the blocked share of the path's segments and waypoints; feasible when 0.
-    // A free segment has free ends, so a waypoint is tested only between two blocked segments.
-    // Beside a feasible pbest, a position whose cost cannot be lower (its length, plus its
-    // turning, less the most clearance could earn) needs no test: the swarm keeps pbest.
-    std::vector<char> segment_free;
-    BoundedFitness fitness = [&](const std::vector<double>& u, const Score& pbest) {
-      std::vector<Point> path = points(u);
-      if (pbest.feasible()) {
-        double floor = path_length(path);
-        if (p_.smoothness_weight != 0) floor += p_.smoothness_weight * turning(path);
-        if (p_.clearance_weight != 0) floor -= p_.clearance_weight * cap;
-        if (floor >= pbest.cost) return pbest;
-      }
-      double blocked = 0;
-      segment_free.assign(path.size() - 1, 0);
-      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        segment_free[i] = cs.segment_free(path[i], path[i + 1]);
-        blocked += !segment_free[i];
-      }
-      for (std::size_t i = 1; i + 1 < path.size(); ++i)
-        if (!segment_free[i - 1] && !segment_free[i]) blocked += !cs.point_free(path[i]);
-      return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, cost(path)};
-    };
-    // Particle 0 starts on the guide; the others start pushed off it, every bend away from the
-    // inside of its turn, by amounts growing with the particle's index, so the swarm starts
-    // feasible and spread between the taut route and routes with more clearance.
-    Random random(p_.seed);
-    std::vector<std::vector<double>> seeds{on_guide};
-    for (int i = 1; i < p_.swarm.particles; ++i) {
-      const double push = static_cast<double>(i) / p_.swarm.particles;
-      std::vector<double> u = on_guide;
-      for (double& x : u) x = std::clamp(x + push * random.uniform(0.2, 1.0) * (1 - x), 0.0, 1.0);
-      seeds.push_back(u);
-    }
-    SwarmObserver record;  // for figures: the first particles' paths, and gbest's
-    if (problem.trace)
-      record = [&](int iteration, const double* x, std::size_t n, std::size_t d, const std::vector<double>& gbest) {
-        SwarmSnapshot shot{0, iteration, {}, points(gbest)};
-        for (std::size_t j = 0; j < n && j < static_cast<std::size_t>(problem.trace->keep); ++j)
-          shot.particles.push_back(points(std::vector<double>(x + j * d, x + j * d + d)));
-        problem.trace->snapshots.push_back(std::move(shot));
-      };
-    SwarmResult swarm = SwarmOptimizer(p_.swarm).minimise(lo, hi, fitness, random, seeds,
-                                                          [&] { return problem.past_deadline(); }, record);
-    if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
-    result.evaluations += swarm.evaluations;
-    for (const Score& s : swarm.history)
-      result.convergence.push_back(s.feasible() ? s.cost : std::nan(""));
-    std::vector<Point> candidate = points(swarm.best);
-    if (swarm.score.feasible() && !(cost(best_path) < cost(candidate))) {
-      best_path = candidate;
-      swarm_won = true;
-    }
-  }
+  const bool swarm_won = !nothing_to_find && swarm_improves(p_, problem, route, objective, result, best_path);
   // (the guide is the optimum already: taut, and too finely cut to shortcut cheaply)
-  if (p_.tighten && length_only && swarm_won) best_path = shortcut(best_path, cs, result.evaluations);
+  if (p_.tighten && objective.length_only() && swarm_won) best_path = shortcut(best_path, cs, result.evaluations);
 
-  if (nothing_to_find) result.convergence = {cost(best_path)};  // no iteration: the guide's cost
+  if (nothing_to_find) result.convergence = {objective.cost(best_path)};  // no iteration: the guide's cost
   if (!swarm_won) result.curve = std::move(guide.curve);  // the path is the guide's route
   result.path = best_path;
   result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;
   result.cost_terms = {{"length", path_length(best_path)},
                        {"turning", turning(best_path)},
-                       {"clearance_reward", clearance_reward(best_path, cs, cap)},
-                       {"cost", cost(best_path)}};
+                       {"clearance_reward", clearance_reward(best_path, cs, objective.cap)},
+                       {"cost", objective.cost(best_path)}};
   return finish(result);
 }
 
