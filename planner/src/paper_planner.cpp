@@ -8,6 +8,7 @@
 #include <functional>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace psoplan {
 namespace {
@@ -73,6 +74,96 @@ ParameterList PaperPlanner::parameters(double robot_radius) const {
   return parameters_as_used(paper_parameters(), p_, robot_radius);
 }
 
+namespace {
+
+// A candidate's exact score on grid line i: the line's proven verdicts (what wp_{i-1} sees of
+// the line, and on the last line what the goal sees), and exact tests where they leave it open.
+// The paper's "worst fitness" for invalid points: every invalid candidate scores the same.
+struct CandidateScore {
+  const ConfigurationSpace& cs;
+  const GridLine& line;
+  Point previous, goal;
+  bool last;
+  const LineFeasibility& seen_from_previous;
+  const LineFeasibility& seen_from_goal;
+  std::optional<Box> free_box;
+
+  bool feasible(double s, Point p) const {
+    using Verdict = LineFeasibility::Verdict;
+    const Verdict from_previous = seen_from_previous.segment_to(s, true);
+    if (from_previous == Verdict::blocked) return false;
+    auto inside_free_box = [&] { return !free_box || inside_closed(*free_box, p); };
+    if (from_previous == Verdict::unsure ? !cs.point_free(p) || !cs.segment_free(previous, p) : !inside_free_box())
+      return false;
+    if (!last) return true;
+    const Verdict to_goal = seen_from_goal.segment_to(s, true);
+    return to_goal == Verdict::unsure ? cs.segment_free(p, goal) : to_goal == Verdict::free;
+  }
+  Score operator()(double s) const {
+    const Point p = line.at(s);
+    return feasible(s, p) ? Score{0, distance(previous, p) + distance(p, goal)} : Score{1, 0};
+  }
+};
+
+// Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
+// valid or not, the swarm keeps pbest (and gbest), exactly as with its true score. Which
+// candidates those are is found first, for the whole iteration, in a loop without branches
+// that the compiler vectorises: a certified filter, the plain square-root formula being
+// within 8 ulps of hypot's (relative), so a rough cost 2^-48 above pbest's proves the exact
+// one not below it. `beaten` is scratch (not char, which may alias the doubles read).
+auto scores_with_pbest_filter(const CandidateScore& exact, std::vector<std::int32_t>& beaten) {
+  return [&exact, &beaten](const double* s, std::size_t count, std::size_t, const Score* pbest, Score* scores) {
+    beaten.resize(count);
+    std::int32_t* const out = beaten.data();
+    const GridLine& line = exact.line;
+    const double ox = line.origin.x, oy = line.origin.y, ux = line.direction.x, uy = line.direction.y;
+    const double fx = exact.previous.x, fy = exact.previous.y, gx = exact.goal.x, gy = exact.goal.y;
+    for (std::size_t j = 0; j < count; ++j) {
+      const double px = ox + s[j] * ux, py = oy + s[j] * uy;
+      const double ax = px - fx, ay = py - fy, bx = gx - px, by = gy - py;
+      const double rough = std::sqrt(ax * ax + ay * ay) + std::sqrt(bx * bx + by * by);
+      out[j] = (pbest[j].violation == 0) & (rough > pbest[j].cost * (1 + 0x1p-48)) & (rough > 1e-130);
+    }
+    for (std::size_t j = 0; j < count; ++j) scores[j] = out[j] ? pbest[j] : exact(s[j]);
+  };
+}
+
+// For figures: the first particles on line i, and the path to gbest (none without a trace).
+SwarmObserver line_recorder(SwarmTrace* trace, std::size_t i, const GridLine& line, const std::vector<Point>& path) {
+  if (!trace) return {};
+  trace->per_line = true;
+  return [trace, i, &line, &path](int iteration, const double* s, std::size_t count, std::size_t,
+                                  const std::vector<double>& gbest) {
+    SwarmSnapshot shot{static_cast<int>(i), iteration, {}, path};
+    for (std::size_t j = 0; j < count && j < static_cast<std::size_t>(trace->keep); ++j)
+      shot.particles.push_back({line.at(s[j])});
+    shot.best.push_back(line.at(gbest[0]));
+    trace->snapshots.push_back(std::move(shot));
+  };
+}
+
+// Algorithm 2, step i: the swarm on grid line i from wp_{i-1} = path.back(); nullopt when the
+// time limit is reached while the line's visibility is set up.
+std::optional<SwarmResult> search_line(const SwarmParameters& swarm, const PlanProblem& problem, std::size_t i,
+                                       bool last, const GridLine& line, const std::vector<Point>& path,
+                                       Random& random) {
+  const ConfigurationSpace& cs = *problem.cspace;
+  // a time limit is asked within a line too (its set-up and every swarm iteration): on a large
+  // map one line takes milliseconds
+  const std::function<bool()> past_deadline = problem.stop_rule();
+  const LineFeasibility seen_from_previous(cs, path.back(), line, past_deadline);
+  const GridLine none{{}, {}, 1, 0};  // (an empty line: no verdicts to prove)
+  const LineFeasibility seen_from_goal(cs, problem.goal, last ? line : none, past_deadline);
+  if (seen_from_previous.stopped() || seen_from_goal.stopped()) return std::nullopt;
+  const CandidateScore exact{cs, line, path.back(), problem.goal, last, seen_from_previous, seen_from_goal,
+                             cs.free_box()};
+  std::vector<std::int32_t> beaten;
+  return SwarmOptimizer(swarm).minimise_batched({line.lo}, {line.hi}, scores_with_pbest_filter(exact, beaten),
+                                              random, {}, past_deadline, line_recorder(problem.trace, i, line, path));
+}
+
+}  // namespace
+
 // Algorithm 2: for i = 1..n, PSO picks the point on grid line i that minimises eq. 12 for
 // that waypoint, delta = beta + d(wp_i, GP) with beta = d(wp_{i-1}, wp_i) (eqs. 9 and 11 read
 // per waypoint). Invalid candidates (inside the C-space, or seen from wp_{i-1} through it)
@@ -80,99 +171,36 @@ ParameterList PaperPlanner::parameters(double robot_radius) const {
 PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   const auto t0 = std::chrono::steady_clock::now();
   const ConfigurationSpace& cs = *problem.cspace;
-  const Point goal = problem.goal;
   PlanResult result;
-  const Box clip = grid_clip_box(problem.start, goal, cs.free_box(), cs.extent());
-  result.grid_lines = make_grid_lines(problem.start, goal, p_.waypoints, clip);
+  const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
+  result.grid_lines = make_grid_lines(problem.start, problem.goal, p_.waypoints, clip);
   std::vector<std::vector<Score>> histories;  // per line searched, for the convergence series
   auto finish = [&](PlanResult r) {
     r.convergence = summed_convergence(histories);
-    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                    .count();
+    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
-
   Random random(p_.seed);
-  const SwarmOptimizer swarm(p_.swarm);
-  const std::optional<Box> free_box = cs.free_box();
-  auto inside_free_box = [&free_box](Point p) { return !free_box || inside_closed(*free_box, p); };
   std::vector<Point> path{problem.start};
   const std::size_t n = result.grid_lines.size();
-  // a time limit is asked within a line too (its set-up and every swarm iteration): on a large
-  // map one line takes milliseconds
-  const std::function<bool()> past_deadline = problem.stop_rule();
   for (std::size_t i = 0; i < n; ++i) {
     if (problem.past_deadline()) return finish(timed_out(result, path, i, n));
     const GridLine& line = result.grid_lines[i];
     if (!(line.lo <= line.hi))
       return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));
-    const Point previous = path.back();
-    const bool last = i + 1 == n;
-    // The paper's "worst fitness" for invalid points: every invalid candidate scores the same.
-    const Score invalid{1, 0};
-    using Verdict = LineFeasibility::Verdict;
-    const LineFeasibility seen_from_previous(cs, previous, line, past_deadline);
-    const GridLine none{{}, {}, 1, 0};  // (an empty line: no verdicts to prove)
-    const LineFeasibility seen_from_goal(cs, goal, last ? line : none, past_deadline);
-    if (seen_from_previous.stopped() || seen_from_goal.stopped()) return finish(timed_out(result, path, i, n));
-    // A candidate's exact score: the line's proven verdicts, and exact tests where they leave
-    // it open.
-    auto exact_score = [&](double s) {
-      const Point p = line.at(s);
-      auto feasible = [&] {
-        const Verdict from_previous = seen_from_previous.segment_to(s, true);
-        if (from_previous == Verdict::blocked) return false;
-        if (from_previous == Verdict::unsure ? !cs.point_free(p) || !cs.segment_free(previous, p) : !inside_free_box(p))
-          return false;
-        if (!last) return true;
-        const Verdict to_goal = seen_from_goal.segment_to(s, true);
-        return to_goal == Verdict::unsure ? cs.segment_free(p, goal) : to_goal == Verdict::free;
-      };
-      return feasible() ? Score{0, distance(previous, p) + distance(p, goal)} : invalid;
-    };
-    // Beside a feasible pbest, a candidate that would cost no less is not tested: whether it is
-    // valid or not, the swarm keeps pbest (and gbest), exactly as with its true score. Which
-    // candidates those are is found first, for the whole iteration, in a loop without branches
-    // that the compiler vectorises: a certified filter, the plain square-root formula being
-    // within 8 ulps of hypot's (relative), so a rough cost 2^-48 above pbest's proves the exact
-    // one not below it.
-    std::vector<std::int32_t> beaten;  // (not char, which may alias the doubles read)
-    auto score_all = [&](const double* s, std::size_t count, std::size_t, const Score* pbest, Score* scores) {
-      beaten.resize(count);
-      std::int32_t* const out = beaten.data();
-      const double ox = line.origin.x, oy = line.origin.y, ux = line.direction.x, uy = line.direction.y;
-      const double fx = previous.x, fy = previous.y, gx = goal.x, gy = goal.y;
-      for (std::size_t j = 0; j < count; ++j) {
-        const double px = ox + s[j] * ux, py = oy + s[j] * uy;
-        const double ax = px - fx, ay = py - fy, bx = gx - px, by = gy - py;
-        const double rough = std::sqrt(ax * ax + ay * ay) + std::sqrt(bx * bx + by * by);
-        out[j] = (pbest[j].violation == 0) & (rough > pbest[j].cost * (1 + 0x1p-48)) & (rough > 1e-130);
-      }
-      for (std::size_t j = 0; j < count; ++j) scores[j] = out[j] ? pbest[j] : exact_score(s[j]);
-    };
-    SwarmObserver record;  // for figures: the first particles on this line, and the path to gbest
-    if (problem.trace) {
-      problem.trace->per_line = true;
-      record = [&, i](int iteration, const double* s, std::size_t count, std::size_t, const std::vector<double>& gbest) {
-        SwarmSnapshot shot{static_cast<int>(i), iteration, {}, path};
-        for (std::size_t j = 0; j < count && j < static_cast<std::size_t>(problem.trace->keep); ++j)
-          shot.particles.push_back({line.at(s[j])});
-        shot.best.push_back(line.at(gbest[0]));
-        problem.trace->snapshots.push_back(std::move(shot));
-      };
-    }
-    SwarmResult best = swarm.minimise_batched({line.lo}, {line.hi}, score_all, random, {}, past_deadline, record);
-    result.evaluations += best.evaluations;
-    histories.push_back(std::move(best.history));
-    if (best.stopped) return finish(timed_out(result, path, i, n));
-    if (!best.score.feasible())
-      return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) +
-                                        " of " + std::to_string(n)));
-    path.push_back(line.at(best.best[0]));
+    std::optional<SwarmResult> best = search_line(p_.swarm, problem, i, i + 1 == n, line, path, random);
+    if (!best) return finish(timed_out(result, path, i, n));
+    result.evaluations += best->evaluations;
+    histories.push_back(std::move(best->history));
+    if (best->stopped) return finish(timed_out(result, path, i, n));
+    if (!best->score.feasible())
+      return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) + " of " +
+                                        std::to_string(n)));
+    path.push_back(line.at(best->best[0]));
   }
-  if (n == 0 && !cs.segment_free(problem.start, goal))
+  if (n == 0 && !cs.segment_free(problem.start, problem.goal))
     return finish(no_path(result, "the straight segment is blocked and there are no grid lines"));
-  path.push_back(goal);
+  path.push_back(problem.goal);
   result.path = path;
   result.status = PlanStatus::ok;
   return finish(result);
