@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/predicates.h"
@@ -104,14 +106,10 @@ LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const
   apex_ = apex;
   line_ = line;
   r_ = r;
-  const double scale = std::max({std::abs(apex.x), std::abs(apex.y), std::abs(line.origin.x), std::abs(line.origin.y),
-                                 std::abs(line.lo), std::abs(line.hi), r});
-  const double delta = std::ldexp(scale, -40), slack = std::ldexp(scale, -45);
-  const double deep = r - delta, near = r + delta, far = r + 2 * delta;
+  const Margins margins = margins_for(apex, line, r);
   const Point lo_point = line.at(line.lo), hi_point = line.at(line.hi);
   Box reach = box_of({apex, lo_point, hi_point});
-  reach = {reach.xmin - slack, reach.ymin - slack, reach.xmax + slack, reach.ymax + slack};
-  const double step0 = 8 * delta;
+  reach = {reach.xmin - margins.slack, reach.ymin - margins.slack, reach.xmax + margins.slack, reach.ymax + margins.slack};
   std::size_t seen = 0;
   for (const ConvexCell& cell : cs.cells()) {
     // on a map of thousands of cells this loop is a grid line's largest cost: a time limit is
@@ -126,59 +124,80 @@ LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const
     Material m;
     if (!cell.piece.empty()) m.piece = &cell.piece;
     else m.circle = cs.obstacles()[cell.obstacle].circle;
-    auto f = [&](double s) { return rough_distance(m, apex, line.at(s)); };
-    const double q = closest_approach(f, line.lo, line.hi);
-    if (f(q) > r && clears(m, far, apex, lo_point) && clears(m, far, apex, hi_point) &&
-        clears(m, far, lo_point, hi_point) && !reaches_into(m, apex, lo_point, hi_point))
-      continue;  // free along the whole line
-    if (clears(m, near, apex, line.at(q))) {  // no anchor for the bands: all of it is asked
-      intervals_.push_back({-kInf, kInf, Verdict::unsure, m});
-      continue;
-    }
-    // where f crosses r on each side of q (rounded: the tests below decide)
-    auto crossing = [&](double outside, double inside) {
-      for (int i = 0; i < 60; ++i) {
-        const double mid = (outside + inside) / 2;
-        if (mid == outside || mid == inside) break;
-        (f(mid) > r ? outside : inside) = mid;
-      }
-      return inside;
-    };
-    const bool blocked_at_q = f(q) <= r;
-    const double alpha = !blocked_at_q ? q : f(line.lo) <= r ? line.lo : crossing(line.lo, q);
-    const double beta = !blocked_at_q ? q : f(line.hi) <= r ? line.hi : crossing(line.hi, q);
-    // the proven core, shrunk from [alpha, beta] until both ends are deep inside
-    bool core = false;
-    double core_from = 0, core_to = 0;
-    for (double step = 0; blocked_at_q && step <= (beta - alpha) / 2; step = step ? step * 8 : step0) {
-      const double u = alpha == line.lo && step == 0 ? line.lo : alpha + step;
-      const double v = beta == line.hi && step == 0 ? line.hi : beta - step;
-      if (u > v) break;
-      if (!clears(m, deep, apex, line.at(u)) && !clears(m, deep, apex, line.at(v))) {
-        core = true, core_from = u, core_to = v;
-        break;
-      }
-    }
-    // the bands, widened until their outer ends are proven clear
-    auto band_end = [&](double from, double direction, double limit) {
-      for (double step = step0;; step *= 8) {
-        const double u = from + direction * step;
-        if (direction * (u - limit) >= 0) return direction * kInf;  // the band reaches the line's end
-        if (clears(m, far, apex, line.at(u))) return u;
-      }
-    };
-    const double band_lo = band_end(std::min(alpha, q), -1, line.lo);
-    const double band_hi = band_end(std::max(beta, q), 1, line.hi);
-    if (core) {
-      intervals_.push_back({core_from, core_to, Verdict::blocked, m});
-      intervals_.push_back({band_lo, core_from, Verdict::unsure, m});
-      intervals_.push_back({core_to, band_hi, Verdict::unsure, m});
-    } else {
-      intervals_.push_back({band_lo, band_hi, Verdict::unsure, m});
-    }
+    add_intervals(m, margins, lo_point, hi_point);
   }
   std::stable_partition(intervals_.begin(), intervals_.end(),
                         [](const Interval& i) { return i.verdict == Verdict::blocked; });
+}
+
+LineFeasibility::Margins LineFeasibility::margins_for(Point apex, const GridLine& line, double r) {
+  const double scale = std::max({std::abs(apex.x), std::abs(apex.y), std::abs(line.origin.x), std::abs(line.origin.y),
+                                 std::abs(line.lo), std::abs(line.hi), r});
+  const double delta = std::ldexp(scale, -40);
+  return {r - delta, r + delta, r + 2 * delta, std::ldexp(scale, -45), 8 * delta};
+}
+
+// One piece's intervals: none when the whole line is proven free of it; else the bands round
+// where the segments come within r of it (unsure), about the proven core between them (blocked).
+void LineFeasibility::add_intervals(const Material& m, const Margins& margins, Point lo_point, Point hi_point) {
+  const GridLine& line = line_;
+  const double r = r_;
+  auto f = [&](double s) { return rough_distance(m, apex_, line.at(s)); };
+  const double q = closest_approach(f, line.lo, line.hi);
+  if (f(q) > r && clears(m, margins.far, apex_, lo_point) && clears(m, margins.far, apex_, hi_point) &&
+      clears(m, margins.far, lo_point, hi_point) && !reaches_into(m, apex_, lo_point, hi_point))
+    return;  // free along the whole line
+  if (clears(m, margins.near, apex_, line.at(q))) {  // no anchor for the bands: all of it is asked
+    intervals_.push_back({-kInf, kInf, Verdict::unsure, m});
+    return;
+  }
+  // where f crosses r on each side of q (rounded: the tests below decide)
+  auto crossing = [&](double outside, double inside) {
+    for (int i = 0; i < 60; ++i) {
+      const double mid = (outside + inside) / 2;
+      if (mid == outside || mid == inside) break;
+      (f(mid) > r ? outside : inside) = mid;
+    }
+    return inside;
+  };
+  const bool blocked_at_q = f(q) <= r;
+  const double alpha = !blocked_at_q ? q : f(line.lo) <= r ? line.lo : crossing(line.lo, q);
+  const double beta = !blocked_at_q ? q : f(line.hi) <= r ? line.hi : crossing(line.hi, q);
+  const std::optional<std::pair<double, double>> core =
+      blocked_at_q ? proven_core(m, margins, alpha, beta) : std::nullopt;
+  const double band_lo = band_end(m, margins, std::min(alpha, q), -1, line.lo);
+  const double band_hi = band_end(m, margins, std::max(beta, q), 1, line.hi);
+  if (core) {
+    intervals_.push_back({core->first, core->second, Verdict::blocked, m});
+    intervals_.push_back({band_lo, core->first, Verdict::unsure, m});
+    intervals_.push_back({core->second, band_hi, Verdict::unsure, m});
+  } else {
+    intervals_.push_back({band_lo, band_hi, Verdict::unsure, m});
+  }
+}
+
+// The proven core: [alpha, beta] shrunk until both ends are deep inside (none if it vanishes).
+std::optional<std::pair<double, double>> LineFeasibility::proven_core(const Material& m, const Margins& margins,
+                                                                      double alpha, double beta) const {
+  for (double step = 0; step <= (beta - alpha) / 2; step = step ? step * 8 : margins.step0) {
+    const double u = alpha == line_.lo && step == 0 ? line_.lo : alpha + step;
+    const double v = beta == line_.hi && step == 0 ? line_.hi : beta - step;
+    if (u > v) break;
+    if (!clears(m, margins.deep, apex_, line_.at(u)) && !clears(m, margins.deep, apex_, line_.at(v)))
+      return std::pair{u, v};
+  }
+  return std::nullopt;
+}
+
+// A band's outer end: widened from `from` until it is proven clear (infinite when the band
+// reaches the line's end `limit`).
+double LineFeasibility::band_end(const Material& m, const Margins& margins, double from, double direction,
+                                 double limit) const {
+  for (double step = margins.step0;; step *= 8) {
+    const double u = from + direction * step;
+    if (direction * (u - limit) >= 0) return direction * kInf;  // the band reaches the line's end
+    if (clears(m, margins.far, apex_, line_.at(u))) return u;
+  }
 }
 
 LineFeasibility::Verdict LineFeasibility::segment_to(double s, bool decide) const {

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
@@ -45,6 +47,17 @@ class LineFeasibility {
     Verdict verdict;  // blocked or unsure
     Material material;
   };
+  // The distances the verdicts are proven at (r - delta, r + delta, r + 2 delta, with delta
+  // 2^-40 of the coordinates' scale), the reach box's slack and the first step of a search.
+  struct Margins {
+    double deep, near, far, slack, step0;
+  };
+  static Margins margins_for(Point apex, const GridLine& line, double r);
+  void add_intervals(const Material& m, const Margins& margins, Point lo_point, Point hi_point);
+  std::optional<std::pair<double, double>> proven_core(const Material& m, const Margins& margins, double alpha,
+                                                       double beta) const;
+  double band_end(const Material& m, const Margins& margins, double from, double direction, double limit) const;
+
   std::vector<Interval> intervals_;  // blocked ones first
   bool usable_ = false, stopped_ = false;
   Point apex_;
