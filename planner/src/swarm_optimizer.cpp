@@ -33,6 +33,69 @@ double inertia_weight(int it, int it_max, double w_max, double w_min) {
   return w_max - (w_max - w_min) / it_max * it;
 }
 
+namespace detail {
+
+Particles::Particles(const SwarmParameters& p, const std::vector<double>& lo, const std::vector<double>& hi,
+                     Random& random, const std::vector<std::vector<double>>& seeds)
+    : n(p.particles > 1 ? static_cast<std::size_t>(p.particles) : 1), d(lo.size()), x(n * d), v(n * d) {
+  for (std::size_t j = 0; j < n * d; ++j) {
+    const std::size_t k = j % d;
+    x[j] = random.uniform(lo[k], hi[k]);      // eq. 4
+    v[j] = random.uniform(p.v_min, p.v_max);  // eq. 5
+  }
+  for (std::size_t i = 0; i < seeds.size() && i < n; ++i)
+    std::copy_n(seeds[i].begin(), std::min(d, seeds[i].size()), x.begin() + i * d);
+  pbest = x;
+  follow.resize(n * d);
+  draws.resize(2 * n * d);
+  low.resize(n * d);
+  high.resize(n * d);
+  for (std::size_t j = 0; j < n * d; ++j) low[j] = lo[j % d], high[j] = hi[j % d];
+  pbest_score.assign(n, kWorstScore);
+  scores.resize(n);
+}
+
+void Particles::update_bests(SwarmResult& result) {
+  if (d == 1) {  // the paper's planner: selects instead of branches on unpredictable outcomes
+    double gbest = result.best[0];
+    Score gbest_score = result.score;  // (a local: no store to the result per particle)
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool personal = scores[i] < pbest_score[i], global = scores[i] < gbest_score;
+      pbest_score[i] = personal ? scores[i] : pbest_score[i];
+      pbest[i] = personal ? x[i] : pbest[i];
+      gbest_score = global ? scores[i] : gbest_score;
+      gbest = global ? x[i] : gbest;
+      follow[i] = gbest;
+    }
+    result.best[0] = gbest;
+    result.score = gbest_score;
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* const xi = x.data() + i * d;  // (pointer arithmetic: d may be 0)
+    if (scores[i] < pbest_score[i]) pbest_score[i] = scores[i], std::copy(xi, xi + d, pbest.data() + i * d);
+    if (scores[i] < result.score) result.score = scores[i], std::copy(xi, xi + d, result.best.begin());
+    std::copy(result.best.begin(), result.best.end(), follow.data() + i * d);
+  }
+}
+
+// No branches (the compiler vectorises it), drawing per particle and coordinate the c1 number,
+// then the c2 number: the order of one loop over both.
+void Particles::move(const SwarmParameters& p, double w, Random& random) {
+  random.fill(draws.data(), draws.size());
+  const double c1 = p.c1, c2 = p.c2, v_max = p.v_max;
+  for (std::size_t j = 0; j < n * d; ++j) {
+    double vk = w * v[j] + c1 * draws[2 * j] * (pbest[j] - x[j]) + c2 * draws[2 * j + 1] * (follow[j] - x[j]);  // eq. 1
+    vk = std::min(std::max(vk, -v_max), v_max);
+    const double xk = x[j] + vk;  // eq. 2
+    const double kept = std::min(std::max(xk, low[j]), high[j]);
+    x[j] = kept;
+    v[j] = kept == xk ? vk : 0.0;
+  }
+}
+
+}  // namespace detail
+
 SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                                      const Fitness& fitness, Random& random,
                                      const std::vector<std::vector<double>>& seeds,

@@ -63,6 +63,35 @@ struct SwarmResult {
   bool stopped = false;        // should_stop ended it before it_max (or the stall rule)
 };
 
+namespace detail {
+
+inline constexpr Score kWorstScore{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+
+// gbest improved by more than a part in 1e9 (or became less infeasible): the stall rule's test.
+inline bool improved(const Score& now, const Score& before) {
+  return now.violation < before.violation || now.cost < before.cost - 1e-9 * std::abs(before.cost);
+}
+
+// The swarm's particles. Particle i's coordinates are x[i * d .. i * d + d), likewise v and
+// pbest: one block each, no pointer to chase per particle (the paper's planner makes 5 * 10^6
+// evaluations with d = 1).
+struct Particles {
+  std::size_t n, d;
+  std::vector<double> x, v, pbest, follow, draws, low, high;
+  std::vector<Score> pbest_score, scores;
+
+  // Eqs. 4 and 5: positions and velocities drawn uniformly, per particle and coordinate;
+  // `seeds` replace the first particles' positions.
+  Particles(const SwarmParameters& p, const std::vector<double>& lo, const std::vector<double>& hi, Random& random,
+            const std::vector<std::vector<double>>& seeds);
+  // Particle by particle, after its evaluation: pbest, gbest, and the gbest it then follows.
+  void update_bests(SwarmResult& result);
+  // Eqs. 1 and 2 for every particle at once, inside the absorbing walls [lo, hi].
+  void move(const SwarmParameters& p, double w, Random& random);
+};
+
+}  // namespace detail
+
 class SwarmOptimizer {
  public:
   explicit SwarmOptimizer(const SwarmParameters& parameters) : p_(parameters) {}
@@ -121,69 +150,21 @@ SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, cons
                                              ScoreAll&& score_all, Random& random,
                                              const std::vector<std::vector<double>>& seeds,
                                              const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
-  const std::size_t d = lo.size();
-  const int n = p_.particles > 1 ? p_.particles : 1;
-  const double inf = std::numeric_limits<double>::infinity();
-  // Particle i's coordinates are x[i * d .. i * d + d), likewise v and pbest: one block each,
-  // no pointer to chase per particle (the paper's planner makes 5 * 10^6 evaluations with d = 1).
-  std::vector<double> x(n * d), v(n * d);
-  for (std::size_t j = 0; j < n * d; ++j) {
-    const std::size_t k = j % d;
-    x[j] = random.uniform(lo[k], hi[k]);        // eq. 4
-    v[j] = random.uniform(p_.v_min, p_.v_max);  // eq. 5
-  }
-  for (std::size_t i = 0; i < seeds.size() && i < static_cast<std::size_t>(n); ++i)
-    std::copy_n(seeds[i].begin(), std::min(d, seeds[i].size()), x.begin() + i * d);
-  std::vector<double> pbest = x, follow(n * d), draws(2 * n * d), low(n * d), high(n * d);
-  for (std::size_t j = 0; j < n * d; ++j) low[j] = lo[j % d], high[j] = hi[j % d];
-  const Score worst{inf, inf};
-  std::vector<Score> pbest_f(n, worst), scores(n);
+  detail::Particles swarm(p_, lo, hi, random, seeds);
   SwarmResult result;
-  result.best.assign(x.begin(), x.begin() + d);
-  result.score = worst;
+  result.best.assign(swarm.x.begin(), swarm.x.begin() + swarm.d);
+  result.score = detail::kWorstScore;
   int stalled = 0;
   for (int it = 0; it < p_.iterations; ++it) {
     const Score before = result.score;
     const double w = inertia_weight(it, p_.iterations, p_.w_max, p_.w_min);
-    score_all(x.data(), static_cast<std::size_t>(n), d, pbest_f.data(), scores.data());
-    result.evaluations += n;
-    // Particle by particle: pbest, gbest, and the gbest the particle then follows.
-    if (d == 1) {  // the paper's planner: selects instead of branches on unpredictable outcomes
-      double gbest = result.best[0];
-      for (int i = 0; i < n; ++i) {
-        const bool personal = scores[i] < pbest_f[i], global = scores[i] < result.score;
-        pbest_f[i] = personal ? scores[i] : pbest_f[i];
-        pbest[i] = personal ? x[i] : pbest[i];
-        result.score = global ? scores[i] : result.score;
-        gbest = global ? x[i] : gbest;
-        follow[i] = gbest;
-      }
-      result.best[0] = gbest;
-    } else {
-      for (int i = 0; i < n; ++i) {
-        const double* const xi = x.data() + i * d;  // (pointer arithmetic: d may be 0)
-        if (scores[i] < pbest_f[i]) pbest_f[i] = scores[i], std::copy(xi, xi + d, pbest.data() + i * d);
-        if (scores[i] < result.score) result.score = scores[i], std::copy(xi, xi + d, result.best.begin());
-        std::copy(result.best.begin(), result.best.end(), follow.data() + i * d);
-      }
-    }
-    if (observe) observe(it, x.data(), static_cast<std::size_t>(n), d, result.best);
-    // Then every move at once (no branches; the compiler vectorises it), drawing per particle
-    // and coordinate the c1 number, then the c2 number: the order of one loop over both.
-    random.fill(draws.data(), draws.size());
-    const double c1 = p_.c1, c2 = p_.c2, v_max = p_.v_max;
-    for (std::size_t j = 0; j < n * d; ++j) {
-      double vk = w * v[j] + c1 * draws[2 * j] * (pbest[j] - x[j]) + c2 * draws[2 * j + 1] * (follow[j] - x[j]);  // eq. 1
-      vk = std::min(std::max(vk, -v_max), v_max);
-      const double xk = x[j] + vk;  // eq. 2
-      const double kept = std::min(std::max(xk, low[j]), high[j]);
-      x[j] = kept;
-      v[j] = kept == xk ? vk : 0.0;
-    }
+    score_all(swarm.x.data(), swarm.n, swarm.d, swarm.pbest_score.data(), swarm.scores.data());
+    result.evaluations += static_cast<long long>(swarm.n);
+    swarm.update_bests(result);
+    if (observe) observe(it, swarm.x.data(), swarm.n, swarm.d, result.best);
+    swarm.move(p_, w, random);
     result.history.push_back(result.score);
-    const bool improved = result.score.violation < before.violation ||
-                          result.score.cost < before.cost - 1e-9 * std::abs(before.cost);
-    stalled = improved ? 0 : stalled + 1;
+    stalled = detail::improved(result.score, before) ? 0 : stalled + 1;
     if (p_.stall_iterations > 0 && stalled >= p_.stall_iterations) break;
     if (should_stop && it + 1 < p_.iterations && should_stop()) {
       result.stopped = true;
