@@ -2,10 +2,13 @@
 // Small obstacle builders shared by the tests.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <variant>
 #include <vector>
 
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/geometry/primitives.h"
+#include "psoplan/planner/parameters.h"
 #include "psoplan/planner/random.h"
 
 namespace psoplan::test {
@@ -46,6 +49,23 @@ inline std::vector<Obstacle> random_obstacles(Random& rnd, int count, double lo,
       obs.push_back(polygon_obstacle({{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x, y + h}, {x, y}, {x - h, y}}));
   }
   return obs;
+}
+
+// A registered planner's parameters for a test: its defaults, unless the swarm's budget
+// (particles x iterations x waypoints) passes 1e5 evaluations, as the paper's 5e6 does: then
+// 40 particles, 20 iterations and 20 waypoints, so a test can run it on many scenes. Any planner
+// registered later takes these too (the tests that loop over the registry).
+inline ParameterValues quick_parameters(const PlannerInfo& planner) {
+  const char* budget[] = {"particles", "iterations", "waypoints"};
+  const std::int64_t quick[] = {40, 20, 20};
+  double evaluations = 1;
+  for (const char* name : budget)
+    if (const ParameterSpec* spec = planner.find(name)) evaluations *= std::get<std::int64_t>(spec->default_value);
+  ParameterValues values;
+  if (evaluations <= 1e5) return values;
+  for (int k = 0; k < 3; ++k)
+    if (planner.find(budget[k])) values[budget[k]] = quick[k];
+  return values;
 }
 
 }  // namespace psoplan::test

@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/planner.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
 
@@ -25,13 +27,11 @@ ConfigurationSpace make(const std::vector<Obstacle>& obs, double r, std::optiona
   return ConfigurationSpace(obs, o);
 }
 
-std::vector<std::shared_ptr<Planner>> all_planners() {
-  PaperParameters paper;
-  paper.swarm.particles = 40;
-  paper.swarm.iterations = 20;
-  paper.waypoints = 10;
-  return {std::make_shared<VisibilityPlanner>(), std::make_shared<PsoPlanner>(PsoParameters{}),
-          std::make_shared<PaperPlanner>(paper)};
+// Every registered planner (a swarm with a large budget made smaller: quick_parameters).
+std::vector<std::pair<const PlannerInfo*, std::shared_ptr<Planner>>> all_planners() {
+  std::vector<std::pair<const PlannerInfo*, std::shared_ptr<Planner>>> out;
+  for (const PlannerRegistration& r : planner_registrations()) out.emplace_back(&r.info, r.make(quick_parameters(r.info), 1));
+  return out;
 }
 
 bool valid(const std::vector<Obstacle>& obs, double r, const std::vector<Point>& path) {
@@ -43,23 +43,25 @@ bool valid(const std::vector<Obstacle>& obs, double r, const std::vector<Point>&
 TEST_CASE("zero obstacles: the straight segment (the paper's planner: its sampled polyline)", "[degenerate]") {
   const std::vector<Obstacle> none;
   ConfigurationSpace cs = make(none, 0.5, Box{-10, -10, 10, 10});
-  for (const auto& planner : all_planners()) {
-    INFO(planner->name());
-    const PlanResult r = planner->plan({{-3, 1}, {4, -2}, &cs});
+  const std::vector<Point> straight{{-3, 1}, {4, -2}};
+  for (const auto& [info, planner] : all_planners()) {
+    INFO(info->name);
+    const PlanResult r = planner->plan({straight.front(), straight.back(), &cs});
     REQUIRE(r.status == PlanStatus::ok);
-    if (planner->name() == "paper")  // waypoints stay on its grid lines, sampled by PSO
-      REQUIRE(path_length(r.path) == Approx(std::hypot(7, 3)).epsilon(1e-3));
-    else
-      REQUIRE(r.path == std::vector<Point>{{-3, 1}, {4, -2}});
+    // the optimum is the segment; a swarm's waypoints may stay on its grid lines, sampled by PSO
+    if (info->capabilities.returns_optimum) REQUIRE(r.path == straight);
+    REQUIRE(path_length(r.path) == Approx(std::hypot(7, 3)).epsilon(1e-3));
     REQUIRE(valid(none, 0.5, r.path));
   }
+  // pso's guide is the straight segment, and it keeps it
+  REQUIRE(PsoPlanner(PsoParameters{}).plan({straight.front(), straight.back(), &cs}).path == straight);
 }
 
 TEST_CASE("start = goal: a one-segment path of length 0 from every planner", "[degenerate]") {
   const std::vector<Obstacle> obs{square_obstacle(1, 1, 2, 2)};
   ConfigurationSpace cs = make(obs, 0.25);
-  for (const auto& planner : all_planners()) {
-    INFO(planner->name());
+  for (const auto& [info, planner] : all_planners()) {
+    INFO(info->name);
     const PlanResult r = planner->plan({{0, 0}, {0, 0}, &cs});
     REQUIRE(r.status == PlanStatus::ok);
     REQUIRE(r.path.size() == 2);

@@ -9,6 +9,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/planner.h"
 #include "psoplan/planner/solve.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
@@ -102,14 +103,21 @@ TEST_CASE("every planner's reported path passes the independent judge, none beat
     const double optimum = best.optimal_bounds->lower;
     REQUIRE(path_length(best.path) >= optimum);
     REQUIRE(path_length(best.path) <= best.optimal_bounds->upper * (1 + 1e-9) * (1 + 1e-14));
-    SolveOptions plain, weighted, paper;
-    weighted.parameters = {{"clearance_weight", 2.0}};
-    weighted.seed = 5;
-    paper.planner = "paper";
-    paper.parameters = {{"particles", std::int64_t{60}}, {"iterations", std::int64_t{30}}, {"waypoints", std::int64_t{20}}};
-    for (const SolveOptions* how : {&visibility, &plain, &weighted, &paper}) {
-      const Solution a = solve(world, query, *how), b = solve(world, query, *how);
-      INFO("scene " << scene << " planner " << how->planner);
+    // every registered planner, and each that weighs clearance weighted too
+    std::vector<SolveOptions> hows;
+    for (const PlannerRegistration& r : planner_registrations()) {
+      SolveOptions how;
+      how.planner = r.info.name;
+      how.parameters = quick_parameters(r.info);
+      hows.push_back(how);
+      if (!r.info.find("clearance_weight")) continue;
+      how.parameters["clearance_weight"] = 2.0;
+      how.seed = 5;
+      hows.push_back(how);
+    }
+    for (const SolveOptions& how : hows) {
+      const Solution a = solve(world, query, how), b = solve(world, query, how);
+      INFO("scene " << scene << " planner " << how.planner);
       REQUIRE(a.status == b.status);
       REQUIRE(a.path == b.path);
       REQUIRE(a.status != SolveStatus::internal_error);
@@ -121,10 +129,100 @@ TEST_CASE("every planner's reported path passes the independent judge, none beat
       REQUIRE(path_length(a.path) >= optimum);
     }
     // the default swarm's particle 0 is the guide itself, so it is feasible from the start
-    const Solution p = solve(world, query, plain);
+    const Solution p = solve(world, query, SolveOptions{});
     // (the coarse form of the route: a few pieces per arc, at most 2 % beyond r round them)
     if (!p.convergence.empty()) REQUIRE(p.convergence.front() >= optimum);
     if (!p.convergence.empty()) REQUIRE(p.convergence.front() <= optimum * 1.02);
   }
   REQUIRE(solved >= 5);
+}
+
+namespace {
+
+struct Scene {
+  const char* name;
+  std::vector<Obstacle> obstacles;
+  double radius;
+  std::optional<Box> bounds;
+  Point start, goal;
+};
+
+std::vector<Scene> planner_scenes() {
+  std::vector<Scene> scenes{{"a square", {square_obstacle(1, 1, 2, 2)}, 0.25, Box{-1, -1, 5, 5}, {0, 0}, {3, 3}},
+                            {"a circle and an L", {circle_obstacle(5, 1, 0.7), polygon_obstacle({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}})},
+                             0.2, std::nullopt, {2, 2}, {7, 1.5}}};
+  std::vector<Obstacle> wall;  // a row of boxes across the straight line: a search is needed
+  for (int i = 0; i < 6; ++i) wall.push_back(square_obstacle(2.0 + i, -2.0 + i, 2.6 + i, 3.0 + i));
+  scenes.push_back({"a row of boxes", wall, 0.1, std::nullopt, {0, 0}, {10, 5}});
+  Random rnd(31);
+  scenes.push_back({"a random scene", random_obstacles(rnd, 7, 1, 9, 0.2, 0.9), 0.15, Box{0, 0, 10, 10}, {0.5, 0.5}, {9.5, 9.5}});
+  return scenes;
+}
+
+// What a planner's capabilities promise about a plan it returned (ok) with a trace attached.
+void require_capabilities(const PlannerCapabilities& can, const Solution& s, const SwarmTrace& trace) {
+  REQUIRE(s.convergence.empty() == !can.has_convergence);
+  REQUIRE((trace.snapshots.empty() && trace.skipped == SwarmSkip::none) == !can.runs_swarm);
+  // a series of the path's cost (the length alone, by default) never goes below the optimum
+  if (can.convergence_is_path_cost)
+    for (double c : s.convergence)
+      if (!std::isnan(c)) REQUIRE(c >= s.optimal_bounds->lower);
+  // the certified optimum: within the arc tolerance (1e-9, relative) of the route's bounds
+  if (can.returns_optimum) REQUIRE(path_length(s.path) <= s.optimal_bounds->upper * (1 + 1e-9) * (1 + 1e-14));
+  REQUIRE_FALSE(can.takes_moving_obstacles);  // none does yet: no scene here has moving obstacles
+}
+
+}  // namespace
+
+TEST_CASE("every registered planner: exactly valid, the same path per seed, never shorter than the certified "
+          "optimum, stopped by a time limit, and its capabilities hold", "[planner][registry][property]") {
+  std::size_t planners = 0, plans = 0;
+  const std::vector<Scene> scenes = planner_scenes();
+  for (const PlannerRegistration& r : planner_registrations()) {
+    ++planners;
+    const PlannerCapabilities& can = r.info.capabilities;
+    for (const Scene& scene : scenes) {
+      INFO(r.info.name << " on " << scene.name);
+      WorldOptions wo;
+      wo.robot_radius = scene.radius;
+      wo.bounds = scene.bounds;
+      const World world(scene.obstacles, wo);
+      const Query q{scene.start, scene.goal};
+      SolveOptions o;
+      o.planner = r.info.name;
+      o.parameters = quick_parameters(r.info);
+      o.seed = 3;
+      o.compare_optimal = true;  // the certified bounds on the optimum, whatever the planner
+      SwarmTrace trace;
+      o.swarm_trace = &trace;
+      const Solution a = solve(world, q, o);
+      REQUIRE(a.ok());
+      REQUIRE(a.validation->valid);
+      REQUIRE(validate(world, q, a.path).valid);
+      REQUIRE(reference_check(scene.obstacles, scene.radius, a.path).valid);
+      REQUIRE(a.optimal_bounds);
+      REQUIRE(path_length(a.path) >= a.optimal_bounds->lower);
+      require_capabilities(can, a, trace);
+      o.swarm_trace = nullptr;
+      REQUIRE(solve(world, q, o).path == a.path);  // same seed, same path
+      if (can.honours_time_limit) {
+        o.time_limit_ms = 4.9e-324;  // passed before the plan starts
+        const Solution cut = solve(world, q, o);
+        // timeout with what it had (valid if it reaches the goal); or, with no search to stop,
+        // the same plan
+        if (cut.status == SolveStatus::timeout) {
+          REQUIRE_THAT(cut.message, Catch::Contains("time limit"));
+          if (!cut.path.empty() && cut.path.back() == scene.goal) REQUIRE(cut.validation->valid);
+        } else {
+          REQUIRE(cut.status == SolveStatus::ok);
+          REQUIRE(cut.path == a.path);
+        }
+        if (std::string(scene.name) == "a row of boxes") REQUIRE(cut.status == SolveStatus::timeout);
+      }
+      ++plans;
+    }
+  }
+  // the loop covers every registered planner, a new one included
+  REQUIRE(planners == planner_registrations().size());
+  REQUIRE(plans == planners * scenes.size());
 }

@@ -183,9 +183,9 @@ TEST_CASE("every planner holds a time limit that has passed: timeout, on both C-
       if (!s.path.empty() && s.path.back() == Point{10, 5}) REQUIRE(s.validation->valid);  // written only if valid
       SolveOptions unlimited = limited;
       unlimited.time_limit_ms.reset();
-      unlimited.parameters = planner.name == "visibility" ? ParameterValues{}
-                                                          : ParameterValues{{"particles", std::int64_t{10}},
-                                                                            {"iterations", std::int64_t{10}}};
+      unlimited.parameters = !planner.find("particles") ? ParameterValues{}
+                                                        : ParameterValues{{"particles", std::int64_t{10}},
+                                                                          {"iterations", std::int64_t{10}}};
       REQUIRE(solve(world, {{0, 0}, {10, 5}}, unlimited).status == SolveStatus::ok);
     }
   }

@@ -186,12 +186,13 @@ TEST_CASE("random scenes: the true disk's route lies between the inscribed and t
       REQUIRE(c.valid);
       REQUIRE(c.length == Approx(*best.optimal_length).epsilon(1e-9));
     }
-    for (const char* planner : {"pso", "paper"}) {
+    for (const PlannerInfo& planner : planner_infos()) {  // every swarm planner
+      if (!planner.capabilities.runs_swarm) continue;
       SolveOptions p;
-      p.planner = planner;
+      p.planner = planner.name;
       p.parameters = {{"particles", std::int64_t{30}}, {"iterations", std::int64_t{20}}};
       const Solution a = solve(w, {s, g}, p);
-      INFO(planner);
+      INFO(planner.name);
       REQUIRE(a.status != SolveStatus::internal_error);
       if (!a.ok()) continue;
       REQUIRE(reference_check(obs, r, a.path).valid);
