@@ -183,6 +183,23 @@ def test_statuses_and_report():
     assert {p["name"]: p["default"] for p in paper["parameters"]}["particles"] == 500
 
 
+def test_planner_capabilities_say_what_each_plan_holds():
+    world = psoplan.World([SQUARE], robot_radius=0.25)
+    optimum = [p["name"] for p in psoplan.planners() if p["capabilities"]["returns_optimum"]]
+    assert optimum == ["visibility"]
+    for p in psoplan.planners():
+        can = p["capabilities"]
+        assert set(can) == {"runs_swarm", "has_convergence", "convergence_is_path_cost", "convergence_note",
+                            "returns_optimum", "honours_time_limit", "takes_moving_obstacles"}
+        small = {k: v for k, v in {"particles": 30, "iterations": 10, "waypoints": 10}.items()
+                 if k in {q["name"] for q in p["parameters"]}}
+        plan = world.plan((0, 0), (3, 3), planner=p["name"], compare_optimal=True, **small)
+        assert plan.ok and (len(plan.convergence) > 0) == can["has_convergence"]
+        if can["returns_optimum"]:
+            assert plan.gap <= 1e-9
+        assert can["takes_moving_obstacles"] is False
+
+
 def test_svg_and_cspace():
     world = psoplan.World([SQUARE], robot_radius=0.25, bounds=(-1, -1, 4, 4))
     plan = world.plan((0, 0), (3, 3))
