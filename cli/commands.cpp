@@ -125,6 +125,22 @@ std::string file_stem(const std::string& path) {
   return path.substr(start, dot == std::string::npos || dot < start ? std::string::npos : dot - start);
 }
 
+// The planner's capabilities, once the figures asked of it are ones it can draw: a swarm
+// figure needs a planner that runs a swarm, a convergence plot one with a series. (An unknown
+// planner passes: solve says it is unknown.)
+PlannerCapabilities capabilities_for_figures(const PlanOptions& o) {
+  const PlannerInfo* planner = find_planner_info(o.solve.planner);
+  if (!planner) return {};
+  const PlannerCapabilities& can = planner->capabilities;
+  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && !can.runs_swarm)
+    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") + ": the " + planner->name +
+                     " planner runs no swarm to draw (use --planner " + planners_that(&PlannerCapabilities::runs_swarm) + ")");
+  if (!o.convergence_svg.empty() && !can.has_convergence)
+    throw InputError("--convergence-svg: the " + planner->name + " planner runs no swarm to plot (use --planner " +
+                     planners_that(&PlannerCapabilities::has_convergence) + ")");
+  return can;
+}
+
 }  // namespace
 
 FigureStyle figure_style(const FigureOptions& o) {
@@ -157,14 +173,7 @@ int exit_code(SolveStatus status) {
 int run_plan(const PlanOptions& o) {
   if (!o.seeds.empty() && o.convergence_svg.empty())
     throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
-  const PlannerInfo* planner = find_planner_info(o.solve.planner);  // (an unknown one: solve says so)
-  const PlannerCapabilities can = planner ? planner->capabilities : PlannerCapabilities{};
-  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && planner && !can.runs_swarm)
-    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") + ": the " + planner->name +
-                     " planner runs no swarm to draw (use --planner " + planners_that(&PlannerCapabilities::runs_swarm) + ")");
-  if (!o.convergence_svg.empty() && planner && !can.has_convergence)
-    throw InputError("--convergence-svg: the " + planner->name + " planner runs no swarm to plot (use --planner " +
-                     planners_that(&PlannerCapabilities::has_convergence) + ")");
+  const PlannerCapabilities can = capabilities_for_figures(o);
   Scenario s = load(o.common);
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
