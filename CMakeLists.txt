@@ -58,13 +58,30 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(io)
-add_subdirectory(cli)
+add_subdirectory(figures)
 
-# psoplan::psoplan: the three libraries (the executable is the target "psoplan").
+# The API boundary is the folder a header sits in. Public headers: LIB/include/psoplan/LIB/*.h,
+# plus the umbrella psoplan/psoplan.h here in include/ (and the generated psoplan/version.h);
+# all of them and only them are installed. Internal headers: LIB/src/psoplan/LIB/*.h, reachable
+# only through LIB's private include directory, or through the INTERFACE target
+# psoplan_LIB_internal, which the libraries built on LIB link privately (never exported) and
+# psoplan_internal gathers for tests, benches and fuzz targets. An internal header keeps the
+# spelling a public one has ("psoplan/planner/pso_planner.h"): moving a header across the
+# boundary changes no include line, and whether a spelling is public is decided by what is
+# installed, which the package test checks for cli/ and python/.
+configure_file(include/psoplan/version.h.in ${PROJECT_BINARY_DIR}/include/psoplan/version.h @ONLY)
+add_library(psoplan_internal INTERFACE)
+target_link_libraries(psoplan_internal INTERFACE psoplan_geometry_internal psoplan_planner_internal
+                      psoplan_io_internal psoplan_figures_internal)
+
+# psoplan::psoplan: the four libraries and the umbrella header (the executable is the target "psoplan").
 add_library(psoplan_all INTERFACE)
 set_target_properties(psoplan_all PROPERTIES EXPORT_NAME psoplan)
-target_link_libraries(psoplan_all INTERFACE psoplan_io psoplan_planner psoplan_geometry)
+target_include_directories(psoplan_all INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                           $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(psoplan_all INTERFACE psoplan_figures psoplan_io psoplan_planner psoplan_geometry)
 add_library(psoplan::psoplan ALIAS psoplan_all)
+add_subdirectory(cli)
 include(tools/cmake/install.cmake)
 
 if(PSOPLAN_BUILD_TESTS)

@@ -1,6 +1,7 @@
-# bench: programs that measure and print tables. Never run as tests.
+# bench: programs that measure and print tables. Never run as tests. They may use internals
+# (psoplan_internal: the planners, the C-space's corners).
 add_library(psoplan_bench_scenes STATIC scene_generator.cpp)
-target_link_libraries(psoplan_bench_scenes PUBLIC psoplan_io psoplan_planner psoplan_geometry)
+target_link_libraries(psoplan_bench_scenes PUBLIC psoplan::psoplan psoplan_internal)
 
 add_executable(paper_bench paper_bench.cpp)
 target_compile_definitions(paper_bench PRIVATE PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -25,7 +26,7 @@ else()
 endif()
 
 add_executable(scale_bench scale_bench.cpp)
-target_link_libraries(scale_bench PRIVATE psoplan_planner psoplan_geometry)
+target_link_libraries(scale_bench PRIVATE psoplan::psoplan psoplan_internal)
 
 add_executable(map_bench map_bench.cpp)
-target_link_libraries(map_bench PRIVATE psoplan_io psoplan_planner psoplan_geometry)
+target_link_libraries(map_bench PRIVATE psoplan::psoplan psoplan_internal)

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/random.h"
 
 using namespace psoplan;
 using Clock = std::chrono::steady_clock;

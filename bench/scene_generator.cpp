@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/geometry/predicates.h"
 #include "psoplan/planner/random.h"
 
 namespace psoplan::bench {

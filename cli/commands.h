@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "psoplan/io/scenario.h"
-#include "psoplan/io/svg.h"
+#include "psoplan/figures/svg.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan::cli {

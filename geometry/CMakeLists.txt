@@ -1,5 +1,6 @@
 # geometry: obstacles, the exact configuration space and the exact path validator.
-# CGAL stays inside src/; the public headers under include/ are plain C++.
+# CGAL stays inside src/; the public headers under include/ are plain C++. Internal headers are
+# under src/psoplan/geometry/ (see the top-level CMakeLists.txt).
 add_library(psoplan_geometry
   src/polygon_validity.cpp
   src/disk_polygon.cpp
@@ -16,3 +17,6 @@ add_library(psoplan_geometry
   src/world.cpp)
 target_include_directories(psoplan_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
 target_link_libraries(psoplan_geometry PRIVATE CGAL::CGAL)
+# the internal headers, for the libraries built on this one (privately) and the tests
+add_library(psoplan_geometry_internal INTERFACE)
+target_include_directories(psoplan_geometry_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -12,4 +12,6 @@ add_library(psoplan_planner
   src/solve.cpp)
 target_include_directories(psoplan_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(psoplan_planner PRIVATE src)
-target_link_libraries(psoplan_planner PUBLIC psoplan_geometry)
+target_link_libraries(psoplan_planner PUBLIC psoplan_geometry PRIVATE $<BUILD_INTERFACE:psoplan_geometry_internal>)
+add_library(psoplan_planner_internal INTERFACE)
+target_include_directories(psoplan_planner_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)

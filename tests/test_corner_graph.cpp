@@ -5,7 +5,13 @@
 #include <thread>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/corner_graph.h"
+#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/geometry/predicates.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/planner.h"
+#include "psoplan/planner/random.h"
+#include "psoplan/planner/visibility_planner.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;
@@ -38,7 +44,7 @@ TEST_CASE("corner graph: partners are exactly the bitangent pairs, symmetric", "
     const std::vector<Obstacle> obs = random_scene(rnd, 9);
     ConfigurationSpace cs = make_cspace(obs, scene % 2 ? 8 : 32);
     const auto& corners = cs.corners();
-    const CornerGraph& graph = cs.corner_graph();
+    const CornerGraph& graph = corner_graph_of(cs);
     REQUIRE(graph.size() == corners.size());
     long long pairs = 0;
     for (std::size_t u = 0; u < corners.size(); ++u) {
@@ -58,7 +64,7 @@ TEST_CASE("corner graph: edge answers are the exact segment test, asked once or 
   Random rnd(8);
   const std::vector<Obstacle> obs = random_scene(rnd, 9);
   ConfigurationSpace cs = make_cspace(obs, 16);
-  const CornerGraph& graph = cs.corner_graph();
+  const CornerGraph& graph = corner_graph_of(cs);
   int free = 0, blocked = 0;
   for (std::size_t u = 0; u < graph.size(); u += 3) {
     const auto& partners = graph.partners(u);

@@ -17,7 +17,9 @@
 #include "cspace_union.h"
 #include "disk_polygon.h"
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
 #include "psoplan/io/wkt.h"
+#include "psoplan/planner/random.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;

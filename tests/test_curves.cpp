@@ -7,9 +7,10 @@
 #include <cstdlib>
 
 #include "arc.h"
+#include "psoplan/figures/svg.h"
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
 #include "psoplan/io/errors.h"
-#include "psoplan/io/svg.h"
 #include "psoplan/io/wkt.h"
 #include "psoplan/planner/random.h"
 #include "scene_helpers.h"

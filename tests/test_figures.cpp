@@ -10,7 +10,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
-#include "psoplan/io/svg.h"
+#include "psoplan/figures/svg.h"
 #include "psoplan/io/world_io.h"
 #include "psoplan/planner.h"
 #include "svg_drawing.h"

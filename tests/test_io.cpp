@@ -7,6 +7,9 @@
 #include "psoplan/io.h"
 #include "temp_files.h"
 #include "psoplan/io/suggest.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/geometry/predicates.h"
 
 using namespace psoplan;
 

@@ -7,6 +7,7 @@
 #include "line_feasibility.h"
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/random.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;

@@ -3,7 +3,13 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/paper_planner.h"
+#include "psoplan/planner/planner.h"
+#include "psoplan/planner/pso_planner.h"
+#include "psoplan/planner/random.h"
+#include "psoplan/planner/visibility_planner.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;

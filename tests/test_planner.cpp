@@ -4,7 +4,13 @@
 #include <random>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/paper_planner.h"
+#include "psoplan/planner/planner.h"
+#include "psoplan/planner/random.h"
+#include "psoplan/planner/swarm_optimizer.h"
 
 using namespace psoplan;
 

@@ -5,6 +5,9 @@
 #include <random>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/geometry/predicates.h"
 
 using namespace psoplan;
 using Q = CGAL::Gmpq;

@@ -9,6 +9,7 @@
 
 #include "psoplan/geometry.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/random.h"
 #include "psoplan/planner/solve.h"
 #include "reference_check.h"
 #include "scene_helpers.h"

@@ -4,9 +4,13 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/tangent_graph.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/planner.h"
+#include "psoplan/planner/random.h"
+#include "psoplan/planner/visibility_planner.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
 
@@ -222,7 +226,7 @@ TEST_CASE("arc pieces: skipping the circle's own material agrees with the whole 
     obs.push_back(polygon_obstacle({{ux, uy}, {ux + 2 * w + g, uy}, {ux + 2 * w + g, uy + 2}, {ux + w + g, uy + 2},
                                     {ux + w + g, uy + 0.5}, {ux + w, uy + 0.5}, {ux + w, uy + 2}, {ux, uy + 2}}));
     const ConfigurationSpace cs(obs, o);
-    const TangentGraph& graph = cs.tangent_graph();
+    const TangentGraph& graph = tangent_graph_of(cs);
     for (std::size_t i = 0; i < graph.size(); ++i) {
       const DiskCircle& c = graph.circle(i);
       for (int trial = 0; trial < 3; ++trial) {
@@ -258,12 +262,12 @@ TEST_CASE("a convex polygon with edges much shorter than 2r: its circles are iso
   CSpaceOptions o;
   o.robot_radius = 0.5;
   const ConfigurationSpace cs({polygon_obstacle(ring)}, o);
-  const TangentGraph& graph = cs.tangent_graph();
+  const TangentGraph& graph = tangent_graph_of(cs);
   REQUIRE(graph.size() == 24);
   for (std::size_t i = 0; i < graph.size(); ++i) REQUIRE(graph.circle(i).isolated);
   // and a second obstacle within reach spoils the certificate of the circles facing it
   const ConfigurationSpace crowded({polygon_obstacle(ring), circle_obstacle(1.5, 0, 0.2)}, o);
-  const TangentGraph& g2 = crowded.tangent_graph();
+  const TangentGraph& g2 = tangent_graph_of(crowded);
   int spoiled = 0;
   for (std::size_t i = 0; i < g2.size(); ++i) spoiled += !g2.circle(i).full && !g2.circle(i).isolated;
   REQUIRE(spoiled > 0);
@@ -294,7 +298,7 @@ TEST_CASE("partner lists found through the centre grid equal a scan of every cir
     o.robot_radius = scene % 3 == 0 ? 0.0 : rnd.uniform(0.001, 0.02) * spread;
     const ConfigurationSpace cs(obs, o);
     for (bool exact_radius : {false, true}) {
-      const TangentGraph& graph = cs.tangent_graph(exact_radius);
+      const TangentGraph& graph = tangent_graph_of(cs, exact_radius);
       for (std::size_t i = 0; i < graph.size(); ++i)
         for (int side : {-1, 1}) {
           std::vector<std::uint32_t> all;
@@ -395,7 +399,7 @@ TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not c
         o.robot_radius = r;
         const World w(swapped(scene.obstacles, transposed), o);
         const ConfigurationSpace& cs = w.cspace();
-        REQUIRE(cs.tangent_graph().near_pinch() == (widening == 0));
+        REQUIRE(tangent_graph_of(cs).near_pinch() == (widening == 0));
         for (const auto& [s, g] : kDoorQueries) {
           const Query q{swapped(s, transposed), swapped(g, transposed)};
           INFO(scene.name << " widening " << widening << " transposed " << transposed << " from (" << s.x << ", "
@@ -427,7 +431,7 @@ TEST_CASE("near a pinch: a corner exactly 2r from the bounds is, one 1/8 farther
     o.bounds = Box{-2, -below, 8, 6};  // the square's lower corners 1 + below above the bounds
     const World w({square_obstacle(3, 1, 4, 2)}, o);
     INFO("below " << below);
-    REQUIRE(w.cspace().tangent_graph().near_pinch() == (below == 0));
+    REQUIRE(tangent_graph_of(w.cspace()).near_pinch() == (below == 0));
     const Query q{{0, 3}, {6, 0.5}};
     const PlanResult plan = VisibilityPlanner().plan({q.start, q.goal, &w.cspace()});
     REQUIRE(plan.status == PlanStatus::ok);

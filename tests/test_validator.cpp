@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;

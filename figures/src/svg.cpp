@@ -1,4 +1,4 @@
-#include "psoplan/io/svg.h"
+#include "psoplan/figures/svg.h"
 
 #include "svg_drawing.h"
 

@@ -1,5 +1,5 @@
 // The swarm at work: an animated SVG and small multiples, from a planner's SwarmTrace.
-#include "psoplan/io/svg.h"
+#include "psoplan/figures/svg.h"
 
 #include "svg_drawing.h"
 
@@ -140,6 +140,48 @@ Box swarm_world(const SwarmFigure& f) {
   return world_box(plain);
 }
 
+// The frames: pso every iteration (at most 100, evenly); the paper's planner, line by line,
+// iterations 0, 5, 20 and the last of each.
+std::vector<const SwarmSnapshot*> animation_frames(const SwarmTrace& trace, const TraceIndex& t) {
+  std::vector<const SwarmSnapshot*> frames;
+  if (trace.per_line) {
+    for (int stage = 0; stage < t.stages; ++stage)
+      for (const SwarmSnapshot* shot : t.by_stage[stage])
+        if (shot->iteration == 0 || shot->iteration == 5 || shot->iteration == 20 || shot == t.by_stage[stage].back())
+          frames.push_back(shot);
+  } else if (!trace.snapshots.empty()) {
+    const std::size_t n = trace.snapshots.size(), every = (n + 99) / 100;
+    for (std::size_t i = 0; i < n; i += every) frames.push_back(&trace.snapshots[i]);
+    if (frames.back() != &trace.snapshots.back()) frames.push_back(&trace.snapshots.back());
+  }
+  return frames;
+}
+
+// Each frame a group shown in its share of the loop, with its counter at `counter`.
+void draw_frames(std::ostringstream& o, const Canvas& c, const std::vector<const SwarmSnapshot*>& frames, const TraceIndex& t,
+                 const SwarmFigure& f, const Colours& k, Point counter) {
+  const bool paper = f.trace->per_line;
+  const double step = paper ? 0.08 : 0.15, total = step * frames.size();
+  char dur[32];
+  std::snprintf(dur, sizeof dur, "%.2fs", total);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const SwarmSnapshot& shot = *frames[i];
+    const bool last = i + 1 == frames.size();
+    // shown from i/F to (i+1)/F of each loop; the last frame is the still picture
+    char key[96];
+    std::snprintf(key, sizeof key, "0;%.6f;%.6f", static_cast<double>(i) / frames.size(), static_cast<double>(i + 1) / frames.size());
+    o << "<g visibility=\"" << (last ? "visible" : "hidden") << "\">\n<animate attributeName=\"visibility\" values=\"hidden;visible;hidden\" keyTimes=\""
+      << key << "\" calcMode=\"discrete\" dur=\"" << dur << "\" repeatCount=\"indefinite\"/>\n";
+    o << "<g clip-path=\"url(#plot)\">\n";
+    draw_swarm(o, c, {&shot}, shot.best, k, paper);
+    draw_endpoints(o, c, *f.scenario, k);
+    o << "</g>\n<text x=\"" << num(counter.x) << "\" y=\"" << num(counter.y) << "\" font-family=\"" << kFontFamily
+      << "\" font-size=\"" << num(kLabelFont) << "\">";
+    if (paper) o << "grid line " << shot.stage + 1 << " of " << t.stages << ", ";
+    o << "iteration " << shot.iteration << " of " << t.last_iteration << "</text>\n</g>\n";
+  }
+}
+
 }  // namespace
 
 std::string render_swarm_strip(const SwarmFigure& f, std::vector<std::string>* warnings) {
@@ -197,19 +239,7 @@ std::string render_swarm_animation(const SwarmFigure& f, std::vector<std::string
   const Colours& k = colours(f.style.palette);
   const TraceIndex t(trace);
   const bool paper = trace.per_line;
-  // the frames: pso every iteration (at most 100, evenly); the paper's planner, line by line,
-  // iterations 0, 5, 20 and the last of each
-  std::vector<const SwarmSnapshot*> frames;
-  if (paper) {
-    for (int stage = 0; stage < t.stages; ++stage)
-      for (const SwarmSnapshot* shot : t.by_stage[stage])
-        if (shot->iteration == 0 || shot->iteration == 5 || shot->iteration == 20 || shot == t.by_stage[stage].back())
-          frames.push_back(shot);
-  } else if (!trace.snapshots.empty()) {
-    const std::size_t n = trace.snapshots.size(), every = (n + 99) / 100;
-    for (std::size_t i = 0; i < n; i += every) frames.push_back(&trace.snapshots[i]);
-    if (frames.back() != &trace.snapshots.back()) frames.push_back(&trace.snapshots.back());
-  }
+  const std::vector<const SwarmSnapshot*> frames = animation_frames(trace, t);
   const Box world = swarm_world(f);
   const double W = f.style.width ? f.style.width->px() : 640, margin = 10;
   const FittedText title = swarm_title(f, W, warnings);
@@ -229,25 +259,7 @@ std::string render_swarm_animation(const SwarmFigure& f, std::vector<std::string
     << "\" height=\"" << num(c.height()) << "\"/></clipPath></defs>\n<g clip-path=\"url(#plot)\">\n";
   draw_world(o, c, s, f.cspace, f.grid, k);
   o << "</g>\n";
-  const double step = paper ? 0.08 : 0.15, total = step * frames.size();
-  char dur[32];
-  std::snprintf(dur, sizeof dur, "%.2fs", total);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const SwarmSnapshot& shot = *frames[i];
-    const bool last = i + 1 == frames.size();
-    // shown from i/F to (i+1)/F of each loop; the last frame is the still picture
-    char key[96];
-    std::snprintf(key, sizeof key, "0;%.6f;%.6f", static_cast<double>(i) / frames.size(), static_cast<double>(i + 1) / frames.size());
-    o << "<g visibility=\"" << (last ? "visible" : "hidden") << "\">\n<animate attributeName=\"visibility\" values=\"hidden;visible;hidden\" keyTimes=\""
-      << key << "\" calcMode=\"discrete\" dur=\"" << dur << "\" repeatCount=\"indefinite\"/>\n";
-    o << "<g clip-path=\"url(#plot)\">\n";
-    draw_swarm(o, c, {&shot}, shot.best, k, paper);
-    draw_endpoints(o, c, s, k);
-    o << "</g>\n<text x=\"" << num(margin) << "\" y=\"" << num(top + kLabelFont) << "\" font-family=\"" << kFontFamily
-      << "\" font-size=\"" << num(kLabelFont) << "\">";
-    if (paper) o << "grid line " << shot.stage + 1 << " of " << t.stages << ", ";
-    o << "iteration " << shot.iteration << " of " << t.last_iteration << "</text>\n</g>\n";
-  }
+  draw_frames(o, c, frames, t, f, k, {margin, top + kLabelFont});
   o << "<rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width()) << "\" height=\"" << num(c.height())
     << "\" fill=\"none\" stroke=\"#000000\"/>\n";
   swarm_legend(o, margin, H - 4 - kLegendRow / 2, k, trace, paper, best, legend_rows);

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "psoplan/geometry/corner_graph.h"
+#include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/tangent_graph.h"
 #include "convex_cells.h"
@@ -429,17 +430,29 @@ const std::vector<ConfigurationSpace::Corner>& ConfigurationSpace::corners() con
   return impl_->corners;
 }
 
-const CornerGraph& ConfigurationSpace::corner_graph() const {
-  std::call_once(impl_->graph_once, [this] {
-    // the Impl, not *this: it stays put when the ConfigurationSpace is moved
-    const Impl* impl = impl_.get();
-    impl_->graph = std::make_unique<CornerGraph>(corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); });
+struct CSpaceGraphs {
+  static const CornerGraph& corner_graph(const ConfigurationSpace& cs);
+  static const TangentGraph& tangent_graph(const ConfigurationSpace& cs, bool exact_radius);
+};
+
+const CornerGraph& corner_graph_of(const ConfigurationSpace& cs) { return CSpaceGraphs::corner_graph(cs); }
+const TangentGraph& tangent_graph_of(const ConfigurationSpace& cs, bool exact_radius) {
+  return CSpaceGraphs::tangent_graph(cs, exact_radius);
+}
+
+const CornerGraph& CSpaceGraphs::corner_graph(const ConfigurationSpace& cs) {
+  const auto& impl_ = cs.impl_;
+  std::call_once(impl_->graph_once, [&cs, &impl_] {
+    // the Impl, not cs: it stays put when the ConfigurationSpace is moved
+    const ConfigurationSpace::Impl* impl = impl_.get();
+    impl_->graph = std::make_unique<CornerGraph>(cs.corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); });
   });
   return *impl_->graph;
 }
 
-const TangentGraph& ConfigurationSpace::tangent_graph(bool exact_radius) const {
-  std::call_once(impl_->tangent_once[exact_radius], [this, exact_radius] {
+const TangentGraph& CSpaceGraphs::tangent_graph(const ConfigurationSpace& cs, bool exact_radius) {
+  const auto& impl_ = cs.impl_;
+  std::call_once(impl_->tangent_once[exact_radius], [&impl_, exact_radius] {
     double scale = impl_->options.robot_radius;
     for (const Obstacle& o : impl_->obstacles) {
       Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
@@ -454,7 +467,7 @@ const TangentGraph& ConfigurationSpace::tangent_graph(bool exact_radius) const {
         for (Point q : cell.piece) extend(p.box, q);
         pieces[cell.obstacle].push_back(p);
       }
-    const Impl* impl = impl_.get();
+    const ConfigurationSpace::Impl* impl = impl_.get();
     impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
         disk_circles(impl_->obstacles, pieces, impl_->options.robot_radius, inflation, impl_->free_box),
         [impl](Point a, Point b, const DiskCircle* round) { return impl->segment_free(a, b, round); });

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "psoplan/io/errors.h"
+#include "psoplan/io/same_file.h"
 
 namespace psoplan {
 

@@ -7,6 +7,7 @@
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
 #include "psoplan/io/geojson.h"
+#include "psoplan/io/json_text.h"
 #include "psoplan/io/wkt.h"
 
 namespace psoplan {
@@ -24,6 +25,10 @@ FileKind kind_from_extension(const std::string& path) {
 bool starts_like_json(const std::string& text) {
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   return first != std::string::npos && (text[first] == '{' || text[first] == '[');
+}
+
+bool is_scenario_text(const std::string& path, const std::string& text) {
+  return kind_from_extension(path) == FileKind::json && starts_like_json(text) && !is_geojson_text(text);
 }
 
 std::vector<Obstacle> read_obstacle_file(const std::string& path, std::vector<std::string>* names,

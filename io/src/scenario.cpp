@@ -14,6 +14,7 @@
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
 #include "psoplan/io/geojson.h"
+#include "psoplan/io/json_text.h"
 #include "psoplan/io/obstacle_file.h"
 #include "psoplan/io/suggest.h"
 #include "psoplan/io/wkt.h"

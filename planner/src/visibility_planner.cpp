@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "psoplan/geometry/corner_graph.h"
+#include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/geometry/tangent_graph.h"
 #include "disk_route.h"
 
@@ -38,7 +39,7 @@ class LazyAStar {
  public:
   LazyAStar(const ConfigurationSpace& cs, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
-      : cs_(cs), graph_(cs.corner_graph()), deadline_(deadline), n_(graph_.size()), start_(n_), goal_(n_ + 1),
+      : cs_(cs), graph_(corner_graph_of(cs)), deadline_(deadline), n_(graph_.size()), start_(n_), goal_(n_ + 1),
         g_(n_ + 2, kInf), parent_(n_ + 2, kNone), slot_(n_ + 2, kNone), closed_(n_ + 2, 0),
         from_start_(n_ + 2, 0), known_free_(n_ + 2, 0) {
     at_[0] = start;
@@ -194,7 +195,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
   const ConfigurationSpace& cs = *problem.cspace;
   PlanResult result;
   for (bool exact_radius : {false, true}) {
-    const TangentGraph& graph = cs.tangent_graph(exact_radius);
+    const TangentGraph& graph = tangent_graph_of(cs, exact_radius);
     bool timed_out = false;
     std::optional<DiskRoute> route =
         shortest_disk_route(cs, graph, problem.start, problem.goal, result.evaluations, problem.deadline, timed_out);
@@ -245,7 +246,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
 bool true_disk(const ConfigurationSpace& cs) {
   if (cs.options().model != CSpaceModel::disk) return false;
   if (cs.options().robot_radius > 0) return true;
-  const TangentGraph& g = cs.tangent_graph();
+  const TangentGraph& g = tangent_graph_of(cs);
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.circle(i).full) return true;  // a point robot among circles
   return false;
@@ -255,7 +256,7 @@ bool true_disk(const ConfigurationSpace& cs) {
 // true ones (searched only when the grown ones find nothing) open it only where their rounded
 // tangent points happen to be exact: near such a passage a route is not proven the shortest.
 PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
-  if (cs.tangent_graph().near_pinch()) r.optimal = false, r.optimum_unproven = true;
+  if (tangent_graph_of(cs).near_pinch()) r.optimal = false, r.optimum_unproven = true;
   return r;
 }
 
@@ -276,8 +277,8 @@ PlannerRegistration visibility_registration() {
 }
 
 void VisibilityPlanner::prepare(const ConfigurationSpace& cspace) const {
-  if (true_disk(cspace)) cspace.tangent_graph();
-  else cspace.corner_graph();
+  if (true_disk(cspace)) tangent_graph_of(cspace);
+  else corner_graph_of(cspace);
 }
 
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {

@@ -99,7 +99,7 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
 py::tuple world_from_file(const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds,
                           std::int64_t sides, const std::string& cspace) {
   const std::string text = read_text_file(path);
-  if (kind_from_extension(path) == FileKind::json && starts_like_json(text) && !is_geojson_text(text))
+  if (is_scenario_text(path, text))
     throw InputError(path + ": a scenario file, not an obstacle file: read it with psoplan.load_scenario(\"" + path + "\")");
   std::vector<std::string> names, warnings;
   std::vector<Obstacle> obstacles = parse_obstacle_file(path, text, &names, &warnings);

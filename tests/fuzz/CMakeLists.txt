@@ -2,7 +2,7 @@
 # with libFuzzer under clang). In every build each is also linked with a replay driver that runs
 # it on its kept corpus (corpus/<target>/), as an ordinary test.
 foreach(target fuzz_scenario fuzz_wkt fuzz_validate fuzz_api)
-  set(libs psoplan_io psoplan_planner psoplan_geometry)
+  set(libs psoplan::psoplan psoplan_internal)
   if(target STREQUAL fuzz_validate)
     list(APPEND libs gmpxx gmp)
   endif()

@@ -2,7 +2,8 @@
 # The installed package as a consumer sees it: cmake --install into an empty prefix, the
 # examples/cpp project built against it with find_package alone (every public header compiled
 # on its own with -Wall -Wextra -Werror), run; the library's path for a scenario and seed is
-# bit for bit the one `psoplan plan` writes.
+# bit for bit the one `psoplan plan` writes. And the API boundary: cli/ and python/ include only
+# installed headers and are compiled without any library's internal (src/) include folder.
 #   check_package.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -u
 BUILD=$1 SOURCE=$2 WORK=$3
@@ -17,6 +18,21 @@ grep -rl '#include <CGAL\|#include "CGAL' prefix/include && fail "a public heade
 grep -rhn '#include "psoplan/' prefix/include | sed 's/.*#include "\([^"]*\)".*/\1/' | sort -u | while read -r h; do
   [ -e "prefix/include/$h" ] || fail "an installed header includes $h, which is not installed"
 done || exit 1
+# cli/ and python/ are built against the public headers alone: every psoplan/ header they include
+# is installed, and their targets' include paths name no library's src/ (internal headers).
+# cli/batch.* is left out until the batch engine is its own library (batch/, issue 23).
+for f in "$SOURCE"/cli/*.cpp "$SOURCE"/cli/*.h "$SOURCE"/python/src/*.cpp; do
+  case $(basename "$f") in batch.cpp | batch.h) continue ;; esac
+  sed -n 's/^#include "\(psoplan\/[^"]*\)".*/\1/p' "$f" | while read -r h; do
+    [ -e "prefix/include/$h" ] || fail "$f includes $h, which is internal (not installed)"
+  done || exit 1
+done
+for target in cli/CMakeFiles/psoplan.dir python/CMakeFiles/_psoplan.dir; do
+  flags="$BUILD/$target/flags.make"
+  [ -e "$flags" ] || { [ "$target" != cli/CMakeFiles/psoplan.dir ] && continue; fail "no $flags (a Makefile build)"; }
+  internal=$(grep '^CXX_INCLUDES' "$flags" | tr ' ' '\n' | grep -E "^-I$SOURCE/[a-z]+/src\$")
+  [ -z "$internal" ] || fail "$target is built with an internal include folder: $internal"
+done
 cmake -S "$SOURCE/examples/cpp" -B examples -DCMAKE_PREFIX_PATH="$WORK/prefix" >configure.log 2>&1 ||
   { cat configure.log >&2; fail "the examples do not configure against the package"; }
 cmake --build examples -j 2 >build.log 2>&1 || { tail -30 build.log >&2; fail "the examples do not build"; }
@@ -34,6 +50,9 @@ echo 'LINESTRING(0 0, 3.5 9)' >straight.wkt
 examples/validate_path "$SOURCE/data/env1.json" straight.wkt >verdict.txt
 [ $? = 1 ] && grep -q '^invalid: segment 0' verdict.txt || fail "validate_path accepts a path through obstacles"
 examples/many_threads 120 3 || fail "many_threads"
+# the umbrella alone: World, solve and a figure
+examples/draw_plan "$SOURCE/data/env1.json" figure.svg || fail "draw_plan"
+grep -q '<polyline\|<path' figure.svg && grep -q '</svg>' figure.svg || fail "draw_plan drew no path"
 # the README's Library section: its cmake and cpp blocks are a whole program, built as written
 mkdir -p readme && /usr/bin/python3 - "$SOURCE/README.md" readme <<'PY' || fail "README.md: no cmake and cpp blocks in Library"
 import re, sys

@@ -1,5 +1,6 @@
 #pragma once
-// psoplan io: scenarios in, WKT / SVG / JSON out.
+// psoplan io, the public part: the file formats: scenarios, polygon and GeoJSON files, WKT,
+// batch inputs, prepared worlds, JSON reports.
 #include "psoplan/io/batch_input.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
@@ -9,5 +10,5 @@
 #include "psoplan/io/report.h"
 #include "psoplan/io/scenario.h"
 #include "psoplan/io/suggest.h"
-#include "psoplan/io/svg.h"
 #include "psoplan/io/wkt.h"
+#include "psoplan/io/world_io.h"

@@ -88,15 +88,4 @@ std::string render_swarm_animation(const SwarmFigure& figure, std::vector<std::s
 // Small multiples for print: iterations 0, 5, 20 and the last, side by side.
 std::string render_swarm_strip(const SwarmFigure& figure, std::vector<std::string>* warnings = nullptr);
 
-// The ticks of an axis over [lo, hi]: multiples of 1, 2 or 5 x 10^k, about `target` of them
-// (at least two when the range allows), with labels printed to the step's decimals.
-struct Tick {
-  double value;
-  std::string label;
-};
-std::vector<Tick> nice_ticks(double lo, double hi, int target = 6);
-// On a log axis: powers of ten when the range spans a decade or more, else 1, 2, 5 x 10^k,
-// else the linear ticks.
-std::vector<Tick> nice_log_ticks(double lo, double hi, int target = 6);
-
 }  // namespace psoplan

@@ -13,9 +13,6 @@
 
 namespace psoplan {
 
-class CornerGraph;
-class TangentGraph;
-
 // What decides a point or segment: `disk`, the true disk (the k-gon cells are a certified filter:
 // free in them is free; where a cell blocks, the exact distance to that cell's piece of the
 // obstacle decides, >= r being free); `kgon`, the k-gon cells alone (conservative: they close
@@ -87,13 +84,6 @@ class ConfigurationSpace {
     std::vector<std::pair<Point, Point>> neighbours;  // (previous, next) in each cell
   };
   const std::vector<Corner>& corners() const;
-  // The bitangent visibility graph of the corners, created on first use (thread-safe) and
-  // filled lazily by the queries that use it (see corner_graph.h).
-  const CornerGraph& corner_graph() const;
-  // The true disk's tangent graph (tangent_graph.h), created on first use (thread-safe), on
-  // circles grown by 2^-40 of the obstacles' coordinate scale; with `exact_radius`, on the true
-  // circles (for passages exactly 2r wide, where the grown circles leave no room).
-  const TangentGraph& tangent_graph(bool exact_radius = false) const;
 
   double build_ms() const;
 
@@ -110,6 +100,7 @@ class ConfigurationSpace {
   ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options, const std::string_view* cells);
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  friend struct CSpaceGraphs;  // the planners' visibility graphs (internal: cspace_graphs.h)
 };
 
 }  // namespace psoplan

@@ -20,7 +20,7 @@ namespace psoplan {
 
 class CornerGraph {
  public:
-  // Usually made by ConfigurationSpace::corner_graph(); segment_free is the C-space's exact test.
+  // Usually made by corner_graph_of(cspace) (cspace_graphs.h); segment_free is the C-space's exact test.
   // `corners` is used in place: it must outlive the graph (the C-space owns both).
   CornerGraph(const std::vector<ConfigurationSpace::Corner>& corners,
               std::function<bool(Point, Point)> segment_free);

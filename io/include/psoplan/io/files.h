@@ -16,10 +16,6 @@ std::string read_text_file(const std::string& path);
 // Two files in `files` naming one target are an OutputError (their temporary files would collide).
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
-// True when a and b name one file: the same existing file (links followed), or the same path
-// once made absolute and normalised. "-" (standard output) is only itself.
-bool same_file(const std::string& a, const std::string& b);
-
 // A usage check before anything is computed: `outputs` (flag, path; empty paths skipped) must
 // name different files, none of them one of `inputs`. Throws InputError, e.g.
 // "--svg same.out and --wkt same.out name the same file".

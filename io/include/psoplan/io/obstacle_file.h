@@ -23,7 +23,8 @@ std::vector<Obstacle> parse_obstacle_file(const std::string& path, const std::st
                                           std::vector<std::string>* names,
                                           std::vector<std::string>* warnings);
 
-// True when the first non-blank character opens a JSON object or array.
-bool starts_like_json(const std::string& text);
+// True when `text`, read from `path`, is a scenario rather than an obstacle file: a .json file
+// holding JSON that is not GeoJSON.
+bool is_scenario_text(const std::string& path, const std::string& text);
 
 }  // namespace psoplan
