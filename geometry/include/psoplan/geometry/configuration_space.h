@@ -42,7 +42,7 @@ struct ConvexCell {
 
 class ConfigurationSpace {
  public:
-  // Obstacles must already be normalised (see polygon_validity.h).
+  // Obstacles must already be normalised (make_polygon / make_circle in world.h).
   ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options);
   ~ConfigurationSpace();
   ConfigurationSpace(ConfigurationSpace&&) noexcept;

@@ -1,5 +1,5 @@
 #pragma once
-// The exact validator's verdict on a path (see solve.h: validate, and path_validator.h).
+// The exact validator's verdict on a path (see solve.h: validate).
 #include <cstddef>
 #include <optional>
 #include <string>

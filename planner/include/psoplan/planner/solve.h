@@ -97,8 +97,8 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
 // InputError (psoplan/geometry/errors.h) when an endpoint or a vertex is not a finite point
 // within 1e150: that is bad input, not a verdict.
 ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path);
-// The same for a curve of straight pieces and circular arcs, judged exactly (see
-// validate_curve in path_validator.h): Violation::segment counts the curve's pieces.
+// The same for a curve of straight pieces and circular arcs, judged exactly:
+// Violation::segment counts the curve's pieces.
 ValidationResult validate(const World& world, const Query& query, const CurvedPath& path);
 // A brace list of points, validate(world, query, {{0, 0}, {3, 3}}), could make either path
 // type; it stays a polyline (an initializer_list parameter wins the overload).
