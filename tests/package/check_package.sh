@@ -27,11 +27,19 @@ for f in "$SOURCE"/cli/*.cpp "$SOURCE"/cli/*.h "$SOURCE"/python/src/*.cpp; do
     [ -e "prefix/include/$h" ] || fail "$f includes $h, which is internal (not installed)"
   done || exit 1
 done
-for target in cli/CMakeFiles/psoplan.dir python/CMakeFiles/_psoplan.dir; do
-  flags="$BUILD/$target/flags.make"
-  [ -e "$flags" ] || { [ "$target" != cli/CMakeFiles/psoplan.dir ] && continue; fail "no $flags (a Makefile build)"; }
-  internal=$(grep '^CXX_INCLUDES' "$flags" | tr ' ' '\n' | grep -E "^-I$SOURCE/[a-z]+/src\$")
-  [ -z "$internal" ] || fail "$target is built with an internal include folder: $internal"
+# (a Makefile build: flags.make; a Ninja build: build.ninja's INCLUDES of the target's first source)
+include_flags() {  # TARGET_DIR SOURCE_OBJECT
+  if [ -e "$BUILD/$1/flags.make" ]; then grep '^CXX_INCLUDES' "$BUILD/$1/flags.make"
+  elif [ -e "$BUILD/build.ninja" ]; then grep -A12 "^build $1/$2:" "$BUILD/build.ninja" | grep -m1 '^ *INCLUDES'
+  fi
+}
+for target in cli/CMakeFiles/psoplan.dir:main.cpp.o python/CMakeFiles/_psoplan.dir:src/module.cpp.o; do
+  dir=${target%%:*} object=${target#*:}
+  [ -d "$BUILD/$dir" ] || { [ "$dir" = python/CMakeFiles/_psoplan.dir ] && continue; fail "no $BUILD/$dir"; }
+  flags=$(include_flags "$dir" "$object")
+  [ -n "$flags" ] || fail "$dir: its include folders are not found in the build files"
+  internal=$(echo "$flags" | tr ' ' '\n' | grep -E "^-I$SOURCE/[a-z]+/src\$")
+  [ -z "$internal" ] || fail "$dir is built with an internal include folder: $internal"
 done
 cmake -S "$SOURCE/examples/cpp" -B examples -DCMAKE_PREFIX_PATH="$WORK/prefix" >configure.log 2>&1 ||
   { cat configure.log >&2; fail "the examples do not configure against the package"; }
