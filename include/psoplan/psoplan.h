@@ -13,4 +13,4 @@
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"
 #include "psoplan/planner.h"
-#include "psoplan/version.h"  // PSOPLAN_VERSION, "0.2.0"
+#include "psoplan/version.h"  // PSOPLAN_VERSION, the project() version of CMakeLists.txt
