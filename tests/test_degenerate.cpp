@@ -8,6 +8,9 @@
 #include <utility>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/margin_escape.h"
+#include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/planner.h"
 #include "psoplan/planner/planner.h"
 #include "reference_check.h"

@@ -2,7 +2,8 @@
 # The installed package as a consumer sees it: cmake --install into an empty prefix, the
 # examples/cpp project built against it with find_package alone (every public header compiled
 # on its own with -Wall -Wextra -Werror), run; the library's path for a scenario and seed is
-# bit for bit the one `psoplan plan` writes.
+# bit for bit the one `psoplan plan` writes. And the API boundary: cli/ and python/ include only
+# installed headers and are compiled without any library's internal (src/) include folder.
 #   check_package.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -u
 BUILD=$1 SOURCE=$2 WORK=$3
@@ -17,6 +18,29 @@ grep -rl '#include <CGAL\|#include "CGAL' prefix/include && fail "a public heade
 grep -rhn '#include "psoplan/' prefix/include | sed 's/.*#include "\([^"]*\)".*/\1/' | sort -u | while read -r h; do
   [ -e "prefix/include/$h" ] || fail "an installed header includes $h, which is not installed"
 done || exit 1
+# cli/ and python/ are built against the public headers alone: every psoplan/ header they include
+# is installed, and their targets' include paths name no library's src/ (internal headers).
+# cli/batch.* is left out until the batch engine is its own library (batch/, issue 23).
+for f in "$SOURCE"/cli/*.cpp "$SOURCE"/cli/*.h "$SOURCE"/python/src/*.cpp; do
+  case $(basename "$f") in batch.cpp | batch.h) continue ;; esac
+  sed -n 's/^#include "\(psoplan\/[^"]*\)".*/\1/p' "$f" | while read -r h; do
+    [ -e "prefix/include/$h" ] || fail "$f includes $h, which is internal (not installed)"
+  done || exit 1
+done
+# (a Makefile build: flags.make; a Ninja build: build.ninja's INCLUDES of the target's first source)
+include_flags() {  # TARGET_DIR SOURCE_OBJECT
+  if [ -e "$BUILD/$1/flags.make" ]; then grep '^CXX_INCLUDES' "$BUILD/$1/flags.make"
+  elif [ -e "$BUILD/build.ninja" ]; then grep -A12 "^build $1/$2:" "$BUILD/build.ninja" | grep -m1 '^ *INCLUDES'
+  fi
+}
+for target in cli/CMakeFiles/psoplan.dir:main.cpp.o python/CMakeFiles/_psoplan.dir:src/module.cpp.o; do
+  dir=${target%%:*} object=${target#*:}
+  [ -d "$BUILD/$dir" ] || { [ "$dir" = python/CMakeFiles/_psoplan.dir ] && continue; fail "no $BUILD/$dir"; }
+  flags=$(include_flags "$dir" "$object")
+  [ -n "$flags" ] || fail "$dir: its include folders are not found in the build files"
+  internal=$(echo "$flags" | tr ' ' '\n' | grep -E "^-I$SOURCE/[a-z]+/src\$")
+  [ -z "$internal" ] || fail "$dir is built with an internal include folder: $internal"
+done
 cmake -S "$SOURCE/examples/cpp" -B examples -DCMAKE_PREFIX_PATH="$WORK/prefix" >configure.log 2>&1 ||
   { cat configure.log >&2; fail "the examples do not configure against the package"; }
 cmake --build examples -j 2 >build.log 2>&1 || { tail -30 build.log >&2; fail "the examples do not build"; }
@@ -34,6 +58,9 @@ echo 'LINESTRING(0 0, 3.5 9)' >straight.wkt
 examples/validate_path "$SOURCE/data/env1.json" straight.wkt >verdict.txt
 [ $? = 1 ] && grep -q '^invalid: segment 0' verdict.txt || fail "validate_path accepts a path through obstacles"
 examples/many_threads 120 3 || fail "many_threads"
+# the umbrella alone: World, solve and a figure
+examples/draw_plan "$SOURCE/data/env1.json" figure.svg || fail "draw_plan"
+grep -q '<polyline\|<path' figure.svg && grep -q '</svg>' figure.svg || fail "draw_plan drew no path"
 # the whole programs of the docs: README.md's example and docs/library.md's, each a cmake and a
 # cpp block, built as written against the installed package and run from the repository root
 for doc in README.md docs/library.md; do
