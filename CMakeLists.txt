@@ -58,12 +58,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(io)
+add_subdirectory(batch)
 add_subdirectory(cli)
 
-# psoplan::psoplan: the three libraries (the executable is the target "psoplan").
+# psoplan::psoplan: the libraries (the executable is the target "psoplan").
 add_library(psoplan_all INTERFACE)
 set_target_properties(psoplan_all PROPERTIES EXPORT_NAME psoplan)
-target_link_libraries(psoplan_all INTERFACE psoplan_io psoplan_planner psoplan_geometry)
+target_link_libraries(psoplan_all INTERFACE psoplan_batch psoplan_io psoplan_planner psoplan_geometry)
 add_library(psoplan::psoplan ALIAS psoplan_all)
 include(tools/cmake/install.cmake)
 

@@ -11,7 +11,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "batch.h"
+#include "batch_command.h"
 #include "commands.h"
 #include "psoplan/geometry/primitives.h"
 #include "psoplan/io/errors.h"
@@ -383,7 +383,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--waypoints", render.waypoints, "grid lines for --show-grid (default 100)")
       ->check(CLI::Range(0, 1000000));
 
-  BatchOptions batch;
+  BatchFlags batch;
   CommonFlags batch_flags;
   PlannerFlags batch_planner;
   CLI::App* batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
@@ -402,7 +402,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--obstacles", batch.obstacles_file,
                         "the obstacle file of every queries-CSV row, standing in for an obstacles column (relative to "
                         "the working folder; a CSV that has the column as well is an error)");
-  add_overrides(batch_cmd, batch.plan.common, batch_flags, true);
+  add_overrides(batch_cmd, batch.common, batch_flags, true);
   add_planner_flags(batch_cmd, batch_planner);
 
   MergeOptions merge;
@@ -436,11 +436,11 @@ int main(int argc, char** argv) {
       return run_plan(plan);
     }
     if (*batch_cmd) {
-      finish_common(batch.plan.common, batch_flags);
-      batch.plan.solve = solve_options(batch_planner, "batch");
-      return run_batch(batch);
+      finish_common(batch.common, batch_flags);
+      batch.solve = solve_options(batch_planner, "batch");
+      return run_batch_command(batch);
     }
-    if (*merge_cmd) return run_merge(merge);
+    if (*merge_cmd) return run_merge_command(merge);
     if (*prepare_cmd) {
       finish_common(prepare.common, prepare_flags);
       return run_prepare(prepare);

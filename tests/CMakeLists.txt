@@ -19,14 +19,16 @@ add_executable(psoplan_tests
   test_true_disk.cpp
   test_line_feasibility.cpp
   test_prepared_world.cpp
-  test_api_numbers.cpp)
+  test_api_numbers.cpp
+  test_batch.cpp)
 # Tests may reach the geometry library's internal hooks (disk polygon, Minkowski-sum check) and
 # the figures' text measure (io/src/svg_drawing.h).
 target_include_directories(psoplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src ${PROJECT_SOURCE_DIR}/planner/src
                                                  ${PROJECT_SOURCE_DIR}/io/src)
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}" PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # gmpxx: the independent rational judge of tests/reference_check.h
-target_link_libraries(psoplan_tests PRIVATE psoplan_io psoplan_planner psoplan_geometry CGAL::CGAL Catch2::Catch2 gmpxx gmp)
+target_link_libraries(psoplan_tests PRIVATE psoplan_batch psoplan_io psoplan_planner psoplan_geometry CGAL::CGAL Catch2::Catch2
+                                            nlohmann_json::nlohmann_json gmpxx gmp)
 
 include(${Catch2_DIR}/Catch.cmake)
 # --warn NoTests: a test name that matches nothing (a ";" splits names in CTest) fails

@@ -1,18 +1,14 @@
-#include "batch.h"
+#include "psoplan/batch/batch.h"
 
 #include <sys/resource.h>
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -20,14 +16,16 @@
 #include <thread>
 
 #include "psoplan/geometry/fnv1a.h"
-#include "psoplan/geometry.h"
-#include "psoplan/io.h"
-#include "psoplan/io/obstacle_file.h"
+#include "psoplan/io/batch_input.h"
+#include "psoplan/io/files.h"
+#include "psoplan/io/report.h"
+#include "psoplan/io/svg.h"
+#include "psoplan/io/wkt.h"
 #include "psoplan/io/world_io.h"
+#include "psoplan/planner/parameters.h"
 #include "psoplan/version.h"
-#include "psoplan/planner.h"
 
-namespace psoplan::cli {
+namespace psoplan {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -36,6 +34,7 @@ using Clock = std::chrono::steady_clock;
 struct ItemResult {
   std::string line;  // one results.jsonl line, newline included
   std::vector<std::pair<std::string, std::string>> files;
+  std::exception_ptr failure;  // what escaped the item's planning instead (a bug)
 };
 
 // A change detector for --resume: FNV-1a over texts, each followed by a separator byte.
@@ -95,11 +94,26 @@ class InputHasher {
 
 json point_json(Point p) { return json::array({p.x, p.y}); }
 
+// BatchOptions::on_warning, one call at a time (workers warn as they read their inputs).
+class Warnings {
+ public:
+  explicit Warnings(const std::function<void(const std::string&)>& sink) : sink_(sink) {}
+  void operator()(const std::vector<std::string>& warnings) {
+    if (!sink_ || warnings.empty()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const std::string& w : warnings) sink_(w);
+  }
+
+ private:
+  const std::function<void(const std::string&)>& sink_;
+  std::mutex mutex_;
+};
+
 class BatchRunner {
  public:
   // jobs workers use at most jobs worlds at a time; a few more kept help inputs that alternate
-  BatchRunner(const BatchOptions& o, unsigned jobs)
-      : o_(o), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {
+  BatchRunner(const BatchOptions& o, unsigned jobs, Warnings& warn)
+      : o_(o), warn_(warn), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {
     worlds_.use_prepared(o.world_files);  // (a file that is no prepared world: an error now)
   }
   std::vector<std::string> unused_prepared() const { return worlds_.unused_prepared(); }
@@ -137,10 +151,13 @@ class BatchRunner {
     WorldOptions options;
     options.robot_radius = r;
     options.bounds = bounds;
-    options.disk_sides = o_.plan.common.disk_sides;
-    options.cspace = o_.plan.common.cspace;
+    options.disk_sides = o_.disk_sides;
+    options.cspace = o_.cspace;
+    std::vector<std::string> warnings;
     try {
-      return worlds_.get(file, options);
+      std::shared_ptr<const World> world = worlds_.get(file, options, &warnings);
+      warn_(warnings);
+      return world;
     } catch (const InputError& e) {
       throw InputError(item.id + ": " + e.what());
     }
@@ -150,10 +167,10 @@ class BatchRunner {
   // the shared one of the obstacle file it names.
   std::shared_ptr<const World> load_scenario_item(const BatchItem& item, Scenario& s) {
     s = load_scenario(item.scenario);
-    for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
-    complete_scenario(s, o_.plan.common.overrides);
+    warn_(s.warnings);
+    complete_scenario(s, o_.overrides);
     if (s.obstacles_file.empty()) {
-      World w = make_world(s, o_.plan.common.disk_sides, o_.plan.common.cspace);
+      World w = make_world(s, o_.disk_sides, o_.cspace);
       worlds_.adopt_prepared(w);
       return std::make_shared<const World>(std::move(w));
     }
@@ -176,7 +193,7 @@ class BatchRunner {
     Scenario s;
     const std::shared_ptr<const World> world = item.scenario.empty() ? load_query_item(item, s) : load_scenario_item(item, s);
     const Query query{*s.start, *s.goal};
-    const Solution sol = solve(*world, query, o_.plan.solve);
+    const Solution sol = solve(*world, query, o_.solve);
     if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.message);
     PlanReport report{&sol, world.get(), s.name, query, s.source};  // a CSV row is its own source
     report.id = item.id;
@@ -210,49 +227,38 @@ class BatchRunner {
   }
 
   const BatchOptions& o_;
+  Warnings& warn_;
   WorldCache worlds_;
 };
 
-struct Summary {
-  std::size_t items = 0, ok = 0, no_path = 0, bad = 0, timeout = 0, internal = 0;
-  std::vector<double> gaps, plan_ms;
+// The counts of results.jsonl lines by status, and the values of the summary's medians.
+class Tally {
+ public:
   void add(const json& j) {
-    ++items;
-    if (j.contains("time_ms") && j["time_ms"].is_number()) plan_ms.push_back(j["time_ms"].get<double>());
-    std::string status = j.value("status", "");
-    if (status == "ok") ++ok;
-    else if (status == "no_path") ++no_path;
-    else if (status == "timeout") ++timeout;
-    else if (status == "internal_error") ++internal;
-    else ++bad;
-    if (j.contains("gap") && j["gap"].is_number()) gaps.push_back(j["gap"].get<double>());
+    if (j.contains("time_ms") && j["time_ms"].is_number()) plan_ms_.push_back(j["time_ms"].get<double>());
+    if (j.contains("gap") && j["gap"].is_number()) gaps_.push_back(j["gap"].get<double>());
+    ++s_.items;
+    const std::string status = j.value("status", "");
+    if (status == "ok") ++s_.ok;
+    else if (status == "no_path") ++s_.no_path;
+    else if (status == "timeout") ++s_.timeout;
+    else if (status == "internal_error") ++s_.internal_error;
+    else ++s_.bad_input;
   }
-  // the gravest status present: an internal error, bad input, a timeout, no path
-  int exit_code() const {
-    return internal ? kInternal : bad ? kBadInput : timeout ? kTimeout : no_path ? kNoPath : kOk;
-  }
-  // peak_rss_mb < 0: not measured (merge)
-  void print(double seconds, double peak_rss_mb) const {
-    std::vector<double> g = gaps, t = plan_ms;
+  BatchSummary summary(const fs::path& results) const {
+    BatchSummary s = s_;
+    s.results_file = results.string();
+    std::vector<double> g = gaps_, t = plan_ms_;
     std::sort(g.begin(), g.end());
     std::sort(t.begin(), t.end());
-    auto number = [](double v, const char* format) {
-      char b[32];
-      std::snprintf(b, sizeof b, format, v);
-      return std::string(b);
-    };
-    std::cout << "| items | ok | no path | bad input | timeout | internal error | median gap | max gap | median plan ms "
-                 "| time s | items/s | peak RSS MB |\n"
-              << "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
-              << "| " << items << " | " << ok << " | " << no_path << " | " << bad << " | " << timeout << " | "
-              << internal << " | "
-              << (g.empty() ? "n/a" : number(100 * g[g.size() / 2], "%.4f %%")) << " | "
-              << (g.empty() ? "n/a" : number(100 * g.back(), "%.4f %%"))
-              << " | " << (t.empty() ? "n/a" : number(t[t.size() / 2], "%.2f")) << " | "
-              << (seconds > 0 ? number(seconds, "%.2f") : "n/a") << " | "
-              << (seconds > 0 ? number(items / seconds, "%.1f") : "n/a") << " | "
-              << (peak_rss_mb < 0 ? "n/a" : number(peak_rss_mb, "%.1f")) << " |\n";
+    if (!g.empty()) s.median_gap = g[g.size() / 2], s.max_gap = g.back();
+    if (!t.empty()) s.median_plan_ms = t[t.size() / 2];
+    return s;
   }
+
+ private:
+  BatchSummary s_;
+  std::vector<double> gaps_, plan_ms_;
 };
 
 // Where one results.jsonl line is: its item's index, the file (of a list), its bytes there.
@@ -333,54 +339,13 @@ void write_sorted(const fs::path& target, const std::vector<fs::path>& sources, 
   }
 }
 
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), tty_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
-  void update(std::size_t done) {
-    const double s = std::chrono::duration<double>(Clock::now() - start_).count();
-    if (!tty_ && done != total_ && s - last_ < 5) return;
-    last_ = s;
-    const double rate = s > 0 ? done / s : 0;
-    const double eta = rate > 0 ? (total_ - done) / rate : 0;
-    char line[160];
-    if (tty_) {
-      const int width = 30, filled = total_ ? static_cast<int>(width * done / total_) : width;
-      std::snprintf(line, sizeof line, "\r[%-*s] %zu/%zu items, %.1f/s, ETA %.0f s ", width,
-                    std::string(filled, '#').c_str(), done, total_, rate, eta);
-      std::cerr << line << (done == total_ ? "\n" : "") << std::flush;
-    } else {
-      std::snprintf(line, sizeof line, "batch: %zu/%zu items, %.1f items/s, ETA %.0f s\n", done, total_, rate, eta);
-      std::cerr << line << std::flush;
-    }
-  }
-
- private:
-  std::size_t total_;
-  bool tty_;
-  Clock::time_point start_;
-  double last_ = -1e9;
-};
-
-std::pair<std::size_t, std::size_t> parse_shard(const std::string& s) {
-  std::size_t slash = s.find('/');
-  char* end = nullptr;
-  if (slash == std::string::npos) throw InputError("--shard " + s + ": expected K/N");
-  long k = std::strtol(s.c_str(), &end, 10);
-  bool ok = end == s.c_str() + slash;
-  long n = std::strtol(s.c_str() + slash + 1, &end, 10);
-  ok = ok && *end == '\0' && n >= 1 && k >= 0 && k < n;
-  if (!ok) throw InputError("--shard " + s + ": expected K/N with 0 <= K < N");
-  return {static_cast<std::size_t>(k), static_cast<std::size_t>(n)};
-}
-
-
 // What a batch ran with: results made with other settings are not mixed (--resume, merge).
 json settings_json(const BatchOptions& o) {
-  const SolveOptions& p = o.plan.solve;
+  const SolveOptions& p = o.solve;
   json parameters = json::object();  // only those given: the others are the planner's defaults
   for (const auto& [name, value] : p.parameters)
     std::visit([&, key = name](const auto& v) { parameters[key] = v; }, value);
-  const ScenarioOverrides& v = o.plan.common.overrides;
+  const ScenarioOverrides& v = o.overrides;
   json overrides{{"start", v.start ? point_json(*v.start) : json(nullptr)},
                  {"goal", v.goal ? point_json(*v.goal) : json(nullptr)},
                  {"radius", v.robot_radius ? json(*v.robot_radius) : json(nullptr)}};
@@ -390,8 +355,8 @@ json settings_json(const BatchOptions& o) {
           {"seed", p.seed},
           {"time_limit_ms", p.time_limit_ms ? json(*p.time_limit_ms) : json(nullptr)},
           {"compare_optimal", p.compare_optimal},
-          {"disk_sides", o.plan.common.disk_sides},
-          {"cspace", to_string(o.plan.common.cspace)},
+          {"disk_sides", o.disk_sides},
+          {"cspace", to_string(o.cspace)},
           {"overrides", overrides}};
 }
 
@@ -453,52 +418,89 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
   return kept;
 }
 
+// The options' own faults, found before any input is read (the CLI's flags rule them out).
+void check_options(const BatchOptions& o) {
+  if (o.out_dir.empty()) throw InputError("--out: no output folder given");
+  if (o.jobs > 1024) throw InputError("--jobs " + std::to_string(o.jobs) + ": expected 1 ... 1024 worker threads (0: the cores)");
+  if (o.shard.count == 0 || o.shard.index >= o.shard.count)
+    throw InputError("--shard " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count) +
+                     ": expected K/N with 0 <= K < N");
+  if (o.disk_sides < 3 || o.disk_sides > 4096)
+    throw InputError("--disk-sides " + std::to_string(o.disk_sides) + ": disk sides must be 3 ... 4096");
+  if (o.solve.swarm_trace) throw InputError("swarm_trace: a batch plans on several threads and records no swarm");
+  if (const std::string fault = solve_options_fault(o.solve); !fault.empty()) throw InputError(fault);
+}
+
 std::vector<BatchItem> my_items(const BatchOptions& o) {
-  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.plan.common.overrides, o.obstacles_file);
-  if (o.shard.empty()) return items;
-  auto [k, n] = parse_shard(o.shard);
+  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.overrides, o.obstacles_file);
+  if (o.shard.count == 1) return items;
   std::vector<BatchItem> mine;
   for (BatchItem& it : items)
-    if (it.index % n == k) mine.push_back(std::move(it));
+    if (it.index % o.shard.count == o.shard.index) mine.push_back(std::move(it));
   return mine;
 }
 
-}  // namespace
-
-int run_batch(const BatchOptions& o) {
-  const auto t0 = Clock::now();
-  std::vector<BatchItem> items = my_items(o);
-  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  BatchRunner runner(o, jobs);
-  for (const std::string& input : o.inputs)
-    if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
+// What a run starts from: the items it plans, every item's input hash (by id), and the earlier
+// results --resume keeps.
+struct RunStart {
+  std::vector<BatchItem> todo;
   std::map<std::string, std::string> hashes;
+  std::vector<json> kept;
+  std::size_t skipped = 0, replanned = 0;
+};
+
+// Hashes the items, makes the folder, takes what --resume keeps, and writes batch.json.
+RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const json& settings) {
+  RunStart run;
   InputHasher hasher(!o.obstacles_file.empty());
-  for (const BatchItem& it : items) hashes[it.id] = hasher.hash(it);
-  const json settings = settings_json(o);
+  for (const BatchItem& it : items) run.hashes[it.id] = hasher.hash(it);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
-  const fs::path results = fs::path(o.out_dir) / "results.jsonl";
-  std::size_t replanned = 0;
-  std::vector<json> previous;
-  if (o.resume) previous = resumable_lines(o.out_dir, settings, hashes, replanned);
+  if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, run.replanned);
   std::set<std::string> done;
-  for (const json& j : previous) done.insert(j["id"].get<std::string>());
-  std::vector<BatchItem> todo;
+  for (const json& j : run.kept) done.insert(j["id"].get<std::string>());
+  run.skipped = done.size();
   for (BatchItem& it : items)
-    if (!done.count(it.id)) todo.push_back(std::move(it));
-  write_batch_json(o.out_dir, settings, json(hashes));
-  // Keep the whole earlier lines (a torn one is dropped), then append as items finish; only
-  // where each line lies is remembered, for the final order.
-  std::vector<LineRef> lines = write_sorted(results, previous);
-  std::uint64_t end = lines.empty() ? 0 : lines.back().offset + lines.back().length + 1;
-  Summary summary;
-  for (const json& j : previous) summary.add(j);
-  previous = {};
-  std::ofstream out(results, std::ios::app | std::ios::binary);
-  if (!out) throw OutputError(results.string() + ": cannot write file");
+    if (!done.count(it.id)) run.todo.push_back(std::move(it));
+  write_batch_json(o.out_dir, settings, json(run.hashes));
+  return run;
+}
 
+// results.jsonl as the items finish: whole lines appended in input order and flushed, so that
+// --resume loses none; only where each line lies is remembered, for the final order by index.
+class ResultsFile {
+ public:
+  // The file begins with the earlier lines kept (a torn one is dropped).
+  ResultsFile(const fs::path& path, const std::vector<json>& kept) : path_(path), lines_(write_sorted(path, kept)) {
+    end_ = lines_.empty() ? 0 : lines_.back().offset + lines_.back().length + 1;
+    out_.open(path, std::ios::app | std::ios::binary);
+    if (!out_) throw OutputError(path.string() + ": cannot write file");
+  }
+  void append(const std::string& line, std::size_t index) {  // line: with its newline
+    out_ << line << std::flush;
+    lines_.push_back({index, 0, end_, line.size() - 1});
+    end_ += line.size();
+  }
+  // Closed, and in index order (a shard's or a resumed run's lines come out of order).
+  void finish() {
+    out_.close();
+    if (!std::is_sorted(lines_.begin(), lines_.end(), by_index)) write_sorted(path_, {path_}, std::move(lines_));
+  }
+
+ private:
+  fs::path path_;
+  std::vector<LineRef> lines_;
+  std::uint64_t end_ = 0;
+  std::ofstream out_;
+};
+
+// Plans run.todo on `jobs` threads and hands each result, in input order, to take(i, result) on
+// this thread. What a worker could not make a result line of (a bug, memory) is rethrown here,
+// after every worker stopped.
+template <class Take>
+void plan_in_order(BatchRunner& runner, const RunStart& run, unsigned jobs, Take take) {
+  const std::vector<BatchItem>& todo = run.todo;
   std::vector<std::optional<ItemResult>> finished(todo.size());
   std::mutex mutex;
   std::condition_variable ready;
@@ -507,61 +509,135 @@ int run_batch(const BatchOptions& o) {
   for (unsigned w = 0; w < std::min<std::size_t>(jobs, std::max<std::size_t>(todo.size(), 1)); ++w)
     workers.emplace_back([&] {
       for (std::size_t i; (i = next++) < todo.size();) {
-        ItemResult r = runner.run(todo[i], hashes.at(todo[i].id));
+        ItemResult r;
+        try {
+          r = runner.run(todo[i], run.hashes.at(todo[i].id));
+        } catch (...) {
+          r.failure = std::current_exception();
+          next = todo.size();  // the others stop after their current item
+        }
         std::lock_guard<std::mutex> lock(mutex);
         finished[i] = std::move(r);
         ready.notify_one();
       }
     });
-
-  Progress progress(todo.size());
-  std::string output_error;
-  for (std::size_t i = 0; i < todo.size(); ++i) {
-    ItemResult r;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      ready.wait(lock, [&] { return finished[i].has_value(); });
-      r = std::move(*finished[i]);
-      finished[i].reset();
+  std::exception_ptr failure;
+  for (std::size_t i = 0; i < todo.size() && !failure; ++i) {
+    std::unique_lock<std::mutex> lock(mutex);
+    ready.wait(lock, [&] { return finished[i].has_value(); });
+    ItemResult r = std::move(*finished[i]);
+    finished[i].reset();
+    lock.unlock();
+    failure = r.failure;
+    try {
+      if (!failure) take(i, r);
+    } catch (...) {
+      failure = std::current_exception();
+      next = todo.size();
     }
+  }
+  for (std::thread& t : workers) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+}  // namespace
+
+BatchShard parse_shard(const std::string& s) {
+  std::size_t slash = s.find('/');
+  char* end = nullptr;
+  if (slash == std::string::npos) throw InputError("--shard " + s + ": expected K/N");
+  long k = std::strtol(s.c_str(), &end, 10);
+  bool ok = end == s.c_str() + slash;
+  long n = std::strtol(s.c_str() + slash + 1, &end, 10);
+  ok = ok && *end == '\0' && n >= 1 && k >= 0 && k < n;
+  if (!ok) throw InputError("--shard " + s + ": expected K/N with 0 <= K < N");
+  return {static_cast<std::size_t>(k), static_cast<std::size_t>(n)};
+}
+
+SolveStatus BatchSummary::worst() const {
+  return internal_error ? SolveStatus::internal_error
+         : bad_input    ? SolveStatus::bad_input
+         : timeout      ? SolveStatus::timeout
+         : no_path      ? SolveStatus::no_path
+                        : SolveStatus::ok;
+}
+
+std::string summary_table(const BatchSummary& s) {
+  auto number = [](const std::optional<double>& v, const char* format, double scale = 1) {
+    if (!v) return std::string("n/a");
+    char b[32];
+    std::snprintf(b, sizeof b, format, scale * *v);
+    return std::string(b);
+  };
+  const std::optional<double> seconds = s.seconds && *s.seconds > 0 ? s.seconds : std::nullopt;
+  const std::optional<double> rate = seconds ? std::optional<double>(s.items / *seconds) : std::nullopt;
+  return "| items | ok | no path | bad input | timeout | internal error | median gap | max gap | median plan ms "
+         "| time s | items/s | peak RSS MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n| " +
+         std::to_string(s.items) + " | " + std::to_string(s.ok) + " | " + std::to_string(s.no_path) + " | " +
+         std::to_string(s.bad_input) + " | " + std::to_string(s.timeout) + " | " + std::to_string(s.internal_error) +
+         " | " + number(s.median_gap, "%.4f %%", 100) + " | " + number(s.max_gap, "%.4f %%", 100) + " | " +
+         number(s.median_plan_ms, "%.2f") + " | " + number(seconds, "%.2f") + " | " + number(rate, "%.1f") + " | " +
+         number(s.peak_rss_mb, "%.1f") + " |\n";
+}
+
+BatchSummary run_batch(const BatchOptions& o) {
+  const auto t0 = Clock::now();
+  check_options(o);
+  std::vector<BatchItem> items = my_items(o);
+  const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Warnings warn(o.on_warning);
+  BatchRunner runner(o, jobs, warn);
+  for (const std::string& input : o.inputs)
+    if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
+  RunStart run = start_run(o, std::move(items), settings_json(o));
+  const fs::path results = fs::path(o.out_dir) / "results.jsonl";
+  ResultsFile file(results, run.kept);
+  Tally tally;
+  for (const json& j : run.kept) tally.add(j);
+  run.kept = {};
+  std::string output_error;  // the last item file that could not be written
+  const auto planning = Clock::now();
+  plan_in_order(runner, run, jobs, [&](std::size_t i, const ItemResult& r) {
     try {
       write_files_atomically(r.files);
     } catch (const OutputError& e) {
       output_error = e.what();
     }
-    out << r.line << std::flush;  // whole lines, in input order, flushed: --resume loses none
     const json j = json::parse(r.line);
-    summary.add(j);
-    lines.push_back({j["index"].get<std::size_t>(), 0, end, r.line.size() - 1});
-    end += r.line.size();
-    progress.update(i + 1);
-  }
-  for (std::thread& t : workers) t.join();
-  out.close();
+    file.append(r.line, j["index"].get<std::size_t>());
+    tally.add(j);
+    if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
+  });
   for (const std::string& f : runner.unused_prepared())
-    std::cerr << "psoplan: warning: --world " << f << ": no item's world was made from it (other obstacles, radius, "
-              << "bounds, disk sides or --cspace); those worlds were built\n";
-  if (!std::is_sorted(lines.begin(), lines.end(), by_index))
-    write_sorted(results, {results}, std::move(lines));
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  summary.print(std::chrono::duration<double>(Clock::now() - t0).count(), usage.ru_maxrss / 1024.0);
-  if (!done.empty() || replanned)
-    std::cerr << "batch: " << done.size() << " items already in " << results.string()
-              << " were skipped (--resume); " << replanned
-              << " earlier results were planned again (input changed, bad input, or no longer an input)\n";
-  if (!output_error.empty()) throw OutputError(output_error);
-  return summary.exit_code();
+    warn({"--world " + f + ": no item's world was made from it (other obstacles, radius, bounds, disk sides or "
+          "--cspace); those worlds were built"});
+  file.finish();
+  BatchSummary summary = tally.summary(results);
+  summary.seconds = seconds_since(t0);
+  summary.peak_rss_mb = peak_rss_mb();
+  summary.skipped = run.skipped;
+  summary.replanned = run.replanned;
+  if (!output_error.empty()) throw BatchOutputError(output_error, std::move(summary));
+  return summary;
 }
 
-int run_merge(const MergeOptions& o) {
+BatchSummary merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  if (dirs.empty()) throw InputError("merge: no batch folders given");
   std::vector<fs::path> files;
   std::vector<LineRef> all;
-  Summary summary;
+  Tally tally;
   std::set<std::string> seen;
   json settings, inputs = json::object();
   std::string first_record;
-  for (const std::string& dir : o.dirs) {
+  for (const std::string& dir : dirs) {
     const fs::path file = fs::path(dir) / "results.jsonl";
     if (!fs::exists(file)) throw InputError(file.string() + ": cannot read file: no results here");
     const json record = read_batch_json(dir);
@@ -579,18 +655,18 @@ int run_merge(const MergeOptions& o) {
     scan_results(file, files.size() - 1, [&](const json& j, const LineRef& ref) {
       if (!seen.insert(j["id"].get<std::string>()).second) return;
       all.push_back(ref);
-      summary.add(j);
+      tally.add(j);
     });
   }
-  if (all.empty()) throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
+  if (all.empty()) throw InputError("merge: no results in " + dirs.front() + (dirs.size() > 1 ? " ..." : "") +
                                     ": every results.jsonl is empty (nothing merged)");
   std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
-  write_batch_json(o.out_dir, settings, inputs);
-  write_sorted(fs::path(o.out_dir) / "results.jsonl", files, std::move(all));
-  summary.print(0, -1);
-  return summary.exit_code();
+  fs::create_directories(out_dir, ec);
+  if (!fs::is_directory(out_dir)) throw OutputError(out_dir + ": cannot create the output folder");
+  write_batch_json(out_dir, settings, inputs);
+  const fs::path results = fs::path(out_dir) / "results.jsonl";
+  write_sorted(results, files, std::move(all));
+  return tally.summary(results);
 }
 
-}  // namespace psoplan::cli
+}  // namespace psoplan

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <future>
-#include <iostream>
 #include <sstream>
 
 #include "psoplan/io/errors.h"
@@ -88,7 +87,8 @@ std::string world_key(const std::string& file, const WorldOptions& o) {
 
 }  // namespace
 
-std::shared_ptr<const World> WorldCache::get(const std::string& file, const WorldOptions& options) {
+std::shared_ptr<const World> WorldCache::get(const std::string& file, const WorldOptions& options,
+                                             std::vector<std::string>* warnings) {
   const std::string key = world_key(file, options);
   std::promise<std::shared_ptr<const World>> promise;
   std::shared_ptr<Entry> entry;
@@ -115,11 +115,9 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
   if (builder) {
     std::shared_ptr<const World> world;
     try {
-      std::vector<std::string> warnings;
-      World w = load_world(file, options, &warnings);
+      World w = load_world(file, options, warnings);
       adopt_prepared(w);
       world = std::make_shared<const World>(std::move(w));
-      for (const std::string& warning : warnings) std::cerr << "psoplan: warning: " << warning << "\n";
     } catch (const std::exception& e) {
       entry->error = e.what();
     }

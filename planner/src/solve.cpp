@@ -117,6 +117,12 @@ std::optional<double> Solution::gap() const {
   return validation->length / *optimal_length - 1;
 }
 
+std::string solve_options_fault(const SolveOptions& options) {
+  std::string fault;
+  if (!make_planner(options, fault)) return fault;
+  return time_limit_fault(options.time_limit_ms);
+}
+
 Solution solve(const World& world, const Query& query, const SolveOptions& options) {
   Solution s;
   s.planner = options.planner;

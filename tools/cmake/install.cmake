@@ -1,7 +1,7 @@
 # `cmake --install BUILD --prefix P`: the public headers under P/include/psoplan/, the three
 # libraries, the psoplan executable in P/bin, and the CMake package psoplan (psoplanConfig.cmake,
-# psoplanConfigVersion.cmake) exporting psoplan::psoplan, psoplan::geometry, psoplan::planner
-# and psoplan::io. Headers not listed here are internal (planners, predicates, the validator's
+# psoplanConfigVersion.cmake) exporting psoplan::psoplan, psoplan::geometry, psoplan::planner,
+# psoplan::io and psoplan::batch. Headers not listed here are internal (planners, predicates, the validator's
 # problem type): a consumer never sees them.
 include(CMakePackageConfigHelpers)
 
@@ -27,7 +27,8 @@ set(PSOPLAN_PUBLIC_HEADERS
   io/include/psoplan/io/scenario.h
   io/include/psoplan/io/svg.h
   io/include/psoplan/io/wkt.h
-  io/include/psoplan/io/world_io.h)
+  io/include/psoplan/io/world_io.h
+  batch/include/psoplan/batch/batch.h)
 foreach(header ${PSOPLAN_PUBLIC_HEADERS})
   string(REGEX REPLACE "^[a-z]+/include/" "" relative ${header})
   get_filename_component(folder ${relative} DIRECTORY)
@@ -38,7 +39,8 @@ install(FILES ${PROJECT_BINARY_DIR}/include/psoplan/version.h DESTINATION ${CMAK
 set_target_properties(psoplan_geometry PROPERTIES EXPORT_NAME geometry)
 set_target_properties(psoplan_planner PROPERTIES EXPORT_NAME planner)
 set_target_properties(psoplan_io PROPERTIES EXPORT_NAME io)
-install(TARGETS psoplan_geometry psoplan_planner psoplan_io psoplan_all EXPORT psoplanTargets
+set_target_properties(psoplan_batch PROPERTIES EXPORT_NAME batch)
+install(TARGETS psoplan_geometry psoplan_planner psoplan_io psoplan_batch psoplan_all EXPORT psoplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS psoplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

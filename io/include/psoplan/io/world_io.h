@@ -42,8 +42,10 @@ class WorldCache {
  public:
   explicit WorldCache(std::size_t capacity);
   // The world, or throws InputError (the file's fault, also for every later query of it).
-  // Warnings of the file are printed to stderr once per build.
-  std::shared_ptr<const World> get(const std::string& file, const WorldOptions& options);
+  // What the file held but was ignored goes to `warnings` (when given) of the call that built
+  // the world: once per build.
+  std::shared_ptr<const World> get(const std::string& file, const WorldOptions& options,
+                                   std::vector<std::string>* warnings = nullptr);
 
   // Prepared worlds (prepared_world.h) for the worlds it builds: a world whose fingerprint is
   // one of theirs takes its C-space from that file. Throws InputError for a file that is not

@@ -91,6 +91,10 @@ struct Solution {
 // graph are built once and shared). Input faults (NaN, inf, a number beyond 1e150 or out of its
 // range, an endpoint in an obstacle) come back as status bad_input, never thrown.
 Solution solve(const World& world, const Query& query, const SolveOptions& options = {});
+// What solve() would refuse in the options whatever the query ("" when nothing): an unknown
+// planner, a parameter it does not take or out of range, a time limit out of range. For callers
+// that check once before many queries (a batch).
+std::string solve_options_fault(const SolveOptions& options);
 
 // The exact verdict on `path` for the true disk: starts at query.start, ends at query.goal,
 // keeps the disk inside the bounds and at distance >= r from every obstacle. Throws

@@ -1,5 +1,6 @@
 #pragma once
-// `psoplan batch` and `psoplan merge`.
+// `psoplan batch` and `psoplan merge`: their flags as the batch library's options, and its
+// summary printed (the engine is psoplan/batch/batch.h).
 #include <string>
 #include <vector>
 
@@ -7,7 +8,7 @@
 
 namespace psoplan::cli {
 
-struct BatchOptions {
+struct BatchFlags {
   std::vector<std::string> inputs;
   std::string out_dir;
   unsigned jobs = 0;  // 0: the machine's cores
@@ -15,7 +16,8 @@ struct BatchOptions {
   std::string shard;  // "K/N", 0 <= K < N
   std::vector<std::string> world_files;  // --world: prepared worlds for the items' worlds
   std::string obstacles_file;  // --obstacles: the obstacle file of every queries-CSV row
-  PlanOptions plan;   // planner, seed, swarm flags, --compare-optimal, --disk-sides
+  CommonOptions common;  // --start --goal --radius --disk-sides --cspace (no scenario)
+  SolveOptions solve;    // planner, seed, swarm flags, --time-limit, --compare-optimal
 };
 
 struct MergeOptions {
@@ -23,7 +25,7 @@ struct MergeOptions {
   std::string out_dir;
 };
 
-int run_batch(const BatchOptions& o);
-int run_merge(const MergeOptions& o);
+int run_batch_command(const BatchFlags& flags);
+int run_merge_command(const MergeOptions& o);
 
 }  // namespace psoplan::cli

@@ -1,0 +1,5 @@
+# batch: many scenarios and queries on worker threads into one results folder (resume, shards,
+# merge, summaries); the engine of `psoplan batch` / `merge` and of psoplan.batch in Python.
+add_library(psoplan_batch src/batch.cpp)
+target_include_directories(psoplan_batch PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(psoplan_batch PUBLIC psoplan_io psoplan_planner psoplan_geometry PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,86 @@
+#include "batch_command.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "psoplan/batch/batch.h"
+
+namespace psoplan::cli {
+namespace {
+
+// The progress line on stderr: a bar redrawn in place on a terminal, else a line every 5 s
+// (and the last), for a log.
+class ProgressPrinter {
+ public:
+  ProgressPrinter() : tty_(isatty(STDERR_FILENO)) {}
+  void operator()(const BatchProgress& p) {
+    if (!tty_ && p.done != p.total && p.seconds - last_ < 5) return;
+    last_ = p.seconds;
+    const double rate = p.seconds > 0 ? p.done / p.seconds : 0;
+    const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+    char line[160];
+    if (tty_) {
+      const int width = 30, filled = p.total ? static_cast<int>(width * p.done / p.total) : width;
+      std::snprintf(line, sizeof line, "\r[%-*s] %zu/%zu items, %.1f/s, ETA %.0f s ", width,
+                    std::string(filled, '#').c_str(), p.done, p.total, rate, eta);
+      std::cerr << line << (p.done == p.total ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(line, sizeof line, "batch: %zu/%zu items, %.1f items/s, ETA %.0f s\n", p.done, p.total, rate, eta);
+      std::cerr << line << std::flush;
+    }
+  }
+
+ private:
+  bool tty_;
+  double last_ = -1e9;
+};
+
+BatchOptions library_options(const BatchFlags& f) {
+  BatchOptions o;
+  o.inputs = f.inputs;
+  o.out_dir = f.out_dir;
+  o.solve = f.solve;
+  o.overrides = f.common.overrides;
+  o.disk_sides = f.common.disk_sides;
+  o.cspace = f.common.cspace;
+  o.svg = f.svg;
+  o.jobs = f.jobs;
+  if (!f.shard.empty()) o.shard = parse_shard(f.shard);
+  o.resume = f.resume;
+  o.world_files = f.world_files;
+  o.obstacles_file = f.obstacles_file;
+  o.on_progress = ProgressPrinter();
+  o.on_warning = [](const std::string& warning) { std::cerr << "psoplan: warning: " << warning << "\n"; };
+  return o;
+}
+
+// The table on stdout and, after --resume, what it kept on stderr.
+void print_summary(const BatchSummary& s) {
+  std::cout << summary_table(s);
+  if (s.skipped || s.replanned)
+    std::cerr << "batch: " << s.skipped << " items already in " << s.results_file << " were skipped (--resume); "
+              << s.replanned << " earlier results were planned again (input changed, bad input, or no longer an input)\n";
+}
+
+}  // namespace
+
+int run_batch_command(const BatchFlags& flags) {
+  try {
+    const BatchSummary summary = run_batch(library_options(flags));
+    print_summary(summary);
+    return exit_code(summary.worst());
+  } catch (const BatchOutputError& e) {  // every item planned, a file of one not written
+    print_summary(e.summary);
+    throw;
+  }
+}
+
+int run_merge_command(const MergeOptions& o) {
+  const BatchSummary summary = merge_batches(o.dirs, o.out_dir);
+  std::cout << summary_table(summary);
+  return exit_code(summary.worst());
+}
+
+}  // namespace psoplan::cli
