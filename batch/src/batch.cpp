@@ -458,8 +458,13 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
   if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, run.replanned);
+  std::map<std::string, std::size_t> index_of;
+  for (const BatchItem& it : items) index_of[it.id] = it.index;
   std::set<std::string> done;
-  for (const json& j : run.kept) done.insert(j["id"].get<std::string>());
+  for (json& j : run.kept) {
+    done.insert(j["id"].get<std::string>());
+    j["index"] = index_of.at(j["id"].get<std::string>());  // where the item is now: inputs may have been added before it
+  }
   run.skipped = done.size();
   for (BatchItem& it : items)
     if (!done.count(it.id)) run.todo.push_back(std::move(it));
