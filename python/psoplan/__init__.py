@@ -78,7 +78,7 @@ InputError.__module__ = "psoplan"  # shown as psoplan.InputError in tracebacks
 
 __version__ = _psoplan.version
 __all__ = ["World", "Circle", "Plan", "Check", "Scenario", "InputError", "InputWarning", "load_scenario",
-           "planners", "__version__"]
+           "planners", "batch", "merge", "BatchSummary", "__version__"]
 
 
 class InputWarning(UserWarning):
@@ -564,3 +564,124 @@ def load_scenario(path: str, disk_sides: int = 32, cspace: str = "disk") -> Scen
 def planners() -> List[dict]:
     """Every planner with its parameters: name, type, default, range and help (the registry's)."""
     return _psoplan.planners()
+
+
+class BatchSummary:
+    """What psoplan.batch (or psoplan.merge) left in its folder: results.jsonl counted by status,
+    as `psoplan batch` prints it (summary.table is that Markdown table)."""
+
+    __slots__ = {
+        "results_file": "the folder's results.jsonl: one JSON line per item, in input order, as `psoplan batch` writes",
+        "items": "the lines of results.jsonl (with resume: those kept too)",
+        "ok": "items with an exactly valid path",
+        "no_path": "items for which the planner found none",
+        "bad_input": "items psoplan could not plan (a bad CSV row, a start in an obstacle, an unreadable file)",
+        "timeout": "items that reached time_limit_ms",
+        "internal_error": "items whose planned path failed exact validation (a bug: please report it)",
+        "median_gap": "with compare_optimal: the median of length / optimal_length - 1 (else None)",
+        "max_gap": "with compare_optimal: the largest gap (else None)",
+        "median_plan_ms": "the median planning time in ms (None without items)",
+        "seconds": "psoplan.batch: wall-clock seconds of the call (psoplan.merge: None)",
+        "peak_rss_mb": "psoplan.batch: the process's peak resident memory in MB (psoplan.merge: None)",
+        "skipped": "with resume: earlier results kept",
+        "replanned": "with resume: earlier results planned again (input changed, bad input, or no longer an input)",
+        "status": 'the gravest status present: "internal_error", "bad_input", "timeout", "no_path" or "ok" (the '
+                  "CLI's exit code follows it)",
+        "table": "the Markdown table `psoplan batch` prints",
+    }
+
+    def __init__(self, raw: dict) -> None:
+        for name in self.__slots__:
+            setattr(self, name, raw[name])
+
+    def results(self) -> List[dict]:
+        """The lines of results.jsonl, each a dict (the report of `psoplan plan --json` with the item's
+        id, index, CSV columns and input hash)."""
+        with open(self.results_file, encoding="utf-8") as f:
+            return [json.loads(line) for line in f]
+
+    def __repr__(self) -> str:
+        counts = ", ".join(f"{name}={getattr(self, name)!r}" for name in
+                           ("items", "ok", "no_path", "bad_input", "timeout", "internal_error"))
+        resumed = f", skipped={self.skipped!r}, replanned={self.replanned!r}" if self.skipped or self.replanned else ""
+        return f"BatchSummary({counts}{resumed}, status={self.status!r}, results_file={self.results_file!r})"
+
+
+def _paths(value: Any, name: str) -> List[str]:
+    """One file name, or an iterable of them, as a list."""
+    if isinstance(value, (str, os.PathLike)):
+        return [os.fspath(value)]
+    try:
+        items = list(value)
+    except TypeError:
+        raise TypeError(f"{name}: expected a file name or a list of them, found {type(value).__name__}") from None
+    for i, item in enumerate(items):
+        if not isinstance(item, (str, os.PathLike)):
+            raise TypeError(f"{name}[{i}]: expected a file name (str or os.PathLike), found {type(item).__name__}")
+    return [os.fspath(item) for item in items]
+
+
+def _existing(path: str) -> str:
+    """A folder as it is, a file after open() has said why it cannot be read."""
+    return path if os.path.isdir(path) else _readable(path)
+
+
+def _shard(shard: Any) -> Optional[str]:
+    """None, "K/N" or (K, N) as the "K/N" the C++ side parses (and checks: 0 <= K < N)."""
+    if shard is None or isinstance(shard, str):
+        return shard
+    if isinstance(shard, (tuple, list)) and len(shard) == 2:
+        return f"{_integer(shard[0], 'shard[0]')}/{_integer(shard[1], 'shard[1]')}"
+    raise TypeError(f"shard: expected (K, N) or \"K/N\", found {type(shard).__name__} {shard!r}")
+
+
+def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_limit_ms: Optional[float] = None,
+          compare_optimal: bool = False, start: Optional[Sequence[float]] = None,
+          goal: Optional[Sequence[float]] = None, robot_radius: Optional[float] = None, disk_sides: int = 32,
+          cspace: str = "disk", svg: bool = False, jobs: Optional[int] = None, shard: Any = None,
+          resume: bool = False, worlds: Iterable[Any] = (), obstacles: Any = None,
+          **planner_parameters: Any) -> BatchSummary:
+    """Plan many scenarios and queries on worker threads into out_dir, as `psoplan batch` does:
+    the same results.jsonl, batch.json, <name>.wkt and (svg=True) <name>.svg.
+
+    inputs: a file name or a list of them: scenario files, polygon or GeoJSON files (with start,
+        goal and robot_radius), folders of *.json scenarios, queries *.csv.
+    planner, seed, time_limit_ms, compare_optimal, planner_parameters: as World.plan takes them,
+        for every item.
+    start, goal, robot_radius: for every item, in place of its own (or of a CSV's columns).
+    disk_sides, cspace: as World takes them.
+    jobs: worker threads, 1 ... 1024 (None: the machine's cores).
+    shard: (K, N) or "K/N": only the items whose index is K modulo N (psoplan.merge joins them).
+    resume: keep the results already in out_dir planned with these settings and inputs.
+    worlds: prepared worlds (World.write_prepared) for the items' worlds.
+    obstacles: the obstacle file of every queries-CSV row, standing in for an obstacles column.
+
+    A bad item is a bad_input line of results.jsonl; bad options or inputs (a CSV without its
+    columns, resume over other settings) raise InputError before anything is written. Input read
+    but partly ignored warns with InputWarning. The planning releases the GIL."""
+    if "time_limit" in planner_parameters:
+        raise TypeError("batch() got an unexpected keyword argument 'time_limit': the time limit is "
+                        "time_limit_ms, in milliseconds (time_limit_ms=50 for 50 ms)")
+    seed = _integer(seed, "seed")
+    if not 0 <= seed < 2 ** 64:
+        raise InputError(f"seed: expected an integer from 0 to 18446744073709551615, got {seed!r}")
+    jobs = 0 if jobs is None else _integer(jobs, "jobs")
+    if not 1 <= jobs <= 1024 and jobs != 0:
+        raise InputError(f"jobs: expected 1 ... 1024 worker threads (None: the cores), got {jobs!r}")
+    raw = _psoplan.batch([_existing(p) for p in _paths(inputs, "inputs")], _filename(out_dir),
+                         _text(planner, "planner"), seed, _time_limit_ms(time_limit_ms),
+                         _flag(compare_optimal, "compare_optimal"), None if start is None else _point(start, "start"),
+                         None if goal is None else _point(goal, "goal"),
+                         None if robot_radius is None else _real(robot_radius, "robot_radius"),
+                         _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"), _flag(svg, "svg"), jobs,
+                         _shard(shard), _flag(resume, "resume"), [_readable(w) for w in _paths(worlds, "worlds")],
+                         "" if obstacles is None else _readable(obstacles), planner_parameters)
+    _warn(raw["warnings"])
+    return BatchSummary(raw)
+
+
+def merge(dirs: Iterable[Any], out_dir: Any) -> BatchSummary:
+    """Join the folders of a batch's shards into out_dir, as `psoplan merge` does: results.jsonl
+    in index order, batch.json with every input hash. InputError when a folder has no results or
+    batch.json, or the folders were planned with other settings (nothing is written then)."""
+    return BatchSummary(_psoplan.merge(_paths(dirs, "dirs"), _filename(out_dir)))

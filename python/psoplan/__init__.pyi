@@ -84,3 +84,29 @@ class Scenario:
 
 def load_scenario(path: str, disk_sides: int = ..., cspace: str = ...) -> Scenario: ...
 def planners() -> List[dict]: ...
+
+class BatchSummary:
+    results_file: str
+    items: int
+    ok: int
+    no_path: int
+    bad_input: int
+    timeout: int
+    internal_error: int
+    median_gap: Optional[float]
+    max_gap: Optional[float]
+    median_plan_ms: Optional[float]
+    seconds: Optional[float]
+    peak_rss_mb: Optional[float]
+    skipped: int
+    replanned: int
+    status: str  # "ok" | "no_path" | "timeout" | "bad_input" | "internal_error"
+    table: str
+    def results(self) -> List[dict]: ...
+
+def batch(inputs: Any, out_dir: Any, planner: str = ..., seed: int = ..., time_limit_ms: Optional[float] = ...,
+          compare_optimal: bool = ..., start: Optional[Sequence[float]] = ..., goal: Optional[Sequence[float]] = ...,
+          robot_radius: Optional[float] = ..., disk_sides: int = ..., cspace: str = ..., svg: bool = ...,
+          jobs: Optional[int] = ..., shard: Any = ..., resume: bool = ..., worlds: Iterable[Any] = ...,
+          obstacles: Any = ..., **planner_parameters: Any) -> BatchSummary: ...
+def merge(dirs: Iterable[Any], out_dir: Any) -> BatchSummary: ...

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "psoplan/batch/batch.h"
 #include "psoplan/psoplan.h"
 
 namespace py = pybind11;
@@ -171,13 +172,13 @@ ParameterValue parameter_value(const ParameterSpec& spec, const py::handle& valu
   throw InputError(name + ": " + py::cast<std::string>(py::str(value)) + " is outside " + format_range(spec));
 }
 
-ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwargs) {
+ParameterValues parameter_values(const PlannerInfo& planner, const py::dict& kwargs, const char* call = "plan") {
   ParameterValues values;
   for (const auto& [key, value] : kwargs) {
     const std::string name = py::cast<std::string>(key);
     if (!planner.find(name)) {
       const std::string known = planner.parameter_names();
-      throw py::type_error("plan() got an unexpected keyword argument '" + name + "': the " + planner.name +
+      throw py::type_error(std::string(call) + "() got an unexpected keyword argument '" + name + "': the " + planner.name +
                            " planner takes " + (known.empty() ? "no parameters" : known));
     }
     values[name] = parameter_value(*planner.find(name), value);
@@ -317,6 +318,87 @@ py::dict load(const std::string& path, std::int64_t sides, const std::string& cs
   return d;
 }
 
+// A batch's message in psoplan.batch's words: the CLI flags it names as the keywords that stand
+// for them (the CLI keeps its words).
+std::string batch_words(std::string message) {
+  static const std::pair<const char*, const char*> kFlagToKeyword[] = {
+      {"--out ", "out_dir "}, {"--resume", "resume"},   {"--shard ", "shard "},   {"--world ", "worlds: "},
+      {"--obstacles", "obstacles"}, {"--start", "start"}, {"--goal", "goal"}, {"--radius", "robot_radius"},
+      {"--jobs ", "jobs "}, {"the same flags", "the same settings"}};
+  for (const auto& [flag, keyword] : kFlagToKeyword)
+    for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at))
+      message.replace(at, std::strlen(flag), keyword);
+  return python_words(message);
+}
+
+template <class F>
+BatchSummary in_batch_words(F&& f) {
+  try {
+    py::gil_scoped_release free;  // the workers plan meanwhile; nothing here calls into Python
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(batch_words(e.what()));
+  }
+}
+
+py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& warnings) {
+  py::dict d;
+  d["results_file"] = s.results_file;
+  const std::pair<const char*, std::size_t> counts[] = {
+      {"items", s.items},       {"ok", s.ok},           {"no_path", s.no_path},     {"bad_input", s.bad_input},
+      {"timeout", s.timeout},   {"internal_error", s.internal_error}, {"skipped", s.skipped}, {"replanned", s.replanned}};
+  for (const auto& [key, count] : counts) d[key] = count;
+  const std::pair<const char*, std::optional<double>> values[] = {
+      {"median_gap", s.median_gap},   {"max_gap", s.max_gap},     {"median_plan_ms", s.median_plan_ms},
+      {"seconds", s.seconds},         {"peak_rss_mb", s.peak_rss_mb}};
+  for (const auto& [key, value] : values) d[key] = value ? py::cast(*value) : py::none();
+  d["status"] = to_string(s.worst());
+  d["table"] = summary_table(s);
+  d["warnings"] = warnings;
+  return d;
+}
+
+// psoplan.batch: the options as `psoplan batch` takes them from its flags (the Python side has
+// checked the types), the summary and the warnings back.
+py::dict batch(const std::vector<std::string>& inputs, const std::string& out_dir, const std::string& planner,
+               std::uint64_t seed, std::optional<double> time_limit_ms, bool compare_optimal,
+               std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal,
+               std::optional<double> robot_radius, std::int64_t sides, const std::string& cspace, bool svg,
+               unsigned jobs, const std::optional<std::string>& shard, bool resume,
+               const std::vector<std::string>& worlds, const std::string& obstacles, const py::dict& kwargs) {
+  const PlannerInfo* info = find_planner_info(planner);
+  if (!info) throw InputError("planner: " + unknown_planner_fault(planner));
+  BatchOptions o;
+  o.inputs = inputs;
+  o.out_dir = out_dir;
+  o.solve.planner = planner;
+  o.solve.parameters = parameter_values(*info, kwargs, "batch");
+  o.solve.seed = seed;
+  o.solve.time_limit_ms = time_limit_ms;
+  o.solve.compare_optimal = compare_optimal;
+  if (start) o.overrides.start = to_point(*start);
+  if (goal) o.overrides.goal = to_point(*goal);
+  o.overrides.robot_radius = robot_radius;
+  o.disk_sides = disk_sides(sides);
+  o.cspace = cspace_model(cspace);
+  o.svg = svg;
+  o.jobs = jobs;
+  o.resume = resume;
+  o.world_files = worlds;
+  o.obstacles_file = obstacles;
+  std::vector<std::string> warnings;  // collected on the workers, warned in Python afterwards
+  o.on_warning = [&warnings](const std::string& w) { warnings.push_back(batch_words(w)); };
+  const BatchSummary s = in_batch_words([&] {
+    if (shard) o.shard = parse_shard(*shard);
+    return run_batch(o);
+  });
+  return summary_dict(s, warnings);
+}
+
+py::dict merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  return summary_dict(in_batch_words([&] { return merge_batches(dirs, out_dir); }), {});
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_psoplan, m) {
@@ -369,5 +451,7 @@ PYBIND11_MODULE(_psoplan, m) {
   m.def("svg", &svg);
   m.def("planners", &planners);
   m.def("load_scenario", &load);
+  m.def("batch", &batch);
+  m.def("merge", &merge);
   m.attr("version") = PSOPLAN_VERSION;
 }
