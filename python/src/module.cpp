@@ -322,9 +322,10 @@ py::dict load(const std::string& path, std::int64_t sides, const std::string& cs
 // for them (the CLI keeps its words).
 std::string batch_words(std::string message) {
   static const std::pair<const char*, const char*> kFlagToKeyword[] = {
-      {"--out ", "out_dir "}, {"--resume", "resume"},   {"--shard ", "shard "},   {"--world ", "worlds: "},
-      {"--obstacles", "obstacles"}, {"--start", "start"}, {"--goal", "goal"}, {"--radius", "robot_radius"},
-      {"--jobs ", "jobs "}, {"the same flags", "the same settings"}};
+      {"--out ", "out_dir "},         {"--resume", "resume"}, {"--shard ", "shard "},
+      {"--world ", "worlds: "},       {"--obstacles", "obstacles"}, {"--start", "start"},
+      {"--goal", "goal"},             {"--radius", "robot_radius"}, {"--jobs ", "jobs "},
+      {"the same flags", "the same settings"}};
   for (const auto& [flag, keyword] : kFlagToKeyword)
     for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at))
       message.replace(at, std::strlen(flag), keyword);
@@ -345,12 +346,14 @@ py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& war
   py::dict d;
   d["results_file"] = s.results_file;
   const std::pair<const char*, std::size_t> counts[] = {
-      {"items", s.items},       {"ok", s.ok},           {"no_path", s.no_path},     {"bad_input", s.bad_input},
-      {"timeout", s.timeout},   {"internal_error", s.internal_error}, {"skipped", s.skipped}, {"replanned", s.replanned}};
+      {"items", s.items},     {"ok", s.ok},
+      {"no_path", s.no_path}, {"bad_input", s.bad_input},
+      {"timeout", s.timeout}, {"internal_error", s.internal_error},
+      {"skipped", s.skipped}, {"replanned", s.replanned}};
   for (const auto& [key, count] : counts) d[key] = count;
   const std::pair<const char*, std::optional<double>> values[] = {
-      {"median_gap", s.median_gap},   {"max_gap", s.max_gap},     {"median_plan_ms", s.median_plan_ms},
-      {"seconds", s.seconds},         {"peak_rss_mb", s.peak_rss_mb}};
+      {"median_gap", s.median_gap}, {"max_gap", s.max_gap}, {"median_plan_ms", s.median_plan_ms},
+      {"seconds", s.seconds},       {"peak_rss_mb", s.peak_rss_mb}};
   for (const auto& [key, value] : values) d[key] = value ? py::cast(*value) : py::none();
   d["status"] = to_string(s.worst());
   d["table"] = summary_table(s);
