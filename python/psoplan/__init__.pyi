@@ -108,6 +108,7 @@ class BatchSummary:
     replanned: int
     status: str  # "ok" | "no_path" | "timeout" | "bad_input" | "internal_error"
     table: str
+    def __init__(self, raw: dict) -> None: ...  # made by batch and merge
     def results(self) -> List[dict]: ...
 
 def batch(inputs: Any, out_dir: Any, planner: str = ..., seed: int = ..., time_limit_ms: Optional[float] = ...,

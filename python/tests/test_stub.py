@@ -327,7 +327,7 @@ def test_a_stub_that_differs_from_the_module_is_reported():
             "load_scenario: parameter path is str in the module, bytes in the stub",
         ("def planners() -> List[dict]", "def planners() -> dict"): "planners: returns list[dict] in the module",
         # names: one the module lacks, one the stub lacks, a method in place of a property, a base
-        ("def planners()", "def batch() -> None: ...\ndef planners()"): "batch: in the stub, not in the module",
+        ("def planners()", "def replan() -> None: ...\ndef planners()"): "replan: in the stub, not in the module",
         ("    def prepare(self) -> None: ...\n", ""): "World.prepare: in the module, not in the stub",
         ("    @property\n    def ok(self)", "    def ok(self)"): "Plan.ok: a property in the module, a method",
         ("class InputError(ValueError)", "class InputError(Exception)"): "InputError: bases",
@@ -344,15 +344,15 @@ def test_a_name_the_module_gains_without_a_stub_is_reported():
     module = types.ModuleType("psoplan")
     vars(module).update(vars(psoplan))
 
-    def batch(inputs, *, threads: int = 1) -> dict:
+    def replan(inputs, *, threads: int = 1) -> dict:
         ...
-    batch.__module__ = "psoplan"
-    module.batch = batch
+    replan.__module__ = "psoplan"
+    module.replan = replan
     problems = stub_problems(module, _stub_source())
-    assert problems == ["batch: in the module, not in the stub"], problems
-    stubbed = _edited("def planners()", "def batch(inputs, threads: int = ...) -> dict: ...\ndef planners()")
+    assert problems == ["replan: in the module, not in the stub"], problems
+    stubbed = _edited("def planners()", "def replan(inputs, threads: int = ...) -> dict: ...\ndef planners()")
     assert stub_problems(module, stubbed) == [
-        "batch: the module takes (inputs, threads=... (keyword only)), the stub says (inputs, threads=...)"]
+        "replan: the module takes (inputs, threads=... (keyword only)), the stub says (inputs, threads=...)"]
 
 
 def test_one_type_spelled_two_ways_is_the_same():
