@@ -34,13 +34,31 @@ echo 'LINESTRING(0 0, 3.5 9)' >straight.wkt
 examples/validate_path "$SOURCE/data/env1.json" straight.wkt >verdict.txt
 [ $? = 1 ] && grep -q '^invalid: segment 0' verdict.txt || fail "validate_path accepts a path through obstacles"
 examples/many_threads 120 3 || fail "many_threads"
+# the library's batch: its results.jsonl is the CLI's, but for the times
+examples/batch_queries "$SOURCE/data/queries.csv" lib-batch >lib-batch.txt || fail "batch_queries"
+prefix/bin/psoplan batch "$SOURCE/data/queries.csv" --planner visibility --out cli-batch >/dev/null 2>&1 || fail "installed psoplan batch"
+strip_times() { sed -E 's/"(time_ms|cspace_ms)":[0-9.e+-]+,?//g' "$1"; }
+[ "$(strip_times lib-batch/all/results.jsonl)" = "$(strip_times cli-batch/results.jsonl)" ] || fail "batch_queries: results differ from psoplan batch's"
+[ "$(strip_times lib-batch/merged/results.jsonl)" = "$(strip_times cli-batch/results.jsonl)" ] || fail "batch_queries: merged shards differ"
+# docs/library.md's batch example is the one built here, line for line
+/usr/bin/python3 - "$SOURCE/docs/library.md" "$SOURCE/examples/cpp/batch_queries.cpp" <<'PY' || fail "docs/library.md: its batch block is not examples/cpp/batch_queries.cpp's"
+import re, sys
+doc, example = (open(f, encoding="utf-8").read() for f in sys.argv[1:])
+block = re.search(r"^<!-- not run by the README test: examples/cpp/batch_queries\.cpp.*?-->\n```cpp\n(.*?)^```", doc, re.S | re.M)
+body = re.search(r"^  // batch: begin\n(.*?)^  // batch: end\n", example, re.S | re.M)
+strip = lambda text: "\n".join(line[2:] if line.startswith("  ") else line for line in text.split("\n"))
+sys.exit(0 if block and body and block.group(1) == strip(body.group(1)) else 1)
+PY
 # the whole programs of the docs: README.md's example and docs/library.md's, each a cmake and a
 # cpp block, built as written against the installed package and run from the repository root
 for doc in README.md docs/library.md; do
   dir=program-$(basename "$doc" .md)
   mkdir -p "$dir" && /usr/bin/python3 - "$SOURCE/$doc" "$dir" <<'PY' || fail "$doc: not one cmake and one cpp block"
 import re, sys
-blocks = re.findall(r"^```(cmake|cpp)\n(.*?)^```", open(sys.argv[1], encoding="utf-8").read(), re.S | re.M)
+text = open(sys.argv[1], encoding="utf-8").read()
+# a block the README test leaves out is not the program either (docs/library.md's batch excerpt)
+text = re.sub(r"^<!-- not run by the README test: .*?-->\n```.*?^```", "", text, flags=re.S | re.M)
+blocks = re.findall(r"^```(cmake|cpp)\n(.*?)^```", text, re.S | re.M)
 langs = sorted(lang for lang, _ in blocks)
 if langs != ["cmake", "cpp"]:
     sys.exit(f"{sys.argv[1]}: cmake and cpp blocks: {langs}")
