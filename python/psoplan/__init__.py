@@ -356,6 +356,18 @@ class Check:
                 f"violation={self.violation!r})")
 
 
+def _planner_seed(call: str, seed: Any, planner_parameters: dict) -> int:
+    """The seed as an integer 0 ... 2**64 - 1, after refusing time_limit= among the planner's
+    parameters (the time limit is time_limit_ms)."""
+    if "time_limit" in planner_parameters:
+        raise TypeError(f"{call}() got an unexpected keyword argument 'time_limit': the time limit is "
+                        "time_limit_ms, in milliseconds (time_limit_ms=50 for 50 ms)")
+    seed = _integer(seed, "seed")
+    if not 0 <= seed < 2 ** 64:
+        raise InputError(f"seed: expected an integer from 0 to 18446744073709551615, got {seed!r}")
+    return seed
+
+
 def _time_limit_ms(value: Any) -> Optional[float]:
     if value is None:
         return None
@@ -453,12 +465,7 @@ class World:
             InputError.
         A start or goal outside the bounds or closer than r to an obstacle raises InputError.
         """
-        if "time_limit" in planner_parameters:
-            raise TypeError("plan() got an unexpected keyword argument 'time_limit': the time limit is "
-                            "time_limit_ms, in milliseconds (time_limit_ms=50 for 50 ms)")
-        seed = _integer(seed, "seed")
-        if not 0 <= seed < 2 ** 64:
-            raise InputError(f"seed: expected an integer from 0 to 18446744073709551615, got {seed!r}")
+        seed = _planner_seed("plan", seed, planner_parameters)
         return Plan(_psoplan.plan(self._world, _point(start, "start"), _point(goal, "goal"), _text(planner, "planner"),
                                   seed, _time_limit_ms(time_limit_ms), _flag(compare_optimal, "compare_optimal"),
                                   _flag(curves, "curves"),
@@ -659,12 +666,7 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
     A bad item is a bad_input line of results.jsonl; bad options or inputs (a CSV without its
     columns, resume over other settings) raise InputError before anything is written. Input read
     but partly ignored warns with InputWarning. The planning releases the GIL."""
-    if "time_limit" in planner_parameters:
-        raise TypeError("batch() got an unexpected keyword argument 'time_limit': the time limit is "
-                        "time_limit_ms, in milliseconds (time_limit_ms=50 for 50 ms)")
-    seed = _integer(seed, "seed")
-    if not 0 <= seed < 2 ** 64:
-        raise InputError(f"seed: expected an integer from 0 to 18446744073709551615, got {seed!r}")
+    seed = _planner_seed("batch", seed, planner_parameters)
     jobs = 0 if jobs is None else _integer(jobs, "jobs")
     if not 1 <= jobs <= 1024 and jobs != 0:
         raise InputError(f"jobs: expected 1 ... 1024 worker threads (None: the cores), got {jobs!r}")
