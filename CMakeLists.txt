@@ -59,6 +59,7 @@ add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(io)
 add_subdirectory(figures)
+add_subdirectory(batch)
 
 # The API boundary is the folder a header sits in. Public headers: LIB/include/psoplan/LIB/*.h,
 # plus the umbrella psoplan/psoplan.h here in include/ (and the generated psoplan/version.h);
@@ -74,12 +75,12 @@ add_library(psoplan_internal INTERFACE)
 target_link_libraries(psoplan_internal INTERFACE psoplan_geometry_internal psoplan_planner_internal
                       psoplan_io_internal psoplan_figures_internal)
 
-# psoplan::psoplan: the four libraries and the umbrella header (the executable is the target "psoplan").
+# psoplan::psoplan: the five libraries and the umbrella header (the executable is the target "psoplan").
 add_library(psoplan_all INTERFACE)
 set_target_properties(psoplan_all PROPERTIES EXPORT_NAME psoplan)
 target_include_directories(psoplan_all INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                            $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(psoplan_all INTERFACE psoplan_figures psoplan_io psoplan_planner psoplan_geometry)
+target_link_libraries(psoplan_all INTERFACE psoplan_batch psoplan_figures psoplan_io psoplan_planner psoplan_geometry)
 add_library(psoplan::psoplan ALIAS psoplan_all)
 add_subdirectory(cli)
 include(tools/cmake/install.cmake)

@@ -7,8 +7,10 @@
 //   planner.h: solve / validate (statuses that say what happened), planner_infos (every planner
 //     and its parameters), the paper's grid lines, a swarm's trace;
 //   io.h: the file formats: scenarios, polygon and GeoJSON files, WKT, prepared worlds, reports;
-//   figures.h: SVG figures of a world and its paths, of convergence, of a swarm at work.
+//   figures.h: SVG figures of a world and its paths, of convergence, of a swarm at work;
+//   batch/batch.h: many queries on worker threads into a results folder (resume, shards, merge).
 // CGAL stays inside the libraries: no CGAL header is needed to use these.
+#include "psoplan/batch/batch.h"
 #include "psoplan/figures.h"
 #include "psoplan/geometry.h"
 #include "psoplan/io.h"

@@ -1,12 +1,12 @@
 # `cmake --install BUILD --prefix P`: the public headers under P/include/psoplan/ (every header
-# under a library's include/ and the top-level include/, and the generated version.h), the four
+# under a library's include/ and the top-level include/, and the generated version.h), the five
 # libraries, the psoplan executable in P/bin, and the CMake package psoplan (psoplanConfig.cmake,
 # psoplanConfigVersion.cmake) exporting psoplan::psoplan, psoplan::geometry, psoplan::planner,
-# psoplan::io and psoplan::figures. Internal headers live under each library's src/: a consumer
-# never sees them.
+# psoplan::io, psoplan::figures and psoplan::batch. Internal headers live under each library's
+# src/: a consumer never sees them.
 include(CMakePackageConfigHelpers)
 
-foreach(folder geometry/include planner/include io/include figures/include include)
+foreach(folder geometry/include planner/include io/include figures/include batch/include include)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
@@ -16,7 +16,8 @@ set_target_properties(psoplan_geometry PROPERTIES EXPORT_NAME geometry)
 set_target_properties(psoplan_planner PROPERTIES EXPORT_NAME planner)
 set_target_properties(psoplan_io PROPERTIES EXPORT_NAME io)
 set_target_properties(psoplan_figures PROPERTIES EXPORT_NAME figures)
-install(TARGETS psoplan_geometry psoplan_planner psoplan_io psoplan_figures psoplan_all EXPORT psoplanTargets
+set_target_properties(psoplan_batch PROPERTIES EXPORT_NAME batch)
+install(TARGETS psoplan_geometry psoplan_planner psoplan_io psoplan_figures psoplan_batch psoplan_all EXPORT psoplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS psoplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
