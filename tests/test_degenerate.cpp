@@ -12,7 +12,10 @@
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/planner.h"
+#include "psoplan/planner/paper_planner.h"
 #include "psoplan/planner/planner.h"
+#include "psoplan/planner/pso_planner.h"
+#include "psoplan/planner/visibility_planner.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
 
