@@ -62,9 +62,10 @@ int main(int argc, char** argv) {
   }
   const int step = argc > 3 ? std::atoi(argv[3]) : 7;
   const double radius = argc > 4 ? std::atof(argv[4]) : 0.03;
-  WorldOptions options;
-  options.robot_radius = radius;
-  const World world = load_world(argv[1], options);
+  LoadOptions options;
+  options.overrides.robot_radius = radius;
+  options.needs = FileNeeds::world;
+  const World world = load_problem(argv[1], options).world;
   auto t = Clock::now();
   const ConfigurationSpace& cs = world.cspace();
   const double build = ms_since(t);

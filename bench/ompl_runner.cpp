@@ -25,23 +25,23 @@ std::vector<OmplSetting> ompl_settings() {
 // The usual OMPL set-up: a 2-D real vector space over the bounds shrunk by r, a validity
 // checker that tests the robot disk at a state (point clearance), and OMPL's default discrete
 // motion validator (states every 1 % of the space's extent along each motion).
-OmplRun run_ompl(const Scenario& s, const OmplSetting& setting, unsigned seed) {
+OmplRun run_ompl(const Problem& s, const OmplSetting& setting, unsigned seed) {
   static bool seeded = false;
   if (!seeded) {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);
     seeded = true;
   }
-  const double r = *s.robot_radius;
+  const double r = s.world.robot_radius();
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, s.bounds->xmin + r);
-  bounds.setHigh(0, s.bounds->xmax - r);
-  bounds.setLow(1, s.bounds->ymin + r);
-  bounds.setHigh(1, s.bounds->ymax - r);
+  bounds.setLow(0, s.world.options().bounds->xmin + r);
+  bounds.setHigh(0, s.world.options().bounds->xmax - r);
+  bounds.setLow(1, s.world.options().bounds->ymin + r);
+  bounds.setHigh(1, s.world.options().bounds->ymax - r);
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
-  const std::vector<Obstacle>* obstacles = &s.obstacles;
+  const std::vector<Obstacle>* obstacles = &s.world.obstacles();
   ss.setStateValidityChecker([obstacles, r, space](const ob::State* st) {
     const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
     return space->satisfiesBounds(st) && !obstacle_too_close(*obstacles, r, {v->values[0], v->values[1]});

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "psoplan/io/scenario.h"
+#include "psoplan/io/world_io.h"
 
 namespace psoplan::bench {
 
@@ -20,6 +20,6 @@ struct OmplRun {
 };
 
 std::vector<OmplSetting> ompl_settings();
-OmplRun run_ompl(const Scenario& s, const OmplSetting& setting, unsigned seed);
+OmplRun run_ompl(const Problem& s, const OmplSetting& setting, unsigned seed);
 
 }  // namespace psoplan::bench

@@ -34,13 +34,13 @@ struct Tally {
 };
 
 // Validates a planner's path exactly and returns its gap (NaN without a valid path).
-double record(Tally& t, const World& world, const Scenario& s, const std::vector<Point>* path, double ms,
+double record(Tally& t, const World& world, const Problem& s, const std::vector<Point>* path, double ms,
               double optimal) {
   ++t.runs;
   t.times.push_back(ms);
   if (!path) return NAN;
   ++t.found;
-  const ValidationResult v = validate(world, make_query(s), *path);
+  const ValidationResult v = validate(world, s.query(), *path);
   if (!v.valid) {
     ++t.invalid;
     return NAN;
@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   [[maybe_unused]] const bool with_ompl = argc > 3 ? std::atoi(argv[3]) != 0 : true;
   const std::string dir = argc > 4 ? argv[4] : PSOPLAN_DATA_DIR;
   const bool with_paper = argc > 5 ? std::atoi(argv[5]) != 0 : true;  // 0: profile visibility and pso alone
-  std::vector<Scenario> scenes = bench::paper_scenes(dir);
-  for (Scenario& s : bench::random_scenes(random_count, 2026)) scenes.push_back(s);
+  std::vector<Problem> scenes = bench::paper_scenes(dir);
+  for (Problem& s : bench::random_scenes(random_count, 2026)) scenes.push_back(std::move(s));
 
   Tally paper, pso, visibility;
 #ifdef PSOPLAN_WITH_OMPL
@@ -76,10 +76,10 @@ int main(int argc, char** argv) {
 #endif
   int solvable = 0;
   std::printf("| scene | obstacles | cells | optimum | paper gap %% | pso median gap %% | pso ms |\n|---|---|---|---|---|---|---|\n");
-  for (const Scenario& s : scenes) {
-    const World world = make_world(s);
+  for (const Problem& s : scenes) {
+    const World& world = s.world;
     const ConfigurationSpace& cs = world.cspace();
-    const Query query = make_query(s);
+    const Query query = s.query();
     SolveOptions exact;
     exact.planner = "visibility";
     const Solution best = solve(world, query, exact);
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     const double optimal = ok ? path_length(best.path) : NAN;
     record(visibility, world, s, ok ? &best.path : nullptr, best.plan_ms, optimal);
     if (!ok) {
-      std::printf("| %s | %zu | %zu | unsolvable | | | |\n", s.name.c_str(), s.obstacles.size(), cs.cells().size());
+      std::printf("| %s | %zu | %zu | unsolvable | | | |\n", s.name.c_str(), s.world.obstacles().size(), cs.cells().size());
       continue;
     }
     ++solvable;
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
     }
     char paper_gap[32] = "no path";
     if (!std::isnan(pg)) std::snprintf(paper_gap, sizeof paper_gap, "%.3f", 100 * pg);
-    std::printf("| %s | %zu | %zu | %.4f | %s | %.5f | %.2f |\n", s.name.c_str(), s.obstacles.size(),
+    std::printf("| %s | %zu | %zu | %.4f | %s | %.5f | %.2f |\n", s.name.c_str(), s.world.obstacles().size(),
                 cs.cells().size(), optimal, paper_gap, 100 * median(scene_gaps), median(scene_times));
 #ifdef PSOPLAN_WITH_OMPL
     if (with_ompl)

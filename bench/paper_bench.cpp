@@ -59,9 +59,8 @@ int main(int argc, char** argv) {
   std::printf("|------|-----------|-------|------------|----------------|-------------|-------------"
               "|----------|---------------|----------|-----------------|\n");
   for (int e = 1; e <= 4; ++e) {
-    Scenario s = load_scenario(dir + "/env" + std::to_string(e) + ".json");
-    complete_scenario(s, {});
-    const World world = make_world(s);
+    const Problem s = load_problem(dir + "/env" + std::to_string(e) + ".json");
+    const World& world = s.world;
     const ConfigurationSpace& cs = world.cspace();
     std::vector<double> times, lengths;
     long long evaluations = 0;
@@ -70,7 +69,7 @@ int main(int argc, char** argv) {
       SolveOptions paper;  // the paper's parameters are the planner's defaults
       paper.planner = "paper";
       paper.seed = seed;
-      const Solution r = solve(world, make_query(s), paper);
+      const Solution r = solve(world, s.query(), paper);
       all = fingerprint(r, all);
       times.push_back(r.plan_ms);
       evaluations = r.evaluations;
@@ -81,18 +80,18 @@ int main(int argc, char** argv) {
     }
     double straight = std::hypot(s.goal->x - s.start->x, s.goal->y - s.start->y);
     std::printf("| %-4s | %9zu | %5zu | %10.2f | %14.1f | %5.0f..%-5.0f | %11lld | %3d/%-4d | %13.4f | %8.4f | %15.4f |\n",
-                s.name.c_str(), s.obstacles.size(), cs.cells().size(), cs.build_ms(), median(times),
+                s.name.c_str(), s.world.obstacles().size(), cs.cells().size(), cs.build_ms(), median(times),
                 *std::min_element(times.begin(), times.end()), *std::max_element(times.begin(), times.end()),
                 evaluations, ok, valid, median(lengths), straight, median(lengths) / straight);
   }
   if (random_count > 0) {
     std::printf("\n| scene | status | plan ms | evaluations | path fingerprint |\n|---|---|---|---|---|\n");
     std::vector<double> times;
-    for (const Scenario& s : bench::random_scenes(random_count, 2026)) {
-      const World world = make_world(s);
+    for (const Problem& s : bench::random_scenes(random_count, 2026)) {
+      const World& world = s.world;
       SolveOptions paper;
       paper.planner = "paper";
-      const Solution r = solve(world, make_query(s), paper);
+      const Solution r = solve(world, s.query(), paper);
       all = fingerprint(r, all);
       times.push_back(r.plan_ms);
       std::printf("| %s | %s | %.1f | %lld | %016llx |\n", s.name.c_str(), to_string(r.status), r.plan_ms,

@@ -65,44 +65,37 @@ Obstacle random_obstacle(Random& rnd, Point at) {
 
 }  // namespace
 
-std::vector<Scenario> random_scenes(int count, std::uint64_t seed) {
+std::vector<Problem> random_scenes(int count, std::uint64_t seed) {
   Random rnd(seed);
-  std::vector<Scenario> scenes;
+  std::vector<Problem> scenes;
   while (static_cast<int>(scenes.size()) < count) {
-    Scenario s;
-    s.name = "random" + std::to_string(scenes.size() + 1);
-    s.source = "bench seed " + std::to_string(seed);
-    s.robot_radius = rnd.uniform(0.05, 0.25);
-    s.bounds = Box{0, 0, 12, 12};
-    s.start = Point{rnd.uniform(1.5, 2.5), rnd.uniform(0.5, 11.5)};
-    s.goal = Point{rnd.uniform(9.5, 11.5), rnd.uniform(0.5, 11.5)};
+    std::string name = "random" + std::to_string(scenes.size() + 1);
+    WorldOptions options;
+    options.robot_radius = rnd.uniform(0.05, 0.25);
+    options.bounds = Box{0, 0, 12, 12};
+    const Point start{rnd.uniform(1.5, 2.5), rnd.uniform(0.5, 11.5)};
+    const Point goal{rnd.uniform(9.5, 11.5), rnd.uniform(0.5, 11.5)};
+    std::vector<Obstacle> obstacles;
     const int n = 8 + static_cast<int>(rnd.uniform() * 8);
     for (int i = 0; i < n; ++i) {
       Obstacle o = random_obstacle(rnd, {rnd.uniform(2.5, 9.5), rnd.uniform(1, 11)});
-      if (o.kind == Obstacle::Kind::circle || !o.polygons.empty()) s.obstacles.push_back(o);
+      if (o.kind == Obstacle::Kind::circle || !o.polygons.empty()) obstacles.push_back(o);
     }
     if (scenes.size() % 4 == 3) {  // a cup around the start, open away from the goal
-      Point st = *s.start;
-      s.obstacles.push_back(polygon(transformed(kU, {st.x + 0.9, st.y - 0.9}, 1.8, std::acos(-1.0) / 2)));
-      s.name += "-cup";
+      obstacles.push_back(polygon(transformed(kU, {start.x + 0.9, start.y - 0.9}, 1.8, std::acos(-1.0) / 2)));
+      name += "-cup";
     }
-    try {
-      complete_scenario(s, {});
-    } catch (const std::exception&) {
-      continue;  // start or goal too close to an obstacle: draw again
-    }
-    scenes.push_back(s);
+    Problem s(World(std::move(obstacles), options, {}, "bench seed " + std::to_string(seed)), name, start, goal);
+    // start or goal too close to an obstacle: draw again
+    if (!s.world.endpoint_fault(start).empty() || !s.world.endpoint_fault(goal).empty()) continue;
+    scenes.push_back(std::move(s));
   }
   return scenes;
 }
 
-std::vector<Scenario> paper_scenes(const std::string& dir) {
-  std::vector<Scenario> out;
-  for (int e = 1; e <= 4; ++e) {
-    Scenario s = load_scenario(dir + "/env" + std::to_string(e) + ".json");
-    complete_scenario(s, {});
-    out.push_back(s);
-  }
+std::vector<Problem> paper_scenes(const std::string& dir) {
+  std::vector<Problem> out;
+  for (int e = 1; e <= 4; ++e) out.push_back(load_problem(dir + "/env" + std::to_string(e) + ".json"));
   return out;
 }
 

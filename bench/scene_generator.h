@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "psoplan/io/scenario.h"
+#include "psoplan/io/world_io.h"
 
 namespace psoplan::bench {
 
-std::vector<Scenario> random_scenes(int count, std::uint64_t seed);
-std::vector<Scenario> paper_scenes(const std::string& data_dir);
+std::vector<Problem> random_scenes(int count, std::uint64_t seed);
+std::vector<Problem> paper_scenes(const std::string& data_dir);
 
 }  // namespace psoplan::bench

@@ -148,37 +148,34 @@ class BatchRunner {
 
   // A scenario file (or polygon / GeoJSON file with --start --goal --radius): its own world, or
   // the shared one of the obstacle file it names.
-  std::shared_ptr<const World> load_scenario_item(const BatchItem& item, Scenario& s) {
-    s = load_scenario(item.scenario);
-    for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
-    complete_scenario(s, o_.plan.common.overrides);
-    if (s.obstacles_file.empty()) {
-      World w = make_world(s, o_.plan.common.disk_sides, o_.plan.common.cspace);
-      worlds_.adopt_prepared(w);
-      return std::make_shared<const World>(std::move(w));
+  std::shared_ptr<const World> load_scenario_item(const BatchItem& item, std::string& name, Query& query) {
+    LoadOptions l;
+    l.overrides = o_.plan.common.overrides;
+    l.disk_sides = o_.plan.common.disk_sides;
+    l.cspace = o_.plan.common.cspace;
+    l.hints = {" or with --start X,Y", " or with --goal X,Y", " or with --radius R"};
+    l.on_warning = [](const std::string& w) { std::cerr << "psoplan: warning: " << w << "\n"; };
+    Problem p = load_problem(item.scenario, l);
+    name = p.name;
+    query = p.query();
+    if (p.obstacles_file.empty()) {
+      worlds_.adopt_prepared(p.world);
+      return std::make_shared<const World>(std::move(p.world));
     }
-    return shared_world(item, s.obstacles_file, *s.robot_radius, s.bounds);
-  }
-
-  // A queries-CSV row: the shared world of its obstacle file, radius and bounds.
-  std::shared_ptr<const World> load_query_item(const BatchItem& item, Scenario& s) {
-    auto world = shared_world(item, item.obstacles, item.radius, item.bounds);
-    s.name = s.source = item.id;
-    s.start = item.start;
-    s.goal = item.goal;
-    s.robot_radius = item.radius;
-    s.bounds = item.bounds;
-    return world;
+    return shared_world(item, p.obstacles_file, p.world.robot_radius(), p.world.options().bounds);
   }
 
   json plan_item(const BatchItem& item, std::vector<std::pair<std::string, std::string>>& files) {
     if (!item.error.empty()) throw InputError(item.error);
-    Scenario s;
-    const std::shared_ptr<const World> world = item.scenario.empty() ? load_query_item(item, s) : load_scenario_item(item, s);
-    const Query query{*s.start, *s.goal};
+    std::string name = item.id;  // a CSV row is its own name and source
+    Query query{item.start, item.goal};
+    const std::shared_ptr<const World> world = item.scenario.empty()
+                                                   ? shared_world(item, item.obstacles, item.radius, item.bounds)
+                                                   : load_scenario_item(item, name, query);
+    const std::string source = item.scenario.empty() ? item.id : item.scenario;
     const Solution sol = solve(*world, query, o_.plan.solve);
     if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.message);
-    PlanReport report{&sol, world.get(), s.name, query, s.source};  // a CSV row is its own source
+    PlanReport report{&sol, world.get(), name, query, source};
     report.id = item.id;
     report.index = item.index;
     report.columns = item.columns;
@@ -192,10 +189,9 @@ class BatchRunner {
     if (o_.svg) {
       char length[32];
       std::snprintf(length, sizeof length, "%.4f", valid ? sol.validation->length : 0.0);
-      std::string title = s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
+      std::string title = name + " \xE2\x80\x94 " + sol.planner + " planner, " +
                           (valid ? std::string("length ") + length : std::string("no path"));
-      const Scenario drawn = figure_scenario(*world, s.start, s.goal);
-      Figure f{&drawn, &world->cspace(), nullptr, title, {}, {}};
+      Figure f{world.get(), query.start, query.goal, &world->cspace(), nullptr, title, {}, {}};
       if (valid) {
         FigurePath p;
         p.label = sol.planner;
@@ -380,7 +376,7 @@ json settings_json(const BatchOptions& o) {
   json parameters = json::object();  // only those given: the others are the planner's defaults
   for (const auto& [name, value] : p.parameters)
     std::visit([&, key = name](const auto& v) { parameters[key] = v; }, value);
-  const ScenarioOverrides& v = o.plan.common.overrides;
+  const FileOverrides& v = o.plan.common.overrides;
   json overrides{{"start", v.start ? point_json(*v.start) : json(nullptr)},
                  {"goal", v.goal ? point_json(*v.goal) : json(nullptr)},
                  {"radius", v.robot_radius ? json(*v.robot_radius) : json(nullptr)}};

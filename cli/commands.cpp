@@ -19,16 +19,17 @@
 namespace psoplan::cli {
 namespace {
 
-Scenario read(const CommonOptions& o) {
-  Scenario s = load_scenario(o.scenario);
-  for (const std::string& w : s.warnings) std::cerr << "psoplan: warning: " << w << "\n";
-  return s;
-}
-
-Scenario load(const CommonOptions& o) {
-  Scenario s = read(o);
-  complete_scenario(s, o.overrides);
-  return s;
+// The file named on the command line, its warnings shown as read, with what `needs` asks
+// checked once by the library (in the command line's words: --start, --goal, --radius).
+Problem load(const CommonOptions& o, FileNeeds needs) {
+  LoadOptions l;
+  l.overrides = o.overrides;
+  l.disk_sides = o.disk_sides;
+  l.cspace = o.cspace;
+  l.needs = needs;
+  l.hints = {" or with --start X,Y", " or with --goal X,Y", " or with --radius R"};
+  l.on_warning = [](const std::string& w) { std::cerr << "psoplan: warning: " << w << "\n"; };
+  return load_problem(o.scenario, l);
 }
 
 
@@ -153,7 +154,10 @@ int exit_code(SolveStatus status) {
   return kInternal;
 }
 
-int run_plan(const PlanOptions& o) {
+namespace {
+
+// The plan flags that contradict each other or the planner, before any file is read.
+void check_plan_flags(const PlanOptions& o) {
   if (!o.seeds.empty() && o.convergence_svg.empty())
     throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
   if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && o.solve.planner == "visibility")
@@ -161,120 +165,168 @@ int run_plan(const PlanOptions& o) {
                      ": the visibility planner runs no swarm to draw (use --planner pso or paper)");
   if (!o.convergence_svg.empty() && o.solve.planner == "visibility")
     throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
-  Scenario s = load(o.common);
-  check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
-                      {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
-                      {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip}},
-                     {o.common.scenario, s.obstacles_file});
-  const FigureStyle style = figure_style(o.figure);
-  const std::vector<std::uint64_t> seeds = o.seeds.empty() ? std::vector<std::uint64_t>{o.solve.seed} : parse_seeds(o.seeds);
-  SolveOptions solve_options = o.solve;
-  solve_options.seed = seeds.front();
+}
+
+// One plan's inputs and first solution: what every output of `psoplan plan` is made from.
+struct PlanRun {
+  const PlanOptions& o;
+  Problem problem;
+  FigureStyle style;
+  std::vector<std::uint64_t> seeds;
+  SolveOptions solve_options;  // the first seed's (and what the other seeds' runs repeat)
+  SwarmTrace trace;
+  Solution sol;
+  bool valid = false;  // a path runs from start to goal and is exactly valid (ok, or a timeout's)
+};
+
+void solve_first(PlanRun& r) {
+  const PlanOptions& o = r.o;
+  r.solve_options = o.solve;
+  r.solve_options.seed = r.seeds.front();
   // the optimum line of a pso convergence plot: the visibility optimum, which --compare-optimal computes
   if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && o.solve.planner == "pso")
-    solve_options.compare_optimal = true;
-  SwarmTrace trace;
-  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) solve_options.swarm_trace = &trace;
-  World world = make_world(s, o.common.disk_sides, o.common.cspace);
-  if (!o.world_file.empty()) load_prepared_world(world, o.world_file);
-  const Solution sol = solve(world, make_query(s), solve_options);
-  solve_options.swarm_trace = nullptr;  // (the other seeds' runs record nothing)
-  if (sol.status == SolveStatus::bad_input) throw InputError(s.source + ": " + sol.message);
-  const ConfigurationSpace& cs = world.cspace();
-  // a path is written when it runs from start to goal and is exactly valid (ok, or a timeout's)
-  const bool valid = sol.validation && sol.validation->valid;
+    r.solve_options.compare_optimal = true;
+  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) r.solve_options.swarm_trace = &r.trace;
+  if (!o.world_file.empty()) load_prepared_world(r.problem.world, o.world_file);
+  r.sol = solve(r.problem.world, r.problem.query(), r.solve_options);
+  r.solve_options.swarm_trace = nullptr;  // (the other seeds' runs record nothing)
+  if (r.sol.status == SolveStatus::bad_input) throw InputError(r.problem.world.source() + ": " + r.sol.message);
+  r.valid = r.sol.validation && r.sol.validation->valid;
+}
 
+void add_convergence(const PlanRun& r, Outputs& out) {
+  const PlanOptions& o = r.o;
+  const Solution& sol = r.sol;
+  ConvergenceFigure cf;
+  cf.runs.push_back(sol.convergence);
+  for (std::size_t i = 1; i < r.seeds.size(); ++i) {  // the other seeds' runs
+    SolveOptions again = r.solve_options;
+    again.seed = r.seeds[i];
+    cf.runs.push_back(solve(r.problem.world, r.problem.query(), again).convergence);
+  }
+  cf.optimum = convergence_optimum(o, sol);
+  cf.log_scale = o.convergence_log;
+  cf.style = r.style;
+  cf.title = o.figure.title ? *o.figure.title
+                            : r.problem.name + " \xE2\x80\x94 " + sol.planner + " convergence" +
+                                  (sol.planner == "paper" ? " (sum over grid lines)" : "") +
+                                  (r.seeds.size() > 1 ? ", seeds " + o.seeds : "");
+  std::vector<std::string> warnings;
+  out.add(o.convergence_svg, render_convergence_svg(cf, &warnings));
+  warn_figure("--convergence-svg", o.convergence_svg, warnings);
+}
+
+void add_swarm(const PlanRun& r, Outputs& out) {
+  const PlanOptions& o = r.o;
+  const Problem& p = r.problem;
+  SwarmFigure sf{&p.world, p.start, p.goal, &p.world.cspace(), &r.trace, o.show_grid ? &r.sol.grid_lines : nullptr,
+                 o.figure.title ? *o.figure.title : p.name + " \xE2\x80\x94 the " + r.sol.planner + " swarm at work", r.style};
+  // a straight guide: only a cost besides length gives the swarm something to search
+  const std::string hint = r.trace.skipped == SwarmSkip::straight_guide
+                               ? " (--clearance-weight or --smoothness-weight gives the swarm a cost to trade against length)"
+                               : "";
+  std::vector<std::string> animation_warnings, strip_warnings;
+  if (!o.swarm_svg.empty()) out.add(o.swarm_svg, render_swarm_animation(sf, &animation_warnings));
+  if (!o.swarm_strip.empty()) out.add(o.swarm_strip, render_swarm_strip(sf, &strip_warnings));
+  warn_figure("--swarm-svg", o.swarm_svg, animation_warnings, hint);
+  warn_figure("--swarm-strip", o.swarm_strip, strip_warnings, hint);
+}
+
+void add_path_figure(const PlanRun& r, Outputs& out) {
+  const PlanOptions& o = r.o;
+  const Solution& sol = r.sol;
+  const Problem& p = r.problem;
+  Figure f{&p.world, p.start, p.goal, &p.world.cspace(), o.show_grid ? &sol.grid_lines : nullptr,
+           o.figure.title ? *o.figure.title
+                          : p.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
+                                (r.valid ? "length " + fixed(sol.validation->length, 4) : "no path"),
+           {}, r.style};
+  if (r.valid) {
+    FigurePath path;
+    path.label = sol.planner;
+    path.points = sol.path;
+    if (!sol.curve.empty()) path.curve = sol.curve;
+    path.length = sol.validation->length;
+    path.mark_vertices = o.show_grid;
+    f.paths.push_back(std::move(path));
+  }
+  std::vector<std::string> warnings;
+  out.add(o.svg, render_svg(f, &warnings));
+  warn_figure("--svg", o.svg, warnings);
+}
+
+// Every requested output, in the order they are computed (the report last: it reports the
+// lazily built C-space too).
+Outputs plan_outputs(const PlanRun& r) {
+  const PlanOptions& o = r.o;
+  const Solution& sol = r.sol;
+  const ConfigurationSpace& cs = r.problem.world.cspace();
   Outputs out;
   const bool curved = !sol.curve.empty();
-  if (o.solve.curves && !curved && !o.wkt.empty() && valid)
+  if (o.solve.curves && !curved && !o.wkt.empty() && r.valid)
     std::cerr << "psoplan: warning: --curves: " << sol.curve_note << "; " << o.wkt << " holds the polyline\n";
-  if (valid) out.add(o.wkt, curved ? format_curve(sol.curve) : format_linestring(sol.path));
-  if (!o.convergence_svg.empty()) {
-    ConvergenceFigure cf;
-    cf.runs.push_back(sol.convergence);
-    for (std::size_t i = 1; i < seeds.size(); ++i) {  // the other seeds' runs
-      SolveOptions again = solve_options;
-      again.seed = seeds[i];
-      cf.runs.push_back(solve(world, make_query(s), again).convergence);
-    }
-    cf.optimum = convergence_optimum(o, sol);
-    cf.log_scale = o.convergence_log;
-    cf.style = style;
-    cf.title = o.figure.title ? *o.figure.title
-                              : s.name + " \xE2\x80\x94 " + sol.planner + " convergence" +
-                                    (sol.planner == "paper" ? " (sum over grid lines)" : "") +
-                                    (seeds.size() > 1 ? ", seeds " + o.seeds : "");
-    std::vector<std::string> warnings;
-    out.add(o.convergence_svg, render_convergence_svg(cf, &warnings));
-    warn_figure("--convergence-svg", o.convergence_svg, warnings);
-  }
-  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) {
-    SwarmFigure sf{&s, &cs, &trace, o.show_grid ? &sol.grid_lines : nullptr,
-                   o.figure.title ? *o.figure.title : s.name + " \xE2\x80\x94 the " + sol.planner + " swarm at work", style};
-    // a straight guide: only a cost besides length gives the swarm something to search
-    const std::string hint = trace.skipped == SwarmSkip::straight_guide
-                                 ? " (--clearance-weight or --smoothness-weight gives the swarm a cost to trade against length)"
-                                 : "";
-    std::vector<std::string> animation_warnings, strip_warnings;
-    if (!o.swarm_svg.empty()) out.add(o.swarm_svg, render_swarm_animation(sf, &animation_warnings));
-    if (!o.swarm_strip.empty()) out.add(o.swarm_strip, render_swarm_strip(sf, &strip_warnings));
-    warn_figure("--swarm-svg", o.swarm_svg, animation_warnings, hint);
-    warn_figure("--swarm-strip", o.swarm_strip, strip_warnings, hint);
-  }
+  if (r.valid) out.add(o.wkt, curved ? format_curve(sol.curve) : format_linestring(sol.path));
+  if (!o.convergence_svg.empty()) add_convergence(r, out);
+  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) add_swarm(r, out);
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
   if (!o.cspace_wkt.empty())
     out.add(o.cspace_wkt, cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
                                                                   : format_multipolygon(cs.exact_union()));
   if (!o.kgon_cspace_wkt.empty()) out.add(o.kgon_cspace_wkt, format_multipolygon(cs.exact_union()));
-  if (!o.svg.empty()) {
-    Figure f{&s, &cs, o.show_grid ? &sol.grid_lines : nullptr,
-             o.figure.title ? *o.figure.title
-                            : s.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
-                                  (valid ? "length " + fixed(sol.validation->length, 4) : "no path"),
-             {}, style};
-    if (valid) {
-      FigurePath p;
-      p.label = sol.planner;
-      p.points = sol.path;
-      if (curved) p.curve = sol.curve;
-      p.length = sol.validation->length;
-      p.mark_vertices = o.show_grid;
-      f.paths.push_back(std::move(p));
-    }
-    std::vector<std::string> warnings;
-    out.add(o.svg, render_svg(f, &warnings));
-    warn_figure("--svg", o.svg, warnings);
-  }
-  PlanReport report{&sol, &world, s.name, make_query(s), s.source};
-  out.add(o.json, plan_report_json(report));  // last: it reports the lazily built C-space too
+  if (!o.svg.empty()) add_path_figure(r, out);
+  PlanReport report{&sol, &r.problem.world, r.problem.name, r.problem.query(), r.problem.world.source()};
+  out.add(o.json, plan_report_json(report));
+  return out;
+}
+
+// The plan's one line on stdout (unless a report goes there).
+void print_plan_summary(const PlanRun& r) {
+  const Solution& sol = r.sol;
+  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length)
+            << ", clearance "
+            << (sol.validation->has_clearance ? fixed(sol.validation->clearance) : std::string("n/a"))
+            << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
+            << " ms planning + " << fixed(r.problem.world.cspace().build_ms(), 1) << " ms C-space, " << sol.evaluations
+            << " evaluations, planner " << sol.planner << ", seed " << sol.seed
+            << (sol.gap() ? ", gap " + fixed(100 * *sol.gap(), 4) + " %" : "")
+            << (sol.gap() && !sol.optimal_proven ? " (to a route not proven the shortest: a passage exactly 2r wide is near)"
+                                                 : "")
+            << "\n";
+}
+
+}  // namespace
+
+int run_plan(const PlanOptions& o) {
+  check_plan_flags(o);
+  PlanRun r{o, load(o.common, FileNeeds::query), {}, {}, {}, {}, {}, false};
+  check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
+                      {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
+                      {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip}},
+                     {o.common.scenario, r.problem.obstacles_file});
+  r.style = figure_style(o.figure);
+  r.seeds = o.seeds.empty() ? std::vector<std::uint64_t>{o.solve.seed} : parse_seeds(o.seeds);
+  solve_first(r);
+  const Outputs out = plan_outputs(r);
   out.write();
+  const Solution& sol = r.sol;
+  const std::string& source = r.problem.world.source();
   if (sol.status == SolveStatus::internal_error) {
-    std::cerr << "psoplan: internal error (please report it): " << s.source << ": " << sol.message << "\n";
+    std::cerr << "psoplan: internal error (please report it): " << source << ": " << sol.message << "\n";
     return kInternal;
   }
   if (!sol.ok()) {
-    std::cerr << "psoplan: " << (sol.status == SolveStatus::timeout ? "time limit" : "no path") << ": "
-              << s.source << ": " << sol.message << "\n";
-    if (!o.wkt.empty() && !valid) std::cerr << "psoplan: " << o.wkt << " not written (no exactly valid path from start to goal)\n";
-    if (sol.status == SolveStatus::no_path || !valid) return exit_code(sol.status);
+    std::cerr << "psoplan: " << (sol.status == SolveStatus::timeout ? "time limit" : "no path") << ": " << source
+              << ": " << sol.message << "\n";
+    if (!o.wkt.empty() && !r.valid) std::cerr << "psoplan: " << o.wkt << " not written (no exactly valid path from start to goal)\n";
+    if (sol.status == SolveStatus::no_path || !r.valid) return exit_code(sol.status);
   }
-  if (!out.uses_stdout())
-    std::cout << s.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length)
-              << ", clearance "
-              << (sol.validation->has_clearance ? fixed(sol.validation->clearance) : std::string("n/a"))
-              << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
-              << " ms planning + " << fixed(cs.build_ms(), 1) << " ms C-space, " << sol.evaluations
-              << " evaluations, planner " << sol.planner << ", seed " << sol.seed
-              << (sol.gap() ? ", gap " + fixed(100 * *sol.gap(), 4) + " %" : "")
-              << (sol.gap() && !sol.optimal_proven ? " (to a route not proven the shortest: a passage exactly 2r wide is near)"
-                                                   : "")
-              << "\n";
+  if (!out.uses_stdout()) print_plan_summary(r);
   return exit_code(sol.status);
 }
 
 // The path's first and last points stand in for a start and goal the input does not give:
 // the names of those taken ("start", "goal").
-std::vector<std::string> take_endpoints_from_path(Scenario& s, const CurvedPath& path) {
+std::vector<std::string> take_endpoints_from_path(Problem& s, const CurvedPath& path) {
   std::vector<std::string> taken;
   if (path.empty()) return taken;
   if (!s.start) s.start = path.front().p, taken.push_back("start");
@@ -285,18 +337,15 @@ std::vector<std::string> take_endpoints_from_path(Scenario& s, const CurvedPath&
 int run_validate(const ValidateOptions& o) {
   // start and goal are checked as given (--start, --goal, the scenario's); the path's ends stand in
   // for those not given, and are then judged as part of the path
-  Scenario s = read(o.common);
-  complete_scenario_for_figure(s, o.common.overrides);
-  if (!s.robot_radius) throw InputError(s.source + ": robot_radius: missing (give it in the scenario or with --radius R)");
+  Problem s = load(o.common, FileNeeds::radius);  // (validate has no --disk-sides, --cspace: the true disk)
   check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
   std::vector<std::string> warnings;
   const CurvedPath path = read_curve_file(o.path_file, &warnings);
   for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
   const std::vector<std::string> from_path = take_endpoints_from_path(s, path);
-  const World world = make_world(s);
+  const World& world = s.world;
   // without arcs, the polyline's own verdict (its messages count segments and vertices)
-  ValidationResult v = has_arc(path) ? validate(world, make_query(s), path)
-                                     : validate(world, make_query(s), curve_points(path));
+  ValidationResult v = has_arc(path) ? validate(world, s.query(), path) : validate(world, s.query(), curve_points(path));
   // a curve the judge cannot take (arcs with radius 0) is bad input, as a bad arc is
   if (v.violation && v.violation->kind == Violation::Kind::bad_arc)
     throw InputError(o.path_file + ": " + v.violation->message());
@@ -307,28 +356,22 @@ int run_validate(const ValidateOptions& o) {
     std::cout << (v.valid ? "valid" : "invalid") << "\n";
     std::cout << "length: " << fixed(v.length, 12) << "\n";
     std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
-              << " (robot radius " << *s.robot_radius << ")\n";
+              << " (robot radius " << world.robot_radius() << ")\n";
     if (!from_path.empty())
       std::cout << "endpoints: " << (from_path.size() == 2 ? "start and goal" : from_path.front())
                 << " taken from the path (the input gives none)\n";
   }
   if (!v.valid)
     std::cerr << "psoplan: invalid: " << o.path_file << ": "
-              << v.violation->message(s.describe_obstacle(v.violation->obstacle)) << "\n";
+              << v.violation->message(world.describe_obstacle(v.violation->obstacle)) << "\n";
   return v.valid ? kOk : kNoPath;
 }
 
 int run_prepare(const PrepareOptions& o) {
   // start and goal are not needed (a scenario's are ignored); the radius is
-  Scenario s = read(o.common);
-  s.start.reset();
-  s.goal.reset();
-  ScenarioOverrides radius_only;
-  radius_only.robot_radius = o.common.overrides.robot_radius;
-  complete_scenario_for_figure(s, radius_only);
-  if (!s.robot_radius) throw InputError(s.source + ": robot_radius: missing (give it in the scenario or with --radius R)");
+  const Problem s = load(o.common, FileNeeds::world);
   check_output_paths({{"-o", o.out}}, {o.common.scenario, s.obstacles_file});
-  const World world = make_world(s, o.common.disk_sides, o.common.cspace);
+  const World& world = s.world;
   write_prepared_world(world, o.out);
   std::cout << o.out << ": " << world.cspace().cells().size() << " cells of " << world.obstacles().size()
             << " obstacles, radius " << world.robot_radius() << ", " << world.options().disk_sides << " disk sides, --cspace "
@@ -338,15 +381,14 @@ int run_prepare(const PrepareOptions& o) {
 
 int run_render(const RenderOptions& o) {
   // A figure needs no start, goal or radius: it draws what is given (the C-space with a radius).
-  Scenario s = read(o.common);
-  complete_scenario_for_figure(s, o.common.overrides);
+  const Problem s = load(o.common, FileNeeds::nothing);
   const FigureStyle style = figure_style(o.figure);
   std::vector<std::string> inputs{o.common.scenario, s.obstacles_file};
   std::vector<std::pair<std::string, std::string>> drawn;  // file, label
   for (const std::string& arg : o.path_files) drawn.push_back(path_and_label(arg)), inputs.push_back(drawn.back().first);
   check_output_paths({{"--svg", o.svg}}, inputs);
   if (o.show_grid && !(s.start && s.goal))
-    throw InputError(s.source + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
+    throw InputError(s.world.source() + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
   std::vector<FigurePath> paths;
   for (const auto& [file, label] : drawn) {
     const CurvedPath curve = read_curve_file(file);  // a path with arcs is drawn as a curve
@@ -357,16 +399,15 @@ int run_render(const RenderOptions& o) {
     p.mark_vertices = o.show_grid;
     paths.push_back(std::move(p));
   }
-  std::optional<World> world;
-  if (s.robot_radius) world.emplace(make_world(s, o.common.disk_sides, o.common.cspace));
-  const ConfigurationSpace* cs = world ? &world->cspace() : nullptr;
+  // without a radius the world has none to grow the obstacles by: no C-space is drawn
+  const ConfigurationSpace* cs = s.radius_given ? &s.world.cspace() : nullptr;
   std::vector<GridLine> grid;
   if (o.show_grid) {
-    std::optional<Box> free_box = cs ? cs->free_box() : s.bounds;
-    std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.obstacles);
+    std::optional<Box> free_box = cs ? cs->free_box() : s.world.options().bounds;
+    std::optional<Box> extent = cs ? cs->extent() : obstacles_extent(s.world.obstacles());
     grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
   }
-  Figure f{&s, cs, o.show_grid ? &grid : nullptr, o.figure.title ? *o.figure.title : s.name, std::move(paths), style};
+  Figure f{&s.world, s.start, s.goal, cs, o.show_grid ? &grid : nullptr, o.figure.title ? *o.figure.title : s.name, std::move(paths), style};
   Outputs out;
   std::vector<std::string> warnings;
   out.add(o.svg, render_svg(f, &warnings));

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "psoplan/io/scenario.h"
+#include "psoplan/io/world_io.h"
 #include "psoplan/io/svg.h"
 #include "psoplan/planner/solve.h"
 
@@ -17,7 +17,7 @@ int exit_code(SolveStatus status);
 
 struct CommonOptions {
   std::string scenario;
-  ScenarioOverrides overrides;
+  FileOverrides overrides;
   int disk_sides = 32;
   CSpaceModel cspace = CSpaceModel::disk;  // --cspace disk | kgon
 };

@@ -315,15 +315,12 @@ TEST_CASE("malformed curves give one-line errors naming the file", "[curves][io]
 }
 
 TEST_CASE("figures draw a curve's arcs as SVG arc commands", "[curves][io]") {
-  Scenario s;
-  s.name = "corner";
-  s.start = Point{5, -2};
-  s.goal = Point{-2, 5};
-  s.robot_radius = 5;
-  s.obstacles = {square_obstacle(-10, -10, 0, 0)};
+  WorldOptions options;
+  options.robot_radius = 5;
+  const World world({square_obstacle(-10, -10, 0, 0)}, options, {}, "corner");
   const CurvedPath curve{{{5, -2}}, {{5, 0}}, {{3, 4}, true}, {{0, 5}}, {{-2, 5}}};
   const std::vector<Point> polyline = curve_points(curve);
-  Figure plain{&s, nullptr, nullptr, "t", {}, {}};
+  Figure plain{&world, Point{5, -2}, Point{-2, 5}, nullptr, nullptr, "t", {}, {}};
   plain.style.palette = Palette::classic;
   plain.paths.push_back({"path", polyline, {}, {}, false});
   Figure curved = plain;

@@ -31,18 +31,18 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-Scenario two_squares() {
-  Scenario s;
-  s.name = "squares";
-  s.start = Point{0, 0};
-  s.goal = Point{10, 0};
-  s.robot_radius = 0.2;
+// Two squares (or none), a robot of radius 0.2 from (0, 0) to (10, 0).
+Problem two_squares(std::optional<Box> bounds = std::nullopt, bool squares = true) {
+  std::vector<Obstacle> obstacles;
   for (double x : {4.0, 40.0}) {  // the second far away: a crop leaves it out
     Obstacle o;
     o.polygons.push_back({{{x, -1}, {x + 2, -1}, {x + 2, 1}, {x, 1}}, {}});
-    s.obstacles.push_back(o);
+    if (squares) obstacles.push_back(o);
   }
-  return s;
+  WorldOptions options;
+  options.robot_radius = 0.2;
+  options.bounds = bounds;
+  return Problem(World(std::move(obstacles), options, {}, "squares"), "squares", Point{0, 0}, Point{10, 0});
 }
 
 }  // namespace
@@ -102,8 +102,8 @@ TEST_CASE("figure lengths: mm, px or a bare number, and anything else is refused
 }
 
 TEST_CASE("path figure: a legend entry per path with its length, each path its own dash and marker", "[figures]") {
-  const Scenario s = two_squares();
-  Figure f{&s, nullptr, nullptr, "three paths", {}, {}};
+  const Problem s = two_squares();
+  Figure f{&s.world, s.start, s.goal, nullptr, nullptr, "three paths", {}, {}};
   f.paths.push_back({"paper", {{0, 0}, {3, 2}, {7, 2}, {10, 0}}, {}, {}, false});
   f.paths.push_back({"pso", {{0, 0}, {3, -2}, {7, -2}, {10, 0}}, {}, 12.5, false});
   f.paths.push_back({"RRT*", {{0, 0}, {4, 3}, {10, 0}}, {}, {}, false});
@@ -130,8 +130,8 @@ TEST_CASE("path figure: a legend entry per path with its length, each path its o
 }
 
 TEST_CASE("path figure: title, size in mm, crop", "[figures]") {
-  const Scenario s = two_squares();
-  Figure f{&s, nullptr, nullptr, "A title", {}, {}};
+  const Problem s = two_squares();
+  Figure f{&s.world, s.start, s.goal, nullptr, nullptr, "A title", {}, {}};
   f.paths.push_back({"p", {{0, 0}, {5, 2}, {10, 0}}, {}, {}, false});
   REQUIRE(count(render_svg(f), ">A title<") == 2);  // <title> and the drawn title
   f.style.show_title = false;
@@ -154,9 +154,7 @@ TEST_CASE("path figure: title, size in mm, crop", "[figures]") {
   f.style.crop = true;
   REQUIRE(ticks_reach(render_svg(f)) <= 12);
   f.paths.clear();
-  Scenario bare = s;
-  bare.start.reset(), bare.goal.reset();
-  f.scenario = &bare;
+  f.start.reset(), f.goal.reset();
   REQUIRE_THROWS_AS(render_svg(f), InputError);  // nothing to crop to
 }
 
@@ -186,9 +184,8 @@ TEST_CASE("convergence plot: a flat series in a labelled narrow window, the opti
 }
 
 TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is traced line by line", "[figures]") {
-  Scenario s = two_squares();
-  s.bounds = Box{-1, -5, 11, 5};
-  const World world = make_world(s);
+  const Problem s = two_squares(Box{-1, -5, 11, 5});
+  const World& world = s.world;
   for (const char* planner : {"paper", "pso"}) {
     INFO(planner);
     SolveOptions o;
@@ -196,11 +193,11 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
     o.parameters = {{"particles", std::int64_t{30}}, {"iterations", std::int64_t{12}}};
     if (std::string(planner) == "paper") o.parameters["waypoints"] = std::int64_t{5};
     else o.parameters["clearance_weight"] = 2.0;  // so that the swarm runs
-    const Solution plain = solve(world, make_query(s), o);
+    const Solution plain = solve(world, s.query(), o);
     SwarmTrace trace;
     trace.keep = 7;
     o.swarm_trace = &trace;
-    const Solution traced = solve(world, make_query(s), o);
+    const Solution traced = solve(world, s.query(), o);
     INFO(traced.message);
     REQUIRE(traced.ok());
     REQUIRE(plain.path == traced.path);
@@ -231,7 +228,7 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
       REQUIRE_FALSE(trace.per_line);
       for (const SwarmSnapshot& shot : trace.snapshots) REQUIRE(shot.best.back() == *s.goal);
     }
-    SwarmFigure f{&s, &world.cspace(), &trace, nullptr, "swarm", {}};
+    SwarmFigure f{&world, s.start, s.goal, &world.cspace(), &trace, nullptr, "swarm", {}};
     const std::string strip = render_swarm_strip(f), animation = render_swarm_animation(f);
     REQUIRE(count(strip, ">iteration ") == 3);  // 0, 5 and the last (11): 20 is past it
     REQUIRE(strip.find(">iteration 11 (the last)<") != std::string::npos);
@@ -239,7 +236,7 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
     REQUIRE(count(animation, "<g visibility=\"visible\">") == 1);  // the still picture: the last frame
   }
   SwarmTrace none;
-  SwarmFigure f{&s, &world.cspace(), &none, nullptr, "swarm", {}};
+  SwarmFigure f{&world, s.start, s.goal, &world.cspace(), &none, nullptr, "swarm", {}};
   REQUIRE(render_swarm_strip(f).find("no swarm ran") != std::string::npos);
 }
 
@@ -349,18 +346,17 @@ void check_layout(const std::string& svg, double aspect) {
   REQUIRE(x_px == Approx(y_px).margin(0.05));
 }
 
-Scenario env(const std::string& name) {
-  Scenario s = load_scenario(std::string(PSOPLAN_DATA_DIR) + "/" + name + ".json");
-  complete_scenario(s, {});
+Problem env(const std::string& name) {
+  Problem s = load_problem(std::string(PSOPLAN_DATA_DIR) + "/" + name + ".json");
   return s;
 }
 
 }  // namespace
 
 TEST_CASE("figures at given sizes: the plot fills the page at equal aspect, centred, ticks on both axes, no text outside", "[figures]") {
-  const Scenario s4 = env("env4"), s1 = env("env1");
-  const World w4 = make_world(s4), w1 = make_world(s1);
-  const Solution p4 = solve(w4, make_query(s4)), p1 = solve(w1, make_query(s1));
+  const Problem s4 = env("env4"), s1 = env("env1");
+  const World &w4 = s4.world, &w1 = s1.world;
+  const Solution p4 = solve(w4, s4.query()), p1 = solve(w1, s1.query());
   REQUIRE(p4.ok());
   REQUIRE(p1.ok());
   const std::string title60 = "env1 at 85 mm: three planners compared on the same map, seed";  // 60 characters
@@ -368,7 +364,7 @@ TEST_CASE("figures at given sizes: the plot fills the page at equal aspect, cent
   REQUIRE(title60.size() == 60);
   struct Case {
     const char* name;
-    const Scenario* s;
+    const Problem* s;
     const World* w;
     const Solution* p;
     const char *width, *height;
@@ -385,14 +381,14 @@ TEST_CASE("figures at given sizes: the plot fills the page at equal aspect, cent
   };
   for (const Case& c : cases) {
     INFO(c.name);
-    Figure f{c.s, &c.w->cspace(), nullptr, c.title, {}, {}};
+    Figure f{c.w, c.s->start, c.s->goal, &c.w->cspace(), nullptr, c.title, {}, {}};
     f.paths.push_back({c.label, c.p->path, {}, c.p->validation->length, false});
     f.style.width = parse_figure_length(c.width, "--width");
     if (c.height) f.style.height = parse_figure_length(c.height, "--height");
     f.style.crop = c.crop;
     std::vector<std::string> warnings;
     const std::string svg = render_svg(f, &warnings);
-    const Box& b = *c.s->bounds;
+    const Box& b = *c.w->options().bounds;
     check_layout(svg, c.crop ? 0 : (b.ymax - b.ymin) / (b.xmax - b.xmin));
     INFO(svg);
     for (const std::string& w : warnings) INFO(w);
@@ -406,8 +402,8 @@ TEST_CASE("figures at given sizes: the plot fills the page at equal aspect, cent
 }
 
 TEST_CASE("figures: text that cannot fit even at 6 pt is cut with a warning, never silently", "[figures]") {
-  const Scenario s = two_squares();
-  Figure f{&s, nullptr, nullptr, std::string(150, 'W'), {}, {}};
+  const Problem s = two_squares();
+  Figure f{&s.world, s.start, s.goal, nullptr, nullptr, std::string(150, 'W'), {}, {}};
   f.paths.push_back({std::string(120, 'M'), {{0, 0}, {5, 2}, {10, 0}}, {}, {}, false});
   f.style.width = parse_figure_length("85mm", "--width");
   std::vector<std::string> warnings;
@@ -426,20 +422,17 @@ TEST_CASE("figures: text that cannot fit even at 6 pt is cut with a warning, nev
 }
 
 TEST_CASE("swarm figures of a run without a swarm say why, and warn", "[figures]") {
-  Scenario s = two_squares();
-  s.bounds = Box{-1, -5, 11, 5};
-  Scenario straight = s;
-  straight.obstacles.clear();
-  for (const Scenario* scenario : {&s, &straight}) {
-    const World world = make_world(*scenario);
+  const Problem s = two_squares(Box{-1, -5, 11, 5}), straight = two_squares(Box{-1, -5, 11, 5}, false);
+  for (const Problem* scenario : {&s, &straight}) {
+    const World& world = scenario->world;
     SolveOptions o;  // pso, only length counts: the guide is optimal (a straight line: trivially)
     SwarmTrace trace;
     o.swarm_trace = &trace;
-    REQUIRE(solve(world, make_query(*scenario), o).ok());
+    REQUIRE(solve(world, scenario->query(), o).ok());
     REQUIRE(trace.snapshots.empty());
     const bool is_straight = scenario == &straight;
     REQUIRE(trace.skipped == (is_straight ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide));
-    SwarmFigure f{scenario, &world.cspace(), &trace, nullptr, "swarm", {}};
+    SwarmFigure f{&world, scenario->start, scenario->goal, &world.cspace(), &trace, nullptr, "swarm", {}};
     f.style.width = parse_figure_length("85mm", "--width");
     for (int strip = 0; strip < 2; ++strip) {
       std::vector<std::string> warnings;
@@ -453,14 +446,14 @@ TEST_CASE("swarm figures of a run without a swarm say why, and warn", "[figures]
     }
   }
   // with a cost besides length the swarm runs: no warning
-  const World world = make_world(s);
+  const World& world = s.world;
   SolveOptions o;
   o.parameters = {{"clearance_weight", 2.0}, {"iterations", std::int64_t{5}}};
   SwarmTrace trace;
   o.swarm_trace = &trace;
-  REQUIRE(solve(world, make_query(s), o).ok());
+  REQUIRE(solve(world, s.query(), o).ok());
   REQUIRE(trace.skipped == SwarmSkip::none);
   std::vector<std::string> warnings;
-  render_swarm_strip(SwarmFigure{&s, &world.cspace(), &trace, nullptr, "swarm", {}}, &warnings);
+  render_swarm_strip(SwarmFigure{&world, s.start, s.goal, &world.cspace(), &trace, nullptr, "swarm", {}}, &warnings);
   REQUIRE(warnings.empty());
 }

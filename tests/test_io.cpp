@@ -14,11 +14,17 @@ namespace {
 
 using test::temp_file;
 
+// What a figure reads: the file alone, nothing required of it.
+LoadOptions as_read() {
+  LoadOptions o;
+  o.needs = FileNeeds::nothing;
+  return o;
+}
+
 std::string load_error(const std::string& name, const std::string& content) {
   std::string path = temp_file(name, content);
   try {
-    Scenario s = load_scenario(path);
-    complete_scenario(s, {});
+    load_problem(path);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -115,13 +121,12 @@ TEST_CASE("scenario JSON: fields, types and positions are checked", "[scenario]"
   const std::string good = R"J({"name": "t", "start": [0, 0], "goal": [5, 5], "robot_radius": 0.2,
     "bounds": [-1, -1, 6, 6],
     "obstacles": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))", {"circle": [4, 3, 0.5]}]})J";
-  Scenario s = load_scenario(temp_file("good.json", good));
-  complete_scenario(s, {});
-  REQUIRE(s.obstacles.size() == 2);
-  REQUIRE(s.obstacles[1].kind == Obstacle::Kind::circle);
-  REQUIRE(s.bounds->xmax == 6);
+  const Problem s = load_problem(temp_file("good.json", good));
+  REQUIRE(s.world.obstacles().size() == 2);
+  REQUIRE(s.world.obstacles()[1].kind == Obstacle::Kind::circle);
+  REQUIRE(s.world.options().bounds->xmax == 6);
   REQUIRE(s.warnings.empty());
-  const Scenario extra = parse_scenario("extra.json", R"J({"obstacles": [], "start": [0, 0], "goal": [1, 1], "robot_radius": 0, "colour": 3})J");
+  const Problem extra = parse_problem("extra.json", R"J({"obstacles": [], "start": [0, 0], "goal": [1, 1], "robot_radius": 0, "colour": 3})J");
   REQUIRE(extra.warnings.size() == 1);
   REQUIRE_THAT(extra.warnings[0], Catch::Contains("extra.json: unknown field \"colour\" ignored"));
 
@@ -156,12 +161,11 @@ TEST_CASE("polygon files: one obstacle per line, or one GEOMETRYCOLLECTION", "[s
   REQUIRE(read_polygon_file(gc).size() == 2);
   std::string bad = temp_file("bad.wkt", "POLYGON((0 0, 1 0, 1 1, 0 0))\nPOLYGON((0 0, 1 0, 1 1))\n");
   REQUIRE_THROWS_WITH(read_polygon_file(bad), Catch::Contains("bad.wkt:2: obstacle 1: ring is not closed"));
-  Scenario s = load_scenario(lines);
-  ScenarioOverrides ov;
-  ov.start = Point{-1, -1};
-  ov.goal = Point{10, 10};
-  ov.robot_radius = 0.1;
-  complete_scenario(s, ov);
+  LoadOptions ov;
+  ov.overrides.start = Point{-1, -1};
+  ov.overrides.goal = Point{10, 10};
+  ov.overrides.robot_radius = 0.1;
+  const Problem s = load_problem(lines, ov);
   REQUIRE(s.start->x == -1);
 }
 
@@ -171,10 +175,10 @@ TEST_CASE("a scenario names its obstacles, and a misspelt field names the closes
                Catch::Contains("noobs.json: obstacles: missing"));
   const std::string typo = temp_file("typo.json", R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1,
     "obstacle": ["POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))"]})J");
-  REQUIRE_THROWS_WITH(load_scenario(typo), Catch::Contains("obstacles: missing"));
-  const Scenario s = parse_scenario("t.json", R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1,
+  REQUIRE_THROWS_WITH(load_problem(typo), Catch::Contains("obstacles: missing"));
+  const Problem s = parse_problem("t.json", R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1,
     "obstacles": [], "robot_raduis": 1, "robot_radius_m": 2, "colour": 3})J");
-  REQUIRE(s.obstacles.empty());  // [] still means none
+  REQUIRE(s.world.obstacles().empty());  // [] still means none
   REQUIRE(s.warnings.size() == 3);
   REQUIRE_THAT(s.warnings[0], Catch::Contains("unknown field \"colour\" ignored") && !Catch::Contains("did you mean"));
   // JSON keys come sorted: colour, robot_radius_m, robot_raduis
@@ -187,14 +191,14 @@ TEST_CASE("a scenario names its obstacles, and a misspelt field names the closes
 
 TEST_CASE("a file whose content contradicts its extension is an error that says so", "[scenario]") {
   const std::string scenario = R"J({"start": [0, 0], "goal": [3, 3], "robot_radius": 0.1, "obstacles": []})J";
-  REQUIRE_THROWS_WITH(parse_scenario("s.wkt", scenario), Catch::Contains("s.wkt: the file is named .wkt but holds JSON"));
-  REQUIRE_THROWS_WITH(parse_scenario("s.geojson", scenario), Catch::Contains("s.geojson: not GeoJSON"));
-  REQUIRE_THROWS_WITH(parse_scenario("p.json", "POLYGON((1 1, 2 1, 2 2, 1 1))"),
+  REQUIRE_THROWS_WITH(parse_problem("s.wkt", scenario, as_read()), Catch::Contains("s.wkt: the file is named .wkt but holds JSON"));
+  REQUIRE_THROWS_WITH(parse_problem("s.geojson", scenario, as_read()), Catch::Contains("s.geojson: not GeoJSON"));
+  REQUIRE_THROWS_WITH(parse_problem("p.json", "POLYGON((1 1, 2 1, 2 2, 1 1))", as_read()),
                       Catch::Contains("not valid JSON") && Catch::Contains("holds WKT"));
-  REQUIRE_THROWS_WITH(parse_scenario("q.csv", "obstacles,start_x\n"), Catch::Contains("psoplan batch"));
+  REQUIRE_THROWS_WITH(parse_problem("q.csv", "obstacles,start_x\n", as_read()), Catch::Contains("psoplan batch"));
   // a scenario that names a scenario instead of an obstacle file
   temp_file("other.json", scenario);
-  REQUIRE_THROWS_WITH(load_scenario(temp_file("names.json", R"J({"start": [0, 0], "goal": [3, 3],
+  REQUIRE_THROWS_WITH(load_problem(temp_file("names.json", R"J({"start": [0, 0], "goal": [3, 3],
     "robot_radius": 0.1, "obstacles": "other.json"})J")), Catch::Contains("not an obstacle file"));
 }
 
@@ -202,16 +206,15 @@ TEST_CASE("GeoJSON given as a scenario is read as its obstacles", "[scenario][ge
   const std::string fc = R"J({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
     "geometry": {"type": "Polygon", "coordinates": [[[1, 1], [2, 1], [2, 2], [1, 2], [1, 1]]]}}]})J";
   for (const char* name : {"map.geojson", "map.json", "map"}) {
-    Scenario s = parse_scenario(name, fc);
-    REQUIRE(s.obstacles.size() == 1);
-    REQUIRE_THROWS_WITH(complete_scenario(s, {}), Catch::Contains("start: missing"));
-    ScenarioOverrides o;
-    o.start = Point{0, 0};
-    o.goal = Point{3, 3};
-    o.robot_radius = 0.1;
-    Scenario t = parse_scenario(name, fc);
-    complete_scenario(t, o);
-    const ValidationResult straight = validate_path({&t.obstacles, 0.1, std::nullopt, {0, 0}, {3, 3}}, {{0, 0}, {3, 3}});
+    const Problem s = parse_problem(name, fc, as_read());
+    REQUIRE(s.world.obstacles().size() == 1);
+    REQUIRE_THROWS_WITH(parse_problem(name, fc), Catch::Contains("start: missing"));
+    LoadOptions o;
+    o.overrides.start = Point{0, 0};
+    o.overrides.goal = Point{3, 3};
+    o.overrides.robot_radius = 0.1;
+    const Problem t = parse_problem(name, fc, o);
+    const ValidationResult straight = validate_path({&t.world.obstacles(), 0.1, std::nullopt, {0, 0}, {3, 3}}, {{0, 0}, {3, 3}});
     REQUIRE_FALSE(straight.valid);  // the wall is there
   }
 }

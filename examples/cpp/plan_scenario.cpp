@@ -12,14 +12,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    psoplan::Scenario scenario = psoplan::load_scenario(argv[1]);
-    psoplan::complete_scenario(scenario, {});  // start, goal and radius present and free
-    const psoplan::World world = psoplan::make_world(scenario);
+    // the world and the query: start, goal and radius present, the endpoints free (checked here)
+    const psoplan::Problem problem = psoplan::load_problem(argv[1]);
+    const psoplan::World& world = problem.world;
     psoplan::SolveOptions options;  // pso with its defaults
     if (argc > 2) options.seed = std::strtoull(argv[2], nullptr, 10);
-    const psoplan::Query query = psoplan::make_query(scenario);
+    const psoplan::Query query = problem.query();
     const psoplan::Solution solution = psoplan::solve(world, query, options);
-    std::cout << psoplan::plan_report_json({&solution, &world, scenario.name, query});
+    std::cout << psoplan::plan_report_json({&solution, &world, problem.name, query});
     if (argc > 3 && solution.ok())
       psoplan::write_files_atomically({{argv[3], psoplan::format_linestring(solution.path)}});
     return solution.ok() ? 0 : 1;

@@ -11,11 +11,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    psoplan::Scenario scenario = psoplan::load_scenario(argv[1]);
-    psoplan::complete_scenario(scenario, {});
-    const psoplan::World world = psoplan::make_world(scenario);
+    const psoplan::Problem problem = psoplan::load_problem(argv[1]);
+    const psoplan::World& world = problem.world;
     const std::vector<psoplan::Point> path = psoplan::read_path_file(argv[2]);
-    const psoplan::ValidationResult verdict = psoplan::validate(world, psoplan::make_query(scenario), path);
+    const psoplan::ValidationResult verdict = psoplan::validate(world, problem.query(), path);
     if (verdict.valid) {
       std::cout << "valid, length " << verdict.length << ", clearance " << verdict.clearance << "\n";
       return 0;

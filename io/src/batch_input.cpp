@@ -57,7 +57,7 @@ std::string read_number(const std::vector<std::string>& fields, const std::map<s
 // One data row (`row` counts data rows from 1) into `item`; a fault goes into item.error.
 void read_row(const std::vector<std::string>& f, const std::vector<std::string>& header,
               std::map<std::string, std::size_t>& col, const fs::path& folder,
-              const ScenarioOverrides& o, const std::string& obstacles_file, BatchItem& item) {
+              const FileOverrides& o, const std::string& obstacles_file, BatchItem& item) {
   static const std::vector<std::string> known{"obstacles", "start_x", "start_y", "goal_x", "goal_y",
                                               "radius", "xmin", "ymin", "xmax", "ymax"};
   for (std::size_t i = 0; i < header.size() && i < f.size(); ++i)
@@ -97,7 +97,7 @@ void read_row(const std::vector<std::string>& f, const std::vector<std::string>&
   item.parsed = fault.empty();
 }
 
-void expand_csv(const std::string& path, const ScenarioOverrides& o, const std::string& obstacles_file,
+void expand_csv(const std::string& path, const FileOverrides& o, const std::string& obstacles_file,
                 std::vector<BatchItem>& items) {
   std::istringstream in(read_text_file(path));
   std::string line;
@@ -181,7 +181,7 @@ void check_obstacles_file(const std::vector<std::string>& inputs, const std::str
 }  // namespace
 
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
-                                           const ScenarioOverrides& overrides,
+                                           const FileOverrides& overrides,
                                            const std::string& obstacles_file) {
   if (!obstacles_file.empty()) check_obstacles_file(inputs, obstacles_file);
   std::vector<BatchItem> items;

@@ -1,4 +1,4 @@
-#include "psoplan/io/scenario.h"
+#include "scenario_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -81,7 +81,7 @@ bool starts_like_wkt(const std::string& text) {
   return word == "POLYGON" || word == "MULTIPOLYGON" || word == "GEOMETRYCOLLECTION";
 }
 
-Scenario from_json(const std::string& path, const std::string& text) {
+ScenarioFile from_json(const std::string& path, const std::string& text) {
   json doc;
   try {
     doc = json::parse(text);
@@ -92,7 +92,7 @@ Scenario from_json(const std::string& path, const std::string& text) {
   }
   if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
   static const std::vector<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
-  Scenario s;
+  ScenarioFile s;
   for (const auto& [key, value] : doc.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
       s.warnings.push_back(path + ": unknown field \"" + key + "\" ignored" + did_you_mean(key, known));
@@ -140,16 +140,9 @@ Scenario from_json(const std::string& path, const std::string& text) {
   return s;
 }
 
-void check_endpoint(const Scenario& s, Point p, const std::string& what) {
-  std::string fault = endpoint_fault(s.obstacles, s.obstacle_names, *s.robot_radius, s.bounds, p);
-  if (!fault.empty()) bad(s.source, what, fault);
-}
-
 }  // namespace
 
-Scenario load_scenario(const std::string& path) { return parse_scenario(path, read_text_file(path)); }
-
-Scenario parse_scenario(const std::string& path, const std::string& text) {
+ScenarioFile parse_scenario_file(const std::string& path, const std::string& text) {
   std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(path + ": file is empty");
   if (text.find('\0') != std::string::npos)
@@ -163,40 +156,12 @@ Scenario parse_scenario(const std::string& path, const std::string& text) {
   const bool obstacles_only = kind == FileKind::wkt || kind == FileKind::geojson ||
                               (kind != FileKind::json && !json_text) || is_geojson_text(text);
   if (!obstacles_only) return from_json(path, text);
-  Scenario s;
+  ScenarioFile s;
   s.source = path;
   s.name = std::filesystem::path(path).stem().string();
   s.obstacles_file = path;
   s.obstacles = parse_obstacle_file(path, text, &s.obstacle_names, &s.warnings);
   return s;
-}
-
-std::string Scenario::describe_obstacle(std::size_t i) const {
-  return psoplan::describe_obstacle(i, obstacle_names);
-}
-
-void complete_scenario_for_figure(Scenario& s, const ScenarioOverrides& o) {
-  if (o.start) s.start = o.start;
-  if (o.goal) s.goal = o.goal;
-  if (o.robot_radius) s.robot_radius = o.robot_radius;
-  auto ok = [](Point p) { return acceptable_magnitude(p.x) && acceptable_magnitude(p.y); };
-  if (s.start && !ok(*s.start)) bad(s.source, "start", "not a finite point within 1e150 of the origin");
-  if (s.goal && !ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
-  if (s.robot_radius && (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius)))
-    bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
-  if (!s.robot_radius) return;
-  if (s.start) check_endpoint(s, *s.start, "start");
-  if (s.goal) check_endpoint(s, *s.goal, "goal");
-}
-
-void complete_scenario(Scenario& s, const ScenarioOverrides& o) {
-  if (o.start) s.start = o.start;
-  if (o.goal) s.goal = o.goal;
-  if (o.robot_radius) s.robot_radius = o.robot_radius;
-  if (!s.start) bad(s.source, "start", "missing (give it in the scenario or with --start X,Y)");
-  if (!s.goal) bad(s.source, "goal", "missing (give it in the scenario or with --goal X,Y)");
-  if (!s.robot_radius) bad(s.source, "robot_radius", "missing (give it in the scenario or with --radius R)");
-  complete_scenario_for_figure(s, {});
 }
 
 }  // namespace psoplan

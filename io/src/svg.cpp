@@ -95,7 +95,7 @@ void draw_legend(std::ostringstream& o, const std::vector<LegendEntry>& entries,
 }
 
 std::vector<LegendEntry> legend_entries(const Figure& f) {
-  const Scenario& s = *f.scenario;
+  const Scene s = scene_of(f);
   std::vector<LegendEntry> e;
   if (!s.obstacles.empty()) e.push_back({LegendEntry::obstacle, "obstacle"});
   if (f.cspace) {
@@ -401,7 +401,7 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 }  // namespace
 
 std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
-  const Scenario& s = *f.scenario;
+  const Scene s = scene_of(f);
   const Palette palette = f.style.palette;
   const Colours& k = colours(palette);
   const Box world = world_box(f);

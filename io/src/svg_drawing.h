@@ -379,10 +379,25 @@ inline std::vector<Point> drawn_points(const FigurePath& p) {
   return out;
 }
 
+// What the drawing code reads of a figure's problem: the world's obstacles, radius and bounds,
+// and the endpoints given.
+struct Scene {
+  const std::vector<Obstacle>& obstacles;
+  std::optional<Point> start, goal;
+  std::optional<double> robot_radius;
+  std::optional<Box> bounds;
+  std::string name;
+};
+template <class F>
+Scene scene_of(const F& f) {
+  const World& w = *f.world;
+  return {w.obstacles(), f.start, f.goal, w.robot_radius(), w.options().bounds, w.source()};
+}
+
 // The world window: the bounds, or everything drawn plus a 5 % margin; with crop, the paths
 // (and start and goal) plus a margin of 8 % of their extent, at least three robot radii.
 inline Box world_box(const Figure& f) {
-  const Scenario& s = *f.scenario;
+  const Scene s = scene_of(f);
   if (f.style.crop) {
     Box b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
           -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -522,7 +537,7 @@ inline std::string size_attributes(const FigureStyle& st, double width_px, doubl
 
 // The grid lines, the C-space (the true disk's curve polygons, or the k-gon's polygons) and the
 // obstacles.
-inline void draw_world(std::ostringstream& o, const Canvas& c, const Scenario& s, const ConfigurationSpace* cspace,
+inline void draw_world(std::ostringstream& o, const Canvas& c, const Scene& s, const ConfigurationSpace* cspace,
                 const std::vector<GridLine>* grid, const Colours& k) {
   if (grid)
     for (const GridLine& g : *grid) {

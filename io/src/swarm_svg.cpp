@@ -49,13 +49,13 @@ void draw_swarm(std::ostringstream& o, const Canvas& c, const std::vector<const 
   o << polyline_svg(c, best, k.paths[0], 2.2);
 }
 
-void draw_endpoints(std::ostringstream& o, const Canvas& c, const Scenario& s, const Colours& k) {
+void draw_endpoints(std::ostringstream& o, const Canvas& c, const Scene& s, const Colours& k) {
   if (s.start) o << mark_svg(Mark::circle, c.X(s.start->x), c.Y(s.start->y), k.start, 4);
   if (s.goal) o << mark_svg(Mark::square, c.X(s.goal->x), c.Y(s.goal->y), k.goal, 4);
 }
 
 // The paper's path at an iteration: start, each line's gbest then, goal.
-std::vector<Point> paper_path_at(const TraceIndex& t, int iteration, const Scenario& s) {
+std::vector<Point> paper_path_at(const TraceIndex& t, int iteration, const Scene& s) {
   std::vector<Point> path;
   if (s.start) path.push_back(*s.start);
   for (int stage = 0; stage < t.stages; ++stage)
@@ -131,7 +131,7 @@ std::string no_swarm_page(const SwarmTrace& t, double width, double top, std::ve
 }
 
 Box swarm_world(const SwarmFigure& f) {
-  Figure plain{f.scenario, f.cspace, nullptr, "", {}, f.style};
+  Figure plain{f.world, f.start, f.goal, f.cspace, nullptr, "", {}, f.style};
   if (f.style.crop)
     for (const SwarmSnapshot& s : f.trace->snapshots) {
       plain.paths.push_back({"", s.best, {}, {}, false});
@@ -143,7 +143,7 @@ Box swarm_world(const SwarmFigure& f) {
 }  // namespace
 
 std::string render_swarm_strip(const SwarmFigure& f, std::vector<std::string>* warnings) {
-  const Scenario& s = *f.scenario;
+  const Scene s = scene_of(f);
   const SwarmTrace& trace = *f.trace;
   const Colours& k = colours(f.style.palette);
   const TraceIndex t(trace);
@@ -192,7 +192,7 @@ std::string render_swarm_strip(const SwarmFigure& f, std::vector<std::string>* w
 }
 
 std::string render_swarm_animation(const SwarmFigure& f, std::vector<std::string>* warnings) {
-  const Scenario& s = *f.scenario;
+  const Scene s = scene_of(f);
   const SwarmTrace& trace = *f.trace;
   const Colours& k = colours(f.style.palette);
   const TraceIndex t(trace);

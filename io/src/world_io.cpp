@@ -9,37 +9,85 @@
 
 #include "psoplan/io/errors.h"
 #include "psoplan/io/obstacle_file.h"
+#include "psoplan/io/files.h"
 #include "psoplan/io/wkt.h"
+#include "scenario_file.h"
 
 namespace psoplan {
 
-World make_world(const Scenario& s, int disk_sides, CSpaceModel cspace) {
-  WorldOptions o;
-  o.cspace = cspace;
-  o.robot_radius = s.robot_radius.value_or(0);
-  o.bounds = s.bounds;
-  o.disk_sides = disk_sides;
-  return World(s.obstacles, o, s.obstacle_names, s.source);
+namespace {
+
+[[noreturn]] void bad(const std::string& file, const std::string& element, const std::string& fault) {
+  throw InputError(file + ": " + element + ": " + fault);
 }
 
-Query make_query(const Scenario& s) { return {*s.start, *s.goal}; }
+void apply(const FileOverrides& o, ScenarioFile& s) {
+  if (o.start) s.start = o.start;
+  if (o.goal) s.goal = o.goal;
+  if (o.robot_radius) s.robot_radius = o.robot_radius;
+  if (o.bounds) s.bounds = o.bounds;
+}
 
-Scenario figure_scenario(const World& w, std::optional<Point> start, std::optional<Point> goal) {
-  Scenario s;
-  s.name = s.source = w.source();
-  s.obstacles = w.obstacles();
-  s.obstacle_names = w.obstacle_names();
-  s.robot_radius = w.robot_radius();
-  s.bounds = w.options().bounds;
-  s.start = start;
-  s.goal = goal;
+// The values `needs` asks for are present, and those present are in range (before the World,
+// whose own checks would not name the file).
+void check_values(const ScenarioFile& s, const LoadOptions& o) {
+  const std::string hint = "missing (give it in the scenario";
+  if (o.needs == FileNeeds::query && !s.start) bad(s.source, "start", hint + o.hints.start + ")");
+  if (o.needs == FileNeeds::query && !s.goal) bad(s.source, "goal", hint + o.hints.goal + ")");
+  if (o.needs != FileNeeds::nothing && !s.robot_radius) bad(s.source, "robot_radius", hint + o.hints.robot_radius + ")");
+  auto ok = [](Point p) { return acceptable_magnitude(p.x) && acceptable_magnitude(p.y); };
+  if (s.start && !ok(*s.start)) bad(s.source, "start", "not a finite point within 1e150 of the origin");
+  if (s.goal && !ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
+  if (s.robot_radius && (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius)))
+    bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
+}
+
+ScenarioFile read_file(const std::string& path, const std::string& text, const LoadOptions& o) {
+  if (!o.obstacles_only) return parse_scenario_file(path, text);
+  ScenarioFile s;
+  s.source = s.obstacles_file = path;
+  s.obstacles = parse_obstacle_file(path, text, &s.obstacle_names, &s.warnings);
   return s;
 }
 
-World load_world(const std::string& path, const WorldOptions& options, std::vector<std::string>* warnings) {
-  std::vector<std::string> names;
-  std::vector<Obstacle> obstacles = read_obstacle_file(path, &names, warnings);
-  return World(std::move(obstacles), options, std::move(names), path);
+}  // namespace
+
+Problem parse_problem(const std::string& path, const std::string& text, const LoadOptions& o) {
+  ScenarioFile s = read_file(path, text, o);
+  if (o.on_warning) {
+    for (const std::string& w : s.warnings) o.on_warning(w);
+    s.warnings.clear();
+  }
+  apply(o.overrides, s);
+  if (o.needs == FileNeeds::world) s.start.reset(), s.goal.reset();
+  check_values(s, o);
+  WorldOptions w;
+  w.robot_radius = s.robot_radius.value_or(0);
+  w.bounds = s.bounds;
+  w.disk_sides = o.disk_sides;
+  w.cspace = o.cspace;
+  Problem p(World(std::move(s.obstacles), w, std::move(s.obstacle_names), s.source), s.name, s.start, s.goal);
+  p.radius_given = s.robot_radius.has_value();
+  p.obstacles_file = s.obstacles_file;
+  p.warnings = std::move(s.warnings);
+  p.from_scenario = s.obstacles_file != path;
+  // the endpoints once, here: exactly, against the world they will be planned or drawn in
+  for (const auto& [what, point] : {std::pair{"start", p.start}, std::pair{"goal", p.goal}}) {
+    if (!point || !p.radius_given) continue;
+    const std::string fault = p.world.endpoint_fault(*point);
+    if (!fault.empty()) bad(path, what, fault);
+  }
+  return p;
+}
+
+Problem load_problem(const std::string& path, const LoadOptions& options) {
+  return parse_problem(path, read_text_file(path), options);
+}
+
+Query Problem::query() const {
+  if (!start) bad(world.source(), "start", "missing");
+  if (!goal) bad(world.source(), "goal", "missing");
+  return {*start, *goal};
 }
 
 World world_from_wkt(const std::vector<std::string>& polygons, const std::vector<Circle>& circles,
@@ -115,11 +163,17 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
   if (builder) {
     std::shared_ptr<const World> world;
     try {
-      std::vector<std::string> warnings;
-      World w = load_world(file, options, &warnings);
-      adopt_prepared(w);
-      world = std::make_shared<const World>(std::move(w));
-      for (const std::string& warning : warnings) std::cerr << "psoplan: warning: " << warning << "\n";
+      LoadOptions load;
+      load.overrides.robot_radius = options.robot_radius;
+      load.overrides.bounds = options.bounds;
+      load.disk_sides = options.disk_sides;
+      load.cspace = options.cspace;
+      load.needs = FileNeeds::world;
+      load.obstacles_only = true;
+      Problem p = load_problem(file, load);
+      adopt_prepared(p.world);
+      world = std::make_shared<const World>(std::move(p.world));
+      for (const std::string& warning : p.warnings) std::cerr << "psoplan: warning: " << warning << "\n";
     } catch (const std::exception& e) {
       entry->error = e.what();
     }

@@ -95,18 +95,32 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
   return py::make_tuple(world, warnings);
 }
 
+// How a Python user gives what a scenario file lacks (the library's messages say the rest).
+MissingHints python_hints() {
+  const std::string obstacle_file = "; an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
+                                    ".plan(start, goal)";
+  return {obstacle_file, obstacle_file, obstacle_file};
+}
+
+LoadOptions load_options(std::int64_t sides, const std::string& cspace, FileNeeds needs) {
+  LoadOptions o;
+  o.disk_sides = disk_sides(sides);
+  o.cspace = cspace_model(cspace);
+  o.needs = needs;
+  o.hints = python_hints();
+  return o;
+}
+
 // World.from_file: an obstacle file's world. A scenario file is named as one, with the call that reads it.
 py::tuple world_from_file(const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds,
                           std::int64_t sides, const std::string& cspace) {
-  const std::string text = read_text_file(path);
-  if (kind_from_extension(path) == FileKind::json && starts_like_json(text) && !is_geojson_text(text))
+  LoadOptions o = load_options(sides, cspace, FileNeeds::world);
+  o.overrides.robot_radius = r;
+  o.overrides.bounds = to_box(bounds);
+  Problem p = as_input_error(path, [&] { return load_problem(path, o); });
+  if (p.from_scenario)
     throw InputError(path + ": a scenario file, not an obstacle file: read it with psoplan.load_scenario(\"" + path + "\")");
-  std::vector<std::string> names, warnings;
-  std::vector<Obstacle> obstacles = parse_obstacle_file(path, text, &names, &warnings);
-  auto world = as_input_error(path, [&] {
-    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides, cspace), std::move(names), path);
-  });
-  return py::make_tuple(world, warnings);
+  return py::make_tuple(std::make_shared<World>(std::move(p.world)), p.warnings);
 }
 
 py::array_t<double> points_array(const std::vector<Point>& path) {
@@ -255,11 +269,10 @@ py::tuple svg(const std::shared_ptr<World>& world, const py::object& path_in, bo
   if (!s && !path.empty()) s = path.front();
   if (!g && !path.empty()) g = path.back();
   if (show_grid && !(s && g)) throw InputError("show_grid: the grid lines need a start and a goal (or a path)");
-  const Scenario scenario = figure_scenario(*world, s, g);
   const ConfigurationSpace& cs = world->cspace();
   std::vector<GridLine> grid;
   if (show_grid) grid = make_grid_lines(*s, *g, 100, grid_clip_box(*s, *g, cs.free_box(), cs.extent()));
-  Figure f{&scenario, &cs, show_grid ? &grid : nullptr, title.value_or(world->source()), {}, {}};
+  Figure f{world.get(), s, g, &cs, show_grid ? &grid : nullptr, title.value_or(world->source()), {}, {}};
   if (!path.empty()) {
     FigurePath p;
     p.label = "path";
@@ -294,26 +307,14 @@ py::list planners() {
   return out;
 }
 
-// What a scenario lacks, said the Python way (the library's message names the CLI's flags).
-void check_scenario_complete(const Scenario& s) {
-  const std::string obstacle_file = "an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
-                                    ".plan(start, goal)";
-  if (!s.start) throw InputError(s.source + ": start: missing (give it in the scenario; " + obstacle_file + ")");
-  if (!s.goal) throw InputError(s.source + ": goal: missing (give it in the scenario; " + obstacle_file + ")");
-  if (!s.robot_radius)
-    throw InputError(s.source + ": robot_radius: missing (give it in the scenario; " + obstacle_file + ")");
-}
-
 py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace) {
-  Scenario s = load_scenario(path);
-  check_scenario_complete(s);
-  complete_scenario(s, {});
+  Problem p = load_problem(path, load_options(sides, cspace, FileNeeds::query));
   py::dict d;
-  d["world"] = std::make_shared<World>(make_world(s, disk_sides(sides), cspace_model(cspace)));
-  d["start"] = py::make_tuple(s.start->x, s.start->y);
-  d["goal"] = py::make_tuple(s.goal->x, s.goal->y);
-  d["name"] = s.name;
-  d["warnings"] = s.warnings;
+  d["start"] = py::make_tuple(p.start->x, p.start->y);
+  d["goal"] = py::make_tuple(p.goal->x, p.goal->y);
+  d["name"] = p.name;
+  d["warnings"] = p.warnings;
+  d["world"] = std::make_shared<World>(std::move(p.world));
   return d;
 }
 

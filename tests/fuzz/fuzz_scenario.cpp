@@ -4,6 +4,7 @@
 // input must come back as InputError; a planned path the validator rejects is a bug (trap).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "psoplan/psoplan.h"
@@ -12,9 +13,9 @@ using namespace psoplan;
 
 namespace {
 
-std::size_t vertex_count(const Scenario& s) {
+std::size_t vertex_count(const World& w) {
   std::size_t n = 0;
-  for (const Obstacle& o : s.obstacles) {
+  for (const Obstacle& o : w.obstacles()) {
     n += o.kind == Obstacle::Kind::circle ? 32 : 0;
     for (const Polygon& p : o.polygons) {
       n += p.outer.size();
@@ -30,22 +31,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   // no extension: JSON when it starts with '{' or '[', else a polygon file
   const std::string name = "fuzz-scenario";
-  Scenario s;
+  std::optional<Problem> s;
   try {
-    s = parse_scenario(name, text);
-    ScenarioOverrides o;
-    if (!s.start) o.start = Point{0, 0};
-    if (!s.goal) o.goal = Point{3, 2};
-    if (!s.robot_radius) o.robot_radius = 0.1;
-    complete_scenario(s, o);
+    // what the file lacks, given as the CLI's --start, --goal, --radius would give it
+    LoadOptions as_read;
+    as_read.needs = FileNeeds::nothing;
+    as_read.disk_sides = 8;
+    const Problem read = parse_problem(name, text, as_read);
+    LoadOptions o = as_read;
+    o.needs = FileNeeds::query;
+    if (!read.start) o.overrides.start = Point{0, 0};
+    if (!read.goal) o.overrides.goal = Point{3, 2};
+    if (!read.radius_given) o.overrides.robot_radius = 0.1;
+    s.emplace(parse_problem(name, text, o));
   } catch (const InputError&) {
     return 0;
   }
-  if (s.obstacles.size() > 8 || vertex_count(s) > 96 || *s.robot_radius > 1e6) return 0;
+  const World& world = s->world;
+  if (world.obstacles().size() > 8 || vertex_count(world) > 96 || world.robot_radius() > 1e6) return 0;
   // as `plan` does: World and solve (the margin escape, planning, exact validation); a path
   // solve calls ok must also pass validate, and none may fail validation (internal_error)
-  const World world = make_world(s, 8);
-  const Query query = make_query(s);
+  const Query query = s->query();
   SolveOptions visibility, pso;
   visibility.planner = "visibility";
   pso.parameters = {{"particles", std::int64_t{5}}, {"iterations", std::int64_t{5}},

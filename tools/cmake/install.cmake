@@ -24,7 +24,6 @@ set(PSOPLAN_PUBLIC_HEADERS
   io/include/psoplan/io/obstacle_file.h
   io/include/psoplan/io/prepared_world.h
   io/include/psoplan/io/report.h
-  io/include/psoplan/io/scenario.h
   io/include/psoplan/io/svg.h
   io/include/psoplan/io/wkt.h
   io/include/psoplan/io/world_io.h)

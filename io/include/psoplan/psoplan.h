@@ -17,7 +17,6 @@
 #include "psoplan/io/obstacle_file.h"
 #include "psoplan/io/prepared_world.h"
 #include "psoplan/io/report.h"
-#include "psoplan/io/scenario.h"
 #include "psoplan/io/svg.h"
 #include "psoplan/io/wkt.h"
 #include "psoplan/io/world_io.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
-#include "psoplan/io/scenario.h"
+#include "psoplan/io/world_io.h"
 
 namespace psoplan {
 
@@ -36,7 +36,7 @@ struct BatchItem {
 // are an `obstacles_file` that cannot be read and one given with no CSV among the inputs.
 // Throws InputError for a CSV without the required header or a missing input.
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
-                                           const ScenarioOverrides& overrides = {},
+                                           const FileOverrides& overrides = {},
                                            const std::string& obstacles_file = {});
 
 }  // namespace psoplan

@@ -8,7 +8,6 @@
 
 #include "psoplan/geometry/validation.h"
 #include "psoplan/geometry/world.h"
-#include "psoplan/io/scenario.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
-#include "psoplan/io/scenario.h"
+#include "psoplan/geometry/world.h"
 #include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/swarm_trace.h"
 
@@ -45,8 +45,11 @@ struct FigurePath {
   bool mark_vertices = false;       // a dot at each vertex (the paper's waypoints)
 };
 
+// What a figure draws of the problem: the world (a radius of 0 draws no robot disk) and the
+// endpoints when given.
 struct Figure {
-  const Scenario* scenario = nullptr;
+  const World* world = nullptr;
+  std::optional<Point> start, goal;
   const ConfigurationSpace* cspace = nullptr;   // drawn (dashed outline) when given
   const std::vector<GridLine>* grid = nullptr;  // drawn when given (--show-grid)
   std::string title;
@@ -75,7 +78,8 @@ std::string render_convergence_svg(const ConvergenceFigure& figure, std::vector<
 // particles as paths and gbest's path; the paper's planner line by line, its particles on the
 // line and the path so far ending at gbest.
 struct SwarmFigure {
-  const Scenario* scenario = nullptr;
+  const World* world = nullptr;
+  std::optional<Point> start, goal;
   const ConfigurationSpace* cspace = nullptr;
   const SwarmTrace* trace = nullptr;
   const std::vector<GridLine>* grid = nullptr;  // drawn faint when given

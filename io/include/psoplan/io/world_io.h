@@ -1,7 +1,9 @@
 #pragma once
-// Worlds from files: a scenario, a polygon or GeoJSON file, WKT strings; and the cache that
-// shares one World (and so one C-space and corner graph) between the queries that use it.
+// Worlds from files: one load function for a scenario JSON, a WKT polygon file or a GeoJSON
+// file (a World, and the query the file poses); WKT strings; and the cache that shares one
+// World (and so one C-space and corner graph) between the queries that use it.
 #include <cstddef>
+#include <functional>
 #include <list>
 #include <map>
 #include <memory>
@@ -12,22 +14,74 @@
 #include <vector>
 
 #include "psoplan/geometry/world.h"
-#include "psoplan/io/scenario.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan {
 
-// The world of a completed scenario (complete_scenario), and its query.
-World make_world(const Scenario& scenario, int disk_sides = 32, CSpaceModel cspace = CSpaceModel::disk);
-Query make_query(const Scenario& scenario);
-// The other way: what a figure (svg.h) draws of a world, with the endpoints when given.
-Scenario figure_scenario(const World& world, std::optional<Point> start = std::nullopt,
-                         std::optional<Point> goal = std::nullopt);
+// Values the caller gives beside a file (the CLI's --start, --goal, --radius; a queries CSV
+// row's radius and bounds): each one given replaces the file's own.
+struct FileOverrides {
+  std::optional<Point> start, goal;
+  std::optional<double> robot_radius;
+  std::optional<Box> bounds;
+};
 
-// The world of a polygon file or GeoJSON file (see obstacle_file.h); throws InputError.
-// `warnings` (optional) receives what was read but ignored.
-World load_world(const std::string& path, const WorldOptions& options,
-                 std::vector<std::string>* warnings = nullptr);
+// What a caller needs of a file beyond its obstacles: a missing one is bad input.
+enum class FileNeeds {
+  nothing,  // a figure: the endpoints and radius the file (or the overrides) give, if any
+  world,    // a world alone (to prepare): the robot radius; any endpoints are ignored
+  radius,   // a world to judge paths in: the robot radius; the endpoints given are checked
+  query,    // a world to plan in: start, goal and radius
+};
+
+// How the caller's user gives a value the file lacks: the text after "missing (give it in the
+// scenario" (the CLI's " or with --start X,Y", Python's keyword).
+struct MissingHints {
+  std::string start = " or in LoadOptions::overrides.start";
+  std::string goal = " or in LoadOptions::overrides.goal";
+  std::string robot_radius = " or in LoadOptions::overrides.robot_radius";
+};
+
+struct LoadOptions {
+  FileOverrides overrides;
+  int disk_sides = 32;                     // as WorldOptions
+  CSpaceModel cspace = CSpaceModel::disk;  // as WorldOptions
+  FileNeeds needs = FileNeeds::query;
+  MissingHints hints;
+  // Called with each warning as soon as it is read (so a caller shows them also when a later
+  // check throws); when unset they are kept in Problem::warnings.
+  std::function<void(const std::string&)> on_warning;
+  // true: the file must hold obstacles only (a scenario JSON is refused, as read_obstacle_file
+  // refuses it): the obstacle file a queries CSV row names.
+  bool obstacles_only = false;
+};
+
+// A file read: the world, and what the file says of the query on it.
+struct Problem {
+  explicit Problem(World w, std::string n = "", std::optional<Point> s = std::nullopt,
+                   std::optional<Point> g = std::nullopt)
+      : world(std::move(w)), name(std::move(n)), start(s), goal(g) {}
+
+  World world;
+  std::string name;                  // the scenario's "name", else the file's stem
+  std::optional<Point> start, goal;  // the file's or the overrides' (both present for FileNeeds::query)
+  bool radius_given = true;          // false: neither gave one (FileNeeds::nothing), the world's radius is 0
+  std::string obstacles_file;        // the polygon / GeoJSON file the obstacles came from (maybe the file itself)
+  std::vector<std::string> warnings;  // read but ignored (unknown fields, z coordinates): the caller shows them
+  bool from_scenario = false;        // the file was a scenario JSON (not an obstacle file)
+
+  // start and goal; InputError "<source>: start: missing" when one is not known.
+  Query query() const;
+};
+
+// Reads a scenario JSON, or an obstacle file (WKT polygon file or GeoJSON, told apart by name
+// and content, see obstacle_file.h) whose start, goal and radius come from the overrides, and
+// checks once what `needs` asks: the values present and needed, the radius finite and >= 0, and
+// each endpoint given (when the radius is known) against the world (World::endpoint_fault).
+// Throws InputError "file: element: fault".
+Problem load_problem(const std::string& path, const LoadOptions& options = {});
+// The same on text already read; `path` names it in messages and anchors relative file names.
+Problem parse_problem(const std::string& path, const std::string& text, const LoadOptions& options = {});
 
 // A world from WKT POLYGON / MULTIPOLYGON strings (one obstacle each) and circles; throws
 // InputError naming the string ("wkt[2]: ...").

@@ -1,0 +1,28 @@
+#pragma once
+// Internal: what a scenario or obstacle file says, as read (load_problem in world_io.h turns it
+// into a World and its query; nothing outside io/src sees this).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct ScenarioFile {
+  std::string name;
+  std::string source;  // the file it was read from
+  std::optional<Point> start, goal;
+  std::optional<double> robot_radius;
+  std::optional<Box> bounds;
+  std::vector<Obstacle> obstacles;  // normalised
+  std::vector<std::string> obstacle_names;  // "obstacles[3]" or "file.wkt:4", one per obstacle
+  std::string obstacles_file;  // the polygon file the obstacles came from, if any
+  std::vector<std::string> warnings;  // e.g. unknown JSON fields (ignored)
+};
+
+// A JSON scenario, or a WKT / GeoJSON obstacle file (anything not starting with '{', or named
+// so). Throws InputError.
+ScenarioFile parse_scenario_file(const std::string& path, const std::string& text);
+
+}  // namespace psoplan
