@@ -8,6 +8,7 @@ add_executable(psoplan_tests
   test_validator.cpp
   test_curves.cpp
   test_io.cpp
+  test_problem.cpp
   test_figures.cpp
   test_gis_input.cpp
   test_planner.cpp
