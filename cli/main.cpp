@@ -306,21 +306,32 @@ void add_figure_flags(CLI::App* cmd, FigureOptions& f) {
   cmd->add_flag("--no-legend", f.no_legend, "no legend");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
-               "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input, usage or "
-               "unwritable output, 3 internal error, 4 time limit reached (--time-limit; status timeout)."};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "psoplan " PSOPLAN_VERSION);
-
+// Every subcommand's options as parsed, and the subcommand given.
+struct CommandLine {
+  CLI::App* plan_cmd = nullptr;
+  CLI::App *prepare_cmd = nullptr, *validate_cmd = nullptr, *render_cmd = nullptr;
+  CLI::App *batch_cmd = nullptr, *merge_cmd = nullptr, *planners_cmd = nullptr;
   PlanOptions plan;
   CommonFlags plan_flags;
   PlannerFlags plan_planner;
-  CLI::App* plan_cmd = app.add_subcommand("plan", "plan a path and write its figure, WKT and report");
-  add_common(plan_cmd, plan.common, plan_flags, true);
-  add_planner_flags(plan_cmd, plan_planner);
+  bool curves = false;
+  PrepareOptions prepare;
+  CommonFlags prepare_flags;
+  ValidateOptions validate;
+  CommonFlags validate_flags;
+  RenderOptions render;
+  CommonFlags render_flags;
+  BatchOptions batch;
+  CommonFlags batch_flags;
+  PlannerFlags batch_planner;
+  MergeOptions merge;
+
+  std::vector<CLI::App*> commands() const {
+    return {plan_cmd, prepare_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd};
+  }
+};
+
+void add_plan_outputs(CLI::App* plan_cmd, PlanOptions& plan, bool& curves) {
   plan_cmd->add_option("--convergence-svg", plan.convergence_svg,
                        "pso and paper: plot the best cost per iteration (paper: summed over its grid lines)");
   plan_cmd->add_flag("--convergence-log", plan.convergence_log, "log scale for --convergence-svg");
@@ -338,7 +349,6 @@ int main(int argc, char** argv) {
       ->default_str("auto");
   plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
   plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING (with --curves: a COMPOUNDCURVE)");
-  bool curves = false;
   plan_cmd->add_flag("--curves", curves,
                      "--wkt and --svg: the true disk's route itself, tangent segments and CIRCULARSTRING arcs "
                      "(judged exactly as a curve), instead of the polyline that circumscribes its arcs; an error without "
@@ -349,44 +359,48 @@ int main(int argc, char** argv) {
                        "within ~1e-10) as WKT MULTISURFACE of CURVEPOLYGONs; in the kgon model as --kgon-cspace-wkt");
   plan_cmd->add_option("--kgon-cspace-wkt", plan.kgon_cspace_wkt,
                        "write the C-space of the K-gon that contains the disk (--disk-sides) as a WKT MULTIPOLYGON");
-  plan_cmd->add_flag("--show-grid", plan.show_grid, "draw the grid lines (and the path's waypoints) in the figure");
-  add_figure_flags(plan_cmd, plan.figure);
-  plan_cmd->add_option("--world", plan.world_file,
+}
+
+void add_plan(CLI::App& app, CommandLine& c) {
+  c.plan_cmd = app.add_subcommand("plan", "plan a path and write its figure, WKT and report");
+  CLI::App* plan_cmd = c.plan_cmd;
+  add_common(plan_cmd, c.plan.common, c.plan_flags, true);
+  add_planner_flags(plan_cmd, c.plan_planner);
+  add_plan_outputs(plan_cmd, c.plan, c.curves);
+  plan_cmd->add_flag("--show-grid", c.plan.show_grid, "draw the grid lines (and the path's waypoints) in the figure");
+  add_figure_flags(plan_cmd, c.plan.figure);
+  plan_cmd->add_option("--world", c.plan.world_file,
                        "take the C-space from this prepared world (psoplan prepare) instead of building it; "
                        "refused unless made from these obstacles, radius, bounds, disk sides and --cspace");
+}
 
-  PrepareOptions prepare;
-  CommonFlags prepare_flags;
-  CLI::App* prepare_cmd =
+void add_prepare_validate_render(CLI::App& app, CommandLine& c) {
+  c.prepare_cmd =
       app.add_subcommand("prepare", "build a world's C-space once and write it as a prepared world for plan and batch --world");
-  add_common(prepare_cmd, prepare.common, prepare_flags, true);
-  prepare_cmd->add_option("-o,--out", prepare.out, "the prepared world file to write")->required();
-  for (const char* unused : {"--start", "--goal"}) prepare_cmd->remove_option(prepare_cmd->get_option(unused));
+  add_common(c.prepare_cmd, c.prepare.common, c.prepare_flags, true);
+  c.prepare_cmd->add_option("-o,--out", c.prepare.out, "the prepared world file to write")->required();
+  for (const char* unused : {"--start", "--goal"}) c.prepare_cmd->remove_option(c.prepare_cmd->get_option(unused));
 
-  ValidateOptions validate;
-  CommonFlags validate_flags;
-  CLI::App* validate_cmd = app.add_subcommand("validate", "check a WKT path (LINESTRING or curve) exactly against the true disk");
-  add_common(validate_cmd, validate.common, validate_flags, false);  // the true disk: no K-gon
-  validate_cmd->add_option("path", validate.path_file, "path file: one WKT LINESTRING, CIRCULARSTRING or COMPOUNDCURVE (arcs judged exactly)")->required();
-  validate_cmd->add_option("--json", validate.json, "write the JSON verdict ('-' for stdout)");
+  c.validate_cmd = app.add_subcommand("validate", "check a WKT path (LINESTRING or curve) exactly against the true disk");
+  add_common(c.validate_cmd, c.validate.common, c.validate_flags, false);  // the true disk: no K-gon
+  c.validate_cmd->add_option("path", c.validate.path_file, "path file: one WKT LINESTRING, CIRCULARSTRING or COMPOUNDCURVE (arcs judged exactly)")->required();
+  c.validate_cmd->add_option("--json", c.validate.json, "write the JSON verdict ('-' for stdout)");
 
-  RenderOptions render;
-  CommonFlags render_flags;
-  CLI::App* render_cmd = app.add_subcommand("render", "draw a scenario (and a path) without planning");
-  add_common(render_cmd, render.common, render_flags, true);
-  render_cmd->add_option("--path", render.path_files,
+  CLI::App* render_cmd = c.render_cmd = app.add_subcommand("render", "draw a scenario (and a path) without planning");
+  add_common(render_cmd, c.render.common, c.render_flags, true);
+  render_cmd->add_option("--path", c.render.path_files,
                          "a path to draw, FILE or FILE:LABEL (WKT LINESTRING or curve; repeatable: each its own colour, "
                          "dash and marker, in the legend with its label and length)");
-  render_cmd->add_option("--svg", render.svg, "output figure")->required();
-  render_cmd->add_flag("--show-grid", render.show_grid, "draw the paper's grid lines (needs start and goal)");
-  add_figure_flags(render_cmd, render.figure);
-  render_cmd->add_option("--waypoints", render.waypoints, "grid lines for --show-grid (default 100)")
+  render_cmd->add_option("--svg", c.render.svg, "output figure")->required();
+  render_cmd->add_flag("--show-grid", c.render.show_grid, "draw the paper's grid lines (needs start and goal)");
+  add_figure_flags(render_cmd, c.render.figure);
+  render_cmd->add_option("--waypoints", c.render.waypoints, "grid lines for --show-grid (default 100)")
       ->check(CLI::Range(0, 1000000));
+}
 
-  BatchOptions batch;
-  CommonFlags batch_flags;
-  PlannerFlags batch_planner;
-  CLI::App* batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
+void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
+  BatchOptions& batch = c.batch;
+  CLI::App* batch_cmd = c.batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
   batch_cmd->add_option("inputs", batch.inputs,
                         "scenario files, polygon or GeoJSON files (with --start --goal --radius), folders "
                         "of *.json scenarios, queries *.csv")
@@ -402,55 +416,79 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--obstacles", batch.obstacles_file,
                         "the obstacle file of every queries-CSV row, standing in for an obstacles column (relative to "
                         "the working folder; a CSV that has the column as well is an error)");
-  add_overrides(batch_cmd, batch.plan.common, batch_flags, true);
-  add_planner_flags(batch_cmd, batch_planner);
+  add_overrides(batch_cmd, batch.plan.common, c.batch_flags, true);
+  add_planner_flags(batch_cmd, c.batch_planner);
 
-  MergeOptions merge;
-  CLI::App* merge_cmd = app.add_subcommand("merge", "merge the results.jsonl of batch shards");
-  merge_cmd->add_option("dirs", merge.dirs, "batch output folders")->required();
-  merge_cmd->add_option("--out", merge.out_dir, "folder for the merged results.jsonl")->required();
+  c.merge_cmd = app.add_subcommand("merge", "merge the results.jsonl of batch shards");
+  c.merge_cmd->add_option("dirs", c.merge.dirs, "batch output folders")->required();
+  c.merge_cmd->add_option("--out", c.merge.out_dir, "folder for the merged results.jsonl")->required();
 
-  CLI::App* planners_cmd = app.add_subcommand("planners", "list every planner and its parameters (a Markdown table)");
+  c.planners_cmd = app.add_subcommand("planners", "list every planner and its parameters (a Markdown table)");
+}
 
-  for (CLI::App* cmd : {plan_cmd, prepare_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd})
-    cmd->allow_extras();
+// Parses the command line (UsageError for what is wrong with it); false for --help and
+// --version, which have been answered (exit code in `exit`).
+bool parse(CLI::App& app, const CommandLine& c, int argc, char** argv, int& exit) {
+  check_command_line(argc, argv, app);
   try {
-    check_command_line(argc, argv, app);
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-      const bool sub = argc > 1 && std::find(kSubcommands.begin(), kSubcommands.end(), argv[1]) != kSubcommands.end();
-      throw UsageError(e.what() + std::string(" (see psoplan ") + (sub ? std::string(argv[1]) + " " : "") + "--help)");
-    }
-    for (CLI::App* cmd : {plan_cmd, prepare_cmd, validate_cmd, render_cmd, batch_cmd, merge_cmd, planners_cmd})
-      if (*cmd) check_extras(cmd);
-    if (*planners_cmd) return print_planners();
-    if (*plan_cmd) {
-      finish_common(plan.common, plan_flags);
-      plan.solve = solve_options(plan_planner, "plan");
-      plan.solve.curves = curves;
-      if (curves && plan.wkt.empty() && plan.svg.empty())
-        throw UsageError("--curves: it changes only what --wkt and --svg write, and neither is given (give --wkt FILE "
-                         "or --svg FILE, or leave out --curves)");
-      return run_plan(plan);
-    }
-    if (*batch_cmd) {
-      finish_common(batch.plan.common, batch_flags);
-      batch.plan.solve = solve_options(batch_planner, "batch");
-      return run_batch(batch);
-    }
-    if (*merge_cmd) return run_merge(merge);
-    if (*prepare_cmd) {
-      finish_common(prepare.common, prepare_flags);
-      return run_prepare(prepare);
-    }
-    if (*validate_cmd) {
-      finish_common(validate.common, validate_flags);
-      return run_validate(validate);
-    }
-    finish_common(render.common, render_flags);
-    return run_render(render);
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return exit = app.exit(e), false;  // --help, --version
+    const bool sub = argc > 1 && std::find(kSubcommands.begin(), kSubcommands.end(), argv[1]) != kSubcommands.end();
+    throw UsageError(e.what() + std::string(" (see psoplan ") + (sub ? std::string(argv[1]) + " " : "") + "--help)");
+  }
+  for (CLI::App* cmd : c.commands())
+    if (*cmd) check_extras(cmd);
+  return true;
+}
+
+// Runs the subcommand given.
+int run(CommandLine& c) {
+  if (*c.planners_cmd) return print_planners();
+  if (*c.plan_cmd) {
+    finish_common(c.plan.common, c.plan_flags);
+    c.plan.solve = solve_options(c.plan_planner, "plan");
+    c.plan.solve.curves = c.curves;
+    if (c.curves && c.plan.wkt.empty() && c.plan.svg.empty())
+      throw UsageError("--curves: it changes only what --wkt and --svg write, and neither is given (give --wkt FILE "
+                       "or --svg FILE, or leave out --curves)");
+    return run_plan(c.plan);
+  }
+  if (*c.batch_cmd) {
+    finish_common(c.batch.plan.common, c.batch_flags);
+    c.batch.plan.solve = solve_options(c.batch_planner, "batch");
+    return run_batch(c.batch);
+  }
+  if (*c.merge_cmd) return run_merge(c.merge);
+  if (*c.prepare_cmd) {
+    finish_common(c.prepare.common, c.prepare_flags);
+    return run_prepare(c.prepare);
+  }
+  if (*c.validate_cmd) {
+    finish_common(c.validate.common, c.validate_flags);
+    return run_validate(c.validate);
+  }
+  finish_common(c.render.common, c.render_flags);
+  return run_render(c.render);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
+               "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input, usage or "
+               "unwritable output, 3 internal error, 4 time limit reached (--time-limit; status timeout)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "psoplan " PSOPLAN_VERSION);
+  CommandLine c;
+  add_plan(app, c);
+  add_prepare_validate_render(app, c);
+  add_batch_merge_planners(app, c);
+  for (CLI::App* cmd : c.commands()) cmd->allow_extras();
+  try {
+    int exit = 0;
+    if (!parse(app, c, argc, argv, exit)) return exit;
+    return run(c);
   } catch (const UsageError& e) {
     std::cerr << "psoplan: error: " << e.what() << "\n";
     return kBadInput;
