@@ -174,7 +174,7 @@ class BatchRunner {
                                                    : load_scenario_item(item, name, query);
     const std::string source = item.scenario.empty() ? item.id : item.scenario;
     const Solution sol = solve(*world, query, o_.plan.solve);
-    if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.message);
+    if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.reason);
     PlanReport report{&sol, world.get(), name, query, source};
     report.id = item.id;
     report.index = item.index;

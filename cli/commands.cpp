@@ -190,7 +190,7 @@ void solve_first(PlanRun& r) {
   if (!o.world_file.empty()) load_prepared_world(r.problem.world, o.world_file);
   r.sol = solve(r.problem.world, r.problem.query(), r.solve_options);
   r.solve_options.swarm_trace = nullptr;  // (the other seeds' runs record nothing)
-  if (r.sol.status == SolveStatus::bad_input) throw InputError(r.problem.world.source() + ": " + r.sol.message);
+  if (r.sol.status == SolveStatus::bad_input) throw InputError(r.problem.world.source() + ": " + r.sol.reason);
   r.valid = r.sol.validation && r.sol.validation->valid;
 }
 
@@ -311,12 +311,12 @@ int run_plan(const PlanOptions& o) {
   const Solution& sol = r.sol;
   const std::string& source = r.problem.world.source();
   if (sol.status == SolveStatus::internal_error) {
-    std::cerr << "psoplan: internal error (please report it): " << source << ": " << sol.message << "\n";
+    std::cerr << "psoplan: internal error (please report it): " << source << ": " << sol.reason << "\n";
     return kInternal;
   }
   if (!sol.ok()) {
     std::cerr << "psoplan: " << (sol.status == SolveStatus::timeout ? "time limit" : "no path") << ": " << source
-              << ": " << sol.message << "\n";
+              << ": " << sol.reason << "\n";
     if (!o.wkt.empty() && !r.valid) std::cerr << "psoplan: " << o.wkt << " not written (no exactly valid path from start to goal)\n";
     if (sol.status == SolveStatus::no_path || !r.valid) return exit_code(sol.status);
   }

@@ -126,9 +126,9 @@ inline std::string check_solve(const World& world, NumberFeed& f, const std::str
   const Solution s = solve(world, q, o);
   const bool input_ok = fine(q.start) && fine(q.goal) && parameters_ok && limit_ok;
   if (!input_ok) return s.status == SolveStatus::bad_input ? "" : what + ": bad input answered " + to_string(s.status);
-  if (s.status == SolveStatus::internal_error) return what + ": internal_error: " + s.message;
-  if (s.status == SolveStatus::bad_input && s.message.rfind("start: ", 0) != 0 && s.message.rfind("goal: ", 0) != 0)
-    return what + ": fine input refused: " + s.message;
+  if (s.status == SolveStatus::internal_error) return what + ": internal_error: " + s.reason;
+  if (s.status == SolveStatus::bad_input && s.reason.rfind("start: ", 0) != 0 && s.reason.rfind("goal: ", 0) != 0)
+    return what + ": fine input refused: " + s.reason;
   if (s.status == SolveStatus::ok &&
       !(s.validation && s.validation->valid && s.path.front() == q.start && s.path.back() == q.goal))
     return what + ": ok without an exactly valid path from start to goal";

@@ -51,11 +51,11 @@ TEST_CASE("solve answers NaN, inf and beyond 1e150 with bad_input, for every pla
         INFO(planner.name << " " << bad << (bounds ? " bounded" : ""));
         const Solution start = solve(world, {{bad, 0}, {5, 5}}, o);
         REQUIRE(start.status == SolveStatus::bad_input);
-        REQUIRE_THAT(start.message, Catch::StartsWith("start: ") &&
+        REQUIRE_THAT(start.reason, Catch::StartsWith("start: ") &&
                                         Catch::Contains("is not a point of finite coordinates of magnitude at most 1e150"));
         const Solution goal = solve(world, {{0, 0}, {5, bad}}, o);
         REQUIRE(goal.status == SolveStatus::bad_input);
-        REQUIRE_THAT(goal.message, Catch::StartsWith("goal: "));
+        REQUIRE_THAT(goal.reason, Catch::StartsWith("goal: "));
       }
       REQUIRE(solve(world, {{0, 0}, {5, 5}}, o).status == SolveStatus::ok);  // 1e150 itself is in range below
     }
@@ -70,7 +70,7 @@ TEST_CASE("solve checks its time limit: more than 0 ms, at most 1e12", "[solve][
     INFO(bad);
     const Solution s = solve(world, {{0, 0}, {5, 5}}, o);
     REQUIRE(s.status == SolveStatus::bad_input);
-    REQUIRE_THAT(s.message, Catch::StartsWith("time_limit_ms: "));
+    REQUIRE_THAT(s.reason, Catch::StartsWith("time_limit_ms: "));
   }
   SolveOptions tiny;
   tiny.time_limit_ms = 4.9e-324;  // in range: the deadline has passed before planning starts

@@ -198,7 +198,7 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
     trace.keep = 7;
     o.swarm_trace = &trace;
     const Solution traced = solve(world, s.query(), o);
-    INFO(traced.message);
+    INFO(traced.reason);
     REQUIRE(traced.ok());
     REQUIRE(plain.path == traced.path);
     REQUIRE(plain.evaluations == traced.evaluations);

@@ -32,24 +32,24 @@ TEST_CASE("solve says what happened: ok, no_path, bad_input, timeout", "[solve]"
 
   const Solution inside = solve(world, {{1.5, 1.5}, {3, 3}});
   REQUIRE(inside.status == SolveStatus::bad_input);
-  REQUIRE_THAT(inside.message, Catch::Contains("start: (1.5, 1.5) is closer than the robot radius to obstacle 0 (the square)"));
+  REQUIRE_THAT(inside.reason, Catch::Contains("start: (1.5, 1.5) is closer than the robot radius to obstacle 0 (the square)"));
   REQUIRE(solve(world, {{0, 0}, {4.9, 3}}).status == SolveStatus::bad_input);  // the disk leaves the bounds
 
   SolveOptions unknown;
   unknown.planner = "rrt";
-  REQUIRE_THAT(solve(world, {{0, 0}, {3, 3}}, unknown).message, Catch::Contains("unknown planner rrt"));
+  REQUIRE_THAT(solve(world, {{0, 0}, {3, 3}}, unknown).reason, Catch::Contains("unknown planner rrt"));
   SolveOptions stray;
   stray.planner = "paper";
   stray.parameters = {{"clearance_weight", 1.0}};
   const Solution s = solve(world, {{0, 0}, {3, 3}}, stray);
   REQUIRE(s.status == SolveStatus::bad_input);
-  REQUIRE_THAT(s.message, Catch::Contains("the paper planner has no parameter clearance_weight"));
+  REQUIRE_THAT(s.reason, Catch::Contains("the paper planner has no parameter clearance_weight"));
   SolveOptions range;
   range.parameters = {{"particles", std::int64_t{0}}};
-  REQUIRE_THAT(solve(world, {{0, 0}, {3, 3}}, range).message, Catch::Contains("particles: 0 is outside [1, 1000000]"));
+  REQUIRE_THAT(solve(world, {{0, 0}, {3, 3}}, range).reason, Catch::Contains("particles: 0 is outside [1, 1000000]"));
   SolveOptions typed;
   typed.parameters = {{"particles", 2.5}};
-  REQUIRE_THAT(solve(world, {{0, 0}, {3, 3}}, typed).message, Catch::Contains("particles: expected an integer"));
+  REQUIRE_THAT(solve(world, {{0, 0}, {3, 3}}, typed).reason, Catch::Contains("particles: expected an integer"));
 
   // a wall across the bounded box: no way round
   WorldOptions o;
@@ -58,7 +58,7 @@ TEST_CASE("solve says what happened: ok, no_path, bad_input, timeout", "[solve]"
   const World walled({make_polygon({{2, -3}, {2.5, -3}, {2.5, 3}, {2, 3}})}, o);
   const Solution none = solve(walled, {{0, 0}, {4, 0}});
   REQUIRE(none.status == SolveStatus::no_path);
-  REQUIRE_FALSE(none.message.empty());
+  REQUIRE_FALSE(none.reason.empty());
 
   // the paper's planner with its 5e6 evaluations, cut short: what it had, marked as such
   SolveOptions slow;
@@ -66,7 +66,7 @@ TEST_CASE("solve says what happened: ok, no_path, bad_input, timeout", "[solve]"
   slow.time_limit_ms = 1;
   const Solution cut = solve(world, {{0, 0}, {3, 3}}, slow);
   REQUIRE(cut.status == SolveStatus::timeout);
-  REQUIRE_THAT(cut.message, Catch::Contains("time limit"));
+  REQUIRE_THAT(cut.reason, Catch::Contains("time limit"));
   REQUIRE(cut.path.front() == Point{0, 0});
   REQUIRE(cut.path.back() != Point{3, 3});  // it had not reached the goal
   REQUIRE(cut.plan_ms < 1000);
@@ -179,7 +179,7 @@ TEST_CASE("every planner holds a time limit that has passed: timeout, on both C-
       limited.time_limit_ms = 4.9e-324;
       const Solution s = solve(world, {{0, 0}, {10, 5}}, limited);
       REQUIRE(s.status == SolveStatus::timeout);
-      REQUIRE_THAT(s.message, Catch::Contains("time limit"));
+      REQUIRE_THAT(s.reason, Catch::Contains("time limit"));
       if (!s.path.empty() && s.path.back() == Point{10, 5}) REQUIRE(s.validation->valid);  // written only if valid
       SolveOptions unlimited = limited;
       unlimited.time_limit_ms.reset();

@@ -102,7 +102,7 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
     j["clearance"] = nullptr;
   }
   j["waypoints"] = has_path ? points(sol.path) : json::array();
-  if (!sol.ok()) j["reason"] = sol.message;
+  if (!sol.ok()) j["reason"] = sol.reason;
   if (!r.id.empty()) j["id"] = r.id;
   if (r.index) j["index"] = *r.index;
   if (!r.columns.empty()) j["columns"] = columns_json(r.columns);

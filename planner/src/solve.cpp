@@ -18,7 +18,7 @@ ValidationProblem truth(const World& world, const Query& q) {
 
 Solution refused(Solution s, SolveStatus status, std::string message) {
   s.status = status;
-  s.message = std::move(message);
+  s.reason = std::move(message);
   return s;
 }
 
@@ -94,7 +94,7 @@ void take_plan(Solution& s, PlanResult&& r) {
   s.convergence = std::move(r.convergence);
   s.cost_terms = std::move(r.cost_terms);
   s.curve = std::move(r.curve);
-  s.message = std::move(r.reason);
+  s.reason = std::move(r.reason);
   s.status = r.status == PlanStatus::ok ? SolveStatus::ok
              : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::no_path;
 }

@@ -219,8 +219,8 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
     py::gil_scoped_release free;  // other threads plan on the same World meanwhile
     s = solve(*world, q, o);
   }
-  if (s.status == SolveStatus::bad_input) throw InputError(python_words(s.message));
-  if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.message);
+  if (s.status == SolveStatus::bad_input) throw InputError(python_words(s.reason));
+  if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.reason);
   const std::string report = plan_report_json({&s, world.get(), world->source(), q});
   py::dict d;
   d["status"] = to_string(s.status);

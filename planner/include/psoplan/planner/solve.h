@@ -40,7 +40,7 @@ struct SolveOptions {
 
 enum class SolveStatus {
   ok,             // path is exactly valid for the true disk
-  no_path,        // the planner found none (message says why)
+  no_path,        // the planner found none (reason says why)
   bad_input,      // an endpoint that is not a finite point within 1e150, outside the bounds or
                   // closer than r; an unknown planner or parameter, a value out of its range
   timeout,        // the time limit was reached; path is what the planner had (it may be partial)
@@ -57,7 +57,7 @@ struct LengthBounds {
 
 struct Solution {
   SolveStatus status = SolveStatus::bad_input;
-  std::string message;      // why, when not ok
+  std::string reason;       // why, when not ok (the JSON report's "reason", Python's Plan.reason)
   std::vector<Point> path;  // ok: start ... goal
   std::optional<ValidationResult> validation;  // when the path runs from start to goal
   // The visibility optimum (compare_optimal, or the plan itself): the true-disk route's length
