@@ -576,7 +576,7 @@ TEST_CASE("the R-tree's segment test agrees with a scan over every cell, for lon
     for (CSpaceModel model : {CSpaceModel::disk, CSpaceModel::kgon}) {
       CSpaceOptions tree, scan;
       tree.robot_radius = scan.robot_radius = 0.3 * scale;
-      tree.model = scan.model = model;
+      tree.cspace = scan.cspace = model;
       scan.spatial_index = false;
       const ConfigurationSpace a(obs, tree), b(obs, scan);
       REQUIRE(a.cells().size() > 64);

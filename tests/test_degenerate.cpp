@@ -21,7 +21,7 @@ ConfigurationSpace make(const std::vector<Obstacle>& obs, double r, std::optiona
   CSpaceOptions o;
   o.robot_radius = r;
   o.bounds = bounds;
-  o.model = model;
+  o.cspace = model;
   return ConfigurationSpace(obs, o);
 }
 

@@ -75,7 +75,7 @@ TEST_CASE("line feasibility is not used where it cannot be exact: the K-gon, a p
   const GridLine line{{8, 0}, {0, 1}, 0, 10};
   CSpaceOptions kgon;
   kgon.robot_radius = 0.3;
-  kgon.model = CSpaceModel::kgon;
+  kgon.cspace = CSpaceModel::kgon;
   CSpaceOptions point;
   for (const CSpaceOptions& o : {kgon, point}) {
     const ConfigurationSpace cs(obs, o);

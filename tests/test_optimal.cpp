@@ -41,7 +41,7 @@ TEST_CASE("visibility length is an upper bound that shrinks to the disk optimum"
     CSpaceOptions o;
     o.robot_radius = r;
     o.disk_sides = sides;
-    o.model = CSpaceModel::kgon;  // (the true disk's route: test_true_disk.cpp)
+    o.cspace = CSpaceModel::kgon;  // (the true disk's route: test_true_disk.cpp)
     ConfigurationSpace cs(obs, o);
     PlanResult p = VisibilityPlanner().plan({{-d, 0}, {d, 0}, &cs});
     REQUIRE(p.status == PlanStatus::ok);
@@ -129,7 +129,7 @@ TEST_CASE("the lazy visibility search over the corner graph equals a brute-force
     o.robot_radius = 0.1;
     o.disk_sides = 8;
     o.bounds = Box{0, 0, 10, 10};
-    o.model = CSpaceModel::kgon;  // the corner graph's C-space (the true disk's: below)
+    o.cspace = CSpaceModel::kgon;  // the corner graph's C-space (the true disk's: below)
     ConfigurationSpace cs(obs, o);
     Point s{0.5, rnd.uniform(0.5, 9.5)}, g{9.5, rnd.uniform(0.5, 9.5)};
     if (!cs.point_free(s) || !cs.point_free(g)) continue;
@@ -164,7 +164,7 @@ ConfigurationSpace ten_by_ten(const std::vector<Obstacle>& obs, double r, CSpace
   CSpaceOptions o;
   o.robot_radius = r;
   o.bounds = Box{0, 0, 10, 10};
-  o.model = model;
+  o.cspace = model;
   return ConfigurationSpace(obs, o);
 }
 

@@ -159,7 +159,7 @@ TEST_CASE("random scenes: the true disk's route lies between the inscribed and t
     CSpaceOptions inner;
     inner.robot_radius = r;
     inner.bounds = o.bounds;
-    inner.model = CSpaceModel::kgon;
+    inner.cspace = CSpaceModel::kgon;
     inner.inscribed = true;
     inner.disk_sides = 64;
     const ConfigurationSpace inscribed(obs, inner);

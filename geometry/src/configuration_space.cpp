@@ -165,7 +165,7 @@ struct ConfigurationSpace::Impl {
   // exact for r = 0; a circle's never are).
   [[gnu::always_inline]] bool blocks(const ConvexCell& c, Point a, Point b) const {
     if (!(a == b ? inside_open(c, a) : meets_interior(c, a, b))) return false;
-    if (options.model == CSpaceModel::kgon) return true;
+    if (options.cspace == CSpaceModel::kgon) return true;
     const double r = options.robot_radius;
     if (c.piece.empty()) return !detail::segment_clears_circle(obstacles[c.obstacle].circle, r, a, b);
     return r == 0 || !detail::segment_clears_piece(c.piece, r, a, b);
@@ -332,7 +332,7 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, c
   impl_->obstacles = obstacles;
   impl_->options = options;
   impl_->kgon = detail::disk_polygon(options.robot_radius, 0, options.disk_sides);
-  if (options.inscribed && options.model != CSpaceModel::kgon)
+  if (options.inscribed && options.cspace != CSpaceModel::kgon)
     throw std::invalid_argument("an inscribed k-gon C-space is a lower bound: model kgon only");
   detail::CellSet set = cells ? read_cells(*cells, obstacles.size())
                               : detail::build_cells(obstacles, options.robot_radius, options.disk_sides, options.inscribed);

@@ -91,7 +91,7 @@ CSpaceOptions World::cspace_options() const {
   CSpaceOptions co;
   co.robot_radius = impl_->options.robot_radius;
   co.disk_sides = impl_->options.disk_sides;
-  co.model = impl_->options.cspace;
+  co.cspace = impl_->options.cspace;
   co.bounds = impl_->options.bounds;
   return co;
 }

@@ -548,7 +548,7 @@ inline void draw_world(std::ostringstream& o, const Canvas& c, const Scene& s, c
     }
   const std::string cspace_style = std::string("\" fill=\"") + k.cspace_fill + "\" fill-rule=\"evenodd\" stroke=\"" +
                                    k.cspace_stroke + "\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
-  if (cspace && cspace->options().model == CSpaceModel::disk)
+  if (cspace && cspace->options().cspace == CSpaceModel::disk)
     for (const CurvePolygon& p : cspace->disk_union()) o << "<path d=\"" << c.curve_polygon_path(p) << cspace_style;
   else if (cspace)
     for (const Polygon& p : cspace->exact_union()) o << "<path d=\"" << c.polygon_path(p) << cspace_style;

@@ -96,7 +96,7 @@ LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const
                                  const std::function<bool()>& stop) {
   const CSpaceOptions& o = cs.options();
   const double r = o.robot_radius;
-  if (o.model != CSpaceModel::disk || !(r > 0) || !(line.lo <= line.hi)) return;
+  if (o.cspace != CSpaceModel::disk || !(r > 0) || !(line.lo <= line.hi)) return;
   if (const std::optional<Box> box = cs.free_box())
     if (!inside_closed(*box, apex)) return;
   if (o.bounds && !cs.free_box()) return;

@@ -243,7 +243,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
 }
 
 bool true_disk(const ConfigurationSpace& cs) {
-  if (cs.options().model != CSpaceModel::disk) return false;
+  if (cs.options().cspace != CSpaceModel::disk) return false;
   if (cs.options().robot_radius > 0) return true;
   const TangentGraph& g = cs.tangent_graph();
   for (std::size_t i = 0; i < g.size(); ++i)

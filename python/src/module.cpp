@@ -341,7 +341,7 @@ PYBIND11_MODULE(_psoplan, m) {
       .def("cspace_wkt", [](const World& w) {
         py::gil_scoped_release free;
         const ConfigurationSpace& cs = w.cspace();
-        return cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
+        return cs.options().cspace == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
                                                        : format_multipolygon(cs.exact_union());
       })
       .def("kgon_cspace_wkt", [](const World& w) {

@@ -26,7 +26,7 @@ const char* to_string(CSpaceModel model);  // "disk", "kgon"
 struct CSpaceOptions {
   double robot_radius = 0;
   int disk_sides = 32;
-  CSpaceModel model = CSpaceModel::disk;
+  CSpaceModel cspace = CSpaceModel::disk;  // as WorldOptions::cspace, the CLI's --cspace, Python's cspace=
   // Model kgon only: grow by a k-gon inscribed in the disk. That C-space lies inside the true
   // one, so its shortest path is a certified lower bound on the true disk's (tests, benches).
   bool inscribed = false;
