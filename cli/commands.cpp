@@ -187,7 +187,7 @@ void solve_first(PlanRun& r) {
   if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && o.solve.planner == "pso")
     r.solve_options.compare_optimal = true;
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) r.solve_options.swarm_trace = &r.trace;
-  if (!o.world_file.empty()) load_prepared_world(r.problem.world, o.world_file);
+  if (!o.world_file.empty()) load_prepared_world(r.problem.world, o.world_file, "--cspace");
   r.sol = solve(r.problem.world, r.problem.query(), r.solve_options);
   r.solve_options.swarm_trace = nullptr;  // (the other seeds' runs record nothing)
   if (r.sol.status == SolveStatus::bad_input) throw InputError(r.problem.world.source() + ": " + r.sol.reason);

@@ -86,7 +86,10 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
   }
   {
     World other = world(0.15, CSpaceModel::kgon);
-    REQUIRE(message_of(other, bytes).find("w.world: world: made for --cspace disk, this world's is kgon") == 0);
+    REQUIRE(message_of(other, bytes).find("w.world: world: made for cspace disk, this world's is kgon") == 0);
+    // in the caller's words when it gives them (the CLI's flag)
+    REQUIRE_THROWS_WITH(load_prepared_world_bytes(other, bytes, "w.world", "--cspace"),
+                        Catch::StartsWith("w.world: world: made for --cspace disk, this world's is kgon"));
   }
   {
     std::vector<Obstacle> moved = scene();  // one vertex an ulp away

@@ -74,7 +74,8 @@ std::vector<std::uint64_t> obstacle_fingerprints(const World& w) {
 
 // Which of the world's inputs differ, in words ("" when none does): the obstacles first (a
 // file made for another map differs in them above all), then the options.
-std::string difference(const Header& file, const std::vector<std::uint64_t>& file_obstacles, const World& world) {
+std::string difference(const Header& file, const std::vector<std::uint64_t>& file_obstacles, const World& world,
+                       const std::string& cspace_name) {
   const Header here = header_of(world);
   if (file.obstacles != here.obstacles)
     return "made from " + std::to_string(file.obstacles) + " obstacles, this world has " + std::to_string(here.obstacles);
@@ -86,7 +87,7 @@ std::string difference(const Header& file, const std::vector<std::uint64_t>& fil
   if (file.disk_sides != here.disk_sides)
     return "made with " + std::to_string(file.disk_sides) + " disk sides, this world has " + std::to_string(here.disk_sides);
   if (file.model != here.model)
-    return std::string("made for --cspace ") + to_string(static_cast<CSpaceModel>(file.model)) + ", this world's is " +
+    return "made for " + cspace_name + " " + to_string(static_cast<CSpaceModel>(file.model)) + ", this world's is " +
            to_string(static_cast<CSpaceModel>(here.model));
   if (file.bounded != here.bounded || std::memcmp(file.bounds, here.bounds, sizeof file.bounds) != 0)
     return "made for other bounds";
@@ -143,7 +144,8 @@ std::uint64_t prepared_world_fingerprint(const std::string& path) {
   return read_header(head, path).fingerprint;
 }
 
-void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name) {
+void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name,
+                                const std::string& cspace_name) {
   auto fault = [&](const std::string& element, const std::string& what) { return psoplan::fault(name, element, what); };
   const Header h = read_header(bytes, name);
   const std::size_t start = kMagicSize + sizeof h;
@@ -157,7 +159,7 @@ void load_prepared_world_bytes(World& world, const std::string& bytes, const std
     throw fault("payload", "shorter than its table of " + std::to_string(h.obstacles) + " obstacles (the file is damaged)");
   std::vector<std::uint64_t> obstacles(h.obstacles);
   std::memcpy(obstacles.data(), bytes.data() + start, table);
-  const std::string differs = difference(h, obstacles, world);
+  const std::string differs = difference(h, obstacles, world, cspace_name);
   if (!differs.empty()) throw fault("world", differs + "; prepare it again for this world");
   ConfigurationSpace cs = [&] {
     try {
@@ -170,8 +172,8 @@ void load_prepared_world_bytes(World& world, const std::string& bytes, const std
   if (!world.adopt_cspace(std::move(cs))) throw fault("world", "this world's C-space was built already");
 }
 
-void load_prepared_world(World& world, const std::string& path) {
-  load_prepared_world_bytes(world, read_text_file(path), path);
+void load_prepared_world(World& world, const std::string& path, const std::string& cspace_name) {
+  load_prepared_world_bytes(world, read_text_file(path), path, cspace_name);
 }
 
 }  // namespace psoplan

@@ -22,7 +22,7 @@ PlanResult plan_with_margin_escape(const Planner& planner, const PlanProblem& pr
     PlanResult refused;
     refused.reason = std::string(name) + " keeps distance >= r from every obstacle but lies inside "
                      "the k-gon C-space's margin (up to r(1/cos(pi/k) - 1) beyond r) with no exactly "
-                     "valid way out of it; move it farther than r from the obstacles or use a larger --disk-sides";
+                     "valid way out of it; move it farther than r from the obstacles or use more disk sides";
     return refused;
   }
   PlanResult result = planner.plan(inner);

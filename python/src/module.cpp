@@ -4,7 +4,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cstring>
 #include <algorithm>
 #include <memory>
 #include <optional>
@@ -46,16 +45,6 @@ WorldOptions options(double r, const std::optional<std::tuple<double, double, do
   o.disk_sides = disk_sides(sides);
   o.cspace = cspace_model(cspace);
   return o;
-}
-
-// A library message in Python's words: the CLI flags it names as the keywords that stand for
-// them here (the CLI keeps its words).
-std::string python_words(std::string message) {
-  static const std::pair<const char*, const char*> kFlagToKeyword[] = {{"--cspace ", "cspace "}, {"--disk-sides", "disk_sides"}};
-  for (const auto& [flag, keyword] : kFlagToKeyword)
-    for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at))
-      message.replace(at, std::strlen(flag), keyword);
-  return message;
 }
 
 // std::invalid_argument from World's checks is bad input too, with the CLI's kind of message.
@@ -219,7 +208,7 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
     py::gil_scoped_release free;  // other threads plan on the same World meanwhile
     s = solve(*world, q, o);
   }
-  if (s.status == SolveStatus::bad_input) throw InputError(python_words(s.reason));
+  if (s.status == SolveStatus::bad_input) throw InputError(s.reason);
   if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.reason);
   const std::string report = plan_report_json({&s, world.get(), world->source(), q});
   py::dict d;
@@ -356,13 +345,7 @@ PYBIND11_MODULE(_psoplan, m) {
         py::gil_scoped_release free;
         write_prepared_world(w, path);
       })
-      .def("load_prepared", [](World& w, const std::string& path) {
-        try {
-          load_prepared_world(w, path);
-        } catch (const InputError& e) {
-          throw InputError(python_words(e.what()));
-        }
-      });
+      .def("load_prepared", [](World& w, const std::string& path) { load_prepared_world(w, path); });
   m.def("make_world", &world_from_items);
   m.def("load_world", &world_from_file);
   m.def("plan", &plan);

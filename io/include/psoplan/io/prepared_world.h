@@ -25,9 +25,12 @@ void write_prepared_world(const World& world, const std::string& path);
 // InputError ("<path>: <element>: <fault>") when the file is not a prepared world, has another
 // version, is damaged (size or checksum) or was made from another world (other obstacles,
 // radius, bounds, disk sides or model), and when `world` has built its C-space already.
-void load_prepared_world(World& world, const std::string& path);
+// `cspace_name` is the caller's name for the C-space model setting (WorldOptions::cspace) in
+// "made for cspace disk, this world's is kgon": the CLI passes its flag, "--cspace".
+void load_prepared_world(World& world, const std::string& path, const std::string& cspace_name = "cspace");
 // The same from bytes; `name` names them in messages.
-void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name);
+void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name,
+                               const std::string& cspace_name = "cspace");
 // The fingerprint of the world a prepared world was made from, from its header alone; throws
 // InputError as load_prepared_world does for a file that is not one (or of another version).
 std::uint64_t prepared_world_fingerprint(const std::string& path);
