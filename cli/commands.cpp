@@ -74,7 +74,8 @@ std::optional<double> convergence_optimum(const PlanOptions& o, const Solution& 
       throw InputError("--convergence-optimum: '" + v + "' is not auto, none or a number");
     return x;
   }
-  if (sol.planner != "pso" || !sol.optimal_length) return std::nullopt;
+  const PlannerInfo* planner = find_planner_info(sol.planner);
+  if (!planner || !planner->capabilities.convergence_is_path_cost || !sol.optimal_length) return std::nullopt;
   std::optional<double> cost, length;
   for (const auto& [name, value] : sol.cost_terms) {
     if (name == "cost") cost = value;
@@ -125,6 +126,22 @@ std::string file_stem(const std::string& path) {
   return path.substr(start, dot == std::string::npos || dot < start ? std::string::npos : dot - start);
 }
 
+// The planner's capabilities, once the figures asked of it are ones it can draw: a swarm
+// figure needs a planner that runs a swarm, a convergence plot one with a series. (An unknown
+// planner passes: solve says it is unknown.)
+PlannerCapabilities capabilities_for_figures(const PlanOptions& o) {
+  const PlannerInfo* planner = find_planner_info(o.solve.planner);
+  if (!planner) return {};
+  const PlannerCapabilities& can = planner->capabilities;
+  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && !can.runs_swarm)
+    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") + ": the " + planner->name +
+                     " planner runs no swarm to draw (use --planner " + planners_that(&PlannerCapabilities::runs_swarm) + ")");
+  if (!o.convergence_svg.empty() && !can.has_convergence)
+    throw InputError("--convergence-svg: the " + planner->name + " planner runs no swarm to plot (use --planner " +
+                     planners_that(&PlannerCapabilities::has_convergence) + ")");
+  return can;
+}
+
 }  // namespace
 
 FigureStyle figure_style(const FigureOptions& o) {
@@ -156,20 +173,18 @@ int exit_code(SolveStatus status) {
 
 namespace {
 
-// The plan flags that contradict each other or the planner, before any file is read.
-void check_plan_flags(const PlanOptions& o) {
+// The plan flags that contradict each other or the planner, before any file is read; the
+// planner's capabilities.
+PlannerCapabilities check_plan_flags(const PlanOptions& o) {
   if (!o.seeds.empty() && o.convergence_svg.empty())
     throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
-  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && o.solve.planner == "visibility")
-    throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") +
-                     ": the visibility planner runs no swarm to draw (use --planner pso or paper)");
-  if (!o.convergence_svg.empty() && o.solve.planner == "visibility")
-    throw InputError("--convergence-svg: the visibility planner runs no swarm to plot (use --planner pso or paper)");
+  return capabilities_for_figures(o);
 }
 
 // One plan's inputs and first solution: what every output of `psoplan plan` is made from.
 struct PlanRun {
   const PlanOptions& o;
+  PlannerCapabilities can;
   Problem problem;
   FigureStyle style;
   std::vector<std::uint64_t> seeds;
@@ -184,7 +199,7 @@ void solve_first(PlanRun& r) {
   r.solve_options = o.solve;
   r.solve_options.seed = r.seeds.front();
   // the optimum line of a pso convergence plot: the visibility optimum, which --compare-optimal computes
-  if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && o.solve.planner == "pso")
+  if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && r.can.convergence_is_path_cost)
     r.solve_options.compare_optimal = true;
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) r.solve_options.swarm_trace = &r.trace;
   if (!o.world_file.empty()) load_prepared_world(r.problem.world, o.world_file, "--cspace");
@@ -209,7 +224,7 @@ void add_convergence(const PlanRun& r, Outputs& out) {
   cf.style = r.style;
   cf.title = o.figure.title ? *o.figure.title
                             : r.problem.name + " \xE2\x80\x94 " + sol.planner + " convergence" +
-                                  (sol.planner == "paper" ? " (sum over grid lines)" : "") +
+                                  (r.can.convergence_note.empty() ? "" : " (" + r.can.convergence_note + ")") +
                                   (r.seeds.size() > 1 ? ", seeds " + o.seeds : "");
   std::vector<std::string> warnings;
   out.add(o.convergence_svg, render_convergence_svg(cf, &warnings));
@@ -297,8 +312,7 @@ void print_plan_summary(const PlanRun& r) {
 }  // namespace
 
 int run_plan(const PlanOptions& o) {
-  check_plan_flags(o);
-  PlanRun r{o, load(o.common, FileNeeds::query), {}, {}, {}, {}, {}, false};
+  PlanRun r{o, check_plan_flags(o), load(o.common, FileNeeds::query), {}, {}, {}, {}, {}, false};
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
                       {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip}},
