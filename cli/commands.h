@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "psoplan/io/scenario.h"
 #include "psoplan/figures/svg.h"
+#include "psoplan/io/world_io.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan::cli {
@@ -17,7 +17,7 @@ int exit_code(SolveStatus status);
 
 struct CommonOptions {
   std::string scenario;
-  ScenarioOverrides overrides;
+  FileOverrides overrides;
   int disk_sides = 32;
   CSpaceModel cspace = CSpaceModel::disk;  // --cspace disk | kgon
 };

@@ -1,5 +1,6 @@
 # figures: SVG figures for print: the world and its paths, convergence plots, the swarm at work.
-# Built on io (a figure draws a Scenario); io never depends on it.
+# Built on geometry and planner (a figure draws a World, its paths, grid lines and swarm traces)
+# and io (its InputError); io never depends on it.
 add_library(psoplan_figures
   src/svg.cpp
   src/convergence_svg.cpp

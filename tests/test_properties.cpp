@@ -212,7 +212,7 @@ TEST_CASE("every registered planner: exactly valid, the same path per seed, neve
         // timeout with what it had (valid if it reaches the goal); or, with no search to stop,
         // the same plan
         if (cut.status == SolveStatus::timeout) {
-          REQUIRE_THAT(cut.message, Catch::Contains("time limit"));
+          REQUIRE_THAT(cut.reason, Catch::Contains("time limit"));
           if (!cut.path.empty() && cut.path.back() == scene.goal) REQUIRE(cut.validation->valid);
         } else {
           REQUIRE(cut.status == SolveStatus::ok);

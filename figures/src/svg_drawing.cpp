@@ -266,7 +266,7 @@ std::vector<Point> drawn_points(const FigurePath& p) {
 }
 
 Box world_box(const Figure& f) {
-  const Scenario& s = *f.scenario;
+  const Scene s = scene_of(f);
   if (f.style.crop) {
     Box b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
           -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};

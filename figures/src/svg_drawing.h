@@ -179,6 +179,21 @@ std::vector<Point> points_along(const std::vector<Point>& path, int count);
 // A path's shape as drawn: the polyline, or the curve with its arcs cut into short chords.
 std::vector<Point> drawn_points(const FigurePath& p);
 
+// What the drawing code reads of a figure's problem: the world's obstacles, radius and bounds,
+// and the endpoints given.
+struct Scene {
+  const std::vector<Obstacle>& obstacles;
+  std::optional<Point> start, goal;
+  std::optional<double> robot_radius;
+  std::optional<Box> bounds;
+  std::string name;
+};
+template <class F>
+Scene scene_of(const F& f) {
+  const World& w = *f.world;
+  return {w.obstacles(), f.start, f.goal, w.robot_radius(), w.options().bounds, w.source()};
+}
+
 // The world window: the bounds, or everything drawn plus a 5 % margin; with crop, the paths
 // (and start and goal) plus a margin of 8 % of their extent, at least three robot radii.
 Box world_box(const Figure& f);
@@ -229,7 +244,7 @@ std::string size_attributes(const FigureStyle& st, double width_px, double heigh
 
 // The grid lines, the C-space (the true disk's curve polygons, or the k-gon's polygons) and the
 // obstacles.
-inline void draw_world(std::ostringstream& o, const Canvas& c, const Scenario& s, const ConfigurationSpace* cspace,
+inline void draw_world(std::ostringstream& o, const Canvas& c, const Scene& s, const ConfigurationSpace* cspace,
                 const std::vector<GridLine>* grid, const Colours& k) {
   if (grid)
     for (const GridLine& g : *grid) {
@@ -240,7 +255,7 @@ inline void draw_world(std::ostringstream& o, const Canvas& c, const Scenario& s
     }
   const std::string cspace_style = std::string("\" fill=\"") + k.cspace_fill + "\" fill-rule=\"evenodd\" stroke=\"" +
                                    k.cspace_stroke + "\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
-  if (cspace && cspace->options().model == CSpaceModel::disk)
+  if (cspace && cspace->options().cspace == CSpaceModel::disk)
     for (const CurvePolygon& p : cspace->disk_union()) o << "<path d=\"" << c.curve_polygon_path(p) << cspace_style;
   else if (cspace)
     for (const Polygon& p : cspace->exact_union()) o << "<path d=\"" << c.polygon_path(p) << cspace_style;

@@ -4,7 +4,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cstring>
 #include <algorithm>
 #include <memory>
 #include <optional>
@@ -49,16 +48,6 @@ WorldOptions options(double r, const std::optional<std::tuple<double, double, do
   return o;
 }
 
-// A library message in Python's words: the CLI flags it names as the keywords that stand for
-// them here (the CLI keeps its words).
-std::string python_words(std::string message) {
-  static const std::pair<const char*, const char*> kFlagToKeyword[] = {{"--cspace ", "cspace "}, {"--disk-sides", "disk_sides"}};
-  for (const auto& [flag, keyword] : kFlagToKeyword)
-    for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at))
-      message.replace(at, std::strlen(flag), keyword);
-  return message;
-}
-
 // std::invalid_argument from World's checks is bad input too, with the CLI's kind of message.
 template <class F>
 auto as_input_error(const std::string& where, F&& f) {
@@ -96,18 +85,32 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
   return py::make_tuple(world, warnings);
 }
 
+// How a Python user gives what a scenario file lacks (the library's messages say the rest).
+MissingHints python_hints() {
+  const std::string obstacle_file = "; an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
+                                    ".plan(start, goal)";
+  return {obstacle_file, obstacle_file, obstacle_file};
+}
+
+LoadOptions load_options(std::int64_t sides, const std::string& cspace, FileNeeds needs) {
+  LoadOptions o;
+  o.disk_sides = disk_sides(sides);
+  o.cspace = cspace_model(cspace);
+  o.needs = needs;
+  o.hints = python_hints();
+  return o;
+}
+
 // World.from_file: an obstacle file's world. A scenario file is named as one, with the call that reads it.
 py::tuple world_from_file(const std::string& path, double r, const std::optional<std::tuple<double, double, double, double>>& bounds,
                           std::int64_t sides, const std::string& cspace) {
-  const std::string text = read_text_file(path);
-  if (is_scenario_text(path, text))
+  LoadOptions o = load_options(sides, cspace, FileNeeds::world);
+  o.overrides.robot_radius = r;
+  o.overrides.bounds = to_box(bounds);
+  Problem p = as_input_error(path, [&] { return load_problem(path, o); });
+  if (p.from_scenario)
     throw InputError(path + ": a scenario file, not an obstacle file: read it with psoplan.load_scenario(\"" + path + "\")");
-  std::vector<std::string> names, warnings;
-  std::vector<Obstacle> obstacles = parse_obstacle_file(path, text, &names, &warnings);
-  auto world = as_input_error(path, [&] {
-    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides, cspace), std::move(names), path);
-  });
-  return py::make_tuple(world, warnings);
+  return py::make_tuple(std::make_shared<World>(std::move(p.world)), p.warnings);
 }
 
 py::array_t<double> points_array(const std::vector<Point>& path) {
@@ -206,8 +209,8 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
     py::gil_scoped_release free;  // other threads plan on the same World meanwhile
     s = solve(*world, q, o);
   }
-  if (s.status == SolveStatus::bad_input) throw InputError(python_words(s.message));
-  if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.message);
+  if (s.status == SolveStatus::bad_input) throw InputError(s.reason);
+  if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.reason);
   const std::string report = plan_report_json({&s, world.get(), world->source(), q});
   py::dict d;
   d["status"] = to_string(s.status);
@@ -256,11 +259,10 @@ py::tuple svg(const std::shared_ptr<World>& world, const py::object& path_in, bo
   if (!s && !path.empty()) s = path.front();
   if (!g && !path.empty()) g = path.back();
   if (show_grid && !(s && g)) throw InputError("show_grid: the grid lines need a start and a goal (or a path)");
-  const Scenario scenario = figure_scenario(*world, s, g);
   const ConfigurationSpace& cs = world->cspace();
   std::vector<GridLine> grid;
   if (show_grid) grid = make_grid_lines(*s, *g, 100, grid_clip_box(*s, *g, cs.free_box(), cs.extent()));
-  Figure f{&scenario, &cs, show_grid ? &grid : nullptr, title.value_or(world->source()), {}, {}};
+  Figure f{world.get(), s, g, &cs, show_grid ? &grid : nullptr, title.value_or(world->source()), {}, {}};
   if (!path.empty()) {
     FigurePath p;
     p.label = "path";
@@ -305,26 +307,14 @@ py::list planners() {
   return out;
 }
 
-// What a scenario lacks, said the Python way (the library's message names the CLI's flags).
-void check_scenario_complete(const Scenario& s) {
-  const std::string obstacle_file = "an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
-                                    ".plan(start, goal)";
-  if (!s.start) throw InputError(s.source + ": start: missing (give it in the scenario; " + obstacle_file + ")");
-  if (!s.goal) throw InputError(s.source + ": goal: missing (give it in the scenario; " + obstacle_file + ")");
-  if (!s.robot_radius)
-    throw InputError(s.source + ": robot_radius: missing (give it in the scenario; " + obstacle_file + ")");
-}
-
 py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace) {
-  Scenario s = load_scenario(path);
-  check_scenario_complete(s);
-  complete_scenario(s, {});
+  Problem p = load_problem(path, load_options(sides, cspace, FileNeeds::query));
   py::dict d;
-  d["world"] = std::make_shared<World>(make_world(s, disk_sides(sides), cspace_model(cspace)));
-  d["start"] = py::make_tuple(s.start->x, s.start->y);
-  d["goal"] = py::make_tuple(s.goal->x, s.goal->y);
-  d["name"] = s.name;
-  d["warnings"] = s.warnings;
+  d["start"] = py::make_tuple(p.start->x, p.start->y);
+  d["goal"] = py::make_tuple(p.goal->x, p.goal->y);
+  d["name"] = p.name;
+  d["warnings"] = p.warnings;
+  d["world"] = std::make_shared<World>(std::move(p.world));
   return d;
 }
 
@@ -435,7 +425,7 @@ PYBIND11_MODULE(_psoplan, m) {
       .def("cspace_wkt", [](const World& w) {
         py::gil_scoped_release free;
         const ConfigurationSpace& cs = w.cspace();
-        return cs.options().model == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
+        return cs.options().cspace == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
                                                        : format_multipolygon(cs.exact_union());
       })
       .def("kgon_cspace_wkt", [](const World& w) {
@@ -450,13 +440,7 @@ PYBIND11_MODULE(_psoplan, m) {
         py::gil_scoped_release free;
         write_prepared_world(w, path);
       })
-      .def("load_prepared", [](World& w, const std::string& path) {
-        try {
-          load_prepared_world(w, path);
-        } catch (const InputError& e) {
-          throw InputError(python_words(e.what()));
-        }
-      });
+      .def("load_prepared", [](World& w, const std::string& path) { load_prepared_world(w, path); });
   m.def("make_world", &world_from_items);
   m.def("load_world", &world_from_file);
   m.def("plan", &plan);

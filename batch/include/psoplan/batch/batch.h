@@ -43,7 +43,7 @@ struct BatchOptions {
   // planner, its parameters, seed, time limit, compare_optimal (swarm_trace must stay null:
   // the items plan on several threads)
   SolveOptions solve;
-  ScenarioOverrides overrides;  // start, goal, radius for every item (--start --goal --radius)
+  FileOverrides overrides;  // start, goal, radius for every item (--start --goal --radius)
   int disk_sides = 32;          // 3 ... 4096
   CSpaceModel cspace = CSpaceModel::disk;
   bool svg = false;     // also write <name>.svg per item
