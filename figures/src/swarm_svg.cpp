@@ -174,7 +174,7 @@ void draw_frames(std::ostringstream& o, const Canvas& c, const std::vector<const
       << key << "\" calcMode=\"discrete\" dur=\"" << dur << "\" repeatCount=\"indefinite\"/>\n";
     o << "<g clip-path=\"url(#plot)\">\n";
     draw_swarm(o, c, {&shot}, shot.best, k, paper);
-    draw_endpoints(o, c, *f.scenario, k);
+    draw_endpoints(o, c, scene_of(f), k);
     o << "</g>\n<text x=\"" << num(counter.x) << "\" y=\"" << num(counter.y) << "\" font-family=\"" << kFontFamily
       << "\" font-size=\"" << num(kLabelFont) << "\">";
     if (paper) o << "grid line " << shot.stage + 1 << " of " << t.stages << ", ";

@@ -329,7 +329,7 @@ std::string batch_words(std::string message) {
   for (const auto& [flag, keyword] : kFlagToKeyword)
     for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at))
       message.replace(at, std::strlen(flag), keyword);
-  return python_words(message);
+  return message;
 }
 
 template <class F>

@@ -15,7 +15,7 @@
 
 #include "psoplan/geometry/world.h"
 #include "psoplan/io/errors.h"
-#include "psoplan/io/scenario.h"
+#include "psoplan/io/world_io.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan {
