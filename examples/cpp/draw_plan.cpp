@@ -11,14 +11,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    psoplan::Scenario scenario = psoplan::load_scenario(argv[1]);
-    psoplan::complete_scenario(scenario, {});
-    const psoplan::World world = psoplan::make_world(scenario);
-    const psoplan::Solution solution = psoplan::solve(world, psoplan::make_query(scenario));
+    const psoplan::Problem problem = psoplan::load_problem(argv[1]);  // the world and its query
+    const psoplan::Query query = problem.query();
+    const psoplan::Solution solution = psoplan::solve(problem.world, query);
     if (!solution.ok()) return 1;
     psoplan::Figure figure;
-    figure.scenario = &scenario;
-    figure.title = scenario.name + " (psoplan " PSOPLAN_VERSION ")";
+    figure.world = &problem.world;
+    figure.start = query.start;
+    figure.goal = query.goal;
+    figure.title = problem.name + " (psoplan " PSOPLAN_VERSION ")";
     figure.paths.push_back({"path", solution.path, {}, {}, false});
     psoplan::write_files_atomically({{argv[2], psoplan::render_svg(figure)}});
     return 0;
