@@ -50,12 +50,38 @@ double record(Tally& t, const World& world, const Problem& s, const std::vector<
   return t.gaps.back();
 }
 
-
-
 void row(const char* name, const Tally& t, double baseline_time) {
   std::printf("| %-14s | %5d | %5d | %5d | %7d | %11.4f | %9.4f | %11.3f | %8.3f | %9.1f |\n", name, t.runs,
               t.found, t.valid, t.invalid, 100 * median(t.gaps), 100 * maximum(t.gaps), median(t.times),
               maximum(t.times), median(t.times) / baseline_time);
+}
+
+// The paper's planner on one scene: into the tally; its gap (NaN without a valid path).
+double run_paper(Tally& paper, const Problem& s, double optimal) {
+  SolveOptions options;
+  options.planner = "paper";
+  const Solution r = solve(s.world, s.query(), options);
+  return record(paper, s.world, s, r.ok() ? &r.path : nullptr, r.plan_ms, optimal);
+}
+
+// pso on one scene with seeds 1 ... seeds: into the tally, and the scene's own gaps and times.
+void run_pso_seeds(Tally& pso, const Problem& s, int seeds, double optimal, std::vector<double>& gaps,
+                   std::vector<double>& times) {
+  for (int seed = 1; seed <= seeds; ++seed) {
+    SolveOptions p;
+    p.seed = seed;
+    const Solution r = solve(s.world, s.query(), p);
+    const double g = record(pso, s.world, s, r.ok() ? &r.path : nullptr, r.plan_ms, optimal);
+    if (!std::isnan(g)) gaps.push_back(g);
+    times.push_back(r.plan_ms);
+  }
+}
+
+void print_totals_header(std::size_t scenes, int solvable, int seeds) {
+  std::printf("\n%zu scenes (%d solvable), pso over %d seeds each; gaps against the visibility optimum; "
+              "time ratio = median time / pso median time\n\n", scenes, solvable, seeds);
+  std::printf("| planner        |  runs | found | valid | invalid | median gap%% |  max gap%% | median ms   |   max ms | time/pso  |\n");
+  std::printf("|----------------|-------|-------|-------|---------|-------------|-----------|-------------|----------|-----------|\n");
 }
 
 }  // namespace
@@ -92,22 +118,9 @@ int main(int argc, char** argv) {
     }
     ++solvable;
 
-    double pg = NAN;
-    if (with_paper) {
-      SolveOptions paper_options;
-      paper_options.planner = "paper";
-      const Solution pr = solve(world, query, paper_options);
-      pg = record(paper, world, s, pr.ok() ? &pr.path : nullptr, pr.plan_ms, optimal);
-    }
+    const double pg = with_paper ? run_paper(paper, s, optimal) : NAN;
     std::vector<double> scene_gaps, scene_times;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      SolveOptions p;
-      p.seed = seed;
-      const Solution r = solve(world, query, p);
-      double g = record(pso, world, s, r.ok() ? &r.path : nullptr, r.plan_ms, optimal);
-      if (!std::isnan(g)) scene_gaps.push_back(g);
-      scene_times.push_back(r.plan_ms);
-    }
+    run_pso_seeds(pso, s, seeds, optimal, scene_gaps, scene_times);
     char paper_gap[32] = "no path";
     if (!std::isnan(pg)) std::snprintf(paper_gap, sizeof paper_gap, "%.3f", 100 * pg);
     std::printf("| %s | %zu | %zu | %.4f | %s | %.5f | %.2f |\n", s.name.c_str(), s.world.obstacles().size(),
@@ -121,10 +134,7 @@ int main(int argc, char** argv) {
 #endif
   }
   const double base = median(pso.times);
-  std::printf("\n%zu scenes (%d solvable), pso over %d seeds each; gaps against the visibility optimum; "
-              "time ratio = median time / pso median time\n\n", scenes.size(), solvable, seeds);
-  std::printf("| planner        |  runs | found | valid | invalid | median gap%% |  max gap%% | median ms   |   max ms | time/pso  |\n");
-  std::printf("|----------------|-------|-------|-------|---------|-------------|-----------|-------------|----------|-----------|\n");
+  print_totals_header(scenes.size(), solvable, seeds);
   row("visibility", visibility, base);
   row("pso", pso, base);
   row("paper", paper, base);
