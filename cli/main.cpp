@@ -224,7 +224,7 @@ SolveOptions solve_options(const PlannerFlags& f, const std::string& subcommand)
 
 const std::vector<std::string> kSubcommands{"plan", "prepare", "validate", "render", "batch", "merge", "planners"};
 
-// `psoplan planners`: the registry as the README's parameter table (a test keeps them equal).
+// `psoplan planners`: the registry as docs/planners.md's parameter table (a test keeps them equal).
 int print_planners() {
   std::cout << "| planner | flag | type | default | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const PlannerInfo& p : planner_infos()) {

@@ -58,7 +58,7 @@ cmake --build "$BUILD_DIR" -j "$jobs"
 
 case $mode in
 run)
-  # installed, `psoplan ...` works as the README writes it (PREFIX=... to install elsewhere)
+  # installed, `psoplan ...` works as the docs write it (PREFIX=... to install elsewhere)
   prefix=${PREFIX:-/usr/local}
   if [ -w "$prefix" ] || [ "$(id -u)" = 0 ]; then
     cmake --install "$BUILD_DIR" --prefix "$prefix" >/dev/null && echo "setup: installed psoplan into $prefix"

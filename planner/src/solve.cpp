@@ -59,7 +59,7 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
 }
 
 // The optimum a visibility result stands for: the true-disk route's bounds, or the polyline;
-// marked unproven when a passage exactly 2r wide is near (README, Known limits).
+// marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits).
 void take_optimum(Solution& s, const PlanResult& best) {
   s.optimal_proven = !best.optimum_unproven;
   if (best.route_length) {
@@ -150,7 +150,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   take_plan(s, std::move(plan));
   if (options.compare_optimal && !optimum_is_the_plan) {
     PlanProblem exact = problem;
-    exact.deadline.reset();  // the optimum is measured whole (it is fast: see the README)
+    exact.deadline.reset();  // the optimum is measured whole (it is fast: see docs/benchmarks.md)
     PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), exact, judge);
     if (best.status == PlanStatus::ok) take_optimum(s, best);
   }

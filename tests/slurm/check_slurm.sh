@@ -62,7 +62,7 @@ print(f"{out}: {len(b)} lines equal the local batch's")
 PY
 }
 
-# 2. the array and its dependent merge, as the README shows
+# 2. the array and its dependent merge, as docs/cli.md shows
 "$ROOT/tools/slurm_submit.sh" --wait --cpus-per-task 1 4 queries.csv run "${FLAGS[@]}" >submit.txt 2>&1 || {
   cat submit.txt run/*.log run/*.out >&2; fail "slurm_submit.sh --wait failed"; }
 grep -q "^array job [0-9]*: 4 tasks" submit.txt || fail "no array job id: $(cat submit.txt)"

@@ -1,7 +1,7 @@
 #pragma once
 // Planner parameters: values that keep their type (an integer stays an integer, a switch a
 // boolean, the seed an unsigned 64-bit integer) and the declarations each planner makes of
-// them, from which the command line, the reports and the README's table are made.
+// them, from which the command line, the reports and docs/planners.md's table are made.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -67,9 +67,9 @@ std::string unknown_planner_fault(const std::string& name);
 // (with the closest it does), a value of the wrong type, or one out of range.
 std::string parameter_fault(const PlannerInfo& planner, const ParameterValues& values);
 
-// "30", "0.05", "true": a value as the command line and the README write it.
+// "30", "0.05", "true": a value as the command line and docs/planners.md write it.
 std::string format_parameter(const ParameterValue& value);
-// "[1, 1000000]", "(0, 1e150]", "true/false": a spec's range as the README writes it.
+// "[1, 1000000]", "(0, 1e150]", "true/false": a spec's range as docs/planners.md writes it.
 std::string format_range(const ParameterSpec& spec);
 
 }  // namespace psoplan

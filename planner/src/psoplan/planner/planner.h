@@ -56,8 +56,8 @@ struct PlanResult {
   // visibility: the path is a shortest valid path (on the true disk, within the arc tolerance
   // of the certified lower bound on the route's length); pso skips its length-only swarm then
   bool optimal = false;
-  // visibility: a passage exactly 2r wide may be near, which its search can miss (README, Known
-  // limits): the route is not known to be the shortest, so it stands for no optimum or gap
+  // visibility: a passage exactly 2r wide may be near, which its search can miss (docs/exactness.md,
+  // Known limits): the route is not known to be the shortest, so it stands for no optimum or gap
   bool optimum_unproven = false;
 };
 

@@ -139,7 +139,7 @@ SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const
   return minimise_batched(lo, hi, score_all, random, seeds, should_stop, observe);
 }
 
-// Algorithm 1 as printed, with two readings written down in the README:
+// Algorithm 1 as printed, with two readings written down in docs/planners.md:
 // - the listing swaps eqs. 1 and 2; the velocity (eq. 1) is updated before the position (eq. 2);
 // - pbest and gbest are updated right after each particle's evaluation (asynchronous gbest),
 //   so later particles of the same iteration already follow an improved gbest.
