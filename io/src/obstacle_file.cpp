@@ -27,10 +27,6 @@ bool starts_like_json(const std::string& text) {
   return first != std::string::npos && (text[first] == '{' || text[first] == '[');
 }
 
-bool is_scenario_text(const std::string& path, const std::string& text) {
-  return kind_from_extension(path) == FileKind::json && starts_like_json(text) && !is_geojson_text(text);
-}
-
 std::vector<Obstacle> read_obstacle_file(const std::string& path, std::vector<std::string>* names,
                                          std::vector<std::string>* warnings) {
   return parse_obstacle_file(path, read_text_file(path), names, warnings);

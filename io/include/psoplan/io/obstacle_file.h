@@ -23,8 +23,4 @@ std::vector<Obstacle> parse_obstacle_file(const std::string& path, const std::st
                                           std::vector<std::string>* names,
                                           std::vector<std::string>* warnings);
 
-// True when `text`, read from `path`, is a scenario rather than an obstacle file: a .json file
-// holding JSON that is not GeoJSON.
-bool is_scenario_text(const std::string& path, const std::string& text);
-
 }  // namespace psoplan
