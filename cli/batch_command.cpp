@@ -37,8 +37,27 @@ class ProgressPrinter {
   double last_ = -1e9;
 };
 
+// The library's messages in the command line's words.
+BatchOptionNames flag_names() {
+  BatchOptionNames n;
+  n.obstacles_file = "--obstacles";
+  n.start = "--start";
+  n.goal = "--goal";
+  n.robot_radius = "--radius";
+  n.out_dir = "--out";
+  n.jobs = "--jobs";
+  n.shard = "--shard";
+  n.disk_sides = "--disk-sides";
+  n.cspace = "--cspace";
+  n.resume = "--resume";
+  n.world_files = "--world";
+  n.settings = "flags";
+  return n;
+}
+
 BatchOptions library_options(const BatchFlags& f) {
   BatchOptions o;
+  o.names = flag_names();
   o.inputs = f.inputs;
   o.out_dir = f.out_dir;
   o.solve = f.solve;
@@ -47,7 +66,7 @@ BatchOptions library_options(const BatchFlags& f) {
   o.cspace = f.common.cspace;
   o.svg = f.svg;
   o.jobs = f.jobs;
-  if (!f.shard.empty()) o.shard = parse_shard(f.shard);
+  if (!f.shard.empty()) o.shard = parse_shard(f.shard, o.names.shard);
   o.resume = f.resume;
   o.world_files = f.world_files;
   o.obstacles_file = f.obstacles_file;

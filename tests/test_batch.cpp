@@ -104,7 +104,7 @@ TEST_CASE("run_batch plans a queries CSV into a results folder and counts its st
 
 TEST_CASE("batch shards merged equal the whole batch, and resume plans only what changed", "[batch]") {
   temp_file("batch_obstacles.wkt", kObstacles);
-  const std::string csv = temp_file("batch_queries.csv", kQueries), whole = fresh_dir("batch_all");
+  const std::string csv = temp_file("batch_shard_queries.csv", kQueries), whole = fresh_dir("batch_all");
   const BatchSummary all = run_batch(fast_options(csv, whole));
   std::vector<std::string> shards;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -147,7 +147,7 @@ TEST_CASE("run_batch refuses bad options and inputs before it writes anything", 
   const std::string out = fresh_dir("batch_refused");
   const std::string bad_csv = temp_file("batch_bad_header.csv", "start_x,start_y\n0,0\n");
   CHECK_THROWS_WITH(run_batch(fast_options(bad_csv, out)), Catch::Contains("batch_bad_header.csv: header"));
-  BatchOptions o = fast_options(temp_file("batch_queries.csv", kQueries), out);
+  BatchOptions o = fast_options(temp_file("batch_refused_queries.csv", kQueries), out);
   o.shard = {2, 2};
   CHECK_THROWS_WITH(run_batch(o), Catch::Contains("2/2: expected K/N with 0 <= K < N"));
   o.shard = {};
@@ -159,5 +159,45 @@ TEST_CASE("run_batch refuses bad options and inputs before it writes anything", 
   CHECK(!fs::exists(out));
   CHECK(parse_shard("1/4").index == 1);
   CHECK(parse_shard("1/4").count == 4);
-  CHECK_THROWS_WITH(parse_shard("4/4"), "--shard 4/4: expected K/N with 0 <= K < N");
+  CHECK_THROWS_WITH(parse_shard("4/4"), "shard 4/4: expected K/N with 0 <= K < N");
+  CHECK_THROWS_WITH(parse_shard("4/4", "--shard"), "--shard 4/4: expected K/N with 0 <= K < N");
+}
+
+TEST_CASE("run_batch's messages call the options by the caller's names: the C++ ones by default", "[batch]") {
+  const std::string out = fresh_dir("batch_names");
+  const std::string csv = temp_file("batch_names_queries.csv", kQueries);
+  const std::string no_obstacles =
+      temp_file("batch_no_obstacles.csv", "start_x,start_y,goal_x,goal_y,radius\n0,0,1,1,0.1\n");
+  BatchOptions o = fast_options(csv, out);
+  o.disk_sides = 2;
+  CHECK_THROWS_WITH(run_batch(o), "disk_sides 2: disk sides must be 3 ... 4096");
+  o.disk_sides = 32;
+  o.out_dir.clear();
+  CHECK_THROWS_WITH(run_batch(o), "out_dir: no output folder given");
+  BatchOptions headless = fast_options(no_obstacles, out);
+  CHECK_THROWS_WITH(run_batch(headless), Catch::EndsWith("(need obstacles,start_x,start_y,goal_x,goal_y,radius; "
+                                                         "obstacles_file, start, goal and robot_radius may stand in "
+                                                         "for their columns)"));
+  // the CLI's names: its flags, word for word
+  o.names.disk_sides = "--disk-sides";
+  o.names.out_dir = "--out";
+  o.disk_sides = 2;
+  o.out_dir = out;
+  CHECK_THROWS_WITH(run_batch(o), "--disk-sides 2: disk sides must be 3 ... 4096");
+  o.disk_sides = 32;
+  o.out_dir.clear();
+  CHECK_THROWS_WITH(run_batch(o), "--out: no output folder given");
+  headless.names.obstacles_file = "--obstacles";
+  headless.names.robot_radius = "--radius";
+  CHECK_THROWS_WITH(run_batch(headless), Catch::Contains("; --obstacles, start, goal and --radius may stand in"));
+  CHECK(!fs::exists(out));
+  // a polygon file without endpoints: a bad item whose message says how this caller gives them
+  BatchOptions polygons = fast_options(temp_file("batch_names_square.wkt", "POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n"), out);
+  run_batch(polygons);
+  CHECK_THAT(result_lines(out + "/results.jsonl").at(0)["message"].get<std::string>(),
+             Catch::EndsWith("start: missing (give it in the scenario or with start X,Y)"));
+  polygons.names.start = "--start";
+  run_batch(polygons);
+  CHECK_THAT(result_lines(out + "/results.jsonl").at(0)["message"].get<std::string>(),
+             Catch::EndsWith("start: missing (give it in the scenario or with --start X,Y)"));
 }

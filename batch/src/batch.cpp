@@ -65,6 +65,7 @@ class InputHasher {
     ContentHash h;
     if (item.scenario.empty()) {
       h.add(item.row_text);
+      // hashed text, not a message (the CLI's word, so earlier batch.json hashes still match)
       if (obstacles_flag_) h.add("--obstacles " + item.obstacles);
       h.add(file_text(item.obstacles));
       return h.hex();
@@ -171,7 +172,8 @@ class BatchRunner {
     l.overrides = o_.overrides;
     l.disk_sides = o_.disk_sides;
     l.cspace = o_.cspace;
-    l.hints = {" or with --start X,Y", " or with --goal X,Y", " or with --radius R"};
+    const BatchOptionNames& n = o_.names;
+    l.hints = {" or with " + n.start + " X,Y", " or with " + n.goal + " X,Y", " or with " + n.robot_radius + " R"};
     l.on_warning = [this](const std::string& w) { warn_({w}); };
     Problem p = load_problem(item.scenario, l);
     name = p.name;
@@ -393,18 +395,19 @@ void write_batch_json(const fs::path& dir, const json& settings, const json& inp
 // The earlier lines --resume keeps: made with these settings (else a usage error naming the
 // difference), for an item of this run whose input hash is unchanged, and not bad input.
 std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
-                                  const std::map<std::string, std::string>& hashes, std::size_t& dropped) {
+                                  const std::map<std::string, std::string>& hashes, const BatchOptionNames& names,
+                                  std::size_t& dropped) {
   const fs::path results = dir / "results.jsonl";
   std::vector<json> previous = read_results(results);
   const json record = read_batch_json(dir);
   if (previous.empty()) return previous;
   if (record.is_null())
     throw InputError((dir / "batch.json").string() + ": missing, so the results in " + results.string() +
-                     " cannot be matched to these settings (run without --resume to plan them again)");
+                     " cannot be matched to these settings (run without " + names.resume + " to plan them again)");
   const std::string diff = first_difference(record["settings"], settings);
   if (!diff.empty())
-    throw InputError("--resume: " + (dir / "batch.json").string() + ": planned with other settings: " + diff +
-                     " (run without --resume, or with the same flags)");
+    throw InputError(names.resume + ": " + (dir / "batch.json").string() + ": planned with other settings: " +
+                     diff + " (run without " + names.resume + ", or with the same " + names.settings + ")");
   std::vector<json> kept;
   for (json& j : previous) {
     auto it = hashes.find(j["id"].get<std::string>());
@@ -417,19 +420,21 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
 
 // The options' own faults, found before any input is read (the CLI's flags rule them out).
 void check_options(const BatchOptions& o) {
-  if (o.out_dir.empty()) throw InputError("--out: no output folder given");
-  if (o.jobs > 1024) throw InputError("--jobs " + std::to_string(o.jobs) + ": expected 1 ... 1024 worker threads (0: the cores)");
+  const BatchOptionNames& n = o.names;
+  if (o.out_dir.empty()) throw InputError(n.out_dir + ": no output folder given");
+  if (o.jobs > 1024)
+    throw InputError(n.jobs + " " + std::to_string(o.jobs) + ": expected 1 ... 1024 worker threads (0: the cores)");
   if (o.shard.count == 0 || o.shard.index >= o.shard.count)
-    throw InputError("--shard " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count) +
+    throw InputError(n.shard + " " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count) +
                      ": expected K/N with 0 <= K < N");
   if (o.disk_sides < 3 || o.disk_sides > 4096)
-    throw InputError("--disk-sides " + std::to_string(o.disk_sides) + ": disk sides must be 3 ... 4096");
+    throw InputError(n.disk_sides + " " + std::to_string(o.disk_sides) + ": disk sides must be 3 ... 4096");
   if (o.solve.swarm_trace) throw InputError("swarm_trace: a batch plans on several threads and records no swarm");
   if (const std::string fault = solve_options_fault(o.solve); !fault.empty()) throw InputError(fault);
 }
 
 std::vector<BatchItem> my_items(const BatchOptions& o) {
-  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.overrides, o.obstacles_file);
+  std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.overrides, o.obstacles_file, o.names);
   if (o.shard.count == 1) return items;
   std::vector<BatchItem> mine;
   for (BatchItem& it : items)
@@ -454,7 +459,7 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
-  if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, run.replanned);
+  if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, o.names, run.replanned);
   std::map<std::string, std::size_t> index_of;
   for (const BatchItem& it : items) index_of[it.id] = it.index;
   std::set<std::string> done;
@@ -552,15 +557,15 @@ double peak_rss_mb() {
 
 }  // namespace
 
-BatchShard parse_shard(const std::string& s) {
+BatchShard parse_shard(const std::string& s, const std::string& name) {
   std::size_t slash = s.find('/');
   char* end = nullptr;
-  if (slash == std::string::npos) throw InputError("--shard " + s + ": expected K/N");
+  if (slash == std::string::npos) throw InputError(name + " " + s + ": expected K/N");
   long k = std::strtol(s.c_str(), &end, 10);
   bool ok = end == s.c_str() + slash;
   long n = std::strtol(s.c_str() + slash + 1, &end, 10);
   ok = ok && *end == '\0' && n >= 1 && k >= 0 && k < n;
-  if (!ok) throw InputError("--shard " + s + ": expected K/N with 0 <= K < N");
+  if (!ok) throw InputError(name + " " + s + ": expected K/N with 0 <= K < N");
   return {static_cast<std::size_t>(k), static_cast<std::size_t>(n)};
 }
 
@@ -598,7 +603,8 @@ BatchSummary run_batch(const BatchOptions& o) {
   Warnings warn(o.on_warning);
   BatchRunner runner(o, jobs, warn);
   for (const std::string& input : o.inputs)
-    if (same_file(input, o.out_dir)) throw InputError("--out " + o.out_dir + ": names the input " + input);
+    if (same_file(input, o.out_dir))
+      throw InputError(o.names.out_dir + " " + o.out_dir + ": names the input " + input);
   RunStart run = start_run(o, std::move(items), settings_json(o));
   const fs::path results = fs::path(o.out_dir) / "results.jsonl";
   ResultsFile file(results, run.kept);
@@ -619,8 +625,9 @@ BatchSummary run_batch(const BatchOptions& o) {
     if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
   });
   for (const std::string& f : runner.unused_prepared())
-    warn({"--world " + f + ": no item's world was made from it (other obstacles, radius, bounds, disk sides or "
-          "--cspace); those worlds were built"});
+    warn({o.names.world_files + " " + f +
+          ": no item's world was made from it (other obstacles, radius, bounds, disk sides or " + o.names.cspace +
+          "); those worlds were built"});
   file.finish();
   BatchSummary summary = tally.summary(results);
   summary.seconds = seconds_since(t0);

@@ -98,7 +98,7 @@ void read_row(const std::vector<std::string>& f, const std::vector<std::string>&
 }
 
 void expand_csv(const std::string& path, const FileOverrides& o, const std::string& obstacles_file,
-                std::vector<BatchItem>& items) {
+                const BatchInputNames& names, std::vector<BatchItem>& items) {
   std::istringstream in(read_text_file(path));
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty queries file");
@@ -106,8 +106,9 @@ void expand_csv(const std::string& path, const FileOverrides& o, const std::stri
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
   if (!obstacles_file.empty() && col.count("obstacles"))
-    throw InputError(path + ": header: has an \"obstacles\" column, and --obstacles " + obstacles_file +
-                     " stands in for it: give one of them (leave out --obstacles, or the column)");
+    throw InputError(path + ": header: has an \"obstacles\" column, and " + names.obstacles_file + " " +
+                     obstacles_file + " stands in for it: give one of them (leave out " + names.obstacles_file +
+                     ", or the column)");
   // a column the command line gives may be left out
   const std::vector<std::pair<const char*, bool>> required{
       {"obstacles", !obstacles_file.empty()}, {"start_x", bool(o.start)}, {"start_y", bool(o.start)},
@@ -115,8 +116,9 @@ void expand_csv(const std::string& path, const FileOverrides& o, const std::stri
   for (const auto& [name, given] : required)
     if (!given && !col.count(name))
       throw InputError(path + ": header: missing column \"" + name +
-                       "\" (need obstacles,start_x,start_y,goal_x,goal_y,radius; --obstacles, --start, --goal "
-                       "and --radius may stand in for their columns)");
+                       "\" (need obstacles,start_x,start_y,goal_x,goal_y,radius; " + names.obstacles_file + ", " +
+                       names.start + ", " + names.goal + " and " + names.robot_radius +
+                       " may stand in for their columns)");
   const int bound_columns = int(col.count("xmin") + col.count("ymin") + col.count("xmax") + col.count("ymax"));
   if (bound_columns != 0 && bound_columns != 4)
     throw InputError(path + ": header: bounds need all four columns xmin,ymin,xmax,ymax");
@@ -165,16 +167,17 @@ void assign_unique_names(std::vector<BatchItem>& items) {
   }
 }
 
-// --obstacles stands in for a queries CSV's column: with no CSV among the inputs it would be
+// The obstacles file stands in for a queries CSV's column: with no CSV among the inputs it would be
 // ignored, and a file it cannot read would make every row bad input.
-void check_obstacles_file(const std::vector<std::string>& inputs, const std::string& obstacles_file) {
+void check_obstacles_file(const std::vector<std::string>& inputs, const std::string& obstacles_file,
+                          const std::string& name) {
   if (std::none_of(inputs.begin(), inputs.end(), [](const std::string& f) { return ends_with(f, ".csv"); }))
-    throw InputError("--obstacles " + obstacles_file +
+    throw InputError(name + " " + obstacles_file +
                      ": it stands in for a queries CSV's obstacles column, and no input is a *.csv");
   try {
     read_text_file(obstacles_file);
   } catch (const InputError& e) {
-    throw InputError("--obstacles " + std::string(e.what()));
+    throw InputError(name + " " + e.what());
   }
 }
 
@@ -182,8 +185,8 @@ void check_obstacles_file(const std::vector<std::string>& inputs, const std::str
 
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
                                            const FileOverrides& overrides,
-                                           const std::string& obstacles_file) {
-  if (!obstacles_file.empty()) check_obstacles_file(inputs, obstacles_file);
+                                           const std::string& obstacles_file, const BatchInputNames& names) {
+  if (!obstacles_file.empty()) check_obstacles_file(inputs, obstacles_file, names.obstacles_file);
   std::vector<BatchItem> items;
   for (const std::string& input : inputs) {
     std::error_code ec;
@@ -195,7 +198,7 @@ std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& input
       std::sort(files.begin(), files.end());
       for (const std::string& f : files) items.push_back(file_item(f));
     } else if (ends_with(input, ".csv")) {
-      expand_csv(input, overrides, obstacles_file, items);
+      expand_csv(input, overrides, obstacles_file, names, items);
     } else {
       items.push_back(file_item(input));
     }

@@ -318,28 +318,11 @@ py::dict load(const std::string& path, std::int64_t sides, const std::string& cs
   return d;
 }
 
-// A batch's message in psoplan.batch's words: the CLI flags it names as the keywords that stand
-// for them (the CLI keeps its words).
-std::string batch_words(std::string message) {
-  static const std::pair<const char*, const char*> kFlagToKeyword[] = {
-      {"--out ", "out_dir "},         {"--resume", "resume"}, {"--shard ", "shard "},
-      {"--world ", "worlds: "},       {"--obstacles", "obstacles"}, {"--start", "start"},
-      {"--goal", "goal"},             {"--radius", "robot_radius"}, {"--jobs ", "jobs "},
-      {"the same flags", "the same settings"}};
-  for (const auto& [flag, keyword] : kFlagToKeyword)
-    for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at))
-      message.replace(at, std::strlen(flag), keyword);
-  return message;
-}
-
+// A batch or merge, the GIL released: the workers plan meanwhile; nothing here calls into Python.
 template <class F>
-BatchSummary in_batch_words(F&& f) {
-  try {
-    py::gil_scoped_release free;  // the workers plan meanwhile; nothing here calls into Python
-    return f();
-  } catch (const InputError& e) {
-    throw InputError(batch_words(e.what()));
-  }
+BatchSummary without_gil(F&& f) {
+  py::gil_scoped_release free;
+  return f();
 }
 
 py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& warnings) {
@@ -389,17 +372,19 @@ py::dict batch(const std::vector<std::string>& inputs, const std::string& out_di
   o.resume = resume;
   o.world_files = worlds;
   o.obstacles_file = obstacles;
+  o.names.world_files = "worlds";  // psoplan.batch's keywords; the other names are the defaults
+  o.names.obstacles_file = "obstacles";
   std::vector<std::string> warnings;  // collected on the workers, warned in Python afterwards
-  o.on_warning = [&warnings](const std::string& w) { warnings.push_back(batch_words(w)); };
-  const BatchSummary s = in_batch_words([&] {
-    if (shard) o.shard = parse_shard(*shard);
+  o.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
+  const BatchSummary s = without_gil([&] {
+    if (shard) o.shard = parse_shard(*shard, o.names.shard);
     return run_batch(o);
   });
   return summary_dict(s, warnings);
 }
 
 py::dict merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  return summary_dict(in_batch_words([&] { return merge_batches(dirs, out_dir); }), {});
+  return summary_dict(without_gil([&] { return merge_batches(dirs, out_dir); }), {});
 }
 
 }  // namespace

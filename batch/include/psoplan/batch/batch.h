@@ -1,7 +1,8 @@
 #pragma once
 // Batches: many scenarios and queries planned on worker threads into one output folder, with
 // --resume, shards and their merge. The engine of `psoplan batch` / `psoplan merge` and of
-// psoplan.batch / psoplan.merge in Python: the same inputs give the same results files.
+// psoplan.batch / psoplan.merge in Python: the same inputs give the same results files (but for
+// the times, and the options' names in a bad item's message: BatchOptions::names).
 //
 // An output folder holds results.jsonl (one JSON line per item, in input order: the report of
 // `psoplan plan --json` with the item's id, index, CSV columns and input hash), batch.json (the
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "psoplan/geometry/world.h"
+#include "psoplan/io/batch_input.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/world_io.h"
 #include "psoplan/planner/solve.h"
@@ -25,9 +27,18 @@ namespace psoplan {
 struct BatchShard {
   std::size_t index = 0, count = 1;
 };
-// "K/N" as a shard; InputError "TEXT: expected K/N with 0 <= K < N" (without the flag's name,
-// which the caller prefixes).
-BatchShard parse_shard(const std::string& text);
+
+// What the batch's messages call its options: the caller's names, declared once. The defaults
+// are BatchOptions' own (also psoplan.batch's keywords, but for worlds and obstacles); the CLI
+// passes its flags ("--out", "--disk-sides", ..., settings "flags").
+struct BatchOptionNames : BatchInputNames {
+  std::string out_dir = "out_dir", jobs = "jobs", shard = "shard", disk_sides = "disk_sides",
+              cspace = "cspace", resume = "resume", world_files = "world_files";
+  std::string settings = "settings";  // "run with the same settings"
+};
+
+// "K/N" as a shard; InputError "NAME TEXT: expected K/N with 0 <= K < N".
+BatchShard parse_shard(const std::string& text, const std::string& name = BatchOptionNames().shard);
 
 // How far a batch is: called after each planned item, from the thread that called run_batch.
 struct BatchProgress {
@@ -59,6 +70,7 @@ struct BatchOptions {
   // partly ignored, an unused prepared world) one call at a time, maybe from a worker thread.
   std::function<void(const BatchProgress&)> on_progress;
   std::function<void(const std::string& warning)> on_warning;
+  BatchOptionNames names;  // the options' names in messages and warnings
 };
 
 // What a batch (or a merge) holds: its results.jsonl counted by status.

@@ -11,6 +11,13 @@
 
 namespace psoplan {
 
+// The caller's names of the options expand_batch_inputs's messages name: the CLI passes its
+// flags (--obstacles ...), Python its keywords. The defaults are the C++ names.
+struct BatchInputNames {
+  std::string obstacles_file = "obstacles_file";
+  std::string start = "start", goal = "goal", robot_radius = "robot_radius";  // FileOverrides'
+};
+
 struct BatchItem {
   std::size_t index = 0;  // position in the whole input, before sharding
   std::string id;         // unique: the scenario path, or "<csv>:<row>" (data rows from 1)
@@ -34,9 +41,11 @@ struct BatchItem {
 // `obstacles_file` (relative to the working folder) stands in for the obstacles column of
 // every CSV; a CSV that has the column as well is refused, as neither may win silently, and so
 // are an `obstacles_file` that cannot be read and one given with no CSV among the inputs.
-// Throws InputError for a CSV without the required header or a missing input.
+// Throws InputError for a CSV without the required header or a missing input; its message
+// calls the options by `names`.
 std::vector<BatchItem> expand_batch_inputs(const std::vector<std::string>& inputs,
                                            const FileOverrides& overrides = {},
-                                           const std::string& obstacles_file = {});
+                                           const std::string& obstacles_file = {},
+                                           const BatchInputNames& names = {});
 
 }  // namespace psoplan
