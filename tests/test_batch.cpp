@@ -192,7 +192,8 @@ TEST_CASE("run_batch's messages call the options by the caller's names: the C++ 
   CHECK_THROWS_WITH(run_batch(headless), Catch::Contains("; --obstacles, start, goal and --radius may stand in"));
   CHECK(!fs::exists(out));
   // a polygon file without endpoints: a bad item whose message says how this caller gives them
-  BatchOptions polygons = fast_options(temp_file("batch_names_square.wkt", "POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n"), out);
+  const std::string square = temp_file("batch_names_square.wkt", "POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n");
+  BatchOptions polygons = fast_options(square, out);
   run_batch(polygons);
   CHECK_THAT(result_lines(out + "/results.jsonl").at(0)["message"].get<std::string>(),
              Catch::EndsWith("start: missing (give it in the scenario or with start X,Y)"));
