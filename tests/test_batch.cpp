@@ -24,12 +24,15 @@ const char* kObstacles =
     "POLYGON Z ((1 1 0, 2 1 0, 2 2 0, 1 2 0, 1 1 0))\n"
     "POLYGON((3 0, 4 0, 4 3, 3 0))\n"
     "POLYGON((6 6, 9 6, 9 9, 6 9, 6 6), (7 7, 8 7, 8 8, 7 8, 7 7))\n";
-const char* kQueries =
-    "obstacles,start_x,start_y,goal_x,goal_y,radius,label\n"
-    "batch_obstacles.wkt,0,0,5,2.5,0.1,a\n"
-    "batch_obstacles.wkt,0,0,5,1,0.1,b\n"
-    "batch_obstacles.wkt,1.5,1.5,5,1,0.1,c\n"
-    "batch_obstacles.wkt,0,0,7.5,7.5,0.1,d\n";
+// A queries CSV over those obstacles, in files of its own (`tag`_obstacles.wkt, `tag`.csv): the
+// test cases run in parallel processes, and one rewriting a file another reads could fail it.
+std::string queries_csv(const std::string& tag) {
+  const std::string obstacles = tag + "_obstacles.wkt";
+  temp_file(obstacles, kObstacles);
+  return temp_file(tag + ".csv", "obstacles,start_x,start_y,goal_x,goal_y,radius,label\n" + obstacles +
+                                     ",0,0,5,2.5,0.1,a\n" + obstacles + ",0,0,5,1,0.1,b\n" + obstacles +
+                                     ",1.5,1.5,5,1,0.1,c\n" + obstacles + ",0,0,7.5,7.5,0.1,d\n");
+}
 
 std::string fresh_dir(const std::string& name) {
   const std::string dir = std::string(PSOPLAN_TEST_TMP) + "/" + name;
@@ -62,8 +65,7 @@ std::vector<json> result_lines(const std::string& file) {
 }  // namespace
 
 TEST_CASE("run_batch plans a queries CSV into a results folder and counts its statuses", "[batch]") {
-  temp_file("batch_obstacles.wkt", kObstacles);
-  const std::string csv = temp_file("batch_queries.csv", kQueries), out = fresh_dir("batch_whole");
+  const std::string csv = queries_csv("batch_queries"), out = fresh_dir("batch_whole");
   BatchOptions o = fast_options(csv, out);
   std::vector<std::string> warnings;
   std::vector<BatchProgress> progress;
@@ -103,8 +105,7 @@ TEST_CASE("run_batch plans a queries CSV into a results folder and counts its st
 }
 
 TEST_CASE("batch shards merged equal the whole batch, and resume plans only what changed", "[batch]") {
-  temp_file("batch_obstacles.wkt", kObstacles);
-  const std::string csv = temp_file("batch_shard_queries.csv", kQueries), whole = fresh_dir("batch_all");
+  const std::string csv = queries_csv("batch_shard_queries"), whole = fresh_dir("batch_all");
   const BatchSummary all = run_batch(fast_options(csv, whole));
   std::vector<std::string> shards;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -147,7 +148,7 @@ TEST_CASE("run_batch refuses bad options and inputs before it writes anything", 
   const std::string out = fresh_dir("batch_refused");
   const std::string bad_csv = temp_file("batch_bad_header.csv", "start_x,start_y\n0,0\n");
   CHECK_THROWS_WITH(run_batch(fast_options(bad_csv, out)), Catch::Contains("batch_bad_header.csv: header"));
-  BatchOptions o = fast_options(temp_file("batch_refused_queries.csv", kQueries), out);
+  BatchOptions o = fast_options(queries_csv("batch_refused_queries"), out);
   o.shard = {2, 2};
   CHECK_THROWS_WITH(run_batch(o), Catch::Contains("2/2: expected K/N with 0 <= K < N"));
   o.shard = {};
@@ -165,7 +166,7 @@ TEST_CASE("run_batch refuses bad options and inputs before it writes anything", 
 
 TEST_CASE("run_batch's messages call the options by the caller's names: the C++ ones by default", "[batch]") {
   const std::string out = fresh_dir("batch_names");
-  const std::string csv = temp_file("batch_names_queries.csv", kQueries);
+  const std::string csv = queries_csv("batch_names_queries");
   const std::string no_obstacles =
       temp_file("batch_no_obstacles.csv", "start_x,start_y,goal_x,goal_y,radius\n0,0,1,1,0.1\n");
   BatchOptions o = fast_options(csv, out);
