@@ -56,20 +56,12 @@ BatchOptionNames flag_names() {
 }
 
 BatchOptions library_options(const BatchFlags& f) {
-  BatchOptions o;
+  BatchOptions o = f.options;
   o.names = flag_names();
-  o.inputs = f.inputs;
-  o.out_dir = f.out_dir;
-  o.solve = f.solve;
   o.overrides = f.common.overrides;
   o.disk_sides = f.common.disk_sides;
   o.cspace = f.common.cspace;
-  o.svg = f.svg;
-  o.jobs = f.jobs;
   if (!f.shard.empty()) o.shard = parse_shard(f.shard, o.names.shard);
-  o.resume = f.resume;
-  o.world_files = f.world_files;
-  o.obstacles_file = f.obstacles_file;
   o.on_progress = ProgressPrinter();
   o.on_warning = [](const std::string& warning) { std::cerr << "psoplan: warning: " << warning << "\n"; };
   return o;

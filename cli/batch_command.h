@@ -5,19 +5,17 @@
 #include <vector>
 
 #include "commands.h"
+#include "psoplan/batch/batch.h"
 
 namespace psoplan::cli {
 
 struct BatchFlags {
-  std::vector<std::string> inputs;
-  std::string out_dir;
-  unsigned jobs = 0;  // 0: the machine's cores
-  bool resume = false, svg = false;
-  std::string shard;  // "K/N", 0 <= K < N
-  std::vector<std::string> world_files;  // --world: prepared worlds for the items' worlds
-  std::string obstacles_file;  // --obstacles: the obstacle file of every queries-CSV row
+  // The flags that are the library's options as they are: inputs, --out, --jobs, --resume,
+  // --svg, --world, --obstacles, and solve (planner, seed, swarm flags, --time-limit,
+  // --compare-optimal)
+  BatchOptions options;
   CommonOptions common;  // --start --goal --radius --disk-sides --cspace (no scenario)
-  SolveOptions solve;    // planner, seed, swarm flags, --time-limit, --compare-optimal
+  std::string shard;     // "K/N", 0 <= K < N: parsed by the library (parse_shard)
 };
 
 struct MergeOptions {

@@ -401,19 +401,19 @@ void add_prepare_validate_render(CLI::App& app, CommandLine& c) {
 void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
   BatchFlags& batch = c.batch;
   CLI::App* batch_cmd = c.batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
-  batch_cmd->add_option("inputs", batch.inputs,
+  batch_cmd->add_option("inputs", batch.options.inputs,
                         "scenario files, polygon or GeoJSON files (with --start --goal --radius), folders "
                         "of *.json scenarios, queries *.csv")
       ->required();
-  batch_cmd->add_option("--out", batch.out_dir, "output folder: results.jsonl, batch.json, <name>.wkt, <name>.svg")->required();
-  batch_cmd->add_option("--jobs", batch.jobs, "worker threads (default: the cores)")->check(CLI::Range(1, 1024));
-  batch_cmd->add_flag("--resume", batch.resume, "skip items already in results.jsonl with unchanged input and settings");
+  batch_cmd->add_option("--out", batch.options.out_dir, "output folder: results.jsonl, batch.json, <name>.wkt, <name>.svg")->required();
+  batch_cmd->add_option("--jobs", batch.options.jobs, "worker threads (default: the cores)")->check(CLI::Range(1, 1024));
+  batch_cmd->add_flag("--resume", batch.options.resume, "skip items already in results.jsonl with unchanged input and settings");
   batch_cmd->add_option("--shard", batch.shard, "run the K-th of N disjoint slices, K/N with 0 <= K < N");
-  batch_cmd->add_flag("--svg", batch.svg, "also write <name>.svg per item");
-  batch_cmd->add_option("--world", batch.world_files,
+  batch_cmd->add_flag("--svg", batch.options.svg, "also write <name>.svg per item");
+  batch_cmd->add_option("--world", batch.options.world_files,
                         "prepared worlds (psoplan prepare, repeatable): an item whose world one was made from takes "
                         "its C-space from it");
-  batch_cmd->add_option("--obstacles", batch.obstacles_file,
+  batch_cmd->add_option("--obstacles", batch.options.obstacles_file,
                         "the obstacle file of every queries-CSV row, standing in for an obstacles column (relative to "
                         "the working folder; a CSV that has the column as well is an error)");
   add_overrides(batch_cmd, batch.common, c.batch_flags, true);
@@ -456,7 +456,7 @@ int run(CommandLine& c) {
   }
   if (*c.batch_cmd) {
     finish_common(c.batch.common, c.batch_flags);
-    c.batch.solve = solve_options(c.batch_planner, "batch");
+    c.batch.options.solve = solve_options(c.batch_planner, "batch");
     return run_batch_command(c.batch);
   }
   if (*c.merge_cmd) return run_merge_command(c.merge);
