@@ -189,19 +189,18 @@ struct Objective {
   double cap;
 
   bool length_only() const { return p.clearance_weight == 0 && p.smoothness_weight == 0; }
-  double cost(const std::vector<Point>& path) const {
+  // The length and turning terms, which floor and cost share (the fitness computes them once).
+  double length_and_turning(const std::vector<Point>& path) const {
     double c = path_length(path);
     if (p.smoothness_weight != 0) c += p.smoothness_weight * turning(path);
-    if (p.clearance_weight != 0) c -= p.clearance_weight * clearance_reward(path, cs, cap);
     return c;
+  }
+  double cost(const std::vector<Point>& path) const { return cost(path, length_and_turning(path)); }
+  double cost(const std::vector<Point>& path, double base) const {
+    return p.clearance_weight != 0 ? base - p.clearance_weight * clearance_reward(path, cs, cap) : base;
   }
   // No path of this length and turning costs less: the most clearance could earn is the cap.
-  double floor(const std::vector<Point>& path) const {
-    double c = path_length(path);
-    if (p.smoothness_weight != 0) c += p.smoothness_weight * turning(path);
-    if (p.clearance_weight != 0) c -= p.clearance_weight * cap;
-    return c;
-  }
+  double floor(double base) const { return p.clearance_weight != 0 ? base - p.clearance_weight * cap : base; }
 };
 
 // The swarm's search space: grid lines across the guide, a position u in [0, 1] per line.
@@ -241,7 +240,9 @@ BoundedFitness path_fitness(const GuideGrid& grid, const Objective& objective, s
   return [&grid, &objective, &segment_free](const std::vector<double>& u, const Score& pbest) {
     const ConfigurationSpace& cs = objective.cs;
     std::vector<Point> path = grid.path_at(u);
-    if (pbest.feasible() && objective.floor(path) >= pbest.cost) return pbest;
+    const bool bounded = pbest.feasible();
+    const double base = bounded ? objective.length_and_turning(path) : 0;
+    if (bounded && objective.floor(base) >= pbest.cost) return pbest;
     double blocked = 0;
     segment_free.assign(path.size() - 1, 0);
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -250,7 +251,7 @@ BoundedFitness path_fitness(const GuideGrid& grid, const Objective& objective, s
     }
     for (std::size_t i = 1; i + 1 < path.size(); ++i)
       if (!segment_free[i - 1] && !segment_free[i]) blocked += !cs.point_free(path[i]);
-    return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, objective.cost(path)};
+    return blocked > 0 ? Score{blocked, path_length(path)} : Score{0, objective.cost(path, bounded ? base : objective.length_and_turning(path))};
   };
 }
 
@@ -291,7 +292,7 @@ bool swarm_improves(const PsoParameters& p, const PlanProblem& problem, const st
   const std::vector<std::vector<double>> seeds = starts_off_guide(grid, p.swarm.particles, random);
   const std::vector<double> lo(grid.lines.size(), 0.0), hi(grid.lines.size(), 1.0);
   const SwarmResult swarm = SwarmOptimizer(p.swarm).minimise(lo, hi, fitness, random, seeds,
-                                                             [&] { return problem.past_deadline(); },
+                                                             problem.stop_rule(),
                                                              swarm_recorder(grid, problem.trace));
   if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
   result.evaluations += swarm.evaluations;
