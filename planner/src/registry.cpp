@@ -33,11 +33,6 @@ const PlannerRegistration* optimum_planner_registration() {
   return nullptr;
 }
 
-const PlannerInfo* optimum_planner_info() {
-  const PlannerRegistration* r = optimum_planner_registration();
-  return r ? &r->info : nullptr;
-}
-
 std::string planners_that(bool PlannerCapabilities::*capability) {
   std::string names;
   for (const PlannerInfo& p : planner_infos())

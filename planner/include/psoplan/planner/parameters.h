@@ -56,8 +56,6 @@ struct PlannerInfo {
 const std::vector<PlannerInfo>& planner_infos();
 // The planner of that name, or nullptr.
 const PlannerInfo* find_planner_info(const std::string& name);
-// The planner whose path is the certified optimum (capabilities.returns_optimum), or nullptr.
-const PlannerInfo* optimum_planner_info();
 // "pso or paper": the planners with a capability, as a hint names them.
 std::string planners_that(bool PlannerCapabilities::*capability);
 // "unknown planner rrt (known: pso, visibility, paper)".
