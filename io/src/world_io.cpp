@@ -41,18 +41,10 @@ void check_values(const ScenarioFile& s, const LoadOptions& o) {
     bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
 }
 
-ScenarioFile read_file(const std::string& path, const std::string& text, const LoadOptions& o) {
-  if (!o.obstacles_only) return parse_scenario_file(path, text);
-  ScenarioFile s;
-  s.source = s.obstacles_file = path;
-  s.obstacles = parse_obstacle_file(path, text, &s.obstacle_names, &s.warnings);
-  return s;
-}
-
 }  // namespace
 
 Problem parse_problem(const std::string& path, const std::string& text, const LoadOptions& o) {
-  ScenarioFile s = read_file(path, text, o);
+  ScenarioFile s = parse_scenario_file(path, text);
   if (o.on_warning) {
     for (const std::string& w : s.warnings) o.on_warning(w);
     s.warnings.clear();
@@ -163,17 +155,11 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
   if (builder) {
     std::shared_ptr<const World> world;
     try {
-      LoadOptions load;
-      load.overrides.robot_radius = options.robot_radius;
-      load.overrides.bounds = options.bounds;
-      load.disk_sides = options.disk_sides;
-      load.cspace = options.cspace;
-      load.needs = FileNeeds::world;
-      load.obstacles_only = true;
-      Problem p = load_problem(file, load);
-      adopt_prepared(p.world);
-      world = std::make_shared<const World>(std::move(p.world));
-      if (warnings) warnings->insert(warnings->end(), p.warnings.begin(), p.warnings.end());
+      std::vector<std::string> names;
+      std::vector<Obstacle> obstacles = read_obstacle_file(file, &names, warnings);
+      World w(std::move(obstacles), options, std::move(names), file);
+      adopt_prepared(w);
+      world = std::make_shared<const World>(std::move(w));
     } catch (const std::exception& e) {
       entry->error = e.what();
     }

@@ -40,6 +40,10 @@ struct MissingHints {
   std::string start = " or in LoadOptions::overrides.start";
   std::string goal = " or in LoadOptions::overrides.goal";
   std::string robot_radius = " or in LoadOptions::overrides.robot_radius";
+  // " or with --start X,Y", ...: for a caller whose user gives the values under these names.
+  static MissingHints given_as(const std::string& start, const std::string& goal, const std::string& robot_radius) {
+    return {" or with " + start + " X,Y", " or with " + goal + " X,Y", " or with " + robot_radius + " R"};
+  }
 };
 
 struct LoadOptions {
@@ -51,9 +55,6 @@ struct LoadOptions {
   // Called with each warning as soon as it is read (so a caller shows them also when a later
   // check throws); when unset they are kept in Problem::warnings.
   std::function<void(const std::string&)> on_warning;
-  // true: the file must hold obstacles only (a scenario JSON is refused, as read_obstacle_file
-  // refuses it): the obstacle file a queries CSV row names.
-  bool obstacles_only = false;
 };
 
 // A file read: the world, and what the file says of the query on it.
