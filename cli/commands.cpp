@@ -27,7 +27,7 @@ Problem load(const CommonOptions& o, FileNeeds needs) {
   l.disk_sides = o.disk_sides;
   l.cspace = o.cspace;
   l.needs = needs;
-  l.hints = {" or with --start X,Y", " or with --goal X,Y", " or with --radius R"};
+  l.hints = MissingHints::given_as("--start", "--goal", "--radius");
   l.on_warning = [](const std::string& w) { std::cerr << "psoplan: warning: " << w << "\n"; };
   return load_problem(o.scenario, l);
 }
@@ -64,7 +64,7 @@ std::string fixed(double v, int digits = 6) {
 
 // The optimum line of --convergence-svg: a given value; or, by default, for pso when its cost is
 // the length alone, the proven visibility optimum.
-std::optional<double> convergence_optimum(const PlanOptions& o, const Solution& sol) {
+std::optional<double> convergence_optimum(const PlanOptions& o, const PlannerCapabilities& can, const Solution& sol) {
   const std::string& v = o.convergence_optimum;
   if (v == "none") return std::nullopt;
   if (v != "auto") {
@@ -74,8 +74,7 @@ std::optional<double> convergence_optimum(const PlanOptions& o, const Solution& 
       throw InputError("--convergence-optimum: '" + v + "' is not auto, none or a number");
     return x;
   }
-  const PlannerInfo* planner = find_planner_info(sol.planner);
-  if (!planner || !planner->capabilities.convergence_is_path_cost || !sol.optimal_length) return std::nullopt;
+  if (!can.convergence_is_path_cost || !sol.optimal_length) return std::nullopt;
   std::optional<double> cost, length;
   for (const auto& [name, value] : sol.cost_terms) {
     if (name == "cost") cost = value;
@@ -219,7 +218,7 @@ void add_convergence(const PlanRun& r, Outputs& out) {
     again.seed = r.seeds[i];
     cf.runs.push_back(solve(r.problem.world, r.problem.query(), again).convergence);
   }
-  cf.optimum = convergence_optimum(o, sol);
+  cf.optimum = convergence_optimum(o, r.can, sol);
   cf.log_scale = o.convergence_log;
   cf.style = r.style;
   cf.title = o.figure.title ? *o.figure.title
