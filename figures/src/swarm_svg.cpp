@@ -160,6 +160,7 @@ std::vector<const SwarmSnapshot*> animation_frames(const SwarmTrace& trace, cons
 // Each frame a group shown in its share of the loop, with its counter at `counter`.
 void draw_frames(std::ostringstream& o, const Canvas& c, const std::vector<const SwarmSnapshot*>& frames, const TraceIndex& t,
                  const SwarmFigure& f, const Colours& k, Point counter) {
+  const Scene s = scene_of(f);  // once: every frame draws the same endpoints
   const bool paper = f.trace->per_line;
   const double step = paper ? 0.08 : 0.15, total = step * frames.size();
   char dur[32];
@@ -174,7 +175,7 @@ void draw_frames(std::ostringstream& o, const Canvas& c, const std::vector<const
       << key << "\" calcMode=\"discrete\" dur=\"" << dur << "\" repeatCount=\"indefinite\"/>\n";
     o << "<g clip-path=\"url(#plot)\">\n";
     draw_swarm(o, c, {&shot}, shot.best, k, paper);
-    draw_endpoints(o, c, scene_of(f), k);
+    draw_endpoints(o, c, s, k);
     o << "</g>\n<text x=\"" << num(counter.x) << "\" y=\"" << num(counter.y) << "\" font-family=\"" << kFontFamily
       << "\" font-size=\"" << num(kLabelFont) << "\">";
     if (paper) o << "grid line " << shot.stage + 1 << " of " << t.stages << ", ";

@@ -94,7 +94,7 @@ struct BatchSummary {
 std::string summary_table(const BatchSummary& summary);
 
 // A batch whose items were planned and whose results.jsonl is whole, but a <name>.wkt or
-// <name>.svg could not be written (what() names the first such file).
+// <name>.svg could not be written (what() names the last such file).
 struct BatchOutputError : OutputError {
   BatchOutputError(const std::string& message, BatchSummary batch_summary)
       : OutputError(message), summary(std::move(batch_summary)) {}
