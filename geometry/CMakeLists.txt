@@ -14,6 +14,8 @@ add_library(psoplan_geometry
   src/arc.cpp
   src/path_validator.cpp
   src/predicates.cpp
+  src/motion.cpp
+  src/timed_validator.cpp
   src/world.cpp)
 target_include_directories(psoplan_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
 target_link_libraries(psoplan_geometry PRIVATE CGAL::CGAL)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "psoplan/geometry/predicates.h"
+#include "rational_text.h"
 
 namespace psoplan::arc {
 namespace {
@@ -18,12 +19,6 @@ using QSegment = K::Segment_2;
 Q cross(const QVector& u, const QVector& v) { return u.x() * v.y() - u.y() * v.x(); }
 
 bool finite(const I& v) { return std::isfinite(v.inf()) && std::isfinite(v.sup()); }
-
-std::string fraction(const Q& q) {
-  std::ostringstream s;
-  s << q;
-  return s.str();
-}
 
 // a + b*sqrt(d) to 512 bits: the report's values, cancellation included, stay accurate.
 void evaluate(const Surd& s, mpf_t out) {

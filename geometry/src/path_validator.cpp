@@ -20,6 +20,7 @@
 
 #include "arc.h"
 #include "epick.h"
+#include "rational_text.h"
 #include "psoplan/geometry/predicates.h"
 
 namespace psoplan {
@@ -31,22 +32,6 @@ using QSegment = K::Segment_2;
 using I = CGAL::Interval_nt<>;
 
 QPoint qpoint(Point p) { return QPoint(Q(p.x), Q(p.y)); }
-
-std::string decimal(const Q& q) {
-  mpf_t f;
-  mpf_init2(f, 256);
-  mpf_set_q(f, q.mpq());
-  char buf[128];
-  gmp_snprintf(buf, sizeof buf, "%.25Fg", f);
-  mpf_clear(f);
-  return buf;
-}
-
-std::string fraction(const Q& q) {
-  std::ostringstream s;
-  s << q;
-  return s.str();
-}
 
 // Exact squared distance between segments ab and cd, either possibly a single point.
 Q squared_distance(Point a, Point b, Point c, Point d) {
@@ -546,6 +531,15 @@ std::string Violation::message(const std::string& obstacle_name) const {
              shortfall;
     }
     case Kind::bad_arc: return "piece " + std::to_string(segment) + ": " + fault;
+    case Kind::bad_timing: return fault;
+    case Kind::too_fast: return "segment " + std::to_string(segment) + " " + fault;
+    case Kind::moving_obstacle: {
+      const std::string name = obstacle_name.empty() ? "moving obstacle " + std::to_string(obstacle) : obstacle_name;
+      char times[96];
+      std::snprintf(times, sizeof times, " between t = %.12g and t = %.12g", time_from, time_to);
+      return "segment " + std::to_string(segment) + " comes closer than r to " + name + times +
+             ": squared-distance shortfall " + shortfall;
+    }
   }
   return "";
 }

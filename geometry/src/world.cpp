@@ -27,6 +27,10 @@ std::string describe_obstacle(std::size_t i, const std::vector<std::string>& nam
   return d;
 }
 
+std::string describe_moving(std::size_t i, const std::string& name) {
+  return "moving obstacle " + std::to_string(i) + (name.empty() ? "" : " (" + name + ")");
+}
+
 std::string coordinate_fault(Point p) {
   if (acceptable_magnitude(p.x) && acceptable_magnitude(p.y)) return "";
   return describe(p) + " is not a point of finite coordinates of magnitude at most 1e150";
@@ -50,6 +54,7 @@ std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::ve
 struct World::Impl {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> names;
+  std::vector<MovingObstacle> moving;
   std::string source;
   WorldOptions options;
   mutable std::once_flag built;
@@ -57,7 +62,7 @@ struct World::Impl {
 };
 
 World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::vector<std::string> names,
-             std::string source)
+             std::string source, std::vector<MovingObstacle> moving)
     : impl_(std::make_unique<Impl>()) {
   if (!(options.robot_radius >= 0) || !acceptable_magnitude(options.robot_radius))
     throw std::invalid_argument("robot radius must be a finite number >= 0 (at most 1e150)");
@@ -71,8 +76,19 @@ World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::
   }
   if (!names.empty() && names.size() != obstacles.size())
     throw std::invalid_argument("one obstacle name per obstacle, or none");
+  if (!(options.robot_speed >= 0) || !acceptable_magnitude(options.robot_speed))
+    throw std::invalid_argument("robot speed must be a finite number > 0 (at most 1e150)");
+  for (std::size_t i = 0; i < moving.size(); ++i)
+    if (std::string f = motion_fault(moving[i].motion); !f.empty())
+      throw std::invalid_argument(psoplan::describe_moving(i, moving[i].name) + ": " + f);
+  if (!moving.empty() && !(options.robot_speed > 0))
+    throw std::invalid_argument("a world with moving obstacles needs the robot's speed (robot_speed > 0)");
+  // touching at distance 0 is not decided along a moving obstacle (as along arcs)
+  if (!moving.empty() && !(options.robot_radius > 0))
+    throw std::invalid_argument("a world with moving obstacles needs a robot radius > 0");
   impl_->obstacles = std::move(obstacles);
   impl_->names = std::move(names);
+  impl_->moving = std::move(moving);
   impl_->source = std::move(source);
   impl_->options = options;
 }
@@ -84,6 +100,10 @@ World& World::operator=(World&&) noexcept = default;
 const std::vector<Obstacle>& World::obstacles() const { return impl_->obstacles; }
 const std::vector<std::string>& World::obstacle_names() const { return impl_->names; }
 std::string World::describe_obstacle(std::size_t i) const { return psoplan::describe_obstacle(i, impl_->names); }
+const std::vector<MovingObstacle>& World::moving_obstacles() const { return impl_->moving; }
+std::string World::describe_moving(std::size_t i) const {
+  return psoplan::describe_moving(i, i < impl_->moving.size() ? impl_->moving[i].name : "");
+}
 const std::string& World::source() const { return impl_->source; }
 const WorldOptions& World::options() const { return impl_->options; }
 

@@ -14,8 +14,21 @@ json points(const std::vector<Point>& path) {
 }
 
 json violation_json(const Violation& v, const World& w) {
-  static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle", "bad_arc"};
-  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", v.message(w.describe_obstacle(v.obstacle))}};
+  static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle",
+                                "bad_arc",        "bad_timing",    "too_fast",      "moving_obstacle"};
+  json j{{"kind", kinds[static_cast<int>(v.kind)]}, {"message", violation_message(w, v)}};
+  if (v.kind == Violation::Kind::moving_obstacle) {
+    j["segment"] = v.segment;
+    j["obstacle"] = v.obstacle;
+    j["obstacle_name"] = w.moving_obstacles()[v.obstacle].name;
+    j["time_interval"] = {v.time_from, v.time_to};
+    j["piece_exact"] = v.piece_exact;
+  }
+  if (v.kind == Violation::Kind::too_fast) {
+    j["segment"] = v.segment;
+    j["time_interval"] = {v.time_from, v.time_to};
+  }
+  if (v.kind == Violation::Kind::bad_timing) j["point"] = v.segment;
   if (v.kind == Violation::Kind::obstacle) {
     j["segment"] = v.segment;
     j["obstacle"] = v.obstacle;

@@ -5,6 +5,7 @@
 
 #include "psoplan/geometry/errors.h"
 #include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/timed_validator.h"
 #include "psoplan/planner/margin_escape_plan.h"
 #include "psoplan/planner/planner.h"
 
@@ -45,6 +46,24 @@ void check_validation_input(const Query& q, const std::vector<Vertex>& path, Poi
   for (std::size_t i = 0; i < path.size(); ++i)
     if (std::string f = coordinate_fault(point_of(path[i])); !f.empty())
       throw InputError("path: point " + std::to_string(i) + ": " + f);
+}
+
+TimedValidationProblem timed_truth(const World& world, const Query& q) {
+  return {truth(world, q), &world.moving_obstacles(), world.options().robot_speed};
+}
+
+void refuse_untimed(const World& world) {
+  if (world.has_motion())
+    throw InputError("the world has moving obstacles: a path there needs its times (x y t, from t = 0; in WKT "
+                     "LINESTRING M (x y t, ...))");
+}
+
+// The first moving obstacle closer than r to p at time t (exact), if any.
+std::optional<std::size_t> moving_too_close(const World& world, Point p, double t) {
+  const std::vector<MovingObstacle>& moving = world.moving_obstacles();
+  for (std::size_t i = 0; i < moving.size(); ++i)
+    if (!timed_segment_clears(moving[i], world.robot_radius(), {p.x, p.y, t}, {p.x, p.y, t})) return i;
+  return std::nullopt;
 }
 
 // The planner the options name, or the reason there is none.
@@ -99,6 +118,40 @@ void take_plan(Solution& s, PlanResult&& r) {
              : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::no_path;
 }
 
+// On a world with moving obstacles: a planner that takes them plans a timed path, judged by the
+// exact timed test; beside its arrival time, the static lower bound (the visibility optimum / v).
+Solution solve_timed(const World& world, const Query& query, const SolveOptions& options, const Planner& planner,
+                     PlanProblem problem, Solution s) {
+  const PlannerInfo& info = *find_planner_info(options.planner);
+  if (!info.capabilities.takes_moving_obstacles)
+    return refused(s, SolveStatus::bad_input,
+                   "planner '" + options.planner + "' does not plan among moving obstacles (" + info.name +
+                       " plans for static ones only): use " + planners_that(&PlannerCapabilities::takes_moving_obstacles));
+  if (auto i = moving_too_close(world, query.start, 0))
+    return refused(s, SolveStatus::bad_input, "start: at t = 0 closer than the robot radius to " + world.describe_moving(*i));
+  problem.moving = &world.moving_obstacles();
+  problem.robot_speed = world.options().robot_speed;
+  PlanProblem statics = problem;
+  statics.deadline.reset();
+  statics.moving = nullptr;
+  PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), statics, truth(world, query));
+  if (best.status == PlanStatus::ok) {
+    take_optimum(s, best);
+    s.static_lower_bound = (best.route_length ? best.route_length->lower : path_length(best.path)) / problem.robot_speed;
+  }
+  PlanResult plan = planner.plan(problem);
+  s.timed_path = std::move(plan.timed_path);
+  plan.path = timed_points(s.timed_path);
+  take_plan(s, std::move(plan));
+  if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
+  s.arrival_time = arrival_time(s.timed_path);
+  s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
+  if (!s.validation->valid && s.status == SolveStatus::ok)
+    return refused(s, SolveStatus::internal_error,
+                   "the planned path failed exact timed validation: " + violation_message(world, *s.validation->violation));
+  return s;
+}
+
 }  // namespace
 
 const char* to_string(SolveStatus status) {
@@ -144,6 +197,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
     problem.deadline = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                            std::chrono::duration<double, std::milli>(*options.time_limit_ms));
+  if (world.has_motion()) return solve_timed(world, query, options, *planner, problem, std::move(s));
   PlanResult plan = plan_with_margin_escape(*planner, problem, judge);
   const bool optimum_is_the_plan = find_planner_info(options.planner)->capabilities.returns_optimum;
   if (optimum_is_the_plan && plan.status == PlanStatus::ok) take_optimum(s, plan);
@@ -161,19 +215,34 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   if (!s.validation->valid) {  // ok or timeout: either way a path the planner stood behind
     const Violation& v = *s.validation->violation;
     return refused(s, SolveStatus::internal_error,
-                   "the planned path failed exact validation: " + v.message(world.describe_obstacle(v.obstacle)));
+                   "the planned path failed exact validation: " + violation_message(world, v));
   }
   return s;
 }
 
 ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path) {
+  refuse_untimed(world);
   check_validation_input(query, path, [](Point p) { return p; });
   return validate_path(truth(world, query), path);
 }
 
 ValidationResult validate(const World& world, const Query& query, const CurvedPath& path) {
+  refuse_untimed(world);
   check_validation_input(query, path, [](const CurveVertex& v) { return v.p; });
   return validate_curve(truth(world, query), path);
+}
+
+ValidationResult validate(const World& world, const Query& query, const TimedPath& path) {
+  check_validation_input(query, path, [](const TimedPoint& q) { return q.p(); });
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (!acceptable_magnitude(path[i].t))
+      throw InputError("path: point " + std::to_string(i) + ": time is not a finite number of magnitude at most 1e150");
+  return validate_timed_path(timed_truth(world, query), path);
+}
+
+std::string violation_message(const World& world, const Violation& v) {
+  if (v.kind == Violation::Kind::moving_obstacle) return v.message(world.describe_moving(v.obstacle));
+  return v.message(world.describe_obstacle(v.obstacle));
 }
 
 }  // namespace psoplan

@@ -11,7 +11,11 @@ namespace psoplan {
 struct Violation {
   // bad_arc: a curve's arc that is no arc (repeated or collinear points), or a curve that
   // cannot be judged (see validate_curve); `fault` says which.
-  enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle, bad_arc };
+  // A timed path (a world with moving obstacles) also: bad_timing (its first t is not 0, or t
+  // decreases at `segment`), too_fast (segment `segment` covers more than the robot speed times
+  // its duration) and moving_obstacle (segment `segment` comes closer than r to moving obstacle
+  // `obstacle`, an index in World::moving_obstacles(), during [time_from, time_to]).
+  enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle, bad_arc, bad_timing, too_fast, moving_obstacle };
   Kind kind = Kind::obstacle;
   std::size_t segment = 0;   // index of the offending segment (vertex index for bounds)
   std::size_t obstacle = 0;  // index in the obstacle list (kind == obstacle)
@@ -25,6 +29,13 @@ struct Violation {
   bool arc = false;
   std::string fault;         // bad_arc: what is wrong
   Point path_end, expected;  // start/goal mismatch: the path's end point and the one it must equal
+  // moving_obstacle: the times of the first piece of the segment (between the path's and the
+  // motion's breakpoints) in which the disk comes closer than r: [time_from, time_to] holds
+  // them, its ends rounded outward from exact bisection (to about 1e-15 of the piece);
+  // `piece_exact` is that piece's exact time interval "[p/q, p/q]", the one the exact test
+  // judged. too_fast: [time_from, time_to] is the segment's time interval.
+  double time_from = 0, time_to = 0;
+  std::string piece_exact;
   // kind == obstacle, a straight segment: it enters the obstacle itself (its open interior),
   // not only the band r around it (decided exactly). `entry` is where it first does, the exact
   // point rounded to double (for a circle an irrational point, computed to 256 bits first);
@@ -41,7 +52,9 @@ struct ValidationResult {
   std::optional<Violation> violation;  // the first one found, in segment order
   double length = 0;                   // Euclidean length, rounded to double
   double clearance = 0;  // min distance from the path to any obstacle's surface (rounded)
-  bool has_clearance = false;  // false when there are no obstacles
+  bool has_clearance = false;  // false when there are no obstacles (static ones: moving ones are not measured)
+  bool timed = false;          // a timed path was judged (then arrival_time is its last t)
+  double arrival_time = 0;
 };
 
 }  // namespace psoplan

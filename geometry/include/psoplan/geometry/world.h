@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/primitives.h"
 
 namespace psoplan {
@@ -22,16 +23,22 @@ struct WorldOptions {
   // disk: decisions with the true disk (the K-gon cells a certified filter); kgon: the K-gon
   // cells decide alone (see configuration_space.h)
   CSpaceModel cspace = CSpaceModel::disk;
+  // The robot's top speed v (> 0, finite): needed when the world has moving obstacles, where
+  // paths are timed; 0 when not given.
+  double robot_speed = 0;
 };
 
 class World {
  public:
   // `obstacles` must be normalised: make them with make_polygon / make_circle below or read
   // them with psoplan/io. `names` (optional, one per obstacle) name them in messages, e.g.
-  // "obs.wkt:4"; `source` names where the world came from (a file). Throws
-  // std::invalid_argument for options out of range or a name list of the wrong length.
+  // "obs.wkt:4"; `source` names where the world came from (a file). `moving` are the
+  // obstacles on known courses (motion.h): they are not in the C-space, which holds the static
+  // ones; a world with any needs options.robot_speed > 0. Throws std::invalid_argument for
+  // options out of range, a name list of the wrong length or a bad motion (naming the obstacle).
   World(std::vector<Obstacle> obstacles, const WorldOptions& options,
-        std::vector<std::string> names = {}, std::string source = "");
+        std::vector<std::string> names = {}, std::string source = "",
+        std::vector<MovingObstacle> moving = {});
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
@@ -40,6 +47,10 @@ class World {
 
   const std::vector<Obstacle>& obstacles() const;
   const std::vector<std::string>& obstacle_names() const;
+  const std::vector<MovingObstacle>& moving_obstacles() const;
+  bool has_motion() const { return !moving_obstacles().empty(); }
+  // "moving obstacle 1 (obstacles[4])"
+  std::string describe_moving(std::size_t i) const;
   // "obstacle 3 (obs.wkt:4)": how messages name an obstacle.
   std::string describe_obstacle(std::size_t i) const;
   const std::string& source() const;
@@ -50,8 +61,8 @@ class World {
   const ConfigurationSpace& cspace() const;
   // What cspace() builds with: the world's radius, disk sides, model and bounds.
   CSpaceOptions cspace_options() const;
-  // A hash of everything the C-space is made from: the obstacles bit for bit, the radius, the
-  // bounds, the disk sides and the model. A prepared world carries it (psoplan/io/prepared_world.h).
+  // A hash of everything the C-space is made from: the static obstacles bit for bit, the
+  // radius, the bounds, the disk sides and the model (not the moving obstacles or the speed). A prepared world carries it (psoplan/io/prepared_world.h).
   std::uint64_t fingerprint() const;
   // Takes `cspace` (made for this world's obstacles and cspace_options(), e.g. read from a
   // prepared world) as the C-space, unless one was built already (then false).
@@ -82,6 +93,8 @@ std::uint64_t obstacle_fingerprint(const Obstacle& obstacle);
 // coordinates are finite and at most 1e150 in magnitude (psoplan's one limit on every number).
 std::string coordinate_fault(Point p);
 
+// "moving obstacle 1 (obstacles[4])"; without the name when it is empty.
+std::string describe_moving(std::size_t i, const std::string& name);
 // "obstacle 3 (obs.wkt:4)" from a list of names (which may be empty).
 std::string describe_obstacle(std::size_t i, const std::vector<std::string>& names);
 // World::endpoint_fault on loose parts. `names` may be empty.

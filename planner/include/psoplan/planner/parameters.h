@@ -39,7 +39,7 @@ struct PlannerCapabilities {
   std::string convergence_note;     // what a convergence figure's title adds ("sum over grid lines")
   bool returns_optimum = false;     // its path is the certified optimum: what compare_optimal runs
   bool honours_time_limit = false;  // stops at SolveOptions::time_limit_ms with status timeout
-  bool takes_moving_obstacles = false;  // none does yet (moving obstacles come next)
+  bool takes_moving_obstacles = false;  // plans timed paths on a world with moving obstacles
 };
 
 struct PlannerInfo {

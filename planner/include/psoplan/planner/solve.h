@@ -58,7 +58,14 @@ struct LengthBounds {
 struct Solution {
   SolveStatus status = SolveStatus::bad_input;
   std::string reason;       // why, when not ok (the JSON report's "reason", Python's Plan.reason)
-  std::vector<Point> path;  // ok: start ... goal
+  std::vector<Point> path;  // ok: start ... goal (on a moving world: timed_path's points)
+  // A world with moving obstacles: the plan as a timed path (x, y, t) from t = 0, judged by the
+  // exact timed test; its arrival time, and the static lower bound beside it: the shortest
+  // static path's length (the visibility optimum, or the K-gon polyline's with --cspace kgon)
+  // over the robot speed, which no plan can beat.
+  TimedPath timed_path;
+  std::optional<double> arrival_time;
+  std::optional<double> static_lower_bound;
   std::optional<ValidationResult> validation;  // when the path runs from start to goal
   // The visibility optimum (compare_optimal, or the plan itself): the true-disk route's length
   // (tangent segments and arcs: the midpoint of optimal_bounds), or with --cspace kgon the
@@ -104,6 +111,17 @@ ValidationResult validate(const World& world, const Query& query, const std::vec
 // The same for a curve of straight pieces and circular arcs, judged exactly:
 // Violation::segment counts the curve's pieces.
 ValidationResult validate(const World& world, const Query& query, const CurvedPath& path);
+// The exact timed verdict (a world with moving obstacles): t starts at 0 and never decreases,
+// no segment is faster than the world's robot_speed (|dp|^2 <= v^2 dt^2), the points as above,
+// and the disk at distance >= r from every moving obstacle from t = 0 to the last point (the
+// path and the motions split at all their breakpoints, each piece judged in the obstacle's
+// frame, in rationals). On a static world the speed and timing are judged when robot_speed is
+// given, else only the points. Throws InputError for a point or time that is not finite.
+// The polyline and curve overloads throw InputError on a world with moving obstacles (a path
+// there needs its times).
+ValidationResult validate(const World& world, const Query& query, const TimedPath& path);
+// The violation's message with its obstacle named as the world names it (a static or a moving one).
+std::string violation_message(const World& world, const Violation& violation);
 // A brace list of points, validate(world, query, {{0, 0}, {3, 3}}), could make either path
 // type; it stays a polyline (an initializer_list parameter wins the overload).
 inline ValidationResult validate(const World& world, const Query& query, std::initializer_list<Point> path) {

@@ -34,6 +34,11 @@ struct PlanProblem {
     return [this] { return past_deadline(); };
   }
   SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
+  // A world with moving obstacles (only for planners that take them): the obstacles, the robot's
+  // top speed, and the static lower bound's length (the visibility optimum) when known.
+  const std::vector<MovingObstacle>* moving = nullptr;
+  double robot_speed = 0;
+  bool has_motion() const { return moving && !moving->empty(); }
 };
 
 enum class PlanStatus { ok, no_path, timeout };
@@ -41,6 +46,7 @@ enum class PlanStatus { ok, no_path, timeout };
 struct PlanResult {
   PlanStatus status = PlanStatus::no_path;
   std::vector<Point> path;  // start ... goal when ok; when timeout what the planner had
+  TimedPath timed_path;     // on a moving world (PlanProblem::moving): the plan with its times
   std::string reason;       // why, when not ok
   long long evaluations = 0;  // fitness evaluations
   double time_ms = 0;

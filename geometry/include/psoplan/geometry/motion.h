@@ -1,0 +1,49 @@
+#pragma once
+// Obstacles that move on known courses, and timed paths (issue 24). An obstacle's motion is a
+// list of keys (t, dx, dy): the obstacle as written, translated by (dx, dy) at time t (seconds,
+// strictly increasing), linear in between, holding its first offset before the first time and
+// its last after the last. No rotation. A timed path is a list of (x, y, t): t starts at 0 and
+// never decreases; between two points the robot moves straight at constant velocity (two points
+// at one place: it waits).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "psoplan/geometry/primitives.h"
+
+namespace psoplan {
+
+struct MotionKey {
+  double t = 0, dx = 0, dy = 0;
+};
+using Motion = std::vector<MotionKey>;
+
+struct MovingObstacle {
+  Obstacle shape;     // as written (normalised, like a static obstacle)
+  Motion motion;      // at least one key
+  std::string name;   // how messages name it, e.g. "obstacles[4]" (may be empty)
+};
+
+struct TimedPoint {
+  double x = 0, y = 0, t = 0;
+  Point p() const { return {x, y}; }
+};
+using TimedPath = std::vector<TimedPoint>;
+
+// What is wrong with a motion, or "": no keys, a time or offset not finite or beyond 1e150,
+// times not strictly increasing. Names the key: "motion[2]: time 1 is not after 3".
+std::string motion_fault(const Motion& motion);
+
+// The offset at time t, rounded to double (figures and planners' guesses; exact decisions take
+// the keys as rationals, see timed_validator).
+Point offset_at(const Motion& motion, double t);
+// The shape translated by an offset (rounded to double: for figures).
+Obstacle translated(const Obstacle& shape, Point offset);
+// The last key's time (0 for a motion of one key): after it the obstacle stands still.
+inline double motion_end(const Motion& motion) { return motion.empty() ? 0 : motion.back().t; }
+
+// The points alone, and the path's arrival time (its last t; 0 when empty).
+std::vector<Point> timed_points(const TimedPath& path);
+inline double arrival_time(const TimedPath& path) { return path.empty() ? 0 : path.back().t; }
+
+}  // namespace psoplan

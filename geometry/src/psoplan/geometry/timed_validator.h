@@ -1,0 +1,32 @@
+#pragma once
+// Exact validation of a timed path (x, y, t) among static and moving obstacles, against the
+// TRUE disk: the static obstacles and the bounds as validate_path judges the path's points; the
+// speed |dp|^2 <= v^2 dt^2 in rationals; and for every moving obstacle, the path and the motion
+// split at all their breakpoints: on each piece both move at constant velocity, so the robot
+// seen from the obstacle moves along a segment (with rational ends), judged against the
+// obstacle as written at distance >= r, in rational arithmetic. Internal: programs call
+// validate() in solve.h.
+#include <cstddef>
+#include <vector>
+
+#include "psoplan/geometry/motion.h"
+#include "psoplan/geometry/path_validator.h"
+
+namespace psoplan {
+
+struct TimedValidationProblem {
+  ValidationProblem statics;  // the static obstacles, r (> 0), the bounds, start and goal
+  const std::vector<MovingObstacle>* moving = nullptr;
+  double robot_speed = 0;  // v > 0; 0 on a static world without a speed: no speed test
+};
+
+// The first violation in segment order (within a segment: timing, speed, the static obstacles
+// and bounds, then the moving obstacle met first). Coordinates and times must be finite
+// (callers check them: validate() throws InputError).
+ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path);
+
+// Is the robot, moving straight from a to b (a.t <= b.t, the speed not checked), at distance
+// >= r from `obstacle` throughout [a.t, b.t]? Exact. For planners: the same test the judge makes.
+bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b);
+
+}  // namespace psoplan

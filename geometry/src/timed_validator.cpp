@@ -1,0 +1,283 @@
+// The timed judge: a robot moving at constant velocity along a segment, seen from an obstacle
+// that translates at constant velocity, moves along a segment; so, piece by piece between the
+// path's and the motion's breakpoints, the static exact test applies in the obstacle's frame.
+// The pieces' ends are rational (not doubles), so the distances are computed here, in GMP
+// rationals, from the obstacle as written; interval boxes only skip obstacles that are certainly
+// farther than r.
+#include "psoplan/geometry/timed_validator.h"
+
+#include <CGAL/Gmpq.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/squared_distance_2.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
+#include "rational_text.h"
+
+namespace psoplan {
+namespace {
+using Q = CGAL::Gmpq;
+using K = CGAL::Simple_cartesian<Q>;
+using QPoint = K::Point_2;
+using QVector = K::Vector_2;
+using QSegment = K::Segment_2;
+using I = CGAL::Interval_nt<>;
+
+QPoint qpoint(Point p) { return QPoint(Q(p.x), Q(p.y)); }
+
+// The obstacle as written, in rationals, with a box that certainly holds it wherever its
+// motion takes it (offsets between keys are convex combinations of the keys' offsets).
+struct ExactMover {
+  const MovingObstacle* source = nullptr;
+  std::vector<std::vector<QPoint>> rings;  // outer rings and holes, each with its polygon index
+  std::vector<std::size_t> ring_polygon;
+  std::vector<bool> ring_is_hole;
+  QPoint center;
+  Q reach2;  // circle: (R + r)^2
+  I xlo, xhi, ylo, yhi;  // the swept box
+
+  ExactMover(const MovingObstacle& m, double r) : source(&m) {
+    const Obstacle& o = m.shape;
+    Box shape;
+    if (o.kind == Obstacle::Kind::circle) {
+      center = qpoint(o.circle.center);
+      const Q reach = Q(o.circle.radius) + Q(r);
+      reach2 = reach * reach;
+      shape = {o.circle.center.x, o.circle.center.y, o.circle.center.x, o.circle.center.y};
+    } else {
+      shape = {o.polygons[0].outer[0].x, o.polygons[0].outer[0].y, o.polygons[0].outer[0].x, o.polygons[0].outer[0].y};
+      for (std::size_t k = 0; k < o.polygons.size(); ++k) {
+        add_ring(o.polygons[k].outer, k, false);
+        for (const Ring& h : o.polygons[k].holes) add_ring(h, k, true);
+        for (Point q : o.polygons[k].outer) extend(shape, q);
+      }
+    }
+    double dxl = m.motion[0].dx, dxh = dxl, dyl = m.motion[0].dy, dyh = dyl;
+    for (const MotionKey& k : m.motion)
+      dxl = std::min(dxl, k.dx), dxh = std::max(dxh, k.dx), dyl = std::min(dyl, k.dy), dyh = std::max(dyh, k.dy);
+    const I radius = o.kind == Obstacle::Kind::circle ? I(o.circle.radius) : I(0);
+    xlo = I(shape.xmin) + I(dxl) - radius, xhi = I(shape.xmax) + I(dxh) + radius;
+    ylo = I(shape.ymin) + I(dyl) - radius, yhi = I(shape.ymax) + I(dyh) + radius;
+  }
+  void add_ring(const Ring& ring, std::size_t polygon, bool hole) {
+    std::vector<QPoint> q;
+    for (Point p : ring) q.push_back(qpoint(p));
+    rings.push_back(std::move(q));
+    ring_polygon.push_back(polygon);
+    ring_is_hole.push_back(hole);
+  }
+
+  // Certainly at distance >= r from the robot on the segment box [a, b], whatever the time?
+  bool certainly_clear(Point a, Point b, double r) const {
+    auto gap = [](I lo1, I hi1, I lo2, I hi2) { return CGAL::max(CGAL::max(I(0), lo2 - hi1), lo1 - hi2); };
+    const I gx = gap(I(std::min(a.x, b.x)), I(std::max(a.x, b.x)), xlo, xhi);
+    const I gy = gap(I(std::min(a.y, b.y)), I(std::max(a.y, b.y)), ylo, yhi);
+    return (gx * gx + gy * gy).inf() >= (I(r) * I(r)).sup();
+  }
+
+  bool inside(const QPoint& p) const {
+    // inside a polygon's outer ring and none of its holes (a point on a ring is at distance 0,
+    // which the distance test has decided already)
+    std::vector<int> state(source->shape.polygons.size(), 0);  // 0 unknown, 1 inside, -1 out
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      const bool in = CGAL::bounded_side_2(rings[k].begin(), rings[k].end(), p, K()) == CGAL::ON_BOUNDED_SIDE;
+      int& s = state[ring_polygon[k]];
+      if (!ring_is_hole[k]) s = in ? (s == -1 ? -1 : 1) : -1;
+      else if (in) s = -1;
+    }
+    return std::find(state.begin(), state.end(), 1) != state.end();
+  }
+
+  // r^2 (or (R + r)^2) minus the squared distance from segment ab (a == b: a point) to the
+  // obstacle as written, when that is positive: the disk comes closer than r.
+  std::optional<Q> shortfall(const QPoint& a, const QPoint& b, const Q& r2) const {
+    auto distance2 = [&](const QSegment& e) {
+      return a == b ? CGAL::squared_distance(a, e) : CGAL::squared_distance(QSegment(a, b), e);
+    };
+    if (source->shape.kind == Obstacle::Kind::circle) {
+      const Q d = a == b ? CGAL::squared_distance(a, center) : CGAL::squared_distance(center, QSegment(a, b));
+      if (d < reach2) return reach2 - d;
+      return std::nullopt;
+    }
+    std::optional<Q> least;
+    for (const std::vector<QPoint>& ring : rings)
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Q d = distance2(QSegment(ring[i], ring[(i + 1) % ring.size()]));
+        if (!least || d < *least) least = d;
+      }
+    if (*least < r2) return r2 - *least;
+    if (inside(a)) return r2;  // not touching the boundary: all inside, at distance 0
+    return std::nullopt;
+  }
+};
+
+// The offset of a motion at rational time t.
+QVector offset_at(const Motion& m, const Q& t) {
+  if (t <= Q(m.front().t)) return QVector(Q(m.front().dx), Q(m.front().dy));
+  if (t >= Q(m.back().t)) return QVector(Q(m.back().dx), Q(m.back().dy));
+  std::size_t i = 1;
+  while (Q(m[i].t) < t) ++i;
+  const Q u = (t - Q(m[i - 1].t)) / (Q(m[i].t) - Q(m[i - 1].t));
+  return QVector(Q(m[i - 1].dx) + u * (Q(m[i].dx) - Q(m[i - 1].dx)), Q(m[i - 1].dy) + u * (Q(m[i].dy) - Q(m[i - 1].dy)));
+}
+
+// One path segment a -> b seen from one mover.
+struct SegmentView {
+  const ExactMover& mover;
+  TimedPoint a, b;
+  Q r2;
+
+  QPoint robot_at(const Q& t) const {
+    if (a.t == b.t) return qpoint(a.p());
+    const Q u = (t - Q(a.t)) / (Q(b.t) - Q(a.t));
+    return QPoint(Q(a.x) + u * (Q(b.x) - Q(a.x)), Q(a.y) + u * (Q(b.y) - Q(a.y)));
+  }
+  QPoint relative_at(const Q& t) const { return robot_at(t) - offset_at(mover.source->motion, t); }
+  // [from, to] lies within one piece: the relative motion is a segment.
+  std::optional<Q> shortfall(const Q& from, const Q& to) const {
+    return mover.shortfall(relative_at(from), relative_at(to), r2);
+  }
+  // The breakpoints: a.t, the motion's key times strictly inside, b.t.
+  std::vector<Q> pieces() const {
+    std::vector<Q> cuts{Q(a.t)};
+    for (const MotionKey& k : mover.source->motion)
+      if (a.t < k.t && k.t < b.t) cuts.push_back(Q(k.t));
+    if (b.t > a.t) cuts.push_back(Q(b.t));
+    return cuts;
+  }
+};
+
+struct PieceViolation {
+  Q from, to, shortfall;
+};
+
+std::optional<PieceViolation> first_violating_piece(const SegmentView& view) {
+  const std::vector<Q> cuts = view.pieces();
+  if (cuts.size() == 1) {
+    if (auto s = view.shortfall(cuts[0], cuts[0])) return PieceViolation{cuts[0], cuts[0], *s};
+    return std::nullopt;
+  }
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+    if (auto s = view.shortfall(cuts[k], cuts[k + 1])) return PieceViolation{cuts[k], cuts[k + 1], *s};
+  return std::nullopt;
+}
+
+// Bisection on the exact piece test: the first and last times of the piece at which the disk
+// is closer than r lie in [from, to] (each end within 2^-60 of the piece's length).
+std::pair<double, double> violating_times(const SegmentView& view, const PieceViolation& p) {
+  Q lo = p.from, hi = p.to;
+  for (int i = 0; i < 60 && lo < hi; ++i) {
+    const Q mid = (lo + hi) / 2;
+    (view.shortfall(lo, mid) ? hi : lo) = mid;
+  }
+  const double from = CGAL::to_interval(lo).first;
+  lo = p.from, hi = p.to;
+  for (int i = 0; i < 60 && lo < hi; ++i) {
+    const Q mid = (lo + hi) / 2;
+    (view.shortfall(mid, hi) ? lo : hi) = mid;
+  }
+  return {from, CGAL::to_interval(hi).second};
+}
+
+std::optional<Violation> timing_violation(const TimedPath& path) {
+  if (path.empty()) return std::nullopt;
+  Violation v;
+  v.kind = Violation::Kind::bad_timing;
+  char b[160];
+  if (path[0].t != 0) {
+    std::snprintf(b, sizeof b, "the path begins at t = %.17g: a timed path begins at t = 0", path[0].t);
+    v.fault = b;
+    return v;
+  }
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    if (path[i + 1].t < path[i].t) {
+      std::snprintf(b, sizeof b, "point %zu: t = %.17g comes before the previous point's %.17g (t never decreases)",
+                    i + 1, path[i + 1].t, path[i].t);
+      v.segment = i;
+      v.fault = b;
+      return v;
+    }
+  return std::nullopt;
+}
+
+std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint b, double v) {
+  const Q dx = Q(b.x) - Q(a.x), dy = Q(b.y) - Q(a.y), dt = Q(b.t) - Q(a.t), speed = Q(v);
+  const Q d2 = dx * dx + dy * dy, reach2 = speed * speed * dt * dt;
+  if (d2 <= reach2) return std::nullopt;
+  Violation f;
+  f.kind = Violation::Kind::too_fast;
+  f.segment = s;
+  f.time_from = a.t, f.time_to = b.t;
+  f.shortfall = decimal(d2 - reach2);
+  f.shortfall_exact = fraction(d2 - reach2);
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "(t = %.12g to %.12g) covers %.12g in %.12g s: faster than the robot speed %.12g (it needs %.12g s)",
+                a.t, b.t, distance(a.p(), b.p()), b.t - a.t, v, distance(a.p(), b.p()) / v);
+  f.fault = text;
+  return f;
+}
+
+}  // namespace
+
+ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path) {
+  ValidationResult result = validate_path(problem.statics, timed_points(path));
+  result.timed = true;
+  result.arrival_time = arrival_time(path);
+  std::optional<Violation> statics = result.violation;
+  result.valid = false;
+  if (auto t = timing_violation(path)) {
+    result.violation = t;
+    return result;
+  }
+  using Kind = Violation::Kind;
+  if (statics && (statics->kind == Kind::start_mismatch || statics->kind == Kind::goal_mismatch)) return result;
+
+  const double r = problem.statics.robot_radius;
+  std::vector<ExactMover> movers;
+  for (const MovingObstacle& m : *problem.moving) movers.emplace_back(m, r);
+  const Q r2 = Q(r) * Q(r);
+  const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
+  for (std::size_t s = 0; s < segments; ++s) {
+    const TimedPoint a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
+    if (problem.robot_speed > 0) result.violation = speed_violation(s, a, b, problem.robot_speed);
+    if (!result.violation && statics && statics->segment == s) result.violation = statics;
+    if (result.violation) return result;
+    for (std::size_t j = 0; j < movers.size(); ++j) {
+      if (movers[j].certainly_clear(a.p(), b.p(), r)) continue;
+      const SegmentView view{movers[j], a, b, r2};
+      const std::optional<PieceViolation> p = first_violating_piece(view);
+      if (!p) continue;
+      const auto [from, to] = violating_times(view, *p);
+      if (result.violation && result.violation->time_from <= from) continue;
+      Violation v;
+      v.kind = Kind::moving_obstacle;
+      v.segment = s;
+      v.obstacle = j;
+      v.time_from = from, v.time_to = to;
+      v.piece_exact = "[" + fraction(p->from) + ", " + fraction(p->to) + "]";
+      v.shortfall = decimal(p->shortfall);
+      v.shortfall_exact = fraction(p->shortfall);
+      result.violation = v;
+    }
+    if (result.violation) return result;
+  }
+  if (statics) {  // a bounds fault at the last vertex, beyond the segments counted above
+    result.violation = statics;
+    return result;
+  }
+  result.valid = true;
+  return result;
+}
+
+bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
+  const ExactMover mover(obstacle, r);
+  if (mover.certainly_clear(a.p(), b.p(), r)) return true;
+  return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)});
+}
+
+}  // namespace psoplan
