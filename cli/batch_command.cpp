@@ -44,6 +44,7 @@ BatchOptionNames flag_names() {
   n.start = "--start";
   n.goal = "--goal";
   n.robot_radius = "--radius";
+  n.robot_speed = "--speed";
   n.out_dir = "--out";
   n.jobs = "--jobs";
   n.shard = "--shard";

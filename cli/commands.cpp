@@ -27,7 +27,7 @@ Problem load(const CommonOptions& o, FileNeeds needs) {
   l.disk_sides = o.disk_sides;
   l.cspace = o.cspace;
   l.needs = needs;
-  l.hints = MissingHints::given_as("--start", "--goal", "--radius");
+  l.hints = MissingHints::given_as("--start", "--goal", "--radius", "--speed");
   l.on_warning = [](const std::string& w) { std::cerr << "psoplan: warning: " << w << "\n"; };
   return load_problem(o.scenario, l);
 }
@@ -277,9 +277,12 @@ Outputs plan_outputs(const PlanRun& r) {
   const ConfigurationSpace& cs = r.problem.world.cspace();
   Outputs out;
   const bool curved = !sol.curve.empty();
-  if (o.solve.curves && !curved && !o.wkt.empty() && r.valid)
+  const bool timed = r.problem.world.has_motion();
+  if (o.solve.curves && !curved && !timed && !o.wkt.empty() && r.valid)
     std::cerr << "psoplan: warning: --curves: " << sol.curve_note << "; " << o.wkt << " holds the polyline\n";
-  if (r.valid) out.add(o.wkt, curved ? format_curve(sol.curve) : format_linestring(sol.path));
+  // a moving world's plan is timed: LINESTRING M, its m values the times
+  if (r.valid)
+    out.add(o.wkt, timed ? format_timed_linestring(sol.timed_path) : curved ? format_curve(sol.curve) : format_linestring(sol.path));
   if (!o.convergence_svg.empty()) add_convergence(r, out);
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) add_swarm(r, out);
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
@@ -296,8 +299,11 @@ Outputs plan_outputs(const PlanRun& r) {
 // The plan's one line on stdout (unless a report goes there).
 void print_plan_summary(const PlanRun& r) {
   const Solution& sol = r.sol;
-  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length)
-            << ", clearance "
+  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length);
+  if (r.problem.world.has_motion())  // the arrival time beside the bound no plan can beat
+    std::cout << ", arrival time " << fixed(sol.arrival_time.value_or(0)) << " (static lower bound "
+              << (sol.static_lower_bound ? fixed(*sol.static_lower_bound) : std::string("n/a")) << ")";
+  std::cout << ", clearance "
             << (sol.validation->has_clearance ? fixed(sol.validation->clearance) : std::string("n/a"))
             << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
             << " ms planning + " << fixed(r.problem.world.cspace().build_ms(), 1) << " ms C-space, " << sol.evaluations
@@ -339,12 +345,41 @@ int run_plan(const PlanOptions& o) {
 
 // The path's first and last points stand in for a start and goal the input does not give:
 // the names of those taken ("start", "goal").
-std::vector<std::string> take_endpoints_from_path(Problem& s, const CurvedPath& path) {
+std::vector<std::string> take_endpoints_from_path(Problem& s, Point first, Point last) {
   std::vector<std::string> taken;
-  if (path.empty()) return taken;
-  if (!s.start) s.start = path.front().p, taken.push_back("start");
-  if (!s.goal) s.goal = path.back().p, taken.push_back("goal");
+  if (!s.start) s.start = first, taken.push_back("start");
+  if (!s.goal) s.goal = last, taken.push_back("goal");
   return taken;
+}
+
+// A LINESTRING M: judged with its times (on a static world too: the speed, when one is given).
+ValidationResult judge_timed(Problem& s, const std::string& file, const std::string& text,
+                             std::vector<std::string>& from_path) {
+  const TimedPath path = parse_timed_path_file(file, text);
+  from_path = take_endpoints_from_path(s, path.front().p(), path.back().p());
+  try {
+    return validate(s.world, s.query(), path);
+  } catch (const InputError& e) {  // (a time the reader let through: named with the file)
+    throw InputError(file + ": " + e.what());
+  }
+}
+
+// A LINESTRING or curve: on a world with moving obstacles it lacks the times it needs.
+ValidationResult judge_untimed(Problem& s, const std::string& file, const std::string& text,
+                               std::vector<std::string>& from_path) {
+  std::vector<std::string> warnings;
+  const CurvedPath path = parse_curve_file(file, text, &warnings);
+  if (s.world.has_motion())
+    throw InputError(file + ": the scenario has moving obstacles, so the path needs its times: write it as "
+                     "LINESTRING M (x y t, ...), t in seconds from 0 at each point (psoplan plan --wkt writes one)");
+  for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
+  from_path = take_endpoints_from_path(s, path.front().p, path.back().p);
+  // without arcs, the polyline's own verdict (its messages count segments and vertices)
+  ValidationResult v = has_arc(path) ? validate(s.world, s.query(), path) : validate(s.world, s.query(), curve_points(path));
+  // a curve the judge cannot take (arcs with radius 0) is bad input, as a bad arc is
+  if (v.violation && v.violation->kind == Violation::Kind::bad_arc)
+    throw InputError(file + ": " + v.violation->message());
+  return v;
 }
 
 int run_validate(const ValidateOptions& o) {
@@ -352,16 +387,11 @@ int run_validate(const ValidateOptions& o) {
   // for those not given, and are then judged as part of the path
   Problem s = load(o.common, FileNeeds::radius);  // (validate has no --disk-sides, --cspace: the true disk)
   check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
-  std::vector<std::string> warnings;
-  const CurvedPath path = read_curve_file(o.path_file, &warnings);
-  for (const std::string& w : warnings) std::cerr << "psoplan: warning: " << w << "\n";
-  const std::vector<std::string> from_path = take_endpoints_from_path(s, path);
+  const std::string text = read_text_file(o.path_file);
+  std::vector<std::string> from_path;
+  const ValidationResult v = is_timed_path_text(text) ? judge_timed(s, o.path_file, text, from_path)
+                                                      : judge_untimed(s, o.path_file, text, from_path);
   const World& world = s.world;
-  // without arcs, the polyline's own verdict (its messages count segments and vertices)
-  ValidationResult v = has_arc(path) ? validate(world, s.query(), path) : validate(world, s.query(), curve_points(path));
-  // a curve the judge cannot take (arcs with radius 0) is bad input, as a bad arc is
-  if (v.violation && v.violation->kind == Violation::Kind::bad_arc)
-    throw InputError(o.path_file + ": " + v.violation->message());
   Outputs out;
   out.add(o.json, validation_report_json(s.name, world, o.path_file, v, from_path));
   out.write();
@@ -369,14 +399,15 @@ int run_validate(const ValidateOptions& o) {
     std::cout << (v.valid ? "valid" : "invalid") << "\n";
     std::cout << "length: " << fixed(v.length, 12) << "\n";
     std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
-              << " (robot radius " << world.robot_radius() << ")\n";
+              << " (robot radius " << world.robot_radius() << (world.has_motion() ? "; static obstacles" : "") << ")\n";
+    if (v.timed) std::cout << "arrival time: " << fixed(v.arrival_time, 12) << "\n";
     if (!from_path.empty())
       std::cout << "endpoints: " << (from_path.size() == 2 ? "start and goal" : from_path.front())
                 << " taken from the path (the input gives none)\n";
   }
   if (!v.valid)
     std::cerr << "psoplan: invalid: " << o.path_file << ": "
-              << v.violation->message(world.describe_obstacle(v.violation->obstacle)) << "\n";
+              << violation_message(world, *v.violation) << "\n";
   return v.valid ? kOk : kNoPath;
 }
 

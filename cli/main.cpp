@@ -94,15 +94,19 @@ std::uint64_t parse_seed(const std::string& s) {
 
 struct CommonFlags {
   std::string start, goal, cspace = "disk";
-  std::optional<double> radius;
+  std::optional<double> radius, speed;
 };
 
-// --start --goal --radius (every subcommand that reads scenarios) and, where the C-space is
-// built, --disk-sides.
+// --start --goal --radius --speed (every subcommand that reads scenarios) and, where the C-space
+// is built, --disk-sides.
 void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_sides) {
   app->add_option("--start", f.start, "start X,Y (overrides the scenario; a polygon file has none: plan needs it, validate takes the path's first point)");
   app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario; a polygon file has none: plan needs it, validate takes the path's last point)");
   app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kNonNegative);
+  app->add_option("--speed", f.speed,
+                  "the robot's top speed v > 0 (overrides the scenario's robot_speed; a scenario with moving obstacles "
+                  "needs one: timed paths move no faster)")
+      ->check(kPositive);
   if (!disk_sides) return;
   app->add_option("--disk-sides", o.disk_sides,
                   "sides of the polygon that contains the disk: the C-space's certified filter (--cspace disk) "
@@ -123,6 +127,7 @@ void finish_common(CommonOptions& o, const CommonFlags& f) {
   o.overrides.start = parse_point(f.start, "--start");
   o.overrides.goal = parse_point(f.goal, "--goal");
   o.overrides.robot_radius = f.radius;
+  o.overrides.robot_speed = f.speed;
   o.cspace = f.cspace == "kgon" ? CSpaceModel::kgon : CSpaceModel::disk;
 }
 
@@ -379,7 +384,9 @@ void add_prepare_validate_render(CLI::App& app, CommandLine& c) {
       app.add_subcommand("prepare", "build a world's C-space once and write it as a prepared world for plan and batch --world");
   add_common(c.prepare_cmd, c.prepare.common, c.prepare_flags, true);
   c.prepare_cmd->add_option("-o,--out", c.prepare.out, "the prepared world file to write")->required();
-  for (const char* unused : {"--start", "--goal"}) c.prepare_cmd->remove_option(c.prepare_cmd->get_option(unused));
+  // a prepared world is the static C-space: no endpoints, and moving obstacles are left out
+  for (const char* unused : {"--start", "--goal", "--speed"})
+    c.prepare_cmd->remove_option(c.prepare_cmd->get_option(unused));
 
   c.validate_cmd = app.add_subcommand("validate", "check a WKT path (LINESTRING or curve) exactly against the true disk");
   add_common(c.validate_cmd, c.validate.common, c.validate_flags, false);  // the true disk: no K-gon

@@ -172,7 +172,7 @@ class BatchRunner {
     l.overrides = o_.overrides;
     l.disk_sides = o_.disk_sides;
     l.cspace = o_.cspace;
-    l.hints = MissingHints::given_as(o_.names.start, o_.names.goal, o_.names.robot_radius);
+    l.hints = MissingHints::given_as(o_.names.start, o_.names.goal, o_.names.robot_radius, o_.names.robot_speed);
     l.on_warning = [this](const std::string& w) { warn_({w}); };
     Problem p = load_problem(item.scenario, l);
     name = p.name;

@@ -13,6 +13,14 @@ json points(const std::vector<Point>& path) {
   return a;
 }
 
+json timed_points_json(const TimedPath& path) {
+  json a = json::array();
+  for (const TimedPoint& p : path) a.push_back({p.x, p.y, p.t});
+  return a;
+}
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
 json violation_json(const Violation& v, const World& w) {
   static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle",
                                 "bad_arc",        "bad_timing",    "too_fast",      "moving_obstacle"};
@@ -115,6 +123,12 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
     j["clearance"] = nullptr;
   }
   j["waypoints"] = has_path ? points(sol.path) : json::array();
+  if (r.world->has_motion()) {  // (a static world's report keeps its fields as before)
+    j["waypoints"] = has_path ? timed_points_json(sol.timed_path) : json::array();
+    j["arrival_time"] = has_path ? optional_number(sol.arrival_time) : json(nullptr);
+    j["static_lower_bound"] = optional_number(sol.static_lower_bound);
+    j["robot_speed"] = r.world->options().robot_speed;
+  }
   if (!sol.ok()) j["reason"] = sol.reason;
   if (!r.id.empty()) j["id"] = r.id;
   if (r.index) j["index"] = *r.index;
@@ -127,6 +141,7 @@ std::string validation_report_json(const std::string& name, const World& world, 
   json j{{"scenario", name}, {"path", path_file}, {"valid", v.valid},
          {"length", v.length}, {"clearance", clearance(v)}};
   if (!endpoints_from_path.empty()) j["endpoints_from_path"] = endpoints_from_path;
+  if (v.timed) j["timed"] = true, j["arrival_time"] = v.arrival_time;
   if (v.violation) j["violation"] = violation_json(*v.violation, world);
   return dump(j, false);
 }

@@ -50,27 +50,68 @@ Point point(const json& v, const std::string& file, const std::string& element) 
   return {xy[0], xy[1]};
 }
 
-Obstacle obstacle_item(const json& item, const std::string& file, const std::string& element,
-                       std::vector<std::string>& warnings) {
-  if (item.is_string()) {
-    try {
-      std::vector<std::string> ignored;
-      Obstacle o = polygon_obstacle(parse_polygonal(item.get<std::string>(), &ignored), file + ": " + element);
-      for (const std::string& w : ignored) warnings.push_back(file + ": " + element + ": " + w);
-      return o;
-    } catch (const WktError& e) {
-      bad(file, element, e.what());
-    }
-  }
-  if (item.is_object() && item.size() == 1 && item.contains("circle")) {
-    std::vector<double> c = numbers(item["circle"], 3, file, element + ".circle");
-    if (!(c[2] > 0)) bad(file, element + ".circle", "radius must be > 0");
-    Obstacle o;
-    o.kind = Obstacle::Kind::circle;
-    o.circle = {{c[0], c[1]}, c[2]};
+Obstacle wkt_obstacle(const json& text, const std::string& file, const std::string& element,
+                      std::vector<std::string>& warnings) {
+  if (!text.is_string()) bad(file, element, "expected a WKT string, found " + std::string(text.type_name()));
+  try {
+    std::vector<std::string> ignored;
+    Obstacle o = polygon_obstacle(parse_polygonal(text.get<std::string>(), &ignored), file + ": " + element);
+    for (const std::string& w : ignored) warnings.push_back(file + ": " + element + ": " + w);
     return o;
+  } catch (const WktError& e) {
+    bad(file, element, e.what());
   }
-  bad(file, element, "expected a WKT string or {\"circle\": [x, y, R]}");
+}
+
+Obstacle circle_obstacle(const json& value, const std::string& file, const std::string& element) {
+  std::vector<double> c = numbers(value, 3, file, element);
+  if (!(c[2] > 0)) bad(file, element, "radius must be > 0");
+  Obstacle o;
+  o.kind = Obstacle::Kind::circle;
+  o.circle = {{c[0], c[1]}, c[2]};
+  return o;
+}
+
+// `element` names the obstacle ("obstacles[3]"); its keys are "obstacles[3].motion[2]".
+Motion motion_of(const json& value, const std::string& file, const std::string& element) {
+  const std::string at = element + ".motion";
+  if (!value.is_array()) bad(file, at, "expected a list of [t, dx, dy], found " + std::string(value.type_name()));
+  Motion motion;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string key = at + "[" + std::to_string(i) + "]";
+    if (!value[i].is_array() || value[i].size() != 3) bad(file, key, "expected [t, dx, dy] (an array of 3 numbers)");
+    const std::vector<double> k = numbers(value[i], 3, file, key);
+    motion.push_back({k[0], k[1], k[2]});
+  }
+  // motion_fault names the key as "motion[2]: ..." (empty, not finite, times not increasing)
+  if (const std::string fault = motion_fault(motion); !fault.empty()) throw InputError(file + ": " + element + "." + fault);
+  return motion;
+}
+
+// An obstacle as the list holds it: its shape, and its motion when it moves.
+struct ObstacleItem {
+  Obstacle shape;
+  std::optional<Motion> motion;
+};
+
+// A WKT string, or an object: {"wkt": ...} or {"circle": [x, y, R]}, either with a "motion".
+ObstacleItem obstacle_item(const json& item, const std::string& file, const std::string& element,
+                           std::vector<std::string>& warnings) {
+  if (item.is_string()) return {wkt_obstacle(item, file, element, warnings), std::nullopt};
+  if (!item.is_object()) bad(file, element, "expected a WKT string or {\"circle\": [x, y, R]}");
+  static const std::vector<std::string> keys{"wkt", "circle", "motion"};
+  for (const auto& [key, value] : item.items())
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      bad(file, element, "unknown key \"" + key + "\"" + did_you_mean(key, keys) +
+                             " (an obstacle object has \"wkt\" or \"circle\", and \"motion\" if it moves)");
+  const bool wkt = item.contains("wkt");
+  if (wkt == item.contains("circle"))
+    bad(file, element, wkt ? "has both \"wkt\" and \"circle\" (give one)" : "expected a WKT string or {\"circle\": [x, y, R]}");
+  ObstacleItem o;
+  o.shape = wkt ? wkt_obstacle(item["wkt"], file, element + ".wkt", warnings)
+                : circle_obstacle(item["circle"], file, element + ".circle");
+  if (item.contains("motion")) o.motion = motion_of(item["motion"], file, element);
+  return o;
 }
 
 // True when the text begins with a WKT geometry keyword (a polygon file under a .json name).
@@ -92,7 +133,7 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
                      (starts_like_wkt(text) ? " (the file holds WKT: name a polygon file .wkt)" : ""));
   }
   if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
-  static const std::vector<std::string> known{"name", "start", "goal", "robot_radius", "bounds", "obstacles"};
+  static const std::vector<std::string> known{"name", "start", "goal", "robot_radius", "robot_speed", "bounds", "obstacles"};
   ScenarioFile s;
   for (const auto& [key, value] : doc.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
@@ -106,6 +147,7 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
   if (doc.contains("start")) s.start = point(doc["start"], path, "start");
   if (doc.contains("goal")) s.goal = point(doc["goal"], path, "goal");
   if (doc.contains("robot_radius")) s.robot_radius = finite_number(doc["robot_radius"], path, "robot_radius");
+  if (doc.contains("robot_speed")) s.robot_speed = finite_number(doc["robot_speed"], path, "robot_speed");
   if (doc.contains("bounds")) {
     std::vector<double> b = numbers(doc["bounds"], 4, path, "bounds");
     if (!(b[0] < b[2] && b[1] < b[3])) bad(path, "bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
@@ -135,8 +177,14 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
   }
   if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    s.obstacle_names.push_back("obstacles[" + std::to_string(i) + "]");
-    s.obstacles.push_back(obstacle_item(obstacles[i], path, s.obstacle_names.back(), s.warnings));
+    const std::string name = "obstacles[" + std::to_string(i) + "]";
+    ObstacleItem o = obstacle_item(obstacles[i], path, name, s.warnings);
+    if (o.motion) {
+      s.moving.push_back({std::move(o.shape), std::move(*o.motion), name});
+      continue;
+    }
+    s.obstacle_names.push_back(name);
+    s.obstacles.push_back(std::move(o.shape));
   }
   return s;
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/primitives.h"
 
 namespace psoplan {
@@ -14,9 +15,11 @@ struct ScenarioFile {
   std::string source;  // the file it was read from
   std::optional<Point> start, goal;
   std::optional<double> robot_radius;
+  std::optional<double> robot_speed;
   std::optional<Box> bounds;
   std::vector<Obstacle> obstacles;  // normalised
   std::vector<std::string> obstacle_names;  // "obstacles[3]" or "file.wkt:4", one per obstacle
+  std::vector<MovingObstacle> moving;  // the obstacles with a "motion", named "obstacles[3]"
   std::string obstacles_file;  // the polygon file the obstacles came from, if any
   std::vector<std::string> warnings;  // e.g. unknown JSON fields (ignored)
 };

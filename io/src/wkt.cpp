@@ -56,9 +56,10 @@ struct Dropped {
 
 // A point as read. z (0 when there is none) is kept only to check that a ring closes in 3-D
 // too: a ring whose last point is above its first is not closed, whatever its shadow does.
+// m (0 when there is none) is a timed path's time.
 struct Vertex {
   Point p;
-  double z = 0;
+  double z = 0, m = 0;
 };
 
 std::vector<Point> points_of(const std::vector<Vertex>& vertices) {
@@ -178,10 +179,11 @@ class Reader {
     std::size_t n = 2;
     for (; more_values(); ++n) {
       if (n == 4) fail_at(at, "point has more than 4 values (x y z m at most)");
-      extra[n - 2] = number(n == 2 && tag_ != "M" ? "z value" : "m value", false);
+      extra[n - 2] = timed_ ? number("time", true) : number(n == 2 && tag_ != "M" ? "z value" : "m value", false);
     }
     check_value_count(n, at);
     if (has_z()) v.z = extra[0];
+    if (has_m()) v.m = tag_ == "M" ? extra[0] : extra[1];
     return v;
   }
 
@@ -240,6 +242,18 @@ class Reader {
     std::vector<Point> pts = points_of(vertex_list());
     finish();
     return pts;
+  }
+
+  // A LINESTRING M: its m values are the times (within 1e150, as coordinates are).
+  TimedPath timed_linestring(const Header& h) {
+    if (h.kw != "LINESTRING" || h.tag != "M")
+      fail_at(0, "expected LINESTRING M (x y t, ...), found " + h.kw + (h.tag.empty() ? "" : " " + h.tag));
+    begin(h);
+    timed_ = true;
+    if (peek_empty()) fail("empty linestring");
+    TimedPath path;
+    for (const Vertex& v : vertex_list()) path.push_back({v.p.x, v.p.y, v.m});
+    return path;
   }
 
   // A LINESTRING, a CIRCULARSTRING (its points 1, 3, ... are arc middles), or a
@@ -359,6 +373,7 @@ class Reader {
   std::size_t values_ = 0;   // per point in it; 0 until its first point when untagged
   std::size_t geometries_ = 0;
   double last_z_ = 0;  // a curve's last point's z, to check that the next member starts there
+  bool timed_ = false;  // a timed path: the m values are times, kept
   Dropped dropped_;
 };
 
@@ -574,6 +589,33 @@ std::string format_linestring(const std::vector<Point>& path) {
   return o.str();
 }
 
+std::string format_timed_linestring(const TimedPath& path) {
+  std::ostringstream o;
+  o << "LINESTRING M (";
+  for (std::size_t i = 0; i < path.size(); ++i)
+    o << (i ? ", " : "") << format_number(path[i].x) << ' ' << format_number(path[i].y) << ' ' << format_number(path[i].t);
+  o << ")\n";
+  return o.str();
+}
+
+TimedPath parse_timed_linestring(std::string_view text) {
+  Reader r(text);
+  TimedPath path = r.timed_linestring(r.header());
+  r.end();
+  if (path.size() < 2) r.fail_at(0, "a path needs at least 2 points");
+  return path;
+}
+
+bool is_timed_path_text(std::string_view text) {
+  try {
+    Reader r(text);
+    const Header h = r.header();
+    return h.kw == "LINESTRING" && h.tag == "M";
+  } catch (const WktError&) {
+    return false;
+  }
+}
+
 std::string format_curve(const CurvedPath& path) {
   if (!has_arc(path)) return format_linestring(curve_points(path));
   const std::string fault = curve_fault(path);
@@ -648,6 +690,17 @@ std::vector<Point> parse_path_file(const std::string& path, const std::string& t
     std::vector<Point> pts = read_linestring(text, dropped);
     warn(dropped, "", path + ": ", warnings);
     return pts;
+  } catch (const WktError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+TimedPath read_timed_path_file(const std::string& path) { return parse_timed_path_file(path, read_text_file(path)); }
+
+TimedPath parse_timed_path_file(const std::string& path, const std::string& text) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty");
+  try {
+    return parse_timed_linestring(text);
   } catch (const WktError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -25,6 +25,17 @@ void apply(const FileOverrides& o, ScenarioFile& s) {
   if (o.goal) s.goal = o.goal;
   if (o.robot_radius) s.robot_radius = o.robot_radius;
   if (o.bounds) s.bounds = o.bounds;
+  if (o.robot_speed) s.robot_speed = o.robot_speed;
+}
+
+// A scenario with moving obstacles: the speed its timed paths are judged by, and a radius > 0
+// (the World's own conditions, here in the file's words).
+void check_motion_values(const ScenarioFile& s, const LoadOptions& o) {
+  if (s.moving.empty()) return;
+  const std::string moves = s.moving.front().name + " moves";
+  if (!s.robot_speed) bad(s.source, "robot_speed", "missing (" + moves + ": give the robot's top speed in the scenario" + o.hints.robot_speed + ")");
+  if (!s.robot_radius) bad(s.source, "robot_radius", "missing (" + moves + ": give it in the scenario" + o.hints.robot_radius + ")");
+  if (!(*s.robot_radius > 0)) bad(s.source, "robot_radius", "must be > 0 in a scenario with moving obstacles (" + moves + ")");
 }
 
 // The values `needs` asks for are present, and those present are in range (before the World,
@@ -39,6 +50,9 @@ void check_values(const ScenarioFile& s, const LoadOptions& o) {
   if (s.goal && !ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
   if (s.robot_radius && (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius)))
     bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
+  if (s.robot_speed && (!(*s.robot_speed > 0) || !acceptable_magnitude(*s.robot_speed)))
+    bad(s.source, "robot_speed", "must be a finite number > 0 (at most 1e150)");
+  check_motion_values(s, o);
 }
 
 }  // namespace
@@ -50,14 +64,16 @@ Problem parse_problem(const std::string& path, const std::string& text, const Lo
     s.warnings.clear();
   }
   apply(o.overrides, s);
-  if (o.needs == FileNeeds::world) s.start.reset(), s.goal.reset();
+  if (o.needs == FileNeeds::world) s.start.reset(), s.goal.reset(), s.moving.clear();
   check_values(s, o);
   WorldOptions w;
   w.robot_radius = s.robot_radius.value_or(0);
+  w.robot_speed = s.robot_speed.value_or(0);
   w.bounds = s.bounds;
   w.disk_sides = o.disk_sides;
   w.cspace = o.cspace;
-  Problem p(World(std::move(s.obstacles), w, std::move(s.obstacle_names), s.source), s.name, s.start, s.goal);
+  Problem p(World(std::move(s.obstacles), w, std::move(s.obstacle_names), s.source, std::move(s.moving)), s.name,
+            s.start, s.goal);
   p.radius_given = s.robot_radius.has_value();
   p.obstacles_file = s.obstacles_file;
   p.warnings = std::move(s.warnings);

@@ -15,7 +15,7 @@ namespace psoplan {
 // flags (--obstacles ...), Python its keywords. The defaults are the C++ names.
 struct BatchInputNames {
   std::string obstacles_file = "obstacles_file";
-  std::string start = "start", goal = "goal", robot_radius = "robot_radius";  // FileOverrides'
+  std::string start = "start", goal = "goal", robot_radius = "robot_radius", robot_speed = "robot_speed";  // FileOverrides'
 };
 
 struct BatchItem {

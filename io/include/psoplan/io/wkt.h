@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/primitives.h"
 
 namespace psoplan {
@@ -35,6 +36,16 @@ std::vector<std::vector<Polygon>> parse_polygon_collection(std::string_view text
 std::vector<Point> parse_linestring(std::string_view text, std::vector<std::string>* warnings = nullptr);
 
 std::string format_linestring(const std::vector<Point>& path);
+// A timed path (motion.h) as LINESTRING M (x y t, ...), the OGC measure coordinate holding the
+// time; every number %.17g (reads back bit for bit).
+std::string format_timed_linestring(const TimedPath& path);
+// One LINESTRING M (or EWKT's LINESTRINGM) with at least two points: its m values are the
+// times, finite and within 1e150 like the coordinates (their order is the validator's to
+// judge). Anything else, a LINESTRING without M included, is a WktError.
+TimedPath parse_timed_linestring(std::string_view text);
+// Whether the text's geometry is a LINESTRING M, from its keyword and tag alone: which reader
+// a path file needs (parse_timed_path_file, or parse_curve_file for any other path).
+bool is_timed_path_text(std::string_view text);
 // A curve with arcs as COMPOUNDCURVE((x y, x y), CIRCULARSTRING(x y, x y, x y), ...): runs of
 // straight segments as "(...)" members, runs of arcs as CIRCULARSTRING members; one without
 // arcs as LINESTRING. Throws std::invalid_argument for a curve with a bad arc (curve_fault).
@@ -80,6 +91,10 @@ std::vector<Obstacle> read_polygon_file(const std::string& path,
                                         std::vector<std::string>* warnings = nullptr);
 // A path file holding one LINESTRING. Throws InputError; `warnings` as for polygon files.
 std::vector<Point> read_path_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+// A path file holding one LINESTRING M: a timed path. Throws InputError "<path>: <fault>".
+TimedPath read_timed_path_file(const std::string& path);
+TimedPath parse_timed_path_file(const std::string& path, const std::string& text);
 
 // A path file holding a LINESTRING, a CIRCULARSTRING (an odd number >= 3 of points) or a
 // COMPOUNDCURVE of "(...)" and CIRCULARSTRING(...) members, each starting exactly where the

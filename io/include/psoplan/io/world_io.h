@@ -18,12 +18,13 @@
 
 namespace psoplan {
 
-// Values the caller gives beside a file (the CLI's --start, --goal, --radius; a queries CSV
-// row's radius and bounds): each one given replaces the file's own.
+// Values the caller gives beside a file (the CLI's --start, --goal, --radius, --speed; a
+// queries CSV row's radius and bounds): each one given replaces the file's own.
 struct FileOverrides {
   std::optional<Point> start, goal;
   std::optional<double> robot_radius;
   std::optional<Box> bounds;
+  std::optional<double> robot_speed;  // the robot's top speed (> 0): WorldOptions::robot_speed
 };
 
 // What a caller needs of a file beyond its obstacles: a missing one is bad input.
@@ -40,9 +41,12 @@ struct MissingHints {
   std::string start = " or in LoadOptions::overrides.start";
   std::string goal = " or in LoadOptions::overrides.goal";
   std::string robot_radius = " or in LoadOptions::overrides.robot_radius";
+  std::string robot_speed = " or in LoadOptions::overrides.robot_speed";
   // " or with --start X,Y", ...: for a caller whose user gives the values under these names.
-  static MissingHints given_as(const std::string& start, const std::string& goal, const std::string& robot_radius) {
-    return {" or with " + start + " X,Y", " or with " + goal + " X,Y", " or with " + robot_radius + " R"};
+  static MissingHints given_as(const std::string& start, const std::string& goal, const std::string& robot_radius,
+                               const std::string& robot_speed) {
+    return {" or with " + start + " X,Y", " or with " + goal + " X,Y", " or with " + robot_radius + " R",
+            " or with " + robot_speed + " V"};
   }
 };
 
@@ -79,7 +83,10 @@ struct Problem {
 // and content, see obstacle_file.h) whose start, goal and radius come from the overrides, and
 // checks once what `needs` asks: the values present and needed, the radius finite and >= 0, and
 // each endpoint given (when the radius is known) against the world (World::endpoint_fault).
-// Throws InputError "file: element: fault".
+// A scenario's obstacles with a "motion" become the world's moving obstacles (named
+// "obstacles[3]" as the static ones are); they need robot_speed and a radius > 0 whatever
+// `needs` says, except FileNeeds::world, which leaves them out (a prepared world is the static
+// C-space). Throws InputError "file: element: fault".
 Problem load_problem(const std::string& path, const LoadOptions& options = {});
 // The same on text already read; `path` names it in messages and anchors relative file names.
 Problem parse_problem(const std::string& path, const std::string& text, const LoadOptions& options = {});
