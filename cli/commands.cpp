@@ -277,12 +277,9 @@ Outputs plan_outputs(const PlanRun& r) {
   const ConfigurationSpace& cs = r.problem.world.cspace();
   Outputs out;
   const bool curved = !sol.curve.empty();
-  const bool timed = r.problem.world.has_motion();
-  if (o.solve.curves && !curved && !timed && !o.wkt.empty() && r.valid)
+  if (o.solve.curves && !curved && !r.problem.world.has_motion() && !o.wkt.empty() && r.valid)
     std::cerr << "psoplan: warning: --curves: " << sol.curve_note << "; " << o.wkt << " holds the polyline\n";
-  // a moving world's plan is timed: LINESTRING M, its m values the times
-  if (r.valid)
-    out.add(o.wkt, timed ? format_timed_linestring(sol.timed_path) : curved ? format_curve(sol.curve) : format_linestring(sol.path));
+  if (r.valid) out.add(o.wkt, solution_path_wkt(sol, r.problem.world));
   if (!o.convergence_svg.empty()) add_convergence(r, out);
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) add_swarm(r, out);
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons

@@ -202,7 +202,7 @@ class BatchRunner {
     const fs::path base = fs::path(o_.out_dir) / item.name;
     const bool valid = sol.validation && sol.validation->valid;
     if (valid) {
-      files.emplace_back(base.string() + ".wkt", format_linestring(sol.path));
+      files.emplace_back(base.string() + ".wkt", solution_path_wkt(sol, *world));
       line["wkt"] = item.name + ".wkt";
     }
     if (o_.svg) {
@@ -347,6 +347,7 @@ json settings_json(const BatchOptions& o) {
   json overrides{{"start", v.start ? point_json(*v.start) : json(nullptr)},
                  {"goal", v.goal ? point_json(*v.goal) : json(nullptr)},
                  {"radius", v.robot_radius ? json(*v.robot_radius) : json(nullptr)}};
+  if (v.robot_speed) overrides["speed"] = *v.robot_speed;  // (only when given: batch.json as before without)
   return {{"psoplan_version", PSOPLAN_VERSION},
           {"planner", p.planner},
           {"parameters", parameters},

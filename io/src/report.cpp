@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
+#include "psoplan/io/wkt.h"
+
 namespace psoplan {
 namespace {
 using nlohmann::json;
@@ -79,6 +81,11 @@ std::string bad_input_json(const std::string& id, std::size_t index, const std::
   json j{{"id", id}, {"index", index}, {"status", "bad_input"}, {"message", message}};
   if (!columns.empty()) j["columns"] = columns_json(columns);
   return dump(j, true);
+}
+
+std::string solution_path_wkt(const Solution& sol, const World& world) {
+  if (world.has_motion()) return format_timed_linestring(sol.timed_path);
+  return sol.curve.empty() ? format_linestring(sol.path) : format_curve(sol.curve);
 }
 
 std::string plan_report_json(const PlanReport& r, bool one_line) {

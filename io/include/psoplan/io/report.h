@@ -25,6 +25,11 @@ struct PlanReport {
   std::vector<std::pair<std::string, std::string>> columns = {};
 };
 
+// The solution's path as WKT (wkt.h): on a world with moving obstacles the timed path as
+// LINESTRING M (x y t, ...); else its curve when it kept one (SolveOptions::curves), or the
+// polyline as LINESTRING.
+std::string solution_path_wkt(const Solution& solution, const World& world);
+
 // Pretty-printed, or one line (for results.jsonl).
 std::string plan_report_json(const PlanReport& report, bool one_line = false);
 // A batch item that could not be planned because its input was bad.
