@@ -894,6 +894,74 @@ PY
   one_line_error -- "obs.wkt: header: not a psoplan prepared world"
   [ -e bad ] && fail "a bad --world left an output folder"
   ;;
+moving_validate)
+  # data/moving_crossing.json: a circle and a box cross the straight route (0, 5) -> (10, 5), speed 1
+  M="$DATA/moving_crossing.json"
+  echo 'LINESTRING M (0 5 0, 0 5 2.5, 10 5 12.5)' >wait.wkt   # waits 2.5 s: both have crossed
+  echo 'LINESTRING M (0 5 0, 10 5 5)' >fast.wkt               # 10 in 5 s at speed 1
+  echo 'LINESTRINGM(0 5 0, 10 5 10)' >hit.wkt                 # at full speed into the circle
+  echo 'LINESTRING(0 5, 10 5)' >untimed.wkt
+  expect_exit 0 "$PSOPLAN" validate "$M" wait.wkt
+  [ "$(head -1 out.txt)" = valid ] || fail "the waiting path is not valid"
+  grep -qx 'arrival time: 12.500000000000' out.txt || fail "no arrival time"
+  grep -q '^clearance: 2.000000000000 (robot radius 0.25; static obstacles)$' out.txt || fail "clearance line"
+  expect_exit 0 "$PSOPLAN" validate "$M" wait.wkt --json v.json
+  grep -q '"timed": true' v.json && grep -q '"arrival_time": 12.5' v.json || fail "json lacks timed / arrival_time"
+  expect_exit 1 "$PSOPLAN" validate "$M" fast.wkt
+  one_line_error -- "psoplan: invalid: fast.wkt: segment 0 (t = 0 to 5) covers 10 in 5 s: faster than the robot speed 1 (it needs 10 s)"
+  expect_exit 0 "$PSOPLAN" validate "$M" fast.wkt --speed 2   # --speed replaces the scenario's
+  expect_exit 1 "$PSOPLAN" validate "$M" hit.wkt --json h.json
+  one_line_error -- "psoplan: invalid: hit.wkt: segment 0 comes closer than r to moving obstacle 0 (obstacles\[1\]) between t = 3.32"
+  grep -q '"kind": "moving_obstacle"' h.json && grep -q '"obstacle_name": "obstacles\[1\]"' h.json || fail "json violation"
+  expect_exit 2 "$PSOPLAN" validate "$M" untimed.wkt --json u.json
+  one_line_error -- "untimed.wkt: the scenario has moving obstacles, so the path needs its times: write it as LINESTRING M (x y t, ...)"
+  [ -e u.json ] && fail "a verdict was written for bad input"
+  # a static scenario judges a timed path too: its points, and the speed when one is given
+  scenario s.json '{"start": [0, 0], "goal": [3, 0], "robot_radius": 0.25, "obstacles": ['"$SQUARE"']}'
+  echo 'LINESTRING M (0 0 0, 3 0 1)' >quick.wkt
+  expect_exit 0 "$PSOPLAN" validate s.json quick.wkt
+  grep -qx 'arrival time: 1.000000000000' out.txt || fail "static timed: no arrival time"
+  expect_exit 1 "$PSOPLAN" validate s.json quick.wkt --speed 1
+  grep -q 'faster than the robot speed 1' err.txt || fail "static timed: speed not judged"
+  # bad motion: one line naming the file, the obstacle and the key
+  scenario bad.json '{"start": [0, 5], "goal": [10, 5], "robot_radius": 0.25, "robot_speed": 1,
+    "obstacles": ['"$SQUARE"', {"circle": [3, 9, 0.5], "motion": [[0, 0, 0], [3, 1, 1], [1, 2, 2]]}]}'
+  expect_exit 2 "$PSOPLAN" validate bad.json wait.wkt
+  one_line_error -- "psoplan: error: bad.json: obstacles\[1\].motion\[2\]: time 1 is not after 3 (times must increase strictly)"
+  scenario slow.json '{"start": [0, 5], "goal": [10, 5], "robot_radius": 0.25,
+    "obstacles": [{"circle": [3, 9, 0.5], "motion": [[0, 0, 0]]}]}'
+  expect_exit 2 "$PSOPLAN" validate slow.json wait.wkt
+  one_line_error -- "slow.json: robot_speed: missing (obstacles\[0\] moves: give the robot's top speed in the scenario or with --speed V)"
+  expect_exit 0 "$PSOPLAN" validate slow.json wait.wkt --speed 1
+  ;;
+moving_plan_refused)
+  M="$DATA/moving_crossing.json"
+  for planner in visibility paper; do
+    expect_exit 2 "$PSOPLAN" plan "$M" --planner $planner --wkt p.wkt --json p.json --svg p.svg
+    one_line_error -- "moving_crossing.json: planner '$planner' does not plan among moving obstacles ($planner plans for static ones only)"
+    [ -e p.wkt ] || [ -e p.json ] || [ -e p.svg ] && fail "$planner: output written on a refusal"
+  done
+  # a batch reports the refusal as the item's bad input; the static items plan as before
+  expect_exit 0 "$PSOPLAN" batch "$DATA/env1.json" --out alone --planner visibility
+  expect_exit 2 "$PSOPLAN" batch "$DATA/env1.json" "$M" --out both --planner visibility --speed 2
+  grep 'does not plan among moving obstacles' both/results.jsonl | grep -q '"status":"bad_input"' || fail "batch: no refusal line"
+  strip() { grep '"index":0' "$1" | sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//'; }
+  [ "$(strip alone/results.jsonl)" = "$(strip both/results.jsonl)" ] || fail "batch: the static item changed beside a moving one"
+  grep -q '"speed": 2' both/batch.json || fail "batch.json lacks --speed"
+  grep -q '"speed"' alone/batch.json && fail "batch.json names a speed not given"
+  # prepare: the static C-space, no speed needed; render draws the scenario
+  expect_exit 0 "$PSOPLAN" prepare "$M" -o m.world
+  grep -q '1 obstacles' out.txt || fail "prepare counted the moving obstacles"
+  expect_exit 0 "$PSOPLAN" render "$M" --svg m.svg
+  xmllint --noout m.svg || fail "render of a moving scenario"
+  for sub in plan validate render batch; do
+    expect_exit 0 "$PSOPLAN" $sub --help
+    grep -q -- "--speed" out.txt || fail "$sub --help lacks --speed"
+  done
+  expect_exit 0 "$PSOPLAN" prepare --help
+  grep -q -- "--speed" out.txt && fail "prepare --help offers --speed"
+  true
+  ;;
 help)
   # the parameter table of docs/planners.md is what the registry declares
   expect_exit 0 "$PSOPLAN" planners
