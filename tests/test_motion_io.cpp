@@ -195,7 +195,7 @@ TEST_CASE("The timed path reader takes LINESTRING M and LINESTRINGM and names wh
   REQUIRE_THROWS_WITH(parse_timed_path_file("p.wkt", " \n"), "p.wkt: file is empty");
 }
 
-TEST_CASE("A moving world's plan report gives timed waypoints, arrival_time and static_lower_bound; a static one has none of them", "[motion_io]") {
+TEST_CASE("A moving world's plan report gives timed waypoints, arrival_time and static_lower_bound, a static one has none of them", "[motion_io]") {
   const Problem moving = parse_problem("scene.json", scenario(std::string(kSquare) + ", " + kMover));
   Solution sol;
   sol.status = SolveStatus::ok;
@@ -234,7 +234,7 @@ TEST_CASE("A moving world's plan report gives timed waypoints, arrival_time and 
   REQUIRE(solution_path_wkt(flat, still.world) == "LINESTRING(0 5, 10 5)\n");
 }
 
-TEST_CASE("A verdict on a timed path reports timed and arrival_time; on an untimed one neither", "[motion_io]") {
+TEST_CASE("A verdict on a timed path reports timed and arrival_time, one on an untimed path neither", "[motion_io]") {
   const Problem moving = parse_problem("scene.json", scenario(kMover));
   const ValidationResult hit = validate(moving.world, moving.query(), TimedPath{{0, 5, 0}, {10, 5, 10}});
   REQUIRE_FALSE(hit.valid);
