@@ -293,14 +293,19 @@ Outputs plan_outputs(const PlanRun& r) {
   return out;
 }
 
+// A timed plan's arrival time beside the bound no plan can beat ("" for a static world).
+std::string arrival_summary(const PlanRun& r) {
+  if (!r.problem.world.has_motion()) return "";
+  const Solution& sol = r.sol;
+  return ", arrival time " + fixed(sol.arrival_time.value_or(0)) + " (static lower bound " +
+         (sol.static_lower_bound ? fixed(*sol.static_lower_bound) : std::string("n/a")) + ")";
+}
+
 // The plan's one line on stdout (unless a report goes there).
 void print_plan_summary(const PlanRun& r) {
   const Solution& sol = r.sol;
-  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length);
-  if (r.problem.world.has_motion())  // the arrival time beside the bound no plan can beat
-    std::cout << ", arrival time " << fixed(sol.arrival_time.value_or(0)) << " (static lower bound "
-              << (sol.static_lower_bound ? fixed(*sol.static_lower_bound) : std::string("n/a")) << ")";
-  std::cout << ", clearance "
+  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length)
+            << arrival_summary(r) << ", clearance "
             << (sol.validation->has_clearance ? fixed(sol.validation->clearance) : std::string("n/a"))
             << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
             << " ms planning + " << fixed(r.problem.world.cspace().build_ms(), 1) << " ms C-space, " << sol.evaluations
