@@ -8,6 +8,8 @@ add_library(psoplan_planner
   src/disk_route.cpp
   src/pso_planner.cpp
   src/margin_escape_plan.cpp
+  src/sipp_planner.cpp
+  src/unsafe_times.cpp
   src/registry.cpp
   src/solve.cpp)
 target_include_directories(psoplan_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -204,16 +204,21 @@ std::optional<Violation> timing_violation(const TimedPath& path) {
   return std::nullopt;
 }
 
-std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint b, double v) {
+// |b - a|^2 - v^2 (b.t - a.t)^2: positive when the segment is too fast.
+Q speed_excess(TimedPoint a, TimedPoint b, double v) {
   const Q dx = Q(b.x) - Q(a.x), dy = Q(b.y) - Q(a.y), dt = Q(b.t) - Q(a.t), speed = Q(v);
-  const Q d2 = dx * dx + dy * dy, reach2 = speed * speed * dt * dt;
-  if (d2 <= reach2) return std::nullopt;
+  return dx * dx + dy * dy - speed * speed * dt * dt;
+}
+
+std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint b, double v) {
+  const Q excess = speed_excess(a, b, v);
+  if (excess <= 0) return std::nullopt;
   Violation f;
   f.kind = Violation::Kind::too_fast;
   f.segment = s;
   f.time_from = a.t, f.time_to = b.t;
-  f.shortfall = decimal(d2 - reach2);
-  f.shortfall_exact = fraction(d2 - reach2);
+  f.shortfall = decimal(excess);
+  f.shortfall_exact = fraction(excess);
   char text[240];
   std::snprintf(text, sizeof text,
                 "(t = %.12g to %.12g) covers %.12g in %.12g s: faster than the robot speed %.12g (it needs %.12g s)",
@@ -273,6 +278,8 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
   result.valid = true;
   return result;
 }
+
+bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a, b, v) <= 0; }
 
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
   const ExactMover mover(obstacle, r);

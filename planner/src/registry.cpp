@@ -11,12 +11,14 @@ namespace psoplan {
 PlannerRegistration pso_registration();         // pso_planner.cpp
 PlannerRegistration visibility_registration();  // visibility_planner.cpp
 PlannerRegistration paper_registration();       // paper_planner.cpp
+PlannerRegistration sipp_registration();        // sipp_planner.cpp
 
 const std::vector<PlannerRegistration>& planner_registrations() {
   static const std::vector<PlannerRegistration> all{
       pso_registration(),  // the default
       visibility_registration(),
       paper_registration(),
+      sipp_registration(),
   };
   return all;
 }

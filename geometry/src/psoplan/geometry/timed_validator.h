@@ -29,4 +29,7 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
 // >= r from `obstacle` throughout [a.t, b.t]? Exact. For planners: the same test the judge makes.
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b);
 
+// Is |b - a|^2 <= v^2 (b.t - a.t)^2, exactly (the judge's speed test)?
+bool within_speed(TimedPoint a, TimedPoint b, double v);
+
 }  // namespace psoplan

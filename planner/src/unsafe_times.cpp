@@ -1,0 +1,223 @@
+#include "unsafe_times.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <optional>
+
+namespace psoplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Vec {
+  double x, y;
+};
+Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y}; }
+Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y}; }
+Vec operator*(double k, Vec a) { return {k * a.x, k * a.y}; }
+double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y; }
+double cross(Vec a, Vec b) { return a.x * b.y - a.y * b.x; }
+double norm(Vec a) { return std::hypot(a.x, a.y); }
+Vec vec(Point p) { return {p.x, p.y}; }
+
+double point_segment(Vec p, Vec a, Vec b) {
+  const Vec ab = b - a;
+  const double l2 = dot(ab, ab);
+  double u = l2 > 0 ? dot(p - a, ab) / l2 : 0;
+  u = std::clamp(u, 0.0, 1.0);
+  return norm(p - (a + u * ab));
+}
+
+bool segments_cross(Vec a, Vec b, Vec c, Vec d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+double segment_segment(Vec a, Vec b, Vec c, Vec d) {
+  if (segments_cross(a, b, c, d)) return 0;
+  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b), point_segment(d, a, b)});
+}
+
+bool inside_ring(const Ring& ring, Vec p) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Point a = ring[i], b = ring[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+bool inside(const Obstacle& o, Vec p) {
+  for (const Polygon& poly : o.polygons) {
+    if (!inside_ring(poly.outer, p)) continue;
+    bool in_hole = false;
+    for (const Ring& h : poly.holes) in_hole = in_hole || inside_ring(h, p);
+    if (!in_hole) return true;
+  }
+  return false;
+}
+
+// One piece of the motion: [ka, kb] (either end may be infinite), the offset linear in it.
+struct MotionPiece {
+  double ka, kb;
+  Vec at_ka, velocity;
+  Vec offset(double t) const { return at_ka + ((std::isfinite(ka) ? t - ka : 0) * velocity); }
+};
+
+std::vector<MotionPiece> pieces_of(const Motion& m) {
+  std::vector<MotionPiece> out;
+  const Vec first{m.front().dx, m.front().dy}, last{m.back().dx, m.back().dy};
+  out.push_back({-kInf, m.front().t, first, {0, 0}});
+  for (std::size_t i = 0; i + 1 < m.size(); ++i) {
+    const double dt = m[i + 1].t - m[i].t;
+    out.push_back({m[i].t, m[i + 1].t, {m[i].dx, m[i].dy}, {(m[i + 1].dx - m[i].dx) / dt, (m[i + 1].dy - m[i].dy) / dt}});
+  }
+  out.push_back({m.back().t, kInf, last, {0, 0}});
+  return out;
+}
+
+// The robot on the edge seen from the obstacle during one motion piece, as a function of tau.
+struct EdgeView {
+  Vec a, velocity;  // the robot at a + velocity * s, s in [0, duration]
+  double duration;
+  MotionPiece piece;
+
+  // the relative segment at departure tau (the part of the edge that falls in the piece)
+  std::pair<Vec, Vec> relative(double tau) const {
+    const double s0 = std::max(0.0, piece.ka - tau), s1 = std::min(duration, piece.kb - tau);
+    auto at = [&](double s) { return a + (s * velocity) - piece.offset(tau + s); };
+    return {at(std::min(s0, s1)), at(s1)};
+  }
+};
+
+// The interval of tau in [lo, hi] where the convex function g is below `threshold`, if any.
+std::optional<TimeInterval> below(const std::function<double(double)>& g, double lo, double hi, double threshold) {
+  double a = lo, b = hi;
+  const double phi = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 90 && b - a > 0; ++i) {  // golden section: the minimum
+    const double m1 = b - phi * (b - a), m2 = a + phi * (b - a);
+    if (g(m1) <= g(m2)) b = m2;
+    else a = m1;
+  }
+  const double best = (a + b) / 2;
+  if (!(g(best) < threshold) && !(g(lo) < threshold) && !(g(hi) < threshold)) return std::nullopt;
+  const double at = g(lo) < threshold ? lo : g(hi) < threshold ? hi : best;
+  auto edge = [&](double safe, double unsafe) {  // bisection to the boundary, on the unsafe side's outside
+    for (int i = 0; i < 70; ++i) {
+      const double m = (safe + unsafe) / 2;
+      (g(m) < threshold ? unsafe : safe) = m;
+    }
+    return safe;
+  };
+  const double from = g(lo) < threshold ? lo : edge(lo, at);
+  const double to = g(hi) < threshold ? hi : edge(hi, at);
+  return TimeInterval{from, to};
+}
+
+double scale_of(const MovingObstacle& m, Point a, Point b, double r) {
+  Box box{a.x, a.y, a.x, a.y};
+  extend(box, b);
+  extend(box, m.shape);
+  double s = r;
+  for (double v : {box.xmin, box.xmax, box.ymin, box.ymax}) s = std::max(s, std::fabs(v));
+  for (const MotionKey& k : m.motion) s = std::max({s, std::fabs(k.dx), std::fabs(k.dy)});
+  return s;
+}
+
+void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, double lo, double hi, double threshold,
+                           TimeSet& out) {
+  const Obstacle& o = m.shape;
+  if (o.kind == Obstacle::Kind::circle) {
+    const Vec c = vec(o.circle.center);
+    auto g = [&](double tau) {
+      auto [p, q] = view.relative(tau);
+      return point_segment(c, p, q) - o.circle.radius;
+    };
+    if (auto i = below(g, lo, hi, threshold)) out.push_back(*i);
+    return;
+  }
+  auto ring_edges = [&](const Ring& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Vec c = vec(ring[k]), d = vec(ring[(k + 1) % ring.size()]);
+      auto g = [&](double tau) {
+        auto [p, q] = view.relative(tau);
+        return segment_segment(p, q, c, d);
+      };
+      if (auto i = below(g, lo, hi, threshold)) out.push_back(*i);
+    }
+  };
+  for (const Polygon& poly : o.polygons) {
+    ring_edges(poly.outer);
+    for (const Ring& h : poly.holes) ring_edges(h);
+  }
+}
+
+// A polygon's interior: the gaps of [lo, hi] between the boundary's intervals in which the robot
+// is inside (it cannot cross the boundary within a gap, so one point decides each).
+void add_interior(const MovingObstacle& m, const EdgeView& view, double lo, double hi, TimeSet& edges) {
+  if (m.shape.kind == Obstacle::Kind::circle) return;
+  const TimeSet near = merged(edges);
+  double from = lo;
+  auto test_gap = [&](double a, double b) {
+    const double mid = std::isfinite(b) ? (a + b) / 2 : a + 1;
+    if (a < b && inside(m.shape, view.relative(mid).first)) edges.push_back({a, b});
+  };
+  for (const TimeInterval& i : near) {
+    if (i.lo > from) test_gap(from, std::min(i.lo, hi));
+    from = std::max(from, i.hi);
+  }
+  if (from < hi) test_gap(from, hi);
+}
+
+}  // namespace
+
+TimeSet merged(TimeSet set) {
+  std::sort(set.begin(), set.end(), [](const TimeInterval& a, const TimeInterval& b) { return a.lo < b.lo; });
+  TimeSet out;
+  for (const TimeInterval& i : set) {
+    if (!out.empty() && i.lo <= out.back().hi) out.back().hi = std::max(out.back().hi, i.hi);
+    else out.push_back(i);
+  }
+  return out;
+}
+
+TimeSet safe_times(const TimeSet& unsafe) {
+  TimeSet safe;
+  double from = 0;
+  for (const TimeInterval& i : merged(unsafe)) {
+    if (i.lo > from) safe.push_back({from, i.lo});
+    from = std::max(from, i.hi);
+  }
+  if (from < kInf) safe.push_back({from, kInf});
+  return safe;
+}
+
+TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration) {
+  const double scale = scale_of(m, a, b, r);
+  const double threshold = r + kUnsafeMargin * scale;
+  const Vec velocity = duration > 0 ? (1 / duration) * (vec(b) - vec(a)) : Vec{0, 0};
+  TimeSet out;
+  for (const MotionPiece& piece : pieces_of(m.motion)) {
+    // departures whose edge overlaps the piece: tau in [ka - duration, kb], and tau >= 0; past
+    // the last key the obstacle stands still, so one unit past it decides every later tau
+    double lo = std::max(0.0, piece.ka - duration), hi = piece.kb;
+    const bool open_end = !std::isfinite(hi);
+    if (open_end) hi = std::max(lo, piece.ka) + 1;
+    if (!(lo <= hi)) continue;
+    TimeSet here;
+    const EdgeView view{vec(a), velocity, duration, piece};
+    add_feature_intervals(m, view, lo, hi, threshold, here);
+    add_interior(m, view, lo, hi, here);
+    for (TimeInterval& i : here) {
+      const double widen = kUnsafeMargin * (1 + std::fabs(i.hi));
+      i.lo = std::max(0.0, i.lo - widen);
+      i.hi = open_end && i.hi >= hi ? kInf : i.hi + widen;
+      out.push_back(i);
+    }
+  }
+  return merged(out);
+}
+
+}  // namespace psoplan

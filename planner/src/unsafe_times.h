@@ -1,0 +1,38 @@
+#pragma once
+// Internal: when a robot moving along a straight edge (or standing still) meets a moving
+// obstacle: the departure times to avoid, for the safe-interval search (sipp_planner.cpp).
+//
+// Floating point, made conservative: the disk is grown by a margin (kUnsafeMargin of the scene's
+// scale) and each interval widened, so the sets contain the exact unsafe sets with room for
+// the doubles' rounding. The plan is judged by the exact timed test all the same (solve());
+// the margin costs at most that much arrival time.
+#include <vector>
+
+#include "psoplan/geometry/motion.h"
+
+namespace psoplan {
+
+struct TimeInterval {
+  double lo = 0, hi = 0;  // closed; hi may be +inf
+};
+using TimeSet = std::vector<TimeInterval>;  // sorted, disjoint
+
+inline constexpr double kUnsafeMargin = 1e-9;
+
+// The departure times tau >= 0 at which a robot of radius r leaving a at tau and moving straight
+// to b, arriving at tau + duration (duration 0 and a == b: standing at a at tau), comes closer
+// than r to the obstacle at some time of [tau, tau + duration].
+//
+// Why intervals: on one piece of the motion, the robot seen from the obstacle is an affine
+// function of (tau, s) (s the time since departure), so its distance to a convex feature (an
+// edge, a circle's centre) is convex in (tau, s); minimised over s, it stays convex in tau, and
+// the times it is below r form one interval, found by golden-section search and bisection. A
+// polygon's interior adds the gaps between those intervals in which the robot is inside.
+TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Point b, double duration);
+
+// The union of sets, sorted and merged.
+TimeSet merged(TimeSet set);
+// [0, inf) minus the set: the safe times.
+TimeSet safe_times(const TimeSet& unsafe);
+
+}  // namespace psoplan

@@ -1,0 +1,137 @@
+// Planning among moving obstacles: every plan passes the exact timed judge, never arrives
+// before the static lower bound, and the earliest-arrival reference (sipp) is never later than
+// a plan it could have made (waiting at the start, then the straight line at top speed).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "psoplan/planner/solve.h"
+#include "scene_helpers.h"
+
+namespace psoplan {
+namespace {
+
+using test::circle_obstacle;
+using test::square_obstacle;
+
+MovingObstacle mover(Obstacle shape, Motion motion, std::string name = "") {
+  return {std::move(shape), std::move(motion), std::move(name)};
+}
+
+World moving_world(std::vector<Obstacle> statics, std::vector<MovingObstacle> movers, double r, double v) {
+  WorldOptions o;
+  o.robot_radius = r;
+  o.robot_speed = v;
+  return World(std::move(statics), o, {}, "test", std::move(movers));
+}
+
+// The earliest arrival of "wait at the start until tau, then straight at top speed", over tau on
+// a grid of `step`, judged exactly: an upper bound on the earliest arrival (up to the step).
+std::optional<double> wait_then_go(const World& w, Query q, double step, double horizon) {
+  const double T = distance(q.start, q.goal) / w.options().robot_speed;
+  for (double tau = 0; tau <= horizon; tau += step) {
+    TimedPath p{{q.start.x, q.start.y, 0}};
+    if (tau > 0) p.push_back({q.start.x, q.start.y, tau});
+    p.push_back({q.goal.x, q.goal.y, std::nextafter(tau + T, 1e300)});
+    if (validate(w, q, p).valid) return p.back().t;
+  }
+  return std::nullopt;
+}
+
+TEST_CASE("sipp waits for a circle crossing the straight route and arrives as early as waiting can") {
+  // the mover crosses x = 5 upwards at speed 1; the straight route meets it at t = 5
+  const World w = moving_world({}, {mover(circle_obstacle(5, -6, 1), {{0, 0, 0}, {12, 0, 12}})}, 0.5, 1);
+  const Query q{{0, 0}, {10, 0}};
+  SolveOptions o;
+  o.planner = "sipp";
+  const Solution s = solve(w, q, o);
+  REQUIRE(s.ok());
+  REQUIRE(s.validation->valid);
+  REQUIRE(s.timed_path.front().t == 0);
+  REQUIRE(*s.arrival_time >= *s.static_lower_bound);
+  REQUIRE(*s.static_lower_bound == Approx(10));
+  REQUIRE(*s.arrival_time > 10);  // the straight line at top speed collides
+  const std::optional<double> upper = wait_then_go(w, q, 0.01, 30);
+  REQUIRE(upper);
+  REQUIRE(*s.arrival_time <= *upper + 1e-6);
+  REQUIRE(*s.arrival_time >= *upper - 0.011);  // and no earlier than the grid's best by more than a step
+}
+
+TEST_CASE("sipp passes a door that slides open by waiting in front of it") {
+  // a wall x in [4, 5] with a gap y in [-1, 1], closed by a box that slides up out of it
+  // between t = 6 and t = 8
+  std::vector<Obstacle> walls{square_obstacle(4, 1, 5, 10), square_obstacle(4, -10, 5, -1)};
+  const World w =
+      moving_world(walls, {mover(square_obstacle(4, -1, 5, 1), {{6, 0, 0}, {8, 0, 3}}, "door")}, 0.4, 1);
+  const Query q{{0, 0}, {9, 0}};
+  SolveOptions o;
+  o.planner = "sipp";
+  const Solution s = solve(w, q, o);
+  REQUIRE(s.ok());
+  REQUIRE(s.validation->valid);
+  // the disk (its centre at y >= -0.6, above the lower wall) passes under the door's box once
+  // the box's bottom is at y >= -0.2: offset 0.8, at t = 6 + 2 * 0.8 / 3; then from the door's
+  // face (x = 4 - 0.4) to the goal is 5.4 at least
+  const double open = 6 + 2 * 0.8 / 3;
+  REQUIRE(*s.arrival_time >= open + 5.4 - 1e-6);
+  REQUIRE(*s.arrival_time <= *wait_then_go(w, q, 0.01, 30) + 1e-6);
+}
+
+TEST_CASE("planners that do not take moving obstacles are refused on a moving world, with the ones that do") {
+  const World w = moving_world({}, {mover(circle_obstacle(5, 5, 1), {{0, 0, 0}})}, 0.5, 1);
+  for (const PlannerInfo& p : planner_infos()) {
+    SolveOptions o;
+    o.planner = p.name;
+    o.parameters = test::quick_parameters(p);
+    const Solution s = solve(w, {{0, 0}, {10, 0}}, o);
+    if (p.capabilities.takes_moving_obstacles) {
+      REQUIRE(s.ok());
+      REQUIRE(s.validation->timed);
+      REQUIRE(s.validation->valid);
+    } else {
+      REQUIRE(s.status == SolveStatus::bad_input);
+      REQUIRE_THAT(s.reason, Catch::Contains("does not plan among moving obstacles") && Catch::Contains("sipp"));
+    }
+  }
+}
+
+TEST_CASE("a start that a mover covers at t = 0 is bad input naming the mover") {
+  const World w = moving_world({}, {mover(circle_obstacle(0, 0, 1), {{0, 0, 0}, {5, 10, 0}}, "cart")}, 0.5, 1);
+  SolveOptions o;
+  o.planner = "sipp";
+  const Solution s = solve(w, {{0, 0}, {10, 5}}, o);
+  REQUIRE(s.status == SolveStatus::bad_input);
+  REQUIRE_THAT(s.reason, Catch::Contains("start") && Catch::Contains("moving obstacle 0 (cart)"));
+}
+
+TEST_CASE("sipp plans random moving circles among static boxes, every plan exactly valid") {
+  Random rnd(7);
+  for (int scene = 0; scene < 12; ++scene) {
+    std::vector<Obstacle> statics;
+    for (int i = 0; i < 4; ++i) {
+      const double x = rnd.uniform(2, 18), y = rnd.uniform(-6, 6);
+      statics.push_back(square_obstacle(x, y, x + 1.5, y + 1.5));
+    }
+    std::vector<MovingObstacle> movers;
+    for (int i = 0; i < 10; ++i) {
+      const double x = rnd.uniform(0, 20), y = rnd.uniform(-8, 8);
+      movers.push_back(mover(circle_obstacle(x, y, 0.5),
+                             {{0, 0, 0}, {rnd.uniform(5, 20), rnd.uniform(-8, 8), rnd.uniform(-8, 8)}}));
+    }
+    const World w = moving_world(statics, movers, 0.3, 1.5);
+    const Query q{{-2, 0}, {22, 0}};
+    if (!w.endpoint_fault(q.start).empty() || !w.endpoint_fault(q.goal).empty()) continue;
+    SolveOptions o;
+    o.planner = "sipp";
+    const Solution s = solve(w, q, o);
+    INFO("scene " << scene << ": " << s.reason);
+    if (s.status == SolveStatus::bad_input) continue;  // a mover on the start at t = 0
+    REQUIRE(s.status != SolveStatus::internal_error);
+    if (!s.ok()) continue;
+    REQUIRE(s.validation->valid);
+    REQUIRE(*s.arrival_time >= *s.static_lower_bound);
+  }
+}
+
+}  // namespace
+}  // namespace psoplan
