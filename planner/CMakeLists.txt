@@ -7,6 +7,8 @@ add_library(psoplan_planner
   src/visibility_planner.cpp
   src/disk_route.cpp
   src/pso_planner.cpp
+  src/guide_grid.cpp
+  src/timed_pso.cpp
   src/margin_escape_plan.cpp
   src/sipp_planner.cpp
   src/unsafe_times.cpp

@@ -77,6 +77,39 @@ TEST_CASE("sipp passes a door that slides open by waiting in front of it") {
   REQUIRE(*s.arrival_time <= *wait_then_go(w, q, 0.01, 30) + 1e-6);
 }
 
+TEST_CASE("pso on moving scenes arrives no later than its sipp guide, exactly valid, the same for the same seed") {
+  std::vector<Obstacle> walls{square_obstacle(4, 1, 5, 10), square_obstacle(4, -10, 5, -1)};
+  const World door = moving_world(walls, {mover(square_obstacle(4, -1, 5, 1), {{6, 0, 0}, {8, 0, 3}})}, 0.4, 1);
+  const World crossing = moving_world({square_obstacle(2, 2, 3, 3)},
+                                      {mover(circle_obstacle(5, -6, 1), {{0, 0, 0}, {12, 0, 12}}),
+                                       mover(square_obstacle(7, 4, 8, 5), {{1, 0, 0}, {9, 0, -9}})},
+                                      0.5, 1);
+  for (const World* w : {&door, &crossing}) {
+    const Query q{{0, 0}, {9, 0}};
+    SolveOptions o;
+    o.planner = "sipp";
+    const Solution reference = solve(*w, q, o);
+    REQUIRE(reference.ok());
+    o.planner = "pso";
+    const Solution s = solve(*w, q, o);
+    REQUIRE(s.ok());
+    REQUIRE(s.validation->valid);
+    REQUIRE(*s.arrival_time <= *reference.arrival_time);
+    REQUIRE(*s.arrival_time >= *s.static_lower_bound);
+    const Solution again = solve(*w, q, o);
+    REQUIRE(again.timed_path.size() == s.timed_path.size());
+    for (std::size_t i = 0; i < s.timed_path.size(); ++i) {
+      REQUIRE(again.timed_path[i].x == s.timed_path[i].x);
+      REQUIRE(again.timed_path[i].t == s.timed_path[i].t);
+    }
+    o.parameters["minimise_length"] = true;
+    const Solution shortest = solve(*w, q, o);
+    REQUIRE(shortest.ok());
+    REQUIRE(shortest.validation->valid);
+    REQUIRE(shortest.validation->length <= reference.validation->length + 1e-9);
+  }
+}
+
 TEST_CASE("planners that do not take moving obstacles are refused on a moving world, with the ones that do") {
   const World w = moving_world({}, {mover(circle_obstacle(5, 5, 1), {{0, 0, 0}})}, 0.5, 1);
   for (const PlannerInfo& p : planner_infos()) {

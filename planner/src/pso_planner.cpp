@@ -7,6 +7,8 @@
 
 #include "psoplan/geometry/predicates.h"
 #include "psoplan/planner/visibility_planner.h"
+#include "guide_grid.h"
+#include "timed_pso.h"
 #include "rounded_distance.h"
 
 namespace psoplan {
@@ -76,43 +78,6 @@ double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace
   return total > 0 ? sum / total : 0;
 }
 
-// Where the grid lines cross the guide: one at every bend (along the bisector's normal), the
-// rest spread over the guide's segments in proportion to their length.
-std::vector<GridLine> guide_lines(const std::vector<Point>& guide, int wanted, const Box& clip,
-                                  double half_width) {
-  const std::size_t bends = guide.size() - 2;
-  const std::size_t extra = wanted > static_cast<int>(bends) ? wanted - bends : 0;
-  const double total = path_length(guide);
-  auto unit_normal = [](Point a, Point b) {
-    double l = distance(a, b);
-    return Point{-(b.y - a.y) / l, (b.x - a.x) / l};
-  };
-  std::vector<GridLine> lines;
-  auto add = [&](Point origin, Point dir) {
-    // guide points are free, hence inside the clip box: the clipped line holds s = 0
-    GridLine g = clipped_line(origin, dir, clip);
-    g.lo = std::min(std::max(g.lo, -half_width), 0.0);
-    g.hi = std::max(std::min(g.hi, half_width), 0.0);
-    lines.push_back(g);
-  };
-  for (std::size_t s = 0; s + 1 < guide.size(); ++s) {
-    Point a = guide[s], b = guide[s + 1];
-    if (s > 0) {  // the bend at a; +s points away from the inside of the turn
-      Point n1 = unit_normal(guide[s - 1], a), n2 = unit_normal(a, b);
-      double side = orientation(guide[s - 1], a, b) > 0 ? -1 : 1;
-      Point m{side * (n1.x + n2.x), side * (n1.y + n2.y)};
-      double l = std::hypot(m.x, m.y);
-      add(a, l > 1e-12 ? Point{m.x / l, m.y / l} : n2);
-    }
-    int k = total > 0 ? static_cast<int>(std::lround(extra * distance(a, b) / total)) : 0;
-    for (int j = 1; j <= k; ++j) {
-      double t = static_cast<double>(j) / (k + 1);
-      add({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, unit_normal(a, b));
-    }
-  }
-  return lines;
-}
-
 // Drops every waypoint whose neighbours see each other (greedy farthest-visible), exactly.
 std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationSpace& cs, long long& tests) {
   std::vector<Point> out{path.front()};
@@ -154,6 +119,8 @@ const BoundParameters<PsoParameters>& pso_parameters() {
           bind.boolean("swarm_on_optimal_guide", &P::swarm_on_optimal_guide,
                        "run the swarm even when only length counts and the guide is already "
                        "the optimum (it can gain at most the arc tolerance)"),
+          bind.boolean("minimise_length", &P::minimise_length,
+                       "among moving obstacles: minimise the length, not the arrival time"),
           bind.seed(&P::seed)}});
   }();
   return all;
@@ -164,6 +131,7 @@ const BoundParameters<PsoParameters>& pso_parameters() {
 PlannerRegistration pso_registration() {
   PlannerCapabilities can;
   can.runs_swarm = can.has_convergence = can.convergence_is_path_cost = can.honours_time_limit = true;
+  can.takes_moving_obstacles = true;
   return bound_registration<PsoPlanner>(
       {"pso", "psoplan's PSO: one swarm over grid lines across the optimal guide route, then exact tightening", can, {}},
       pso_parameters());
@@ -202,35 +170,6 @@ struct Objective {
   // No path of this length and turning costs less: the most clearance could earn is the cap.
   double floor(double base) const { return p.clearance_weight != 0 ? base - p.clearance_weight * cap : base; }
 };
-
-// The swarm's search space: grid lines across the guide, a position u in [0, 1] per line.
-struct GuideGrid {
-  Point start, goal;
-  std::vector<GridLine> lines;
-  std::vector<double> on_guide;  // the position of the guide's own point on each line
-
-  // A position exactly on the guide maps to the guide's own point: lo + u (hi - lo) rounds to
-  // a hair off it, which can put a waypoint just inside a cell at a bend.
-  std::vector<Point> path_at(const std::vector<double>& u) const {
-    std::vector<Point> path{start};
-    for (std::size_t k = 0; k < lines.size(); ++k)
-      path.push_back(lines[k].at(u[k] == on_guide[k] ? 0.0 : lines[k].lo + u[k] * (lines[k].hi - lines[k].lo)));
-    path.push_back(goal);
-    return path;
-  }
-};
-
-// The swarm searches a band around the guide: wide enough to trade length for clearance,
-// narrow enough that a random particle is not hopelessly infeasible.
-GuideGrid grid_across(const PlanProblem& problem, const std::vector<Point>& route, int waypoints) {
-  const ConfigurationSpace& cs = *problem.cspace;
-  const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
-  const double spacing = path_length(route) / (std::max(waypoints, 1) + 1);
-  GuideGrid grid{problem.start, problem.goal,
-                 guide_lines(route, waypoints, clip, std::max(4 * cs.options().robot_radius, spacing)), {}};
-  for (const GridLine& l : grid.lines) grid.on_guide.push_back(l.hi > l.lo ? -l.lo / (l.hi - l.lo) : 0);
-  return grid;
-}
 
 // Violation: the blocked share of the path's segments and waypoints; feasible when 0.
 // A free segment has free ends, so a waypoint is tested only between two blocked segments.
@@ -323,6 +262,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
     r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
+  if (problem.has_motion()) return finish(plan_timed_pso(p_, problem));
   PlanResult guide = VisibilityPlanner().plan(problem);
   if (guide.status != PlanStatus::ok) return finish(without_swarm(std::move(guide)));  // no_path, or a time limit
   const Objective objective{p_, cs, p_.clearance_cap_for(cs.options().robot_radius)};

@@ -171,7 +171,35 @@ void add_interior(const MovingObstacle& m, const EdgeView& view, double lo, doub
   if (from < hi) test_gap(from, hi);
 }
 
+// The least distance from segment pq (the robot seen from the obstacle) to the obstacle.
+double relative_distance(const Obstacle& o, Vec p, Vec q) {
+  if (o.kind == Obstacle::Kind::circle) return std::max(0.0, point_segment(vec(o.circle.center), p, q) - o.circle.radius);
+  double least = kInf;
+  auto ring_edges = [&](const Ring& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      least = std::min(least, segment_segment(p, q, vec(ring[k]), vec(ring[(k + 1) % ring.size()])));
+  };
+  for (const Polygon& poly : o.polygons) {
+    ring_edges(poly.outer);
+    for (const Ring& h : poly.holes) ring_edges(h);
+  }
+  return least > 0 && inside(o, p) ? 0 : least;
+}
+
 }  // namespace
+
+double timed_segment_distance(const MovingObstacle& m, TimedPoint a, TimedPoint b) {
+  const double duration = b.t - a.t;
+  const Vec velocity = duration > 0 ? (1 / duration) * (vec(b.p()) - vec(a.p())) : Vec{0, 0};
+  double least = kInf;
+  for (const MotionPiece& piece : pieces_of(m.motion)) {
+    const double from = std::max(a.t, piece.ka), to = std::min(b.t, piece.kb);
+    if (from > to) continue;
+    auto at = [&](double t) { return vec(a.p()) + ((t - a.t) * velocity) - piece.offset(t); };
+    least = std::min(least, relative_distance(m.shape, at(from), at(to)));
+  }
+  return least;
+}
 
 TimeSet merged(TimeSet set) {
   std::sort(set.begin(), set.end(), [](const TimeInterval& a, const TimeInterval& b) { return a.lo < b.lo; });

@@ -30,6 +30,11 @@ inline constexpr double kUnsafeMargin = 1e-9;
 // polygon's interior adds the gaps between those intervals in which the robot is inside.
 TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Point b, double duration);
 
+// The least distance, rounded, from the robot moving straight from a to b (a.t <= b.t) to the
+// obstacle as it moves (0 when the robot is inside it): a filter for the swarm's fitness, which
+// decides exactly (timed_segment_clears) when this is within a band of r.
+double timed_segment_distance(const MovingObstacle& obstacle, TimedPoint a, TimedPoint b);
+
 // The union of sets, sorted and merged.
 TimeSet merged(TimeSet set);
 // [0, inf) minus the set: the safe times.

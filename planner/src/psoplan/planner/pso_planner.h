@@ -20,6 +20,8 @@ struct PsoParameters {
   // When only length counts and the guide is the optimum (visibility's PlanResult::optimal),
   // the swarm can gain at most the arc tolerance: it is skipped unless this is set.
   bool swarm_on_optimal_guide = false;
+  // On a world with moving obstacles: minimise the path's length, not its arrival time.
+  bool minimise_length = false;
   std::uint64_t seed = 1;
 
   // The cap used for a robot of radius r: clearance_cap, or r when it is 0 (1 when r is 0 too).

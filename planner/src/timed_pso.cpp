@@ -1,0 +1,155 @@
+#include "timed_pso.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "guide_grid.h"
+#include "psoplan/geometry/timed_validator.h"
+#include "psoplan/planner/sipp_planner.h"
+#include "psoplan/planner/swarm_optimizer.h"
+#include "unsafe_times.h"
+
+namespace psoplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSlowest = 0.25;  // the least speed a particle may choose, as a fraction of v
+
+// A particle's genes: n line positions, then per segment (n + 1 of them) a wait in [0, 1] of
+// `max_wait`, then per segment a speed in [0, 1] mapped to [kSlowest, 1] of the top speed.
+struct TimedGrid {
+  GuideGrid grid;
+  double speed, max_wait;
+
+  std::size_t segments() const { return grid.lines.size() + 1; }
+  std::size_t dimension() const { return grid.lines.size() + 2 * segments(); }
+
+  TimedPath path_at(const std::vector<double>& u) const {
+    const std::vector<Point> points = grid.path_at(u);
+    const std::size_t n = grid.lines.size();
+    TimedPath path{{points[0].x, points[0].y, 0}};
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const double wait = u[n + i] * max_wait;
+      if (wait > 0) path.push_back({points[i].x, points[i].y, path.back().t + wait});
+      const double v = speed * (kSlowest + (1 - kSlowest) * u[n + segments() + i]);
+      TimedPoint next{points[i + 1].x, points[i + 1].y, path.back().t + distance(points[i], points[i + 1]) / v};
+      while (!within_speed(path.back(), next, speed)) next.t = std::nextafter(next.t, kInf);
+      path.push_back(next);
+    }
+    return path;
+  }
+};
+
+// The guide's own timing in the genes: its waits at the lines' points (each bend of the guide
+// has a line through it), full speed. `route` is the guide without its waits.
+std::vector<double> guide_genes(const TimedGrid& tg, const TimedPath& guide) {
+  std::vector<double> u = tg.grid.on_guide;
+  const std::vector<Point> points = tg.grid.path_at(u);
+  u.resize(tg.dimension(), 0.0);
+  std::fill(u.end() - static_cast<std::ptrdiff_t>(tg.segments()), u.end(), 1.0);
+  for (std::size_t k = 0; k + 1 < guide.size(); ++k) {
+    if (guide[k].p() != guide[k + 1].p()) continue;  // not a wait
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+      if (points[i] == guide[k].p()) u[tg.grid.lines.size() + i] = std::min(1.0, (guide[k + 1].t - guide[k].t) / tg.max_wait);
+  }
+  return u;
+}
+
+// Exact where it matters: a rounded distance decides a segment only outside a band of r.
+class TimedFeasibility {
+ public:
+  TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius) {}
+
+  bool clears(TimedPoint a, TimedPoint b) const {
+    if (!p_.cspace->segment_free(a.p(), b.p())) return false;
+    for (const MovingObstacle& m : *p_.moving) {
+      const double d = timed_segment_distance(m, a, b), band = 1e-7 * (1 + r_ + d);
+      if (d >= r_ + band) continue;
+      if (d < r_ - band || !timed_segment_clears(m, r_, a, b)) return false;
+    }
+    return true;
+  }
+
+ private:
+  const PlanProblem& p_;
+  double r_;
+};
+
+struct TimedObjective {
+  bool length;
+  double cost(const TimedPath& path) const { return length ? path_length(timed_points(path)) : arrival_time(path); }
+};
+
+Fitness timed_fitness(const TimedGrid& tg, const TimedFeasibility& feasible, const TimedObjective& objective) {
+  return [&tg, &feasible, &objective](const std::vector<double>& u) {
+    const TimedPath path = tg.path_at(u);
+    double blocked = 0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !feasible.clears(path[i], path[i + 1]);
+    return Score{blocked, objective.cost(path)};
+  };
+}
+
+// Particle 0 is the guide; the others start near it, pushed off by amounts growing with their index.
+std::vector<std::vector<double>> timed_seeds(const std::vector<double>& guide, int particles, Random& random) {
+  std::vector<std::vector<double>> seeds{guide};
+  for (int i = 1; i < particles; ++i) {
+    const double push = 0.5 * i / particles;
+    std::vector<double> u = guide;
+    for (double& x : u) x = std::clamp(x + push * random.uniform(-1.0, 1.0), 0.0, 1.0);
+    seeds.push_back(u);
+  }
+  return seeds;
+}
+
+PlanResult no_guide(long long tests, bool timed_out) {
+  PlanResult r;
+  r.evaluations = tests;
+  r.status = timed_out ? PlanStatus::timeout : PlanStatus::no_path;
+  r.reason = timed_out ? "the time limit was reached while pso's guide (sipp) searched, before it had a path"
+                       : "no route on the corner graph, with waits at its places, reaches the goal clear of the "
+                         "moving obstacles: pso has no guide to lay its lines across";
+  return r;
+}
+
+std::vector<Point> without_waits(const TimedPath& path) {
+  std::vector<Point> route;
+  for (const TimedPoint& q : path)
+    if (route.empty() || route.back() != q.p()) route.push_back(q.p());
+  if (route.size() < 2) route.push_back(route.back());
+  return route;
+}
+
+}  // namespace
+
+PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
+  long long tests = 0;
+  bool timed_out = false;
+  const std::optional<TimedPath> guide = earliest_arrival(problem, tests, timed_out);
+  if (!guide) return no_guide(tests, timed_out);
+  const TimedGrid tg{grid_across(problem, without_waits(*guide), p.waypoints), problem.robot_speed,
+                     std::max(arrival_time(*guide), 1e-9)};
+  const TimedFeasibility feasible(problem);
+  const TimedObjective objective{p.minimise_length};
+  Random random(p.seed);
+  const std::vector<double> lo(tg.dimension(), 0.0), hi(tg.dimension(), 1.0);
+  const SwarmResult swarm =
+      SwarmOptimizer(p.swarm).minimise(lo, hi, timed_fitness(tg, feasible, objective), random,
+                                       timed_seeds(guide_genes(tg, *guide), p.swarm.particles, random),
+                                       problem.stop_rule());
+  PlanResult result;
+  result.evaluations = tests + swarm.evaluations;
+  result.grid_lines = tg.grid.lines;
+  for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
+  TimedPath best = tg.path_at(swarm.best);
+  if (!swarm.score.feasible() || objective.cost(*guide) <= objective.cost(best)) best = *guide;
+  result.timed_path = best;
+  result.status = swarm.stopped ? PlanStatus::timeout : PlanStatus::ok;
+  if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
+  result.cost_terms = {{"arrival_time", arrival_time(best)}, {"length", path_length(timed_points(best))},
+                       {"cost", objective.cost(best)}};
+  return result;
+}
+
+}  // namespace psoplan
