@@ -170,7 +170,7 @@ void require_capabilities(const PlannerCapabilities& can, const Solution& s, con
       if (!std::isnan(c)) REQUIRE(c >= s.optimal_bounds->lower);
   // the certified optimum: within the arc tolerance (1e-9, relative) of the route's bounds
   if (can.returns_optimum) REQUIRE(path_length(s.path) <= s.optimal_bounds->upper * (1 + 1e-9) * (1 + 1e-14));
-  REQUIRE_FALSE(can.takes_moving_obstacles);  // none does yet: no scene here has moving obstacles
+  // (takes_moving_obstacles: test_moving_planners.cpp plans moving scenes with every planner)
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ TEST_CASE("solve's parameters: integers stay integers, defaults resolved, the se
 }
 
 TEST_CASE("the registry declares every planner's parameters once", "[registry]") {
-  REQUIRE(planner_infos().size() == 3);
+  REQUIRE(planner_infos().size() == 4);
   REQUIRE(planner_infos().front().name == "pso");  // the default
   const PlannerInfo* paper = find_planner_info("paper");
   REQUIRE(paper);
@@ -106,6 +106,7 @@ TEST_CASE("the registry declares every planner's parameters once", "[registry]")
   REQUIRE(std::get<double>(paper->find("v_max")->default_value) == 200);
   REQUIRE(find_planner_info("visibility")->parameters.size() == 1);
   REQUIRE(std::get<double>(find_planner_info("visibility")->find("arc_tolerance")->default_value) == 1e-9);
+  REQUIRE(find_planner_info("sipp")->parameters.empty());
   REQUIRE(parameter_fault(*paper, {{"particles", std::int64_t{500}}}).empty());
   REQUIRE_THAT(parameter_fault(*paper, {{"v_max", 0.0}}), Catch::Contains("v_max: 0 is outside (0, 1e150]"));
   REQUIRE_THAT(parameter_fault(*find_planner_info("pso"), {{"tighten", 1.0}}), Catch::Contains("expected a boolean"));

@@ -178,7 +178,7 @@ def test_statuses_and_report():
     assert isinstance(ok.report["parameters"]["particles"], int) and ok.report["parameters"]["tighten"] is True
     assert ok.convergence.dtype == np.float64 and len(ok.convergence) > 0
     names = [p["name"] for p in psoplan.planners()]
-    assert names == ["pso", "visibility", "paper"]
+    assert names == ["pso", "visibility", "paper", "sipp"]
     paper = psoplan.planners()[2]
     assert {p["name"]: p["default"] for p in paper["parameters"]}["particles"] == 500
 
@@ -197,7 +197,7 @@ def test_planner_capabilities_say_what_each_plan_holds():
         assert plan.ok and (len(plan.convergence) > 0) == can["has_convergence"]
         if can["returns_optimum"]:
             assert plan.gap <= 1e-9
-        assert can["takes_moving_obstacles"] is False
+        assert can["takes_moving_obstacles"] == (p["name"] in ("pso", "sipp"))
 
 
 def test_svg_and_cspace():
