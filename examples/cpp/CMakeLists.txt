@@ -13,7 +13,7 @@ endif()
 find_package(psoplan 0.2 REQUIRED)
 add_compile_options(-Wall -Wextra -Werror)
 
-foreach(example plan_scenario validate_path many_threads draw_plan batch_queries)
+foreach(example plan_scenario validate_path many_threads draw_plan batch_queries moving_obstacles)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE psoplan::psoplan)
 endforeach()
