@@ -62,10 +62,21 @@ class TimedFeasibility {
  public:
   TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius) {}
 
+  // The exact test alone: the swarm's best is checked with it before it replaces the guide (the
+  // filter's boxes and band are rounded).
+  bool clears_exactly(const TimedPath& path) const {
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      if (!p_.cspace->segment_free(path[i].p(), path[i + 1].p())) return false;
+      for (const MovingObstacle& m : *p_.moving)
+        if (!timed_segment_clears(m, r_, path[i], path[i + 1])) return false;
+    }
+    return true;
+  }
+
   bool clears(TimedPoint a, TimedPoint b) const {
     if (!p_.cspace->segment_free(a.p(), b.p())) return false;
     for (const MovingObstacle& m : *p_.moving) {
-      const double d = timed_segment_distance(m, a, b), band = 1e-7 * (1 + r_ + d);
+      const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6), band = 1e-7 * (1 + r_ + d);
       if (d >= r_ + band) continue;
       if (d < r_ - band || !timed_segment_clears(m, r_, a, b)) return false;
     }
@@ -143,7 +154,8 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   result.grid_lines = tg.grid.lines;
   for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
   TimedPath best = tg.path_at(swarm.best);
-  if (!swarm.score.feasible() || objective.cost(*guide) <= objective.cost(best)) best = *guide;
+  if (!swarm.score.feasible() || objective.cost(*guide) <= objective.cost(best) || !feasible.clears_exactly(best))
+    best = *guide;
   result.timed_path = best;
   result.status = swarm.stopped ? PlanStatus::timeout : PlanStatus::ok;
   if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";

@@ -186,15 +186,39 @@ double relative_distance(const Obstacle& o, Vec p, Vec q) {
   return least > 0 && inside(o, p) ? 0 : least;
 }
 
+// Are the obstacle's positions during the piece (its shape's box swept over the offsets at the
+// piece's ends: the offset is linear in between) farther than `reach` from the box of ab?
+bool piece_apart(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b, double reach) {
+  Box shape{0, 0, 0, 0};
+  bool first = true;
+  auto take = [&](Point p) {
+    if (first) shape = {p.x, p.y, p.x, p.y}, first = false;
+    else extend(shape, p);
+  };
+  if (m.shape.kind == Obstacle::Kind::circle) {
+    const Circle& c = m.shape.circle;
+    take({c.center.x - c.radius, c.center.y - c.radius});
+    take({c.center.x + c.radius, c.center.y + c.radius});
+  }
+  for (const Polygon& poly : m.shape.polygons)
+    for (Point q : poly.outer) take(q);
+  const Vec o1 = piece.at_ka, o2 = std::isfinite(piece.kb) && std::isfinite(piece.ka) ? piece.offset(piece.kb) : o1;
+  const double xlo = shape.xmin + std::min(o1.x, o2.x), xhi = shape.xmax + std::max(o1.x, o2.x);
+  const double ylo = shape.ymin + std::min(o1.y, o2.y), yhi = shape.ymax + std::max(o1.y, o2.y);
+  const double gx = std::max({0.0, xlo - std::max(a.x, b.x), std::min(a.x, b.x) - xhi});
+  const double gy = std::max({0.0, ylo - std::max(a.y, b.y), std::min(a.y, b.y) - yhi});
+  return gx > reach || gy > reach;
+}
+
 }  // namespace
 
-double timed_segment_distance(const MovingObstacle& m, TimedPoint a, TimedPoint b) {
+double timed_segment_distance(const MovingObstacle& m, TimedPoint a, TimedPoint b, double reach) {
   const double duration = b.t - a.t;
   const Vec velocity = duration > 0 ? (1 / duration) * (vec(b.p()) - vec(a.p())) : Vec{0, 0};
   double least = kInf;
   for (const MotionPiece& piece : pieces_of(m.motion)) {
     const double from = std::max(a.t, piece.ka), to = std::min(b.t, piece.kb);
-    if (from > to) continue;
+    if (from > to || piece_apart(m, piece, a.p(), b.p(), reach)) continue;
     auto at = [&](double t) { return vec(a.p()) + ((t - a.t) * velocity) - piece.offset(t); };
     least = std::min(least, relative_distance(m.shape, at(from), at(to)));
   }
@@ -233,7 +257,7 @@ TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, d
     double lo = std::max(0.0, piece.ka - duration), hi = piece.kb;
     const bool open_end = !std::isfinite(hi);
     if (open_end) hi = std::max(lo, piece.ka) + 1;
-    if (!(lo <= hi)) continue;
+    if (!(lo <= hi) || piece_apart(m, piece, a, b, 2 * threshold)) continue;
     TimeSet here;
     const EdgeView view{vec(a), velocity, duration, piece};
     add_feature_intervals(m, view, lo, hi, threshold, here);

@@ -6,6 +6,7 @@
 // scale) and each interval widened, so the sets contain the exact unsafe sets with room for
 // the doubles' rounding. The plan is judged by the exact timed test all the same (solve());
 // the margin costs at most that much arrival time.
+#include <limits>
 #include <vector>
 
 #include "psoplan/geometry/motion.h"
@@ -32,8 +33,11 @@ TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Poi
 
 // The least distance, rounded, from the robot moving straight from a to b (a.t <= b.t) to the
 // obstacle as it moves (0 when the robot is inside it): a filter for the swarm's fitness, which
-// decides exactly (timed_segment_clears) when this is within a band of r.
-double timed_segment_distance(const MovingObstacle& obstacle, TimedPoint a, TimedPoint b);
+// decides exactly (timed_segment_clears) when this is within a band of r. Pieces of the motion
+// in which the obstacle's box stays farther than `reach` from the segment's are skipped: +inf
+// when all are.
+double timed_segment_distance(const MovingObstacle& obstacle, TimedPoint a, TimedPoint b,
+                              double reach = std::numeric_limits<double>::infinity());
 
 // The union of sets, sorted and merged.
 TimeSet merged(TimeSet set);
