@@ -19,7 +19,7 @@ inline std::string decimal(const CGAL::Gmpq& q) {
   return buf;
 }
 
-// "p/q" (or "p" for an integer), exactly.
+// "p/q" exactly, an integer too ("9/1": as CGAL writes a Gmpq; reports have always said so).
 inline std::string fraction(const CGAL::Gmpq& q) {
   std::ostringstream s;
   s << q;
