@@ -106,6 +106,32 @@ TEST_CASE("a moving polygon edge sliding past at exactly r is valid throughout, 
   REQUIRE(v.violation->time_to < 25.0 / 3 + 1e-9);
 }
 
+TEST_CASE("a mover passing diagonally at exactly r is valid where no bounding box decides it", "[timed]") {
+  // The robot waits at the origin; seen from it the mover runs along (4, -3) and its nearest
+  // point passes (3, 4) or (-3, -4) at t = 5: distance exactly 5, while the boxes swept by robot
+  // and mover overlap. One ulp closer (the robot's wait one ulp off the origin) is a violation.
+  const World circle = moving_world({decoy(), mover(make_circle({0, 0}, 1), {{0, -1, 7}, {10, 7, 1}})}, 4);
+  const Obstacle box = make_polygon({{-2, -2}, {0, -2}, {0, 0}, {-2, 0}});  // corner (0, 0) passes (-3, -4)
+  const World corner = moving_world({decoy(), mover(box, {{0, -7, -1}, {10, 1, -7}})}, 5);
+  auto wait_at = [](double x) { return TimedPath{{x, 0, 0}, {x, 0, 10}}; };
+  REQUIRE(judge(circle, wait_at(0)).valid);
+  require_violation_at_instant(judge(circle, wait_at(std::nextafter(0.0, 1.0))), 0, 1, 5);
+  REQUIRE(judge(corner, wait_at(0)).valid);
+  require_violation_at_instant(judge(corner, wait_at(std::nextafter(0.0, -1.0))), 0, 1, 5);
+}
+
+TEST_CASE("a robot wholly inside a moving polygon is a violation, inside its hole it is not", "[timed]") {
+  const Obstacle ring = make_polygon({{-10, -10}, {10, -10}, {10, 10}, {-10, 10}}, {{{-3, -3}, {3, -3}, {3, 3}, {-3, 3}}});
+  const World world = moving_world({decoy(), mover(ring, {{0, 0, 0}, {4, 1, 1}})});
+  REQUIRE(judge(world, {{0, 0, 0}, {0, 0, 4}, {1, 0, 5}}).valid);  // in the hole, 1.5 or more from its edges
+  const ValidationResult solid = judge(world, {{6, 0, 0}, {6, 0, 4}, {7, 0, 5}});  // in the ring, 2 from its edges
+  REQUIRE_FALSE(solid.valid);
+  REQUIRE(solid.violation->segment == 0);
+  REQUIRE(solid.violation->obstacle == 1);
+  REQUIRE(solid.violation->time_from == 0);
+  REQUIRE(solid.violation->time_to == 4);
+}
+
 TEST_CASE("a wait exactly long enough is valid, one ulp too short is not", "[timed]") {
   // A circle (R = 1, r = 1) comes down onto the robot's route, touching the waiting robot at
   // t = 5, then runs ahead of it at the robot's speed: leaving at t = 5 the robot follows at
@@ -350,4 +376,22 @@ TEST_CASE("translated moves a shape by an offset, and a timed path's points and 
   REQUIRE(timed_points(path) == std::vector<Point>{{0, 0}, {1, 2}, {1, 2}});
   REQUIRE(arrival_time(path) == 4.5);
   REQUIRE(arrival_time({}) == 0);
+}
+
+TEST_CASE("a timed path on a static world: its times are judged always, its speed when the world has one",
+          "[timed]") {
+  WorldOptions o;
+  o.robot_radius = 0.5;
+  const World no_speed({make_circle({5, 5}, 1)}, o);
+  auto verdict = [](const World& w, const TimedPath& p) { return validate(w, {p.front().p(), p.back().p()}, p); };
+  REQUIRE(verdict(no_speed, {{0, 0, 1}, {1, 0, 2}}).violation->kind == Kind::bad_timing);
+  REQUIRE(verdict(no_speed, {{0, 0, 0}, {1, 0, 2}, {2, 0, 1}}).violation->kind == Kind::bad_timing);
+  REQUIRE(verdict(no_speed, {{0, 0, 0}, {100, 0, 0.001}}).valid);  // no speed: any speed
+  REQUIRE(verdict(no_speed, {{0, 0, 0}, {5, 4, 1}}).violation->kind == Kind::obstacle);
+  o.robot_speed = 1;
+  const World with_speed({make_circle({5, 5}, 1)}, o);
+  REQUIRE(verdict(with_speed, {{0, 0, 0}, {100, 0, 0.001}}).violation->kind == Kind::too_fast);
+  REQUIRE(verdict(with_speed, {{0, 0, 0}, {3, 4, 5}}).valid);
+  // and an untimed path there is judged as ever
+  REQUIRE(validate(with_speed, {{0, 0}, {100, 0}}, std::vector<Point>{{0, 0}, {100, 0}}).valid);
 }
