@@ -115,8 +115,8 @@ ValidationResult validate(const World& world, const Query& query, const CurvedPa
 // no segment is faster than the world's robot_speed (|dp|^2 <= v^2 dt^2), the points as above,
 // and the disk at distance >= r from every moving obstacle from t = 0 to the last point (the
 // path and the motions split at all their breakpoints, each piece judged in the obstacle's
-// frame, in rationals). On a static world the speed and timing are judged when robot_speed is
-// given, else only the points. Throws InputError for a point or time that is not finite.
+// frame, in rationals). On a static world the timing and the points are judged, and the speed
+// when robot_speed is given. Throws InputError for a point or time that is not finite.
 // The polyline and curve overloads throw InputError on a world with moving obstacles (a path
 // there needs its times).
 ValidationResult validate(const World& world, const Query& query, const TimedPath& path);
