@@ -7,6 +7,7 @@
 
 #include "psoplan/planner/solve.h"
 #include "scene_helpers.h"
+#include "timed_reference_judge.h"
 
 namespace psoplan {
 namespace {
@@ -16,6 +17,14 @@ using test::square_obstacle;
 
 MovingObstacle mover(Obstacle shape, Motion motion, std::string name = "") {
   return {std::move(shape), std::move(motion), std::move(name)};
+}
+
+// The independent judge of tests/timed_reference_judge.h agrees that a planned path is valid.
+void require_reference_valid(const World& w, const Solution& s) {
+  const test::TimedReferenceVerdict v = test::timed_reference_check(w.obstacles(), w.moving_obstacles(),
+                                                                   w.robot_radius(), w.options().robot_speed,
+                                                                   s.timed_path);
+  REQUIRE(v.kind == test::TimedReferenceVerdict::Kind::valid);
 }
 
 World moving_world(std::vector<Obstacle> statics, std::vector<MovingObstacle> movers, double r, double v) {
@@ -94,6 +103,8 @@ TEST_CASE("pso on moving scenes arrives no later than its sipp guide, exactly va
     const Solution s = solve(*w, q, o);
     REQUIRE(s.ok());
     REQUIRE(s.validation->valid);
+    require_reference_valid(*w, s);
+    require_reference_valid(*w, reference);
     REQUIRE(*s.arrival_time <= *reference.arrival_time);
     REQUIRE(*s.arrival_time >= *s.static_lower_bound);
     const Solution again = solve(*w, q, o);
@@ -162,7 +173,14 @@ TEST_CASE("sipp plans random moving circles among static boxes, every plan exact
     REQUIRE(s.status != SolveStatus::internal_error);
     if (!s.ok()) continue;
     REQUIRE(s.validation->valid);
+    require_reference_valid(w, s);
     REQUIRE(*s.arrival_time >= *s.static_lower_bound);
+    o.planner = "pso";
+    const Solution p = solve(w, q, o);
+    REQUIRE(p.ok());
+    REQUIRE(p.validation->valid);
+    require_reference_valid(w, p);
+    REQUIRE(*p.arrival_time <= *s.arrival_time);
   }
 }
 
