@@ -22,6 +22,9 @@ add_executable(psoplan_tests
   test_prepared_world.cpp
   test_api_numbers.cpp
   test_batch.cpp
+  test_moving_planners.cpp
+  test_timed_validation.cpp
+  test_timed_properties.cpp
   test_motion_io.cpp)
 # Tests may reach every library's internal headers (psoplan_internal: the planners, predicates,
 # the disk polygon, the Minkowski-sum check, the figures' text measure in figures/src/svg_drawing.h).
