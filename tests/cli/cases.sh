@@ -934,6 +934,40 @@ moving_validate)
   one_line_error -- "slow.json: robot_speed: missing (obstacles\[0\] moves: give the robot's top speed in the scenario or with --speed V)"
   expect_exit 0 "$PSOPLAN" validate slow.json wait.wkt --speed 1
   ;;
+moving_plan)
+  # sipp and pso plan among moving obstacles: a LINESTRING M that validate agrees with, a timed report
+  M="$DATA/moving_crossing.json"
+  for planner in sipp "pso $FAST"; do
+    name=${planner%% *}
+    expect_exit 0 "$PSOPLAN" plan "$M" --planner $planner --wkt $name.wkt --json $name.json
+    grep -q "^moving_crossing: ok, length [0-9.]*, arrival time [0-9.]* (static lower bound 10.000000), clearance" out.txt ||
+      fail "$name: summary line lacks the arrival time and the bound"
+    grep -q '^LINESTRING M (0 5 0, ' $name.wkt || fail "$name: --wkt is not a LINESTRING M from the start at t = 0"
+    expect_exit 0 "$PSOPLAN" validate "$M" $name.wkt
+    [ "$(head -1 out.txt)" = valid ] || fail "$name: validate does not agree with plan"
+    /usr/bin/python3 - $name.json $name.wkt <<'PY' || fail "$name: report"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["valid"] and r["status"] == "ok", r
+assert all(len(p) == 3 for p in r["waypoints"]), r["waypoints"]
+assert r["waypoints"][0] == [0, 5, 0] and r["waypoints"][-1][:2] == [10, 5]
+assert r["arrival_time"] == r["waypoints"][-1][2] >= r["static_lower_bound"] > 9.99, r
+assert r["robot_speed"] == 1
+# the WKT holds the report's waypoints, bit for bit (both %.17g / shortest round trip)
+wkt = open(sys.argv[2]).read().strip()
+points = [[float(v) for v in p.split()] for p in wkt[len("LINESTRING M ("):-1].split(", ")]
+assert points == r["waypoints"], (points, r["waypoints"])
+PY
+  done
+  # the straight run at full speed meets the circle: sipp waits first, arriving later than the bound
+  /usr/bin/python3 -c 'import json, sys; r = json.load(open("sipp.json")); sys.exit(not r["arrival_time"] > 10.5)' ||
+    fail "sipp does not wait for the circle"
+  # batch: the moving item's line is timed, its <name>.wkt a LINESTRING M
+  expect_exit 0 "$PSOPLAN" batch "$DATA/env1.json" "$M" --out b --planner sipp
+  grep '"index":1' b/results.jsonl | grep -q '"arrival_time":' || fail "batch: no arrival_time"
+  grep -q '^LINESTRING M (0 5 0, ' b/moving_crossing.wkt || fail "batch: the moving item's wkt is not timed"
+  grep -q '^LINESTRING(0 0, ' b/env1.wkt || fail "batch: the static item's wkt changed"
+  ;;
 moving_plan_refused)
   M="$DATA/moving_crossing.json"
   for planner in visibility paper; do
