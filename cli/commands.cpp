@@ -182,6 +182,8 @@ PlannerCapabilities check_plan_flags(const PlanOptions& o) {
 
 // One plan's inputs and first solution: what every output of `psoplan plan` is made from.
 struct PlanRun {
+  PlanRun(const PlanOptions& options, PlannerCapabilities capabilities, Problem loaded)
+      : o(options), can(std::move(capabilities)), problem(std::move(loaded)) {}
   const PlanOptions& o;
   PlannerCapabilities can;
   Problem problem;
@@ -319,7 +321,7 @@ void print_plan_summary(const PlanRun& r) {
 }  // namespace
 
 int run_plan(const PlanOptions& o) {
-  PlanRun r{o, check_plan_flags(o), load(o.common, FileNeeds::query), {}, {}, {}, {}, {}, false};
+  PlanRun r(o, check_plan_flags(o), load(o.common, FileNeeds::query));
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
                       {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip}},
