@@ -119,8 +119,8 @@ const BoundParameters<PsoParameters>& pso_parameters() {
           bind.boolean("swarm_on_optimal_guide", &P::swarm_on_optimal_guide,
                        "run the swarm even when only length counts and the guide is already "
                        "the optimum (it can gain at most the arc tolerance)"),
-          bind.boolean("minimise_length", &P::minimise_length,
-                       "among moving obstacles: minimise the length, not the arrival time"),
+          moving_only<P>(bind.boolean("minimise_length", &P::minimise_length,
+                                      "among moving obstacles: minimise the length, not the arrival time")),
           bind.seed(&P::seed)}});
   }();
   return all;

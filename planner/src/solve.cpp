@@ -66,6 +66,17 @@ std::optional<std::size_t> moving_too_close(const World& world, Point p, double 
   return std::nullopt;
 }
 
+// The planner's parameters as used on this world: without the moving-only ones on a static world.
+ParameterList parameters_for(const Planner& planner, const std::string& name, const World& world) {
+  ParameterList all = planner.parameters(world.robot_radius());
+  if (world.has_motion()) return all;
+  const PlannerInfo& info = *find_planner_info(name);
+  ParameterList kept;
+  for (auto& [key, value] : all)
+    if (const ParameterSpec* spec = info.find(key); !spec || !spec->moving_only) kept.emplace_back(key, value);
+  return kept;
+}
+
 // The planner the options name, or the reason there is none.
 std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault) {
   const PlannerRegistration* r = find_planner_registration(o.planner);
@@ -184,7 +195,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   const std::unique_ptr<Planner> planner = make_planner(options, fault);
   if (!planner) return refused(s, SolveStatus::bad_input, fault);
   if (fault = time_limit_fault(options.time_limit_ms); !fault.empty()) return refused(s, SolveStatus::bad_input, fault);
-  s.parameters = planner->parameters(world.robot_radius());
+  s.parameters = parameters_for(*planner, options.planner, world);
   for (const auto& [what, p] : {std::pair{"start", query.start}, std::pair{"goal", query.goal}}) {
     const std::string f = world.endpoint_fault(p);
     if (!f.empty()) return refused(s, SolveStatus::bad_input, std::string(what) + ": " + f);

@@ -26,6 +26,9 @@ struct ParameterSpec {
   double min = 0, max = 0;     // inclusive range of a number
   bool min_exclusive = false;  // (min, max] instead
   std::string help;            // one line
+  // It acts only on a world with moving obstacles: a static plan's Solution::parameters (and
+  // so its report) leaves it out.
+  bool moving_only = false;
 };
 
 // What a planner does, as data (like OMPL's PlannerSpecs): the CLI, solve and Python ask these

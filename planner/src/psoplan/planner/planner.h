@@ -148,6 +148,13 @@ BoundParameter<P> reported_as(BoundParameter<P> parameter, std::function<Paramet
   return parameter;
 }
 
+// A parameter that acts only among moving obstacles (ParameterSpec::moving_only).
+template <class P>
+BoundParameter<P> moving_only(BoundParameter<P> parameter) {
+  parameter.spec.moving_only = true;
+  return parameter;
+}
+
 // The bound parameters of a struct Q held in P's `member` (the swarm's inside a planner's).
 template <class P, class Q>
 BoundParameters<P> within(Q P::*member, const BoundParameters<Q>& inner) {
