@@ -10,6 +10,10 @@ many threads as you like (planning and validation release the GIL).
     plan.status, plan.length, plan.path          # "ok", 7.1..., numpy array (k, 2)
     world.validate(plan.path).valid              # exact, against the true disk
 
+Obstacles may move on known courses (World(..., moving=[{"circle": (3, 0, 0.5), "motion": [[0, 0, 0],
+[4, 0, 4]]}], robot_speed=1)): plans there are timed, (k, 3) arrays of (x, y, t), and validate
+judges (k, 3) paths with their times.
+
 Valid means distance >= r from every obstacle, decided in exact rational arithmetic: touching
 at exactly r is valid, one ulp closer is not.
 
@@ -220,6 +224,69 @@ def _obstacle_items(obstacles: Any) -> list:
     return [_obstacle_item(o, f"obstacles[{i}]") for i, o in enumerate(items)]
 
 
+def _motion(motion: Any, where: str) -> List[Tuple[float, float, float]]:
+    """A motion's keys [t, dx, dy] as float triples (the C++ side checks the numbers: motion_fault)."""
+    if isinstance(motion, (str, bytes)) or not hasattr(motion, "__iter__"):
+        raise TypeError(f"{where}: expected a list of [t, dx, dy], found {type(motion).__name__} {motion!r}")
+    keys = []
+    for k, key in enumerate(motion):
+        if isinstance(key, (str, bytes)) or not hasattr(key, "__len__"):
+            raise TypeError(f"{where}[{k}]: expected [t, dx, dy], found {type(key).__name__} {key!r}")
+        if len(key) != 3:
+            raise InputError(f"{where}[{k}]: expected [t, dx, dy], found {len(key)} values")
+        keys.append(tuple(_real(v, f"{where}[{k}][{j}]") for j, v in enumerate(key)))
+    return keys
+
+
+_MOVING_SHAPES = ("wkt", "circle", "shape")
+
+
+def _moving_shape(entry: dict, where: str):
+    """The one shape of a moving obstacle: "wkt" (text), "circle" ((x, y, R) or a Circle) or
+    "shape" (anything World's obstacles may be)."""
+    given = [k for k in _MOVING_SHAPES if k in entry]
+    if len(given) != 1:
+        found = "none" if not given else " and ".join(f'"{k}"' for k in given)
+        raise InputError(f'{where}: expected one shape, "wkt", "circle" or "shape", found {found}')
+    key = given[0]
+    value, name = entry[key], f"{where}.{key}"
+    if key == "wkt":
+        return _text(value, name)
+    if key == "circle" and not isinstance(value, Circle):
+        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__"):
+            raise TypeError(f"{name}: expected (x, y, R), found {type(value).__name__} {value!r}")
+        if len(value) != 3:
+            raise InputError(f"{name}: expected (x, y, R), found {len(value)} values")
+        value = tuple(value)
+    return _obstacle_item(value, name)
+
+
+def _moving_item(entry: Any, where: str):
+    """(shape, motion, name) of one moving obstacle, for the C++ side."""
+    if not isinstance(entry, dict):
+        raise TypeError(f'{where}: expected a dict {{"wkt": ..., "motion": [[t, dx, dy], ...]}}, '
+                        f"found {type(entry).__name__}")
+    unknown = sorted(str(k) for k in entry if k not in _MOVING_SHAPES + ("motion", "name"))
+    if unknown:
+        raise InputError(f'{where}: unknown key {unknown[0]!r} (a moving obstacle has "wkt", "circle" or "shape", '
+                         '"motion" and optionally "name")')
+    shape = _moving_shape(entry, where)
+    if "motion" not in entry:
+        raise InputError(f'{where}: no "motion" (a list of [t, dx, dy]; an obstacle that stands still goes in obstacles)')
+    return shape, _motion(entry["motion"], f"{where}.motion"), _text(entry.get("name", ""), f"{where}.name")
+
+
+def _moving_items(moving: Any) -> list:
+    if isinstance(moving, (str, bytes, dict)):
+        raise TypeError(f"moving: expected a list of moving obstacles, found one {type(moving).__name__}: "
+                        "give moving=[obstacle]")
+    try:
+        items = list(moving)
+    except TypeError:
+        raise TypeError(f"moving: expected a list of moving obstacles, found {type(moving).__name__}") from None
+    return [_moving_item(m, f"moving[{i}]") for i, m in enumerate(items)]
+
+
 def _bounds(bounds: Optional[Sequence[float]]) -> Optional[Bounds]:
     if bounds is None:
         return None
@@ -241,7 +308,8 @@ def _point(p: Sequence[float], what: str) -> Point:
 
 def _path(path: Any) -> Tuple[Any, List[str]]:
     """WKT text (the C++ reader takes it: exact, curves too, the CLI's messages), or a (k, 2)
-    float64 array from an array-like or a Shapely LineString; and what was ignored (z)."""
+    float64 array from an array-like or a Shapely LineString, or a timed (k, 3) array of
+    (x, y, t); and what was ignored (z)."""
     if isinstance(path, str):
         return path, []
     if hasattr(path, "__geo_interface__") and not isinstance(path, np.ndarray):
@@ -261,10 +329,11 @@ def _path(path: Any) -> Tuple[Any, List[str]]:
     except OverflowError:  # an int beyond a double
         raise InputError("path: a coordinate is larger in magnitude than 1e150") from None
     except (TypeError, ValueError):
-        raise TypeError(f"path: expected a (k, 2) array-like, a Shapely LineString or WKT text, "
+        raise TypeError(f"path: expected a (k, 2) or (k, 3) array-like, a Shapely LineString or WKT text, "
                         f"found {type(path).__name__}") from None
-    if a.ndim != 2 or a.shape[1] != 2:
-        raise InputError(f"path: expected an array of shape (k, 2), found shape {a.shape}")
+    if a.ndim != 2 or a.shape[1] not in (2, 3):
+        raise InputError(f"path: expected an array of shape (k, 2), or (k, 3) of (x, y, t) for a timed path, "
+                         f"found shape {a.shape}")
     return a, []
 
 
@@ -276,7 +345,12 @@ class Plan:
         "status": '"ok" | "no_path" | "timeout"',
         "path": "the path, start ... goal, numpy array of shape (k, 2), float64 (empty when there is none; "
                 "at a time limit what the planner had, which may stop short of the goal); "
-                "bit for bit the path `psoplan plan` writes",
+                "bit for bit the path `psoplan plan` writes. On a world with moving obstacles a timed path, "
+                "shape (k, 3): rows (x, y, t), t from 0",
+        "arrival_time": "on a world with moving obstacles: the path's last t, in seconds (None on a static world "
+                        "or without a path)",
+        "static_lower_bound": "on a world with moving obstacles: the shortest static path's length over the robot "
+                              "speed, which no arrival time beats (None on a static world)",
         "length": "the path's length (None without a path)",
         "clearance": "the least distance from the path to an obstacle's surface (None without a path or obstacles)",
         "valid": "True when the path is exactly valid for the true disk",
@@ -295,7 +369,9 @@ class Plan:
     def __init__(self, raw: dict) -> None:
         self.report = json.loads(raw["report"])
         self.status = raw["status"]
-        self.path = raw["path"] if self.status != "no_path" else np.zeros((0, 2))
+        self.path = raw["path"] if self.status != "no_path" else np.zeros((0, raw["path"].shape[1]))
+        self.arrival_time = raw["arrival_time"]
+        self.static_lower_bound = raw["static_lower_bound"]
         self.convergence = raw["convergence"]
         self.curve = raw["curve"]
         self.curve_note = raw["curve_note"]
@@ -314,17 +390,19 @@ class Plan:
         return self.status == "ok"
 
     def linestring(self):
-        """The path as a Shapely LineString (needs Shapely); InputError when the plan has no path."""
+        """The path as a Shapely LineString (needs Shapely); InputError when the plan has no path.
+        A timed path's (x, y) only: its times are no coordinate."""
         if len(self.path) < 2:
             raise InputError(f"linestring: the plan has no path (status {self.status}: {self.reason})")
         from shapely.geometry import LineString
 
-        return LineString(self.path)
+        return LineString(self.path[:, :2])
 
     def __repr__(self) -> str:
         r = self.report
         why = f", reason={self.reason!r}" if self.reason else ""
-        return (f"Plan(status={self.status!r}, length={self.length!r}, clearance={self.clearance!r}, "
+        timed = "" if self.arrival_time is None else f", arrival_time={self.arrival_time!r}"
+        return (f"Plan(status={self.status!r}, length={self.length!r}, clearance={self.clearance!r}{timed}, "
                 f"points={len(self.path)}, planner={r.get('planner')!r}, seed={r.get('seed')!r}{why})")
 
 
@@ -339,6 +417,16 @@ class Check:
         "violation": 'None, or the first violation, e.g. "segment 1 comes closer than r to obstacle 0 ..."',
         "shortfall": "r^2 - d^2 (or for bounds the excess), exactly, as a fractions.Fraction, for an obstacle or "
                      "bounds violation (else None)",
+        "kind": 'the violation\'s kind (None when valid): "start_mismatch", "goal_mismatch", "out_of_bounds", '
+                '"obstacle", "bad_arc"; for a timed path also "bad_timing" (t does not start at 0 or decreases), '
+                '"too_fast" (a segment faster than the robot speed) and "moving_obstacle"',
+        "time_interval": "too_fast: the segment's (t_from, t_to); moving_obstacle: (t_from, t_to) holding the times "
+                         "of the first piece in which the disk comes closer than r, rounded outward (else None)",
+        "piece_interval": "moving_obstacle: the exact time interval of the piece the exact test judged, a pair of "
+                          "fractions.Fraction (else None)",
+        "arrival_time": "a timed path's last t (None for an untimed path)",
+        "report": "the JSON report of `psoplan validate --json`, as a dict (the violation's fields under "
+                  '"violation")',
     }
 
     def __init__(self, raw: dict) -> None:
@@ -347,6 +435,13 @@ class Check:
         self.clearance = raw["clearance"]
         self.violation = raw["violation"]
         self.shortfall = fractions.Fraction(raw["shortfall"]) if raw["shortfall"] is not None else None
+        self.arrival_time = raw["arrival_time"]
+        self.report = json.loads(raw["report"])
+        v = self.report.get("violation", {})
+        self.kind = v.get("kind")
+        self.time_interval = tuple(v["time_interval"]) if "time_interval" in v else None
+        piece = v.get("piece_exact")  # "[p/q, p/q]"
+        self.piece_interval = tuple(fractions.Fraction(t) for t in piece.strip("[]").split(",")) if piece else None
 
     def __bool__(self) -> bool:
         return self.valid
@@ -387,15 +482,27 @@ class World:
     disk_sides: the K-gon (3 ... 4096) that contains the disk: the certified filter in front of the
         true disk's exact test (cspace "disk"), or the robot itself (cspace "kgon").
     cspace: "disk" (decide with the true disk, exact; the default) or "kgon" (the K-gon alone).
+    moving: obstacles on known courses, each a dict {"wkt": "POLYGON(...)", "motion": M},
+        {"circle": (x, y, R), "motion": M} or {"shape": obstacle, "motion": M} (obstacle: anything
+        obstacles takes), with M = [[t0, dx0, dy0], [t1, dx1, dy1], ...]: the shape as written,
+        translated by (dx, dy) at time t (seconds, strictly increasing), linear in between,
+        holding its first offset before t0 and its last after the last time; optionally a
+        "name" for messages (default "moving[i]"). As the scenario format's moving obstacles.
+        A fault raises InputError naming the entry (moving[2].motion[1]: ...).
+    robot_speed: the robot's top speed v > 0; required with moving obstacles (with them, r > 0
+        too), where plans and validated paths are timed: (k, 3) arrays of (x, y, t).
     """
 
     __slots__ = ("_world",)
 
     def __init__(self, obstacles: Iterable[Any] = (), robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
-                 disk_sides: int = 32, cspace: str = "disk") -> None:
+                 disk_sides: int = 32, cspace: str = "disk", moving: Iterable[Any] = (),
+                 robot_speed: Optional[float] = None) -> None:
         items = _obstacle_items(obstacles)
         self._world, ignored = _psoplan.make_world(items, _real(robot_radius, "robot_radius"), _bounds(bounds),
-                                                   _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"))
+                                                   _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"),
+                                                   _moving_items(moving),
+                                                   None if robot_speed is None else _real(robot_speed, "robot_speed"))
         _warn(ignored)
 
     @classmethod
@@ -442,6 +549,16 @@ class World:
         """Where the obstacles came from: the file, or "python"."""
         return self._world.source
 
+    @property
+    def robot_speed(self) -> Optional[float]:
+        """The robot's top speed v, or None when not given."""
+        return self._world.robot_speed
+
+    @property
+    def moving_count(self) -> int:
+        """The number of moving obstacles (len(world) counts the static ones)."""
+        return self._world.moving_count
+
     def __len__(self) -> int:
         return self._world.obstacle_count
 
@@ -450,8 +567,12 @@ class World:
              **planner_parameters: Any) -> Plan:
         """Plan a path from start to goal.
 
-        planner: "pso" (default), "visibility" (the exact optimum in the C-space) or "paper" (the
-            paper's planner); psoplan.planners() lists each one's parameters.
+        planner: "pso" (default), "visibility" (the exact optimum in the C-space), "paper" (the
+            paper's planner) or "sipp" (the earliest arrival among moving obstacles);
+            psoplan.planners() lists each one's parameters and whether it takes moving obstacles.
+            On a world with moving obstacles only those that do plan (pso and sipp; the others
+            raise InputError); plan.path is then timed, (k, 3) rows (x, y, t) from t = 0, with
+            plan.arrival_time and plan.static_lower_bound.
         seed: every random choice flows from it (an integer 0 ... 2**64 - 1); same seed, same
             path, bit for bit the one `psoplan plan --seed` writes.
         time_limit_ms: milliseconds of planning at most (a number in (0, 1e12], as the CLI's
@@ -478,6 +599,11 @@ class World:
         path: a (k, 2) array-like, a Shapely LineString, or WKT text: a LINESTRING, or a
             CIRCULARSTRING / COMPOUNDCURVE whose arcs are judged exactly (plan.curve, or what
             `psoplan plan --curves --wkt` writes), as `psoplan validate` reads a path file.
+            Or a timed path, a (k, 3) array-like of (x, y, t): t from 0, never decreasing, each
+            segment no faster than robot_speed (unchecked when the world has none), and the disk
+            at distance >= r from every moving obstacle from t = 0 to the last point, all
+            decided exactly. On a world with moving obstacles a path must be timed (an untimed
+            one raises InputError).
         start, goal: when given, the path must begin and end exactly there.
         """
         points, ignored = _path(path)
@@ -488,8 +614,10 @@ class World:
 
     def svg(self, path: Any = None, show_grid: bool = False, title: Optional[str] = None) -> str:
         """The figure (SVG 1.1) of the obstacles, the C-space and, if given, the path (any form
-        validate takes; a curve is drawn with its arcs)."""
+        validate takes; a curve is drawn with its arcs, a timed path's points without times)."""
         points, ignored = (None, []) if path is None else _path(path)
+        if isinstance(points, np.ndarray) and points.shape[1] == 3:
+            points = np.ascontiguousarray(points[:, :2])
         text, read_ignored = _psoplan.svg(self._world, points, _flag(show_grid, "show_grid"),
                                           None if title is None else _text(title, "title"), None, None)
         _warn(ignored + read_ignored)
@@ -528,9 +656,12 @@ class World:
         return self._world.kgon_cspace_wkt()
 
     def __repr__(self) -> str:
-        n = len(self)
-        return (f"World({n} obstacle{'' if n == 1 else 's'} from {self.source!r}, robot_radius={self.robot_radius!r}, "
-                f"bounds={self.bounds!r}, disk_sides={self.disk_sides!r}, cspace={self.cspace!r})")
+        n, m = len(self), self.moving_count
+        moving = f", {m} moving" if m else ""
+        speed = "" if self.robot_speed is None else f", robot_speed={self.robot_speed!r}"
+        return (f"World({n} obstacle{'' if n == 1 else 's'}{moving} from {self.source!r}, "
+                f"robot_radius={self.robot_radius!r}{speed}, bounds={self.bounds!r}, disk_sides={self.disk_sides!r}, "
+                f"cspace={self.cspace!r})")
 
 
 class Scenario:
@@ -573,7 +704,7 @@ def planners() -> List[dict]:
     capabilities (the registry's): runs_swarm (swarm figures), has_convergence (Plan.convergence),
     convergence_is_path_cost (else convergence_note says what the series sums), returns_optimum
     (its path is the certified optimum, what compare_optimal runs), honours_time_limit,
-    takes_moving_obstacles (none yet)."""
+    takes_moving_obstacles (plans on a world with moving obstacles: pso and sipp)."""
     return _psoplan.planners()
 
 

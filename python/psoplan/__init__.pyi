@@ -25,7 +25,9 @@ class Circle:
 class Plan:
     report: dict
     status: str  # "ok" | "no_path" | "timeout"
-    path: npt.NDArray[np.float64]  # shape (k, 2)
+    path: npt.NDArray[np.float64]  # shape (k, 2); (k, 3) rows (x, y, t) on a world with moving obstacles
+    arrival_time: Optional[float]
+    static_lower_bound: Optional[float]
     convergence: npt.NDArray[np.float64]
     length: Optional[float]
     clearance: Optional[float]
@@ -47,12 +49,18 @@ class Check:
     clearance: Optional[float]
     violation: Optional[str]
     shortfall: Optional[Fraction]
+    kind: Optional[str]
+    time_interval: Optional[Tuple[float, float]]
+    piece_interval: Optional[Tuple[Fraction, Fraction]]
+    arrival_time: Optional[float]
+    report: dict
     def __init__(self, raw: dict) -> None: ...  # made by World.validate
     def __bool__(self) -> bool: ...
 
 class World:
     def __init__(self, obstacles: Iterable[Any] = ..., robot_radius: float = ..., bounds: Optional[Sequence[float]] = ...,
-                 disk_sides: int = ..., cspace: str = ...) -> None: ...
+                 disk_sides: int = ..., cspace: str = ..., moving: Iterable[Any] = ...,
+                 robot_speed: Optional[float] = ...) -> None: ...
     @classmethod
     def from_file(cls, path: str, robot_radius: Optional[float] = ..., bounds: Optional[Sequence[float]] = ...,
                   disk_sides: int = ..., cspace: str = ...) -> World: ...
@@ -66,6 +74,10 @@ class World:
     def cspace(self) -> str: ...
     @property
     def source(self) -> str: ...
+    @property
+    def robot_speed(self) -> Optional[float]: ...
+    @property
+    def moving_count(self) -> int: ...
     def __len__(self) -> int: ...
     def plan(self, start: Sequence[float], goal: Sequence[float], planner: str = ..., seed: int = ...,
              time_limit_ms: Optional[float] = ..., compare_optimal: bool = ..., curves: bool = ...,

@@ -58,29 +58,62 @@ auto as_input_error(const std::string& where, F&& f) {
   }
 }
 
+// One obstacle from Python, named `name` in messages; what its WKT held but was ignored (z) goes
+// to `warnings`.
+Obstacle obstacle_from_item(const ObstacleItem& item, const std::string& name, std::vector<std::string>& warnings) {
+  if (const auto* wkt = std::get_if<std::string>(&item)) {
+    try {
+      std::vector<std::string> ignored;
+      Obstacle o = polygon_obstacle(parse_polygonal(*wkt, &ignored), name);
+      for (const std::string& w : ignored) warnings.push_back(name + ": " + w);
+      return o;
+    } catch (const WktError& e) {
+      throw InputError(name + ": " + e.what());
+    }
+  }
+  const auto& [x, y, radius] = std::get<1>(item);
+  return as_input_error(name, [&] { return make_circle({x, y}, radius); });
+}
+
+// A moving obstacle from Python (psoplan/__init__.py has checked the types): its shape, its
+// motion as (t, dx, dy) keys and its name ("" for the default, moving[i]).
+using MotionItem = std::vector<std::tuple<double, double, double>>;
+using MovingItem = std::tuple<ObstacleItem, MotionItem, std::string>;
+
+// The moving obstacles, each motion checked by the library's motion_fault and named by its
+// place in `moving` ("moving[2].motion[1]: time 1 is not after 3").
+std::vector<MovingObstacle> moving_obstacles(const std::vector<MovingItem>& items, std::vector<std::string>& warnings) {
+  std::vector<MovingObstacle> moving;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto& [shape, keys, name] = items[i];
+    const std::string where = "moving[" + std::to_string(i) + "]";
+    MovingObstacle m;
+    m.name = name.empty() ? where : name;
+    m.shape = obstacle_from_item(shape, where, warnings);
+    for (const auto& [t, dx, dy] : keys) m.motion.push_back({t, dx, dy});
+    if (std::string f = motion_fault(m.motion); !f.empty()) throw InputError(where + "." + f);
+    moving.push_back(std::move(m));
+  }
+  return moving;
+}
+
 // The world, and what was read but ignored (z coordinates): Python warns with it.
 py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
                            const std::optional<std::tuple<double, double, double, double>>& bounds, std::int64_t sides,
-                           const std::string& cspace) {
+                           const std::string& cspace, const std::vector<MovingItem>& moving_items,
+                           std::optional<double> robot_speed) {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> names, warnings;
   for (std::size_t i = 0; i < items.size(); ++i) {
     names.push_back("obstacles[" + std::to_string(i) + "]");
-    if (const auto* wkt = std::get_if<std::string>(&items[i])) {
-      try {
-        std::vector<std::string> ignored;
-        obstacles.push_back(polygon_obstacle(parse_polygonal(*wkt, &ignored), names.back()));
-        for (const std::string& w : ignored) warnings.push_back(names.back() + ": " + w);
-      } catch (const WktError& e) {
-        throw InputError(names.back() + ": " + e.what());
-      }
-    } else {
-      const auto& [x, y, radius] = std::get<1>(items[i]);
-      obstacles.push_back(as_input_error(names.back(), [&] { return make_circle({x, y}, radius); }));
-    }
+    obstacles.push_back(obstacle_from_item(items[i], names.back(), warnings));
   }
+  std::vector<MovingObstacle> moving = moving_obstacles(moving_items, warnings);
+  WorldOptions o = options(r, bounds, sides, cspace);
+  // the library reads 0 as "no speed given"; given from Python, 0 is a speed out of range
+  o.robot_speed = robot_speed ? (*robot_speed == 0 ? -1 : *robot_speed) : 0;
   auto world = as_input_error("World", [&] {
-    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides, cspace), std::move(names), "python");
+    return std::make_shared<World>(std::move(obstacles), o, std::move(names), "python", std::move(moving));
   });
   return py::make_tuple(world, warnings);
 }
@@ -120,14 +153,38 @@ py::array_t<double> points_array(const std::vector<Point>& path) {
   return a;
 }
 
+// A point that is not finite (or beyond 1e150), before the path's ends stand in for a start or
+// goal (whose fault would name them instead); worded as the library's validate words it.
+void refuse_bad_points(const std::vector<Point>& path) {
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (std::string f = coordinate_fault(path[i]); !f.empty())
+      throw InputError("path: point " + std::to_string(i) + ": " + f);
+}
+
+py::array_t<double> timed_array(const TimedPath& path) {
+  py::array_t<double> a({static_cast<py::ssize_t>(path.size()), py::ssize_t{3}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < path.size(); ++i) m(i, 0) = path[i].x, m(i, 1) = path[i].y, m(i, 2) = path[i].t;
+  return a;
+}
+
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A (k, 3) array of (x, y, t); the library's validate checks the times.
+TimedPath to_timed(const DoubleArray& a) {
+  TimedPath path;
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < r.shape(0); ++i) path.push_back({r(i, 0), r(i, 1), r(i, 2)});
+  refuse_bad_points(timed_points(path));
+  return path;
+}
+
 std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 2 || a.shape(1) != 2) throw InputError("path: expected an array of shape (k, 2)");
   std::vector<Point> path;
   auto r = a.unchecked<2>();
   for (py::ssize_t i = 0; i < r.shape(0); ++i) path.push_back({r(i, 0), r(i, 1)});
-  for (std::size_t i = 0; i < path.size(); ++i)  // worded as the library's validate words it
-    if (std::string f = coordinate_fault(path[i]); !f.empty())
-      throw InputError("path: point " + std::to_string(i) + ": " + f);
+  refuse_bad_points(path);
   return path;
 }
 
@@ -214,7 +271,10 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   const std::string report = plan_report_json({&s, world.get(), world->source(), q});
   py::dict d;
   d["status"] = to_string(s.status);
-  d["path"] = points_array(s.path);
+  // a world with moving obstacles plans timed paths: (x, y, t) rows
+  d["path"] = world->has_motion() ? timed_array(s.timed_path) : points_array(s.path);
+  d["arrival_time"] = s.arrival_time ? py::cast(*s.arrival_time) : py::none();
+  d["static_lower_bound"] = s.static_lower_bound ? py::cast(*s.static_lower_bound) : py::none();
   d["report"] = report;
   d["convergence"] = py::array_t<double>(static_cast<py::ssize_t>(s.convergence.size()), s.convergence.data());
   // the COMPOUNDCURVE that `psoplan plan --curves --wkt` writes, or why there is none
@@ -224,26 +284,54 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   return d;
 }
 
+// How to give a path on a world with moving obstacles, when it came without times.
+const char* const kTimeThePath = "path: the world has moving obstacles: a path there needs its times, a (k, 3) "
+                                 "array of (x, y, t) with t from 0 (as World.plan's Plan.path is on this world)";
+
+bool is_timed_array(const py::object& path) {
+  return py::isinstance<py::array>(path) && py::cast<py::array>(path).ndim() == 2 &&
+         py::cast<py::array>(path).shape(1) == 3;
+}
+
+// The verdict on a path from Python: a (k, 3) array is timed (judged with its times on any
+// world), the rest (a (k, 2) array, WKT) as `psoplan validate` judges an untimed path.
+ValidationResult judged(const World& world, const py::object& path_in, const std::optional<std::tuple<double, double>>& start,
+                        const std::optional<std::tuple<double, double>>& goal, std::vector<std::string>& warnings) {
+  auto query = [&](Point first, Point last) {
+    return Query{start ? to_point(*start) : first, goal ? to_point(*goal) : last};
+  };
+  auto too_short = [](std::size_t n) {
+    if (n < 2) throw InputError("path: a path needs at least 2 points, found " + std::to_string(n));
+  };
+  if (is_timed_array(path_in)) {
+    const TimedPath path = to_timed(py::cast<DoubleArray>(path_in));
+    too_short(path.size());
+    const Query q = query(path.front().p(), path.back().p());
+    py::gil_scoped_release free;
+    return validate(world, q, path);
+  }
+  const CurvedPath path = to_curve(path_in, warnings);
+  if (world.has_motion()) throw InputError(kTimeThePath);
+  too_short(path.size());
+  const Query q = query(path.front().p, path.back().p);
+  py::gil_scoped_release free;
+  // without arcs, the polyline's own verdict (its messages count segments and vertices), as the CLI's
+  return has_arc(path) ? validate(world, q, path) : validate(world, q, curve_points(path));
+}
+
 py::dict check(const std::shared_ptr<World>& world, const py::object& path_in,
                std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal) {
   std::vector<std::string> warnings;
-  const CurvedPath path = to_curve(path_in, warnings);
-  if (path.size() < 2)
-    throw InputError("path: a path needs at least 2 points, found " + std::to_string(path.size()));
-  const Query q{start ? to_point(*start) : path.front().p, goal ? to_point(*goal) : path.back().p};
-  ValidationResult v;
-  {
-    py::gil_scoped_release free;
-    // without arcs, the polyline's own verdict (its messages count segments and vertices), as the CLI's
-    v = has_arc(path) ? validate(*world, q, path) : validate(*world, q, curve_points(path));
-  }
+  const ValidationResult v = judged(*world, path_in, start, goal, warnings);
   if (v.violation && v.violation->kind == Violation::Kind::bad_arc) throw InputError("path: " + v.violation->message());
   py::dict d;
   d["valid"] = v.valid;
   d["length"] = v.length;
   d["clearance"] = v.has_clearance ? py::cast(v.clearance) : py::none();
-  d["violation"] = v.violation ? py::cast(v.violation->message(world->describe_obstacle(v.violation->obstacle))) : py::none();
+  d["violation"] = v.violation ? py::cast(violation_message(*world, *v.violation)) : py::none();
   d["shortfall"] = v.violation && !v.violation->shortfall_exact.empty() ? py::cast(v.violation->shortfall_exact) : py::none();
+  d["arrival_time"] = v.timed ? py::cast(v.arrival_time) : py::none();
+  d["report"] = validation_report_json(world->source(), *world, "python", v);
   d["warnings"] = warnings;
   return d;
 }
@@ -406,6 +494,11 @@ PYBIND11_MODULE(_psoplan, m) {
       })
       .def_property_readonly("obstacle_count", [](const World& w) { return w.obstacles().size(); })
       .def_property_readonly("source", &World::source)
+      .def_property_readonly("moving_count", [](const World& w) { return w.moving_obstacles().size(); })
+      .def_property_readonly("robot_speed", [](const World& w) -> std::optional<double> {
+        if (!(w.options().robot_speed > 0)) return std::nullopt;  // 0: not given
+        return w.options().robot_speed;
+      })
       // as `psoplan plan --cspace-wkt` / `--kgon-cspace-wkt` write them
       .def("cspace_wkt", [](const World& w) {
         py::gil_scoped_release free;
