@@ -280,7 +280,9 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   // the COMPOUNDCURVE that `psoplan plan --curves --wkt` writes, or why there is none
   const bool curved = !s.curve.empty() && s.validation && s.validation->valid;
   d["curve"] = curved ? py::cast(format_curve(s.curve)) : py::none();
-  d["curve_note"] = curves && !curved ? py::cast(s.curve_note.empty() ? std::string("no path") : s.curve_note) : py::none();
+  // (solve keeps no curve among moving obstacles: a timed plan is a polyline)
+  const std::string no_curve = world->has_motion() ? "a timed path among moving obstacles has no curve" : "no path";
+  d["curve_note"] = curves && !curved ? py::cast(s.curve_note.empty() ? no_curve : s.curve_note) : py::none();
   return d;
 }
 

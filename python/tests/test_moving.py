@@ -71,6 +71,12 @@ def test_plans_are_timed_valid_and_no_earlier_than_the_static_bound(planner):
     assert np.array_equal(again.path, plan.path)  # same seed, same timed path
 
 
+def test_curves_among_movers_say_why_there_is_none():
+    plan = crossing_world().plan((0, 0), (10, 0), planner="sipp", curves=True)
+    assert plan.ok and plan.curve is None
+    assert plan.curve_note == "a timed path among moving obstacles has no curve"
+
+
 def test_pso_arrives_no_later_than_its_sipp_guide():
     # sipp is the earliest arrival over the static corner graph's routes with waits; pso starts
     # from its timing and leaves the graph when that is faster
