@@ -146,6 +146,8 @@ py::tuple world_from_file(const std::string& path, double r, const std::optional
   return py::make_tuple(std::make_shared<World>(std::move(p.world)), p.warnings);
 }
 
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
 py::array_t<double> points_array(const std::vector<Point>& path) {
   py::array_t<double> a({static_cast<py::ssize_t>(path.size()), py::ssize_t{2}});
   auto m = a.mutable_unchecked<2>();
@@ -168,8 +170,6 @@ py::array_t<double> timed_array(const TimedPath& path) {
   return a;
 }
 
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 // A (k, 3) array of (x, y, t); the library's validate checks the times.
 TimedPath to_timed(const DoubleArray& a) {
   TimedPath path;
@@ -179,7 +179,7 @@ TimedPath to_timed(const DoubleArray& a) {
   return path;
 }
 
-std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+std::vector<Point> to_points(const DoubleArray& a) {
   if (a.ndim() != 2 || a.shape(1) != 2) throw InputError("path: expected an array of shape (k, 2)");
   std::vector<Point> path;
   auto r = a.unchecked<2>();
@@ -194,7 +194,7 @@ std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::
 CurvedPath to_curve(const py::object& path, std::vector<std::string>& warnings) {
   if (py::isinstance<py::str>(path)) return parse_curve_file("path", py::cast<std::string>(path), &warnings);
   CurvedPath curve;
-  for (Point p : to_points(py::cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(path)))
+  for (Point p : to_points(py::cast<DoubleArray>(path)))
     curve.push_back({p, false});
   return curve;
 }
