@@ -599,7 +599,8 @@ class World:
         path: a (k, 2) array-like, a Shapely LineString, or WKT text: a LINESTRING, or a
             CIRCULARSTRING / COMPOUNDCURVE whose arcs are judged exactly (plan.curve, or what
             `psoplan plan --curves --wkt` writes), as `psoplan validate` reads a path file.
-            Or a timed path, a (k, 3) array-like of (x, y, t): t from 0, never decreasing, each
+            Or a timed path, a (k, 3) array-like of (x, y, t) or WKT LINESTRING M (x y t, ...)
+            (what `psoplan plan --wkt` writes on a moving scenario): t from 0, never decreasing, each
             segment no faster than robot_speed (unchecked when the world has none), and the disk
             at distance >= r from every moving obstacle from t = 0 to the last point, all
             decided exactly. On a world with moving obstacles a path must be timed (an untimed
@@ -691,10 +692,16 @@ class Scenario:
         return f"Scenario({self.name!r}, start={self.start!r}, goal={self.goal!r}, world={self.world!r})"
 
 
-def load_scenario(path: str, disk_sides: int = 32, cspace: str = "disk") -> Scenario:
-    """Read a scenario JSON file (start, goal, robot_radius, bounds, obstacles)."""
+def load_scenario(path: str, disk_sides: int = 32, cspace: str = "disk",
+                  robot_speed: Optional[float] = None) -> Scenario:
+    """Read a scenario JSON file (start, goal, robot_radius, robot_speed, bounds, obstacles;
+    obstacles with a "motion" are the world's moving obstacles, see World).
+
+    robot_speed: the robot's top speed v > 0, in place of the file's robot_speed (a scenario
+        with moving obstacles needs one), as `psoplan plan --speed`."""
+    speed = None if robot_speed is None else _real(robot_speed, "robot_speed")
     scenario = Scenario(_psoplan.load_scenario(_readable(path), _integer(disk_sides, "disk_sides"),
-                                               _text(cspace, "cspace")))
+                                               _text(cspace, "cspace"), speed))
     _warn(scenario.warnings)
     return scenario
 
@@ -782,7 +789,7 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
           goal: Optional[Sequence[float]] = None, robot_radius: Optional[float] = None, disk_sides: int = 32,
           cspace: str = "disk", svg: bool = False, jobs: Optional[int] = None, shard: Any = None,
           resume: bool = False, worlds: Iterable[Any] = (), obstacles: Any = None,
-          **planner_parameters: Any) -> BatchSummary:
+          robot_speed: Optional[float] = None, **planner_parameters: Any) -> BatchSummary:
     """Plan many scenarios and queries on worker threads into out_dir, as `psoplan batch` does:
     the same results.jsonl, batch.json, <name>.wkt and (svg=True) <name>.svg.
 
@@ -791,6 +798,8 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
     planner, seed, time_limit_ms, compare_optimal, planner_parameters: as World.plan takes them,
         for every item.
     start, goal, robot_radius: for every item, in place of its own (or of a CSV's columns).
+    robot_speed: the robot's top speed for every item, in place of its scenario's robot_speed
+        (moving scenarios need one; `psoplan batch --speed`).
     disk_sides, cspace: as World takes them.
     jobs: worker threads, 1 ... 1024 (None: the machine's cores).
     shard: (K, N) or "K/N": only the items whose index is K modulo N (psoplan.merge joins them).
@@ -810,6 +819,7 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
                          _flag(compare_optimal, "compare_optimal"), None if start is None else _point(start, "start"),
                          None if goal is None else _point(goal, "goal"),
                          None if robot_radius is None else _real(robot_radius, "robot_radius"),
+                         None if robot_speed is None else _real(robot_speed, "robot_speed"),
                          _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"), _flag(svg, "svg"), jobs,
                          _shard(shard), _flag(resume, "resume"), [_readable(w) for w in _paths(worlds, "worlds")],
                          "" if obstacles is None else _readable(obstacles), planner_parameters)

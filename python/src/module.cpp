@@ -122,7 +122,7 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
 MissingHints python_hints() {
   const std::string obstacle_file = "; an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
                                     ".plan(start, goal)";
-  return {obstacle_file, obstacle_file, obstacle_file};
+  return {obstacle_file, obstacle_file, obstacle_file, " or with psoplan.load_scenario(path, robot_speed=V)"};
 }
 
 LoadOptions load_options(std::int64_t sides, const std::string& cspace, FileNeeds needs) {
@@ -288,15 +288,26 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
 
 // How to give a path on a world with moving obstacles, when it came without times.
 const char* const kTimeThePath = "path: the world has moving obstacles: a path there needs its times, a (k, 3) "
-                                 "array of (x, y, t) with t from 0 (as World.plan's Plan.path is on this world)";
+                                 "array of (x, y, t) with t from 0 (as World.plan's Plan.path is on this world) or "
+                                 "WKT LINESTRING M (x y t, ...)";
 
-bool is_timed_array(const py::object& path) {
-  return py::isinstance<py::array>(path) && py::cast<py::array>(path).ndim() == 2 &&
-         py::cast<py::array>(path).shape(1) == 3;
+// A timed path from Python: a (k, 3) array, or WKT LINESTRING M text (as `psoplan validate`
+// reads a timed path file); nothing for any other path.
+std::optional<TimedPath> timed_input(const py::object& path) {
+  if (py::isinstance<py::str>(path)) {
+    const std::string text = py::cast<std::string>(path);
+    if (!is_timed_path_text(text)) return std::nullopt;
+    return parse_timed_path_file("path", text);  // (its reader checks the numbers)
+  }
+  if (!py::isinstance<py::array>(path)) return std::nullopt;
+  const auto a = py::cast<py::array>(path);
+  if (a.ndim() != 2 || a.shape(1) != 3) return std::nullopt;
+  return to_timed(py::cast<DoubleArray>(path));
 }
 
-// The verdict on a path from Python: a (k, 3) array is timed (judged with its times on any
-// world), the rest (a (k, 2) array, WKT) as `psoplan validate` judges an untimed path.
+// The verdict on a path from Python: a timed one (a (k, 3) array, LINESTRING M) is judged with
+// its times on any world, the rest (a (k, 2) array, other WKT) as `psoplan validate` judges an
+// untimed path.
 ValidationResult judged(const World& world, const py::object& path_in, const std::optional<std::tuple<double, double>>& start,
                         const std::optional<std::tuple<double, double>>& goal, std::vector<std::string>& warnings) {
   auto query = [&](Point first, Point last) {
@@ -305,12 +316,11 @@ ValidationResult judged(const World& world, const py::object& path_in, const std
   auto too_short = [](std::size_t n) {
     if (n < 2) throw InputError("path: a path needs at least 2 points, found " + std::to_string(n));
   };
-  if (is_timed_array(path_in)) {
-    const TimedPath path = to_timed(py::cast<DoubleArray>(path_in));
-    too_short(path.size());
-    const Query q = query(path.front().p(), path.back().p());
+  if (std::optional<TimedPath> timed = timed_input(path_in)) {
+    too_short(timed->size());
+    const Query q = query(timed->front().p(), timed->back().p());
     py::gil_scoped_release free;
-    return validate(world, q, path);
+    return validate(world, q, *timed);
   }
   const CurvedPath path = to_curve(path_in, warnings);
   if (world.has_motion()) throw InputError(kTimeThePath);
@@ -397,8 +407,10 @@ py::list planners() {
   return out;
 }
 
-py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace) {
-  Problem p = load_problem(path, load_options(sides, cspace, FileNeeds::query));
+py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace, std::optional<double> robot_speed) {
+  LoadOptions o = load_options(sides, cspace, FileNeeds::query);
+  o.overrides.robot_speed = robot_speed;
+  Problem p = load_problem(path, o);
   py::dict d;
   d["start"] = py::make_tuple(p.start->x, p.start->y);
   d["goal"] = py::make_tuple(p.goal->x, p.goal->y);
@@ -439,7 +451,7 @@ py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& war
 py::dict batch(const std::vector<std::string>& inputs, const std::string& out_dir, const std::string& planner,
                std::uint64_t seed, std::optional<double> time_limit_ms, bool compare_optimal,
                std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal,
-               std::optional<double> robot_radius, std::int64_t sides, const std::string& cspace, bool svg,
+               std::optional<double> robot_radius, std::optional<double> robot_speed, std::int64_t sides, const std::string& cspace, bool svg,
                unsigned jobs, const std::optional<std::string>& shard, bool resume,
                const std::vector<std::string>& worlds, const std::string& obstacles, const py::dict& kwargs) {
   const PlannerInfo* info = find_planner_info(planner);
@@ -455,6 +467,7 @@ py::dict batch(const std::vector<std::string>& inputs, const std::string& out_di
   if (start) o.overrides.start = to_point(*start);
   if (goal) o.overrides.goal = to_point(*goal);
   o.overrides.robot_radius = robot_radius;
+  o.overrides.robot_speed = robot_speed;
   o.disk_sides = disk_sides(sides);
   o.cspace = cspace_model(cspace);
   o.svg = svg;

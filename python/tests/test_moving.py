@@ -1,6 +1,9 @@
 """Moving obstacles from Python (issue 24): worlds with movers, timed plans as (k, 3) arrays,
 the exact timed judge's verdicts, and every bad motion refused with a message naming its entry."""
+import json
 import math
+import os
+import subprocess
 from fractions import Fraction
 
 import numpy as np
@@ -267,3 +270,88 @@ def test_a_mover_that_stands_still_is_still_a_mover():
 def test_planners_list_sipp_and_what_takes_moving_obstacles():
     takes = {p["name"]: p["capabilities"]["takes_moving_obstacles"] for p in psoplan.planners()}
     assert takes == {"pso": True, "visibility": False, "paper": False, "sipp": True}
+
+
+# ---- moving scenarios from files ----
+
+CLI = os.environ.get("PSOPLAN_CLI", "psoplan")
+DATA = os.environ.get("PSOPLAN_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "data"))
+MOVING = os.path.join(DATA, "moving_crossing.json")
+
+
+def test_a_moving_scenario_loads_and_plans_timed():
+    scenario = psoplan.load_scenario(MOVING)
+    world = scenario.world
+    assert (len(world), world.moving_count, world.robot_speed) == (1, 2, 1.0)
+    for planner in ("sipp", "pso"):
+        plan = scenario.plan(planner=planner)
+        assert plan.ok and plan.path.shape[1] == 3 and plan.path[0, 2] == 0
+        assert plan.arrival_time >= plan.static_lower_bound
+        # the report is the CLI's: [x, y, t] waypoints, the arrival time and the static bound
+        assert plan.report["waypoints"] == plan.path.tolist()
+        assert (plan.report["arrival_time"], plan.report["static_lower_bound"]) == (plan.arrival_time,
+                                                                                   plan.static_lower_bound)
+        check = world.validate(plan.path)
+        assert check.valid and check.report["timed"] is True and check.report["arrival_time"] == plan.arrival_time
+
+
+@pytest.mark.parametrize("planner", ["sipp", "pso"])
+def test_moving_plans_equal_the_cli_bit_for_bit(tmp_path, planner):
+    plan = psoplan.load_scenario(MOVING).plan(planner=planner, seed=3)
+    out = tmp_path / f"moving_{planner}.wkt"
+    r = subprocess.run([CLI, "plan", MOVING, "--planner", planner, "--seed", "3", "--wkt", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    text = out.read_text()
+    assert text.startswith("LINESTRING M (")
+    inner = text[text.index("(") + 1:text.rindex(")")]
+    assert [[float(v) for v in p.split()] for p in inner.split(",")] == plan.path.tolist()
+    # and the text itself is a timed path validate reads, with the same verdict
+    assert psoplan.load_scenario(MOVING).world.validate(text).valid
+
+
+def test_linestring_m_text_is_a_timed_path():
+    world = crossing_world()
+    assert world.validate("LINESTRING M (0 0 0, 0 0 4, 10 0 14)").valid
+    assert world.validate("LINESTRING M (0 0 0, 10 0 10)").kind == "moving_obstacle"
+    assert psoplan.World([]).validate("LINESTRING M (0 0 0, 10 0 1)").valid  # no speed: unchecked
+    with pytest.raises(psoplan.InputError, match=r"^path: time 'nan' is not a finite number"):
+        world.validate("LINESTRING M (0 0 0, 10 0 nan)")
+    with pytest.raises(psoplan.InputError, match=r"or WKT LINESTRING M \(x y t, \.\.\.\)$"):
+        world.validate("LINESTRING (0 0, 10 0)")
+
+
+def _without_speed(tmp_path):
+    with open(MOVING, encoding="utf-8") as f:
+        scenario = json.load(f)
+    del scenario["robot_speed"]
+    path = tmp_path / "moving_without_speed.json"
+    path.write_text(json.dumps(scenario))
+    return str(path)
+
+
+def test_a_moving_scenario_without_speed_says_how_to_give_one(tmp_path):
+    path = _without_speed(tmp_path)
+    with pytest.raises(psoplan.InputError, match=r"robot_speed: missing \(obstacles\[1\] moves: give the robot's top "
+                                                 r"speed in the scenario or with psoplan.load_scenario\(path, "
+                                                 r"robot_speed=V\)\)$"):
+        psoplan.load_scenario(path)
+    assert psoplan.load_scenario(path, robot_speed=2).world.robot_speed == 2
+    assert psoplan.load_scenario(MOVING, robot_speed=3).world.robot_speed == 3  # in place of the file's
+    for bad in (0, -1, NAN, INF, 1e151):
+        with pytest.raises(psoplan.InputError, match=r"robot_speed: must be a finite number > 0"):
+            psoplan.load_scenario(path, robot_speed=bad)
+    with pytest.raises(TypeError, match=r"^robot_speed: expected a number"):
+        psoplan.load_scenario(path, robot_speed="2")
+
+
+def test_batch_plans_moving_scenarios(tmp_path):
+    summary = psoplan.batch([MOVING, _without_speed(tmp_path)], str(tmp_path / "out"), planner="sipp", jobs=1)
+    assert (summary.ok, summary.bad_input) == (1, 1)
+    good, bad = summary.results()
+    assert good["arrival_time"] >= good["static_lower_bound"] and len(good["waypoints"][0]) == 3
+    assert (tmp_path / "out" / good["wkt"]).read_text().startswith("LINESTRING M (")
+    assert bad["message"].endswith("robot_speed: missing (obstacles[1] moves: give the robot's top speed in the "
+                                   "scenario or with robot_speed V)")
+    again = psoplan.batch(_without_speed(tmp_path), str(tmp_path / "fast"), planner="sipp", robot_speed=2)
+    assert again.ok == 1 and again.results()[0]["robot_speed"] == 2
