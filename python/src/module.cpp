@@ -58,29 +58,62 @@ auto as_input_error(const std::string& where, F&& f) {
   }
 }
 
+// One obstacle from Python, named `name` in messages; what its WKT held but was ignored (z) goes
+// to `warnings`.
+Obstacle obstacle_from_item(const ObstacleItem& item, const std::string& name, std::vector<std::string>& warnings) {
+  if (const auto* wkt = std::get_if<std::string>(&item)) {
+    try {
+      std::vector<std::string> ignored;
+      Obstacle o = polygon_obstacle(parse_polygonal(*wkt, &ignored), name);
+      for (const std::string& w : ignored) warnings.push_back(name + ": " + w);
+      return o;
+    } catch (const WktError& e) {
+      throw InputError(name + ": " + e.what());
+    }
+  }
+  const auto& [x, y, radius] = std::get<1>(item);
+  return as_input_error(name, [&] { return make_circle({x, y}, radius); });
+}
+
+// A moving obstacle from Python (psoplan/__init__.py has checked the types): its shape, its
+// motion as (t, dx, dy) keys and its name ("" for the default, moving[i]).
+using MotionItem = std::vector<std::tuple<double, double, double>>;
+using MovingItem = std::tuple<ObstacleItem, MotionItem, std::string>;
+
+// The moving obstacles, each motion checked by the library's motion_fault and named by its
+// place in `moving` ("moving[2].motion[1]: time 1 is not after 3").
+std::vector<MovingObstacle> moving_obstacles(const std::vector<MovingItem>& items, std::vector<std::string>& warnings) {
+  std::vector<MovingObstacle> moving;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto& [shape, keys, name] = items[i];
+    const std::string where = "moving[" + std::to_string(i) + "]";
+    MovingObstacle m;
+    m.name = name.empty() ? where : name;
+    m.shape = obstacle_from_item(shape, where, warnings);
+    for (const auto& [t, dx, dy] : keys) m.motion.push_back({t, dx, dy});
+    if (std::string f = motion_fault(m.motion); !f.empty()) throw InputError(where + "." + f);
+    moving.push_back(std::move(m));
+  }
+  return moving;
+}
+
 // The world, and what was read but ignored (z coordinates): Python warns with it.
 py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
                            const std::optional<std::tuple<double, double, double, double>>& bounds, std::int64_t sides,
-                           const std::string& cspace) {
+                           const std::string& cspace, const std::vector<MovingItem>& moving_items,
+                           std::optional<double> robot_speed) {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> names, warnings;
   for (std::size_t i = 0; i < items.size(); ++i) {
     names.push_back("obstacles[" + std::to_string(i) + "]");
-    if (const auto* wkt = std::get_if<std::string>(&items[i])) {
-      try {
-        std::vector<std::string> ignored;
-        obstacles.push_back(polygon_obstacle(parse_polygonal(*wkt, &ignored), names.back()));
-        for (const std::string& w : ignored) warnings.push_back(names.back() + ": " + w);
-      } catch (const WktError& e) {
-        throw InputError(names.back() + ": " + e.what());
-      }
-    } else {
-      const auto& [x, y, radius] = std::get<1>(items[i]);
-      obstacles.push_back(as_input_error(names.back(), [&] { return make_circle({x, y}, radius); }));
-    }
+    obstacles.push_back(obstacle_from_item(items[i], names.back(), warnings));
   }
+  std::vector<MovingObstacle> moving = moving_obstacles(moving_items, warnings);
+  WorldOptions o = options(r, bounds, sides, cspace);
+  // the library reads 0 as "no speed given"; given from Python, 0 is a speed out of range
+  o.robot_speed = robot_speed ? (*robot_speed == 0 ? -1 : *robot_speed) : 0;
   auto world = as_input_error("World", [&] {
-    return std::make_shared<World>(std::move(obstacles), options(r, bounds, sides, cspace), std::move(names), "python");
+    return std::make_shared<World>(std::move(obstacles), o, std::move(names), "python", std::move(moving));
   });
   return py::make_tuple(world, warnings);
 }
@@ -89,7 +122,7 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
 MissingHints python_hints() {
   const std::string obstacle_file = "; an obstacle file has none: use psoplan.World.from_file(path, robot_radius=R)"
                                     ".plan(start, goal)";
-  return {obstacle_file, obstacle_file, obstacle_file};
+  return {obstacle_file, obstacle_file, obstacle_file, " or with psoplan.load_scenario(path, robot_speed=V)"};
 }
 
 LoadOptions load_options(std::int64_t sides, const std::string& cspace, FileNeeds needs) {
@@ -113,6 +146,8 @@ py::tuple world_from_file(const std::string& path, double r, const std::optional
   return py::make_tuple(std::make_shared<World>(std::move(p.world)), p.warnings);
 }
 
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
 py::array_t<double> points_array(const std::vector<Point>& path) {
   py::array_t<double> a({static_cast<py::ssize_t>(path.size()), py::ssize_t{2}});
   auto m = a.mutable_unchecked<2>();
@@ -120,14 +155,36 @@ py::array_t<double> points_array(const std::vector<Point>& path) {
   return a;
 }
 
-std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+// A point that is not finite (or beyond 1e150), before the path's ends stand in for a start or
+// goal (whose fault would name them instead); worded as the library's validate words it.
+void refuse_bad_points(const std::vector<Point>& path) {
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (std::string f = coordinate_fault(path[i]); !f.empty())
+      throw InputError("path: point " + std::to_string(i) + ": " + f);
+}
+
+py::array_t<double> timed_array(const TimedPath& path) {
+  py::array_t<double> a({static_cast<py::ssize_t>(path.size()), py::ssize_t{3}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < path.size(); ++i) m(i, 0) = path[i].x, m(i, 1) = path[i].y, m(i, 2) = path[i].t;
+  return a;
+}
+
+// A (k, 3) array of (x, y, t); the library's validate checks the times.
+TimedPath to_timed(const DoubleArray& a) {
+  TimedPath path;
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < r.shape(0); ++i) path.push_back({r(i, 0), r(i, 1), r(i, 2)});
+  refuse_bad_points(timed_points(path));
+  return path;
+}
+
+std::vector<Point> to_points(const DoubleArray& a) {
   if (a.ndim() != 2 || a.shape(1) != 2) throw InputError("path: expected an array of shape (k, 2)");
   std::vector<Point> path;
   auto r = a.unchecked<2>();
   for (py::ssize_t i = 0; i < r.shape(0); ++i) path.push_back({r(i, 0), r(i, 1)});
-  for (std::size_t i = 0; i < path.size(); ++i)  // worded as the library's validate words it
-    if (std::string f = coordinate_fault(path[i]); !f.empty())
-      throw InputError("path: point " + std::to_string(i) + ": " + f);
+  refuse_bad_points(path);
   return path;
 }
 
@@ -137,7 +194,7 @@ std::vector<Point> to_points(const py::array_t<double, py::array::c_style | py::
 CurvedPath to_curve(const py::object& path, std::vector<std::string>& warnings) {
   if (py::isinstance<py::str>(path)) return parse_curve_file("path", py::cast<std::string>(path), &warnings);
   CurvedPath curve;
-  for (Point p : to_points(py::cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(path)))
+  for (Point p : to_points(py::cast<DoubleArray>(path)))
     curve.push_back({p, false});
   return curve;
 }
@@ -214,36 +271,79 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   const std::string report = plan_report_json({&s, world.get(), world->source(), q});
   py::dict d;
   d["status"] = to_string(s.status);
-  d["path"] = points_array(s.path);
+  // a world with moving obstacles plans timed paths: (x, y, t) rows
+  d["path"] = world->has_motion() ? timed_array(s.timed_path) : points_array(s.path);
+  d["arrival_time"] = s.arrival_time ? py::cast(*s.arrival_time) : py::none();
+  d["static_lower_bound"] = s.static_lower_bound ? py::cast(*s.static_lower_bound) : py::none();
   d["report"] = report;
   d["convergence"] = py::array_t<double>(static_cast<py::ssize_t>(s.convergence.size()), s.convergence.data());
   // the COMPOUNDCURVE that `psoplan plan --curves --wkt` writes, or why there is none
   const bool curved = !s.curve.empty() && s.validation && s.validation->valid;
   d["curve"] = curved ? py::cast(format_curve(s.curve)) : py::none();
-  d["curve_note"] = curves && !curved ? py::cast(s.curve_note.empty() ? std::string("no path") : s.curve_note) : py::none();
+  // (solve keeps no curve among moving obstacles: a timed plan is a polyline)
+  const std::string no_curve = world->has_motion() ? "a timed path among moving obstacles has no curve" : "no path";
+  d["curve_note"] = curves && !curved ? py::cast(s.curve_note.empty() ? no_curve : s.curve_note) : py::none();
   return d;
+}
+
+// How to give a path on a world with moving obstacles, when it came without times.
+const char* const kTimeThePath = "path: the world has moving obstacles: a path there needs its times, a (k, 3) "
+                                 "array of (x, y, t) with t from 0 (as World.plan's Plan.path is on this world) or "
+                                 "WKT LINESTRING M (x y t, ...)";
+
+// A timed path from Python: a (k, 3) array, or WKT LINESTRING M text (as `psoplan validate`
+// reads a timed path file); nothing for any other path.
+std::optional<TimedPath> timed_input(const py::object& path) {
+  if (py::isinstance<py::str>(path)) {
+    const std::string text = py::cast<std::string>(path);
+    if (!is_timed_path_text(text)) return std::nullopt;
+    return parse_timed_path_file("path", text);  // (its reader checks the numbers)
+  }
+  if (!py::isinstance<py::array>(path)) return std::nullopt;
+  const auto a = py::cast<py::array>(path);
+  if (a.ndim() != 2 || a.shape(1) != 3) return std::nullopt;
+  return to_timed(py::cast<DoubleArray>(path));
+}
+
+// The verdict on a path from Python: a timed one (a (k, 3) array, LINESTRING M) is judged with
+// its times on any world, the rest (a (k, 2) array, other WKT) as `psoplan validate` judges an
+// untimed path.
+ValidationResult judged(const World& world, const py::object& path_in, const std::optional<std::tuple<double, double>>& start,
+                        const std::optional<std::tuple<double, double>>& goal, std::vector<std::string>& warnings) {
+  auto query = [&](Point first, Point last) {
+    return Query{start ? to_point(*start) : first, goal ? to_point(*goal) : last};
+  };
+  auto too_short = [](std::size_t n) {
+    if (n < 2) throw InputError("path: a path needs at least 2 points, found " + std::to_string(n));
+  };
+  if (std::optional<TimedPath> timed = timed_input(path_in)) {
+    too_short(timed->size());
+    const Query q = query(timed->front().p(), timed->back().p());
+    py::gil_scoped_release free;
+    return validate(world, q, *timed);
+  }
+  const CurvedPath path = to_curve(path_in, warnings);
+  if (world.has_motion()) throw InputError(kTimeThePath);
+  too_short(path.size());
+  const Query q = query(path.front().p, path.back().p);
+  py::gil_scoped_release free;
+  // without arcs, the polyline's own verdict (its messages count segments and vertices), as the CLI's
+  return has_arc(path) ? validate(world, q, path) : validate(world, q, curve_points(path));
 }
 
 py::dict check(const std::shared_ptr<World>& world, const py::object& path_in,
                std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal) {
   std::vector<std::string> warnings;
-  const CurvedPath path = to_curve(path_in, warnings);
-  if (path.size() < 2)
-    throw InputError("path: a path needs at least 2 points, found " + std::to_string(path.size()));
-  const Query q{start ? to_point(*start) : path.front().p, goal ? to_point(*goal) : path.back().p};
-  ValidationResult v;
-  {
-    py::gil_scoped_release free;
-    // without arcs, the polyline's own verdict (its messages count segments and vertices), as the CLI's
-    v = has_arc(path) ? validate(*world, q, path) : validate(*world, q, curve_points(path));
-  }
+  const ValidationResult v = judged(*world, path_in, start, goal, warnings);
   if (v.violation && v.violation->kind == Violation::Kind::bad_arc) throw InputError("path: " + v.violation->message());
   py::dict d;
   d["valid"] = v.valid;
   d["length"] = v.length;
   d["clearance"] = v.has_clearance ? py::cast(v.clearance) : py::none();
-  d["violation"] = v.violation ? py::cast(v.violation->message(world->describe_obstacle(v.violation->obstacle))) : py::none();
+  d["violation"] = v.violation ? py::cast(violation_message(*world, *v.violation)) : py::none();
   d["shortfall"] = v.violation && !v.violation->shortfall_exact.empty() ? py::cast(v.violation->shortfall_exact) : py::none();
+  d["arrival_time"] = v.timed ? py::cast(v.arrival_time) : py::none();
+  d["report"] = validation_report_json(world->source(), *world, "python", v);
   d["warnings"] = warnings;
   return d;
 }
@@ -307,8 +407,10 @@ py::list planners() {
   return out;
 }
 
-py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace) {
-  Problem p = load_problem(path, load_options(sides, cspace, FileNeeds::query));
+py::dict load(const std::string& path, std::int64_t sides, const std::string& cspace, std::optional<double> robot_speed) {
+  LoadOptions o = load_options(sides, cspace, FileNeeds::query);
+  o.overrides.robot_speed = robot_speed;
+  Problem p = load_problem(path, o);
   py::dict d;
   d["start"] = py::make_tuple(p.start->x, p.start->y);
   d["goal"] = py::make_tuple(p.goal->x, p.goal->y);
@@ -349,7 +451,7 @@ py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& war
 py::dict batch(const std::vector<std::string>& inputs, const std::string& out_dir, const std::string& planner,
                std::uint64_t seed, std::optional<double> time_limit_ms, bool compare_optimal,
                std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal,
-               std::optional<double> robot_radius, std::int64_t sides, const std::string& cspace, bool svg,
+               std::optional<double> robot_radius, std::optional<double> robot_speed, std::int64_t sides, const std::string& cspace, bool svg,
                unsigned jobs, const std::optional<std::string>& shard, bool resume,
                const std::vector<std::string>& worlds, const std::string& obstacles, const py::dict& kwargs) {
   const PlannerInfo* info = find_planner_info(planner);
@@ -365,6 +467,7 @@ py::dict batch(const std::vector<std::string>& inputs, const std::string& out_di
   if (start) o.overrides.start = to_point(*start);
   if (goal) o.overrides.goal = to_point(*goal);
   o.overrides.robot_radius = robot_radius;
+  o.overrides.robot_speed = robot_speed;
   o.disk_sides = disk_sides(sides);
   o.cspace = cspace_model(cspace);
   o.svg = svg;
@@ -406,6 +509,11 @@ PYBIND11_MODULE(_psoplan, m) {
       })
       .def_property_readonly("obstacle_count", [](const World& w) { return w.obstacles().size(); })
       .def_property_readonly("source", &World::source)
+      .def_property_readonly("moving_count", [](const World& w) { return w.moving_obstacles().size(); })
+      .def_property_readonly("robot_speed", [](const World& w) -> std::optional<double> {
+        if (!(w.options().robot_speed > 0)) return std::nullopt;  // 0: not given
+        return w.options().robot_speed;
+      })
       // as `psoplan plan --cspace-wkt` / `--kgon-cspace-wkt` write them
       .def("cspace_wkt", [](const World& w) {
         py::gil_scoped_release free;
