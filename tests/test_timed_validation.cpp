@@ -180,7 +180,7 @@ TEST_CASE("a timed path begins at t = 0 and its times never decrease: else bad_t
   REQUIRE(late.violation->message() == "the path begins at t = 0.5: a timed path begins at t = 0");
   const ValidationResult back = judge(world, {{0, 0, 0}, {1, 0, 2}, {1, 0, 1}, {2, 0, 3}});
   REQUIRE(back.violation->kind == Kind::bad_timing);
-  REQUIRE(back.violation->segment == 1);
+  REQUIRE(back.violation->segment == 2);  // the point whose time is wrong
   REQUIRE(back.violation->message() == "point 2: t = 1 comes before the previous point's 2 (t never decreases)");
   // -0 is 0, and repeated times at one place are a (zero-length) wait
   REQUIRE(judge(world, {{0, 0, -0.0}, {0, 0, 0}, {1, 0, 1}, {1, 0, 1}}).valid);

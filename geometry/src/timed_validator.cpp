@@ -197,7 +197,7 @@ std::optional<Violation> timing_violation(const TimedPath& path) {
     if (path[i + 1].t < path[i].t) {
       std::snprintf(b, sizeof b, "point %zu: t = %.17g comes before the previous point's %.17g (t never decreases)",
                     i + 1, path[i + 1].t, path[i].t);
-      v.segment = i;
+      v.segment = i + 1;  // the point whose time is wrong
       v.fault = b;
       return v;
     }

@@ -12,7 +12,7 @@ struct Violation {
   // bad_arc: a curve's arc that is no arc (repeated or collinear points), or a curve that
   // cannot be judged (see validate_curve); `fault` says which.
   // A timed path (a world with moving obstacles) also: bad_timing (its first t is not 0, or t
-  // decreases at `segment`), too_fast (segment `segment` covers more than the robot speed times
+  // decreases: `segment` is then the index of the point whose time is wrong, 0 for the first), too_fast (segment `segment` covers more than the robot speed times
   // its duration) and moving_obstacle (segment `segment` comes closer than r to moving obstacle
   // `obstacle`, an index in World::moving_obstacles(), during [time_from, time_to]).
   enum class Kind { start_mismatch, goal_mismatch, out_of_bounds, obstacle, bad_arc, bad_timing, too_fast, moving_obstacle };
