@@ -137,6 +137,20 @@ TEST_CASE("a start that a mover covers at t = 0 is bad input naming the mover") 
   REQUIRE_THAT(s.reason, Catch::Contains("start") && Catch::Contains("moving obstacle 0 (cart)"));
 }
 
+TEST_CASE("a mover that parks on the only route for ever is no path for sipp and pso, not a crash") {
+  // no static obstacles, so the corner graph has only the straight edge; the circle moves onto
+  // it by t = 3 and stays: every departure is unsafe from then on, and before it the robot
+  // cannot get past (it once departed at t = infinity and crashed converting it to a rational)
+  const World w = moving_world({}, {mover(circle_obstacle(5, -5, 1), {{0, 0, 0}, {3, 0, 5}}, "parked")}, 0.5, 1);
+  for (const char* planner : {"sipp", "pso"}) {
+    SolveOptions o;
+    o.planner = planner;
+    const Solution s = solve(w, {{0, 0}, {10, 0}}, o);
+    INFO(planner << ": " << s.reason);
+    REQUIRE(s.status == SolveStatus::no_path);
+  }
+}
+
 TEST_CASE("sipp plans random moving circles among static boxes, every plan exactly valid") {
   Random rnd(7);
   for (int scene = 0; scene < 12; ++scene) {

@@ -103,7 +103,7 @@ class SafeIntervalSearch {
       if (i.lo > t) break;
       t = std::nextafter(i.hi, kInf);
     }
-    if (t <= to) return t;
+    if (t <= to && t < kInf) return t;  // unsafe for ever after (a mover parked on the edge): no departure
     return std::nullopt;
   }
 
