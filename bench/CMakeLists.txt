@@ -30,3 +30,6 @@ target_link_libraries(scale_bench PRIVATE psoplan::psoplan psoplan_internal)
 
 add_executable(map_bench map_bench.cpp)
 target_link_libraries(map_bench PRIVATE psoplan::psoplan psoplan_internal)
+
+add_executable(moving_bench moving_bench.cpp)
+target_link_libraries(moving_bench PRIVATE psoplan::psoplan psoplan_internal)
