@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
+#include "psoplan/io/wkt.h"
+
 namespace psoplan {
 namespace {
 using nlohmann::json;
@@ -12,6 +14,14 @@ json points(const std::vector<Point>& path) {
   for (Point p : path) a.push_back({p.x, p.y});
   return a;
 }
+
+json timed_points_json(const TimedPath& path) {
+  json a = json::array();
+  for (const TimedPoint& p : path) a.push_back({p.x, p.y, p.t});
+  return a;
+}
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 json violation_json(const Violation& v, const World& w) {
   static const char* kinds[] = {"start_mismatch", "goal_mismatch", "out_of_bounds", "obstacle",
@@ -73,6 +83,11 @@ std::string bad_input_json(const std::string& id, std::size_t index, const std::
   return dump(j, true);
 }
 
+std::string solution_path_wkt(const Solution& sol, const World& world) {
+  if (world.has_motion()) return format_timed_linestring(sol.timed_path);
+  return sol.curve.empty() ? format_linestring(sol.path) : format_curve(sol.curve);
+}
+
 std::string plan_report_json(const PlanReport& r, bool one_line) {
   const Solution& sol = *r.solution;
   const ConfigurationSpace& cs = r.world->cspace();
@@ -115,6 +130,12 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
     j["clearance"] = nullptr;
   }
   j["waypoints"] = has_path ? points(sol.path) : json::array();
+  if (r.world->has_motion()) {  // (a static world's report keeps its fields as before)
+    j["waypoints"] = has_path ? timed_points_json(sol.timed_path) : json::array();
+    j["arrival_time"] = has_path ? optional_number(sol.arrival_time) : json(nullptr);
+    j["static_lower_bound"] = optional_number(sol.static_lower_bound);
+    j["robot_speed"] = r.world->options().robot_speed;
+  }
   if (!sol.ok()) j["reason"] = sol.reason;
   if (!r.id.empty()) j["id"] = r.id;
   if (r.index) j["index"] = *r.index;
@@ -127,6 +148,7 @@ std::string validation_report_json(const std::string& name, const World& world, 
   json j{{"scenario", name}, {"path", path_file}, {"valid", v.valid},
          {"length", v.length}, {"clearance", clearance(v)}};
   if (!endpoints_from_path.empty()) j["endpoints_from_path"] = endpoints_from_path;
+  if (v.timed) j["timed"] = true, j["arrival_time"] = v.arrival_time;
   if (v.violation) j["violation"] = violation_json(*v.violation, world);
   return dump(j, false);
 }
