@@ -60,6 +60,14 @@ def blocked_rectangles(rows):
     return sorted(done, key=lambda r: (r[1], r[0]))
 
 
+def check_cover(rows, rects):
+    """The rectangles cover the blocked cells exactly, each once."""
+    cells = [(x, y) for x0, y0, x1, y1 in rects for y in range(y0, y1 + 1) for x in range(x0, x1 + 1)]
+    blocked = {(x, y) for y, row in enumerate(rows) for x, v in enumerate(row) if v}
+    if len(cells) != len(set(cells)) or set(cells) != blocked:
+        raise SystemExit("map: the rectangles do not cover the blocked cells exactly (a bug)")
+
+
 def cell_box_wkt(rect):
     x0, y0, x1, y1 = rect
     a, b, c, d = x0 - 0.5, y0 - 0.5, x1 + 0.5, y1 + 0.5
@@ -143,7 +151,9 @@ def main(argv):
     parse = lambda name: ET.parse(os.path.join(src, name)).getroot()
     noturn_root = parse("all_in_one_noturn.xml")
     rows = read_grid(noturn_root)
-    statics = [cell_box_wkt(r) for r in blocked_rectangles(rows)]
+    rects = blocked_rectangles(rows)
+    check_cover(rows, rects)
+    statics = [cell_box_wkt(r) for r in rects]
     bounds = [-0.5, -0.5, len(rows[0]) - 0.5, len(rows) - 0.5]
     disks = obstacle_circles(noturn_root)
     agents = agents_of(noturn_root)

@@ -135,7 +135,8 @@ Scene fast_crosser() {
 
 // ---- planning, judged again ----
 
-int g_bugs = 0;  // returned paths the exact judge rejects: each is printed and makes the exit status 1
+int g_bugs = 0;    // returned paths the exact judge rejects: each is printed and makes the exit status 1
+int g_judged = 0;  // returned paths judged again
 
 struct Tally {
   int runs = 0, ok = 0, valid = 0;
@@ -170,6 +171,7 @@ Solution plan_and_judge(const Scene& sc, const char* planner, std::uint64_t seed
     return s;
   }
   ++t.ok;
+  ++g_judged;
   const std::string judged = verdict(sc, s.timed_path);
   if (judged == "valid") {
     ++t.valid;
@@ -382,6 +384,7 @@ int main(int argc, char** argv) {
   const std::vector<Scene> cases = verdict_scenes();
   print_verdicts(cases);
   print_case_plans(cases, seeds);
+  std::printf("\n%d returned paths judged again by the exact timed validate(): %d valid\n", g_judged, g_judged - g_bugs);
   if (g_bugs) std::fprintf(stderr, "\nBUG: %d returned paths failed the exact judge\n", g_bugs);
   return g_bugs ? 1 : 0;
 }

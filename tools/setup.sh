@@ -82,6 +82,7 @@ run)
 bench)
   "$BUILD_DIR"/bench/paper_bench 5
   "$BUILD_DIR"/bench/optimal_bench 20 5 1
+  "$BUILD_DIR"/bench/moving_bench
   ;;
 test)
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$jobs"
