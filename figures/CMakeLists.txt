@@ -5,6 +5,7 @@ add_library(psoplan_figures
   src/svg.cpp
   src/convergence_svg.cpp
   src/swarm_svg.cpp
+  src/motion_svg.cpp
   src/svg_drawing.cpp)
 target_include_directories(psoplan_figures PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE src)

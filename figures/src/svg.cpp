@@ -58,36 +58,59 @@ struct PlacedEntry {
   FittedText text;
 };
 
+// An entry's swatch, kSwatch wide from x, centred on y.
+void legend_swatch(std::ostringstream& o, const LegendEntry& e, double x, double y, Palette palette) {
+  const Colours& k = colours(palette);
+  const double mid = x + kSwatch / 2;
+  switch (e.kind) {
+    case LegendEntry::obstacle:
+      o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8)
+        << "\" height=\"10\" fill=\"" << k.obstacle << "\"/>\n";
+      break;
+    case LegendEntry::mover:
+      o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8) << "\" height=\"10\" fill=\""
+        << k.mover << "\" stroke=\"" << k.obstacle << "\" stroke-width=\"0.8\"/>\n";
+      break;
+    case LegendEntry::instant: {
+      const PathStyle st = path_style(palette, e.path_index);
+      o << "<rect x=\"" << num(x + 2) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 4) << "\" height=\"10\" fill=\"none\" stroke=\""
+        << st.colour << "\" stroke-width=\"1.5\"" << dash_attribute(st.dash) << "/>\n" << mark_svg(st.mark, mid, y, st.colour, 3);
+      break;
+    }
+    case LegendEntry::robot_at:
+      o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"" << k.robot << "\" fill-opacity=\"0.35\" stroke=\""
+        << k.robot << "\" stroke-width=\"1\"/>\n";
+      break;
+    case LegendEntry::trace:
+      o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y) << "\" stroke=\""
+        << k.paths[0] << "\" stroke-width=\"2\" stroke-opacity=\"0.4\"/>\n";
+      break;
+    case LegendEntry::cspace:
+      o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8) << "\" height=\"10\" fill=\""
+        << k.cspace_fill << "\" stroke=\"" << k.cspace_stroke << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
+      break;
+    case LegendEntry::path: {
+      const PathStyle st = path_style(palette, e.path_index);
+      o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y)
+        << "\" stroke=\"" << st.colour << "\" stroke-width=\"2\"" << dash_attribute(st.dash) << "/>\n"
+        << mark_svg(st.mark, mid, y, st.colour, 3);
+      break;
+    }
+    case LegendEntry::start: start_goal_marker(o, mid, y, true, k); break;
+    case LegendEntry::goal: start_goal_marker(o, mid, y, false, k); break;
+    case LegendEntry::robot:
+      o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << k.robot
+        << "\" stroke-width=\"1\"/>\n";
+      break;
+  }
+}
+
 void draw_legend(std::ostringstream& o, const std::vector<LegendEntry>& entries, const std::vector<PlacedEntry>& placed,
                  double font, Palette palette) {
-  const Colours& k = colours(palette);
   o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(font) << "\" fill=\"#000000\">\n";
   for (const PlacedEntry& p : placed) {
-    const LegendEntry& e = entries[p.index];
-    const double x = p.x, y = p.y, mid = x + kSwatch / 2;
-    switch (e.kind) {
-      case LegendEntry::obstacle:
-        o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8)
-          << "\" height=\"10\" fill=\"" << k.obstacle << "\"/>\n";
-        break;
-      case LegendEntry::cspace:
-        o << "<rect x=\"" << num(x + 4) << "\" y=\"" << num(y - 5) << "\" width=\"" << num(kSwatch - 8) << "\" height=\"10\" fill=\""
-          << k.cspace_fill << "\" stroke=\"" << k.cspace_stroke << "\" stroke-width=\"1\" stroke-dasharray=\"3 2\"/>\n";
-        break;
-      case LegendEntry::path: {
-        const PathStyle st = path_style(palette, e.path_index);
-        o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y)
-          << "\" stroke=\"" << st.colour << "\" stroke-width=\"2\"" << dash_attribute(st.dash) << "/>\n"
-          << mark_svg(st.mark, mid, y, st.colour, 3);
-        break;
-      }
-      case LegendEntry::start: start_goal_marker(o, mid, y, true, k); break;
-      case LegendEntry::goal: start_goal_marker(o, mid, y, false, k); break;
-      case LegendEntry::robot:
-        o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << k.robot
-          << "\" stroke-width=\"1\"/>\n";
-        break;
-    }
+    const double x = p.x, y = p.y;
+    legend_swatch(o, entries[p.index], x, y, palette);
     const std::string size = p.text.font != font ? " font-size=\"" + num(p.text.font) + "\"" : std::string();
     o << text_lines_svg(p.text, x + kSwatch + kSwatchGap, y + 0.35 * p.text.font, "", size);
   }
@@ -98,6 +121,7 @@ std::vector<LegendEntry> legend_entries(const Figure& f) {
   const Scene s = scene_of(f);
   std::vector<LegendEntry> e;
   if (!s.obstacles.empty()) e.push_back({LegendEntry::obstacle, "obstacle"});
+  if (f.world->has_motion()) e.push_back({LegendEntry::mover, "moving obstacle, at t = 0"});
   if (f.cspace) {
     const double r = f.cspace->options().robot_radius;
     e.push_back({LegendEntry::cspace, "C-space (grown by r = " + fixed_label(r, r >= 1 ? 2 : 3) + ")"});
@@ -300,7 +324,9 @@ Layout layout(const Figure& f, const Box& world, const std::vector<LegendEntry>&
   return l;
 }
 
-void draw_path(std::ostringstream& o, const Canvas& c, const FigurePath& p, std::size_t index, Palette palette) {
+}  // namespace
+
+void svg_drawing::draw_path(std::ostringstream& o, const Canvas& c, const FigurePath& p, std::size_t index, Palette palette) {
   const PathStyle st = path_style(palette, index);
   const std::string stroke = std::string(" fill=\"none\" stroke=\"") + st.colour +
                              "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" + dash_attribute(st.dash);
@@ -315,9 +341,6 @@ void draw_path(std::ostringstream& o, const Canvas& c, const FigurePath& p, std:
     for (Point q : p.points) o << "<circle cx=\"" << num(c.X(q.x)) << "\" cy=\"" << num(c.Y(q.y)) << "\" r=\"2.4\" fill=\"" << st.colour << "\"/>\n";
   for (Point q : points_along(drawn_points(p), 4)) o << mark_svg(st.mark, c.X(q.x), c.Y(q.y), st.colour, 3);
 }
-
-
-}  // namespace
 
 
 const char* to_string(Palette p) {
@@ -402,10 +425,30 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
   const Scene s = scene_of(f);
+  const Colours& k = colours(f.style.palette);
+  const bool moving = f.world->has_motion();
+  const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
+    draw_world(o, c, s, f.cspace, f.grid, k);
+    if (moving) draw_movers_at(o, c, *f.world, 0, k);
+    for (std::size_t i = 0; i < f.paths.size(); ++i) draw_path(o, c, f.paths[i], i, f.style.palette);
+    if (s.start && s.robot_radius && *s.robot_radius > 0)
+      o << "<circle cx=\"" << num(c.X(s.start->x)) << "\" cy=\"" << num(c.Y(s.start->y)) << "\" r=\""
+        << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"" << k.robot << "\" stroke-width=\"1\"/>\n";
+  };
+  return render_page(f, legend_entries(f), plot, warnings);
+}
+
+}  // namespace psoplan
+
+namespace psoplan::svg_drawing {
+
+// (Was render_svg's body: the path figures' bytes are as they were.)
+std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries, const PageDrawing& plot,
+                        std::vector<std::string>* warnings, const PageDrawing& over) {
+  const Scene s = scene_of(f);
   const Palette palette = f.style.palette;
   const Colours& k = colours(palette);
   const Box world = world_box(f);
-  const std::vector<LegendEntry> entries = legend_entries(f);
   double y_label_width = widest_label(nice_ticks(world.ymin, world.ymax, 8), kTickFont);
   Layout l = layout(f, world, entries, y_label_width);
   auto canvas = [&] { return Canvas(l.world, l.left, l.top, l.plot_width); };
@@ -439,11 +482,7 @@ std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
     o << text_lines_svg(l.title, l.title_x, 10 + l.title.font, "middle",
                         std::string(" font-family=\"") + kFontFamily + "\" font-size=\"" + num(l.title.font) + "\"");
   o << "<g clip-path=\"url(#plot)\">\n";
-  draw_world(o, c, s, f.cspace, f.grid, k);
-  for (std::size_t i = 0; i < f.paths.size(); ++i) draw_path(o, c, f.paths[i], i, palette);
-  if (s.start && s.robot_radius && *s.robot_radius > 0)
-    o << "<circle cx=\"" << num(c.X(s.start->x)) << "\" cy=\"" << num(c.Y(s.start->y)) << "\" r=\""
-      << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"" << k.robot << "\" stroke-width=\"1\"/>\n";
+  plot(o, c);
   o << "</g>\n";
   if (s.start) start_goal_marker(o, c.X(s.start->x), c.Y(s.start->y), true, k), endpoint_label(o, c, *s.start, "SP");
   if (s.goal) start_goal_marker(o, c.X(s.goal->x), c.Y(s.goal->y), false, k), endpoint_label(o, c, *s.goal, "GP");
@@ -455,8 +494,9 @@ std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
     for (PlacedEntry& e : placed) e.x += l.legend_left, e.y += l.legend_top;
     draw_legend(o, entries, placed, l.legend.font, palette);
   }
+  if (over) over(o, c);
   o << "</svg>\n";
   return o.str();
 }
 
-}  // namespace psoplan
+}  // namespace psoplan::svg_drawing

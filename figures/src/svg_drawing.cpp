@@ -56,11 +56,11 @@ void extend_by_curve(Box& b, const CurvedPath& curve) {
 }
 
 const Colours& colours(Palette p) {
-  static const Colours okabe_ito{"#333333", "#dddddd", "#666666", "#56b4e9", "#e69f00", "#56b4e9", "#009e73",
+  static const Colours okabe_ito{"#333333", "#dddddd", "#666666", "#56b4e9", "#e69f00", "#56b4e9", "#009e73", "#cc79a7",
                                  {"#d55e00", "#0072b2", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#000000", "#f0e442"}};
-  static const Colours grayscale{"#333333", "#e4e4e4", "#777777", "#aaaaaa", "#ffffff", "#000000", "#000000",
+  static const Colours grayscale{"#333333", "#e4e4e4", "#777777", "#aaaaaa", "#ffffff", "#000000", "#000000", "#999999",
                                  {"#000000", "#000000", "#444444", "#000000", "#444444", "#000000", "#444444", "#000000"}};
-  static const Colours classic{"#222222", "#d9d9d9", "#555555", "#8fb3d9", "#1a9641", "#2c7bb6", "#1a9641",
+  static const Colours classic{"#222222", "#d9d9d9", "#555555", "#8fb3d9", "#1a9641", "#2c7bb6", "#1a9641", "#fdae61",
                                {"#d7191c", "#2c7bb6", "#1a9641", "#cc79a7", "#e69f00", "#56b4e9", "#000000", "#f0e442"}};
   switch (p) {
     case Palette::grayscale: return grayscale;
@@ -284,6 +284,8 @@ Box world_box(const Figure& f) {
   Box b{seed.x, seed.y, seed.x, seed.y};
   if (s.goal) extend(b, *s.goal);
   for (const Obstacle& o : s.obstacles) extend(b, o);
+  for (const MovingObstacle& m : f.world->moving_obstacles())  // where each is at each of its keys
+    for (const MotionKey& key : m.motion) extend(b, translated(m.shape, {key.dx, key.dy}));
   if (f.cspace && f.cspace->extent()) extend(b, *f.cspace->extent());
   for (const FigurePath& p : f.paths) {
     if (!p.curve.empty()) extend_by_curve(b, p.curve);
@@ -291,6 +293,29 @@ Box world_box(const Figure& f) {
   }
   double m = 0.05 * std::max({b.xmax - b.xmin, b.ymax - b.ymin, 1e-9});
   return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
+}
+
+std::string obstacle_svg(const Canvas& c, const Obstacle& ob, const std::string& paint) {
+  if (ob.kind == Obstacle::Kind::circle)
+    return "<circle cx=\"" + num(c.X(ob.circle.center.x)) + "\" cy=\"" + num(c.Y(ob.circle.center.y)) + "\" r=\"" +
+           num(ob.circle.radius * c.scale()) + "\" " + paint + "/>\n";
+  std::string o;
+  for (const Polygon& p : ob.polygons) o += "<path d=\"" + c.polygon_path(p) + "\" " + paint + " fill-rule=\"evenodd\"/>\n";
+  return o;
+}
+
+void draw_movers_at(std::ostringstream& o, const Canvas& c, const World& w, double t, const Colours& k) {
+  const std::string paint = std::string("fill=\"") + k.mover + "\" stroke=\"" + k.obstacle + "\" stroke-width=\"0.8\"";
+  for (const MovingObstacle& m : w.moving_obstacles()) o << obstacle_svg(c, translated(m.shape, offset_at(m.motion, t)), paint);
+}
+
+std::string polyline_svg(const Canvas& c, const std::vector<Point>& path, const char* colour, double width, const char* extra) {
+  std::ostringstream o;
+  o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << num(width)
+    << "\" stroke-linejoin=\"round\"" << extra << " points=\"";
+  for (Point p : path) o << num(c.X(p.x)) << "," << num(c.Y(p.y)) << " ";
+  o << "\"/>\n";
+  return o.str();
 }
 
 std::string Canvas::ring_path(const Ring& ring) const {

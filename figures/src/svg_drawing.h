@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -75,6 +76,7 @@ struct Colours {
   const char* start;
   const char* goal;
   const char* robot;
+  const char* mover;  // a moving obstacle (motion figures)
   std::array<const char*, 8> paths;
 };
 
@@ -161,7 +163,9 @@ FittedText fit_text(const std::string& text, double width, double font, int max_
 std::string text_lines_svg(const FittedText& t, double x, double y, const char* anchor, const std::string& extra = "");
 
 struct LegendEntry {
-  enum Kind { obstacle, cspace, path, start, goal, robot } kind;
+  // mover: a moving obstacle; instant: an instant's outline (path_index: which instant, its
+  // path_style); robot_at: the robot disk at a time; trace: a timed path, drawn faint
+  enum Kind { obstacle, cspace, path, start, goal, robot, mover, instant, robot_at, trace } kind;
   std::string text;
   std::size_t path_index = 0;
 };
@@ -242,6 +246,17 @@ std::string length_text(double v);
 // The width/height attributes: mm when the user asked for mm, else px.
 std::string size_attributes(const FigureStyle& st, double width_px, double height_px);
 
+// A polyline stroked `width` px in `colour` (`extra`: more attributes, from a space).
+std::string polyline_svg(const Canvas& c, const std::vector<Point>& path, const char* colour, double width,
+                         const char* extra = "");
+// A path of the path figure: its colour, dash and marker (path_style), 2 px, its vertices marked
+// when asked (mark_vertices), four markers along it.
+void draw_path(std::ostringstream& o, const Canvas& c, const FigurePath& p, std::size_t index, Palette palette);
+
+// An obstacle's outline as a <circle> or one <path> per polygon, painted by `paint` (attributes,
+// e.g. fill="#333333"); polygons fill by the even-odd rule (their holes).
+std::string obstacle_svg(const Canvas& c, const Obstacle& ob, const std::string& paint);
+
 // The grid lines, the C-space (the true disk's curve polygons, or the k-gon's polygons) and the
 // obstacles.
 inline void draw_world(std::ostringstream& o, const Canvas& c, const Scene& s, const ConfigurationSpace* cspace,
@@ -259,15 +274,19 @@ inline void draw_world(std::ostringstream& o, const Canvas& c, const Scene& s, c
     for (const CurvePolygon& p : cspace->disk_union()) o << "<path d=\"" << c.curve_polygon_path(p) << cspace_style;
   else if (cspace)
     for (const Polygon& p : cspace->exact_union()) o << "<path d=\"" << c.polygon_path(p) << cspace_style;
-  for (const Obstacle& ob : s.obstacles) {
-    if (ob.kind == Obstacle::Kind::circle) {
-      o << "<circle cx=\"" << num(c.X(ob.circle.center.x)) << "\" cy=\"" << num(c.Y(ob.circle.center.y))
-        << "\" r=\"" << num(ob.circle.radius * c.scale()) << "\" fill=\"" << k.obstacle << "\"/>\n";
-      continue;
-    }
-    for (const Polygon& p : ob.polygons)
-      o << "<path d=\"" << c.polygon_path(p) << "\" fill=\"" << k.obstacle << "\" fill-rule=\"evenodd\"/>\n";
-  }
+  const std::string paint = std::string("fill=\"") + k.obstacle + "\"";
+  for (const Obstacle& ob : s.obstacles) o << obstacle_svg(c, ob, paint);
 }
+
+// What a page draws in its plot (clipped to it) or over it (after the frame and the axes).
+using PageDrawing = std::function<void(std::ostringstream&, const Canvas&)>;
+// The path figure's page (render_svg's): the title, the plot drawn by `plot` inside the clip,
+// the endpoints with their labels, the frame, the axes, the legend of `entries`, then `over`.
+// The window and layout are the figure's (world_box, its paths and style).
+std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries, const PageDrawing& plot,
+                        std::vector<std::string>* warnings, const PageDrawing& over = nullptr);
+
+// The figure's moving obstacles (if any) where they are at time t, filled in the mover colour.
+void draw_movers_at(std::ostringstream& o, const Canvas& c, const World& w, double t, const Colours& k);
 
 }  // namespace psoplan::svg_drawing

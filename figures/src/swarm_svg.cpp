@@ -25,16 +25,6 @@ struct TraceIndex {
   }
 };
 
-std::string polyline_svg(const Canvas& c, const std::vector<Point>& path, const char* colour, double width,
-                         const char* extra = "") {
-  std::ostringstream o;
-  o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << num(width)
-    << "\" stroke-linejoin=\"round\"" << extra << " points=\"";
-  for (Point p : path) o << num(c.X(p.x)) << "," << num(c.Y(p.y)) << " ";
-  o << "\"/>\n";
-  return o.str();
-}
-
 // One picture of the swarm: pso's particles (thin paths) and gbest (bold); the paper's
 // particles (dots on their lines) and the path so far to gbest (bold).
 void draw_swarm(std::ostringstream& o, const Canvas& c, const std::vector<const SwarmSnapshot*>& shots,

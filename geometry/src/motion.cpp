@@ -51,6 +51,18 @@ Obstacle translated(const Obstacle& shape, Point d) {
   return o;
 }
 
+Point position_at(const TimedPath& path, double t) {
+  if (path.empty()) return {0, 0};
+  if (t <= path.front().t) return path.front().p();
+  if (t >= path.back().t) return path.back().p();
+  std::size_t i = 1;
+  while (path[i].t < t) ++i;
+  const TimedPoint& a = path[i - 1];
+  const TimedPoint& b = path[i];
+  const double u = (t - a.t) / (b.t - a.t);  // a.t < t <= b.t: no division by 0
+  return {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+}
+
 std::vector<Point> timed_points(const TimedPath& path) {
   std::vector<Point> points;
   points.reserve(path.size());

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/world.h"
 #include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/swarm_trace.h"
@@ -57,6 +58,9 @@ struct Figure {
   FigureStyle style;
 };
 
+// (On a world with moving obstacles, render_svg draws them where they are at t = 0, as the
+// robot disk at the start: the figure of render_motion_at at t = 0 with the figure's paths.)
+
 // Text that does not fit wraps (a title or a legend entry onto two lines) and shrinks, down to
 // 6 pt; what still does not fit is cut with "...", and each render_* function says so in `warnings`
 // when given (also: overlapping tick labels, a plot too small to read, a swarm that never ran).
@@ -91,5 +95,45 @@ struct SwarmFigure {
 std::string render_swarm_animation(const SwarmFigure& figure, std::vector<std::string>* warnings = nullptr);
 // Small multiples for print: iterations 0, 5, 20 and the last, side by side.
 std::string render_swarm_strip(const SwarmFigure& figure, std::vector<std::string>* warnings = nullptr);
+
+// Figures of a world whose obstacles move (World::moving_obstacles, issue 24), in the path
+// figure's page (title, axes, legend): the static obstacles as in render_svg, the moving ones in
+// their own colour, and the robot's timed path when given. The window holds every moving
+// obstacle at each of its motion's keys (unless the world has bounds), so the three figures of
+// one scene share it.
+struct MotionFigure {
+  const World* world = nullptr;
+  std::optional<Point> start, goal;
+  TimedPath path;          // the robot's (empty: the obstacles alone); times finite, never decreasing
+  std::string path_label;  // its legend entry (empty: "path")
+  std::string title;
+  FigureStyle style;
+};
+
+// The time the animation covers, from 0: the path's arrival time, or the last motion key's time
+// when that is later, but then at most twice the arrival time (the obstacles go on after the robot
+// has arrived, for a while); without a path (or arriving at 0), the last motion key's time.
+double motion_figure_span(const MotionFigure& figure);
+// The time the instants figure covers, from 0: the arrival time; without a path, the last key's.
+double motion_instants_span(const MotionFigure& figure);
+// The instants figure's times: `count` evenly spaced over [0, span] (count 1: t = 0).
+std::vector<double> motion_instants(double span, int count);
+constexpr int kMaxInstants = 20;
+
+// The scene at time t (>= 0): each moving obstacle where it is at t, the path, and the robot
+// disk where the path has it at t (at its goal once arrived). InputError for a t that is
+// negative, not finite or beyond 1e150, and for a path whose times decrease or are not finite.
+std::string render_motion_at(const MotionFigure& figure, double t, std::vector<std::string>* warnings = nullptr);
+// Each moving obstacle's outline and the robot disk at `instants` (1 .. kMaxInstants) times
+// evenly spaced over motion_instants_span, one colour, dash and marker per instant, a legend
+// entry "t = ..." each.
+std::string render_motion_instants(const MotionFigure& figure, int instants = 5,
+                                   std::vector<std::string>* warnings = nullptr);
+// An animated SVG (SMIL, looping): each moving obstacle translated along its motion
+// (<animateTransform> through its keys, held before the first and after the last), the robot
+// disk along the path (its points' times as key times: a wait is two keys at one place), the path
+// faint, and a clock. The span (motion_figure_span) plays in real time, but in at least 2 s and at
+// most 60 s, then holds its last frame for 1 s. A viewer without animation shows t = 0.
+std::string render_motion_animation(const MotionFigure& figure, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace psoplan

@@ -45,5 +45,9 @@ inline double motion_end(const Motion& motion) { return motion.empty() ? 0 : mot
 // The points alone, and the path's arrival time (its last t; 0 when empty).
 std::vector<Point> timed_points(const TimedPath& path);
 inline double arrival_time(const TimedPath& path) { return path.empty() ? 0 : path.back().t; }
+// Where the robot is at time t, rounded to double (figures): on the segment whose times hold t,
+// at its first point before that point's time and at its last after arriving. The times must
+// not decrease; (0, 0) for an empty path.
+Point position_at(const TimedPath& path, double t);
 
 }  // namespace psoplan
