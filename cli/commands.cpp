@@ -141,6 +141,29 @@ PlannerCapabilities capabilities_for_figures(const PlanOptions& o) {
   return can;
 }
 
+// --instants counts the instants of --instants-svg; alone it draws nothing.
+void check_motion_flags(const MotionFigureOptions& m) {
+  if (m.instants && m.instants_svg.empty())
+    throw InputError("--instants: it sets how many instants --instants-svg draws (give --instants-svg FILE)");
+}
+
+// The moving scene's figures need something that moves: a moving obstacle, or the robot on a
+// timed path (render's --path with a LINESTRING M; `hint` says so).
+void check_something_moves(const MotionFigureOptions& m, const World& world, bool timed_path, const std::string& hint) {
+  if (m.any() && !world.has_motion() && !timed_path)
+    throw InputError(world.source() + ": " + (m.animation_svg.empty() ? "--instants-svg" : "--animation-svg") +
+                     ": nothing moves: the scenario has no moving obstacles (an obstacle with \"motion\")" + hint);
+}
+
+// The moving scene's figures asked for, each written with its warnings.
+void add_motion_figures(const MotionFigureOptions& m, const MotionFigure& f, Outputs& out) {
+  std::vector<std::string> animation_warnings, instants_warnings;
+  if (!m.animation_svg.empty()) out.add(m.animation_svg, render_motion_animation(f, &animation_warnings));
+  if (!m.instants_svg.empty()) out.add(m.instants_svg, render_motion_instants(f, m.instants.value_or(5), &instants_warnings));
+  warn_figure("--animation-svg", m.animation_svg, animation_warnings);
+  warn_figure("--instants-svg", m.instants_svg, instants_warnings);
+}
+
 }  // namespace
 
 FigureStyle figure_style(const FigureOptions& o) {
@@ -177,6 +200,7 @@ namespace {
 PlannerCapabilities check_plan_flags(const PlanOptions& o) {
   if (!o.seeds.empty() && o.convergence_svg.empty())
     throw InputError("--seeds: it runs one plan per seed for --convergence-svg (give --convergence-svg FILE)");
+  check_motion_flags(o.motion);
   return capabilities_for_figures(o);
 }
 
@@ -269,6 +293,19 @@ void add_path_figure(const PlanRun& r, Outputs& out) {
   warn_figure("--svg", o.svg, warnings);
 }
 
+// The animation and the instants of a plan among moving obstacles: the timed path when it is
+// exactly valid, else the obstacles alone.
+void add_plan_motion_figures(const PlanRun& r, Outputs& out) {
+  const Problem& p = r.problem;
+  const Solution& sol = r.sol;
+  MotionFigure f{&p.world, p.start, p.goal, r.valid ? sol.timed_path : TimedPath{}, sol.planner,
+                 r.o.figure.title ? *r.o.figure.title
+                                  : p.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
+                                        (r.valid ? "arrival " + fixed(sol.arrival_time.value_or(0), 4) + " s" : "no path"),
+                 r.style};
+  add_motion_figures(r.o.motion, f, out);
+}
+
 // Every requested output, in the order they are computed (the report last: it reports the
 // lazily built C-space too).
 Outputs plan_outputs(const PlanRun& r) {
@@ -288,6 +325,7 @@ Outputs plan_outputs(const PlanRun& r) {
                                                                   : format_multipolygon(cs.exact_union()));
   if (!o.kgon_cspace_wkt.empty()) out.add(o.kgon_cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) add_path_figure(r, out);
+  add_plan_motion_figures(r, out);
   PlanReport report{&sol, &r.problem.world, r.problem.name, r.problem.query(), r.problem.world.source()};
   out.add(o.json, plan_report_json(report));
   return out;
@@ -322,8 +360,10 @@ int run_plan(const PlanOptions& o) {
   PlanRun r{o, check_plan_flags(o), load(o.common, FileNeeds::query), {}, {}, {}, {}, {}, false};
   check_output_paths({{"--svg", o.svg}, {"--wkt", o.wkt}, {"--json", o.json}, {"--cspace-wkt", o.cspace_wkt},
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
-                      {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip}},
+                      {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip},
+                      {"--animation-svg", o.motion.animation_svg}, {"--instants-svg", o.motion.instants_svg}},
                      {o.common.scenario, r.problem.obstacles_file});
+  check_something_moves(o.motion, r.problem.world, false, "");  // (a plan is timed among moving obstacles only)
   r.style = figure_style(o.figure);
   r.seeds = o.seeds.empty() ? std::vector<std::uint64_t>{o.solve.seed} : parse_seeds(o.seeds);
   solve_first(r);
@@ -425,26 +465,11 @@ int run_prepare(const PrepareOptions& o) {
   return kOk;
 }
 
-int run_render(const RenderOptions& o) {
-  // A figure needs no start, goal or radius: it draws what is given (the C-space with a radius).
-  const Problem s = load(o.common, FileNeeds::nothing);
-  const FigureStyle style = figure_style(o.figure);
-  std::vector<std::string> inputs{o.common.scenario, s.obstacles_file};
-  std::vector<std::pair<std::string, std::string>> drawn;  // file, label
-  for (const std::string& arg : o.path_files) drawn.push_back(path_and_label(arg)), inputs.push_back(drawn.back().first);
-  check_output_paths({{"--svg", o.svg}}, inputs);
-  if (o.show_grid && !(s.start && s.goal))
-    throw InputError(s.world.source() + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
-  std::vector<FigurePath> paths;
-  for (const auto& [file, label] : drawn) {
-    const CurvedPath curve = read_curve_file(file);  // a path with arcs is drawn as a curve
-    FigurePath p;
-    p.label = label.empty() ? file_stem(file) : label;
-    if (has_arc(curve)) p.curve = curve;
-    else p.points = curve_points(curve);
-    p.mark_vertices = o.show_grid;
-    paths.push_back(std::move(p));
-  }
+namespace {
+
+// render's --svg without --time: the scenario and every path (render_svg).
+void add_render_figure(const RenderOptions& o, const Problem& s, std::vector<FigurePath> paths, const FigureStyle& style,
+                       Outputs& out) {
   // without a radius the world has none to grow the obstacles by: no C-space is drawn
   const ConfigurationSpace* cs = s.radius_given ? &s.world.cspace() : nullptr;
   std::vector<GridLine> grid;
@@ -454,10 +479,84 @@ int run_render(const RenderOptions& o) {
     grid = make_grid_lines(*s.start, *s.goal, o.waypoints, grid_clip_box(*s.start, *s.goal, free_box, extent));
   }
   Figure f{&s.world, s.start, s.goal, cs, o.show_grid ? &grid : nullptr, o.figure.title ? *o.figure.title : s.name, std::move(paths), style};
-  Outputs out;
   std::vector<std::string> warnings;
   out.add(o.svg, render_svg(f, &warnings));
   warn_figure("--svg", o.svg, warnings);
+}
+
+// render's paths as drawn: a curve with arcs as a curve; a LINESTRING M (a timed path) by its
+// points, and the timed paths in `timed`.
+std::vector<FigurePath> read_render_paths(const std::vector<std::pair<std::string, std::string>>& drawn, bool show_grid,
+                                          std::vector<TimedPath>& timed) {
+  std::vector<FigurePath> paths;
+  for (const auto& [file, label] : drawn) {
+    const std::string text = read_text_file(file);
+    FigurePath p;
+    p.label = label.empty() ? file_stem(file) : label;
+    if (is_timed_path_text(text)) {
+      timed.push_back(parse_timed_path_file(file, text));
+      p.points = timed_points(timed.back());
+    } else {
+      const CurvedPath curve = parse_curve_file(file, text);
+      if (has_arc(curve)) p.curve = curve;
+      else p.points = curve_points(curve);
+    }
+    p.mark_vertices = show_grid;
+    paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
+// What render's --time, --animation-svg and --instants-svg draw: the scene, and the robot on the
+// one --path given, a timed one.
+MotionFigure render_motion_figure(const RenderOptions& o, const Problem& s, const std::vector<FigurePath>& paths,
+                                  const std::vector<TimedPath>& timed, const FigureStyle& style) {
+  const char* flag = o.time ? "--time" : o.motion.animation_svg.empty() ? "--instants-svg" : "--animation-svg";
+  if (paths.size() > 1)
+    throw InputError(std::string(flag) + ": it draws the robot on one path, and " + std::to_string(paths.size()) +
+                     " --path are given");
+  if (paths.size() == 1 && timed.empty())
+    throw InputError(std::string(flag) + ": the robot's --path needs its times: write it as LINESTRING M (x y t, ...) "
+                     "(psoplan plan --wkt writes one on a scenario with moving obstacles)");
+  check_something_moves(o.motion, s.world, !timed.empty(), " and no --path is a timed path (LINESTRING M)");
+  return {&s.world, s.start, s.goal, timed.empty() ? TimedPath{} : timed.front(), paths.empty() ? "" : paths.front().label,
+          o.figure.title ? *o.figure.title : s.name, style};
+}
+
+}  // namespace
+
+int run_render(const RenderOptions& o) {
+  // A figure needs no start, goal or radius: it draws what is given (the C-space with a radius).
+  const Problem s = load(o.common, FileNeeds::nothing);
+  const FigureStyle style = figure_style(o.figure);
+  check_motion_flags(o.motion);
+  if (o.time && o.svg.empty()) throw InputError("--time: it sets the time of the scene --svg draws (give --svg FILE)");
+  if (o.svg.empty() && !o.motion.any())
+    throw InputError("render: give the figure to write: --svg FILE (and --animation-svg FILE or --instants-svg FILE "
+                     "for moving obstacles)");
+  std::vector<std::string> inputs{o.common.scenario, s.obstacles_file};
+  std::vector<std::pair<std::string, std::string>> drawn;  // file, label
+  for (const std::string& arg : o.path_files) drawn.push_back(path_and_label(arg)), inputs.push_back(drawn.back().first);
+  check_output_paths({{"--svg", o.svg}, {"--animation-svg", o.motion.animation_svg}, {"--instants-svg", o.motion.instants_svg}},
+                     inputs);
+  if (o.show_grid && !(s.start && s.goal))
+    throw InputError(s.world.source() + ": --show-grid: the grid lines need the start and the goal (give --start and --goal)");
+  std::vector<TimedPath> timed;
+  std::vector<FigurePath> paths = read_render_paths(drawn, o.show_grid, timed);
+  Outputs out;
+  if (o.time || o.motion.any()) {
+    MotionFigure mf = render_motion_figure(o, s, paths, timed, style);
+    add_motion_figures(o.motion, mf, out);
+    if (o.time) {
+      char at[64];
+      std::snprintf(at, sizeof at, " at t = %.6g s", *o.time);
+      if (!o.figure.title) mf.title += at;
+      std::vector<std::string> warnings;
+      out.add(o.svg, render_motion_at(mf, *o.time, &warnings));
+      warn_figure("--svg", o.svg, warnings);
+    }
+  }
+  if (!o.svg.empty() && !o.time) add_render_figure(o, s, std::move(paths), style, out);
   out.write();
   return kOk;
 }

@@ -32,6 +32,13 @@ struct FigureOptions {
 // The style they ask for; InputError on a bad length or palette.
 FigureStyle figure_style(const FigureOptions& o);
 
+// The figures of a moving scene (plan and render): --animation-svg, --instants-svg, --instants N.
+struct MotionFigureOptions {
+  std::string animation_svg, instants_svg;
+  std::optional<int> instants;  // how many instants --instants-svg draws (default 5)
+  bool any() const { return !animation_svg.empty() || !instants_svg.empty(); }
+};
+
 struct PlanOptions {
   CommonOptions common;
   std::string world_file;  // --world: a prepared world (psoplan prepare) for the C-space
@@ -42,6 +49,7 @@ struct PlanOptions {
   std::string swarm_svg, swarm_strip;       // the swarm at work: animated, and small multiples
   std::string seeds;                        // --seeds 1-10: one run per seed for --convergence-svg
   std::string convergence_optimum = "auto";  // --convergence-optimum auto | none | VALUE
+  MotionFigureOptions motion;
 };
 
 struct PrepareOptions {
@@ -58,7 +66,9 @@ struct RenderOptions {
   CommonOptions common;
   std::vector<std::string> path_files;  // --path FILE[:LABEL], repeatable
   std::string svg;
+  std::optional<double> time;  // --time T: --svg draws the scene at time T
   FigureOptions figure;
+  MotionFigureOptions motion;
   bool show_grid = false;
   int waypoints = 100;
 };

@@ -311,6 +311,18 @@ void add_figure_flags(CLI::App* cmd, FigureOptions& f) {
   cmd->add_flag("--no-legend", f.no_legend, "no legend");
 }
 
+// The figures of a moving scene (plan and render), the robot on `robot`'s timed path.
+void add_motion_figure_flags(CLI::App* cmd, MotionFigureOptions& m, const std::string& robot) {
+  cmd->add_option("--animation-svg", m.animation_svg,
+                  "moving obstacles: an animated SVG (SMIL, looping, with a clock) of the obstacles moving and the robot "
+                  "disk along " + robot + " in real time (in 2 s to 60 s), then a 1 s hold");
+  cmd->add_option("--instants-svg", m.instants_svg,
+                  "moving obstacles: each moving obstacle's outline and the robot disk at --instants times evenly spaced "
+                  "from 0 to the arrival, one colour, dash and marker per instant");
+  cmd->add_option("--instants", m.instants, "how many instants --instants-svg draws (1 to 20, default 5)")
+      ->check(CLI::Range(1, kMaxInstants));
+}
+
 // Every subcommand's options as parsed, and the subcommand given.
 struct CommandLine {
   CLI::App* plan_cmd = nullptr;
@@ -374,6 +386,7 @@ void add_plan(CLI::App& app, CommandLine& c) {
   add_plan_outputs(plan_cmd, c.plan, c.curves);
   plan_cmd->add_flag("--show-grid", c.plan.show_grid, "draw the grid lines (and the path's waypoints) in the figure");
   add_figure_flags(plan_cmd, c.plan.figure);
+  add_motion_figure_flags(plan_cmd, c.plan.motion, "the planned timed path");
   plan_cmd->add_option("--world", c.plan.world_file,
                        "take the C-space from this prepared world (psoplan prepare) instead of building it; "
                        "refused unless made from these obstacles, radius, bounds, disk sides and --cspace");
@@ -397,10 +410,16 @@ void add_prepare_validate_render(CLI::App& app, CommandLine& c) {
   add_common(render_cmd, c.render.common, c.render_flags, true);
   render_cmd->add_option("--path", c.render.path_files,
                          "a path to draw, FILE or FILE:LABEL (WKT LINESTRING or curve; repeatable: each its own colour, "
-                         "dash and marker, in the legend with its label and length)");
-  render_cmd->add_option("--svg", c.render.svg, "output figure")->required();
+                         "dash and marker, in the legend with its label and length; a LINESTRING M is a timed path, "
+                         "drawn by its points, and the robot's in --time, --animation-svg and --instants-svg)");
+  render_cmd->add_option("--svg", c.render.svg, "output figure (one of --svg, --animation-svg, --instants-svg is needed)");
+  render_cmd->add_option("--time", c.render.time,
+                         "--svg draws the scene at time T (s): each moving obstacle where it is then, and the robot disk "
+                         "where the timed --path has it")
+      ->check(kNonNegative);
   render_cmd->add_flag("--show-grid", c.render.show_grid, "draw the paper's grid lines (needs start and goal)");
   add_figure_flags(render_cmd, c.render.figure);
+  add_motion_figure_flags(render_cmd, c.render.motion, "the timed --path (LINESTRING M) when given");
   render_cmd->add_option("--waypoints", c.render.waypoints, "grid lines for --show-grid (default 100)")
       ->check(CLI::Range(0, 1000000));
 }

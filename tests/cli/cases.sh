@@ -996,6 +996,58 @@ moving_plan_refused)
   grep -q -- "--speed" out.txt && fail "prepare --help offers --speed"
   true
   ;;
+moving_figures)
+  # the animation, the instants and the scene at a time: valid SVG 1.1, each mover and the robot animated
+  M="$DATA/moving_crossing.json"
+  DTD=/usr/share/xml/w3c-sgml-lib/schema/dtd/REC-SVG11-20110816/svg11.dtd
+  valid_svg() { xmllint --noout --dtdvalid "$DTD" "$1" 2>xml.txt || { cat xml.txt >&2; fail "$1 is not valid SVG 1.1"; }; }
+  expect_exit 0 "$PSOPLAN" plan "$M" --planner sipp --wkt p.wkt --svg plan.svg --animation-svg a.svg --instants-svg i.svg --instants 3
+  for f in plan.svg a.svg i.svg; do valid_svg $f; done
+  [ "$(grep -c '<animateTransform ' a.svg)" = 3 ] || fail "the animation does not move two obstacles and the robot"
+  grep -q 'repeatCount="indefinite"' a.svg && grep -q '>t = 0 s<animate ' a.svg || fail "the animation has no looping clock"
+  grep -q '>sipp, arrival 12.0607 s<' a.svg || fail "the animation's legend lacks the arrival"
+  [ "$(grep -c '>t = [0-9.]* s</text>' i.svg)" = 3 ] || fail "--instants 3 does not draw three instants"
+  grep -q '>moving obstacle, at t = 0<' plan.svg || fail "plan --svg does not draw the moving obstacles at t = 0"
+  # render: the scene at a time on the timed path; the animation of the obstacles alone
+  expect_exit 0 "$PSOPLAN" render "$M" --path p.wkt:sipp --time 5 --svg at.svg --instants-svg ri.svg
+  valid_svg at.svg && valid_svg ri.svg
+  grep -q '<title>moving_crossing at t = 5 s</title>' at.svg && grep -q '>robot at t = 5 s<' at.svg || fail "render --time"
+  expect_exit 0 "$PSOPLAN" render "$M" --animation-svg alone.svg
+  valid_svg alone.svg
+  [ "$(grep -c '<animateTransform ' alone.svg)" = 2 ] || fail "the obstacles alone: not two tracks"
+  expect_exit 0 "$PSOPLAN" render "$M" --path p.wkt --svg timed.svg   # a timed path drawn by its points
+  valid_svg timed.svg
+  # a timed path on a static scenario moves the robot alone
+  expect_exit 0 "$PSOPLAN" render "$DATA/env1.json" --path p.wkt --animation-svg static.svg
+  [ "$(grep -c '<animateTransform ' static.svg)" = 1 ] || fail "a static scene's animation: not the robot alone"
+  # bad requests: one line, exit 2, nothing written
+  rm -f ./*.svg
+  echo 'LINESTRING(0 5, 10 5)' >untimed.wkt
+  expect_exit 2 "$PSOPLAN" plan "$M" --planner sipp --instants 4
+  one_line_error -- "--instants: it sets how many instants --instants-svg draws (give --instants-svg FILE)"
+  expect_exit 2 "$PSOPLAN" plan "$M" --planner sipp --instants-svg i.svg --instants 0
+  one_line_error -- "--instants"
+  expect_exit 2 "$PSOPLAN" plan "$DATA/env1.json" --animation-svg a.svg
+  one_line_error -- "env1.json: --animation-svg: nothing moves: the scenario has no moving obstacles"
+  expect_exit 2 "$PSOPLAN" render "$M" --time -1 --svg at.svg
+  one_line_error -- "--time"
+  expect_exit 2 "$PSOPLAN" render "$M" --time 1
+  one_line_error -- "--time: it sets the time of the scene --svg draws (give --svg FILE)"
+  expect_exit 2 "$PSOPLAN" render "$M" --time 1 --svg at.svg --path untimed.wkt
+  one_line_error -- "--time: the robot's --path needs its times: write it as LINESTRING M"
+  expect_exit 2 "$PSOPLAN" render "$M" --animation-svg a.svg --path p.wkt --path p.wkt:again
+  one_line_error -- "--animation-svg: it draws the robot on one path, and 2 --path are given"
+  expect_exit 2 "$PSOPLAN" render "$DATA/env1.json" --instants-svg i.svg
+  one_line_error -- "env1.json: --instants-svg: nothing moves: the scenario has no moving obstacles"
+  expect_exit 2 "$PSOPLAN" render "$M"
+  one_line_error -- "render: give the figure to write: --svg FILE"
+  no_outputs
+  for sub in plan render; do
+    expect_exit 0 "$PSOPLAN" $sub --help
+    for flag in --animation-svg --instants-svg --instants; do grep -q -- "$flag" out.txt || fail "$sub --help lacks $flag"; done
+  done
+  grep -q -- "--time" out.txt || fail "render --help lacks --time"
+  ;;
 help)
   # the parameter table of docs/planners.md is what the registry declares
   expect_exit 0 "$PSOPLAN" planners
