@@ -284,16 +284,6 @@ double obstacle_distance(const Obstacle& o, Point p) {
   return best;
 }
 
-// Where the path is at time t (doubles; at its last point after it).
-Point position_at(const TimedPath& p, double t) {
-  for (std::size_t i = 1; i < p.size(); ++i)
-    if (t <= p[i].t) {
-      const double dt = p[i].t - p[i - 1].t, u = dt > 0 ? (t - p[i - 1].t) / dt : 1;
-      return {p[i - 1].x + u * (p[i].x - p[i - 1].x), p[i - 1].y + u * (p[i].y - p[i - 1].y)};
-    }
-  return p.back().p();
-}
-
 // What a sampling checker decides (AA-SIPP(m) checks its plans every 0.1, samplers check states):
 // the disk at distance >= r from every obstacle at t = 0, dt, 2 dt, ... up to the arrival, in
 // doubles, and nothing in between.

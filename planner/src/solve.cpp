@@ -136,8 +136,8 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   const PlannerInfo& info = *find_planner_info(options.planner);
   if (!info.capabilities.takes_moving_obstacles)
     return refused(s, SolveStatus::bad_input,
-                   "planner '" + options.planner + "' does not plan among moving obstacles (" + info.name +
-                       " plans for static ones only): use " + planners_that(&PlannerCapabilities::takes_moving_obstacles));
+                   "planner '" + options.planner + "' does not plan among moving obstacles: use " +
+                       planners_that(&PlannerCapabilities::takes_moving_obstacles));
   if (auto i = moving_too_close(world, query.start, 0))
     return refused(s, SolveStatus::bad_input, "start: at t = 0 closer than the robot radius to " + world.describe_moving(*i));
   problem.moving = &world.moving_obstacles();

@@ -89,8 +89,8 @@ def test_pso_arrives_no_later_than_its_sipp_guide():
 
 @pytest.mark.parametrize("planner", ["visibility", "paper"])
 def test_static_planners_are_refused_on_a_moving_world(planner):
-    with pytest.raises(psoplan.InputError, match=rf"^planner '{planner}' does not plan among moving obstacles .*"
-                                                 r"use pso or sipp"):
+    with pytest.raises(psoplan.InputError, match=rf"^planner '{planner}' does not plan among moving obstacles: "
+                                                 r"use pso or sipp$"):
         crossing_world().plan((0, 0), (10, 0), planner=planner)
 
 

@@ -972,7 +972,7 @@ moving_plan_refused)
   M="$DATA/moving_crossing.json"
   for planner in visibility paper; do
     expect_exit 2 "$PSOPLAN" plan "$M" --planner $planner --wkt p.wkt --json p.json --svg p.svg
-    one_line_error -- "moving_crossing.json: planner '$planner' does not plan among moving obstacles ($planner plans for static ones only)"
+    one_line_error -- "moving_crossing.json: planner '$planner' does not plan among moving obstacles: use pso or sipp"
     [ -e p.wkt ] || [ -e p.json ] || [ -e p.svg ] && fail "$planner: output written on a refusal"
   done
   # a batch reports the refusal as the item's bad input; the static items plan as before
