@@ -17,6 +17,39 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
+// Places to wait out of the way: the C-space's pocket corners (the vertices of the grown
+// obstacles' union where its boundary turns away from the obstacle: the back of a niche), each
+// moved a little into free space along the corner's bisector until the exact point test says it
+// is free, and the free box's corners. Only among moving obstacles: a static shortest path
+// never bends there.
+std::vector<Point> waiting_places(const ConfigurationSpace& cs) {
+  std::vector<Point> places;
+  const double r = std::max(cs.options().robot_radius, 1e-12);
+  auto nudge = [&](Point v, Point d) {
+    for (double s = 1e-3 * r; s <= r; s *= 10)
+      if (const Point p{v.x + s * d.x, v.y + s * d.y}; cs.point_free(p)) return places.push_back(p);
+  };
+  auto ring_pockets = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point a = ring[(i + ring.size() - 1) % ring.size()], v = ring[i], b = ring[(i + 1) % ring.size()];
+      const double ux = v.x - a.x, uy = v.y - a.y, wx = b.x - v.x, wy = b.y - v.y;
+      const double lu = std::hypot(ux, uy), lw = std::hypot(wx, wy);
+      if (!(lu > 0 && lw > 0) || ux * wy - uy * wx >= 0) continue;  // a turn round the obstacle
+      // the obstacle lies left of the ring: free space is to the right of both edges
+      const double dx = uy / lu + wy / lw, dy = -ux / lu - wx / lw, l = std::hypot(dx, dy);
+      if (l > 0) nudge(v, {dx / l, dy / l});
+    }
+  };
+  for (const Polygon& p : cs.exact_union()) {
+    ring_pockets(p.outer);
+    for (const Ring& h : p.holes) ring_pockets(h);
+  }
+  if (const std::optional<Box> b = cs.free_box())
+    for (Point c : {Point{b->xmin, b->ymin}, Point{b->xmax, b->ymin}, Point{b->xmax, b->ymax}, Point{b->xmin, b->ymax}})
+      nudge(c, {(b->xmin + b->xmax) / 2 - c.x, (b->ymin + b->ymax) / 2 - c.y});
+  return places;
+}
+
 // One search state: a place, one of its safe intervals, the earliest arrival found there, and
 // how: the state it came from and the departure time from that state's place.
 struct State {
@@ -30,8 +63,10 @@ class SafeIntervalSearch {
  public:
   explicit SafeIntervalSearch(const PlanProblem& p)
       : p_(p), cs_(*p.cspace), graph_(corner_graph_of(cs_)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
-        r_(cs_.options().robot_radius), v_(p.robot_speed), safe_(n_ + 2) {
+        r_(cs_.options().robot_radius), v_(p.robot_speed) {
     graph_.tangent_towards(p.start, start_partners_);
+    if (p.has_motion()) places_ = waiting_places(cs_);
+    safe_.resize(n_ + 2 + places_.size());
   }
 
   long long tests() const { return tests_; }
@@ -56,7 +91,11 @@ class SafeIntervalSearch {
  private:
   using Entry = std::pair<double, std::uint32_t>;  // (arrival + heuristic, state)
 
-  Point at(std::uint32_t v) const { return v < n_ ? graph_.point(v) : (v == start_ ? p_.start : p_.goal); }
+  Point at(std::uint32_t v) const {
+    if (v < n_) return graph_.point(v);
+    return v == start_ ? p_.start : v == goal_ ? p_.goal : places_[v - n_ - 2];
+  }
+  std::uint32_t place(std::size_t k) const { return static_cast<std::uint32_t>(n_ + 2 + k); }
   double duration(std::uint32_t u, std::uint32_t w) const { return distance(at(u), at(w)) / v_; }
   double h(std::uint32_t v) const { return distance(at(v), p_.goal) / v_; }
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
@@ -124,13 +163,22 @@ class SafeIntervalSearch {
   }
 
   bool free_edge(std::uint32_t u, std::uint32_t w) {
-    auto [it, fresh] = free_.try_emplace(key(u, w), false);
+    auto [it, fresh] = free_.try_emplace(key(std::min(u, w), std::max(u, w)), false);
     if (fresh) ++tests_, it->second = cs_.segment_free(at(u), at(w));
     return it->second;
   }
 
+  // A waiting place sees every place (not only tangent ones): it is a detour's end.
+  void expand_place(std::uint32_t s, std::uint32_t u) {
+    for (std::uint32_t w = 0; w < n_ + 2 + places_.size(); ++w)
+      if (w != u && w != start_ && free_edge(u, w)) move(s, w);
+  }
+
   void expand(std::uint32_t s) {
     const std::uint32_t u = states_[s].place;
+    if (u >= n_ + 2) return expand_place(s, u);
+    for (std::size_t k = 0; k < places_.size(); ++k)
+      if (free_edge(u, place(k))) move(s, place(k));
     if (u == start_) {
       for (std::uint32_t w : start_partners_)
         if (free_edge(u, w)) move(s, w);
@@ -166,6 +214,7 @@ class SafeIntervalSearch {
   const CornerGraph& graph_;
   const std::uint32_t n_, start_, goal_;
   const double r_, v_;
+  std::vector<Point> places_;  // waiting_places: ids n_ + 2 ...
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
   std::map<std::uint64_t, TimeSet> edges_;
   std::map<std::uint64_t, bool> free_;

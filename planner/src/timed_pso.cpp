@@ -102,10 +102,19 @@ Fitness timed_fitness(const TimedGrid& tg, const TimedFeasibility& feasible, con
   };
 }
 
-// Particle 0 is the guide; the others start near it, pushed off by amounts growing with their index.
-std::vector<std::vector<double>> timed_seeds(const std::vector<double>& guide, int particles, Random& random) {
+// Particle 0 is the guide; particle 1 its route without waits at top speed (the static route's
+// timing: the answer when nothing crosses it, which the guide's margins may wait a hair for); the
+// others start near the guide, pushed off by amounts growing with their index.
+std::vector<std::vector<double>> timed_seeds(const TimedGrid& tg, const std::vector<double>& guide, int particles,
+                                             Random& random) {
   std::vector<std::vector<double>> seeds{guide};
-  for (int i = 1; i < particles; ++i) {
+  if (particles > 1) {
+    std::vector<double> straight = guide;
+    std::fill(straight.begin() + static_cast<std::ptrdiff_t>(tg.grid.lines.size()),
+              straight.end() - static_cast<std::ptrdiff_t>(tg.segments()), 0.0);
+    seeds.push_back(straight);
+  }
+  for (int i = static_cast<int>(seeds.size()); i < particles; ++i) {
     const double push = 0.5 * i / particles;
     std::vector<double> u = guide;
     for (double& x : u) x = std::clamp(x + push * random.uniform(-1.0, 1.0), 0.0, 1.0);
@@ -147,7 +156,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   const std::vector<double> lo(tg.dimension(), 0.0), hi(tg.dimension(), 1.0);
   const SwarmResult swarm =
       SwarmOptimizer(p.swarm).minimise(lo, hi, timed_fitness(tg, feasible, objective), random,
-                                       timed_seeds(guide_genes(tg, *guide), p.swarm.particles, random),
+                                       timed_seeds(tg, guide_genes(tg, *guide), p.swarm.particles, random),
                                        problem.stop_rule());
   PlanResult result;
   result.evaluations = tests + swarm.evaluations;

@@ -1,9 +1,11 @@
 #pragma once
 // The earliest-arrival reference among moving obstacles: a safe-interval search (SIPP) over the
-// static corner graph. Places are the start, the goal and the C-space's corners (the K-gon
-// cells' convex vertices, all at distance > r from every static obstacle); edges are the
-// corner graph's bitangent pairs plus the start's and the goal's tangent edges, each tested
-// exactly; the robot moves along an edge at top speed and may wait at any place. Each place's
+// static corner graph. Places are the start, the goal, the C-space's corners (the K-gon cells'
+// convex vertices, all at distance > r from every static obstacle) and waiting places (its
+// pocket corners, the back of a niche, and the free box's corners, moved just into free
+// space); edges are the corner graph's bitangent pairs, the start's and the goal's tangent
+// edges, and every free segment from a waiting place, each tested exactly; the robot moves
+// along an edge at top speed and may wait at any place. Each place's
 // safe intervals and each edge's unsafe departure times come from unsafe_times.h (sets that
 // contain the exact ones, with a margin); the search keeps, per (place, safe interval), the
 // earliest arrival, and A* with distance / speed as heuristic returns the earliest arrival at
