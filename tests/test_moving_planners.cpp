@@ -121,6 +121,31 @@ TEST_CASE("pso on moving scenes arrives no later than its sipp guide, exactly va
   }
 }
 
+TEST_CASE("sipp lets an oncoming box pass from the back of a niche in the corridor's wall") {
+  // a corridor y in [-1, 1] with a niche [9, 11] x [1, 2.2] in its upper wall; a box as wide as
+  // the corridor comes the other way and parks left of it at t = 36.25
+  std::vector<Obstacle> walls{square_obstacle(0, 1, 9, 3), square_obstacle(11, 1, 20, 3),
+                              square_obstacle(9, 2.2, 11, 3), square_obstacle(0, -3, 20, -1)};
+  WorldOptions o;
+  o.robot_radius = 0.4;
+  o.robot_speed = 1;
+  o.bounds = Box{-6, -3, 26, 3};
+  const World w(walls, o, {}, "test", {mover(square_obstacle(24, -0.9, 25, 0.9), {{0, 0, 0}, {36.25, -29, 0}})});
+  const Query q{{-2, -2}, {22, -2}};
+  SolveOptions so;
+  so.planner = "sipp";
+  const Solution s = solve(w, q, so);
+  REQUIRE(s.ok());
+  REQUIRE(s.validation->valid);
+  require_reference_valid(w, s);
+  bool in_niche = false;  // the disk's centre above the corridor: only in the niche
+  for (const TimedPoint& p : s.timed_path) in_niche = in_niche || p.y > 1;
+  REQUIRE(in_niche);
+  // waiting left of the corridor until the box is out (x < -5 + 0.4 at t = 36.25) and then
+  // going is later than 36.25 + 20: the niche is faster
+  REQUIRE(*s.arrival_time < 45);
+}
+
 TEST_CASE("planners that do not take moving obstacles are refused on a moving world, with the ones that do") {
   const World w = moving_world({}, {mover(circle_obstacle(5, 5, 1), {{0, 0, 0}})}, 0.5, 1);
   for (const PlannerInfo& p : planner_infos()) {
