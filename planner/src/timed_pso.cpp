@@ -8,6 +8,7 @@
 #include "guide_grid.h"
 #include "psoplan/geometry/timed_validator.h"
 #include "psoplan/planner/sipp_planner.h"
+#include "psoplan/planner/visibility_planner.h"
 #include "psoplan/planner/swarm_optimizer.h"
 #include "unsafe_times.h"
 
@@ -128,9 +129,38 @@ PlanResult no_guide(long long tests, bool timed_out) {
   r.evaluations = tests;
   r.status = timed_out ? PlanStatus::timeout : PlanStatus::no_path;
   r.reason = timed_out ? "the time limit was reached while pso's guide (sipp) searched, before it had a path"
-                       : "no route on the corner graph, with waits at its places, reaches the goal clear of the "
-                         "moving obstacles: pso has no guide to lay its lines across";
+                       : "the goal is not reachable from the start in the static C-space";
   return r;
+}
+
+// The route at top speed from t = 0, each time rounded up until the exact speed test holds.
+TimedPath at_top_speed(const std::vector<Point>& route, double v) {
+  TimedPath path{{route[0].x, route[0].y, 0}};
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    TimedPoint next{route[i].x, route[i].y, path.back().t + distance(route[i - 1], route[i]) / v};
+    while (!within_speed(path.back(), next, v)) next.t = std::nextafter(next.t, kInf);
+    path.push_back(next);
+  }
+  return path;
+}
+
+// What the swarm starts from: sipp's earliest arrival (valid), or, when sipp finds no route on
+// its graph, the static optimum's route at top speed (not valid among the movers: the swarm
+// then searches its waits, speeds and detours, and only a feasible best is returned).
+struct Guide {
+  TimedPath path;
+  bool valid = true;
+};
+
+std::optional<Guide> timed_guide(const PlanProblem& problem, long long& tests, bool& timed_out) {
+  if (std::optional<TimedPath> earliest = earliest_arrival(problem, tests, timed_out)) return Guide{*earliest, true};
+  if (timed_out) return std::nullopt;
+  PlanProblem statics = problem;
+  statics.moving = nullptr;
+  PlanResult route = VisibilityPlanner().plan(statics);
+  tests += route.evaluations;
+  if (route.status != PlanStatus::ok) return timed_out = route.status == PlanStatus::timeout, std::nullopt;
+  return Guide{at_top_speed(route.coarse_path.empty() ? route.path : route.coarse_path, problem.robot_speed), false};
 }
 
 std::vector<Point> without_waits(const TimedPath& path) {
@@ -146,10 +176,12 @@ std::vector<Point> without_waits(const TimedPath& path) {
 PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   long long tests = 0;
   bool timed_out = false;
-  const std::optional<TimedPath> guide = earliest_arrival(problem, tests, timed_out);
-  if (!guide) return no_guide(tests, timed_out);
+  const std::optional<Guide> found = timed_guide(problem, tests, timed_out);
+  if (!found) return no_guide(tests, timed_out);
+  const TimedPath* guide = &found->path;
+  // the waits reach the guide's arrival (sipp's), or twice the route's time (the static route)
   const TimedGrid tg{grid_across(problem, without_waits(*guide), p.waypoints), problem.robot_speed,
-                     std::max(arrival_time(*guide), 1e-9)};
+                     std::max(arrival_time(*guide) * (found->valid ? 1 : 2), 1e-9)};
   const TimedFeasibility feasible(problem);
   const TimedObjective objective{p.minimise_length};
   Random random(p.seed);
@@ -163,8 +195,14 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   result.grid_lines = tg.grid.lines;
   for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
   TimedPath best = tg.path_at(swarm.best);
-  if (!swarm.score.feasible() || objective.cost(*guide) <= objective.cost(best) || !feasible.clears_exactly(best))
-    best = *guide;
+  const bool swarm_found = swarm.score.feasible() && feasible.clears_exactly(best);
+  if (!swarm_found && !found->valid) {
+    result.status = swarm.stopped ? PlanStatus::timeout : PlanStatus::no_path;
+    result.reason = "no route on sipp's graph reaches the goal clear of the moving obstacles, and the swarm across "
+                    "the static route found no timing that does";
+    return result;
+  }
+  if (!swarm_found || (found->valid && objective.cost(*guide) <= objective.cost(best))) best = *guide;
   result.timed_path = best;
   result.status = swarm.stopped ? PlanStatus::timeout : PlanStatus::ok;
   if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
