@@ -367,8 +367,9 @@ int main(int argc, char** argv) {
     for (int i = 0; i < instances; ++i) field.push_back(random_movers(n, 1000 * n + i));
     bench_group("random " + std::to_string(n) + " movers", field, seeds);
   }
-  std::printf("\nsliding door: the door lets the disk under at t = 6 + 1.6/3; from its face (x = 3.6) to the goal "
-              "is 5.4 more, so no plan arrives before %.4f\n", 6 + 1.6 / 3 + 5.4);
+  std::printf("\nsliding door: the door lets the disk through at y = 0 at t = 6 + 1.6/3; from its face (x = 3.6) to "
+              "the goal is 5.4 more: through the door's middle, %.4f (a diagonal under the rising box can be earlier)\n",
+              6 + 1.6 / 3 + 5.4);
   for (const auto& [what, runs] : g_failures) std::printf("- not ok (%d run%s): %s\n", runs, runs > 1 ? "s" : "", what.c_str());
   corridor_details(corridor.front(), seeds);
   const std::vector<Scene> cases = verdict_scenes();
