@@ -123,6 +123,8 @@ bool starts_like_wkt(const std::string& text) {
   return word == "POLYGON" || word == "MULTIPOLYGON" || word == "GEOMETRYCOLLECTION";
 }
 
+void read_obstacles(const json& obstacles, const std::string& path, ScenarioFile& s);
+
 ScenarioFile from_json(const std::string& path, const std::string& text) {
   json doc;
   try {
@@ -160,7 +162,12 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
         bad(path, "obstacles", "missing (found \"" + key + "\": did you mean \"obstacles\"?)");
     bad(path, "obstacles", "missing (write \"obstacles\": [] for a scene without obstacles)");
   }
-  const json& obstacles = doc["obstacles"];
+  read_obstacles(doc["obstacles"], path, s);
+  return s;
+}
+
+// The scenario's "obstacles": the name of a polygon file, or a list of items, static or moving.
+void read_obstacles(const json& obstacles, const std::string& path, ScenarioFile& s) {
   if (obstacles.is_string()) {
     std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
     try {
@@ -173,7 +180,7 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
         message += (message.empty() ? "" : "\n") + path + ": obstacles: " + line;
       throw InputError(message);
     }
-    return s;
+    return;
   }
   if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -186,7 +193,6 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
     s.obstacle_names.push_back(name);
     s.obstacles.push_back(std::move(o.shape));
   }
-  return s;
 }
 
 }  // namespace
