@@ -34,6 +34,18 @@ World moving_world(std::vector<Obstacle> statics, std::vector<MovingObstacle> mo
   return World(std::move(statics), o, {}, "test", std::move(movers));
 }
 
+// sipp's plan, exactly valid by both judges (the test fails when it is not ok).
+Solution sipp_plan(const World& w, const Query& q) {
+  SolveOptions o;
+  o.planner = "sipp";
+  const Solution s = solve(w, q, o);
+  INFO(s.reason);
+  REQUIRE(s.ok());
+  REQUIRE(s.validation->valid);
+  require_reference_valid(w, s);
+  return s;
+}
+
 // The earliest arrival of "wait at the start until tau, then straight at top speed", over tau on
 // a grid of `step`, judged exactly: an upper bound on the earliest arrival (up to the step).
 std::optional<double> wait_then_go(const World& w, Query q, double step, double horizon) {
@@ -51,11 +63,7 @@ TEST_CASE("sipp waits for a circle crossing the straight route and arrives as ea
   // the mover crosses x = 5 upwards at speed 1; the straight route meets it at t = 5
   const World w = moving_world({}, {mover(circle_obstacle(5, -6, 1), {{0, 0, 0}, {12, 0, 12}})}, 0.5, 1);
   const Query q{{0, 0}, {10, 0}};
-  SolveOptions o;
-  o.planner = "sipp";
-  const Solution s = solve(w, q, o);
-  REQUIRE(s.ok());
-  REQUIRE(s.validation->valid);
+  const Solution s = sipp_plan(w, q);
   REQUIRE(s.timed_path.front().t == 0);
   REQUIRE(*s.arrival_time >= *s.static_lower_bound);
   REQUIRE(*s.static_lower_bound == Approx(10));
@@ -73,11 +81,7 @@ TEST_CASE("sipp passes a door that slides open by waiting in front of it") {
   const World w =
       moving_world(walls, {mover(square_obstacle(4, -1, 5, 1), {{6, 0, 0}, {8, 0, 3}}, "door")}, 0.4, 1);
   const Query q{{0, 0}, {9, 0}};
-  SolveOptions o;
-  o.planner = "sipp";
-  const Solution s = solve(w, q, o);
-  REQUIRE(s.ok());
-  REQUIRE(s.validation->valid);
+  const Solution s = sipp_plan(w, q);
   // the disk (its centre at y >= -0.6, above the lower wall) passes under the door's box once
   // the box's bottom is at y >= -0.2: offset 0.8, at t = 6 + 2 * 0.8 / 3; then from the door's
   // face (x = 4 - 0.4) to the goal is 5.4 at least
@@ -132,12 +136,7 @@ TEST_CASE("sipp lets an oncoming box pass from the back of a niche in the corrid
   o.bounds = Box{-6, -3, 26, 3};
   const World w(walls, o, {}, "test", {mover(square_obstacle(24, -0.9, 25, 0.9), {{0, 0, 0}, {36.25, -29, 0}})});
   const Query q{{-2, -2}, {22, -2}};
-  SolveOptions so;
-  so.planner = "sipp";
-  const Solution s = solve(w, q, so);
-  REQUIRE(s.ok());
-  REQUIRE(s.validation->valid);
-  require_reference_valid(w, s);
+  const Solution s = sipp_plan(w, q);
   bool in_niche = false;  // the disk's centre above the corridor: only in the niche
   for (const TimedPoint& p : s.timed_path) in_niche = in_niche || p.y > 1;
   REQUIRE(in_niche);

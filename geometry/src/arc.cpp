@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "psoplan/geometry/predicates.h"
-#include "rational_text.h"
 
 namespace psoplan::arc {
 namespace {

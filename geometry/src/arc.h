@@ -3,22 +3,15 @@
 // points has a rational centre and a rational squared radius q, so its distances to points and
 // segments are numbers a + b*sqrt(d) with rational a, b, d: their signs are decided exactly.
 // Internal (CGAL types): not installed.
-#include <CGAL/Gmpq.h>
-#include <CGAL/Simple_cartesian.h>
-
 #include <optional>
 #include <string>
 
 #include "psoplan/geometry/primitives.h"
+#include "rational.h"
 
 namespace psoplan::arc {
 
-using Q = CGAL::Gmpq;
-using K = CGAL::Simple_cartesian<Q>;
-using QPoint = K::Point_2;
-using QVector = K::Vector_2;
-
-inline QPoint qpoint(Point p) { return QPoint(Q(p.x), Q(p.y)); }
+using namespace rational;  // Q, K, QPoint, QVector, qpoint
 
 // a + b*sqrt(d), d >= 0. A double interval filter decides the sign first; when it cannot, the
 // sign follows from comparing a^2 with b^2 d in rationals.

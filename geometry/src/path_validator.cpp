@@ -20,18 +20,13 @@
 
 #include "arc.h"
 #include "epick.h"
-#include "rational_text.h"
+#include "rational.h"
 #include "psoplan/geometry/predicates.h"
 
 namespace psoplan {
 namespace {
-using Q = CGAL::Gmpq;
-using K = CGAL::Simple_cartesian<Q>;
-using QPoint = K::Point_2;
-using QSegment = K::Segment_2;
+using namespace rational;
 using I = CGAL::Interval_nt<>;
-
-QPoint qpoint(Point p) { return QPoint(Q(p.x), Q(p.y)); }
 
 // Exact squared distance between segments ab and cd, either possibly a single point.
 Q squared_distance(Point a, Point b, Point c, Point d) {

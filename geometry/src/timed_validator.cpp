@@ -16,18 +16,12 @@
 #include <cstdio>
 #include <optional>
 
-#include "rational_text.h"
+#include "rational.h"
 
 namespace psoplan {
 namespace {
-using Q = CGAL::Gmpq;
-using K = CGAL::Simple_cartesian<Q>;
-using QPoint = K::Point_2;
-using QVector = K::Vector_2;
-using QSegment = K::Segment_2;
+using namespace rational;
 using I = CGAL::Interval_nt<>;
-
-QPoint qpoint(Point p) { return QPoint(Q(p.x), Q(p.y)); }
 
 // The obstacle as written, in rationals, with a box that certainly holds it wherever its
 // motion takes it (offsets between keys are convex combinations of the keys' offsets).

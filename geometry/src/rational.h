@@ -1,12 +1,26 @@
 #pragma once
-// Internal: exact rationals as text, for the validators' reports.
+// Internal: the judges' exact rationals (GMP through CGAL): the kernel the validators and the
+// arc code compute in, and rationals as text for their reports.
 #include <CGAL/Gmpq.h>
+#include <CGAL/Simple_cartesian.h>
 #include <gmp.h>
 
 #include <sstream>
 #include <string>
 
+#include "psoplan/geometry/primitives.h"
+
 namespace psoplan {
+
+namespace rational {
+using Q = CGAL::Gmpq;
+using K = CGAL::Simple_cartesian<Q>;
+using QPoint = K::Point_2;
+using QVector = K::Vector_2;
+using QSegment = K::Segment_2;
+// A double point as the rational it is.
+inline QPoint qpoint(Point p) { return QPoint(Q(p.x), Q(p.y)); }
+}  // namespace rational
 
 // 25 significant digits (computed to 256 bits).
 inline std::string decimal(const CGAL::Gmpq& q) {
