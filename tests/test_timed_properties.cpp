@@ -182,6 +182,17 @@ struct Tally {
   int valid = 0, too_fast = 0, statics = 0, moving = 0, several_met = 0, constructed = 0;
 };
 
+// A time the validator writes exactly ("p/q", or "p/q - sqrt(p/q)", "p/q + sqrt(p/q)"), to 256
+// bits and rounded to double.
+double exact_time_value(const std::string& text) {
+  const std::size_t op = text.find(" sqrt(") == std::string::npos ? std::string::npos : text.find(' ');
+  mpf_class a(mpq_class(text.substr(0, op)), 256);
+  if (op == std::string::npos) return a.get_d();
+  const std::size_t open = text.find('('), close = text.find(')');
+  mpf_class root = sqrt(mpf_class(mpq_class(text.substr(open + 1, close - open - 1)), 256));
+  return (text[op + 1] == '-' ? mpf_class(a - root) : mpf_class(a + root)).get_d();
+}
+
 void compare(const TimedCase& c, Tally& tally) {
   WorldOptions o;
   o.robot_radius = c.r, o.robot_speed = c.v;
@@ -219,6 +230,12 @@ void compare(const TimedCase& c, Tally& tally) {
   REQUIRE(mine <= earliest + tol);
   REQUIRE(got.violation->time_from == Approx(mine).margin(tol));
   REQUIRE(got.violation->time_from <= got.violation->time_to);
+  // the exact times, evaluated to 256 bits, are the bisection's to within its rounding
+  const auto& [exact_from, exact_to] = got.violation->time_exact;
+  INFO(exact_from << " .. " << exact_to);
+  const double from = got.violation->time_from, to = got.violation->time_to;
+  REQUIRE(exact_time_value(exact_from) == Approx(from).epsilon(0).margin(1e-12 * (1 + std::abs(from))));
+  REQUIRE(exact_time_value(exact_to) == Approx(to).epsilon(0).margin(1e-12 * (1 + std::abs(to))));
 }
 
 }  // namespace

@@ -268,6 +268,9 @@ TEST_CASE("a motion of several keys is split at its key times: a violation only 
   const double half = 1 / (4 * std::sqrt(2.0));
   REQUIRE(v.violation->time_from == Approx(3 - half).epsilon(1e-12));
   REQUIRE(v.violation->time_to == Approx(3 + half).epsilon(1e-12));
+  // and exactly: 3 -+ sqrt(1/32), the roots of |centre|^2 = 4 (the circle's R + r = 1 + 1)
+  REQUIRE(v.violation->time_exact.first == "3/1 - sqrt(1/32)");
+  REQUIRE(v.violation->time_exact.second == "3/1 + sqrt(1/32)");
   // robot moving through the key times on one segment: the same piece, split inside the segment
   const ValidationResult moving = judge(world, {{0, 0, 0}, {0, 0, 1}, {0, 0, 6}});
   REQUIRE(moving.violation->segment == 1);

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "contact_times.h"
 #include "rational.h"
 
 namespace psoplan {
@@ -259,6 +260,9 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
       v.obstacle = j;
       v.time_from = from, v.time_to = to;
       v.piece_exact = "[" + fraction(p->from) + ", " + fraction(p->to) + "]";
+      const auto [exact_from, exact_to] = exact_contact_times(movers[j].source->shape, r, view.relative_at(p->from),
+                                                              view.relative_at(p->to), p->from, p->to);
+      v.time_exact = {exact_from, exact_to};
       v.shortfall = decimal(p->shortfall);
       v.shortfall_exact = fraction(p->shortfall);
       result.violation = v;

@@ -33,6 +33,7 @@ json violation_json(const Violation& v, const World& w) {
     j["obstacle_name"] = w.moving_obstacles()[v.obstacle].name;
     j["time_interval"] = {v.time_from, v.time_to};
     j["piece_exact"] = v.piece_exact;
+    j["time_interval_exact"] = {v.time_exact.first, v.time_exact.second};
   }
   if (v.kind == Violation::Kind::too_fast) {
     j["segment"] = v.segment;

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "psoplan/geometry/primitives.h"
 
@@ -36,6 +37,10 @@ struct Violation {
   // judged. too_fast: [time_from, time_to] is the segment's time interval.
   double time_from = 0, time_to = 0;
   std::string piece_exact;
+  // moving_obstacle: the same two times exactly, each a fraction "p/q" or "p/q - sqrt(p/q)" /
+  // "p/q + sqrt(p/q)" (the roots of a feature's quadratic distance; among features, the earliest
+  // and latest are told apart to 256 bits)
+  std::pair<std::string, std::string> time_exact;
   // kind == obstacle, a straight segment: it enters the obstacle itself (its open interior),
   // not only the band r around it (decided exactly). `entry` is where it first does, the exact
   // point rounded to double (for a circle an irrational point, computed to 256 bits first);
