@@ -113,7 +113,9 @@ std::optional<Interval> near_edge(const Motion2& m, const QPoint& u, const QPoin
   return below_zero(l1 * l1, 2 * l0 * l1, l0 * l0 - r2 * ee, from, to);
 }
 
-bool inside(const Obstacle& o, const QPoint& p) {
+}  // namespace
+
+bool inside_shape(const Obstacle& o, const QPoint& p) {
   for (const Polygon& poly : o.polygons) {
     auto in_ring = [&](const Ring& ring) {
       std::vector<QPoint> q;
@@ -127,8 +129,6 @@ bool inside(const Obstacle& o, const QPoint& p) {
   }
   return false;
 }
-
-}  // namespace
 
 std::pair<std::string, std::string> exact_contact_times(const Obstacle& shape, double r, const QPoint& q0,
                                                         const QPoint& q1, const Q& t0, const Q& t1) {
@@ -152,7 +152,7 @@ std::pair<std::string, std::string> exact_contact_times(const Obstacle& shape, d
     ring_features(poly.outer);
     for (const Ring& h : poly.holes) ring_features(h);
   }
-  const bool in_at_start = inside(shape, q0), in_at_end = inside(shape, q1);
+  const bool in_at_start = inside_shape(shape, q0), in_at_end = inside_shape(shape, q1);
   if (!hull && !in_at_start) return {"", ""};
   std::string from = in_at_start || !hull ? fraction(t0) : hull->lo.text();
   std::string to = in_at_end || !hull ? fraction(t1) : hull->hi.text();

@@ -19,4 +19,7 @@ std::pair<std::string, std::string> exact_contact_times(const Obstacle& shape, d
                                                         const rational::QPoint& q1, const rational::Q& t0,
                                                         const rational::Q& t1);
 
+// Is p strictly inside a polygon obstacle (inside an outer ring, in none of its holes)? Exact.
+bool inside_shape(const Obstacle& shape, const rational::QPoint& p);
+
 }  // namespace psoplan

@@ -1,5 +1,7 @@
 #include "unsafe_times.h"
 
+#include "psoplan/geometry/departures.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -63,18 +65,20 @@ bool inside(const Obstacle& o, Vec p) {
 struct MotionPiece {
   double ka, kb;
   Vec at_ka, velocity;
+  MotionSpan span;  // the same exactly, from the keys (for the certificates)
   Vec offset(double t) const { return at_ka + ((std::isfinite(ka) ? t - ka : 0) * velocity); }
 };
 
 std::vector<MotionPiece> pieces_of(const Motion& m) {
   std::vector<MotionPiece> out;
-  const Vec first{m.front().dx, m.front().dy}, last{m.back().dx, m.back().dy};
-  out.push_back({-kInf, m.front().t, first, {0, 0}});
+  const Point first{m.front().dx, m.front().dy}, last{m.back().dx, m.back().dy};
+  out.push_back({-kInf, m.front().t, vec(first), {0, 0}, {-kInf, m.front().t, first, first}});
   for (std::size_t i = 0; i + 1 < m.size(); ++i) {
     const double dt = m[i + 1].t - m[i].t;
-    out.push_back({m[i].t, m[i + 1].t, {m[i].dx, m[i].dy}, {(m[i + 1].dx - m[i].dx) / dt, (m[i + 1].dy - m[i].dy) / dt}});
+    const Point p{m[i].dx, m[i].dy}, q{m[i + 1].dx, m[i + 1].dy};
+    out.push_back({m[i].t, m[i + 1].t, vec(p), {(q.x - p.x) / dt, (q.y - p.y) / dt}, {m[i].t, m[i + 1].t, p, q}});
   }
-  out.push_back({m.back().t, kInf, last, {0, 0}});
+  out.push_back({m.back().t, kInf, vec(last), {0, 0}, {m.back().t, kInf, last, last}});
   return out;
 }
 
@@ -126,8 +130,26 @@ double scale_of(const MovingObstacle& m, Point a, Point b, double r) {
   return s;
 }
 
-void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, double lo, double hi, double threshold,
-                           TimeSet& out) {
+// The departures in [lo, hi] at which the robot meets one feature, certified: the rounded
+// interval (widened by the margin) when no departure in [lo, hi] outside it meets the feature,
+// decided exactly (departures.h); the whole range when that cannot be shown. By convexity the
+// exact set is one interval, so this contains it.
+void certified(const ObstacleFeature& f, const EdgeView& view, const Departure& d, double r, double lo, double hi,
+               std::optional<TimeInterval> rounded, TimeSet& out) {
+  const MotionSpan& span = view.piece.span;
+  if (!rounded) {
+    if (!departures_clear(f, span, d, r, lo, hi)) out.push_back({lo, hi});
+    return;
+  }
+  const double widen = kUnsafeMargin * (1 + std::fabs(rounded->hi));
+  const double il = std::max(lo, rounded->lo - widen), ih = std::min(hi, rounded->hi + widen);
+  const bool shown = (il <= lo || departures_clear(f, span, d, r, lo, il)) &&
+                     (ih >= hi || departures_clear(f, span, d, r, ih, hi));
+  out.push_back(shown ? TimeInterval{il, ih} : TimeInterval{lo, hi});
+}
+
+void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, const Departure& dep, double r, double lo,
+                           double hi, double threshold, TimeSet& out) {
   const Obstacle& o = m.shape;
   if (o.kind == Obstacle::Kind::circle) {
     const Vec c = vec(o.circle.center);
@@ -135,7 +157,8 @@ void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, double
       auto [p, q] = view.relative(tau);
       return point_segment(c, p, q) - o.circle.radius;
     };
-    if (auto i = below(g, lo, hi, threshold)) out.push_back(*i);
+    const ObstacleFeature f{o.circle.center, o.circle.center, o.circle.radius};
+    certified(f, view, dep, r, lo, hi, below(g, lo, hi, threshold), out);
     return;
   }
   auto ring_edges = [&](const Ring& ring) {
@@ -145,7 +168,7 @@ void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, double
         auto [p, q] = view.relative(tau);
         return segment_segment(p, q, c, d);
       };
-      if (auto i = below(g, lo, hi, threshold)) out.push_back(*i);
+      certified({ring[k], ring[(k + 1) % ring.size()], 0}, view, dep, r, lo, hi, below(g, lo, hi, threshold), out);
     }
   };
   for (const Polygon& poly : o.polygons) {
@@ -154,15 +177,17 @@ void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, double
   }
 }
 
-// A polygon's interior: the gaps of [lo, hi] between the boundary's intervals in which the robot
-// is inside (it cannot cross the boundary within a gap, so one point decides each).
-void add_interior(const MovingObstacle& m, const EdgeView& view, double lo, double hi, TimeSet& edges) {
+// A polygon's interior: the gaps of [lo, hi] between the boundary's certified intervals in which
+// the robot is inside (it cannot cross the boundary within a gap, so one point decides each,
+// exactly).
+void add_interior(const MovingObstacle& m, const EdgeView& view, const Departure& dep, double lo, double hi,
+                  TimeSet& edges) {
   if (m.shape.kind == Obstacle::Kind::circle) return;
   const TimeSet near = merged(edges);
   double from = lo;
   auto test_gap = [&](double a, double b) {
     const double mid = std::isfinite(b) ? (a + b) / 2 : a + 1;
-    if (a < b && inside(m.shape, view.relative(mid).first)) edges.push_back({a, b});
+    if (a < b && departure_starts_inside(m.shape, view.piece.span, dep, mid)) edges.push_back({a, b});
   };
   for (const TimeInterval& i : near) {
     if (i.lo > from) test_gap(from, std::min(i.lo, hi));
@@ -260,12 +285,11 @@ TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, d
     if (!(lo <= hi) || piece_apart(m, piece, a, b, 2 * threshold)) continue;
     TimeSet here;
     const EdgeView view{vec(a), velocity, duration, piece};
-    add_feature_intervals(m, view, lo, hi, threshold, here);
-    add_interior(m, view, lo, hi, here);
+    const Departure dep{a, b, duration};
+    add_feature_intervals(m, view, dep, r, lo, hi, threshold, here);
+    add_interior(m, view, dep, lo, hi, here);
     for (TimeInterval& i : here) {
-      const double widen = kUnsafeMargin * (1 + std::fabs(i.hi));
-      i.lo = std::max(0.0, i.lo - widen);
-      i.hi = open_end && i.hi >= hi ? kInf : i.hi + widen;
+      if (open_end && i.hi >= hi) i.hi = kInf;  // the obstacle stands still after its last key
       out.push_back(i);
     }
   }

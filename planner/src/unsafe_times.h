@@ -2,10 +2,10 @@
 // Internal: when a robot moving along a straight edge (or standing still) meets a moving
 // obstacle: the departure times to avoid, for the safe-interval search (sipp_planner.cpp).
 //
-// Floating point, made conservative: the disk is grown by a margin (kUnsafeMargin of the scene's
-// scale) and each interval widened, so the sets contain the exact unsafe sets with room for
-// the doubles' rounding. The plan is judged by the exact timed test all the same (solve());
-// the margin costs at most that much arrival time.
+// Found in floating point (the disk grown by kUnsafeMargin of the scene's scale, each interval
+// widened as much) and certified exactly (departures.h): no departure outside an interval meets
+// its feature, else the whole range is unsafe. So the sets contain the exact unsafe sets; the
+// plan is judged by the exact timed test all the same (solve()).
 #include <limits>
 #include <vector>
 

@@ -1,0 +1,193 @@
+#include "psoplan/geometry/departures.h"
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/squared_distance_2.h>
+
+#include <cmath>
+#include <vector>
+
+#include "contact_times.h"
+#include "rational.h"
+
+namespace psoplan {
+namespace {
+
+// The computations below run first in interval arithmetic (CGAL::Interval_nt: a comparison it
+// cannot decide throws) and, only when that cannot decide, again in rationals: the same
+// answer, exactly, at the filter's speed for the many departures far from r.
+using IK = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
+using QK = rational::K;
+
+template <class K>
+typename K::Point_2 point_of(Point p) {
+  using FT = typename K::FT;
+  return typename K::Point_2(FT(p.x), FT(p.y));
+}
+
+// The robot seen from the obstacle as a function of (departure tau, time since departure s).
+template <class K>
+struct RelativeMotion {
+  using FT = typename K::FT;
+  using P2 = typename K::Point_2;
+  using V2 = typename K::Vector_2;
+  const MotionSpan& span;
+  const Departure& d;
+
+  V2 offset(const FT& t) const {
+    if (!std::isfinite(span.ka)) return V2(FT(span.at_kb.x), FT(span.at_kb.y));
+    if (!std::isfinite(span.kb)) return V2(FT(span.at_ka.x), FT(span.at_ka.y));
+    const FT u = (t - FT(span.ka)) / (FT(span.kb) - FT(span.ka));
+    return V2(FT(span.at_ka.x) + u * (FT(span.at_kb.x) - FT(span.at_ka.x)),
+              FT(span.at_ka.y) + u * (FT(span.at_kb.y) - FT(span.at_ka.y)));
+  }
+  P2 at(const FT& tau, const FT& s) const {
+    const P2 a = point_of<K>(d.a);
+    const P2 robot = d.duration > 0 ? a + (point_of<K>(d.b) - a) * (s / FT(d.duration)) : a;
+    return robot - offset(tau + s);
+  }
+  // the times since departure that fall in the span: [s0, s1], empty when s0 > s1
+  std::pair<FT, FT> overlap(const FT& tau) const {
+    FT s0 = 0, s1 = FT(d.duration);
+    if (std::isfinite(span.ka)) s0 = CGAL::max(s0, FT(span.ka) - tau);
+    if (std::isfinite(span.kb)) s1 = CGAL::min(s1, FT(span.kb) - tau);
+    return {s0, s1};
+  }
+};
+
+// `single`: p and q are one point (decided by the caller from doubles, not by comparing
+// intervals, which cannot tell).
+template <class K>
+typename K::FT squared_distance_to(const ObstacleFeature& f, const typename K::Point_2& p,
+                                   const typename K::Point_2& q, bool single) {
+  using S = typename K::Segment_2;
+  const auto u = point_of<K>(f.u), w = point_of<K>(f.w);
+  const bool point_feature = f.u == f.w;
+  if (single) return point_feature ? CGAL::squared_distance(p, u) : CGAL::squared_distance(p, S(u, w));
+  if (point_feature) return CGAL::squared_distance(u, S(p, q));
+  return CGAL::squared_distance(S(p, q), S(u, w));
+}
+
+template <class K>
+typename K::FT reach2(const ObstacleFeature& f, double r) {
+  using FT = typename K::FT;
+  const FT reach = FT(f.reach) + FT(r);
+  return reach * reach;
+}
+
+// The convex polygon {(tau, s): lo <= tau <= hi, 0 <= s <= duration, ka <= tau + s <= kb},
+// vertices in order (Sutherland-Hodgman on the rectangle).
+// Without `clip`, the whole rectangle: its image under the motion's formula (extended linearly
+// past the span) holds the clipped domain's, so a feature clear of it is clear of the departures.
+template <class FT>
+std::vector<std::pair<FT, FT>> departure_domain(const MotionSpan& span, const Departure& d, const FT& lo, const FT& hi,
+                                                bool clip_to_span) {
+  const FT T = FT(d.duration);
+  std::vector<std::pair<FT, FT>> poly{{lo, FT(0)}, {hi, FT(0)}, {hi, T}, {lo, T}};
+  if (!clip_to_span) return poly;
+  auto clip = [&](const FT& bound, int side) {  // keep side * (tau + s - bound) >= 0
+    std::vector<std::pair<FT, FT>> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const auto& p = poly[i];
+      const auto& q = poly[(i + 1) % poly.size()];
+      const FT fp = side * (p.first + p.second - bound), fq = side * (q.first + q.second - bound);
+      if (fp >= 0) out.push_back(p);
+      if ((fp > 0 && fq < 0) || (fp < 0 && fq > 0)) {
+        const FT u = fp / (fp - fq);
+        out.push_back({p.first + u * (q.first - p.first), p.second + u * (q.second - p.second)});
+      }
+    }
+    poly = out;
+  };
+  if (std::isfinite(span.ka)) clip(FT(span.ka), +1);
+  if (!poly.empty() && std::isfinite(span.kb)) clip(FT(span.kb), -1);
+  return poly;
+}
+
+template <class K>
+bool clears_at(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double tau) {
+  using FT = typename K::FT;
+  const RelativeMotion<K> m{span, d};
+  const FT t = FT(tau);
+  const auto [s0, s1] = m.overlap(t);
+  if (s0 > s1) return true;
+  return squared_distance_to<K>(f, m.at(t, s0), m.at(t, s1), d.duration == 0) >= reach2<K>(f, r);
+}
+
+// Standing still (duration 0): the departures are the instants of [lo, hi] in the span, and the
+// positions a segment.
+template <class K>
+bool clear_standing(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double lo,
+                    double hi) {
+  using FT = typename K::FT;
+  const double from = std::max(lo, span.ka), to = std::min(hi, span.kb);
+  if (from > to) return true;
+  const RelativeMotion<K> m{span, d};
+  return squared_distance_to<K>(f, m.at(FT(from), FT(0)), m.at(FT(to), FT(0)), from == to) >= reach2<K>(f, r);
+}
+
+template <class K>
+bool clear_over(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double lo, double hi,
+                bool clip_to_span) {
+  using FT = typename K::FT;
+  if (d.duration == 0) return clear_standing<K>(f, span, d, r, lo, hi);
+  if (lo == hi) return clears_at<K>(f, span, d, r, lo);
+  const RelativeMotion<K> m{span, d};
+  const std::vector<std::pair<FT, FT>> domain = departure_domain<FT>(span, d, FT(lo), FT(hi), clip_to_span);
+  if (domain.empty()) return true;
+  std::vector<typename K::Point_2> image;
+  for (const auto& [tau, s] : domain) image.push_back(m.at(tau, s));
+  // the feature's first point strictly inside the image (all turns one way), or an edge of the
+  // image closer than the reach: the feature meets the set of positions
+  const auto u = point_of<K>(f.u);
+  int turns = 0;
+  bool mixed = false, first = true;
+  FT least = 0;
+  for (std::size_t i = 0; i < image.size(); ++i) {
+    const auto& p = image[i];
+    const auto& q = image[(i + 1) % image.size()];
+    const int o = CGAL::orientation(p, q, u);
+    if (o != 0) mixed = mixed || (turns != 0 && o != turns), turns = o;
+    const FT dist = squared_distance_to<K>(f, p, q, false);
+    if (first || dist < least) least = dist, first = false;
+  }
+  if (turns != 0 && !mixed) return false;
+  return least >= reach2<K>(f, r);
+}
+
+// The filtered answer: intervals, then rationals when the intervals cannot decide.
+template <class F>
+bool filtered(F&& decide) {
+  try {
+    CGAL::Protect_FPU_rounding<true> rounding;
+    return decide(IK());
+  } catch (const CGAL::Uncertain_conversion_exception&) {
+  }
+  return decide(QK());
+}
+
+}  // namespace
+
+bool departure_clears(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double tau) {
+  return filtered([&](auto kernel) { return clears_at<decltype(kernel)>(f, span, d, r, tau); });
+}
+
+bool departures_clear(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double lo,
+                      double hi) {
+  // the filter on the unclipped rectangle (a superset: only its "clear" decides), then exactly
+  try {
+    CGAL::Protect_FPU_rounding<true> rounding;
+    if (clear_over<IK>(f, span, d, r, lo, hi, false)) return true;
+  } catch (const CGAL::Uncertain_conversion_exception&) {
+  }
+  return clear_over<QK>(f, span, d, r, lo, hi, true);
+}
+
+bool departure_starts_inside(const Obstacle& shape, const MotionSpan& span, const Departure& d, double tau) {
+  const RelativeMotion<QK> m{span, d};
+  const rational::Q t = rational::Q(tau);
+  const auto [s0, s1] = m.overlap(t);
+  return s0 <= s1 && inside_shape(shape, m.at(t, s0));
+}
+
+}  // namespace psoplan
