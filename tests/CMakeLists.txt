@@ -26,7 +26,8 @@ add_executable(psoplan_tests
   test_timed_validation.cpp
   test_timed_properties.cpp
   test_motion_io.cpp
-  test_moving_figures.cpp)
+  test_moving_figures.cpp
+  test_departures.cpp)
 # Tests may reach every library's internal headers (psoplan_internal: the planners, predicates,
 # the disk polygon, the Minkowski-sum check, the figures' text measure in figures/src/svg_drawing.h).
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}" PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
