@@ -1,6 +1,7 @@
-// Fuzz target: the scenario reader (JSON or polygon file), then, for small scenes, the whole
-// pipeline through World and solve: C-space, the margin escape, visibility and a small pso, and
-// the exact validator on what they return. Bad
+// Fuzz target: the scenario reader (JSON or polygon file, moving obstacles included), then, for
+// small scenes, the whole pipeline through World and solve: C-space, the margin escape,
+// visibility and a small pso (timed among moving obstacles), and the exact validator on what
+// they return. Bad
 // input must come back as InputError; a planned path the validator rejects is a bug (trap).
 #include <cstddef>
 #include <cstdint>
@@ -49,6 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const World& world = s->world;
   if (world.obstacles().size() > 8 || vertex_count(world) > 96 || world.robot_radius() > 1e6) return 0;
+  if (world.moving_obstacles().size() > 4) return 0;
   // as `plan` does: World and solve (the margin escape, planning, exact validation); a path
   // solve calls ok must also pass validate, and none may fail validation (internal_error)
   const Query query = s->query();
@@ -59,7 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const SolveOptions* how : {&visibility, &pso}) {
     const Solution r = solve(world, query, *how);
     if (r.status == SolveStatus::internal_error) __builtin_trap();  // a path the judge rejects
-    if (r.ok() && !validate(world, query, r.path).valid) __builtin_trap();
+    // (on a moving world visibility is refused, and pso's plan is timed: judged with its times)
+    const bool valid = world.has_motion() ? validate(world, query, r.timed_path).valid : validate(world, query, r.path).valid;
+    if (r.ok() && !valid) __builtin_trap();
   }
   return 0;
 }
