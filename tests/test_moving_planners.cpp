@@ -186,6 +186,31 @@ TEST_CASE("a mover that parks on the only route for ever is no path for sipp and
   }
 }
 
+TEST_CASE("no plan because a mover comes to rest on the goal: the reason names it and when") {
+  // the cart reaches the goal (10, 0) at t = 4 and stays; the robot needs 10 s to get there
+  const World w = moving_world({}, {mover(circle_obstacle(10, 8, 1), {{0, 0, 0}, {4, 0, -8}}, "cart")}, 0.5, 1);
+  for (const char* planner : {"sipp", "pso"}) {
+    SolveOptions o;
+    o.planner = planner;
+    const Solution s = solve(w, {{0, 0}, {10, 0}}, o);
+    INFO(planner << ": " << s.reason);
+    REQUIRE(s.status == SolveStatus::no_path);
+    REQUIRE_THAT(s.reason, Catch::EndsWith("; the goal: moving obstacle 0 (cart) comes to rest closer than the robot "
+                                           "radius to it at t = 4 (its last key), so a plan must arrive before"));
+  }
+  // a goal it rests beside at exactly r is reachable (touching is valid): pso gets there (its
+  // swarm starts from the static route); sipp's margin may not, but then it blames no goal
+  const World beside = moving_world({}, {mover(circle_obstacle(10, 9.5, 1), {{0, 0, 0}, {4, 0, -8}})}, 0.5, 1);
+  SolveOptions o;
+  o.planner = "pso";
+  const Solution p = solve(beside, {{0, 0}, {10, 0}}, o);
+  INFO(p.reason);
+  REQUIRE(p.ok());
+  REQUIRE(*p.arrival_time == 10);
+  o.planner = "sipp";
+  REQUIRE_THAT(solve(beside, {{0, 0}, {10, 0}}, o).reason, !Catch::Contains("the goal:"));
+}
+
 TEST_CASE("sipp plans random moving circles among static boxes, every plan exactly valid") {
   Random rnd(7);
   for (int scene = 0; scene < 12; ++scene) {

@@ -77,6 +77,23 @@ ParameterList parameters_for(const Planner& planner, const std::string& name, co
   return kept;
 }
 
+// Why a moving world may have no plan, for a no_path reason: a moving obstacle that comes to
+// rest (after its last key) closer than r to the goal, which the robot then can never reach
+// later (exact). "" when none does.
+std::string goal_taken(const World& world, Point goal) {
+  const std::vector<MovingObstacle>& moving = world.moving_obstacles();
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const double rest = motion_end(moving[i].motion);
+    if (!timed_segment_clears(moving[i], world.robot_radius(), {goal.x, goal.y, rest}, {goal.x, goal.y, rest})) {
+      char at[64];
+      std::snprintf(at, sizeof at, "%.12g", rest);
+      return "; the goal: " + world.describe_moving(i) + " comes to rest closer than the robot radius to it at t = " +
+             at + " (its last key), so a plan must arrive before";
+    }
+  }
+  return "";
+}
+
 // The planner the options name, or the reason there is none.
 std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault) {
   const PlannerRegistration* r = find_planner_registration(o.planner);
@@ -154,6 +171,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   s.timed_path = std::move(plan.timed_path);
   plan.path = timed_points(s.timed_path);
   take_plan(s, std::move(plan));
+  if (s.status == SolveStatus::no_path) s.reason += goal_taken(world, query.goal);
   if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
   s.arrival_time = arrival_time(s.timed_path);
   s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
