@@ -4,11 +4,12 @@
 // a = -beta / (2 alpha), d = (beta^2 - 4 alpha gamma) / (4 alpha^2). Its ends are clipped to the
 // piece (and an edge's to its projection interval) by exact comparisons of a ± sqrt(d) with
 // rationals; the violation's infimum is the least left end (the piece's start when the robot
-// starts inside the polygon), its supremum the greatest right end.
+// starts inside the polygon), its supremum the greatest right end, all compared exactly.
 #include "contact_times.h"
 
+#include "arc.h"
+
 #include <CGAL/Polygon_2_algorithms.h>
-#include <gmp.h>
 
 #include <optional>
 #include <utility>
@@ -18,45 +19,20 @@ namespace psoplan {
 namespace {
 using namespace rational;
 
-// a + s sqrt(d), s in {-1, 0, +1} (0: the rational a).
-struct Time {
-  Time(Q a_, Q d_ = 0, int s_ = 0) : a(std::move(a_)), d(std::move(d_)), s(s_) {}
-  Q a, d;
-  int s = 0;
-  std::string text() const {
-    if (s == 0) return fraction(a);
-    return fraction(a) + (s < 0 ? " - " : " + ") + "sqrt(" + fraction(d) + ")";
-  }
-};
+// A time a ± sqrt(d) (or a rational) is the judge's arc::Surd with b = ±1 (b = 0): compared
+// exactly, among themselves and with rationals, by arc::compare.
+using Time = arc::Surd;
 
-void value(const Time& t, mpf_t out) {
-  mpf_init2(out, 256);
-  mpf_set_q(out, t.a.mpq());
-  if (t.s == 0) return;
-  mpf_t root;
-  mpf_init2(root, 256);
-  mpf_set_q(root, t.d.mpq());
-  mpf_sqrt(root, root);
-  if (t.s < 0) mpf_sub(out, out, root);
-  else mpf_add(out, out, root);
-  mpf_clear(root);
+Time root(const Q& a, const Q& d, int side) { return Time(a, Q(side), d); }
+
+// "p/q", or "p/q - sqrt(p/q)" / "p/q + sqrt(p/q)"
+std::string text(const Time& t) {
+  if (t.rational()) return fraction(t.a);
+  return fraction(t.a) + (CGAL::sign(t.b) < 0 ? " - " : " + ") + "sqrt(" + fraction(t.d) + ")";
 }
 
-bool less(const Time& x, const Time& y) {
-  mpf_t a, b;
-  value(x, a), value(y, b);
-  const bool l = mpf_cmp(a, b) < 0;
-  mpf_clear(a), mpf_clear(b);
-  return l;
-}
-
-// The sign of x - c, exactly (c rational): x - c = u + s sqrt(d) with u = a - c.
-int compare(const Time& x, const Q& c) {
-  const Q u = x.a - c;
-  if (x.s == 0 || x.d == 0) return CGAL::sign(u);
-  if (x.s > 0) return u >= 0 ? 1 : CGAL::sign(x.d - u * u);  // sqrt(d) against -u > 0
-  return u <= 0 ? -1 : CGAL::sign(u * u - x.d);               // u > 0 against sqrt(d)
-}
+int compare(const Time& x, const Q& c) { return arc::compare(x, Time(c)); }
+bool less(const Time& x, const Time& y) { return arc::compare(x, y) < 0; }
 
 struct Interval {
   Time lo, hi;
@@ -71,7 +47,7 @@ std::optional<Interval> below_zero(const Q& alpha, const Q& beta, const Q& gamma
   const Q disc = beta * beta - 4 * alpha * gamma;
   if (disc <= 0) return std::nullopt;  // touching at one instant at most: not closer than r
   const Q a = -beta / (2 * alpha), d = disc / (4 * alpha * alpha);
-  Time lo(a, d, -1), hi(a, d, +1);
+  Time lo = root(a, d, -1), hi = root(a, d, +1);
   if (compare(hi, from) <= 0 || compare(lo, to) >= 0) return std::nullopt;
   if (compare(lo, from) < 0) lo = Time(from);
   if (compare(hi, to) > 0) hi = Time(to);
@@ -154,8 +130,8 @@ std::pair<std::string, std::string> exact_contact_times(const Obstacle& shape, d
   }
   const bool in_at_start = inside_shape(shape, q0), in_at_end = inside_shape(shape, q1);
   if (!hull && !in_at_start) return {"", ""};
-  std::string from = in_at_start || !hull ? fraction(t0) : hull->lo.text();
-  std::string to = in_at_end || !hull ? fraction(t1) : hull->hi.text();
+  std::string from = in_at_start || !hull ? fraction(t0) : text(hull->lo);
+  std::string to = in_at_end || !hull ? fraction(t1) : text(hull->hi);
   return {from, to};
 }
 

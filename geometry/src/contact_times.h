@@ -14,7 +14,7 @@ namespace psoplan {
 // written), written exactly: a fraction "p/q", or "p/q - sqrt(p/q)" / "p/q + sqrt(p/q)" (each
 // feature's distance is a quadratic in t, so its times are the roots a ± sqrt(d) of rational a,
 // d). When several features meet the robot, the earliest (latest) is chosen by comparing their
-// times to 256 bits. Call only for a piece that violates (else the strings are empty).
+// times exactly. Call only for a piece that violates (else the strings are empty).
 std::pair<std::string, std::string> exact_contact_times(const Obstacle& shape, double r, const rational::QPoint& q0,
                                                         const rational::QPoint& q1, const rational::Q& t0,
                                                         const rational::Q& t1);

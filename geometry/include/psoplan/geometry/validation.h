@@ -39,7 +39,7 @@ struct Violation {
   std::string piece_exact;
   // moving_obstacle: the same two times exactly, each a fraction "p/q" or "p/q - sqrt(p/q)" /
   // "p/q + sqrt(p/q)" (the roots of a feature's quadratic distance; among features, the earliest
-  // and latest are told apart to 256 bits)
+  // and latest chosen by exact comparison)
   std::pair<std::string, std::string> time_exact;
   // kind == obstacle, a straight segment: it enters the obstacle itself (its open interior),
   // not only the band r around it (decided exactly). `entry` is where it first does, the exact
