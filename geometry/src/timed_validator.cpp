@@ -8,7 +8,6 @@
 
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
-#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/squared_distance_2.h>
 
@@ -28,9 +27,7 @@ using I = CGAL::Interval_nt<>;
 // motion takes it (offsets between keys are convex combinations of the keys' offsets).
 struct ExactMover {
   const MovingObstacle* source = nullptr;
-  std::vector<std::vector<QPoint>> rings;  // outer rings and holes, each with its polygon index
-  std::vector<std::size_t> ring_polygon;
-  std::vector<bool> ring_is_hole;
+  std::vector<std::vector<QPoint>> rings;  // outer rings and holes
   QPoint center;
   Q reach2;  // circle: (R + r)^2
   I xlo, xhi, ylo, yhi;  // the swept box
@@ -46,8 +43,8 @@ struct ExactMover {
     } else {
       shape = {o.polygons[0].outer[0].x, o.polygons[0].outer[0].y, o.polygons[0].outer[0].x, o.polygons[0].outer[0].y};
       for (std::size_t k = 0; k < o.polygons.size(); ++k) {
-        add_ring(o.polygons[k].outer, k, false);
-        for (const Ring& h : o.polygons[k].holes) add_ring(h, k, true);
+        add_ring(o.polygons[k].outer);
+        for (const Ring& h : o.polygons[k].holes) add_ring(h);
         for (Point q : o.polygons[k].outer) extend(shape, q);
       }
     }
@@ -58,12 +55,10 @@ struct ExactMover {
     xlo = I(shape.xmin) + I(dxl) - radius, xhi = I(shape.xmax) + I(dxh) + radius;
     ylo = I(shape.ymin) + I(dyl) - radius, yhi = I(shape.ymax) + I(dyh) + radius;
   }
-  void add_ring(const Ring& ring, std::size_t polygon, bool hole) {
+  void add_ring(const Ring& ring) {
     std::vector<QPoint> q;
     for (Point p : ring) q.push_back(qpoint(p));
     rings.push_back(std::move(q));
-    ring_polygon.push_back(polygon);
-    ring_is_hole.push_back(hole);
   }
 
   // Certainly at distance >= r from the robot on the segment box [a, b], whatever the time?
@@ -72,19 +67,6 @@ struct ExactMover {
     const I gx = gap(I(std::min(a.x, b.x)), I(std::max(a.x, b.x)), xlo, xhi);
     const I gy = gap(I(std::min(a.y, b.y)), I(std::max(a.y, b.y)), ylo, yhi);
     return (gx * gx + gy * gy).inf() >= (I(r) * I(r)).sup();
-  }
-
-  bool inside(const QPoint& p) const {
-    // inside a polygon's outer ring and none of its holes (a point on a ring is at distance 0,
-    // which the distance test has decided already)
-    std::vector<int> state(source->shape.polygons.size(), 0);  // 0 unknown, 1 inside, -1 out
-    for (std::size_t k = 0; k < rings.size(); ++k) {
-      const bool in = CGAL::bounded_side_2(rings[k].begin(), rings[k].end(), p, K()) == CGAL::ON_BOUNDED_SIDE;
-      int& s = state[ring_polygon[k]];
-      if (!ring_is_hole[k]) s = in ? (s == -1 ? -1 : 1) : -1;
-      else if (in) s = -1;
-    }
-    return std::find(state.begin(), state.end(), 1) != state.end();
   }
 
   // r^2 (or (R + r)^2) minus the squared distance from segment ab (a == b: a point) to the
@@ -105,7 +87,9 @@ struct ExactMover {
         if (!least || d < *least) least = d;
       }
     if (*least < r2) return r2 - *least;
-    if (inside(a)) return r2;  // not touching the boundary: all inside, at distance 0
+    // not touching the boundary: all inside (at distance 0) or all outside, as a is (a point on
+    // a ring is at distance 0, which the distance test has decided already)
+    if (inside_shape(source->shape, a)) return r2;
     return std::nullopt;
   }
 };
