@@ -12,7 +12,9 @@
 #include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "contact_times.h"
@@ -262,6 +264,12 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
 }
 
 bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a, b, v) <= 0; }
+
+TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
+  TimedPoint next{to.x, to.y, from.t + distance(from.p(), to) / speed};
+  while (!within_speed(from, next, v)) next.t = std::nextafter(next.t, std::numeric_limits<double>::infinity());
+  return next;
+}
 
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
   const ExactMover mover(obstacle, r);

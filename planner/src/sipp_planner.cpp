@@ -202,9 +202,7 @@ class SafeIntervalSearch {
       const Point from = at(states_[chain[i + 1]].place), to = at(st.place);
       const double depart = std::max(st.departure, path.back().t);
       if (depart > path.back().t) path.push_back({from.x, from.y, depart});
-      TimedPoint next{to.x, to.y, depart + distance(from, to) / v_};
-      while (!within_speed(path.back(), next, v_)) next.t = std::nextafter(next.t, kInf);
-      path.push_back(next);
+      path.push_back(arrival_at({from.x, from.y, depart}, to, v_, v_));
     }
     return path;
   }

@@ -15,7 +15,6 @@
 namespace psoplan {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSlowest = 0.25;  // the least speed a particle may choose, as a fraction of v
 
 // A particle's genes: n line positions, then per segment (n + 1 of them) a wait in [0, 1] of
@@ -35,9 +34,7 @@ struct TimedGrid {
       const double wait = u[n + i] * max_wait;
       if (wait > 0) path.push_back({points[i].x, points[i].y, path.back().t + wait});
       const double v = speed * (kSlowest + (1 - kSlowest) * u[n + segments() + i]);
-      TimedPoint next{points[i + 1].x, points[i + 1].y, path.back().t + distance(points[i], points[i + 1]) / v};
-      while (!within_speed(path.back(), next, speed)) next.t = std::nextafter(next.t, kInf);
-      path.push_back(next);
+      path.push_back(arrival_at(path.back(), points[i + 1], v, speed));
     }
     return path;
   }
@@ -136,11 +133,7 @@ PlanResult no_guide(long long tests, bool timed_out) {
 // The route at top speed from t = 0, each time rounded up until the exact speed test holds.
 TimedPath at_top_speed(const std::vector<Point>& route, double v) {
   TimedPath path{{route[0].x, route[0].y, 0}};
-  for (std::size_t i = 1; i < route.size(); ++i) {
-    TimedPoint next{route[i].x, route[i].y, path.back().t + distance(route[i - 1], route[i]) / v};
-    while (!within_speed(path.back(), next, v)) next.t = std::nextafter(next.t, kInf);
-    path.push_back(next);
-  }
+  for (std::size_t i = 1; i < route.size(); ++i) path.push_back(arrival_at(path.back(), route[i], v, v));
   return path;
 }
 

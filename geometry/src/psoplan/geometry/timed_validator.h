@@ -31,5 +31,8 @@ bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a
 
 // Is |b - a|^2 <= v^2 (b.t - a.t)^2, exactly (the judge's speed test)?
 bool within_speed(TimedPoint a, TimedPoint b, double v);
+// `to` reached from `from` moving at `speed` (<= v): at from.t + |to - from| / speed, rounded up
+// until within_speed(from, it, v) holds, so that a planner's timed path passes the judge's test.
+TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v);
 
 }  // namespace psoplan
