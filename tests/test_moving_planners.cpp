@@ -34,11 +34,16 @@ World moving_world(std::vector<Obstacle> statics, std::vector<MovingObstacle> mo
   return World(std::move(statics), o, {}, "test", std::move(movers));
 }
 
+// The named planner's plan with its defaults.
+Solution plan_with(const char* planner, const World& w, const Query& q) {
+  SolveOptions o;
+  o.planner = planner;
+  return solve(w, q, o);
+}
+
 // sipp's plan, exactly valid by both judges (the test fails when it is not ok).
 Solution sipp_plan(const World& w, const Query& q) {
-  SolveOptions o;
-  o.planner = "sipp";
-  const Solution s = solve(w, q, o);
+  const Solution s = plan_with("sipp", w, q);
   INFO(s.reason);
   REQUIRE(s.ok());
   REQUIRE(s.validation->valid);
@@ -165,9 +170,7 @@ TEST_CASE("planners that do not take moving obstacles are refused on a moving wo
 
 TEST_CASE("a start that a mover covers at t = 0 is bad input naming the mover") {
   const World w = moving_world({}, {mover(circle_obstacle(0, 0, 1), {{0, 0, 0}, {5, 10, 0}}, "cart")}, 0.5, 1);
-  SolveOptions o;
-  o.planner = "sipp";
-  const Solution s = solve(w, {{0, 0}, {10, 5}}, o);
+  const Solution s = plan_with("sipp", w, {{0, 0}, {10, 5}});
   REQUIRE(s.status == SolveStatus::bad_input);
   REQUIRE_THAT(s.reason, Catch::Contains("start") && Catch::Contains("moving obstacle 0 (cart)"));
 }
@@ -178,9 +181,7 @@ TEST_CASE("a mover that parks on the only route for ever is no path for sipp and
   // cannot get past (it once departed at t = infinity and crashed converting it to a rational)
   const World w = moving_world({}, {mover(circle_obstacle(5, -5, 1), {{0, 0, 0}, {3, 0, 5}}, "parked")}, 0.5, 1);
   for (const char* planner : {"sipp", "pso"}) {
-    SolveOptions o;
-    o.planner = planner;
-    const Solution s = solve(w, {{0, 0}, {10, 0}}, o);
+    const Solution s = plan_with(planner, w, {{0, 0}, {10, 0}});
     INFO(planner << ": " << s.reason);
     REQUIRE(s.status == SolveStatus::no_path);
   }
@@ -190,9 +191,7 @@ TEST_CASE("no plan because a mover comes to rest on the goal: the reason names i
   // the cart reaches the goal (10, 0) at t = 4 and stays; the robot needs 10 s to get there
   const World w = moving_world({}, {mover(circle_obstacle(10, 8, 1), {{0, 0, 0}, {4, 0, -8}}, "cart")}, 0.5, 1);
   for (const char* planner : {"sipp", "pso"}) {
-    SolveOptions o;
-    o.planner = planner;
-    const Solution s = solve(w, {{0, 0}, {10, 0}}, o);
+    const Solution s = plan_with(planner, w, {{0, 0}, {10, 0}});
     INFO(planner << ": " << s.reason);
     REQUIRE(s.status == SolveStatus::no_path);
     REQUIRE_THAT(s.reason, Catch::EndsWith("; the goal: moving obstacle 0 (cart) comes to rest closer than the robot "
@@ -201,14 +200,11 @@ TEST_CASE("no plan because a mover comes to rest on the goal: the reason names i
   // a goal it rests beside at exactly r is reachable (touching is valid): pso gets there (its
   // swarm starts from the static route); sipp's margin may not, but then it blames no goal
   const World beside = moving_world({}, {mover(circle_obstacle(10, 9.5, 1), {{0, 0, 0}, {4, 0, -8}})}, 0.5, 1);
-  SolveOptions o;
-  o.planner = "pso";
-  const Solution p = solve(beside, {{0, 0}, {10, 0}}, o);
+  const Solution p = plan_with("pso", beside, {{0, 0}, {10, 0}});
   INFO(p.reason);
   REQUIRE(p.ok());
   REQUIRE(*p.arrival_time == 10);
-  o.planner = "sipp";
-  REQUIRE_THAT(solve(beside, {{0, 0}, {10, 0}}, o).reason, !Catch::Contains("the goal:"));
+  REQUIRE_THAT(plan_with("sipp", beside, {{0, 0}, {10, 0}}).reason, !Catch::Contains("the goal:"));
 }
 
 TEST_CASE("sipp plans random moving circles among static boxes, every plan exactly valid") {
