@@ -58,11 +58,15 @@ void refuse_untimed(const World& world) {
                      "LINESTRING M (x y t, ...))");
 }
 
-// The first moving obstacle closer than r to p at time t (exact), if any.
+// Is moving obstacle i closer than r to p at time t? (Exact.)
+bool covers(const World& world, std::size_t i, Point p, double t) {
+  return !timed_segment_clears(world.moving_obstacles()[i], world.robot_radius(), {p.x, p.y, t}, {p.x, p.y, t});
+}
+
+// The first moving obstacle closer than r to p at time t, if any.
 std::optional<std::size_t> moving_too_close(const World& world, Point p, double t) {
-  const std::vector<MovingObstacle>& moving = world.moving_obstacles();
-  for (std::size_t i = 0; i < moving.size(); ++i)
-    if (!timed_segment_clears(moving[i], world.robot_radius(), {p.x, p.y, t}, {p.x, p.y, t})) return i;
+  for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i)
+    if (covers(world, i, p, t)) return i;
   return std::nullopt;
 }
 
@@ -81,10 +85,9 @@ ParameterList parameters_for(const Planner& planner, const std::string& name, co
 // rest (after its last key) closer than r to the goal, which the robot then can never reach
 // later (exact). "" when none does.
 std::string goal_taken(const World& world, Point goal) {
-  const std::vector<MovingObstacle>& moving = world.moving_obstacles();
-  for (std::size_t i = 0; i < moving.size(); ++i) {
-    const double rest = motion_end(moving[i].motion);
-    if (!timed_segment_clears(moving[i], world.robot_radius(), {goal.x, goal.y, rest}, {goal.x, goal.y, rest})) {
+  for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i) {
+    const double rest = motion_end(world.moving_obstacles()[i].motion);
+    if (covers(world, i, goal, rest)) {
       char at[64];
       std::snprintf(at, sizeof at, "%.12g", rest);
       return "; the goal: " + world.describe_moving(i) + " comes to rest closer than the robot radius to it at t = " +
