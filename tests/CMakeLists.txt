@@ -6,6 +6,7 @@ add_executable(psoplan_tests
   test_cspace.cpp
   test_predicates.cpp
   test_validator.cpp
+  test_judge_index.cpp
   test_curves.cpp
   test_io.cpp
   test_problem.cpp

@@ -21,6 +21,7 @@
 #include "arc.h"
 #include "epick.h"
 #include "rational.h"
+#include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/predicates.h"
 
 namespace psoplan {
@@ -128,6 +129,53 @@ bool strictly_inside(const Polygon& polygon, Point p) {
   return true;
 }
 
+}  // namespace
+
+// The judge's spatial index (see JudgeIndex in path_validator.h): it only chooses which
+// obstacles and edges the exact tests look at, and every one it leaves out is one the loop over
+// all of them would have skipped by its box test (see the reach bounds below).
+struct PolygonIndex {
+  struct Edge {
+    Point c, d;
+    std::uint32_t ring;  // 0 the outer ring, k the k-th hole
+  };
+  std::vector<Edge> edges;
+  BoxGrid grid;
+};
+
+struct JudgeIndex::Impl {
+  const std::vector<Obstacle>* obstacles = nullptr;
+  BoxGrid reach;  // each obstacle's box grown by its circle radius
+  std::vector<std::vector<std::unique_ptr<PolygonIndex>>> polygons;  // per obstacle, per polygon (or none)
+};
+
+namespace {
+
+// Polygons with fewer edges are looped over whole: their boxes already prune well.
+constexpr std::size_t kIndexedEdges = 32;
+
+std::unique_ptr<PolygonIndex> polygon_index(const Polygon& polygon) {
+  auto index = std::make_unique<PolygonIndex>();
+  std::vector<Box> boxes;
+  auto add_ring = [&](const Ring& ring, std::uint32_t k) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point c = ring[i], d = ring[(i + 1) % ring.size()];
+      index->edges.push_back({c, d, k});
+      boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
+    }
+  };
+  add_ring(polygon.outer, 0);
+  for (std::size_t h = 0; h < polygon.holes.size(); ++h) add_ring(polygon.holes[h], static_cast<std::uint32_t>(h + 1));
+  if (index->edges.size() < kIndexedEdges) return nullptr;
+  index->grid = BoxGrid(boxes);
+  return index;
+}
+
+// The per-axis distance within which a box test `box_distance_lower_bound(...) <= prune` can
+// pass: that bound is the squared gap shrunk by (1 - 2^-50) less 2^-1000, each gap off by an
+// ulp at most, so the true gap is below sqrt(prune) (1 + 2^-48) + 2^-500.
+double reach_for(double prune) { return std::sqrt(prune) * (1 + 0x1p-40) + 0x1p-500; }
+
 template <class F>
 void for_each_edge(const Polygon& polygon, F f) {
   auto ring_edges = [&](const Ring& ring) {
@@ -196,9 +244,43 @@ struct ObstacleMinimum {
   }
 };
 
+// strictly_inside through the index: ring_side's crossings come only from edges whose y range
+// holds p.y and that reach p.x or beyond (an edge wholly left of p crosses left of it), so the
+// edges in the box [p.x, inf] x [p.y, p.y] decide each ring as ring_side over all would.
+bool strictly_inside(const Polygon& polygon, const PolygonIndex* index, Point p) {
+  if (!index) return strictly_inside(polygon, p);
+  static thread_local std::vector<signed char> side __attribute__((tls_model("initial-exec")));  // per ring: 1 in, 0 on, -1 out
+  side.assign(polygon.holes.size() + 1, -1);
+  index->grid.query({p.x, p.y, INFINITY, p.y}, [&](std::uint32_t e) {
+    const PolygonIndex::Edge& edge = index->edges[e];
+    signed char& s = side[edge.ring];
+    const Point u = edge.c, v = edge.d;
+    const bool in_box = within_segment_box(u, v, p);
+    const bool straddles = (u.y > p.y) != (v.y > p.y);
+    if (s == 0 || (!in_box && !straddles)) return;
+    const int o = orientation(u, v, p);
+    if (o == 0 && in_box) s = 0;
+    else if (straddles && (v.y > u.y ? o > 0 : o < 0)) s = -s;
+  });
+  if (side[0] != 1) return false;
+  return std::all_of(side.begin() + 1, side.end(), [](signed char s) { return s == -1; });
+}
+
+// The polygon's edges that may pass the box test against ab at `prune_above`: all of them, or
+// through the index those within reach_for(prune_above) of ab's box.
+template <class F>
+void for_each_near_edge(const Polygon& polygon, const PolygonIndex* index, Point a, Point b, double prune_above,
+                        F f) {
+  if (!index || !std::isfinite(prune_above)) return for_each_edge(polygon, f);
+  index->grid.query(grown_box(a, b, reach_for(prune_above)), [&](std::uint32_t e) {
+    f(index->edges[e].c, index->edges[e].d);
+  });
+}
+
 // Exact min squared distance from ab to a closed polygon region (0 if ab meets it), or nothing
 // when every edge's certified lower bound exceeds prune_above (it cannot lower the minimum).
-std::optional<Q> segment_polygon_distance(const Polygon& polygon, Point a, Point b,
+// The answer does not depend on the order edges come in (a minimum, and an "any meets").
+std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonIndex* index, Point a, Point b,
                                           double prune_above) {
   // Interval bounds first; the exact distance only for edges whose lower bound does not
   // exceed the smallest upper bound (one of them is the minimum). Edges that meet ab: 0.
@@ -211,7 +293,7 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, Point a, Point
   // the exact orientations of segments_meet first, in the default rounding mode; then the
   // bounds of the edges left, under one rounding-mode switch
   bool meets = false;
-  for_each_edge(polygon, [&](Point c, Point d) {
+  for_each_near_edge(polygon, index, a, b, prune_above, [&](Point c, Point d) {
     if (meets || box_distance_lower_bound(a, b, c, d) > prune_above) return;
     meets = segments_meet(a, b, c, d);
     candidates.push_back({0, c, d});
@@ -236,7 +318,7 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, Point a, Point
     Q d2 = squared_distance(a, b, e.c, e.d);
     if (!best || d2 < *best) best = d2;
   }
-  if (strictly_inside(polygon, a)) return Q(0);  // no boundary contact: all inside or all out
+  if (strictly_inside(polygon, index, a)) return Q(0);  // no boundary contact: all inside or all out
   return best;
 }
 
@@ -263,9 +345,11 @@ struct Judge {
   // whose lower bound exceeds both what obstacle i requires and this cannot decide a
   // violation, nor the reported clearance: it is skipped without exact arithmetic.
   double clearance_upper = std::numeric_limits<double>::infinity();
+  const JudgeIndex::Impl* index = nullptr;  // made for these obstacles, or none
 
-  Judge(const std::vector<Obstacle>& o, double radius)
+  Judge(const std::vector<Obstacle>& o, double radius, const JudgeIndex* judge_index = nullptr)
       : obstacles(o), r(radius), minimum(o.size()), entered(o.size(), false) {
+    if (judge_index && judge_index->impl().obstacles == &o) index = &judge_index->impl();
     prune.resize(o.size());
     for (std::size_t i = 0; i < o.size(); ++i) {
       if (is_circle(i)) {
@@ -323,8 +407,9 @@ struct Judge {
     }
     std::optional<Q> best;
     bool in = false;
-    for (const Polygon& p : o.polygons) {
-      std::optional<Q> d = segment_polygon_distance(p, a, b, prune);
+    for (std::size_t k = 0; k < o.polygons.size(); ++k) {
+      const Polygon& p = o.polygons[k];
+      std::optional<Q> d = segment_polygon_distance(p, index ? index->polygons[i][k].get() : nullptr, a, b, prune);
       if (!d) continue;
       if (r == 0 && *d == 0) in = in || enters(p, a, b);
       if (!best || *d < *best) best = d;
@@ -333,6 +418,25 @@ struct Judge {
     offer(i, *best);
     entered[i] = entered[i] || in;
     return r == 0 ? in : *best < required(i);
+  }
+
+  // f(i), in ascending i, for every obstacle whose box test against ab may pass: all of them,
+  // or through the index those whose reach box (grown by the circle radius R) lies within
+  // max(r, clearance_upper) of ab's box. Why that is enough: prune_above(i) is at most
+  // (max(r, clearance_upper) + R)^2 rounded up, so a pass means a per-axis gap to obstacle i's
+  // box below (max(r, clearance_upper) + R)(1 + 2^-48) + 2^-500 (see reach_for).
+  template <class F>
+  void for_each_near_obstacle(Point a, Point b, F f) {
+    if (!index || !std::isfinite(clearance_upper)) {
+      for (std::size_t i = 0; i < obstacles.size(); ++i) f(i);
+      return;
+    }
+    static thread_local std::vector<std::uint32_t> near __attribute__((tls_model("initial-exec")));
+    near.clear();
+    const double reach = std::max(r, clearance_upper) * (1 + 0x1p-40) + 0x1p-500;
+    index->reach.query(grown_box(a, b, reach), [&](std::uint32_t i) { near.push_back(i); });
+    std::sort(near.begin(), near.end());  // the order of the loop over all: the same verdicts
+    for (std::uint32_t i : near) f(i);
   }
 
   double clearance(std::size_t i) const {
@@ -548,12 +652,13 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   if (problem.bounds && !first) first = bounds_violation(*problem.bounds, problem.robot_radius, path);
 
   const std::vector<Obstacle>& obstacles = *problem.obstacles;
-  Judge judge(obstacles, problem.robot_radius);
+  Judge judge(obstacles, problem.robot_radius, problem.index);
   const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
   for (std::size_t s = 0; s < segments; ++s) {
     Point a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
-    for (std::size_t i = 0; i < obstacles.size(); ++i)
+    judge.for_each_near_obstacle(a, b, [&](std::size_t i) {
       if (judge.check(i, a, b)) take_segment_violation(first, judge, s, i, a, b);
+    });
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i)
     if (judge.minimum[i].known) take_clearance(result, judge.clearance(i));
@@ -785,6 +890,30 @@ ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPa
   result.valid = !first;
   return result;
 }
+
+JudgeIndex::JudgeIndex(const std::vector<Obstacle>& obstacles) : impl_(std::make_unique<Impl>()) {
+  impl_->obstacles = &obstacles;
+  std::vector<Box> reach;
+  for (const Obstacle& o : obstacles) {
+    impl_->polygons.emplace_back();
+    if (o.kind == Obstacle::Kind::circle) {
+      // grown by R (1 + 2^-40) and rounded outwards: see Judge::for_each_near_obstacle
+      const Point c = o.circle.center;
+      const double R = o.circle.radius * (1 + 0x1p-40);
+      reach.push_back(grown_box(c, c, R));
+      continue;
+    }
+    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const Polygon& p : o.polygons) {
+      for (Point q : p.outer) extend(b, q);
+      impl_->polygons.back().push_back(polygon_index(p));
+    }
+    reach.push_back(b);
+  }
+  impl_->reach = BoxGrid(reach);
+}
+
+JudgeIndex::~JudgeIndex() = default;
 
 }  // namespace psoplan
 

@@ -8,6 +8,7 @@
 
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
+#include "psoplan/geometry/world_index.h"
 
 namespace psoplan {
 namespace {
@@ -59,7 +60,15 @@ struct World::Impl {
   WorldOptions options;
   mutable std::once_flag built;
   mutable std::optional<ConfigurationSpace> cspace;
+  mutable std::once_flag indexed;
+  mutable std::unique_ptr<JudgeIndex> judge_index;  // of `obstacles`, on the first validation
 };
+
+const JudgeIndex& judge_index_of(const World& world) {
+  const World::Impl& w = *world.impl_;
+  std::call_once(w.indexed, [&] { w.judge_index = std::make_unique<JudgeIndex>(w.obstacles); });
+  return *w.judge_index;
+}
 
 World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::vector<std::string> names,
              std::string source, std::vector<MovingObstacle> moving)

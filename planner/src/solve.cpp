@@ -6,6 +6,7 @@
 #include "psoplan/geometry/errors.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/timed_validator.h"
+#include "psoplan/geometry/world_index.h"
 #include "psoplan/planner/margin_escape_plan.h"
 #include "psoplan/planner/planner.h"
 
@@ -14,7 +15,7 @@ namespace {
 
 ValidationProblem truth(const World& world, const Query& q) {
   const WorldOptions& o = world.options();
-  return {&world.obstacles(), o.robot_radius, o.bounds, q.start, q.goal};
+  return {&world.obstacles(), o.robot_radius, o.bounds, q.start, q.goal, &judge_index_of(world)};
 }
 
 Solution refused(Solution s, SolveStatus status, std::string message) {

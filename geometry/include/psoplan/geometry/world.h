@@ -16,6 +16,8 @@
 
 namespace psoplan {
 
+class JudgeIndex;  // internal: the exact judge's spatial index of the obstacles
+
 struct WorldOptions {
   double robot_radius = 0;    // r >= 0, finite, at most 1e150
   std::optional<Box> bounds;  // the whole robot disk must stay inside
@@ -74,6 +76,7 @@ class World {
   std::string endpoint_fault(Point p) const;
 
  private:
+  friend const JudgeIndex& judge_index_of(const World& world);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -3,6 +3,7 @@
 // squared distances compared with r^2 in rational arithmetic. Touching at exactly r is valid.
 // Internal (not installed): programs call validate() in solve.h.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,11 +13,30 @@
 
 namespace psoplan {
 
+// A spatial index of obstacles and of their long polygons' edges, for validate_path: with it, a
+// segment is tested only against what lies near it, with the same verdict, clearance and
+// violation as the test against every obstacle (path_validator.cpp says why). Made from the
+// obstacles as written (not the C-space), once per obstacle list: a World keeps one
+// (judge_index_of, world_index.h). The obstacles must outlive it unchanged.
+class JudgeIndex {
+ public:
+  explicit JudgeIndex(const std::vector<Obstacle>& obstacles);
+  ~JudgeIndex();
+  JudgeIndex(const JudgeIndex&) = delete;
+  JudgeIndex& operator=(const JudgeIndex&) = delete;
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 struct ValidationProblem {
   const std::vector<Obstacle>* obstacles = nullptr;
   double robot_radius = 0;
   std::optional<Box> bounds;
   Point start, goal;
+  const JudgeIndex* index = nullptr;  // of *obstacles, or none (then every obstacle is looked at)
 };
 
 ValidationResult validate_path(const ValidationProblem& problem, const std::vector<Point>& path);

@@ -1,0 +1,166 @@
+// The exact judge's spatial index (JudgeIndex, BoxGrid) against the loop over every obstacle
+// and edge: two strategies for one verdict, which must agree in every field, bit for bit.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "psoplan/geometry/box_grid.h"
+#include "psoplan/geometry/path_validator.h"
+#include "scene_helpers.h"
+
+using namespace psoplan;
+using namespace psoplan::test;
+
+namespace {
+
+// A frame: a square ring of side 2 * half with `holes` square holes in a row, every edge cut
+// into `cuts` collinear pieces (so the polygon has hundreds of edges, like a game map's frame).
+Obstacle frame(double half, int holes, int cuts) {
+  auto cut_ring = [&](std::vector<Point> corners) {
+    Ring ring;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const Point a = corners[k], b = corners[(k + 1) % corners.size()];
+      for (int i = 0; i < cuts; ++i) ring.push_back({a.x + (b.x - a.x) * i / cuts, a.y + (b.y - a.y) * i / cuts});
+    }
+    return ring;
+  };
+  Ring outer = cut_ring({{-half, -half}, {half, -half}, {half, half}, {-half, half}});
+  std::vector<Ring> hole_rings;
+  const double w = 2 * half / (holes + 1);
+  for (int h = 0; h < holes; ++h) {
+    const double x0 = -half + w * (h + 0.5), x1 = x0 + 0.8 * w, y0 = -half + 0.1 * w, y1 = half - 0.1 * w;
+    hole_rings.push_back(cut_ring({{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}));  // clockwise
+  }
+  return polygon_obstacle(outer, hole_rings);
+}
+
+void require_same(const ValidationResult& a, const ValidationResult& b) {
+  REQUIRE(a.valid == b.valid);
+  REQUIRE(a.has_clearance == b.has_clearance);
+  if (a.has_clearance) REQUIRE(std::memcmp(&a.clearance, &b.clearance, sizeof(double)) == 0);
+  REQUIRE(a.length == b.length);
+  REQUIRE(a.violation.has_value() == b.violation.has_value());
+  if (!a.violation) return;
+  const Violation &u = *a.violation, &v = *b.violation;
+  REQUIRE(u.kind == v.kind);
+  REQUIRE(u.segment == v.segment);
+  REQUIRE(u.obstacle == v.obstacle);
+  REQUIRE(u.shortfall_exact == v.shortfall_exact);
+  REQUIRE(u.crosses == v.crosses);
+  REQUIRE(u.entry == v.entry);
+}
+
+// A random polyline in `room`; every third vertex snapped to r from the room's left wall, so
+// segments run at exactly r, a hair closer or a hair farther.
+std::vector<Point> random_path(Random& rnd, const Box& room, double r, int vertices) {
+  std::vector<Point> path;
+  for (int k = 0; k < vertices; ++k) {
+    Point p{rnd.uniform(room.xmin, room.xmax), rnd.uniform(room.ymin, room.ymax)};
+    if (k % 3 == 2) {
+      p.x = room.xmin + r;
+      const int nudge = static_cast<int>(rnd.uniform(0, 3));
+      if (nudge == 1) p.x = std::nextafter(p.x, -INFINITY);
+      if (nudge == 2) p.x = std::nextafter(p.x, INFINITY);
+    }
+    path.push_back(p);
+  }
+  return path;
+}
+
+// The middle of the frame's second hole.
+double x_in_room(double half) {
+  const double w = 2 * half / 6;
+  return -half + w * 1.9;
+}
+
+}  // namespace
+
+TEST_CASE("box grid: every box that meets a query is reported, once", "[judge_index]") {
+  Random rnd(7);
+  std::vector<Box> boxes;
+  for (int i = 0; i < 400; ++i) {
+    const double x = rnd.uniform(-50, 50), y = rnd.uniform(-50, 50);
+    const double w = i % 10 == 0 ? rnd.uniform(0, 80) : rnd.uniform(0, 2), h = i % 7 == 0 ? 0 : rnd.uniform(0, 2);
+    boxes.push_back({x, y, x + w, y + h});
+  }
+  boxes.push_back({-INFINITY, 3, INFINITY, 3});  // unbounded along x
+  const BoxGrid grid(boxes);
+  for (int q = 0; q < 500; ++q) {
+    const double x = rnd.uniform(-70, 70), y = rnd.uniform(-70, 70), w = rnd.uniform(0, q % 50 == 0 ? 150 : 3);
+    const Box query{x, y, x + w, q % 5 == 0 ? INFINITY : y + w};
+    std::multiset<std::uint32_t> reported;
+    grid.query(query, [&](std::uint32_t i) { reported.insert(i); });
+    for (std::uint32_t i : reported) REQUIRE(reported.count(i) == 1);
+    for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+      const Box& b = boxes[i];
+      const bool meets = b.xmin <= query.xmax && query.xmin <= b.xmax && b.ymin <= query.ymax && query.ymin <= b.ymax;
+      if (meets) REQUIRE(reported.count(i) == 1);
+    }
+  }
+}
+
+TEST_CASE("the indexed judge gives the full loop's verdict, clearance and violation", "[judge_index]") {
+  const double half = 20;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    Random rnd(seed);
+    std::vector<Obstacle> obs{frame(half, 5, 16)};
+    for (const Obstacle& o : random_obstacles(rnd, 30, -half + 2, half - 2, 0.2, 1.5)) obs.push_back(o);
+    obs.push_back(circle_obstacle(0, 0, 6));  // a large circle: its reach box is grown by R
+    obs.push_back(circle_obstacle(x_in_room(half), 0, 0.5));
+    const JudgeIndex index(obs);
+    // the whole square (paths that cross the frame), and the frame's second hole (a room)
+    const double w = 2 * half / 6, x0 = -half + w * 1.5;
+    const Box square{-half, -half, half, half}, room{x0, -half + 0.1 * w, x0 + 0.8 * w, half - 0.1 * w};
+    for (double r : {0.0, 0.25, 1.0}) {
+      for (int k = 0; k < 60; ++k) {
+        const std::vector<Point> path = random_path(rnd, k % 2 ? room : square, r, 3 + k % 9);
+        ValidationProblem plain{&obs, r, std::nullopt, path.front(), path.back()};
+        ValidationProblem indexed = plain;
+        indexed.index = &index;
+        const ValidationResult a = validate_path(plain, path), b = validate_path(indexed, path);
+        require_same(a, b);
+      }
+    }
+  }
+}
+
+TEST_CASE("the indexed judge on a path that keeps exactly r from a long wall", "[judge_index]") {
+  const double half = 20, r = 0.25;
+  const std::vector<Obstacle> obs{frame(half, 3, 128)};
+  const JudgeIndex index(obs);
+  // inside the first hole (x from -15 to -7, y from -19 to 19), along its left wall at exactly
+  // r; then one ulp closer in the middle
+  const double x = -15 + r;
+  std::vector<Point> touching, closer;
+  for (int i = 0; i <= 60; ++i) touching.push_back({x, -18 + i * 0.6});
+  closer = touching;
+  closer[30].x = std::nextafter(x, -INFINITY);
+  // a staircase towards the wall: each step sets a new minimum a little below the last, which
+  // an index that looked less far than the judge's pruning bound would miss
+  std::vector<Point> stairs;
+  for (int i = 0; i <= 30; ++i) {
+    const double d = r + (30 - i) * 0.125;
+    stairs.push_back({-15 + d, -18 + i * 1.0});
+    stairs.push_back({-15 + d, -17.5 + i * 1.0});
+  }
+  // one step: 3.5 from the wall, then 2.5 (the edges within the pruning bound, not half of it)
+  const std::vector<Point> step{{-11.5, -10}, {-11.5, -5}, {-12.5, 0}, {-12.5, 5}};
+  for (const auto& [path, valid] :
+       {std::pair{touching, true}, std::pair{closer, false}, std::pair{stairs, true}, std::pair{step, true}}) {
+    ValidationProblem plain{&obs, r, std::nullopt, path.front(), path.back()};
+    ValidationProblem indexed = plain;
+    indexed.index = &index;
+    const ValidationResult a = validate_path(plain, path), b = validate_path(indexed, path);
+    REQUIRE(b.valid == valid);
+    require_same(a, b);
+  }
+}
+
+TEST_CASE("an index made for other obstacles is not used", "[judge_index]") {
+  const std::vector<Obstacle> obs{square_obstacle(0, 0, 1, 1)}, other{square_obstacle(5, 5, 6, 6)};
+  const JudgeIndex index(other);
+  const std::vector<Point> path{{-1, 0.5}, {2, 0.5}};
+  ValidationProblem p{&obs, 0.1, std::nullopt, path.front(), path.back(), &index};
+  REQUIRE_FALSE(validate_path(p, path).valid);
+}
