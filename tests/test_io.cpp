@@ -1,5 +1,7 @@
 // Reading scenarios, polygon files and paths: strict, with one-line errors naming the fault.
 #include <catch2/catch.hpp>
+#include <cstring>
+#include <random>
 #include <cstdio>
 #include <fstream>
 
@@ -220,4 +222,26 @@ TEST_CASE("GeoJSON given as a scenario is read as its obstacles", "[scenario][ge
     const ValidationResult straight = validate_path({&t.world.obstacles(), 0.1, std::nullopt, {0, 0}, {3, 3}}, {{0, 0}, {3, 3}});
     REQUIRE_FALSE(straight.valid);  // the wall is there
   }
+}
+
+TEST_CASE("WKT numbers are printf %.17g character for character", "[io][wkt]") {
+  // format_linestring prints with std::to_chars: the same text as printf's %.17g, on doubles
+  // of every magnitude (random bit patterns: subnormals, huge, negative, integers)
+  std::mt19937_64 bits(25);
+  std::vector<Point> path;
+  for (int i = 0; i < 4000; ++i) {
+    double v;
+    const std::uint64_t b = bits();
+    std::memcpy(&v, &b, sizeof v);
+    if (!std::isfinite(v)) v = static_cast<double>(b % 100000) / 8;  // integers and dyadics too
+    path.push_back({v, i % 7 == 0 ? -0.0 : std::ldexp(1.0, i % 60 - 30) / 3});
+  }
+  std::string expected = "LINESTRING(";
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    char x[40], y[40];
+    std::snprintf(x, sizeof x, "%.17g", path[i].x);
+    std::snprintf(y, sizeof y, "%.17g", path[i].y);
+    expected += (i ? ", " : "") + std::string(x) + " " + y;
+  }
+  REQUIRE(format_linestring(path) == expected + ")\n");
 }

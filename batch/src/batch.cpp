@@ -20,6 +20,7 @@
 #include "psoplan/io/batch_input.h"
 #include "psoplan/io/files.h"
 #include "psoplan/io/report.h"
+#include "psoplan/io/report_json.h"
 #include "psoplan/io/same_file.h"
 #include "psoplan/io/wkt.h"
 #include "psoplan/io/world_io.h"
@@ -34,6 +35,7 @@ using Clock = std::chrono::steady_clock;
 
 struct ItemResult {
   std::string line;  // one results.jsonl line, newline included
+  nlohmann::json brief;  // what the tally and the results file take from it (index, status, times, gap)
   std::vector<std::pair<std::string, std::string>> files;
   std::exception_ptr failure;  // what escaped the item's planning instead (a bug)
 };
@@ -132,6 +134,8 @@ class BatchRunner {
     }
     line["input_hash"] = input_hash;
     r.line = line.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+    for (const char* key : {"index", "status", "time_ms", "gap"})
+      if (line.contains(key)) r.brief[key] = std::move(line[key]);
     return r;
   }
 
@@ -198,7 +202,7 @@ class BatchRunner {
     report.id = item.id;
     report.index = item.index;
     report.columns = item.columns;
-    json line = json::parse(plan_report_json(report, true));
+    json line = plan_report_object(report);
     const fs::path base = fs::path(o_.out_dir) / item.name;
     const bool valid = sol.validation && sol.validation->valid;
     if (valid) {
@@ -619,9 +623,8 @@ BatchSummary run_batch(const BatchOptions& o) {
     } catch (const OutputError& e) {
       output_error = e.what();
     }
-    const json j = json::parse(r.line);
-    file.append(r.line, j["index"].get<std::size_t>());
-    tally.add(j);
+    file.append(r.line, r.brief["index"].get<std::size_t>());
+    tally.add(r.brief);
     if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
   });
   for (const std::string& f : runner.unused_prepared())

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
+#include "psoplan/io/report_json.h"
 #include "psoplan/io/wkt.h"
 
 namespace psoplan {
@@ -89,7 +90,9 @@ std::string solution_path_wkt(const Solution& sol, const World& world) {
   return sol.curve.empty() ? format_linestring(sol.path) : format_curve(sol.curve);
 }
 
-std::string plan_report_json(const PlanReport& r, bool one_line) {
+std::string plan_report_json(const PlanReport& r, bool one_line) { return dump(plan_report_object(r), one_line); }
+
+json plan_report_object(const PlanReport& r) {
   const Solution& sol = *r.solution;
   const ConfigurationSpace& cs = r.world->cspace();
   json params = json::object();
@@ -141,7 +144,7 @@ std::string plan_report_json(const PlanReport& r, bool one_line) {
   if (!r.id.empty()) j["id"] = r.id;
   if (r.index) j["index"] = *r.index;
   if (!r.columns.empty()) j["columns"] = columns_json(r.columns);
-  return dump(j, one_line);
+  return j;
 }
 
 std::string validation_report_json(const std::string& name, const World& world, const std::string& path_file,

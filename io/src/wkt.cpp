@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -377,10 +378,18 @@ class Reader {
   Dropped dropped_;
 };
 
-std::string format_number(double v) {
+// %.17g (every double round-trips), by std::to_chars: the same characters as printf's (the
+// standard defines it so), several times faster on paths of thousands of vertices.
+void append_number(std::string& out, double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  out.append(buf, r.ptr);
+}
+
+std::string format_number(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
 }
 
 void format_ring(std::ostringstream& o, const Ring& ring) {
@@ -581,12 +590,16 @@ std::vector<Point> parse_linestring(std::string_view text, std::vector<std::stri
 }
 
 std::string format_linestring(const std::vector<Point>& path) {
-  std::ostringstream o;
-  o << "LINESTRING(";
-  for (std::size_t i = 0; i < path.size(); ++i)
-    o << (i ? ", " : "") << format_number(path[i].x) << ' ' << format_number(path[i].y);
-  o << ")\n";
-  return o.str();
+  std::string o = "LINESTRING(";
+  o.reserve(24 * path.size() + 16);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i) o += ", ";
+    append_number(o, path[i].x);
+    o += ' ';
+    append_number(o, path[i].y);
+  }
+  o += ")\n";
+  return o;
 }
 
 std::string format_timed_linestring(const TimedPath& path) {
