@@ -164,3 +164,22 @@ TEST_CASE("an index made for other obstacles is not used", "[judge_index]") {
   ValidationProblem p{&obs, 0.1, std::nullopt, path.front(), path.back(), &index};
   REQUIRE_FALSE(validate_path(p, path).valid);
 }
+
+TEST_CASE("obstacle_too_close through the index names the same obstacle", "[judge_index]") {
+  Random rnd(11);
+  const double half = 20;
+  std::vector<Obstacle> obs{frame(half, 5, 16)};
+  for (const Obstacle& o : random_obstacles(rnd, 40, -half + 2, half - 2, 0.2, 1.5)) obs.push_back(o);
+  const JudgeIndex index(obs);
+  int too_close = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Point p{rnd.uniform(-half, half), rnd.uniform(-half, half)};
+    if (k % 4 == 0) p.x = -half + 2 * half / 6 * 0.5 + 0.25;  // exactly r from a hole's left wall
+    for (double r : {0.0, 0.25}) {
+      const auto plain = obstacle_too_close(obs, r, p), indexed = obstacle_too_close(obs, r, p, &index);
+      REQUIRE(plain == indexed);
+      too_close += plain.has_value();
+    }
+  }
+  REQUIRE(too_close > 100);  // both kinds of answer were asked
+}

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/prepared_world.h"
 #include "psoplan/planner.h"
@@ -120,7 +121,8 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
     REQUIRE(message_of(same, "POLYGON((0 0, 1 0, 1 1, 0 0))").find("w.world: header: not a psoplan prepared world") == 0);
     std::string later = bytes;
     later[std::string("psoplan prepared world\n").size() + 4] = 1;  // the version field
-    REQUIRE(message_of(same, later).find("w.world: version: 1, this psoplan reads version 2") == 0);
+    REQUIRE(message_of(same, later).find("w.world: version: 1, this psoplan reads version " +
+                                         std::to_string(kPreparedWorldVersion)) == 0);
     // refused above, so its C-space is still to come: the file is taken now
     REQUIRE(message_of(same, bytes).empty());
   }
@@ -129,4 +131,44 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
     built.cspace();
     REQUIRE(message_of(built, bytes) == "w.world: world: this world's C-space was built already");
   }
+}
+
+TEST_CASE("a prepared world's tested tangents: the same routes, no tangent tested again", "[prepared]") {
+  Random rnd(5);
+  WorldOptions o;
+  o.robot_radius = 0.1;
+  const std::vector<Obstacle> obs = random_obstacles(rnd, 25, 1, 19, 0.3, 1.2);
+  World built(obs, o), loaded(obs, o);
+  load_prepared_world_bytes(loaded, prepared_world_bytes(built), "w.world");
+  REQUIRE(tangent_graph_of(loaded.cspace()).free_tangents(0, 1) != nullptr);  // searched as prepared
+  REQUIRE(tangent_graph_of(built.cspace()).free_tangents(0, 1) == nullptr);   // searched lazily
+  SolveOptions how;
+  how.planner = "visibility";
+  int ok = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Query q{{rnd.uniform(0, 20), rnd.uniform(0, 20)}, {rnd.uniform(0, 20), rnd.uniform(0, 20)}};
+    const Solution x = solve(built, q, how), y = solve(loaded, q, how);
+    REQUIRE(x.status == y.status);
+    REQUIRE(x.path == y.path);
+    if (!x.ok()) continue;
+    ++ok;
+    REQUIRE(y.validation->valid);
+  }
+  REQUIRE(ok > 20);
+}
+
+TEST_CASE("tangent ids that name no tangent of the graph are refused", "[prepared]") {
+  World w = world(0.15);
+  std::string bytes = w.cspace().tangents_bytes(1);
+  REQUIRE(bytes.size() > 12);
+  ConfigurationSpace fine = ConfigurationSpace::from_cells_bytes(w.obstacles(), w.cspace_options(), w.cspace().cells_bytes());
+  REQUIRE_NOTHROW(fine.adopt_tangents_bytes(bytes));
+  // the last list's last id made another circle's
+  const std::uint32_t bogus = 0xfffffff0u;
+  std::memcpy(bytes.data() + bytes.size() - 4, &bogus, 4);
+  ConfigurationSpace damaged = ConfigurationSpace::from_cells_bytes(w.obstacles(), w.cspace_options(), w.cspace().cells_bytes());
+  REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(bytes), std::invalid_argument);
+  REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(bytes.substr(0, bytes.size() - 2)), std::invalid_argument);
+  // the k-gon model searches no tangents: nothing to keep
+  REQUIRE(world(0.15, CSpaceModel::kgon).cspace().tangents_bytes(1).empty());
 }

@@ -217,6 +217,7 @@ struct ConfigurationSpace::Impl {
 
   mutable std::once_flag union_once, disk_once, corners_once, graph_once, tangent_once[2];
   mutable std::unique_ptr<TangentGraph> tangents[2];
+  std::vector<std::vector<std::uint32_t>> free_tangents;  // adopted, for the grown graph on its creation
   mutable std::vector<ConfigurationSpace::Corner> corners;
   mutable std::unique_ptr<CornerGraph> graph;
   mutable std::vector<Polygon> exact_union;
@@ -471,8 +472,59 @@ const TangentGraph& CSpaceGraphs::tangent_graph(const ConfigurationSpace& cs, bo
     impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
         disk_circles(impl_->obstacles, pieces, impl_->options.robot_radius, inflation, impl_->free_box),
         [impl](Point a, Point b, const DiskCircle* round) { return impl->segment_free(a, b, round); });
+    if (!exact_radius && !impl_->free_tangents.empty()) {
+      impl_->tangents[0]->adopt_free_partners(impl_->free_tangents);
+      impl_->free_tangents = {};
+    }
   });
   return *impl_->tangents[exact_radius];
+}
+
+namespace {
+
+bool searches_tangents(const std::vector<Obstacle>& obstacles, const CSpaceOptions& o) {
+  if (o.cspace != CSpaceModel::disk) return false;
+  return o.robot_radius > 0 || std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& ob) {
+           return ob.kind == Obstacle::Kind::circle;
+         });
+}
+
+}  // namespace
+
+std::string ConfigurationSpace::tangents_bytes(unsigned threads) const {
+  if (!searches_tangents(impl_->obstacles, impl_->options)) return "";
+  const TangentGraph& graph = tangent_graph_of(*this);
+  std::vector<std::vector<std::uint32_t>> free = graph.free_partner_ids(threads);
+  std::string bytes;
+  auto raw = [&](std::uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  raw(static_cast<std::uint32_t>(free.size()));
+  for (const std::vector<std::uint32_t>& list : free) {
+    raw(static_cast<std::uint32_t>(list.size()));
+    for (std::uint32_t id : list) raw(id);
+  }
+  return bytes;
+}
+
+void ConfigurationSpace::adopt_tangents_bytes(std::string_view bytes) {
+  if (bytes.empty()) return;
+  std::size_t at = 0;
+  auto raw = [&] {
+    if (bytes.size() - at < 4) throw std::invalid_argument("tangents: truncated");
+    std::uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    at += 4;
+    return v;
+  };
+  std::vector<std::vector<std::uint32_t>> free(raw());
+  for (std::vector<std::uint32_t>& list : free) {
+    const std::uint32_t n = raw();
+    if (n > (bytes.size() - at) / 4) throw std::invalid_argument("tangents: a count beyond the bytes left");
+    list.resize(n);
+    for (std::uint32_t& id : list) id = raw();
+  }
+  if (at != bytes.size()) throw std::invalid_argument("tangents: bytes left over");
+  impl_->free_tangents = std::move(free);
+  tangent_graph_of(*this);  // made now, taking them: ids that name no tangent are refused here
 }
 
 const std::vector<Polygon>& ConfigurationSpace::exact_union() const {

@@ -346,6 +346,9 @@ struct Judge {
   // violation, nor the reported clearance: it is skipped without exact arithmetic.
   double clearance_upper = std::numeric_limits<double>::infinity();
   const JudgeIndex::Impl* index = nullptr;  // made for these obstacles, or none
+  // Only the verdict is asked (obstacle_too_close): nothing beyond what obstacle i requires can
+  // change it, so the pruning bound is at most that, however far the clearance is.
+  bool verdict_only = false;
 
   Judge(const std::vector<Obstacle>& o, double radius, const JudgeIndex* judge_index = nullptr)
       : obstacles(o), r(radius), minimum(o.size()), entered(o.size(), false) {
@@ -383,6 +386,7 @@ struct Judge {
       const I reach = I(clearance_upper) + I(circle_radius(i));
       const double global = std::isfinite(clearance_upper) ? CGAL::square(reach).sup() : clearance_upper;
       p = {clearance_upper, minimum[i].upper, std::min(minimum[i].upper, std::max(required_upper[i], global))};
+      if (verdict_only) p.value = std::min(p.value, required_upper[i]);
     }
     return p.value;
   }
@@ -427,13 +431,18 @@ struct Judge {
   // box below (max(r, clearance_upper) + R)(1 + 2^-48) + 2^-500 (see reach_for).
   template <class F>
   void for_each_near_obstacle(Point a, Point b, F f) {
-    if (!index || !std::isfinite(clearance_upper)) {
+    for_each_obstacle_within(std::max(r, clearance_upper), a, b, f);
+  }
+  // The same for every obstacle whose (R +) `within` may reach ab's box.
+  template <class F>
+  void for_each_obstacle_within(double within, Point a, Point b, F f) {
+    if (!index || !std::isfinite(within)) {
       for (std::size_t i = 0; i < obstacles.size(); ++i) f(i);
       return;
     }
     static thread_local std::vector<std::uint32_t> near __attribute__((tls_model("initial-exec")));
     near.clear();
-    const double reach = std::max(r, clearance_upper) * (1 + 0x1p-40) + 0x1p-500;
+    const double reach = within * (1 + 0x1p-40) + 0x1p-500;
     index->reach.query(grown_box(a, b, reach), [&](std::uint32_t i) { near.push_back(i); });
     std::sort(near.begin(), near.end());  // the order of the loop over all: the same verdicts
     for (std::uint32_t i : near) f(i);
@@ -667,12 +676,17 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   return result;
 }
 
-std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles,
-                                              double robot_radius, Point p) {
-  Judge judge(obstacles, robot_radius);
-  for (std::size_t i = 0; i < obstacles.size(); ++i)
-    if (judge.check(i, p, p)) return i;
-  return std::nullopt;
+std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles, double robot_radius, Point p,
+                                              const JudgeIndex* index) {
+  // check() finds every distance below R + r (prune_above(i) >= its required(i) while i has
+  // no minimum yet), so the obstacles within r of p (grown by R) are all that can be too close
+  Judge judge(obstacles, robot_radius, index);
+  judge.verdict_only = true;
+  std::optional<std::size_t> first;
+  judge.for_each_obstacle_within(robot_radius, p, p, [&](std::size_t i) {
+    if (!first && judge.check(i, p, p)) first = i;
+  });
+  return first;
 }
 
 // ---- Curves: straight pieces go through the Judge as segments; arcs are judged here with

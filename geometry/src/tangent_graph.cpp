@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "psoplan/geometry/path_validator.h"
@@ -295,6 +297,7 @@ struct TangentGraph::Impl {
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;  // 2 per circle: side -1, side +1
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
   bool near_pinch = false;  // any circle's
+  std::vector<std::vector<TangentGraph::FreeTangent>> free;  // per list, once adopted (else empty)
 
   Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
       : circles(std::move(c)), grid(circles), segment_free(std::move(test)) {
@@ -380,6 +383,51 @@ bool TangentGraph::visible(std::size_t i, int side, std::size_t k) const {
 
 bool TangentGraph::known_blocked(std::size_t i, int side, std::size_t k) const {
   return impl_->list(i, side).state[k].load(std::memory_order_relaxed) == 2;
+}
+
+const std::vector<TangentGraph::FreeTangent>* TangentGraph::free_tangents(std::size_t i, int side) const {
+  return impl_->free.empty() ? nullptr : &impl_->free[Impl::slot(i, side)];
+}
+
+std::vector<std::vector<std::uint32_t>> TangentGraph::free_partner_ids(unsigned threads) const {
+  const std::size_t lists = 2 * size();
+  std::vector<std::vector<std::uint32_t>> out(lists);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t l; (l = next++) < lists;) {
+      const std::size_t i = l / 2;
+      const int side = (l & 1) ? 1 : -1;
+      const std::vector<std::uint32_t>& ids = partners(i, side);
+      for (std::size_t k = 0; k < ids.size(); ++k)
+        if (visible(i, side, k)) out[l].push_back(ids[k]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::max(1u, threads); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+void TangentGraph::adopt_free_partners(const std::vector<std::vector<std::uint32_t>>& free) {
+  if (free.size() != 2 * size())
+    throw std::invalid_argument(std::to_string(free.size()) + " tangent lists, the graph has " + std::to_string(2 * size()));
+  std::vector<std::vector<FreeTangent>> lists(free.size());
+  for (std::size_t l = 0; l < free.size(); ++l) {
+    const DiskCircle& c = impl_->circles[l / 2];
+    const int side = (l & 1) ? 1 : -1;
+    for (std::size_t k = 0; k < free[l].size(); ++k) {
+      const std::uint32_t id = free[l][k];
+      FreeTangent f{id, {}};
+      const bool ascending = k == 0 || free[l][k - 1] < id;
+      if (!ascending || (id >> 1) >= size() || (id >> 1) == l / 2 ||
+          !tangent(c, side, impl_->circles[id >> 1], (id & 1) ? 1 : -1, f.tangent))
+        throw std::invalid_argument("tangent list " + std::to_string(l) + ": entry " + std::to_string(k) +
+                                    " is no tangent of this graph");
+      lists[l].push_back(f);
+    }
+  }
+  impl_->free = std::move(lists);
 }
 
 bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) const {

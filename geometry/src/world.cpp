@@ -37,8 +37,10 @@ std::string coordinate_fault(Point p) {
   return describe(p) + " is not a point of finite coordinates of magnitude at most 1e150";
 }
 
-std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& names,
-                           double r, const std::optional<Box>& bounds, Point p) {
+namespace {
+
+std::string endpoint_fault_with(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& names,
+                                double r, const std::optional<Box>& bounds, Point p, const JudgeIndex* index) {
   // first: the exact tests below need finite coordinates whose squares do not overflow
   if (std::string f = coordinate_fault(p); !f.empty()) return f;
   if (bounds) {
@@ -47,9 +49,16 @@ std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::ve
     if (v.violation && v.violation->kind == Violation::Kind::out_of_bounds)
       return describe(p) + " puts the robot disk outside the bounds";
   }
-  if (auto i = obstacle_too_close(obstacles, r, p))
+  if (auto i = obstacle_too_close(obstacles, r, p, index))
     return describe(p) + " is closer than the robot radius to " + describe_obstacle(*i, names);
   return "";
+}
+
+}  // namespace
+
+std::string endpoint_fault(const std::vector<Obstacle>& obstacles, const std::vector<std::string>& names,
+                           double r, const std::optional<Box>& bounds, Point p) {
+  return endpoint_fault_with(obstacles, names, r, bounds, p, nullptr);
 }
 
 struct World::Impl {
@@ -194,8 +203,8 @@ std::uint64_t obstacle_fingerprint(const Obstacle& obstacle) {
 }
 
 std::string World::endpoint_fault(Point p) const {
-  return psoplan::endpoint_fault(impl_->obstacles, impl_->names, impl_->options.robot_radius,
-                                 impl_->options.bounds, p);
+  return endpoint_fault_with(impl_->obstacles, impl_->names, impl_->options.robot_radius, impl_->options.bounds, p,
+                             &judge_index_of(*this));
 }
 
 Obstacle make_polygon(std::vector<Point> outer, std::vector<std::vector<Point>> holes) {

@@ -1,10 +1,12 @@
 #include "psoplan/io/prepared_world.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "psoplan/geometry/fnv1a.h"
@@ -99,8 +101,12 @@ std::string difference(const Header& file, const std::vector<std::uint64_t>& fil
 
 std::string prepared_world_bytes(const World& world) {
   const std::vector<std::uint64_t> obstacles = obstacle_fingerprints(world);
+  const std::string cells = world.cspace().cells_bytes();
+  const std::uint64_t cells_size = cells.size();
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   const std::string payload = std::string(reinterpret_cast<const char*>(obstacles.data()), obstacles.size() * 8) +
-                              world.cspace().cells_bytes();
+                              std::string(reinterpret_cast<const char*>(&cells_size), 8) + cells +
+                              world.cspace().tangents_bytes(threads);
   Header h = header_of(world);
   h.payload_size = payload.size();
   h.payload_checksum = checksum(payload.data(), payload.size());
@@ -161,10 +167,16 @@ void load_prepared_world_bytes(World& world, const std::string& bytes, const std
   std::memcpy(obstacles.data(), bytes.data() + start, table);
   const std::string differs = difference(h, obstacles, world, cspace_name);
   if (!differs.empty()) throw fault("world", differs + "; prepare it again for this world");
+  const std::string_view rest = std::string_view(bytes).substr(start + table);
+  std::uint64_t cells_size = 0;
+  if (rest.size() < 8 || (std::memcpy(&cells_size, rest.data(), 8), cells_size > rest.size() - 8))
+    throw fault("payload", "shorter than its cells (the file is damaged)");
   ConfigurationSpace cs = [&] {
     try {
-      return ConfigurationSpace::from_cells_bytes(world.obstacles(), world.cspace_options(),
-                                                  std::string_view(bytes).substr(start + table));
+      ConfigurationSpace c = ConfigurationSpace::from_cells_bytes(world.obstacles(), world.cspace_options(),
+                                                                  rest.substr(8, cells_size));
+      c.adopt_tangents_bytes(rest.substr(8 + cells_size));
+      return c;
     } catch (const std::invalid_argument& e) {
       throw fault("payload", e.what());
     }

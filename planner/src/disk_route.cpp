@@ -159,9 +159,18 @@ class DiskAStar {
   static std::uint32_t list_of(const State& p) { return p.circle == kNone ? kStartList : 2 * p.circle + (p.side > 0); }
   std::vector<char>& taken_flags(std::uint32_t list) {
     std::vector<char>& flags = taken_[list];
-    if (flags.empty())
-      flags.assign(list == kStartList ? 2 * graph_.size() : graph_.partners(list >> 1, (list & 1) ? 1 : -1).size(), 0);
+    if (flags.empty()) flags.assign(list == kStartList ? 2 * graph_.size() : list_size(list >> 1, (list & 1) ? 1 : -1), 0);
     return flags;
+  }
+  // A prepared graph's list of free tangents (offers index it), or nullptr: offers index the
+  // whole partner list. Either way in the same order, so offers of equal cost are taken in the
+  // same order and the route is the same.
+  const std::vector<TangentGraph::FreeTangent>* free_list(const State& s) const {
+    return s.circle == kNone ? nullptr : graph_.free_tangents(s.circle, s.side);
+  }
+  std::size_t list_size(std::uint32_t circle, int side) const {
+    const std::vector<TangentGraph::FreeTangent>* free = graph_.free_tangents(circle, side);
+    return free ? free->size() : graph_.partners(circle, side).size();
   }
   bool taken(const Offer& o) { return taken_flags(list_of(states_[o.parent]))[o.k]; }
 
@@ -169,7 +178,8 @@ class DiskAStar {
   Arrival arrival(const Offer& o) const {
     const State& p = states_[o.parent];
     Arrival a;
-    const std::uint32_t partner = o.parent == 0 ? o.k : graph_.partners(p.circle, p.side)[o.k];
+    const std::vector<TangentGraph::FreeTangent>* free = free_list(p);
+    const std::uint32_t partner = o.parent == 0 ? o.k : free ? (*free)[o.k].partner : graph_.partners(p.circle, p.side)[o.k];
     a.circle = partner >> 1;
     a.side = (partner & 1) ? 1 : -1;
     if (o.parent == 0) {
@@ -179,7 +189,8 @@ class DiskAStar {
       return a;
     }
     const DiskCircle& here = graph_.circle(p.circle);
-    TangentGraph::tangent(here, p.side, graph_.circle(a.circle), a.side, a.tangent);
+    if (free) a.tangent = (*free)[o.k].tangent;
+    else TangentGraph::tangent(here, p.side, graph_.circle(a.circle), a.side, a.tangent);
     a.swept = TangentGraph::sweep_between(here, p.side, p.dir, a.tangent.from_dir);
     a.g = p.g + here.grown * a.swept + a.tangent.length;
     return a;
@@ -202,8 +213,9 @@ class DiskAStar {
   }
 
   bool edge_free(const Offer& o, const Arrival& a) {
-    ++tests_;
     const State& p = states_[o.parent];
+    if (free_list(p)) return true;  // a prepared graph offers free tangents only
+    ++tests_;
     return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k) : cs_.segment_free(a.tangent.from_point, a.tangent.to_point);
   }
 
@@ -241,6 +253,7 @@ class DiskAStar {
             offers.push_back({t.length + h(t.to_point), u, 2 * j + (side > 0)});
       return push_stream(std::move(offers));
     }
+    if (const std::vector<TangentGraph::FreeTangent>* free = free_list(s)) return expand_free(u, s, here, *free);
     const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
     offers.reserve(partners.size());
     const std::vector<char>& taken_here = taken_flags(list_of(s));
@@ -253,6 +266,22 @@ class DiskAStar {
       // offered at a lower bound (no arc): the arc's atan2 waits until the offer is taken
       const double bound = s.g + t.length + h(t.to_point);
       if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
+      offers.push_back({bound, u, k});
+    }
+    push_stream(std::move(offers));
+  }
+
+  // expand()'s offers from a prepared graph's free tangents: the same offers less the blocked.
+  void expand_free(std::uint32_t u, const State& s, const DiskCircle& here,
+                   const std::vector<TangentGraph::FreeTangent>& free) {
+    std::vector<Offer> offers;
+    offers.reserve(free.size());
+    const std::vector<char>& taken_here = taken_flags(list_of(s));
+    for (std::uint32_t k = 0; k < free.size(); ++k) {
+      const Tangent& t = free[k].tangent;
+      if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
+      const double bound = s.g + t.length + h(t.to_point);
+      if (!(bound < states_[1].g)) continue;
       offers.push_back({bound, u, k});
     }
     push_stream(std::move(offers));

@@ -54,9 +54,10 @@ ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPa
 // bad input.
 std::string curve_fault(const CurvedPath& path);
 
-// The first obstacle whose surface is closer than r to p, if any (exact).
-std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles,
-                                              double robot_radius, Point p);
+// The first obstacle whose surface is closer than r to p, if any (exact; with the obstacles'
+// index, if given, looking only at those near p).
+std::optional<std::size_t> obstacle_too_close(const std::vector<Obstacle>& obstacles, double robot_radius, Point p,
+                                              const JudgeIndex* index = nullptr);
 
 namespace detail {
 // The C-space's exact disk tests (configuration_space.cpp), made with the judge's arithmetic so

@@ -88,6 +88,23 @@ class TangentGraph {
   // Has an earlier visible() found it blocked? (A search skips it without computing it.)
   bool known_blocked(std::size_t i, int side, std::size_t k) const;
 
+  // The free tangents of a partner list, all known (a prepared world: every tangent tested once,
+  // when it was prepared), in the list's order, each with the tangent partners(i, side) and
+  // tangent() give, bit for bit. A search then never offers a blocked one, nor tests one.
+  struct FreeTangent {
+    std::uint32_t partner;  // packed as in partners()
+    Tangent tangent;
+  };
+  // nullptr until adopt_free_partners.
+  const std::vector<FreeTangent>* free_tangents(std::size_t i, int side) const;
+  // Tests every tangent of every partner list exactly (on `threads` threads): per list
+  // 2 i + (side > 0), the free partners, ascending.
+  std::vector<std::vector<std::uint32_t>> free_partner_ids(unsigned threads) const;
+  // Takes free_partner_ids' answer (of this graph, or of one made from the same C-space, as a
+  // prepared world keeps it), before the graph's first search. Throws std::invalid_argument
+  // when it cannot be that: a list too many or too few, ids not ascending or no tangent.
+  void adopt_free_partners(const std::vector<std::vector<std::uint32_t>>& free);
+
   // The tangent from circle i (side) to circle j (side_j); false when there is none, or an end
   // falls outside its circle's cone. A point is a circle of radius 0 (pass a DiskCircle).
   static bool tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out);

@@ -1,11 +1,14 @@
 #pragma once
-// A prepared world: a world's C-space cells written to disk once (`psoplan prepare`), so that
-// plan, batch and programs load them in milliseconds instead of building them.
+// A prepared world: a world's C-space cells, and which of its tangents are free (each tested
+// exactly once), written to disk once (`psoplan prepare`), so that plan, batch and programs load
+// them in milliseconds instead of building and testing them again.
 //
 // The file: a magic line, the format version, the world's fingerprint (World::fingerprint: the
 // obstacles bit for bit, radius, bounds, disk sides, model) and those options in the clear (to
 // say which one differs), the payload's size and checksum (FNV-1a 64), then the payload: one
-// fingerprint per obstacle (to name the first that differs), then ConfigurationSpace::cells_bytes. A file is used only for the very world it was made from;
+// fingerprint per obstacle (to name the first that differs), the size of the cells (8 bytes),
+// ConfigurationSpace::cells_bytes, then ConfigurationSpace::tangents_bytes (empty for --cspace
+// kgon). A file is used only for the very world it was made from;
 // paths are still judged exactly against the obstacles themselves.
 #include <cstdint>
 #include <string>
@@ -14,7 +17,9 @@
 
 namespace psoplan {
 
-inline constexpr std::uint32_t kPreparedWorldVersion = 2;  // 2: the obstacles' fingerprints
+// 2: the obstacles' fingerprints; 3: the free tangents. (A change to what the tangent graph is
+// made of, its circles or its inflation, must raise it too: the ids would name other tangents.)
+inline constexpr std::uint32_t kPreparedWorldVersion = 3;
 
 // The world's C-space (built now if it was not) as a prepared world's bytes.
 std::string prepared_world_bytes(const World& world);
