@@ -888,7 +888,8 @@ PY
   expect_exit 0 "$PSOPLAN" batch q.csv --out prepared --jobs 2 --world obs.world --world env3.world
   grep -q "warning: --world env3.world: no item's world was made from it" err.txt || fail "unused --world not warned"
   grep -q "obs.world" err.txt && fail "a used --world was warned about"
-  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//' "$1"; }
+  # (evaluations counts the tests a search made: a prepared world's searches test no tangent)
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/"evaluations":[^,]*,//' "$1"; }
   [ "$(strip plain/results.jsonl)" = "$(strip prepared/results.jsonl)" ] || fail "batch results differ with --world"
   expect_exit 2 "$PSOPLAN" batch q.csv --out bad --world obs.wkt
   one_line_error -- "obs.wkt: header: not a psoplan prepared world"
