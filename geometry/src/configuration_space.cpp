@@ -489,11 +489,26 @@ bool searches_tangents(const std::vector<Obstacle>& obstacles, const CSpaceOptio
          });
 }
 
+// How many tangents the graph's partner lists hold, from a sample of 64 circles' lists.
+double estimated_tangents(const TangentGraph& graph) {
+  const std::size_t n = graph.size(), step = std::max<std::size_t>(1, n / 64);
+  std::size_t sampled = 0, entries = 0;
+  for (std::size_t i = 0; i < n; i += step, ++sampled)
+    entries += graph.partners(i, -1).size() + graph.partners(i, 1).size();
+  return sampled ? double(entries) * n / sampled : 0;
+}
+
+// Tangents tested when a world is prepared, at most (about 0.5 us each on one core): beyond,
+// on large open maps where the lists grow with the square of the circles, the file keeps the
+// cells only and searches test tangents as they meet them, as without a prepared world.
+constexpr double kTangentBudget = 16e6;
+
 }  // namespace
 
 std::string ConfigurationSpace::tangents_bytes(unsigned threads) const {
   if (!searches_tangents(impl_->obstacles, impl_->options)) return "";
   const TangentGraph& graph = tangent_graph_of(*this);
+  if (estimated_tangents(graph) > kTangentBudget) return "";
   std::vector<std::vector<std::uint32_t>> free = graph.free_partner_ids(threads);
   std::string bytes;
   auto raw = [&](std::uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
