@@ -31,5 +31,9 @@ target_link_libraries(scale_bench PRIVATE psoplan::psoplan psoplan_internal)
 add_executable(map_bench map_bench.cpp)
 target_link_libraries(map_bench PRIVATE psoplan::psoplan psoplan_internal)
 
+# map_queries: the installed API alone (bench/map_queries.sh builds it against an older commit too)
+add_executable(map_queries map_queries.cpp)
+target_link_libraries(map_queries PRIVATE psoplan::psoplan)
+
 add_executable(moving_bench moving_bench.cpp)
 target_link_libraries(moving_bench PRIVATE psoplan::psoplan psoplan_internal)
