@@ -145,11 +145,30 @@ struct PolygonIndex {
 
 struct JudgeIndex::Impl {
   const std::vector<Obstacle>* obstacles = nullptr;
+  std::vector<Box> boxes;  // the judge's box of each obstacle (judge_boxes)
   BoxGrid reach;  // each obstacle's box grown by its circle radius
   std::vector<std::vector<std::unique_ptr<PolygonIndex>>> polygons;  // per obstacle, per polygon (or none)
 };
 
 namespace {
+
+// Each obstacle's box as the judge tests it: a circle's centre, a polygon obstacle's outer rings.
+std::vector<Box> judge_boxes(const std::vector<Obstacle>& obstacles) {
+  std::vector<Box> boxes;
+  for (const Obstacle& o : obstacles) {
+    if (o.kind == Obstacle::Kind::circle) {
+      const Point c = o.circle.center;
+      boxes.push_back({c.x, c.y, c.x, c.y});
+    } else if (o.polygons.empty()) {  // (the readers never make one)
+      boxes.push_back({INFINITY, INFINITY, INFINITY, INFINITY});
+    } else {
+      Box b = bounding_box(o.polygons.front().outer);
+      for (const Polygon& p : o.polygons) extend(b, bounding_box(p.outer));
+      boxes.push_back(b);
+    }
+  }
+  return boxes;
+}
 
 // Polygons with fewer edges are looped over whole: their boxes already prune well.
 constexpr std::size_t kIndexedEdges = 32;
@@ -234,10 +253,10 @@ bool enters_interior(const Polygon& polygon, Point a, Point b) { return interior
 // Running exact minimum squared distance from the path to one obstacle.
 struct ObstacleMinimum {
   bool known = false;
-  Q value;
+  std::optional<Q> value;  // (set when known: an unset one allocates nothing)
   double upper = std::numeric_limits<double>::infinity();
   void offer(const Q& d) {
-    if (known && !(d < value)) return;
+    if (known && !(d < *value)) return;
     known = true;
     value = d;
     upper = CGAL::to_interval(d).second;
@@ -335,8 +354,9 @@ struct Judge {
   double r;
   std::vector<ObstacleMinimum> minimum;
   std::vector<bool> entered;  // point robot only: the path enters this obstacle's interior
-  std::vector<Box> boxes;     // each obstacle's box (a circle's centre)
-  std::vector<double> required_upper;  // certified upper bounds of required(i)
+  std::vector<Box> own_boxes;  // each obstacle's box (judge_boxes), when there is no index
+  const std::vector<Box>* boxes = &own_boxes;
+  std::vector<double> required_upper;  // certified upper bounds of required(i), NaN until asked
   struct Prune {
     double clearance = NAN, minimum = NAN, value = 0;  // prune_above(i) for these bounds
   };
@@ -354,19 +374,14 @@ struct Judge {
       : obstacles(o), r(radius), minimum(o.size()), entered(o.size(), false) {
     if (judge_index && judge_index->impl().obstacles == &o) index = &judge_index->impl();
     prune.resize(o.size());
-    for (std::size_t i = 0; i < o.size(); ++i) {
-      if (is_circle(i)) {
-        const Point c = o[i].circle.center;
-        boxes.push_back({c.x, c.y, c.x, c.y});
-      } else if (o[i].polygons.empty()) {  // (the readers never make one)
-        boxes.push_back({INFINITY, INFINITY, INFINITY, INFINITY});
-      } else {
-        Box b = bounding_box(o[i].polygons.front().outer);
-        for (const Polygon& p : o[i].polygons) extend(b, bounding_box(p.outer));
-        boxes.push_back(b);
-      }
-      required_upper.push_back(CGAL::to_interval(required(i)).second);
-    }
+    required_upper.assign(o.size(), NAN);
+    if (index) boxes = &index->boxes;
+    else own_boxes = judge_boxes(o);
+  }
+
+  double required_up(std::size_t i) {
+    if (std::isnan(required_upper[i])) required_upper[i] = CGAL::to_interval(required(i)).second;
+    return required_upper[i];
   }
 
   bool is_circle(std::size_t i) const { return obstacles[i].kind == Obstacle::Kind::circle; }
@@ -385,8 +400,8 @@ struct Judge {
     if (p.clearance != clearance_upper || p.minimum != minimum[i].upper) {
       const I reach = I(clearance_upper) + I(circle_radius(i));
       const double global = std::isfinite(clearance_upper) ? CGAL::square(reach).sup() : clearance_upper;
-      p = {clearance_upper, minimum[i].upper, std::min(minimum[i].upper, std::max(required_upper[i], global))};
-      if (verdict_only) p.value = std::min(p.value, required_upper[i]);
+      p = {clearance_upper, minimum[i].upper, std::min(minimum[i].upper, std::max(required_up(i), global))};
+      if (verdict_only) p.value = std::min(p.value, required_up(i));
     }
     return p.value;
   }
@@ -401,7 +416,7 @@ struct Judge {
   bool check(std::size_t i, Point a, Point b) {
     const Obstacle& o = obstacles[i];
     const double prune = prune_above(i);
-    const Box& box = boxes[i];
+    const Box& box = (*boxes)[i];
     if (box_distance_lower_bound(a, b, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return false;
     if (is_circle(i)) {
       if (point_segment_bounds(o.circle.center, a, b).lower > prune) return false;
@@ -451,7 +466,7 @@ struct Judge {
   double clearance(std::size_t i) const {
     const Obstacle& o = obstacles[i];
     if (entered[i]) return 0;
-    double d = std::sqrt(CGAL::to_double(minimum[i].value));
+    double d = std::sqrt(CGAL::to_double(*minimum[i].value));
     return is_circle(i) ? d - o.circle.radius : d;
   }
 };
@@ -560,7 +575,7 @@ Violation segment_violation(const Judge& judge, std::size_t s, std::size_t i, Po
   v.segment = s;
   v.obstacle = i;
   // For a point robot inside a polygon the distance is 0 and the shortfall is 0 as well.
-  Q shortfall = judge.required(i) - judge.minimum[i].value;
+  Q shortfall = judge.required(i) - *judge.minimum[i].value;
   v.shortfall = decimal(shortfall);
   v.shortfall_exact = fraction(shortfall);
   find_crossing(judge.obstacles[i], a, b, v);
@@ -808,7 +823,7 @@ struct ArcJudge {
   // The arc's exact distance to obstacle i, or nothing when it cannot matter.
   std::optional<arc::Surd> distance(std::size_t i, const arc::Arc& arc, const Box& arc_box) const {
     const double prune = std::min(judge.prune_above(i), upper[i]);
-    const Box& box = judge.boxes[i];
+    const Box& box = (*judge.boxes)[i];
     const Point lo{arc_box.xmin, arc_box.ymin}, hi{arc_box.xmax, arc_box.ymax};
     if (box_distance_lower_bound(lo, hi, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return std::nullopt;
     const Obstacle& o = judge.obstacles[i];
@@ -907,6 +922,7 @@ ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPa
 
 JudgeIndex::JudgeIndex(const std::vector<Obstacle>& obstacles) : impl_(std::make_unique<Impl>()) {
   impl_->obstacles = &obstacles;
+  impl_->boxes = judge_boxes(obstacles);
   std::vector<Box> reach;
   for (const Obstacle& o : obstacles) {
     impl_->polygons.emplace_back();
