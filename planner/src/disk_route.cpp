@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 
 namespace psoplan {
 namespace {
@@ -44,7 +43,8 @@ class DiskAStar {
  public:
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
-      : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline) {
+      : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline), taken_(2 * graph.size() + 1),
+        expanded_at_(2 * graph.size()) {
     states_.reserve(1 << 10);
     states_.resize(2);
     states_[0].at = start;
@@ -158,7 +158,7 @@ class DiskAStar {
   static constexpr std::uint32_t kStartList = kNone;
   static std::uint32_t list_of(const State& p) { return p.circle == kNone ? kStartList : 2 * p.circle + (p.side > 0); }
   std::vector<char>& taken_flags(std::uint32_t list) {
-    std::vector<char>& flags = taken_[list];
+    std::vector<char>& flags = taken_[list == kStartList ? taken_.size() - 1 : list];
     if (flags.empty()) flags.assign(list == kStartList ? 2 * graph_.size() : list_size(list >> 1, (list & 1) ? 1 : -1), 0);
     return flags;
   }
@@ -327,8 +327,10 @@ class DiskAStar {
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
   bool timed_out_ = false;
   std::vector<State> states_;  // 0: start, 1: goal
-  std::unordered_map<std::uint32_t, std::vector<char>> taken_;  // by list_of
-  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> expanded_at_;  // by (circle, side)
+  // by list_of (the start's last), and by (circle, side): vectors, not hash maps (looked up on
+  // every pop), each empty until its list is first used
+  std::vector<std::vector<char>> taken_;
+  std::vector<std::vector<std::uint32_t>> expanded_at_;
   std::vector<std::vector<Offer>> streams_;  // one per expansion: offers not yet in the queue
   std::priority_queue<Head, std::vector<Head>, std::greater<Head>> open_;
   long long tests_ = 0;
