@@ -7,8 +7,8 @@
 # a middle and a long query without a prepared world (process start to exit). Prints the
 # medians over the rounds as a table, and compares the two builds' paths.
 #   bench/map_queries.sh BASE_COMMIT [ROUNDS=3] [PLANNERS="visibility pso"]
-# BASE_COMMIT is built once (git archive, Release, installed into $WORK/base/prefix); this build
-# must be in build/ (its bench/map_queries too).
+# BASE_COMMIT is built once (git archive, Release, installed into $WORK/base/prefix); this
+# tree's build is build/ (configured already: its psoplan and bench/map_queries are built here).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 map=${IRON_HARVEST:-$here/../shared/benchmarks/iron-harvest}
@@ -41,6 +41,7 @@ CMAKE
 cmake -S "$work/base/mq" -B "$work/base/mq/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/base/prefix" >/dev/null
 cmake --build "$work/base/mq/build" >/dev/null
 
+cmake --build "$here/build" -j "$(nproc)" --target psoplan map_queries >/dev/null
 declare -A bin=([base]="$work/base/prefix/bin/psoplan" [new]="$here/build/cli/psoplan")
 declare -A mq=([base]="$work/base/mq/build/map_queries" [new]="$here/build/bench/map_queries")
 figures=$work/figures.txt

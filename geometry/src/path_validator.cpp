@@ -299,8 +299,17 @@ void for_each_near_edge(const Polygon& polygon, const PolygonIndex* index, Point
 // Exact min squared distance from ab to a closed polygon region (0 if ab meets it), or nothing
 // when every edge's certified lower bound exceeds prune_above (it cannot lower the minimum).
 // The answer does not depend on the order edges come in (a minimum, and an "any meets").
+// Which side of a polygon a path's point is on, carried along the path: a segment that does not
+// meet the polygon's (closed) boundary has both ends on the same side, so the next segment,
+// starting where it ended, needs no ring test (on a map's frame, the costliest part of a test).
+struct InsideCache {
+  bool known = false;
+  Point at;
+  bool inside = false;
+};
+
 std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonIndex* index, Point a, Point b,
-                                          double prune_above) {
+                                          double prune_above, InsideCache* side = nullptr) {
   // Interval bounds first; the exact distance only for edges whose lower bound does not
   // exceed the smallest upper bound (one of them is the minimum). Edges that meet ab: 0.
   struct Candidate {
@@ -317,7 +326,10 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonI
     meets = segments_meet(a, b, c, d);
     candidates.push_back({0, c, d});
   });
-  if (meets) return Q(0);
+  if (meets) {
+    if (side) side->known = false;
+    return Q(0);
+  }
   double bound = prune_above;
   {
     using IU = CGAL::Interval_nt<false>;
@@ -337,7 +349,10 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonI
     Q d2 = squared_distance(a, b, e.c, e.d);
     if (!best || d2 < *best) best = d2;
   }
-  if (strictly_inside(polygon, index, a)) return Q(0);  // no boundary contact: all inside or all out
+  // no boundary contact: all inside or all out, and b on a's side
+  const bool inside = side && side->known && side->at == a ? side->inside : strictly_inside(polygon, index, a);
+  if (side) *side = {true, b, inside};
+  if (inside) return Q(0);
   return best;
 }
 
@@ -366,6 +381,7 @@ struct Judge {
   // violation, nor the reported clearance: it is skipped without exact arithmetic.
   double clearance_upper = std::numeric_limits<double>::infinity();
   const JudgeIndex::Impl* index = nullptr;  // made for these obstacles, or none
+  std::vector<std::pair<const PolygonIndex*, InsideCache>> sides;  // of the indexed polygons met so far
   // Only the verdict is asked (obstacle_too_close): nothing beyond what obstacle i requires can
   // change it, so the pruning bound is at most that, however far the clearance is.
   bool verdict_only = false;
@@ -377,6 +393,12 @@ struct Judge {
     required_upper.assign(o.size(), NAN);
     if (index) boxes = &index->boxes;
     else own_boxes = judge_boxes(o);
+  }
+
+  InsideCache& side_of(const PolygonIndex* polygon) {
+    for (auto& [p, cache] : sides)
+      if (p == polygon) return cache;
+    return sides.emplace_back(polygon, InsideCache{}).second;
   }
 
   double required_up(std::size_t i) {
@@ -428,7 +450,8 @@ struct Judge {
     bool in = false;
     for (std::size_t k = 0; k < o.polygons.size(); ++k) {
       const Polygon& p = o.polygons[k];
-      std::optional<Q> d = segment_polygon_distance(p, index ? index->polygons[i][k].get() : nullptr, a, b, prune);
+      const PolygonIndex* pi = index ? index->polygons[i][k].get() : nullptr;
+      std::optional<Q> d = segment_polygon_distance(p, pi, a, b, prune, pi ? &side_of(pi) : nullptr);
       if (!d) continue;
       if (r == 0 && *d == 0) in = in || enters(p, a, b);
       if (!best || *d < *best) best = d;
