@@ -296,9 +296,6 @@ void for_each_near_edge(const Polygon& polygon, const PolygonIndex* index, Point
   });
 }
 
-// Exact min squared distance from ab to a closed polygon region (0 if ab meets it), or nothing
-// when every edge's certified lower bound exceeds prune_above (it cannot lower the minimum).
-// The answer does not depend on the order edges come in (a minimum, and an "any meets").
 // Which side of a polygon a path's point is on, carried along the path: a segment that does not
 // meet the polygon's (closed) boundary has both ends on the same side, so the next segment,
 // starting where it ended, needs no ring test (on a map's frame, the costliest part of a test).
@@ -308,51 +305,72 @@ struct InsideCache {
   bool inside = false;
 };
 
-std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonIndex* index, Point a, Point b,
-                                          double prune_above, InsideCache* side = nullptr) {
-  // Interval bounds first; the exact distance only for edges whose lower bound does not
-  // exceed the smallest upper bound (one of them is the minimum). Edges that meet ab: 0.
-  struct Candidate {
-    double lower;
-    Point c, d;
-  };
-  static thread_local std::vector<Candidate> candidates __attribute__((tls_model("initial-exec")));  // see for_cells_near
-  candidates.clear();
+// An edge of a polygon near ab, with certified bounds on its squared distance to ab.
+struct NearEdge {
+  double lower, upper;
+  Point c, d;
+};
+
+enum class Contact { none, meets, inside };
+
+// The interval phase of segment_polygon_distance: whether ab meets the polygon's boundary or
+// lies inside it, else its edges whose lower bound does not exceed `bound` (on return: the
+// smallest upper bound, or prune_above), one of which is the nearest. The answer does not
+// depend on the order edges come in (a minimum, and an "any meets").
+Contact near_edges(const Polygon& polygon, const PolygonIndex* index, Point a, Point b, double prune_above,
+                   InsideCache* side, std::vector<NearEdge>& kept, double& bound) {
+  kept.clear();
   // the exact orientations of segments_meet first, in the default rounding mode; then the
   // bounds of the edges left, under one rounding-mode switch
   bool meets = false;
   for_each_near_edge(polygon, index, a, b, prune_above, [&](Point c, Point d) {
     if (meets || box_distance_lower_bound(a, b, c, d) > prune_above) return;
     meets = segments_meet(a, b, c, d);
-    candidates.push_back({0, c, d});
+    kept.push_back({0, 0, c, d});
   });
   if (meets) {
     if (side) side->known = false;
-    return Q(0);
+    return Contact::meets;
   }
-  double bound = prune_above;
+  bound = prune_above;
   {
     using IU = CGAL::Interval_nt<false>;
     CGAL::Protect_FPU_rounding<true> upward;
-    std::size_t kept = 0;
-    for (const Candidate& e : candidates) {
+    std::size_t n = 0;
+    for (const NearEdge& e : kept) {
       const DistanceBounds b2 = segment_bounds<IU>(a, b, e.c, e.d);
       if (b2.lower > bound) continue;
       bound = std::min(bound, b2.upper);
-      candidates[kept++] = {b2.lower, e.c, e.d};
+      kept[n++] = {b2.lower, b2.upper, e.c, e.d};
     }
-    candidates.resize(kept);
-  }
-  std::optional<Q> best;
-  for (const Candidate& e : candidates) {
-    if (e.lower > bound) continue;
-    Q d2 = squared_distance(a, b, e.c, e.d);
-    if (!best || d2 < *best) best = d2;
+    kept.resize(n);
   }
   // no boundary contact: all inside or all out, and b on a's side
   const bool inside = side && side->known && side->at == a ? side->inside : strictly_inside(polygon, index, a);
   if (side) *side = {true, b, inside};
-  if (inside) return Q(0);
+  return inside ? Contact::inside : Contact::none;
+}
+
+std::vector<NearEdge>& near_edge_scratch() {
+  static thread_local std::vector<NearEdge> kept __attribute__((tls_model("initial-exec")));  // see for_cells_near
+  return kept;
+}
+
+// Exact min squared distance from ab to a closed polygon region (0 if ab meets it), or nothing
+// when every edge's certified lower bound exceeds prune_above (it cannot lower the minimum).
+// Interval bounds first (near_edges); the exact distance only for edges whose lower bound does
+// not exceed the smallest upper bound (one of them is the minimum).
+std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonIndex* index, Point a, Point b,
+                                          double prune_above, InsideCache* side = nullptr) {
+  std::vector<NearEdge>& kept = near_edge_scratch();
+  double bound = prune_above;
+  if (near_edges(polygon, index, a, b, prune_above, side, kept, bound) != Contact::none) return Q(0);
+  std::optional<Q> best;
+  for (const NearEdge& e : kept) {
+    if (e.lower > bound) continue;
+    Q d2 = squared_distance(a, b, e.c, e.d);
+    if (!best || d2 < *best) best = d2;
+  }
   return best;
 }
 
@@ -360,6 +378,8 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonI
 bool enters(const Polygon& p, Point a, Point b) {
   return strictly_inside(p, a) || strictly_inside(p, b) || (a != b && enters_interior(p, a, b));
 }
+
+void take_clearance(ValidationResult& result, double c);
 
 // Per obstacle, `minimum` is exact where it matters: for the obstacle that sets the clearance
 // and for any violation. Elsewhere pruning may leave it above the true minimum, so it must not
@@ -484,6 +504,68 @@ struct Judge {
     index->reach.query(grown_box(a, b, reach), [&](std::uint32_t i) { near.push_back(i); });
     std::sort(near.begin(), near.end());  // the order of the loop over all: the same verdicts
     for (std::uint32_t i : near) f(i);
+  }
+
+  // ---- The certified-clear judgement (validate_path's first try): intervals only ----
+  // A pair of ab and a feature of obstacle i (c == d: a circle's centre) whose exact distance
+  // may set i's minimum, kept with its certified lower bound.
+  struct Deferred {
+    std::uint32_t obstacle;
+    double lower;
+    Point a, b, c, d;
+  };
+  std::vector<Deferred> deferred;
+
+  // check() without exact arithmetic: what ab's distances to obstacle i may set is kept (the
+  // pairs check() would compute exactly, and their upper bounds lower the same pruning bounds),
+  // or false when an interval cannot show a pair clear of (r + R) (then check() must decide).
+  bool defer(std::size_t i, Point a, Point b) {
+    const Obstacle& o = obstacles[i];
+    const double prune = prune_above(i);
+    const Box& box = (*boxes)[i];
+    if (box_distance_lower_bound(a, b, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return true;
+    if (is_circle(i)) {
+      const DistanceBounds d = point_segment_bounds(o.circle.center, a, b);
+      return d.lower > prune || keep(i, d.lower, d.upper, a, b, o.circle.center, o.circle.center);
+    }
+    for (std::size_t k = 0; k < o.polygons.size(); ++k) {
+      const PolygonIndex* pi = index ? index->polygons[i][k].get() : nullptr;
+      std::vector<NearEdge>& kept = near_edge_scratch();
+      double bound = prune;
+      if (near_edges(o.polygons[k], pi, a, b, prune, pi ? &side_of(pi) : nullptr, kept, bound) != Contact::none)
+        return false;
+      // (an edge left out has a lower bound above one kept's upper: if that one clears r, so does it)
+      for (const NearEdge& e : kept)
+        if (e.lower <= bound && !keep(i, e.lower, e.upper, a, b, e.c, e.d)) return false;
+    }
+    return true;
+  }
+
+  bool keep(std::size_t i, double lower, double upper, Point a, Point b, Point c, Point d) {
+    if (!(lower > required_up(i))) return false;  // not shown clear: the exact judge decides
+    deferred.push_back({static_cast<std::uint32_t>(i), lower, a, b, c, d});
+    if (upper < minimum[i].upper) {
+      minimum[i].upper = upper;
+      clearance_upper = std::min(clearance_upper, (CGAL::sqrt(I(upper)) - I(circle_radius(i))).sup());
+    }
+    return true;
+  }
+
+  // The clearance from the deferred pairs: exact minima for the obstacles whose clearance may
+  // be the smallest, with a wide slack (2^-30) for the rounding of the reported doubles. The
+  // others' certified clearances exceed it: they cannot lower what is reported.
+  void settle(ValidationResult& result) {
+    std::vector<double> lowest(obstacles.size(), INFINITY);
+    for (const Deferred& d : deferred) lowest[d.obstacle] = std::min(lowest[d.obstacle], d.lower);
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (!std::isfinite(lowest[i])) continue;
+      const double low = (CGAL::sqrt(I(lowest[i])) - I(circle_radius(i))).inf();
+      const double slack = (std::abs(clearance_upper) + circle_radius(i) + 1) * 0x1p-30;
+      if (low > clearance_upper + slack) continue;
+      for (const Deferred& d : deferred)
+        if (d.obstacle == i && d.lower <= minimum[i].upper) minimum[i].offer(squared_distance(d.a, d.b, d.c, d.d));
+      take_clearance(result, clearance(i));
+    }
   }
 
   double clearance(std::size_t i) const {
@@ -690,6 +772,26 @@ std::string Violation::message(const std::string& obstacle_name) const {
   return "";
 }
 
+// A path every segment of which the intervals show clear of every obstacle by more than r
+// (with an index: a planner's path usually is): the verdict valid, and the clearance from exact
+// distances for the few pairs that can set it (Judge::settle). nullopt for any other path: the
+// exact loop below then judges it, violations and all.
+std::optional<ValidationResult> certified_clear(const ValidationProblem& problem, const std::vector<Point>& path) {
+  Judge judge(*problem.obstacles, problem.robot_radius, problem.index);
+  if (!judge.index) return std::nullopt;
+  const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
+  bool clear = true;
+  for (std::size_t s = 0; clear && s < segments; ++s) {
+    const Point a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
+    judge.for_each_near_obstacle(a, b, [&](std::size_t i) { clear = clear && judge.defer(i, a, b); });
+  }
+  if (!clear) return std::nullopt;
+  ValidationResult result;
+  result.valid = true;
+  judge.settle(result);
+  return result;
+}
+
 ValidationResult validate_path(const ValidationProblem& problem, const std::vector<Point>& path) {
   ValidationResult result;
   result.length = path_length(path);
@@ -699,6 +801,11 @@ ValidationResult validate_path(const ValidationProblem& problem, const std::vect
   if (problem.bounds && !first) first = bounds_violation(*problem.bounds, problem.robot_radius, path);
 
   const std::vector<Obstacle>& obstacles = *problem.obstacles;
+  if (!first && problem.robot_radius > 0)
+    if (std::optional<ValidationResult> clear = certified_clear(problem, path)) {
+      clear->length = result.length;
+      return *clear;
+    }
   Judge judge(obstacles, problem.robot_radius, problem.index);
   const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
   for (std::size_t s = 0; s < segments; ++s) {
