@@ -183,3 +183,25 @@ TEST_CASE("obstacle_too_close through the index names the same obstacle", "[judg
   }
   REQUIRE(too_close > 100);  // both kinds of answer were asked
 }
+
+TEST_CASE("the intervals-first judgement reports the exact loop's clearance on near ties", "[judge_index]") {
+  // a corridor between two long walls (many edges, so indexed), the path at equal distance from
+  // both, then a hair nearer one; a circle whose clearance ties a wall's within an ulp
+  Ring lower, upper;
+  for (int i = 0; i <= 40; ++i) lower.push_back({i * 0.5, 0.0}), upper.push_back({20 - i * 0.5, 3.0});
+  lower.push_back({20, -1}), lower.push_back({0, -1});
+  upper.push_back({0, 4}), upper.push_back({20, 4});
+  std::vector<Obstacle> obs{polygon_obstacle(lower), polygon_obstacle(upper), circle_obstacle(10, 2.75, 0.25)};
+  const JudgeIndex index(obs);
+  const double r = 0.5;
+  for (double y : {1.5, std::nextafter(1.5, 0.0), std::nextafter(1.5, 2.0), 1.75, 0.5, std::nextafter(0.5, 1.0)}) {
+    for (const std::vector<Point>& path : {std::vector<Point>{{1, y}, {19, y}},
+                                           std::vector<Point>{{1, y}, {5, y}, {9, y}, {9.5, 1.5}, {19, y}}}) {
+      ValidationProblem plain{&obs, r, std::nullopt, path.front(), path.back()};
+      ValidationProblem indexed = plain;
+      indexed.index = &index;
+      INFO("y " << y);
+      require_same(validate_path(plain, path), validate_path(indexed, path));
+    }
+  }
+}
