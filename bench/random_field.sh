@@ -4,6 +4,7 @@
 # diagonal query per field (visibility), process start to exit. With a second binary, both run alternately
 # on the same files and the table gives the ratio.
 #   bench/random_field.sh [SIZES="2500 5000 10000"] [BASELINE_PSOPLAN] [SEED=1] [RUNS=2]
+#   bench/random_field.sh --scene N SEED   (the field's scenario JSON alone, on stdout)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 sizes=${1:-2500 5000 10000}
@@ -36,6 +37,11 @@ print(json.dumps({"name": f"field_{n}", "start": [1, 1], "goal": [side - 1, side
                   "obstacles": obstacles}))
 PY
 }
+
+if [ "$sizes" = --scene ]; then
+  field "$2" "$3"
+  exit 0
+fi
 
 one_shot() {  # one_shot BINARY SCENARIO JSON_OUT -> wall-clock ms
   local t0 t1

@@ -388,13 +388,14 @@ void add_plan(CLI::App& app, CommandLine& c) {
   add_figure_flags(plan_cmd, c.plan.figure);
   add_motion_figure_flags(plan_cmd, c.plan.motion, "the planned timed path");
   plan_cmd->add_option("--world", c.plan.world_file,
-                       "take the C-space from this prepared world (psoplan prepare) instead of building it; "
-                       "refused unless made from these obstacles, radius, bounds, disk sides and --cspace");
+                       "take the C-space and its tested tangents from this prepared world (psoplan prepare) instead of "
+                       "building and testing them; refused unless made from these obstacles, radius, bounds, disk sides and --cspace");
 }
 
 void add_prepare_validate_render(CLI::App& app, CommandLine& c) {
   c.prepare_cmd =
-      app.add_subcommand("prepare", "build a world's C-space once and write it as a prepared world for plan and batch --world");
+      app.add_subcommand("prepare", "build a world's C-space once, test its tangents once (within a budget: docs/formats.md), "
+                                    "and write both as a prepared world for plan and batch --world");
   add_common(c.prepare_cmd, c.prepare.common, c.prepare_flags, true);
   c.prepare_cmd->add_option("-o,--out", c.prepare.out, "the prepared world file to write")->required();
   // a prepared world is the static C-space: no endpoints, and moving obstacles are left out
