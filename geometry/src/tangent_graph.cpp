@@ -7,6 +7,7 @@
 #include <thread>
 #include <utility>
 
+#include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/predicates.h"
 
@@ -167,8 +168,17 @@ namespace {
 // obstacle's, so its normal cone holds the circle's, and from a point in that cone its nearest
 // point is the vertex itself (distance >= the radius). Every other piece and circle must stay
 // r clear of the whole disk out to the ring.
+// The obstacles whose boxes may lie within `reach` of v (a box grid: a superset of those the
+// scans below keep, whose test is fl(b.xmin - v.x) <= reach and the like: the query is widened
+// by 2^-40 relative and rounded outwards).
+template <class F>
+void for_obstacles_near(const BoxGrid& grid, Point v, double reach, F f) {
+  grid.query(grown_box(v, v, reach * (1 + 0x1p-40)), [&](std::uint32_t j) { f(j); });
+}
+
 bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
-              const std::vector<std::vector<ConvexPiece>>& pieces, double r, const std::optional<Box>& free_box) {
+              const BoxGrid& grid, const std::vector<std::vector<ConvexPiece>>& pieces, double r,
+              const std::optional<Box>& free_box) {
   const double ring = c.grown / std::cos(kIsolationHalfAngle) * (1 + 0x1p-40);
   const double reach = (ring + r) * (1 + 0x1p-50);  // a hair up: the sum rounds
   const Point v = c.center;
@@ -178,18 +188,19 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
   auto far = [&](const Box& b) {
     return b.xmin - v.x > reach || v.x - b.xmax > reach || b.ymin - v.y > reach || v.y - b.ymax > reach;
   };
-  for (std::size_t j = 0; j < obstacles.size(); ++j) {
-    if (far(boxes[j])) continue;
+  bool clear = true;
+  for_obstacles_near(grid, v, reach, [&](std::size_t j) {
+    if (!clear || far(boxes[j])) return;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
-      if (!c.owns(j, {}) && !detail::segment_clears_circle(obstacles[j].circle, reach, v, v)) return false;
-      continue;
+      if (!c.owns(j, {}) && !detail::segment_clears_circle(obstacles[j].circle, reach, v, v)) clear = false;
+      return;
     }
     for (const ConvexPiece& piece : pieces[j]) {
       if (far(piece.box) || c.owns(j, *piece.vertices)) continue;
-      if (!detail::segment_clears_piece(*piece.vertices, reach, v, v)) return false;
+      if (!detail::segment_clears_piece(*piece.vertices, reach, v, v)) return void(clear = false);
     }
-  }
-  return true;
+  });
+  return clear;
 }
 
 // The certificate of DiskCircle::near_pinch: some material not the circle's own (see
@@ -197,7 +208,7 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
 // radius + r + w). Each side of the window is an exact test; the window itself is wide (2^10
 // inflations, far above rounding), so a passage exactly 2r wide is never left out of it.
 bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
-                const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
+                const BoxGrid& grid, const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
                 const std::optional<Box>& free_box) {
   const double window = std::ldexp(inflation, 10), touch = c.radius + r;
   const double inner = touch - window, outer = touch + window;
@@ -211,22 +222,22 @@ bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, con
   };
   // the material's distance d from v, against the window: d < outer, and inner <= d (inner > 0)
   auto in_window = [&](auto clears) { return !clears(outer) && (!(inner > 0) || clears(inner)); };
-  for (std::size_t j = 0; j < obstacles.size(); ++j) {
-    if (far(boxes[j])) continue;
+  bool near = false;
+  for_obstacles_near(grid, v, outer, [&](std::size_t j) {
+    if (near || far(boxes[j])) return;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
-      if (!c.owns(j, {}) && in_window([&](double reach) {
-            return detail::segment_clears_circle(obstacles[j].circle, reach, v, v);
-          }))
-        return true;
-      continue;
+      near = !c.owns(j, {}) && in_window([&](double reach) {
+               return detail::segment_clears_circle(obstacles[j].circle, reach, v, v);
+             });
+      return;
     }
     for (const ConvexPiece& piece : pieces[j]) {
       if (far(piece.box) || c.owns(j, *piece.vertices)) continue;
       if (in_window([&](double reach) { return detail::segment_clears_piece(*piece.vertices, reach, v, v); }))
-        return true;
+        return void(near = true);
     }
-  }
-  return false;
+  });
+  return near;
 }
 
 // An isolated circle has no material within (its ring + r) of its centre, and its ring inside
@@ -246,6 +257,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
     boxes.push_back({INFINITY, INFINITY, -INFINITY, -INFINITY});
     extend(boxes.back(), o);
   }
+  const BoxGrid grid(boxes);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
     if (o.kind == Obstacle::Kind::circle) {
@@ -255,9 +267,9 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
       c.grown = c.radius + inflation;
       c.full = true;
       c.obstacle = i;
-      c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
+      c.isolated = inflation > 0 && isolated(c, obstacles, boxes, grid, pieces, r, free_box);
       c.near_pinch = inflation > 0 && !isolation_rules_out_pinch(c, inflation) &&
-                     near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
+                     near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
       out.push_back(c);
       continue;
     }
@@ -276,9 +288,9 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
         c.cone_width = std::atan2(c.cone_from.x * c.cone_to.y - c.cone_from.y * c.cone_to.x,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
-        c.isolated = inflation > 0 && isolated(c, obstacles, boxes, pieces, r, free_box);
+        c.isolated = inflation > 0 && isolated(c, obstacles, boxes, grid, pieces, r, free_box);
         c.near_pinch = inflation > 0 && !isolation_rules_out_pinch(c, inflation) &&
-                       near_pinch(c, obstacles, boxes, pieces, r, inflation, free_box);
+                       near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
         out.push_back(c);
       }
     };
