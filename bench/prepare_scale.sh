@@ -14,8 +14,11 @@ work=${WORK:-$(mktemp -d)}
 mkdir -p "$work"
 measure() {  # BINARY SCENARIO TAG -> "prepare_s rss_mb file_mb plan_rss_mb"
   /usr/bin/time -o "$work/$3.prepare.time" -f "%e %M" "$1" prepare "$2" -o "$work/$3.world" >/dev/null
-  /usr/bin/time -o "$work/$3.plan.time" -f "%M" "$1" plan "$2" --world "$work/$3.world" --planner visibility \
-    --json "$work/$3.json" >/dev/null 2>&1 || true
+  echo 0 >"$work/$3.plan.time"
+  # (the one query is skipped past PLAN_MAX obstacles: a one-shot search of a 50,000-obstacle
+  # field takes minutes, whatever the file)
+  [ "$n" -le "${PLAN_MAX:-10000}" ] && { /usr/bin/time -o "$work/$3.plan.time" -f "%M" "$1" plan "$2" --world "$work/$3.world" \
+    --planner visibility --json "$work/$3.json" >/dev/null 2>&1 || true; }
   tail -1 "$work/$3.prepare.time" | awk -v f="$(du -k "$work/$3.world" | cut -f1)" -v p="$(tail -1 "$work/$3.plan.time")" \
     '{ printf "%.2f | %.0f | %.1f | %.0f", $1, $2 / 1024, f / 1024, p / 1024 }'
 }
