@@ -169,6 +169,11 @@ TEST_CASE("tangent ids that name no tangent of the graph are refused", "[prepare
   ConfigurationSpace damaged = ConfigurationSpace::from_cells_bytes(w.obstacles(), w.cspace_options(), w.cspace().cells_bytes());
   REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(bytes), std::invalid_argument);
   REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(bytes.substr(0, bytes.size() - 2)), std::invalid_argument);
+  // a list count no bytes could hold is refused before anything is allocated for it
+  std::string huge = bytes;
+  const std::uint32_t lists = 0xffffffffu;
+  std::memcpy(huge.data(), &lists, 4);
+  REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(huge), std::invalid_argument);
   // the k-gon model searches no tangents: nothing to keep
   REQUIRE(world(0.15, CSpaceModel::kgon).cspace().tangents_bytes(1).empty());
 }

@@ -530,7 +530,9 @@ void ConfigurationSpace::adopt_tangents_bytes(std::string_view bytes) {
     at += 4;
     return v;
   };
-  std::vector<std::vector<std::uint32_t>> free(raw());
+  const std::uint32_t lists = raw();
+  if (lists > (bytes.size() - at) / 4) throw std::invalid_argument("tangents: more lists than the bytes left hold");
+  std::vector<std::vector<std::uint32_t>> free(lists);
   for (std::vector<std::uint32_t>& list : free) {
     const std::uint32_t n = raw();
     if (n > (bytes.size() - at) / 4) throw std::invalid_argument("tangents: a count beyond the bytes left");
