@@ -118,7 +118,9 @@ class DiskAStar {
   };
   // The queue's entry: the cheapest offer left in stream `stream` (kNone: a goal offer;
   // kExact: an offer back at its exact cost).
-  static constexpr std::uint32_t kExact = kNone - 1;
+  // kDirect: an offer queued by itself (a prepared graph's lists are short: a stream's heap
+  // costs more than it saves).
+  static constexpr std::uint32_t kExact = kNone - 1, kDirect = kNone - 2;
   struct Head {
     Offer offer;
     std::uint32_t stream;
@@ -142,7 +144,7 @@ class DiskAStar {
   Head pop() {
     const Head h = open_.top();
     open_.pop();
-    if (h.stream < kExact) next_of(h.stream);
+    if (h.stream < kDirect) next_of(h.stream);
     return h;
   }
 
@@ -274,17 +276,14 @@ class DiskAStar {
   // expand()'s offers from a prepared graph's free tangents: the same offers less the blocked.
   void expand_free(std::uint32_t u, const State& s, const DiskCircle& here,
                    const std::vector<TangentGraph::FreeTangent>& free) {
-    std::vector<Offer> offers;
-    offers.reserve(free.size());
     const std::vector<char>& taken_here = taken_flags(list_of(s));
     for (std::uint32_t k = 0; k < free.size(); ++k) {
       const Tangent& t = free[k].tangent;
       if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
       const double bound = s.g + t.length + h(t.to_point);
       if (!(bound < states_[1].g)) continue;
-      offers.push_back({bound, u, k});
+      open_.push({{bound, u, k}, kDirect});  // (the same order of offers as through a stream)
     }
-    push_stream(std::move(offers));
   }
 
   // Is u's arrival reached as cheaply by an arrival at the same circle and side expanded
