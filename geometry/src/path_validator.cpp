@@ -541,6 +541,23 @@ struct Judge {
     return true;
   }
 
+  // A certified upper bound on the path's clearance from one of its points p: p's distance to
+  // the nearest vertex (or circle) of the obstacles whose boxes p's grid cell holds (p's
+  // clearance is at most that, and the path's at most p's). It seeds clearance_upper, so the
+  // first segment is pruned like the others; without it, that one looks at every edge of the map.
+  void seed_clearance(Point p) {
+    if (!index) return;
+    auto squared = [&](Point q) { return CGAL::square(I(p.x) - I(q.x)) + CGAL::square(I(p.y) - I(q.y)); };
+    index->reach.query({p.x, p.y, p.x, p.y}, [&](std::uint32_t i) {
+      const Obstacle& o = obstacles[i];
+      I nearest(INFINITY);
+      if (o.kind == Obstacle::Kind::circle) nearest = CGAL::sqrt(squared(o.circle.center)) - I(o.circle.radius);
+      for (const Polygon& polygon : o.polygons)
+        for (Point v : polygon.outer) nearest = CGAL::min(nearest, CGAL::sqrt(squared(v)));
+      clearance_upper = std::min(clearance_upper, std::max(0.0, nearest.sup()));
+    });
+  }
+
   bool keep(std::size_t i, double lower, double upper, Point a, Point b, Point c, Point d) {
     if (!(lower > required_up(i))) return false;  // not shown clear: the exact judge decides
     deferred.push_back({static_cast<std::uint32_t>(i), lower, a, b, c, d});
@@ -779,6 +796,7 @@ std::string Violation::message(const std::string& obstacle_name) const {
 std::optional<ValidationResult> certified_clear(const ValidationProblem& problem, const std::vector<Point>& path) {
   Judge judge(*problem.obstacles, problem.robot_radius, problem.index);
   if (!judge.index) return std::nullopt;
+  if (!path.empty()) judge.seed_clearance(path.front());
   const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
   bool clear = true;
   for (std::size_t s = 0; clear && s < segments; ++s) {
