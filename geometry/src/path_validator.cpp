@@ -415,6 +415,20 @@ struct Judge {
     else own_boxes = judge_boxes(o);
   }
 
+  // Can ab's box test against obstacle i pass at its pruning bound? (The bound, for the tests after it.)
+  bool box_may_pass(std::size_t i, Point a, Point b, double& prune) {
+    prune = prune_above(i);
+    const Box& box = (*boxes)[i];
+    return !(box_distance_lower_bound(a, b, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune);
+  }
+
+  // Polygon k of obstacle i's edge index, if it has one.
+  const PolygonIndex* polygon_index_of(std::size_t i, std::size_t k) const {
+    return index ? index->polygons[i][k].get() : nullptr;
+  }
+
+  InsideCache* side_cache(const PolygonIndex* polygon) { return polygon ? &side_of(polygon) : nullptr; }
+
   InsideCache& side_of(const PolygonIndex* polygon) {
     for (auto& [p, cache] : sides)
       if (p == polygon) return cache;
@@ -457,9 +471,8 @@ struct Judge {
   // Checks ab against obstacle i, updating its minimum; returns true on a violation.
   bool check(std::size_t i, Point a, Point b) {
     const Obstacle& o = obstacles[i];
-    const double prune = prune_above(i);
-    const Box& box = (*boxes)[i];
-    if (box_distance_lower_bound(a, b, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return false;
+    double prune;
+    if (!box_may_pass(i, a, b, prune)) return false;
     if (is_circle(i)) {
       if (point_segment_bounds(o.circle.center, a, b).lower > prune) return false;
       Q d = squared_distance(a, b, o.circle.center, o.circle.center);
@@ -470,8 +483,8 @@ struct Judge {
     bool in = false;
     for (std::size_t k = 0; k < o.polygons.size(); ++k) {
       const Polygon& p = o.polygons[k];
-      const PolygonIndex* pi = index ? index->polygons[i][k].get() : nullptr;
-      std::optional<Q> d = segment_polygon_distance(p, pi, a, b, prune, pi ? &side_of(pi) : nullptr);
+      const PolygonIndex* pi = polygon_index_of(i, k);
+      std::optional<Q> d = segment_polygon_distance(p, pi, a, b, prune, side_cache(pi));
       if (!d) continue;
       if (r == 0 && *d == 0) in = in || enters(p, a, b);
       if (!best || *d < *best) best = d;
@@ -521,18 +534,17 @@ struct Judge {
   // or false when an interval cannot show a pair clear of (r + R) (then check() must decide).
   bool defer(std::size_t i, Point a, Point b) {
     const Obstacle& o = obstacles[i];
-    const double prune = prune_above(i);
-    const Box& box = (*boxes)[i];
-    if (box_distance_lower_bound(a, b, {box.xmin, box.ymin}, {box.xmax, box.ymax}) > prune) return true;
+    double prune;
+    if (!box_may_pass(i, a, b, prune)) return true;
     if (is_circle(i)) {
       const DistanceBounds d = point_segment_bounds(o.circle.center, a, b);
       return d.lower > prune || keep(i, d.lower, d.upper, a, b, o.circle.center, o.circle.center);
     }
     for (std::size_t k = 0; k < o.polygons.size(); ++k) {
-      const PolygonIndex* pi = index ? index->polygons[i][k].get() : nullptr;
+      const PolygonIndex* pi = polygon_index_of(i, k);
       std::vector<NearEdge>& kept = near_edge_scratch();
       double bound = prune;
-      if (near_edges(o.polygons[k], pi, a, b, prune, pi ? &side_of(pi) : nullptr, kept, bound) != Contact::none)
+      if (near_edges(o.polygons[k], pi, a, b, prune, side_cache(pi), kept, bound) != Contact::none)
         return false;
       // (an edge left out has a lower bound above one kept's upper: if that one clears r, so does it)
       for (const NearEdge& e : kept)
@@ -1071,22 +1083,13 @@ ValidationResult validate_curve(const ValidationProblem& problem, const CurvedPa
 JudgeIndex::JudgeIndex(const std::vector<Obstacle>& obstacles) : impl_(std::make_unique<Impl>()) {
   impl_->obstacles = &obstacles;
   impl_->boxes = judge_boxes(obstacles);
-  std::vector<Box> reach;
-  for (const Obstacle& o : obstacles) {
+  std::vector<Box> reach = impl_->boxes;  // a polygon obstacle's as the judge tests it
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
     impl_->polygons.emplace_back();
-    if (o.kind == Obstacle::Kind::circle) {
-      // grown by R (1 + 2^-40) and rounded outwards: see Judge::for_each_near_obstacle
-      const Point c = o.circle.center;
-      const double R = o.circle.radius * (1 + 0x1p-40);
-      reach.push_back(grown_box(c, c, R));
-      continue;
-    }
-    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (const Polygon& p : o.polygons) {
-      for (Point q : p.outer) extend(b, q);
-      impl_->polygons.back().push_back(polygon_index(p));
-    }
-    reach.push_back(b);
+    for (const Polygon& p : o.polygons) impl_->polygons.back().push_back(polygon_index(p));
+    if (o.kind == Obstacle::Kind::circle)  // the centre grown by R (1 + 2^-40), rounded outwards: see for_each_near_obstacle
+      reach[i] = grown_box(o.circle.center, o.circle.center, o.circle.radius * (1 + 0x1p-40));
   }
   impl_->reach = BoxGrid(reach);
 }
