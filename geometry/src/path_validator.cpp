@@ -193,7 +193,7 @@ std::unique_ptr<PolygonIndex> polygon_index(const Polygon& polygon) {
 // The per-axis distance within which a box test `box_distance_lower_bound(...) <= prune` can
 // pass: that bound is the squared gap shrunk by (1 - 2^-50) less 2^-1000, each gap off by an
 // ulp at most, so the true gap is below sqrt(prune) (1 + 2^-48) + 2^-500.
-double reach_for(double prune) { return std::sqrt(prune) * (1 + 0x1p-40) + 0x1p-500; }
+double reach_for(double prune) { return widened(std::sqrt(prune)); }
 
 template <class F>
 void for_each_edge(const Polygon& polygon, F f) {
@@ -513,8 +513,7 @@ struct Judge {
     }
     static thread_local std::vector<std::uint32_t> near __attribute__((tls_model("initial-exec")));
     near.clear();
-    const double reach = within * (1 + 0x1p-40) + 0x1p-500;
-    index->reach.query(grown_box(a, b, reach), [&](std::uint32_t i) { near.push_back(i); });
+    index->reach.query(grown_box(a, b, widened(within)), [&](std::uint32_t i) { near.push_back(i); });
     std::sort(near.begin(), near.end());  // the order of the loop over all: the same verdicts
     for (std::uint32_t i : near) f(i);
   }
@@ -1088,8 +1087,8 @@ JudgeIndex::JudgeIndex(const std::vector<Obstacle>& obstacles) : impl_(std::make
     const Obstacle& o = obstacles[i];
     impl_->polygons.emplace_back();
     for (const Polygon& p : o.polygons) impl_->polygons.back().push_back(polygon_index(p));
-    if (o.kind == Obstacle::Kind::circle)  // the centre grown by R (1 + 2^-40), rounded outwards: see for_each_near_obstacle
-      reach[i] = grown_box(o.circle.center, o.circle.center, o.circle.radius * (1 + 0x1p-40));
+    if (o.kind == Obstacle::Kind::circle)  // the centre grown by R, widened and rounded outwards: see for_each_near_obstacle
+      reach[i] = grown_box(o.circle.center, o.circle.center, widened(o.circle.radius));
   }
   impl_->reach = BoxGrid(reach);
 }

@@ -169,11 +169,11 @@ namespace {
 // point is the vertex itself (distance >= the radius). Every other piece and circle must stay
 // r clear of the whole disk out to the ring.
 // The obstacles whose boxes may lie within `reach` of v (a box grid: a superset of those the
-// scans below keep, whose test is fl(b.xmin - v.x) <= reach and the like: the query is widened
-// by 2^-40 relative and rounded outwards).
+// scans below keep, whose test is fl(b.xmin - v.x) <= reach and the like: the query is
+// widened, box_grid.h, and rounded outwards).
 template <class F>
 void for_obstacles_near(const BoxGrid& grid, Point v, double reach, F f) {
-  grid.query(grown_box(v, v, reach * (1 + 0x1p-40)), [&](std::uint32_t j) { f(j); });
+  grid.query(grown_box(v, v, widened(reach)), [&](std::uint32_t j) { f(j); });
 }
 
 bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,

@@ -101,6 +101,11 @@ class BoxGrid {
   std::vector<Range> ranges_;  // per item
 };
 
+// d widened far past the rounding of the distance tests a grid query stands in for (2^-40
+// relative, and 2^-500 for underflow): a query out to widened(d) holds every box that a test
+// against d, in rounded arithmetic, can keep.
+inline double widened(double d) { return d * (1 + 0x1p-40) + 0x1p-500; }
+
 // The box holding every point within (per axis) distance e of ab's box, rounded outwards.
 inline Box grown_box(Point a, Point b, double e) {
   return {std::nextafter(std::min(a.x, b.x) - e, -INFINITY), std::nextafter(std::min(a.y, b.y) - e, -INFINITY),
