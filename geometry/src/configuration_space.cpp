@@ -228,7 +228,8 @@ const char* to_string(CSpaceModel model) { return model == CSpaceModel::disk ? "
 
 namespace {
 
-// The cells' byte form: counts as uint64, coordinates as host doubles, bit for bit.
+// A prepared world's byte forms (the cells, the free tangents): counts as uint64, coordinates as
+// host doubles, bit for bit, tangent ids as uint32.
 class CellWriter {
  public:
   void count(std::size_t n) { raw(static_cast<std::uint64_t>(n)); }
@@ -236,6 +237,10 @@ class CellWriter {
   void points(const std::vector<Point>& v) {
     count(v.size());
     for (Point p : v) point(p);
+  }
+  void ids(const std::vector<std::uint32_t>& v) {
+    count(v.size());
+    for (std::uint32_t id : v) raw(id);
   }
   std::string bytes;
 
@@ -248,10 +253,11 @@ class CellWriter {
 
 class CellReader {
  public:
-  explicit CellReader(std::string_view bytes) : bytes_(bytes) {}
+  // `what` begins its messages: "cells", "tangents"
+  explicit CellReader(std::string_view bytes, const char* what = "cells") : bytes_(bytes), what_(what) {}
   std::size_t count(std::size_t most) {
     const auto n = raw<std::uint64_t>();
-    if (n > most) throw std::invalid_argument("cells: a count beyond the bytes left");
+    if (n > most) throw std::invalid_argument(what_ + ": a count beyond the bytes left");
     return static_cast<std::size_t>(n);
   }
   Point point() {
@@ -263,18 +269,24 @@ class CellReader {
     for (Point& p : v) p = point();
     return v;
   }
+  std::vector<std::uint32_t> ids() {
+    std::vector<std::uint32_t> v(count(left() / 4));
+    for (std::uint32_t& id : v) id = raw<std::uint32_t>();
+    return v;
+  }
   std::size_t left() const { return bytes_.size() - at_; }
 
  private:
   template <class T>
   T raw() {
-    if (left() < sizeof(T)) throw std::invalid_argument("cells: truncated");
+    if (left() < sizeof(T)) throw std::invalid_argument(what_ + ": truncated");
     T v;
     std::memcpy(&v, bytes_.data() + at_, sizeof v);
     at_ += sizeof v;
     return v;
   }
   std::string_view bytes_;
+  std::string what_;
   std::size_t at_ = 0;
 };
 
@@ -509,37 +521,19 @@ std::string ConfigurationSpace::tangents_bytes(unsigned threads) const {
   if (!searches_tangents(impl_->obstacles, impl_->options)) return "";
   const TangentGraph& graph = tangent_graph_of(*this);
   if (estimated_tangents(graph) > kTangentBudget) return "";
-  std::vector<std::vector<std::uint32_t>> free = graph.free_partner_ids(threads);
-  std::string bytes;
-  auto raw = [&](std::uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
-  raw(static_cast<std::uint32_t>(free.size()));
-  for (const std::vector<std::uint32_t>& list : free) {
-    raw(static_cast<std::uint32_t>(list.size()));
-    for (std::uint32_t id : list) raw(id);
-  }
-  return bytes;
+  const std::vector<std::vector<std::uint32_t>> free = graph.free_partner_ids(threads);
+  CellWriter w;
+  w.count(free.size());
+  for (const std::vector<std::uint32_t>& list : free) w.ids(list);
+  return std::move(w.bytes);
 }
 
 void ConfigurationSpace::adopt_tangents_bytes(std::string_view bytes) {
   if (bytes.empty()) return;
-  std::size_t at = 0;
-  auto raw = [&] {
-    if (bytes.size() - at < 4) throw std::invalid_argument("tangents: truncated");
-    std::uint32_t v;
-    std::memcpy(&v, bytes.data() + at, 4);
-    at += 4;
-    return v;
-  };
-  const std::uint32_t lists = raw();
-  if (lists > (bytes.size() - at) / 4) throw std::invalid_argument("tangents: more lists than the bytes left hold");
-  std::vector<std::vector<std::uint32_t>> free(lists);
-  for (std::vector<std::uint32_t>& list : free) {
-    const std::uint32_t n = raw();
-    if (n > (bytes.size() - at) / 4) throw std::invalid_argument("tangents: a count beyond the bytes left");
-    list.resize(n);
-    for (std::uint32_t& id : list) id = raw();
-  }
-  if (at != bytes.size()) throw std::invalid_argument("tangents: bytes left over");
+  CellReader r(bytes, "tangents");
+  std::vector<std::vector<std::uint32_t>> free(r.count(r.left() / 8));  // a list takes 8 bytes at least
+  for (std::vector<std::uint32_t>& list : free) list = r.ids();
+  if (r.left()) throw std::invalid_argument("tangents: bytes left over");
   impl_->free_tangents = std::move(free);
   tangent_graph_of(*this);  // made now, taking them: ids that name no tangent are refused here
 }
