@@ -17,6 +17,7 @@
 #include "cspace_union.h"
 #include "disk_polygon.h"
 #include "psoplan/geometry.h"
+#include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/io/wkt.h"
 #include "psoplan/planner/random.h"
@@ -560,7 +561,7 @@ TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vert
 }
 
 TEST_CASE("the R-tree's segment test agrees with a scan over every cell, for long and grazing segments "
-          "and large coordinates",
+          "and large coordinates, also when it tries the recent blockers first",
           "[cspace][index]") {
   std::mt19937_64 rnd(13);
   for (double scale : {1.0, 1e6}) {
@@ -590,15 +591,23 @@ TEST_CASE("the R-tree's segment test agrees with a scan over every cell, for lon
       std::uniform_real_distribution<double> coordinate(-2 * scale, 46 * scale);
       std::uniform_int_distribution<std::size_t> corner(0, corners.size() - 1);
       int disagreements = 0, blocked = 0;
+      // (the recent blockers as a search uses them: segments from one point, then from anywhere)
+      RecentBlockers recent_a, recent_b;
+      const Point from = {coordinate(rnd), coordinate(rnd)};
       for (int k = 0; k < 4000; ++k) {
-        const Point p = k % 2 ? corners[corner(rnd)] : Point{coordinate(rnd), coordinate(rnd)};
+        Point p = k % 2 ? corners[corner(rnd)] : Point{coordinate(rnd), coordinate(rnd)};
+        if (k < 1000) p = from;
         Point q = k % 3 ? corners[corner(rnd)] : Point{coordinate(rnd), coordinate(rnd)};
         if (k % 5 == 0) q.y = p.y;  // axis-parallel: a piece's box has no height (or width)
         if (k % 7 == 0) q.x = p.x;
         const bool free = a.segment_free(p, q);
         disagreements += free != b.segment_free(p, q);
+        disagreements += free != segment_free(a, p, q, recent_a);
+        disagreements += free != segment_free(b, p, q, recent_b);
         blocked += !free;
       }
+      REQUIRE(recent_a.size() == RecentBlockers::kKept);
+      REQUIRE(recent_b.size() == RecentBlockers::kKept);
       // just below a cell's highest vertex, across it: it meets the cell a hair inside its box
       std::uniform_int_distribution<std::size_t> cell(0, a.cells().size() - 1);
       for (int k = 0; k < 2000; ++k) {
@@ -618,4 +627,16 @@ TEST_CASE("the R-tree's segment test agrees with a scan over every cell, for lon
       REQUIRE(blocked < 7900);
     }
   }
+}
+
+TEST_CASE("recent blockers: the latest first, each once, the oldest dropped", "[cspace][index]") {
+  RecentBlockers r;
+  for (std::uint32_t c = 0; c < RecentBlockers::kKept + 2; ++c) r.blocked_by(c, r.size());
+  REQUIRE(r.size() == RecentBlockers::kKept);
+  for (std::size_t k = 0; k < r.size(); ++k) REQUIRE(r[k] == RecentBlockers::kKept + 1 - k);
+  r.blocked_by(r[3], 3);  // a kept cell blocks again: to the front, the rest in order
+  REQUIRE(r[0] == RecentBlockers::kKept - 2);
+  REQUIRE(r[1] == RecentBlockers::kKept + 1);
+  REQUIRE(r[3] == RecentBlockers::kKept - 1);
+  REQUIRE(r[4] == RecentBlockers::kKept - 3);
 }

@@ -213,7 +213,7 @@ struct ConfigurationSpace::Impl {
     }
   }
   bool point_free(Point p) const;
-  bool segment_free(Point a, Point b, const DiskCircle* round = nullptr) const;
+  bool segment_free(Point a, Point b, const DiskCircle* round = nullptr, RecentBlockers* recent = nullptr) const;
 
   mutable std::once_flag union_once, disk_once, corners_once, graph_once, tangent_once[2];
   mutable std::unique_ptr<TangentGraph> tangents[2];
@@ -394,18 +394,32 @@ bool ConfigurationSpace::Impl::point_free(Point p) const {
   return true;
 }
 
-bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* round) const {
+bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* round, RecentBlockers* recent) const {
   if (a == b && !round) return point_free(a);
   if (bounds_empty) return false;
   if (free_box && !(inside_closed(*free_box, a) && inside_closed(*free_box, b)))
     return false;
   auto blocked_by = [&](const ConvexCell& c) { return !(round && round->owns(c.obstacle, c.piece)) && blocks(c, a, b); };
+  // one blocking cell decides, whichever it is: the recent ones first, then the index
+  if (recent)
+    for (std::size_t k = 0; k < recent->size(); ++k)
+      if (blocked_by(cells[(*recent)[k]])) {
+        recent->blocked_by((*recent)[k], k);
+        return false;
+      }
+  auto note = [&](const ConvexCell& c) {
+    if (recent) recent->blocked_by(static_cast<std::uint32_t>(&c - cells.data()), recent->size());
+  };
   if (scan()) {
     for (const ConvexCell& c : cells)
-      if (blocked_by(c)) return false;
+      if (blocked_by(c)) return note(c), false;
   } else {
     bool blocked = false;
-    for_cells_near(a, b, [&](const ConvexCell& c) { return blocked = blocked_by(c); });
+    for_cells_near(a, b, [&](const ConvexCell& c) {
+      if (!blocked_by(c)) return false;
+      note(c);
+      return blocked = true;
+    });
     if (blocked) return false;
   }
   for (const detail::Seam& s : seams)
@@ -446,9 +460,15 @@ const std::vector<ConfigurationSpace::Corner>& ConfigurationSpace::corners() con
 struct CSpaceGraphs {
   static const CornerGraph& corner_graph(const ConfigurationSpace& cs);
   static const TangentGraph& tangent_graph(const ConfigurationSpace& cs, bool exact_radius);
+  static bool segment_free(const ConfigurationSpace& cs, Point a, Point b, RecentBlockers& recent) {
+    return cs.impl_->segment_free(a, b, nullptr, &recent);
+  }
 };
 
 const CornerGraph& corner_graph_of(const ConfigurationSpace& cs) { return CSpaceGraphs::corner_graph(cs); }
+bool segment_free(const ConfigurationSpace& cs, Point a, Point b, RecentBlockers& recent) {
+  return CSpaceGraphs::segment_free(cs, a, b, recent);
+}
 const TangentGraph& tangent_graph_of(const ConfigurationSpace& cs, bool exact_radius) {
   return CSpaceGraphs::tangent_graph(cs, exact_radius);
 }

@@ -1,5 +1,7 @@
 #include "disk_route.h"
 
+#include "psoplan/geometry/cspace_graphs.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -218,7 +220,8 @@ class DiskAStar {
     const State& p = states_[o.parent];
     if (free_list(p)) return true;  // a prepared graph offers free tangents only
     ++tests_;
-    return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k) : cs_.segment_free(a.tangent.from_point, a.tangent.to_point);
+    return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k)
+                         : segment_free(cs_, a.tangent.from_point, a.tangent.to_point, near_start_);
   }
 
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
@@ -242,7 +245,7 @@ class DiskAStar {
       const double g = s.g + here.grown * swept + t.length;
       if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(s, swept))) {
         ++tests_;
-        if (cs_.segment_free(t.from_point, goal_)) offer_goal(u, g, t, swept);
+        if (segment_free(cs_, t.from_point, goal_, near_goal_)) offer_goal(u, g, t, swept);
       }
     } else if (s.circle == kNone && start_ == goal_) {
       offer_goal(u, 0, Tangent{start_, goal_, {}, {}, 0}, 0);
@@ -333,6 +336,7 @@ class DiskAStar {
   std::vector<std::vector<Offer>> streams_;  // one per expansion: offers not yet in the queue
   std::priority_queue<Head, std::vector<Head>, std::greater<Head>> open_;
   long long tests_ = 0;
+  RecentBlockers near_start_, near_goal_;  // of the start's tangents, of the legs to the goal
 };
 
 // The circle as the route's length counts it: the true one (radius r or R + r).
