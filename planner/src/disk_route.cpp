@@ -25,6 +25,7 @@ struct State {
   std::uint32_t circle = kNone;
   int side = 1;
   Point dir;         // arrival direction on the circle (unit, from its centre)
+  double angle = 0;  // dir's angle: an arc's start, for its tests (one atan2 per state)
   Point at;          // arrival point
   double g = kInf;
   std::uint32_t parent = kNone;
@@ -207,6 +208,7 @@ class DiskAStar {
     w.circle = a.circle;
     w.side = a.side;
     w.dir = a.tangent.to_dir;
+    w.angle = angle_of(w.dir);
     w.at = a.tangent.to_point;
     w.leave = a.tangent.from_point;
     w.g = a.g;
@@ -307,7 +309,7 @@ class DiskAStar {
 
   bool arc_ok(const State& s, double swept) {
     ++tests_;
-    return graph_.circle(s.circle).isolated || graph_.arc_free(s.circle, s.side, angle_of(s.dir), swept);
+    return graph_.circle(s.circle).isolated || graph_.arc_free(s.circle, s.side, s.angle, swept);
   }
 
   DiskRoute route() const {
@@ -317,7 +319,7 @@ class DiskAStar {
       const State& s = states_[v];
       const State& p = states_[s.parent];
       if (p.circle == kNone) break;
-      r.turns.push_back({p.circle, p.side, angle_of(p.dir), s.swept, p.at, s.leave});
+      r.turns.push_back({p.circle, p.side, p.angle, s.swept, p.at, s.leave});
     }
     std::reverse(r.turns.begin(), r.turns.end());
     return r;
