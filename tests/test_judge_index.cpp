@@ -3,7 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <set>
+
+#include <CGAL/Gmpq.h>
 
 #include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/path_validator.h"
@@ -204,4 +207,51 @@ TEST_CASE("the intervals-first judgement reports the exact loop's clearance on n
       require_same(validate_path(plain, path), validate_path(indexed, path));
     }
   }
+}
+
+namespace {
+
+// The exact squared distance from p to segment cd, in rationals.
+CGAL::Gmpq exact_point_segment(Point p, Point c, Point d) {
+  using Q = CGAL::Gmpq;
+  const Q px(p.x), py(p.y), cx(c.x), cy(c.y), ex = Q(d.x) - cx, ey = Q(d.y) - cy;
+  const Q wx = px - cx, wy = py - cy, len2 = ex * ex + ey * ey;
+  Q t = len2 == 0 ? Q(0) : (wx * ex + wy * ey) / len2;
+  if (t < 0) t = 0;
+  if (t > 1) t = 1;
+  const Q dx = wx - t * ex, dy = wy - t * ey;
+  return dx * dx + dy * dy;
+}
+
+}  // namespace
+
+TEST_CASE("the plain-double distance filter brackets the exact squared distance, or says nothing",
+          "[validator][index]") {
+  std::mt19937_64 rnd(29);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-60, 60), kind(0, 5);
+  int answered = 0, tight = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double scale = std::ldexp(1.0, exponent(rnd));
+    Point c{unit(rnd) * scale, unit(rnd) * scale}, d{unit(rnd) * scale, unit(rnd) * scale}, p{unit(rnd) * scale, unit(rnd) * scale};
+    switch (kind(rnd)) {
+      case 0: d = c; break;                                         // a point
+      case 1: p = {c.x + (d.x - c.x) * 0.5, c.y + (d.y - c.y) * 0.5}; break;  // (nearly) on cd
+      case 2: p = {std::nextafter(c.x, INFINITY), c.y}; break;      // an ulp from an end
+      case 3: d = {std::nextafter(c.x, INFINITY), std::nextafter(c.y, -INFINITY)}; break;  // a tiny cd
+      case 4: p = {c.x * 1e140, c.y}, d = {d.x * 1e140, d.y}; break;  // far beyond the filter's range
+      default: break;
+    }
+    double lower = 0, upper = 0;
+    if (!detail::point_segment_bounds_fast(p, c, d, lower, upper)) continue;
+    ++answered;
+    const CGAL::Gmpq exact = exact_point_segment(p, c, d);
+    INFO("p " << p.x << " " << p.y << " c " << c.x << " " << c.y << " d " << d.x << " " << d.y);
+    REQUIRE(lower >= 0);
+    REQUIRE(CGAL::Gmpq(lower) <= exact);
+    REQUIRE(exact <= CGAL::Gmpq(upper));
+    tight += upper - lower <= 0x1p-40 * upper;
+  }
+  REQUIRE(answered > 150000);  // the far and tiny cases are left to the intervals
+  REQUIRE(tight > 100000);     // and the bounds are worth having
 }

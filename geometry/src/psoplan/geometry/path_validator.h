@@ -65,6 +65,10 @@ namespace detail {
 // closed convex polygon `piece` (counter-clockwise; r > 0)? From the circle grown by r?
 bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Point b);
 bool segment_clears_circle(const Circle& circle, double r, Point a, Point b);
+// Certified bounds on the exact squared distance from p to segment cd (a point when c == d),
+// in plain doubles (any rounding mode); false for differences beyond 2^200, or cd shorter than
+// 2^-200 (not a point): then it says nothing.
+bool point_segment_bounds_fast(Point p, Point c, Point d, double& lower, double& upper);
 }  // namespace detail
 
 }  // namespace psoplan
