@@ -25,7 +25,7 @@ struct State {
   std::uint32_t circle = kNone;
   int side = 1;
   Point dir;         // arrival direction on the circle (unit, from its centre)
-  double angle = 0;  // dir's angle: an arc's start, for its tests (one atan2 per state)
+  double angle = NAN;  // dir's angle, an arc's start: computed once, on the first arc test
   Point at;          // arrival point
   double g = kInf;
   std::uint32_t parent = kNone;
@@ -208,7 +208,6 @@ class DiskAStar {
     w.circle = a.circle;
     w.side = a.side;
     w.dir = a.tangent.to_dir;
-    w.angle = angle_of(w.dir);
     w.at = a.tangent.to_point;
     w.leave = a.tangent.from_point;
     w.g = a.g;
@@ -245,7 +244,7 @@ class DiskAStar {
     if (TangentGraph::tangent(here, s.side, goal, 1, t)) {
       const double swept = s.circle == kNone ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
       const double g = s.g + here.grown * swept + t.length;
-      if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(s, swept))) {
+      if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(states_[u], swept))) {
         ++tests_;
         if (segment_free(cs_, t.from_point, goal_, near_goal_)) offer_goal(u, g, t, swept);
       }
@@ -299,7 +298,7 @@ class DiskAStar {
     std::vector<std::uint32_t>& earlier = expanded_at_[2 * s.circle + (s.side > 0)];
     const DiskCircle& c = graph_.circle(s.circle);
     for (std::uint32_t a : earlier) {
-      const State& e = states_[a];
+      State& e = states_[a];
       const double swept = TangentGraph::sweep_between(c, s.side, e.dir, s.dir);
       if (swept >= 0 && e.g + c.grown * swept <= s.g && arc_ok(e, swept)) return true;
     }
@@ -307,9 +306,11 @@ class DiskAStar {
     return false;
   }
 
-  bool arc_ok(const State& s, double swept) {
+  bool arc_ok(State& s, double swept) {
     ++tests_;
-    return graph_.circle(s.circle).isolated || graph_.arc_free(s.circle, s.side, s.angle, swept);
+    if (graph_.circle(s.circle).isolated) return true;
+    if (std::isnan(s.angle)) s.angle = angle_of(s.dir);
+    return graph_.arc_free(s.circle, s.side, s.angle, swept);
   }
 
   DiskRoute route() const {
@@ -319,7 +320,7 @@ class DiskAStar {
       const State& s = states_[v];
       const State& p = states_[s.parent];
       if (p.circle == kNone) break;
-      r.turns.push_back({p.circle, p.side, p.angle, s.swept, p.at, s.leave});
+      r.turns.push_back({p.circle, p.side, angle_of(p.dir), s.swept, p.at, s.leave});
     }
     std::reverse(r.turns.begin(), r.turns.end());
     return r;
