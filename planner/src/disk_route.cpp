@@ -76,12 +76,14 @@ class DiskAStar {
         return route();
       }
       if (taken(o)) continue;
-      const Arrival a = arrival(o);
+      // (an offer back at its cost brings its arc's sweep: one atan2 per offer, not two)
+      const Arrival a = arrival(o, head.stream == kExact ? &swept_kept_[head.swept] : nullptr);
       if (o.parent != 0 && head.stream != kExact) {  // offered at a lower bound: now its cost
         const double f = a.g + h(a.tangent.to_point);
         if (!(f < states_[1].g)) continue;
         if (f > o.f) {  // back in the queue at its cost (f >= the bound: rounding is monotone)
-          open_.push({{f, o.parent, o.k}, kExact});
+          open_.push({{f, o.parent, o.k}, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
+          swept_kept_.push_back(a.swept);
           continue;
         }
       }
@@ -127,6 +129,7 @@ class DiskAStar {
   struct Head {
     Offer offer;
     std::uint32_t stream;
+    std::uint32_t swept = 0;  // kExact: its sweep, in swept_kept_ (in the padding: still 24 bytes)
     bool operator>(const Head& o) const { return offer > o.offer; }
   };
 
@@ -179,8 +182,8 @@ class DiskAStar {
   }
   bool taken(const Offer& o) { return taken_flags(list_of(states_[o.parent]))[o.k]; }
 
-  // Where the offer leads, as expand() computed it.
-  Arrival arrival(const Offer& o) const {
+  // Where the offer leads, as expand() computed it (with its sweep, when known).
+  Arrival arrival(const Offer& o, const double* swept = nullptr) const {
     const State& p = states_[o.parent];
     Arrival a;
     const std::vector<TangentGraph::FreeTangent>* free = free_list(p);
@@ -196,7 +199,7 @@ class DiskAStar {
     const DiskCircle& here = graph_.circle(p.circle);
     if (free) a.tangent = (*free)[o.k].tangent;
     else TangentGraph::tangent(here, p.side, graph_.circle(a.circle), a.side, a.tangent);
-    a.swept = TangentGraph::sweep_between(here, p.side, p.dir, a.tangent.from_dir);
+    a.swept = swept ? *swept : TangentGraph::sweep_between(here, p.side, p.dir, a.tangent.from_dir);
     a.g = p.g + here.grown * a.swept + a.tangent.length;
     return a;
   }
@@ -337,6 +340,8 @@ class DiskAStar {
   std::vector<std::vector<char>> taken_;
   std::vector<std::vector<std::uint32_t>> expanded_at_;
   std::vector<std::vector<Offer>> streams_;  // one per expansion: offers not yet in the queue
+  std::vector<double> swept_kept_;           // the sweeps of offers back at their cost
+  static_assert(sizeof(Head) == 24, "a queue entry: 24 bytes");
   std::priority_queue<Head, std::vector<Head>, std::greater<Head>> open_;
   long long tests_ = 0;
   RecentBlockers near_start_, near_goal_;  // of the start's tangents, of the legs to the goal
