@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <memory>
 
 namespace psoplan {
 namespace {
@@ -46,14 +46,26 @@ class DiskAStar {
  public:
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
-      : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline), taken_(2 * graph.size() + 1),
-        expanded_at_(2 * graph.size()) {
-    states_.reserve(1 << 10);
+      : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline), w_(acquire()),
+        taken_(w_.taken), expanded_at_(w_.expanded_at), states_(w_.states), streams_(w_.streams),
+        swept_kept_(w_.swept_kept) {
+    if (taken_.size() < 2 * graph.size() + 1) taken_.resize(2 * graph.size() + 1);
+    if (expanded_at_.size() < 2 * graph.size()) expanded_at_.resize(2 * graph.size());
     states_.resize(2);
     states_[0].at = start;
     states_[0].g = 0;
     states_[1].at = goal;
   }
+
+  ~DiskAStar() {
+    for (std::uint32_t l : w_.touched_taken) taken_[l].clear();
+    for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
+    w_.touched_taken.clear(), w_.touched_expanded.clear();
+    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear();
+    w_.in_use = false;
+  }
+  DiskAStar(const DiskAStar&) = delete;
+  DiskAStar& operator=(const DiskAStar&) = delete;
 
   long long tests() const { return tests_; }
   bool timed_out() const { return timed_out_; }
@@ -62,7 +74,7 @@ class DiskAStar {
   std::optional<DiskRoute> run() {
     long long pops = 0;
     expand(0);
-    while (!open_.empty()) {
+    while (!w_.open.empty()) {
       // the clock on the first pop and every 16th (a pop may build a circle's partner list, tens
       // of microseconds on a large map): a limit already passed stops the search at once
       if (deadline_ && (pops++ & 15) == 0 && std::chrono::steady_clock::now() >= *deadline_) {
@@ -82,7 +94,7 @@ class DiskAStar {
         const double f = a.g + h(a.tangent.to_point);
         if (!(f < states_[1].g)) continue;
         if (f > o.f) {  // back in the queue at its cost (f >= the bound: rounding is monotone)
-          open_.push({{f, o.parent, o.k}, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
+          push({{f, o.parent, o.k}, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
           swept_kept_.push_back(a.swept);
           continue;
         }
@@ -144,12 +156,13 @@ class DiskAStar {
     std::vector<Offer>& v = streams_[i];
     if (v.empty()) return std::vector<Offer>().swap(v);
     std::pop_heap(v.begin(), v.end(), std::greater<Offer>());
-    open_.push({v.back(), i});
+    push({v.back(), i});
     v.pop_back();
   }
   Head pop() {
-    const Head h = open_.top();
-    open_.pop();
+    std::pop_heap(w_.open.begin(), w_.open.end(), std::greater<Head>());
+    const Head h = w_.open.back();
+    w_.open.pop_back();
     if (h.stream < kDirect) next_of(h.stream);
     return h;
   }
@@ -166,8 +179,9 @@ class DiskAStar {
   static constexpr std::uint32_t kStartList = kNone;
   static std::uint32_t list_of(const State& p) { return p.circle == kNone ? kStartList : 2 * p.circle + (p.side > 0); }
   std::vector<char>& taken_flags(std::uint32_t list) {
-    std::vector<char>& flags = taken_[list == kStartList ? taken_.size() - 1 : list];
-    if (flags.empty()) flags.assign(list == kStartList ? 2 * graph_.size() : list_size(list >> 1, (list & 1) ? 1 : -1), 0);
+    const std::uint32_t at = list == kStartList ? static_cast<std::uint32_t>(2 * graph_.size()) : list;
+    std::vector<char>& flags = taken_[at];
+    if (flags.empty()) w_.touched_taken.push_back(at), flags.assign(list == kStartList ? 2 * graph_.size() : list_size(list >> 1, (list & 1) ? 1 : -1), 0);
     return flags;
   }
   // A prepared graph's list of free tangents (offers index it), or nullptr: offers index the
@@ -235,7 +249,7 @@ class DiskAStar {
     w.parent = u;
     w.leave = t.from_point;
     w.swept = swept;
-    open_.push({{g, u, kGoalOffer}, kNone});  // goal edges are tested before they are offered
+    push({{g, u, kGoalOffer}, kNone});  // goal edges are tested before they are offered
   }
 
   void expand(std::uint32_t u) {
@@ -289,7 +303,7 @@ class DiskAStar {
       if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
       const double bound = s.g + t.length + h(t.to_point);
       if (!(bound < states_[1].g)) continue;
-      open_.push({{bound, u, k}, kDirect});  // (the same order of offers as through a stream)
+      push({{bound, u, k}, kDirect});  // (the same order of offers as through a stream)
     }
   }
 
@@ -299,6 +313,7 @@ class DiskAStar {
   bool dominated(std::uint32_t u) {
     const State& s = states_[u];
     std::vector<std::uint32_t>& earlier = expanded_at_[2 * s.circle + (s.side > 0)];
+    if (earlier.empty()) w_.touched_expanded.push_back(2 * s.circle + (s.side > 0));
     const DiskCircle& c = graph_.circle(s.circle);
     for (std::uint32_t a : earlier) {
       State& e = states_[a];
@@ -334,15 +349,38 @@ class DiskAStar {
   const Point start_, goal_;
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
   bool timed_out_ = false;
-  std::vector<State> states_;  // 0: start, 1: goal
-  // by list_of (the start's last), and by (circle, side): vectors, not hash maps (looked up on
-  // every pop), each empty until its list is first used
-  std::vector<std::vector<char>> taken_;
-  std::vector<std::vector<std::uint32_t>> expanded_at_;
-  std::vector<std::vector<Offer>> streams_;  // one per expansion: offers not yet in the queue
-  std::vector<double> swept_kept_;           // the sweeps of offers back at their cost
+  // A thread's buffers, kept from one search to the next: made per search, the flags and lists
+  // (one per circle and side) were allocated and zeroed whole for every query. A search leaves
+  // them empty, clearing only what it touched.
+  struct Scratch {
+    bool in_use = false;
+    std::vector<std::vector<char>> taken;
+    std::vector<std::vector<std::uint32_t>> expanded_at;
+    std::vector<std::uint32_t> touched_taken, touched_expanded;
+    std::vector<State> states;
+    std::vector<std::vector<Offer>> streams;
+    std::vector<double> swept_kept;
+    std::vector<Head> open;  // a binary heap (std::push_heap), cheapest on top
+  };
+  Scratch& acquire() {
+    static thread_local Scratch mine;
+    Scratch* s = &mine;
+    if (s->in_use) s = (own_ = std::make_unique<Scratch>()).get();  // a search within a search
+    s->in_use = true;
+    return *s;
+  }
+  void push(const Head& h) {
+    w_.open.push_back(h);
+    std::push_heap(w_.open.begin(), w_.open.end(), std::greater<Head>());
+  }
+  std::unique_ptr<Scratch> own_;
+  Scratch& w_;
+  std::vector<std::vector<char>>& taken_;  // by list_of (the start's at 2 n), each empty until used
+  std::vector<std::vector<std::uint32_t>>& expanded_at_;  // by (circle, side)
+  std::vector<State>& states_;  // 0: start, 1: goal
+  std::vector<std::vector<Offer>>& streams_;  // one per expansion: offers not yet in the queue
+  std::vector<double>& swept_kept_;           // the sweeps of offers back at their cost
   static_assert(sizeof(Head) == 24, "a queue entry: 24 bytes");
-  std::priority_queue<Head, std::vector<Head>, std::greater<Head>> open_;
   long long tests_ = 0;
   RecentBlockers near_start_, near_goal_;  // of the start's tangents, of the legs to the goal
 };
