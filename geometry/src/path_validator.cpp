@@ -391,13 +391,17 @@ Contact near_edges(const Polygon& polygon, const PolygonIndex* index, Point a, P
     return Contact::meets;
   }
   bound = prune_above;
-  {
+  // The plain-double filter first, in the default rounding mode: an edge certainly farther
+  // than prune_above is left out (it cannot set the minimum, and it clears r: see defer).
+  std::size_t n = 0;
+  for (const NearEdge& e : kept)
+    if (!(segment_lower_fast(a, b, e.c, e.d) > bound)) kept[n++] = e;
+  kept.resize(n);
+  if (n) {  // the intervals' tighter bounds for the rest (most pieces have none left)
     using IU = CGAL::Interval_nt<false>;
     CGAL::Protect_FPU_rounding<true> upward;
-    std::size_t n = 0;
+    n = 0;
     for (const NearEdge& e : kept) {
-      // (the filter skips only what the intervals would: the same edges are kept, the same bound)
-      if (segment_lower_fast(a, b, e.c, e.d) > bound) continue;
       const DistanceBounds b2 = segment_bounds<IU>(a, b, e.c, e.d);
       if (b2.lower > bound) continue;
       bound = std::min(bound, b2.upper);
@@ -1171,6 +1175,12 @@ bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Po
     inside = inside && orientation(c, d, a) > 0;
   }
   if (inside) return false;  // wholly inside: no edge met
+  // every edge certainly farther than r by the plain-double filter (r^2 rounded up past any
+  // rounding): clear, without the intervals' rounding-mode switch
+  const double rr_up = r * r * (1 + 0x1p-50);
+  bool far = true;
+  for (std::size_t i = 0; far && i < n; ++i) far = segment_lower_fast(a, b, piece[i], piece[(i + 1) % n]) >= rr_up;
+  if (far) return true;
   enum { clear, blocked, undecided } verdict = clear;
   {
     using IU = CGAL::Interval_nt<false>;
