@@ -7,6 +7,8 @@
 #include <set>
 
 #include <CGAL/Gmpq.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/squared_distance_2.h>
 
 #include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/path_validator.h"
@@ -254,4 +256,54 @@ TEST_CASE("the plain-double distance filter brackets the exact squared distance,
   }
   REQUIRE(answered > 150000);  // the far and tiny cases are left to the intervals
   REQUIRE(tight > 100000);     // and the bounds are worth having
+}
+
+TEST_CASE("the judge's clearance is the exact least distance, end to segment or CGAL's segment to segment",
+          "[validator][index]") {
+  using K = CGAL::Simple_cartesian<CGAL::Gmpq>;
+  std::mt19937_64 rnd(31);
+  std::uniform_real_distribution<double> coordinate(-3, 3), angle(0, 6.283185307179586);
+  // an irregular polygon of many edges near the origin
+  Ring ring;
+  for (int k = 0; k < 40; ++k) {
+    const double t = 6.283185307179586 * k / 40, radius = 1 + 0.3 * std::sin(5 * t);
+    ring.push_back({radius * std::cos(t), radius * std::sin(t)});
+  }
+  const std::vector<Obstacle> obs{polygon_obstacle(ring)};
+  const JudgeIndex index(obs);
+  int compared = 0, certified = 0;
+  for (int k = 0; k < 3000; ++k) {
+    // ends outside the polygon (it lies within radius 1.3): a segment that does not meet it is outside
+    auto outside = [&] {
+      Point p{coordinate(rnd), coordinate(rnd)};
+      while (std::hypot(p.x, p.y) <= 1.31) p = {coordinate(rnd), coordinate(rnd)};
+      return p;
+    };
+    Point a = outside(), b = outside();
+    if (k % 3 == 0) {  // short pieces close to the boundary, as an arc's are
+      const double t = angle(rnd), reach = 1.35 + 0.1 * (k % 7);
+      a = {reach * std::cos(t), reach * std::sin(t)};
+      b = {a.x + 0.01 * std::cos(3 * t), a.y + 0.01 * std::sin(3 * t)};
+    }
+    CGAL::Gmpq least;
+    bool first = true;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point c = ring[i], d = ring[(i + 1) % ring.size()];
+      const CGAL::Gmpq e = CGAL::squared_distance(K::Segment_2({a.x, a.y}, {b.x, b.y}), K::Segment_2({c.x, c.y}, {d.x, d.y}));
+      if (first || e < least) least = e, first = false;
+    }
+    if (least == 0) continue;  // crossing: no distance to compare
+    for (double r : {0.0, 0.01}) {
+      ValidationProblem problem{&obs, r, std::nullopt, a, b};
+      problem.index = &index;
+      const ValidationResult v = validate_path(problem, {a, b});
+      if (v.valid && r > 0) ++certified;
+      INFO("a " << a.x << " " << a.y << " b " << b.x << " " << b.y << " r " << r);
+      REQUIRE(v.has_clearance);
+      REQUIRE(v.clearance == std::sqrt(CGAL::to_double(least)));
+      ++compared;
+    }
+  }
+  REQUIRE(compared > 1000);
+  REQUIRE(certified > 500);  // the intervals-first judgement (its exact minima) was exercised
 }

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -36,6 +37,46 @@ Q squared_distance(Point a, Point b, Point c, Point d) {
   if (a == b) return CGAL::squared_distance(qpoint(a), QSegment(qpoint(c), qpoint(d)));
   if (c == d) return CGAL::squared_distance(qpoint(c), QSegment(qpoint(a), qpoint(b)));
   return CGAL::squared_distance(QSegment(qpoint(a), qpoint(b)), QSegment(qpoint(c), qpoint(d)));
+}
+
+// The exact squared distance from p to segment cd, in rationals: the nearer end, or the line's.
+Q point_segment_squared(Point p, Point c, Point d) {
+  const Q px(p.x), py(p.y), cx(c.x), cy(c.y);
+  const Q wx = px - cx, wy = py - cy;
+  if (c == d) return wx * wx + wy * wy;
+  const Q ex = Q(d.x) - cx, ey = Q(d.y) - cy;
+  const Q dot = wx * ex + wy * ey;
+  if (dot <= 0) return wx * wx + wy * wy;
+  const Q len2 = ex * ex + ey * ey;
+  if (dot >= len2) {
+    const Q vx = px - Q(d.x), vy = py - Q(d.y);
+    return vx * vx + vy * vy;
+  }
+  const Q cross = wx * ey - wy * ex;
+  return cross * cross / len2;
+}
+
+// squared_distance(a, b, c, d) for segments that do not meet (either possibly a point): the
+// least of the four end-to-segment distances, computed exactly only for the ends whose
+// certified lower bound does not exceed another's upper (usually one of the four).
+Q squared_distance_apart(Point a, Point b, Point c, Point d) {
+  if (c == d) return point_segment_squared(c, a, b);
+  if (a == b) return point_segment_squared(a, c, d);
+  const std::tuple<Point, Point, Point> ends[4] = {{a, c, d}, {b, c, d}, {c, a, b}, {d, a, b}};
+  double lower[4], upper[4], least_upper = INFINITY;
+  bool bounded = true;
+  for (int k = 0; k < 4; ++k) {
+    bounded = bounded && detail::point_segment_bounds_fast(std::get<0>(ends[k]), std::get<1>(ends[k]), std::get<2>(ends[k]),
+                                                      lower[k], upper[k]);
+    if (bounded) least_upper = std::min(least_upper, upper[k]);
+  }
+  std::optional<Q> best;
+  for (int k = 0; k < 4; ++k) {
+    if (bounded && lower[k] > least_upper) continue;  // certainly not the least
+    Q e = point_segment_squared(std::get<0>(ends[k]), std::get<1>(ends[k]), std::get<2>(ends[k]));
+    if (!best || e < *best) best = std::move(e);
+  }
+  return *best;
 }
 
 // A certified lower bound on the squared distance between the bounding boxes of ab and cd.
@@ -432,7 +473,7 @@ std::optional<Q> segment_polygon_distance(const Polygon& polygon, const PolygonI
   std::optional<Q> best;
   for (const NearEdge& e : kept) {
     if (e.lower > bound) continue;
-    Q d2 = squared_distance(a, b, e.c, e.d);
+    Q d2 = squared_distance_apart(a, b, e.c, e.d);  // (near_edges found no edge meeting ab)
     if (!best || d2 < *best) best = d2;
   }
   return best;
@@ -655,7 +696,7 @@ struct Judge {
       const double slack = (std::abs(clearance_upper) + circle_radius(i) + 1) * 0x1p-30;
       if (low > clearance_upper + slack) continue;
       for (const Deferred& d : deferred)
-        if (d.obstacle == i && d.lower <= minimum[i].upper) minimum[i].offer(squared_distance(d.a, d.b, d.c, d.d));
+        if (d.obstacle == i && d.lower <= minimum[i].upper) minimum[i].offer(squared_distance_apart(d.a, d.b, d.c, d.d));
       take_clearance(result, clearance(i));
     }
   }
@@ -1196,7 +1237,7 @@ bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Po
   if (verdict != undecided) return verdict == clear;
   const Q required = Q(r) * Q(r);
   for (std::size_t i = 0; i < n; ++i)
-    if (squared_distance(a, b, piece[i], piece[(i + 1) % n]) < required) return false;
+    if (squared_distance_apart(a, b, piece[i], piece[(i + 1) % n]) < required) return false;  // (none meets ab)
   return true;
 }
 
