@@ -183,8 +183,10 @@ TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iterat
   for (CSpaceModel model : {CSpaceModel::kgon, CSpaceModel::disk}) {
     const ConfigurationSpace cs = ten_by_ten(obs, 0.5, model);
     const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
-    // the guide's lines cross: on the true disk the route's coarse form
-    const PlanResult guide = VisibilityPlanner().plan(problem);
+    // the guide's lines cross: on the true disk the route's coarse form (which pso asks for)
+    PlanProblem guided = problem;
+    guided.wants_coarse_path = true;
+    const PlanResult guide = VisibilityPlanner().plan(guided);
     const double start = path_length(model == CSpaceModel::disk ? guide.coarse_path : guide.path);
     PsoParameters run_anyway;  // (by default the swarm is skipped: only length counts, the guide is optimal)
     run_anyway.swarm_on_optimal_guide = true;
@@ -201,10 +203,19 @@ TEST_CASE("pso skips its swarm only when length alone counts and the guide is pr
   for (CSpaceModel model : {CSpaceModel::kgon, CSpaceModel::disk}) {
     const ConfigurationSpace cs = ten_by_ten(obs, 0.3, model);
     const PlanProblem problem{{0.5, 0.5}, {9.5, 9.5}, &cs};
-    const PlanResult guide = VisibilityPlanner().plan(problem);
+    PlanProblem guided = problem;
+    guided.wants_coarse_path = true;  // as pso asks for its guide
+    const PlanResult guide = VisibilityPlanner().plan(guided);
     INFO(to_string(model));
     REQUIRE(guide.status == PlanStatus::ok);
     REQUIRE(guide.optimal);
+    // the coarse polyline only when asked for (or under a time limit): the same fine path
+    const PlanResult plain = VisibilityPlanner().plan(problem);
+    REQUIRE(plain.path == guide.path);
+    if (model == CSpaceModel::disk) {
+      REQUIRE(plain.coarse_path == plain.path);
+      REQUIRE(guide.coarse_path.size() < guide.path.size());
+    }
     // skipped: the guide itself, no evaluation beyond the guide's tests, one convergence value
     const PlanResult skipped = PsoPlanner(PsoParameters{}).plan(problem);
     REQUIRE(skipped.status == PlanStatus::ok);

@@ -263,7 +263,9 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
     return r;
   };
   if (problem.has_motion()) return finish(plan_timed_pso(p_, problem));
-  PlanResult guide = VisibilityPlanner().plan(problem);
+  PlanProblem guided = problem;
+  guided.wants_coarse_path = true;  // the swarm's lines cross the coarse route (below)
+  PlanResult guide = VisibilityPlanner().plan(guided);
   if (guide.status != PlanStatus::ok) return finish(without_swarm(std::move(guide)));  // no_path, or a time limit
   const Objective objective{p_, cs, p_.clearance_cap_for(cs.options().robot_radius)};
   PlanResult result;

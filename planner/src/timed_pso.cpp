@@ -150,6 +150,7 @@ std::optional<Guide> timed_guide(const PlanProblem& problem, long long& tests, b
   if (timed_out) return std::nullopt;
   PlanProblem statics = problem;
   statics.moving = nullptr;
+  statics.wants_coarse_path = true;
   PlanResult route = VisibilityPlanner().plan(statics);
   tests += route.evaluations;
   if (route.status != PlanStatus::ok) return timed_out = route.status == PlanStatus::timeout, std::nullopt;

@@ -210,8 +210,10 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
     // fine one is cut leaves (valid, up to 2 % longer round each arc).
     constexpr double kCoarseHalfAngle = 0.2;  // a quarter turn in four pieces, 2 % beyond r at worst
     bool stopped = false;
-    std::optional<std::vector<Point>> coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal,
-                                                              kCoarseHalfAngle, result.evaluations, {}, stopped);
+    std::optional<std::vector<Point>> coarse;
+    if (problem.deadline || problem.wants_coarse_path)
+      coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal, kCoarseHalfAngle, result.evaluations, {},
+                              stopped);
     const std::function<bool()> past_deadline = problem.stop_rule();
     std::optional<std::vector<Point>> path;
     // the tolerance's half-angle is first order (tan h - h ~ h^3 / 3): halve it until it holds

@@ -34,6 +34,9 @@ struct PlanProblem {
     return [this] { return past_deadline(); };
   }
   SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
+  // The caller uses a route's coarse polyline (PlanResult::coarse_path: pso's guide); without a
+  // deadline or this, visibility makes only the fine one.
+  bool wants_coarse_path = false;
   // A world with moving obstacles (only for planners that take them): the obstacles, the robot's
   // top speed, and the static lower bound's length (the visibility optimum) when known.
   const std::vector<MovingObstacle>* moving = nullptr;
