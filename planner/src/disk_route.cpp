@@ -94,6 +94,7 @@ class DiskAStar {
         const double f = a.g + h(a.tangent.to_point);
         if (!(f < states_[1].g)) continue;
         if (f > o.f) {  // back in the queue at its cost (f >= the bound: rounding is monotone)
+          if (dominated(a.circle, a.side, a.tangent.to_dir, a.g)) continue;  // (and never worth taking)
           push({{f, o.parent, o.k}, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
           swept_kept_.push_back(a.swept);
           continue;
@@ -312,15 +313,22 @@ class DiskAStar {
   // would (every departure after u's is after its, at no more cost): u need not be expanded.
   bool dominated(std::uint32_t u) {
     const State& s = states_[u];
+    if (dominated(s.circle, s.side, s.dir, s.g)) return true;
     std::vector<std::uint32_t>& earlier = expanded_at_[2 * s.circle + (s.side > 0)];
     if (earlier.empty()) w_.touched_expanded.push_back(2 * s.circle + (s.side > 0));
-    const DiskCircle& c = graph_.circle(s.circle);
-    for (std::uint32_t a : earlier) {
-      State& e = states_[a];
-      const double swept = TangentGraph::sweep_between(c, s.side, e.dir, s.dir);
-      if (swept >= 0 && e.g + c.grown * swept <= s.g && arc_ok(e, swept)) return true;
-    }
     earlier.push_back(u);
+    return false;
+  }
+  // Would an arrival at (circle, side) in direction dir at cost g be dominated now? Then it is
+  // later too (the expansions only grow), and so is any arrival there in that direction at no
+  // less cost: an offer that leads to one can be dropped before it is costed again.
+  bool dominated(std::uint32_t circle, int side, Point dir, double g) {
+    const DiskCircle& c = graph_.circle(circle);
+    for (std::uint32_t a : expanded_at_[2 * circle + (side > 0)]) {
+      State& e = states_[a];
+      const double swept = TangentGraph::sweep_between(c, side, e.dir, dir);
+      if (swept >= 0 && e.g + c.grown * swept <= g && arc_ok(e, swept)) return true;
+    }
     return false;
   }
 
