@@ -93,9 +93,12 @@ class DiskAStar {
       if (o.parent != 0 && head.stream != kExact) {  // offered at a lower bound: now its cost
         const double f = a.g + h(a.tangent.to_point);
         if (!(f < states_[1].g)) continue;
-        if (f > o.f) {  // back in the queue at its cost (f >= the bound: rounding is monotone)
+        // back in the queue at its cost (f >= the bound: rounding is monotone), unless it would
+        // come up next anyway (cheaper than the queue's cheapest): then it is taken now
+        const Offer exact{f, o.parent, o.k};
+        if (f > o.f && !w_.open.empty() && exact > w_.open.front().offer) {
           if (dominated(a.circle, a.side, a.tangent.to_dir, a.g)) continue;  // (and never worth taking)
-          push({{f, o.parent, o.k}, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
+          push({exact, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
           swept_kept_.push_back(a.swept);
           continue;
         }
