@@ -70,8 +70,8 @@ std::optional<Box> shrink_exactly(const Box& b, double r) {
     if (orient(p, q, a) <= 0 && orient(p, q, b) <= 0) return false;
   }
   bool left = false, right = false;
-  for (Point v : c.vertices) {
-    int o = orient(a, b, v);
+  for (std::size_t i = 0; i < n && !(left && right); ++i) {
+    const int o = orient(a, b, c.vertices[i]);
     left |= o > 0;
     right |= o < 0;
   }
