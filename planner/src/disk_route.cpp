@@ -62,6 +62,8 @@ class DiskAStar {
     for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
     w_.touched_taken.clear(), w_.touched_expanded.clear();
     states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear();
+    for (std::size_t i = 0; i < w_.sorted_used; ++i) w_.sorted[i].clear();
+    w_.sorted_used = 0;
     w_.in_use = false;
   }
   DiskAStar(const DiskAStar&) = delete;
@@ -138,10 +140,11 @@ class DiskAStar {
     double swept, g;  // swept: at the parent's circle
   };
   // The queue's entry: the cheapest offer left in stream `stream` (kNone: a goal offer;
-  // kExact: an offer back at its exact cost).
-  // kDirect: an offer queued by itself (a prepared graph's lists are short: a stream's heap
-  // costs more than it saves).
-  static constexpr std::uint32_t kExact = kNone - 1, kDirect = kNone - 2;
+  // kExact: an offer back at its exact cost). Streams below kSorted are heaps (streams_: the
+  // start's, and a list's partners), from kSorted on sorted vectors (w_.sorted: a prepared
+  // graph's free tangents, a few per expansion, where sorting costs less than a heap).
+  static constexpr std::uint32_t kExact = kNone - 1;
+  static constexpr std::uint32_t kSorted = 1u << 30;
   struct Head {
     Offer offer;
     std::uint32_t stream;
@@ -157,6 +160,12 @@ class DiskAStar {
   }
   // Moves stream i's cheapest offer into the queue (none left: the stream is freed).
   void next_of(std::uint32_t i) {
+    if (i >= kSorted) {  // a sorted stream: its cheapest last
+      std::vector<Offer>& v = w_.sorted[i - kSorted];
+      if (v.empty()) return;
+      push({v.back(), i});
+      return v.pop_back();
+    }
     std::vector<Offer>& v = streams_[i];
     if (v.empty()) return std::vector<Offer>().swap(v);
     std::pop_heap(v.begin(), v.end(), std::greater<Offer>());
@@ -167,7 +176,7 @@ class DiskAStar {
     std::pop_heap(w_.open.begin(), w_.open.end(), std::greater<Head>());
     const Head h = w_.open.back();
     w_.open.pop_back();
-    if (h.stream < kDirect) next_of(h.stream);
+    if (h.stream < kExact) next_of(h.stream);
     return h;
   }
 
@@ -299,16 +308,24 @@ class DiskAStar {
   }
 
   // expand()'s offers from a prepared graph's free tangents: the same offers less the blocked.
+  // They go into the queue as one sorted stream (a few each): its cheapest in the queue, the
+  // next when that comes up. The queue then holds one entry per expansion, not one per offer:
+  // most offers are never taken (a third of the search went to queueing them).
   void expand_free(std::uint32_t u, const State& s, const DiskCircle& here,
                    const std::vector<TangentGraph::FreeTangent>& free) {
     const std::vector<char>& taken_here = taken_flags(list_of(s));
+    if (w_.sorted_used == w_.sorted.size()) w_.sorted.emplace_back();
+    std::vector<Offer>& v = w_.sorted[w_.sorted_used];
     for (std::uint32_t k = 0; k < free.size(); ++k) {
       const Tangent& t = free[k].tangent;
       if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
       const double bound = s.g + t.length + h(t.to_point);
       if (!(bound < states_[1].g)) continue;
-      push({{bound, u, k}, kDirect});  // (the same order of offers as through a stream)
+      v.push_back({bound, u, k});
     }
+    if (v.empty()) return;
+    std::sort(v.begin(), v.end(), std::greater<Offer>());
+    next_of(kSorted + static_cast<std::uint32_t>(w_.sorted_used++));
   }
 
   // Is u's arrival reached as cheaply by an arrival at the same circle and side expanded
@@ -372,6 +389,8 @@ class DiskAStar {
     std::vector<std::vector<Offer>> streams;
     std::vector<double> swept_kept;
     std::vector<Head> open;  // a binary heap (std::push_heap), cheapest on top
+    std::vector<std::vector<Offer>> sorted;  // expand_free's streams, descending (kept for reuse)
+    std::size_t sorted_used = 0;
   };
   Scratch& acquire() {
     static thread_local Scratch mine;
