@@ -560,25 +560,32 @@ TEST_CASE("grow_piece's sum by merged edges is the hull of all vertex sums, vert
   REQUIRE(checked > 150);
 }
 
-TEST_CASE("the R-tree's segment test agrees with a scan over every cell, for long and grazing segments "
-          "and large coordinates, also when it tries the recent blockers first",
+TEST_CASE("the index's segment test (a grid, or the R-tree for crowded cells) agrees with a scan over "
+          "every cell, for long and grazing segments and large coordinates, also when it tries the recent "
+          "blockers first",
           "[cspace][index]") {
   std::mt19937_64 rnd(13);
+  for (bool crowded : {false, true})
   for (double scale : {1.0, 1e6}) {
-    // a lattice of small squares and circles: hundreds of cells, so the tree is used
+    // a lattice of small squares and circles: hundreds of cells, so the index is used (a grid);
+    // crowded: the lattice shrunk into a corner and one obstacle far away, so that a grid
+    // cell would hold most cells (the R-tree is used)
     std::vector<Obstacle> obs;
     std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+    const double pitch = crowded ? 0.02 : 1;
     for (int i = 0; i < 15; ++i)
       for (int j = 0; j < 15; ++j) {
-        const double x = (3 * i + jitter(rnd)) * scale, y = (3 * j + jitter(rnd)) * scale, h = 0.6 * scale;
+        const double x = (3 * i + jitter(rnd)) * scale * pitch, y = (3 * j + jitter(rnd)) * scale * pitch,
+                     h = 0.6 * scale * pitch;
         if ((i + j) % 3)
           obs.push_back(square_obstacle(x, y, x + h, y + h));
         else
           obs.push_back(make_circle({x, y}, h / 2));
       }
+    if (crowded) obs.push_back(square_obstacle(44 * scale, 44 * scale, 45 * scale, 45 * scale));
     for (CSpaceModel model : {CSpaceModel::disk, CSpaceModel::kgon}) {
       CSpaceOptions tree, scan;
-      tree.robot_radius = scan.robot_radius = 0.3 * scale;
+      tree.robot_radius = scan.robot_radius = 0.3 * scale * pitch;
       tree.cspace = scan.cspace = model;
       scan.spatial_index = false;
       const ConfigurationSpace a(obs, tree), b(obs, scan);

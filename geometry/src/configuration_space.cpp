@@ -16,6 +16,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/corner_graph.h"
 #include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/geometry/path_validator.h"
@@ -154,6 +155,11 @@ struct ConfigurationSpace::Impl {
   bool bounds_empty = false;  // bounds too small for the disk: nothing is free
   std::optional<Box> extent;
   CellIndex index;
+  // A grid of the cells' boxes answers the same queries faster (Iron Harvest: 2 % of a query),
+  // while no grid cell holds more than 64 boxes; a scene whose cells crowd into a few grid cells (a
+  // small cluster and one far obstacle) keeps the R-tree, whose cost does not depend on that.
+  BoxGrid grid;
+  bool use_grid = false;
   double typical_cell_size = 1;  // median box diagonal: how finely long segments are cut
   double build_ms = 0;
 
@@ -172,7 +178,7 @@ struct ConfigurationSpace::Impl {
     return r == 0 || !detail::segment_clears_piece(c.piece, r, a, b);
   }
 
-  // Calls f on every cell whose box may meet segment ab (R-tree), piece by piece from a to b,
+  // Calls f on every cell whose box may meet segment ab (grid or R-tree), piece by piece from a to b,
   // each cell once; stops when f returns true (a blocked segment usually stops early).
   template <class F>
   void for_cells_near(Point a, Point b, F f) const {
@@ -203,7 +209,12 @@ struct ConfigurationSpace::Impl {
     const CoveringBoxes boxes(a, b, pieces);  // made one at a time: a blocked segment stops early
     for (std::size_t piece = 0; piece < boxes.size(); ++piece) {
       hits.clear();
-      index.query(bgi::intersects(boxes[piece]), boost::make_function_output_iterator(
+      const IndexBox q = boxes[piece];
+      if (use_grid)
+        grid.query({q.min_corner().get<0>(), q.min_corner().get<1>(), q.max_corner().get<0>(), q.max_corner().get<1>()},
+                   [&](std::uint32_t i) { hits.push_back(i); });
+      else
+        index.query(bgi::intersects(q), boost::make_function_output_iterator(
                                             [&](const IndexValue& v) { hits.push_back(v.second); }));
       for (std::size_t i : hits) {
         if (seen[i] == stamp) continue;
@@ -366,6 +377,12 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, c
     sizes.push_back(std::hypot(b.xmax - b.xmin, b.ymax - b.ymin));
   }
   impl_->index = CellIndex(values.begin(), values.end());  // packed (STR) bulk load
+  {
+    std::vector<Box> boxes;
+    for (const ConvexCell& c : impl_->cells) boxes.push_back(c.box);
+    impl_->grid = BoxGrid(boxes);
+    impl_->use_grid = impl_->grid.densest() <= 64;  // (64 boxes: about one R-tree descent)
+  }
   if (!sizes.empty()) {
     std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
     impl_->typical_cell_size = std::max(sizes[sizes.size() / 2], 1e-300);

@@ -28,7 +28,7 @@ struct CSpaceOptions {
   // one, so its shortest path is a certified lower bound on the true disk's (tests, benches).
   bool inscribed = false;
   std::optional<Box> bounds;  // the whole disk must stay inside
-  bool spatial_index = true;  // R-tree over the cells; false scans them all (a baseline)
+  bool spatial_index = true;  // a grid (or, for crowded cells, an R-tree) over the cells; false scans them all (a baseline)
 };
 
 // A convex polygon with double vertices, certified in exact arithmetic to contain one convex

@@ -39,6 +39,12 @@ class BoxGrid {
   }
 
   std::size_t size() const { return ranges_.size(); }
+  // The most items one cell holds (what a small query may have to look at).
+  std::size_t densest() const {
+    std::size_t most = 0;
+    for (std::size_t c = 0; c + 1 < start_.size(); ++c) most = std::max<std::size_t>(most, start_[c + 1] - start_[c]);
+    return most;
+  }
 
   // f(item) once for every item whose box may meet q (every one that does).
   template <class F>
