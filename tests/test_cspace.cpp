@@ -647,3 +647,20 @@ TEST_CASE("recent blockers: the latest first, each once, the oldest dropped", "[
   REQUIRE(r[3] == RecentBlockers::kKept - 1);
   REQUIRE(r[4] == RecentBlockers::kKept - 3);
 }
+
+TEST_CASE("a robot radius whose square underflows is still decided exactly", "[cspace][disk]") {
+  // r^2 = 1e-340 is below the smallest double: a filter that rounds it must not call a segment
+  // 5e-171 from the obstacle clear
+  const double r = 1e-170;
+  const ConfigurationSpace cs = make({square_obstacle(-1, -1, 1, 0)}, r);
+  REQUIRE_FALSE(cs.segment_free({-0.5, 5e-171}, {0.5, 5e-171}));
+  REQUIRE(cs.segment_free({-0.5, 2e-170}, {0.5, 2e-170}));
+  REQUIRE(cs.segment_free({-0.5, 1e-170}, {0.5, 1e-170}));  // exactly r: valid
+  REQUIRE_FALSE(cs.segment_free({-0.5, std::nextafter(1e-170, 0.0)}, {0.5, std::nextafter(1e-170, 0.0)}));
+  // and the judge agrees
+  const std::vector<Obstacle> obs{square_obstacle(-1, -1, 1, 0)};
+  for (const auto& [y, valid] : {std::pair{5e-171, false}, std::pair{2e-170, true}, std::pair{1e-170, true}}) {
+    const std::vector<Point> path{{-0.5, y}, {0.5, y}};
+    REQUIRE(validate_path({&obs, r, std::nullopt, path.front(), path.back()}, path).valid == valid);
+  }
+}

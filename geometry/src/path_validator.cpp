@@ -1217,8 +1217,8 @@ bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Po
   }
   if (inside) return false;  // wholly inside: no edge met
   // every edge certainly farther than r by the plain-double filter (r^2 rounded up past any
-  // rounding): clear, without the intervals' rounding-mode switch
-  const double rr_up = r * r * (1 + 0x1p-50);
+  // rounding, and past underflow: 2^-1000): clear, without the intervals' rounding-mode switch
+  const double rr_up = r * r * (1 + 0x1p-50) + 0x1p-1000;
   bool far = true;
   for (std::size_t i = 0; far && i < n; ++i) far = segment_lower_fast(a, b, piece[i], piece[(i + 1) % n]) >= rr_up;
   if (far) return true;
