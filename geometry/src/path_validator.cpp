@@ -1218,17 +1218,18 @@ bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Po
   if (inside) return false;  // wholly inside: no edge met
   // every edge certainly farther than r by the plain-double filter (r^2 rounded up past any
   // rounding, and past underflow: 2^-1000): clear, without the intervals' rounding-mode switch
+  // (rr_up is at least the intervals' rr.sup(): the edges before `first` are skipped below too)
   const double rr_up = r * r * (1 + 0x1p-50) + 0x1p-1000;
-  bool far = true;
-  for (std::size_t i = 0; far && i < n; ++i) far = segment_lower_fast(a, b, piece[i], piece[(i + 1) % n]) >= rr_up;
-  if (far) return true;
+  std::size_t first = 0;
+  while (first < n && segment_lower_fast(a, b, piece[first], piece[(first + 1) % n]) >= rr_up) ++first;
+  if (first == n) return true;
   enum { clear, blocked, undecided } verdict = clear;
   {
     using IU = CGAL::Interval_nt<false>;
     CGAL::Protect_FPU_rounding<true> upward;
     const IU rr = IU(r) * IU(r);
-    for (std::size_t i = 0; i < n && verdict != blocked; ++i) {
-      if (segment_lower_fast(a, b, piece[i], piece[(i + 1) % n]) >= rr.sup()) continue;
+    for (std::size_t i = first; i < n && verdict != blocked; ++i) {
+      if (i > first && segment_lower_fast(a, b, piece[i], piece[(i + 1) % n]) >= rr.sup()) continue;
       const DistanceBounds e = segment_bounds<IU>(a, b, piece[i], piece[(i + 1) % n]);
       if (e.lower >= rr.sup()) continue;
       verdict = e.upper < rr.inf() ? blocked : undecided;
