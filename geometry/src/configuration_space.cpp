@@ -154,7 +154,7 @@ struct ConfigurationSpace::Impl {
   std::optional<Box> free_box;
   bool bounds_empty = false;  // bounds too small for the disk: nothing is free
   std::optional<Box> extent;
-  CellIndex index;
+  CellIndex index;  // (built only when the grid is not used)
   // A grid of the cells' boxes answers the same queries faster (Iron Harvest: 2 % of a query),
   // while no grid cell holds more than 64 boxes; a scene whose cells crowd into a few grid cells (a
   // small cluster and one far obstacle) keeps the R-tree, whose cost does not depend on that.
@@ -369,19 +369,20 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, c
   }
   if (!impl_->cells.empty() || impl_->free_box)
     impl_->extent = bounding_box(impl_->cells, impl_->free_box);
-  std::vector<IndexValue> values;
+  std::vector<Box> boxes;
   std::vector<double> sizes;
-  for (std::size_t i = 0; i < impl_->cells.size(); ++i) {
-    const Box& b = impl_->cells[i].box;
-    values.emplace_back(index_box(b), i);
-    sizes.push_back(std::hypot(b.xmax - b.xmin, b.ymax - b.ymin));
+  for (const ConvexCell& c : impl_->cells) {
+    boxes.push_back(c.box);
+    sizes.push_back(std::hypot(c.box.xmax - c.box.xmin, c.box.ymax - c.box.ymin));
   }
-  impl_->index = CellIndex(values.begin(), values.end());  // packed (STR) bulk load
-  {
-    std::vector<Box> boxes;
-    for (const ConvexCell& c : impl_->cells) boxes.push_back(c.box);
-    impl_->grid = BoxGrid(boxes);
-    impl_->use_grid = impl_->grid.densest() <= 64;  // (64 boxes: about one R-tree descent)
+  // one index, the one the queries use
+  impl_->grid = BoxGrid(boxes);
+  impl_->use_grid = impl_->grid.densest() <= 64;  // (64 boxes: about one R-tree descent)
+  if (!impl_->use_grid) {
+    impl_->grid = BoxGrid();
+    std::vector<IndexValue> values;
+    for (std::size_t i = 0; i < boxes.size(); ++i) values.emplace_back(index_box(boxes[i]), i);
+    impl_->index = CellIndex(values.begin(), values.end());  // packed (STR) bulk load
   }
   if (!sizes.empty()) {
     std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
