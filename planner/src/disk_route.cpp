@@ -158,7 +158,8 @@ class DiskAStar {
     streams_.push_back(std::move(offers));
     next_of(static_cast<std::uint32_t>(streams_.size() - 1));
   }
-  // Moves stream i's cheapest offer into the queue (none left: the stream is freed).
+  // Moves stream i's cheapest offer into the queue (none left: a heap stream is freed, a sorted
+  // one kept for the next search).
   void next_of(std::uint32_t i) {
     if (i >= kSorted) {  // a sorted stream: its cheapest last
       std::vector<Offer>& v = w_.sorted[i - kSorted];
@@ -309,8 +310,8 @@ class DiskAStar {
 
   // expand()'s offers from a prepared graph's free tangents: the same offers less the blocked.
   // They go into the queue as one sorted stream (a few each): its cheapest in the queue, the
-  // next when that comes up. The queue then holds one entry per expansion, not one per offer:
-  // most offers are never taken (a third of the search went to queueing them).
+  // next when that comes up. The queue then holds one entry per expansion, not one per offer
+  // (most offers are never taken).
   void expand_free(std::uint32_t u, const State& s, const DiskCircle& here,
                    const std::vector<TangentGraph::FreeTangent>& free) {
     const std::vector<char>& taken_here = taken_flags(list_of(s));
