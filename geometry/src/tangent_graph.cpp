@@ -36,73 +36,148 @@ bool in_cone(const DiskCircle& c, Point w) {
   return c.cone_from.x * w.y - c.cone_from.y * w.x >= -kSlack && w.x * c.cone_to.y - w.y * c.cone_to.x >= -kSlack;
 }
 
-// Partners of one (circle, side) and what is known of each edge: 0 not tested, 1 free, 2 blocked.
-struct PartnerList {
-  std::vector<std::uint32_t> ids;
-  std::unique_ptr<std::atomic<std::uint8_t>[]> state;
-};
+using Region = TangentGraph::Region;
+constexpr std::uint32_t kNoRegion = TangentGraph::kNoRegion;
 
-// The circles' centres in a uniform grid, so a partner list looks only where partners can be.
-// A tangent leaving circle a turning `side` at w (a unit direction in a's cone) runs along
-// side * (w turned a quarter counter-clockwise); the partner's centre is a.center +
-// (a.grown -+ b.grown) w + L times that direction (L >= 0). So every partner's centre lies
-// within a.grown + b.grown of the wedge of those directions from a's centre. A grid cell is
-// skipped only when it lies farther than that (with a wide margin for the cone test's slack
-// and rounding) outside one of the wedge's two edges.
-class CentreGrid {
- public:
-  explicit CentreGrid(const std::vector<DiskCircle>& circles) {
-    circles_ = circles.size();
-    if (circles.empty()) return;
-    box_ = {circles[0].center.x, circles[0].center.y, circles[0].center.x, circles[0].center.y};
-    for (const DiskCircle& c : circles) {
-      extend(box_, c.center);
-      max_grown_ = std::max(max_grown_, c.grown);
-    }
-    side_ = static_cast<std::size_t>(std::clamp(std::sqrt(circles.size() / 8.0), 1.0, 256.0));
-    cell_w_ = (box_.xmax - box_.xmin) / side_;
-    cell_h_ = (box_.ymax - box_.ymin) / side_;
-    cells_.resize(side_ * side_);
-    for (std::size_t i = 0; i < circles.size(); ++i)
-      cells_[index(circles[i].center)].push_back(static_cast<std::uint32_t>(i));
-    // the slack: far above the cone test's (1e-9 radians over the grid's extent) and rounding
-    slack_ = 1e-6 * (std::hypot(box_.xmax - box_.xmin, box_.ymax - box_.ymin) + std::abs(box_.xmin) +
-                     std::abs(box_.ymin) + std::abs(box_.xmax) + std::abs(box_.ymax));
-  }
+// The regions (tangent_graph.h): a uniform grid over the centres, about 8 a cell, whose non-empty
+// cells are the leaves, and above them a quadtree of the cells (a node with one child is that
+// child). The root is nodes[0].
+struct RegionTree {
+  std::vector<Region> nodes;
+  std::vector<std::uint32_t> circles;   // the leaves' circles
+  std::vector<std::uint32_t> leaf_of;   // per circle: its leaf's number (leaves in the tree's order)
+  std::uint32_t leaves = 0;
+  // The slack of the wedge test: far above the cone test's (1e-9 radians over the extent) and
+  // rounding.
+  double slack = 0;
 
-  // Marks (1 in `near`, one char per circle) every circle whose centre may be a partner of
-  // (a, side); a scan of the marks then lists them in ascending order, as a scan of all would.
-  void candidates(const DiskCircle& a, int side, std::vector<char>& near) const {
-    near.assign(circles_, 0);
-    const Point u1 = turned(a.cone_from, side), u2 = turned(a.cone_to, side);
-    const double margin = a.grown + max_grown_ + slack_;
-    for (std::size_t gy = 0; gy < side_; ++gy)
-      for (std::size_t gx = 0; gx < side_; ++gx) {
-        const std::vector<std::uint32_t>& here = cells_[gy * side_ + gx];
-        if (here.empty()) continue;
-        const double x0 = box_.xmin + gx * cell_w_ - a.center.x, y0 = box_.ymin + gy * cell_h_ - a.center.y;
-        const double x1 = x0 + cell_w_, y1 = y0 + cell_h_;
-        // the most any corner lies inside each edge: the wedge is cross(u1, p) >= 0, cross(p, u2) >= 0
-        auto most = [&](auto f) { return std::max({f(x0, y0), f(x1, y0), f(x0, y1), f(x1, y1)}); };
-        if (most([&](double x, double y) { return u1.x * y - u1.y * x; }) < -margin) continue;
-        if (most([&](double x, double y) { return x * u2.y - y * u2.x; }) < -margin) continue;
-        for (std::uint32_t j : here) near[j] = 1;
-      }
+  explicit RegionTree(const std::vector<DiskCircle>& c) {
+    leaf_of.assign(c.size(), 0);
+    if (c.empty()) return;
+    Box box{c[0].center.x, c[0].center.y, c[0].center.x, c[0].center.y};
+    for (const DiskCircle& d : c) extend(box, d.center);
+    slack = 1e-6 * (std::hypot(box.xmax - box.xmin, box.ymax - box.ymin) + std::abs(box.xmin) +
+                    std::abs(box.ymin) + std::abs(box.xmax) + std::abs(box.ymax));
+    const std::size_t side = static_cast<std::size_t>(std::clamp(std::sqrt(c.size() / 8.0), 1.0, 256.0));
+    const double w = (box.xmax - box.xmin) / side, h = (box.ymax - box.ymin) / side;
+    auto at = [&](double v, double lo, double step) {
+      const double k = step > 0 ? std::floor((v - lo) / step) : 0;
+      return static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(side - 1)));
+    };
+    std::vector<std::vector<std::uint32_t>> cells(side * side);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      cells[at(c[i].center.y, box.ymin, h) * side + at(c[i].center.x, box.xmin, w)].push_back(
+          static_cast<std::uint32_t>(i));
+    nodes.emplace_back();  // the root's place
+    const std::uint32_t root = build(c, cells, side, 0, side, 0, side);
+    nodes[0] = nodes[root];  // (the copy at `root` is never reached: no node has it as a child)
   }
 
  private:
-  static Point turned(Point w, int side) { return {-side * w.y, side * w.x}; }
-  std::size_t index(Point p) const {
-    auto at = [&](double v, double lo, double step) {
-      const double k = step > 0 ? std::floor((v - lo) / step) : 0;
-      return static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(side_ - 1)));
-    };
-    return at(p.y, box_.ymin, cell_h_) * side_ + at(p.x, box_.xmin, cell_w_);
+  std::uint32_t build(const std::vector<DiskCircle>& c, const std::vector<std::vector<std::uint32_t>>& cells,
+                      std::size_t side, std::size_t x0, std::size_t x1, std::size_t y0, std::size_t y1) {
+    Region r;
+    r.disks = r.centres = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    if (x1 - x0 == 1 && y1 - y0 == 1) {
+      const std::vector<std::uint32_t>& here = cells[y0 * side + x0];
+      if (here.empty()) return kNoRegion;
+      r.first = static_cast<std::uint32_t>(circles.size());
+      r.count = static_cast<std::uint32_t>(here.size());
+      for (std::uint32_t i : here) {
+        const DiskCircle& d = c[i];
+        circles.push_back(i);
+        leaf_of[i] = leaves;
+        extend(r.centres, d.center);
+        extend(r.disks, Box{std::nextafter(d.center.x - d.grown, -INFINITY), std::nextafter(d.center.y - d.grown, -INFINITY),
+                            std::nextafter(d.center.x + d.grown, INFINITY), std::nextafter(d.center.y + d.grown, INFINITY)});
+        r.max_grown = std::max(r.max_grown, d.grown);
+      }
+      ++leaves;
+    } else {
+      const std::size_t xm = x1 - x0 > 1 ? (x0 + x1) / 2 : x1, ym = y1 - y0 > 1 ? (y0 + y1) / 2 : y1;
+      std::size_t n = 0;
+      for (auto [ya, yb] : {std::pair{y0, ym}, std::pair{ym, y1}})
+        for (auto [xa, xb] : {std::pair{x0, xm}, std::pair{xm, x1}}) {
+          if (xa == xb || ya == yb) continue;
+          const std::uint32_t k = build(c, cells, side, xa, xb, ya, yb);
+          if (k != kNoRegion) r.child[n++] = k;
+        }
+      if (n <= 1) return n ? r.child[0] : kNoRegion;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Region& child = nodes[r.child[k]];
+        extend(r.centres, child.centres);
+        extend(r.disks, child.disks);
+        r.max_grown = std::max(r.max_grown, child.max_grown);
+      }
+    }
+    nodes.push_back(r);
+    return static_cast<std::uint32_t>(nodes.size() - 1);
   }
-  Box box_{};
-  double max_grown_ = 0, cell_w_ = 0, cell_h_ = 0, slack_ = 0;
-  std::size_t side_ = 0, circles_ = 0;
-  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+// What is known of each tangent of each partner list: 0 not tested, 1 free, 2 blocked. Per list,
+// made on its first test: a row of blocks, one per 16 leaves, each made on the first test of a
+// tangent to a circle in it (a search tests the tangents of a few regions of a few lists).
+class TangentMemo {
+ public:
+  static constexpr std::uint32_t kLeavesPerBlock = 16;
+
+  TangentMemo(const RegionTree& tree, std::size_t circles) : lists_(2 * circles) {
+    block_size_.assign(tree.leaves / kLeavesPerBlock + 1, 0);
+    at_.resize(circles);
+    for (std::uint32_t i : tree.circles) {
+      const std::uint32_t b = tree.leaf_of[i] / kLeavesPerBlock;
+      at_[i] = {b, block_size_[b]};
+      block_size_[b] += 2;
+    }
+    rows_ = std::make_unique<std::atomic<Row>[]>(lists_);
+    for (std::size_t l = 0; l < lists_; ++l) rows_[l].store(nullptr);
+  }
+  ~TangentMemo() {
+    for (std::size_t l = 0; l < lists_; ++l)
+      if (Row row = rows_[l].load()) {
+        for (std::size_t b = 0; b < block_size_.size(); ++b) delete[] row[b].load();
+        delete[] row;
+      }
+  }
+  TangentMemo(const TangentMemo&) = delete;
+  TangentMemo& operator=(const TangentMemo&) = delete;
+
+  std::uint8_t get(std::size_t list, std::uint32_t partner) const {
+    const Row row = rows_[list].load(std::memory_order_acquire);
+    if (!row) return 0;
+    const Where w = at_[partner >> 1];
+    const Block* block = row[w.block].load(std::memory_order_acquire);
+    return block ? block[w.offset + (partner & 1)].load(std::memory_order_relaxed) : 0;
+  }
+  void set(std::size_t list, std::uint32_t partner, std::uint8_t state) {
+    const Where w = at_[partner >> 1];
+    Block* block = made(made(rows_[list], block_size_.size())[w.block], block_size_[w.block]);
+    block[w.offset + (partner & 1)].store(state, std::memory_order_relaxed);
+  }
+
+ private:
+  using Block = std::atomic<std::uint8_t>;
+  using Row = std::atomic<Block*>*;
+  struct Where {
+    std::uint32_t block, offset;
+  };
+  // The array at `slot`, made (zeroed) if none yet; another thread may make it meanwhile: one
+  // is kept.
+  template <class T>
+  static std::atomic<T>* made(std::atomic<std::atomic<T>*>& slot, std::size_t n) {
+    if (std::atomic<T>* known = slot.load(std::memory_order_acquire)) return known;
+    auto* fresh = new std::atomic<T>[n];
+    for (std::size_t k = 0; k < n; ++k) fresh[k].store(T{}, std::memory_order_relaxed);
+    std::atomic<T>* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, fresh, std::memory_order_acq_rel)) return fresh;
+    delete[] fresh;
+    return expected;
+  }
+  std::size_t lists_;
+  std::vector<std::uint32_t> block_size_;  // states per block
+  std::vector<Where> at_;                  // per circle: its two states' place
+  std::unique_ptr<std::atomic<Row>[]> rows_;
 };
 
 }  // namespace
@@ -304,53 +379,63 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
 
 struct TangentGraph::Impl {
   std::vector<DiskCircle> circles;
-  CentreGrid grid;  // after circles: made from them
+  RegionTree tree;  // after circles: made from them
   TangentGraph::SegmentTest segment_free;
-  std::unique_ptr<std::atomic<PartnerList*>[]> lists;  // 2 per circle: side -1, side +1
+  TangentMemo memo;  // after tree
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
   bool near_pinch = false;  // any circle's
   std::vector<std::vector<TangentGraph::FreeTangent>> free;  // per list, once adopted (else empty)
 
   Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
-      : circles(std::move(c)), grid(circles), segment_free(std::move(test)) {
-    lists = std::make_unique<std::atomic<PartnerList*>[]>(2 * circles.size());
+      : circles(std::move(c)), tree(circles), segment_free(std::move(test)), memo(tree, circles.size()) {
+    // (a search packs a partner as 2 j + side, below 2^31: its queue marks regions with the top bit)
+    if (circles.size() >= (std::size_t(1) << 29)) throw std::length_error("tangent graph: too many circles");
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
-    for (std::size_t i = 0; i < 2 * circles.size(); ++i) lists[i].store(nullptr);
     for (std::size_t i = 0; i < circles.size(); ++i) arc_state[i].store(0);
     near_pinch = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.near_pinch; });
-  }
-  ~Impl() {
-    for (std::size_t i = 0; i < 2 * circles.size(); ++i) delete lists[i].load();
   }
 
   static std::size_t slot(std::size_t i, int side) { return 2 * i + (side > 0); }
 
-  const PartnerList& list(std::size_t i, int side) const {
-    if (PartnerList* known = lists[slot(i, side)].load(std::memory_order_acquire)) return *known;
-    auto fresh = std::make_unique<PartnerList>();
+  // A tangent's segment, tested exactly.
+  bool tangent_free(std::size_t i, int side, std::uint32_t partner) const {
     Tangent t;
-    auto consider = [&](std::size_t j) {
-      if (j == i) return;
-      for (int side_j : {-1, 1})
-        if (TangentGraph::tangent(circles[i], side, circles[j], side_j, t))
-          fresh->ids.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
-    };
-    const DiskCircle& c = circles[i];
-    if (c.full || c.grown == 0) {  // exposed all round: partners anywhere
-      for (std::size_t j = 0; j < circles.size(); ++j) consider(j);
-    } else {
-      static thread_local std::vector<char> near;
-      grid.candidates(c, side, near);
-      for (std::size_t j = 0; j < circles.size(); ++j)
-        if (near[j]) consider(j);
+    tangent(circles[i], side, circles[partner >> 1], (partner & 1) ? 1 : -1, t);
+    return segment_free(t.from_point, t.to_point, nullptr);
+  }
+
+  // Every circle j != i of the regions that may hold partners of (i, side), by region.
+  template <class F>
+  void for_candidates(std::size_t i, int side, std::uint32_t region, F f) const {
+    const Region& r = tree.nodes[region];
+    if (!may_hold(i, side, r)) return;
+    if (r.leaf()) {
+      for (std::uint32_t k = r.first; k < r.first + r.count; ++k)
+        if (tree.circles[k] != i) f(tree.circles[k]);
+      return;
     }
-    fresh->state = std::make_unique<std::atomic<std::uint8_t>[]>(fresh->ids.size());
-    for (std::size_t k = 0; k < fresh->ids.size(); ++k) fresh->state[k].store(0, std::memory_order_relaxed);
-    PartnerList* expected = nullptr;
-    // another thread may have built the same list meanwhile: keep one, both are equal
-    if (lists[slot(i, side)].compare_exchange_strong(expected, fresh.get(), std::memory_order_acq_rel))
-      return *fresh.release();
-    return *expected;
+    for (std::uint32_t child : r.child)
+      if (child != kNoRegion) for_candidates(i, side, child, f);
+  }
+
+  // A tangent leaving circle a turning `side` at w (a unit direction in a's cone) runs along
+  // side * (w turned a quarter counter-clockwise); the partner's centre is a.center +
+  // (a.grown -+ b.grown) w + L times that direction (L >= 0). So every partner's centre lies
+  // within a.grown + b.grown of the wedge of those directions from a's centre. A region is
+  // skipped only when its centres' box lies farther than that (with a wide margin for the cone
+  // test's slack and rounding) outside one of the wedge's two edges.
+  bool may_hold(std::size_t i, int side, const Region& r) const {
+    const DiskCircle& a = circles[i];
+    if (a.full || a.grown == 0) return true;  // exposed all round: partners anywhere
+    auto turned = [side](Point w) { return Point{-side * w.y, side * w.x}; };
+    const Point u1 = turned(a.cone_from), u2 = turned(a.cone_to);
+    const double margin = a.grown + r.max_grown + tree.slack;
+    const double x0 = r.centres.xmin - a.center.x, y0 = r.centres.ymin - a.center.y;
+    const double x1 = r.centres.xmax - a.center.x, y1 = r.centres.ymax - a.center.y;
+    // the most any corner lies inside each edge: the wedge is cross(u1, p) >= 0, cross(p, u2) >= 0
+    auto most = [&](auto f) { return std::max({f(x0, y0), f(x1, y0), f(x0, y1), f(x1, y1)}); };
+    if (most([&](double x, double y) { return u1.x * y - u1.y * x; }) < -margin) return false;
+    return most([&](double x, double y) { return x * u2.y - y * u2.x; }) >= -margin;
   }
 
   // The circle whose own material a piece of an arc round circle i may skip: on grown circles
@@ -377,24 +462,34 @@ const DiskCircle& TangentGraph::circle(std::size_t i) const { return impl_->circ
 
 bool TangentGraph::near_pinch() const { return impl_->near_pinch; }
 
-const std::vector<std::uint32_t>& TangentGraph::partners(std::size_t i, int side) const {
-  return impl_->list(i, side).ids;
+std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const {
+  std::vector<std::uint32_t> out;
+  if (impl_->tree.nodes.empty()) return out;
+  Tangent t;
+  impl_->for_candidates(i, side, 0, [&](std::uint32_t j) {
+    for (int side_j : {-1, 1})
+      if (tangent(impl_->circles[i], side, impl_->circles[j], side_j, t)) out.push_back(j << 1 | (side_j > 0));
+  });
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
-bool TangentGraph::visible(std::size_t i, int side, std::size_t k) const {
-  const PartnerList& l = impl_->list(i, side);
-  const std::uint8_t known = l.state[k].load(std::memory_order_relaxed);
-  if (known) return known == 1;
-  const std::uint32_t id = l.ids[k];
-  Tangent t;
-  tangent(impl_->circles[i], side, impl_->circles[id >> 1], (id & 1) ? 1 : -1, t);
-  const bool free = impl_->segment_free(t.from_point, t.to_point, nullptr);
-  l.state[k].store(free ? 1 : 2, std::memory_order_relaxed);
+bool TangentGraph::visible(std::size_t i, int side, std::uint32_t partner) const {
+  const std::size_t list = Impl::slot(i, side);
+  if (const std::uint8_t known = impl_->memo.get(list, partner)) return known == 1;
+  const bool free = impl_->tangent_free(i, side, partner);
+  impl_->memo.set(list, partner, free ? 1 : 2);
   return free;
 }
 
-bool TangentGraph::known_blocked(std::size_t i, int side, std::size_t k) const {
-  return impl_->list(i, side).state[k].load(std::memory_order_relaxed) == 2;
+bool TangentGraph::known_blocked(std::size_t i, int side, std::uint32_t partner) const {
+  return impl_->memo.get(Impl::slot(i, side), partner) == 2;
+}
+
+const std::vector<TangentGraph::Region>& TangentGraph::regions() const { return impl_->tree.nodes; }
+const std::vector<std::uint32_t>& TangentGraph::region_circles() const { return impl_->tree.circles; }
+bool TangentGraph::may_hold_partners(std::size_t i, int side, const Region& r) const {
+  return impl_->may_hold(i, side, r);
 }
 
 const std::vector<TangentGraph::FreeTangent>* TangentGraph::free_tangents(std::size_t i, int side) const {
@@ -409,9 +504,9 @@ std::vector<std::vector<std::uint32_t>> TangentGraph::free_partner_ids(unsigned 
     for (std::size_t l; (l = next++) < lists;) {
       const std::size_t i = l / 2;
       const int side = (l & 1) ? 1 : -1;
-      const std::vector<std::uint32_t>& ids = partners(i, side);
-      for (std::size_t k = 0; k < ids.size(); ++k)
-        if (visible(i, side, k)) out[l].push_back(ids[k]);
+      // tested here, not kept: each once, and the lists are adopted whole
+      for (std::uint32_t id : partners(i, side))
+        if (impl_->tangent_free(i, side, id)) out[l].push_back(id);
     }
   };
   std::vector<std::thread> pool;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 namespace psoplan {
 namespace {
@@ -18,6 +19,73 @@ DiskCircle point_circle(Point p) {
   c.center = p;
   return c;
 }
+
+// The least of |p - a| + |p - b| over the points p of box q (to within rounding), or |a - b|
+// (no more than it) when a or b lies in q. That sum is convex, least on the segment ab; with
+// neither end in q, ab meets q only by crossing its boundary, so the least over q is on an
+// edge. Along an edge's line the sum is convex too, least where ab crosses the line (b mirrored
+// when both lie on one side): clamped to the edge, that is the least over the edge.
+double least_through(Point a, Point b, const Box& q) {
+  const double direct = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+  if (inside_closed(q, a) || inside_closed(q, b)) return direct;
+  double least = kInf;
+  // an edge on the line across = line, along in [lo, hi]; a point given as (across, along)
+  auto edge = [&](double a_across, double a_along, double b_across, double b_along, double line, double lo,
+                  double hi) {
+    const double da = a_across - line;
+    double db = b_across - line;
+    if ((da > 0 && db > 0) || (da < 0 && db < 0)) db = -db;
+    if (da == db) return false;  // both on the line: leave it to |a - b|
+    const double along = std::clamp(a_along + da / (da - db) * (b_along - a_along), lo, hi);
+    const double ea = a_along - along, eb = b_along - along;
+    least = std::min(least, std::sqrt(da * da + ea * ea) + std::sqrt(db * db + eb * eb));
+    return true;
+  };
+  if (!edge(a.x, a.y, b.x, b.y, q.xmin, q.ymin, q.ymax) || !edge(a.x, a.y, b.x, b.y, q.xmax, q.ymin, q.ymax) ||
+      !edge(a.y, a.x, b.y, b.x, q.ymin, q.xmin, q.xmax) || !edge(a.y, a.x, b.y, b.x, q.ymax, q.xmin, q.xmax))
+    return direct;
+  return least;
+}
+
+// A set of 64-bit keys (open addressing), emptied by erasing what was put in: kept from one
+// search to the next, it costs what a search used.
+class KeySet {
+ public:
+  bool contains(std::uint64_t key) const {
+    if (slots_.empty()) return false;
+    for (std::size_t at = home(key);; at = (at + 1) & (slots_.size() - 1)) {
+      if (slots_[at] == key + 1) return true;
+      if (slots_[at] == 0) return false;
+    }
+  }
+  void insert(std::uint64_t key) {
+    if (2 * (keys_.size() + 1) > slots_.size()) grow();
+    std::size_t at = home(key);
+    for (; slots_[at] != 0; at = (at + 1) & (slots_.size() - 1))
+      if (slots_[at] == key + 1) return;
+    slots_[at] = key + 1;  // (0: empty)
+    keys_.push_back(key);
+  }
+  void clear() {
+    for (std::uint64_t key : keys_)
+      for (std::size_t at = home(key);; at = (at + 1) & (slots_.size() - 1))
+        if (std::exchange(slots_[at], 0) == 0) break;
+    keys_.clear();
+  }
+
+ private:
+  std::size_t home(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> 32) & (slots_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::uint64_t> keys = std::move(keys_);
+    slots_.assign(std::max<std::size_t>(1024, 2 * slots_.size()), 0);
+    keys_.clear();
+    for (std::uint64_t key : keys) insert(key);
+  }
+  std::vector<std::uint64_t> slots_;  // key + 1, or 0
+  std::vector<std::uint64_t> keys_;
+};
 
 // A search state: arrived at `circle` (turning `side`) by one tangent segment, or the start or
 // the goal (circle kNone).
@@ -49,7 +117,12 @@ class DiskAStar {
       : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline), w_(acquire()),
         taken_(w_.taken), expanded_at_(w_.expanded_at), states_(w_.states), streams_(w_.streams),
         swept_kept_(w_.swept_kept) {
-    if (taken_.size() < 2 * graph.size() + 1) taken_.resize(2 * graph.size() + 1);
+    if (taken_.size() < 2 * graph.size()) taken_.resize(2 * graph.size());
+    magnitude_ = std::max({std::abs(start.x), std::abs(start.y), std::abs(goal.x), std::abs(goal.y)});
+    if (!graph.regions().empty()) {
+      const Box& b = graph.regions()[0].disks;
+      magnitude_ = std::max({magnitude_, std::abs(b.xmin), std::abs(b.ymin), std::abs(b.xmax), std::abs(b.ymax)});
+    }
     if (expanded_at_.size() < 2 * graph.size()) expanded_at_.resize(2 * graph.size());
     states_.resize(2);
     states_[0].at = start;
@@ -60,7 +133,7 @@ class DiskAStar {
   ~DiskAStar() {
     for (std::uint32_t l : w_.touched_taken) taken_[l].clear();
     for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
-    w_.touched_taken.clear(), w_.touched_expanded.clear();
+    w_.touched_taken.clear(), w_.touched_expanded.clear(), w_.taken_set.clear();
     states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear();
     for (std::size_t i = 0; i < w_.sorted_used; ++i) w_.sorted[i].clear();
     w_.sorted_used = 0;
@@ -85,6 +158,10 @@ class DiskAStar {
       }
       const Head head = pop();
       const Offer& o = head.offer;
+      if (is_region(head)) {
+        refine(head);
+        continue;
+      }
       if (o.k == kGoalOffer) {
         if (o.f != states_[1].g) continue;  // a stale offer
         return route();
@@ -177,7 +254,7 @@ class DiskAStar {
     std::pop_heap(w_.open.begin(), w_.open.end(), std::greater<Head>());
     const Head h = w_.open.back();
     w_.open.pop_back();
-    if (h.stream < kExact) next_of(h.stream);
+    if (h.stream < kExact && !is_region(h)) next_of(h.stream);  // (a region: refine() does it)
     return h;
   }
 
@@ -188,34 +265,34 @@ class DiskAStar {
     return std::sqrt(dx * dx + dy * dy);
   }
 
-  // Which arrivals were taken: a flag per partner of each list (2 circle + (side > 0), or the
-  // start's, indexed 2 circle + (side > 0)), made on the list's first use.
+  // Which arrivals were taken. A prepared graph's list: a flag per free tangent, made on the
+  // list's first use. Any other list, and the start's: a set of (list, partner), a few thousand
+  // a search (a flag per partner would be one per circle and side for each list).
   static constexpr std::uint32_t kStartList = kNone;
   static std::uint32_t list_of(const State& p) { return p.circle == kNone ? kStartList : 2 * p.circle + (p.side > 0); }
   std::vector<char>& taken_flags(std::uint32_t list) {
-    const std::uint32_t at = list == kStartList ? static_cast<std::uint32_t>(2 * graph_.size()) : list;
-    std::vector<char>& flags = taken_[at];
-    if (flags.empty()) w_.touched_taken.push_back(at), flags.assign(list == kStartList ? 2 * graph_.size() : list_size(list >> 1, (list & 1) ? 1 : -1), 0);
+    std::vector<char>& flags = taken_[list];
+    if (flags.empty()) w_.touched_taken.push_back(list), flags.assign(graph_.free_tangents(list >> 1, (list & 1) ? 1 : -1)->size(), 0);
     return flags;
   }
-  // A prepared graph's list of free tangents (offers index it), or nullptr: offers index the
-  // whole partner list. Either way in the same order, so offers of equal cost are taken in the
-  // same order and the route is the same.
+  // A prepared graph's list of free tangents (offers index it), or nullptr: offers name the
+  // partner itself (packed, as in partners()). Either way an expansion's offers are in the order
+  // of the partners, so offers of equal cost are taken in the same order and the route is the same.
   const std::vector<TangentGraph::FreeTangent>* free_list(const State& s) const {
     return s.circle == kNone ? nullptr : graph_.free_tangents(s.circle, s.side);
   }
-  std::size_t list_size(std::uint32_t circle, int side) const {
-    const std::vector<TangentGraph::FreeTangent>* free = graph_.free_tangents(circle, side);
-    return free ? free->size() : graph_.partners(circle, side).size();
+  static std::uint64_t taken_key(std::uint32_t list, std::uint32_t partner) { return std::uint64_t(list) << 32 | partner; }
+  bool taken(const Offer& o) {
+    const State& p = states_[o.parent];
+    return free_list(p) ? taken_flags(list_of(p))[o.k] : w_.taken_set.contains(taken_key(list_of(p), o.k));
   }
-  bool taken(const Offer& o) { return taken_flags(list_of(states_[o.parent]))[o.k]; }
 
   // Where the offer leads, as expand() computed it (with its sweep, when known).
   Arrival arrival(const Offer& o, const double* swept = nullptr) const {
     const State& p = states_[o.parent];
     Arrival a;
     const std::vector<TangentGraph::FreeTangent>* free = free_list(p);
-    const std::uint32_t partner = o.parent == 0 ? o.k : free ? (*free)[o.k].partner : graph_.partners(p.circle, p.side)[o.k];
+    const std::uint32_t partner = free ? (*free)[o.k].partner : o.k;
     a.circle = partner >> 1;
     a.side = (partner & 1) ? 1 : -1;
     if (o.parent == 0) {
@@ -234,7 +311,9 @@ class DiskAStar {
 
   // The offer's state, made now (its arrival not taken before).
   std::uint32_t take(const Offer& o, const Arrival& a) {
-    taken_flags(list_of(states_[o.parent]))[o.k] = 1;
+    const State& p = states_[o.parent];
+    if (free_list(p)) taken_flags(list_of(p))[o.k] = 1;
+    else w_.taken_set.insert(taken_key(list_of(p), o.k));
     State w;
     w.circle = a.circle;
     w.side = a.side;
@@ -282,30 +361,83 @@ class DiskAStar {
     } else if (s.circle == kNone && start_ == goal_) {
       offer_goal(u, 0, Tangent{start_, goal_, {}, {}, 0}, 0);
     }
-    std::vector<Offer> offers;
-    if (s.circle == kNone) {
-      for (std::uint32_t j = 0; j < graph_.size(); ++j)
-        for (int side : {-1, 1})
-          if (TangentGraph::tangent(here, 1, graph_.circle(j), side, t))
-            offers.push_back({t.length + h(t.to_point), u, 2 * j + (side > 0)});
-      return push_stream(std::move(offers));
-    }
     if (const std::vector<TangentGraph::FreeTangent>* free = free_list(s)) return expand_free(u, s, here, *free);
-    const std::vector<std::uint32_t>& partners = graph_.partners(s.circle, s.side);
-    offers.reserve(partners.size());
-    const std::vector<char>& taken_here = taken_flags(list_of(s));
-    for (std::uint32_t k = 0; k < partners.size(); ++k) {
-      if (graph_.known_blocked(s.circle, s.side, k)) continue;
-      const std::uint32_t j = partners[k] >> 1;
-      const int side = (partners[k] & 1) ? 1 : -1;
-      if (!TangentGraph::tangent(here, s.side, graph_.circle(j), side, t)) continue;
-      if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
-      // offered at a lower bound (no arc): the arc's atan2 waits until the offer is taken
-      const double bound = s.g + t.length + h(t.to_point);
-      if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
-      offers.push_back({bound, u, k});
+    offer_regions(u);
+  }
+
+  // The offers of an expansion from the start or along a list that is not prepared: one stream,
+  // first holding the root region at a lower bound on every offer in it. A region that comes up
+  // is split (refine): its children, or a leaf's offers, go into the stream. Most regions of a
+  // large field are never reached, and their tangents never computed.
+  static constexpr std::uint32_t kRegion = 1u << 31;  // marks a region's entry (k: kRegion | region)
+  static bool is_region(const Head& h) { return h.stream < kSorted && (h.offer.k & kRegion); }
+  void offer_regions(std::uint32_t u) {
+    const std::vector<TangentGraph::Region>& regions = graph_.regions();
+    if (regions.empty()) return;
+    const State& s = states_[u];
+    if (s.circle != kNone && !graph_.may_hold_partners(s.circle, s.side, regions[0])) return;
+    const double key = region_key(s, regions[0]);
+    if (key < states_[1].g) push_stream({{key, u, kRegion}});
+  }
+
+  // A lower bound on the key of every offer from state s to a circle in region r (whose disks'
+  // box holds the tangent's end q): an offer's key is g + |tangent| + |q - goal|, and the
+  // tangent starts within `grown` of the centre c, so the key is at least
+  // g - grown + |c - q| + |q - goal|, at least g - grown + least_through(c, goal, r's box).
+  // Less a margin for the rounding of both (the tangent's end and length are a few ulps off,
+  // and up to 2^-26 of the radii where the circles nearly touch): strictly below every offer's
+  // key as computed, so the region comes up before any of them would and the offers are taken
+  // in the same order as if all had been offered at once.
+  double region_key(const State& s, const TangentGraph::Region& r) const {
+    const Point c = s.circle == kNone ? start_ : graph_.circle(s.circle).center;
+    const double grown = s.circle == kNone ? 0 : graph_.circle(s.circle).grown;
+    const double least = least_through(c, goal_, r.disks);
+    const double margin = 0x1p-40 * (s.g + least + magnitude_) + 0x1p-16 * (grown + r.max_grown);
+    return std::nextafter(s.g - grown + least - margin, -kInf);
+  }
+
+  void refine(const Head& head) {
+    const std::uint32_t u = head.offer.parent;
+    const State& s = states_[u];
+    const std::vector<TangentGraph::Region>& regions = graph_.regions();
+    const TangentGraph::Region& r = regions[head.offer.k & ~kRegion];
+    std::vector<Offer>& stream = streams_[head.stream];
+    auto add = [&stream](const Offer& o) {
+      stream.push_back(o);
+      std::push_heap(stream.begin(), stream.end(), std::greater<Offer>());
+    };
+    if (!r.leaf()) {
+      for (std::uint32_t child : r.child) {
+        if (child == TangentGraph::kNoRegion) continue;
+        if (s.circle != kNone && !graph_.may_hold_partners(s.circle, s.side, regions[child])) continue;
+        const double key = region_key(s, regions[child]);
+        if (key < states_[1].g) add({key, u, kRegion | child});
+      }
+      return next_of(head.stream);
     }
-    push_stream(std::move(offers));
+    const bool from_start = s.circle == kNone;
+    const DiskCircle here = from_start ? point_circle(start_) : graph_.circle(s.circle);
+    const int side_here = from_start ? 1 : s.side;
+    const std::uint32_t list = list_of(s);
+    const std::uint32_t* circles = graph_.region_circles().data();
+    Tangent t;
+    for (std::uint32_t k = r.first; k < r.first + r.count; ++k) {
+      const std::uint32_t j = circles[k];
+      if (j == s.circle) continue;
+      for (int side : {-1, 1}) {
+        if (!TangentGraph::tangent(here, side_here, graph_.circle(j), side, t)) continue;
+        const std::uint32_t partner = j << 1 | (side > 0);
+        if (w_.taken_set.contains(taken_key(list, partner))) continue;
+        if (!from_start && (graph_.known_blocked(s.circle, s.side, partner) ||
+                            TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)))
+          continue;
+        // offered at a lower bound (no arc): the arc's atan2 waits until the offer is taken
+        const double bound = s.g + t.length + h(t.to_point);
+        if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
+        add({bound, u, partner});
+      }
+    }
+    next_of(head.stream);
   }
 
   // expand()'s offers from a prepared graph's free tangents: the same offers less the blocked.
@@ -376,6 +508,7 @@ class DiskAStar {
   const ConfigurationSpace& cs_;
   const TangentGraph& graph_;
   const Point start_, goal_;
+  double magnitude_ = 0;  // the largest coordinate of the start, the goal and the circles' disks
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
   bool timed_out_ = false;
   // A thread's buffers, kept from one search to the next: made per search, the flags and lists
@@ -391,6 +524,7 @@ class DiskAStar {
     std::vector<double> swept_kept;
     std::vector<Head> open;  // a binary heap (std::push_heap), cheapest on top
     std::vector<std::vector<Offer>> sorted;  // expand_free's streams, descending (kept for reuse)
+    KeySet taken_set;  // taken arrivals of lists not prepared, and of the start (taken_key)
     std::size_t sorted_used = 0;
   };
   Scratch& acquire() {
@@ -406,7 +540,7 @@ class DiskAStar {
   }
   std::unique_ptr<Scratch> own_;
   Scratch& w_;
-  std::vector<std::vector<char>>& taken_;  // by list_of (the start's at 2 n), each empty until used
+  std::vector<std::vector<char>>& taken_;  // by list_of, for prepared lists, each empty until used
   std::vector<std::vector<std::uint32_t>>& expanded_at_;  // by (circle, side)
   std::vector<State>& states_;  // 0: start, 1: goal
   std::vector<std::vector<Offer>>& streams_;  // one per expansion: offers not yet in the queue

@@ -8,8 +8,8 @@
 // The graph works on circles grown by a tiny `inflation` (2^-40 of the scene's coordinate scale,
 // far above double rounding): tangent points rounded to doubles then stay outside the true
 // circles, and a tangent segment is kept exactly when the C-space's exact test finds that
-// rounded segment free. Partner lists are built on a circle's first use, segment tests on an
-// edge's first use, both kept (thread-safe; no answer depends on what was computed before).
+// rounded segment free. Segment tests run on an edge's first use and are kept (thread-safe; no
+// answer depends on what was computed before).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -81,12 +81,35 @@ class TangentGraph {
   // exactly 2r wide, and its route is not proven the shortest.
   bool near_pinch() const;
 
-  // Partners of (circle i, side): packed as (j << 1) | (side_j > 0), tangent at both ends.
-  const std::vector<std::uint32_t>& partners(std::size_t i, int side) const;
-  // Exact, kept: is the k-th partner's rounded tangent segment free?
-  bool visible(std::size_t i, int side, std::size_t k) const;
+  // Partners of (circle i, side): packed as (j << 1) | (side_j > 0), tangent at both ends,
+  // ascending. Computed on each call (tests, and prepare's budget): a search looks at them
+  // region by region instead.
+  std::vector<std::uint32_t> partners(std::size_t i, int side) const;
+  // Exact, kept: is the rounded tangent segment from (i, side) to `partner` (packed; a tangent
+  // there) free?
+  bool visible(std::size_t i, int side, std::uint32_t partner) const;
   // Has an earlier visible() found it blocked? (A search skips it without computing it.)
-  bool known_blocked(std::size_t i, int side, std::size_t k) const;
+  bool known_blocked(std::size_t i, int side, std::uint32_t partner) const;
+
+  // The circles by region: a tree over their centres (the leaves: cells of a uniform grid of
+  // about 8 circles, none empty), so a search can look at a list's partners a region at a time,
+  // those whose bound comes up, and skip the rest (most of a large field).
+  static constexpr std::uint32_t kNoRegion = 0xffffffffu;
+  struct Region {
+    Box disks;               // holds every grown circle of the region (rounded outwards)
+    Box centres;             // the centres' box
+    double max_grown = 0;    // the largest grown radius in it
+    std::uint32_t child[4] = {kNoRegion, kNoRegion, kNoRegion, kNoRegion};
+    std::uint32_t first = 0, count = 0;  // a leaf (count > 0): region_circles()[first, first + count)
+    bool leaf() const { return count > 0; }
+  };
+  // The root is regions()[0]; no region when the graph has no circle.
+  const std::vector<Region>& regions() const;
+  // The leaves' circles, each leaf's ascending.
+  const std::vector<std::uint32_t>& region_circles() const;
+  // May region r hold a partner of (i, side)? False only when every centre in it lies too far
+  // outside the wedge where i's tangents can end (i's exposed cone, turned towards `side`).
+  bool may_hold_partners(std::size_t i, int side, const Region& r) const;
 
   // The free tangents of a partner list, all known (a prepared world: every tangent tested once,
   // when it was prepared), in the list's order, each with the tangent partners(i, side) and
