@@ -47,11 +47,14 @@ std::vector<Obstacle> mixed_scene() {
 }  // namespace
 
 TEST_CASE("disk polygon contains the disk, exactly", "[cspace]") {
+  // (radii where its plain-double filter answers, and beyond its range: tiny and huge, where the
+  // rationals decide; a sum a + b, as for a circle obstacle grown by r)
   for (int sides : {3, 4, 8, 32, 33, 100}) {
-    for (double r : {0.2, 1.0, 0.1, 3e-7, 12345.678}) {
-      std::vector<Point> k = detail::disk_polygon(r, 0, sides);
+    for (auto [r, plus] : {std::pair{0.2, 0.0}, {1.0, 0.0}, {0.1, 0.0}, {3e-7, 0.0}, {12345.678, 0.0}, {1e-60, 0.0},
+                           {1e-120, 3e-121}, {1e70, 0.0}, {1e120, 1e119}, {0.7, 0.2}, {0.30000000000000004, 0.1}}) {
+      std::vector<Point> k = detail::disk_polygon(r, plus, sides);
       REQUIRE(k.size() == static_cast<std::size_t>(sides));
-      const CGAL::Gmpq r2 = CGAL::Gmpq(r) * CGAL::Gmpq(r);
+      const CGAL::Gmpq exact_r = CGAL::Gmpq(r) + CGAL::Gmpq(plus), r2 = exact_r * exact_r;
       for (std::size_t i = 0; i < k.size(); ++i) {
         Point a = k[i], b = k[(i + 1) % k.size()];
         CGAL::Gmpq cross = CGAL::Gmpq(a.x) * CGAL::Gmpq(b.y) - CGAL::Gmpq(a.y) * CGAL::Gmpq(b.x);
@@ -61,10 +64,36 @@ TEST_CASE("disk polygon contains the disk, exactly", "[cspace]") {
       }
       // and it is not much larger: the reach is r / cos(pi / k) plus rounding
       double reach = std::hypot(k[0].x, k[0].y);
-      REQUIRE(reach <= r / std::cos(std::acos(-1.0) / sides) * (1 + 1e-9));
+      REQUIRE(reach <= (r + plus) / std::cos(std::acos(-1.0) / sides) * (1 + 1e-9));
     }
   }
   REQUIRE(detail::disk_polygon(0, 0, 32).size() == 1);
+}
+
+TEST_CASE("disk polygon's plain-double filter is never wrong, also a hair from the disk", "[cspace]") {
+  // edges whose line lies within a few ulps of distance R from the origin, either side: where the
+  // filter says clear, rationals must agree (and it must say so for most lines farther out)
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int clear_said = 0, far_lines = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const double R = std::ldexp(0.5 + unit(rng), static_cast<int>(unit(rng) * 120) - 60);
+    const double angle = unit(rng) * 6.283185307179586, half = 0.001 + unit(rng);
+    const int k = 20 + static_cast<int>(unit(rng) * 40);
+    const double d = R * (1 + (unit(rng) - 0.5) * std::ldexp(1.0, -k));  // the line's distance
+    const double c = d / std::cos(half);
+    const Point a{c * std::cos(angle - half), c * std::sin(angle - half)};
+    const Point b{c * std::cos(angle + half), c * std::sin(angle + half)};
+    const CGAL::Gmpq ax(a.x), ay(a.y), bx(b.x), by(b.y), r(R);
+    const CGAL::Gmpq cross = ax * by - ay * bx, dx = bx - ax, dy = by - ay;
+    const bool exact = cross > 0 && cross * cross >= r * r * (dx * dx + dy * dy);
+    const bool fast = detail::edge_clears_disk_fast(a, b, R);
+    INFO("R " << R << " a " << a.x << ", " << a.y << " b " << b.x << ", " << b.y);
+    if (fast) REQUIRE(exact);
+    clear_said += fast;
+    far_lines += d > R * (1 + 0x1p-40);
+  }
+  REQUIRE(clear_said > far_lines / 2);
 }
 
 TEST_CASE("cells are conservative: points closer than r to an obstacle are blocked", "[cspace]") {

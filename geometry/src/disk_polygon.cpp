@@ -8,12 +8,34 @@
 namespace psoplan::detail {
 namespace {
 
+// Is cross(a, b) > 0 and cross(a, b)^2 >= R^2 |b - a|^2 certainly, in plain doubles (R_up >= the
+// exact R)? Each rounded quantity is within 2^-51 of its magnitude (u = 2^-53: a product or
+// difference rounds once, the cross's difference of products once more), so bounds widened by
+// 2^-48 hold; below 1e-100 (underflow near) and above 1e100 (the squares' overflow near) it does
+// not answer. False: not certain.
+}  // namespace
+
+bool edge_clears_disk_fast(Point a, Point b, double r_up) {
+  const double cross = a.x * b.y - a.y * b.x;
+  const double cross_lo = cross - 0x1p-48 * (std::abs(a.x * b.y) + std::abs(a.y * b.x));
+  if (!(cross_lo > 1e-100 && cross_lo < 1e100) || !(r_up > 1e-100)) return false;
+  const double dx = std::abs(b.x - a.x) * (1 + 0x1p-48), dy = std::abs(b.y - a.y) * (1 + 0x1p-48);
+  const double lhs = cross_lo * cross_lo * (1 - 0x1p-48);
+  const double rhs = r_up * r_up * (dx * dx + dy * dy) * (1 + 0x1p-46);
+  return lhs >= rhs;
+}
+
+namespace {
+
 // Every edge line at squared distance >= R^2 from the origin, and the polygon strictly convex
-// around it: cross(q_i, q_{i+1})^2 >= R^2 |q_{i+1} - q_i|^2 with cross > 0.
-bool contains_disk(const std::vector<Point>& q, const CGAL::Gmpq& radius) {
+// around it: cross(q_i, q_{i+1})^2 >= R^2 |q_{i+1} - q_i|^2 with cross > 0. The plain-double
+// filter first (the k-gons here clear the disk by 2^-40 of it, far above rounding); exact
+// rationals when it is unsure.
+bool contains_disk(const std::vector<Point>& q, const CGAL::Gmpq& radius, double r_up) {
   const CGAL::Gmpq r2 = radius * radius;
   for (std::size_t i = 0; i < q.size(); ++i) {
     Point a = q[i], b = q[(i + 1) % q.size()];
+    if (edge_clears_disk_fast(a, b, r_up)) continue;
     CGAL::Gmpq ax(a.x), ay(a.y), bx(b.x), by(b.y);
     CGAL::Gmpq cross = ax * by - ay * bx;
     CGAL::Gmpq dx = bx - ax, dy = by - ay;
@@ -39,7 +61,7 @@ std::vector<Point> disk_polygon(double a, double b, int sides) {
       double angle = (2 * j + 1) * pi / sides;
       q.push_back({circumradius * std::cos(angle), circumradius * std::sin(angle)});
     }
-    if (contains_disk(q, radius)) return q;
+    if (contains_disk(q, radius, (a + b) * (1 + 0x1p-50))) return q;
   }
   throw std::logic_error("could not certify a disk polygon");
 }

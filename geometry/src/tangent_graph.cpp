@@ -39,7 +39,7 @@ bool in_cone(const DiskCircle& c, Point w) {
 using Region = TangentGraph::Region;
 constexpr std::uint32_t kNoRegion = TangentGraph::kNoRegion;
 
-// The regions (tangent_graph.h): a uniform grid over the centres, about 8 a cell, whose non-empty
+// The regions (tangent_graph.h): a uniform grid over the centres, about 16 a cell (measured on random fields: 8 and 32 are slower), whose non-empty
 // cells are the leaves, and above them a quadtree of the cells (a node with one child is that
 // child). The root is nodes[0].
 struct RegionTree {
@@ -58,7 +58,7 @@ struct RegionTree {
     for (const DiskCircle& d : c) extend(box, d.center);
     slack = 1e-6 * (std::hypot(box.xmax - box.xmin, box.ymax - box.ymin) + std::abs(box.xmin) +
                     std::abs(box.ymin) + std::abs(box.xmax) + std::abs(box.ymax));
-    const std::size_t side = static_cast<std::size_t>(std::clamp(std::sqrt(c.size() / 8.0), 1.0, 256.0));
+    const std::size_t side = static_cast<std::size_t>(std::clamp(std::sqrt(c.size() / 16.0), 1.0, 256.0));
     const double w = (box.xmax - box.xmin) / side, h = (box.ymax - box.ymin) / side;
     auto at = [&](double v, double lo, double step) {
       const double k = step > 0 ? std::floor((v - lo) / step) : 0;

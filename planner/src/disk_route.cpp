@@ -182,6 +182,9 @@ class DiskAStar {
           continue;
         }
       }
+      // (an offer from a region is queued at its cost: dominated, it is dropped before its tests,
+      // as it would be had it gone back to the queue)
+      if (o.parent != 0 && head.stream < kSorted && dominated(a.circle, a.side, a.tangent.to_dir, a.g)) continue;
       // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
       // leaves the arrival to a later parent whose arc is free
       if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) continue;
@@ -431,10 +434,12 @@ class DiskAStar {
         if (!from_start && (graph_.known_blocked(s.circle, s.side, partner) ||
                             TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)))
           continue;
-        // offered at a lower bound (no arc): the arc's atan2 waits until the offer is taken
-        const double bound = s.g + t.length + h(t.to_point);
-        if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
-        add({bound, u, partner});
+        // offered at its cost, as arrival() computes it (no offer from a region goes back to the
+        // queue at its cost)
+        const double swept = from_start ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
+        const double f = (s.g + here.grown * swept + t.length) + h(t.to_point);
+        if (!(f < states_[1].g)) continue;  // cannot beat the goal's offer
+        add({f, u, partner});
       }
     }
     next_of(head.stream);

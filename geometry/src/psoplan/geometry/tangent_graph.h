@@ -92,7 +92,7 @@ class TangentGraph {
   bool known_blocked(std::size_t i, int side, std::uint32_t partner) const;
 
   // The circles by region: a tree over their centres (the leaves: cells of a uniform grid of
-  // about 8 circles, none empty), so a search can look at a list's partners a region at a time,
+  // about 16 circles, none empty), so a search can look at a list's partners a region at a time,
   // those whose bound comes up, and skip the rest (most of a large field).
   static constexpr std::uint32_t kNoRegion = 0xffffffffu;
   struct Region {
