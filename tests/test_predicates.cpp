@@ -152,3 +152,39 @@ TEST_CASE("the inline orientation filter agrees with the exact predicate", "[pre
   REQUIRE(orientation({0, 0}, {1e-300, 0}, {2e-300, 1e-310}) == orientation_exact({0, 0}, {1e-300, 0}, {2e-300, 1e-310}));
   REQUIRE(near_degenerate > 100000);
 }
+
+TEST_CASE("line_passes_beside: certain only when the exact orientations of all four corners agree", "[predicates]") {
+  // boxes with a corner a few ulps from the line, either side, at scales from 2^-40 to 2^40
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int said = 0, clearly = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const double scale = std::ldexp(1.0, static_cast<int>(unit(rng) * 80) - 40);
+    const Point a{scale * (unit(rng) * 200 - 100), scale * (unit(rng) * 200 - 100)};
+    const Point b{a.x + scale * (unit(rng) * 20 - 10), a.y + scale * (unit(rng) * 20 - 10)};
+    const double t = unit(rng) * 3 - 1, off = (unit(rng) - 0.5) * std::ldexp(scale, -static_cast<int>(20 + unit(rng) * 40));
+    const double nx = -(b.y - a.y), ny = b.x - a.x;  // (not unit: the offset is relative)
+    const Point corner{a.x + t * (b.x - a.x) + off * nx, a.y + t * (b.y - a.y) + off * ny};
+    const double w = scale * unit(rng) * 3, h = scale * unit(rng) * 3;
+    // grow the box to the near corner's side, or (every other case) to the other side, so that
+    // a corner a hair across the line is the only one there: the filter must not call that beside
+    const int o = orientation_exact(a, b, corner);
+    const double side = n % 2 ? (o > 0 ? 1 : -1) : (o > 0 ? -1 : 1);
+    const double sx = nx * side >= 0 ? 1 : -1, sy = ny * side >= 0 ? 1 : -1;
+    const Box q{std::min(corner.x, corner.x + sx * w), std::min(corner.y, corner.y + sy * h),
+                std::max(corner.x, corner.x + sx * w), std::max(corner.y, corner.y + sy * h)};
+    int pos = 0, neg = 0;
+    for (Point p : {Point{q.xmin, q.ymin}, Point{q.xmax, q.ymin}, Point{q.xmin, q.ymax}, Point{q.xmax, q.ymax}}) {
+      const int at = orientation_exact(a, b, p);
+      pos += at > 0, neg += at < 0;
+    }
+    const bool beside = pos == 4 || neg == 4;
+    INFO("a " << a.x << ", " << a.y << " b " << b.x << ", " << b.y << " box " << q.xmin << ", " << q.ymin << ", " << q.xmax
+              << ", " << q.ymax);
+    const bool fast = line_passes_beside(q, a, b);
+    if (fast) REQUIRE(beside);
+    said += fast;
+    clearly += beside && std::abs(off) > 1e-9;
+  }
+  REQUIRE(said > clearly / 2);
+}
