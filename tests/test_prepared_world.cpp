@@ -1,9 +1,12 @@
 // Prepared worlds: the C-space read back is the one built, and a file is refused for any
 // other world or when damaged.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "psoplan/geometry.h"
 #include "psoplan/geometry/cspace_graphs.h"
@@ -155,6 +158,46 @@ TEST_CASE("a prepared world's tested tangents: the same routes, no tangent teste
     REQUIRE(y.validation->valid);
   }
   REQUIRE(ok > 20);
+}
+
+TEST_CASE("searched region by region (no prepared world) and with every free tangent offered at once: the same "
+          "routes, on a field whose regions nest four deep", "[prepared][true disk]") {
+  Random rnd(8);
+  WorldOptions o;
+  o.robot_radius = 0.15;
+  const std::vector<Obstacle> obs = random_obstacles(rnd, 400, 1, 79, 0.3, 1.1);
+  World built(obs, o), loaded(obs, o);
+  load_prepared_world_bytes(loaded, prepared_world_bytes(built), "w.world");
+  const TangentGraph& lazy = tangent_graph_of(built.cspace());
+  REQUIRE(tangent_graph_of(loaded.cspace()).free_tangents(0, 1) != nullptr);
+  REQUIRE(lazy.free_tangents(0, 1) == nullptr);
+  int depth = 0;  // the region tree's, from the root to its deepest leaf
+  std::vector<std::pair<std::uint32_t, int>> open{{0, 0}};
+  while (!open.empty()) {
+    const auto [r, d] = open.back();
+    open.pop_back();
+    depth = std::max(depth, d);
+    for (std::uint32_t c : lazy.regions()[r].child)
+      if (c != TangentGraph::kNoRegion) open.push_back({c, d + 1});
+  }
+  REQUIRE(depth >= 4);
+  SolveOptions how;
+  how.planner = "visibility";
+  int ok = 0;
+  for (int k = 0; k < 30; ++k) {
+    // long queries across the field and short ones inside it
+    const double reach = k % 2 ? 80 : 12;
+    const Point a{rnd.uniform(0, 80), rnd.uniform(0, 80)};
+    const Query q{a, {std::clamp(a.x + rnd.uniform(-reach, reach), 0.0, 80.0), std::clamp(a.y + rnd.uniform(-reach, reach), 0.0, 80.0)}};
+    const Solution x = solve(built, q, how), y = solve(loaded, q, how);
+    REQUIRE(x.status == y.status);
+    REQUIRE(x.path == y.path);
+    if (!x.ok()) continue;
+    ++ok;
+    REQUIRE(x.validation->valid);
+    REQUIRE(x.optimal_length == y.optimal_length);
+  }
+  REQUIRE(ok > 15);
 }
 
 TEST_CASE("tangent ids that name no tangent of the graph are refused", "[prepared]") {

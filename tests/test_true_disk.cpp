@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
+#include "detour_bound.h"
 #include "psoplan/geometry/cspace_graphs.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/tangent_graph.h"
@@ -438,5 +439,36 @@ TEST_CASE("near a pinch: a corner exactly 2r from the bounds is, one 1/8 farther
     REQUIRE(plan.status == PlanStatus::ok);
     REQUIRE(validate(w, q, plan.path).valid);
     REQUIRE(plan.optimal == (below != 0));
+  }
+}
+
+TEST_CASE("least_through: the least of |p - a| + |p - b| over a box, never above it (the search's region bound)",
+          "[true disk]") {
+  // against the box's boundary sampled finely (the least over a box without a or b is on it)
+  // and its interior coarsely: never above the samples' least, and within the sampling's step
+  Random rnd(21);
+  for (int n = 0; n < 3000; ++n) {
+    const double s = std::ldexp(1.0, static_cast<int>(rnd.uniform(-20, 20)));
+    const Point a{s * rnd.uniform(-10, 10), s * rnd.uniform(-10, 10)};
+    const Point b = n % 5 == 0 ? a : Point{s * rnd.uniform(-10, 10), s * rnd.uniform(-10, 10)};
+    const double x = s * rnd.uniform(-10, 10), y = s * rnd.uniform(-10, 10);
+    const Box q{x, y, x + s * rnd.uniform(0, 6) * (n % 7 != 0), y + s * rnd.uniform(0, 6)};
+    auto f = [&](Point p) { return std::hypot(p.x - a.x, p.y - a.y) + std::hypot(p.x - b.x, p.y - b.y); };
+    double sampled = INFINITY;
+    const int k = 2000;
+    for (int i = 0; i <= k; ++i) {
+      const double u = q.xmin + (q.xmax - q.xmin) * i / k, v = q.ymin + (q.ymax - q.ymin) * i / k;
+      for (Point p : {Point{u, q.ymin}, Point{u, q.ymax}, Point{q.xmin, v}, Point{q.xmax, v}}) sampled = std::min(sampled, f(p));
+    }
+    for (int i = 0; i <= 40; ++i)
+      for (int j = 0; j <= 40; ++j)
+        sampled = std::min(sampled, f({q.xmin + (q.xmax - q.xmin) * i / 40, q.ymin + (q.ymax - q.ymin) * j / 40}));
+    const double least = least_through(a, b, q), step = 2 * std::max(q.xmax - q.xmin, q.ymax - q.ymin) / k;
+    INFO("a " << a.x << ", " << a.y << " b " << b.x << ", " << b.y << " box " << q.xmin << ", " << q.ymin << ", "
+              << q.xmax << ", " << q.ymax);
+    REQUIRE(least <= sampled * (1 + 1e-12));
+    REQUIRE(least >= std::hypot(b.x - a.x, b.y - a.y) * (1 - 1e-12));
+    const bool holds_end = inside_closed(q, a) || inside_closed(q, b);
+    if (!holds_end) REQUIRE(least >= sampled - step * 1.01 - 1e-12 * sampled);
   }
 }

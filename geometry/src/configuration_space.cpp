@@ -524,7 +524,9 @@ const TangentGraph& CSpaceGraphs::tangent_graph(const ConfigurationSpace& cs, bo
     const ConfigurationSpace::Impl* impl = impl_.get();
     impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
         disk_circles(impl_->obstacles, pieces, impl_->options.robot_radius, inflation, impl_->free_box),
-        [impl](Point a, Point b, const DiskCircle* round) { return impl->segment_free(a, b, round); });
+        [impl](Point a, Point b, const DiskCircle* round, RecentBlockers* recent) {
+          return impl->segment_free(a, b, round, recent);
+        });
     if (!exact_radius && !impl_->free_tangents.empty()) {
       impl_->tangents[0]->adopt_free_partners(impl_->free_tangents);
       impl_->free_tangents = {};

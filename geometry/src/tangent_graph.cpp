@@ -398,10 +398,10 @@ struct TangentGraph::Impl {
   static std::size_t slot(std::size_t i, int side) { return 2 * i + (side > 0); }
 
   // A tangent's segment, tested exactly.
-  bool tangent_free(std::size_t i, int side, std::uint32_t partner) const {
+  bool tangent_free(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent = nullptr) const {
     Tangent t;
     tangent(circles[i], side, circles[partner >> 1], (partner & 1) ? 1 : -1, t);
-    return segment_free(t.from_point, t.to_point, nullptr);
+    return segment_free(t.from_point, t.to_point, nullptr, recent);
   }
 
   // Every circle j != i of the regions that may hold partners of (i, side), by region.
@@ -448,8 +448,8 @@ struct TangentGraph::Impl {
   bool polyline_free(std::size_t i, const std::vector<Point>& v) const {
     const DiskCircle* round = skippable(i);
     for (std::size_t k = 0; k + 1 < v.size(); ++k)
-      if (!segment_free(v[k], v[k + 1], round)) return false;
-    return v.size() != 1 || segment_free(v[0], v[0], round);
+      if (!segment_free(v[k], v[k + 1], round, nullptr)) return false;
+    return v.size() != 1 || segment_free(v[0], v[0], round, nullptr);
   }
 };
 
@@ -474,10 +474,10 @@ std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const
   return out;
 }
 
-bool TangentGraph::visible(std::size_t i, int side, std::uint32_t partner) const {
+bool TangentGraph::visible(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent) const {
   const std::size_t list = Impl::slot(i, side);
   if (const std::uint8_t known = impl_->memo.get(list, partner)) return known == 1;
-  const bool free = impl_->tangent_free(i, side, partner);
+  const bool free = impl_->tangent_free(i, side, partner, recent);
   impl_->memo.set(list, partner, free ? 1 : 2);
   return free;
 }
@@ -553,7 +553,7 @@ bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) 
 }
 
 bool TangentGraph::arc_piece_free(std::size_t i, Point a, Point b) const {
-  return impl_->segment_free(a, b, impl_->skippable(i));
+  return impl_->segment_free(a, b, impl_->skippable(i), nullptr);
 }
 
 }  // namespace psoplan

@@ -1,6 +1,7 @@
 #include "disk_route.h"
 
 #include "psoplan/geometry/cspace_graphs.h"
+#include "detour_bound.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,33 +19,6 @@ DiskCircle point_circle(Point p) {
   DiskCircle c;
   c.center = p;
   return c;
-}
-
-// The least of |p - a| + |p - b| over the points p of box q (to within rounding), or |a - b|
-// (no more than it) when a or b lies in q. That sum is convex, least on the segment ab; with
-// neither end in q, ab meets q only by crossing its boundary, so the least over q is on an
-// edge. Along an edge's line the sum is convex too, least where ab crosses the line (b mirrored
-// when both lie on one side): clamped to the edge, that is the least over the edge.
-double least_through(Point a, Point b, const Box& q) {
-  const double direct = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-  if (inside_closed(q, a) || inside_closed(q, b)) return direct;
-  double least = kInf;
-  // an edge on the line across = line, along in [lo, hi]; a point given as (across, along)
-  auto edge = [&](double a_across, double a_along, double b_across, double b_along, double line, double lo,
-                  double hi) {
-    const double da = a_across - line;
-    double db = b_across - line;
-    if ((da > 0 && db > 0) || (da < 0 && db < 0)) db = -db;
-    if (da == db) return false;  // both on the line: leave it to |a - b|
-    const double along = std::clamp(a_along + da / (da - db) * (b_along - a_along), lo, hi);
-    const double ea = a_along - along, eb = b_along - along;
-    least = std::min(least, std::sqrt(da * da + ea * ea) + std::sqrt(db * db + eb * eb));
-    return true;
-  };
-  if (!edge(a.x, a.y, b.x, b.y, q.xmin, q.ymin, q.ymax) || !edge(a.x, a.y, b.x, b.y, q.xmax, q.ymin, q.ymax) ||
-      !edge(a.y, a.x, b.y, b.x, q.ymin, q.xmin, q.xmax) || !edge(a.y, a.x, b.y, b.x, q.ymax, q.xmin, q.xmax))
-    return direct;
-  return least;
 }
 
 // A set of 64-bit keys (open addressing), emptied by erasing what was put in: kept from one
@@ -134,7 +108,7 @@ class DiskAStar {
     for (std::uint32_t l : w_.touched_taken) taken_[l].clear();
     for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
     w_.touched_taken.clear(), w_.touched_expanded.clear(), w_.taken_set.clear();
-    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear();
+    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear(), w_.recent.clear();
     for (std::size_t i = 0; i < w_.sorted_used; ++i) w_.sorted[i].clear();
     w_.sorted_used = 0;
     w_.in_use = false;
@@ -334,8 +308,15 @@ class DiskAStar {
     const State& p = states_[o.parent];
     if (free_list(p)) return true;  // a prepared graph offers free tangents only
     ++tests_;
-    return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k)
+    return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k, &recent_of(o.parent))
                          : segment_free(cs_, a.tangent.from_point, a.tangent.to_point, near_start_);
+  }
+
+  // The cells that blocked state u's latest tangents: its tangents leave one point of one
+  // circle, and most are blocked by the same few cells beside it (tried first; the same answer).
+  RecentBlockers& recent_of(std::uint32_t u) {
+    if (w_.recent.size() <= u) w_.recent.resize(states_.size());
+    return w_.recent[u];
   }
 
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
@@ -530,6 +511,7 @@ class DiskAStar {
     std::vector<Head> open;  // a binary heap (std::push_heap), cheapest on top
     std::vector<std::vector<Offer>> sorted;  // expand_free's streams, descending (kept for reuse)
     KeySet taken_set;  // taken arrivals of lists not prepared, and of the start (taken_key)
+    std::vector<RecentBlockers> recent;  // per state: the cells that blocked its latest tangents
     std::size_t sorted_used = 0;
   };
   Scratch& acquire() {

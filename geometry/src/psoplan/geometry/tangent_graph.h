@@ -22,6 +22,8 @@
 
 namespace psoplan {
 
+class RecentBlockers;  // cspace_graphs.h
+
 struct DiskCircle {
   Point center;
   double radius = 0;       // the true radius: r, or R + r
@@ -69,7 +71,8 @@ class TangentGraph {
   // segment_free(a, b, round): the C-space's exact test (model disk); with a circle given, the
   // material of that circle's own (its convex pieces with its vertex, or its circle obstacle)
   // is skipped: the caller vouches that ab lies in the circle's cone and outside the circle.
-  using SegmentTest = std::function<bool(Point, Point, const DiskCircle*)>;
+  // `recent` (or nullptr): cells to try first, as cspace_graphs.h's segment_free does.
+  using SegmentTest = std::function<bool(Point, Point, const DiskCircle*, RecentBlockers*)>;
   TangentGraph(std::vector<DiskCircle> circles, SegmentTest segment_free);
   ~TangentGraph();
   TangentGraph(const TangentGraph&) = delete;
@@ -86,8 +89,8 @@ class TangentGraph {
   // region by region instead.
   std::vector<std::uint32_t> partners(std::size_t i, int side) const;
   // Exact, kept: is the rounded tangent segment from (i, side) to `partner` (packed; a tangent
-  // there) free?
-  bool visible(std::size_t i, int side, std::uint32_t partner) const;
+  // there) free? When it is tested now, `recent`'s cells are tried first (the same answer).
+  bool visible(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent = nullptr) const;
   // Has an earlier visible() found it blocked? (A search skips it without computing it.)
   bool known_blocked(std::size_t i, int side, std::uint32_t partner) const;
 
