@@ -79,9 +79,27 @@ std::vector<Piece> triangulate_with_holes(const Polygon& polygon) {
   return out;
 }
 
-// The four double corners around an exact point (one when it is a double already).
-void outward_corners(const Epeck::Point_2& p, std::vector<EPoint>& out) {
-  std::pair<double, double> x = CGAL::to_interval(p.x()), y = CGAL::to_interval(p.y());
+// x + y as the rounded double and its exact error (Knuth's TwoSum: exact in round-to-nearest
+// without overflow, and coordinates are at most 1e150): equal sums give equal pairs.
+struct TwoSum {
+  double sum, error;
+  bool operator==(const TwoSum& o) const { return sum == o.sum && error == o.error; }
+};
+TwoSum two_sum(double x, double y) {
+  const double s = x + y, back = s - x;
+  return {s, (x - (s - back)) + (y - back)};
+}
+
+// The doubles next to an exact sum: [s, s] when it is a double, else the two around it (what
+// an exact number's to_interval gives).
+std::pair<double, double> around(TwoSum v) {
+  if (v.error == 0) return {v.sum, v.sum};
+  return v.error > 0 ? std::pair{v.sum, std::nextafter(v.sum, INFINITY)} : std::pair{std::nextafter(v.sum, -INFINITY), v.sum};
+}
+
+// The four double corners around the exact point p + k (one when it is a double already).
+void outward_corners(Point p, Point k, std::vector<EPoint>& out) {
+  const std::pair<double, double> x = around(two_sum(p.x, k.x)), y = around(two_sum(p.y, k.y));
   out.emplace_back(x.first, y.first);
   if (x.first != x.second) out.emplace_back(x.second, y.first);
   if (y.first != y.second) out.emplace_back(x.first, y.second);
@@ -117,21 +135,21 @@ std::size_t lowest(const std::vector<Point>& v) {
   return best;
 }
 
-// piece (+) kgon exactly, counter-clockwise, without collinear vertices: the two polygons'
-// edges merged by angle (O(n + k); a hull of all n k sums costs ~40x more, its orientation
-// filters failing on the many collinear sums). Both are convex and counter-clockwise; a piece
-// may be a single point (a circle obstacle's centre).
-std::vector<Epeck::Point_2> exact_sum(const std::vector<Point>& piece, const std::vector<Point>& kgon) {
-  auto sum = [](Point p, Point k) { return Epeck::Point_2(Epeck::FT(p.x) + Epeck::FT(k.x), Epeck::FT(p.y) + Epeck::FT(k.y)); };
+// piece (+) kgon exactly, counter-clockwise, without collinear vertices, as the pairs (piece
+// vertex, k-gon vertex) whose sums are its vertices: the two polygons' edges merged by angle
+// (O(n + k); a hull of all n k sums costs ~40x more, its orientation filters failing on the many
+// collinear sums). Both are convex and counter-clockwise; a piece may be a single point (a
+// circle obstacle's centre).
+std::vector<std::pair<Point, Point>> sum_vertices(const std::vector<Point>& piece, const std::vector<Point>& kgon) {
   const std::size_t n = piece.size(), m = kgon.size();
   const std::size_t i0 = lowest(piece), j0 = lowest(kgon);
   auto p = [&](std::size_t i) { return piece[(i0 + i) % n]; };
   auto k = [&](std::size_t j) { return kgon[(j0 + j) % m]; };
-  std::vector<Epeck::Point_2> out;
+  std::vector<std::pair<Point, Point>> out;
   const std::size_t edges_p = n > 1 ? n : 0, edges_k = m > 1 ? m : 0;
   std::size_t i = 0, j = 0;
   while (i < edges_p || j < edges_k || out.empty()) {
-    out.push_back(sum(p(i), k(j)));
+    out.push_back({p(i), k(j)});
     if (i == edges_p && j == edges_k) break;  // a point plus a point
     int order;  // < 0: the piece's edge comes first; > 0: the k-gon's; 0: parallel, both
     if (i == edges_p) order = 1;
@@ -143,7 +161,19 @@ std::vector<Epeck::Point_2> exact_sum(const std::vector<Point>& piece, const std
     if (order <= 0) ++i;
     if (order >= 0) ++j;
   }
-  if (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  auto same = [](const std::pair<Point, Point>& u, const std::pair<Point, Point>& v) {
+    return two_sum(u.first.x, u.second.x) == two_sum(v.first.x, v.second.x) &&
+           two_sum(u.first.y, u.second.y) == two_sum(v.first.y, v.second.y);
+  };
+  if (out.size() > 1 && same(out.back(), out.front())) out.pop_back();
+  return out;
+}
+
+// The same polygon's vertices, exact (Epeck).
+std::vector<Epeck::Point_2> exact_sum(const std::vector<Point>& piece, const std::vector<Point>& kgon) {
+  std::vector<Epeck::Point_2> out;
+  for (auto [p, k] : sum_vertices(piece, kgon))
+    out.emplace_back(Epeck::FT(p.x) + Epeck::FT(k.x), Epeck::FT(p.y) + Epeck::FT(k.y));
   return out;
 }
 
@@ -197,9 +227,8 @@ std::vector<Piece> convex_pieces(const Polygon& polygon) {
 }
 
 bool grow_piece(const Piece& piece, const std::vector<Point>& kgon, ConvexCell& cell) {
-  const std::vector<Epeck::Point_2> hull = exact_sum(piece, kgon);
   std::vector<EPoint> corners;
-  for (const auto& p : hull) outward_corners(p, corners);
+  for (auto [p, k] : sum_vertices(piece, kgon)) outward_corners(p, k, corners);
   std::vector<EPoint> rounded;
   CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(rounded));
   if (rounded.size() < 3) return false;
