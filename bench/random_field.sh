@@ -2,15 +2,15 @@
 # One-shot queries across large random fields: N obstacles (convex polygons and circles, about
 # one per 9 square units, so 2,500 fill 150 x 150), a disk robot of radius 0.2, one long
 # diagonal query per field (visibility), process start to exit. With a second binary, both run alternately
-# on the same files and the table gives the ratio.
-#   bench/random_field.sh [SIZES="2500 5000 10000"] [BASELINE_PSOPLAN] [SEED=1] [RUNS=2]
+# on the same files and the table gives the ratio of the medians of the runs.
+#   bench/random_field.sh [SIZES="2500 5000 10000"] [BASELINE_PSOPLAN] [SEED=1] [RUNS=3]
 #   bench/random_field.sh --scene N SEED   (the field's scenario JSON alone, on stdout)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 sizes=${1:-2500 5000 10000}
 baseline=${2:-}
 seed=${3:-1}
-runs=${4:-2}
+runs=${4:-3}
 psoplan=${PSOPLAN:-$here/build/cli/psoplan}
 work=${WORK:-$(mktemp -d)}
 mkdir -p "$work"
@@ -62,7 +62,7 @@ for n in $sizes; do
     [ -n "$baseline" ] && old+=("$(one_shot "$baseline" "$scenario" "$work/old_$n.json")")
     new+=("$(one_shot "$psoplan" "$scenario" "$work/new_$n.json")")
   done
-  min() { printf '%s\n' "$@" | sort -n | head -1; }
+  median() { printf '%s\n' "$@" | sort -n | awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
   read -r status length cms pms < <(python3 - "$work/new_$n.json" <<'PY'
 import json, sys
 try:
@@ -72,11 +72,11 @@ except Exception as e:
     print("error - - -")
 PY
 )
-  row="| $n | $(printf '%.0f' "$side") | $status | $length | $(min "${new[@]}") ($cms, $pms) |"
+  row="| $n | $(printf '%.0f' "$side") | $status | $length | $(median "${new[@]}") ($cms, $pms) |"
   if [ -n "$baseline" ]; then
-    b=$(min "${old[@]}"); m=$(min "${new[@]}")
+    b=$(median "${old[@]}"); m=$(median "${new[@]}")
     row+=" $b | $(awk -v b="$b" -v m="$m" 'BEGIN{printf "%.1fx", b / m}') |"
   fi
   echo "$row"
 done
-echo "(each time the fastest of $runs runs; files in $work)"
+echo "(each time the median of $runs runs; files in $work)"

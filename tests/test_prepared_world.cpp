@@ -136,27 +136,44 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
   }
 }
 
+// A world built from the obstacles (its searches test tangents lazily, region by region) and
+// one loaded from its prepared bytes (every free tangent known, all offered at once).
+struct BuiltAndLoaded {
+  World built, loaded;
+  BuiltAndLoaded(const std::vector<Obstacle>& obs, const WorldOptions& o) : built(obs, o), loaded(obs, o) {
+    load_prepared_world_bytes(loaded, prepared_world_bytes(built), "w.world");
+    REQUIRE(tangent_graph_of(loaded.cspace()).free_tangents(0, 1) != nullptr);  // searched as prepared
+    REQUIRE(tangent_graph_of(built.cspace()).free_tangents(0, 1) == nullptr);   // searched lazily
+  }
+  // Both plan each query (visibility): the same status and path; how many were ok.
+  template <class MakeQuery>
+  int same_routes(int queries, MakeQuery make) {
+    SolveOptions how;
+    how.planner = "visibility";
+    int ok = 0;
+    for (int k = 0; k < queries; ++k) {
+      const Query q = make(k);
+      const Solution x = solve(built, q, how), y = solve(loaded, q, how);
+      REQUIRE(x.status == y.status);
+      REQUIRE(x.path == y.path);
+      if (!x.ok()) continue;
+      ++ok;
+      REQUIRE(x.validation->valid);
+      REQUIRE(y.validation->valid);
+      REQUIRE(x.optimal_length == y.optimal_length);
+    }
+    return ok;
+  }
+};
+
 TEST_CASE("a prepared world's tested tangents: the same routes, no tangent tested again", "[prepared]") {
   Random rnd(5);
   WorldOptions o;
   o.robot_radius = 0.1;
-  const std::vector<Obstacle> obs = random_obstacles(rnd, 25, 1, 19, 0.3, 1.2);
-  World built(obs, o), loaded(obs, o);
-  load_prepared_world_bytes(loaded, prepared_world_bytes(built), "w.world");
-  REQUIRE(tangent_graph_of(loaded.cspace()).free_tangents(0, 1) != nullptr);  // searched as prepared
-  REQUIRE(tangent_graph_of(built.cspace()).free_tangents(0, 1) == nullptr);   // searched lazily
-  SolveOptions how;
-  how.planner = "visibility";
-  int ok = 0;
-  for (int k = 0; k < 60; ++k) {
-    const Query q{{rnd.uniform(0, 20), rnd.uniform(0, 20)}, {rnd.uniform(0, 20), rnd.uniform(0, 20)}};
-    const Solution x = solve(built, q, how), y = solve(loaded, q, how);
-    REQUIRE(x.status == y.status);
-    REQUIRE(x.path == y.path);
-    if (!x.ok()) continue;
-    ++ok;
-    REQUIRE(y.validation->valid);
-  }
+  BuiltAndLoaded worlds(random_obstacles(rnd, 25, 1, 19, 0.3, 1.2), o);
+  const int ok = worlds.same_routes(60, [&](int) {
+    return Query{{rnd.uniform(0, 20), rnd.uniform(0, 20)}, {rnd.uniform(0, 20), rnd.uniform(0, 20)}};
+  });
   REQUIRE(ok > 20);
 }
 
@@ -165,38 +182,25 @@ TEST_CASE("searched region by region (no prepared world) and with every free tan
   Random rnd(8);
   WorldOptions o;
   o.robot_radius = 0.15;
-  const std::vector<Obstacle> obs = random_obstacles(rnd, 400, 1, 79, 0.3, 1.1);
-  World built(obs, o), loaded(obs, o);
-  load_prepared_world_bytes(loaded, prepared_world_bytes(built), "w.world");
-  const TangentGraph& lazy = tangent_graph_of(built.cspace());
-  REQUIRE(tangent_graph_of(loaded.cspace()).free_tangents(0, 1) != nullptr);
-  REQUIRE(lazy.free_tangents(0, 1) == nullptr);
+  BuiltAndLoaded worlds(random_obstacles(rnd, 400, 1, 79, 0.3, 1.1), o);
   int depth = 0;  // the region tree's, from the root to its deepest leaf
+  const std::vector<TangentGraph::Region>& regions = tangent_graph_of(worlds.built.cspace()).regions();
   std::vector<std::pair<std::uint32_t, int>> open{{0, 0}};
   while (!open.empty()) {
     const auto [r, d] = open.back();
     open.pop_back();
     depth = std::max(depth, d);
-    for (std::uint32_t c : lazy.regions()[r].child)
+    for (std::uint32_t c : regions[r].child)
       if (c != TangentGraph::kNoRegion) open.push_back({c, d + 1});
   }
   REQUIRE(depth >= 4);
-  SolveOptions how;
-  how.planner = "visibility";
-  int ok = 0;
-  for (int k = 0; k < 30; ++k) {
+  const int ok = worlds.same_routes(30, [&](int k) {
     // long queries across the field and short ones inside it
     const double reach = k % 2 ? 80 : 12;
     const Point a{rnd.uniform(0, 80), rnd.uniform(0, 80)};
-    const Query q{a, {std::clamp(a.x + rnd.uniform(-reach, reach), 0.0, 80.0), std::clamp(a.y + rnd.uniform(-reach, reach), 0.0, 80.0)}};
-    const Solution x = solve(built, q, how), y = solve(loaded, q, how);
-    REQUIRE(x.status == y.status);
-    REQUIRE(x.path == y.path);
-    if (!x.ok()) continue;
-    ++ok;
-    REQUIRE(x.validation->valid);
-    REQUIRE(x.optimal_length == y.optimal_length);
-  }
+    return Query{a, {std::clamp(a.x + rnd.uniform(-reach, reach), 0.0, 80.0),
+                     std::clamp(a.y + rnd.uniform(-reach, reach), 0.0, 80.0)}};
+  });
   REQUIRE(ok > 15);
 }
 

@@ -276,7 +276,7 @@ TEST_CASE("a convex polygon with edges much shorter than 2r: its circles are iso
   REQUIRE(spoiled < 24);
 }
 
-TEST_CASE("partner lists found through the centre grid equal a scan of every circle", "[true disk]") {
+TEST_CASE("partner lists found through the regions equal a scan of every circle", "[true disk]") {
   Random rnd(404);
   std::size_t partners = 0, pruned = 0;
   for (int scene = 0; scene < 6; ++scene) {

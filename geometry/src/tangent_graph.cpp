@@ -327,6 +327,15 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
                                      const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
                                      const std::optional<Box>& free_box) {
   std::vector<DiskCircle> out;
+  std::size_t vertices = 0;  // at most one circle each (a DiskCircle is large: no regrowth)
+  for (const Obstacle& o : obstacles) {
+    vertices += o.kind == Obstacle::Kind::circle;
+    for (const Polygon& p : o.polygons) {
+      vertices += p.outer.size();
+      for (const Ring& h : p.holes) vertices += h.size();
+    }
+  }
+  out.reserve(vertices);
   std::vector<Box> boxes;  // each obstacle's, once: every circle's certificate scans them
   for (const Obstacle& o : obstacles) {
     boxes.push_back({INFINITY, INFINITY, -INFINITY, -INFINITY});

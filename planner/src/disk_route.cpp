@@ -108,7 +108,7 @@ class DiskAStar {
     for (std::uint32_t l : w_.touched_taken) taken_[l].clear();
     for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
     w_.touched_taken.clear(), w_.touched_expanded.clear(), w_.taken_set.clear();
-    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear(), w_.recent.clear();
+    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear(), w_.recent.clear(), w_.spare.clear();
     for (std::size_t i = 0; i < w_.sorted_used; ++i) w_.sorted[i].clear();
     w_.sorted_used = 0;
     w_.in_use = false;
@@ -212,8 +212,8 @@ class DiskAStar {
     streams_.push_back(std::move(offers));
     next_of(static_cast<std::uint32_t>(streams_.size() - 1));
   }
-  // Moves stream i's cheapest offer into the queue (none left: a heap stream is freed, a sorted
-  // one kept for the next search).
+  // Moves stream i's cheapest offer into the queue (none left: a heap stream's buffer is kept
+  // for a later stream, a sorted one for the next search).
   void next_of(std::uint32_t i) {
     if (i >= kSorted) {  // a sorted stream: its cheapest last
       std::vector<Offer>& v = w_.sorted[i - kSorted];
@@ -222,7 +222,7 @@ class DiskAStar {
       return v.pop_back();
     }
     std::vector<Offer>& v = streams_[i];
-    if (v.empty()) return std::vector<Offer>().swap(v);
+    if (v.empty()) return w_.spare.push_back(std::move(v));  // (its buffer, for a later stream)
     std::pop_heap(v.begin(), v.end(), std::greater<Offer>());
     push({v.back(), i});
     v.pop_back();
@@ -361,7 +361,11 @@ class DiskAStar {
     const State& s = states_[u];
     if (s.circle != kNone && !graph_.may_hold_partners(s.circle, s.side, regions[0])) return;
     const double key = region_key(s, regions[0]);
-    if (key < states_[1].g) push_stream({{key, u, kRegion}});
+    if (!(key < states_[1].g)) return;
+    std::vector<Offer> stream;  // a spare buffer, if any: most streams grow to a few hundred
+    if (!w_.spare.empty()) stream = std::move(w_.spare.back()), w_.spare.pop_back(), stream.clear();
+    stream.push_back({key, u, kRegion});
+    push_stream(std::move(stream));
   }
 
   // A lower bound on the key of every offer from state s to a circle in region r (whose disks'
@@ -512,6 +516,7 @@ class DiskAStar {
     std::vector<std::vector<Offer>> sorted;  // expand_free's streams, descending (kept for reuse)
     KeySet taken_set;  // taken arrivals of lists not prepared, and of the start (taken_key)
     std::vector<RecentBlockers> recent;  // per state: the cells that blocked its latest tangents
+    std::vector<std::vector<Offer>> spare;  // emptied streams' buffers (freed when the search ends)
     std::size_t sorted_used = 0;
   };
   Scratch& acquire() {
