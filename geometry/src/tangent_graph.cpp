@@ -115,7 +115,8 @@ struct RegionTree {
   }
 };
 
-// What is known of each tangent of each partner list: 0 not tested, 1 free, 2 blocked. Per list,
+// What is known of each tangent of each partner list (TangentGraph::Known: 0 nothing, 1 free,
+// 2 blocked, 3 no tangent there). Per list,
 // made on its first test: a row of blocks, one per 16 leaves, each made on the first test of a
 // tangent to a circle in it (a search tests the tangents of a few regions of a few lists).
 class TangentMemo {
@@ -143,6 +144,15 @@ class TangentMemo {
   TangentMemo(const TangentMemo&) = delete;
   TangentMemo& operator=(const TangentMemo&) = delete;
 
+  // The states of the circles from region_circles[first] on (a leaf's: one block, in order),
+  // two each (side -1, +1), or nullptr while none of the block's is known.
+  const std::atomic<std::uint8_t>* states_from(std::size_t list, std::uint32_t circle) const {
+    const Row row = rows_[list].load(std::memory_order_acquire);
+    if (!row) return nullptr;
+    const Where w = at_[circle];
+    const Block* block = row[w.block].load(std::memory_order_acquire);
+    return block ? block + w.offset : nullptr;
+  }
   std::uint8_t get(std::size_t list, std::uint32_t partner) const {
     const Row row = rows_[list].load(std::memory_order_acquire);
     if (!row) return 0;
@@ -394,6 +404,11 @@ struct TangentGraph::Impl {
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
   bool near_pinch = false;  // any circle's
   std::vector<std::vector<TangentGraph::FreeTangent>> free;  // per list, once adopted (else empty)
+  // Per list: its partners as one list (flat_partners), kLarge when it is searched by region,
+  // nullptr until decided; and how often flat_partners was asked for it before that.
+  std::unique_ptr<std::atomic<const std::vector<std::uint32_t>*>[]> flat;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> asked;
+  static inline const std::vector<std::uint32_t> kLarge{};
 
   Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
       : circles(std::move(c)), tree(circles), segment_free(std::move(test)), memo(tree, circles.size()) {
@@ -402,6 +417,27 @@ struct TangentGraph::Impl {
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
     for (std::size_t i = 0; i < circles.size(); ++i) arc_state[i].store(0);
     near_pinch = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.near_pinch; });
+    flat = std::make_unique<std::atomic<const std::vector<std::uint32_t>*>[]>(2 * circles.size());
+    asked = std::make_unique<std::atomic<std::uint8_t>[]>(2 * circles.size());
+    for (std::size_t l = 0; l < 2 * circles.size(); ++l) flat[l].store(nullptr), asked[l].store(0);
+  }
+  ~Impl() {
+    for (std::size_t l = 0; l < 2 * circles.size(); ++l)
+      if (const std::vector<std::uint32_t>* f = flat[l].load(); f != &kLarge) delete f;
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  // How many circles the regions that may hold partners of (i, side) hold, counted up to `most`
+  // (then more than it).
+  std::size_t candidates(std::size_t i, int side, std::uint32_t region, std::size_t most) const {
+    const Region& r = tree.nodes[region];
+    if (!may_hold(i, side, r)) return 0;
+    if (r.leaf()) return r.count;
+    std::size_t n = 0;
+    for (std::uint32_t child : r.child)
+      if (child != kNoRegion && n <= most) n += candidates(i, side, child, most - std::min(n, most));
+    return n;
   }
 
   static std::size_t slot(std::size_t i, int side) { return 2 * i + (side > 0); }
@@ -485,18 +521,43 @@ std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const
 
 bool TangentGraph::visible(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent) const {
   const std::size_t list = Impl::slot(i, side);
-  if (const std::uint8_t known = impl_->memo.get(list, partner)) return known == 1;
+  if (const std::uint8_t known = impl_->memo.get(list, partner)) return known == static_cast<std::uint8_t>(Known::free);
   const bool free = impl_->tangent_free(i, side, partner, recent);
   impl_->memo.set(list, partner, free ? 1 : 2);
   return free;
 }
 
-bool TangentGraph::known_blocked(std::size_t i, int side, std::uint32_t partner) const {
-  return impl_->memo.get(Impl::slot(i, side), partner) == 2;
+TangentGraph::Known TangentGraph::known(std::size_t i, int side, std::uint32_t partner) const {
+  return static_cast<Known>(impl_->memo.get(Impl::slot(i, side), partner));
+}
+
+void TangentGraph::note_absent(std::size_t i, int side, std::uint32_t partner) const {
+  impl_->memo.set(Impl::slot(i, side), partner, static_cast<std::uint8_t>(Known::absent));
+}
+
+const std::vector<std::uint32_t>* TangentGraph::flat_partners(std::size_t i, int side) const {
+  std::atomic<const std::vector<std::uint32_t>*>& slot = impl_->flat[Impl::slot(i, side)];
+  const std::vector<std::uint32_t>* known = slot.load(std::memory_order_acquire);
+  if (!known) {
+    // (a list expanded once or twice is searched by region: a one-shot query on a large field
+    // reaches a few regions of most lists; one expanded again and again, by the queries of a
+    // batch on one map, is worth making whole once)
+    if (impl_->asked[Impl::slot(i, side)].fetch_add(1, std::memory_order_relaxed) + 1u < kFlatAfter) return nullptr;
+    const bool small = impl_->candidates(i, side, 0, kFlatCandidates) <= kFlatCandidates;
+    auto* fresh = small ? new std::vector<std::uint32_t>(partners(i, side)) : &Impl::kLarge;
+    // another thread may have made the same list meanwhile: one is kept, both are equal
+    if (slot.compare_exchange_strong(known, fresh, std::memory_order_acq_rel)) known = fresh;
+    else if (fresh != &Impl::kLarge) delete fresh;
+  }
+  return known == &Impl::kLarge ? nullptr : known;
 }
 
 const std::vector<TangentGraph::Region>& TangentGraph::regions() const { return impl_->tree.nodes; }
 const std::vector<std::uint32_t>& TangentGraph::region_circles() const { return impl_->tree.circles; }
+const std::atomic<std::uint8_t>* TangentGraph::known_in_leaf(std::size_t i, int side, const Region& leaf) const {
+  return impl_->memo.states_from(Impl::slot(i, side), impl_->tree.circles[leaf.first]);
+}
+
 bool TangentGraph::may_hold_partners(std::size_t i, int side, const Region& r) const {
   return impl_->may_hold(i, side, r);
 }

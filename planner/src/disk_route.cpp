@@ -21,36 +21,42 @@ DiskCircle point_circle(Point p) {
   return c;
 }
 
-// A set of 64-bit keys (open addressing), emptied by erasing what was put in: kept from one
-// search to the next, it costs what a search used.
+// A set of 64-bit keys (open addressing, behind a one-hash bit filter: most lookups are of
+// keys not in it), emptied by erasing what was put in: kept from one search to the next, it
+// costs what a search used.
 class KeySet {
  public:
   bool contains(std::uint64_t key) const {
-    if (slots_.empty()) return false;
-    for (std::size_t at = home(key);; at = (at + 1) & (slots_.size() - 1)) {
+    const std::uint64_t mixed = key * 0x9e3779b97f4a7c15ull;
+    if (!(filter_[(mixed >> 6) & (kFilterWords - 1)] >> (mixed & 63) & 1)) return false;
+    for (std::size_t at = home(mixed);; at = (at + 1) & (slots_.size() - 1)) {
       if (slots_[at] == key + 1) return true;
       if (slots_[at] == 0) return false;
     }
   }
   void insert(std::uint64_t key) {
     if (2 * (keys_.size() + 1) > slots_.size()) grow();
-    std::size_t at = home(key);
+    const std::uint64_t mixed = key * 0x9e3779b97f4a7c15ull;
+    std::size_t at = home(mixed);
     for (; slots_[at] != 0; at = (at + 1) & (slots_.size() - 1))
       if (slots_[at] == key + 1) return;
     slots_[at] = key + 1;  // (0: empty)
+    filter_[(mixed >> 6) & (kFilterWords - 1)] |= std::uint64_t(1) << (mixed & 63);
     keys_.push_back(key);
   }
   void clear() {
-    for (std::uint64_t key : keys_)
-      for (std::size_t at = home(key);; at = (at + 1) & (slots_.size() - 1))
+    for (std::uint64_t key : keys_) {
+      const std::uint64_t mixed = key * 0x9e3779b97f4a7c15ull;
+      filter_[(mixed >> 6) & (kFilterWords - 1)] = 0;
+      for (std::size_t at = home(mixed);; at = (at + 1) & (slots_.size() - 1))
         if (std::exchange(slots_[at], 0) == 0) break;
+    }
     keys_.clear();
   }
 
  private:
-  std::size_t home(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> 32) & (slots_.size() - 1);
-  }
+  static constexpr std::size_t kFilterWords = 1024;  // 65,536 bits
+  std::size_t home(std::uint64_t mixed) const { return static_cast<std::size_t>(mixed >> 32) & (slots_.size() - 1); }
   void grow() {
     std::vector<std::uint64_t> keys = std::move(keys_);
     slots_.assign(std::max<std::size_t>(1024, 2 * slots_.size()), 0);
@@ -59,6 +65,9 @@ class KeySet {
   }
   std::vector<std::uint64_t> slots_;  // key + 1, or 0
   std::vector<std::uint64_t> keys_;
+  // a key's bit set: maybe in the set (on the heap: the Scratch that holds this set is
+  // thread_local, and a large thread-local block does not fit the static TLS of the Python module)
+  std::vector<std::uint64_t> filter_ = std::vector<std::uint64_t>(kFilterWords);
 };
 
 // A search state: arrived at `circle` (turning `side`) by one tangent segment, or the start or
@@ -108,7 +117,7 @@ class DiskAStar {
     for (std::uint32_t l : w_.touched_taken) taken_[l].clear();
     for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
     w_.touched_taken.clear(), w_.touched_expanded.clear(), w_.taken_set.clear();
-    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear(), w_.recent.clear(), w_.spare.clear();
+    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear(), w_.recent.clear(), w_.spare.clear(), w_.by_region.clear();
     for (std::size_t i = 0; i < w_.sorted_used; ++i) w_.sorted[i].clear();
     w_.sorted_used = 0;
     w_.in_use = false;
@@ -158,7 +167,9 @@ class DiskAStar {
       }
       // (an offer from a region is queued at its cost: dominated, it is dropped before its tests,
       // as it would be had it gone back to the queue)
-      if (o.parent != 0 && head.stream < kSorted && dominated(a.circle, a.side, a.tangent.to_dir, a.g)) continue;
+      if (o.parent != 0 && head.stream < kSorted && w_.by_region[head.stream] &&
+          dominated(a.circle, a.side, a.tangent.to_dir, a.g))
+        continue;
       // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
       // leaves the arrival to a later parent whose arc is free
       if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) continue;
@@ -206,11 +217,18 @@ class DiskAStar {
     bool operator>(const Head& o) const { return offer > o.offer; }
   };
 
-  void push_stream(std::vector<Offer> offers) {
-    if (offers.empty()) return;
+  // by_region: the stream holds regions and offers at their cost (else offers at lower bounds)
+  void push_stream(std::vector<Offer> offers, bool by_region) {
+    if (offers.empty()) return w_.spare.push_back(std::move(offers));
     std::make_heap(offers.begin(), offers.end(), std::greater<Offer>());
     streams_.push_back(std::move(offers));
+    w_.by_region.push_back(by_region);
     next_of(static_cast<std::uint32_t>(streams_.size() - 1));
+  }
+  std::vector<Offer> spare_buffer() {  // empty, with an earlier stream's capacity if any
+    std::vector<Offer> v;
+    if (!w_.spare.empty()) v = std::move(w_.spare.back()), w_.spare.pop_back(), v.clear();
+    return v;
   }
   // Moves stream i's cheapest offer into the queue (none left: a heap stream's buffer is kept
   // for a later stream, a sorted one for the next search).
@@ -346,7 +364,29 @@ class DiskAStar {
       offer_goal(u, 0, Tangent{start_, goal_, {}, {}, 0}, 0);
     }
     if (const std::vector<TangentGraph::FreeTangent>* free = free_list(s)) return expand_free(u, s, here, *free);
+    if (s.circle != kNone)
+      if (const std::vector<std::uint32_t>* partners = graph_.flat_partners(s.circle, s.side))
+        return expand_flat(u, s, here, *partners);
     offer_regions(u);
+  }
+
+  // A small list's offers at once (TangentGraph::flat_partners: a map's lists, kept for later
+  // queries), each at a lower bound without its arc: the arc's atan2 waits until the offer
+  // comes up, and most never do.
+  void expand_flat(std::uint32_t u, const State& s, const DiskCircle& here, const std::vector<std::uint32_t>& partners) {
+    std::vector<Offer> offers = spare_buffer();
+    const std::uint32_t list = list_of(s);
+    Tangent t;
+    for (std::uint32_t partner : partners) {
+      if (graph_.known(s.circle, s.side, partner) == TangentGraph::Known::blocked) continue;
+      if (w_.taken_set.contains(taken_key(list, partner))) continue;
+      if (!TangentGraph::tangent(here, s.side, graph_.circle(partner >> 1), (partner & 1) ? 1 : -1, t)) continue;
+      if (TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
+      const double bound = s.g + t.length + h(t.to_point);
+      if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
+      offers.push_back({bound, u, partner});
+    }
+    push_stream(std::move(offers), false);
   }
 
   // The offers of an expansion from the start or along a list that is not prepared: one stream,
@@ -362,10 +402,9 @@ class DiskAStar {
     if (s.circle != kNone && !graph_.may_hold_partners(s.circle, s.side, regions[0])) return;
     const double key = region_key(s, regions[0]);
     if (!(key < states_[1].g)) return;
-    std::vector<Offer> stream;  // a spare buffer, if any: most streams grow to a few hundred
-    if (!w_.spare.empty()) stream = std::move(w_.spare.back()), w_.spare.pop_back(), stream.clear();
+    std::vector<Offer> stream = spare_buffer();
     stream.push_back({key, u, kRegion});
-    push_stream(std::move(stream));
+    push_stream(std::move(stream), true);
   }
 
   // A lower bound on the key of every offer from state s to a circle in region r (whose disks'
@@ -409,16 +448,24 @@ class DiskAStar {
     const std::uint32_t list = list_of(s);
     const std::uint32_t* circles = graph_.region_circles().data();
     Tangent t;
+    // what the shared graph knows skips the blocked and the absent without a tangent (the start's
+    // tangents change with every query: not kept)
+    const std::atomic<std::uint8_t>* known = from_start ? nullptr : graph_.known_in_leaf(s.circle, s.side, r);
     for (std::uint32_t k = r.first; k < r.first + r.count; ++k) {
       const std::uint32_t j = circles[k];
       if (j == s.circle) continue;
       for (int side : {-1, 1}) {
-        if (!TangentGraph::tangent(here, side_here, graph_.circle(j), side, t)) continue;
         const std::uint32_t partner = j << 1 | (side > 0);
+        if (known) {
+          const auto state = static_cast<TangentGraph::Known>(known[2 * (k - r.first) + (side > 0)].load(std::memory_order_relaxed));
+          if (state == TangentGraph::Known::blocked || state == TangentGraph::Known::absent) continue;
+        }
         if (w_.taken_set.contains(taken_key(list, partner))) continue;
-        if (!from_start && (graph_.known_blocked(s.circle, s.side, partner) ||
-                            TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)))
+        if (!TangentGraph::tangent(here, side_here, graph_.circle(j), side, t)) {
+          if (!from_start) graph_.note_absent(s.circle, s.side, partner);
           continue;
+        }
+        if (!from_start && TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
         // offered at its cost, as arrival() computes it (no offer from a region goes back to the
         // queue at its cost)
         const double swept = from_start ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
@@ -517,6 +564,7 @@ class DiskAStar {
     KeySet taken_set;  // taken arrivals of lists not prepared, and of the start (taken_key)
     std::vector<RecentBlockers> recent;  // per state: the cells that blocked its latest tangents
     std::vector<std::vector<Offer>> spare;  // emptied streams' buffers (freed when the search ends)
+    std::vector<char> by_region;            // per stream: push_stream's by_region
     std::size_t sorted_used = 0;
   };
   Scratch& acquire() {

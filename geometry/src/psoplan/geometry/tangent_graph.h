@@ -10,6 +10,7 @@
 // circles, and a tangent segment is kept exactly when the C-space's exact test finds that
 // rounded segment free. Segment tests run on an edge's first use and are kept (thread-safe; no
 // answer depends on what was computed before).
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -91,8 +92,14 @@ class TangentGraph {
   // Exact, kept: is the rounded tangent segment from (i, side) to `partner` (packed; a tangent
   // there) free? When it is tested now, `recent`'s cells are tried first (the same answer).
   bool visible(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent = nullptr) const;
-  // Has an earlier visible() found it blocked? (A search skips it without computing it.)
-  bool known_blocked(std::size_t i, int side, std::uint32_t partner) const;
+  // What is known of the tangent from (i, side) to `partner` (packed): free or blocked (an
+  // earlier visible()), absent (an earlier note_absent()), or nothing yet. A search skips the
+  // blocked and the absent without computing them.
+  enum class Known : std::uint8_t { nothing, free, blocked, absent };
+  Known known(std::size_t i, int side, std::uint32_t partner) const;
+  // tangent() found no tangent from (i, side) to `partner` (kept, so that later searches need
+  // not compute it again).
+  void note_absent(std::size_t i, int side, std::uint32_t partner) const;
 
   // The circles by region: a tree over their centres (the leaves: cells of a uniform grid of
   // about 16 circles, none empty), so a search can look at a list's partners a region at a time,
@@ -106,6 +113,13 @@ class TangentGraph {
     std::uint32_t first = 0, count = 0;  // a leaf (count > 0): region_circles()[first, first + count)
     bool leaf() const { return count > 0; }
   };
+  // The partners of (i, side) as partners() gives them, kept, from the kFlatAfter-th call on
+  // (a list a batch's searches expand again and again) when the regions that may hold them hold
+  // at most kFlatCandidates circles: a search then offers them at once. Otherwise nullptr: the
+  // list is searched region by region.
+  static constexpr std::size_t kFlatCandidates = 4096;
+  static constexpr unsigned kFlatAfter = 3;
+  const std::vector<std::uint32_t>* flat_partners(std::size_t i, int side) const;
   // The root is regions()[0]; no region when the graph has no circle.
   const std::vector<Region>& regions() const;
   // The leaves' circles, each leaf's ascending.
@@ -113,6 +127,9 @@ class TangentGraph {
   // May region r hold a partner of (i, side)? False only when every centre in it lies too far
   // outside the wedge where i's tangents can end (i's exposed cone, turned towards `side`).
   bool may_hold_partners(std::size_t i, int side, const Region& r) const;
+  // known() for every partner in a leaf region at once: element 2 k + (side_j > 0) is what is
+  // known of the tangent to its k-th circle (a Known, as a byte), or nullptr while nothing is.
+  const std::atomic<std::uint8_t>* known_in_leaf(std::size_t i, int side, const Region& leaf) const;
 
   // The free tangents of a partner list, all known (a prepared world: every tangent tested once,
   // when it was prepared), in the list's order, each with the tangent partners(i, side) and
