@@ -39,9 +39,9 @@ bool in_cone(const DiskCircle& c, Point w) {
 using Region = TangentGraph::Region;
 constexpr std::uint32_t kNoRegion = TangentGraph::kNoRegion;
 
-// The regions (tangent_graph.h): a uniform grid over the centres, about 16 a cell (measured on random fields: 8 and 32 are slower), whose non-empty
-// cells are the leaves, and above them a quadtree of the cells (a node with one child is that
-// child). The root is nodes[0].
+// The regions (tangent_graph.h): a uniform grid over the centres, about 16 a cell (measured on
+// random fields: 8 and 32 are slower), whose non-empty cells are the leaves, and above them a
+// quadtree of the cells (a node with one child is that child). The root is nodes[0].
 struct RegionTree {
   std::vector<Region> nodes;
   std::vector<std::uint32_t> circles;   // the leaves' circles
@@ -88,8 +88,7 @@ struct RegionTree {
         circles.push_back(i);
         leaf_of[i] = leaves;
         extend(r.centres, d.center);
-        extend(r.disks, Box{std::nextafter(d.center.x - d.grown, -INFINITY), std::nextafter(d.center.y - d.grown, -INFINITY),
-                            std::nextafter(d.center.x + d.grown, INFINITY), std::nextafter(d.center.y + d.grown, INFINITY)});
+        extend(r.disks, grown_box(d.center, d.center, d.grown));
         r.max_grown = std::max(r.max_grown, d.grown);
       }
       ++leaves;
@@ -154,11 +153,8 @@ class TangentMemo {
     return block ? block + w.offset : nullptr;
   }
   std::uint8_t get(std::size_t list, std::uint32_t partner) const {
-    const Row row = rows_[list].load(std::memory_order_acquire);
-    if (!row) return 0;
-    const Where w = at_[partner >> 1];
-    const Block* block = row[w.block].load(std::memory_order_acquire);
-    return block ? block[w.offset + (partner & 1)].load(std::memory_order_relaxed) : 0;
+    const Block* states = states_from(list, partner >> 1);
+    return states ? states[partner & 1].load(std::memory_order_relaxed) : 0;
   }
   void set(std::size_t list, std::uint32_t partner, std::uint8_t state) {
     const Where w = at_[partner >> 1];
@@ -430,13 +426,9 @@ struct TangentGraph::Impl {
 
   // How many circles the regions that may hold partners of (i, side) hold, counted up to `most`
   // (then more than it).
-  std::size_t candidates(std::size_t i, int side, std::uint32_t region, std::size_t most) const {
-    const Region& r = tree.nodes[region];
-    if (!may_hold(i, side, r)) return 0;
-    if (r.leaf()) return r.count;
+  std::size_t candidates(std::size_t i, int side, std::size_t most) const {
     std::size_t n = 0;
-    for (std::uint32_t child : r.child)
-      if (child != kNoRegion && n <= most) n += candidates(i, side, child, most - std::min(n, most));
+    for_leaves(i, side, 0, [&](const Region& leaf) { return (n += leaf.count) <= most; });
     return n;
   }
 
@@ -449,18 +441,16 @@ struct TangentGraph::Impl {
     return segment_free(t.from_point, t.to_point, nullptr, recent);
   }
 
-  // Every circle j != i of the regions that may hold partners of (i, side), by region.
+  // f(leaf) for every leaf under `region` that may hold partners of (i, side), until f returns
+  // false (then false).
   template <class F>
-  void for_candidates(std::size_t i, int side, std::uint32_t region, F f) const {
+  bool for_leaves(std::size_t i, int side, std::uint32_t region, F f) const {
     const Region& r = tree.nodes[region];
-    if (!may_hold(i, side, r)) return;
-    if (r.leaf()) {
-      for (std::uint32_t k = r.first; k < r.first + r.count; ++k)
-        if (tree.circles[k] != i) f(tree.circles[k]);
-      return;
-    }
+    if (!may_hold(i, side, r)) return true;
+    if (r.leaf()) return f(r);
     for (std::uint32_t child : r.child)
-      if (child != kNoRegion) for_candidates(i, side, child, f);
+      if (child != kNoRegion && !for_leaves(i, side, child, f)) return false;
+    return true;
   }
 
   // A tangent leaving circle a turning `side` at w (a unit direction in a's cone) runs along
@@ -511,9 +501,13 @@ std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const
   std::vector<std::uint32_t> out;
   if (impl_->tree.nodes.empty()) return out;
   Tangent t;
-  impl_->for_candidates(i, side, 0, [&](std::uint32_t j) {
-    for (int side_j : {-1, 1})
-      if (tangent(impl_->circles[i], side, impl_->circles[j], side_j, t)) out.push_back(j << 1 | (side_j > 0));
+  impl_->for_leaves(i, side, 0, [&](const Region& leaf) {
+    for (std::uint32_t k = leaf.first; k < leaf.first + leaf.count; ++k) {
+      const std::uint32_t j = impl_->tree.circles[k];
+      for (int side_j : {-1, 1})
+        if (j != i && tangent(impl_->circles[i], side, impl_->circles[j], side_j, t)) out.push_back(j << 1 | (side_j > 0));
+    }
+    return true;
   });
   std::sort(out.begin(), out.end());
   return out;
@@ -523,7 +517,7 @@ bool TangentGraph::visible(std::size_t i, int side, std::uint32_t partner, Recen
   const std::size_t list = Impl::slot(i, side);
   if (const std::uint8_t known = impl_->memo.get(list, partner)) return known == static_cast<std::uint8_t>(Known::free);
   const bool free = impl_->tangent_free(i, side, partner, recent);
-  impl_->memo.set(list, partner, free ? 1 : 2);
+  impl_->memo.set(list, partner, static_cast<std::uint8_t>(free ? Known::free : Known::blocked));
   return free;
 }
 
@@ -543,7 +537,7 @@ const std::vector<std::uint32_t>* TangentGraph::flat_partners(std::size_t i, int
     // reaches a few regions of most lists; one expanded again and again, by the queries of a
     // batch on one map, is worth making whole once)
     if (impl_->asked[Impl::slot(i, side)].fetch_add(1, std::memory_order_relaxed) + 1u < kFlatAfter) return nullptr;
-    const bool small = impl_->candidates(i, side, 0, kFlatCandidates) <= kFlatCandidates;
+    const bool small = impl_->candidates(i, side, kFlatCandidates) <= kFlatCandidates;
     auto* fresh = small ? new std::vector<std::uint32_t>(partners(i, side)) : &Impl::kLarge;
     // another thread may have made the same list meanwhile: one is kept, both are equal
     if (slot.compare_exchange_strong(known, fresh, std::memory_order_acq_rel)) known = fresh;
