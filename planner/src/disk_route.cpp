@@ -97,7 +97,8 @@ class DiskAStar {
  public:
   DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
             std::optional<std::chrono::steady_clock::time_point> deadline)
-      : cs_(cs), graph_(graph), start_(start), goal_(goal), deadline_(deadline), w_(acquire()),
+      : cs_(cs), graph_(graph), start_(start), goal_(goal), start_circle_(point_circle(start)), deadline_(deadline),
+        w_(acquire()),
         taken_(w_.taken), expanded_at_(w_.expanded_at), states_(w_.states), streams_(w_.streams),
         swept_kept_(w_.swept_kept) {
     if (taken_.size() < 2 * graph.size()) taken_.resize(2 * graph.size());
@@ -117,7 +118,8 @@ class DiskAStar {
     for (std::uint32_t l : w_.touched_taken) taken_[l].clear();
     for (std::uint32_t l : w_.touched_expanded) expanded_at_[l].clear();
     w_.touched_taken.clear(), w_.touched_expanded.clear(), w_.taken_set.clear();
-    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear(), w_.recent.clear(), w_.spare.clear(), w_.by_region.clear();
+    states_.clear(), streams_.clear(), swept_kept_.clear(), w_.open.clear();
+    w_.recent.clear(), w_.spare.clear(), w_.by_region.clear();
     for (std::size_t i = 0; i < w_.sorted_used; ++i) w_.sorted[i].clear();
     w_.sorted_used = 0;
     w_.in_use = false;
@@ -291,7 +293,7 @@ class DiskAStar {
     a.circle = partner >> 1;
     a.side = (partner & 1) ? 1 : -1;
     if (o.parent == 0) {
-      TangentGraph::tangent(point_circle(start_), 1, graph_.circle(a.circle), a.side, a.tangent);
+      TangentGraph::tangent(start_circle_, 1, graph_.circle(a.circle), a.side, a.tangent);
       a.swept = 0;
       a.g = a.tangent.length;
       return a;
@@ -349,7 +351,7 @@ class DiskAStar {
 
   void expand(std::uint32_t u) {
     const State s = states_[u];
-    const DiskCircle here = s.circle == kNone ? point_circle(start_) : graph_.circle(s.circle);
+    const DiskCircle& here = s.circle == kNone ? start_circle_ : graph_.circle(s.circle);
     const DiskCircle goal = point_circle(goal_);
     Tangent t;
     // the goal first: its edge is tested now (otherwise it is taken again and again)
@@ -443,7 +445,7 @@ class DiskAStar {
       return next_of(head.stream);
     }
     const bool from_start = s.circle == kNone;
-    const DiskCircle here = from_start ? point_circle(start_) : graph_.circle(s.circle);
+    const DiskCircle& here = from_start ? start_circle_ : graph_.circle(s.circle);
     const int side_here = from_start ? 1 : s.side;
     const std::uint32_t list = list_of(s);
     const std::uint32_t* circles = graph_.region_circles().data();
@@ -457,7 +459,8 @@ class DiskAStar {
       for (int side : {-1, 1}) {
         const std::uint32_t partner = j << 1 | (side > 0);
         if (known) {
-          const auto state = static_cast<TangentGraph::Known>(known[2 * (k - r.first) + (side > 0)].load(std::memory_order_relaxed));
+          const auto state = static_cast<TangentGraph::Known>(
+              known[2 * (k - r.first) + (side > 0)].load(std::memory_order_relaxed));
           if (state == TangentGraph::Known::blocked || state == TangentGraph::Known::absent) continue;
         }
         if (w_.taken_set.contains(taken_key(list, partner))) continue;
@@ -545,6 +548,7 @@ class DiskAStar {
   const ConfigurationSpace& cs_;
   const TangentGraph& graph_;
   const Point start_, goal_;
+  const DiskCircle start_circle_;  // the start as a circle of radius 0
   double magnitude_ = 0;  // the largest coordinate of the start, the goal and the circles' disks
   const std::optional<std::chrono::steady_clock::time_point> deadline_;
   bool timed_out_ = false;
