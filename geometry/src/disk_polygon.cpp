@@ -6,15 +6,12 @@
 #include <stdexcept>
 
 namespace psoplan::detail {
-namespace {
 
 // Is cross(a, b) > 0 and cross(a, b)^2 >= R^2 |b - a|^2 certainly, in plain doubles (R_up >= the
 // exact R)? Each rounded quantity is within 2^-51 of its magnitude (u = 2^-53: a product or
 // difference rounds once, the cross's difference of products once more), so bounds widened by
 // 2^-48 hold; below 1e-100 (underflow near) and above 1e100 (the squares' overflow near) it does
 // not answer. False: not certain.
-}  // namespace
-
 bool edge_clears_disk_fast(Point a, Point b, double r_up) {
   const double cross = a.x * b.y - a.y * b.x;
   const double cross_lo = cross - 0x1p-48 * (std::abs(a.x * b.y) + std::abs(a.y * b.x));

@@ -23,9 +23,10 @@ inline int orientation(Point a, Point b, Point c) {
 
 // Does the line through a and b certainly pass beside box q (all four corners strictly on one
 // side of it)? A plain-double filter: each corner's cross product is computed with an error
-// below 2^-50 of the sum of its terms' magnitudes (u = 2^-53: the differences and products round
-// once each, the difference of products once more: about 4 u), so a value beyond 2^-48 of that sum, plus
-// 2^-1000 for underflow, has its sign for certain. Otherwise false (not certain).
+// below 2^-50 of the sum of its terms' magnitudes (u = 2^-53: the differences and products
+// round once each, the difference of products once more: about 4 u), so a value beyond 2^-48
+// of that sum, plus 2^-1000 for underflow, has its sign for certain. Otherwise false (not
+// certain).
 inline bool line_passes_beside(const Box& q, Point a, Point b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double mx = 0x1p-48 * std::abs(dy), my = 0x1p-48 * std::abs(dx);
