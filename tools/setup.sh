@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # psoplan set-up on Debian 12: installs what is missing, builds, then
-#   tools/setup.sh run    installs psoplan into PREFIX (default /usr/local) and plans the paper's
-#                         four environments into out/ (SVG, WKT, JSON)
+#   tools/setup.sh run    builds the library, the CLI and the Python module (not the tests or
+#                         benches), installs psoplan into PREFIX (default /usr/local) and plans
+#                         the paper's four environments into out/ (SVG, WKT, JSON)
 #   tools/setup.sh test      runs the whole test suite, then again under ASan + UBSan (build-asan/)
 #   tools/setup.sh sanitize  only the ASan + UBSan build and run of the suite
 #   tools/setup.sh bench     also installs OMPL (for the comparison) and prints the bench tables
@@ -16,10 +17,12 @@ mode=${1:-run}
 BUILD_DIR=${BUILD_DIR:-build}
 BUILD_TYPE=${BUILD_TYPE:-Release}
 
-packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libxml2-utils librsvg2-bin parallel python3
-          pybind11-dev python3-dev python3-numpy python3-pip python3-venv python3-pytest python3-shapely
-          w3c-sgml-lib python3-pil fonts-dejavu-core)  # the figures' checks: SVG 1.1 DTD, PNG diff, one font
+packages=(g++ cmake make libcgal-dev libgmp-dev libmpfr-dev libboost-dev nlohmann-json3-dev libcli11-dev
+          python3 pybind11-dev python3-dev python3-numpy python3-pip python3-venv python3-shapely)
+# what only the suite needs: Catch2, sharded batches, pytest, the figures' checks (SVG 1.1 DTD,
+# PNG diff, one font)
+[ "$mode" = run ] || packages+=(catch2 libxml2-utils librsvg2-bin parallel python3-pytest
+                                w3c-sgml-lib python3-pil fonts-dejavu-core)
 [ "$mode" = bench ] && packages+=(libompl-dev libeigen3-dev)
 [ "$mode" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 [ "$mode" = slurm ] && packages+=(slurm-wlm munge)
@@ -52,7 +55,12 @@ if [ "$mode" = sanitize ]; then
 fi
 # the Python module is built for Debian's python3, whose numpy, Shapely and pytest set-up installed
 python=/usr/bin/python3
+# `run` builds what it installs and runs (the library, the CLI, the Python module); the tests and
+# benches are built by the modes that run them
+suite=ON
+[ "$mode" = run ] && suite=OFF
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DPSOPLAN_BUILD_PYTHON=ON \
+  -DPSOPLAN_BUILD_TESTS=$suite -DPSOPLAN_BUILD_BENCH=$suite \
   -DPython3_EXECUTABLE="$python" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j "$jobs"
 
