@@ -41,6 +41,7 @@ class ProgressPrinter {
 BatchOptionNames flag_names() {
   BatchOptionNames n;
   n.obstacles_file = "--obstacles";
+  n.movers_file = "--movers";
   n.start = "--start";
   n.goal = "--goal";
   n.robot_radius = "--radius";

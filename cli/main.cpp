@@ -443,6 +443,9 @@ void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
   batch_cmd->add_option("--obstacles", batch.options.obstacles_file,
                         "the obstacle file of every queries-CSV row, standing in for an obstacles column (relative to "
                         "the working folder; a CSV that has the column as well is an error)");
+  batch_cmd->add_option("--movers", batch.options.movers_file,
+                        "a movers file (JSON: \"obstacles\" that all move, optional \"robot_speed\") whose moving "
+                        "obstacles join the world of every queries-CSV row; every input must be a CSV");
   add_overrides(batch_cmd, batch.common, c.batch_flags, true);
   add_planner_flags(batch_cmd, c.batch_planner);
 

@@ -62,21 +62,19 @@ class ContentHash {
 // With --obstacles, its path stands for the row's obstacles column (that the row lacks).
 class InputHasher {
  public:
-  explicit InputHasher(bool obstacles_flag) : obstacles_flag_(obstacles_flag) {}
+  InputHasher(bool obstacles_flag, std::string movers_file)
+      : obstacles_flag_(obstacles_flag), movers_file_(std::move(movers_file)) {}
   std::string hash(const BatchItem& item) {
     ContentHash h;
     if (item.scenario.empty()) {
       h.add(item.row_text);
       // hashed text, not a message (the CLI's word, so earlier batch.json hashes still match)
       if (obstacles_flag_) h.add("--obstacles " + item.obstacles);
-      h.add(file_text(item.obstacles));
+      add_with_named_files(h, item.obstacles);
+      if (!movers_file_.empty()) h.add("--movers " + movers_file_), h.add(file_text(movers_file_));
       return h.hex();
     }
-    const std::string text = file_text(item.scenario);
-    h.add(text);
-    const json doc = json::parse(text, nullptr, false);
-    if (doc.is_object() && doc.contains("obstacles") && doc["obstacles"].is_string())
-      h.add(file_text((fs::path(item.scenario).parent_path() / doc["obstacles"].get<std::string>()).string()));
+    add_with_named_files(h, item.scenario);
     return h.hex();
   }
 
@@ -92,7 +90,14 @@ class InputHasher {
     }
     return texts_.emplace(path, std::move(text)).first->second;
   }
+  // A file, and the map files it names when it is a scenario.
+  void add_with_named_files(ContentHash& h, const std::string& path) {
+    const std::string& text = file_text(path);
+    h.add(text);
+    for (const std::string& named : files_named_in(path, text)) h.add(file_text(named));
+  }
   bool obstacles_flag_;
+  std::string movers_file_;
   std::map<std::string, std::string> texts_;
 };
 
@@ -117,8 +122,12 @@ class BatchRunner {
  public:
   // jobs workers use at most jobs worlds at a time; a few more kept help inputs that alternate
   BatchRunner(const BatchOptions& o, unsigned jobs, Warnings& warn)
-      : o_(o), warn_(warn), worlds_(4 * static_cast<std::size_t>(jobs) + 8) {
+      : o_(o), warn_(warn), worlds_(4 * static_cast<std::size_t>(jobs) + 8, o.names.robot_speed) {
     worlds_.use_prepared(o.world_files);  // (a file that is no prepared world: an error now)
+    if (o.movers_file.empty()) return;
+    std::vector<std::string> warnings;
+    worlds_.use_movers(read_movers_file(o.movers_file, &warnings));  // (a bad one: an error now)
+    warn_(warnings);
   }
   std::vector<std::string> unused_prepared() const { return worlds_.unused_prepared(); }
 
@@ -159,6 +168,7 @@ class BatchRunner {
     options.bounds = bounds;
     options.disk_sides = o_.disk_sides;
     options.cspace = o_.cspace;
+    options.robot_speed = o_.overrides.robot_speed.value_or(0);
     std::vector<std::string> warnings;
     try {
       std::shared_ptr<const World> world = worlds_.get(file, options, &warnings);
@@ -439,6 +449,10 @@ void check_options(const BatchOptions& o) {
 
 std::vector<BatchItem> my_items(const BatchOptions& o) {
   std::vector<BatchItem> items = expand_batch_inputs(o.inputs, o.overrides, o.obstacles_file, o.names);
+  for (const BatchItem& it : items)  // a scenario keeps its own movers: these would be lost on it
+    if (!o.movers_file.empty() && !it.scenario.empty())
+      throw InputError(o.names.movers_file + " " + o.movers_file + ": adds moving obstacles to queries CSV rows, and " +
+                       it.scenario + " is not one (list movers in the scenario's obstacles)");
   if (o.shard.count == 1) return items;
   std::vector<BatchItem> mine;
   for (BatchItem& it : items)
@@ -458,7 +472,7 @@ struct RunStart {
 // Hashes the items, makes the folder, takes what --resume keeps, and writes batch.json.
 RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const json& settings) {
   RunStart run;
-  InputHasher hasher(!o.obstacles_file.empty());
+  InputHasher hasher(!o.obstacles_file.empty(), o.movers_file);
   for (const BatchItem& it : items) run.hashes[it.id] = hasher.hash(it);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);

@@ -18,6 +18,7 @@
 #include "psoplan/io/obstacle_file.h"
 #include "psoplan/io/suggest.h"
 #include "psoplan/io/wkt.h"
+#include "psoplan/io/world_io.h"
 
 namespace psoplan {
 namespace {
@@ -88,22 +89,32 @@ Motion motion_of(const json& value, const std::string& file, const std::string& 
   return motion;
 }
 
-// An obstacle as the list holds it: its shape, and its motion when it moves.
+// An obstacle as the list holds it: its shape, its motion when it moves, its "name" if given.
 struct ObstacleItem {
   Obstacle shape;
   std::optional<Motion> motion;
+  std::string name;
 };
 
-// A WKT string, or an object: {"wkt": ...} or {"circle": [x, y, R]}, either with a "motion".
+std::string obstacle_name(const json& value, const std::string& file, const std::string& element) {
+  if (!value.is_string() || value.get<std::string>().empty())
+    bad(file, element, "expected a non-empty string, found " +
+                           std::string(value.is_string() ? "\"\"" : value.type_name()));
+  return value.get<std::string>();
+}
+
+// A WKT string, or an object: {"wkt": ...} or {"circle": [x, y, R]}, either with a "motion"
+// and a "name".
 ObstacleItem obstacle_item(const json& item, const std::string& file, const std::string& element,
                            std::vector<std::string>& warnings) {
-  if (item.is_string()) return {wkt_obstacle(item, file, element, warnings), std::nullopt};
+  if (item.is_string()) return {wkt_obstacle(item, file, element, warnings), std::nullopt, ""};
   if (!item.is_object()) bad(file, element, "expected a WKT string or {\"circle\": [x, y, R]}");
-  static const std::vector<std::string> keys{"wkt", "circle", "motion"};
+  static const std::vector<std::string> keys{"wkt", "circle", "motion", "name"};
   for (const auto& [key, value] : item.items())
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
       bad(file, element, "unknown key \"" + key + "\"" + did_you_mean(key, keys) +
-                             " (an obstacle object has \"wkt\" or \"circle\", and \"motion\" if it moves)");
+                             " (an obstacle object has \"wkt\" or \"circle\", \"motion\" if it moves, "
+                             "and optionally \"name\")");
   const bool wkt = item.contains("wkt");
   if (wkt == item.contains("circle"))
     bad(file, element, wkt ? "has both \"wkt\" and \"circle\" (give one)" : "expected a WKT string or {\"circle\": [x, y, R]}");
@@ -111,6 +122,7 @@ ObstacleItem obstacle_item(const json& item, const std::string& file, const std:
   o.shape = wkt ? wkt_obstacle(item["wkt"], file, element + ".wkt", warnings)
                 : circle_obstacle(item["circle"], file, element + ".circle");
   if (item.contains("motion")) o.motion = motion_of(item["motion"], file, element);
+  if (item.contains("name")) o.name = obstacle_name(item["name"], file, element + ".name");
   return o;
 }
 
@@ -166,28 +178,60 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
   return s;
 }
 
-// The scenario's "obstacles": the name of a polygon file, or a list of items, static or moving.
+}  // namespace
+
+bool names_a_file(const std::string& text) {
+  if (text.find('(') != std::string::npos) return false;
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return false;
+  std::size_t end = first;
+  while (end < text.size() && std::isalpha(static_cast<unsigned char>(text[end]))) ++end;
+  const bool word_ends = end == text.size() || std::isspace(static_cast<unsigned char>(text[end]));
+  return !(word_ends && starts_like_wkt(text.substr(first)));
+}
+
+namespace {
+
+// The static obstacles of a polygon or GeoJSON file the scenario names (relative to its
+// folder), appended; a bad polygon is one line each, under the scenario and `element`.
+void read_named_file(const std::string& name, const std::string& path, const std::string& element,
+                     ScenarioFile& s) {
+  const std::string file = (std::filesystem::path(path).parent_path() / name).lexically_normal().string();
+  if (file == std::filesystem::path(path).lexically_normal().string())
+    bad(path, element, "names the scenario itself");
+  try {
+    std::vector<Obstacle> obstacles = read_obstacle_file(file, &s.obstacle_names, &s.warnings);
+    for (Obstacle& o : obstacles) s.obstacles.push_back(std::move(o));
+  } catch (const InputError& e) {
+    std::istringstream lines(e.what());
+    std::string message;
+    for (std::string line; std::getline(lines, line);)
+      message += (message.empty() ? "" : "\n") + path + ": " + element + ": " + line;
+    throw InputError(message);
+  }
+  s.named_files.push_back(file);
+}
+
+// The scenario's "obstacles": the name of a polygon file, or a list of items: WKT strings,
+// names of polygon / GeoJSON files (static), and obstacle objects, static or moving.
 void read_obstacles(const json& obstacles, const std::string& path, ScenarioFile& s) {
   if (obstacles.is_string()) {
-    std::filesystem::path file = std::filesystem::path(path).parent_path() / obstacles.get<std::string>();
-    try {
-      s.obstacles_file = file.lexically_normal().string();
-      s.obstacles = read_obstacle_file(s.obstacles_file, &s.obstacle_names, &s.warnings);
-    } catch (const InputError& e) {  // one line per bad polygon, each under this scenario
-      std::istringstream lines(e.what());
-      std::string message;
-      for (std::string line; std::getline(lines, line);)
-        message += (message.empty() ? "" : "\n") + path + ": obstacles: " + line;
-      throw InputError(message);
-    }
+    read_named_file(obstacles.get<std::string>(), path, "obstacles", s);
+    s.obstacles_file = s.named_files.front();
     return;
   }
   if (!obstacles.is_array()) bad(path, "obstacles", "expected a list or the name of a polygon file");
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    const std::string name = "obstacles[" + std::to_string(i) + "]";
-    ObstacleItem o = obstacle_item(obstacles[i], path, name, s.warnings);
+    const std::string element = "obstacles[" + std::to_string(i) + "]";
+    if (obstacles[i].is_string() && names_a_file(obstacles[i].get<std::string>())) {
+      read_named_file(obstacles[i].get<std::string>(), path, element, s);
+      continue;
+    }
+    ObstacleItem o = obstacle_item(obstacles[i], path, element, s.warnings);
+    const std::string name = o.name.empty() ? element : o.name;
     if (o.motion) {
       s.moving.push_back({std::move(o.shape), std::move(*o.motion), name});
+      s.moving_elements.push_back(element);
       continue;
     }
     s.obstacle_names.push_back(name);
@@ -196,6 +240,21 @@ void read_obstacles(const json& obstacles, const std::string& path, ScenarioFile
 }
 
 }  // namespace
+
+std::vector<std::string> files_named_in(const std::string& path, const std::string& text) {
+  const json doc = json::parse(text, nullptr, false);
+  if (!doc.is_object() || !doc.contains("obstacles")) return {};
+  const json& obstacles = doc["obstacles"];
+  std::vector<std::string> names;
+  if (obstacles.is_string()) names.push_back(obstacles.get<std::string>());
+  if (obstacles.is_array())
+    for (const json& item : obstacles)
+      if (item.is_string() && names_a_file(item.get<std::string>())) names.push_back(item.get<std::string>());
+  std::vector<std::string> files;
+  for (const std::string& name : names)
+    files.push_back((std::filesystem::path(path).parent_path() / name).lexically_normal().string());
+  return files;
+}
 
 ScenarioFile parse_scenario_file(const std::string& path, const std::string& text) {
   std::size_t first = text.find_first_not_of(" \t\r\n");

@@ -9,6 +9,8 @@
 #include "psoplan/io/errors.h"
 #include "psoplan/io/obstacle_file.h"
 #include "psoplan/io/files.h"
+#include "psoplan/io/geojson.h"
+#include "psoplan/io/json_text.h"
 #include "psoplan/io/wkt.h"
 #include "scenario_file.h"
 
@@ -76,6 +78,7 @@ Problem parse_problem(const std::string& path, const std::string& text, const Lo
             s.start, s.goal);
   p.radius_given = s.robot_radius.has_value();
   p.obstacles_file = s.obstacles_file;
+  p.map_files = s.named_files;
   p.warnings = std::move(s.warnings);
   p.from_scenario = s.obstacles_file != path;
   // the endpoints once, here: exactly, against the world they will be planned or drawn in
@@ -95,6 +98,32 @@ Query Problem::query() const {
   if (!start) bad(world.source(), "start", "missing");
   if (!goal) bad(world.source(), "goal", "missing");
   return {*start, *goal};
+}
+
+MoversFile read_movers_file(const std::string& path, std::vector<std::string>* warnings) {
+  const std::string text = read_text_file(path);
+  if (!starts_like_json(text) || is_geojson_text(text))
+    bad(path, "top level", "not a movers file (expected a JSON object with \"obstacles\": [{..., \"motion\": ...}])");
+  ScenarioFile s = parse_scenario_file(path, text);
+  if (warnings) warnings->insert(warnings->end(), s.warnings.begin(), s.warnings.end());
+  const std::string not_here = "not read from a movers file (the queries give it)";
+  if (s.start) bad(path, "start", not_here);
+  if (s.goal) bad(path, "goal", not_here);
+  if (s.robot_radius) bad(path, "robot_radius", not_here);
+  if (s.bounds) bad(path, "bounds", "not read from a movers file (the queries or their map give them)");
+  if (!s.named_files.empty())
+    bad(path, "obstacles", "names the map file " + s.named_files.front() +
+                               " (a movers file holds moving obstacles; the map is the queries' obstacles)");
+  if (!s.obstacles.empty())
+    bad(path, s.obstacle_names.front(), "does not move (a movers file holds moving obstacles; static ones belong to the map)");
+  if (s.moving.empty()) bad(path, "obstacles", "no moving obstacle");
+  if (s.robot_speed && (!(*s.robot_speed > 0) || !acceptable_magnitude(*s.robot_speed)))
+    bad(path, "robot_speed", "must be a finite number > 0 (at most 1e150)");
+  // unnamed movers by file and place, so that they are told from the map's own "obstacles[2]"
+  const std::string file = std::filesystem::path(path).filename().string();
+  for (std::size_t i = 0; i < s.moving.size(); ++i)
+    if (s.moving[i].name == s.moving_elements[i]) s.moving[i].name = file + ":" + s.moving[i].name;
+  return {path, std::move(s.moving), s.robot_speed};
 }
 
 World world_from_wkt(const std::vector<std::string>& polygons, const std::vector<Circle>& circles,
@@ -126,7 +155,8 @@ struct WorldCache::Entry {
   std::list<std::string>::iterator position;  // in recent_
 };
 
-WorldCache::WorldCache(std::size_t capacity) : capacity_(capacity) {}
+WorldCache::WorldCache(std::size_t capacity, std::string speed_option)
+    : capacity_(capacity), speed_option_(std::move(speed_option)) {}
 
 namespace {
 
@@ -136,12 +166,47 @@ std::string world_key(const std::string& file, const WorldOptions& o) {
   std::ostringstream text;
   text.precision(17);
   text << std::filesystem::absolute(file).lexically_normal().string() << '|' << o.robot_radius << '|'
-       << o.disk_sides << '|' << to_string(o.cspace);
+       << o.disk_sides << '|' << to_string(o.cspace) << '|' << o.robot_speed;
   if (o.bounds) text << '|' << o.bounds->xmin << ',' << o.bounds->ymin << ',' << o.bounds->xmax << ',' << o.bounds->ymax;
   return text.str();
 }
 
+// The speed of a moving world: the options' (the caller's), else the one its map or movers
+// file gives (two that differ are an error); 0 when none does.
+double speed_of(const WorldOptions& o, const ScenarioFile& map, const std::optional<MoversFile>& movers) {
+  if (o.robot_speed > 0) return o.robot_speed;
+  if (map.robot_speed && (!(*map.robot_speed > 0) || !acceptable_magnitude(*map.robot_speed)))
+    bad(map.source, "robot_speed", "must be a finite number > 0 (at most 1e150)");
+  const std::optional<double> own = map.robot_speed, theirs = movers ? movers->robot_speed : std::nullopt;
+  if (own && theirs && *own != *theirs)
+    bad(movers->file, "robot_speed", "differs from the map " + map.source + "'s robot_speed (give one, or the speed for all)");
+  return own ? *own : theirs.value_or(0);
+}
+
+// The world of a map file (see WorldCache): its obstacles and the movers.
+World map_world(const std::string& file, WorldOptions options, const std::optional<MoversFile>& movers,
+                const std::string& speed_option, std::vector<std::string>* warnings) {
+  if (kind_from_extension(file) == FileKind::csv)
+    throw InputError(file + ": a queries CSV is not an obstacle file (give it to psoplan batch)");
+  ScenarioFile map = parse_scenario_file(file, read_text_file(file));
+  if (warnings) warnings->insert(warnings->end(), map.warnings.begin(), map.warnings.end());
+  if (!options.bounds) options.bounds = map.bounds;
+  if (movers) map.moving.insert(map.moving.end(), movers->moving.begin(), movers->moving.end());
+  if (!map.moving.empty()) {
+    const std::string moves = map.moving.front().name + " moves";
+    options.robot_speed = speed_of(options, map, movers);
+    if (!(options.robot_speed > 0))
+      bad(file, "robot_speed", "missing (" + moves + ": give the robot's top speed in the map" +
+                                   (movers ? " or in " + movers->file : std::string()) + ", or with " + speed_option + ")");
+    if (!(options.robot_radius > 0))
+      bad(file, "robot_radius", "must be > 0 in a world with moving obstacles (" + moves + ")");
+  }
+  return World(std::move(map.obstacles), options, std::move(map.obstacle_names), file, std::move(map.moving));
+}
+
 }  // namespace
+
+void WorldCache::use_movers(MoversFile movers) { movers_ = std::move(movers); }
 
 std::shared_ptr<const World> WorldCache::get(const std::string& file, const WorldOptions& options,
                                              std::vector<std::string>* warnings) {
@@ -171,11 +236,13 @@ std::shared_ptr<const World> WorldCache::get(const std::string& file, const Worl
   if (builder) {
     std::shared_ptr<const World> world;
     try {
-      std::vector<std::string> names;
-      std::vector<Obstacle> obstacles = read_obstacle_file(file, &names, warnings);
-      World w(std::move(obstacles), options, std::move(names), file);
+      World w = map_world(file, options, movers_, speed_option_, warnings);
       adopt_prepared(w);
       world = std::make_shared<const World>(std::move(w));
+    } catch (const InputError& e) {
+      entry->error = e.what();
+    } catch (const std::invalid_argument& e) {  // the World's own checks (a bad motion): the file's
+      entry->error = file + ": " + e.what();
     } catch (const std::exception& e) {
       entry->error = e.what();
     }

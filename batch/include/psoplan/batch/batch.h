@@ -66,6 +66,10 @@ struct BatchOptions {
   std::vector<std::string> world_files;
   // The obstacle file of every queries-CSV row, standing in for an obstacles column.
   std::string obstacles_file;
+  // Moving obstacles joining the world of every queries-CSV row (read_movers_file in
+  // psoplan/io/world_io.h); every input must then be a CSV. A row's map may also be a
+  // scenario with movers of its own.
+  std::string movers_file;
   // Both optional. on_progress is called from the calling thread; on_warning (input read but
   // partly ignored, an unused prepared world) one call at a time, maybe from a worker thread.
   std::function<void(const BatchProgress&)> on_progress;

@@ -14,7 +14,7 @@ namespace psoplan {
 // The caller's names of the options expand_batch_inputs's messages name: the CLI passes its
 // flags (--obstacles ...), Python its keywords. The defaults are the C++ names.
 struct BatchInputNames {
-  std::string obstacles_file = "obstacles_file";
+  std::string obstacles_file = "obstacles_file", movers_file = "movers_file";
   std::string start = "start", goal = "goal", robot_radius = "robot_radius", robot_speed = "robot_speed";  // FileOverrides'
 };
 

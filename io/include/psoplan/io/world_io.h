@@ -71,7 +71,8 @@ struct Problem {
   std::string name;                  // the scenario's "name", else the file's stem
   std::optional<Point> start, goal;  // the file's or the overrides' (both present for FileNeeds::query)
   bool radius_given = true;          // false: neither gave one (FileNeeds::nothing), the world's radius is 0
-  std::string obstacles_file;        // the polygon / GeoJSON file the obstacles came from (maybe the file itself)
+  std::string obstacles_file;        // the polygon / GeoJSON file all the obstacles came from (maybe the file itself)
+  std::vector<std::string> map_files;  // every polygon / GeoJSON file a scenario names (in its obstacles list too)
   std::vector<std::string> warnings;  // read but ignored (unknown fields, z coordinates): the caller shows them
   bool from_scenario = false;        // the file was a scenario JSON (not an obstacle file)
 
@@ -91,19 +92,43 @@ Problem load_problem(const std::string& path, const LoadOptions& options = {});
 // The same on text already read; `path` names it in messages and anchors relative file names.
 Problem parse_problem(const std::string& path, const std::string& text, const LoadOptions& options = {});
 
+// The polygon / GeoJSON files a scenario's text names as obstacles, resolved against its
+// folder (`path`); none when the text is no scenario. What a batch hashes besides the file.
+std::vector<std::string> files_named_in(const std::string& path, const std::string& text);
+
+// Moving obstacles given once for many worlds: a batch's movers file, added to the world of
+// every queries-CSV row.
+struct MoversFile {
+  std::string file;
+  std::vector<MovingObstacle> moving;  // named by their "name", else "movers.json:obstacles[2]"
+  std::optional<double> robot_speed;   // the file's "robot_speed", if it gives one
+};
+
+// Reads a movers file: the scenario format with "obstacles" (each one moving) and optionally
+// "robot_speed" and "name". A static obstacle, a map file named, or "start", "goal",
+// "robot_radius" or "bounds" (which belong to the queries and their map) is bad input, as is a
+// file with no obstacle. Throws InputError "file: element: fault".
+MoversFile read_movers_file(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
 // A world from WKT POLYGON / MULTIPOLYGON strings (one obstacle each) and circles; throws
 // InputError naming the string ("wkt[2]: ...").
 World world_from_wkt(const std::vector<std::string>& polygons, const std::vector<Circle>& circles,
                      const WorldOptions& options);
 
-// Worlds of obstacle files shared by the queries that name the same (file, radius, bounds,
-// disk sides): each read and built once, by the first query that needs it, while others wait.
+// Worlds of map files shared by the queries that name the same (file, radius, bounds, disk
+// sides, speed): each read and built once, by the first query that needs it, while others wait.
+// A map file is a polygon or GeoJSON file, or a scenario JSON: its obstacles, static and
+// moving, its "robot_speed" where the options give none (0) and its "bounds" where they give
+// none; its start, goal and robot_radius are the query's business and not read. The movers
+// (use_movers) join every world.
 // Only the `capacity` most recently used are kept; one needed again later is rebuilt, with the
 // same results (queries keep theirs alive through the shared_ptr). Thread-safe.
 class WorldCache {
  public:
-  explicit WorldCache(std::size_t capacity);
-  // The world, or throws InputError (the file's fault, also for every later query of it).
+  // `speed_option` is what the caller's user calls the speed given for all (in messages).
+  explicit WorldCache(std::size_t capacity, std::string speed_option = "robot_speed");
+  // The world, or throws InputError (the file's fault, also for every later query of it; a
+  // moving world without a speed or with radius 0).
   // What the file held but was ignored goes to `warnings` (when given) of the call that built
   // the world: once per build.
   std::shared_ptr<const World> get(const std::string& file, const WorldOptions& options,
@@ -117,11 +142,16 @@ class WorldCache {
   void adopt_prepared(World& world);
   // The prepared files no world matched so far.
   std::vector<std::string> unused_prepared() const;
+  // Moving obstacles for every world it builds (their file's speed where neither the options
+  // nor the map give one). Call before the first get().
+  void use_movers(MoversFile movers);
 
  private:
   struct Entry;
   std::size_t capacity_;
   std::map<std::uint64_t, std::string> prepared_;  // by fingerprint
+  std::optional<MoversFile> movers_;
+  std::string speed_option_;
   mutable std::mutex used_mutex_;
   std::set<std::string> used_;
   std::mutex mutex_;
