@@ -113,7 +113,7 @@ TEST_CASE("Each bad motion, speed or obstacle object is one line naming the file
        "scene.json: obstacles[0].motion[1][1]: number is larger in magnitude than 1e150"},
       {scenario(R"({"circle": [3, 9, 0.5], "motoin": [[0, 0, 0]]})"),
        "scene.json: obstacles[0]: unknown key \"motoin\" (did you mean \"motion\"?) (an obstacle object has \"wkt\" or "
-       "\"circle\", and \"motion\" if it moves)"},
+       "\"circle\", \"motion\" if it moves, and optionally \"name\")"},
       {scenario(R"({"motion": [[0, 0, 0]]})"), "scene.json: obstacles[0]: expected a WKT string or {\"circle\": [x, y, R]}"},
       {scenario(R"J({"circle": [3, 9, 0.5], "wkt": "POLYGON((0 0, 1 0, 1 1, 0 0))"})J"),
        "scene.json: obstacles[0]: has both \"wkt\" and \"circle\" (give one)"},

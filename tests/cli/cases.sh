@@ -1049,6 +1049,44 @@ moving_figures)
   done
   grep -q -- "--time" out.txt || fail "render --help lacks --time"
   ;;
+moving_maps)
+  # a scenario names its map file beside its movers (relative to the scenario), names a mover,
+  # and a batch takes the movers once: a scenario as a CSV row's map, or --movers for every row
+  mkdir -p maps q
+  printf 'POLYGON((4 7, 5 7, 5 8, 4 8, 4 7))\n' >maps/walls.wkt
+  CART='{"circle": [5, 5, 0.5], "motion": [[0, 0, -5], [10, 0, 5]], "name": "cart"}'
+  scenario maps/scene.json '{"start": [0, 5], "goal": [10, 5], "robot_radius": 0.25, "robot_speed": 1, "obstacles": ["walls.wkt", '"$CART"']}'
+  printf 'LINESTRING M (0 5 0, 10 5 10)\n' >straight.wkt
+  expect_exit 1 "$PSOPLAN" validate maps/scene.json straight.wkt
+  grep -q "moving obstacle 0 (cart)" err.txt || fail "the mover's name is not in the verdict: $(cat err.txt)"
+  expect_exit 0 "$PSOPLAN" plan maps/scene.json --planner sipp --json plan.json
+  grep -q '"obstacle_name"' plan.json && fail "an ok plan names a violation"
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\n../maps/scene.json,0,5,10,5,0.25\n../maps/scene.json,0,4.5,10,4.5,0.25\n' >q/rows.csv
+  expect_exit 0 "$PSOPLAN" batch q/rows.csv --planner sipp --out a --jobs 1
+  [ "$(grep -c '"status":"ok"' a/results.jsonl)" = 2 ] || fail "rows on a moving scenario: $(cat a/results.jsonl)"
+  grep -q '"arrival_time":10,' a/results.jsonl && fail "a row planned through the cart: $(cat a/results.jsonl)"
+  scenario movers.json '{"robot_speed": 1, "obstacles": ['"$CART"']}'
+  printf 'start_x,start_y,goal_x,goal_y,radius\n0,5,10,5,0.25\n0,4.5,10,4.5,0.25\n' >q/plain.csv
+  expect_exit 0 "$PSOPLAN" batch q/plain.csv --obstacles maps/walls.wkt --movers movers.json --planner sipp --out b --jobs 1
+  for k in 1 2; do cmp -s a/rows-$k.wkt b/plain-$k.wkt || fail "row $k: --movers and a moving scenario map differ"; done
+  expect_exit 0 "$PSOPLAN" batch q/plain.csv --obstacles maps/walls.wkt --movers movers.json --planner sipp --out b --jobs 1 --resume
+  grep -q '2 items already in' err.txt || fail "--resume replanned: $(cat err.txt)"
+  sed -i 's/"robot_speed": 1/"robot_speed": 2/' movers.json  # a changed movers file: every row again
+  expect_exit 0 "$PSOPLAN" batch q/plain.csv --obstacles maps/walls.wkt --movers movers.json --planner sipp --out b --jobs 1 --resume
+  grep -q '0 items already in .* 2 earlier results were planned again' err.txt || fail "a changed --movers was not replanned"
+  # errors: one line, nothing written
+  expect_exit 2 "$PSOPLAN" batch q/plain.csv "$DATA/env1.json" --obstacles maps/walls.wkt --movers movers.json --out c
+  one_line_error -- "--movers movers.json: adds moving obstacles to queries CSV rows, and $DATA/env1.json is not one"
+  scenario static.json '{"obstacles": ["POLYGON((0 0, 1 0, 1 1, 0 0))"]}'
+  expect_exit 2 "$PSOPLAN" batch q/plain.csv --obstacles maps/walls.wkt --movers static.json --out c
+  one_line_error -- "static.json: obstacles\[0\]: does not move"
+  [ -e c ] && fail "output written though the batch was refused"
+  scenario bad.json '{"robot_radius": 0.2, "obstacles": ["maps/none.wkt", '"$CART"']}'
+  expect_exit 2 "$PSOPLAN" plan bad.json --start 0,5 --goal 10,5 --speed 1
+  one_line_error -- "bad.json: obstacles\[0\]: maps/none.wkt: cannot read file"
+  expect_exit 0 "$PSOPLAN" batch --help
+  grep -q -- "--movers" out.txt || fail "batch --help lacks --movers"
+  ;;
 help)
   # the parameter table of docs/planners.md is what the registry declares
   expect_exit 0 "$PSOPLAN" planners
