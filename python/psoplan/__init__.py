@@ -95,6 +95,11 @@ def _warn(messages) -> None:
         warnings.warn(m, InputWarning, stacklevel=3)
 
 
+def _write_text(filename: Any, text: str) -> None:
+    with open(_filename(filename), "w", encoding="utf-8") as f:
+        f.write(text)
+
+
 def _real(value: Any, name: str) -> float:
     """A number given from Python as a float; anything else (a string, a bool) is a TypeError."""
     if isinstance(value, numbers.Real) and not isinstance(value, bool):
@@ -179,7 +184,7 @@ class Circle:
 def _ring_wkt(ring: Sequence[Sequence[float]]) -> str:
     # repr of a float reads back as the same double: the WKT is exact. Every value is kept (z
     # too): the WKT reader checks them and warns that z is ignored, as for WKT text.
-    return "(" + ", ".join(" ".join(repr(float(v)) for v in p) for p in ring) + ")"
+    return "(" + ", ".join(" ".join(repr(_real(v, "coordinate")) for v in p) for p in ring) + ")"
 
 
 def _geo_interface_wkt(geo: dict, where: str) -> str:
@@ -273,7 +278,10 @@ def _moving_item(entry: Any, where: str):
     shape = _moving_shape(entry, where)
     if "motion" not in entry:
         raise InputError(f'{where}: no "motion" (a list of [t, dx, dy]; an obstacle that stands still goes in obstacles)')
-    return shape, _motion(entry["motion"], f"{where}.motion"), _text(entry.get("name", ""), f"{where}.name")
+    name = _text(entry["name"], f"{where}.name") if "name" in entry else ""
+    if "name" in entry and not name:
+        raise InputError(f'{where}.name: expected a non-empty string, found ""')
+    return shape, _motion(entry["motion"], f"{where}.motion"), name
 
 
 def _moving_items(moving: Any) -> list:
@@ -306,6 +314,24 @@ def _point(p: Sequence[float], what: str) -> Point:
     return _real(p[0], f"{what}[0]"), _real(p[1], f"{what}[1]")
 
 
+def _number_array(path: Any) -> np.ndarray:
+    """A path's rows as float64; a value that is not a number (a string, a bool) is a TypeError
+    naming it, as _real says of a single number (numpy would read "0" as 0.0 and True as 1)."""
+    try:  # a numpy array of numbers as it is; anything else value by value
+        raw = path if isinstance(path, np.ndarray) and path.dtype.kind in "iuf" else np.array(path, dtype=object)
+    except (TypeError, ValueError):  # ragged rows and the like
+        raise TypeError(f"path: expected a (k, 2) or (k, 3) array-like, a Shapely LineString or WKT text, "
+                        f"found {type(path).__name__}") from None
+    if raw.dtype.kind in "iuf" or raw.size == 0:
+        return raw.astype(np.float64)
+    if raw.ndim != 2:
+        raise TypeError(f"path: expected a (k, 2) or (k, 3) array-like of numbers, a Shapely LineString or WKT text, "
+                        f"found {type(path).__name__} of shape {raw.shape}")
+    rows = [[_real(v.item() if isinstance(v, np.generic) else v, f"path[{i}][{j}]") for j, v in enumerate(row)]
+            for i, row in enumerate(raw)]
+    return np.asarray(rows, dtype=np.float64).reshape(raw.shape)
+
+
 def _path(path: Any) -> Tuple[Any, List[str]]:
     """WKT text (the C++ reader takes it: exact, curves too, the CLI's messages), or a (k, 2)
     float64 array from an array-like or a Shapely LineString, or a timed (k, 3) array of
@@ -324,13 +350,7 @@ def _path(path: Any) -> Tuple[Any, List[str]]:
         if not np.isfinite(a[:, 2:]).all():
             raise InputError("path: z coordinates must be finite numbers")
         return np.ascontiguousarray(a[:, :2]), ["path: z coordinates ignored (LineString Z): psoplan plans in 2-D"]
-    try:
-        a = np.asarray(path, dtype=np.float64)
-    except OverflowError:  # an int beyond a double
-        raise InputError("path: a coordinate is larger in magnitude than 1e150") from None
-    except (TypeError, ValueError):
-        raise TypeError(f"path: expected a (k, 2) or (k, 3) array-like, a Shapely LineString or WKT text, "
-                        f"found {type(path).__name__}") from None
+    a = _number_array(path)
     if a.ndim != 2 or a.shape[1] not in (2, 3):
         raise InputError(f"path: expected an array of shape (k, 2), or (k, 3) of (x, y, t) for a timed path, "
                          f"found shape {a.shape}")
@@ -613,22 +633,53 @@ class World:
         _warn(ignored + raw["warnings"])
         return Check(raw)
 
-    def svg(self, path: Any = None, show_grid: bool = False, title: Optional[str] = None) -> str:
+    def svg(self, path: Any = None, show_grid: bool = False, title: Optional[str] = None,
+            time: Optional[float] = None) -> str:
         """The figure (SVG 1.1) of the obstacles, the C-space and, if given, the path (any form
-        validate takes; a curve is drawn with its arcs, a timed path's points without times)."""
+        validate takes; a curve is drawn with its arcs, a timed path's points without times).
+
+        time: the scene at time t >= 0 instead (`psoplan render --time T`): each moving obstacle
+            where it is then, and the robot disk where the timed path (if given) has it; the
+            title gets " at t = ..." (show_grid is not drawn there)."""
+        return self._svg(path, show_grid, title, time, None, None, None)
+
+    def animation_svg(self, path: Any = None, title: Optional[str] = None) -> str:
+        """An animated SVG (SMIL, looping) of the moving obstacles and the robot disk along a
+        timed path ((k, 3) array of (x, y, t), or WKT LINESTRING M), as `psoplan render
+        --animation-svg` draws it. InputError when nothing moves (no moving obstacle, no path)."""
+        return self._motion_svg("animation", path, None, 5, title, None, None, None)
+
+    def instants_svg(self, path: Any = None, instants: int = 5, title: Optional[str] = None) -> str:
+        """Each moving obstacle's outline and the robot disk at `instants` (1 ... 20) times evenly
+        spaced up to the arrival (`psoplan render --instants-svg --instants N`)."""
+        return self._motion_svg("instants", path, None, instants, title, None, None, None)
+
+    def write_svg(self, filename: str, path: Any = None, show_grid: bool = False, title: Optional[str] = None,
+                  time: Optional[float] = None) -> None:
+        """Write the figure of World.svg to a file."""
+        _write_text(filename, self.svg(path=path, show_grid=show_grid, title=title, time=time))
+
+    # name: the title when none is given (a scenario's name; else the world's source)
+    def _svg(self, path, show_grid, title, time, name, start, goal) -> str:
+        title = None if title is None else _text(title, "title")
+        if time is not None:
+            if _flag(show_grid, "show_grid"):
+                raise InputError("show_grid: the grid lines are drawn on the static figure, not at a time (leave out time)")
+            return self._motion_svg("time", path, _real(time, "time"), 5, title, name, start, goal)
         points, ignored = (None, []) if path is None else _path(path)
         if isinstance(points, np.ndarray) and points.shape[1] == 3:
             points = np.ascontiguousarray(points[:, :2])
         text, read_ignored = _psoplan.svg(self._world, points, _flag(show_grid, "show_grid"),
-                                          None if title is None else _text(title, "title"), None, None)
+                                          name if title is None else title, start, goal)
         _warn(ignored + read_ignored)
         return text
 
-    def write_svg(self, filename: str, path: Any = None, show_grid: bool = False, title: Optional[str] = None) -> None:
-        """Write the figure of World.svg to a file."""
-        text = self.svg(path=path, show_grid=show_grid, title=title)
-        with open(filename, "w", encoding="utf-8") as f:
-            f.write(text)
+    def _motion_svg(self, kind, path, time, instants, title, name, start, goal) -> str:
+        points, ignored = (None, []) if path is None else _path(path)
+        text, drawn_ignored = _psoplan.motion_svg(self._world, kind, points, time, _integer(instants, "instants"),
+                                                  None if title is None else _text(title, "title"), name, start, goal)
+        _warn(ignored + drawn_ignored)
+        return text
 
     def prepare(self) -> None:
         """Build the C-space now (otherwise the first plan does; it is built once either way)."""
@@ -687,6 +738,24 @@ class Scenario:
     def plan(self, **options: Any) -> Plan:
         """World.plan from the scenario's start to its goal (options as World.plan takes them)."""
         return self.world.plan(self.start, self.goal, **options)
+
+    def svg(self, path: Any = None, show_grid: bool = False, title: Optional[str] = None,
+            time: Optional[float] = None) -> str:
+        """World.svg with the scenario's start and goal, titled by its name (`psoplan render`)."""
+        return self.world._svg(path, show_grid, title, time, self.name, self.start, self.goal)
+
+    def animation_svg(self, path: Any = None, title: Optional[str] = None) -> str:
+        """World.animation_svg with the scenario's start and goal, titled by its name."""
+        return self.world._motion_svg("animation", path, None, 5, title, self.name, self.start, self.goal)
+
+    def instants_svg(self, path: Any = None, instants: int = 5, title: Optional[str] = None) -> str:
+        """World.instants_svg with the scenario's start and goal, titled by its name."""
+        return self.world._motion_svg("instants", path, None, instants, title, self.name, self.start, self.goal)
+
+    def write_svg(self, filename: str, path: Any = None, show_grid: bool = False, title: Optional[str] = None,
+                  time: Optional[float] = None) -> None:
+        """Write the figure of Scenario.svg to a file."""
+        _write_text(filename, self.svg(path=path, show_grid=show_grid, title=title, time=time))
 
     def __repr__(self) -> str:
         return f"Scenario({self.name!r}, start={self.start!r}, goal={self.goal!r}, world={self.world!r})"
@@ -789,7 +858,7 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
           goal: Optional[Sequence[float]] = None, robot_radius: Optional[float] = None, disk_sides: int = 32,
           cspace: str = "disk", svg: bool = False, jobs: Optional[int] = None, shard: Any = None,
           resume: bool = False, worlds: Iterable[Any] = (), obstacles: Any = None,
-          robot_speed: Optional[float] = None, **planner_parameters: Any) -> BatchSummary:
+          robot_speed: Optional[float] = None, movers: Any = None, **planner_parameters: Any) -> BatchSummary:
     """Plan many scenarios and queries on worker threads into out_dir, as `psoplan batch` does:
     the same results.jsonl, batch.json, <name>.wkt and (svg=True) <name>.svg.
 
@@ -806,6 +875,11 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
     resume: keep the results already in out_dir planned with these settings and inputs.
     worlds: prepared worlds (World.write_prepared) for the items' worlds.
     obstacles: the obstacle file of every queries-CSV row, standing in for an obstacles column.
+        A CSV row's map (column or obstacles) may be a scenario JSON: its obstacles, static and
+        moving, its robot_speed and bounds; the row gives start, goal and radius.
+    movers: a movers file (JSON {"obstacles": [{..., "motion": ...}], "robot_speed": v}) whose
+        moving obstacles join the world of every queries-CSV row (`psoplan batch --movers`); every
+        input must then be a CSV.
 
     A bad item is a bad_input line of results.jsonl; bad options or inputs (a CSV without its
     columns, resume over other settings) raise InputError before anything is written. Input read
@@ -822,7 +896,8 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
                          None if robot_speed is None else _real(robot_speed, "robot_speed"),
                          _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"), _flag(svg, "svg"), jobs,
                          _shard(shard), _flag(resume, "resume"), [_readable(w) for w in _paths(worlds, "worlds")],
-                         "" if obstacles is None else _readable(obstacles), planner_parameters)
+                         "" if obstacles is None else _readable(obstacles),
+                         "" if movers is None else _readable(movers), planner_parameters)
     _warn(raw["warnings"])
     return BatchSummary(raw)
 

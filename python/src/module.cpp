@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -375,6 +376,47 @@ py::tuple svg(const std::shared_ptr<World>& world, const py::object& path_in, bo
   return py::make_tuple(text, warnings);
 }
 
+// World.svg(time=...), World.animation_svg, World.instants_svg: the figures of a moving scene
+// (render_motion_at / _animation / _instants, as `psoplan render --time / --animation-svg /
+// --instants-svg` draws them), the robot on a timed path when one is given.
+py::tuple motion_svg(const std::shared_ptr<World>& world, const std::string& kind, const py::object& path_in,
+                     std::optional<double> t, std::int64_t instants, std::optional<std::string> title,
+                     std::optional<std::string> name, std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal) {
+  MotionFigure f;
+  f.world = world.get();
+  if (!path_in.is_none()) {
+    std::optional<TimedPath> timed = timed_input(path_in);
+    if (!timed)
+      throw InputError("path: the robot's path needs its times: a (k, 3) array of (x, y, t) or WKT LINESTRING M "
+                       "(x y t, ...), as World.plan's Plan.path is on a world with moving obstacles");
+    f.path = std::move(*timed);
+  }
+  if (!world->has_motion() && f.path.empty())
+    throw InputError((kind == "time" ? std::string("time") : kind + "_svg") +
+                     ": nothing moves: the world has no moving obstacles and no timed path is given");
+  f.start = start ? std::optional<Point>(to_point(*start)) : std::nullopt;
+  f.goal = goal ? std::optional<Point>(to_point(*goal)) : std::nullopt;
+  if (!f.start && !f.path.empty()) f.start = f.path.front().p();
+  if (!f.goal && !f.path.empty()) f.goal = f.path.back().p();
+  f.path_label = "path";
+  f.title = title ? *title : name.value_or(world->source());  // a scenario's name, else the file
+  std::vector<std::string> warnings;
+  std::string text;
+  if (kind == "time") {
+    char at[64];
+    std::snprintf(at, sizeof at, " at t = %.6g s", t.value_or(0));
+    if (!title) f.title += at;
+    text = render_motion_at(f, t.value_or(0), &warnings);
+  } else if (kind == "animation") {
+    text = render_motion_animation(f, &warnings);
+  } else {
+    if (instants < 1 || instants > kMaxInstants)  // (before the cast to int)
+      throw InputError("instants: " + std::to_string(instants) + " is not a count from 1 to " + std::to_string(kMaxInstants));
+    text = render_motion_instants(f, static_cast<int>(instants), &warnings);
+  }
+  return py::make_tuple(text, warnings);
+}
+
 py::list planners() {
   py::list out;
   for (const PlannerInfo& p : planner_infos()) {
@@ -453,7 +495,8 @@ py::dict batch(const std::vector<std::string>& inputs, const std::string& out_di
                std::optional<std::tuple<double, double>> start, std::optional<std::tuple<double, double>> goal,
                std::optional<double> robot_radius, std::optional<double> robot_speed, std::int64_t sides, const std::string& cspace, bool svg,
                unsigned jobs, const std::optional<std::string>& shard, bool resume,
-               const std::vector<std::string>& worlds, const std::string& obstacles, const py::dict& kwargs) {
+               const std::vector<std::string>& worlds, const std::string& obstacles, const std::string& movers,
+               const py::dict& kwargs) {
   const PlannerInfo* info = find_planner_info(planner);
   if (!info) throw InputError("planner: " + unknown_planner_fault(planner));
   BatchOptions o;
@@ -475,8 +518,10 @@ py::dict batch(const std::vector<std::string>& inputs, const std::string& out_di
   o.resume = resume;
   o.world_files = worlds;
   o.obstacles_file = obstacles;
+  o.movers_file = movers;
   o.names.world_files = "worlds";  // psoplan.batch's keywords; the other names are the defaults
   o.names.obstacles_file = "obstacles";
+  o.names.movers_file = "movers";
   std::vector<std::string> warnings;  // collected on the workers, warned in Python afterwards
   o.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
   const BatchSummary s = without_gil([&] {
@@ -539,6 +584,7 @@ PYBIND11_MODULE(_psoplan, m) {
   m.def("plan", &plan);
   m.def("validate", &check);
   m.def("svg", &svg);
+  m.def("motion_svg", &motion_svg);
   m.def("planners", &planners);
   m.def("load_scenario", &load);
   m.def("batch", &batch);

@@ -117,7 +117,7 @@ def test_integers_beyond_a_double_are_bad_input_not_overflow():
         world.plan((0, 0), (5, 5), time_limit_ms=huge)
     with pytest.raises(psoplan.InputError, match=r"^time_limit_ms: nan is not a time limit \(expected a number of ms in \(0, 1e12\]\)"):
         world.plan((0, 0), (5, 5), time_limit_ms=NAN)
-    with pytest.raises(psoplan.InputError, match="^path: "):
+    with pytest.raises(psoplan.InputError, match=r"^path\[1\]\[0\]: an integer of 401 digits is larger in magnitude"):
         world.validate([(0, 0), (huge, 0)])
     with pytest.raises(psoplan.InputError, match=r"^path: point 1: \(nan, 0\) is not a point"):
         world.validate([(0, 0), (NAN, 0), (5, 5)])

@@ -355,3 +355,90 @@ def test_batch_plans_moving_scenarios(tmp_path):
                                    "scenario or with robot_speed V)")
     again = psoplan.batch(_without_speed(tmp_path), str(tmp_path / "fast"), planner="sipp", robot_speed=2)
     assert again.ok == 1 and again.results()[0]["robot_speed"] == 2
+
+
+# ---- figures of moving scenes (issue 32, item 19): the CLI's, bit for bit ----
+
+def _render(tmp_path, flags, path_wkt):
+    path_file = tmp_path / "route.wkt"
+    path_file.write_text(path_wkt)
+    out = tmp_path / "figure.svg"
+    r = subprocess.run([CLI, "render", MOVING, "--path", f"{path_file}:path", *flags, str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return out.read_text()
+
+
+def _plan_wkt(plan):
+    return "LINESTRING M (" + ", ".join(" ".join(repr(float(v)) for v in p) for p in plan.path) + ")\n"
+
+
+def test_moving_figures_are_the_clis_and_titled_by_the_scenario(tmp_path):
+    scenario = psoplan.load_scenario(MOVING)
+    plan = scenario.plan(planner="sipp")
+    wkt = _plan_wkt(plan)
+    animation = scenario.animation_svg(plan.path)
+    assert "<animateTransform" in animation and "moving_crossing" in animation
+    assert animation == _render(tmp_path, ["--animation-svg"], wkt)
+    assert scenario.instants_svg(plan.path, instants=3) == _render(tmp_path, ["--instants", "3", "--instants-svg"], wkt)
+    at = scenario.svg(plan.path, time=2.5)
+    assert "moving_crossing at t = 2.5 s" in at
+    assert at == _render(tmp_path, ["--time", "2.5", "--svg"], wkt)
+    # a title given replaces the name, as --title does; WKT LINESTRING M is a timed path too
+    assert "my scene" in scenario.animation_svg(wkt, title="my scene")
+    # the world alone: the obstacles move without the robot
+    assert "<animateTransform" in scenario.world.animation_svg()
+
+
+def test_moving_figures_refuse_what_they_cannot_draw():
+    world = crossing_world()
+    with pytest.raises(psoplan.InputError, match=r"^path: the robot's path needs its times"):
+        world.animation_svg([[0, 0], [10, 0]])
+    with pytest.raises(psoplan.InputError, match=r"^animation_svg: nothing moves"):
+        psoplan.World([BOX], robot_radius=0.5).animation_svg()
+    with pytest.raises(psoplan.InputError, match=r"^instants: 0 is not a count from 1 to 20"):
+        world.instants_svg(instants=0)
+    with pytest.raises(TypeError, match=r"^instants: expected an integer"):
+        world.instants_svg(instants=2.5)
+    with pytest.raises(psoplan.InputError, match=r"^time: "):
+        world.svg(time=-1)
+    with pytest.raises(TypeError, match=r"^time: expected a number"):
+        world.svg(time="1")
+    with pytest.raises(psoplan.InputError, match=r"^show_grid: "):
+        world.svg([[0, 0, 0], [10, 0, 14]], show_grid=True, time=1)
+
+
+# ---- numbers where numbers go, names where names go ----
+
+@pytest.mark.parametrize("path", [
+    [["0", "0", "0"], ["10", "0", "12"]],
+    [[0, 0, 0], [10, "0", 12]],
+    [[0, 0], [True, 0]],
+    np.array([["0", "0"], ["10", "0"]]),
+])
+def test_strings_where_path_numbers_go_are_type_errors(path):
+    world = crossing_world()
+    for call in (world.validate, world.svg, world.animation_svg, lambda p: world.svg(p, time=1)):
+        with pytest.raises(TypeError, match=r"^path\[\d\]\[\d\]: expected a number, found (str|bool)"):
+            call(path)
+
+
+def test_a_movers_name_is_used_in_verdicts_and_must_be_a_nonempty_string():
+    world = psoplan.World([], robot_radius=0.5, moving=[dict(CROSSING, name="cart")], robot_speed=1)
+    check = world.validate([[0, 0, 0], [10, 0, 10]])
+    assert not check.valid and "moving obstacle 0 (cart)" in check.violation
+    with pytest.raises(psoplan.InputError, match=r'^moving\[0\]\.name: expected a non-empty string, found ""'):
+        psoplan.World([], robot_radius=0.5, moving=[dict(CROSSING, name="")], robot_speed=1)
+
+
+def test_batch_takes_movers_for_every_csv_row(tmp_path):
+    (tmp_path / "walls.wkt").write_text("POLYGON((4 7, 5 7, 5 8, 4 8, 4 7))\n")
+    (tmp_path / "movers.json").write_text(json.dumps(
+        {"robot_speed": 1, "obstacles": [{"circle": [5, 5, 0.5], "motion": [[0, 0, -5], [10, 0, 5]], "name": "cart"}]}))
+    (tmp_path / "q.csv").write_text("start_x,start_y,goal_x,goal_y,radius\n0,5,10,5,0.25\n")
+    summary = psoplan.batch(str(tmp_path / "q.csv"), str(tmp_path / "out"), planner="sipp", jobs=1,
+                            obstacles=str(tmp_path / "walls.wkt"), movers=str(tmp_path / "movers.json"))
+    assert summary.ok == 1 and summary.results()[0]["arrival_time"] > 10  # it waits for the cart
+    with pytest.raises(psoplan.InputError, match=r"^movers .*: adds moving obstacles to queries CSV rows"):
+        psoplan.batch([str(tmp_path / "q.csv"), MOVING], str(tmp_path / "o2"), obstacles=str(tmp_path / "walls.wkt"),
+                      movers=str(tmp_path / "movers.json"))
