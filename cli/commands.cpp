@@ -32,6 +32,15 @@ Problem load(const CommonOptions& o, FileNeeds needs) {
   return load_problem(o.scenario, l);
 }
 
+// What a command read and must not overwrite: the file named, its obstacle file and every map
+// file a scenario's obstacles list names, and `more`.
+std::vector<std::string> files_read(const CommonOptions& o, const Problem& p, std::vector<std::string> more = {}) {
+  more.push_back(o.scenario);
+  more.push_back(p.obstacles_file);
+  more.insert(more.end(), p.map_files.begin(), p.map_files.end());
+  return more;
+}
+
 
 // Every requested file's content is computed first, then each is written whole.
 struct Outputs {
@@ -364,7 +373,7 @@ int run_plan(const PlanOptions& o) {
                       {"--kgon-cspace-wkt", o.kgon_cspace_wkt}, {"--convergence-svg", o.convergence_svg},
                       {"--swarm-svg", o.swarm_svg}, {"--swarm-strip", o.swarm_strip},
                       {"--animation-svg", o.motion.animation_svg}, {"--instants-svg", o.motion.instants_svg}},
-                     {o.common.scenario, r.problem.obstacles_file});
+                     files_read(o.common, r.problem));
   check_something_moves(o.motion, r.problem.world, false, "");  // (a plan is timed among moving obstacles only)
   r.style = figure_style(o.figure);
   r.seeds = o.seeds.empty() ? std::vector<std::uint64_t>{o.solve.seed} : parse_seeds(o.seeds);
@@ -430,7 +439,7 @@ int run_validate(const ValidateOptions& o) {
   // start and goal are checked as given (--start, --goal, the scenario's); the path's ends stand in
   // for those not given, and are then judged as part of the path
   Problem s = load(o.common, FileNeeds::radius);  // (validate has no --disk-sides, --cspace: the true disk)
-  check_output_paths({{"--json", o.json}}, {o.common.scenario, s.obstacles_file, o.path_file});
+  check_output_paths({{"--json", o.json}}, files_read(o.common, s, {o.path_file}));
   const std::string text = read_text_file(o.path_file);
   std::vector<std::string> from_path;
   const ValidationResult v = is_timed_path_text(text) ? judge_timed(s, o.path_file, text, from_path)
@@ -458,7 +467,7 @@ int run_validate(const ValidateOptions& o) {
 int run_prepare(const PrepareOptions& o) {
   // start and goal are not needed (a scenario's are ignored); the radius is
   const Problem s = load(o.common, FileNeeds::world);
-  check_output_paths({{"-o", o.out}}, {o.common.scenario, s.obstacles_file});
+  check_output_paths({{"-o", o.out}}, files_read(o.common, s));
   const World& world = s.world;
   write_prepared_world(world, o.out);
   std::cout << o.out << ": " << world.cspace().cells().size() << " cells of " << world.obstacles().size()
@@ -536,7 +545,7 @@ int run_render(const RenderOptions& o) {
   if (o.svg.empty() && !o.motion.any())
     throw InputError("render: give the figure to write: --svg FILE (and --animation-svg FILE or --instants-svg FILE "
                      "for moving obstacles)");
-  std::vector<std::string> inputs{o.common.scenario, s.obstacles_file};
+  std::vector<std::string> inputs = files_read(o.common, s);
   std::vector<std::pair<std::string, std::string>> drawn;  // file, label
   for (const std::string& arg : o.path_files) drawn.push_back(path_and_label(arg)), inputs.push_back(drawn.back().first);
   check_output_paths({{"--svg", o.svg}, {"--animation-svg", o.motion.animation_svg}, {"--instants-svg", o.motion.instants_svg}},

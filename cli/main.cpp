@@ -430,7 +430,7 @@ void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
   CLI::App* batch_cmd = c.batch_cmd = app.add_subcommand("batch", "plan many scenarios / queries on worker threads");
   batch_cmd->add_option("inputs", batch.options.inputs,
                         "scenario files, polygon or GeoJSON files (with --start --goal --radius), folders "
-                        "of *.json scenarios, queries *.csv")
+                        "of *.json scenarios, queries *.csv (a row's obstacles: a polygon, GeoJSON or scenario file)")
       ->required();
   batch_cmd->add_option("--out", batch.options.out_dir, "output folder: results.jsonl, batch.json, <name>.wkt, <name>.svg")->required();
   batch_cmd->add_option("--jobs", batch.options.jobs, "worker threads (default: the cores)")->check(CLI::Range(1, 1024));
@@ -441,8 +441,9 @@ void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
                         "prepared worlds (psoplan prepare, repeatable): an item whose world one was made from takes "
                         "its C-space from it");
   batch_cmd->add_option("--obstacles", batch.options.obstacles_file,
-                        "the obstacle file of every queries-CSV row, standing in for an obstacles column (relative to "
-                        "the working folder; a CSV that has the column as well is an error)");
+                        "the obstacle file (polygon, GeoJSON, or a scenario with its movers) of every queries-CSV row, "
+                        "standing in for an obstacles column (relative to the working folder; a CSV that has the "
+                        "column as well is an error)");
   batch_cmd->add_option("--movers", batch.options.movers_file,
                         "a movers file (JSON: \"obstacles\" that all move, optional \"robot_speed\") whose moving "
                         "obstacles join the world of every queries-CSV row; every input must be a CSV");

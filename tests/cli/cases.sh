@@ -1084,6 +1084,10 @@ moving_maps)
   scenario bad.json '{"robot_radius": 0.2, "obstacles": ["maps/none.wkt", '"$CART"']}'
   expect_exit 2 "$PSOPLAN" plan bad.json --start 0,5 --goal 10,5 --speed 1
   one_line_error -- "bad.json: obstacles\[0\]: maps/none.wkt: cannot read file"
+  # a map file the scenario names is an input: no output overwrites it
+  cp maps/walls.wkt walls.bak
+  expect_exit 2 "$PSOPLAN" plan maps/scene.json --planner sipp --wkt maps/walls.wkt
+  cmp -s maps/walls.wkt walls.bak || fail "plan --wkt overwrote the scenario's map file"
   expect_exit 0 "$PSOPLAN" batch --help
   grep -q -- "--movers" out.txt || fail "batch --help lacks --movers"
   ;;
