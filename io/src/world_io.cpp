@@ -186,6 +186,11 @@ double speed_of(const WorldOptions& o, const ScenarioFile& map, const std::optio
 // The world of a map file (see WorldCache): its obstacles and the movers.
 World map_world(const std::string& file, WorldOptions options, const std::optional<MoversFile>& movers,
                 const std::string& speed_option, std::vector<std::string>* warnings) {
+  if (options.robot_speed != 0 && !(options.robot_speed > 0 && acceptable_magnitude(options.robot_speed))) {
+    std::ostringstream speed;
+    speed << options.robot_speed;
+    throw InputError(speed_option + " " + speed.str() + ": must be a finite number > 0 (at most 1e150)");
+  }
   if (kind_from_extension(file) == FileKind::csv)
     throw InputError(file + ": a queries CSV is not an obstacle file (give it to psoplan batch)");
   ScenarioFile map = parse_scenario_file(file, read_text_file(file));

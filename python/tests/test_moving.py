@@ -442,3 +442,8 @@ def test_batch_takes_movers_for_every_csv_row(tmp_path):
     with pytest.raises(psoplan.InputError, match=r"^movers .*: adds moving obstacles to queries CSV rows"):
         psoplan.batch([str(tmp_path / "q.csv"), MOVING], str(tmp_path / "o2"), obstacles=str(tmp_path / "walls.wkt"),
                       movers=str(tmp_path / "movers.json"))
+    # a speed given for every row is checked there too (it would otherwise yield to the file's)
+    bad = psoplan.batch(str(tmp_path / "q.csv"), str(tmp_path / "o3"), planner="sipp", robot_speed=-1,
+                        obstacles=str(tmp_path / "walls.wkt"), movers=str(tmp_path / "movers.json"))
+    assert bad.bad_input == 1 and bad.results()[0]["message"].endswith(
+        "q.csv:1: robot_speed -1: must be a finite number > 0 (at most 1e150)")
