@@ -344,7 +344,9 @@ def _path(path: Any) -> Tuple[Any, List[str]]:
             raise InputError(f"path: expected a LineString, found {geo.get('type')}")
         if len(geo["coordinates"]) == 0:
             return np.zeros((0, 2)), []
-        a = np.asarray(geo["coordinates"], dtype=np.float64)
+        a = _number_array(geo["coordinates"])
+        if a.ndim != 2 or a.shape[1] not in (2, 3):
+            raise InputError(f"path: expected a LineString of (x, y) or (x, y, z) points, found shape {a.shape}")
         if a.shape[1] == 2:
             return a, []
         if not np.isfinite(a[:, 2:]).all():

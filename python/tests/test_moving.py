@@ -415,6 +415,7 @@ def test_moving_figures_refuse_what_they_cannot_draw():
     [[0, 0, 0], [10, "0", 12]],
     [[0, 0], [True, 0]],
     np.array([["0", "0"], ["10", "0"]]),
+    type("GeoLine", (), {"__geo_interface__": {"type": "LineString", "coordinates": [["0", "0"], ["10", "0"]]}})(),
 ])
 def test_strings_where_path_numbers_go_are_type_errors(path):
     world = crossing_world()
