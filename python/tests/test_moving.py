@@ -448,3 +448,14 @@ def test_batch_takes_movers_for_every_csv_row(tmp_path):
                         obstacles=str(tmp_path / "walls.wkt"), movers=str(tmp_path / "movers.json"))
     assert bad.bad_input == 1 and bad.results()[0]["message"].endswith(
         "q.csv:1: robot_speed -1: must be a finite number > 0 (at most 1e150)")
+
+
+def test_a_scenarios_figures_carry_its_name_not_its_file_name(tmp_path):
+    with open(MOVING, encoding="utf-8") as f:
+        scene = json.load(f)
+    scene["name"] = "Crossing at noon"
+    path = tmp_path / "file_stem.json"
+    path.write_text(json.dumps(scene))
+    scenario = psoplan.load_scenario(str(path))
+    for figure in (scenario.svg(), scenario.svg(time=1), scenario.animation_svg(), scenario.instants_svg()):
+        assert "Crossing at noon" in figure and "file_stem" not in figure
