@@ -12,7 +12,8 @@ many threads as you like (planning and validation release the GIL).
 
 Obstacles may move on known courses (World(..., moving=[{"circle": (3, 0, 0.5), "motion": [[0, 0, 0],
 [4, 0, 4]]}], robot_speed=1)): plans there are timed, (k, 3) arrays of (x, y, t), and validate
-judges (k, 3) paths with their times.
+judges (k, 3) paths with their times. World.animation_svg, World.instants_svg and
+World.svg(time=t) (and a Scenario's, titled by its name) draw them as `psoplan render` does.
 
 Valid means distance >= r from every obstacle, decided in exact rational arithmetic: touching
 at exactly r is valid, one ulp closer is not.
@@ -28,7 +29,8 @@ One exception per kind of fault:
                                        the scenario's fault), Plan.linestring() of a plan without
                                        a path
     TypeError                          an argument of the wrong type: a string where a number
-                                       goes, one obstacle where a list of them goes, a keyword
+                                       goes (also in a path's rows), one obstacle where a list
+                                       of them goes, a keyword
                                        the call or planner does not take (time_limit=)
     OSError (FileNotFoundError,        a file that cannot be read or written: a missing file
       PermissionError,                 or folder, no permission, a folder where a file goes
