@@ -73,6 +73,11 @@ TEST_CASE("A scenario names its map files beside WKT and movers, relative to its
   write(dir + "/polygon.wkt", "POLYGON((20 20, 21 20, 21 21, 20 20))\n");
   write(dir + "/s2.json", R"({"robot_radius": 0.1, "start": [0, 0], "goal": [1, 1], "obstacles": ["polygon.wkt"]})");
   REQUIRE(load_problem(dir + "/s2.json").world.obstacles().size() == 1);
+  // a WKT keyword as a word is WKT, said as such, whatever the geometry ("TIN.wkt" is a file)
+  write(dir + "/s3.json", R"({"robot_radius": 0.1, "obstacles": ["LINESTRING EMPTY"]})");
+  REQUIRE_THAT(fault_of(dir + "/s3.json"), Catch::StartsWith(dir + "/s3.json: obstacles[0]: expected POLYGON or MULTIPOLYGON"));
+  write(dir + "/s4.json", R"({"robot_radius": 0.1, "obstacles": ["TIN.wkt"]})");
+  REQUIRE_THAT(fault_of(dir + "/s4.json"), Catch::StartsWith(dir + "/s4.json: obstacles[0]: " + dir + "/TIN.wkt: cannot read file"));
 }
 
 TEST_CASE("A bad map file in a scenario's list is one line per fault naming the scenario, the entry and the file", "[moving_maps]") {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -180,6 +181,15 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+namespace {
+// The OGC geometry keywords: a string of an obstacles list that begins with one as a word is WKT
+// (bad WKT is then named as such, not as a missing file).
+const std::set<std::string> kWktGeometries{
+    "POINT",        "LINESTRING",    "POLYGON",       "MULTIPOINT",   "MULTILINESTRING",   "MULTIPOLYGON",
+    "GEOMETRYCOLLECTION", "CIRCULARSTRING", "COMPOUNDCURVE", "CURVEPOLYGON", "MULTICURVE", "MULTISURFACE",
+    "TRIANGLE",     "TIN",           "POLYHEDRALSURFACE"};
+}  // namespace
+
 bool names_a_file(const std::string& text) {
   if (text.find('(') != std::string::npos) return false;
   const std::size_t first = text.find_first_not_of(" \t\r\n");
@@ -187,7 +197,13 @@ bool names_a_file(const std::string& text) {
   std::size_t end = first;
   while (end < text.size() && std::isalpha(static_cast<unsigned char>(text[end]))) ++end;
   const bool word_ends = end == text.size() || std::isspace(static_cast<unsigned char>(text[end]));
-  return !(word_ends && starts_like_wkt(text.substr(first)));
+  std::string word = text.substr(first, end - first);
+  for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (const char* tag : {"ZM", "Z", "M"})  // POLYGONZ, LINESTRINGM: the older tagged spellings
+    if (word.size() > std::strlen(tag) && word.compare(word.size() - std::strlen(tag), std::string::npos, tag) == 0 &&
+        kWktGeometries.count(word.substr(0, word.size() - std::strlen(tag))))
+      word.resize(word.size() - std::strlen(tag));
+  return !(word_ends && kWktGeometries.count(word));  // "POLYGON EMPTY", "LINESTRING EMPTY": WKT
 }
 
 namespace {
