@@ -326,6 +326,11 @@ def _number_array(path: Any) -> np.ndarray:
                         f"found {type(path).__name__}") from None
     if raw.dtype.kind in "iuf" or raw.size == 0:
         return raw.astype(np.float64)
+    if raw.ndim == 2 and all(issubclass(t, numbers.Real) and not issubclass(t, bool) for t in set(map(type, raw.flat))):
+        try:  # numbers only (the common case, at numpy's speed)
+            return raw.astype(np.float64)
+        except OverflowError:  # an int beyond a double: named below
+            pass
     if raw.ndim != 2:
         raise TypeError(f"path: expected a (k, 2) or (k, 3) array-like of numbers, a Shapely LineString or WKT text, "
                         f"found {type(path).__name__} of shape {raw.shape}")
