@@ -2,6 +2,7 @@
 
 #include "psoplan/io/prepared_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -274,24 +275,13 @@ void add_swarm(const PlanRun& r, Outputs& out) {
 
 void add_path_figure(const PlanRun& r, Outputs& out) {
   const PlanOptions& o = r.o;
-  const Solution& sol = r.sol;
   const Problem& p = r.problem;
-  Figure f{&p.world, p.start, p.goal, &p.world.cspace(), o.show_grid ? &sol.grid_lines : nullptr,
-           o.figure.title ? *o.figure.title
-                          : p.name + " \xE2\x80\x94 " + sol.planner + " planner, " +
-                                (r.valid ? "length " + fixed(sol.validation->length, 4) : "no path"),
-           {}, r.style};
-  if (r.valid) {
-    FigurePath path;
-    path.label = sol.planner;
-    path.points = sol.path;
-    if (!sol.curve.empty()) path.curve = sol.curve;
-    path.length = sol.validation->length;
-    path.mark_vertices = o.show_grid;
-    f.paths.push_back(std::move(path));
-  }
+  Figure f = plan_figure(p.world, p.query(), p.name, r.sol, r.style);  // batch --svg draws the same
+  if (o.show_grid) f.grid = &r.sol.grid_lines;
+  if (o.figure.title) f.title = *o.figure.title;
+  for (FigurePath& path : f.paths) path.mark_vertices = o.show_grid;
   std::vector<std::string> warnings;
-  out.add(o.svg, render_svg(f, &warnings));
+  out.add(o.svg, render_svg(f, plan_figure_times(f, r.sol), &warnings));
   warn_figure("--svg", o.svg, warnings);
 }
 
@@ -308,6 +298,17 @@ void add_plan_motion_figures(const PlanRun& r, Outputs& out) {
   add_motion_figures(r.o.motion, f, out);
 }
 
+// --curves asked for arcs the solution does not have (a timed path among moving obstacles never
+// has them): one line saying why, and which outputs hold the polyline.
+void warn_no_curve(const PlanRun& r) {
+  const PlanOptions& o = r.o;
+  if (!o.solve.curves || !r.sol.curve.empty() || !r.valid || r.sol.curve_note.empty()) return;
+  const std::string held = !o.wkt.empty() && !o.svg.empty() ? o.wkt + " and " + o.svg + " hold"
+                           : !o.wkt.empty()                 ? o.wkt + " holds"
+                                                            : o.svg + " draws";
+  std::cerr << "psoplan: warning: --curves: " << r.sol.curve_note << "; " << held << " the polyline\n";
+}
+
 // Every requested output, in the order they are computed (the report last: it reports the
 // lazily built C-space too).
 Outputs plan_outputs(const PlanRun& r) {
@@ -315,9 +316,7 @@ Outputs plan_outputs(const PlanRun& r) {
   const Solution& sol = r.sol;
   const ConfigurationSpace& cs = r.problem.world.cspace();
   Outputs out;
-  const bool curved = !sol.curve.empty();
-  if (o.solve.curves && !curved && !r.problem.world.has_motion() && !o.wkt.empty() && r.valid)
-    std::cerr << "psoplan: warning: --curves: " << sol.curve_note << "; " << o.wkt << " holds the polyline\n";
+  warn_no_curve(r);
   if (r.valid) out.add(o.wkt, solution_path_wkt(sol, r.problem.world));
   if (!o.convergence_svg.empty()) add_convergence(r, out);
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) add_swarm(r, out);
@@ -470,8 +469,8 @@ int run_prepare(const PrepareOptions& o) {
 namespace {
 
 // render's --svg without --time: the scenario and every path (render_svg).
-void add_render_figure(const RenderOptions& o, const Problem& s, std::vector<FigurePath> paths, const FigureStyle& style,
-                       Outputs& out) {
+void add_render_figure(const RenderOptions& o, const Problem& s, std::vector<FigurePath> paths,
+                       const std::vector<TimedPath>& timed, const FigureStyle& style, Outputs& out) {
   // without a radius the world has none to grow the obstacles by: no C-space is drawn
   const ConfigurationSpace* cs = s.radius_given ? &s.world.cspace() : nullptr;
   std::vector<GridLine> grid;
@@ -482,12 +481,12 @@ void add_render_figure(const RenderOptions& o, const Problem& s, std::vector<Fig
   }
   Figure f{&s.world, s.start, s.goal, cs, o.show_grid ? &grid : nullptr, o.figure.title ? *o.figure.title : s.name, std::move(paths), style};
   std::vector<std::string> warnings;
-  out.add(o.svg, render_svg(f, &warnings));
+  out.add(o.svg, render_svg(f, timed, &warnings));
   warn_figure("--svg", o.svg, warnings);
 }
 
 // render's paths as drawn: a curve with arcs as a curve; a LINESTRING M (a timed path) by its
-// points, and the timed paths in `timed`.
+// points, its times in `timed` (timed[i] is path i's; empty for an untimed one).
 std::vector<FigurePath> read_render_paths(const std::vector<std::pair<std::string, std::string>>& drawn, bool show_grid,
                                           std::vector<TimedPath>& timed) {
   std::vector<FigurePath> paths;
@@ -499,6 +498,7 @@ std::vector<FigurePath> read_render_paths(const std::vector<std::pair<std::strin
       timed.push_back(parse_timed_path_file(file, text));
       p.points = timed_points(timed.back());
     } else {
+      timed.emplace_back();
       const CurvedPath curve = parse_curve_file(file, text);
       if (has_arc(curve)) p.curve = curve;
       else p.points = curve_points(curve);
@@ -517,10 +517,11 @@ MotionFigure render_motion_figure(const RenderOptions& o, const Problem& s, cons
   if (paths.size() > 1)
     throw InputError(std::string(flag) + ": it draws the robot on one path, and " + std::to_string(paths.size()) +
                      " --path are given");
-  if (paths.size() == 1 && timed.empty())
+  const bool any_timed = std::any_of(timed.begin(), timed.end(), [](const TimedPath& t) { return !t.empty(); });
+  if (paths.size() == 1 && !any_timed)
     throw InputError(std::string(flag) + ": the robot's --path needs its times: write it as LINESTRING M (x y t, ...) "
                      "(psoplan plan --wkt writes one on a scenario with moving obstacles)");
-  check_something_moves(o.motion, s.world, !timed.empty(), " and no --path is a timed path (LINESTRING M)");
+  check_something_moves(o.motion, s.world, any_timed, " and no --path is a timed path (LINESTRING M)");
   return {&s.world, s.start, s.goal, timed.empty() ? TimedPath{} : timed.front(), paths.empty() ? "" : paths.front().label,
           o.figure.title ? *o.figure.title : s.name, style};
 }
@@ -558,7 +559,7 @@ int run_render(const RenderOptions& o) {
       warn_figure("--svg", o.svg, warnings);
     }
   }
-  if (!o.svg.empty() && !o.time) add_render_figure(o, s, std::move(paths), style, out);
+  if (!o.svg.empty() && !o.time) add_render_figure(o, s, std::move(paths), timed, style, out);
   out.write();
   return kOk;
 }

@@ -6,7 +6,8 @@ add_library(psoplan_figures
   src/convergence_svg.cpp
   src/swarm_svg.cpp
   src/motion_svg.cpp
-  src/svg_drawing.cpp)
+  src/svg_drawing.cpp
+  src/motion_marks.cpp)
 target_include_directories(psoplan_figures PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                            PRIVATE src)
 target_link_libraries(psoplan_figures PUBLIC psoplan_io psoplan_planner psoplan_geometry

@@ -209,20 +209,11 @@ class BatchRunner {
       files.emplace_back(base.string() + ".wkt", solution_path_wkt(sol, *world));
       line["wkt"] = item.name + ".wkt";
     }
-    if (o_.svg) {
-      char length[32];
-      std::snprintf(length, sizeof length, "%.4f", valid ? sol.validation->length : 0.0);
-      std::string title = name + " \xE2\x80\x94 " + sol.planner + " planner, " +
-                          (valid ? std::string("length ") + length : std::string("no path"));
-      Figure f{world.get(), query.start, query.goal, &world->cspace(), nullptr, title, {}, {}};
-      if (valid) {
-        FigurePath p;
-        p.label = sol.planner;
-        p.points = sol.path;
-        p.length = sol.validation->length;
-        f.paths.push_back(std::move(p));
-      }
-      files.emplace_back(base.string() + ".svg", render_svg(f));
+    if (o_.svg) {  // plan --svg's figure
+      std::vector<std::string> warnings;
+      const Figure f = plan_figure(*world, query, name, sol);
+      files.emplace_back(base.string() + ".svg", render_svg(f, plan_figure_times(f, sol), &warnings));
+      for (const std::string& w : warnings) warn_({item.name + ".svg: " + w});
       line["svg"] = item.name + ".svg";
     }
     return line;

@@ -2,6 +2,7 @@
 // plot, and the animation (SMIL). Each is the path figure's page (render_page) around its plot.
 #include "psoplan/figures/svg.h"
 
+#include "motion_marks.h"
 #include "svg_drawing.h"
 
 namespace psoplan {
@@ -14,25 +15,13 @@ std::string shortest(double v) {
   return b;
 }
 
-// A path the figures can draw: finite numbers, times that never decrease (its validity is the
-// judge's to say: a figure draws invalid paths too).
-void check_path(const TimedPath& path) {
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const TimedPoint& p = path[i];
-    const std::string at = "path: point " + std::to_string(i) + ": ";
-    if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y) || !acceptable_magnitude(p.t))
-      throw InputError(at + "not a finite number of magnitude at most 1e150");
-    if (i > 0 && p.t < path[i - 1].t)
-      throw InputError(at + "t = " + shortest(p.t) + " comes before the previous point's " + shortest(path[i - 1].t) +
-                       " (t never decreases)");
-  }
-}
-
 double last_key_time(const World& w) {
   double last = 0;
   for (const MovingObstacle& m : w.moving_obstacles()) last = std::max(last, motion_end(m.motion));
   return last;
 }
+
+constexpr const char* kCourseEntry = "course of a moving obstacle, key times";
 
 std::string path_text(const MotionFigure& f) {
   return (f.path_label.empty() ? std::string("path") : f.path_label) + ", arrival " + length_text(arrival_time(f.path)) + " s";
@@ -41,17 +30,18 @@ std::string path_text(const MotionFigure& f) {
 // The page's figure: the world, the endpoints, the title and style, and the path's points (for
 // the window and --crop).
 Figure page_of(const MotionFigure& f) {
-  check_path(f.path);
+  check_timed_path(f.path);
   Figure page{f.world, f.start, f.goal, nullptr, nullptr, f.title, {}, f.style};
   if (!f.path.empty()) page.paths.push_back({path_text(f), timed_points(f.path), {}, {}, false});
   return page;
 }
 
-// The legend: the static obstacles, the figure's own entries, start and goal.
+// The legend: the static obstacles, the figure's own entries, the movers' courses, start and goal.
 std::vector<LegendEntry> legend_of(const MotionFigure& f, const std::vector<LegendEntry>& own) {
   std::vector<LegendEntry> e;
   if (!f.world->obstacles().empty()) e.push_back({LegendEntry::obstacle, "obstacle"});
   e.insert(e.end(), own.begin(), own.end());
+  if (f.world->has_motion()) e.push_back({LegendEntry::course, kCourseEntry});
   if (f.start) e.push_back({LegendEntry::start, "start (SP)"});
   if (f.goal) e.push_back({LegendEntry::goal, "goal (GP)"});
   return e;
@@ -64,11 +54,42 @@ void draw_statics(std::ostringstream& o, const Canvas& c, const Figure& page, co
 // The robot disk's radius as drawn: a dot when the robot is a point.
 double robot_px(const MotionFigure& f, const Canvas& c) { return std::max(f.world->robot_radius() * c.scale(), 2.0); }
 
+// The robot disk at time t, for the labels to avoid.
+void add_robot_at(MarkedScene& scene, const MotionFigure& f, const Canvas& c, double t) {
+  if (!f.path.empty()) scene.add_disk(position_at(f.path, t), robot_px(f, c) / c.scale());
+}
+
+// What a figure draws of the movers at t (filled, or outlined), for the labels to avoid.
+void add_movers_at(MarkedScene& scene, const World& w, double t) {
+  for (const MovingObstacle& m : w.moving_obstacles()) scene.shapes.push_back(translated(m.shape, offset_at(m.motion, t)));
+}
+
+// The path (its line, and its stops labelled with their times in the path's colour).
+void add_path(MarkedScene& scene, const MotionFigure& f, const Colours& k) {
+  if (f.path.empty()) return;
+  scene.lines.push_back(timed_points(f.path));
+  scene.timed.push_back({&f.path, k.paths[0]});
+}
+
 void draw_trace(std::ostringstream& o, const Canvas& c, const MotionFigure& f, const Colours& k) {
   if (!f.path.empty()) o << polyline_svg(c, timed_points(f.path), k.paths[0], 2, " stroke-opacity=\"0.4\" stroke-linecap=\"round\"");
 }
 
 }  // namespace
+
+// A path the figures can draw: finite numbers, times that never decrease (its validity is the
+// judge's to say: a figure draws invalid paths too).
+void svg_drawing::check_timed_path(const TimedPath& path) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const TimedPoint& p = path[i];
+    const std::string at = "path: point " + std::to_string(i) + ": ";
+    if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y) || !acceptable_magnitude(p.t))
+      throw InputError(at + "not a finite number of magnitude at most 1e150");
+    if (i > 0 && p.t < path[i - 1].t)
+      throw InputError(at + "t = " + shortest(p.t) + " comes before the previous point's " + shortest(path[i - 1].t) +
+                       " (t never decreases)");
+  }
+}
 
 double motion_figure_span(const MotionFigure& f) {
   const double keys = last_key_time(*f.world), arrival = arrival_time(f.path);
@@ -102,11 +123,17 @@ std::string render_motion_at(const MotionFigure& f, double t, std::vector<std::s
   const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
     draw_statics(o, c, page, k);
     draw_movers_at(o, c, *f.world, t, k);
-    if (!robot) return;
-    draw_path(o, c, page.paths.front(), 0, f.style.palette);
-    const Point p = position_at(f.path, t);
-    o << "<circle cx=\"" << num(c.X(p.x)) << "\" cy=\"" << num(c.Y(p.y)) << "\" r=\"" << num(robot_px(f, c)) << "\" fill=\""
-      << k.robot << "\" fill-opacity=\"0.35\" stroke=\"" << k.robot << "\" stroke-width=\"1.2\"/>\n";
+    MarkedScene scene;
+    add_movers_at(scene, *f.world, t);
+    if (robot) {
+      draw_path(o, c, page.paths.front(), 0, f.style.palette);
+      const Point p = position_at(f.path, t);
+      o << "<circle cx=\"" << num(c.X(p.x)) << "\" cy=\"" << num(c.Y(p.y)) << "\" r=\"" << num(robot_px(f, c)) << "\" fill=\""
+        << k.robot << "\" fill-opacity=\"0.35\" stroke=\"" << k.robot << "\" stroke-width=\"1.2\"/>\n";
+      add_robot_at(scene, f, c, t);
+      add_path(scene, f, k);
+    }
+    draw_motion_marks(o, c, page, k, scene, warnings);
   };
   return render_page(page, legend_of(f, own), plot, warnings);
 }
@@ -148,7 +175,14 @@ std::string render_motion_instants(const MotionFigure& f, int instants, std::vec
   const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
     draw_statics(o, c, page, k);
     draw_trace(o, c, f, k);
-    for (std::size_t i = 0; i < times.size(); ++i) draw_instant(o, c, f, times[i], i);
+    MarkedScene scene;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      draw_instant(o, c, f, times[i], i);
+      add_movers_at(scene, *f.world, times[i]);
+      add_robot_at(scene, f, c, times[i]);
+    }
+    add_path(scene, f, k);
+    draw_motion_marks(o, c, page, k, scene, warnings);
   };
   return render_page(page, legend_of(f, own), plot, warnings);
 }
@@ -221,46 +255,72 @@ void animate_robot(std::ostringstream& o, const Canvas& c, const MotionFigure& f
     << "\" fill=\"" << k.robot << "\" fill-opacity=\"0.35\" stroke=\"" << k.robot << "\" stroke-width=\"1.2\"/>\n</g>\n";
 }
 
-// The clock in the plot's top left corner: one text per tick (0.1 s, or coarser so that there
-// are at most about 200), each visible from its time to the next.
-void draw_clock(std::ostringstream& o, const Canvas& c, const Timing& tm) {
-  const double step = tm.span >= 2 ? std::max(0.1, nice_step(tm.span, 200)) : tm.span > 0 ? nice_step(tm.span, 20) : 1;
-  const int decimals = static_cast<int>(std::max(0.0, -std::floor(std::log10(step) + 1e-9)));
-  const int ticks = static_cast<int>(std::floor(tm.span / step + 1e-9)) + 1;
-  const std::string widest = "t = " + fixed_label((ticks - 1) * step, decimals) + " s";
-  const double x = c.left() + 4, y = c.top() + 4;
-  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLabelFont) << "\" fill=\"#000000\">\n<rect x=\"" << num(x)
-    << "\" y=\"" << num(y) << "\" width=\"" << num(fit_width(widest, kLabelFont) + 8) << "\" height=\"" << num(kLabelFont + 6)
-    << "\" fill=\"#ffffff\" fill-opacity=\"0.8\"/>\n";
+// The clock, in the legend (over nothing drawn): one text per tick (0.1 s, or coarser so that
+// there are at most about 200), each visible from its time to the next.
+struct Clock {
+  explicit Clock(const Timing& timing)
+      : tm(timing),
+        step(tm.span >= 2 ? std::max(0.1, nice_step(tm.span, 200)) : tm.span > 0 ? nice_step(tm.span, 20) : 1),
+        decimals(static_cast<int>(std::max(0.0, -std::floor(std::log10(step) + 1e-9)))),
+        ticks(static_cast<int>(std::floor(tm.span / step + 1e-9)) + 1) {}
+  std::string label(int j) const { return "t = " + fixed_label(j * step, decimals) + " s"; }
+  std::string widest() const { return label(ticks - 1); }
+  void draw(std::ostringstream& o, double x, double baseline, double font) const;
+  const Timing& tm;
+  double step;
+  int decimals, ticks;
+};
+
+void Clock::draw(std::ostringstream& o, double x, double baseline, double font) const {
+  o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(font) << "\" fill=\"#000000\">\n";
   for (int j = 0; j < ticks; ++j) {
     const std::string from = key_time(tm.at(j * step)), to = j + 1 < ticks ? key_time(tm.at((j + 1) * step)) : "1";
     const bool first = j == 0, last = j + 1 == ticks;
     const std::string values = first && last ? "visible;visible" : first ? "visible;hidden" : last ? "hidden;visible" : "hidden;visible;hidden";
     const std::string times = first ? "0;" + to : last ? "0;" + from : "0;" + from + ";" + to;
-    o << "<text x=\"" << num(x + 4) << "\" y=\"" << num(y + 2 + kLabelFont) << "\" visibility=\"" << (first ? "visible" : "hidden")
-      << "\">t = " << fixed_label(j * step, decimals) << " s<animate attributeName=\"visibility\" values=\"" << values
+    o << "<text x=\"" << num(x) << "\" y=\"" << num(baseline) << "\" visibility=\"" << (first ? "visible" : "hidden")
+      << "\">" << label(j) << "<animate attributeName=\"visibility\" values=\"" << values
       << "\" keyTimes=\"" << times << "\" calcMode=\"discrete\" dur=\"" << tm.dur() << "\" repeatCount=\"indefinite\"/></text>\n";
   }
   o << "</g>\n";
+}
+
+// The animation's plot: the statics, the path faint, the courses and their labels (placed to
+// cover nothing in the frame a viewer without animation shows: t = 0), the movers and the robot.
+PageDrawing plot_of_animation(const MotionFigure& f, const Figure& page, const Timing& tm, std::vector<std::string>* warnings) {
+  return [&f, &page, tm, warnings](std::ostringstream& o, const Canvas& c) {
+    const Colours& k = colours(f.style.palette);
+    draw_statics(o, c, page, k);
+    draw_trace(o, c, f, k);
+    MarkedScene scene;
+    add_movers_at(scene, *f.world, 0);
+    add_robot_at(scene, f, c, 0);
+    add_path(scene, f, k);
+    draw_motion_marks(o, c, page, k, scene, warnings);
+    animate_movers(o, c, *f.world, tm, k);
+    animate_robot(o, c, f, tm, k);
+  };
+}
+
+LegendTextDrawing clock_drawing(const Clock& clock) {
+  return [&clock](std::ostringstream& o, double x, double baseline, double font) { clock.draw(o, x, baseline, font); };
 }
 
 }  // namespace
 
 std::string render_motion_animation(const MotionFigure& f, std::vector<std::string>* warnings) {
   const Figure page = page_of(f);
-  const Colours& k = colours(f.style.palette);
   const Timing tm(motion_figure_span(f));
-  std::vector<LegendEntry> own;
+  const Clock clock(tm);
+  std::vector<LegendEntry> own{{LegendEntry::clock, clock.widest()}};
+  if (!f.style.legend) {  // the clock is the legend: nothing else
+    Figure bare = page;
+    bare.style.legend = true;
+    return render_page(bare, own, plot_of_animation(f, page, tm, warnings), warnings, nullptr, clock_drawing(clock));
+  }
   if (f.world->has_motion()) own.push_back({LegendEntry::mover, "moving obstacle"});
   if (!f.path.empty()) own.push_back({LegendEntry::trace, path_text(f)}), own.push_back({LegendEntry::robot_at, "robot"});
-  const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
-    draw_statics(o, c, page, k);
-    draw_trace(o, c, f, k);
-    animate_movers(o, c, *f.world, tm, k);
-    animate_robot(o, c, f, tm, k);
-  };
-  const PageDrawing clock = [&](std::ostringstream& o, const Canvas& c) { draw_clock(o, c, tm); };
-  return render_page(page, legend_of(f, own), plot, warnings, clock);
+  return render_page(page, legend_of(f, own), plot_of_animation(f, page, tm, warnings), warnings, nullptr, clock_drawing(clock));
 }
 
 }  // namespace psoplan

@@ -1,5 +1,6 @@
 #include "psoplan/figures/svg.h"
 
+#include "motion_marks.h"
 #include "svg_drawing.h"
 
 namespace psoplan {
@@ -102,22 +103,34 @@ void legend_swatch(std::ostringstream& o, const LegendEntry& e, double x, double
       o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5\" fill=\"none\" stroke=\"" << k.robot
         << "\" stroke-width=\"1\"/>\n";
       break;
+    case LegendEntry::course:
+      o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + kSwatch) << "\" y2=\"" << num(y) << "\" stroke=\""
+        << k.obstacle << "\" stroke-width=\"1\" stroke-dasharray=\"4 2\"/>\n<circle cx=\"" << num(x + 2) << "\" cy=\"" << num(y)
+        << "\" r=\"2\" fill=\"" << k.obstacle << "\"/>\n<circle cx=\"" << num(x + kSwatch - 2) << "\" cy=\"" << num(y) << "\" r=\"2\" fill=\""
+        << k.obstacle << "\"/>\n";
+      break;
+    case LegendEntry::clock:  // a dial with two hands
+      o << "<circle cx=\"" << num(mid) << "\" cy=\"" << num(y) << "\" r=\"5.5\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n"
+        << "<path d=\"M" << num(mid) << " " << num(y - 4) << " L" << num(mid) << " " << num(y) << " L" << num(mid + 3) << " " << num(y)
+        << "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
+      break;
   }
 }
 
 void draw_legend(std::ostringstream& o, const std::vector<LegendEntry>& entries, const std::vector<PlacedEntry>& placed,
-                 double font, Palette palette) {
+                 double font, Palette palette, const LegendTextDrawing& clock) {
   o << "<g font-family=\"" << kFontFamily << "\" font-size=\"" << num(font) << "\" fill=\"#000000\">\n";
   for (const PlacedEntry& p : placed) {
     const double x = p.x, y = p.y;
     legend_swatch(o, entries[p.index], x, y, palette);
     const std::string size = p.text.font != font ? " font-size=\"" + num(p.text.font) + "\"" : std::string();
-    o << text_lines_svg(p.text, x + kSwatch + kSwatchGap, y + 0.35 * p.text.font, "", size);
+    if (entries[p.index].kind == LegendEntry::clock && clock) clock(o, x + kSwatch + kSwatchGap, y + 0.35 * p.text.font, p.text.font);
+    else o << text_lines_svg(p.text, x + kSwatch + kSwatchGap, y + 0.35 * p.text.font, "", size);
   }
   o << "</g>\n";
 }
 
-std::vector<LegendEntry> legend_entries(const Figure& f) {
+std::vector<LegendEntry> legend_entries(const Figure& f, const std::vector<TimedPath>& times) {
   const Scene s = scene_of(f);
   std::vector<LegendEntry> e;
   if (!s.obstacles.empty()) e.push_back({LegendEntry::obstacle, "obstacle"});
@@ -130,9 +143,11 @@ std::vector<LegendEntry> legend_entries(const Figure& f) {
     const FigurePath& p = f.paths[i];
     std::string text = p.label.empty() ? "path" : p.label;
     const double length = p.length ? *p.length : p.curve.empty() ? path_length(p.points) : curve_length(p.curve);
-    if (!p.points.empty() || !p.curve.empty()) text += ", length " + length_text(length);
+    if (i < times.size() && !times[i].empty()) text += ", arrival " + length_text(arrival_time(times[i])) + " s";
+    else if (!p.points.empty() || !p.curve.empty()) text += ", length " + length_text(length);
     e.push_back({LegendEntry::path, text, i});
   }
+  if (f.world->has_motion()) e.push_back({LegendEntry::course, "course of a moving obstacle, key times"});
   if (s.start) e.push_back({LegendEntry::start, "start (SP)"});
   if (s.goal) e.push_back({LegendEntry::goal, "goal (GP)"});
   if (s.start && s.robot_radius && *s.robot_radius > 0) e.push_back({LegendEntry::robot, "robot disk"});
@@ -410,20 +425,20 @@ double widest_label(const std::vector<Tick>& ticks, double font) {
   return w;
 }
 
-// "SP" / "GP" beside its marker: above right, or mirrored where that would leave the plot.
 void endpoint_label(std::ostringstream& o, const Canvas& c, Point p, const char* text) {
-  const double x = c.X(p.x), y = c.Y(p.y), w = fit_width(text, kLabelFont, true);
-  const bool left = x + 7 + w > c.left() + c.width(), down = y - 7 - kLabelFont < c.top();
-  o << "<text x=\"" << num(left ? x - 7 : x + 7) << "\" y=\"" << num(down ? y + 7 + kLabelFont : y - 7) << "\""
-    << (left ? " text-anchor=\"end\"" : "") << " font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLabelFont)
-    << "\" font-weight=\"bold\">" << text << "</text>\n";
+  const EndpointLabel l = endpoint_label_at(c, p, text);
+  o << "<text x=\"" << num(l.x) << "\" y=\"" << num(l.baseline) << "\"" << (l.end_anchor ? " text-anchor=\"end\"" : "")
+    << " font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLabelFont) << "\" font-weight=\"bold\">" << text << "</text>\n";
 }
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 }  // namespace
 
-std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
+std::string render_svg(const Figure& f, const std::vector<TimedPath>& times, std::vector<std::string>* warnings) {
+  if (times.size() > f.paths.size())
+    throw InputError("figure: " + std::to_string(times.size()) + " timed paths for " + std::to_string(f.paths.size()) + " paths");
+  for (const TimedPath& t : times) check_timed_path(t);
   const Scene s = scene_of(f);
   const Colours& k = colours(f.style.palette);
   const bool moving = f.world->has_motion();
@@ -431,11 +446,46 @@ std::string render_svg(const Figure& f, std::vector<std::string>* warnings) {
     draw_world(o, c, s, f.cspace, f.grid, k);
     if (moving) draw_movers_at(o, c, *f.world, 0, k);
     for (std::size_t i = 0; i < f.paths.size(); ++i) draw_path(o, c, f.paths[i], i, f.style.palette);
-    if (s.start && s.robot_radius && *s.robot_radius > 0)
+    const bool disk = s.start && s.robot_radius && *s.robot_radius > 0;
+    if (disk)
       o << "<circle cx=\"" << num(c.X(s.start->x)) << "\" cy=\"" << num(c.Y(s.start->y)) << "\" r=\""
         << num(*s.robot_radius * c.scale()) << "\" fill=\"none\" stroke=\"" << k.robot << "\" stroke-width=\"1\"/>\n";
+    if (!moving) return;
+    MarkedScene scene;  // the movers at t = 0, the paths and the robot disk: the labels avoid them
+    for (const MovingObstacle& m : f.world->moving_obstacles()) scene.shapes.push_back(translated(m.shape, offset_at(m.motion, 0)));
+    for (std::size_t i = 0; i < f.paths.size(); ++i) {
+      scene.lines.push_back(drawn_points(f.paths[i]));
+      if (i < times.size() && !times[i].empty()) scene.timed.push_back({&times[i], path_style(f.style.palette, i).colour});
+    }
+    if (disk) scene.add_disk(*s.start, *s.robot_radius);
+    draw_motion_marks(o, c, f, k, scene, warnings);
   };
-  return render_page(f, legend_entries(f), plot, warnings);
+  return render_page(f, legend_entries(f, times), plot, warnings);
+}
+
+std::string render_svg(const Figure& f, std::vector<std::string>* warnings) { return render_svg(f, {}, warnings); }
+
+Figure plan_figure(const World& world, const Query& query, const std::string& name, const Solution& sol, const FigureStyle& style) {
+  const bool valid = sol.validation && sol.validation->valid;
+  const bool timed = world.has_motion() && valid && !sol.timed_path.empty();  // (plan_figure_times' test)
+  const std::string outcome = !valid ? "no path"
+                              : timed ? "arrival " + length_text(arrival_time(sol.timed_path)) + " s (moving obstacles at t = 0)"
+                                      : "length " + length_text(sol.validation->length);
+  Figure f{&world, query.start, query.goal, &world.cspace(), nullptr, name + " \xE2\x80\x94 " + sol.planner + " planner, " + outcome,
+           {}, style};
+  if (!valid) return f;
+  FigurePath path;
+  path.label = sol.planner;
+  path.points = sol.path;
+  if (!sol.curve.empty()) path.curve = sol.curve;
+  path.length = sol.validation->length;
+  f.paths.push_back(std::move(path));
+  return f;
+}
+
+std::vector<TimedPath> plan_figure_times(const Figure& f, const Solution& sol) {
+  if (f.paths.empty() || !f.world->has_motion() || sol.timed_path.empty()) return {};
+  return {sol.timed_path};
 }
 
 }  // namespace psoplan
@@ -444,7 +494,7 @@ namespace psoplan::svg_drawing {
 
 // (Was render_svg's body: the path figures' bytes are as they were.)
 std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries, const PageDrawing& plot,
-                        std::vector<std::string>* warnings, const PageDrawing& over) {
+                        std::vector<std::string>* warnings, const PageDrawing& over, const LegendTextDrawing& clock) {
   const Scene s = scene_of(f);
   const Palette palette = f.style.palette;
   const Colours& k = colours(palette);
@@ -492,7 +542,7 @@ std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries
   if (f.style.legend) {
     std::vector<PlacedEntry> placed = l.legend.entries;
     for (PlacedEntry& e : placed) e.x += l.legend_left, e.y += l.legend_top;
-    draw_legend(o, entries, placed, l.legend.font, palette);
+    draw_legend(o, entries, placed, l.legend.font, palette, clock);
   }
   if (over) over(o, c);
   o << "</svg>\n";

@@ -213,6 +213,19 @@ std::string text_lines_svg(const FittedText& t, double x, double y, const char* 
   return o;
 }
 
+PageRect text_box(const std::string& text, double x, double baseline, double font, bool end_anchor, bool bold) {
+  const double w = fit_width(text, font, bold);
+  return {end_anchor ? x - w : x, baseline - 0.8 * font, end_anchor ? x : x + w, baseline + 0.25 * font};
+}
+
+EndpointLabel endpoint_label_at(const Canvas& c, Point p, const char* text) {
+  const double x = c.X(p.x), y = c.Y(p.y), w = fit_width(text, kLabelFont, true);
+  const bool left = x + 7 + w > c.left() + c.width(), down = y - 7 - kLabelFont < c.top();
+  EndpointLabel l{left ? x - 7 : x + 7, down ? y + 7 + kLabelFont : y - 7, left, {}};
+  l.box = text_box(text, l.x, l.baseline, kLabelFont, left, true);
+  return l;
+}
+
 std::vector<std::vector<std::size_t>> legend_rows(const std::vector<LegendEntry>& entries, double width) {
   std::vector<std::vector<std::size_t>> rows;
   double x = 0;
@@ -279,7 +292,15 @@ Box world_box(const Figure& f) {
     const double m = std::max({0.08 * std::max(b.xmax - b.xmin, b.ymax - b.ymin), 3 * r, 1e-9});
     return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
   }
-  if (s.bounds) return *s.bounds;
+  if (s.bounds && !f.world->has_motion()) return *s.bounds;
+  if (s.bounds) {  // the bounds, grown to hold each mover at each of its keys when one leaves them
+    Box b = *s.bounds;
+    for (const MovingObstacle& m : f.world->moving_obstacles())
+      for (const MotionKey& key : m.motion) extend(b, translated(m.shape, {key.dx, key.dy}));
+    if (b.xmin == s.bounds->xmin && b.ymin == s.bounds->ymin && b.xmax == s.bounds->xmax && b.ymax == s.bounds->ymax) return b;
+    const double m = 0.05 * std::max({b.xmax - b.xmin, b.ymax - b.ymin});
+    return {b.xmin - m, b.ymin - m, b.xmax + m, b.ymax + m};
+  }
   Point seed = s.start ? *s.start : Point{0, 0};
   Box b{seed.x, seed.y, seed.x, seed.y};
   if (s.goal) extend(b, *s.goal);

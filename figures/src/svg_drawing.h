@@ -164,8 +164,10 @@ std::string text_lines_svg(const FittedText& t, double x, double y, const char* 
 
 struct LegendEntry {
   // mover: a moving obstacle; instant: an instant's outline (path_index: which instant, its
-  // path_style); robot_at: the robot disk at a time; trace: a timed path, drawn faint
-  enum Kind { obstacle, cspace, path, start, goal, robot, mover, instant, robot_at, trace } kind;
+  // path_style); robot_at: the robot disk at a time; trace: a timed path, drawn faint; course: a
+  // moving obstacle's course with its key times; clock: the animation's clock (its text the
+  // widest it shows, drawn by render_page's `clock`)
+  enum Kind { obstacle, cspace, path, start, goal, robot, mover, instant, robot_at, trace, course, clock } kind;
   std::string text;
   std::size_t path_index = 0;
 };
@@ -198,7 +200,8 @@ Scene scene_of(const F& f) {
   return {w.obstacles(), f.start, f.goal, w.robot_radius(), w.options().bounds, w.source()};
 }
 
-// The world window: the bounds, or everything drawn plus a 5 % margin; with crop, the paths
+// The world window: the bounds, or everything drawn plus a 5 % margin (on a world with moving
+// obstacles, the bounds grown to hold each mover at each of its keys, when one leaves them); with crop, the paths
 // (and start and goal) plus a margin of 8 % of their extent, at least three robot radii.
 Box world_box(const Figure& f);
 
@@ -278,13 +281,38 @@ inline void draw_world(std::ostringstream& o, const Canvas& c, const Scene& s, c
   for (const Obstacle& ob : s.obstacles) o << obstacle_svg(c, ob, paint);
 }
 
+// A rectangle on the page, in px (y down).
+struct PageRect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PageRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+// The box a <text> covers: baseline y, anchored at x (its start, or its end), fit_width wide, from
+// 0.8 font above the baseline (DejaVu's ascent is 0.76 em) to 0.25 below (its descent: 0.24).
+PageRect text_box(const std::string& text, double x, double baseline, double font, bool end_anchor, bool bold = false);
+
+// "SP" / "GP" beside its marker at p: above right, or mirrored where that would leave the plot.
+struct EndpointLabel {
+  double x, baseline;
+  bool end_anchor;
+  PageRect box;
+};
+EndpointLabel endpoint_label_at(const Canvas& c, Point p, const char* text);
+
 // What a page draws in its plot (clipped to it) or over it (after the frame and the axes).
 using PageDrawing = std::function<void(std::ostringstream&, const Canvas&)>;
+// What stands in a legend entry's text place (the clock): drawn from x, on the baseline, at font.
+using LegendTextDrawing = std::function<void(std::ostringstream&, double x, double baseline, double font)>;
 // The path figure's page (render_svg's): the title, the plot drawn by `plot` inside the clip,
-// the endpoints with their labels, the frame, the axes, the legend of `entries`, then `over`.
-// The window and layout are the figure's (world_box, its paths and style).
+// the endpoints with their labels, the frame, the axes, the legend of `entries` (a clock entry's
+// text drawn by `clock`), then `over`. The window and layout are the figure's (world_box, its
+// paths and style).
 std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries, const PageDrawing& plot,
-                        std::vector<std::string>* warnings, const PageDrawing& over = nullptr);
+                        std::vector<std::string>* warnings, const PageDrawing& over = nullptr,
+                        const LegendTextDrawing& clock = nullptr);
+
+// A timed path the figures can draw: finite numbers, times that never decrease (its validity is
+// the judge's to say: a figure draws invalid paths too); InputError naming the point otherwise.
+void check_timed_path(const TimedPath& path);
 
 // The figure's moving obstacles (if any) where they are at time t, filled in the mover colour.
 void draw_movers_at(std::ostringstream& o, const Canvas& c, const World& w, double t, const Colours& k);

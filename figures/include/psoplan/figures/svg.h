@@ -9,6 +9,7 @@
 #include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/world.h"
 #include "psoplan/planner/grid_lines.h"
+#include "psoplan/planner/solve.h"
 #include "psoplan/planner/swarm_trace.h"
 
 namespace psoplan {
@@ -58,13 +59,31 @@ struct Figure {
   FigureStyle style;
 };
 
-// (On a world with moving obstacles, render_svg draws them where they are at t = 0, as the
-// robot disk at the start: the figure of render_motion_at at t = 0 with the figure's paths.)
+// (On a world with moving obstacles, render_svg draws them filled where they are at t = 0, as the
+// robot disk at the start, and each one's course: its box centre's track through its keys, each
+// key's time beside it; a timed path's stops carry their times too, so that a path drawn across a
+// mover's place at t = 0 shows when each is where. The labels cover no obstacle, line or other
+// label: one that finds no room is left out, and a warning says how many were.)
 
 // Text that does not fit wraps (a title or a legend entry onto two lines) and shrinks, down to
 // 6 pt; what still does not fit is cut with "...", and each render_* function says so in `warnings`
 // when given (also: overlapping tick labels, a plot too small to read, a swarm that never ran).
 std::string render_svg(const Figure& figure, std::vector<std::string>* warnings = nullptr);
+// The figure of timed paths: times[i] is paths[i]'s timed path (its points are the path's places;
+// an empty one: an untimed path). A timed path's legend entry gives its arrival, not its length,
+// and on a world with moving obstacles its stops are labelled with their times.
+std::string render_svg(const Figure& figure, const std::vector<TimedPath>& times, std::vector<std::string>* warnings = nullptr);
+
+// The path figure of one plan, as `plan --svg` and `batch --svg` draw it: the world, the
+// endpoints, the C-space and the exactly valid path (its curve when the solution kept one),
+// titled "<name> — <planner> planner, length L"; on a world with moving obstacles the timed path,
+// titled by its arrival: "..., arrival T s (moving obstacles at t = 0)"; "no path" without a
+// valid one. The figure points into `world` and `sol`: it draws while they live. Draw it with
+// render_svg(figure, plan_figure_times(figure, sol)).
+Figure plan_figure(const World& world, const Query& query, const std::string& name, const Solution& sol,
+                   const FigureStyle& style = {});
+// The times of plan_figure's path: the timed path on a world with moving obstacles, else none.
+std::vector<TimedPath> plan_figure_times(const Figure& figure, const Solution& sol);
 
 // Best cost per iteration of one or more runs (NaN: no feasible particle yet): each run a thin
 // line, their median bold; the optimum, when known, a dashed reference line.
@@ -98,9 +117,11 @@ std::string render_swarm_strip(const SwarmFigure& figure, std::vector<std::strin
 
 // Figures of a world whose obstacles move (World::moving_obstacles, issue 24), in the path
 // figure's page (title, axes, legend): the static obstacles as in render_svg, the moving ones in
-// their own colour, and the robot's timed path when given. The window holds every moving
-// obstacle at each of its motion's keys (unless the world has bounds), so the three figures of
-// one scene share it.
+// their own colour, each one's course (its box centre through its keys, each key's time beside
+// it), and the robot's timed path when given, its stops labelled with their times. The window
+// holds every moving obstacle at each of its motion's keys (the bounds, when the world has them,
+// grown to hold them), so the three figures of one scene share it. The labels and the
+// animation's clock (in the legend) cover no obstacle, line or other label.
 struct MotionFigure {
   const World* world = nullptr;
   std::optional<Point> start, goal;
