@@ -1,9 +1,12 @@
 // Figures of moving scenes: the animation's tracks are the motions' keys and the path's points
 // (held before and after, at key times in [0, 1] that never decrease), the clock, the instants'
 // outlines where the motions put them, the scene at one time, valid SVG 1.1, and the static path
-// figure of a world without motion as it was.
+// figure of a world without motion as it was. Issue 32 (18): each mover's course with its key
+// times, a timed plan's path figure titled by arrival, labels and the clock over nothing drawn,
+// the window holding every mover at every key beyond the bounds.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -103,6 +106,90 @@ double scale_from(const std::string& svg, const std::string& paint, double radiu
   const std::vector<std::string> r = all(svg, "<circle [^>]*r=\"([0-9.]+)\" " + paint, 1);
   REQUIRE(!r.empty());
   return std::stod(r.front()) / radius;
+}
+
+// ---- issue 32 (18): courses, labels, the clock, the window ----
+
+// The plot's rectangle (its clip path), in px.
+svg_drawing::PageRect plot_rect(const std::string& svg) {
+  std::smatch m;
+  REQUIRE(std::regex_search(svg, m, std::regex("<clipPath id=\"plot\"><rect x=\"([^\"]*)\" y=\"([^\"]*)\" width=\"([^\"]*)\" "
+                                               "height=\"([^\"]*)\"")));
+  const double x = std::stod(m[1]), y = std::stod(m[2]);
+  return {x, y, x + std::stod(m[3]), y + std::stod(m[4])};
+}
+
+// A text of the plot: its content and the box it covers (svg_drawing::text_box, the figures'
+// measure of text).
+struct PlacedText {
+  std::string text;
+  svg_drawing::PageRect box;
+};
+
+// The time labels (class="time-label") and the endpoints' labels (SP, GP: bold), in px.
+std::vector<PlacedText> plot_labels(const std::string& svg) {
+  std::vector<PlacedText> out;
+  const std::regex text("<text ([^>]*)>([^<]*)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text); it != std::sregex_iterator(); ++it) {
+    const std::string attributes = " " + (*it)[1].str(), content = (*it)[2].str();
+    const bool time = attributes.find("class=\"time-label\"") != std::string::npos;
+    const bool endpoint = attributes.find("font-weight=\"bold\"") != std::string::npos;
+    if (!time && !endpoint) continue;
+    auto attribute = [&](const std::string& name) {
+      std::smatch m;
+      REQUIRE(std::regex_search(attributes, m, std::regex(" " + name + "=\"([^\"]*)\"")));
+      return m[1].str();
+    };
+    const bool end = attributes.find("text-anchor=\"end\"") != std::string::npos;
+    out.push_back({content, svg_drawing::text_box(content, std::stod(attribute("x")), std::stod(attribute("y")),
+                                                  std::stod(attribute("font-size")), end, endpoint)});
+  }
+  return out;
+}
+
+std::vector<std::string> time_labels(const std::string& svg) { return all(svg, "class=\"time-label\"[^>]*>([^<]*)<", 1); }
+
+// World to page, read off the figure: the start marker's place (a circle) and the goal's (a
+// square), the first of each (the legend's come later); start and goal on one horizontal line.
+struct PageMap {
+  Point start_px, start;
+  double scale;
+  Point at(Point p) const { return {start_px.x + (p.x - start.x) * scale, start_px.y - (p.y - start.y) * scale}; }
+};
+PageMap page_map(const std::string& svg, Point start, Point goal) {
+  const std::vector<std::string> sp = all(svg, "<circle cx=\"[^\"]*\" cy=\"[^\"]*\" r=\"4.50\" fill=\"#e69f00\"");
+  const std::vector<std::string> gp = all(svg, "<rect x=\"[^\"]*\" y=\"[^\"]*\" width=\"9.00\" height=\"9.00\" fill=\"#56b4e9\"");
+  REQUIRE(!sp.empty());
+  REQUIRE(!gp.empty());
+  const std::vector<double> a = numbers(sp.front()), b = numbers(gp.front());
+  REQUIRE(start.y == goal.y);
+  return {{a[0], a[1]}, start, (b[0] + 4.5 - a[0]) / (goal.x - start.x)};
+}
+
+// Does the box meet the shape (a circle, or a polygon's outer ring: these tests' are boxes)?
+bool meets(const svg_drawing::PageRect& r, const Obstacle& shape, const PageMap& m) {
+  if (shape.kind == Obstacle::Kind::circle) {
+    const Point c = m.at(shape.circle.center);
+    const double dx = std::clamp(c.x, r.x0, r.x1) - c.x, dy = std::clamp(c.y, r.y0, r.y1) - c.y;
+    return std::hypot(dx, dy) < shape.circle.radius * m.scale;
+  }
+  Box b{HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  extend(b, shape);
+  const Point lo = m.at({b.xmin, b.ymax}), hi = m.at({b.xmax, b.ymin});
+  return r.overlaps({lo.x, lo.y, hi.x, hi.y});
+}
+
+// A crowded scene: a static circle and box, a circle mover that crosses, holds and turns, a box
+// whose keys lie 0.3 apart (their labels cannot all sit beside them), a small circle close by.
+World crowded_world() {
+  WorldOptions o;
+  o.robot_radius = 0.4;
+  o.robot_speed = 1;
+  std::vector<MovingObstacle> movers{
+      {circle_obstacle(1, 8, 0.5), {{0, 0, 0}, {4, 6, 0}, {6, 6, 0}, {9, 6, -6}}, "obstacles[2]"},
+      {square_obstacle(8, 8, 9, 9), {{0, 0, 0}, {1, 0, -0.3}, {2, 0, -0.6}, {3, 0, -0.9}, {4, 0, -1.2}}, "obstacles[3]"},
+      {circle_obstacle(4.5, 1, 0.3), {{0, 0, 0}, {5, 0.2, 0}}, "obstacles[4]"}};
+  return World({circle_obstacle(5, 5, 1), square_obstacle(2, 2, 3, 3)}, o, {}, "crowded", std::move(movers));
 }
 
 }  // namespace
@@ -287,6 +374,184 @@ TEST_CASE("the path figure of a world with moving obstacles draws them at t = 0,
   const std::string plain = render_svg({&still, Point{0, 0}, Point{10, 0}, nullptr, nullptr, "t0", {}, {}});
   REQUIRE(plain.find("moving obstacle") == std::string::npos);
   REQUIRE(plain.find("#cc79a7") == std::string::npos);
+}
+
+TEST_CASE("each moving obstacle's course is drawn through its keys with their times, and a timed path's stops with theirs") {
+  const World w = crossing_world();
+  const MotionFigure f = figure_of(w);
+  const Figure path_figure{&w, Point{0, 0}, Point{10, 0}, nullptr, nullptr, "t0", {{"sipp", timed_points(kPath), {}, {}, false}}, {}};
+  const std::pair<const char*, std::string> figures[] = {{"at 4", render_motion_at(f, 4)},
+                                                         {"instants", render_motion_instants(f, 5)},
+                                                         {"animation", render_motion_animation(f)},
+                                                         {"path figure", render_svg(path_figure, {kPath})}};
+  for (const auto& [name, svg] : figures) {
+    INFO(name);
+    // the courses: the circle's centre from (5, -3) at t = 2 to (5, 3) at 6; the box's centre
+    // (7.5, -3.5) up to (7.5, -1.5) by t = 3, held there to t = 8 (a key at one place: one stop)
+    const std::vector<std::string> courses = all(svg, "<polyline [^>]*stroke-dasharray=\"4 2\" points=\"([^\"]*)\"", 1);
+    REQUIRE(courses.size() == 2);
+    const PageMap m = page_map(svg, {0, 0}, {10, 0});
+    const std::vector<double> circle = numbers(courses[0]), box = numbers(courses[1]);
+    REQUIRE(circle.size() == 4);
+    REQUIRE(box.size() == 6);
+    const std::pair<std::vector<double>, std::vector<Point>> want[] = {{circle, {{5, -3}, {5, 3}}},
+                                                                       {box, {{7.5, -3.5}, {7.5, -1.5}, {7.5, -1.5}}}};
+    for (const auto& [drawn, points] : want)
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        REQUIRE(drawn[2 * i] == near(m.at(points[i]).x));
+        REQUIRE(drawn[2 * i + 1] == near(m.at(points[i]).y));
+      }
+    // every stop's time, the movers' and the path's (its wait at the start, its arrival)
+    std::vector<std::string> labels = time_labels(svg);
+    std::sort(labels.begin(), labels.end());
+    REQUIRE(labels == std::vector<std::string>{"0 s", "0\xE2\x80\x93" "1.5 s", "11.5 s", "2 s", "3\xE2\x80\x93" "8 s", "6 s"});
+    REQUIRE(svg.find(">course of a moving obstacle, key times<") != std::string::npos);
+    require_valid_svg(svg, "courses");
+  }
+  // a static world has no course
+  WorldOptions o;
+  o.robot_radius = 0.5;
+  const World still({square_obstacle(2, 2, 3, 3)}, o, {}, "still");
+  const std::string plain = render_svg({&still, Point{0, 0}, Point{10, 0}, nullptr, nullptr, "t0", {}, {}});
+  REQUIRE(plain.find("time-label") == std::string::npos);
+  REQUIRE(plain.find("course") == std::string::npos);
+}
+
+TEST_CASE("a timed plan's path figure is titled by its arrival, says it shows t = 0, and labels the path's stops") {
+  const World w = crossing_world();
+  SolveOptions options;
+  options.planner = "sipp";
+  const Query q{{0, 0}, {10, 0}};
+  const Solution sol = solve(w, q, options);
+  REQUIRE(sol.ok());
+  const Figure f = plan_figure(w, q, "crossing", sol);
+  const std::string arrival = svg_drawing::length_text(*sol.arrival_time);
+  REQUIRE(f.title == "crossing \xE2\x80\x94 sipp planner, arrival " + arrival + " s (moving obstacles at t = 0)");
+  const std::vector<TimedPath> times = plan_figure_times(f, sol);
+  REQUIRE(times.size() == 1);
+  REQUIRE(times[0].size() == sol.timed_path.size());
+  REQUIRE(times[0].back().t == sol.timed_path.back().t);
+  const std::string svg = render_svg(f, plan_figure_times(f, sol));
+  REQUIRE(svg.find(">sipp, arrival " + arrival + " s<") != std::string::npos);
+  REQUIRE(svg.find("length") == std::string::npos);
+  REQUIRE(svg.find(">moving obstacle, at t = 0<") != std::string::npos);
+  const std::vector<std::string> labels = time_labels(svg);
+  REQUIRE(sol.timed_path[1].p() == sol.timed_path[0].p());  // sipp waits at the start: its stop says until when
+  char wait[64];
+  std::snprintf(wait, sizeof wait, "0\xE2\x80\x93%.4g s", sol.timed_path[1].t);
+  REQUIRE(std::find(labels.begin(), labels.end(), std::string(wait)) != labels.end());
+  require_valid_svg(svg, "plan_figure");
+  // a static plan keeps its length
+  WorldOptions o;
+  o.robot_radius = 0.5;
+  const World still({square_obstacle(2, 2, 3, 3)}, o, {}, "still");
+  options.planner = "visibility";
+  const Solution plain = solve(still, q, options);
+  const Figure g = plan_figure(still, q, "still", plain);
+  REQUIRE(g.title == "still \xE2\x80\x94 visibility planner, length " + svg_drawing::length_text(plain.validation->length));
+  REQUIRE(plan_figure_times(g, plain).empty());
+}
+
+TEST_CASE("the labels of a crowded moving scene cover no other label, obstacle, mover, robot or path; the clock sits in the legend") {
+  const World w = crowded_world();
+  const TimedPath path{{0, 0, 0}, {0, 0, 1}, {10, 0, 11}};
+  const MotionFigure f = figure_of(w, path);
+  const std::vector<double> instants = motion_instants(motion_instants_span(f), 5);
+  std::vector<std::string> warn_at, warn_instants, warn_animation, warn_path;
+  const Figure path_figure{&w, Point{0, 0}, Point{10, 0}, nullptr, nullptr, "t0", {{"p", timed_points(path), {}, {}, false}}, {}};
+  struct Drawn {
+    const char* name;
+    std::string svg;
+    std::vector<double> times;  // where the figure draws the movers and the robot
+    std::vector<std::string>* warnings;
+  } figures[] = {{"at 3", render_motion_at(f, 3, &warn_at), {3}, &warn_at},
+                 {"instants", render_motion_instants(f, 5, &warn_instants), instants, &warn_instants},
+                 {"animation", render_motion_animation(f, &warn_animation), {0}, &warn_animation},
+                 {"path figure", render_svg(path_figure, {path}, &warn_path), {0}, &warn_path}};
+  for (const Drawn& d : figures) {
+    INFO(d.name);
+    const PageMap m = page_map(d.svg, {0, 0}, {10, 0});
+    const svg_drawing::PageRect plot = plot_rect(d.svg);
+    const std::vector<PlacedText> labels = plot_labels(d.svg);
+    std::vector<Obstacle> shapes = w.obstacles();
+    for (double t : d.times) {
+      for (const MovingObstacle& mover : w.moving_obstacles()) shapes.push_back(translated(mover.shape, offset_at(mover.motion, t)));
+      shapes.push_back(circle_obstacle(position_at(path, t).x, position_at(path, t).y, w.robot_radius()));
+    }
+    const Point a = m.at({0, 0}), b = m.at({10, 0});
+    std::size_t time_labels_drawn = 0;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      INFO(labels[i].text);
+      const svg_drawing::PageRect& r = labels[i].box;
+      REQUIRE((r.x0 >= plot.x0 && r.y0 >= plot.y0 && r.x1 <= plot.x1 && r.y1 <= plot.y1));
+      for (std::size_t j = i + 1; j < labels.size(); ++j) REQUIRE_FALSE(r.overlaps(labels[j].box));
+      if (labels[i].text == "SP" || labels[i].text == "GP") continue;
+      ++time_labels_drawn;
+      for (const Obstacle& shape : shapes) REQUIRE_FALSE(meets(r, shape, m));
+      REQUIRE_FALSE((r.x1 > std::min(a.x, b.x) && r.x0 < std::max(a.x, b.x) && r.y0 < a.y && r.y1 > a.y));  // the path
+    }
+    // 3 + 5 + 2 stops of the courses, 2 of the path: each labelled, or counted in the warning
+    std::size_t unlabelled = 0;
+    for (const std::string& warning : *d.warnings)
+      if (warning.find("not labelled with its time") != std::string::npos) unlabelled = std::stoul(warning);
+    REQUIRE(time_labels_drawn + unlabelled == 12);
+    REQUIRE(time_labels_drawn >= 6);
+  }
+  // the clock: below the plot, in the legend, each of its texts
+  const std::string& animation = figures[2].svg;
+  const svg_drawing::PageRect plot = plot_rect(animation);
+  const std::vector<std::string> clock = all(animation, "<text x=\"([^\"]*)\" y=\"([^\"]*)\" visibility=", 2);
+  REQUIRE(clock.size() > 10);
+  for (const std::string& y : clock) REQUIRE(std::stod(y) - svg_drawing::kLegendFont > plot.y1);
+  // without a legend the clock stays, alone below the plot
+  MotionFigure bare = f;
+  bare.style.legend = false;
+  const std::string no_legend = render_motion_animation(bare);
+  REQUIRE(all(no_legend, "visibility=\"visible\">t = 0 s<").size() == 1);
+  REQUIRE(no_legend.find(">moving obstacle<") == std::string::npos);
+  require_valid_svg(no_legend, "no_legend");
+}
+
+TEST_CASE("the window holds every moving obstacle at every key, the world's bounds grown when one leaves them") {
+  WorldOptions o;
+  o.robot_radius = 0.25;
+  o.robot_speed = 1;
+  o.bounds = Box{-1, -1, 11, 11};
+  // a circle that leaves the bounds: from (5, 5) to (20, 5) by t = 10
+  std::vector<MovingObstacle> movers{{circle_obstacle(5, 5, 0.5), {{0, 0, 0}, {10, 15, 0}}, "obstacles[0]"}};
+  const World w({}, o, {}, "leaving", std::move(movers));
+  MotionFigure f = figure_of(w, {});
+  f.start = Point{0, 5};
+  f.goal = Point{10, 5};
+  const std::string instants = render_motion_instants(f, 3), at_end = render_motion_at(f, 10);
+  for (const std::string* svg : {&instants, &at_end}) {
+    const svg_drawing::PageRect plot = plot_rect(*svg);
+    const std::vector<std::string> circles = all(*svg, "<circle cx=\"([^\"]*)\" cy=\"([^\"]*)\" r=\"([^\"]*)\" fill=\"(none\" stroke=\"#[0-9a-f]*|#cc79a7)\"");
+    REQUIRE(!circles.empty());
+    for (const std::string& c : circles) {
+      const std::vector<double> v = numbers(c);
+      INFO(c);
+      REQUIRE(v[0] + v[2] <= plot.x1);
+      REQUIRE(v[0] - v[2] >= plot.x0);
+    }
+    // the circle at t = 10 is drawn: its centre 15 units right of where it starts
+    const PageMap m = page_map(*svg, {0, 5}, {10, 5});
+    REQUIRE(m.at({20.5, 5}).x <= plot.x1);
+    REQUIRE(m.at({-1, 11}).x >= plot.x0);  // and the bounds are still in the window
+    REQUIRE(m.at({-1, 11}).y >= plot.y0);
+  }
+  // a world whose movers stay inside its bounds is drawn in the bounds, as before
+  WorldOptions inside = o;
+  std::vector<MovingObstacle> stay{{circle_obstacle(5, 5, 0.5), {{0, 0, 0}, {10, 3, 0}}, "obstacles[0]"}};
+  const World kept({}, inside, {}, "kept", std::move(stay));
+  MotionFigure g = figure_of(kept, {});
+  g.start = Point{0, 5};
+  g.goal = Point{10, 5};
+  const std::string svg = render_motion_instants(g, 3);
+  const PageMap m = page_map(svg, {0, 5}, {10, 5});
+  const svg_drawing::PageRect plot = plot_rect(svg);
+  REQUIRE(m.at({-1, 0}).x == near(plot.x0));
+  REQUIRE(m.at({11, 0}).x == near(plot.x1));
 }
 
 }  // namespace psoplan

@@ -179,7 +179,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
   s.arrival_time = arrival_time(s.timed_path);
   if (options.curves)
-    s.curve_note = "a timed path among moving obstacles has no arcs (the planners that take them plan polylines)";
+    s.curve_note = "a timed path among moving obstacles has no curve";  // (Python has said so since issue 24)
   s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
   if (!s.validation->valid && s.status == SolveStatus::ok)
     return refused(s, SolveStatus::internal_error,
