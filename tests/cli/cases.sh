@@ -1049,6 +1049,28 @@ moving_figures)
   done
   grep -q -- "--time" out.txt || fail "render --help lacks --time"
   ;;
+moving_plan_figure)
+  # issue 32 (18): plan --svg of a timed plan says what instant it shows, is titled by its arrival and
+  # labels the movers' courses and the path's stops with their times; batch --svg writes that figure;
+  # --curves, which a timed path cannot honour, warns
+  M="$DATA/moving_crossing.json"
+  expect_exit 0 "$PSOPLAN" plan "$M" --planner sipp --svg plan.svg
+  grep -q '<title>moving_crossing — sipp planner, arrival 12.0607 s (moving obstacles at t = 0)</title>' plan.svg ||
+    fail "plan --svg of a timed plan: not titled by its arrival at t = 0"
+  grep -q 'length' plan.svg && fail "plan --svg of a timed plan speaks of length"
+  grep -q '>moving obstacle, at t = 0<' plan.svg && grep -q '>course of a moving obstacle, key times<' plan.svg ||
+    fail "plan --svg: the legend lacks the movers at t = 0 or their courses"
+  [ "$(grep -c '<polyline [^>]*stroke-dasharray="4 2"' plan.svg)" = 2 ] || fail "plan --svg: not two courses"
+  for label in '0 s' '8 s' '10 s' '0–2.061 s' '12.06 s'; do
+    grep -q "class=\"time-label\"[^>]*>$label<" plan.svg || fail "plan --svg: no time label $label"
+  done
+  expect_exit 0 "$PSOPLAN" batch "$M" --out b --planner sipp --svg
+  cmp -s plan.svg b/moving_crossing.svg || fail "batch --svg draws another figure than plan --svg"
+  expect_exit 0 "$PSOPLAN" plan "$M" --planner sipp --curves --wkt c.wkt
+  one_line_error -- "psoplan: warning: --curves: a timed path among moving obstacles has no curve; c.wkt holds the polyline"
+  expect_exit 0 "$PSOPLAN" plan "$M" --planner sipp --curves --svg c.svg
+  one_line_error -- "psoplan: warning: --curves: a timed path among moving obstacles has no curve; c.svg draws the polyline"
+  ;;
 help)
   # the parameter table of docs/planners.md is what the registry declares
   expect_exit 0 "$PSOPLAN" planners
