@@ -493,10 +493,23 @@ TEST_CASE("the labels of a crowded moving scene cover no other label, obstacle, 
     // 3 + 5 + 2 stops of the courses, 2 of the path: each labelled, or counted in the warning
     std::size_t unlabelled = 0;
     for (const std::string& warning : *d.warnings)
-      if (warning.find("not labelled with its time") != std::string::npos) unlabelled = std::stoul(warning);
+      if (warning.find("not labelled with their times") != std::string::npos) unlabelled += std::stoul(warning);
     REQUIRE(time_labels_drawn + unlabelled == 12);
     REQUIRE(time_labels_drawn >= 6);
   }
+  // a small figure has no room for every label: those left out are counted, none overlaps
+  MotionFigure small = f;
+  small.style.width = FigureLength{180, false};
+  std::vector<std::string> warnings;
+  const std::string tight = render_motion_at(small, 3, &warnings);
+  const std::vector<PlacedText> placed = plot_labels(tight);
+  for (std::size_t i = 0; i < placed.size(); ++i)
+    for (std::size_t j = i + 1; j < placed.size(); ++j) REQUIRE_FALSE(placed[i].box.overlaps(placed[j].box));
+  REQUIRE(warnings.size() == 1);
+  const std::size_t left_out = std::stoul(warnings[0]);
+  REQUIRE(left_out > 0);
+  REQUIRE(time_labels(tight).size() + left_out == 12);
+  REQUIRE(warnings[0].find("no room beside them that covers nothing else drawn") != std::string::npos);
   // the clock: below the plot, in the legend, each of its texts
   const std::string& animation = figures[2].svg;
   const svg_drawing::PageRect plot = plot_rect(animation);

@@ -5,14 +5,6 @@
 namespace psoplan::svg_drawing {
 namespace {
 
-PageRect box_of(const std::vector<Point>& page) {
-  PageRect b{page.front().x, page.front().y, page.front().x, page.front().y};
-  for (Point p : page) b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
-  return b;
-}
-
-bool inside(const PageRect& r, Point p) { return r.x0 <= p.x && p.x <= r.x1 && r.y0 <= p.y && p.y <= r.y1; }
-
 // Does the segment a-b meet the rectangle (Liang-Barsky: clip its parameter to each slab)?
 bool segment_meets(const PageRect& r, Point a, Point b) {
   double lo = 0, hi = 1;
@@ -30,24 +22,6 @@ bool segment_meets(const PageRect& r, Point a, Point b) {
   return true;
 }
 
-bool line_meets(const PageRect& r, const std::vector<Point>& line) {
-  if (line.size() == 1) return inside(r, line.front());
-  for (std::size_t i = 0; i + 1 < line.size(); ++i)
-    if (segment_meets(r, line[i], line[i + 1])) return true;
-  return false;
-}
-
-// Even-odd over the polygon's rings.
-bool inside_rings(Point p, const std::vector<std::vector<Point>>& rings) {
-  bool in = false;
-  for (const std::vector<Point>& ring : rings)
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
-      if ((ring[i].y > p.y) != (ring[j].y > p.y) &&
-          p.x < ring[j].x + (p.y - ring[j].y) * (ring[i].x - ring[j].x) / (ring[i].y - ring[j].y))
-        in = !in;
-  return in;
-}
-
 std::string time_text(double t) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", t);
@@ -63,22 +37,29 @@ Point reference_point(const Obstacle& shape) {
 }
 
 // Labels for at most this many stops of one track are tried (a motion of 100,000 keys is drawn
-// whole, its times labelled at evenly spaced stops): the first and the last among them.
-constexpr std::size_t kMaxLabelled = 400;
+// whole, its times labelled at evenly spaced stops, the first and the last among them): more
+// would bury the figure.
+constexpr std::size_t kMaxLabelled = 50;
 
-std::size_t label_stops(std::ostringstream& o, const Canvas& c, const std::vector<Stop>& stops, const char* colour,
-                        LabelPlacer& placer) {
-  const std::size_t n = stops.size(), every = n > kMaxLabelled ? (n + kMaxLabelled - 1) / kMaxLabelled : 1;
-  std::size_t unlabelled = 0;
+// Whether stop i of n is one whose time a label is tried for (all of them, up to kMaxLabelled).
+bool tried(std::size_t i, std::size_t n) {
+  const std::size_t every = n > kMaxLabelled ? (n + kMaxLabelled - 1) / kMaxLabelled : 1;
+  return i % every == 0 || i + 1 == n;
+}
+
+Unlabelled label_stops(std::ostringstream& o, const Canvas& c, const std::vector<Stop>& stops, const char* colour,
+                       LabelPlacer& placer) {
+  const std::size_t n = stops.size();
+  Unlabelled unlabelled;
   for (std::size_t i = 0; i < n; ++i) {
-    if (i % every != 0 && i + 1 != n) {
-      ++unlabelled;
+    if (!tried(i, n)) {
+      ++unlabelled.not_tried;
       continue;
     }
     const std::string text = stop_label(stops[i]);
     const auto at = placer.place(text, c.X(stops[i].at.x), c.Y(stops[i].at.y), kTickFont);
     if (!at) {
-      ++unlabelled;
+      ++unlabelled.no_room;
       continue;
     }
     if (at->leader)
@@ -93,55 +74,112 @@ std::size_t label_stops(std::ostringstream& o, const Canvas& c, const std::vecto
 
 }  // namespace
 
+constexpr double kCell = 24;  // px: the grid's cells
+
+LabelPlacer::LabelPlacer(const Canvas& c)
+    : c_(c),
+      columns_(std::clamp(static_cast<int>(std::ceil(c.width() / kCell)), 1, 1000)),
+      rows_(std::clamp(static_cast<int>(std::ceil(c.height() / kCell)), 1, 1000)),
+      cells_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_)) {}
+
+int LabelPlacer::column(double x) const {
+  const double k = std::floor((x - c_.left()) / kCell);
+  return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(columns_ - 1)));  // (NaN: never drawn, never asked)
+}
+int LabelPlacer::row(double y) const {
+  const double k = std::floor((y - c_.top()) / kCell);
+  return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(rows_ - 1)));
+}
+
+void LabelPlacer::file(Item item, const PageRect& box) {
+  for (int r = row(box.y0); r <= row(box.y1); ++r)
+    for (int k = column(box.x0); k <= column(box.x1); ++k) cells_[static_cast<std::size_t>(r) * columns_ + k].push_back(item);
+}
+
+void LabelPlacer::avoid(const PageRect& r) {
+  rects_.push_back(r);
+  file({Kind::rect, static_cast<std::uint32_t>(rects_.size() - 1)}, r);
+}
+
 void LabelPlacer::avoid(const Obstacle& shape) {
   if (shape.kind == Obstacle::Kind::circle) {
-    discs_.push_back({{c_.X(shape.circle.center.x), c_.Y(shape.circle.center.y)}, shape.circle.radius * c_.scale()});
+    const Disc d{{c_.X(shape.circle.center.x), c_.Y(shape.circle.center.y)}, shape.circle.radius * c_.scale()};
+    discs_.push_back(d);
+    file({Kind::disc, static_cast<std::uint32_t>(discs_.size() - 1)},
+         {d.centre.x - d.radius, d.centre.y - d.radius, d.centre.x + d.radius, d.centre.y + d.radius});
     return;
   }
   for (const Polygon& p : shape.polygons) {
-    std::vector<PageRing> rings;
+    const int id = shapes_++;
     auto add = [&](const psoplan::Ring& ring) {
-      if (ring.empty()) return;
-      PageRing pr;
-      for (Point q : ring) pr.page.push_back({c_.X(q.x), c_.Y(q.y)});
-      pr.box = box_of(pr.page);
-      rings.push_back(std::move(pr));
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Point a = ring[i], b = ring[(i + 1) % ring.size()];
+        if (a == b) continue;
+        add_segment({c_.X(a.x), c_.Y(a.y)}, {c_.X(b.x), c_.Y(b.y)}, id);
+      }
     };
     add(p.outer);
     for (const psoplan::Ring& h : p.holes) add(h);
-    if (!rings.empty()) shapes_.push_back(std::move(rings));
   }
 }
 
 void LabelPlacer::avoid_line(const std::vector<Point>& world_points) {
-  std::vector<Point> page;
-  for (Point p : world_points) page.push_back({c_.X(p.x), c_.Y(p.y)});
-  if (!page.empty()) lines_.push_back(std::move(page));
+  const std::size_t n = world_points.size();
+  for (std::size_t i = 0; i < n && (i + 1 < n || n == 1); ++i) {  // each segment; one point: a dot
+    const Point a = world_points[i], b = world_points[std::min(i + 1, n - 1)];
+    add_segment({c_.X(a.x), c_.Y(a.y)}, {c_.X(b.x), c_.Y(b.y)}, -1);
+  }
+}
+
+bool LabelPlacer::crosses_no_rect(Point a, Point b) const {
+  const PageRect span{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+  for (int y = row(span.y0); y <= row(span.y1); ++y)
+    for (int k = column(span.x0); k <= column(span.x1); ++k)
+      for (const Item& item : cells_[static_cast<std::size_t>(y) * columns_ + k]) {
+        if (item.kind != Kind::rect) continue;
+        const PageRect& r = rects_[item.index];
+        if (!(r.x0 <= a.x && a.x <= r.x1 && r.y0 <= a.y && a.y <= r.y1) && segment_meets(r, a, b)) return false;
+      }
+  return true;
+}
+
+void LabelPlacer::add_segment(Point a, Point b, int shape) {
+  segments_.push_back({a, b, shape});
+  file({Kind::segment, static_cast<std::uint32_t>(segments_.size() - 1)},
+       {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)});
+}
+
+bool LabelPlacer::inside_a_shape(Point p) const {
+  if (shapes_ == 0) return false;
+  ++query_;
+  seen_.resize(segments_.size());
+  std::vector<char> parity(static_cast<std::size_t>(shapes_), 0);
+  const int r = row(p.y);
+  for (int k = column(p.x); k < columns_; ++k)
+    for (const Item& item : cells_[static_cast<std::size_t>(r) * columns_ + k]) {
+      if (item.kind != Kind::segment || seen_[item.index] == query_) continue;
+      seen_[item.index] = query_;
+      const Segment& s = segments_[item.index];
+      if (s.shape < 0 || (s.a.y > p.y) == (s.b.y > p.y)) continue;
+      if (p.x < s.a.x + (p.y - s.a.y) * (s.b.x - s.a.x) / (s.b.y - s.a.y)) parity[static_cast<std::size_t>(s.shape)] ^= 1;
+    }
+  return std::find(parity.begin(), parity.end(), 1) != parity.end();
 }
 
 bool LabelPlacer::is_free(const PageRect& r) const {
   if (r.x0 < c_.left() || r.y0 < c_.top() || r.x1 > c_.left() + c_.width() || r.y1 > c_.top() + c_.height()) return false;
-  for (const PageRect& t : taken_)
-    if (t.overlaps(r)) return false;
-  for (const Disc& d : discs_) {
-    const double dx = std::clamp(d.centre.x, r.x0, r.x1) - d.centre.x, dy = std::clamp(d.centre.y, r.y0, r.y1) - d.centre.y;
-    if (dx * dx + dy * dy < d.radius * d.radius) return false;
-  }
-  for (const std::vector<PageRing>& shape : shapes_) {
-    if (!shape.front().box.overlaps(r)) continue;
-    std::vector<std::vector<Point>> rings;
-    for (const PageRing& ring : shape) {
-      if (inside(r, ring.page.front())) return false;  // a ring inside the box
-      std::vector<Point> closed = ring.page;
-      closed.push_back(ring.page.front());
-      if (line_meets(r, closed)) return false;
-      rings.push_back(ring.page);
-    }
-    if (inside_rings({r.x0, r.y0}, rings)) return false;  // the box inside the shape
-  }
-  for (const std::vector<Point>& line : lines_)
-    if (line_meets(r, line)) return false;
-  return true;
+  for (int y = row(r.y0); y <= row(r.y1); ++y)
+    for (int k = column(r.x0); k <= column(r.x1); ++k)
+      for (const Item& item : cells_[static_cast<std::size_t>(y) * columns_ + k]) {
+        if (item.kind == Kind::rect && rects_[item.index].overlaps(r)) return false;
+        if (item.kind == Kind::segment && segment_meets(r, segments_[item.index].a, segments_[item.index].b)) return false;
+        if (item.kind == Kind::disc) {
+          const Disc& d = discs_[item.index];
+          const double dx = std::clamp(d.centre.x, r.x0, r.x1) - d.centre.x, dy = std::clamp(d.centre.y, r.y0, r.y1) - d.centre.y;
+          if (dx * dx + dy * dy < d.radius * d.radius) return false;
+        }
+      }
+  return !inside_a_shape({r.x0, r.y0});  // no edge meets the box: it is inside a shape or outside them all
 }
 
 std::optional<LabelPlacer::Placed> LabelPlacer::place(const std::string& text, double ax, double ay, double font) {
@@ -160,8 +198,10 @@ std::optional<LabelPlacer::Placed> LabelPlacer::place(const std::string& text, d
     for (Placed p : candidates) {
       const PageRect box = text_box(text, p.x, p.baseline, font, p.end_anchor);
       if (!is_free(box)) continue;
-      taken_.push_back(box);
-      if (g > 5) p.leader = Point{std::clamp(ax, box.x0, box.x1), std::clamp(ay, box.y0, box.y1)};
+      const Point leader{std::clamp(ax, box.x0, box.x1), std::clamp(ay, box.y0, box.y1)};
+      if (g > 5 && !crosses_no_rect({ax, ay}, leader)) continue;
+      avoid(box);
+      if (g > 5) p.leader = leader, add_segment({ax, ay}, leader, -1);  // later labels leave it alone
       return p;
     }
   }
@@ -181,7 +221,7 @@ std::string stop_label(const Stop& s) {
   return s.from == s.to ? time_text(s.from) + " s" : time_text(s.from) + "\xE2\x80\x93" + time_text(s.to) + " s";
 }
 
-std::size_t draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer) {
+Unlabelled draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer) {
   std::vector<std::vector<Stop>> all;
   for (const MovingObstacle& m : w.moving_obstacles()) {  // the lines and dots first: no label covers one
     const Point ref = reference_point(m.shape);
@@ -192,12 +232,14 @@ std::size_t draw_courses(std::ostringstream& o, const Canvas& c, const World& w,
       o << polyline_svg(c, timed_points(track), k.obstacle, 1, " stroke-dasharray=\"4 2\"");
       placer.avoid_line(timed_points(track));
     }
-    for (const Stop& s : all.back()) {
+    for (std::size_t i = 0; i < all.back().size(); ++i) {  // a dot where a time may stand
+      if (!tried(i, all.back().size())) continue;
+      const Stop& s = all.back()[i];
       o << "<circle cx=\"" << num(c.X(s.at.x)) << "\" cy=\"" << num(c.Y(s.at.y)) << "\" r=\"2\" fill=\"" << k.obstacle << "\"/>\n";
       placer.avoid(PageRect{c.X(s.at.x) - 2, c.Y(s.at.y) - 2, c.X(s.at.x) + 2, c.Y(s.at.y) + 2});
     }
   }
-  std::size_t unlabelled = 0;
+  Unlabelled unlabelled;
   for (const std::vector<Stop>& stops : all) unlabelled += label_stops(o, c, stops, k.obstacle, placer);
   return unlabelled;
 }
@@ -226,12 +268,16 @@ void draw_motion_marks(std::ostringstream& o, const Canvas& c, const Figure& pag
   for (const std::vector<Point>& line : scene.lines) placer.avoid_line(line);
   for (const auto& [path, colour] : scene.timed)  // a path's stops: the lines are there already
     for (const Stop& s : stops_of(*path)) placer.avoid(PageRect{c.X(s.at.x) - 2, c.Y(s.at.y) - 2, c.X(s.at.x) + 2, c.Y(s.at.y) + 2});
-  std::size_t unlabelled = draw_courses(o, c, *page.world, k, placer);
+  Unlabelled unlabelled = draw_courses(o, c, *page.world, k, placer);
   for (const auto& [path, colour] : scene.timed) unlabelled += label_stops(o, c, stops_of(*path), colour, placer);
-  if (unlabelled && warnings)
-    warnings->push_back(std::to_string(unlabelled) + (unlabelled == 1 ? " stop" : " stops") +
-                        " of a moving obstacle's course or the path not labelled with its time: no room beside it that "
-                        "covers nothing else drawn");
+  if (!warnings) return;
+  auto stops = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " stop" : " stops"); };
+  if (unlabelled.no_room)
+    warnings->push_back(stops(unlabelled.no_room) + " of the moving obstacles' courses or the path not labelled with "
+                        "their times: no room beside them that covers nothing else drawn");
+  if (unlabelled.not_tried)
+    warnings->push_back(stops(unlabelled.not_tried) + " of the moving obstacles' courses or the path not labelled with "
+                        "their times: at most " + std::to_string(kMaxLabelled) + " of a course or path are, evenly spaced");
 }
 
 }  // namespace psoplan::svg_drawing

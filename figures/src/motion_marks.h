@@ -2,6 +2,7 @@
 // obstacle's course through its keys and a timed path's stops, labelled with their times, the
 // labels placed where they cover no obstacle, line or other label (issue 32, item 18).
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,10 +15,10 @@ namespace psoplan::svg_drawing {
 // placed. The tests are in doubles: a figure's layout, not a decision about the world.
 class LabelPlacer {
  public:
-  explicit LabelPlacer(const Canvas& c) : c_(c) {}
+  explicit LabelPlacer(const Canvas& c);
   void avoid(const Obstacle& world_shape);
   void avoid_line(const std::vector<Point>& world_points);
-  void avoid(const PageRect& r) { taken_.push_back(r); }
+  void avoid(const PageRect& r);
   // The first place beside the anchor (page px) where the text fits, taken; none when none does.
   struct Placed {
     double x, baseline;
@@ -27,20 +28,39 @@ class LabelPlacer {
   std::optional<Placed> place(const std::string& text, double ax, double ay, double font);
 
  private:
-  bool is_free(const PageRect& r) const;
-  struct PageRing {
-    std::vector<Point> page;
-    PageRect box;
+  // What is drawn, in page px, filed by the cells of a grid over the plot (what lies beyond it in
+  // the border cells) so that a test looks at what is near: a polygon of a million edges, a
+  // course of 100,000 keys cost what is near the label, not all of it.
+  struct Segment {
+    Point a, b;
+    int shape;  // the polygon it bounds (even-odd inside), or -1: a line
   };
   struct Disc {
     Point centre;
     double radius;
   };
+  enum class Kind : unsigned char { segment, rect, disc };
+  struct Item {
+    Kind kind;
+    std::uint32_t index;
+  };
+  void file(Item item, const PageRect& box);
+  int column(double x) const;
+  int row(double y) const;
+  bool is_free(const PageRect& r) const;
+  bool crosses_no_rect(Point a, Point b) const;  // but those holding a (the anchor's own dot)
+  void add_segment(Point a, Point b, int shape);
+  bool inside_a_shape(Point p) const;  // even-odd over each polygon's edges to its right
+
   const Canvas& c_;
-  std::vector<std::vector<PageRing>> shapes_;  // each polygon's rings (even-odd inside)
+  int columns_, rows_;
+  std::vector<std::vector<Item>> cells_;
+  std::vector<Segment> segments_;
+  std::vector<PageRect> rects_;
   std::vector<Disc> discs_;
-  std::vector<std::vector<Point>> lines_;  // page points
-  std::vector<PageRect> taken_;
+  int shapes_ = 0;
+  mutable std::vector<std::uint32_t> seen_;  // per segment: the last query that looked at it
+  mutable std::uint32_t query_ = 0;
 };
 
 // A place held from `from` to `to` (one time when equal): a motion key, a wait of a path.
@@ -53,10 +73,19 @@ std::vector<Stop> stops_of(const TimedPath& track);
 // "8 s", or "0-2.06 s" for a stop held over a time (4 significant digits).
 std::string stop_label(const Stop& s);
 
+// Stops left without their time: for want of room, or beyond the labels a track may have.
+struct Unlabelled {
+  std::size_t no_room = 0, not_tried = 0;
+  Unlabelled& operator+=(const Unlabelled& o) {
+    no_room += o.no_room, not_tried += o.not_tried;
+    return *this;
+  }
+};
+
 // The course of each moving obstacle: its reference point (the centre of its shape's box) through
-// its keys, dashed, a dot at each stop and its time beside it where there is room. Returns how
-// many stops went unlabelled.
-std::size_t draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer);
+// its keys, dashed, a dot at each stop and its time beside it where there is room. Returns the
+// stops that went unlabelled.
+Unlabelled draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer);
 
 // What a moving scene's figure draws besides its static obstacles and endpoints, for its labels
 // to avoid: the shapes (movers where drawn, the robot disk) and the lines (paths); and the timed
