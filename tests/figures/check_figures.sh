@@ -50,7 +50,7 @@ run "$PSOPLAN" plan "$DATA/env2.json" --planner pso --clearance-weight 5 --itera
   --swarm-svg swarm_animation_pso.svg
 grep -q '<animate ' swarm_animation_pso.svg || fail "the swarm animation does not animate"
 # moving obstacles: the animation (rsvg-convert draws t = 0), the instants, the scene at t = 5
-run "$PSOPLAN" plan "$DATA/moving_crossing.json" --planner sipp --wkt moving.wkt --animation-svg motion_animation.svg \
+run "$PSOPLAN" plan "$DATA/moving_crossing.json" --planner sipp --wkt moving.wkt --svg motion_plan.svg --animation-svg motion_animation.svg \
   --instants-svg motion_instants.svg
 run "$PSOPLAN" render "$DATA/moving_crossing.json" --path moving.wkt:sipp --time 5 --svg motion_at_5s.svg
 grep -q '<animateTransform ' motion_animation.svg || fail "the motion animation does not animate"
