@@ -364,12 +364,14 @@ void add_plan_outputs(CLI::App* plan_cmd, PlanOptions& plan, bool& curves) {
                        "the dashed optimum line of --convergence-svg: auto (pso with only length counting: the proven "
                        "visibility optimum), none, or a value")
       ->default_str("auto");
-  plan_cmd->add_option("--svg", plan.svg, "write the figure (SVG 1.1)");
+  plan_cmd->add_option("--svg", plan.svg,
+                       "write the figure (SVG 1.1); among moving obstacles: them at t = 0, their courses and the path's "
+                       "stops with their times, titled by the arrival");
   plan_cmd->add_option("--wkt", plan.wkt, "write the path as a WKT LINESTRING (with --curves: a COMPOUNDCURVE)");
   plan_cmd->add_flag("--curves", curves,
                      "--wkt and --svg: the true disk's route itself, tangent segments and CIRCULARSTRING arcs "
-                     "(judged exactly as a curve), instead of the polyline that circumscribes its arcs; an error without "
-                     "--wkt or --svg");
+                     "(judged exactly as a curve), instead of the polyline that circumscribes its arcs (a warning when "
+                     "there is none, e.g. a timed path among moving obstacles); an error without --wkt or --svg");
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
   plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt,
                        "write the C-space: the obstacles grown by the true disk (arcs exact, straight pieces outward "
@@ -436,7 +438,7 @@ void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
   batch_cmd->add_option("--jobs", batch.options.jobs, "worker threads (default: the cores)")->check(CLI::Range(1, 1024));
   batch_cmd->add_flag("--resume", batch.options.resume, "skip items already in results.jsonl with unchanged input and settings");
   batch_cmd->add_option("--shard", batch.shard, "run the K-th of N disjoint slices, K/N with 0 <= K < N");
-  batch_cmd->add_flag("--svg", batch.options.svg, "also write <name>.svg per item");
+  batch_cmd->add_flag("--svg", batch.options.svg, "also write <name>.svg per item: the figure plan --svg writes");
   batch_cmd->add_option("--world", batch.options.world_files,
                         "prepared worlds (psoplan prepare, repeatable): an item whose world one was made from takes "
                         "its C-space from it");

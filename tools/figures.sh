@@ -21,6 +21,6 @@ done
   --swarm-svg $out/env1_paper_swarm.svg >/dev/null
 "$psoplan" plan data/env2.json --planner pso --clearance-weight 5 --swarm-strip $out/env2_pso_swarm_strip.svg \
   --swarm-svg $out/env2_pso_swarm.svg >/dev/null
-"$psoplan" plan data/moving_crossing.json --planner sipp --wkt "$work/crossing.wkt" \
+"$psoplan" plan data/moving_crossing.json --planner sipp --wkt "$work/crossing.wkt" --svg $out/moving_crossing_plan.svg \
   --animation-svg $out/moving_crossing_animation.svg --instants-svg $out/moving_crossing_instants.svg >/dev/null
 ls $out
