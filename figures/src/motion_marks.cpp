@@ -218,7 +218,8 @@ std::vector<Stop> stops_of(const TimedPath& track) {
 }
 
 std::string stop_label(const Stop& s) {
-  return s.from == s.to ? time_text(s.from) + " s" : time_text(s.from) + "\xE2\x80\x93" + time_text(s.to) + " s";
+  const std::string from = time_text(s.from), to = time_text(s.to);  // (a wait shorter than the digits: one time)
+  return from == to ? from + " s" : from + "\xE2\x80\x93" + to + " s";
 }
 
 Unlabelled draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer) {
@@ -266,8 +267,15 @@ void draw_motion_marks(std::ostringstream& o, const Canvas& c, const Figure& pag
   LabelPlacer placer = placer_for(c, page);
   for (const Obstacle& shape : scene.shapes) placer.avoid(shape);
   for (const std::vector<Point>& line : scene.lines) placer.avoid_line(line);
-  for (const auto& [path, colour] : scene.timed)  // a path's stops: the lines are there already
-    for (const Stop& s : stops_of(*path)) placer.avoid(PageRect{c.X(s.at.x) - 2, c.Y(s.at.y) - 2, c.X(s.at.x) + 2, c.Y(s.at.y) + 2});
+  for (const auto& [path, colour] : scene.timed) {  // a dot at each of a path's stops whose time may stand beside it
+    const std::vector<Stop> stops = stops_of(*path);
+    for (std::size_t i = 0; i < stops.size(); ++i) {
+      if (!tried(i, stops.size())) continue;
+      const double x = c.X(stops[i].at.x), y = c.Y(stops[i].at.y);
+      o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"1.8\" fill=\"" << colour << "\"/>\n";
+      placer.avoid(PageRect{x - 2, y - 2, x + 2, y + 2});
+    }
+  }
   Unlabelled unlabelled = draw_courses(o, c, *page.world, k, placer);
   for (const auto& [path, colour] : scene.timed) unlabelled += label_stops(o, c, stops_of(*path), colour, placer);
   if (!warnings) return;
