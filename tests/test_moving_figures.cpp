@@ -179,7 +179,7 @@ bool meets(const svg_drawing::PageRect& r, const Obstacle& shape, const PageMap&
   return r.overlaps({lo.x, lo.y, hi.x, hi.y});
 }
 
-// A crowded scene: a static circle and box, a circle mover that crosses, holds and turns, a box
+// A crowded scene: a static circle and two boxes, a circle mover that crosses, holds and turns, a box
 // whose keys lie 0.3 apart (their labels cannot all sit beside them), a small circle close by.
 World crowded_world() {
   WorldOptions o;
@@ -189,7 +189,9 @@ World crowded_world() {
       {circle_obstacle(1, 8, 0.5), {{0, 0, 0}, {4, 6, 0}, {6, 6, 0}, {9, 6, -6}}, "obstacles[2]"},
       {square_obstacle(8, 8, 9, 9), {{0, 0, 0}, {1, 0, -0.3}, {2, 0, -0.6}, {3, 0, -0.9}, {4, 0, -1.2}}, "obstacles[3]"},
       {circle_obstacle(4.5, 1, 0.3), {{0, 0, 0}, {5, 0.2, 0}}, "obstacles[4]"}};
-  return World({circle_obstacle(5, 5, 1), square_obstacle(2, 2, 3, 3)}, o, {}, "crowded", std::move(movers));
+  // (and a box where "SP" would go, above right of the start)
+  return World({circle_obstacle(5, 5, 1), square_obstacle(2, 2, 3, 3), square_obstacle(0.45, 0.25, 1.2, 0.9)}, o, {}, "crowded",
+               std::move(movers));
 }
 
 }  // namespace
@@ -452,7 +454,7 @@ TEST_CASE("a timed plan's path figure is titled by its arrival, says it shows t 
   REQUIRE(plan_figure_times(g, plain).empty());
 }
 
-TEST_CASE("the labels of a crowded moving scene cover no other label, obstacle, mover, robot or path; the clock sits in the legend") {
+TEST_CASE("the labels of a crowded moving scene (SP and GP too) cover no other label, obstacle, mover, robot or path; the clock sits in the legend") {
   const World w = crowded_world();
   const TimedPath path{{0, 0, 0}, {0, 0, 1}, {10, 0, 11}};
   const MotionFigure f = figure_of(w, path);
@@ -485,9 +487,9 @@ TEST_CASE("the labels of a crowded moving scene cover no other label, obstacle, 
       const svg_drawing::PageRect& r = labels[i].box;
       REQUIRE((r.x0 >= plot.x0 && r.y0 >= plot.y0 && r.x1 <= plot.x1 && r.y1 <= plot.y1));
       for (std::size_t j = i + 1; j < labels.size(); ++j) REQUIRE_FALSE(r.overlaps(labels[j].box));
+      for (const Obstacle& shape : shapes) REQUIRE_FALSE(meets(r, shape, m));
       if (labels[i].text == "SP" || labels[i].text == "GP") continue;
       ++time_labels_drawn;
-      for (const Obstacle& shape : shapes) REQUIRE_FALSE(meets(r, shape, m));
       REQUIRE_FALSE((r.x1 > std::min(a.x, b.x) && r.x0 < std::max(a.x, b.x) && r.y0 < a.y && r.y1 > a.y));  // the path
     }
     // 3 + 5 + 2 stops of the courses, 2 of the path: each labelled, or counted in the warning

@@ -36,6 +36,15 @@ Point reference_point(const Obstacle& shape) {
   return {(b.xmin + b.xmax) / 2, (b.ymin + b.ymax) / 2};
 }
 
+// Stops left without their times: for want of room, or beyond the labels a track may have.
+struct Unlabelled {
+  std::size_t no_room = 0, not_tried = 0;
+  Unlabelled& operator+=(const Unlabelled& o) {
+    no_room += o.no_room, not_tried += o.not_tried;
+    return *this;
+  }
+};
+
 // Labels for at most this many stops of one track are tried (a motion of 100,000 keys is drawn
 // whole, its times labelled at evenly spaced stops, the first and the last among them): more
 // would bury the figure.
@@ -99,6 +108,12 @@ void LabelPlacer::file(Item item, const PageRect& box) {
 void LabelPlacer::avoid(const PageRect& r) {
   rects_.push_back(r);
   file({Kind::rect, static_cast<std::uint32_t>(rects_.size() - 1)}, r);
+}
+
+bool LabelPlacer::take_if_free(const PageRect& r) {
+  if (!is_free(r)) return false;
+  avoid(r);
+  return true;
 }
 
 void LabelPlacer::avoid(const Obstacle& shape) {
@@ -222,7 +237,12 @@ std::string stop_label(const Stop& s) {
   return from == to ? from + " s" : from + "\xE2\x80\x93" + to + " s";
 }
 
-Unlabelled draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer) {
+namespace {
+
+// The course of each moving obstacle: its reference point (the centre of its shape's box) through
+// its keys, dashed, a dot at each stop whose time may stand beside it; the stops, for their labels.
+std::vector<std::vector<Stop>> draw_course_lines(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k,
+                                                 LabelPlacer& placer) {
   std::vector<std::vector<Stop>> all;
   for (const MovingObstacle& m : w.moving_obstacles()) {  // the lines and dots first: no label covers one
     const Point ref = reference_point(m.shape);
@@ -240,12 +260,8 @@ Unlabelled draw_courses(std::ostringstream& o, const Canvas& c, const World& w, 
       placer.avoid(PageRect{c.X(s.at.x) - 2, c.Y(s.at.y) - 2, c.X(s.at.x) + 2, c.Y(s.at.y) + 2});
     }
   }
-  Unlabelled unlabelled;
-  for (const std::vector<Stop>& stops : all) unlabelled += label_stops(o, c, stops, k.obstacle, placer);
-  return unlabelled;
+  return all;
 }
-
-namespace {
 
 LabelPlacer placer_for(const Canvas& c, const Figure& page) {
   LabelPlacer placer(c);
@@ -255,15 +271,23 @@ LabelPlacer placer_for(const Canvas& c, const Figure& page) {
     if (!*p) continue;
     const double x = c.X((*p)->x), y = c.Y((*p)->y);
     placer.avoid(PageRect{x - 5, y - 5, x + 5, y + 5});
-    placer.avoid(endpoint_label_at(c, **p, name).box);
   }
   return placer;
+}
+
+// "SP" or "GP" at the first of its places that is free (else where it has always gone), taken.
+EndpointLabel place_endpoint(const Canvas& c, Point p, const char* text, LabelPlacer& placer) {
+  const std::vector<EndpointLabel> places = endpoint_label_places(c, p, text);
+  for (const EndpointLabel& l : places)
+    if (placer.take_if_free(l.box)) return l;
+  placer.avoid(places.front().box);
+  return places.front();
 }
 
 }  // namespace
 
 void draw_motion_marks(std::ostringstream& o, const Canvas& c, const Figure& page, const Colours& k, const MarkedScene& scene,
-                       std::vector<std::string>* warnings) {
+                       std::vector<std::string>* warnings, EndpointLabels* endpoints) {
   LabelPlacer placer = placer_for(c, page);
   for (const Obstacle& shape : scene.shapes) placer.avoid(shape);
   for (const std::vector<Point>& line : scene.lines) placer.avoid_line(line);
@@ -276,7 +300,13 @@ void draw_motion_marks(std::ostringstream& o, const Canvas& c, const Figure& pag
       placer.avoid(PageRect{x - 2, y - 2, x + 2, y + 2});
     }
   }
-  Unlabelled unlabelled = draw_courses(o, c, *page.world, k, placer);
+  const std::vector<std::vector<Stop>> courses = draw_course_lines(o, c, *page.world, k, placer);
+  const EndpointLabel start = page.start ? place_endpoint(c, *page.start, "SP", placer) : EndpointLabel{};
+  const EndpointLabel goal = page.goal ? place_endpoint(c, *page.goal, "GP", placer) : EndpointLabel{};
+  if (endpoints && page.start) endpoints->start = start;
+  if (endpoints && page.goal) endpoints->goal = goal;
+  Unlabelled unlabelled;
+  for (const std::vector<Stop>& stops : courses) unlabelled += label_stops(o, c, stops, k.obstacle, placer);
   for (const auto& [path, colour] : scene.timed) unlabelled += label_stops(o, c, stops_of(*path), colour, placer);
   if (!warnings) return;
   auto stops = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " stop" : " stops"); };

@@ -19,6 +19,7 @@ class LabelPlacer {
   void avoid(const Obstacle& world_shape);
   void avoid_line(const std::vector<Point>& world_points);
   void avoid(const PageRect& r);
+  bool take_if_free(const PageRect& r);  // taken when nothing is there
   // The first place beside the anchor (page px) where the text fits, taken; none when none does.
   struct Placed {
     double x, baseline;
@@ -73,20 +74,6 @@ std::vector<Stop> stops_of(const TimedPath& track);
 // "8 s", or "0-2.06 s" for a stop held over a time (4 significant digits).
 std::string stop_label(const Stop& s);
 
-// Stops left without their time: for want of room, or beyond the labels a track may have.
-struct Unlabelled {
-  std::size_t no_room = 0, not_tried = 0;
-  Unlabelled& operator+=(const Unlabelled& o) {
-    no_room += o.no_room, not_tried += o.not_tried;
-    return *this;
-  }
-};
-
-// The course of each moving obstacle: its reference point (the centre of its shape's box) through
-// its keys, dashed, a dot at each stop and its time beside it where there is room. Returns the
-// stops that went unlabelled.
-Unlabelled draw_courses(std::ostringstream& o, const Canvas& c, const World& w, const Colours& k, LabelPlacer& placer);
-
 // What a moving scene's figure draws besides its static obstacles and endpoints, for its labels
 // to avoid: the shapes (movers where drawn, the robot disk) and the lines (paths); and the timed
 // paths whose stops it labels, each in its colour.
@@ -104,7 +91,9 @@ struct MarkedScene {
 // The movers' courses and every time label of the figure, labels last, over nothing else drawn
 // (the static obstacles, the endpoints and their labels, the scene's shapes and lines); a warning
 // when some found no room.
+// The places of "SP" and "GP" are chosen too (over nothing drawn, when one of endpoint_label_places
+// is free), into `endpoints` for render_page.
 void draw_motion_marks(std::ostringstream& o, const Canvas& c, const Figure& page, const Colours& k, const MarkedScene& scene,
-                       std::vector<std::string>* warnings);
+                       std::vector<std::string>* warnings, EndpointLabels* endpoints);
 
 }  // namespace psoplan::svg_drawing

@@ -120,6 +120,7 @@ std::string render_motion_at(const MotionFigure& f, double t, std::vector<std::s
   std::vector<LegendEntry> own;
   if (f.world->has_motion()) own.push_back({LegendEntry::mover, "moving obstacle " + at});
   if (robot) own.push_back({LegendEntry::path, path_text(f)}), own.push_back({LegendEntry::robot_at, "robot " + at});
+  EndpointLabels endpoints;  // (chosen as the plot is drawn)
   const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
     draw_statics(o, c, page, k);
     draw_movers_at(o, c, *f.world, t, k);
@@ -133,9 +134,9 @@ std::string render_motion_at(const MotionFigure& f, double t, std::vector<std::s
       add_robot_at(scene, f, c, t);
       add_path(scene, f, k);
     }
-    draw_motion_marks(o, c, page, k, scene, warnings);
+    draw_motion_marks(o, c, page, k, scene, warnings, &endpoints);
   };
-  return render_page(page, legend_of(f, own), plot, warnings);
+  return render_page(page, legend_of(f, own), plot, warnings, nullptr, nullptr, &endpoints);
 }
 
 namespace {
@@ -172,6 +173,7 @@ std::string render_motion_instants(const MotionFigure& f, int instants, std::vec
   if (!f.path.empty()) own.push_back({LegendEntry::trace, path_text(f)});
   const std::vector<std::string> labels = instant_labels(times);
   for (std::size_t i = 0; i < times.size(); ++i) own.push_back({LegendEntry::instant, labels[i], i});
+  EndpointLabels endpoints;  // (chosen as the plot is drawn)
   const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
     draw_statics(o, c, page, k);
     draw_trace(o, c, f, k);
@@ -182,9 +184,9 @@ std::string render_motion_instants(const MotionFigure& f, int instants, std::vec
       add_robot_at(scene, f, c, times[i]);
     }
     add_path(scene, f, k);
-    draw_motion_marks(o, c, page, k, scene, warnings);
+    draw_motion_marks(o, c, page, k, scene, warnings, &endpoints);
   };
-  return render_page(page, legend_of(f, own), plot, warnings);
+  return render_page(page, legend_of(f, own), plot, warnings, nullptr, nullptr, &endpoints);
 }
 
 namespace {
@@ -287,8 +289,9 @@ void Clock::draw(std::ostringstream& o, double x, double baseline, double font) 
 
 // The animation's plot: the statics, the path faint, the courses and their labels (placed to
 // cover nothing in the frame a viewer without animation shows: t = 0), the movers and the robot.
-PageDrawing plot_of_animation(const MotionFigure& f, const Figure& page, const Timing& tm, std::vector<std::string>* warnings) {
-  return [&f, &page, tm, warnings](std::ostringstream& o, const Canvas& c) {
+PageDrawing plot_of_animation(const MotionFigure& f, const Figure& page, const Timing& tm, std::vector<std::string>* warnings,
+                              EndpointLabels* endpoints) {
+  return [&f, &page, tm, warnings, endpoints](std::ostringstream& o, const Canvas& c) {
     const Colours& k = colours(f.style.palette);
     draw_statics(o, c, page, k);
     draw_trace(o, c, f, k);
@@ -296,7 +299,7 @@ PageDrawing plot_of_animation(const MotionFigure& f, const Figure& page, const T
     add_movers_at(scene, *f.world, 0);
     add_robot_at(scene, f, c, 0);
     add_path(scene, f, k);
-    draw_motion_marks(o, c, page, k, scene, warnings);
+    draw_motion_marks(o, c, page, k, scene, warnings, endpoints);
     animate_movers(o, c, *f.world, tm, k);
     animate_robot(o, c, f, tm, k);
   };
@@ -313,14 +316,17 @@ std::string render_motion_animation(const MotionFigure& f, std::vector<std::stri
   const Timing tm(motion_figure_span(f));
   const Clock clock(tm);
   std::vector<LegendEntry> own{{LegendEntry::clock, clock.widest()}};
+  EndpointLabels endpoints;  // (chosen as the plot is drawn)
   if (!f.style.legend) {  // the clock is the legend: nothing else
     Figure bare = page;
     bare.style.legend = true;
-    return render_page(bare, own, plot_of_animation(f, page, tm, warnings), warnings, nullptr, clock_drawing(clock));
+    return render_page(bare, own, plot_of_animation(f, page, tm, warnings, &endpoints), warnings, nullptr, clock_drawing(clock),
+                       &endpoints);
   }
   if (f.world->has_motion()) own.push_back({LegendEntry::mover, "moving obstacle"});
   if (!f.path.empty()) own.push_back({LegendEntry::trace, path_text(f)}), own.push_back({LegendEntry::robot_at, "robot"});
-  return render_page(page, legend_of(f, own), plot_of_animation(f, page, tm, warnings), warnings, nullptr, clock_drawing(clock));
+  return render_page(page, legend_of(f, own), plot_of_animation(f, page, tm, warnings, &endpoints), warnings, nullptr,
+                     clock_drawing(clock), &endpoints);
 }
 
 }  // namespace psoplan

@@ -425,8 +425,13 @@ double widest_label(const std::vector<Tick>& ticks, double font) {
   return w;
 }
 
-void endpoint_label(std::ostringstream& o, const Canvas& c, Point p, const char* text) {
-  const EndpointLabel l = endpoint_label_at(c, p, text);
+void endpoint_label(std::ostringstream& o, const Canvas& c, Point p, const char* text, const std::optional<EndpointLabel>& chosen) {
+  const EndpointLabel l = chosen ? *chosen : endpoint_label_at(c, p, text);
+  const double x = c.X(p.x), y = c.Y(p.y);
+  const Point near{std::clamp(x, l.box.x0, l.box.x1), std::clamp(y, l.box.y0, l.box.y1)};
+  if (std::hypot(near.x - x, near.y - y) > 14)  // moved away from its marker: a leader line to it
+    o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(near.x) << "\" y2=\"" << num(near.y)
+      << "\" stroke=\"#000000\" stroke-width=\"0.6\"/>\n";
   o << "<text x=\"" << num(l.x) << "\" y=\"" << num(l.baseline) << "\"" << (l.end_anchor ? " text-anchor=\"end\"" : "")
     << " font-family=\"" << kFontFamily << "\" font-size=\"" << num(kLabelFont) << "\" font-weight=\"bold\">" << text << "</text>\n";
 }
@@ -442,6 +447,7 @@ std::string render_svg(const Figure& f, const std::vector<TimedPath>& times, std
   const Scene s = scene_of(f);
   const Colours& k = colours(f.style.palette);
   const bool moving = f.world->has_motion();
+  EndpointLabels endpoints;  // (chosen as the plot is drawn, among moving obstacles)
   const PageDrawing plot = [&](std::ostringstream& o, const Canvas& c) {
     draw_world(o, c, s, f.cspace, f.grid, k);
     if (moving) draw_movers_at(o, c, *f.world, 0, k);
@@ -458,9 +464,9 @@ std::string render_svg(const Figure& f, const std::vector<TimedPath>& times, std
       if (i < times.size() && !times[i].empty()) scene.timed.push_back({&times[i], path_style(f.style.palette, i).colour});
     }
     if (disk) scene.add_disk(*s.start, *s.robot_radius);
-    draw_motion_marks(o, c, f, k, scene, warnings);
+    draw_motion_marks(o, c, f, k, scene, warnings, &endpoints);
   };
-  return render_page(f, legend_entries(f, times), plot, warnings);
+  return render_page(f, legend_entries(f, times), plot, warnings, nullptr, nullptr, &endpoints);
 }
 
 std::string render_svg(const Figure& f, std::vector<std::string>* warnings) { return render_svg(f, {}, warnings); }
@@ -494,7 +500,8 @@ namespace psoplan::svg_drawing {
 
 // (Was render_svg's body: the path figures' bytes are as they were.)
 std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries, const PageDrawing& plot,
-                        std::vector<std::string>* warnings, const PageDrawing& over, const LegendTextDrawing& clock) {
+                        std::vector<std::string>* warnings, const PageDrawing& over, const LegendTextDrawing& clock,
+                        const EndpointLabels* endpoints) {
   const Scene s = scene_of(f);
   const Palette palette = f.style.palette;
   const Colours& k = colours(palette);
@@ -534,8 +541,9 @@ std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries
   o << "<g clip-path=\"url(#plot)\">\n";
   plot(o, c);
   o << "</g>\n";
-  if (s.start) start_goal_marker(o, c.X(s.start->x), c.Y(s.start->y), true, k), endpoint_label(o, c, *s.start, "SP");
-  if (s.goal) start_goal_marker(o, c.X(s.goal->x), c.Y(s.goal->y), false, k), endpoint_label(o, c, *s.goal, "GP");
+  const EndpointLabels chosen = endpoints ? *endpoints : EndpointLabels{};
+  if (s.start) start_goal_marker(o, c.X(s.start->x), c.Y(s.start->y), true, k), endpoint_label(o, c, *s.start, "SP", chosen.start);
+  if (s.goal) start_goal_marker(o, c.X(s.goal->x), c.Y(s.goal->y), false, k), endpoint_label(o, c, *s.goal, "GP", chosen.goal);
   o << "<rect x=\"" << num(c.left()) << "\" y=\"" << num(c.top()) << "\" width=\"" << num(c.width())
     << "\" height=\"" << num(c.height()) << "\" fill=\"none\" stroke=\"#000000\"/>\n";
   axes(o, c, f.style.units, step, tick_size, l.y_name_x);

@@ -226,6 +226,20 @@ EndpointLabel endpoint_label_at(const Canvas& c, Point p, const char* text) {
   return l;
 }
 
+std::vector<EndpointLabel> endpoint_label_places(const Canvas& c, Point p, const char* text) {
+  std::vector<EndpointLabel> places{endpoint_label_at(c, p, text)};
+  const double x = c.X(p.x), y = c.Y(p.y);
+  const double w = fit_width(text, kLabelFont, true);
+  for (double g : {7.0, 11.0, 16.0, 23.0, 32.0, 45.0, 64.0}) {  // (farther: past a robot disk drawn at the marker)
+    for (bool down : {false, true})
+      for (bool left : {false, true}) places.push_back({left ? x - g : x + g, down ? y + g + kLabelFont : y - g, left, {}});
+    for (bool left : {false, true}) places.push_back({left ? x - g : x + g, y + 0.35 * kLabelFont, left, {}});
+    for (bool down : {false, true}) places.push_back({x - w / 2, down ? y + g + kLabelFont : y - g, false, {}});
+  }
+  for (EndpointLabel& l : places) l.box = text_box(text, l.x, l.baseline, kLabelFont, l.end_anchor, true);
+  return places;
+}
+
 std::vector<std::vector<std::size_t>> legend_rows(const std::vector<LegendEntry>& entries, double width) {
   std::vector<std::vector<std::size_t>> rows;
   double x = 0;

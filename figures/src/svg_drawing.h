@@ -297,6 +297,14 @@ struct EndpointLabel {
   PageRect box;
 };
 EndpointLabel endpoint_label_at(const Canvas& c, Point p, const char* text);
+// That place first, then above right, above left, below right, below left, beside and above and
+// below the marker, farther and farther (7 px to 64 px).
+std::vector<EndpointLabel> endpoint_label_places(const Canvas& c, Point p, const char* text);
+// The places a figure chose for "SP" and "GP" as it drew its plot (a moving scene's: over no
+// obstacle, mover or label), for render_page to draw them at; unset: endpoint_label_at's.
+struct EndpointLabels {
+  std::optional<EndpointLabel> start, goal;
+};
 
 // What a page draws in its plot (clipped to it) or over it (after the frame and the axes).
 using PageDrawing = std::function<void(std::ostringstream&, const Canvas&)>;
@@ -308,7 +316,7 @@ using LegendTextDrawing = std::function<void(std::ostringstream&, double x, doub
 // paths and style).
 std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries, const PageDrawing& plot,
                         std::vector<std::string>* warnings, const PageDrawing& over = nullptr,
-                        const LegendTextDrawing& clock = nullptr);
+                        const LegendTextDrawing& clock = nullptr, const EndpointLabels* endpoints = nullptr);
 
 // A timed path the figures can draw: finite numbers, times that never decrease (its validity is
 // the judge's to say: a figure draws invalid paths too); InputError naming the point otherwise.
