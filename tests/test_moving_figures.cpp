@@ -410,6 +410,10 @@ TEST_CASE("each moving obstacle's course is drawn through its keys with their ti
     REQUIRE(svg.find(">course of a moving obstacle, key times<") != std::string::npos);
     require_valid_svg(svg, "courses");
   }
+  // times for more paths than there are, or times that run backwards: refused, not drawn
+  REQUIRE_THROWS_AS(render_svg(path_figure, {kPath, kPath}), InputError);
+  REQUIRE_THROWS_WITH(render_svg(path_figure, {{{0, 0, 0}, {1, 0, 3}, {2, 0, 2}}}),
+                      "path: point 2: t = 2 comes before the previous point's 3 (t never decreases)");
   // a static world has no course
   WorldOptions o;
   o.robot_radius = 0.5;
