@@ -1090,6 +1090,7 @@ moving_maps)
   cmp -s maps/walls.wkt walls.bak || fail "plan --wkt overwrote the scenario's map file"
   expect_exit 0 "$PSOPLAN" batch --help
   grep -q -- "--movers" out.txt || fail "batch --help lacks --movers"
+  ;;
 moving_plan_figure)
   # issue 32 (18): plan --svg of a timed plan says what instant it shows, is titled by its arrival and
   # labels the movers' courses and the path's stops with their times; batch --svg writes that figure;
