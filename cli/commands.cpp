@@ -337,16 +337,16 @@ Outputs plan_outputs(const PlanRun& r) {
 std::string arrival_summary(const PlanRun& r) {
   if (!r.problem.world.has_motion()) return "";
   const Solution& sol = r.sol;
-  return ", arrival time " + fixed(sol.arrival_time.value_or(0)) + " (static lower bound " +
-         (sol.static_lower_bound ? fixed(*sol.static_lower_bound) : std::string("n/a")) + ")";
+  return ", arrival time " + shortest_text(sol.arrival_time.value_or(0)) + " (static lower bound " +
+         (sol.static_lower_bound ? shortest_text(*sol.static_lower_bound) : std::string("n/a")) + ")";
 }
 
 // The plan's one line on stdout (unless a report goes there).
 void print_plan_summary(const PlanRun& r) {
   const Solution& sol = r.sol;
-  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << fixed(sol.validation->length)
+  std::cout << r.problem.name << ": " << to_string(sol.status) << ", length " << shortest_text(sol.validation->length)
             << arrival_summary(r) << ", clearance "
-            << (sol.validation->has_clearance ? fixed(sol.validation->clearance) : std::string("n/a"))
+            << (sol.validation->has_clearance ? shortest_text(sol.validation->clearance) : std::string("n/a"))
             << ", valid (exact), " << sol.path.size() << " points, " << fixed(sol.plan_ms, 1)
             << " ms planning + " << fixed(r.problem.world.cspace().build_ms(), 1) << " ms C-space, " << sol.evaluations
             << " evaluations, planner " << sol.planner << ", seed " << sol.seed
@@ -441,10 +441,10 @@ int run_validate(const ValidateOptions& o) {
   out.write();
   if (!out.uses_stdout()) {  // the verdict here, its detail once, on stderr
     std::cout << (v.valid ? "valid" : "invalid") << "\n";
-    std::cout << "length: " << fixed(v.length, 12) << "\n";
-    std::cout << "clearance: " << (v.has_clearance ? fixed(v.clearance, 12) : std::string("n/a"))
-              << " (robot radius " << world.robot_radius() << (world.has_motion() ? "; static obstacles" : "") << ")\n";
-    if (v.timed) std::cout << "arrival time: " << fixed(v.arrival_time, 12) << "\n";
+    std::cout << "length: " << shortest_text(v.length) << "\n";
+    std::cout << "clearance: " << (v.has_clearance ? shortest_text(v.clearance) : std::string("n/a"))
+              << " (robot radius " << shortest_text(world.robot_radius()) << (world.has_motion() ? "; static obstacles" : "") << ")\n";
+    if (v.timed) std::cout << "arrival time: " << shortest_text(v.arrival_time) << "\n";
     if (!from_path.empty())
       std::cout << "endpoints: " << (from_path.size() == 2 ? "start and goal" : from_path.front())
                 << " taken from the path (the input gives none)\n";

@@ -104,7 +104,7 @@ void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_si
   app->add_option("--goal", f.goal, "goal X,Y (overrides the scenario; a polygon file has none: plan needs it, validate takes the path's last point)");
   app->add_option("--radius", f.radius, "robot radius r >= 0 (overrides the scenario)")->check(kNonNegative);
   app->add_option("--speed", f.speed,
-                  "the robot's top speed v > 0 (overrides the scenario's robot_speed; a scenario with moving obstacles "
+                  "the robot's top speed v in [1e-100, 1e150] (overrides the scenario's robot_speed; a scenario with moving obstacles "
                   "needs one: timed paths move no faster)")
       ->check(kPositive);
   if (!disk_sides) return;

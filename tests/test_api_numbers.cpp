@@ -108,3 +108,55 @@ TEST_CASE("the API on random numbers: bad ones are bad input, fine ones get an a
     REQUIRE(fault == "");
   }
 }
+
+namespace {
+
+World moving_world_at(double speed, double r = 1e58) {
+  WorldOptions o;
+  o.robot_radius = r;
+  o.robot_speed = speed;
+  // a circle that moves a little near the start and is never in the way
+  std::vector<MovingObstacle> moving{{make_circle({0, 1e60}, 1e58), {{0, 0, 0}, {1, 1e58, 0}}, "aside"}};
+  return World({}, o, {}, "test", std::move(moving));
+}
+
+}  // namespace
+
+// Issue 32, item 8: a speed of 1e-308 was accepted and its times (10 / v = inf) reached GMP, which
+// killed the process with SIGFPE; 1e-300 gave plans whose times validate refused (beyond 1e150).
+TEST_CASE("a robot speed outside [1e-100, 1e150] is refused by World, naming the speed", "[world][input][timed]") {
+  for (double v : {1e-308, 5e-324, 2e-307, 1e-300, 1e-101, std::nextafter(1e-100, 0.0), 1e151, -1.0, kNaN, kInf}) {
+    INFO(v);
+    try {
+      moving_world_at(v);
+      FAIL("World accepted the speed");
+    } catch (const std::invalid_argument& e) {
+      REQUIRE(std::string(e.what()).find("robot speed must be a finite number in [1e-100, 1e150], not ") == 0);
+    }
+  }
+  REQUIRE(moving_world_at(1e-100).options().robot_speed == 1e-100);
+  REQUIRE(moving_world_at(1e150).options().robot_speed == 1e150);
+  REQUIRE(std::string(speed_fault(1e-308)).find("not 1e-308 ") != std::string::npos);  // shortest digits
+  REQUIRE(speed_fault(1).empty());
+}
+
+TEST_CASE("at the slowest speed every planned time is one validate accepts", "[solve][validate][timed]") {
+  // 1e60 at 1e-100 takes 1e160 s: beyond the old limit of 1e150, within kMaxTime = 1e300
+  const World world = moving_world_at(kMinSpeed);
+  const Query q{{0, 0}, {1e60, 0}};
+  for (const char* planner : {"sipp", "pso"}) {
+    INFO(planner);
+    SolveOptions o;
+    o.planner = planner;
+    const Solution s = solve(world, q, o);
+    REQUIRE(s.status == SolveStatus::ok);
+    REQUIRE(*s.arrival_time >= 1e160);
+    REQUIRE(*s.arrival_time <= kMaxTime);
+    REQUIRE(*s.arrival_time >= *s.static_lower_bound);
+    const ValidationResult v = validate(world, q, s.timed_path);  // (threw InputError: beyond 1e150)
+    REQUIRE(v.valid);
+    REQUIRE(v.arrival_time == *s.arrival_time);
+  }
+  // the longest segment at the slowest speed stays far below kMaxTime (motion.h's derivation)
+  REQUIRE(2 * std::sqrt(2.0) * 3 * kMaxCoordinate / kMinSpeed < kMaxTime / 1e48);
+}

@@ -81,7 +81,7 @@ TEST_CASE("robot_speed comes from the scenario or the overrides, and a static sc
   REQUIRE(fault_of(scenario(kMover, ""), cli) ==
           "scene.json: robot_speed: missing (obstacles[0] moves: give the robot's top speed in the scenario or with --speed V)");
   faster.overrides.robot_speed = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE(fault_of(scenario(kMover), faster) == "scene.json: robot_speed: must be a finite number > 0 (at most 1e150)");
+  REQUIRE(fault_of(scenario(kMover), faster) == "scene.json: robot_speed: must be a finite number in [1e-100, 1e150], not nan (see docs/formats.md, Speeds and times)");
 }
 
 TEST_CASE("A prepared world is the static C-space: FileNeeds::world leaves the moving obstacles out and needs no speed", "[motion_io]") {
@@ -124,8 +124,10 @@ TEST_CASE("Each bad motion, speed or obstacle object is one line naming the file
       {scenario(std::string(kSquare) + ", " + kMover, ""),
        "scene.json: robot_speed: missing (obstacles[1] moves: give the robot's top speed in the scenario or in "
        "LoadOptions::overrides.robot_speed)"},
-      {scenario(kMover, R"("robot_speed": 0,)"), "scene.json: robot_speed: must be a finite number > 0 (at most 1e150)"},
-      {scenario(kMover, R"("robot_speed": -1,)"), "scene.json: robot_speed: must be a finite number > 0 (at most 1e150)"},
+      {scenario(kMover, R"("robot_speed": 0,)"), "scene.json: robot_speed: must be a finite number in [1e-100, 1e150], not 0 (see docs/formats.md, Speeds and times)"},
+      {scenario(kMover, R"("robot_speed": -1,)"), "scene.json: robot_speed: must be a finite number in [1e-100, 1e150], not -1 (see docs/formats.md, Speeds and times)"},
+      {scenario(kMover, R"("robot_speed": 1e-308,)"), "scene.json: robot_speed: must be a finite number in [1e-100, 1e150], not 1e-308 (see docs/formats.md, Speeds and times)"},
+      {scenario(kMover, R"("robot_speed": 5e-324,)"), "scene.json: robot_speed: must be a finite number in [1e-100, 1e150], not 5e-324 (see docs/formats.md, Speeds and times)"},
       {scenario(kMover, R"("robot_speed": "fast",)"), "scene.json: robot_speed: expected a number, found string"},
       {R"({"start": [0, 5], "goal": [10, 5], "robot_radius": 0, "robot_speed": 1, "obstacles": [)" + std::string(kMover) + "]}",
        "scene.json: robot_radius: must be > 0 in a scenario with moving obstacles (obstacles[0] moves)"},
@@ -181,7 +183,7 @@ TEST_CASE("The timed path reader takes LINESTRING M and LINESTRINGM and names wh
       {"LINESTRING Z (0 0 0, 1 0 1)", "expected LINESTRING M (x y t, ...), found LINESTRING Z (at character 1)"},
       {"LINESTRING M (0 0 0)", "a path needs at least 2 points (at character 1)"},
       {"LINESTRING M (0 0 0, 1 0 nan)", "time 'nan' is not a finite number (at character 26)"},
-      {"LINESTRING M (0 0 0, 1 0 1e200)", "time 1e200 is larger in magnitude than 1e150 (at character 31)"},
+      {"LINESTRING M (0 0 0, 1 0 1e301)", "time 1e301 is larger in magnitude than 1e300 (at character 31)"},
       {"LINESTRING M (0 0 0, 1 0)", "point has 2 values, expected 3 (x y m) for LINESTRING M (at character 22)"},
       {"LINESTRING M (0 0 0, 1 0 1, 2 2 2 2)", "point has 4 values, expected 3 (x y m) for LINESTRING M (at character 29)"},
       {"LINESTRING M EMPTY", "empty linestring (at character 19)"},

@@ -243,5 +243,30 @@ TEST_CASE("sipp plans random moving circles among static boxes, every plan exact
   }
 }
 
+// Issue 32, item 14: every timed plan carried optimal_length and gap (a length gap) without
+// compare_optimal, against formats.md. Its headline is the arrival against static_lower_bound.
+TEST_CASE("a timed plan has its static lower bound always and the length gap only with compare_optimal") {
+  const World w = moving_world({}, {mover(circle_obstacle(5, -6, 1), {{0, 0, 0}, {12, 0, 12}})}, 0.5, 1);
+  const Query q{{0, 0}, {10, 0}};
+  for (const char* planner : {"sipp", "pso"}) {
+    INFO(planner);
+    SolveOptions o;
+    o.planner = planner;
+    const Solution plain = solve(w, q, o);
+    REQUIRE(plain.ok());
+    REQUIRE(plain.static_lower_bound);
+    REQUIRE(*plain.arrival_time >= *plain.static_lower_bound);
+    REQUIRE_FALSE(plain.optimal_length);
+    REQUIRE_FALSE(plain.optimal_bounds);
+    REQUIRE_FALSE(plain.gap());
+    o.compare_optimal = true;
+    const Solution compared = solve(w, q, o);
+    REQUIRE(compared.static_lower_bound == plain.static_lower_bound);
+    REQUIRE(compared.optimal_length);
+    REQUIRE(compared.gap());
+    REQUIRE(*compared.gap() >= -1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace psoplan

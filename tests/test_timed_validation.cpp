@@ -166,7 +166,10 @@ TEST_CASE("a segment exactly at the robot speed is valid, one ulp faster is too_
   REQUIRE(v.violation->time_from == 1);
   REQUIRE(v.violation->time_to == fast[2].t);
   REQUIRE(std::stod(v.violation->shortfall) > 0);
-  REQUIRE(violation_message(world, *v.violation).find("segment 1 (t = 1 to 3.5) covers 5 in") == 0);
+  // the times as they are (shortest round-trip digits): %.12g wrote 3.5, which is not too fast
+  REQUIRE(violation_message(world, *v.violation)
+              .find("segment 1 (t = 1 to 3.4999999999999996) covers 5 in 2.4999999999999996 s: faster than the "
+                    "robot speed 2 (it needs 2.5 s; ") == 0);
   // a jump: moving in no time at all
   const ValidationResult jump = judge(world, {{0, 0, 0}, {0, 0, 1}, {1, 0, 1}});
   REQUIRE(jump.violation->kind == Kind::too_fast);
@@ -189,7 +192,7 @@ TEST_CASE("a timed path begins at t = 0 and its times never decrease: else bad_t
 TEST_CASE("a time that is not finite and an untimed path on a moving world are input errors", "[timed]") {
   const World world = moving_world({decoy()});
   const Query q{{0, 0}, {1, 0}};
-  for (double bad : {std::nan(""), double(INFINITY), -double(INFINITY), 1e151})
+  for (double bad : {std::nan(""), double(INFINITY), -double(INFINITY), 1e301, -1e301})
     REQUIRE_THROWS_AS(validate(world, q, TimedPath{{0, 0, 0}, {1, 0, bad}}), InputError);
   REQUIRE_THROWS_AS(validate(world, q, TimedPath{{0, 0, 0}, {1, std::nan(""), 2}}), InputError);
   try {
@@ -225,12 +228,13 @@ TEST_CASE("the start is judged at t = 0 and not before", "[timed]") {
   REQUIRE(v.violation->segment == 0);
   REQUIRE(v.violation->obstacle == 1);
   REQUIRE(v.violation->time_from == 0);
-  // a single point is judged at t = 0 too
-  REQUIRE_FALSE(judge(leaving, {{0, 0, 0}}).valid);
+  // a path that stays at the start for no time is judged at t = 0 too (a single point is not a
+  // path: validate refuses it, as the CLI and Python do)
+  REQUIRE_FALSE(judge(leaving, {{0, 0, 0}, {0, 0, 0}}).valid);
   // on the start until t = -1, gone by t = 0: the robot was not there yet
   const World gone = moving_world({mover(make_circle({0, 0}, 0.5), {{-5, 0, 0}, {-1, 0, 50}})}, 1, 1);
   REQUIRE(judge(gone, {{0, 0, 0}, {0, 0, 2}, {1, 0, 3}}).valid);
-  REQUIRE(judge(gone, {{0, 0, 0}}).valid);
+  REQUIRE(judge(gone, {{0, 0, 0}, {0, 0, 0}}).valid);
 }
 
 TEST_CASE("a motion holds its first offset before its first key and its last after its last", "[timed]") {
@@ -397,4 +401,58 @@ TEST_CASE("a timed path on a static world: its times are judged always, its spee
   REQUIRE(verdict(with_speed, {{0, 0, 0}, {3, 4, 5}}).valid);
   // and an untimed path there is judged as ever
   REQUIRE(validate(with_speed, {{0, 0}, {100, 0}}, std::vector<Point>{{0, 0}, {100, 0}}).valid);
+}
+
+// Issue 32, item 13: "covers 10 in 10 s: faster than the robot speed 1 (it needs 10 s)" said no
+// why: 11.2 - 1.2 is 9.99999999999999933... exactly, which %.12g (and the double difference) round to 10.
+TEST_CASE("a too_fast message shows why: the exact duration and the exact excess", "[timed]") {
+  const World world = moving_world({decoy()});
+  const ValidationResult v = judge(world, {{0, 0, 0}, {0, 0, 1.2}, {10, 0, 11.2}});
+  REQUIRE(v.violation->kind == Kind::too_fast);
+  const std::string m = violation_message(world, *v.violation);
+  INFO(m);
+  REQUIRE(m.find("segment 1 (t = 1.2 to 11.2) covers 10 in 9.999999999999999333866185 s: faster than the robot speed 1 "
+                 "(it needs 10 s; |dp|^2 - v^2 dt^2 = ") == 0);
+  REQUIRE(m.find(" = " + v.violation->shortfall + " (exactly " + v.violation->shortfall_exact + ") > 0)") !=
+          std::string::npos);
+  REQUIRE(std::stod(v.violation->shortfall) > 0);
+  // a duration the doubles hold exactly is written in its shortest digits
+  const std::string plain = judge(world, {{0, 0, 0}, {0, 0, 0.5}, {10, 0, 2.5}}).violation->message();
+  REQUIRE(plain == "segment 1 (t = 0.5 to 2.5) covers 10 in 2 s: faster than the robot speed 1 (it needs 10 s; "
+                   "|dp|^2 - v^2 dt^2 = 96 > 0)");
+}
+
+TEST_CASE("a segment both too fast and in a mover's way is told both", "[timed]") {
+  const World world = moving_world({decoy(), mover(make_circle({0, 0}, 1), {{0, 0, 0}}, "post")});
+  const ValidationResult v = judge(world, {{-4, 0, 0}, {4, 0, 1}});  // 8 in 1 s, through the post
+  REQUIRE(v.violation->kind == Kind::too_fast);
+  const std::string m = violation_message(world, *v.violation);
+  INFO(m);
+  REQUIRE(m.find("segment 0 (t = 0 to 1) covers 8 in 1 s: faster than the robot speed 1 (it needs 8 s; ") == 0);
+  REQUIRE(m.find("; also segment 0 comes closer than r to moving obstacle 1 (post) between t = ") != std::string::npos);
+  // only too fast: nothing more is said
+  const std::string alone = violation_message(world, *judge(world, {{-4, 5, 0}, {4, 5, 1}}).violation);
+  REQUIRE(alone.find("; also") == std::string::npos);
+}
+
+// Issue 32, item 20: validate(world, query, TimedPath{}) said "the path begins at (0, 0), not at
+// the start (0, 0), 0 away"; the CLI and Python say a path needs 2 points, and so does the library.
+TEST_CASE("validate refuses a path of fewer than 2 points with one message, every overload", "[timed][validate][input]") {
+  auto message = [](auto&& call) {
+    try {
+      call();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  const World moving = moving_world({decoy()});
+  const Query q{{0, 0}, {0, 0}};
+  REQUIRE(message([&] { validate(moving, q, TimedPath{}); }) == "path: a path needs at least 2 points, found 0");
+  REQUIRE(message([&] { validate(moving, q, TimedPath{{0, 0, 0}}); }) == "path: a path needs at least 2 points, found 1");
+  const World still = World({}, WorldOptions{});
+  REQUIRE(message([&] { validate(still, q, std::vector<Point>{}); }) == "path: a path needs at least 2 points, found 0");
+  REQUIRE(message([&] { validate(still, q, std::vector<Point>{{0, 0}}); }) == "path: a path needs at least 2 points, found 1");
+  REQUIRE(message([&] { validate(still, q, CurvedPath{}); }) == "path: a path needs at least 2 points, found 0");
+  REQUIRE(path_size_fault(2).empty());
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact_times.h"
+#include "finite_guard.h"
 #include "rational.h"
 
 namespace psoplan {
@@ -166,14 +167,28 @@ bool filtered(F&& decide) {
   return decide(QK());
 }
 
+// Every number the rationals take must be finite (finite_guard.h); a span's ends may be
+// infinite (before the first key, after the last), which the code tests before converting.
+void require_finite_input(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r) {
+  require_finite(f.u, "feature point"), require_finite(f.w, "feature point"), require_finite(f.reach, "reach");
+  if (std::isnan(span.ka) || std::isnan(span.kb)) throw std::domain_error("the exact timed test was given a key time that is NaN");
+  require_finite(span.at_ka, "motion offset"), require_finite(span.at_kb, "motion offset");
+  require_finite(d.a, "departure point"), require_finite(d.b, "departure point");
+  require_finite(d.duration, "departure duration"), require_finite(r, "robot radius");
+}
+
 }  // namespace
 
 bool departure_clears(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double tau) {
+  require_finite_input(f, span, d, r);
+  require_finite(tau, "departure time");
   return filtered([&](auto kernel) { return clears_at<decltype(kernel)>(f, span, d, r, tau); });
 }
 
 bool departures_clear(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r, double lo,
                       double hi) {
+  require_finite_input(f, span, d, r);
+  require_finite(lo, "departure time"), require_finite(hi, "departure time");
   // the filter on the unclipped rectangle (a superset: only its "clear" decides), then exactly
   try {
     CGAL::Protect_FPU_rounding<true> rounding;
@@ -184,6 +199,8 @@ bool departures_clear(const ObstacleFeature& f, const MotionSpan& span, const De
 }
 
 bool departure_starts_inside(const Obstacle& shape, const MotionSpan& span, const Departure& d, double tau) {
+  require_finite_input({}, span, d, 0);
+  require_finite(tau, "departure time");
   const RelativeMotion<QK> m{span, d};
   const rational::Q t = rational::Q(tau);
   const auto [s0, s1] = m.overlap(t);

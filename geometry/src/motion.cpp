@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "psoplan/geometry/number_text.h"
+
 namespace psoplan {
 namespace {
 
@@ -13,6 +15,12 @@ std::string number(double v) {
 }
 
 }  // namespace
+
+std::string speed_fault(double v) {
+  if (acceptable_speed(v)) return "";
+  return "must be a finite number in [1e-100, 1e150], not " + shortest_text(v) +
+         " (see docs/formats.md, Speeds and times)";
+}
 
 std::string motion_fault(const Motion& motion) {
   if (motion.empty()) return "motion: needs at least one [t, dx, dy]";

@@ -893,7 +893,11 @@ std::string Violation::message(const std::string& obstacle_name) const {
     }
     case Kind::bad_arc: return "piece " + std::to_string(segment) + ": " + fault;
     case Kind::bad_timing: return fault;
-    case Kind::too_fast: return "segment " + std::to_string(segment) + " " + fault;
+    case Kind::too_fast: {
+      std::string m = "segment " + std::to_string(segment) + " " + fault;
+      for (const Violation& v : also) m += "; also " + v.message();
+      return m;
+    }
     case Kind::moving_obstacle: {
       const std::string name = obstacle_name.empty() ? "moving obstacle " + std::to_string(obstacle) : obstacle_name;
       char times[96];

@@ -18,6 +18,8 @@
 #include <optional>
 
 #include "contact_times.h"
+#include "psoplan/geometry/number_text.h"
+#include "finite_guard.h"
 #include "rational.h"
 
 namespace psoplan {
@@ -191,6 +193,19 @@ Q speed_excess(TimedPoint a, TimedPoint b, double v) {
   return dx * dx + dy * dy - speed * speed * dt * dt;
 }
 
+// A time as the reports write it; a duration b - a exactly, to 25 digits when the double
+// difference would round it (11.2 - 1.2 is 9.99999999999999933..., which rounds to 10).
+std::string exact_duration(double a, double b) {
+  const Q exact = Q(b) - Q(a);
+  return Q(b - a) == exact ? shortest_text(b - a) : decimal(exact);
+}
+
+// A rational as its shortest digits when it is a double, else to 25 digits and exactly.
+std::string exact_text(const Q& q) {
+  const double nearest = CGAL::to_double(q);
+  return Q(nearest) == q ? shortest_text(nearest) : decimal(q) + " (exactly " + fraction(q) + ")";
+}
+
 std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint b, double v) {
   const Q excess = speed_excess(a, b, v);
   if (excess <= 0) return std::nullopt;
@@ -200,17 +215,49 @@ std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint
   f.time_from = a.t, f.time_to = b.t;
   f.shortfall = decimal(excess);
   f.shortfall_exact = fraction(excess);
-  char text[240];
-  std::snprintf(text, sizeof text,
-                "(t = %.12g to %.12g) covers %.12g in %.12g s: faster than the robot speed %.12g (it needs %.12g s)",
-                a.t, b.t, distance(a.p(), b.p()), b.t - a.t, v, distance(a.p(), b.p()) / v);
-  f.fault = text;
+  const double d = distance(a.p(), b.p());
+  f.fault = "(t = " + shortest_text(a.t) + " to " + shortest_text(b.t) + ") covers " + shortest_text(d) + " in " +
+            exact_duration(a.t, b.t) + " s: faster than the robot speed " + shortest_text(v) + " (it needs " +
+            shortest_text(d / v) + " s; |dp|^2 - v^2 dt^2 = " + exact_text(excess) + " > 0)";
   return f;
+}
+
+// The earliest violation of segment s (a -> b) among the movers, if any.
+std::optional<Violation> mover_violation(const std::vector<ExactMover>& movers, std::size_t s, TimedPoint a,
+                                         TimedPoint b, double r, const Q& r2) {
+  std::optional<Violation> first;
+  for (std::size_t j = 0; j < movers.size(); ++j) {
+    if (movers[j].certainly_clear(a.p(), b.p(), r)) continue;
+    const SegmentView view{movers[j], a, b, r2};
+    const std::optional<PieceViolation> p = first_violating_piece(view);
+    if (!p) continue;
+    const auto [from, to] = violating_times(view, *p);
+    if (first && first->time_from <= from) continue;
+    Violation v;
+    v.kind = Violation::Kind::moving_obstacle;
+    v.segment = s;
+    v.obstacle = j;
+    v.time_from = from, v.time_to = to;
+    v.piece_exact = "[" + fraction(p->from) + ", " + fraction(p->to) + "]";
+    const auto [exact_from, exact_to] = exact_contact_times(movers[j].source->shape, r, view.relative_at(p->from),
+                                                            view.relative_at(p->to), p->from, p->to);
+    v.time_exact = {exact_from, exact_to};
+    v.shortfall = decimal(p->shortfall);
+    v.shortfall_exact = fraction(p->shortfall);
+    first = v;
+  }
+  return first;
+}
+
+void require_finite_path(const TimedPath& path) {
+  for (const TimedPoint& q : path) require_finite(q.p(), "path point"), require_finite(q.t, "path time");
 }
 
 }  // namespace
 
 ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path) {
+  require_finite_path(path);
+  require_finite(problem.robot_speed, "robot speed");
   ValidationResult result = validate_path(problem.statics, timed_points(path));
   result.timed = true;
   result.arrival_time = arrival_time(path);
@@ -230,30 +277,18 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
   const std::size_t segments = path.size() < 2 ? path.size() : path.size() - 1;
   for (std::size_t s = 0; s < segments; ++s) {
     const TimedPoint a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
-    if (problem.robot_speed > 0) result.violation = speed_violation(s, a, b, problem.robot_speed);
-    if (!result.violation && statics && statics->segment == s) result.violation = statics;
-    if (result.violation) return result;
-    for (std::size_t j = 0; j < movers.size(); ++j) {
-      if (movers[j].certainly_clear(a.p(), b.p(), r)) continue;
-      const SegmentView view{movers[j], a, b, r2};
-      const std::optional<PieceViolation> p = first_violating_piece(view);
-      if (!p) continue;
-      const auto [from, to] = violating_times(view, *p);
-      if (result.violation && result.violation->time_from <= from) continue;
-      Violation v;
-      v.kind = Kind::moving_obstacle;
-      v.segment = s;
-      v.obstacle = j;
-      v.time_from = from, v.time_to = to;
-      v.piece_exact = "[" + fraction(p->from) + ", " + fraction(p->to) + "]";
-      const auto [exact_from, exact_to] = exact_contact_times(movers[j].source->shape, r, view.relative_at(p->from),
-                                                              view.relative_at(p->to), p->from, p->to);
-      v.time_exact = {exact_from, exact_to};
-      v.shortfall = decimal(p->shortfall);
-      v.shortfall_exact = fraction(p->shortfall);
-      result.violation = v;
+    std::optional<Violation> fast;
+    if (problem.robot_speed > 0) fast = speed_violation(s, a, b, problem.robot_speed);
+    if (!fast && statics && statics->segment == s) {
+      result.violation = statics;
+      return result;
     }
-    if (result.violation) return result;
+    std::optional<Violation> hit = mover_violation(movers, s, a, b, r, r2);
+    if (fast && hit) fast->also.push_back(std::move(*hit));  // too fast and in a mover's way: both are said
+    if (fast || hit) {
+      result.violation = fast ? std::move(fast) : std::move(hit);
+      return result;
+    }
   }
   if (statics) {  // a bounds fault at the last vertex, beyond the segments counted above
     result.violation = statics;
@@ -267,11 +302,14 @@ bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a,
 
 TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
   TimedPoint next{to.x, to.y, from.t + distance(from.p(), to) / speed};
-  while (!within_speed(from, next, v)) next.t = std::nextafter(next.t, std::numeric_limits<double>::infinity());
+  require_finite(from.p(), "path point"), require_finite(from.t, "path time"), require_finite(v, "robot speed");
+  for (require_finite(next.t, "arrival time"); !within_speed(from, next, v); require_finite(next.t, "arrival time"))
+    next.t = std::nextafter(next.t, std::numeric_limits<double>::infinity());
   return next;
 }
 
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
+  require_finite_path(TimedPath{a, b});
   const ExactMover mover(obstacle, r);
   if (mover.certainly_clear(a.p(), b.p(), r)) return true;
   return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)});

@@ -94,8 +94,9 @@ World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::
   }
   if (!names.empty() && names.size() != obstacles.size())
     throw std::invalid_argument("one obstacle name per obstacle, or none");
-  if (!(options.robot_speed >= 0) || !acceptable_magnitude(options.robot_speed))
-    throw std::invalid_argument("robot speed must be a finite number > 0 (at most 1e150)");
+  // 0: not given (a static world); any other speed must be one the timed code can compute with
+  if (options.robot_speed != 0)
+    if (std::string f = speed_fault(options.robot_speed); !f.empty()) throw std::invalid_argument("robot speed " + f);
   for (std::size_t i = 0; i < moving.size(); ++i)
     if (std::string f = motion_fault(moving[i].motion); !f.empty())
       throw std::invalid_argument(psoplan::describe_moving(i, moving[i].name) + ": " + f);

@@ -39,6 +39,10 @@ json violation_json(const Violation& v, const World& w) {
   if (v.kind == Violation::Kind::too_fast) {
     j["segment"] = v.segment;
     j["time_interval"] = {v.time_from, v.time_to};
+    if (!v.also.empty()) {  // the same segment is in a mover's way too
+      j["also"] = json::array();
+      for (const Violation& a : v.also) j["also"].push_back(violation_json(a, w));
+    }
   }
   if (v.kind == Violation::Kind::bad_timing) j["point"] = v.segment;
   if (v.kind == Violation::Kind::obstacle) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/polygon_validity.h"
 #include "psoplan/io/errors.h"
@@ -137,8 +138,10 @@ class Reader {
   }
 
   // A number as written; `what` names it in messages. x and y must be within 1e150 as
-  // everywhere in psoplan; z and m, which are dropped, need only be finite.
-  double number(const std::string& what, bool coordinate) {
+  // everywhere in psoplan, a timed path's times within 1e300 as every time (motion.h); z and m,
+  // which are dropped, need only be finite.
+  enum class Limit { finite, coordinate, time };
+  double number(const std::string& what, Limit limit) {
     skip_space();
     std::size_t b = i_;
     if (i_ < s_.size() && (s_[i_] == '+' || s_[i_] == '-')) ++i_;
@@ -165,7 +168,8 @@ class Reader {
     errno = 0;
     double v = std::strtod(token.c_str(), nullptr);
     if (!std::isfinite(v)) fail(what + " " + token + " is not a finite double");
-    if (coordinate && !acceptable_magnitude(v)) fail(what + " " + token + " is larger in magnitude than 1e150");
+    if (limit == Limit::coordinate && !acceptable_magnitude(v)) fail(what + " " + token + " is larger in magnitude than 1e150");
+    if (limit == Limit::time && !acceptable_time(v)) fail(what + " " + token + " is larger in magnitude than 1e300");
     return v;
   }
 
@@ -174,13 +178,13 @@ class Reader {
     skip_space();
     const std::size_t at = i_;
     Vertex v;
-    v.p.x = number("coordinate", true);
-    v.p.y = number("coordinate", true);
+    v.p.x = number("coordinate", Limit::coordinate);
+    v.p.y = number("coordinate", Limit::coordinate);
     double extra[2] = {0, 0};
     std::size_t n = 2;
     for (; more_values(); ++n) {
       if (n == 4) fail_at(at, "point has more than 4 values (x y z m at most)");
-      extra[n - 2] = timed_ ? number("time", true) : number(n == 2 && tag_ != "M" ? "z value" : "m value", false);
+      extra[n - 2] = timed_ ? number("time", Limit::time) : number(n == 2 && tag_ != "M" ? "z value" : "m value", Limit::finite);
     }
     check_value_count(n, at);
     if (has_z()) v.z = extra[0];
@@ -245,7 +249,7 @@ class Reader {
     return pts;
   }
 
-  // A LINESTRING M: its m values are the times (within 1e150, as coordinates are).
+  // A LINESTRING M: its m values are the times (within 1e300: motion.h).
   TimedPath timed_linestring(const Header& h) {
     if (h.kw != "LINESTRING" || h.tag != "M")
       fail_at(0, "expected LINESTRING M (x y t, ...), found " + h.kw + (h.tag.empty() ? "" : " " + h.tag));

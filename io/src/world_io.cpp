@@ -50,8 +50,8 @@ void check_values(const ScenarioFile& s, const LoadOptions& o) {
   if (s.goal && !ok(*s.goal)) bad(s.source, "goal", "not a finite point within 1e150 of the origin");
   if (s.robot_radius && (!(*s.robot_radius >= 0) || !acceptable_magnitude(*s.robot_radius)))
     bad(s.source, "robot_radius", "must be a finite number >= 0 (at most 1e150)");
-  if (s.robot_speed && (!(*s.robot_speed > 0) || !acceptable_magnitude(*s.robot_speed)))
-    bad(s.source, "robot_speed", "must be a finite number > 0 (at most 1e150)");
+  if (s.robot_speed)
+    if (std::string f = speed_fault(*s.robot_speed); !f.empty()) bad(s.source, "robot_speed", f);
   check_motion_values(s, o);
 }
 

@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "psoplan/geometry/errors.h"
+#include "psoplan/geometry/number_text.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/timed_validator.h"
 #include "psoplan/geometry/world_index.h"
@@ -43,6 +45,7 @@ std::string query_coordinate_fault(const Query& q) {
 // (the exact arithmetic squares them); anything else is bad input, not a verdict.
 template <class Vertex, class PointOf>
 void check_validation_input(const Query& q, const std::vector<Vertex>& path, PointOf point_of) {
+  if (std::string f = path_size_fault(path.size()); !f.empty()) throw InputError(f);
   if (std::string f = query_coordinate_fault(q); !f.empty()) throw InputError(f);
   for (std::size_t i = 0; i < path.size(); ++i)
     if (std::string f = coordinate_fault(point_of(path[i])); !f.empty())
@@ -150,6 +153,22 @@ void take_plan(Solution& s, PlanResult&& r) {
              : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::no_path;
 }
 
+// The timed plan and its exact verdict. Every planned time is within kMaxTime (motion.h derives
+// why); one beyond would be refused by validate, so it is checked here as the judge's input.
+void plan_and_judge_timed(const World& world, const Query& query, const Planner& planner, const PlanProblem& problem,
+                          Solution& s) {
+  PlanResult plan = planner.plan(problem);
+  s.timed_path = std::move(plan.timed_path);
+  plan.path = timed_points(s.timed_path);
+  take_plan(s, std::move(plan));
+  if (s.status == SolveStatus::no_path) s.reason += goal_taken(world, query.goal);
+  if (s.timed_path.empty() || s.status == SolveStatus::no_path) return;
+  for (const TimedPoint& q : s.timed_path)
+    if (!acceptable_time(q.t)) throw std::domain_error("a planned time, " + shortest_text(q.t) + ", is beyond 1e300");
+  s.arrival_time = arrival_time(s.timed_path);
+  s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
+}
+
 // On a world with moving obstacles: a planner that takes them plans a timed path, judged by the
 // exact timed test; beside its arrival time, the static lower bound (the visibility optimum / v).
 Solution solve_timed(const World& world, const Query& query, const SolveOptions& options, const Planner& planner,
@@ -168,17 +187,16 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   statics.moving = nullptr;
   PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), statics, truth(world, query));
   if (best.status == PlanStatus::ok) {
-    take_optimum(s, best);
+    // a timed plan's headline is its arrival against this bound; the length gap only when asked
+    if (options.compare_optimal) take_optimum(s, best);
     s.static_lower_bound = (best.route_length ? best.route_length->lower : path_length(best.path)) / problem.robot_speed;
   }
-  PlanResult plan = planner.plan(problem);
-  s.timed_path = std::move(plan.timed_path);
-  plan.path = timed_points(s.timed_path);
-  take_plan(s, std::move(plan));
-  if (s.status == SolveStatus::no_path) s.reason += goal_taken(world, query.goal);
+  try {  // a number the timed code cannot take (finite_guard.h: never expected) is a bug, not a signal
+    plan_and_judge_timed(world, query, planner, problem, s);
+  } catch (const std::domain_error& e) {
+    return refused(s, SolveStatus::internal_error, e.what());
+  }
   if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
-  s.arrival_time = arrival_time(s.timed_path);
-  s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
   if (!s.validation->valid && s.status == SolveStatus::ok)
     return refused(s, SolveStatus::internal_error,
                    "the planned path failed exact timed validation: " + violation_message(world, *s.validation->violation));
@@ -186,6 +204,10 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
 }
 
 }  // namespace
+
+std::string path_size_fault(std::size_t points) {
+  return points >= 2 ? "" : "path: a path needs at least 2 points, found " + std::to_string(points);
+}
 
 const char* to_string(SolveStatus status) {
   switch (status) {
@@ -268,12 +290,19 @@ ValidationResult validate(const World& world, const Query& query, const CurvedPa
 ValidationResult validate(const World& world, const Query& query, const TimedPath& path) {
   check_validation_input(query, path, [](const TimedPoint& q) { return q.p(); });
   for (std::size_t i = 0; i < path.size(); ++i)
-    if (!acceptable_magnitude(path[i].t))
-      throw InputError("path: point " + std::to_string(i) + ": time is not a finite number of magnitude at most 1e150");
+    if (!acceptable_time(path[i].t))
+      throw InputError("path: point " + std::to_string(i) + ": time is not a finite number of magnitude at most 1e300");
   return validate_timed_path(timed_truth(world, query), path);
 }
 
 std::string violation_message(const World& world, const Violation& v) {
+  if (!v.also.empty()) {  // too fast, and in a mover's way: each named as the world names it
+    Violation first = v;
+    first.also.clear();
+    std::string m = violation_message(world, first);
+    for (const Violation& a : v.also) m += "; also " + violation_message(world, a);
+    return m;
+  }
   if (v.kind == Violation::Kind::moving_obstacle) return v.message(world.describe_moving(v.obstacle));
   return v.message(world.describe_obstacle(v.obstacle));
 }

@@ -111,7 +111,8 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
   std::vector<MovingObstacle> moving = moving_obstacles(moving_items, warnings);
   WorldOptions o = options(r, bounds, sides, cspace);
   // the library reads 0 as "no speed given"; given from Python, 0 is a speed out of range
-  o.robot_speed = robot_speed ? (*robot_speed == 0 ? -1 : *robot_speed) : 0;
+  if (robot_speed && *robot_speed == 0) throw InputError("World: robot speed " + speed_fault(0));
+  o.robot_speed = robot_speed.value_or(0);
   auto world = as_input_error("World", [&] {
     return std::make_shared<World>(std::move(obstacles), o, std::move(names), "python", std::move(moving));
   });
@@ -314,7 +315,7 @@ ValidationResult judged(const World& world, const py::object& path_in, const std
     return Query{start ? to_point(*start) : first, goal ? to_point(*goal) : last};
   };
   auto too_short = [](std::size_t n) {
-    if (n < 2) throw InputError("path: a path needs at least 2 points, found " + std::to_string(n));
+    if (std::string f = path_size_fault(n); !f.empty()) throw InputError(f);  // (before front() and back())
   };
   if (std::optional<TimedPath> timed = timed_input(path_in)) {
     too_short(timed->size());

@@ -121,3 +121,34 @@ def test_integers_beyond_a_double_are_bad_input_not_overflow():
         world.validate([(0, 0), (huge, 0)])
     with pytest.raises(psoplan.InputError, match=r"^path: point 1: \(nan, 0\) is not a point"):
         world.validate([(0, 0), (NAN, 0), (5, 5)])
+
+
+# ---- speeds and times (issue 32, item 8) ----
+
+MOVER = {"circle": [0, 1e60, 1e58], "motion": [[0, 0, 0], [1, 1e58, 0]]}  # never in the way
+
+
+@pytest.mark.parametrize("speed", [1e-308, 5e-324, 2e-307, 1e-300, 1e-101])
+def test_a_speed_below_1e_100_is_an_input_error_not_a_signal(speed, tmp_path):
+    # 1e-308 was accepted, and plan() then killed the interpreter with SIGFPE
+    with pytest.raises(psoplan.InputError, match=r"^World: robot speed must be a finite number in \[1e-100, 1e150\], "
+                                                 r"not " + repr(speed)):
+        psoplan.World([], robot_radius=1e58, moving=[MOVER], robot_speed=speed)
+    scene = tmp_path / "slow.json"
+    scene.write_text('{"start": [0, 0], "goal": [10, 0], "robot_radius": 0.25, "robot_speed": %r, "obstacles": '
+                     '[{"circle": [5, 5, 1], "motion": [[0, 0, 0], [1, 0, 1]]}]}' % speed)
+    with pytest.raises(psoplan.InputError, match=r"slow.json: robot_speed: must be a finite number in \[1e-100, 1e150\]"):
+        psoplan.load_scenario(str(scene))
+
+
+@pytest.mark.parametrize("planner", ["sipp", "pso"])
+def test_at_the_slowest_speed_python_validates_the_plan_it_returned(planner):
+    # 1e60 at 1e-100 takes 1e160 s: validate refused such times (beyond 1e150) after plan made them
+    world = psoplan.World([], robot_radius=1e58, moving=[MOVER], robot_speed=1e-100)
+    plan = world.plan((0, 0), (1e60, 0), planner=planner)
+    assert plan.ok and plan.valid and 1e160 <= plan.arrival_time <= 1e300
+    assert plan.gap is None and plan.optimal_length is None  # (issue 32, item 14: only with compare_optimal)
+    check = world.validate(plan.path)
+    assert check.valid and check.arrival_time == plan.arrival_time
+    with pytest.raises(psoplan.InputError, match=r"time is not a finite number of magnitude at most 1e300"):
+        world.validate([[0, 0, 0], [1e60, 0, 1e301]])

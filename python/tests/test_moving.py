@@ -135,7 +135,8 @@ def test_waiting_for_the_mover_is_valid():
 def test_too_fast_says_which_segment_and_when():
     check = crossing_world().validate([[0, 0, 0], [0, 0, 4], [10, 0, 13]])
     assert check.kind == "too_fast" and check.time_interval == (4, 13) and check.piece_interval is None
-    assert check.violation == "segment 1 (t = 4 to 13) covers 10 in 9 s: faster than the robot speed 1 (it needs 10 s)"
+    assert check.violation == ("segment 1 (t = 4 to 13) covers 10 in 9 s: faster than the robot speed 1 (it needs 10 s; "
+                               "|dp|^2 - v^2 dt^2 = 19 > 0)")
     assert check.report["violation"]["segment"] == 1
 
 
@@ -177,7 +178,7 @@ def test_timed_start_and_goal_and_bad_numbers():
     world = crossing_world()
     assert world.validate([[0, 0, 0], [0, 0, 4], [10, 0, 14]], start=(0, 0), goal=(10, 0)).valid
     assert world.validate([[0, 0, 0], [0, 0, 4], [10, 0, 14]], goal=(9, 0)).kind == "goal_mismatch"
-    for bad in (NAN, INF, 1e200):
+    for bad in (NAN, INF, 1e301):  # (times within 1e300: docs/formats.md, Speeds and times)
         with pytest.raises(psoplan.InputError, match=r"^path: point 1: time is not a finite number"):
             world.validate([[0, 0, 0], [10, 0, bad]])
         with pytest.raises(psoplan.InputError, match=r"^path: point 1: "):
@@ -198,11 +199,12 @@ def test_the_figure_takes_a_timed_path():
 @pytest.mark.parametrize("options,message", [
     ({"robot_speed": None}, r"^World: a world with moving obstacles needs the robot's speed \(robot_speed > 0\)"),
     ({"robot_radius": 0}, r"^World: a world with moving obstacles needs a robot radius > 0"),
-    ({"robot_speed": 0}, r"^World: robot speed must be a finite number > 0"),
-    ({"robot_speed": -1}, r"^World: robot speed must be a finite number > 0"),
-    ({"robot_speed": NAN}, r"^World: robot speed must be a finite number > 0"),
-    ({"robot_speed": INF}, r"^World: robot speed must be a finite number > 0"),
-    ({"robot_speed": 1e151}, r"^World: robot speed must be a finite number > 0 \(at most 1e150\)"),
+    ({"robot_speed": 0}, r"^World: robot speed must be a finite number in \[1e-100, 1e150\], not 0 "),
+    ({"robot_speed": -1}, r"^World: robot speed must be a finite number in \[1e-100, 1e150\], not -1 "),
+    ({"robot_speed": NAN}, r"^World: robot speed must be a finite number in \[1e-100, 1e150\], not nan "),
+    ({"robot_speed": INF}, r"^World: robot speed must be a finite number in \[1e-100, 1e150\], not inf "),
+    ({"robot_speed": 1e151}, r"^World: robot speed must be a finite number in \[1e-100, 1e150\], not 1e\+151 "),
+    ({"robot_speed": 1e-308}, r"^World: robot speed must be a finite number in \[1e-100, 1e150\], not 1e-308 "),
     ({"robot_speed": 10 ** 400}, r"^robot_speed: an integer of 401 digits is larger in magnitude than 1e150"),
 ])
 def test_bad_world_options_are_input_errors(options, message):
@@ -338,8 +340,8 @@ def test_a_moving_scenario_without_speed_says_how_to_give_one(tmp_path):
         psoplan.load_scenario(path)
     assert psoplan.load_scenario(path, robot_speed=2).world.robot_speed == 2
     assert psoplan.load_scenario(MOVING, robot_speed=3).world.robot_speed == 3  # in place of the file's
-    for bad in (0, -1, NAN, INF, 1e151):
-        with pytest.raises(psoplan.InputError, match=r"robot_speed: must be a finite number > 0"):
+    for bad in (0, -1, NAN, INF, 1e151, 1e-308, 5e-324):
+        with pytest.raises(psoplan.InputError, match=r"robot_speed: must be a finite number in \[1e-100, 1e150\]"):
             psoplan.load_scenario(path, robot_speed=bad)
     with pytest.raises(TypeError, match=r"^robot_speed: expected a number"):
         psoplan.load_scenario(path, robot_speed="2")

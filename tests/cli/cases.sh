@@ -102,7 +102,7 @@ validate_curves)
   expect_exit 0 "$PSOPLAN" validate c.json arc.wkt
   grep -q '^valid$' out.txt || fail "arc not valid"
   grep -q '^length: 11.853981633974' out.txt || fail "length lacks the arc's 5 pi / 2"
-  grep -q '^clearance: 5.000000000000' out.txt || fail "clearance"
+  grep -q '^clearance: 5 ' out.txt || fail "clearance"
   # its end one ulp closer to the corner: the arc (piece 1) is too close
   echo 'COMPOUNDCURVE((5 -2, 5 0), CIRCULARSTRING(5 0, 3 4, 0 4.9999999999999991), (0 4.9999999999999991, -2 5))' >near.wkt
   expect_exit 1 "$PSOPLAN" validate c.json near.wkt --json v.json
@@ -904,12 +904,12 @@ moving_validate)
   echo 'LINESTRING(0 5, 10 5)' >untimed.wkt
   expect_exit 0 "$PSOPLAN" validate "$M" wait.wkt
   [ "$(head -1 out.txt)" = valid ] || fail "the waiting path is not valid"
-  grep -qx 'arrival time: 12.500000000000' out.txt || fail "no arrival time"
-  grep -q '^clearance: 2.000000000000 (robot radius 0.25; static obstacles)$' out.txt || fail "clearance line"
+  grep -qx 'arrival time: 12.5' out.txt || fail "no arrival time"
+  grep -q '^clearance: 2 (robot radius 0.25; static obstacles)$' out.txt || fail "clearance line"
   expect_exit 0 "$PSOPLAN" validate "$M" wait.wkt --json v.json
   grep -q '"timed": true' v.json && grep -q '"arrival_time": 12.5' v.json || fail "json lacks timed / arrival_time"
   expect_exit 1 "$PSOPLAN" validate "$M" fast.wkt
-  one_line_error -- "psoplan: invalid: fast.wkt: segment 0 (t = 0 to 5) covers 10 in 5 s: faster than the robot speed 1 (it needs 10 s)"
+  one_line_error -- "psoplan: invalid: fast.wkt: segment 0 (t = 0 to 5) covers 10 in 5 s: faster than the robot speed 1 (it needs 10 s; "
   expect_exit 0 "$PSOPLAN" validate "$M" fast.wkt --speed 2   # --speed replaces the scenario's
   expect_exit 1 "$PSOPLAN" validate "$M" hit.wkt --json h.json
   one_line_error -- "psoplan: invalid: hit.wkt: segment 0 comes closer than r to moving obstacle 0 (obstacles\[1\]) between t = 3.32"
@@ -921,7 +921,7 @@ moving_validate)
   scenario s.json '{"start": [0, 0], "goal": [3, 0], "robot_radius": 0.25, "obstacles": ['"$SQUARE"']}'
   echo 'LINESTRING M (0 0 0, 3 0 1)' >quick.wkt
   expect_exit 0 "$PSOPLAN" validate s.json quick.wkt
-  grep -qx 'arrival time: 1.000000000000' out.txt || fail "static timed: no arrival time"
+  grep -qx 'arrival time: 1' out.txt || fail "static timed: no arrival time"
   expect_exit 1 "$PSOPLAN" validate s.json quick.wkt --speed 1
   grep -q 'faster than the robot speed 1' err.txt || fail "static timed: speed not judged"
   # bad motion: one line naming the file, the obstacle and the key
@@ -935,13 +935,56 @@ moving_validate)
   one_line_error -- "slow.json: robot_speed: missing (obstacles\[0\] moves: give the robot's top speed in the scenario or with --speed V)"
   expect_exit 0 "$PSOPLAN" validate slow.json wait.wkt --speed 1
   ;;
+numbers_printed)
+  # issue 32, items 8, 12-14: a speed is a number in [1e-100, 1e150] (1e-308 killed plan with
+  # SIGFPE); numbers print as the JSON writes them (beyond 1e62 they were cut to 63 digits); a
+  # too-fast segment says why; a timed report has no length gap unless asked
+  scenario m.json '{"start": [0, 0], "goal": [10, 0], "robot_radius": 0.25, "robot_speed": 1e-308,
+    "obstacles": [{"circle": [5, 5, 1], "motion": [[0, 0, 0], [1, 0, 1]]}]}'
+  for planner in sipp "pso $FAST"; do
+    expect_exit 2 "$PSOPLAN" plan m.json --planner $planner
+    one_line_error -- "psoplan: error: m.json: robot_speed: must be a finite number in \[1e-100, 1e150\], not 1e-308 "
+  done
+  for speed in 5e-324 2e-307 1e-101; do
+    expect_exit 2 "$PSOPLAN" plan m.json --speed $speed
+    one_line_error -- "m.json: robot_speed: must be a finite number in \[1e-100, 1e150\], not $speed "
+  done
+  echo 'LINESTRING M (0 0 0, 0 0 1e100, 10 0 2e100)' >late.wkt
+  expect_exit 0 "$PSOPLAN" validate m.json late.wkt --speed 1
+  grep -qx 'arrival time: 2e+100' out.txt || fail "validate: the arrival time is not printed as 2e+100: $(cat out.txt)"
+  expect_exit 0 "$PSOPLAN" plan m.json --speed 1e-100 --json p.json
+  /usr/bin/python3 - p.json out.txt <<'PY' || fail "the summary line's arrival and bound differ from the report's"
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+line = open(sys.argv[2]).read()
+m = re.search(r", arrival time (\S+) \(static lower bound (\S+)\), ", line)
+assert m, line
+arrival, bound = float(m.group(1)), float(m.group(2))
+assert arrival == r["arrival_time"] and bound == r["static_lower_bound"], (line, r)
+assert arrival >= bound > 9.99e100, line
+assert "gap" not in r and "optimal_length" not in r, r  # a timed plan's length gap only when asked
+assert ", gap " not in line, line
+PY
+  expect_exit 0 "$PSOPLAN" plan m.json --speed 1 --json c.json --compare-optimal
+  grep -q '"optimal_length": ' c.json && grep -q '"gap": ' c.json || fail "--compare-optimal: no optimal_length and gap"
+  echo 'LINESTRING M (0 0 0, 0 0 1.2, 10 0 11.2)' >fast.wkt
+  expect_exit 1 "$PSOPLAN" validate m.json fast.wkt --speed 1
+  one_line_error -- "fast.wkt: segment 1 (t = 1.2 to 11.2) covers 10 in 9.999999999999999333866185 s: faster than the robot speed 1 (it needs 10 s; |dp|^2 - v^2 dt^2 = "
+  scenario post.json '{"start": [0, 0], "goal": [10, 0], "robot_radius": 0.25, "robot_speed": 1,
+    "obstacles": [{"circle": [5, 0, 1], "motion": [[0, 0, 0]]}]}'
+  echo 'LINESTRING M (0 0 0, 10 0 1)' >both.wkt
+  expect_exit 1 "$PSOPLAN" validate post.json both.wkt --json b.json
+  one_line_error -- "covers 10 in 1 s: faster than the robot speed 1 (it needs 10 s; .*; also segment 0 comes closer than r to moving obstacle 0 (obstacles\[0\]) between t = "
+  /usr/bin/python3 -c 'import json, sys; v = json.load(open(sys.argv[1]))["violation"]; assert v["kind"] == "too_fast" and v["also"][0]["kind"] == "moving_obstacle", v' b.json ||
+    fail "the JSON violation lacks also"
+  ;;
 moving_plan)
   # sipp and pso plan among moving obstacles: a LINESTRING M that validate agrees with, a timed report
   M="$DATA/moving_crossing.json"
   for planner in sipp "pso $FAST"; do
     name=${planner%% *}
     expect_exit 0 "$PSOPLAN" plan "$M" --planner $planner --wkt $name.wkt --json $name.json
-    grep -q "^moving_crossing: ok, length [0-9.]*, arrival time [0-9.]* (static lower bound 10.000000), clearance" out.txt ||
+    grep -q "^moving_crossing: ok, length [0-9.]*, arrival time [0-9.]* (static lower bound 9.9999999[0-9]*), clearance" out.txt ||
       fail "$name: summary line lacks the arrival time and the bound"
     grep -q '^LINESTRING M (0 5 0, ' $name.wkt || fail "$name: --wkt is not a LINESTRING M from the start at t = 0"
     expect_exit 0 "$PSOPLAN" validate "$M" $name.wkt

@@ -30,6 +30,24 @@ struct TimedPoint {
 };
 using TimedPath = std::vector<TimedPoint>;
 
+// The numbers of time (docs/formats.md, "Speeds and times"), derived from the coordinate limit
+// kMaxCoordinate = 1e150. Every point a planner visits (an endpoint, a grown obstacle's corner)
+// lies within 3e150 of the origin, so one segment is shorter than 1e151; at a speed of at least
+// kMinSpeed = 1e-100 it lasts less than 1e251 s. A motion's keys are input numbers (at most
+// 1e150), and after the last key nothing moves; so a planned arrival is below 1e150 + n * 1e251
+// for n segments and waits, which stays below kMaxTime = 1e300 for any n below 1e49: every time
+// a planner can produce is one validate accepts, and no time or duration overflows a double
+// (a speed of 1e-308 would make 10 / v infinite).
+inline constexpr double kMinSpeed = 1e-100;
+inline constexpr double kMaxSpeed = kMaxCoordinate;
+inline constexpr double kMaxTime = 1e300;
+// A speed in [kMinSpeed, kMaxSpeed] (NaN is not).
+inline bool acceptable_speed(double v) { return v >= kMinSpeed && v <= kMaxSpeed; }
+// A path time in [-kMaxTime, kMaxTime] (the sign is the timing check's to judge: t starts at 0).
+inline bool acceptable_time(double t) { return t >= -kMaxTime && t <= kMaxTime; }
+// What is wrong with a robot speed, or "": "must be a finite number in [1e-100, 1e150], not 1e-308 (...)".
+std::string speed_fault(double v);
+
 // What is wrong with a motion, or "": no keys, a time or offset not finite or beyond 1e150,
 // times not strictly increasing. Names the key: "motion[2]: time 1 is not after 3".
 std::string motion_fault(const Motion& motion);

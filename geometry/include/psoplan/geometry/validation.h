@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "psoplan/geometry/primitives.h"
 
@@ -48,6 +49,9 @@ struct Violation {
   // (Arcs are not tested for crossing: for them `crosses` stays false.)
   bool crosses = false, starts_inside = false;
   Point entry;
+  // too_fast: the same segment's earliest moving_obstacle violation, when it has one too (a path
+  // both too fast and in a mover's way is told both; message() and violation_message say it)
+  std::vector<Violation> also;
   // `obstacle_name` (optional) names the obstacle, e.g. "obstacle 3 (file.wkt:4)".
   std::string message(const std::string& obstacle_name = "") const;
 };

@@ -25,7 +25,8 @@ struct WorldOptions {
   // disk: decisions with the true disk (the K-gon cells a certified filter); kgon: the K-gon
   // cells decide alone (see configuration_space.h)
   CSpaceModel cspace = CSpaceModel::disk;
-  // The robot's top speed v (> 0, finite): needed when the world has moving obstacles, where
+  // The robot's top speed v, in [kMinSpeed, kMaxSpeed] = [1e-100, 1e150] (motion.h: why): needed
+  // when the world has moving obstacles, where
   // paths are timed; 0 when not given.
   double robot_speed = 0;
 };

@@ -105,8 +105,9 @@ std::string solve_options_fault(const SolveOptions& options);
 
 // The exact verdict on `path` for the true disk: starts at query.start, ends at query.goal,
 // keeps the disk inside the bounds and at distance >= r from every obstacle. Throws
-// InputError (psoplan/geometry/errors.h) when an endpoint or a vertex is not a finite point
-// within 1e150: that is bad input, not a verdict.
+// InputError (psoplan/geometry/errors.h) for a path of fewer than 2 points (path_size_fault)
+// and when an endpoint or a vertex is not a finite point within 1e150: that is bad input, not a
+// verdict.
 ValidationResult validate(const World& world, const Query& query, const std::vector<Point>& path);
 // The same for a curve of straight pieces and circular arcs, judged exactly:
 // Violation::segment counts the curve's pieces.
@@ -116,11 +117,16 @@ ValidationResult validate(const World& world, const Query& query, const CurvedPa
 // and the disk at distance >= r from every moving obstacle from t = 0 to the last point (the
 // path and the motions split at all their breakpoints, each piece judged in the obstacle's
 // frame, in rationals). On a static world the timing and the points are judged, and the speed
-// when robot_speed is given. Throws InputError for a point or time that is not finite.
+// when robot_speed is given. Throws InputError for a path of fewer than 2 points, a point as
+// above or a time that is not finite or beyond kMaxTime = 1e300 (motion.h).
 // The polyline and curve overloads throw InputError on a world with moving obstacles (a path
 // there needs its times).
 ValidationResult validate(const World& world, const Query& query, const TimedPath& path);
-// The violation's message with its obstacle named as the world names it (a static or a moving one).
+// "path: a path needs at least 2 points, found 1", or "" for 2 or more: what every validate
+// (C++, Python, the CLI's readers) says of a shorter path.
+std::string path_size_fault(std::size_t points);
+// The violation's message with its obstacle named as the world names it (a static or a moving
+// one; a too_fast violation's `also` after it).
 std::string violation_message(const World& world, const Violation& violation);
 // A brace list of points, validate(world, query, {{0, 0}, {3, 3}}), could make either path
 // type; it stays a polyline (an initializer_list parameter wins the overload).
