@@ -3,6 +3,8 @@
 // current minimum; every distance that decides anything is computed exactly.
 #include "psoplan/geometry/path_validator.h"
 
+#include "psoplan/geometry/number_text.h"
+
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Simple_cartesian.h>
@@ -900,10 +902,10 @@ std::string Violation::message(const std::string& obstacle_name) const {
     }
     case Kind::moving_obstacle: {
       const std::string name = obstacle_name.empty() ? "moving obstacle " + std::to_string(obstacle) : obstacle_name;
-      char times[96];
-      std::snprintf(times, sizeof times, " between t = %.12g and t = %.12g", time_from, time_to);
-      return "segment " + std::to_string(segment) + " comes closer than r to " + name + times +
-             ": squared-distance shortfall " + shortfall;
+      // the interval's ends as they are (rounded outward): 12 digits could round them inward
+      return "segment " + std::to_string(segment) + " comes closer than r to " + name + " between t = " +
+             shortest_text(time_from) + " and t = " + shortest_text(time_to) + ": squared-distance shortfall " +
+             shortfall;
     }
   }
   return "";

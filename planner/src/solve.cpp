@@ -91,12 +91,9 @@ ParameterList parameters_for(const Planner& planner, const std::string& name, co
 std::string goal_taken(const World& world, Point goal) {
   for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i) {
     const double rest = motion_end(world.moving_obstacles()[i].motion);
-    if (covers(world, i, goal, rest)) {
-      char at[64];
-      std::snprintf(at, sizeof at, "%.12g", rest);
+    if (covers(world, i, goal, rest))
       return "; the goal: " + world.describe_moving(i) + " comes to rest closer than the robot radius to it at t = " +
-             at + " (its last key), so a plan must arrive before";
-    }
+             shortest_text(rest) + " (its last key), so a plan must arrive before";
   }
   return "";
 }

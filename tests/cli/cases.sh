@@ -967,6 +967,9 @@ assert ", gap " not in line, line
 PY
   expect_exit 0 "$PSOPLAN" plan m.json --speed 1 --json c.json --compare-optimal
   grep -q '"optimal_length": ' c.json && grep -q '"gap": ' c.json || fail "--compare-optimal: no optimal_length and gap"
+  expect_exit 0 "$PSOPLAN" batch m.json --speed 1 --planner sipp --out b
+  grep -q '"gap"' b/results.jsonl && fail "batch: a timed item has a length gap without --compare-optimal"
+  grep -q '| 1 | 1 | 0 | 0 | 0 | 0 | n/a | n/a |' out.txt || fail "batch table: gap columns not n/a: $(cat out.txt)"
   echo 'LINESTRING M (0 0 0, 0 0 1.2, 10 0 11.2)' >fast.wkt
   expect_exit 1 "$PSOPLAN" validate m.json fast.wkt --speed 1
   one_line_error -- "fast.wkt: segment 1 (t = 1.2 to 11.2) covers 10 in 9.999999999999999333866185 s: faster than the robot speed 1 (it needs 10 s; |dp|^2 - v^2 dt^2 = "
