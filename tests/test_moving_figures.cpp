@@ -252,7 +252,7 @@ TEST_CASE("the scene at a time: the movers and the robot where they are then, an
   // after the arrival the robot stands at the goal
   const std::string late = render_motion_at(f, 100);
   REQUIRE(cx_in(late, robot) - cx(robot) == near(7.5 * s));
-  for (double bad : {-1.0, std::nan(""), HUGE_VAL, 1e151}) REQUIRE_THROWS_AS(render_motion_at(f, bad), InputError);
+  for (double bad : {-1.0, std::nan(""), HUGE_VAL, 1e301}) REQUIRE_THROWS_AS(render_motion_at(f, bad), InputError);
   REQUIRE_THROWS_WITH(render_motion_at(figure_of(w, {{0, 0, 0}, {1, 0, 3}, {2, 0, 2}}), 1),
                       "path: point 2: t = 2 comes before the previous point's 3 (t never decreases)");
   REQUIRE_THROWS_AS(render_motion_animation(figure_of(w, {{0, 0, 0}, {1, 0, std::nan("")}})), InputError);

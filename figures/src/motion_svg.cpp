@@ -20,8 +20,10 @@ void check_path(const TimedPath& path) {
   for (std::size_t i = 0; i < path.size(); ++i) {
     const TimedPoint& p = path[i];
     const std::string at = "path: point " + std::to_string(i) + ": ";
-    if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y) || !acceptable_magnitude(p.t))
+    if (!acceptable_magnitude(p.x) || !acceptable_magnitude(p.y))
       throw InputError(at + "not a finite number of magnitude at most 1e150");
+    if (!acceptable_time(p.t))  // the library's one limit on times (motion.h): a plan's are within it
+      throw InputError(at + "time is not a finite number of magnitude at most 1e300");
     if (i > 0 && p.t < path[i - 1].t)
       throw InputError(at + "t = " + shortest(p.t) + " comes before the previous point's " + shortest(path[i - 1].t) +
                        " (t never decreases)");
@@ -90,8 +92,8 @@ std::vector<double> motion_instants(double span, int count) {
 }
 
 std::string render_motion_at(const MotionFigure& f, double t, std::vector<std::string>* warnings) {
-  if (!acceptable_magnitude(t) || t < 0)
-    throw InputError("time: " + shortest(t) + " is not a time >= 0 (a finite number of seconds, at most 1e150)");
+  if (!acceptable_time(t) || t < 0)
+    throw InputError("time: " + shortest(t) + " is not a time >= 0 (a finite number of seconds, at most 1e300)");
   const Figure page = page_of(f);
   const Colours& k = colours(f.style.palette);
   const std::string at = "at t = " + shortest(t) + " s";

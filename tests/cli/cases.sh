@@ -949,6 +949,14 @@ numbers_printed)
     expect_exit 2 "$PSOPLAN" plan m.json --speed $speed
     one_line_error -- "m.json: robot_speed: must be a finite number in \[1e-100, 1e150\], not $speed "
   done
+  # at the slowest speed a plan's times (1e60 at 1e-100: 1e160 s) are ones validate and the figures take
+  scenario far.json '{"start": [0, 0], "goal": [1e60, 0], "robot_radius": 1e58, "robot_speed": 1e-100,
+    "obstacles": [{"circle": [0, 1e60, 1e58], "motion": [[0, 0, 0], [1, 1e58, 0]]}]}'
+  expect_exit 0 "$PSOPLAN" plan far.json --planner sipp --wkt far.wkt --animation-svg far.svg
+  grep -q ', arrival time 1e+160 ' out.txt || fail "far: the arrival time is not 1e+160: $(cat out.txt)"
+  xmllint --noout far.svg || fail "far: the animation is not well-formed XML"
+  expect_exit 0 "$PSOPLAN" validate far.json far.wkt
+  [ "$(head -1 out.txt)" = valid ] || fail "far: validate refuses the plan's own path: $(cat out.txt err.txt)"
   echo 'LINESTRING M (0 0 0, 0 0 1e100, 10 0 2e100)' >late.wkt
   expect_exit 0 "$PSOPLAN" validate m.json late.wkt --speed 1
   grep -qx 'arrival time: 2e+100' out.txt || fail "validate: the arrival time is not printed as 2e+100: $(cat out.txt)"

@@ -122,7 +122,7 @@ constexpr int kMaxInstants = 20;
 
 // The scene at time t (>= 0): each moving obstacle where it is at t, the path, and the robot
 // disk where the path has it at t (at its goal once arrived). InputError for a t that is
-// negative, not finite or beyond 1e150, and for a path whose times decrease or are not finite.
+// negative, not finite or beyond 1e300 (kMaxTime, motion.h), and for a path whose times decrease or are not finite.
 std::string render_motion_at(const MotionFigure& figure, double t, std::vector<std::string>* warnings = nullptr);
 // Each moving obstacle's outline and the robot disk at `instants` (1 .. kMaxInstants) times
 // evenly spaced over motion_instants_span, one colour, dash and marker per instant, a legend
