@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "psoplan/geometry/departures.h"
+#include "psoplan/geometry/timed_validator.h"
+#include "psoplan/geometry/world.h"
 #include "psoplan/planner/random.h"
 
 namespace psoplan {
@@ -65,6 +67,29 @@ TEST_CASE("a range of departures called clear holds no departure that is not, on
   }
   REQUIRE(clear_ranges > 50);
   REQUIRE(unclear_ranges > 20);
+}
+
+// Issue 32, item 8: an infinite duration (10 / 1e-308) reached mpq_set_d here, and GMP killed the
+// process with SIGFPE. The guard throws std::domain_error instead (solve: internal_error).
+TEST_CASE("a number that is not finite is refused before the timed code's rationals, not a signal") {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  const ObstacleFeature f{{5, 5}, {5, 5}, 1};
+  const MotionSpan span{0, 1, {0, 0}, {0, 1}};
+  REQUIRE_THROWS_AS(departures_clear(f, span, Departure{{0, 0}, {10, 0}, inf}, 0.25, 0, 1), std::domain_error);
+  REQUIRE_THROWS_AS(departures_clear(f, span, Departure{{0, 0}, {10, 0}, 10}, 0.25, 0, nan), std::domain_error);
+  REQUIRE_THROWS_AS(departure_clears(f, span, Departure{{nan, 0}, {10, 0}, 10}, 0.25, 0), std::domain_error);
+  REQUIRE_THROWS_AS(departure_clears(f, MotionSpan{nan, 1, {0, 0}, {0, 1}}, Departure{{0, 0}, {10, 0}, 10}, 0.25, 0),
+                    std::domain_error);
+  // a span's infinite ends (before the first key, after the last) are fine
+  REQUIRE(departure_clears(f, MotionSpan{1, inf, {0, 1}, {0, 1}}, Departure{{0, 0}, {10, 0}, 10}, 0.25, 2));
+  const MovingObstacle post{make_circle({5, 5}, 1), {{0, 0, 0}}, "post"};
+  REQUIRE_THROWS_AS(timed_segment_clears(post, 0.25, {0, 0, 0}, {10, 0, inf}), std::domain_error);
+  REQUIRE_THROWS_AS(arrival_at({0, 0, 0}, {10, 0}, 1e-308, 1e-308), std::domain_error);  // 10 / 1e-308 = inf
+  try {
+    arrival_at({0, 0, 0}, {10, 0}, 1e-308, 1e-308);
+  } catch (const std::domain_error& e) {
+    REQUIRE(std::string(e.what()) == "a number that is not finite reached the exact timed test: arrival time inf");
+  }
 }
 
 }  // namespace

@@ -171,7 +171,8 @@ bool filtered(F&& decide) {
 // infinite (before the first key, after the last), which the code tests before converting.
 void require_finite_input(const ObstacleFeature& f, const MotionSpan& span, const Departure& d, double r) {
   require_finite(f.u, "feature point"), require_finite(f.w, "feature point"), require_finite(f.reach, "reach");
-  if (std::isnan(span.ka) || std::isnan(span.kb)) throw std::domain_error("the exact timed test was given a key time that is NaN");
+  if (std::isnan(span.ka)) require_finite(span.ka, "key time");  // (±inf: tested before any conversion)
+  if (std::isnan(span.kb)) require_finite(span.kb, "key time");
   require_finite(span.at_ka, "motion offset"), require_finite(span.at_kb, "motion offset");
   require_finite(d.a, "departure point"), require_finite(d.b, "departure point");
   require_finite(d.duration, "departure duration"), require_finite(r, "robot radius");

@@ -15,8 +15,8 @@ namespace psoplan {
 
 inline void require_finite(double v, const char* what) {
   if (!std::isfinite(v))
-    throw std::domain_error(std::string("the exact timed test was given a ") + what + " that is not finite (" +
-                            shortest_text(v) + ")");
+    throw std::domain_error(std::string("a number that is not finite reached the exact timed test: ") + what + " " +
+                            shortest_text(v));
 }
 inline void require_finite(Point p, const char* what) {
   require_finite(p.x, what);

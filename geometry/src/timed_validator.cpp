@@ -193,8 +193,8 @@ Q speed_excess(TimedPoint a, TimedPoint b, double v) {
   return dx * dx + dy * dy - speed * speed * dt * dt;
 }
 
-// A time as the reports write it; a duration b - a exactly, to 25 digits when the double
-// difference would round it (11.2 - 1.2 is 9.99999999999999933..., which rounds to 10).
+// The duration b - a: its shortest digits when the doubles' difference is exact, else the exact
+// difference to 25 digits (11.2 - 1.2 is 9.99999999999999933..., which the difference rounds to 10).
 std::string exact_duration(double a, double b) {
   const Q exact = Q(b) - Q(a);
   return Q(b - a) == exact ? shortest_text(b - a) : decimal(exact);
@@ -301,15 +301,17 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
 bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a, b, v) <= 0; }
 
 TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
-  TimedPoint next{to.x, to.y, from.t + distance(from.p(), to) / speed};
   require_finite(from.p(), "path point"), require_finite(from.t, "path time"), require_finite(v, "robot speed");
-  for (require_finite(next.t, "arrival time"); !within_speed(from, next, v); require_finite(next.t, "arrival time"))
-    next.t = std::nextafter(next.t, std::numeric_limits<double>::infinity());
-  return next;
+  TimedPoint next{to.x, to.y, from.t + distance(from.p(), to) / speed};
+  for (;; next.t = std::nextafter(next.t, std::numeric_limits<double>::infinity())) {
+    require_finite(next.t, "arrival time");
+    if (within_speed(from, next, v)) return next;
+  }
 }
 
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
-  require_finite_path(TimedPath{a, b});
+  require_finite(a.p(), "path point"), require_finite(a.t, "path time");
+  require_finite(b.p(), "path point"), require_finite(b.t, "path time");
   const ExactMover mover(obstacle, r);
   if (mover.certainly_clear(a.p(), b.p(), r)) return true;
   return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)});
