@@ -34,8 +34,9 @@ using TimedPath = std::vector<TimedPoint>;
 // kMaxCoordinate = 1e150. Every point a planner visits (an endpoint, a grown obstacle's corner)
 // lies within 3e150 of the origin, so one segment is shorter than 1e151; at a speed of at least
 // kMinSpeed = 1e-100 it lasts less than 1e251 s. A motion's keys are input numbers (at most
-// 1e150), and after the last key nothing moves; so a planned arrival is below 1e150 + n * 1e251
-// for n segments and waits, which stays below kMaxTime = 1e300 for any n below 1e49: every time
+// 1e150), and after the last key nothing moves; so sipp's arrival is below 1e150 + m * 1e251 for
+// m segments, and pso's (waits each at most twice its guide's arrival, speeds at least v / 4)
+// below 4 (n + 1)(m + 1) * 1e251: below kMaxTime = 1e300 for any n, m under 1e20. So every time
 // a planner can produce is one validate accepts, and no time or duration overflows a double
 // (a speed of 1e-308 would make 10 / v infinite).
 inline constexpr double kMinSpeed = 1e-100;
