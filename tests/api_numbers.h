@@ -2,7 +2,8 @@
 // Drives the library's API as a program calls it in memory (World, make_circle, make_polygon,
 // solve, validate; no file reader in between) with whatever numbers it is fed: NaN, ±inf,
 // 1e300, subnormals, -0.0 and ordinary values. The properties:
-//   - a number that is not finite, beyond 1e150 in magnitude or out of its range is bad input:
+//   - a number that is not finite, beyond 1e150 in magnitude (a time: 1e300) or out of its range
+//     (a speed: [1e-100, 1e150]) is bad input:
 //     std::invalid_argument from World / make_*, status bad_input from solve, InputError from
 //     validate; never a signal, never another exception, never an answer as if it were fine;
 //   - a number that is fine gets an answer: World and make_circle accept it, solve never says
@@ -60,6 +61,10 @@ inline WorldOptions world_options(NumberFeed& f, bool& expect_ok) {
     o.bounds = b;
     expect_ok = expect_ok && fine(b.xmin) && fine(b.ymin) && fine(b.xmax) && fine(b.ymax) && b.xmin < b.xmax &&
                 b.ymin < b.ymax;
+  }
+  if (f.flag()) {  // a speed: 0 is "not given", else it must lie in [1e-100, 1e150] (motion.h)
+    o.robot_speed = f.next();
+    expect_ok = expect_ok && (o.robot_speed == 0 || (o.robot_speed >= 1e-100 && o.robot_speed <= 1e150));
   }
   return o;
 }
@@ -157,6 +162,26 @@ inline std::string check_validate(const World& world, NumberFeed& f) {
   return "";
 }
 
+// A timed path (judged on any world: its timing, its points, and its speed when the world has
+// one) with fed coordinates and times: a verdict exactly when every coordinate is within 1e150
+// and every time within 1e300 (kMaxTime), else InputError; never a signal (a time or a speed
+// that overflows d / v once reached GMP).
+inline std::string check_timed_validate(const World& world, NumberFeed& f) {
+  TimedPath path(2 + f.pick(3));
+  bool ok = true;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    path[i] = f.flag() ? TimedPoint{f.next(), f.next(), f.next()} : TimedPoint{double(i), 0, double(i)};
+    ok = ok && fine(path[i].p()) && path[i].t >= -1e300 && path[i].t <= 1e300;
+  }
+  try {
+    validate(world, {path.front().p(), path.back().p()}, path);
+    if (!ok) return "validate judged a timed path with a bad number";
+  } catch (const InputError& e) {
+    if (ok) return std::string("validate refused a fine timed path: ") + e.what();
+  }
+  return "";
+}
+
 // Every property above on one feed; "" when all hold. Exceptions other than the documented
 // ones escape, and the caller reports them as broken properties too.
 inline std::string drive_api(NumberFeed& f) {
@@ -167,14 +192,17 @@ inline std::string drive_api(NumberFeed& f) {
   std::optional<World> world;
   try {
     world.emplace(std::move(obs), options);
-    if (!options_ok) return "World accepted radius " + show(options.robot_radius) + " or its bounds";
+    if (!options_ok) return "World accepted radius " + show(options.robot_radius) + ", speed " +
+                            show(options.robot_speed) + " or its bounds";
   } catch (const std::invalid_argument&) {
-    if (options_ok) return "World refused radius " + show(options.robot_radius) + " or its bounds";
+    if (options_ok) return "World refused radius " + show(options.robot_radius) + ", speed " +
+                           show(options.robot_speed) + " or its bounds";
     return "";
   }
   static const char* const planners[] = {"pso", "visibility", "paper"};
   if (std::string fault = check_solve(*world, f, planners[f.pick(3)]); !fault.empty()) return fault;
-  return check_validate(*world, f);
+  if (std::string fault = check_validate(*world, f); !fault.empty()) return fault;
+  return check_timed_validate(*world, f);
 }
 
 }  // namespace psoplan::test
