@@ -458,7 +458,7 @@ TEST_CASE("a timed plan's path figure is titled by its arrival, says it shows t 
   REQUIRE(plan_figure_times(g, plain).empty());
 }
 
-TEST_CASE("the labels of a crowded moving scene (SP and GP too) cover no other label, obstacle, mover, robot or path; the clock sits in the legend") {
+TEST_CASE("the labels of a crowded moving scene (SP and GP too) cover no other label or obstacle or mover or robot or path and the clock sits in the legend") {
   const World w = crowded_world();
   const TimedPath path{{0, 0, 0}, {0, 0, 1}, {10, 0, 11}};
   const MotionFigure f = figure_of(w, path);

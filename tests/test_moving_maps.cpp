@@ -92,7 +92,7 @@ TEST_CASE("A bad map file in a scenario's list is one line per fault naming the 
   REQUIRE_THAT(fault_of(dir + "/c.json"), Catch::StartsWith(dir + "/c.json: obstacles[0]: " + dir + "/a.json: not an obstacle file"));
 }
 
-TEST_CASE("An obstacle's \"name\" is read from JSON and used in messages; a bad one is named", "[moving_maps]") {
+TEST_CASE("An obstacle's name is read from JSON and used in messages and a bad one is named", "[moving_maps]") {
   const std::string dir = fresh_dir("moving_maps_names");
   write(dir + "/s.json", std::string(R"J({"start": [0, 5], "goal": [10, 5], "robot_radius": 0.25, "robot_speed": 1,
     "obstacles": [{"wkt": "POLYGON((4 7, 5 7, 5 8, 4 8, 4 7))", "name": "shelf"}, )J") + kCart + "]}");

@@ -61,9 +61,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const SolveOptions* how : {&visibility, &pso}) {
     const Solution r = solve(world, query, *how);
     if (r.status == SolveStatus::internal_error) __builtin_trap();  // a path the judge rejects
+    if (!r.ok()) continue;  // (validate refuses a path of fewer than 2 points, as a refused plan's)
     // (on a moving world visibility is refused, and pso's plan is timed: judged with its times)
     const bool valid = world.has_motion() ? validate(world, query, r.timed_path).valid : validate(world, query, r.path).valid;
-    if (r.ok() && !valid) __builtin_trap();
+    if (!valid) __builtin_trap();
   }
   return 0;
 }

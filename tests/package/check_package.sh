@@ -42,11 +42,12 @@ done
 # a program written for an earlier minor version (0.x changes the API between minors) is stopped at
 # find_package, with a message that names this version and where to read what changed
 mkdir -p old-program
-printf 'cmake_minimum_required(VERSION 3.18)\nproject(old LANGUAGES CXX)\nfind_package(psoplan 0.2 REQUIRED)\n' >old-program/CMakeLists.txt
+# (this prefix alone: a psoplan installed elsewhere, say an older one in /usr/local, would answer)
+printf 'cmake_minimum_required(VERSION 3.18)\nproject(old NONE)\nfind_package(psoplan 0.2 REQUIRED PATHS "%s" NO_DEFAULT_PATH)\n' \
+  "$WORK/prefix" >old-program/CMakeLists.txt
 version=$(sed -n 's/^#define PSOPLAN_VERSION "\(.*\)"$/\1/p' prefix/include/psoplan/version.h)
 [ -n "$version" ] && [ "$version" != 0.2.0 ] || fail "version.h: PSOPLAN_VERSION is '$version'"
-cmake -S old-program -B old-program/build -Dpsoplan_DIR="$WORK/prefix/lib/cmake/psoplan" >old.log 2>&1 &&
-  fail "find_package(psoplan 0.2) accepted psoplan $version"
+cmake -S old-program -B old-program/build >old.log 2>&1 && fail "find_package(psoplan 0.2) accepted psoplan $version"
 tr -s ' \n' '  ' <old.log >old.txt  # CMake wraps its messages
 grep -q "psoplan $version .* does not meet the request for psoplan 0.2: " old.txt && grep -q 'docs/changes.md' old.txt ||
   { cat old.log >&2; fail "find_package(psoplan 0.2): no message naming $version and docs/changes.md"; }
