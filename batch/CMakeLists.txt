@@ -1,6 +1,6 @@
 # batch: many scenarios and queries on worker threads into one results folder (resume, shards,
 # merge, summaries); the engine of `psoplan batch` / `merge` and of psoplan.batch in Python.
-add_library(psoplan_batch src/batch.cpp)
+add_library(psoplan_batch src/batch.cpp src/results_lines.cpp)
 target_include_directories(psoplan_batch PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # the generated psoplan/version.h (the results' psoplan_version); without it a machine that had
 # psoplan installed in /usr/local found the installed one, and a fresh one failed to build

@@ -37,6 +37,15 @@ class ProgressPrinter {
   double last_ = -1e9;
 };
 
+void print_warning(const std::string& warning) { std::cerr << "psoplan: warning: " << warning << "\n"; }
+
+// An output that could not be written stopped it: one line, exit 5, and no summary table (a
+// Slurm task that printed none failed, see tools/slurm_batch.sh).
+int stopped(const OutputError& e) {
+  std::cerr << "psoplan: error: " << e.what() << "\n";
+  return kOutputFailed;
+}
+
 // The library's messages in the command line's words.
 BatchOptionNames flag_names() {
   BatchOptionNames n;
@@ -64,7 +73,7 @@ BatchOptions library_options(const BatchFlags& f) {
   o.cspace = f.common.cspace;
   if (!f.shard.empty()) o.shard = parse_shard(f.shard, o.names.shard);
   o.on_progress = ProgressPrinter();
-  o.on_warning = [](const std::string& warning) { std::cerr << "psoplan: warning: " << warning << "\n"; };
+  o.on_warning = print_warning;
   return o;
 }
 
@@ -83,16 +92,28 @@ int run_batch_command(const BatchFlags& flags) {
     const BatchSummary summary = run_batch(library_options(flags));
     print_summary(summary);
     return exit_code(summary.worst());
-  } catch (const BatchOutputError& e) {  // every item planned, a file of one not written
-    print_summary(e.summary);
-    throw;
+  } catch (const OutputError& e) {
+    return stopped(e);
   }
 }
 
 int run_merge_command(const MergeOptions& o) {
-  const BatchSummary summary = merge_batches(o.dirs, o.out_dir);
-  std::cout << summary_table(summary);
-  return exit_code(summary.worst());
+  BatchMergeOptions m;
+  m.dirs = o.dirs;
+  m.out_dir = o.out_dir;
+  m.allow_incomplete = o.allow_incomplete;
+  m.allow_incomplete_name = "--allow-incomplete";
+  m.on_warning = print_warning;
+  try {
+    const BatchSummary summary = merge_batches(m);
+    std::cout << summary_table(summary);
+    if (summary.missing || summary.missing_shards)
+      print_warning("merge: " + o.out_dir + " is incomplete: " + std::to_string(summary.missing) + " items and " +
+                    std::to_string(summary.missing_shards) + " shards missing (listed in its batch.json)");
+    return exit_code(summary.worst());
+  } catch (const OutputError& e) {
+    return stopped(e);
+  }
 }
 
 }  // namespace psoplan::cli

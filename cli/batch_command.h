@@ -21,6 +21,7 @@ struct BatchFlags {
 struct MergeOptions {
   std::vector<std::string> dirs;
   std::string out_dir;
+  bool allow_incomplete = false;  // --allow-incomplete
 };
 
 int run_batch_command(const BatchFlags& flags);

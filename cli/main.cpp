@@ -449,6 +449,9 @@ void add_batch_merge_planners(CLI::App& app, CommandLine& c) {
   c.merge_cmd = app.add_subcommand("merge", "merge the results.jsonl of batch shards");
   c.merge_cmd->add_option("dirs", c.merge.dirs, "batch output folders")->required();
   c.merge_cmd->add_option("--out", c.merge.out_dir, "folder for the merged results.jsonl")->required();
+  c.merge_cmd->add_flag("--allow-incomplete", c.merge.allow_incomplete,
+                        "merge folders that lack items (a shard stopped before its end) or shards; the merged "
+                        "batch.json lists what is missing under \"incomplete\"");
 
   c.planners_cmd = app.add_subcommand("planners", "list every planner and its parameters (a Markdown table)");
 }
@@ -504,7 +507,8 @@ int run(CommandLine& c) {
 int main(int argc, char** argv) {
   CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
                "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input, usage or "
-               "unwritable output, 3 internal error, 4 time limit reached (--time-limit; status timeout)."};
+               "unwritable output, 3 internal error, 4 time limit reached (--time-limit; status timeout), 5 batch or "
+               "merge stopped by an output it could not write (batch --resume completes it)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "psoplan " PSOPLAN_VERSION);
   CommandLine c;

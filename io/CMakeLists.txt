@@ -1,6 +1,7 @@
 # io: the file formats: scenarios, polygon and GeoJSON files, WKT, JSON reports, prepared worlds.
 add_library(psoplan_io
   src/files.cpp
+  src/output_file.cpp
   src/wkt.cpp
   src/geojson.cpp
   src/scenario.cpp

@@ -23,15 +23,18 @@
 #include "psoplan/io/report_json.h"
 #include "psoplan/io/same_file.h"
 #include "psoplan/io/wkt.h"
+#include "psoplan/io/output_file.h"
 #include "psoplan/io/world_io.h"
 #include "psoplan/planner/parameters.h"
 #include "psoplan/version.h"
+#include "results_lines.h"
 
 namespace psoplan {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
+using results::LineRef;
 
 struct ItemResult {
   std::string line;  // one results.jsonl line, newline included
@@ -133,7 +136,7 @@ class BatchRunner {
       line = bad_input(item, item.id + ": " + std::string(e.what()));
     }
     line["input_hash"] = input_hash;
-    r.line = line.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+    r.line = results::sealed_line(line);
     for (const char* key : {"index", "status", "time_ms", "gap"})
       if (line.contains(key)) r.brief[key] = std::move(line[key]);
     return r;
@@ -208,6 +211,7 @@ class BatchRunner {
     if (valid) {
       files.emplace_back(base.string() + ".wkt", solution_path_wkt(sol, *world));
       line["wkt"] = item.name + ".wkt";
+      line["files"][item.name + ".wkt"] = results::file_record(files.back().second);
     }
     if (o_.svg) {
       char length[32];
@@ -224,6 +228,7 @@ class BatchRunner {
       }
       files.emplace_back(base.string() + ".svg", render_svg(f));
       line["svg"] = item.name + ".svg";
+      line["files"][item.name + ".svg"] = results::file_record(files.back().second);
     }
     return line;
   }
@@ -262,84 +267,6 @@ class Tally {
   BatchSummary s_;
   std::vector<double> gaps_, plan_ms_;
 };
-
-// Where one results.jsonl line is: its item's index, the file (of a list), its bytes there.
-struct LineRef {
-  std::size_t index = 0, file = 0;
-  std::uint64_t offset = 0;
-  std::size_t length = 0;  // without the newline
-};
-
-// Writes the lines in index order (stable), returning where each went in the file.
-std::vector<LineRef> write_sorted(const fs::path& file, std::vector<json> lines) {
-  std::stable_sort(lines.begin(), lines.end(),
-                   [](const json& a, const json& b) { return a["index"].get<std::size_t>() < b["index"].get<std::size_t>(); });
-  std::string content;
-  std::vector<LineRef> refs;
-  for (const json& j : lines) {
-    const std::string line = j.dump(-1, ' ', false, json::error_handler_t::replace);
-    refs.push_back({j["index"].get<std::size_t>(), 0, content.size(), line.size()});
-    content += line + "\n";
-  }
-  write_files_atomically({{file.string(), content}});
-  return refs;
-}
-
-bool by_index(const LineRef& a, const LineRef& b) { return a.index < b.index; }
-
-// Calls take(line, ref) for every line of the file that parses as a result (a torn last line
-// from a kill does not); one line in memory at a time.
-template <class F>
-void scan_results(const fs::path& file, std::size_t file_id, F take) {
-  std::ifstream in(file, std::ios::binary);
-  std::string text;
-  for (std::uint64_t offset = 0; std::getline(in, text);) {
-    json j = json::parse(text, nullptr, false);
-    if (!j.is_discarded() && j.is_object() && j.contains("id") && j.contains("index"))
-      take(j, LineRef{j["index"].get<std::size_t>(), file_id, offset, text.size()});
-    offset += text.size() + 1;
-  }
-}
-
-// Lines already in results.jsonl that parse, whole.
-std::vector<json> read_results(const fs::path& file) {
-  std::vector<json> out;
-  scan_results(file, 0, [&out](const json& j, const LineRef&) { out.push_back(j); });
-  return out;
-}
-
-// The lines, in index order (stable), into `target` through a temporary file renamed over it:
-// copied from their files, so memory holds one line at a time (a 2,000-query batch's results
-// are ~130 MB of paths). A source may be the target itself.
-void write_sorted(const fs::path& target, const std::vector<fs::path>& sources, std::vector<LineRef> refs) {
-  std::stable_sort(refs.begin(), refs.end(), by_index);
-  const fs::path temporary = target.string() + ".sorting";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    std::vector<std::ifstream> in;
-    for (const fs::path& f : sources) in.emplace_back(f, std::ios::binary);
-    std::string line;
-    for (const LineRef& r : refs) {
-      line.resize(r.length);
-      in[r.file].clear();
-      in[r.file].seekg(static_cast<std::streamoff>(r.offset));
-      in[r.file].read(line.data(), static_cast<std::streamsize>(r.length));
-      if (!in[r.file]) throw OutputError(sources[r.file].string() + ": cannot read back a result line");
-      out << line << '\n';
-    }
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw OutputError(target.string() + ": cannot write file");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::remove(temporary.c_str());
-    throw OutputError(target.string() + ": cannot write file: " + ec.message());
-  }
-}
 
 // What a batch ran with: results made with other settings are not mixed (--resume, merge).
 json settings_json(const BatchOptions& o) {
@@ -383,28 +310,47 @@ std::string first_difference(const json& there, const json& here, const std::str
 // DIR/batch.json, or null when there is none; one that does not parse is bad input.
 json read_batch_json(const fs::path& dir) {
   const fs::path file = dir / "batch.json";
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return nullptr;
+  if (!results::check_readable(file, results::kMaxRecordBytes)) return nullptr;
   json j = json::parse(read_text_file(file.string()), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("settings"))
-    throw InputError(file.string() + ": not a batch record (expected an object with \"settings\")");
+  if (j.is_discarded() || !j.is_object() || !j.contains("settings") || !j["settings"].is_object() ||
+      (j.contains("inputs") && !j["inputs"].is_object()))
+    throw InputError(file.string() + ": not a batch record (expected an object with \"settings\" and \"inputs\")");
   return j;
 }
 
-void write_batch_json(const fs::path& dir, const json& settings, const json& inputs) {
-  const json record{{"settings", settings}, {"inputs", inputs}};
+// batch.json: the settings, each item's input hash, and (a batch's, not a merge's) its shard.
+void write_batch_json(const fs::path& dir, const json& settings, const json& inputs, const json& extra = json::object()) {
+  json record{{"settings", settings}, {"inputs", inputs}};
+  record.update(extra);
   write_files_atomically({{(dir / "batch.json").string(), record.dump(2) + "\n"}});
 }
 
+// "" when every file `line` names holds what it records, else the first fault, in words.
+std::string files_fault(const fs::path& dir, const json& line) {
+  if (!line.contains("files")) return "";
+  for (const auto& [name, record] : line["files"].items())
+    if (std::string fault = results::file_fault(dir / name, record); !fault.empty())
+      return (dir / name).string() + ": " + fault;
+  return "";
+}
+
 // The earlier lines --resume keeps: made with these settings (else a usage error naming the
-// difference), for an item of this run whose input hash is unchanged, and not bad input.
+// difference), well formed and sealed (results_lines.h), the first for their item, for an item
+// of this run whose input hash is unchanged, not bad input, and whose files hold what the line
+// records. A line or file that fails is one warning naming it; its item is planned again.
 std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
                                   const std::map<std::string, std::string>& hashes, const BatchOptionNames& names,
-                                  std::size_t& dropped) {
+                                  std::size_t& dropped, std::vector<std::string>& warnings) {
   const fs::path results = dir / "results.jsonl";
-  std::vector<json> previous = read_results(results);
+  auto where = [&](std::size_t number) { return results.string() + ":" + std::to_string(number); };
+  std::vector<std::pair<std::size_t, json>> previous;  // (line number, line)
+  results::read_lines(results, [&](const results::ReadLine& l) {
+    if (l.fault.empty()) previous.emplace_back(l.number, l.j);
+    else warnings.push_back(where(l.number) + ": " + l.fault + "; its item is planned again");
+  });
+  dropped += warnings.size();
   const json record = read_batch_json(dir);
-  if (previous.empty()) return previous;
+  if (previous.empty()) return {};
   if (record.is_null())
     throw InputError((dir / "batch.json").string() + ": missing, so the results in " + results.string() +
                      " cannot be matched to these settings (run without " + names.resume + " to plan them again)");
@@ -413,11 +359,25 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
     throw InputError(names.resume + ": " + (dir / "batch.json").string() + ": planned with other settings: " +
                      diff + " (run without " + names.resume + ", or with the same " + names.settings + ")");
   std::vector<json> kept;
-  for (json& j : previous) {
-    auto it = hashes.find(j["id"].get<std::string>());
-    const bool same_input = it != hashes.end() && j.value("input_hash", "") == it->second;
-    if (same_input && j.value("status", "") != "bad_input") kept.push_back(std::move(j));
-    else ++dropped;
+  std::map<std::string, std::size_t> first_line;
+  for (auto& [number, j] : previous) {
+    const std::string id = j["id"].get<std::string>();
+    if (const auto [it, first] = first_line.emplace(id, number); !first) {
+      warnings.push_back(where(number) + ": a second line for item " + id + " (line " + std::to_string(it->second) +
+                         " has it): dropped");
+      continue;
+    }
+    auto it = hashes.find(id);
+    if (it == hashes.end() || j["input_hash"] != it->second || j["status"] == "bad_input") {
+      ++dropped;
+      continue;
+    }
+    if (const std::string fault = files_fault(dir, j); !fault.empty()) {
+      warnings.push_back(fault + ", so the item of " + where(number) + " is planned again");
+      ++dropped;
+      continue;
+    }
+    kept.push_back(std::move(j));
   }
   return kept;
 }
@@ -453,9 +413,11 @@ struct RunStart {
   std::map<std::string, std::string> hashes;
   std::vector<json> kept;
   std::size_t skipped = 0, replanned = 0;
+  std::vector<std::string> warnings;  // resume's: lines and files it could not keep
 };
 
-// Hashes the items, makes the folder, takes what --resume keeps, and writes batch.json.
+// Hashes the items, makes the folder (removing the temporary files a killed run left), takes
+// what --resume keeps, and writes batch.json.
 RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const json& settings) {
   RunStart run;
   InputHasher hasher(!o.obstacles_file.empty());
@@ -463,7 +425,8 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
-  if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, o.names, run.replanned);
+  remove_stale_temporaries(o.out_dir);
+  if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, o.names, run.replanned, run.warnings);
   std::map<std::string, std::size_t> index_of;
   for (const BatchItem& it : items) index_of[it.id] = it.index;
   std::set<std::string> done;
@@ -474,36 +437,39 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
   run.skipped = done.size();
   for (BatchItem& it : items)
     if (!done.count(it.id)) run.todo.push_back(std::move(it));
-  write_batch_json(o.out_dir, settings, json(run.hashes));
+  write_batch_json(o.out_dir, settings, json(run.hashes),
+                   {{"shard", {{"index", o.shard.index}, {"count", o.shard.count}}}});
   return run;
 }
 
-// results.jsonl as the items finish: whole lines appended in input order and flushed, so that
-// --resume loses none; only where each line lies is remembered, for the final order by index.
+// results.jsonl as the items finish: whole lines appended in input order (each after its
+// item's files are in place), every write checked, so that --resume loses none; only where
+// each line lies is remembered, for the final order by index.
 class ResultsFile {
  public:
-  // The file begins with the earlier lines kept (a torn one is dropped).
-  ResultsFile(const fs::path& path, const std::vector<json>& kept) : path_(path), lines_(write_sorted(path, kept)) {
+  // The file begins with the earlier lines kept.
+  ResultsFile(const fs::path& path, const std::vector<json>& kept)
+      : path_(path), lines_(results::write_sorted(path, kept)), out_(path.string(), OutputFile::Mode::append) {
     end_ = lines_.empty() ? 0 : lines_.back().offset + lines_.back().length + 1;
-    out_.open(path, std::ios::app | std::ios::binary);
-    if (!out_) throw OutputError(path.string() + ": cannot write file");
   }
   void append(const std::string& line, std::size_t index) {  // line: with its newline
-    out_ << line << std::flush;
+    out_.write(line);
     lines_.push_back({index, 0, end_, line.size() - 1});
     end_ += line.size();
   }
-  // Closed, and in index order (a shard's or a resumed run's lines come out of order).
+  // Synced, closed, and in index order (a shard's or a resumed run's lines come out of order).
   void finish() {
+    out_.sync();
     out_.close();
-    if (!std::is_sorted(lines_.begin(), lines_.end(), by_index)) write_sorted(path_, {path_}, std::move(lines_));
+    auto by_index = [](const LineRef& a, const LineRef& b) { return a.index < b.index; };
+    if (!std::is_sorted(lines_.begin(), lines_.end(), by_index)) results::write_sorted(path_, {path_}, std::move(lines_));
   }
 
  private:
   fs::path path_;
   std::vector<LineRef> lines_;
   std::uint64_t end_ = 0;
-  std::ofstream out_;
+  OutputFile out_;
 };
 
 // Plans run.todo on `jobs` threads and hands each result, in input order, to take(i, result) on
@@ -609,49 +575,104 @@ BatchSummary run_batch(const BatchOptions& o) {
   for (const std::string& input : o.inputs)
     if (same_file(input, o.out_dir))
       throw InputError(o.names.out_dir + " " + o.out_dir + ": names the input " + input);
-  RunStart run = start_run(o, std::move(items), settings_json(o));
-  const fs::path results = fs::path(o.out_dir) / "results.jsonl";
-  ResultsFile file(results, run.kept);
   Tally tally;
-  for (const json& j : run.kept) tally.add(j);
-  run.kept = {};
-  std::string output_error;  // the last item file that could not be written
-  const auto planning = Clock::now();
-  plan_in_order(runner, run, jobs, [&](std::size_t i, const ItemResult& r) {
-    try {
-      write_files_atomically(r.files);
-    } catch (const OutputError& e) {
-      output_error = e.what();
-    }
-    file.append(r.line, r.brief["index"].get<std::size_t>());
-    tally.add(r.brief);
-    if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
-  });
-  for (const std::string& f : runner.unused_prepared())
-    warn({o.names.world_files + " " + f +
-          ": no item's world was made from it (other obstacles, radius, bounds, disk sides or " + o.names.cspace +
-          "); those worlds were built"});
-  file.finish();
-  BatchSummary summary = tally.summary(results);
-  summary.seconds = seconds_since(t0);
-  summary.peak_rss_mb = peak_rss_mb();
-  summary.skipped = run.skipped;
-  summary.replanned = run.replanned;
-  if (!output_error.empty()) throw BatchOutputError(output_error, std::move(summary));
-  return summary;
+  const std::size_t total = items.size();
+  try {
+    RunStart run = start_run(o, std::move(items), settings_json(o));
+    warn(run.warnings);
+    const fs::path results = fs::path(o.out_dir) / "results.jsonl";
+    ResultsFile file(results, run.kept);
+    for (const json& j : run.kept) tally.add(j);
+    run.kept = {};
+    const auto planning = Clock::now();
+    plan_in_order(runner, run, jobs, [&](std::size_t i, const ItemResult& r) {
+      write_files_atomically(r.files);  // in place, synced, before the line that names them
+      file.append(r.line, r.brief["index"].get<std::size_t>());
+      tally.add(r.brief);
+      if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
+    });
+    for (const std::string& f : runner.unused_prepared())
+      warn({o.names.world_files + " " + f +
+            ": no item's world was made from it (other obstacles, radius, bounds, disk sides or " + o.names.cspace +
+            "); those worlds were built"});
+    file.finish();
+    BatchSummary summary = tally.summary(results);
+    summary.seconds = seconds_since(t0);
+    summary.peak_rss_mb = peak_rss_mb();
+    summary.skipped = run.skipped;
+    summary.replanned = run.replanned;
+    return summary;
+  } catch (const OutputError& e) {
+    const std::string stopped = " (the batch stopped: " + std::to_string(tally.summary({}).items) + " of " +
+                                std::to_string(total) + " items are in results.jsonl; run it again with " +
+                                o.names.resume + " to complete it)";
+    BatchSummary summary = tally.summary(fs::path(o.out_dir) / "results.jsonl");
+    summary.seconds = seconds_since(t0);
+    throw BatchOutputError(e.what() + stopped, std::move(summary));
+  }
 }
 
+namespace {
+
+// What a merge found in one folder: its results file, and the items its batch.json lists.
+struct MergedFolder {
+  std::string dir;
+  std::size_t expected = 0, lacking = 0;  // items of its batch.json; of them, without a result anywhere
+};
+
+// "s1 lacks 169 of 500 items, s2 lacks 3 of 250" (the folders that lack any).
+std::string lacking_text(const std::vector<MergedFolder>& folders) {
+  std::string text;
+  for (const MergedFolder& f : folders)
+    if (f.lacking)
+      text += (text.empty() ? "" : ", ") + f.dir + " lacks " + std::to_string(f.lacking) + " of " +
+              std::to_string(f.expected) + " items";
+  return text;
+}
+
+// The shards K/N that batch.json records were run (all of one N, N > 1) but that no folder is.
+std::vector<std::string> missing_shards(const std::vector<json>& records) {
+  std::set<std::size_t> given;
+  std::size_t count = 0;
+  for (const json& r : records) {
+    const json& s = r.contains("shard") ? r["shard"] : json();
+    if (!s.is_object() || !s.contains("index") || !s.contains("count") || !s["index"].is_number_unsigned() ||
+        !s["count"].is_number_unsigned())
+      return {};  // (a folder of an older psoplan, or a merge: nothing known)
+    if (count && s["count"].get<std::size_t>() != count) return {};
+    count = s["count"].get<std::size_t>();
+    given.insert(s["index"].get<std::size_t>());
+  }
+  std::vector<std::string> missing;
+  for (std::size_t k = 0; count > 1 && k < count && missing.size() < 1000; ++k)
+    if (!given.count(k)) missing.push_back(std::to_string(k) + "/" + std::to_string(count));
+  return missing;
+}
+
+}  // namespace
+
 BatchSummary merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  if (dirs.empty()) throw InputError("merge: no batch folders given");
+  BatchMergeOptions o;
+  o.dirs = dirs;
+  o.out_dir = out_dir;
+  return merge_batches(o);
+}
+
+BatchSummary merge_batches(const BatchMergeOptions& o) {
+  if (o.dirs.empty()) throw InputError("merge: no batch folders given");
   std::vector<fs::path> files;
   std::vector<LineRef> all;
+  std::vector<MergedFolder> folders;
+  std::vector<json> records;
   Tally tally;
   std::set<std::string> seen;
   json settings, inputs = json::object();
   std::string first_record;
-  for (const std::string& dir : dirs) {
+  std::vector<std::string> warnings;
+  for (const std::string& dir : o.dirs) {
     const fs::path file = fs::path(dir) / "results.jsonl";
-    if (!fs::exists(file)) throw InputError(file.string() + ": cannot read file: no results here");
+    if (!results::check_readable(file, results::kMaxFileBytes))
+      throw InputError(file.string() + ": cannot read file: no results here");
     const json record = read_batch_json(dir);
     const std::string record_file = (fs::path(dir) / "batch.json").string();
     if (record.is_null())
@@ -662,23 +683,55 @@ BatchSummary merge_batches(const std::vector<std::string>& dirs, const std::stri
     } else if (std::string d = first_difference(settings, record["settings"]); !d.empty()) {
       throw InputError(record_file + ": planned with other settings than " + first_record + ": " + d);
     }
-    if (record.contains("inputs") && record["inputs"].is_object()) inputs.update(record["inputs"]);
+    if (record.contains("inputs")) inputs.update(record["inputs"]);
+    records.push_back(record);
     files.push_back(file);
-    scan_results(file, files.size() - 1, [&](const json& j, const LineRef& ref) {
-      if (!seen.insert(j["id"].get<std::string>()).second) return;
-      all.push_back(ref);
-      tally.add(j);
+    folders.push_back({dir, record.contains("inputs") ? record["inputs"].size() : 0, 0});
+    results::read_lines(file, [&](const results::ReadLine& l) {
+      if (!l.fault.empty()) {
+        warnings.push_back(file.string() + ":" + std::to_string(l.number) + ": " + l.fault + "; not merged");
+        return;
+      }
+      if (!seen.insert(l.j["id"].get<std::string>()).second) return;
+      all.push_back({l.j["index"].get<std::size_t>(), files.size() - 1, l.offset, l.length});
+      tally.add(l.j);
     });
   }
-  if (all.empty()) throw InputError("merge: no results in " + dirs.front() + (dirs.size() > 1 ? " ..." : "") +
-                                    ": every results.jsonl is empty (nothing merged)");
+  if (o.on_warning)
+    for (const std::string& w : warnings) o.on_warning(w);
+  json missing_items = json::array();
+  for (std::size_t f = 0; f < folders.size(); ++f)
+    for (const auto& [id, hash] : records[f].value("inputs", json::object()).items())
+      if (!seen.count(id)) {
+        ++folders[f].lacking;
+        missing_items.push_back(id);
+        seen.insert(id);  // (counted once, for the first folder that lists it)
+      }
+  const std::vector<std::string> shards = missing_shards(records);
+  if (!o.allow_incomplete && (!missing_items.empty() || !shards.empty())) {
+    std::string what = lacking_text(folders);
+    if (!shards.empty())
+      what += (what.empty() ? "shard " : "; shard ") + shards.front() + (shards.size() > 1 ? " and more" : "") +
+              " not given";
+    throw InputError("merge: incomplete: " + what + " (complete the batches with --resume, or merge with " +
+                     o.allow_incomplete_name + ")");
+  }
+  if (all.empty())
+    throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
+                     ": every results.jsonl is empty (nothing merged)");
   std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (!fs::is_directory(out_dir)) throw OutputError(out_dir + ": cannot create the output folder");
-  write_batch_json(out_dir, settings, inputs);
-  const fs::path results = fs::path(out_dir) / "results.jsonl";
-  write_sorted(results, files, std::move(all));
-  return tally.summary(results);
+  fs::create_directories(o.out_dir, ec);
+  if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
+  json incomplete = json::object();
+  if (!missing_items.empty() || !shards.empty())
+    incomplete["incomplete"] = {{"missing_items", missing_items}, {"missing_shards", shards}};
+  write_batch_json(o.out_dir, settings, inputs, incomplete);
+  const fs::path results = fs::path(o.out_dir) / "results.jsonl";
+  results::write_sorted(results, files, std::move(all));
+  BatchSummary summary = tally.summary(results);
+  summary.missing = missing_items.size();
+  summary.missing_shards = shards.size();
+  return summary;
 }
 
 }  // namespace psoplan

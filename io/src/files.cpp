@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <sys/stat.h>
 
 #include "psoplan/io/errors.h"
+#include "psoplan/io/output_file.h"
 #include "psoplan/io/same_file.h"
 
 namespace psoplan {
@@ -65,13 +67,8 @@ Pending plan_write(const std::string& path, std::string content) {
   if (std::filesystem::exists(st) && std::filesystem::is_directory(st)) fail(path, EISDIR);
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return p.direct = true, p;
   p.target = target.string();
-  p.temporary = p.target + ".tmp." + std::to_string(getpid());
+  p.temporary = temporary_name(p.target);
   return p;
-}
-
-bool write_all(FILE* f, const std::string& content) {
-  bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  return (std::fflush(f) == 0) && ok;
 }
 
 }  // namespace
@@ -123,43 +120,37 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
     for (const Pending& p : pending)
       if (!p.direct) std::remove(p.temporary.c_str());
   };
-  for (const Pending& p : pending) {
-    if (p.direct) continue;
-    FILE* f = std::fopen(p.temporary.c_str(), "wb");
-    if (!f) {
-      int e = errno;
-      discard();
-      fail(p.target, e);
+  try {
+    // each temporary file written, flushed to the disk and closed, every step checked
+    for (const Pending& p : pending) {
+      if (p.direct) continue;
+      OutputFile f(p.temporary, OutputFile::Mode::truncate, p.target);
+      f.write(p.content);
+      f.sync();
+      f.close();
     }
-    bool ok = write_all(f, p.content);
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-      int e = errno;
-      discard();
-      fail(p.target, e);
+    for (const Pending& p : pending) {
+      if (!p.direct) continue;
+      if (p.target == "-") {
+        std::cout << p.content << std::flush;
+        if (!std::cout) throw OutputError("-: cannot write to standard output");
+        continue;
+      }
+      OutputFile f(p.target, OutputFile::Mode::truncate);
+      f.write(p.content);
+      f.close();
     }
+    std::set<std::string> folders;
+    for (const Pending& p : pending) {
+      if (p.direct) continue;
+      rename_checked(p.temporary, p.target, p.target);
+      folders.insert(std::filesystem::path(p.target).parent_path().string());
+    }
+    for (const std::string& folder : folders) sync_directory(folder);  // the renames themselves kept
+  } catch (const OutputError&) {
+    discard();
+    throw;
   }
-  for (const Pending& p : pending) {
-    if (!p.direct) continue;
-    if (p.target == "-") {
-      std::cout << p.content << std::flush;
-      continue;
-    }
-    FILE* f = std::fopen(p.target.c_str(), "wb");
-    if (!f || !write_all(f, p.content)) {
-      int e = errno;
-      if (f) std::fclose(f);
-      discard();
-      fail(p.target, e);
-    }
-    std::fclose(f);
-  }
-  for (const Pending& p : pending)
-    if (!p.direct && std::rename(p.temporary.c_str(), p.target.c_str()) != 0) {
-      int e = errno;
-      discard();
-      fail(p.target, e);
-    }
 }
 
 }  // namespace psoplan

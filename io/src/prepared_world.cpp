@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstddef>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -19,12 +20,6 @@ namespace {
 constexpr char kMagic[] = "psoplan prepared world\n";
 constexpr std::size_t kMagicSize = sizeof kMagic - 1;
 
-std::uint64_t checksum(const char* data, std::size_t n) {
-  Fnv1a64 h;
-  h.add_bytes(data, n);
-  return h.value();
-}
-
 // What the header says besides the magic: written and read field by field, host byte order
 // (a byte-order mark refuses a file from a machine of the other order).
 struct Header {
@@ -38,8 +33,25 @@ struct Header {
   double bounds[4] = {0, 0, 0, 0};
   std::uint64_t obstacles = 0;
   std::uint64_t payload_size = 0;
-  std::uint64_t payload_checksum = 0;
+  std::uint64_t checksum = 0;  // FNV-1a 64 of the whole file, this field as 0
 };
+
+constexpr std::size_t kHeadSize = kMagicSize + sizeof(Header);
+constexpr std::size_t kChecksumAt = kMagicSize + offsetof(Header, checksum);
+
+// The file's checksum: `head` (the magic and the header) with the checksum field as 0, then the rest.
+void add_head(Fnv1a64& h, std::string_view head) {
+  std::string copy(head.substr(0, kHeadSize));
+  std::memset(copy.data() + kChecksumAt, 0, sizeof(std::uint64_t));
+  h.add_text(copy);
+}
+
+std::uint64_t file_checksum(std::string_view bytes) {
+  Fnv1a64 h;
+  add_head(h, bytes);
+  h.add_text(bytes.substr(kHeadSize));
+  return h.value();
+}
 
 Header header_of(const World& w) {
   Header h;
@@ -109,10 +121,12 @@ std::string prepared_world_bytes(const World& world) {
                               world.cspace().tangents_bytes(threads);
   Header h = header_of(world);
   h.payload_size = payload.size();
-  h.payload_checksum = checksum(payload.data(), payload.size());
   std::string out(kMagic, kMagicSize);
   out.append(reinterpret_cast<const char*>(&h), sizeof h);
-  return out + payload;
+  out += payload;
+  h.checksum = file_checksum(out);
+  std::memcpy(out.data() + kChecksumAt, &h.checksum, sizeof h.checksum);
+  return out;
 }
 
 void write_prepared_world(const World& world, const std::string& path) {
@@ -125,18 +139,31 @@ InputError fault(const std::string& name, const std::string& element, const std:
   return InputError(name + ": " + element + ": " + what);
 }
 
+InputError damaged(const std::string& name) { return fault(name, "file", "checksum mismatch (the file is damaged)"); }
+
 // The header of `bytes` (which may hold the header alone), checked.
 Header read_header(const std::string& bytes, const std::string& name) {
   if (bytes.compare(0, kMagicSize, kMagic) != 0)
     throw fault(name, "header", "not a psoplan prepared world (make one with psoplan prepare)");
   Header h;
-  if (bytes.size() < kMagicSize + sizeof h) throw fault(name, "header", "truncated");
+  if (bytes.size() < kHeadSize) throw fault(name, "header", "truncated");
   std::memcpy(&h, bytes.data() + kMagicSize, sizeof h);
-  if (h.byte_order != Header{}.byte_order) throw fault(name, "header", "written on a machine of the other byte order");
+  if (h.byte_order == __builtin_bswap32(Header{}.byte_order))
+    throw fault(name, "header", "written on a machine of the other byte order");
+  if (h.byte_order != Header{}.byte_order) throw damaged(name);  // (the checksum covers it)
   if (h.version != kPreparedWorldVersion)
     throw fault(name, "version", std::to_string(h.version) + ", this psoplan reads version " +
-                                     std::to_string(kPreparedWorldVersion) + " (prepare the world again)");
+                                     std::to_string(kPreparedWorldVersion) +
+                                     " (made by another psoplan, or damaged: prepare the world again)");
   return h;
+}
+
+// The size and checksum of the whole file against its header.
+void check_whole(const Header& h, std::uint64_t size, std::uint64_t checksum, const std::string& name) {
+  if (size - kHeadSize != h.payload_size)
+    throw fault(name, "payload", std::to_string(size - kHeadSize) + " bytes, the header says " +
+                                     std::to_string(h.payload_size) + " (the file is truncated or damaged)");
+  if (checksum != h.checksum) throw damaged(name);
 }
 
 }  // namespace
@@ -144,22 +171,29 @@ Header read_header(const std::string& bytes, const std::string& name) {
 std::uint64_t prepared_world_fingerprint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read file: " + std::strerror(errno));
-  std::string head(kMagicSize + sizeof(Header), '\0');
+  std::string head(kHeadSize, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  return read_header(head, path).fingerprint;
+  const Header h = read_header(head, path);
+  Fnv1a64 sum;  // the whole file, a block at a time
+  add_head(sum, head);
+  std::uint64_t size = head.size();
+  std::vector<char> block(1 << 20);
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0) {
+    sum.add_bytes(block.data(), static_cast<std::size_t>(in.gcount()));
+    size += static_cast<std::uint64_t>(in.gcount());
+  }
+  if (in.bad()) throw InputError(path + ": cannot read file: read error");
+  check_whole(h, size, sum.value(), path);
+  return h.fingerprint;
 }
 
 void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name,
                                 const std::string& cspace_name) {
   auto fault = [&](const std::string& element, const std::string& what) { return psoplan::fault(name, element, what); };
   const Header h = read_header(bytes, name);
-  const std::size_t start = kMagicSize + sizeof h;
-  if (bytes.size() - start != h.payload_size)
-    throw fault("payload", std::to_string(bytes.size() - start) + " bytes, the header says " +
-                               std::to_string(h.payload_size) + " (the file is truncated or damaged)");
-  if (checksum(bytes.data() + start, h.payload_size) != h.payload_checksum)
-    throw fault("payload", "checksum mismatch (the file is damaged)");
+  const std::size_t start = kHeadSize;
+  check_whole(h, bytes.size(), file_checksum(bytes), name);
   const std::size_t table = h.obstacles * sizeof(std::uint64_t);  // the obstacles' fingerprints
   if (h.obstacles > h.payload_size / sizeof(std::uint64_t))
     throw fault("payload", "shorter than its table of " + std::to_string(h.obstacles) + " obstacles (the file is damaged)");

@@ -734,6 +734,8 @@ class BatchSummary:
         "peak_rss_mb": "psoplan.batch: the process's peak resident memory in MB (psoplan.merge: None)",
         "skipped": "with resume: earlier results kept",
         "replanned": "with resume: earlier results planned again (input changed, bad input, or no longer an input)",
+        "missing": "psoplan.merge with allow_incomplete: items a folder's batch.json lists without a result (else 0)",
+        "missing_shards": "psoplan.merge with allow_incomplete: shards K/N recorded but not given (else 0)",
         "status": 'the gravest status present: "internal_error", "bad_input", "timeout", "no_path" or "ok" (the '
                   "CLI's exit code follows it)",
         "table": "the Markdown table `psoplan batch` prints",
@@ -827,8 +829,13 @@ def batch(inputs: Any, out_dir: Any, planner: str = "pso", seed: int = 1, time_l
     return BatchSummary(raw)
 
 
-def merge(dirs: Iterable[Any], out_dir: Any) -> BatchSummary:
+def merge(dirs: Iterable[Any], out_dir: Any, allow_incomplete: bool = False) -> BatchSummary:
     """Join the folders of a batch's shards into out_dir, as `psoplan merge` does: results.jsonl
     in index order, batch.json with every input hash. InputError when a folder has no results or
-    batch.json, or the folders were planned with other settings (nothing is written then)."""
-    return BatchSummary(_psoplan.merge(_paths(dirs, "dirs"), _filename(out_dir)))
+    batch.json, the folders were planned with other settings, or a folder lacks items its
+    batch.json lists (a shard stopped before its end) or shards are missing (nothing is written
+    then). allow_incomplete: merge them anyway; batch.json lists what is missing under
+    "incomplete", summary.missing counts it, and an InputWarning says so."""
+    raw = _psoplan.merge(_paths(dirs, "dirs"), _filename(out_dir), _flag(allow_incomplete, "allow_incomplete"))
+    _warn(raw["warnings"])
+    return BatchSummary(raw)

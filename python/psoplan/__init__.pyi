@@ -118,6 +118,8 @@ class BatchSummary:
     peak_rss_mb: Optional[float]
     skipped: int
     replanned: int
+    missing: int
+    missing_shards: int
     status: str  # "ok" | "no_path" | "timeout" | "bad_input" | "internal_error"
     table: str
     def __init__(self, raw: dict) -> None: ...  # made by batch and merge
@@ -128,4 +130,4 @@ def batch(inputs: Any, out_dir: Any, planner: str = ..., seed: int = ..., time_l
           robot_radius: Optional[float] = ..., disk_sides: int = ..., cspace: str = ..., svg: bool = ...,
           jobs: Optional[int] = ..., shard: Any = ..., resume: bool = ..., worlds: Iterable[Any] = ...,
           obstacles: Any = ..., robot_speed: Optional[float] = ..., **planner_parameters: Any) -> BatchSummary: ...
-def merge(dirs: Iterable[Any], out_dir: Any) -> BatchSummary: ...
+def merge(dirs: Iterable[Any], out_dir: Any, allow_incomplete: bool = False) -> BatchSummary: ...

@@ -434,7 +434,8 @@ py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& war
       {"items", s.items},     {"ok", s.ok},
       {"no_path", s.no_path}, {"bad_input", s.bad_input},
       {"timeout", s.timeout}, {"internal_error", s.internal_error},
-      {"skipped", s.skipped}, {"replanned", s.replanned}};
+      {"skipped", s.skipped}, {"replanned", s.replanned},
+      {"missing", s.missing}, {"missing_shards", s.missing_shards}};
   for (const auto& [key, count] : counts) d[key] = count;
   const std::pair<const char*, std::optional<double>> values[] = {
       {"median_gap", s.median_gap}, {"max_gap", s.max_gap}, {"median_plan_ms", s.median_plan_ms},
@@ -486,8 +487,18 @@ py::dict batch(const std::vector<std::string>& inputs, const std::string& out_di
   return summary_dict(s, warnings);
 }
 
-py::dict merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  return summary_dict(without_gil([&] { return merge_batches(dirs, out_dir); }), {});
+py::dict merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool allow_incomplete) {
+  BatchMergeOptions o;
+  o.dirs = dirs;
+  o.out_dir = out_dir;
+  o.allow_incomplete = allow_incomplete;
+  std::vector<std::string> warnings;
+  o.on_warning = [&warnings](const std::string& w) { warnings.push_back(w); };
+  const BatchSummary s = without_gil([&] { return merge_batches(o); });
+  if (s.missing || s.missing_shards)
+    warnings.push_back("merge: " + out_dir + " is incomplete: " + std::to_string(s.missing) + " items and " +
+                       std::to_string(s.missing_shards) + " shards missing (listed in its batch.json)");
+  return summary_dict(s, warnings);
 }
 
 }  // namespace

@@ -85,6 +85,9 @@ struct BatchSummary {
   // with resume: earlier results kept, and earlier ones planned again (input changed, bad
   // input, or no longer an input)
   std::size_t skipped = 0, replanned = 0;
+  // merge_batches with allow_incomplete: the items the folders' batch.json list but no folder
+  // has a result for, and the shards K/N not given
+  std::size_t missing = 0, missing_shards = 0;
 
   // The gravest status present: internal_error, bad_input, timeout, no_path, else ok.
   SolveStatus worst() const;
@@ -93,12 +96,14 @@ struct BatchSummary {
 // The summary as the Markdown table `psoplan batch` prints (time and rate n/a for a merge).
 std::string summary_table(const BatchSummary& summary);
 
-// A batch whose items were planned and whose results.jsonl is whole, but a <name>.wkt or
-// <name>.svg could not be written (what() names the last such file).
+// A batch stopped by an output it could not write (an item's file, results.jsonl, batch.json):
+// what() names the file and the OS error ("out/q-3.wkt: cannot write file: No space left on
+// device (the batch stopped: ...)"). results.jsonl holds whole lines for the items recorded
+// before (each after its files were in place), so a run with `resume` completes the batch.
 struct BatchOutputError : OutputError {
   BatchOutputError(const std::string& message, BatchSummary batch_summary)
       : OutputError(message), summary(std::move(batch_summary)) {}
-  BatchSummary summary;
+  BatchSummary summary;  // the items recorded
 };
 
 // Plans every item of the inputs (of the shard) into out_dir. A bad item is a bad_input line of
@@ -108,10 +113,24 @@ struct BatchOutputError : OutputError {
 // cannot be written; BatchOutputError as above.
 BatchSummary run_batch(const BatchOptions& options);
 
-// The results of batch folders (shards of one input) as one folder: results.jsonl in index
-// order, an item in several folders taken once (from the first), batch.json with every input
-// hash. InputError when a folder has no results or batch.json, when the folders were planned
-// with other settings, or when no folder has a result (nothing is written then).
+struct BatchMergeOptions {
+  std::vector<std::string> dirs;  // batch folders (shards of one input)
+  std::string out_dir;
+  // Merge folders that lack items (a shard killed before its end: items its batch.json lists
+  // without a result line) or shards (K/N of N recorded, not given); the merged batch.json then
+  // holds "incomplete": {"missing_items": [ids], "missing_shards": ["K/N"]}.
+  bool allow_incomplete = false;
+  std::string allow_incomplete_name = "allow_incomplete";  // its name in messages
+  // A results line that cannot be merged (torn, changed, malformed): one call each.
+  std::function<void(const std::string& warning)> on_warning;
+};
+
+// The results of batch folders as one folder: results.jsonl in index order, an item in several
+// folders taken once (from the first), batch.json with every input hash. InputError when a
+// folder has no results or batch.json, when the folders were planned with other settings, when
+// one lacks items or shards are missing (unless allow_incomplete), or when no folder has a
+// result (nothing is written then).
+BatchSummary merge_batches(const BatchMergeOptions& options);
 BatchSummary merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace psoplan

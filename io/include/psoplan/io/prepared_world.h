@@ -5,7 +5,8 @@
 //
 // The file: a magic line, the format version, the world's fingerprint (World::fingerprint: the
 // obstacles bit for bit, radius, bounds, disk sides, model) and those options in the clear (to
-// say which one differs), the payload's size and checksum (FNV-1a 64), then the payload: one
+// say which one differs), the payload's size, the checksum of the whole file (FNV-1a 64, the
+// header included, its own 8 bytes as 0: header damage reads as damage), then the payload: one
 // fingerprint per obstacle (to name the first that differs), the size of the cells (8 bytes),
 // ConfigurationSpace::cells_bytes, then ConfigurationSpace::tangents_bytes (empty for --cspace
 // kgon). A file is used only for the very world it was made from;
@@ -17,9 +18,10 @@
 
 namespace psoplan {
 
-// 2: the obstacles' fingerprints; 3: the free tangents. (A change to what the tangent graph is
+// 2: the obstacles' fingerprints; 3: the free tangents; 4: the checksum covers the whole file,
+// header too (it covered the payload alone). (A change to what the tangent graph is
 // made of, its circles or its inflation, must raise it too: the ids would name other tangents.)
-inline constexpr std::uint32_t kPreparedWorldVersion = 3;
+inline constexpr std::uint32_t kPreparedWorldVersion = 4;
 
 // The world's C-space (built now if it was not) as a prepared world's bytes.
 std::string prepared_world_bytes(const World& world);
@@ -36,8 +38,9 @@ void load_prepared_world(World& world, const std::string& path, const std::strin
 // The same from bytes; `name` names them in messages.
 void load_prepared_world_bytes(World& world, const std::string& bytes, const std::string& name,
                                const std::string& cspace_name = "cspace");
-// The fingerprint of the world a prepared world was made from, from its header alone; throws
-// InputError as load_prepared_world does for a file that is not one (or of another version).
+// The fingerprint of the world a prepared world was made from, once the whole file is checked
+// (read a block at a time: its size and checksum); throws InputError as load_prepared_world
+// does for a file that is not one, of another version, truncated or damaged.
 std::uint64_t prepared_world_fingerprint(const std::string& path);
 
 }  // namespace psoplan
