@@ -49,7 +49,8 @@ BatchOptions fast_options(const std::string& csv, const std::string& out) {
   return o;
 }
 
-// results.jsonl's lines without the times, which differ from run to run.
+// results.jsonl's lines without the times, which differ from run to run (and the line_hash
+// that seals them).
 std::vector<json> result_lines(const std::string& file) {
   std::vector<json> lines;
   std::ifstream in(file);
@@ -57,6 +58,7 @@ std::vector<json> result_lines(const std::string& file) {
     json j = json::parse(text);
     j.erase("time_ms");
     j.erase("cspace_ms");
+    j.erase("line_hash");
     lines.push_back(j);
   }
   return lines;

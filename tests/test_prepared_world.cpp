@@ -118,7 +118,7 @@ TEST_CASE("a prepared world is refused for another world, another version, and w
     World same = world(0.15);
     std::string damaged = bytes;
     damaged[damaged.size() - 3] ^= 1;
-    REQUIRE(message_of(same, damaged) == "w.world: payload: checksum mismatch (the file is damaged)");
+    REQUIRE(message_of(same, damaged) == "w.world: file: checksum mismatch (the file is damaged)");
     REQUIRE(message_of(same, bytes.substr(0, bytes.size() - 8)).find("w.world: payload: ") == 0);
     REQUIRE(message_of(same, bytes.substr(0, 40)) == "w.world: header: truncated");
     REQUIRE(message_of(same, "POLYGON((0 0, 1 0, 1 1, 0 0))").find("w.world: header: not a psoplan prepared world") == 0);

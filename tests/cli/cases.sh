@@ -155,7 +155,7 @@ batch_obstacles_flag)
   expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --shard 1/2 --out s1 $FAST
   [ "$(wc -l <s0/results.jsonl)" = 2 ] && [ "$(wc -l <s1/results.jsonl)" = 1 ] || fail "shards"
   expect_exit 0 "$PSOPLAN" merge s0 s1 --out m
-  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//' "$1"; }
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/,"line_hash":"[^"]*"//' "$1"; }
   [ "$(strip m/results.jsonl)" = "$(strip o/results.jsonl)" ] || fail "merged shards differ from one batch"
   expect_exit 0 "$PSOPLAN" batch q/queries.csv --obstacles maps/obs.wkt --radius 0.1 --out o $FAST --resume
   grep -q '3 items already in' err.txt || fail "--resume replanned: $(cat err.txt)"
@@ -874,7 +874,7 @@ b[-9] ^= 0x10  # a bit of the last cell's coordinates
 open(sys.argv[2], "wb").write(b)
 PY
   expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --world damaged.world
-  one_line_error -- "damaged.world: payload: checksum mismatch"
+  one_line_error -- "damaged.world: file: checksum mismatch"
   head -c 300 env3.world >short.world
   expect_exit 2 "$PSOPLAN" plan "$DATA/env3.json" --world short.world
   one_line_error -- "short.world: payload:"
@@ -889,11 +889,30 @@ PY
   grep -q "warning: --world env3.world: no item's world was made from it" err.txt || fail "unused --world not warned"
   grep -q "obs.world" err.txt && fail "a used --world was warned about"
   # (evaluations counts the tests a search made: a prepared world's searches test no tangent)
-  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/"evaluations":[^,]*,//' "$1"; }
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/"evaluations":[^,]*,//; s/,"line_hash":"[^"]*"//' "$1"; }
   [ "$(strip plain/results.jsonl)" = "$(strip prepared/results.jsonl)" ] || fail "batch results differ with --world"
   expect_exit 2 "$PSOPLAN" batch q.csv --out bad --world obs.wkt
   one_line_error -- "obs.wkt: header: not a psoplan prepared world"
   [ -e bad ] && fail "a bad --world left an output folder"
+  # a damaged file whose header still matches: the whole file is checked before the first item,
+  # so nothing is written; and header damage (the radius field) reads as damage, not as
+  # "made for radius ..."
+  python3 - obs.world <<'PY'
+import sys
+b = bytearray(open(sys.argv[1], "rb").read())
+payload, header = bytearray(b), bytearray(b)
+payload[-9] ^= 0x10  # a bit of the last cell's coordinates
+header[len("psoplan prepared world\n") + 16 + 7] ^= 0x80  # the radius' sign bit
+open("payload.world", "wb").write(payload)
+open("header.world", "wb").write(header)
+PY
+  for w in payload header; do
+    expect_exit 2 "$PSOPLAN" batch q.csv --out dmg --jobs 2 --world $w.world
+    one_line_error -- "$w.world: file: checksum mismatch (the file is damaged)"
+    [ -e dmg ] && fail "a damaged --world $w.world left an output folder: $(ls dmg)"
+    expect_exit 2 "$PSOPLAN" plan obs.wkt --start 0,0 --goal 5,2.5 --radius 0.1 --world $w.world
+    one_line_error -- "$w.world: file: checksum mismatch (the file is damaged)"
+  done
   ;;
 moving_validate)
   # data/moving_crossing.json: a circle and a box cross the straight route (0, 5) -> (10, 5), speed 1
@@ -980,7 +999,7 @@ moving_plan_refused)
   expect_exit 0 "$PSOPLAN" batch "$DATA/env1.json" --out alone --planner visibility
   expect_exit 2 "$PSOPLAN" batch "$DATA/env1.json" "$M" --out both --planner visibility --speed 2
   grep 'does not plan among moving obstacles' both/results.jsonl | grep -q '"status":"bad_input"' || fail "batch: no refusal line"
-  strip() { grep '"index":0' "$1" | sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//'; }
+  strip() { grep '"index":0' "$1" | sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/,"line_hash":"[^"]*"//'; }
   [ "$(strip alone/results.jsonl)" = "$(strip both/results.jsonl)" ] || fail "batch: the static item changed beside a moving one"
   grep -q '"speed": 2' both/batch.json || fail "batch.json lacks --speed"
   grep -q '"speed"' alone/batch.json && fail "batch.json names a speed not given"
@@ -1048,6 +1067,168 @@ moving_figures)
     for flag in --animation-svg --instants-svg --instants; do grep -q -- "$flag" out.txt || fail "$sub --help lacks $flag"; done
   done
   grep -q -- "--time" out.txt || fail "render --help lacks --time"
+  ;;
+batch_write_faults)
+  # every output step of a batch failing in turn (PSOPLAN_TEST_WRITE_FAULT: a full disk at each
+  # open, write, fsync, close and rename): exit 5, one line naming the file and the OS error, no
+  # summary table, no line for an item whose files are not in place; --resume then completes it
+  # as a clean run would
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,3,3,0.1\nobs.wkt,0,0,3,x,0.1\nobs.wkt,0,0,3,1.5,0.1\n' >q.csv
+  V="--planner visibility --svg"
+  expect_exit 2 "$PSOPLAN" batch q.csv --out clean $V
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/,"line_hash":"[^"]*"//' "$1"; }
+  in_place() {  # every line of DIR/results.jsonl whole, and each file it names of the bytes it records
+    [ -z "$(tail -c 1 "$1/results.jsonl" 2>/dev/null)" ] || fail "$2: a torn line"
+    grep -o '"[^"]*":{"bytes":[0-9]*' "$1/results.jsonl" 2>/dev/null | sed 's/^"\([^"]*\)":{"bytes":/\1 /' |
+      while read -r name bytes; do [ "$(stat -c %s "$1/$name" 2>/dev/null)" = "$bytes" ] || exit 1; done ||
+      fail "$2: a result line without its files in place"
+  }
+  same_as_clean() {
+    [ "$(strip "$1"/results.jsonl)" = "$(strip clean/results.jsonl)" ] || fail "$2: the completed batch differs from a clean one"
+    for f in clean/*.wkt clean/*.svg; do cmp -s "$f" "$1/${f#clean/}" || fail "$2: $1/${f#clean/} differs"; done
+    ls "$1" | grep -q '\.tmp\.' && fail "$2: a temporary file left: $(ls "$1")"
+    return 0
+  }
+  n=1
+  while :; do
+    rm -rf f
+    PSOPLAN_TEST_WRITE_FAULT=$n "$PSOPLAN" batch q.csv --out f $V >out.txt 2>err.txt
+    rc=$?
+    [ $rc = 2 ] && break  # past the last step: the batch ran to its end
+    [ $rc = 5 ] || { cat err.txt >&2; fail "step $n: exit $rc, wanted 5"; }
+    grep -v '^batch:' err.txt >e.txt
+    [ "$(wc -l <e.txt)" = 1 ] || { cat e.txt >&2; fail "step $n: not one error line"; }
+    grep -q "^psoplan: error: f[/a-z0-9.-]*: cannot write file: No space left on device (the batch stopped" e.txt || { cat e.txt >&2; fail "step $n: the file or the error not named"; }
+    grep -q '^| items' out.txt && fail "step $n: a stopped batch printed its summary table"
+    [ -z "${third:-}" ] && grep -q "f/q-3.wkt: cannot write" e.txt && third=$n  # the third item's first step
+    in_place f "step $n"
+    expect_exit 2 "$PSOPLAN" batch q.csv --out f $V --resume
+    same_as_clean f "step $n"
+    n=$((n + 1))
+    [ $n -lt 200 ] || fail "the fault never passed the last step"
+  done
+  [ $n -gt 20 ] || fail "only $n output steps: the fault is not counted"
+  # the folder made read-only before the third item's files (EACCES where tests run as root)
+  PSOPLAN_TEST_WRITE_FAULT=$third:EACCES "$PSOPLAN" batch q.csv --out r $V >out.txt 2>err.txt
+  grep -q "r/q-3.wkt: cannot write file: Permission denied" err.txt || { cat err.txt >&2; fail "read-only midway: not named"; }
+  [ "$(grep -c . r/results.jsonl)" = 2 ] || fail "read-only midway: not the two items before it recorded"
+  [ -e r/q-3.wkt ] && fail "read-only midway: q-3.wkt written"
+  in_place r "read-only"
+  expect_exit 2 "$PSOPLAN" batch q.csv --out r $V --resume
+  grep -q '1 items already' err.txt || fail "resume did not keep the recorded item (the bad row is planned again)"
+  same_as_clean r "read-only"
+  # results.jsonl a link to /dev/full: the first line's write fails, exit 5 (not 0, nothing stored)
+  mkdir full && ln -s /dev/full full/results.jsonl
+  expect_exit 5 "$PSOPLAN" batch q.csv --out full $V
+  grep -q "full/results.jsonl: cannot write file: No space left on device" err.txt || fail "/dev/full not named"
+  # --resume reads regular files only: /dev/full and a FIFO refused in one line, at once
+  expect_exit 2 timeout 10 "$PSOPLAN" batch q.csv --out full $V --resume
+  one_line_error -- "full/results.jsonl: not a regular file (a character device)"
+  rm full/results.jsonl && mkfifo full/results.jsonl
+  expect_exit 2 timeout 10 "$PSOPLAN" batch q.csv --out full $V --resume
+  one_line_error -- "full/results.jsonl: not a regular file (a FIFO)"
+  rm full/results.jsonl
+  expect_exit 2 "$PSOPLAN" batch q.csv --out full $V --resume
+  same_as_clean full "/dev/full"
+  # ... and up to 16 GiB (a sparse file beyond it is refused, nothing read)
+  cp -r clean big && truncate -s 17179869185 big/results.jsonl
+  expect_exit 2 timeout 10 "$PSOPLAN" batch q.csv --out big $V --resume
+  one_line_error -- "big/results.jsonl: 17179869185 bytes, more than the 17179869184"
+  # a SIGKILL's temporary files (ours, of a process gone) are removed by the next run; others stay
+  dead=$(sh -c 'echo $$')
+  cp -r clean k
+  for t in q-1.wkt.tmp.$dead q-3.svg.tmp.$dead results.jsonl.tmp.$dead batch.json.tmp.$dead; do echo x >k/$t; done
+  echo mine >k/notes.txt.tmp.$dead && echo alive >k/q-3.wkt.tmp.$$
+  expect_exit 2 "$PSOPLAN" batch q.csv --out k $V --resume
+  [ "$(ls k | grep -c '\.tmp\.')" = 2 ] || fail "stale temporaries: $(ls k)"
+  [ -e k/notes.txt.tmp.$dead ] && [ -e k/q-3.wkt.tmp.$$ ] || fail "removed a file that is not a stale temporary of ours"
+  ;;
+batch_resume_checks)
+  # resume takes a line only when it is sealed (line_hash), well typed, the first for its item,
+  # and its files hold what it records; else one warning naming the file and line (or file),
+  # and the item is planned again
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,3,3,0.1\nobs.wkt,0,0,3,1.5,0.1\nobs.wkt,0.5,0,3,3,0.1\n' >q.csv
+  V="--planner visibility"
+  expect_exit 0 "$PSOPLAN" batch q.csv --out clean $V
+  strip() { sed -e 's/"time_ms":[^,]*,//; s/"cspace_ms":[^,]*,//; s/,"line_hash":"[^"]*"//' "$1"; }
+  edit() {  # edit DIR LINE PYTHON-EXPR-ON-j [reseal]: one line changed (and sealed again, as an attacker could)
+    python3 - "$@" <<'PY'
+import json, sys
+d, n, expr, reseal = sys.argv[1], int(sys.argv[2]), sys.argv[3], len(sys.argv) > 4
+def fnv(b):
+    h = 0xcbf29ce484222325
+    for c in b: h = ((h ^ c) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return "fnv1a64:%016x" % h
+lines = open(d + "/results.jsonl").read().splitlines()
+j = json.loads(lines[n - 1]); j.pop("line_hash")
+exec(expr)
+text = json.dumps(j, separators=(",", ":"), sort_keys=True, ensure_ascii=False)
+if reseal: text = text[:-1] + ',"line_hash":"' + fnv((text[:-1] + "}").encode()) + '"}'
+lines[n - 1] = text
+open(d + "/results.jsonl", "w").write("\n".join(lines) + "\n")
+PY
+  }
+  check() {  # check CASE WARNING: one warning naming it, no internal error, the batch completed as clean
+    expect_exit 0 "$PSOPLAN" batch q.csv --out o $V --resume
+    grep -q "internal error" err.txt && fail "$1: $(cat err.txt)"
+    [ "$(grep -c '^psoplan: warning: ' err.txt)" = 1 ] || { cat err.txt >&2; fail "$1: not one warning"; }
+    grep -q -- "^psoplan: warning: $2" err.txt || { cat err.txt >&2; fail "$1: the warning does not say $2"; }
+    [ "$(strip o/results.jsonl)" = "$(strip clean/results.jsonl)" ] || fail "$1: the results differ from a clean batch"
+  }
+  for c in index_text id_number status_number files_missing; do
+    rm -rf o && cp -r clean o
+    case $c in
+    index_text) edit o 2 'j["index"] = "1"' reseal; check $c "o/results.jsonl:2: index: expected a whole number" ;;
+    id_number) edit o 1 'j["id"] = 7' reseal; check $c "o/results.jsonl:1: id: expected a non-empty string" ;;
+    status_number) edit o 3 'j["status"] = 1' reseal; check $c "o/results.jsonl:3: status: expected one of" ;;
+    files_missing) edit o 1 'j.pop("files")' reseal; check $c 'o/results.jsonl:1: wkt: "q-1.wkt" has no record in files' ;;
+    esac
+  done
+  # changed bytes, unsealed: a coordinate, a renamed key, a number; a torn line
+  for c in 's/"goal":\[3.0,3.0\]/"goal":[3.0,3.5]/' 's/"status"/"Status"/' 's/"length":4/"length":3/'; do
+    rm -rf o && cp -r clean o
+    sed -i "1$c" o/results.jsonl
+    cmp -s o/results.jsonl clean/results.jsonl && fail "the edit $c changed nothing"
+    check "$c" "o/results.jsonl:1: line_hash mismatch"
+  done
+  rm -rf o && cp -r clean o && head -c 100 clean/results.jsonl >o/results.jsonl
+  check torn "o/results.jsonl:1: torn"
+  # a duplicated line: dropped, so the final file has one line per item
+  rm -rf o && cp -r clean o && sed -n 2p clean/results.jsonl >>o/results.jsonl
+  check duplicate "o/results.jsonl:4: a second line for item q.csv:2 (line 2 has it): dropped"
+  [ "$(wc -l <o/results.jsonl)" = 3 ] || fail "a duplicate line survived"
+  # a result's file deleted or changed since: planned again, the file written anew
+  rm -rf o && cp -r clean o && rm o/q-2.wkt
+  check deleted "o/q-2.wkt: missing, so the item of o/results.jsonl:2 is planned again"
+  cmp -s o/q-2.wkt clean/q-2.wkt || fail "q-2.wkt not written again"
+  rm -rf o && cp -r clean o && sed -i 's/0/1/' o/q-3.wkt
+  check changed "o/q-3.wkt: differs from the line's hash"
+  cmp -s o/q-3.wkt clean/q-3.wkt || fail "q-3.wkt not written again"
+  ;;
+merge_incomplete)
+  # a shard stopped before its end (its batch.json lists items it has no line for) is refused,
+  # naming it and how many it lacks; --allow-incomplete merges and marks batch.json
+  printf 'POLYGON((1 1, 2 1, 2 2, 1 2, 1 1))\n' >obs.wkt
+  printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\n' >q.csv
+  for i in 1 2 3 4 5 6; do echo "obs.wkt,0,0,3,$i.5,0.1" >>q.csv; done
+  for k in 0 1 2; do expect_exit 0 "$PSOPLAN" batch q.csv --out s$k --shard $k/3 --planner visibility; done
+  head -n 1 s1/results.jsonl >cut && head -c 50 s1/results.jsonl >>cut && mv cut s1/results.jsonl  # killed mid-line
+  expect_exit 2 "$PSOPLAN" merge s0 s1 s2 --out m
+  grep -q "^psoplan: error: merge: incomplete: s1 lacks 1 of 2 items" err.txt || { cat err.txt >&2; fail "the incomplete shard not named"; }
+  [ "$(grep -c '^psoplan: error' err.txt)" = 1 ] || fail "not one error line"
+  [ -e m ] && fail "a refused merge wrote its folder"
+  expect_exit 2 "$PSOPLAN" merge s0 s2 --out m
+  one_line_error -- "merge: incomplete: shard 1/3 not given"
+  expect_exit 0 "$PSOPLAN" merge s0 s1 s2 --out m --allow-incomplete
+  grep -q "warning: merge: m is incomplete: 1 items and 0 shards missing" err.txt || { cat err.txt >&2; fail "no warning"; }
+  [ "$(wc -l <m/results.jsonl)" = 5 ] || fail "not the 5 items merged"
+  python3 -c 'import json,sys; j=json.load(open("m/batch.json")); assert j["incomplete"] == {"missing_items": ["q.csv:5"], "missing_shards": []}, j' || fail "batch.json does not list the missing item"
+  expect_exit 0 "$PSOPLAN" batch q.csv --out s1 --shard 1/3 --planner visibility --resume
+  expect_exit 0 "$PSOPLAN" merge s0 s1 s2 --out whole
+  grep -q incomplete whole/batch.json && fail "a complete merge marked incomplete"
+  [ "$(wc -l <whole/results.jsonl)" = 6 ] || fail "the resumed shard's merge lacks items"
   ;;
 help)
   # the parameter table of docs/planners.md is what the registry declares
