@@ -44,6 +44,7 @@ def lines(folder):
             j = json.loads(line)
             j.pop("time_ms", None)
             j.pop("cspace_ms", None)
+            j.pop("line_hash", None)  # (it seals the times too)
             out.append(j)
     return out
 
@@ -125,8 +126,36 @@ def test_resume_skips_done_items(inputs):
     assert len(before) == first.items - 1 and len(after) == first.items
     assert after["env1.json"]["index"] == before["env1.json"]["index"] + 1
     for item in before:
-        assert {**after[item], "index": None} == {**before[item], "index": None}
+        # (the line_hash seals the index too)
+        assert {**after[item], "index": None, "line_hash": None} == {**before[item], "index": None, "line_hash": None}
     assert [j["index"] for j in lines("out")] == list(range(first.items + 1))
+
+
+def test_an_incomplete_shard_is_refused_or_marked(inputs):
+    for k in range(2):
+        psoplan.batch(inputs, f"shard{k}", shard=(k, 2), **FAST)
+    with open("shard1/results.jsonl") as f:
+        first = f.readline()
+    with open("shard1/results.jsonl", "w") as f:
+        f.write(first + first[:40])  # stopped while it wrote its second line
+    with pytest.raises(psoplan.InputError, match=r"merge: incomplete: shard1 lacks 2 of 3 items"):
+        psoplan.merge(["shard0", "shard1"], "merged")
+    assert not os.path.exists("merged")
+    with pytest.warns(psoplan.InputWarning, match="merged is incomplete: 2 items"):
+        m = psoplan.merge(["shard0", "shard1"], "merged", allow_incomplete=True)
+    assert (m.items, m.missing, m.missing_shards) == (4, 2, 0)
+    assert len(json.load(open("merged/batch.json"))["incomplete"]["missing_items"]) == 2
+
+
+def test_a_full_disk_stops_the_batch_and_resume_completes_it(inputs):
+    os.mkdir("full")
+    os.symlink("/dev/full", "full/results.jsonl")
+    with pytest.raises(OSError, match=r"full/results.jsonl: cannot write file: No space left on device \(the batch"):
+        psoplan.batch(inputs, "full", **FAST)
+    with pytest.raises(psoplan.InputError, match=r"full/results.jsonl: not a regular file \(a character device\)"):
+        psoplan.batch(inputs, "full", resume=True, **FAST)
+    os.remove("full/results.jsonl")
+    assert psoplan.batch(inputs, "full", resume=True, **FAST).items == 6
 
 
 def test_bad_input_raises_input_error_naming_the_file(inputs):
