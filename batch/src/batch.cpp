@@ -699,14 +699,19 @@ BatchSummary merge_batches(const BatchMergeOptions& o) {
   }
   if (o.on_warning)
     for (const std::string& w : warnings) o.on_warning(w);
+  if (all.empty())
+    throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
+                     ": every results.jsonl is empty (nothing merged)");
   json missing_items = json::array();
-  for (std::size_t f = 0; f < folders.size(); ++f)
-    for (const auto& [id, hash] : records[f].value("inputs", json::object()).items())
+  for (std::size_t f = 0; f < folders.size(); ++f) {
+    const json listed = records[f].value("inputs", json::object());
+    for (const auto& [id, hash] : listed.items())
       if (!seen.count(id)) {
         ++folders[f].lacking;
         missing_items.push_back(id);
         seen.insert(id);  // (counted once, for the first folder that lists it)
       }
+  }
   const std::vector<std::string> shards = missing_shards(records);
   if (!o.allow_incomplete && (!missing_items.empty() || !shards.empty())) {
     std::string what = lacking_text(folders);
@@ -716,9 +721,6 @@ BatchSummary merge_batches(const BatchMergeOptions& o) {
     throw InputError("merge: incomplete: " + what + " (complete the batches with --resume, or merge with " +
                      o.allow_incomplete_name + ")");
   }
-  if (all.empty())
-    throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
-                     ": every results.jsonl is empty (nothing merged)");
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
