@@ -16,7 +16,8 @@ psoplan=${PSOPLAN:-$(command -v psoplan || echo build/cli/psoplan)}
 
 # Runs psoplan; a run that printed its summary table ran to its end: items without a path
 # (exit 1), bad input items (2) or timeouts (4) are results, not a failed job, so the jobs that
-# depend on this one (afterok) still run. Usage errors and crashes fail the job.
+# depend on this one (afterok) still run. Usage errors, crashes and an output that
+# could not be written (exit 5: the batch stopped, no table) fail the job.
 run_to_summary() {
   local summary rc
   summary=$(mktemp)

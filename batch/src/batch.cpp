@@ -325,6 +325,29 @@ void write_batch_json(const fs::path& dir, const json& settings, const json& inp
   write_files_atomically({{(dir / "batch.json").string(), record.dump(2) + "\n"}});
 }
 
+// The warnings about one file's lines: the first 20 in full, then how many more (a folder of
+// 2,000 lines that all fail says so in 21 lines, not 2,000).
+class LineWarnings {
+ public:
+  explicit LineWarnings(std::string file) : file_(std::move(file)) {}
+  void add(std::string warning) {
+    ++count_;
+    if (kept_.size() < 20) kept_.push_back(std::move(warning));
+  }
+  std::size_t count() const { return count_; }
+  std::vector<std::string> all() const {
+    std::vector<std::string> out = kept_;
+    if (count_ > kept_.size())
+      out.push_back(file_ + ": ... and " + std::to_string(count_ - kept_.size()) + " more lines or files like these");
+    return out;
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::string> kept_;
+  std::size_t count_ = 0;
+};
+
 // "" when every file `line` names holds what it records, else the first fault, in words.
 std::string files_fault(const fs::path& dir, const json& line) {
   if (!line.contains("files")) return "";
@@ -340,17 +363,21 @@ std::string files_fault(const fs::path& dir, const json& line) {
 // records. A line or file that fails is one warning naming it; its item is planned again.
 std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
                                   const std::map<std::string, std::string>& hashes, const BatchOptionNames& names,
-                                  std::size_t& dropped, std::vector<std::string>& warnings) {
+                                  std::size_t& dropped, std::vector<std::string>& warned) {
   const fs::path results = dir / "results.jsonl";
+  LineWarnings warnings(results.string());
   auto where = [&](std::size_t number) { return results.string() + ":" + std::to_string(number); };
   std::vector<std::pair<std::size_t, json>> previous;  // (line number, line)
   results::read_lines(results, [&](const results::ReadLine& l) {
     if (l.fault.empty()) previous.emplace_back(l.number, l.j);
-    else warnings.push_back(where(l.number) + ": " + l.fault + "; its item is planned again");
+    else warnings.add(where(l.number) + ": " + l.fault + "; its item is planned again");
   });
-  dropped += warnings.size();
+  dropped += warnings.count();
   const json record = read_batch_json(dir);
-  if (previous.empty()) return {};
+  if (previous.empty()) {
+    warned = warnings.all();
+    return {};
+  }
   if (record.is_null())
     throw InputError((dir / "batch.json").string() + ": missing, so the results in " + results.string() +
                      " cannot be matched to these settings (run without " + names.resume + " to plan them again)");
@@ -363,7 +390,7 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
   for (auto& [number, j] : previous) {
     const std::string id = j["id"].get<std::string>();
     if (const auto [it, first] = first_line.emplace(id, number); !first) {
-      warnings.push_back(where(number) + ": a second line for item " + id + " (line " + std::to_string(it->second) +
+      warnings.add(where(number) + ": a second line for item " + id + " (line " + std::to_string(it->second) +
                          " has it): dropped");
       continue;
     }
@@ -373,12 +400,13 @@ std::vector<json> resumable_lines(const fs::path& dir, const json& settings,
       continue;
     }
     if (const std::string fault = files_fault(dir, j); !fault.empty()) {
-      warnings.push_back(fault + ", so the item of " + where(number) + " is planned again");
+      warnings.add(fault + ", so the item of " + where(number) + " is planned again");
       ++dropped;
       continue;
     }
     kept.push_back(std::move(j));
   }
+  warned = warnings.all();
   return kept;
 }
 
@@ -687,15 +715,17 @@ BatchSummary merge_batches(const BatchMergeOptions& o) {
     records.push_back(record);
     files.push_back(file);
     folders.push_back({dir, record.contains("inputs") ? record["inputs"].size() : 0, 0});
+    LineWarnings unmerged(file.string());
     results::read_lines(file, [&](const results::ReadLine& l) {
       if (!l.fault.empty()) {
-        warnings.push_back(file.string() + ":" + std::to_string(l.number) + ": " + l.fault + "; not merged");
+        unmerged.add(file.string() + ":" + std::to_string(l.number) + ": " + l.fault + "; not merged");
         return;
       }
       if (!seen.insert(l.j["id"].get<std::string>()).second) return;
       all.push_back({l.j["index"].get<std::size_t>(), files.size() - 1, l.offset, l.length});
       tally.add(l.j);
     });
+    for (std::string& w : unmerged.all()) warnings.push_back(std::move(w));
   }
   if (o.on_warning)
     for (const std::string& w : warnings) o.on_warning(w);

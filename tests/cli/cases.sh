@@ -1199,6 +1199,13 @@ PY
   rm -rf o && cp -r clean o && sed -n 2p clean/results.jsonl >>o/results.jsonl
   check duplicate "o/results.jsonl:4: a second line for item q.csv:2 (line 2 has it): dropped"
   [ "$(wc -l <o/results.jsonl)" = 3 ] || fail "a duplicate line survived"
+  # lines of another psoplan (no line_hash) or all damaged: 20 warnings, then how many more
+  rm -rf o && mkdir o && cp clean/batch.json o/
+  for i in $(seq 1 30); do printf '{"id":"q.csv:1","index":0,"status":"ok","input_hash":"x"}\n'; done >o/results.jsonl
+  expect_exit 0 "$PSOPLAN" batch q.csv --out o $V --resume
+  [ "$(grep -c '^psoplan: warning: o/results.jsonl:[0-9]*: no line_hash' err.txt)" = 20 ] || { cat err.txt >&2; fail "not 20 line warnings"; }
+  grep -q '^psoplan: warning: o/results.jsonl: ... and 10 more lines' err.txt || fail "the other 10 not counted"
+  [ "$(strip o/results.jsonl)" = "$(strip clean/results.jsonl)" ] || fail "the results differ from a clean batch"
   # a result's file deleted or changed since: planned again, the file written anew
   rm -rf o && cp -r clean o && rm o/q-2.wkt
   check deleted "o/q-2.wkt: missing, so the item of o/results.jsonl:2 is planned again"
