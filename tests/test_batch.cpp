@@ -205,3 +205,53 @@ TEST_CASE("run_batch's messages call the options by the caller's names: the C++ 
   CHECK_THAT(result_lines(out + "/results.jsonl").at(0)["message"].get<std::string>(),
              Catch::EndsWith("start: missing (give it in the scenario or with --start X,Y)"));
 }
+
+TEST_CASE("run_batch stops at the first output it cannot write, and a resume completes the batch", "[batch]") {
+  const std::string csv = queries_csv("batch_full_queries"), out = fresh_dir("batch_full");
+  fs::create_directories(out);
+  fs::create_symlink("/dev/full", fs::path(out) / "results.jsonl");
+  BatchOptions o = fast_options(csv, out);
+  try {
+    run_batch(o);
+    FAIL("a batch whose results.jsonl is /dev/full returned");
+  } catch (const BatchOutputError& e) {
+    CHECK(std::string(e.what()).find(out + "/results.jsonl: cannot write file: No space left on device (the batch "
+                                           "stopped: 0 of 4 items") == 0);
+    CHECK(e.summary.items == 0);
+  }
+  o.resume = true;  // reads regular files only: /dev/full is refused, not read without end
+  CHECK_THROWS_WITH(run_batch(o), Catch::Contains("results.jsonl: not a regular file (a character device)"));
+  fs::remove(fs::path(out) / "results.jsonl");
+  CHECK(run_batch(o).items == 4);
+}
+
+TEST_CASE("merge_batches refuses a shard that lacks items, or merges it marked incomplete", "[batch]") {
+  const std::string csv = queries_csv("batch_incomplete_queries");
+  std::vector<std::string> shards;
+  for (std::size_t k = 0; k < 2; ++k) {
+    BatchOptions o = fast_options(csv, fresh_dir("batch_incomplete" + std::to_string(k)));
+    o.shard = {k, 2};
+    run_batch(o);
+    shards.push_back(o.out_dir);
+  }
+  const std::string results = shards[1] + "/results.jsonl";
+  std::string first;
+  std::getline(std::ifstream(results), first);
+  std::ofstream(results, std::ios::trunc) << first << "\n";  // killed before its second line
+  BatchMergeOptions m;
+  m.dirs = shards;
+  m.out_dir = fresh_dir("batch_incomplete_merged");
+  CHECK_THROWS_WITH(merge_batches(m), Catch::StartsWith("merge: incomplete: " + shards[1] + " lacks 1 of 2 items"));
+  CHECK(!fs::exists(m.out_dir));
+  m.allow_incomplete = true;
+  const BatchSummary s = merge_batches(m);
+  CHECK(s.items == 3);
+  CHECK(s.missing == 1);
+  const json record = json::parse(std::ifstream(m.out_dir + "/batch.json"));
+  CHECK(record["incomplete"]["missing_items"].size() == 1);
+  CHECK(record["incomplete"]["missing_shards"].empty());
+  // a shard not given at all
+  m.dirs = {shards[0]};
+  m.allow_incomplete = false;
+  CHECK_THROWS_WITH(merge_batches(m), Catch::Contains("shard 1/2 not given"));
+}
