@@ -5,9 +5,12 @@
 // the times, and the options' names in a bad item's message: BatchOptions::names).
 //
 // An output folder holds results.jsonl (one JSON line per item, in input order: the report of
-// `psoplan plan --json` with the item's id, index, CSV columns and input hash), batch.json (the
+// `psoplan plan --json` with the item's id, index, CSV columns, input hash, the size and hash of
+// each file it names under "files", and last its own "line_hash"), batch.json (the shard, the
 // settings and each item's input hash, which --resume and merge compare) and, per item,
-// <name>.wkt (a valid path) and <name>.svg (with `svg`).
+// <name>.wkt (a valid path) and <name>.svg (with `svg`). A line is written only once its files
+// are in place (written, synced, renamed); --resume keeps a line only when it, and each file it
+// names, are as written (docs/cli.md, psoplan batch).
 #include <cstddef>
 #include <functional>
 #include <optional>
