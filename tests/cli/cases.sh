@@ -1236,6 +1236,10 @@ merge_incomplete)
   expect_exit 0 "$PSOPLAN" merge s0 s1 s2 --out whole
   grep -q incomplete whole/batch.json && fail "a complete merge marked incomplete"
   [ "$(wc -l <whole/results.jsonl)" = 6 ] || fail "the resumed shard's merge lacks items"
+  expect_exit 0 "$PSOPLAN" merge --help
+  grep -q -- "--allow-incomplete" out.txt || fail "merge --help lacks --allow-incomplete"
+  expect_exit 0 "$PSOPLAN" --help
+  grep -q "5 batch or merge stopped by an output it could not write" out.txt || fail "--help lacks exit code 5"
   ;;
 help)
   # the parameter table of docs/planners.md is what the registry declares
