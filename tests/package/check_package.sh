@@ -66,7 +66,7 @@ grep -q 'comes closer than r to moving obstacle 0 (cart) between t = ' moving.tx
 # the library's batch: its results.jsonl is the CLI's, but for the times
 examples/batch_queries "$SOURCE/data/queries.csv" lib-batch >lib-batch.txt || fail "batch_queries"
 prefix/bin/psoplan batch "$SOURCE/data/queries.csv" --planner visibility --out cli-batch >/dev/null 2>&1 || fail "installed psoplan batch"
-strip_times() { sed -E 's/"(time_ms|cspace_ms)":[0-9.e+-]+,?//g' "$1"; }
+strip_times() { sed -E 's/"(time_ms|cspace_ms)":[0-9.e+-]+,?//g; s/,"line_hash":"[^"]*"//' "$1"; }  # (line_hash seals the times)
 [ "$(strip_times lib-batch/all/results.jsonl)" = "$(strip_times cli-batch/results.jsonl)" ] || fail "batch_queries: results differ from psoplan batch's"
 [ "$(strip_times lib-batch/merged/results.jsonl)" = "$(strip_times cli-batch/results.jsonl)" ] || fail "batch_queries: merged shards differ"
 # docs/library.md's batch example is the one built here, line for line
