@@ -2,7 +2,8 @@
 // Batches: many scenarios and queries planned on worker threads into one output folder, with
 // --resume, shards and their merge. The engine of `psoplan batch` / `psoplan merge` and of
 // psoplan.batch / psoplan.merge in Python: the same inputs give the same results files (but for
-// the times, and the options' names in a bad item's message: BatchOptions::names).
+// the times and the line_hash that seals them, and the options' names in a bad item's message:
+// BatchOptions::names).
 //
 // An output folder holds results.jsonl (one JSON line per item, in input order: the report of
 // `psoplan plan --json` with the item's id, index, CSV columns, input hash, the size and hash of
