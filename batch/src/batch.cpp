@@ -593,6 +593,38 @@ std::string summary_table(const BatchSummary& s) {
          number(s.peak_rss_mb, "%.1f") + " |\n";
 }
 
+namespace {
+
+// Plans the items into o.out_dir: results.jsonl begins with what --resume keeps, then each
+// item's line once its files are in place. OutputError (the first write that failed) stops it.
+BatchSummary plan_into_folder(const BatchOptions& o, BatchRunner& runner, unsigned jobs, Warnings& warn,
+                              std::vector<BatchItem> items, Tally& tally) {
+  RunStart run = start_run(o, std::move(items), settings_json(o));
+  warn(run.warnings);
+  const fs::path results = fs::path(o.out_dir) / "results.jsonl";
+  ResultsFile file(results, run.kept);
+  for (const json& j : run.kept) tally.add(j);
+  run.kept = {};
+  const auto planning = Clock::now();
+  plan_in_order(runner, run, jobs, [&](std::size_t i, const ItemResult& r) {
+    write_files_atomically(r.files);  // in place, synced, before the line that names them
+    file.append(r.line, r.brief["index"].get<std::size_t>());
+    tally.add(r.brief);
+    if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
+  });
+  for (const std::string& f : runner.unused_prepared())
+    warn({o.names.world_files + " " + f +
+          ": no item's world was made from it (other obstacles, radius, bounds, disk sides or " + o.names.cspace +
+          "); those worlds were built"});
+  file.finish();
+  BatchSummary summary = tally.summary(results);
+  summary.skipped = run.skipped;
+  summary.replanned = run.replanned;
+  return summary;
+}
+
+}  // namespace
+
 BatchSummary run_batch(const BatchOptions& o) {
   const auto t0 = Clock::now();
   check_options(o);
@@ -603,39 +635,19 @@ BatchSummary run_batch(const BatchOptions& o) {
   for (const std::string& input : o.inputs)
     if (same_file(input, o.out_dir))
       throw InputError(o.names.out_dir + " " + o.out_dir + ": names the input " + input);
-  Tally tally;
+  Tally tally;  // the lines recorded
   const std::size_t total = items.size();
   try {
-    RunStart run = start_run(o, std::move(items), settings_json(o));
-    warn(run.warnings);
-    const fs::path results = fs::path(o.out_dir) / "results.jsonl";
-    ResultsFile file(results, run.kept);
-    for (const json& j : run.kept) tally.add(j);
-    run.kept = {};
-    const auto planning = Clock::now();
-    plan_in_order(runner, run, jobs, [&](std::size_t i, const ItemResult& r) {
-      write_files_atomically(r.files);  // in place, synced, before the line that names them
-      file.append(r.line, r.brief["index"].get<std::size_t>());
-      tally.add(r.brief);
-      if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
-    });
-    for (const std::string& f : runner.unused_prepared())
-      warn({o.names.world_files + " " + f +
-            ": no item's world was made from it (other obstacles, radius, bounds, disk sides or " + o.names.cspace +
-            "); those worlds were built"});
-    file.finish();
-    BatchSummary summary = tally.summary(results);
+    BatchSummary summary = plan_into_folder(o, runner, jobs, warn, std::move(items), tally);
     summary.seconds = seconds_since(t0);
     summary.peak_rss_mb = peak_rss_mb();
-    summary.skipped = run.skipped;
-    summary.replanned = run.replanned;
     return summary;
   } catch (const OutputError& e) {
-    const std::string stopped = " (the batch stopped: " + std::to_string(tally.summary({}).items) + " of " +
-                                std::to_string(total) + " items are in results.jsonl; run it again with " +
-                                o.names.resume + " to complete it)";
     BatchSummary summary = tally.summary(fs::path(o.out_dir) / "results.jsonl");
     summary.seconds = seconds_since(t0);
+    const std::string stopped = " (the batch stopped: " + std::to_string(summary.items) + " of " +
+                                std::to_string(total) + " items are in results.jsonl; run it again with " +
+                                o.names.resume + " to complete it)";
     throw BatchOutputError(e.what() + stopped, std::move(summary));
   }
 }
