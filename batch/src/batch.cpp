@@ -22,8 +22,9 @@
 #include "psoplan/io/report.h"
 #include "psoplan/io/report_json.h"
 #include "psoplan/io/same_file.h"
-#include "psoplan/io/wkt.h"
+#include "batch_record.h"
 #include "psoplan/io/output_file.h"
+#include "psoplan/io/wkt.h"
 #include "psoplan/io/world_io.h"
 #include "psoplan/planner/parameters.h"
 #include "psoplan/version.h"
@@ -34,7 +35,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
+using results::first_difference;
 using results::LineRef;
+using results::LineWarnings;
+using results::read_batch_json;
+using results::Tally;
+using results::write_batch_json;
 
 struct ItemResult {
   std::string line;  // one results.jsonl line, newline included
@@ -238,36 +244,6 @@ class BatchRunner {
   WorldCache worlds_;
 };
 
-// The counts of results.jsonl lines by status, and the values of the summary's medians.
-class Tally {
- public:
-  void add(const json& j) {
-    if (j.contains("time_ms") && j["time_ms"].is_number()) plan_ms_.push_back(j["time_ms"].get<double>());
-    if (j.contains("gap") && j["gap"].is_number()) gaps_.push_back(j["gap"].get<double>());
-    ++s_.items;
-    const std::string status = j.value("status", "");
-    if (status == "ok") ++s_.ok;
-    else if (status == "no_path") ++s_.no_path;
-    else if (status == "timeout") ++s_.timeout;
-    else if (status == "internal_error") ++s_.internal_error;
-    else ++s_.bad_input;
-  }
-  BatchSummary summary(const fs::path& results) const {
-    BatchSummary s = s_;
-    s.results_file = results.string();
-    std::vector<double> g = gaps_, t = plan_ms_;
-    std::sort(g.begin(), g.end());
-    std::sort(t.begin(), t.end());
-    if (!g.empty()) s.median_gap = g[g.size() / 2], s.max_gap = g.back();
-    if (!t.empty()) s.median_plan_ms = t[t.size() / 2];
-    return s;
-  }
-
- private:
-  BatchSummary s_;
-  std::vector<double> gaps_, plan_ms_;
-};
-
 // What a batch ran with: results made with other settings are not mixed (--resume, merge).
 json settings_json(const BatchOptions& o) {
   const SolveOptions& p = o.solve;
@@ -289,64 +265,6 @@ json settings_json(const BatchOptions& o) {
           {"cspace", to_string(o.cspace)},
           {"overrides", overrides}};
 }
-
-// "parameters.seed: 1 there, 2 here" for the first setting that differs, or "".
-std::string first_difference(const json& there, const json& here, const std::string& prefix = "") {
-  std::set<std::string> keys;
-  for (const auto& [k, v] : there.items()) keys.insert(k);
-  for (const auto& [k, v] : here.items()) keys.insert(k);
-  for (const std::string& k : keys) {
-    const json a = there.contains(k) ? there[k] : json(nullptr), b = here.contains(k) ? here[k] : json(nullptr);
-    if (a.is_object() && b.is_object()) {
-      std::string d = first_difference(a, b, prefix + k + ".");
-      if (!d.empty()) return d;
-    } else if (a != b) {
-      return prefix + k + " was " + a.dump() + ", now " + b.dump();
-    }
-  }
-  return "";
-}
-
-// DIR/batch.json, or null when there is none; one that does not parse is bad input.
-json read_batch_json(const fs::path& dir) {
-  const fs::path file = dir / "batch.json";
-  if (!results::check_readable(file, results::kMaxRecordBytes)) return nullptr;
-  json j = json::parse(read_text_file(file.string()), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("settings") || !j["settings"].is_object() ||
-      (j.contains("inputs") && !j["inputs"].is_object()))
-    throw InputError(file.string() + ": not a batch record (expected an object with \"settings\" and \"inputs\")");
-  return j;
-}
-
-// batch.json: the settings, each item's input hash, and (a batch's, not a merge's) its shard.
-void write_batch_json(const fs::path& dir, const json& settings, const json& inputs, const json& extra = json::object()) {
-  json record{{"settings", settings}, {"inputs", inputs}};
-  record.update(extra);
-  write_files_atomically({{(dir / "batch.json").string(), record.dump(2) + "\n"}});
-}
-
-// The warnings about one file's lines: the first 20 in full, then how many more (a folder of
-// 2,000 lines that all fail says so in 21 lines, not 2,000).
-class LineWarnings {
- public:
-  explicit LineWarnings(std::string file) : file_(std::move(file)) {}
-  void add(std::string warning) {
-    ++count_;
-    if (kept_.size() < 20) kept_.push_back(std::move(warning));
-  }
-  std::size_t count() const { return count_; }
-  std::vector<std::string> all() const {
-    std::vector<std::string> out = kept_;
-    if (count_ > kept_.size())
-      out.push_back(file_ + ": ... and " + std::to_string(count_ - kept_.size()) + " more lines or files like these");
-    return out;
-  }
-
- private:
-  std::string file_;
-  std::vector<std::string> kept_;
-  std::size_t count_ = 0;
-};
 
 // "" when every file `line` names holds what it records, else the first fault, in words.
 std::string files_fault(const fs::path& dir, const json& line) {
@@ -650,161 +568,6 @@ BatchSummary run_batch(const BatchOptions& o) {
                                 o.names.resume + " to complete it)";
     throw BatchOutputError(e.what() + stopped, std::move(summary));
   }
-}
-
-namespace {
-
-// What a merge found in one folder: its results file, and the items its batch.json lists.
-struct MergedFolder {
-  std::string dir;
-  std::size_t expected = 0, lacking = 0;  // items of its batch.json; of them, without a result anywhere
-};
-
-// "s1 lacks 169 of 500 items, s2 lacks 3 of 250" (the folders that lack any).
-std::string lacking_text(const std::vector<MergedFolder>& folders) {
-  std::string text;
-  for (const MergedFolder& f : folders)
-    if (f.lacking)
-      text += (text.empty() ? "" : ", ") + f.dir + " lacks " + std::to_string(f.lacking) + " of " +
-              std::to_string(f.expected) + " items";
-  return text;
-}
-
-// The shards K/N that batch.json records were run (all of one N, N > 1) but that no folder is.
-std::vector<std::string> missing_shards(const std::vector<json>& records) {
-  std::set<std::size_t> given;
-  std::size_t count = 0;
-  for (const json& r : records) {
-    const json& s = r.contains("shard") ? r["shard"] : json();
-    if (!s.is_object() || !s.contains("index") || !s.contains("count") || !s["index"].is_number_unsigned() ||
-        !s["count"].is_number_unsigned())
-      return {};  // (a folder of an older psoplan, or a merge: nothing known)
-    if (count && s["count"].get<std::size_t>() != count) return {};
-    count = s["count"].get<std::size_t>();
-    given.insert(s["index"].get<std::size_t>());
-  }
-  std::vector<std::string> missing;
-  for (std::size_t k = 0; count > 1 && k < count && missing.size() < 1000; ++k)
-    if (!given.count(k)) missing.push_back(std::to_string(k) + "/" + std::to_string(count));
-  return missing;
-}
-
-}  // namespace
-
-BatchSummary merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  BatchMergeOptions o;
-  o.dirs = dirs;
-  o.out_dir = out_dir;
-  return merge_batches(o);
-}
-
-namespace {
-
-// The folders of a merge as they are read: their settings (all the same), input hashes and
-// results, each line taken once (from the first folder that has it).
-class MergeReader {
- public:
-  void add(const std::string& dir) {
-    const fs::path file = fs::path(dir) / "results.jsonl";
-    if (!results::check_readable(file, results::kMaxFileBytes))
-      throw InputError(file.string() + ": cannot read file: no results here");
-    add_record(dir, read_batch_json(dir));
-    files_.push_back(file);
-    LineWarnings unmerged(file.string());
-    results::read_lines(file, [&](const results::ReadLine& l) {
-      if (!l.fault.empty()) return unmerged.add(file.string() + ":" + std::to_string(l.number) + ": " + l.fault +
-                                                "; not merged");
-      if (!seen_.insert(l.j["id"].get<std::string>()).second) return;
-      lines_.push_back({l.j["index"].get<std::size_t>(), files_.size() - 1, l.offset, l.length});
-      tally_.add(l.j);
-    });
-    for (std::string& w : unmerged.all()) warnings_.push_back(std::move(w));
-  }
-  // The items some batch.json lists that no folder has a line for; counted in their folders.
-  json missing_items() {
-    json missing = json::array();
-    std::set<std::string> counted = seen_;
-    for (std::size_t f = 0; f < folders_.size(); ++f) {
-      const json listed = records_[f].value("inputs", json::object());  // (held: items() refers to it)
-      for (const auto& [id, hash] : listed.items())
-        if (counted.insert(id).second) {  // (once, for the first folder that lists it)
-          ++folders_[f].lacking;
-          missing.push_back(id);
-        }
-    }
-    return missing;
-  }
-  std::vector<std::string> missing_shards() const { return psoplan::missing_shards(records_); }
-  std::string lacking() const { return lacking_text(folders_); }
-
-  const std::vector<std::string>& warnings() const { return warnings_; }
-  bool empty() const { return lines_.empty(); }
-  // Writes batch.json (with `extra`) and results.jsonl in index order into out_dir.
-  BatchSummary write(const std::string& out_dir, const json& extra) {
-    std::error_code ec;
-    fs::create_directories(out_dir, ec);
-    if (!fs::is_directory(out_dir)) throw OutputError(out_dir + ": cannot create the output folder");
-    write_batch_json(out_dir, settings_, inputs_, extra);
-    const fs::path results = fs::path(out_dir) / "results.jsonl";
-    results::write_sorted(results, files_, std::move(lines_));
-    return tally_.summary(results);
-  }
-
- private:
-  void add_record(const std::string& dir, const json& record) {
-    const std::string record_file = (fs::path(dir) / "batch.json").string();
-    if (record.is_null())
-      throw InputError(record_file + ": missing, so the settings of " + dir + " are unknown (plan it again)");
-    if (settings_.is_null()) {
-      settings_ = record["settings"];
-      first_record_ = record_file;
-    } else if (std::string d = first_difference(settings_, record["settings"]); !d.empty()) {
-      throw InputError(record_file + ": planned with other settings than " + first_record_ + ": " + d);
-    }
-    if (record.contains("inputs")) inputs_.update(record["inputs"]);
-    records_.push_back(record);
-    folders_.push_back({dir, record.contains("inputs") ? record["inputs"].size() : 0, 0});
-  }
-
-  std::vector<fs::path> files_;
-  std::vector<LineRef> lines_;
-  std::vector<MergedFolder> folders_;
-  std::vector<json> records_;
-  Tally tally_;
-  std::set<std::string> seen_;
-  json settings_, inputs_ = json::object();
-  std::string first_record_;
-  std::vector<std::string> warnings_;
-};
-
-}  // namespace
-
-BatchSummary merge_batches(const BatchMergeOptions& o) {
-  if (o.dirs.empty()) throw InputError("merge: no batch folders given");
-  MergeReader merge;
-  for (const std::string& dir : o.dirs) merge.add(dir);
-  if (o.on_warning)
-    for (const std::string& w : merge.warnings()) o.on_warning(w);
-  if (merge.empty())
-    throw InputError("merge: no results in " + o.dirs.front() + (o.dirs.size() > 1 ? " ..." : "") +
-                     ": every results.jsonl is empty (nothing merged)");
-  const json missing = merge.missing_items();
-  const std::vector<std::string> shards = merge.missing_shards();
-  const bool complete = missing.empty() && shards.empty();
-  if (!complete && !o.allow_incomplete) {
-    std::string what = merge.lacking();
-    if (!shards.empty())
-      what += (what.empty() ? "shard " : "; shard ") + shards.front() + (shards.size() > 1 ? " and more" : "") +
-              " not given";
-    throw InputError("merge: incomplete: " + what + " (complete the batches with --resume, or merge with " +
-                     o.allow_incomplete_name + ")");
-  }
-  json extra = json::object();
-  if (!complete) extra["incomplete"] = {{"missing_items", missing}, {"missing_shards", shards}};
-  BatchSummary summary = merge.write(o.out_dir, extra);
-  summary.missing = missing.size();
-  summary.missing_shards = shards.size();
-  return summary;
 }
 
 }  // namespace psoplan
