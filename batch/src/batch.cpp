@@ -372,6 +372,8 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir)) throw OutputError(o.out_dir + ": cannot create the output folder");
   remove_stale_temporaries(o.out_dir);
+  if (const fs::path sorting = fs::path(o.out_dir) / "results.jsonl.sorting"; fs::is_regular_file(sorting, ec))
+    fs::remove(sorting, ec);  // (the sorted rewrite's temporary file before psoplan named them NAME.tmp.PID)
   if (o.resume) run.kept = resumable_lines(o.out_dir, settings, run.hashes, o.names, run.replanned, run.warnings);
   std::map<std::string, std::size_t> index_of;
   for (const BatchItem& it : items) index_of[it.id] = it.index;

@@ -1138,10 +1138,10 @@ batch_write_faults)
   # a SIGKILL's temporary files (ours, of a process gone) are removed by the next run; others stay
   dead=$(sh -c 'echo $$')
   cp -r clean k
-  for t in q-1.wkt.tmp.$dead q-3.svg.tmp.$dead results.jsonl.tmp.$dead batch.json.tmp.$dead; do echo x >k/$t; done
+  for t in q-1.wkt.tmp.$dead q-3.svg.tmp.$dead results.jsonl.tmp.$dead batch.json.tmp.$dead results.jsonl.sorting; do echo x >k/$t; done
   echo mine >k/notes.txt.tmp.$dead && echo alive >k/q-3.wkt.tmp.$$
   expect_exit 2 "$PSOPLAN" batch q.csv --out k $V --resume
-  [ "$(ls k | grep -c '\.tmp\.')" = 2 ] || fail "stale temporaries: $(ls k)"
+  [ "$(ls k | grep -c '\.tmp\.\|\.sorting')" = 2 ] || fail "stale temporaries: $(ls k)"
   [ -e k/notes.txt.tmp.$dead ] && [ -e k/q-3.wkt.tmp.$$ ] || fail "removed a file that is not a stale temporary of ours"
   ;;
 batch_resume_checks)
