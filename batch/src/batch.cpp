@@ -390,9 +390,11 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
   return run;
 }
 
-// results.jsonl as the items finish: whole lines appended in input order (each after its
-// item's files are in place), every write checked, so that --resume loses none; only where
-// each line lies is remembered, for the final order by index.
+// results.jsonl as the items finish: whole lines appended in input order, each only once its
+// item's files are on the disk, every write checked, so that --resume loses none; only where
+// each line lies is remembered, for the final order by index. The files of up to 64 items (or
+// of half a second) are synced at once (one syncfs), then their lines appended: a sync per
+// file cost ~5.7 ms an item on the CI machine's disk.
 class ResultsFile {
  public:
   // The file begins with the earlier lines kept.
@@ -400,13 +402,30 @@ class ResultsFile {
       : path_(path), lines_(results::write_sorted(path, kept)), out_(path.string(), OutputFile::Mode::append) {
     end_ = lines_.empty() ? 0 : lines_.back().offset + lines_.back().length + 1;
   }
-  void append(const std::string& line, std::size_t index) {  // line: with its newline
-    out_.write(line);
-    lines_.push_back({index, 0, end_, line.size() - 1});
-    end_ += line.size();
+  // The line of an item whose files are written and renamed, not yet synced.
+  void stage(const ItemResult& r) {
+    if (staged_.empty()) first_staged_ = Clock::now();
+    staged_.push_back({r.line, r.brief, {}, nullptr});  // (its files are written: not kept)
   }
-  // Synced, closed, and in index order (a shard's or a resumed run's lines come out of order).
-  void finish() {
+  bool due() const {
+    return staged_.size() >= 64 || (!staged_.empty() && Clock::now() - first_staged_ >= std::chrono::milliseconds(500));
+  }
+  // The staged lines' files synced, then the lines appended (and counted in `tally`).
+  void commit(Tally& tally) {
+    if (staged_.empty()) return;
+    sync_filesystem(path_.parent_path().string());
+    for (const ItemResult& r : staged_) {
+      out_.write(r.line);
+      lines_.push_back({r.brief["index"].get<std::size_t>(), 0, end_, r.line.size() - 1});
+      end_ += r.line.size();
+      tally.add(r.brief);
+    }
+    staged_.clear();
+  }
+  // Committed, synced, closed, and in index order (a shard's or a resumed run's lines come out
+  // of order).
+  void finish(Tally& tally) {
+    commit(tally);
     out_.sync();
     out_.close();
     auto by_index = [](const LineRef& a, const LineRef& b) { return a.index < b.index; };
@@ -418,6 +437,8 @@ class ResultsFile {
   std::vector<LineRef> lines_;
   std::uint64_t end_ = 0;
   OutputFile out_;
+  std::vector<ItemResult> staged_;
+  Clock::time_point first_staged_;
 };
 
 // Plans run.todo on `jobs` threads and hands each result, in input order, to take(i, result) on
@@ -527,16 +548,24 @@ BatchSummary plan_into_folder(const BatchOptions& o, BatchRunner& runner, unsign
   run.kept = {};
   const auto planning = Clock::now();
   plan_in_order(runner, run, jobs, [&](std::size_t i, const ItemResult& r) {
-    write_files_atomically(r.files);  // in place, synced, before the line that names them
-    file.append(r.line, r.brief["index"].get<std::size_t>());
-    tally.add(r.brief);
+    try {
+      write_files_atomically(r.files, FileSync::later);  // in place; synced before the line that names them
+    } catch (const OutputError&) {
+      try {
+        file.commit(tally);  // the items before it recorded
+      } catch (const OutputError&) {
+      }  // (the first failure is the one told)
+      throw;
+    }
+    file.stage(r);
+    if (file.due()) file.commit(tally);
     if (o.on_progress) o.on_progress({i + 1, run.todo.size(), seconds_since(planning)});
   });
   for (const std::string& f : runner.unused_prepared())
     warn({o.names.world_files + " " + f +
           ": no item's world was made from it (other obstacles, radius, bounds, disk sides or " + o.names.cspace +
           "); those worlds were built"});
-  file.finish();
+  file.finish(tally);
   BatchSummary summary = tally.summary(results);
   summary.skipped = run.skipped;
   summary.replanned = run.replanned;

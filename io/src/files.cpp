@@ -110,6 +110,10 @@ void check_output_paths(const std::vector<std::pair<std::string, std::string>>& 
 }
 
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  write_files_atomically(files, FileSync::each);
+}
+
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files, FileSync sync) {
   for (std::size_t i = 0; i < files.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (same_file(files[i].first, files[j].first))
@@ -126,7 +130,7 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
       if (p.direct) continue;
       OutputFile f(p.temporary, OutputFile::Mode::truncate, p.target);
       f.write(p.content);
-      f.sync();
+      if (sync == FileSync::each) f.sync();
       f.close();
     }
     for (const Pending& p : pending) {
@@ -146,7 +150,8 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
       rename_checked(p.temporary, p.target, p.target);
       folders.insert(std::filesystem::path(p.target).parent_path().string());
     }
-    for (const std::string& folder : folders) sync_directory(folder);  // the renames themselves kept
+    if (sync == FileSync::each)
+      for (const std::string& folder : folders) sync_directory(folder);  // the renames themselves kept
   } catch (const OutputError&) {
     discard();
     throw;

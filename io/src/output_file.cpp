@@ -137,6 +137,15 @@ void rename_checked(const std::string& from, const std::string& to, const std::s
   if (!step_allowed() || std::rename(from.c_str(), to.c_str()) != 0) fail(name, errno);
 }
 
+void sync_filesystem(const std::string& dir) {
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail(dir, errno);
+  const bool ok = step_allowed() && syncfs(fd) == 0;
+  const int e = errno;
+  ::close(fd);
+  if (!ok) fail(dir, e);
+}
+
 void sync_directory(const std::string& dir) {
   const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;  // (a folder we could rename into but not open: nothing more to do)

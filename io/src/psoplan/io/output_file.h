@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace psoplan {
 
@@ -38,6 +40,15 @@ class OutputFile {
   int fd_ = -1;
   bool regular_ = true;
 };
+
+// write_files_atomically (files.h) with each temporary file synced before its rename and the
+// folders after (each), or neither (later, a sync_filesystem for many files at once).
+enum class FileSync { each, later };
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files, FileSync sync);
+
+// syncfs(2) of the file system that holds `dir`: every file written there so far on the disk,
+// their renames too; checked (a step of PSOPLAN_TEST_WRITE_FAULT).
+void sync_filesystem(const std::string& dir);
 
 // rename(2), checked (a step of PSOPLAN_TEST_WRITE_FAULT); `name` names it in messages.
 void rename_checked(const std::string& from, const std::string& to, const std::string& name);
