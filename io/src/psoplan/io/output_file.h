@@ -1,6 +1,6 @@
 #pragma once
 // Internal to io (and the batch engine): output files written through checked POSIX calls.
-// Every open, write, fsync, close and rename is checked; the first failure is an OutputError
+// Every open, write, fsync, syncfs, close and rename is checked; the first failure is an OutputError
 // "<name>: cannot write file: <the OS error>" (e.g. "No space left on device").
 //
 // For tests: PSOPLAN_TEST_WRITE_FAULT=N[:ERRNO] makes the Nth of these steps in the process
