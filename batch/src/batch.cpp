@@ -394,7 +394,7 @@ RunStart start_run(const BatchOptions& o, std::vector<BatchItem> items, const js
 // item's files are on the disk, every write checked, so that --resume loses none; only where
 // each line lies is remembered, for the final order by index. The files of up to 64 items (or
 // of half a second) are synced at once (one syncfs), then their lines appended: a sync per
-// file cost ~5.7 ms an item on the CI machine's disk.
+// file cost ~5.7 ms an item on the 2-core machine's virtual disk.
 class ResultsFile {
  public:
   // The file begins with the earlier lines kept.
