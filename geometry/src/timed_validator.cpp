@@ -96,12 +96,13 @@ struct ExactMover {
   }
 };
 
-// The offset of a motion at rational time t.
+// The offset of a motion at rational time t: between the first key at or after t (found by
+// binary search, compared exactly) and the one before.
 QVector offset_at(const Motion& m, const Q& t) {
   if (t <= Q(m.front().t)) return QVector(Q(m.front().dx), Q(m.front().dy));
   if (t >= Q(m.back().t)) return QVector(Q(m.back().dx), Q(m.back().dy));
-  std::size_t i = 1;
-  while (Q(m[i].t) < t) ++i;
+  const std::size_t i = static_cast<std::size_t>(
+      std::partition_point(m.begin() + 1, m.end(), [&](const MotionKey& k) { return Q(k.t) < t; }) - m.begin());
   const Q u = (t - Q(m[i - 1].t)) / (Q(m[i].t) - Q(m[i - 1].t));
   return QVector(Q(m[i - 1].dx) + u * (Q(m[i].dx) - Q(m[i - 1].dx)), Q(m[i - 1].dy) + u * (Q(m[i].dy) - Q(m[i - 1].dy)));
 }
@@ -122,11 +123,12 @@ struct SegmentView {
   std::optional<Q> shortfall(const Q& from, const Q& to) const {
     return mover.shortfall(relative_at(from), relative_at(to), r2);
   }
-  // The breakpoints: a.t, the motion's key times strictly inside, b.t.
+  // The breakpoints: a.t, the motion's key times strictly inside (found by binary search), b.t.
   std::vector<Q> pieces() const {
     std::vector<Q> cuts{Q(a.t)};
-    for (const MotionKey& k : mover.source->motion)
-      if (a.t < k.t && k.t < b.t) cuts.push_back(Q(k.t));
+    const Motion& m = mover.source->motion;
+    auto k = std::upper_bound(m.begin(), m.end(), a.t, [](double t, const MotionKey& key) { return t < key.t; });
+    for (; k != m.end() && k->t < b.t; ++k) cuts.push_back(Q(k->t));
     if (b.t > a.t) cuts.push_back(Q(b.t));
     return cuts;
   }
@@ -136,14 +138,20 @@ struct PieceViolation {
   Q from, to, shortfall;
 };
 
-std::optional<PieceViolation> first_violating_piece(const SegmentView& view) {
+// An exact piece test (rationals) costs as much as many cheap steps: it counts for more between
+// polls of the stop rule.
+constexpr unsigned kExactPieceWork = 8;
+
+std::optional<PieceViolation> first_violating_piece(const SegmentView& view, StopPoll* poll = nullptr) {
   const std::vector<Q> cuts = view.pieces();
   if (cuts.size() == 1) {
     if (auto s = view.shortfall(cuts[0], cuts[0])) return PieceViolation{cuts[0], cuts[0], *s};
     return std::nullopt;
   }
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    if (poll) poll->tick(kExactPieceWork);
     if (auto s = view.shortfall(cuts[k], cuts[k + 1])) return PieceViolation{cuts[k], cuts[k + 1], *s};
+  }
   return std::nullopt;
 }
 
@@ -208,9 +216,9 @@ std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint
   return f;
 }
 
-}  // namespace
-
-ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path) {
+// The judge; `poll` (optional) ticks per exact piece test and throws Stopped when its rule says
+// stop.
+ValidationResult judge_timed_path(const TimedValidationProblem& problem, const TimedPath& path, StopPoll* poll) {
   ValidationResult result = validate_path(problem.statics, timed_points(path));
   result.timed = true;
   result.arrival_time = arrival_time(path);
@@ -236,7 +244,7 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
     for (std::size_t j = 0; j < movers.size(); ++j) {
       if (movers[j].certainly_clear(a.p(), b.p(), r)) continue;
       const SegmentView view{movers[j], a, b, r2};
-      const std::optional<PieceViolation> p = first_violating_piece(view);
+      const std::optional<PieceViolation> p = first_violating_piece(view, poll);
       if (!p) continue;
       const auto [from, to] = violating_times(view, *p);
       if (result.violation && result.violation->time_from <= from) continue;
@@ -263,6 +271,22 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
   return result;
 }
 
+}  // namespace
+
+ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path) {
+  return judge_timed_path(problem, path, nullptr);
+}
+
+std::optional<ValidationResult> validate_timed_path_until(const TimedValidationProblem& problem, const TimedPath& path,
+                                                          const StopRule& stop) {
+  StopPoll poll(&stop);
+  try {
+    return judge_timed_path(problem, path, &poll);
+  } catch (const Stopped&) {
+    return std::nullopt;
+  }
+}
+
 bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a, b, v) <= 0; }
 
 TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
@@ -271,10 +295,10 @@ TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
   return next;
 }
 
-bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
+bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b, StopPoll* poll) {
   const ExactMover mover(obstacle, r);
   if (mover.certainly_clear(a.p(), b.p(), r)) return true;
-  return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)});
+  return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)}, poll);
 }
 
 }  // namespace psoplan

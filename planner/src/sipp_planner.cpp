@@ -63,7 +63,7 @@ class SafeIntervalSearch {
  public:
   explicit SafeIntervalSearch(const PlanProblem& p)
       : p_(p), cs_(*p.cspace), graph_(corner_graph_of(cs_)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
-        r_(cs_.options().robot_radius), v_(p.robot_speed) {
+        r_(cs_.options().robot_radius), v_(p.robot_speed), stop_(p.stop_rule()), poll_(&stop_) {
     graph_.tangent_towards(p.start, start_partners_);
     if (p.has_motion()) places_ = waiting_places(cs_);
     safe_.resize(n_ + 2 + places_.size());
@@ -72,12 +72,27 @@ class SafeIntervalSearch {
   long long tests() const { return tests_; }
   bool timed_out() const { return timed_out_; }
 
+  // The earliest arrival; nullopt with timed_out() when the stop rule ended the search (asked
+  // every 16th pop and, through unsafe_departures, along each motion's pieces: one edge's
+  // unsafe times among long motions can take longer than the limit).
   std::optional<TimedPath> run() {
+    try {
+      return search();
+    } catch (const Stopped&) {
+      timed_out_ = true;
+      return std::nullopt;
+    }
+  }
+
+ private:
+  using Entry = std::pair<double, std::uint32_t>;  // (arrival + heuristic, state)
+
+  std::optional<TimedPath> search() {
     const std::vector<TimeInterval>& at_start = safe(start_);
     if (at_start.empty() || at_start[0].lo > 0) return std::nullopt;  // (solve checks t = 0)
     push({start_, 0, 0, kNone, 0});
     for (unsigned pops = 0; !open_.empty(); ++pops) {
-      if (p_.deadline && (pops & 15) == 0 && p_.past_deadline()) return timed_out_ = true, std::nullopt;
+      if ((pops & 15) == 0 && stop_ && stop_()) throw Stopped{};
       const auto [f, s] = open_.top();
       open_.pop();
       const State here = states_[s];
@@ -87,9 +102,6 @@ class SafeIntervalSearch {
     }
     return std::nullopt;
   }
-
- private:
-  using Entry = std::pair<double, std::uint32_t>;  // (arrival + heuristic, state)
 
   Point at(std::uint32_t v) const {
     if (v < n_) return graph_.point(v);
@@ -104,7 +116,7 @@ class SafeIntervalSearch {
     if (!safe_[v]) {
       TimeSet unsafe;
       for (const MovingObstacle& m : *p_.moving) {
-        TimeSet u = unsafe_departures(m, r_, at(v), at(v), 0);
+        TimeSet u = unsafe_departures(m, r_, at(v), at(v), 0, &poll_);
         unsafe.insert(unsafe.end(), u.begin(), u.end());
       }
       safe_[v] = safe_times(unsafe);
@@ -117,7 +129,7 @@ class SafeIntervalSearch {
     if (fresh) {
       TimeSet unsafe;
       for (const MovingObstacle& m : *p_.moving) {
-        TimeSet e = unsafe_departures(m, r_, at(u), at(w), duration(u, w));
+        TimeSet e = unsafe_departures(m, r_, at(u), at(w), duration(u, w), &poll_);
         unsafe.insert(unsafe.end(), e.begin(), e.end());
       }
       it->second = merged(std::move(unsafe));
@@ -212,6 +224,8 @@ class SafeIntervalSearch {
   const CornerGraph& graph_;
   const std::uint32_t n_, start_, goal_;
   const double r_, v_;
+  const StopRule stop_;  // the problem's deadline (and stop), empty without them
+  StopPoll poll_;
   std::vector<Point> places_;  // waiting_places: ids n_ + 2 ...
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
   std::map<std::uint64_t, TimeSet> edges_;

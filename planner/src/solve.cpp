@@ -53,6 +53,18 @@ TimedValidationProblem timed_truth(const World& world, const Query& q) {
   return {truth(world, q), &world.moving_obstacles(), world.options().robot_speed};
 }
 
+// The time limit struck while the exact judge checked the plan: no verdict, so no path.
+Solution unjudged(Solution s) {
+  s.status = SolveStatus::timeout;
+  s.reason = "the time limit was reached while the exact timed judge checked the plan: no path is reported, as it "
+             "is not proven valid";
+  s.timed_path.clear();
+  s.path.clear();
+  s.arrival_time.reset();
+  s.validation.reset();
+  return s;
+}
+
 void refuse_untimed(const World& world) {
   if (world.has_motion())
     throw InputError("the world has moving obstacles: a path there needs its times (x y t, from t = 0; in WKT "
@@ -163,13 +175,16 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     return refused(s, SolveStatus::bad_input, "start: at t = 0 closer than the robot radius to " + world.describe_moving(*i));
   problem.moving = &world.moving_obstacles();
   problem.robot_speed = world.options().robot_speed;
+  // the static optimum, within the limit too (it stands for the lower bound: none when stopped)
   PlanProblem statics = problem;
-  statics.deadline.reset();
   statics.moving = nullptr;
   PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), statics, truth(world, query));
   if (best.status == PlanStatus::ok) {
     take_optimum(s, best);
     s.static_lower_bound = (best.route_length ? best.route_length->lower : path_length(best.path)) / problem.robot_speed;
+    problem.static_time_lower = s.static_lower_bound;
+    const double upper = best.route_length ? best.route_length->upper : path_length(best.path);
+    problem.static_time_upper = upper / problem.robot_speed;
   }
   PlanResult plan = planner.plan(problem);
   s.timed_path = std::move(plan.timed_path);
@@ -178,7 +193,9 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   if (s.status == SolveStatus::no_path) s.reason += goal_taken(world, query.goal);
   if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
   s.arrival_time = arrival_time(s.timed_path);
-  s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
+  // the judge within the limit as well: among long motions it can take longer than the planning
+  s.validation = validate_timed_path_until(timed_truth(world, query), s.timed_path, problem.stop_rule());
+  if (!s.validation) return unjudged(std::move(s));
   if (!s.validation->valid && s.status == SolveStatus::ok)
     return refused(s, SolveStatus::internal_error,
                    "the planned path failed exact timed validation: " + violation_message(world, *s.validation->violation));

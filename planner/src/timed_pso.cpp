@@ -56,17 +56,20 @@ std::vector<double> guide_genes(const TimedGrid& tg, const TimedPath& guide) {
 }
 
 // Exact where it matters: a rounded distance decides a segment only outside a band of r.
+// Both tests tick `poll` along the motions' pieces: a long motion makes one evaluation long, and
+// the swarm asks its stop rule only between iterations (Stopped is thrown when it says stop).
 class TimedFeasibility {
  public:
-  TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius) {}
+  TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius), stop_(p.stop_rule()),
+                                           poll_(&stop_) {}
 
   // The exact test alone: the swarm's best is checked with it before it replaces the guide (the
-  // filter's boxes and band are rounded).
-  bool clears_exactly(const TimedPath& path) const {
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+  // filter's boxes and band are rounded). Segments from `first` on.
+  bool clears_exactly(const TimedPath& path, std::size_t first = 0) const {
+    for (std::size_t i = first; i + 1 < path.size(); ++i) {
       if (!p_.cspace->segment_free(path[i].p(), path[i + 1].p())) return false;
       for (const MovingObstacle& m : *p_.moving)
-        if (!timed_segment_clears(m, r_, path[i], path[i + 1])) return false;
+        if (!timed_segment_clears(m, r_, path[i], path[i + 1], &poll_)) return false;
     }
     return true;
   }
@@ -74,9 +77,9 @@ class TimedFeasibility {
   bool clears(TimedPoint a, TimedPoint b) const {
     if (!p_.cspace->segment_free(a.p(), b.p())) return false;
     for (const MovingObstacle& m : *p_.moving) {
-      const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6), band = 1e-7 * (1 + r_ + d);
+      const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6, &poll_), band = 1e-7 * (1 + r_ + d);
       if (d >= r_ + band) continue;
-      if (d < r_ - band || !timed_segment_clears(m, r_, a, b)) return false;
+      if (d < r_ - band || !timed_segment_clears(m, r_, a, b, &poll_)) return false;
     }
     return true;
   }
@@ -84,6 +87,8 @@ class TimedFeasibility {
  private:
   const PlanProblem& p_;
   double r_;
+  const StopRule stop_;
+  mutable StopPoll poll_;
 };
 
 struct TimedObjective {
@@ -91,11 +96,20 @@ struct TimedObjective {
   double cost(const TimedPath& path) const { return length ? path_length(timed_points(path)) : arrival_time(path); }
 };
 
-Fitness timed_fitness(const TimedGrid& tg, const TimedFeasibility& feasible, const TimedObjective& objective) {
-  return [&tg, &feasible, &objective](const std::vector<double>& u) {
+// Once the stop rule has said stop (during an evaluation), every later evaluation of the
+// iteration is the worst score at once: the swarm then stops at the iteration's end.
+Fitness timed_fitness(const TimedGrid& tg, const TimedFeasibility& feasible, const TimedObjective& objective,
+                      bool& stopped) {
+  return [&tg, &feasible, &objective, &stopped](const std::vector<double>& u) {
+    if (stopped) return detail::kWorstScore;
     const TimedPath path = tg.path_at(u);
     double blocked = 0;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !feasible.clears(path[i], path[i + 1]);
+    try {
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !feasible.clears(path[i], path[i + 1]);
+    } catch (const Stopped&) {
+      stopped = true;
+      return detail::kWorstScore;
+    }
     return Score{blocked, objective.cost(path)};
   };
 }
@@ -165,6 +179,57 @@ std::vector<Point> without_waits(const TimedPath& path) {
   return route;
 }
 
+// Does the guide arrive by the static optimum's time (its certified upper bound over v, whose
+// lower bound no plan can beat), up to the rounding of its times (arrival_at rounds each up by a
+// few ulps)? Then no plan arrives earlier by more than the bounds' width and that rounding: the
+// swarm has nothing to find.
+bool arrives_at_lower_bound(const TimedPath& guide, const PlanProblem& problem) {
+  if (!problem.static_time_upper) return false;
+  const double rounding = 4 * std::numeric_limits<double>::epsilon() * static_cast<double>(guide.size());
+  return arrival_time(guide) <= *problem.static_time_upper * (1 + rounding);
+}
+
+// The path with the wait at point k + 1 (a wait: points k and k + 1 at one place) taken out and
+// every later point as early as that: each later segment keeps its duration, rounded up until
+// the exact speed test holds.
+TimedPath without_wait(const TimedPath& path, std::size_t k, double v) {
+  TimedPath out(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+  for (std::size_t j = k + 2; j < path.size(); ++j) {
+    TimedPoint next = path[j];
+    next.t = out.back().t + (path[j].t - path[j - 1].t);
+    while (!within_speed(out.back(), next, v)) next.t = std::nextafter(next.t, std::numeric_limits<double>::infinity());
+    out.push_back(next);
+  }
+  return out;
+}
+
+// Each wait in turn taken out when the exact tests (static and timed) pass on the segments it
+// moves and the arrival is not later: a swarm's wait genes rarely land on exactly 0, and a wait
+// of a few microseconds that nothing needs is noise in a plan.
+TimedPath drop_needless_waits(TimedPath path, const TimedFeasibility& feasible, double v) {
+  for (std::size_t k = 0; k + 1 < path.size();) {
+    if (path[k].p() != path[k + 1].p() || !(path[k + 1].t > path[k].t)) {
+      ++k;
+      continue;
+    }
+    TimedPath shorter = without_wait(path, k, v);
+    if (arrival_time(shorter) <= arrival_time(path) && feasible.clears_exactly(shorter, k)) path = std::move(shorter);
+    else ++k;
+  }
+  return path;
+}
+
+PlanResult guide_only(const TimedPath& guide, const TimedObjective& objective, long long tests) {
+  PlanResult result;
+  result.evaluations = tests;
+  result.timed_path = guide;
+  result.status = PlanStatus::ok;
+  result.convergence = {objective.cost(guide)};  // no iteration: the guide's cost
+  result.cost_terms = {{"arrival_time", arrival_time(guide)}, {"length", path_length(timed_points(guide))},
+                       {"cost", objective.cost(guide)}};
+  return result;
+}
+
 }  // namespace
 
 PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
@@ -173,33 +238,49 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   const std::optional<Guide> found = timed_guide(problem, tests, timed_out);
   if (!found) return no_guide(tests, timed_out);
   const TimedPath* guide = &found->path;
+  const TimedObjective objective{p.minimise_length};
+  // a guide at the lower bound is as early as any plan, and at top speed on a shortest route: as
+  // short as any too
+  if (found->valid && !p.swarm_on_optimal_guide && arrives_at_lower_bound(*guide, problem)) {
+    if (problem.trace) problem.trace->skipped = SwarmSkip::optimal_guide;
+    return guide_only(*guide, objective, tests);
+  }
   // the waits reach the guide's arrival (sipp's), or twice the route's time (the static route)
   const TimedGrid tg{grid_across(problem, without_waits(*guide), p.waypoints), problem.robot_speed,
                      std::max(arrival_time(*guide) * (found->valid ? 1 : 2), 1e-9)};
   const TimedFeasibility feasible(problem);
-  const TimedObjective objective{p.minimise_length};
   Random random(p.seed);
   const std::vector<double> lo(tg.dimension(), 0.0), hi(tg.dimension(), 1.0);
+  bool stopped = false;
   const SwarmResult swarm =
-      SwarmOptimizer(p.swarm).minimise(lo, hi, timed_fitness(tg, feasible, objective), random,
+      SwarmOptimizer(p.swarm).minimise(lo, hi, timed_fitness(tg, feasible, objective, stopped), random,
                                        timed_seeds(tg, guide_genes(tg, *guide), p.swarm.particles, random),
                                        problem.stop_rule());
+  const bool at_limit = swarm.stopped || stopped;
   PlanResult result;
   result.evaluations = tests + swarm.evaluations;
   result.grid_lines = tg.grid.lines;
   for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
   TimedPath best = tg.path_at(swarm.best);
-  const bool swarm_found = swarm.score.feasible() && feasible.clears_exactly(best);
+  bool swarm_found = false;
+  try {  // (at the limit, a best not yet shown exactly valid is not returned)
+    swarm_found = swarm.score.feasible() && feasible.clears_exactly(best);
+  } catch (const Stopped&) {
+  }
   if (!swarm_found && !found->valid) {
-    result.status = swarm.stopped ? PlanStatus::timeout : PlanStatus::no_path;
+    result.status = at_limit ? PlanStatus::timeout : PlanStatus::no_path;
     result.reason = "no route on sipp's graph reaches the goal clear of the moving obstacles, and the swarm across "
                     "the static route found no timing that does";
     return result;
   }
   if (!swarm_found || (found->valid && objective.cost(*guide) <= objective.cost(best))) best = *guide;
+  try {  // (at the limit: the plan as it is, exactly valid already)
+    best = drop_needless_waits(std::move(best), feasible, problem.robot_speed);
+  } catch (const Stopped&) {
+  }
   result.timed_path = best;
-  result.status = swarm.stopped ? PlanStatus::timeout : PlanStatus::ok;
-  if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
+  result.status = at_limit ? PlanStatus::timeout : PlanStatus::ok;
+  if (at_limit) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
   result.cost_terms = {{"arrival_time", arrival_time(best)}, {"length", path_length(timed_points(best))},
                        {"cost", objective.cost(best)}};
   return result;

@@ -12,6 +12,9 @@ namespace psoplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A piece near the edge costs a golden-section search and exact certificates per feature: as
+// much as many pieces skipped by their boxes, so it counts for more between polls.
+constexpr unsigned kNearPieceWork = 16;
 
 struct Vec {
   double x, y;
@@ -69,17 +72,33 @@ struct MotionPiece {
   Vec offset(double t) const { return at_ka + ((std::isfinite(ka) ? t - ka : 0) * velocity); }
 };
 
-std::vector<MotionPiece> pieces_of(const Motion& m) {
-  std::vector<MotionPiece> out;
-  const Point first{m.front().dx, m.front().dy}, last{m.back().dx, m.back().dy};
-  out.push_back({-kInf, m.front().t, vec(first), {0, 0}, {-kInf, m.front().t, first, first}});
-  for (std::size_t i = 0; i + 1 < m.size(); ++i) {
-    const double dt = m[i + 1].t - m[i].t;
-    const Point p{m[i].dx, m[i].dy}, q{m[i + 1].dx, m[i + 1].dy};
-    out.push_back({m[i].t, m[i + 1].t, vec(p), {(q.x - p.x) / dt, (q.y - p.y) / dt}, {m[i].t, m[i + 1].t, p, q}});
+// Piece i of a motion with n keys: i = 0 before the first key, 0 < i < n between keys i - 1 and
+// i, i = n after the last.
+MotionPiece piece_of(const Motion& m, std::size_t i) {
+  if (i == 0) {
+    const Point first{m.front().dx, m.front().dy};
+    return {-kInf, m.front().t, vec(first), {0, 0}, {-kInf, m.front().t, first, first}};
   }
-  out.push_back({m.back().t, kInf, vec(last), {0, 0}, {m.back().t, kInf, last, last}});
-  return out;
+  if (i == m.size()) {
+    const Point last{m.back().dx, m.back().dy};
+    return {m.back().t, kInf, vec(last), {0, 0}, {m.back().t, kInf, last, last}};
+  }
+  const double dt = m[i].t - m[i - 1].t;
+  const Point p{m[i - 1].dx, m[i - 1].dy}, q{m[i].dx, m[i].dy};
+  return {m[i - 1].t, m[i].t, vec(p), {(q.x - p.x) / dt, (q.y - p.y) / dt}, {m[i - 1].t, m[i].t, p, q}};
+}
+
+// The pieces [ka, kb] that meet [from, to], in time order: found by binary search on the keys,
+// so that a short segment of a long motion costs the pieces it meets, not the motion's length.
+// Piece i ends at key i (kept when that key is at or after `from`) and begins at key i - 1
+// (kept when that key is at or before `to`).
+template <class Visit>
+void for_pieces_within(const Motion& m, double from, double to, Visit&& visit) {
+  auto by_time = [](const MotionKey& k, double t) { return k.t < t; };
+  const std::size_t first = static_cast<std::size_t>(std::lower_bound(m.begin(), m.end(), from, by_time) - m.begin());
+  const std::size_t last = static_cast<std::size_t>(
+      std::upper_bound(m.begin(), m.end(), to, [](double t, const MotionKey& k) { return t < k.t; }) - m.begin());
+  for (std::size_t i = first; i <= last; ++i) visit(piece_of(m, i));
 }
 
 // The robot on the edge seen from the obstacle during one motion piece, as a function of tau.
@@ -211,6 +230,16 @@ double relative_distance(const Obstacle& o, Vec p, Vec q) {
   return least > 0 && inside(o, p) ? 0 : least;
 }
 
+// The distance from segment pq to the box [xlo, xhi] x [ylo, yhi] (0 when they meet).
+double segment_box_distance(Vec p, Vec q, double xlo, double ylo, double xhi, double yhi) {
+  auto within = [&](Vec v) { return xlo <= v.x && v.x <= xhi && ylo <= v.y && v.y <= yhi; };
+  if (within(p) || within(q)) return 0;
+  const Vec c[4] = {{xlo, ylo}, {xhi, ylo}, {xhi, yhi}, {xlo, yhi}};
+  double least = kInf;
+  for (int i = 0; i < 4; ++i) least = std::min(least, segment_segment(p, q, c[i], c[(i + 1) % 4]));
+  return least;
+}
+
 // Are the obstacle's positions during the piece (its shape's box swept over the offsets at the
 // piece's ends: the offset is linear in between) farther than `reach` from the box of ab?
 bool piece_apart(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b, double reach) {
@@ -232,21 +261,25 @@ bool piece_apart(const MovingObstacle& m, const MotionPiece& piece, Point a, Poi
   const double ylo = shape.ymin + std::min(o1.y, o2.y), yhi = shape.ymax + std::max(o1.y, o2.y);
   const double gx = std::max({0.0, xlo - std::max(a.x, b.x), std::min(a.x, b.x) - xhi});
   const double gy = std::max({0.0, ylo - std::max(a.y, b.y), std::min(a.y, b.y) - yhi});
-  return gx > reach || gy > reach;
+  if (gx > reach || gy > reach) return true;
+  // a slanted edge's box is large: the segment itself against the swept box (its rounding, a
+  // few ulps of the coordinates, is far below reach - r)
+  return segment_box_distance(vec(a), vec(b), xlo, ylo, xhi, yhi) > reach;
 }
 
 }  // namespace
 
-double timed_segment_distance(const MovingObstacle& m, TimedPoint a, TimedPoint b, double reach) {
+double timed_segment_distance(const MovingObstacle& m, TimedPoint a, TimedPoint b, double reach, StopPoll* poll) {
   const double duration = b.t - a.t;
   const Vec velocity = duration > 0 ? (1 / duration) * (vec(b.p()) - vec(a.p())) : Vec{0, 0};
   double least = kInf;
-  for (const MotionPiece& piece : pieces_of(m.motion)) {
+  for_pieces_within(m.motion, a.t, b.t, [&](const MotionPiece& piece) {
+    if (poll) poll->tick();
     const double from = std::max(a.t, piece.ka), to = std::min(b.t, piece.kb);
-    if (from > to || piece_apart(m, piece, a.p(), b.p(), reach)) continue;
+    if (from > to || piece_apart(m, piece, a.p(), b.p(), reach)) return;
     auto at = [&](double t) { return vec(a.p()) + ((t - a.t) * velocity) - piece.offset(t); };
     least = std::min(least, relative_distance(m.shape, at(from), at(to)));
-  }
+  });
   return least;
 }
 
@@ -271,18 +304,23 @@ TimeSet safe_times(const TimeSet& unsafe) {
   return safe;
 }
 
-TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration) {
+TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration, StopPoll* poll) {
   const double scale = scale_of(m, a, b, r);
   const double threshold = r + kUnsafeMargin * scale;
   const Vec velocity = duration > 0 ? (1 / duration) * (vec(b) - vec(a)) : Vec{0, 0};
   TimeSet out;
-  for (const MotionPiece& piece : pieces_of(m.motion)) {
+  // departures tau >= 0: the pieces that end at or after t = 0
+  for_pieces_within(m.motion, 0, kInf, [&](const MotionPiece& piece) {
     // departures whose edge overlaps the piece: tau in [ka - duration, kb], and tau >= 0; past
     // the last key the obstacle stands still, so one unit past it decides every later tau
     double lo = std::max(0.0, piece.ka - duration), hi = piece.kb;
     const bool open_end = !std::isfinite(hi);
     if (open_end) hi = std::max(lo, piece.ka) + 1;
-    if (!(lo <= hi) || piece_apart(m, piece, a, b, 2 * threshold)) continue;
+    if (!(lo <= hi) || piece_apart(m, piece, a, b, 2 * threshold)) {
+      if (poll) poll->tick();
+      return;
+    }
+    if (poll) poll->tick(kNearPieceWork);
     TimeSet here;
     const EdgeView view{vec(a), velocity, duration, piece};
     const Departure dep{a, b, duration};
@@ -292,7 +330,7 @@ TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, d
       if (open_end && i.hi >= hi) i.hi = kInf;  // the obstacle stands still after its last key
       out.push_back(i);
     }
-  }
+  });
   return merged(out);
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "psoplan/geometry/motion.h"
+#include "psoplan/geometry/stop_poll.h"
 
 namespace psoplan {
 
@@ -29,15 +30,19 @@ inline constexpr double kUnsafeMargin = 1e-9;
 // edge, a circle's centre) is convex in (tau, s); minimised over s, it stays convex in tau, and
 // the times it is below r form one interval, found by golden-section search and bisection. A
 // polygon's interior adds the gaps between those intervals in which the robot is inside.
-TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Point b, double duration);
+// `poll` (optional) ticks per piece of the motion: a long motion is a long loop, which a time
+// limit must be able to end (Stopped).
+TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Point b, double duration,
+                          StopPoll* poll = nullptr);
 
 // The least distance, rounded, from the robot moving straight from a to b (a.t <= b.t) to the
 // obstacle as it moves (0 when the robot is inside it): a filter for the swarm's fitness, which
 // decides exactly (timed_segment_clears) when this is within a band of r. Pieces of the motion
 // in which the obstacle's box stays farther than `reach` from the segment's are skipped: +inf
-// when all are.
+// when all are. Only the pieces within [a.t, b.t] are visited (binary search on the keys);
+// `poll` (optional) ticks per piece.
 double timed_segment_distance(const MovingObstacle& obstacle, TimedPoint a, TimedPoint b,
-                              double reach = std::numeric_limits<double>::infinity());
+                              double reach = std::numeric_limits<double>::infinity(), StopPoll* poll = nullptr);
 
 // The union of sets, sorted and merged.
 TimeSet merged(TimeSet set);

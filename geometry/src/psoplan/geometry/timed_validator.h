@@ -7,10 +7,12 @@
 // obstacle as written at distance >= r, in rational arithmetic. Internal: programs call
 // validate() in solve.h.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/path_validator.h"
+#include "psoplan/geometry/stop_poll.h"
 
 namespace psoplan {
 
@@ -24,10 +26,16 @@ struct TimedValidationProblem {
 // and bounds, then the moving obstacle met first). Coordinates and times must be finite
 // (callers check them: validate() throws InputError).
 ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path);
+// The same judge, asking `stop` (empty: never) every few exact piece tests: nullopt when it said
+// stop before the verdict (a long motion makes many pieces: solve() holds a time limit so).
+std::optional<ValidationResult> validate_timed_path_until(const TimedValidationProblem& problem, const TimedPath& path,
+                                                          const StopRule& stop);
 
 // Is the robot, moving straight from a to b (a.t <= b.t, the speed not checked), at distance
 // >= r from `obstacle` throughout [a.t, b.t]? Exact. For planners: the same test the judge makes.
-bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b);
+// `poll` (optional) ticks per exact piece test (throws Stopped when its rule says stop).
+bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b,
+                          StopPoll* poll = nullptr);
 
 // Is |b - a|^2 <= v^2 (b.t - a.t)^2, exactly (the judge's speed test)?
 bool within_speed(TimedPoint a, TimedPoint b, double v);

@@ -26,11 +26,16 @@ struct PlanProblem {
   const ConfigurationSpace* cspace = nullptr;
   // A wall-clock limit: a planner that reaches it stops with status timeout and what it had.
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
-  bool past_deadline() const { return deadline && std::chrono::steady_clock::now() >= *deadline; }
-  // past_deadline for the loops that take a stop rule (swarms, line set-up, arc cutting): empty
-  // without a deadline, so that they do not ask at all
+  // Besides the deadline, a caller's own rule, asked wherever the deadline is (tests: "stop at
+  // the Nth question", which shows where and how often a planner asks, without timing it).
+  std::function<bool()> stop = {};
+  bool past_deadline() const {
+    return (deadline && std::chrono::steady_clock::now() >= *deadline) || (stop && stop());
+  }
+  // past_deadline for the loops that take a stop rule (swarms, line set-up, arc cutting, a
+  // motion's pieces): empty without a deadline or a stop, so that they do not ask at all
   std::function<bool()> stop_rule() const {
-    if (!deadline) return {};
+    if (!deadline && !stop) return {};
     return [this] { return past_deadline(); };
   }
   SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
@@ -41,6 +46,10 @@ struct PlanProblem {
   // top speed, and the static lower bound's length (the visibility optimum) when known.
   const std::vector<MovingObstacle>* moving = nullptr;
   double robot_speed = 0;
+  // The static shortest path's time at top speed, as certified bounds (solve: the visibility
+  // optimum's length bounds over v): no plan arrives before `lower`; one that arrives by `upper`
+  // is the earliest within the bounds' width.
+  std::optional<double> static_time_lower = std::nullopt, static_time_upper = std::nullopt;
   bool has_motion() const { return moving && !moving->empty(); }
 };
 
