@@ -24,6 +24,7 @@ add_executable(psoplan_tests
   test_api_numbers.cpp
   test_batch.cpp
   test_moving_planners.cpp
+  test_moving_limits.cpp
   test_timed_validation.cpp
   test_timed_properties.cpp
   test_motion_io.cpp

@@ -256,7 +256,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
       SwarmOptimizer(p.swarm).minimise(lo, hi, timed_fitness(tg, feasible, objective, stopped), random,
                                        timed_seeds(tg, guide_genes(tg, *guide), p.swarm.particles, random),
                                        problem.stop_rule());
-  const bool at_limit = swarm.stopped || stopped;
+  bool at_limit = swarm.stopped || stopped;
   PlanResult result;
   result.evaluations = tests + swarm.evaluations;
   result.grid_lines = tg.grid.lines;
@@ -266,6 +266,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   try {  // (at the limit, a best not yet shown exactly valid is not returned)
     swarm_found = swarm.score.feasible() && feasible.clears_exactly(best);
   } catch (const Stopped&) {
+    at_limit = true;
   }
   if (!swarm_found && !found->valid) {
     result.status = at_limit ? PlanStatus::timeout : PlanStatus::no_path;
@@ -275,12 +276,14 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   }
   if (!swarm_found || (found->valid && objective.cost(*guide) <= objective.cost(best))) best = *guide;
   try {  // (at the limit: the plan as it is, exactly valid already)
-    best = drop_needless_waits(std::move(best), feasible, problem.robot_speed);
+    if (!at_limit) best = drop_needless_waits(std::move(best), feasible, problem.robot_speed);
   } catch (const Stopped&) {
+    at_limit = true;
   }
   result.timed_path = best;
   result.status = at_limit ? PlanStatus::timeout : PlanStatus::ok;
-  if (at_limit) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
+  if (at_limit) result.reason = "the time limit was reached during the swarm or its exact re-check (the path is the "
+                                "best exactly valid one so far)";
   result.cost_terms = {{"arrival_time", arrival_time(best)}, {"length", path_length(timed_points(best))},
                        {"cost", objective.cost(best)}};
   return result;
