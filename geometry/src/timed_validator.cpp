@@ -140,7 +140,7 @@ struct PieceViolation {
 
 // An exact piece test (rationals) costs as much as many cheap steps: it counts for more between
 // polls of the stop rule.
-constexpr unsigned kExactPieceWork = 8;
+constexpr unsigned kExactPieceWork = 32;
 
 std::optional<PieceViolation> first_violating_piece(const SegmentView& view, StopPoll* poll = nullptr) {
   const std::vector<Q> cuts = view.pieces();

@@ -243,6 +243,9 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   PlanProblem problem{query.start, query.goal, &world.cspace()};
   problem.trace = options.swarm_trace;
   planner->prepare(world.cspace());  // the world's one-time graphs: outside the time limit
+  // sipp's waiting places (sipp's own and pso's guide) are read off the grown obstacles' union:
+  // a world's one-time set-up too, made once here rather than inside the first query's limit
+  if (world.has_motion()) world.cspace().exact_union();
   if (options.time_limit_ms)
     problem.deadline = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -12,9 +12,10 @@ namespace psoplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A piece near the edge costs a golden-section search and exact certificates per feature: as
-// much as many pieces skipped by their boxes, so it counts for more between polls.
-constexpr unsigned kNearPieceWork = 16;
+// A feature of a piece near the edge costs a golden-section search and exact certificates: as
+// much as many pieces skipped by their boxes (one unit each), so it counts for more between
+// polls (a door's panel near the robot takes about 0.5 ms a feature).
+constexpr unsigned kFeatureWork = 64;
 
 struct Vec {
   double x, y;
@@ -168,9 +169,10 @@ void certified(const ObstacleFeature& f, const EdgeView& view, const Departure& 
 }
 
 void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, const Departure& dep, double r, double lo,
-                           double hi, double threshold, TimeSet& out) {
+                           double hi, double threshold, TimeSet& out, StopPoll* poll) {
   const Obstacle& o = m.shape;
   if (o.kind == Obstacle::Kind::circle) {
+    if (poll) poll->tick(kFeatureWork);
     const Vec c = vec(o.circle.center);
     auto g = [&](double tau) {
       auto [p, q] = view.relative(tau);
@@ -182,6 +184,7 @@ void add_feature_intervals(const MovingObstacle& m, const EdgeView& view, const 
   }
   auto ring_edges = [&](const Ring& ring) {
     for (std::size_t k = 0; k < ring.size(); ++k) {
+      if (poll) poll->tick(kFeatureWork);
       const Vec c = vec(ring[k]), d = vec(ring[(k + 1) % ring.size()]);
       auto g = [&](double tau) {
         auto [p, q] = view.relative(tau);
@@ -320,11 +323,10 @@ TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, d
       if (poll) poll->tick();
       return;
     }
-    if (poll) poll->tick(kNearPieceWork);
     TimeSet here;
     const EdgeView view{vec(a), velocity, duration, piece};
     const Departure dep{a, b, duration};
-    add_feature_intervals(m, view, dep, r, lo, hi, threshold, here);
+    add_feature_intervals(m, view, dep, r, lo, hi, threshold, here, poll);
     add_interior(m, view, dep, lo, hi, here);
     for (TimeInterval& i : here) {
       if (open_end && i.hi >= hi) i.hi = kInf;  // the obstacle stands still after its last key
