@@ -176,7 +176,9 @@ void add_planner_flags(CLI::App* app, PlannerFlags& f) {
   app->add_option("--seed", f.seed, "random seed, an integer 0 ... 2^64 - 1 (default 1)");
   app->add_option("--time-limit", f.time_limit_ms,
                   "stop planning after this many ms, in (0, 1e12] (status timeout, exit 4; the path is written "
-                  "when whole and valid: pso's best so far, visibility's route once its search ended)")
+                  "when whole and valid: pso's best so far, visibility's route once its search ended; on a moving "
+                  "world the exact timed judge is within the limit too, and a plan it could not finish is not "
+                  "written)")
       ->check(kTimeLimit);
   app->add_flag("--compare-optimal", f.compare_optimal, "also run the visibility planner; report optimal_length and gap");
   for (const PlannerInfo& p : planner_infos())

@@ -1066,6 +1066,21 @@ help)
   grep -q -- "--cspace-wkt" out.txt || fail "plan --help lacks --cspace-wkt"
   expect_exit 2 "$PSOPLAN"
   ;;
+moving_time_limit)
+  # a box with 20,000 keys swinging across the route: sipp and pso stop at the limit (timeout,
+  # exit 4, the report written, no path), though one edge's unsafe times read all 20,000 pieces
+  awk 'BEGIN {
+    printf "{\"name\": \"swing\", \"start\": [0, 0], \"goal\": [20, 0], \"robot_radius\": 0.25, \"robot_speed\": 1,"
+    printf " \"bounds\": [-1, -6, 21, 6], \"obstacles\": [{\"wkt\": \"POLYGON((9.5 -0.5, 10.5 -0.5, 10.5 0.5, 9.5 0.5, 9.5 -0.5))\", \"motion\": ["
+    for (k = 0; k < 20000; k++) printf "%s[%.2f, 0, %.6f]", (k ? ", " : ""), 0.01 * k, 3 * sin(0.05 * k)
+    printf "]}]}\n" }' >swing.json
+  for planner in sipp pso; do
+    expect_exit 4 "$PSOPLAN" plan swing.json --planner $planner --time-limit 5 --json t.json --wkt t.wkt
+    grep -q '"status": "timeout"' t.json || fail "$planner: timeout status"
+    [ -e t.wkt ] && fail "$planner: a path was written at the time limit"
+    grep -q 'time limit' err.txt || fail "$planner: timeout not said"
+  done
+  ;;
 *) fail "unknown case" ;;
 esac
 echo "ok [$CASE]"
