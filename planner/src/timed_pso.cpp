@@ -183,7 +183,7 @@ std::vector<Point> without_waits(const TimedPath& path) {
 // lower bound no plan can beat), up to the rounding of its times (arrival_at rounds each up by a
 // few ulps)? Then no plan arrives earlier by more than the bounds' width and that rounding: the
 // swarm has nothing to find.
-bool arrives_at_lower_bound(const TimedPath& guide, const PlanProblem& problem) {
+bool arrives_by_static_optimum(const TimedPath& guide, const PlanProblem& problem) {
   if (!problem.static_time_upper) return false;
   const double rounding = 4 * std::numeric_limits<double>::epsilon() * static_cast<double>(guide.size());
   return arrival_time(guide) <= *problem.static_time_upper * (1 + rounding);
@@ -241,7 +241,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   const TimedObjective objective{p.minimise_length};
   // a guide at the lower bound is as early as any plan, and at top speed on a shortest route: as
   // short as any too
-  if (found->valid && !p.swarm_on_optimal_guide && arrives_at_lower_bound(*guide, problem)) {
+  if (found->valid && !p.swarm_on_optimal_guide && arrives_by_static_optimum(*guide, problem)) {
     if (problem.trace) problem.trace->skipped = SwarmSkip::optimal_guide;
     return guide_only(*guide, objective, tests);
   }
@@ -270,8 +270,10 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   }
   if (!swarm_found && !found->valid) {
     result.status = at_limit ? PlanStatus::timeout : PlanStatus::no_path;
-    result.reason = "no route on sipp's graph reaches the goal clear of the moving obstacles, and the swarm across "
-                    "the static route found no timing that does";
+    result.reason = at_limit ? "the time limit was reached while the swarm searched a timing of the static route "
+                               "(sipp's graph has no route clear of the moving obstacles), before it found one"
+                             : "no route on sipp's graph reaches the goal clear of the moving obstacles, and the "
+                               "swarm across the static route found no timing that does";
     return result;
   }
   if (!swarm_found || (found->valid && objective.cost(*guide) <= objective.cost(best))) best = *guide;
