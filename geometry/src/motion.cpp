@@ -1,5 +1,6 @@
 #include "psoplan/geometry/motion.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace psoplan {
@@ -32,8 +33,10 @@ Point offset_at(const Motion& motion, double t) {
   if (motion.empty()) return {0, 0};
   if (t <= motion.front().t) return {motion.front().dx, motion.front().dy};
   if (t >= motion.back().t) return {motion.back().dx, motion.back().dy};
-  std::size_t i = 1;
-  while (motion[i].t < t) ++i;
+  // the first key at or after t (binary search: a figure asks at every frame of a long motion)
+  const std::size_t i = static_cast<std::size_t>(
+      std::partition_point(motion.begin() + 1, motion.end(), [t](const MotionKey& k) { return k.t < t; }) -
+      motion.begin());
   const MotionKey& a = motion[i - 1];
   const MotionKey& b = motion[i];
   const double u = (t - a.t) / (b.t - a.t);
