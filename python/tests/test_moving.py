@@ -74,6 +74,18 @@ def test_plans_are_timed_valid_and_no_earlier_than_the_static_bound(planner):
     assert np.array_equal(again.path, plan.path)  # same seed, same timed path
 
 
+@pytest.mark.parametrize("planner", ["sipp", "pso"])
+def test_a_time_limit_holds_along_a_long_motion_and_gives_no_unproven_path(planner):
+    # a box with 20,000 keys swinging across the route: one edge's unsafe times read them all
+    keys = [[0.01 * k, 0, 3 * math.sin(0.05 * k)] for k in range(20000)]
+    world = psoplan.World([], robot_radius=0.25, robot_speed=1, bounds=(-1, -6, 21, 6),
+                          moving=[{"wkt": "POLYGON((9.5 -0.5, 10.5 -0.5, 10.5 0.5, 9.5 0.5, 9.5 -0.5))",
+                                   "motion": keys}])
+    plan = world.plan((0, 0), (20, 0), planner=planner, time_limit_ms=5)
+    assert plan.status == "timeout" and "time limit" in plan.reason
+    assert not plan.valid and len(plan.path) == 0
+
+
 def test_curves_among_movers_say_why_there_is_none():
     plan = crossing_world().plan((0, 0), (10, 0), planner="sipp", curves=True)
     assert plan.ok and plan.curve is None
