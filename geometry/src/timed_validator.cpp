@@ -12,6 +12,7 @@
 #include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -25,18 +26,18 @@ namespace {
 using namespace rational;
 using I = CGAL::Interval_nt<>;
 
-// The obstacle as written, in rationals, with a box that certainly holds it wherever its
-// motion takes it (offsets between keys are convex combinations of the keys' offsets).
+// The obstacle as written, in rationals, and the box of its shape (a box that certainly holds
+// it over a time window follows from the keys' offsets: swept).
 struct ExactMover {
   const MovingObstacle* source = nullptr;
   std::vector<std::vector<QPoint>> rings;  // outer rings and holes
   QPoint center;
   Q reach2;  // circle: (R + r)^2
-  I xlo, xhi, ylo, yhi;  // the swept box
+  Box shape;  // the shape's box as written (a circle's: its centre, grown by `radius`)
+  I radius;
 
   ExactMover(const MovingObstacle& m, double r) : source(&m) {
     const Obstacle& o = m.shape;
-    Box shape;
     if (o.kind == Obstacle::Kind::circle) {
       center = qpoint(o.circle.center);
       const Q reach = Q(o.circle.radius) + Q(r);
@@ -50,12 +51,23 @@ struct ExactMover {
         for (Point q : o.polygons[k].outer) extend(shape, q);
       }
     }
-    double dxl = m.motion[0].dx, dxh = dxl, dyl = m.motion[0].dy, dyh = dyl;
-    for (const MotionKey& k : m.motion)
-      dxl = std::min(dxl, k.dx), dxh = std::max(dxh, k.dx), dyl = std::min(dyl, k.dy), dyh = std::max(dyh, k.dy);
-    const I radius = o.kind == Obstacle::Kind::circle ? I(o.circle.radius) : I(0);
-    xlo = I(shape.xmin) + I(dxl) - radius, xhi = I(shape.xmax) + I(dxh) + radius;
-    ylo = I(shape.ymin) + I(dyl) - radius, yhi = I(shape.ymax) + I(dyh) + radius;
+    radius = o.kind == Obstacle::Kind::circle ? I(o.circle.radius) : I(0);
+  }
+
+  // A box that certainly holds the obstacle at every time of [t0, t1]: the shape's box moved by
+  // the offsets of the keys from the last at or before t0 to the first at or after t1 (found by
+  // binary search; before the first key and after the last the offset is that key's, and between
+  // two keys a convex combination of theirs).
+  std::array<I, 4> swept(double t0, double t1) const {
+    const Motion& m = source->motion;
+    const auto from = std::upper_bound(m.begin(), m.end(), t0, [](double t, const MotionKey& k) { return t < k.t; });
+    const auto to = std::lower_bound(m.begin(), m.end(), t1, [](const MotionKey& k, double t) { return k.t < t; });
+    const auto first = from == m.begin() ? m.begin() : from - 1, last = to == m.end() ? m.end() - 1 : to;
+    double dxl = first->dx, dxh = dxl, dyl = first->dy, dyh = dyl;
+    for (auto k = first; k <= last; ++k)
+      dxl = std::min(dxl, k->dx), dxh = std::max(dxh, k->dx), dyl = std::min(dyl, k->dy), dyh = std::max(dyh, k->dy);
+    return {I(shape.xmin) + I(dxl) - radius, I(shape.xmax) + I(dxh) + radius, I(shape.ymin) + I(dyl) - radius,
+            I(shape.ymax) + I(dyh) + radius};
   }
   void add_ring(const Ring& ring) {
     std::vector<QPoint> q;
@@ -63,8 +75,9 @@ struct ExactMover {
     rings.push_back(std::move(q));
   }
 
-  // Certainly at distance >= r from the robot on the segment box [a, b], whatever the time?
-  bool certainly_clear(Point a, Point b, double r) const {
+  // Certainly at distance >= r from the robot on the segment box [a, b] during [a.t, b.t]?
+  bool certainly_clear(TimedPoint a, TimedPoint b, double r) const {
+    const auto [xlo, xhi, ylo, yhi] = swept(a.t, b.t);
     auto gap = [](I lo1, I hi1, I lo2, I hi2) { return CGAL::max(CGAL::max(I(0), lo2 - hi1), lo1 - hi2); };
     const I gx = gap(I(std::min(a.x, b.x)), I(std::max(a.x, b.x)), xlo, xhi);
     const I gy = gap(I(std::min(a.y, b.y)), I(std::max(a.y, b.y)), ylo, yhi);
@@ -242,7 +255,7 @@ ValidationResult judge_timed_path(const TimedValidationProblem& problem, const T
     if (!result.violation && statics && statics->segment == s) result.violation = statics;
     if (result.violation) return result;
     for (std::size_t j = 0; j < movers.size(); ++j) {
-      if (movers[j].certainly_clear(a.p(), b.p(), r)) continue;
+      if (movers[j].certainly_clear(a, b, r)) continue;
       const SegmentView view{movers[j], a, b, r2};
       const std::optional<PieceViolation> p = first_violating_piece(view, poll);
       if (!p) continue;
@@ -297,7 +310,7 @@ TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
 
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b, StopPoll* poll) {
   const ExactMover mover(obstacle, r);
-  if (mover.certainly_clear(a.p(), b.p(), r)) return true;
+  if (mover.certainly_clear(a, b, r)) return true;
   return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)}, poll);
 }
 
