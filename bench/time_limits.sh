@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# How closely each planner holds --time-limit (issue 22, item 4; moving worlds: issue 32, item 10). Plans the paper's four scenes
-# and every STEP-th Iron Harvest query (r = 0.03, a prepared world, one job) with each planner
+# How closely each planner holds --time-limit (issue 22, item 4; moving worlds: issue 32, item 10).
+# Plans the paper's four scenes and every STEP-th Iron Harvest query (r = 0.03, a prepared world,
+# one job) with each planner
 # under each limit, and prints per planner and limit: the items, how many stopped at the limit
 # (timeout), and the planning time (the report's time_ms) past the limit: median and max. Items
 # that are bad input (an Iron Harvest start within r of a wall) are not planned and not counted.

@@ -190,7 +190,8 @@ bool wait_needed(const World& w, const Query& q, const TimedPath& path, std::siz
   return !validate(w, q, out).valid || arrival_time(out) > arrival_time(path);
 }
 
-TEST_CASE("pso's plans among moving obstacles carry no wait that the exact judge shows is not needed", "[pso][moving]") {
+TEST_CASE("pso's plans among moving obstacles carry no wait that the exact judge shows is not needed",
+          "[pso][moving]") {
   std::vector<Obstacle> walls{square_obstacle(4, 1, 5, 10), square_obstacle(4, -10, 5, -1)};
   const World door = moving_world(walls, {{square_obstacle(4, -1, 5, 1), {{6, 0, 0}, {8, 0, 3}}, "door"}}, 0.4, 1);
   const World crossing = moving_world({square_obstacle(2, 2, 3, 3)},
