@@ -182,7 +182,6 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   if (best.status == PlanStatus::ok) {
     take_optimum(s, best);
     s.static_lower_bound = (best.route_length ? best.route_length->lower : path_length(best.path)) / problem.robot_speed;
-    problem.static_time_lower = s.static_lower_bound;
     // (when a passage exactly 2r wide may be near, the route is not proven the shortest: pso may
     // not take a guide that arrives by its time for optimal)
     const double upper = best.route_length ? best.route_length->upper : path_length(best.path);

@@ -46,10 +46,11 @@ struct PlanProblem {
   // top speed, and the static lower bound's length (the visibility optimum) when known.
   const std::vector<MovingObstacle>* moving = nullptr;
   double robot_speed = 0;
-  // The static shortest path's time at top speed, as certified bounds (solve: the visibility
-  // optimum's length bounds over v): no plan arrives before `lower`; one that arrives by `upper`
-  // is the earliest within the bounds' width.
-  std::optional<double> static_time_lower = std::nullopt, static_time_upper = std::nullopt;
+  // The static shortest path's time at top speed, its certified upper bound (solve: the proven
+  // visibility optimum's upper length bound over v; no plan arrives before the lower one,
+  // Solution::static_lower_bound): a plan that arrives by then is the earliest within the
+  // bounds' width (pso then runs no swarm).
+  std::optional<double> static_time_upper = std::nullopt;
   bool has_motion() const { return moving && !moving->empty(); }
 };
 
