@@ -24,6 +24,7 @@ add_executable(psoplan_tests
   test_api_numbers.cpp
   test_batch.cpp
   test_moving_planners.cpp
+  test_moving_limits.cpp
   test_timed_validation.cpp
   test_timed_properties.cpp
   test_motion_io.cpp
@@ -47,7 +48,7 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
         batch_settings gis_input readme_examples cspace_curves paper_reference prepared_world figure_flags
         batch_obstacles_flag validate_endpoints_from_path validate_crossing cli_messages moving_validate moving_plan moving_plan_refused
         moving_figures moving_maps moving_plan_figure numbers_printed
-        batch_write_faults batch_resume_checks merge_incomplete)
+        batch_write_faults batch_resume_checks merge_incomplete moving_time_limit)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})

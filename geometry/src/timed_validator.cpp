@@ -12,6 +12,7 @@
 #include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -27,18 +28,18 @@ namespace {
 using namespace rational;
 using I = CGAL::Interval_nt<>;
 
-// The obstacle as written, in rationals, with a box that certainly holds it wherever its
-// motion takes it (offsets between keys are convex combinations of the keys' offsets).
+// The obstacle as written, in rationals, and the box of its shape (a box that certainly holds
+// it over a time window follows from the keys' offsets: swept).
 struct ExactMover {
   const MovingObstacle* source = nullptr;
   std::vector<std::vector<QPoint>> rings;  // outer rings and holes
   QPoint center;
   Q reach2;  // circle: (R + r)^2
-  I xlo, xhi, ylo, yhi;  // the swept box
+  Box shape;  // the shape's box as written (a circle's: its centre, grown by `radius`)
+  I radius;
 
   ExactMover(const MovingObstacle& m, double r) : source(&m) {
     const Obstacle& o = m.shape;
-    Box shape;
     if (o.kind == Obstacle::Kind::circle) {
       center = qpoint(o.circle.center);
       const Q reach = Q(o.circle.radius) + Q(r);
@@ -52,12 +53,23 @@ struct ExactMover {
         for (Point q : o.polygons[k].outer) extend(shape, q);
       }
     }
-    double dxl = m.motion[0].dx, dxh = dxl, dyl = m.motion[0].dy, dyh = dyl;
-    for (const MotionKey& k : m.motion)
-      dxl = std::min(dxl, k.dx), dxh = std::max(dxh, k.dx), dyl = std::min(dyl, k.dy), dyh = std::max(dyh, k.dy);
-    const I radius = o.kind == Obstacle::Kind::circle ? I(o.circle.radius) : I(0);
-    xlo = I(shape.xmin) + I(dxl) - radius, xhi = I(shape.xmax) + I(dxh) + radius;
-    ylo = I(shape.ymin) + I(dyl) - radius, yhi = I(shape.ymax) + I(dyh) + radius;
+    radius = o.kind == Obstacle::Kind::circle ? I(o.circle.radius) : I(0);
+  }
+
+  // A box that certainly holds the obstacle at every time of [t0, t1]: the shape's box moved by
+  // the offsets of the keys from the last at or before t0 to the first at or after t1 (found by
+  // binary search; before the first key and after the last the offset is that key's, and between
+  // two keys a convex combination of theirs).
+  std::array<I, 4> swept(double t0, double t1) const {
+    const Motion& m = source->motion;
+    const auto from = std::upper_bound(m.begin(), m.end(), t0, [](double t, const MotionKey& k) { return t < k.t; });
+    const auto to = std::lower_bound(m.begin(), m.end(), t1, [](const MotionKey& k, double t) { return k.t < t; });
+    const auto first = from == m.begin() ? m.begin() : from - 1, last = to == m.end() ? m.end() - 1 : to;
+    double dxl = first->dx, dxh = dxl, dyl = first->dy, dyh = dyl;
+    for (auto k = first; k <= last; ++k)
+      dxl = std::min(dxl, k->dx), dxh = std::max(dxh, k->dx), dyl = std::min(dyl, k->dy), dyh = std::max(dyh, k->dy);
+    return {I(shape.xmin) + I(dxl) - radius, I(shape.xmax) + I(dxh) + radius, I(shape.ymin) + I(dyl) - radius,
+            I(shape.ymax) + I(dyh) + radius};
   }
   void add_ring(const Ring& ring) {
     std::vector<QPoint> q;
@@ -65,8 +77,9 @@ struct ExactMover {
     rings.push_back(std::move(q));
   }
 
-  // Certainly at distance >= r from the robot on the segment box [a, b], whatever the time?
-  bool certainly_clear(Point a, Point b, double r) const {
+  // Certainly at distance >= r from the robot on the segment box [a, b] during [a.t, b.t]?
+  bool certainly_clear(TimedPoint a, TimedPoint b, double r) const {
+    const auto [xlo, xhi, ylo, yhi] = swept(a.t, b.t);
     auto gap = [](I lo1, I hi1, I lo2, I hi2) { return CGAL::max(CGAL::max(I(0), lo2 - hi1), lo1 - hi2); };
     const I gx = gap(I(std::min(a.x, b.x)), I(std::max(a.x, b.x)), xlo, xhi);
     const I gy = gap(I(std::min(a.y, b.y)), I(std::max(a.y, b.y)), ylo, yhi);
@@ -98,12 +111,13 @@ struct ExactMover {
   }
 };
 
-// The offset of a motion at rational time t.
+// The offset of a motion at rational time t: between the first key at or after t (found by
+// binary search, compared exactly) and the one before.
 QVector offset_at(const Motion& m, const Q& t) {
   if (t <= Q(m.front().t)) return QVector(Q(m.front().dx), Q(m.front().dy));
   if (t >= Q(m.back().t)) return QVector(Q(m.back().dx), Q(m.back().dy));
-  std::size_t i = 1;
-  while (Q(m[i].t) < t) ++i;
+  const std::size_t i = static_cast<std::size_t>(
+      std::partition_point(m.begin() + 1, m.end(), [&](const MotionKey& k) { return Q(k.t) < t; }) - m.begin());
   const Q u = (t - Q(m[i - 1].t)) / (Q(m[i].t) - Q(m[i - 1].t));
   return QVector(Q(m[i - 1].dx) + u * (Q(m[i].dx) - Q(m[i - 1].dx)), Q(m[i - 1].dy) + u * (Q(m[i].dy) - Q(m[i - 1].dy)));
 }
@@ -124,11 +138,12 @@ struct SegmentView {
   std::optional<Q> shortfall(const Q& from, const Q& to) const {
     return mover.shortfall(relative_at(from), relative_at(to), r2);
   }
-  // The breakpoints: a.t, the motion's key times strictly inside, b.t.
+  // The breakpoints: a.t, the motion's key times strictly inside (found by binary search), b.t.
   std::vector<Q> pieces() const {
     std::vector<Q> cuts{Q(a.t)};
-    for (const MotionKey& k : mover.source->motion)
-      if (a.t < k.t && k.t < b.t) cuts.push_back(Q(k.t));
+    const Motion& m = mover.source->motion;
+    auto k = std::upper_bound(m.begin(), m.end(), a.t, [](double t, const MotionKey& key) { return t < key.t; });
+    for (; k != m.end() && k->t < b.t; ++k) cuts.push_back(Q(k->t));
     if (b.t > a.t) cuts.push_back(Q(b.t));
     return cuts;
   }
@@ -138,14 +153,20 @@ struct PieceViolation {
   Q from, to, shortfall;
 };
 
-std::optional<PieceViolation> first_violating_piece(const SegmentView& view) {
+// An exact piece test (rationals) costs as much as many cheap steps: it counts for more between
+// polls of the stop rule.
+constexpr unsigned kExactPieceWork = 32;
+
+std::optional<PieceViolation> first_violating_piece(const SegmentView& view, StopPoll* poll = nullptr) {
   const std::vector<Q> cuts = view.pieces();
   if (cuts.size() == 1) {
     if (auto s = view.shortfall(cuts[0], cuts[0])) return PieceViolation{cuts[0], cuts[0], *s};
     return std::nullopt;
   }
-  for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    if (poll) poll->tick(kExactPieceWork);
     if (auto s = view.shortfall(cuts[k], cuts[k + 1])) return PieceViolation{cuts[k], cuts[k + 1], *s};
+  }
   return std::nullopt;
 }
 
@@ -224,12 +245,12 @@ std::optional<Violation> speed_violation(std::size_t s, TimedPoint a, TimedPoint
 
 // The earliest violation of segment s (a -> b) among the movers, if any.
 std::optional<Violation> mover_violation(const std::vector<ExactMover>& movers, std::size_t s, TimedPoint a,
-                                         TimedPoint b, double r, const Q& r2) {
+                                         TimedPoint b, double r, const Q& r2, StopPoll* poll) {
   std::optional<Violation> first;
   for (std::size_t j = 0; j < movers.size(); ++j) {
-    if (movers[j].certainly_clear(a.p(), b.p(), r)) continue;
+    if (movers[j].certainly_clear(a, b, r)) continue;
     const SegmentView view{movers[j], a, b, r2};
-    const std::optional<PieceViolation> p = first_violating_piece(view);
+    const std::optional<PieceViolation> p = first_violating_piece(view, poll);
     if (!p) continue;
     const auto [from, to] = violating_times(view, *p);
     if (first && first->time_from <= from) continue;
@@ -253,9 +274,9 @@ void require_finite_path(const TimedPath& path) {
   for (const TimedPoint& q : path) require_finite(q.p(), "path point"), require_finite(q.t, "path time");
 }
 
-}  // namespace
-
-ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path) {
+// The judge; `poll` (optional) ticks per exact piece test and throws Stopped when its rule says
+// stop.
+ValidationResult judge_timed_path(const TimedValidationProblem& problem, const TimedPath& path, StopPoll* poll) {
   require_finite_path(path);
   require_finite(problem.robot_speed, "robot speed");
   ValidationResult result = validate_path(problem.statics, timed_points(path));
@@ -283,7 +304,7 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
       result.violation = statics;
       return result;
     }
-    std::optional<Violation> hit = mover_violation(movers, s, a, b, r, r2);
+    std::optional<Violation> hit = mover_violation(movers, s, a, b, r, r2, poll);
     if (fast && hit) fast->also.push_back(std::move(*hit));  // too fast and in a mover's way: both are said
     if (fast || hit) {
       result.violation = fast ? std::move(fast) : std::move(hit);
@@ -298,6 +319,22 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
   return result;
 }
 
+}  // namespace
+
+ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path) {
+  return judge_timed_path(problem, path, nullptr);
+}
+
+std::optional<ValidationResult> validate_timed_path_until(const TimedValidationProblem& problem, const TimedPath& path,
+                                                          const StopRule& stop) {
+  StopPoll poll(&stop);
+  try {
+    return judge_timed_path(problem, path, &poll);
+  } catch (const Stopped&) {
+    return std::nullopt;
+  }
+}
+
 bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a, b, v) <= 0; }
 
 TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
@@ -309,12 +346,12 @@ TimedPoint arrival_at(TimedPoint from, Point to, double speed, double v) {
   }
 }
 
-bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b) {
+bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b, StopPoll* poll) {
   require_finite(a.p(), "path point"), require_finite(a.t, "path time");
   require_finite(b.p(), "path point"), require_finite(b.t, "path time");
   const ExactMover mover(obstacle, r);
-  if (mover.certainly_clear(a.p(), b.p(), r)) return true;
-  return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)});
+  if (mover.certainly_clear(a, b, r)) return true;
+  return !first_violating_piece(SegmentView{mover, a, b, Q(r) * Q(r)}, poll);
 }
 
 }  // namespace psoplan

@@ -56,6 +56,18 @@ TimedValidationProblem timed_truth(const World& world, const Query& q) {
   return {truth(world, q), &world.moving_obstacles(), world.options().robot_speed};
 }
 
+// The time limit struck while the exact judge checked the plan: no verdict, so no path.
+Solution unjudged(Solution s) {
+  s.status = SolveStatus::timeout;
+  s.reason = "the time limit was reached while the exact timed judge checked the plan: no path is reported, as it "
+             "is not proven valid";
+  s.timed_path.clear();
+  s.path.clear();
+  s.arrival_time.reset();
+  s.validation.reset();
+  return s;
+}
+
 void refuse_untimed(const World& world) {
   if (world.has_motion())
     throw InputError("the world has moving obstacles: a path there needs its times (x y t, from t = 0; in WKT "
@@ -163,7 +175,8 @@ void plan_and_judge_timed(const World& world, const Query& query, const Planner&
   for (const TimedPoint& q : s.timed_path)
     if (!acceptable_time(q.t)) throw std::domain_error("a planned time, " + shortest_text(q.t) + ", is beyond 1e300");
   s.arrival_time = arrival_time(s.timed_path);
-  s.validation = validate_timed_path(timed_truth(world, query), s.timed_path);
+  // the judge within the limit as well: among long motions it can take longer than the planning
+  s.validation = validate_timed_path_until(timed_truth(world, query), s.timed_path, problem.stop_rule());
 }
 
 // On a world with moving obstacles: a planner that takes them plans a timed path, judged by the
@@ -179,14 +192,18 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     return refused(s, SolveStatus::bad_input, "start: at t = 0 closer than the robot radius to " + world.describe_moving(*i));
   problem.moving = &world.moving_obstacles();
   problem.robot_speed = world.options().robot_speed;
+  // the static optimum, within the limit too (it stands for the lower bound: none when stopped)
   PlanProblem statics = problem;
-  statics.deadline.reset();
   statics.moving = nullptr;
   PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), statics, truth(world, query));
   if (best.status == PlanStatus::ok) {
     // a timed plan's headline is its arrival against this bound; the length gap only when asked
     if (options.compare_optimal) take_optimum(s, best);
     s.static_lower_bound = (best.route_length ? best.route_length->lower : path_length(best.path)) / problem.robot_speed;
+    // (when a passage exactly 2r wide may be near, the route is not proven the shortest: pso may
+    // not take a guide that arrives by its time for optimal)
+    const double upper = best.route_length ? best.route_length->upper : path_length(best.path);
+    if (!best.optimum_unproven) problem.static_time_upper = upper / problem.robot_speed;
   }
   try {  // a number the timed code cannot take (finite_guard.h: never expected) is a bug, not a signal
     plan_and_judge_timed(world, query, planner, problem, s);
@@ -194,6 +211,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     return refused(s, SolveStatus::internal_error, e.what());
   }
   if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
+  if (!s.validation) return unjudged(std::move(s));  // the limit struck while the judge ran
   if (options.curves)
     s.curve_note = "a timed path among moving obstacles has no curve";  // (Python has said so since issue 24)
   if (!s.validation->valid && s.status == SolveStatus::ok)
@@ -247,6 +265,9 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   PlanProblem problem{query.start, query.goal, &world.cspace()};
   problem.trace = options.swarm_trace;
   planner->prepare(world.cspace());  // the world's one-time graphs: outside the time limit
+  // sipp's waiting places (sipp's own and pso's guide) are read off the grown obstacles' union:
+  // a world's one-time set-up too, made once here rather than inside the first query's limit
+  if (world.has_motion()) world.cspace().exact_union();
   if (options.time_limit_ms)
     problem.deadline = std::chrono::steady_clock::now() +
                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
