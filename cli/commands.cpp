@@ -322,9 +322,11 @@ Outputs plan_outputs(const PlanRun& r) {
   if (!o.convergence_svg.empty()) add_convergence(r, out);
   if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) add_swarm(r, out);
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
-  if (!o.cspace_wkt.empty())
+  if (!o.cspace_wkt.empty()) {
     out.add(o.cspace_wkt, cs.options().cspace == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
                                                                   : format_multipolygon(cs.exact_union()));
+    if (cs.options().cspace == CSpaceModel::disk) warn_figure("--cspace-wkt", o.cspace_wkt, cs.disk_union_warnings());
+  }
   if (!o.kgon_cspace_wkt.empty()) out.add(o.kgon_cspace_wkt, format_multipolygon(cs.exact_union()));
   if (!o.svg.empty()) add_path_figure(r, out);
   add_plan_motion_figures(r, out);

@@ -4,6 +4,7 @@ file(MAKE_DIRECTORY ${PSOPLAN_TEST_TMP})
 add_executable(psoplan_tests
   tests_main.cpp
   test_cspace.cpp
+  test_large_pieces.cpp
   test_predicates.cpp
   test_validator.cpp
   test_judge_index.cpp
@@ -45,7 +46,7 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
         scenario_kinds output_collisions usage_errors report_fields validate_detail batch_inputs batch_output
         batch_settings gis_input readme_examples cspace_curves paper_reference prepared_world figure_flags
         batch_obstacles_flag validate_endpoints_from_path validate_crossing cli_messages moving_validate moving_plan moving_plan_refused
-        moving_figures)
+        moving_figures cspace_long_edges huge_convex_polygon)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})

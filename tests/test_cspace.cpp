@@ -693,3 +693,66 @@ TEST_CASE("a robot radius whose square underflows is still decided exactly", "[c
     REQUIRE(validate_path({&obs, r, std::nullopt, path.front(), path.back()}, path).valid == valid);
   }
 }
+
+namespace {
+// The true disk's C-space of one convex polygon has the area A + perimeter r + pi r^2; the
+// drawn one contains it and lies outside it by at most about kDiskOffsetEps (length + r) along
+// each slanted edge.
+void require_tight_offset(const Ring& ring, double r) {
+  const std::vector<Obstacle> obs{polygon_obstacle(ring)};
+  ConfigurationSpace cs = make(obs, r);
+  const std::vector<CurvePolygon>& u = cs.disk_union();
+  REQUIRE(cs.disk_union_warnings().empty());
+  REQUIRE(u.size() == 1);
+  require_well_formed(u);
+  double area = 0, perimeter = 0, slack = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point s = ring[i], e = ring[(i + 1) % ring.size()];
+    area += (s.x * e.y - e.x * s.y) / 2;
+    const double length = std::hypot(e.x - s.x, e.y - s.y);
+    perimeter += length, slack += 4e-10 * (length + r) * length;
+  }
+  const double expected = area + perimeter * r + kPi * r * r;
+  REQUIRE(curve_area(u) >= expected * (1 - 1e-12));
+  REQUIRE(curve_area(u) <= expected * (1 + 1e-12) + slack);
+  for (Point p : boundary_samples(u)) REQUIRE(obstacle_distance(obs, p) >= r * (1 - 1e-9));
+}
+}  // namespace
+
+TEST_CASE("disk C-space of slanted edges beyond CGAL's square-root window is the tight offset, computed scaled",
+          "[cspace][disk]") {
+  // An edge longer than 21,475 sent CGAL's approximated_offset_2 into rational Newton steps
+  // from 2^30 (114 s for this triangle); the polygon is now offset divided by a power of two.
+  require_tight_offset({{0, 0}, {100000, 0}, {0, 1}}, 0.2);
+  require_tight_offset({{0, 0}, {60000, 1000}, {30000, 50000}}, 0.2);
+  // edges below 2^-27 are scaled up (as far as the window allows: CGAL's tangent points are
+  // placed to an absolute precision, so a tiny polygon offset as it is came out 0.1 % too large)
+  require_tight_offset({{0, 0}, {3, 1}, {1, 3}}, 1);
+  require_tight_offset({{0, 0}, {3e-9, 1e-9}, {1e-9, 3e-9}}, 1e-9);
+}
+
+TEST_CASE("disk C-space of a polygon whose edges span more than 2^41 is its 64-gon growth, with a warning",
+          "[cspace][disk]") {
+  // edges of 1e4 and 2.2e-9: no power of two brings both into CGAL's window
+  const std::vector<Obstacle> obs{polygon_obstacle({{0, 0}, {1e4, 1}, {1e-9, 2e-9}}),
+                                  polygon_obstacle({{20, 20}, {21, 20}, {21, 21}})};
+  const double r = 0.2;
+  ConfigurationSpace cs = make(obs, r);
+  const std::vector<CurvePolygon>& u = cs.disk_union();
+  REQUIRE(cs.disk_union_warnings().size() == 1);
+  REQUIRE(cs.disk_union_warnings()[0].rfind("obstacle 0: ", 0) == 0);
+  REQUIRE(cs.disk_union_warnings()[0].find("64-gon") != std::string::npos);
+  require_well_formed(u);
+  REQUIRE(u.size() == 2);
+  // it contains the true C-space and reaches no farther than the 64-gon: r / cos(pi / 64)
+  for (Point p : boundary_samples(u)) {
+    REQUIRE(obstacle_distance(obs, p) >= r * (1 - 1e-9));
+    REQUIRE(obstacle_distance(obs, p) <= r / std::cos(kPi / 64) * (1 + 1e-9));
+  }
+  // the mutated data/env1 of issue 32 (a coordinate of 2^53 + 1): answers, with the warning
+  const std::vector<Obstacle> far{polygon_obstacle({{0.1, 1.5}, {9007199254740993.0, 1.4}, {1.8, 2.6}, {0.2, 2.7}}),
+                                  polygon_obstacle({{0.6, 3.7}, {2.9, 3.9}, {1.7, 5.3}})};
+  ConfigurationSpace mutated = make(far, 0.2);
+  REQUIRE(mutated.disk_union().size() == 2);
+  REQUIRE(mutated.disk_union_warnings().size() == 1);
+}

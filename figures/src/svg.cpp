@@ -469,6 +469,11 @@ std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries
   if (!ticks_fit) notes.push_back("the x axis's tick labels overlap even at 6 pt: the plot is only " + num(c.width()) + " px wide");
   if (c.width() < 40 || c.height() < 40)
     notes.push_back("the plot is only " + num(c.width()) + " x " + num(c.height()) + " px in a " + size + " figure");
+  // a C-space drawn otherwise than by the true disk (disk_union_warnings): said in the figure too
+  const std::vector<std::string> drawn_otherwise =
+      f.cspace && f.cspace->options().cspace == CSpaceModel::disk ? f.cspace->disk_union_warnings()
+                                                                  : std::vector<std::string>();
+  for (const std::string& w : drawn_otherwise) notes.push_back("the C-space: " + w);
   if (warnings) warnings->insert(warnings->end(), notes.begin(), notes.end());
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -495,6 +500,9 @@ std::string render_page(const Figure& f, const std::vector<LegendEntry>& entries
     draw_legend(o, entries, placed, l.legend.font, palette);
   }
   if (over) over(o, c);
+  for (std::size_t i = 0; i < drawn_otherwise.size(); ++i)
+    o << "<text x=\"" << num(c.left() + 4) << "\" y=\"" << num(c.top() + 12 + 11 * i) << "\" font-family=\""
+      << kFontFamily << "\" font-size=\"9\" fill=\"#d00000\">C-space: " << escape(drawn_otherwise[i]) << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }

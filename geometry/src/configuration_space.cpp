@@ -82,6 +82,12 @@ std::optional<Box> shrink_exactly(const Box& b, double r) {
   return left && right;
 }
 
+// Does segment ab (a == b: a point) meet the open box? Exact comparisons.
+inline bool meets_open_box(const Box& box, Point a, Point b) {
+  return !(std::max(a.x, b.x) <= box.xmin || std::min(a.x, b.x) >= box.xmax || std::max(a.y, b.y) <= box.ymin ||
+           std::min(a.y, b.y) >= box.ymax);
+}
+
 // Point robot: a seam's relative interior is inside its obstacle.
 bool on_seam_interior(const detail::Seam& s, Point p) {
   if (orient(s.a, s.b, p) != 0 || p == s.a || p == s.b) return false;
@@ -152,6 +158,9 @@ struct ConfigurationSpace::Impl {
   std::vector<Obstacle> obstacles;
   CSpaceOptions options;
   std::vector<ConvexCell> cells;
+  // The edge grids of the cells whose pieces have many vertices (index: the cell's; empty when
+  // no piece has): the disk's tests on them look at the edges near the segment only.
+  std::vector<std::unique_ptr<detail::PieceEdges>> piece_edges;
   std::vector<detail::Seam> seams;
   std::vector<Point> kgon;
   std::optional<Box> free_box;
@@ -173,10 +182,20 @@ struct ConfigurationSpace::Impl {
   // Does cell c block ab (a == b: a point)? The k-gon cell first: outside it is free. Inside
   // it, model disk asks the exact distance to the cell's own piece (a polygon's k-gon cells are
   // exact for r = 0; a circle's never are).
+  const detail::PieceEdges* edges_of(const ConvexCell& c) const {
+    return piece_edges.empty() ? nullptr : piece_edges[&c - cells.data()].get();
+  }
+
   [[gnu::always_inline]] bool blocks(const ConvexCell& c, Point a, Point b) const {
+    const double r = options.robot_radius;
+    // A piece of many vertices: its k-gon cell's test costs as much as the piece's, so the
+    // indexed piece test decides alone after the box. The same answer: a segment nearer than r
+    // to the piece meets the open cell, which contains the piece grown by the open disk.
+    if (!piece_edges.empty() && options.cspace == CSpaceModel::disk && r > 0)
+      if (const detail::PieceEdges* edges = piece_edges[&c - cells.data()].get())
+        return meets_open_box(c.box, a, b) && !detail::segment_clears_piece(*edges, r, a, b);
     if (!(a == b ? inside_open(c, a) : meets_interior(c, a, b))) return false;
     if (options.cspace == CSpaceModel::kgon) return true;
-    const double r = options.robot_radius;
     if (c.piece.empty()) return !detail::segment_clears_circle(obstacles[c.obstacle].circle, r, a, b);
     return r == 0 || !detail::segment_clears_piece(c.piece, r, a, b);
   }
@@ -235,7 +254,7 @@ struct ConfigurationSpace::Impl {
   mutable std::vector<ConfigurationSpace::Corner> corners;
   mutable std::unique_ptr<CornerGraph> graph;
   mutable std::vector<Polygon> exact_union;
-  mutable std::vector<CurvePolygon> disk_union;
+  mutable detail::DiskCSpaceUnion disk_union;
 };
 
 const char* to_string(CSpaceModel model) { return model == CSpaceModel::disk ? "disk" : "kgon"; }
@@ -366,6 +385,11 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, c
                               : detail::build_cells(obstacles, options.robot_radius, options.disk_sides, options.inscribed);
   impl_->cells = std::move(set.cells);
   impl_->seams = std::move(set.seams);
+  for (std::size_t i = 0; i < impl_->cells.size(); ++i)
+    if (impl_->cells[i].piece.size() >= detail::kIndexedPieceVertices) {
+      impl_->piece_edges.resize(impl_->cells.size());
+      impl_->piece_edges[i] = std::make_unique<detail::PieceEdges>(impl_->cells[i].piece);
+    }
   if (options.bounds) {
     impl_->free_box = shrink_exactly(*options.bounds, options.robot_radius);
     impl_->bounds_empty = !impl_->free_box;
@@ -420,7 +444,9 @@ bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* 
   if (bounds_empty) return false;
   if (free_box && !(inside_closed(*free_box, a) && inside_closed(*free_box, b)))
     return false;
-  auto blocked_by = [&](const ConvexCell& c) { return !(round && round->owns(c.obstacle, c.piece)) && blocks(c, a, b); };
+  auto blocked_by = [&](const ConvexCell& c) {
+    return !(round && round->owns(c.obstacle, c.piece, edges_of(c))) && blocks(c, a, b);
+  };
   // one blocking cell decides, whichever it is: the recent ones first, then the index
   if (recent)
     for (std::size_t k = 0; k < recent->size(); ++k)
@@ -517,7 +543,9 @@ const TangentGraph& CSpaceGraphs::tangent_graph(const ConfigurationSpace& cs, bo
     std::vector<std::vector<ConvexPiece>> pieces(impl_->obstacles.size());
     for (const ConvexCell& cell : impl_->cells)
       if (!cell.piece.empty()) {
-        ConvexPiece p{&cell.piece, {INFINITY, INFINITY, -INFINITY, -INFINITY}};
+        const std::size_t i = &cell - impl_->cells.data();
+        const detail::PieceEdges* edges = impl_->piece_edges.empty() ? nullptr : impl_->piece_edges[i].get();
+        ConvexPiece p{&cell.piece, {INFINITY, INFINITY, -INFINITY, -INFINITY}, edges};
         for (Point q : cell.piece) extend(p.box, q);
         pieces[cell.obstacle].push_back(p);
       }
@@ -593,7 +621,12 @@ const std::vector<CurvePolygon>& ConfigurationSpace::disk_union() const {
   std::call_once(impl_->disk_once, [this] {
     impl_->disk_union = detail::disk_cspace_union(impl_->obstacles, impl_->options.robot_radius);
   });
-  return impl_->disk_union;
+  return impl_->disk_union.polygons;
+}
+
+const std::vector<std::string>& ConfigurationSpace::disk_union_warnings() const {
+  disk_union();
+  return impl_->disk_union.warnings;
 }
 
 }  // namespace psoplan

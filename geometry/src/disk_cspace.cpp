@@ -7,11 +7,19 @@
 #include <CGAL/Gps_circle_segment_traits_2.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/approximated_offset_2.h>
+#include <CGAL/convex_hull_2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <list>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
+
+#include "disk_polygon.h"
 
 namespace psoplan::detail {
 namespace {
@@ -28,6 +36,10 @@ using LPolygon = CGAL::Polygon_2<Kernel>;
 using LPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
 
 constexpr double kPi = 3.14159265358979323846;
+// The k-gon of a polygon beyond the offset's reach, and how far it reaches past the disk:
+// 1/cos(pi/64) - 1 = 0.12 %.
+constexpr int kFallbackSides = 64;
+constexpr double kFallbackReachPercent = 0.13;
 
 // ---- building -------------------------------------------------------------------------------
 
@@ -83,14 +95,145 @@ CPolygon circle_ring(Point c, const FT& rho) {
   return p;
 }
 
-std::list<CPolygonWithHoles> grown_obstacles(const std::vector<Obstacle>& obstacles, double r) {
+// ---- the offset's reach ----------------------------------------------------------------------
+
+// CGAL 5.5's approximated_offset_2 starts its square root of a slanted edge's squared length d^2
+// from round(d / sqrt(eps)) in an int: beyond d = 2^31 sqrt(eps) (21,475 for eps = 1e-10) the
+// cast overflows and the start becomes 2^30, from where its rational Newton steps halve their
+// way down, each one doubling the numbers' bits (an edge of 100,000 took 114 s). Below about
+// 3e-10 the start is 1 / 2^30, as far the other way. Inside [2^-27, 2^14] the start is right to
+// a part in 24 at worst and two to four steps end it. So a polygon is offset scaled by a power of
+// two that brings its slanted edges into that window (exactly: rationals), and scaled back.
+constexpr int kLongestEdgeLog2 = 14, kShortestEdgeLog2 = -27;
+
+struct EdgeSpan {
+  double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+};
+
+// The slanted edges' lengths (CGAL's axis-parallel edges take no square root), in doubles.
+EdgeSpan slanted_span(const Polygon& p) {
+  EdgeSpan span;
+  auto ring = [&](const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Point a = r[i], b = r[(i + 1) % r.size()];
+      if (a.x == b.x || a.y == b.y) continue;
+      const double d = std::hypot(b.x - a.x, b.y - a.y);
+      span.shortest = std::min(span.shortest, d), span.longest = std::max(span.longest, d);
+    }
+  };
+  ring(p.outer);
+  for (const Ring& h : p.holes) ring(h);
+  return span;
+}
+
+// The power of two k that brings the span into the window when divided by 2^k; none when no
+// power does (or a length is not finite).
+std::optional<int> offset_scale_log2(const EdgeSpan& span) {
+  if (span.longest == 0) return 0;  // no slanted edge
+  if (!std::isfinite(span.longest)) return std::nullopt;
+  if (span.longest <= std::ldexp(1.0, kLongestEdgeLog2) && span.shortest >= std::ldexp(1.0, kShortestEdgeLog2))
+    return 0;  // as it is
+  // longest / 2^k < 2^14; a polygon scaled up goes as far as that too: CGAL places its tangent
+  // points to an absolute precision (a triangle of edges 3e-9 came out 0.1 % too large)
+  const int k = std::ilogb(span.longest) + 1 - kLongestEdgeLog2;
+  if (std::abs(k) > 1000) return std::nullopt;  // (2^k and 2^-k are doubles)
+  if (std::ldexp(span.longest, -k) > std::ldexp(1.0, kLongestEdgeLog2) ||
+      std::ldexp(span.shortest, -k) < std::ldexp(1.0, kShortestEdgeLog2))
+    return std::nullopt;
+  return k;
+}
+
+FT power_of_two(int k) { return FT(std::ldexp(1.0, k)); }  // |k| <= 1000: exact
+
+LPolygon scaled(const LPolygon& p, const FT& s) {
+  LPolygon out;
+  for (auto v = p.vertices_begin(); v != p.vertices_end(); ++v) out.push_back(Kernel::Point_2(v->x() * s, v->y() * s));
+  return out;
+}
+
+CoordNT scaled(const CoordNT& v, const FT& s) {
+  if (!v.is_extended()) return CoordNT(v.a0() * s);
+  return CoordNT(v.a0() * s, v.a1() * s, v.root());
+}
+
+TPoint scaled(const TPoint& p, const FT& s) { return TPoint(scaled(p.x(), s), scaled(p.y(), s)); }
+
+// A curve of the scaled plane in the plane itself (every point times s > 0).
+XCurve scaled(const XCurve& c, const FT& s) {
+  if (c.is_circular()) {
+    const Kernel::Circle_2& circle = c.supporting_circle();
+    const Kernel::Circle_2 big(Kernel::Point_2(circle.center().x() * s, circle.center().y() * s),
+                               circle.squared_radius() * s * s);
+    return XCurve(big, scaled(c.source(), s), scaled(c.target(), s), c.orientation());
+  }
+  const Kernel::Line_2& l = c.supporting_line();
+  return XCurve(Kernel::Line_2(l.a(), l.b(), l.c() * s), scaled(c.source(), s), scaled(c.target(), s));
+}
+
+CPolygon scaled(const CPolygon& p, const FT& s) {
+  CPolygon out;
+  for (auto c = p.curves_begin(); c != p.curves_end(); ++c) out.push_back(scaled(*c, s));
+  return out;
+}
+
+// approximated_offset_2 of the polygon, computed on it divided by 2^k (see kLongestEdgeLog2).
+CPolygonWithHoles offset_in_window(const LPolygonWithHoles& pwh, const FT& r, int k) {
+  if (k == 0) return CGAL::approximated_offset_2(pwh, r, kDiskOffsetEps);
+  const FT down = power_of_two(-k), up = power_of_two(k);
+  LPolygonWithHoles small(scaled(pwh.outer_boundary(), down));
+  for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) small.add_hole(scaled(*h, down));
+  const CPolygonWithHoles grown = CGAL::approximated_offset_2(small, r * down, kDiskOffsetEps);
+  std::vector<CPolygon> holes;
+  for (auto h = grown.holes_begin(); h != grown.holes_end(); ++h) holes.push_back(scaled(*h, up));
+  return CPolygonWithHoles(scaled(grown.outer_boundary(), up), holes.begin(), holes.end());
+}
+
+// Beyond the window: the polygon joined with, for each edge, the convex hull of its two ends
+// grown by the certified k-gon (disk_polygon: it contains the disk). It contains the true
+// C-space of the polygon, reaches at most r (1/cos(pi/k) - 1) beyond it, and its exact vertices
+// are sums of doubles (bounded bits).
+void push_kgon_grown(const Polygon& p, double r, std::list<CPolygonWithHoles>& out) {
+  std::vector<CPolygon> holes;
+  for (const Ring& h : p.holes) holes.push_back(segment_ring(h));
+  out.emplace_back(segment_ring(p.outer), holes.begin(), holes.end());
+  const std::vector<Point> kgon = disk_polygon(r, 0, kFallbackSides);
+  auto edges = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      std::vector<Kernel::Point_2> sums, hull;
+      for (Point v : {ring[i], ring[(i + 1) % ring.size()]})
+        for (Point q : kgon) sums.emplace_back(FT(v.x) + FT(q.x), FT(v.y) + FT(q.y));
+      CGAL::convex_hull_2(sums.begin(), sums.end(), std::back_inserter(hull));
+      CPolygon piece;
+      for (std::size_t j = 0; j < hull.size(); ++j) piece.push_back(XCurve(hull[j], hull[(j + 1) % hull.size()]));
+      out.emplace_back(piece);
+    }
+  };
+  edges(p.outer);
+  for (const Ring& h : p.holes) edges(h);
+}
+
+std::string kgon_warning(std::size_t obstacle, const EdgeSpan& span) {
+  std::ostringstream w;
+  w.precision(3);
+  w << "obstacle " << obstacle << ": its slanted edges are " << span.shortest << " to " << span.longest
+    << " long, more than 2^" << (kLongestEdgeLog2 - kShortestEdgeLog2)
+    << " apart, beyond the reach of the curve offset (no scale brings both into CGAL's window): drawn grown by the "
+    << kFallbackSides << "-gon that contains the disk (up to " << kFallbackReachPercent
+    << " % of r farther out), not by the disk";
+  return w.str();
+}
+
+std::list<CPolygonWithHoles> grown_obstacles(const std::vector<Obstacle>& obstacles, double r,
+                                             std::vector<std::string>& warnings) {
   const FT fr(r);
   std::list<CPolygonWithHoles> grown;
-  for (const Obstacle& o : obstacles) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
     if (o.kind == Obstacle::Kind::circle) {
       grown.emplace_back(circle_ring(o.circle.center, FT(o.circle.radius) + fr));
       continue;
     }
+    bool warned = false;
     for (const Polygon& p : o.polygons) {
       if (r == 0) {
         std::vector<CPolygon> holes;
@@ -100,7 +243,15 @@ std::list<CPolygonWithHoles> grown_obstacles(const std::vector<Obstacle>& obstac
       }
       LPolygonWithHoles pwh(linear_ring(p.outer));
       for (const Ring& h : p.holes) pwh.add_hole(linear_ring(h));
-      grown.push_back(CGAL::approximated_offset_2(pwh, fr, kDiskOffsetEps));
+      Polygon clean{without_collinear(p.outer), {}};
+      for (const Ring& h : p.holes) clean.holes.push_back(without_collinear(h));
+      const EdgeSpan span = slanted_span(clean);
+      if (const std::optional<int> k = offset_scale_log2(span)) {
+        grown.push_back(offset_in_window(pwh, fr, *k));
+        continue;
+      }
+      push_kgon_grown(clean, r, grown);
+      if (!warned) warnings.push_back(kgon_warning(i, span)), warned = true;
     }
   }
   return grown;
@@ -295,10 +446,11 @@ CurvedPath convert_ring(const CPolygon& ring) {
 
 }  // namespace
 
-std::vector<CurvePolygon> disk_cspace_union(const std::vector<Obstacle>& obstacles, double robot_radius) {
+DiskCSpaceUnion disk_cspace_union(const std::vector<Obstacle>& obstacles, double robot_radius) {
   if (!(robot_radius >= 0) || !std::isfinite(robot_radius))
     throw std::invalid_argument("robot radius must be finite and >= 0");
-  std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius);
+  DiskCSpaceUnion result;
+  std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius, result.warnings);
   CSet set;
   set.join(grown.begin(), grown.end());
   // A cheap guard against a construction that lost an obstacle (as the collinear vertices
@@ -310,7 +462,7 @@ std::vector<CurvePolygon> disk_cspace_union(const std::vector<Obstacle>& obstacl
   }
   std::list<CPolygonWithHoles> parts;
   set.polygons_with_holes(std::back_inserter(parts));
-  std::vector<CurvePolygon> out;
+  std::vector<CurvePolygon>& out = result.polygons;
   for (const CPolygonWithHoles& pwh : parts) {
     CurvePolygon p;
     p.outer = convert_ring(pwh.outer_boundary());
@@ -321,7 +473,7 @@ std::vector<CurvePolygon> disk_cspace_union(const std::vector<Obstacle>& obstacl
     }
     out.push_back(std::move(p));
   }
-  return out;
+  return result;
 }
 
 }  // namespace psoplan::detail

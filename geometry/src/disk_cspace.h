@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
@@ -17,6 +18,12 @@ inline constexpr double kDiskOffsetEps = 1e-10;
 // smaller); r = 0 gives the obstacles themselves. Boundaries converted to curve rings (see
 // CurvePolygon): consecutive arcs on one circle merged, arcs of more than 180 degrees split in
 // two, coordinates rounded to double.
-std::vector<CurvePolygon> disk_cspace_union(const std::vector<Obstacle>& obstacles, double robot_radius);
+// A polygon whose slanted edges' lengths span more than 2^41 (where CGAL's offset would not end)
+// is grown by a certified 64-gon instead, with a warning naming it.
+struct DiskCSpaceUnion {
+  std::vector<CurvePolygon> polygons;
+  std::vector<std::string> warnings;  // what was drawn otherwise, one line each
+};
+DiskCSpaceUnion disk_cspace_union(const std::vector<Obstacle>& obstacles, double robot_radius);
 
 }  // namespace psoplan::detail

@@ -1242,6 +1242,74 @@ bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Po
   return true;
 }
 
+PieceEdges::PieceEdges(const std::vector<Point>& vertices) : piece(&vertices) {
+  std::vector<Box> boxes;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point c = vertices[i], d = vertices[(i + 1) % n];
+    boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
+  }
+  grid = BoxGrid(boxes);
+}
+
+bool has_vertex(const PieceEdges& edges, Point p) {
+  bool found = false;
+  edges.grid.query(Box{p.x, p.y, p.x, p.y}, [&](std::uint32_t i) { found = found || (*edges.piece)[i] == p; });
+  return found;
+}
+
+bool strictly_inside_convex(const std::vector<Point>& v, Point p) {
+  const std::size_t n = v.size();
+  // inside the fan's outer edges, then the wedge (v0, v_i, v_i+1) by bisection: orientation
+  // (v0, v_i, p) > 0 holds for a prefix of i = 1 .. n-1 (the vertices turn round v0 in order)
+  if (orientation(v[0], v[1], p) <= 0 || orientation(v[n - 1], v[0], p) <= 0) return false;
+  std::size_t lo = 1, hi = n - 1;  // orientation(v0, v_lo, p) > 0 >= orientation(v0, v_hi, p)
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (orientation(v[0], v[mid], p) > 0 ? lo : hi) = mid;
+  }
+  return orientation(v[lo], v[hi], p) > 0;
+}
+
+bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b) {
+  const std::vector<Point>& piece = *edges.piece;
+  const std::size_t n = piece.size();
+  if (!(r > 0) || n < 3) return segment_clears_piece(piece, r, a, b);  // inside needs distance > 0
+  // the segment's box grown by at least r, each side rounded outward: an edge whose box misses
+  // it is farther than r on one axis
+  const double reach = r * (1 + 0x1p-40), inf = std::numeric_limits<double>::infinity();
+  const Box near{std::nextafter(std::min(a.x, b.x) - reach, -inf), std::nextafter(std::min(a.y, b.y) - reach, -inf),
+                 std::nextafter(std::max(a.x, b.x) + reach, inf), std::nextafter(std::max(a.y, b.y) + reach, inf)};
+  thread_local std::vector<std::uint32_t> hits;
+  hits.clear();
+  edges.grid.query(near, [&](std::uint32_t i) { hits.push_back(i); });
+  auto edge = [&](std::uint32_t i) { return std::pair{piece[i], piece[(i + 1) % n]}; };
+  for (std::uint32_t i : hits)
+    if (const auto [c, d] = edge(i); segments_meet(a, b, c, d)) return false;
+  // as the plain loop: the double filter, then intervals, then rationals, on the near edges
+  enum { clear, blocked, undecided } verdict = clear;
+  if (!hits.empty()) {
+    using IU = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const IU rr = IU(r) * IU(r);
+    for (std::size_t k = 0; k < hits.size() && verdict != blocked; ++k) {
+      const auto [c, d] = edge(hits[k]);
+      if (segment_lower_fast(a, b, c, d) >= rr.sup()) continue;
+      const DistanceBounds e = segment_bounds<IU>(a, b, c, d);
+      if (e.lower >= rr.sup()) continue;
+      verdict = e.upper < rr.inf() ? blocked : undecided;
+    }
+  }
+  if (verdict == blocked) return false;
+  if (verdict == undecided) {
+    const Q required = Q(r) * Q(r);
+    for (std::uint32_t i : hits)
+      if (const auto [c, d] = edge(i); squared_distance_apart(a, b, c, d) < required) return false;
+  }
+  // every edge at distance >= r > 0: ab is wholly inside or wholly outside
+  return !strictly_inside_convex(piece, a);
+}
+
 bool segment_clears_circle(const Circle& circle, double r, Point a, Point b) {
   DistanceBounds e;
   double lower, upper;

@@ -244,6 +244,12 @@ std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, doub
 
 namespace {
 
+// Is the point v at distance >= reach from the piece? Through its edge grid when it has one.
+bool clears(const ConvexPiece& piece, double reach, Point v) {
+  return piece.edges ? detail::segment_clears_piece(*piece.edges, reach, v, v)
+                     : detail::segment_clears_piece(*piece.vertices, reach, v, v);
+}
+
 // The certificate of DiskCircle::isolated, decided exactly piece by piece (a box first).
 // A convex piece with the vertex among its own is skipped: its angle there is at most the
 // obstacle's, so its normal cone holds the circle's, and from a point in that cone its nearest
@@ -277,8 +283,8 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
       return;
     }
     for (const ConvexPiece& piece : pieces[j]) {
-      if (far(piece.box) || c.owns(j, *piece.vertices)) continue;
-      if (!detail::segment_clears_piece(*piece.vertices, reach, v, v)) return void(clear = false);
+      if (far(piece.box) || c.owns(j, *piece.vertices, piece.edges)) continue;
+      if (!clears(piece, reach, v)) return void(clear = false);
     }
   });
   return clear;
@@ -313,8 +319,8 @@ bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, con
       return;
     }
     for (const ConvexPiece& piece : pieces[j]) {
-      if (far(piece.box) || c.owns(j, *piece.vertices)) continue;
-      if (in_window([&](double reach) { return detail::segment_clears_piece(*piece.vertices, reach, v, v); }))
+      if (far(piece.box) || c.owns(j, *piece.vertices, piece.edges)) continue;
+      if (in_window([&](double reach) { return clears(piece, reach, v); }))
         return void(near = true);
     }
   });

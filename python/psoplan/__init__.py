@@ -648,8 +648,12 @@ class World:
     def cspace_wkt(self) -> str:
         """The C-space this world decides with, as `psoplan plan --cspace-wkt` writes it: with
         cspace "disk" the obstacles grown by the true disk as WKT MULTISURFACE of CURVEPOLYGONs
-        (arcs exact, straight pieces outward within ~1e-10), with "kgon" kgon_cspace_wkt()."""
-        return self._world.cspace_wkt()
+        (arcs exact, straight pieces outward within ~1e-10), with "kgon" kgon_cspace_wkt().
+        An obstacle grown otherwise (a polygon whose edges' lengths span more than 2^41, grown
+        by a 64-gon: see docs/exactness.md) gives an InputWarning naming it."""
+        text, drawn_otherwise = self._world.cspace_wkt()
+        _warn(drawn_otherwise)
+        return text
 
     def kgon_cspace_wkt(self) -> str:
         """The C-space of the K-gon that contains the disk (disk_sides) as a WKT MULTIPOLYGON (CGAL

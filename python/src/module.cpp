@@ -515,11 +515,13 @@ PYBIND11_MODULE(_psoplan, m) {
         return w.options().robot_speed;
       })
       // as `psoplan plan --cspace-wkt` / `--kgon-cspace-wkt` write them
+      // (the text, and what was drawn otherwise than by the disk: Python warns with it)
       .def("cspace_wkt", [](const World& w) {
         py::gil_scoped_release free;
         const ConfigurationSpace& cs = w.cspace();
-        return cs.options().cspace == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
-                                                       : format_multipolygon(cs.exact_union());
+        if (cs.options().cspace != CSpaceModel::disk)
+          return std::make_pair(format_multipolygon(cs.exact_union()), std::vector<std::string>());
+        return std::make_pair(format_curve_polygons(cs.disk_union()), cs.disk_union_warnings());
       })
       .def("kgon_cspace_wkt", [](const World& w) {
         py::gil_scoped_release free;

@@ -1066,6 +1066,38 @@ help)
   grep -q -- "--cspace-wkt" out.txt || fail "plan --help lacks --cspace-wkt"
   expect_exit 2 "$PSOPLAN"
   ;;
+cspace_long_edges)
+  # issue 32: the true disk's C-space of a long thin polygon (an edge of 100,000: CGAL's offset
+  # ran 114 s), drawn and written as fast as the plan; a polygon beyond the offset's reach (a
+  # coordinate 2^53 + 1 in data/env1, edges 1.2 to 9e15 long) grown by the 64-gon, said in the
+  # figure and on stderr. A hang fails under timeout.
+  printf 'POLYGON((0 0, 100000 0, 0 1, 0 0))\n' >thin.wkt
+  expect_exit 0 timeout 60 "$PSOPLAN" render thin.wkt --radius 0.2 --svg thin.svg
+  grep -q 'C-space' err.txt && fail "a C-space warning on the thin triangle"
+  expect_exit 0 timeout 60 "$PSOPLAN" plan thin.wkt --start=-1,-1 --goal=-1,3 --radius 0.2 $FAST --cspace-wkt thin_c.wkt --svg thin_p.svg
+  grep -q '^MULTISURFACE(CURVEPOLYGON(COMPOUNDCURVE(' thin_c.wkt || fail "thin cspace wkt"
+  grep -q 'C-space' err.txt && fail "a C-space warning on the thin triangle (plan)"
+  sed 's/POLYGON((0.1 1.5, 1.7 1.4,/POLYGON((0.1 1.5, 9007199254740993 1.4,/' "$DATA/env1.json" >far.json
+  grep -q 9007199254740993 far.json || fail "the mutation did not apply"
+  expect_exit 0 timeout 60 "$PSOPLAN" render far.json --svg far.svg
+  grep -q 'warning: --svg far.svg: the C-space: obstacle 0: .*64-gon' err.txt || { cat err.txt >&2; fail "no C-space warning for --svg"; }
+  grep -q '>C-space: obstacle 0: .*64-gon' far.svg || fail "the figure does not say the C-space was drawn otherwise"
+  xmllint --noout far.svg || fail "far.svg is not well-formed XML"
+  expect_exit 0 timeout 60 "$PSOPLAN" plan far.json $FAST --cspace-wkt far_c.wkt
+  grep -q 'warning: --cspace-wkt far_c.wkt: obstacle 0: ' err.txt || { cat err.txt >&2; fail "no C-space warning for --cspace-wkt"; }
+  ;;
+huge_convex_polygon)
+  # issue 32: one convex polygon of many vertices is one convex piece; every segment test read
+  # all its edges (a 10,000-gon took 15.7 s, 100,000 > 300 s). A regular 30,000-gon of radius
+  # 1000 (its vertices' turns are 2e-5 high, far above rounding: convex): a hang fails here.
+  awk 'BEGIN { n = 30000; pi = atan2(0, -1); printf "POLYGON(("
+               for (i = 0; i <= n; i++) { k = i % n; printf "%s%.17g %.17g", (i ? ", " : ""), 1000 * cos(2 * pi * k / n), 1000 * sin(2 * pi * k / n) }
+               print "))" }' >gon.wkt
+  expect_exit 0 timeout 60 "$PSOPLAN" plan gon.wkt --start=-1500,0 --goal=1500,0 --radius 1 --json g.json --wkt g.wkt
+  grep -q '"valid": true' g.json || fail "the plan round the 30,000-gon is not valid"
+  grep -q '"cspace_cells": 1,' g.json || fail "the 30,000-gon is not one convex cell"
+  expect_exit 0 timeout 60 "$PSOPLAN" validate gon.wkt g.wkt --radius 1
+  ;;
 *) fail "unknown case" ;;
 esac
 echo "ok [$CASE]"

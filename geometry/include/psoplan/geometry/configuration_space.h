@@ -76,6 +76,10 @@ class ConfigurationSpace {
   // to double; an arc is given by its start, a point near its middle and its end, and turns at
   // most 180 degrees (see CurvePolygon). r = 0: the obstacles themselves.
   const std::vector<CurvePolygon>& disk_union() const;
+  // What disk_union() drew otherwise, one line each (computes it): an obstacle whose slanted
+  // edges' lengths span more than 2^41 (where CGAL's offset would not end) is grown by a
+  // certified 64-gon (0.13 % of r beyond the disk at most) instead of the disk. Empty normally.
+  const std::vector<std::string>& disk_union_warnings() const;
 
   // The C-space's convex vertices: every cell vertex outside every other cell, with its
   // neighbours in each cell it belongs to. Computed once, on first use (thread-safe).

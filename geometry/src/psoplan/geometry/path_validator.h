@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/primitives.h"
 #include "psoplan/geometry/validation.h"
 
@@ -64,6 +65,22 @@ namespace detail {
 // that planners and validate() agree. Is segment ab (a == b: a point) at distance >= r from the
 // closed convex polygon `piece` (counter-clockwise; r > 0)? From the circle grown by r?
 bool segment_clears_piece(const std::vector<Point>& piece, double r, Point a, Point b);
+// A convex piece of many edges (a polygon of a million vertices is one piece) with a grid of its
+// edges' boxes: segment_clears_piece then tests only the edges whose boxes come within r of the
+// segment's box (the others are farther than r), and whether the segment lies inside by a binary
+// search of exact orientations, instead of every edge for every test. The same answers.
+inline constexpr std::size_t kIndexedPieceVertices = 64;  // smaller pieces: the plain loop
+struct PieceEdges {
+  explicit PieceEdges(const std::vector<Point>& piece);
+  const std::vector<Point>* piece;  // (not owned)
+  BoxGrid grid;                     // item i: the edge from vertex i to vertex i + 1
+};
+bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b);
+// Is p one of the piece's vertices? From the edges whose boxes hold p.
+bool has_vertex(const PieceEdges& edges, Point p);
+// Is p strictly inside the closed convex polygon (counter-clockwise, >= 3 vertices, collinear
+// vertices allowed)? O(log n) exact orientations.
+bool strictly_inside_convex(const std::vector<Point>& polygon, Point p);
 bool segment_clears_circle(const Circle& circle, double r, Point a, Point b);
 // Certified bounds on the exact squared distance from p to segment cd (a point when c == d),
 // in plain doubles (any rounding mode); false for differences beyond 2^200, or cd shorter than

@@ -22,6 +22,10 @@
 #include "psoplan/geometry/primitives.h"
 
 namespace psoplan {
+namespace detail {
+struct PieceEdges;  // path_validator.h
+bool has_vertex(const PieceEdges& edges, Point p);
+}
 
 class RecentBlockers;  // cspace_graphs.h
 
@@ -47,9 +51,11 @@ struct DiskCircle {
   // Is this obstacle material the circle's own: its circle obstacle, or a convex piece (of
   // obstacle `of`) with the circle's vertex among its own? The isolation certificate and the
   // arc pieces' segment test both skip exactly this (see disk_circles, arc_piece_free).
-  bool owns(std::size_t of, const std::vector<Point>& piece) const {
+  // A piece of many vertices is asked through its edge grid (`edges`, if given).
+  bool owns(std::size_t of, const std::vector<Point>& piece, const detail::PieceEdges* edges = nullptr) const {
     if (of != obstacle) return false;
     if (full) return piece.empty();
+    if (edges) return detail::has_vertex(*edges, center);
     for (Point q : piece)
       if (q == center) return true;
     return false;
@@ -181,6 +187,7 @@ std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, doub
 struct ConvexPiece {
   const std::vector<Point>* vertices = nullptr;
   Box box;
+  const detail::PieceEdges* edges = nullptr;  // a piece of many vertices: its edge grid
 };
 
 // Circles for every convex vertex (radius r) and circle obstacle (R + r), grown by `inflation`,
