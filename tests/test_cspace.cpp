@@ -729,6 +729,14 @@ TEST_CASE("disk C-space of slanted edges beyond CGAL's square-root window is the
   // placed to an absolute precision, so a tiny polygon offset as it is came out 0.1 % too large)
   require_tight_offset({{0, 0}, {3, 1}, {1, 3}}, 1);
   require_tight_offset({{0, 0}, {3e-9, 1e-9}, {1e-9, 3e-9}}, 1e-9);
+  // a strictly convex polygon of many vertices is offset by its convolution cycle alone (no
+  // union of curve cycles): the same tight offset, with r far above the edges' lengths
+  for (int n : {64, 1000, 5000}) {
+    Ring gon;
+    for (int i = 0; i < n; ++i) gon.push_back({10 * std::cos(2 * kPi * i / n), 7 * std::sin(2 * kPi * i / n)});
+    require_tight_offset(gon, 1);
+    require_tight_offset(gon, 0.001);
+  }
 }
 
 TEST_CASE("disk C-space of a polygon whose edges span more than 2^41 is its 64-gon growth, with a warning",

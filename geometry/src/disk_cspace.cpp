@@ -176,13 +176,49 @@ CPolygon scaled(const CPolygon& p, const FT& s) {
   return out;
 }
 
+// A strictly convex polygon's offset is its convolution cycle itself (every turn left: the cycle
+// is simple), so it is taken as it is, without the union of curve cycles that
+// approximated_offset_2 computes: that arrangement met every arc with its ~2r / (edge length)
+// neighbours and took 5.9 s for a 10,000-gon of edges 0.6 at r = 1 (58 s for 100,000).
+using OffsetBase = CGAL::Approx_offset_base_2<Kernel, std::vector<Kernel::Point_2>>;
+class ConvexOffset : OffsetBase {
+  using Base = OffsetBase;
+
+ public:
+  ConvexOffset() : Base(kDiskOffsetEps) {}
+  CPolygon operator()(const LPolygon& p, const FT& r) const {
+    std::list<Base::Labeled_curve_2> cycle;
+    _offset_polygon(p, CGAL::COUNTERCLOCKWISE, r, 1, std::back_inserter(cycle));
+    CPolygon out;
+    for (const Base::Labeled_curve_2& c : cycle) out.push_back(XCurve(c));  // (the label dropped)
+    return out;
+  }
+};
+
+// Pieces of this many vertices or more that are strictly convex take ConvexOffset.
+constexpr std::size_t kConvexCycleVertices = 64;
+
+bool strictly_convex(const LPolygonWithHoles& pwh) {
+  const LPolygon& p = pwh.outer_boundary();
+  const std::size_t n = p.size();
+  if (pwh.number_of_holes() > 0 || n < kConvexCycleVertices) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!CGAL::left_turn(p[i], p[(i + 1) % n], p[(i + 2) % n])) return false;
+  return true;
+}
+
+CPolygonWithHoles offset_of(const LPolygonWithHoles& pwh, const FT& r) {
+  if (strictly_convex(pwh)) return CPolygonWithHoles(ConvexOffset()(pwh.outer_boundary(), r));
+  return CGAL::approximated_offset_2(pwh, r, kDiskOffsetEps);
+}
+
 // approximated_offset_2 of the polygon, computed on it divided by 2^k (see kLongestEdgeLog2).
 CPolygonWithHoles offset_in_window(const LPolygonWithHoles& pwh, const FT& r, int k) {
-  if (k == 0) return CGAL::approximated_offset_2(pwh, r, kDiskOffsetEps);
+  if (k == 0) return offset_of(pwh, r);
   const FT down = power_of_two(-k), up = power_of_two(k);
   LPolygonWithHoles small(scaled(pwh.outer_boundary(), down));
   for (auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) small.add_hole(scaled(*h, down));
-  const CPolygonWithHoles grown = CGAL::approximated_offset_2(small, r * down, kDiskOffsetEps);
+  const CPolygonWithHoles grown = offset_of(small, r * down);
   std::vector<CPolygon> holes;
   for (auto h = grown.holes_begin(); h != grown.holes_end(); ++h) holes.push_back(scaled(*h, up));
   return CPolygonWithHoles(scaled(grown.outer_boundary(), up), holes.begin(), holes.end());
