@@ -373,7 +373,8 @@ void add_plan_outputs(CLI::App* plan_cmd, PlanOptions& plan, bool& curves) {
   plan_cmd->add_option("--json", plan.json, "write the JSON report ('-' for stdout)");
   plan_cmd->add_option("--cspace-wkt", plan.cspace_wkt,
                        "write the C-space: the obstacles grown by the true disk (arcs exact, straight pieces outward "
-                       "within ~1e-10) as WKT MULTISURFACE of CURVEPOLYGONs; in the kgon model as --kgon-cspace-wkt");
+                       "within ~1e-10) as WKT MULTISURFACE of CURVEPOLYGONs (a polygon whose edges' lengths span more "
+                       "than 2^41 is grown by the 64-gon instead, with a warning); in the kgon model as --kgon-cspace-wkt");
   plan_cmd->add_option("--kgon-cspace-wkt", plan.kgon_cspace_wkt,
                        "write the C-space of the K-gon that contains the disk (--disk-sides) as a WKT MULTIPOLYGON");
 }
