@@ -1256,7 +1256,53 @@ PieceEdges::PieceEdges(const std::vector<Point>& vertices) : piece(&vertices) {
     boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
   }
   grid = BoxGrid(boxes);
+  turn.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point c = vertices[i], d = vertices[(i + 1) % n];
+    const double angle = std::atan2(d.y - c.y, d.x - c.x);
+    turn[i] = i == 0 ? angle : turn[i - 1] + std::remainder(angle - std::remainder(turn[i - 1], 2 * M_PI), 2 * M_PI);
+    if (i > 0 && turn[i] < turn[i - 1]) turn[i] = turn[i - 1];  // (a rounding below: kept ascending)
+  }
 }
+
+namespace {
+
+// Exact (intervals; false when they cannot tell): do a and b both lie at distance >= r beyond
+// the line of edge cd, on the side away from the piece? The piece is convex and on the edge's
+// left (counter-clockwise: the premise of strictly_inside_convex too), so it lies in the closed
+// half-plane left of the line, and the segment ab in the convex set of points at least r to
+// the right: every point of ab is then at least r from the piece.
+bool beyond_edge_line(Point c, Point d, double r, Point a, Point b) {
+  using IU = CGAL::Interval_nt<false>;
+  const IU dx = IU(d.x) - IU(c.x), dy = IU(d.y) - IU(c.y);
+  const IU need = IU(r) * IU(r) * (dx * dx + dy * dy);
+  for (Point p : {a, b}) {
+    const IU side = dx * (IU(p.y) - IU(c.y)) - dy * (IU(p.x) - IU(c.x));
+    if (!(side.sup() < 0) || !(CGAL::square(side).inf() >= need.sup())) return false;
+  }
+  return true;
+}
+
+// A certificate that ab clears the piece by r, in O(log n): the edges whose direction is ab's
+// (either way round; the piece's supporting lines parallel to ab) tried as separating lines.
+// False says nothing.
+bool separated_by_an_edge(const PieceEdges& edges, double r, Point a, Point b) {
+  const std::vector<Point>& piece = *edges.piece;
+  const std::size_t n = piece.size();
+  if (a == b || edges.turn.size() != n) return false;
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (Point t : {Point{b.x - a.x, b.y - a.y}, Point{a.x - b.x, a.y - b.y}}) {
+    const double first = edges.turn[0];
+    const double angle = first + std::fmod(std::fmod(std::atan2(t.y, t.x) - first, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(edges.turn.begin(), edges.turn.end(), angle) -
+                                                   edges.turn.begin());
+    for (std::size_t i : {(k + n - 1) % n, k % n})
+      if (beyond_edge_line(piece[i], piece[(i + 1) % n], r, a, b)) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 bool has_vertex(const PieceEdges& edges, Point p) {
   bool found = false;
@@ -1281,6 +1327,9 @@ bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b) {
   const std::vector<Point>& piece = *edges.piece;
   const std::size_t n = piece.size();
   if (!(r > 0) || n < 3) return segment_clears_piece(piece, r, a, b);  // inside needs distance > 0
+  // a segment along the piece (a tangent between neighbouring vertices' circles) has a near
+  // edge for each r / (edge length): a million-vertex piece would test hundreds per segment
+  if (separated_by_an_edge(edges, r, a, b)) return true;
   // the segment's box grown by at least r, each side rounded outward: an edge whose box misses
   // it is farther than r on one axis
   const double reach = r * (1 + 0x1p-40), inf = std::numeric_limits<double>::infinity();

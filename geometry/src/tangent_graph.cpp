@@ -39,6 +39,68 @@ bool in_cone(const DiskCircle& c, Point w) {
 using Region = TangentGraph::Region;
 constexpr std::uint32_t kNoRegion = TangentGraph::kNoRegion;
 
+// The convex rings: runs of consecutive circles that are the convex vertices of one convex
+// polygon, in order. Between two circles i, j of such a ring that are not neighbours on it,
+// tangent() finds no tangent, proven (so a search need not compute the ring's n^2 of them):
+//  - sides alike: both ends touch at the same direction w (tangent(): wa = wb), which in_cone
+//    passes only within asin(kSlack) (+ rounding) of each cone. The cones tile the directions
+//    (each begins where the one before ends, and they turn once round), so two cones that are
+//    not neighbours lie apart by a whole cone between them on either side: at least the ring's
+//    narrowest, which must be kMinRingTurn, far above 2 kSlack.
+//  - sides opposed: the centres lie on both sides of the line, w pointing from i's centre
+//    towards j's: w . (cj - ci) = gi + gj. A direction w' in i's cone has w' . (cj - ci) <= 0
+//    (the polygon is convex: i is its vertex furthest along w'), so w within kSlack of it gives
+//    w . (cj - ci) <= kSlack |cj - ci| (+ rounding): refused when the two grown radii exceed
+//    kRingReach times the ring's centres' box diagonal.
+// Anything else (a hole, a reflex vertex, a nearly straight one, a tiny robot on a huge
+// polygon) is no ring: its tangents are computed as before.
+constexpr double kMinRingTurn = 1e-7;   // radians: 100 times 2 kSlack
+constexpr double kRingReach = 1e-8;     // 10 times kSlack
+constexpr std::uint32_t kNoRing = kNoRegion;  // (as a Region's ring)
+
+struct ConvexRings {
+  std::vector<std::uint32_t> ring, prev, next;  // per circle: its ring's first circle (or kNoRing), neighbours
+
+  explicit ConvexRings(const std::vector<DiskCircle>& c)
+      : ring(c.size(), kNoRing), prev(c.size(), kNoRing), next(c.size(), kNoRing) {
+    for (std::size_t a = 0, b; a < c.size(); a = b) {
+      for (b = a + 1; b < c.size() && c[b].obstacle == c[a].obstacle && !c[b].full;) ++b;
+      if (!c[a].full && is_ring(c, a, b))
+        for (std::size_t k = a; k < b; ++k) {
+          ring[k] = static_cast<std::uint32_t>(a);
+          prev[k] = static_cast<std::uint32_t>(k == a ? b - 1 : k - 1);
+          next[k] = static_cast<std::uint32_t>(k + 1 == b ? a : k + 1);
+        }
+    }
+  }
+  bool refuses(std::size_t i, std::size_t j) const {
+    return ring[i] != kNoRing && ring[j] == ring[i] && j != prev[i] && j != next[i];
+  }
+
+ private:
+  static bool is_ring(const std::vector<DiskCircle>& c, std::size_t a, std::size_t b) {
+    const std::size_t m = b - a;
+    if (m < 4) return false;  // (a triangle's vertices are all neighbours)
+    double turn = 0, least_grown = INFINITY;
+    Box box{c[a].center.x, c[a].center.y, c[a].center.x, c[a].center.y};
+    for (std::size_t k = a; k < b; ++k) {
+      const DiskCircle& u = c[k];
+      const DiskCircle& v = c[k + 1 == b ? a : k + 1];
+      if (!(u.cone_width >= kMinRingTurn && u.cone_width < 3)) return false;
+      // the edge from u to v: its outward normal ends u's cone and begins v's, and runs along it
+      if (!(u.cone_to.x == v.cone_from.x && u.cone_to.y == v.cone_from.y)) return false;
+      const Point e{v.center.x - u.center.x, v.center.y - u.center.y};
+      const double along = -u.cone_to.y * e.x + u.cone_to.x * e.y, across = u.cone_to.x * e.x + u.cone_to.y * e.y;
+      if (!(along > 0 && std::abs(across) <= 1e-12 * along)) return false;
+      turn += u.cone_width;
+      least_grown = std::min(least_grown, u.grown);
+      extend(box, u.center);
+    }
+    const double diagonal = std::hypot(box.xmax - box.xmin, box.ymax - box.ymin);
+    return std::abs(turn - kTwoPi) < 1 && 2 * least_grown > kRingReach * diagonal;
+  }
+};
+
 // The regions (tangent_graph.h): a uniform grid over the centres, about 16 a cell (measured on
 // random fields: 8 and 32 are slower), whose non-empty cells are the leaves, and above them a
 // quadtree of the cells (a node with one child is that child). The root is nodes[0].
@@ -51,7 +113,7 @@ struct RegionTree {
   // rounding.
   double slack = 0;
 
-  explicit RegionTree(const std::vector<DiskCircle>& c) {
+  RegionTree(const std::vector<DiskCircle>& c, const ConvexRings& rings) {
     leaf_of.assign(c.size(), 0);
     if (c.empty()) return;
     Box box{c[0].center.x, c[0].center.y, c[0].center.x, c[0].center.y};
@@ -69,13 +131,14 @@ struct RegionTree {
       cells[at(c[i].center.y, box.ymin, h) * side + at(c[i].center.x, box.xmin, w)].push_back(
           static_cast<std::uint32_t>(i));
     nodes.emplace_back();  // the root's place
-    const std::uint32_t root = build(c, cells, side, 0, side, 0, side);
+    const std::uint32_t root = build(c, rings, cells, side, 0, side, 0, side);
     nodes[0] = nodes[root];  // (the copy at `root` is never reached: no node has it as a child)
   }
 
  private:
-  std::uint32_t build(const std::vector<DiskCircle>& c, const std::vector<std::vector<std::uint32_t>>& cells,
-                      std::size_t side, std::size_t x0, std::size_t x1, std::size_t y0, std::size_t y1) {
+  std::uint32_t build(const std::vector<DiskCircle>& c, const ConvexRings& rings,
+                      const std::vector<std::vector<std::uint32_t>>& cells, std::size_t side, std::size_t x0,
+                      std::size_t x1, std::size_t y0, std::size_t y1) {
     Region r;
     r.disks = r.centres = {INFINITY, INFINITY, -INFINITY, -INFINITY};
     if (x1 - x0 == 1 && y1 - y0 == 1) {
@@ -83,7 +146,11 @@ struct RegionTree {
       if (here.empty()) return kNoRegion;
       r.first = static_cast<std::uint32_t>(circles.size());
       r.count = static_cast<std::uint32_t>(here.size());
+      r.leaf_from = leaves;
+      r.leaf_to = leaves + 1;
+      r.ring = rings.ring[here[0]];
       for (std::uint32_t i : here) {
+        if (rings.ring[i] != r.ring) r.ring = kNoRegion;
         const DiskCircle& d = c[i];
         circles.push_back(i);
         leaf_of[i] = leaves;
@@ -98,12 +165,16 @@ struct RegionTree {
       for (auto [ya, yb] : {std::pair{y0, ym}, std::pair{ym, y1}})
         for (auto [xa, xb] : {std::pair{x0, xm}, std::pair{xm, x1}}) {
           if (xa == xb || ya == yb) continue;
-          const std::uint32_t k = build(c, cells, side, xa, xb, ya, yb);
+          const std::uint32_t k = build(c, rings, cells, side, xa, xb, ya, yb);
           if (k != kNoRegion) r.child[n++] = k;
         }
       if (n <= 1) return n ? r.child[0] : kNoRegion;
+      r.leaf_from = nodes[r.child[0]].leaf_from;
+      r.leaf_to = nodes[r.child[n - 1]].leaf_to;  // (the children's leaves, numbered in turn)
+      r.ring = nodes[r.child[0]].ring;
       for (std::size_t k = 0; k < n; ++k) {
         const Region& child = nodes[r.child[k]];
+        if (child.ring != r.ring) r.ring = kNoRegion;
         extend(r.centres, child.centres);
         extend(r.disks, child.disks);
         r.max_grown = std::max(r.max_grown, child.max_grown);
@@ -400,7 +471,8 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
 
 struct TangentGraph::Impl {
   std::vector<DiskCircle> circles;
-  RegionTree tree;  // after circles: made from them
+  ConvexRings rings;  // after circles: made from them
+  RegionTree tree;    // after rings
   TangentGraph::SegmentTest segment_free;
   TangentMemo memo;  // after tree
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
@@ -410,10 +482,15 @@ struct TangentGraph::Impl {
   // nullptr until decided; and how often flat_partners was asked for it before that.
   std::unique_ptr<std::atomic<const std::vector<std::uint32_t>*>[]> flat;
   std::unique_ptr<std::atomic<std::uint8_t>[]> asked;
+  // What is known of the tangents from a ring's circle to its two neighbours, per list 4 (prev,
+  // next; side -1, +1): kept here, not in the memo, whose blocks hold a leaf's circles each (a
+  // search round a polygon of many vertices would make one per list it expands).
+  std::unique_ptr<std::atomic<std::uint8_t>[]> ring_known;
   static inline const std::vector<std::uint32_t> kLarge{};
 
   Impl(std::vector<DiskCircle> c, TangentGraph::SegmentTest test)
-      : circles(std::move(c)), tree(circles), segment_free(std::move(test)), memo(tree, circles.size()) {
+      : circles(std::move(c)), rings(circles), tree(circles, rings), segment_free(std::move(test)),
+        memo(tree, circles.size()) {
     // (a search packs a partner as 2 j + side, below 2^31: its queue marks regions with the top bit)
     if (circles.size() >= (std::size_t(1) << 29)) throw std::length_error("tangent graph: too many circles");
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
@@ -422,6 +499,14 @@ struct TangentGraph::Impl {
     flat = std::make_unique<std::atomic<const std::vector<std::uint32_t>*>[]>(2 * circles.size());
     asked = std::make_unique<std::atomic<std::uint8_t>[]>(2 * circles.size());
     for (std::size_t l = 0; l < 2 * circles.size(); ++l) flat[l].store(nullptr), asked[l].store(0);
+    ring_known = std::make_unique<std::atomic<std::uint8_t>[]>(8 * circles.size());
+    for (std::size_t l = 0; l < 8 * circles.size(); ++l) ring_known[l].store(0);
+  }
+  // The state of the tangent from (i, side) to `partner` if that is a ring neighbour's, else nullptr.
+  std::atomic<std::uint8_t>* ring_state(std::size_t i, int side, std::uint32_t partner) const {
+    const std::uint32_t j = partner >> 1;
+    if (rings.ring[i] == kNoRing || (j != rings.prev[i] && j != rings.next[i])) return nullptr;
+    return &ring_known[4 * slot(i, side) + 2 * (j == rings.next[i]) + (partner & 1)];
   }
   ~Impl() {
     for (std::size_t l = 0; l < 2 * circles.size(); ++l)
@@ -468,6 +553,7 @@ struct TangentGraph::Impl {
   bool may_hold(std::size_t i, int side, const Region& r) const {
     const DiskCircle& a = circles[i];
     if (a.full || a.grown == 0) return true;  // exposed all round: partners anywhere
+    if (ring_refuses(i, r)) return false;
     auto turned = [side](Point w) { return Point{-side * w.y, side * w.x}; };
     const Point u1 = turned(a.cone_from), u2 = turned(a.cone_to);
     const double margin = a.grown + r.max_grown + tree.slack;
@@ -477,6 +563,13 @@ struct TangentGraph::Impl {
     auto most = [&](auto f) { return std::max({f(x0, y0), f(x1, y0), f(x0, y1), f(x1, y1)}); };
     if (most([&](double x, double y) { return u1.x * y - u1.y * x; }) < -margin) return false;
     return most([&](double x, double y) { return x * u2.y - y * u2.x; }) >= -margin;
+  }
+
+  // Is every circle in r one i has no tangent to (ConvexRings: its own ring's, not its neighbours)?
+  bool ring_refuses(std::size_t i, const Region& r) const {
+    if (rings.ring[i] == kNoRing || r.ring != rings.ring[i]) return false;
+    auto under = [&](std::uint32_t j) { return r.leaf_from <= tree.leaf_of[j] && tree.leaf_of[j] < r.leaf_to; };
+    return !under(rings.prev[i]) && !under(rings.next[i]);
   }
 
   // The circle whose own material a piece of an arc round circle i may skip: on grown circles
@@ -510,6 +603,7 @@ std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const
   impl_->for_leaves(i, side, 0, [&](const Region& leaf) {
     for (std::uint32_t k = leaf.first; k < leaf.first + leaf.count; ++k) {
       const std::uint32_t j = impl_->tree.circles[k];
+      if (impl_->rings.refuses(i, j)) continue;
       for (int side_j : {-1, 1})
         if (j != i && tangent(impl_->circles[i], side, impl_->circles[j], side_j, t)) out.push_back(j << 1 | (side_j > 0));
     }
@@ -521,19 +615,29 @@ std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const
 
 bool TangentGraph::visible(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent) const {
   const std::size_t list = Impl::slot(i, side);
-  if (const std::uint8_t known = impl_->memo.get(list, partner)) return known == static_cast<std::uint8_t>(Known::free);
+  std::atomic<std::uint8_t>* ring = impl_->ring_state(i, side, partner);
+  if (const std::uint8_t known = ring ? ring->load(std::memory_order_relaxed) : impl_->memo.get(list, partner))
+    return known == static_cast<std::uint8_t>(Known::free);
   const bool free = impl_->tangent_free(i, side, partner, recent);
-  impl_->memo.set(list, partner, static_cast<std::uint8_t>(free ? Known::free : Known::blocked));
+  const auto state = static_cast<std::uint8_t>(free ? Known::free : Known::blocked);
+  if (ring) ring->store(state, std::memory_order_relaxed);
+  else impl_->memo.set(list, partner, state);
   return free;
 }
 
 TangentGraph::Known TangentGraph::known(std::size_t i, int side, std::uint32_t partner) const {
+  if (const std::atomic<std::uint8_t>* ring = impl_->ring_state(i, side, partner))
+    return static_cast<Known>(ring->load(std::memory_order_relaxed));
   return static_cast<Known>(impl_->memo.get(Impl::slot(i, side), partner));
 }
 
 void TangentGraph::note_absent(std::size_t i, int side, std::uint32_t partner) const {
-  impl_->memo.set(Impl::slot(i, side), partner, static_cast<std::uint8_t>(Known::absent));
+  const auto absent = static_cast<std::uint8_t>(Known::absent);
+  if (std::atomic<std::uint8_t>* ring = impl_->ring_state(i, side, partner)) ring->store(absent, std::memory_order_relaxed);
+  else impl_->memo.set(Impl::slot(i, side), partner, absent);
 }
+
+bool TangentGraph::refuses_tangent(std::size_t i, std::size_t j) const { return impl_->rings.refuses(i, j); }
 
 const std::vector<std::uint32_t>* TangentGraph::flat_partners(std::size_t i, int side) const {
   std::atomic<const std::vector<std::uint32_t>*>& slot = impl_->flat[Impl::slot(i, side)];

@@ -455,7 +455,7 @@ class DiskAStar {
     const std::atomic<std::uint8_t>* known = from_start ? nullptr : graph_.known_in_leaf(s.circle, s.side, r);
     for (std::uint32_t k = r.first; k < r.first + r.count; ++k) {
       const std::uint32_t j = circles[k];
-      if (j == s.circle) continue;
+      if (j == s.circle || (!from_start && graph_.refuses_tangent(s.circle, j))) continue;
       for (int side : {-1, 1}) {
         const std::uint32_t partner = j << 1 | (side > 0);
         if (known) {

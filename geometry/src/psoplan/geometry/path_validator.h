@@ -74,6 +74,9 @@ struct PieceEdges {
   explicit PieceEdges(const std::vector<Point>& piece);
   const std::vector<Point>* piece;  // (not owned)
   BoxGrid grid;                     // item i: the edge from vertex i to vertex i + 1
+  // Edge i's direction as an angle, turning on from edge 0's (ascending; doubles: it only
+  // picks the edge whose line a segment test tries first as a separating line)
+  std::vector<double> turn;
 };
 bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b);
 // Is p one of the piece's vertices? From the edges whose boxes hold p.

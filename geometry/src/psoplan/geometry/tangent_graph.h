@@ -117,6 +117,9 @@ class TangentGraph {
     double max_grown = 0;    // the largest grown radius in it
     std::uint32_t child[4] = {kNoRegion, kNoRegion, kNoRegion, kNoRegion};
     std::uint32_t first = 0, count = 0;  // a leaf (count > 0): region_circles()[first, first + count)
+    std::uint32_t leaf_from = 0, leaf_to = 0;  // the leaves under it: numbers [leaf_from, leaf_to)
+    // The convex ring (refuses_tangent) every circle in it belongs to, or kNoRegion
+    std::uint32_t ring = kNoRegion;
     bool leaf() const { return count > 0; }
   };
   // The partners of (i, side) as partners() gives them, kept, from the kFlatAfter-th call on
@@ -131,8 +134,16 @@ class TangentGraph {
   // The leaves' circles, each leaf's ascending.
   const std::vector<std::uint32_t>& region_circles() const;
   // May region r hold a partner of (i, side)? False only when every centre in it lies too far
-  // outside the wedge where i's tangents can end (i's exposed cone, turned towards `side`).
+  // outside the wedge where i's tangents can end (i's exposed cone, turned towards `side`), or
+  // every circle in it is one refuses_tangent(i, .) refuses.
   bool may_hold_partners(std::size_t i, int side, const Region& r) const;
+  // Proven: tangent() finds no tangent from circle i to circle j, on any sides. True only when
+  // both are vertices of one convex ring of circles (the circles of a convex polygon's vertices,
+  // in order, each cone turning on from the one before, once round: their cones tile the
+  // directions) and not neighbours on it, and the ring's cones are all wide and its circles
+  // large enough that tangent()'s slack cannot join them (tangent_graph.cpp, ConvexRings). A
+  // search then skips j (and a region of such circles) without computing the tangent.
+  bool refuses_tangent(std::size_t i, std::size_t j) const;
   // known() for every partner in a leaf region at once: element 2 k + (side_j > 0) is what is
   // known of the tangent to its k-th circle (a Known, as a byte), or nullptr while nothing is.
   const std::atomic<std::uint8_t>* known_in_leaf(std::size_t i, int side, const Region& leaf) const;
