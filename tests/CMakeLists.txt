@@ -20,6 +20,7 @@ add_executable(psoplan_tests
   test_degenerate.cpp
   test_solve.cpp
   test_true_disk.cpp
+  test_convex_ring.cpp
   test_line_feasibility.cpp
   test_prepared_world.cpp
   test_api_numbers.cpp
