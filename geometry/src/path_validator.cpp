@@ -1260,7 +1260,7 @@ PieceEdges::PieceEdges(const std::vector<Point>& vertices) : piece(&vertices) {
   for (std::size_t i = 0; i < n; ++i) {
     const Point c = vertices[i], d = vertices[(i + 1) % n];
     const double angle = std::atan2(d.y - c.y, d.x - c.x);
-    turn[i] = i == 0 ? angle : turn[i - 1] + std::remainder(angle - std::remainder(turn[i - 1], 2 * M_PI), 2 * M_PI);
+    turn[i] = i == 0 ? angle : turn[i - 1] + std::remainder(angle - turn[i - 1], 2 * M_PI);
     if (i > 0 && turn[i] < turn[i - 1]) turn[i] = turn[i - 1];  // (a rounding below: kept ascending)
   }
 }
@@ -1290,15 +1290,20 @@ bool separated_by_an_edge(const PieceEdges& edges, double r, Point a, Point b) {
   const std::vector<Point>& piece = *edges.piece;
   const std::size_t n = piece.size();
   if (a == b || edges.turn.size() != n) return false;
-  CGAL::Protect_FPU_rounding<true> upward;
+  std::size_t tries[4];
+  std::size_t m = 0;
   for (Point t : {Point{b.x - a.x, b.y - a.y}, Point{a.x - b.x, a.y - b.y}}) {
+    // (in the default rounding mode: libm's atan2 is only promised there)
     const double first = edges.turn[0];
     const double angle = first + std::fmod(std::fmod(std::atan2(t.y, t.x) - first, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
     const std::size_t k = static_cast<std::size_t>(std::upper_bound(edges.turn.begin(), edges.turn.end(), angle) -
                                                    edges.turn.begin());
-    for (std::size_t i : {(k + n - 1) % n, k % n})
-      if (beyond_edge_line(piece[i], piece[(i + 1) % n], r, a, b)) return true;
+    tries[m++] = (k + n - 1) % n;
+    tries[m++] = k % n;
   }
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (std::size_t i : tries)
+    if (beyond_edge_line(piece[i], piece[(i + 1) % n], r, a, b)) return true;
   return false;
 }
 
