@@ -1283,13 +1283,22 @@ bool beyond_edge_line(Point c, Point d, double r, Point a, Point b) {
   return true;
 }
 
-// A certificate that ab clears the piece by r, in O(log n): the edges whose direction is ab's
-// (either way round; the piece's supporting lines parallel to ab) tried as separating lines.
-// False says nothing.
-bool separated_by_an_edge(const PieceEdges& edges, double r, Point a, Point b) {
+// Is vertex v certainly nearer than r to ab (certified bounds; false: not known)?
+bool vertex_within(Point v, double r, Point a, Point b) {
+  double lower, upper;
+  const double rr_down = r * r * (1 - 0x1p-50);  // below r^2 whatever the rounding (r^2 not tiny)
+  return rr_down > 0x1p-900 && point_segment_bounds_fast(v, a, b, lower, upper) && upper < rr_down;
+}
+
+enum class EdgeVerdict { clear, blocked, unknown };
+
+// Certificates either way in O(log n), from the edges whose direction is ab's (either way round;
+// the piece's supporting lines parallel to ab): clear when one's line separates ab from the
+// piece by r, blocked when one of their vertices (material) lies certainly within r of ab.
+EdgeVerdict edge_verdict(const PieceEdges& edges, double r, Point a, Point b) {
   const std::vector<Point>& piece = *edges.piece;
   const std::size_t n = piece.size();
-  if (a == b || edges.turn.size() != n) return false;
+  if (a == b || edges.turn.size() != n) return EdgeVerdict::unknown;
   std::size_t tries[4];
   std::size_t m = 0;
   for (Point t : {Point{b.x - a.x, b.y - a.y}, Point{a.x - b.x, a.y - b.y}}) {
@@ -1301,10 +1310,24 @@ bool separated_by_an_edge(const PieceEdges& edges, double r, Point a, Point b) {
     tries[m++] = (k + n - 1) % n;
     tries[m++] = k % n;
   }
-  CGAL::Protect_FPU_rounding<true> upward;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (std::size_t i : tries)
+      if (beyond_edge_line(piece[i], piece[(i + 1) % n], r, a, b)) return EdgeVerdict::clear;
+  }
   for (std::size_t i : tries)
-    if (beyond_edge_line(piece[i], piece[(i + 1) % n], r, a, b)) return true;
-  return false;
+    if (vertex_within(piece[i], r, a, b) || vertex_within(piece[(i + 1) % n], r, a, b)) return EdgeVerdict::blocked;
+  return EdgeVerdict::unknown;
+}
+
+// A certificate that ab comes nearer than r to the piece, in O(log n): an end, or the rounded
+// midpoint when certainly within r of ab, strictly inside it. False says nothing. (A swarm's
+// segments cross the piece: the edge grid would hand over every edge in their boxes.)
+bool inside_near(const PieceEdges& edges, double r, Point a, Point b) {
+  const std::vector<Point>& piece = *edges.piece;
+  if (strictly_inside_convex(piece, a) || strictly_inside_convex(piece, b)) return true;
+  const Point mid{a.x / 2 + b.x / 2, a.y / 2 + b.y / 2};
+  return vertex_within(mid, r, a, b) && strictly_inside_convex(piece, mid);
 }
 
 }  // namespace
@@ -1334,7 +1357,8 @@ bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b) {
   if (!(r > 0) || n < 3) return segment_clears_piece(piece, r, a, b);  // inside needs distance > 0
   // a segment along the piece (a tangent between neighbouring vertices' circles) has a near
   // edge for each r / (edge length): a million-vertex piece would test hundreds per segment
-  if (separated_by_an_edge(edges, r, a, b)) return true;
+  if (const EdgeVerdict v = edge_verdict(edges, r, a, b); v != EdgeVerdict::unknown) return v == EdgeVerdict::clear;
+  if (inside_near(edges, r, a, b)) return false;
   // the segment's box grown by at least r, each side rounded outward: an edge whose box misses
   // it is farther than r on one axis
   const double reach = r * (1 + 0x1p-40), inf = std::numeric_limits<double>::infinity();
