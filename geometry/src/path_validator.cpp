@@ -1256,7 +1256,81 @@ PieceEdges::PieceEdges(const std::vector<Point>& vertices) : piece(&vertices) {
     boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
   }
   grid = BoxGrid(boxes);
+  turn.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point c = vertices[i], d = vertices[(i + 1) % n];
+    const double angle = std::atan2(d.y - c.y, d.x - c.x);
+    turn[i] = i == 0 ? angle : turn[i - 1] + std::remainder(angle - turn[i - 1], 2 * M_PI);
+    if (i > 0 && turn[i] < turn[i - 1]) turn[i] = turn[i - 1];  // (a rounding below: kept ascending)
+  }
 }
+
+namespace {
+
+// Exact (intervals; false when they cannot tell): do a and b both lie at distance >= r beyond
+// the line of edge cd, on the side away from the piece? The piece is convex and on the edge's
+// left (counter-clockwise: the premise of strictly_inside_convex too), so it lies in the closed
+// half-plane left of the line, and the segment ab in the convex set of points at least r to
+// the right: every point of ab is then at least r from the piece.
+bool beyond_edge_line(Point c, Point d, double r, Point a, Point b) {
+  using IU = CGAL::Interval_nt<false>;
+  const IU dx = IU(d.x) - IU(c.x), dy = IU(d.y) - IU(c.y);
+  const IU need = IU(r) * IU(r) * (dx * dx + dy * dy);
+  for (Point p : {a, b}) {
+    const IU side = dx * (IU(p.y) - IU(c.y)) - dy * (IU(p.x) - IU(c.x));
+    if (!(side.sup() < 0) || !(CGAL::square(side).inf() >= need.sup())) return false;
+  }
+  return true;
+}
+
+// Is vertex v certainly nearer than r to ab (certified bounds; false: not known)?
+bool vertex_within(Point v, double r, Point a, Point b) {
+  double lower, upper;
+  const double rr_down = r * r * (1 - 0x1p-50);  // below r^2 whatever the rounding (r^2 not tiny)
+  return rr_down > 0x1p-900 && point_segment_bounds_fast(v, a, b, lower, upper) && upper < rr_down;
+}
+
+enum class EdgeVerdict { clear, blocked, unknown };
+
+// Certificates either way in O(log n), from the edges whose direction is ab's (either way round;
+// the piece's supporting lines parallel to ab): clear when one's line separates ab from the
+// piece by r, blocked when one of their vertices (material) lies certainly within r of ab.
+EdgeVerdict edge_verdict(const PieceEdges& edges, double r, Point a, Point b) {
+  const std::vector<Point>& piece = *edges.piece;
+  const std::size_t n = piece.size();
+  if (a == b || edges.turn.size() != n) return EdgeVerdict::unknown;
+  std::size_t tries[4];
+  std::size_t m = 0;
+  for (Point t : {Point{b.x - a.x, b.y - a.y}, Point{a.x - b.x, a.y - b.y}}) {
+    // (in the default rounding mode: libm's atan2 is only promised there)
+    const double first = edges.turn[0];
+    const double angle = first + std::fmod(std::fmod(std::atan2(t.y, t.x) - first, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(edges.turn.begin(), edges.turn.end(), angle) -
+                                                   edges.turn.begin());
+    tries[m++] = (k + n - 1) % n;
+    tries[m++] = k % n;
+  }
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (std::size_t i : tries)
+      if (beyond_edge_line(piece[i], piece[(i + 1) % n], r, a, b)) return EdgeVerdict::clear;
+  }
+  for (std::size_t i : tries)
+    if (vertex_within(piece[i], r, a, b) || vertex_within(piece[(i + 1) % n], r, a, b)) return EdgeVerdict::blocked;
+  return EdgeVerdict::unknown;
+}
+
+// A certificate that ab comes nearer than r to the piece, in O(log n): an end, or the rounded
+// midpoint when certainly within r of ab, strictly inside it. False says nothing. (A swarm's
+// segments cross the piece: the edge grid would hand over every edge in their boxes.)
+bool inside_near(const PieceEdges& edges, double r, Point a, Point b) {
+  const std::vector<Point>& piece = *edges.piece;
+  if (strictly_inside_convex(piece, a) || strictly_inside_convex(piece, b)) return true;
+  const Point mid{a.x / 2 + b.x / 2, a.y / 2 + b.y / 2};
+  return vertex_within(mid, r, a, b) && strictly_inside_convex(piece, mid);
+}
+
+}  // namespace
 
 bool has_vertex(const PieceEdges& edges, Point p) {
   bool found = false;
@@ -1281,6 +1355,10 @@ bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b) {
   const std::vector<Point>& piece = *edges.piece;
   const std::size_t n = piece.size();
   if (!(r > 0) || n < 3) return segment_clears_piece(piece, r, a, b);  // inside needs distance > 0
+  // a segment along the piece (a tangent between neighbouring vertices' circles) has a near
+  // edge for each r / (edge length): a million-vertex piece would test hundreds per segment
+  if (const EdgeVerdict v = edge_verdict(edges, r, a, b); v != EdgeVerdict::unknown) return v == EdgeVerdict::clear;
+  if (inside_near(edges, r, a, b)) return false;
   // the segment's box grown by at least r, each side rounded outward: an edge whose box misses
   // it is farther than r on one axis
   const double reach = r * (1 + 0x1p-40), inf = std::numeric_limits<double>::infinity();
