@@ -61,10 +61,10 @@ PlanProblem problem_on(const World& w, Query q) {
   return p;
 }
 
-PlanResult plan_with(const char* planner, const PlanProblem& p) {
+PlanResult plan_with(const char* planner, const PlanProblem& p, const ParameterValues& values = {}) {
   const PlannerRegistration* r = find_planner_registration(planner);
   REQUIRE(r);
-  const std::unique_ptr<Planner> made = r->make({}, 1);
+  const std::unique_ptr<Planner> made = r->make(values, 1);
   made->prepare(*p.cspace);
   return made->plan(p);
 }
@@ -87,17 +87,19 @@ TEST_CASE("sipp asks its stop rule along a long motion's pieces and stops at the
 }
 
 TEST_CASE("pso stopped at any question returns a timeout with an exactly valid path or none", "[time_limit]") {
-  // a mover with 5,000 keys swinging across the route: sipp's guide waits, the swarm runs
+  // a mover with 500 keys swinging across the route: sipp's guide waits, the swarm runs (a
+  // small one: five plans of the default swarm took 13 minutes under the sanitizers)
   const World w = moving_world({square_obstacle(4, 3, 5, 4)},
-                               {{square_obstacle(9.5, -0.5, 10.5, 0.5), swinging(5000, 3, true), "swing"}}, 0.25, 1,
+                               {{square_obstacle(9.5, -0.5, 10.5, 0.5), swinging(500, 3, true), "swing"}}, 0.25, 1,
                                Box{-1, -6, 21, 6});
+  const ParameterValues small_swarm{{"particles", std::int64_t{10}}, {"iterations", std::int64_t{10}}};
   const Query q{{0, 0}, {20, 0}};
   long long unstopped_questions = 0;
   {
     CountingStop never{std::numeric_limits<long long>::max()};
     PlanProblem p = problem_on(w, q);
     p.stop = never.rule();
-    const PlanResult r = plan_with("pso", p);
+    const PlanResult r = plan_with("pso", p, small_swarm);
     REQUIRE(r.status == PlanStatus::ok);
     unstopped_questions = never.asked;
   }
@@ -106,7 +108,7 @@ TEST_CASE("pso stopped at any question returns a timeout with an exactly valid p
     CountingStop stop{at};
     PlanProblem p = problem_on(w, q);
     p.stop = stop.rule();
-    const PlanResult r = plan_with("pso", p);
+    const PlanResult r = plan_with("pso", p, small_swarm);
     INFO("stopped at question " << at << ": " << r.reason);
     REQUIRE(r.status == PlanStatus::timeout);
     REQUIRE(stop.asked <= at + 2);  // then the swarm's own question, and the exact re-check's, at most
