@@ -56,11 +56,7 @@ class ContentHash {
     h_.add_text(text);
     h_.add_value(static_cast<unsigned char>(0xff));  // a separator: ("ab", "c") differs from ("a", "bc")
   }
-  std::string hex() const {
-    char b[32];
-    std::snprintf(b, sizeof b, "fnv1a64:%016llx", static_cast<unsigned long long>(h_.value()));
-    return b;
-  }
+  std::string hex() const { return results::hex_hash(h_.value()); }
 
  private:
   Fnv1a64 h_;

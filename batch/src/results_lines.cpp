@@ -21,12 +21,6 @@ using nlohmann::json;
 constexpr std::string_view kSealKey = ",\"line_hash\":\"";
 constexpr std::size_t kHashChars = 8 + 16;  // "fnv1a64:" and the digits
 
-std::string hex_hash(std::uint64_t h) {
-  char b[32];
-  std::snprintf(b, sizeof b, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-
 std::uint64_t seal_of(std::string_view unsealed_without_brace) {
   Fnv1a64 h;
   h.add_text(unsealed_without_brace);
@@ -194,6 +188,12 @@ void write_sorted(const fs::path& target, const std::vector<fs::path>& sources, 
     std::remove(temporary.c_str());
     throw;
   }
+}
+
+std::string hex_hash(std::uint64_t h) {
+  char b[32];
+  std::snprintf(b, sizeof b, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return b;
 }
 
 std::string content_hash(std::string_view bytes) {

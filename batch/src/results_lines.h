@@ -61,7 +61,9 @@ std::vector<LineRef> write_sorted(const std::filesystem::path& file, std::vector
 void write_sorted(const std::filesystem::path& target, const std::vector<std::filesystem::path>& sources,
                   std::vector<LineRef> refs);
 
-// FNV-1a 64 of bytes, as "fnv1a64:<16 hex digits>".
+// An FNV-1a 64 value as "fnv1a64:<16 hex digits>" (line seals, file records, input hashes).
+std::string hex_hash(std::uint64_t h);
+// FNV-1a 64 of bytes, as hex_hash writes it.
 std::string content_hash(std::string_view bytes);
 // An output file's record in its item's line: {"bytes": N, "hash": content_hash}.
 nlohmann::json file_record(std::string_view content);
