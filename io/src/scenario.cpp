@@ -208,11 +208,16 @@ bool names_a_file(const std::string& text) {
 
 namespace {
 
+// A file a scenario names: relative to the scenario's folder.
+std::string beside(const std::string& scenario, const std::string& name) {
+  return (std::filesystem::path(scenario).parent_path() / name).lexically_normal().string();
+}
+
 // The static obstacles of a polygon or GeoJSON file the scenario names (relative to its
 // folder), appended; a bad polygon is one line each, under the scenario and `element`.
 void read_named_file(const std::string& name, const std::string& path, const std::string& element,
                      ScenarioFile& s) {
-  const std::string file = (std::filesystem::path(path).parent_path() / name).lexically_normal().string();
+  const std::string file = beside(path, name);
   if (file == std::filesystem::path(path).lexically_normal().string())
     bad(path, element, "names the scenario itself");
   try {
@@ -268,7 +273,7 @@ std::vector<std::string> files_named_in(const std::string& path, const std::stri
       if (item.is_string() && names_a_file(item.get<std::string>())) names.push_back(item.get<std::string>());
   std::vector<std::string> files;
   for (const std::string& name : names)
-    files.push_back((std::filesystem::path(path).parent_path() / name).lexically_normal().string());
+    files.push_back(beside(path, name));
   return files;
 }
 
