@@ -105,6 +105,69 @@ TEST_CASE("box grid: every box that meets a query is reported, once", "[judge_in
   }
 }
 
+namespace {
+
+// Does segment ab meet the closed box? Exact for coordinates on a 2^-10 lattice within 2^12
+// (every sum and product below is an exact double): the boxes overlap and the box's corners are
+// not all strictly on one side of ab's line.
+bool segment_meets_box(Point a, Point b, const Box& box) {
+  if (std::max(a.x, b.x) < box.xmin || box.xmax < std::min(a.x, b.x) || std::max(a.y, b.y) < box.ymin ||
+      box.ymax < std::min(a.y, b.y))
+    return false;
+  int above = 0, below = 0;
+  for (Point c : {Point{box.xmin, box.ymin}, Point{box.xmax, box.ymin}, Point{box.xmin, box.ymax}, Point{box.xmax, box.ymax}}) {
+    const double side = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    above += side > 0, below += side < 0;
+  }
+  return above < 4 && below < 4;
+}
+
+double lattice(Random& rnd, double lo, double hi) { return std::round(rnd.uniform(lo, hi) * 1024) / 1024; }
+
+}  // namespace
+
+TEST_CASE("box grid: the corridor along a segment reports every box near it, once", "[judge_index]") {
+  Random rnd(11);
+  // the edges of a ring of 2,000 (a large convex piece), a few long boxes and an unbounded one
+  std::vector<Box> boxes;
+  std::vector<Point> ring;
+  for (int i = 0; i < 2000; ++i)
+    ring.push_back({std::round(900 * std::cos(i * 2 * M_PI / 2000) * 1024) / 1024,
+                    std::round(900 * std::sin(i * 2 * M_PI / 2000) * 1024) / 1024});
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point c = ring[i], d = ring[(i + 1) % ring.size()];
+    boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
+  }
+  for (int i = 0; i < 40; ++i) {
+    const double x = lattice(rnd, -1000, 1000), y = lattice(rnd, -1000, 1000);
+    boxes.push_back({x, y, x + lattice(rnd, 0, i % 4 ? 5 : 600), y + lattice(rnd, 0, i % 3 ? 5 : 600)});
+  }
+  boxes.push_back({-INFINITY, 7, INFINITY, 7});
+  const BoxGrid grid(boxes);
+  std::size_t corridor_total = 0, box_total = 0;
+  for (int q = 0; q < 3000; ++q) {
+    Point a{lattice(rnd, -1200, 1200), lattice(rnd, -1200, 1200)};
+    Point b = q % 4 == 0 ? Point{lattice(rnd, -1200, 1200), lattice(rnd, -1200, 1200)}
+                         : Point{a.x + lattice(rnd, -60, 60), a.y + lattice(rnd, -60, 60)};
+    if (q % 17 == 0) b.x = a.x;  // vertical
+    if (q % 19 == 0) b.y = a.y;  // horizontal
+    if (q % 23 == 0) b = a;      // a point
+    const double e = q % 3 == 0 ? 0 : lattice(rnd, 0, q % 7 == 0 ? 200 : 3);
+    std::multiset<std::uint32_t> reported;
+    grid.query_near_segment(a, b, e, [&](std::uint32_t i) { reported.insert(i); });
+    for (std::uint32_t i : reported) REQUIRE(reported.count(i) == 1);
+    for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+      const Box& o = boxes[i];
+      const Box grown{o.xmin - e, o.ymin - e, o.xmax + e, o.ymax + e};  // (exact, or infinite)
+      if (segment_meets_box(a, b, grown)) REQUIRE(reported.count(i) == 1);
+    }
+    corridor_total += reported.size();
+    grid.query(grown_box(a, b, e), [&](std::uint32_t) { ++box_total; });
+  }
+  // the corridor's point: long slanted segments' boxes hold far more of the ring
+  CHECK(corridor_total * 2 < box_total);
+}
+
 TEST_CASE("the indexed judge gives the full loop's verdict, clearance and violation", "[judge_index]") {
   const double half = 20;
   for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {

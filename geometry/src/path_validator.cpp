@@ -1359,14 +1359,11 @@ bool segment_clears_piece(const PieceEdges& edges, double r, Point a, Point b) {
   // edge for each r / (edge length): a million-vertex piece would test hundreds per segment
   if (const EdgeVerdict v = edge_verdict(edges, r, a, b); v != EdgeVerdict::unknown) return v == EdgeVerdict::clear;
   if (inside_near(edges, r, a, b)) return false;
-  // the segment's box grown by at least r, each side rounded outward: an edge whose box misses
-  // it is farther than r on one axis
-  const double reach = r * (1 + 0x1p-40), inf = std::numeric_limits<double>::infinity();
-  const Box near{std::nextafter(std::min(a.x, b.x) - reach, -inf), std::nextafter(std::min(a.y, b.y) - reach, -inf),
-                 std::nextafter(std::max(a.x, b.x) + reach, inf), std::nextafter(std::max(a.y, b.y) + reach, inf)};
+  // the edges whose boxes come within r of ab on both axes (an edge nearer than r does): along
+  // a corridor, as a long slanted segment's box holds a large share of a ring's edges
   thread_local std::vector<std::uint32_t> hits;
   hits.clear();
-  edges.grid.query(near, [&](std::uint32_t i) { hits.push_back(i); });
+  edges.grid.query_near_segment(a, b, r * (1 + 0x1p-40), [&](std::uint32_t i) { hits.push_back(i); });
   auto edge = [&](std::uint32_t i) { return std::pair{piece[i], piece[(i + 1) % n]}; };
   for (std::uint32_t i : hits)
     if (const auto [c, d] = edge(i); segments_meet(a, b, c, d)) return false;
