@@ -614,34 +614,55 @@ std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const
 }
 
 LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal) {
-  // The same chain of circles and sides on the true radii: tangent lengths plus arcs.
-  double length = 0, magnitude = 0;
+  // The same chain of circles and sides on the true radii: tangent lengths plus arcs, summed
+  // with Neumaier's compensation, each leg's rounding bounded on its own scale (a bound that
+  // grew with the whole length times the number of legs could not prove a route of 250,000
+  // short legs round a polygon of a million vertices within the arc tolerance).
+  constexpr double u = 0x1p-53;
+  double sum = 0, compensation = 0, magnitudes = 0, error = 0;
+  auto add = [&](double term) {  // Neumaier: the error of the sum is at most 2u times the sum of |term|
+    const double t = sum + term;
+    compensation += std::abs(sum) >= std::abs(term) ? (sum - t) + term : (term - t) + sum;
+    sum = t;
+    magnitudes += std::abs(term);
+  };
   DiskCircle previous = point_circle(start);
   int previous_side = 1;
   Point arrive;
-  std::size_t terms = 0;
+  double arrive_error = 0;  // of arrive's angle
   auto leg = [&](const DiskCircle& next, int side) {
     Tangent t;
-    if (!TangentGraph::tangent(previous, previous_side, next, side, t)) {
+    const double dx = next.center.x - previous.center.x, dy = next.center.y - previous.center.y;
+    const double l2 = dx * dx + dy * dy, k = side * next.radius - previous_side * previous.radius;
+    const bool touching = !TangentGraph::tangent(previous, previous_side, next, side, t);
+    if (touching) {
       // the true circles touch or overlap where the grown ones did not: no chord is shorter
       t.length = distance(previous.center, next.center);
       t.from_dir = t.to_dir = arrive;
     }
+    // tangent(): the root of d = l2 - k^2, d rounded by at most 8u (l2 + k^2) (the differences
+    // of exact coordinates, the squares, the subtraction); |sqrt(d') - sqrt(d)| is at most
+    // min(sqrt(e), e / sqrt(d')): the length's error, and the normal's angle's times the distance
+    const double e_d = 8 * u * (l2 + k * k);
+    const double e_root = std::min(std::sqrt(e_d), t.length > 0 ? e_d / t.length : INFINITY) + 4 * u * t.length;
+    const double e_angle = l2 > 0 ? e_root / std::sqrt(l2) + 16 * u : 0;  // (plus atan2's and the normal's own)
     if (previous.radius > 0) {
       const double s = TangentGraph::sweep_between(previous, previous_side, arrive, t.from_dir);
-      length += previous.radius * std::max(s, 0.0);
+      add(previous.radius * std::max(s, 0.0));
+      error += previous.radius * (e_angle + arrive_error + 4 * u * std::max(s, 0.0));
     }
-    length += t.length;
-    magnitude = std::max({magnitude, std::abs(next.center.x), std::abs(next.center.y), next.radius});
+    add(t.length);
+    error += e_root;
     arrive = t.to_dir;
+    if (!touching) arrive_error = e_angle;
     previous = next;
     previous_side = side;
-    terms += 8;
   };
   for (const DiskRoute::Turn& turn : route.turns) leg(true_circle(graph.circle(turn.circle)), turn.side);
   leg(point_circle(goal), 1);
-  // each term's rounding: a few ulps of the length, and atan2's of an angle times the radius
-  const double error = (terms + 8) * 0x1p-50 * (length + magnitude);
+  const double length = sum + compensation;
+  // the compensated sum's own rounding, the legs' errors, and a margin for the sums of errors
+  error = (error + 2 * u * magnitudes + 4 * u * std::abs(length)) * (1 + 0x1p-20);
   return {length - error, length + error};
 }
 
