@@ -107,6 +107,9 @@ std::string no_swarm_reason(const SwarmTrace& t) {
     case SwarmSkip::optimal_guide: return "no swarm ran: the guide is proven optimal (pso's --swarm-on-optimal-guide runs it anyway)";
     case SwarmSkip::straight_guide:
       return "no swarm ran: only length counts and the straight line from start to goal is free, the shortest path";
+    case SwarmSkip::long_guide:
+      return "no swarm ran: the guide bends more than " + std::to_string(kMaxSwarmLines) +
+             " times (a polygon of many vertices), more grid lines than a swarm can search; the path is the guide's";
     case SwarmSkip::none: break;
   }
   return "no swarm ran: the planner recorded no iteration";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "psoplan/geometry/predicates.h"
@@ -26,20 +27,16 @@ double turning(const std::vector<Point>& path) {
   return t;
 }
 
-struct Edge {
-  Point p, q;
-};
-
 // Distance from segment ab to the given cell edges (rounded, at most cap): an objective term
 // only; the reported clearance comes from the exact validator. Squared until the end.
-double segment_clearance(Point a, Point b, const std::vector<Edge>& edges, double cap) {
+double segment_clearance(Point a, Point b, const std::vector<std::pair<Point, Point>>& edges, double cap) {
   double best = cap, best2 = cap * cap;
-  for (const Edge& e : edges) {
+  for (const auto& [p, q] : edges) {
     // boxes apart by more than best: the edge cannot come closer
-    if (std::min(a.x, b.x) - std::max(e.p.x, e.q.x) > best || std::min(e.p.x, e.q.x) - std::max(a.x, b.x) > best ||
-        std::min(a.y, b.y) - std::max(e.p.y, e.q.y) > best || std::min(e.p.y, e.q.y) - std::max(a.y, b.y) > best)
+    if (std::min(a.x, b.x) - std::max(p.x, q.x) > best || std::min(p.x, q.x) - std::max(a.x, b.x) > best ||
+        std::min(a.y, b.y) - std::max(p.y, q.y) > best || std::min(p.y, q.y) - std::max(a.y, b.y) > best)
       continue;
-    best2 = std::min(best2, rounded::segment_segment2(a, b, e.p, e.q));
+    best2 = std::min(best2, rounded::segment_segment2(a, b, p, q));
     best = std::sqrt(best2);
   }
   return best;
@@ -51,24 +48,13 @@ double segment_clearance(Point a, Point b, const std::vector<Edge>& edges, doubl
 double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace& cs, double cap) {
   constexpr std::size_t kRun = 32;
   double sum = 0, total = 0;
-  std::vector<Edge> near;
-  auto apart = [cap](const Box& u, const Box& v) {
-    return u.xmin - v.xmax > cap || v.xmin - u.xmax > cap || u.ymin - v.ymax > cap || v.ymin - u.ymax > cap;
-  };
+  std::vector<std::pair<Point, Point>> near;
   for (std::size_t first = 0; first + 1 < path.size(); first += kRun) {
     const std::size_t last = std::min(first + kRun, path.size() - 1);  // the run's final point
     Box run{path[first].x, path[first].y, path[first].x, path[first].y};
     for (std::size_t i = first + 1; i <= last; ++i) extend(run, path[i]);
     near.clear();
-    for (const ConvexCell& c : cs.cells()) {
-      if (apart(run, c.box)) continue;
-      for (std::size_t k = 0; k < c.vertices.size(); ++k) {
-        const Edge e{c.vertices[k], c.vertices[(k + 1) % c.vertices.size()]};
-        Box edge_box{e.p.x, e.p.y, e.p.x, e.p.y};
-        extend(edge_box, e.q);
-        if (!apart(run, edge_box)) near.push_back(e);
-      }
-    }
+    cs.cell_edges_near(run, cap, near);
     for (std::size_t i = first; i < last; ++i) {
       double l = distance(path[i], path[i + 1]);
       sum += l * segment_clearance(path[i], path[i + 1], near, cap);
@@ -78,12 +64,22 @@ double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace
   return total > 0 ? sum / total : 0;
 }
 
-// Drops every waypoint whose neighbours see each other (greedy farthest-visible), exactly.
-std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationSpace& cs, long long& tests) {
+// Drops every waypoint whose neighbours see each other, exactly: from each kept point, the
+// farthest of the next kShortcutReach points it sees (a path of a few dozen points: the
+// farthest of all, as before; a path of 200,000 round a polygon of a million vertices would
+// take 2 x 10^10 tests). Stopped (`stop`), it keeps the rest of the path as it was: valid.
+constexpr std::size_t kShortcutReach = 256;
+std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationSpace& cs, long long& tests,
+                            const std::function<bool()>& stop, bool& stopped) {
   std::vector<Point> out{path.front()};
   std::size_t i = 0;
   while (i + 1 < path.size()) {
-    std::size_t j = path.size() - 1;
+    if (stop && stop()) {
+      stopped = true;
+      out.insert(out.end(), path.begin() + i + 1, path.end());
+      return out;
+    }
+    std::size_t j = std::min(path.size() - 1, i + kShortcutReach);
     while (j > i + 1) {
       ++tests;
       if (cs.segment_free(path[i], path[j])) break;
@@ -267,6 +263,11 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   guided.wants_coarse_path = true;  // the swarm's lines cross the coarse route (below)
   PlanResult guide = VisibilityPlanner().plan(guided);
   if (guide.status != PlanStatus::ok) return finish(without_swarm(std::move(guide)));  // no_path, or a time limit
+  if (problem.past_deadline()) {  // the guide ended at the limit: its path, and no swarm
+    guide.status = PlanStatus::timeout;
+    guide.reason = "the time limit was reached when the guide route was found (the path is the guide's)";
+    return finish(without_swarm(std::move(guide)));
+  }
   const Objective objective{p_, cs, p_.clearance_cap_for(cs.options().robot_radius)};
   PlanResult result;
   result.evaluations = guide.evaluations;
@@ -274,23 +275,34 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   // The swarm's lines cross the guide at its bends: on the true disk's route, its coarse form
   // (the fine one bends every few milliradians round each arc).
   const std::vector<Point>& route = guide.coarse_path.empty() ? guide.path : guide.coarse_path;
-  // length only: a straight guide, or one proven optimal, leaves the swarm nothing to find
+  // length only: a straight guide, or one proven optimal, leaves the swarm nothing to find;
+  // a guide of more bends than kMaxSwarmLines, a swarm of that many dimensions no time to
+  const bool long_guide = route.size() > kMaxSwarmLines + 2;
   const bool nothing_to_find =
       objective.length_only() && (route.size() <= 2 || (guide.optimal && !p_.swarm_on_optimal_guide));
-  if (nothing_to_find && problem.trace)
-    problem.trace->skipped = route.size() <= 2 ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide;
-  const bool swarm_won = !nothing_to_find && swarm_improves(p_, problem, route, objective, result, best_path);
+  if ((nothing_to_find || long_guide) && problem.trace)
+    problem.trace->skipped = nothing_to_find ? (route.size() <= 2 ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide)
+                                             : SwarmSkip::long_guide;
+  const bool swarm_won =
+      !nothing_to_find && !long_guide && swarm_improves(p_, problem, route, objective, result, best_path);
   // (the guide is the optimum already: taut, and too finely cut to shortcut cheaply)
-  if (p_.tighten && objective.length_only() && swarm_won) best_path = shortcut(best_path, cs, result.evaluations);
+  if (p_.tighten && objective.length_only() && swarm_won) {
+    bool stopped = false;
+    best_path = shortcut(best_path, cs, result.evaluations, problem.stop_rule(), stopped);
+    if (stopped && result.reason.empty())
+      result.reason = "the time limit was reached while the swarm's path was shortcut (the rest of it is as the swarm left it)";
+  }
 
-  if (nothing_to_find) result.convergence = {objective.cost(best_path)};  // no iteration: the guide's cost
+  // the cost's terms once (the clearance reward of a path of 200,000 points takes 0.3 s)
+  const double length = path_length(best_path), turned = turning(best_path);
+  const double reward = clearance_reward(best_path, cs, objective.cap);
+  const double base = objective.length_and_turning(best_path);  // (as objective.cost: the same bits)
+  const double cost = p_.clearance_weight != 0 ? base - p_.clearance_weight * reward : base;
+  if (nothing_to_find || long_guide) result.convergence = {cost};  // no iteration: the guide's cost
   if (!swarm_won) result.curve = std::move(guide.curve);  // the path is the guide's route
   result.path = best_path;
   result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;
-  result.cost_terms = {{"length", path_length(best_path)},
-                       {"turning", turning(best_path)},
-                       {"clearance_reward", clearance_reward(best_path, cs, objective.cap)},
-                       {"cost", objective.cost(best_path)}};
+  result.cost_terms = {{"length", length}, {"turning", turned}, {"clearance_reward", reward}, {"cost", cost}};
   return finish(result);
 }
 

@@ -211,10 +211,11 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
     constexpr double kCoarseHalfAngle = 0.2;  // a quarter turn in four pieces, 2 % beyond r at worst
     bool stopped = false;
     std::optional<std::vector<Point>> coarse;
-    if (problem.deadline || problem.wants_coarse_path)
-      coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal, kCoarseHalfAngle, result.evaluations, {},
-                              stopped);
     const std::function<bool()> past_deadline = problem.stop_rule();
+    // (stopped too: a route of 250,000 arcs round a polygon of a million vertices takes 0.5 s)
+    if (problem.deadline || problem.wants_coarse_path)
+      coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal, kCoarseHalfAngle, result.evaluations,
+                              past_deadline, stopped);
     std::optional<std::vector<Point>> path;
     // the tolerance's half-angle is first order (tan h - h ~ h^3 / 3): halve it until it holds
     for (double h = half_angle_for(graph, *route, tolerance), tries = 0; tries < 8; h /= 2, ++tries) {

@@ -89,6 +89,12 @@ class ConfigurationSpace {
   };
   const std::vector<Corner>& corners() const;
 
+  // Every edge of the cells' `vertices` whose box comes within `reach` (on each axis) of box,
+  // appended to out (a few farther ones too): for rounded objective terms, such as pso's
+  // clearance reward. A cell of many vertices is searched through a grid of its edges, made on
+  // first use (thread-safe).
+  void cell_edges_near(const Box& box, double reach, std::vector<std::pair<Point, Point>>& out) const;
+
   double build_ms() const;
 
   // The cells (and seams) as bytes: a prepared world's payload (psoplan/io/prepared_world.h).

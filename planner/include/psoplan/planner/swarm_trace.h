@@ -2,6 +2,7 @@
 // What a swarm did, for figures (psoplan plan --swarm-svg / --swarm-strip): a few particles and
 // gbest, iteration by iteration, as points and paths in the world. A planner records only when
 // asked (PlanProblem::trace); without a trace the swarm does no extra work.
+#include <cstddef>
 #include <vector>
 
 #include "psoplan/geometry/primitives.h"
@@ -19,8 +20,11 @@ struct SwarmSnapshot {
 };
 
 // Why a planner ran no swarm (its snapshots are then empty): only length counts and the guide
-// route is a straight segment, or proven optimal (pso's swarm_on_optimal_guide runs it anyway).
-enum class SwarmSkip { none, straight_guide, optimal_guide };
+// route is a straight segment, or proven optimal (pso's swarm_on_optimal_guide runs it anyway);
+// or the guide bends more than kMaxSwarmLines times (round a polygon of many vertices: a swarm
+// of that many dimensions could not improve it, and one iteration would take seconds).
+enum class SwarmSkip { none, straight_guide, optimal_guide, long_guide };
+inline constexpr std::size_t kMaxSwarmLines = 4096;
 
 struct SwarmTrace {
   int keep = 12;          // how many particles to keep (the first ones)
