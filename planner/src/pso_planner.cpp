@@ -111,7 +111,7 @@ const BoundParameters<PsoParameters>& pso_parameters() {
                                    "clearance beyond this earns nothing (0: r, or 1 if r = 0)"),
                          [](const P& p, double r) -> ParameterValue { return p.clearance_cap_for(r); }),
           bind.real("smoothness_weight", &P::smoothness_weight, 0, any, "cost per radian of total turning"),
-          bind.boolean("tighten", &P::tighten, "exact tightening post-pass (when both weights are 0)"),
+          bind.boolean("tighten", &P::tighten, "exact tightening post-pass (when both weights are 0): from each waypoint, the farthest of the next 256 it sees"),
           bind.boolean("swarm_on_optimal_guide", &P::swarm_on_optimal_guide,
                        "run the swarm even when only length counts and the guide is already "
                        "the optimum (it can gain at most the arc tolerance)"),
