@@ -1,6 +1,7 @@
 // Convex pieces of many vertices (issue 32: a convex polygon of 1,000,000 vertices is one piece,
 // and every segment test read all its edges): the edge grid's test answers as the plain loop.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -207,4 +208,57 @@ TEST_CASE("pso runs no swarm on a guide of more bends than it can search, and ke
   limited.time_limit_ms = 1;
   const Solution t = solve(world, {{-1500, 0}, {1500, 0}}, limited);
   REQUIRE(t.status == SolveStatus::timeout);
+}
+
+namespace {
+
+double distance_to_ring(const std::vector<Point>& ring, Point p) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point a = ring[i], b = ring[(i + 1) % ring.size()];
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    best = std::min(best, std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey));
+  }
+  return best;
+}
+
+// The shoelace area of a curve ring's points (arcs by their three points: near the true area
+// for small arcs).
+double ring_area(const CurvedPath& ring) {
+  double twice = 0;
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i)
+    twice += ring[i].p.x * ring[i + 1].p.y - ring[i + 1].p.x * ring[i].p.y;
+  return twice / 2;
+}
+
+}  // namespace
+
+TEST_CASE("a large convex polygon alone is drawn grown as its offset directly, as CGAL draws it", "[cspace][disk]") {
+  const std::vector<Point> gon = regular_gon(400, 10, {0, 0});
+  CSpaceOptions o;
+  o.robot_radius = 0.5;
+  // alone: drawn directly; beside a speck inside its grown box's corner (11 from the centre's
+  // axis lines, 15.5 from the centre: the grown shapes stay apart), through CGAL
+  const std::vector<Obstacle> alone{polygon_obstacle(gon)};
+  const std::vector<Obstacle> beside{polygon_obstacle(gon), polygon_obstacle({{10.9, 10.9}, {11, 10.9}, {11, 11}})};
+  const ConfigurationSpace direct(alone, o), through_cgal(beside, o);
+  REQUIRE(direct.disk_union().size() == 1);
+  REQUIRE(through_cgal.disk_union().size() == 2);
+  const CurvedPath& a = direct.disk_union()[0].outer;
+  const CurvedPath* b = &through_cgal.disk_union()[0].outer;
+  if (through_cgal.disk_union()[1].outer.size() > b->size()) b = &through_cgal.disk_union()[1].outer;
+  for (const CurvedPath* ring : {&a, b}) {
+    REQUIRE(ring->front().p == ring->back().p);  // closed
+    int arcs = 0;
+    for (const CurveVertex& q : *ring) {
+      arcs += q.arc_middle;
+      const double d = distance_to_ring(gon, q.p);
+      REQUIRE(d >= 0.5 * (1 - 1e-12));  // on the offset (CGAL's edges at most ~1e-10 farther out)
+      REQUIRE(d <= 0.5 * (1 + 1e-8));
+    }
+    REQUIRE(arcs == 400);  // an arc at every vertex
+  }
+  REQUIRE(ring_area(a) > 0);
+  REQUIRE(ring_area(a) == Approx(ring_area(*b)).epsilon(1e-9));
 }

@@ -2,6 +2,9 @@
 // translation unit; the k-gon one is cspace_union.cpp).
 #include "disk_cspace.h"
 
+#include "psoplan/geometry/box_grid.h"
+#include "psoplan/geometry/predicates.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/General_polygon_set_2.h>
 #include <CGAL/Gps_circle_segment_traits_2.h>
@@ -260,10 +263,11 @@ std::string kgon_warning(std::size_t obstacle, const EdgeSpan& span) {
 }
 
 std::list<CPolygonWithHoles> grown_obstacles(const std::vector<Obstacle>& obstacles, double r,
-                                             std::vector<std::string>& warnings) {
+                                             const std::vector<bool>& drawn_directly, std::vector<std::string>& warnings) {
   const FT fr(r);
   std::list<CPolygonWithHoles> grown;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (drawn_directly[i]) continue;
     const Obstacle& o = obstacles[i];
     if (o.kind == Obstacle::Kind::circle) {
       grown.emplace_back(circle_ring(o.circle.center, FT(o.circle.radius) + fr));
@@ -480,18 +484,86 @@ CurvedPath convert_ring(const CPolygon& ring) {
   return path;
 }
 
+// ---- a large convex polygon alone -----------------------------------------------------------
+
+// A polygon of many vertices that is strictly convex (counter-clockwise, no holes), alone: its
+// grown box meets no other obstacle's. Its grown shape is then a component of the union by
+// itself, and that shape is its offset: drawn directly, not through CGAL, whose exact offset
+// evaluates every tangent point in rationals (0.3 ms a vertex: over 150 s for a polygon of a
+// million vertices, whose planner C-space takes 0.8 s).
+bool large_convex_alone(const std::vector<Obstacle>& obstacles, std::size_t i, double r) {
+  const Obstacle& o = obstacles[i];
+  if (o.kind == Obstacle::Kind::circle || o.polygons.size() != 1 || !o.polygons[0].holes.empty()) return false;
+  const Ring& v = o.polygons[0].outer;
+  const std::size_t n = v.size();
+  if (n < kConvexCycleVertices) return false;
+  for (std::size_t k = 0; k < n; ++k)
+    if (orientation(v[k], v[(k + 1) % n], v[(k + 2) % n]) <= 0) return false;
+  auto reach_box = [r](const Obstacle& ob) {
+    Box b = ob.kind == Obstacle::Kind::circle
+                ? Box{ob.circle.center.x - ob.circle.radius, ob.circle.center.y - ob.circle.radius,
+                      ob.circle.center.x + ob.circle.radius, ob.circle.center.y + ob.circle.radius}
+                : Box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const Polygon& p : ob.polygons)
+      for (Point q : p.outer) extend(b, q);
+    const double e = widened(r) + 0x1p-40 * std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
+    return Box{b.xmin - e, b.ymin - e, b.xmax + e, b.ymax + e};
+  };
+  const Box mine = reach_box(o);
+  for (std::size_t j = 0; j < obstacles.size(); ++j) {
+    if (j == i) continue;
+    const Box other = reach_box(obstacles[j]);
+    if (!(other.xmin > mine.xmax || mine.xmin > other.xmax || other.ymin > mine.ymax || mine.ymin > other.ymax))
+      return false;
+  }
+  return true;
+}
+
+// The offset by r of a strictly convex counter-clockwise ring: at each vertex the arc of radius
+// r from the previous edge's outward normal to the next one's (start, middle, end), the offset
+// edges between. Coordinates rounded once or twice (CGAL's pieces are rounded to the nearest
+// double from exact values). An arc too small for three distinct, non-collinear doubles becomes
+// a segment, as in convert_ring.
+CurvePolygon convex_offset(const Ring& v, double r) {
+  const std::size_t n = v.size();
+  std::vector<Point> normal(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point a = v[k], b = v[(k + 1) % n];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    normal[k] = {(b.y - a.y) / len, (a.x - b.x) / len};
+  }
+  CurvePolygon out;
+  CurvedPath& path = out.outer;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point c = v[k], in = normal[(k + n - 1) % n], on = normal[k];
+    const double mx = in.x + on.x, my = in.y + on.y, m = std::hypot(mx, my);
+    const Point from{c.x + r * in.x, c.y + r * in.y}, to{c.x + r * on.x, c.y + r * on.y};
+    const Point mid{c.x + r * mx / m, c.y + r * my / m};
+    push(path, from);
+    if (mid != from && mid != to && from != to && !collinear(from, mid, to)) push(path, mid, true);
+    push(path, to);
+  }
+  push(path, path.front().p);  // closed ring
+  return out;
+}
+
 }  // namespace
 
 DiskCSpaceUnion disk_cspace_union(const std::vector<Obstacle>& obstacles, double robot_radius) {
   if (!(robot_radius >= 0) || !std::isfinite(robot_radius))
     throw std::invalid_argument("robot radius must be finite and >= 0");
   DiskCSpaceUnion result;
-  std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius, result.warnings);
+  std::vector<bool> drawn_directly(obstacles.size(), false);
+  for (std::size_t i = 0; i < obstacles.size() && robot_radius > 0; ++i)
+    drawn_directly[i] = large_convex_alone(obstacles, i, robot_radius);
+  std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius, drawn_directly, result.warnings);
   CSet set;
   set.join(grown.begin(), grown.end());
   // A cheap guard against a construction that lost an obstacle (as the collinear vertices
   // above once did): a vertex of every polygon must lie in the union.
-  for (const Obstacle& o : obstacles) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (drawn_directly[i]) continue;
+    const Obstacle& o = obstacles[i];
     const Point v = o.kind == Obstacle::Kind::circle ? o.circle.center : o.polygons.front().outer.front();
     if (set.oriented_side(TPoint(CoordNT(FT(v.x)), CoordNT(FT(v.y)))) == CGAL::ON_NEGATIVE_SIDE)
       throw std::logic_error("disk C-space: an obstacle is missing from the union (CGAL offset failure)");
@@ -509,6 +581,8 @@ DiskCSpaceUnion disk_cspace_union(const std::vector<Obstacle>& obstacles, double
     }
     out.push_back(std::move(p));
   }
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (drawn_directly[i]) out.push_back(convex_offset(obstacles[i].polygons[0].outer, robot_radius));
   return result;
 }
 

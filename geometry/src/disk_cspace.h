@@ -19,7 +19,10 @@ inline constexpr double kDiskOffsetEps = 1e-10;
 // CurvePolygon): consecutive arcs on one circle merged, arcs of more than 180 degrees split in
 // two, coordinates rounded to double.
 // A polygon whose slanted edges' lengths span more than 2^41 (where CGAL's offset would not end)
-// is grown by a certified 64-gon instead, with a warning naming it.
+// is grown by a certified 64-gon instead, with a warning naming it. A strictly convex polygon of
+// 64 vertices or more whose grown box meets no other obstacle's is its own component: its offset
+// is drawn directly in doubles (arcs and offset edges, each point rounded once or twice),
+// after CGAL's components.
 struct DiskCSpaceUnion {
   std::vector<CurvePolygon> polygons;
   std::vector<std::string> warnings;  // what was drawn otherwise, one line each

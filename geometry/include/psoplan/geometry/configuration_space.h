@@ -74,7 +74,9 @@ class ConfigurationSpace {
   // the convex vertices), every circle as the exact circle of radius R + r, joined exactly
   // (CGAL circle-segment Boolean operations). It contains the true C-space. Vertices rounded
   // to double; an arc is given by its start, a point near its middle and its end, and turns at
-  // most 180 degrees (see CurvePolygon). r = 0: the obstacles themselves.
+  // most 180 degrees (see CurvePolygon). r = 0: the obstacles themselves. A strictly convex
+  // polygon of 64 or more vertices, alone (its grown box meets no other obstacle's), is drawn
+  // as its offset directly, in doubles (CGAL took 0.3 ms a vertex there).
   const std::vector<CurvePolygon>& disk_union() const;
   // What disk_union() drew otherwise, one line each (computes it): an obstacle whose slanted
   // edges' lengths span more than 2^41 (where CGAL's offset would not end) is grown by a
