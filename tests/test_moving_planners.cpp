@@ -268,5 +268,33 @@ TEST_CASE("a timed plan has its static lower bound always and the length gap onl
   }
 }
 
+TEST_CASE("the static lower bound stays below a plan through a door exactly 2r wide that the static search goes round") {
+  // a corridor exactly 2r wide between two boxes (x = 0 its mid-line), a detour round either box;
+  // the static search bends round circles grown past r, which close the corridor: its route goes
+  // round (about 11.6 long) and is not proven the shortest, so it is no bound
+  WorldOptions o;
+  o.robot_radius = 0.5;
+  o.robot_speed = 1;
+  o.bounds = Box{-6, -5, 6, 5};
+  const World w({make_polygon({{-3, -1}, {-0.5, -1}, {-0.5, 1}, {-3, 1}}), make_polygon({{0.5, -1}, {3, -1}, {3, 1}, {0.5, 1}})}, o,
+                {}, "door", {mover(circle_obstacle(5, 4, 0.2), {{0, 0, 0}, {1, 0, -0.5}})});
+  const Query q{{-2, -4}, {2, 4}};
+  // through the corridor along its mid-line, exactly r from both boxes, at top speed (times
+  // rounded up): 2 sqrt(5) + 6 = 10.47
+  const double leg = std::sqrt(5.0);
+  const TimedPath through{{-2, -4, 0},
+                          {0, -3, std::nextafter(leg, INFINITY)},
+                          {0, 3, std::nextafter(leg + 6, INFINITY)},
+                          {2, 4, std::nextafter(2 * leg + 6, INFINITY)}};
+  REQUIRE(validate(w, q, through).valid);
+  for (const char* planner : {"sipp", "pso"}) {
+    const Solution s = plan_with(planner, w, q);
+    INFO(planner);
+    REQUIRE(s.static_lower_bound);
+    REQUIRE(*s.static_lower_bound <= through.back().t);
+    if (s.arrival_time) REQUIRE(*s.static_lower_bound <= *s.arrival_time);
+  }
+}
+
 }  // namespace
 }  // namespace psoplan

@@ -179,8 +179,19 @@ void plan_and_judge_timed(const World& world, const Query& query, const Planner&
   s.validation = validate_timed_path_until(timed_truth(world, query), s.timed_path, problem.stop_rule());
 }
 
+// No plan arrives before this: the static optimum's certified lower length over v, when the
+// optimum is proven; else (a passage exactly 2r wide may be near, which the static search can go
+// round, or the search found no route, which is not a proof) the straight line's, rounded down.
+// None when the time limit struck first.
+std::optional<double> static_lower_bound(const PlanResult& best, const Query& query, double speed) {
+  if (best.status == PlanStatus::ok && !best.optimum_unproven)
+    return (best.route_length ? best.route_length->lower : path_length(best.path)) / speed;
+  if (best.status == PlanStatus::timeout) return std::nullopt;
+  return distance(query.start, query.goal) * (1 - 0x1p-50) / speed;
+}
+
 // On a world with moving obstacles: a planner that takes them plans a timed path, judged by the
-// exact timed test; beside its arrival time, the static lower bound (the visibility optimum / v).
+// exact timed test; beside its arrival time, the static lower bound (static_lower_bound above).
 Solution solve_timed(const World& world, const Query& query, const SolveOptions& options, const Planner& planner,
                      PlanProblem problem, Solution s) {
   const PlannerInfo& info = *find_planner_info(options.planner);
@@ -199,12 +210,12 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   if (best.status == PlanStatus::ok) {
     // a timed plan's headline is its arrival against this bound; the length gap only when asked
     if (options.compare_optimal) take_optimum(s, best);
-    s.static_lower_bound = (best.route_length ? best.route_length->lower : path_length(best.path)) / problem.robot_speed;
     // (when a passage exactly 2r wide may be near, the route is not proven the shortest: pso may
     // not take a guide that arrives by its time for optimal)
     const double upper = best.route_length ? best.route_length->upper : path_length(best.path);
     if (!best.optimum_unproven) problem.static_time_upper = upper / problem.robot_speed;
   }
+  s.static_lower_bound = static_lower_bound(best, query, problem.robot_speed);
   try {  // a number the timed code cannot take (finite_guard.h: never expected) is a bug, not a signal
     plan_and_judge_timed(world, query, planner, problem, s);
   } catch (const std::domain_error& e) {
