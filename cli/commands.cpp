@@ -361,7 +361,7 @@ void print_plan_summary(const PlanRun& r) {
             << " ms planning + " << fixed(r.problem.world.cspace().build_ms(), 1) << " ms C-space, " << sol.evaluations
             << " evaluations, planner " << sol.planner << ", seed " << sol.seed
             << (sol.gap() ? ", gap " + fixed(100 * *sol.gap(), 4) + " %" : "")
-            << (sol.gap() && !sol.optimal_proven ? " (to a route not proven the shortest: a passage exactly 2r wide is near)"
+            << (sol.gap() && !sol.optimal_proven ? " (to a route not proven the shortest: " + sol.optimal_unproven_reason + ")"
                                                  : "")
             << "\n";
 }

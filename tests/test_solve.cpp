@@ -207,5 +207,29 @@ TEST_CASE("an optimum near a passage exactly 2r wide is marked unproven, not rep
     REQUIRE(s.ok());
     REQUIRE(s.optimal_length);
     REQUIRE(s.optimal_proven == (extra > 0));
+    REQUIRE(s.optimal_unproven_reason.empty() == (extra > 0));
   }
+}
+
+TEST_CASE("the corners' fallback polyline is not reported as the proven optimum", "[solve][door]") {
+  // a door 2r + 1e-11 wide between two triangles' tips, walls from their backs past the bounds
+  // (bench/doors.py's vertex-vertex door, the only route): the true disk's route search finds no
+  // route, and the corner graph's polyline (12.000473) was reported as the optimum with gap 0,
+  // 2.8e-5 longer than an independent reference's shortest path (12.000139)
+  WorldOptions o;
+  o.robot_radius = 0.625;
+  o.bounds = Box{-15, -15, 15, 15};
+  const double x = 0.625000000005;
+  const World world({make_polygon({{-x, 0}, {-x - 2, -2}, {-x - 2, 2}}), make_polygon({{x + 2, -2}, {x + 2, 2}, {x, 0}}),
+                     make_polygon({{-60 - x, -0.5}, {-1.5 - x, -0.5}, {-1.5 - x, 0.5}, {-60 - x, 0.5}}),
+                     make_polygon({{1.5 + x, -0.5}, {60 + x, -0.5}, {60 + x, 0.5}, {1.5 + x, 0.5}})},
+                    o);
+  SolveOptions visibility;
+  visibility.planner = "visibility";
+  const Solution s = solve(world, {{-0.522934456485949, -5.977168188550474}, {0.522934456485949, 5.977168188550474}}, visibility);
+  REQUIRE(s.ok());
+  REQUIRE(s.validation->valid);
+  REQUIRE(s.optimal_length);
+  REQUIRE_FALSE(s.optimal_proven);
+  REQUIRE_THAT(s.optimal_unproven_reason, Catch::Contains("fallback"));
 }

@@ -125,7 +125,10 @@ json plan_report_object(const PlanReport& r) {
   if (!sol.convergence.empty()) j["convergence"] = sol.convergence;  // NaN (no feasible yet) -> null
   if (sol.optimal_length) j["optimal_length"] = *sol.optimal_length;
   if (sol.optimal_bounds) j["optimal_bounds"] = {sol.optimal_bounds->lower, sol.optimal_bounds->upper};
-  if (sol.optimal_length && !sol.optimal_proven) j["optimal_proven"] = false;  // (only then: a 2r passage near)
+  if (sol.optimal_length && !sol.optimal_proven) {  // (only then)
+    j["optimal_proven"] = false;
+    j["optimal_unproven_reason"] = sol.optimal_unproven_reason;
+  }
   const bool has_path = sol.ok() || sol.status == SolveStatus::timeout;
   if (sol.validation && has_path) {
     j["length"] = sol.validation->length;

@@ -125,6 +125,7 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
 // marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits).
 void take_optimum(Solution& s, const PlanResult& best) {
   s.optimal_proven = !best.optimum_unproven;
+  s.optimal_unproven_reason = best.unproven_reason;
   if (best.route_length) {
     s.optimal_bounds = best.route_length;
     s.optimal_length = (best.route_length->lower + best.route_length->upper) / 2;

@@ -259,7 +259,10 @@ bool true_disk(const ConfigurationSpace& cs) {
 // true ones (searched only when the grown ones find nothing) open it only where their rounded
 // tangent points happen to be exact: near such a passage a route is not proven the shortest.
 PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
-  if (tangent_graph_of(cs).near_pinch()) r.optimal = false, r.optimum_unproven = true;
+  if (tangent_graph_of(cs).near_pinch() && !r.optimum_unproven) {
+    r.optimal = false, r.optimum_unproven = true;
+    r.unproven_reason = "a passage exactly 2r wide is near, which the search can go round";
+  }
   return r;
 }
 
@@ -309,6 +312,11 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
     result.optimal = !disk;  // the corner graph's optimum is the true one only without arcs
+    if (disk) {
+      result.optimum_unproven = true;
+      result.unproven_reason = "the true disk's route search found no route: the path is the corners' fallback "
+                               "polyline, not proven the shortest";
+    }
   } else if (search.timed_out()) {
     result.status = PlanStatus::timeout;
     result.reason = kSearchTimedOut;

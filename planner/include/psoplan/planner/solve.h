@@ -72,9 +72,12 @@ struct Solution {
   // K-gon C-space's shortest polyline.
   std::optional<double> optimal_length;
   std::optional<LengthBounds> optimal_bounds;
-  // false when a passage exactly 2r wide is near, which the visibility search can miss: then
-  // optimal_length is its route's length, not proven the shortest, and gap may be too small
+  // false when the visibility result is not proven the shortest (a passage exactly 2r wide is
+  // near, which its search can miss; or its route search found nothing and the path is the
+  // corners' fallback polyline): then optimal_length is that path's, and gap may be too small;
+  // optimal_unproven_reason says why (the JSON report's "optimal_unproven_reason")
   bool optimal_proven = true;
+  std::string optimal_unproven_reason;
   // With SolveOptions::curves: the true-disk route with its arcs, exactly valid as a curve (its
   // arcs the circles through three rounded points), when the plan is that route (visibility,
   // or pso when the swarm kept its guide); else empty, and curve_note says why.

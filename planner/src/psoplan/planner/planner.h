@@ -75,9 +75,12 @@ struct PlanResult {
   // visibility: the path is a shortest valid path (on the true disk, within the arc tolerance
   // of the certified lower bound on the route's length); pso skips its length-only swarm then
   bool optimal = false;
-  // visibility: a passage exactly 2r wide may be near, which its search can miss (docs/exactness.md,
-  // Known limits): the route is not known to be the shortest, so it stands for no optimum or gap
+  // visibility: the path is not known to be the shortest (a passage exactly 2r wide may be near,
+  // which its search can miss, docs/exactness.md, Known limits; or the true disk's route search
+  // found nothing and the path is the corners' fallback), so it stands for no optimum or gap;
+  // unproven_reason says which
   bool optimum_unproven = false;
+  std::string unproven_reason;
 };
 
 class Planner {
