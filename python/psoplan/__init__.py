@@ -379,7 +379,8 @@ class Plan:
         "arrival_time": "on a world with moving obstacles: the path's last t, in seconds (None on a static world "
                         "or without a path)",
         "static_lower_bound": "on a world with moving obstacles: the shortest static path's length over the robot "
-                              "speed, which no arrival time beats (None on a static world)",
+                              "speed, which no arrival time beats (the straight line's where that shortest path is "
+                              "not proven; None on a static world)",
         "length": "the path's length (None without a path)",
         "clearance": "the least distance from the path to an obstacle's surface (None without a path or obstacles)",
         "valid": "True when the path is exactly valid for the true disk",
@@ -387,6 +388,10 @@ class Plan:
         "reason": "why, when the status is not ok (else None)",
         "optimal_length": "with compare_optimal (or the visibility planner): the optimum's length",
         "gap": "with compare_optimal: length / optimal_length - 1",
+        "optimal_proven": "with optimal_length: False when that optimum is not proven the shortest "
+                          "(optimal_unproven_reason says why), else True (None without optimal_length)",
+        "optimal_unproven_reason": "why optimal_length is not proven the shortest (else None): a passage exactly "
+                                   "2r wide is near, or the path is the corners' fallback polyline",
         "curve": "with curves=True: the true disk's route as WKT COMPOUNDCURVE (tangent segments and "
                  "CIRCULARSTRING arcs), as `psoplan plan --curves --wkt` writes it; None when the path is not "
                  "that route (curve_note says why) or without curves=True",
@@ -412,6 +417,8 @@ class Plan:
         self.reason = r.get("reason")
         self.optimal_length = r.get("optimal_length")
         self.gap = r.get("gap")
+        self.optimal_proven = None if self.optimal_length is None else r.get("optimal_proven", True)
+        self.optimal_unproven_reason = r.get("optimal_unproven_reason")
 
     @property
     def ok(self) -> bool:

@@ -36,6 +36,8 @@ class Plan:
     reason: Optional[str]
     optimal_length: Optional[float]
     gap: Optional[float]
+    optimal_proven: Optional[bool]
+    optimal_unproven_reason: Optional[str]
     curve: Optional[str]  # WKT COMPOUNDCURVE, with curves=True
     curve_note: Optional[str]
     def __init__(self, raw: dict) -> None: ...  # made by World.plan, from the C++ side's dict
