@@ -213,7 +213,7 @@ TEST_CASE("an optimum near a passage exactly 2r wide is marked unproven, not rep
 
 TEST_CASE("the corners' fallback polyline is not reported as the proven optimum", "[solve][door]") {
   // a door 2r + 1e-11 wide between two triangles' tips, walls from their backs past the bounds
-  // (bench/doors.py's vertex-vertex door, the only route): the true disk's route search finds no
+  // (a vertex-vertex door of issue 33's door family, the only route): the true disk's route search finds no
   // route, and the corner graph's polyline (12.000473) was reported as the optimum with gap 0,
   // 2.8e-5 longer than an independent reference's shortest path (12.000139)
   WorldOptions o;
