@@ -9,6 +9,7 @@
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/tangent_graph.h"
 #include "psoplan/planner/random.h"
+#include "brute_partners.h"
 #include "scene_helpers.h"
 
 using namespace psoplan;
@@ -50,16 +51,6 @@ bool holds(const TangentGraph& graph, const TangentGraph::Region& leaf, std::siz
   for (std::uint32_t k = leaf.first; k < leaf.first + leaf.count; ++k)
     if (graph.region_circles()[k] == circle) return true;
   return false;
-}
-
-std::vector<std::uint32_t> brute_partners(const TangentGraph& graph, std::size_t i, int side) {
-  std::vector<std::uint32_t> all;
-  Tangent t;
-  for (std::size_t j = 0; j < graph.size(); ++j)
-    for (int side_j : {-1, 1})
-      if (j != i && TangentGraph::tangent(graph.circle(i), side, graph.circle(j), side_j, t))
-        all.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
-  return all;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "psoplan/planner/planner.h"
 #include "psoplan/planner/random.h"
 #include "psoplan/planner/visibility_planner.h"
+#include "brute_partners.h"
 #include "reference_check.h"
 #include "scene_helpers.h"
 
@@ -303,12 +304,7 @@ TEST_CASE("partner lists found through the regions equal a scan of every circle"
       const TangentGraph& graph = tangent_graph_of(cs, exact_radius);
       for (std::size_t i = 0; i < graph.size(); ++i)
         for (int side : {-1, 1}) {
-          std::vector<std::uint32_t> all;
-          Tangent t;
-          for (std::size_t j = 0; j < graph.size(); ++j)
-            for (int side_j : {-1, 1})
-              if (j != i && TangentGraph::tangent(graph.circle(i), side, graph.circle(j), side_j, t))
-                all.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
+          const std::vector<std::uint32_t> all = brute_partners(graph, i, side);
           INFO("scene " << scene << " circle " << i << " side " << side << " exact radius " << exact_radius);
           REQUIRE(graph.partners(i, side) == all);
           partners += all.size();

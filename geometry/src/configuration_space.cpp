@@ -391,16 +391,16 @@ ConfigurationSpace::ConfigurationSpace(const std::vector<Obstacle>& obstacles, c
                               : detail::build_cells(obstacles, options.robot_radius, options.disk_sides, options.inscribed);
   impl_->cells = std::move(set.cells);
   impl_->seams = std::move(set.seams);
-  for (std::size_t i = 0; i < impl_->cells.size(); ++i)
+  for (std::size_t i = 0; i < impl_->cells.size(); ++i) {
     if (impl_->cells[i].piece.size() >= detail::kIndexedPieceVertices) {
       impl_->piece_edges.resize(impl_->cells.size());
       impl_->piece_edges[i] = std::make_unique<detail::PieceEdges>(impl_->cells[i].piece);
     }
-  for (std::size_t i = 0; i < impl_->cells.size(); ++i)
     if (impl_->cells[i].vertices.size() >= detail::kIndexedPieceVertices) {
       impl_->cell_edges.resize(impl_->cells.size());
       impl_->cell_edges[i] = std::make_unique<Impl::CellEdges>();
     }
+  }
   if (options.bounds) {
     impl_->free_box = shrink_exactly(*options.bounds, options.robot_radius);
     impl_->bounds_empty = !impl_->free_box;
@@ -496,34 +496,23 @@ std::optional<Box> ConfigurationSpace::free_box() const { return impl_->free_box
 const std::vector<Point>& ConfigurationSpace::disk_polygon() const { return impl_->kgon; }
 void ConfigurationSpace::cell_edges_near(const Box& box, double reach, std::vector<std::pair<Point, Point>>& out) const {
   // rounded outwards past any rounding of the caller's own "farther than reach" tests
-  const double e = widened(reach);
-  const Box near{std::nextafter(box.xmin - e, -INFINITY), std::nextafter(box.ymin - e, -INFINITY),
-                 std::nextafter(box.xmax + e, INFINITY), std::nextafter(box.ymax + e, INFINITY)};
-  auto apart = [](const Box& u, const Box& v) {
-    return u.xmin > v.xmax || v.xmin > u.xmax || u.ymin > v.ymax || v.ymin > u.ymax;
-  };
+  const Box near = grown_box({box.xmin, box.ymin}, {box.xmax, box.ymax}, widened(reach));
   for (std::size_t i = 0; i < impl_->cells.size(); ++i) {
     const ConvexCell& c = impl_->cells[i];
-    if (apart(near, c.box)) continue;
+    if (!boxes_meet(near, c.box)) continue;
     const std::size_t n = c.vertices.size();
     auto edge = [&](std::size_t k) { return std::pair{c.vertices[k], c.vertices[(k + 1) % n]}; };
     if (Impl::CellEdges* grid = impl_->cell_edges.empty() ? nullptr : impl_->cell_edges[i].get()) {
       std::call_once(grid->made, [&] {
         std::vector<Box> boxes;
-        for (std::size_t k = 0; k < n; ++k) {
-          const auto [p, q] = edge(k);
-          boxes.push_back({std::min(p.x, q.x), std::min(p.y, q.y), std::max(p.x, q.x), std::max(p.y, q.y)});
-        }
+        for (std::size_t k = 0; k < n; ++k) boxes.push_back(segment_box(c.vertices[k], c.vertices[(k + 1) % n]));
         grid->grid = BoxGrid(boxes);
       });
       grid->grid.query(near, [&](std::uint32_t k) { out.push_back(edge(k)); });
       continue;
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto [p, q] = edge(k);
-      if (!apart(near, {std::min(p.x, q.x), std::min(p.y, q.y), std::max(p.x, q.x), std::max(p.y, q.y)}))
-        out.push_back({p, q});
-    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (const auto [p, q] = edge(k); boxes_meet(near, segment_box(p, q))) out.push_back({p, q});
   }
 }
 

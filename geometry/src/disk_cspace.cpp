@@ -490,8 +490,9 @@ CurvedPath convert_ring(const CPolygon& ring) {
 // grown box meets no other obstacle's. Its grown shape is then a component of the union by
 // itself, and that shape is its offset: drawn directly, not through CGAL, whose exact offset
 // evaluates every tangent point in rationals (0.3 ms a vertex: over 150 s for a polygon of a
-// million vertices, whose planner C-space takes 0.8 s).
-bool large_convex_alone(const std::vector<Obstacle>& obstacles, std::size_t i, double r) {
+// million vertices, whose planner C-space takes 0.8 s). `reach`: every obstacle's box grown past
+// r (reach_boxes).
+bool large_convex_alone(const std::vector<Obstacle>& obstacles, const std::vector<Box>& reach, std::size_t i) {
   const Obstacle& o = obstacles[i];
   if (o.kind == Obstacle::Kind::circle || o.polygons.size() != 1 || !o.polygons[0].holes.empty()) return false;
   const Ring& v = o.polygons[0].outer;
@@ -499,24 +500,21 @@ bool large_convex_alone(const std::vector<Obstacle>& obstacles, std::size_t i, d
   if (n < kConvexCycleVertices) return false;
   for (std::size_t k = 0; k < n; ++k)
     if (orientation(v[k], v[(k + 1) % n], v[(k + 2) % n]) <= 0) return false;
-  auto reach_box = [r](const Obstacle& ob) {
-    Box b = ob.kind == Obstacle::Kind::circle
-                ? Box{ob.circle.center.x - ob.circle.radius, ob.circle.center.y - ob.circle.radius,
-                      ob.circle.center.x + ob.circle.radius, ob.circle.center.y + ob.circle.radius}
-                : Box{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    for (const Polygon& p : ob.polygons)
-      for (Point q : p.outer) extend(b, q);
-    const double e = widened(r) + 0x1p-40 * std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
-    return Box{b.xmin - e, b.ymin - e, b.xmax + e, b.ymax + e};
-  };
-  const Box mine = reach_box(o);
-  for (std::size_t j = 0; j < obstacles.size(); ++j) {
-    if (j == i) continue;
-    const Box other = reach_box(obstacles[j]);
-    if (!(other.xmin > mine.xmax || mine.xmin > other.xmax || other.ymin > mine.ymax || mine.ymin > other.ymax))
-      return false;
-  }
+  for (std::size_t j = 0; j < obstacles.size(); ++j)
+    if (j != i && boxes_meet(reach[i], reach[j])) return false;
   return true;
+}
+
+// Each obstacle's box grown by r and a margin past rounding: boxes apart, grown shapes apart.
+std::vector<Box> reach_boxes(const std::vector<Obstacle>& obstacles, double r) {
+  std::vector<Box> out;
+  for (const Obstacle& o : obstacles) {
+    Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    extend(b, o);
+    const double e = widened(r) + 0x1p-40 * std::max({std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
+    out.push_back({b.xmin - e, b.ymin - e, b.xmax + e, b.ymax + e});
+  }
+  return out;
 }
 
 // The offset by r of a strictly convex counter-clockwise ring: at each vertex the arc of radius
@@ -554,8 +552,10 @@ DiskCSpaceUnion disk_cspace_union(const std::vector<Obstacle>& obstacles, double
     throw std::invalid_argument("robot radius must be finite and >= 0");
   DiskCSpaceUnion result;
   std::vector<bool> drawn_directly(obstacles.size(), false);
-  for (std::size_t i = 0; i < obstacles.size() && robot_radius > 0; ++i)
-    drawn_directly[i] = large_convex_alone(obstacles, i, robot_radius);
+  if (robot_radius > 0) {
+    const std::vector<Box> reach = reach_boxes(obstacles, robot_radius);
+    for (std::size_t i = 0; i < obstacles.size(); ++i) drawn_directly[i] = large_convex_alone(obstacles, reach, i);
+  }
   std::list<CPolygonWithHoles> grown = grown_obstacles(obstacles, robot_radius, drawn_directly, result.warnings);
   CSet set;
   set.join(grown.begin(), grown.end());

@@ -281,7 +281,7 @@ std::unique_ptr<PolygonIndex> polygon_index(const Polygon& polygon) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
       const Point c = ring[i], d = ring[(i + 1) % ring.size()];
       index->edges.push_back({c, d, k});
-      boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
+      boxes.push_back(segment_box(c, d));
     }
   };
   add_ring(polygon.outer, 0);
@@ -1252,8 +1252,7 @@ PieceEdges::PieceEdges(const std::vector<Point>& vertices) : piece(&vertices) {
   std::vector<Box> boxes;
   const std::size_t n = vertices.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const Point c = vertices[i], d = vertices[(i + 1) % n];
-    boxes.push_back({std::min(c.x, d.x), std::min(c.y, d.y), std::max(c.x, d.x), std::max(c.y, d.y)});
+    boxes.push_back(segment_box(vertices[i], vertices[(i + 1) % n]));
   }
   grid = BoxGrid(boxes);
   turn.resize(n);

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include "epick.h"
+#include "psoplan/geometry/box_grid.h"
 
 namespace psoplan {
 namespace {
@@ -115,10 +116,6 @@ bool counter_clockwise(const Ring& ring) {
   std::size_t m = std::min_element(ring.begin(), ring.end(), lower) - ring.begin();
   std::size_t n = ring.size();
   return orient(ring[(m + n - 1) % n], ring[m], ring[(m + 1) % n]) > 0;
-}
-
-bool boxes_meet(const Box& a, const Box& b) {
-  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
 }
 
 std::vector<Edge> all_edges(const Polygon& p) {

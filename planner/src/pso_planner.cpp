@@ -155,13 +155,18 @@ struct Objective {
   bool length_only() const { return p.clearance_weight == 0 && p.smoothness_weight == 0; }
   // The length and turning terms, which floor and cost share (the fitness computes them once).
   double length_and_turning(const std::vector<Point>& path) const {
-    double c = path_length(path);
-    if (p.smoothness_weight != 0) c += p.smoothness_weight * turning(path);
-    return c;
+    const double length = path_length(path);
+    return p.smoothness_weight != 0 ? length_and_turning(length, turning(path)) : length;
+  }
+  double length_and_turning(double length, double turned) const {
+    return p.smoothness_weight != 0 ? length + p.smoothness_weight * turned : length;
   }
   double cost(const std::vector<Point>& path) const { return cost(path, length_and_turning(path)); }
   double cost(const std::vector<Point>& path, double base) const {
-    return p.clearance_weight != 0 ? base - p.clearance_weight * clearance_reward(path, cs, cap) : base;
+    return p.clearance_weight != 0 ? with_reward(base, clearance_reward(path, cs, cap)) : base;
+  }
+  double with_reward(double base, double reward) const {
+    return p.clearance_weight != 0 ? base - p.clearance_weight * reward : base;
   }
   // No path of this length and turning costs less: the most clearance could earn is the cap.
   double floor(double base) const { return p.clearance_weight != 0 ? base - p.clearance_weight * cap : base; }
@@ -296,8 +301,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   // the cost's terms once (the clearance reward of a path of 200,000 points takes 0.3 s)
   const double length = path_length(best_path), turned = turning(best_path);
   const double reward = clearance_reward(best_path, cs, objective.cap);
-  const double base = objective.length_and_turning(best_path);  // (as objective.cost: the same bits)
-  const double cost = p_.clearance_weight != 0 ? base - p_.clearance_weight * reward : base;
+  const double cost = objective.with_reward(objective.length_and_turning(length, turned), reward);
   if (nothing_to_find || long_guide) result.convergence = {cost};  // no iteration: the guide's cost
   if (!swarm_won) result.curve = std::move(guide.curve);  // the path is the guide's route
   result.path = best_path;

@@ -259,7 +259,7 @@ bool true_disk(const ConfigurationSpace& cs) {
 // true ones (searched only when the grown ones find nothing) open it only where their rounded
 // tangent points happen to be exact: near such a passage a route is not proven the shortest.
 PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
-  if (tangent_graph_of(cs).near_pinch() && !r.optimum_unproven) {
+  if (tangent_graph_of(cs).near_pinch()) {
     r.optimal = false, r.optimum_unproven = true;
     r.unproven_reason = "a passage exactly 2r wide is near, which the search can go round";
   }

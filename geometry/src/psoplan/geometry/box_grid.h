@@ -30,6 +30,16 @@ namespace psoplan {
 // against d, in rounded arithmetic, can keep.
 inline double widened(double d) { return d * (1 + 0x1p-40) + 0x1p-500; }
 
+// The closed box of segment ab (a point when a == b).
+inline Box segment_box(Point a, Point b) {
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+}
+
+// Do the closed boxes share a point?
+inline bool boxes_meet(const Box& a, const Box& b) {
+  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
+}
+
 // The box holding every point within (per axis) distance e of ab's box, rounded outwards.
 inline Box grown_box(Point a, Point b, double e) {
   return {std::nextafter(std::min(a.x, b.x) - e, -INFINITY), std::nextafter(std::min(a.y, b.y) - e, -INFINITY),
