@@ -397,7 +397,7 @@ TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not c
         o.robot_radius = r;
         const World w(swapped(scene.obstacles, transposed), o);
         const ConfigurationSpace& cs = w.cspace();
-        REQUIRE(tangent_graph_of(cs).near_pinch() == (widening == 0));
+        REQUIRE(tangent_graph_of(cs).tight() == (widening == 0));
         for (const auto& [s, g] : kDoorQueries) {
           const Query q{swapped(s, transposed), swapped(g, transposed)};
           INFO(scene.name << " widening " << widening << " transposed " << transposed << " from (" << s.x << ", "
@@ -429,7 +429,7 @@ TEST_CASE("near a pinch: a corner exactly 2r from the bounds is, one 1/8 farther
     o.bounds = Box{-2, -below, 8, 6};  // the square's lower corners 1 + below above the bounds
     const World w({square_obstacle(3, 1, 4, 2)}, o);
     INFO("below " << below);
-    REQUIRE(tangent_graph_of(w.cspace()).near_pinch() == (below == 0));
+    REQUIRE(tangent_graph_of(w.cspace()).tight() == (below == 0));
     const Query q{{0, 3}, {6, 0.5}};
     const PlanResult plan = VisibilityPlanner().plan({q.start, q.goal, &w.cspace()});
     REQUIRE(plan.status == PlanStatus::ok);

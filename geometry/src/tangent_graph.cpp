@@ -10,6 +10,7 @@
 #include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/geometry/predicates.h"
+#include "rational.h"
 
 namespace psoplan {
 namespace {
@@ -361,41 +362,73 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
   return clear;
 }
 
-// The certificate of DiskCircle::near_pinch: some material not the circle's own (see
-// isolated), or the free box's edge, at a distance from the centre inside [radius + r - w,
-// radius + r + w). Each side of the window is an exact test; the window itself is wide (2^10
-// inflations, far above rounding), so a passage exactly 2r wide is never left out of it.
-bool near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
-                const BoxGrid& grid, const std::vector<std::vector<ConvexPiece>>& pieces, double r, double inflation,
-                const std::optional<Box>& free_box) {
+// The certificate of DiskCircle::near_pinch and the circle's own inflation there. Near a pinch:
+// some material not the circle's own (see isolated), or the free box's edge, lies at a distance
+// from the centre inside [radius + r - w, radius + r + w). Each side of the window is an exact
+// test; the window itself is wide (2^10 inflations, far above rounding), so a passage exactly 2r
+// wide is never left out of it.
+// The inflation: the largest inflation / 2^k (k <= kPinchSteps) with every such material that
+// does not overlap the circle's disk (it clears radius + r exactly: a door of at least 2r) at
+// least radius + r + 4 times it away, exactly. Grown by a quarter of its width from both sides,
+// a door stays open by half of it. None: tight, some door is narrower than 2r plus 4 times the
+// least inflation (exactly 2r among them), and the grown circles close it.
+constexpr int kPinchSteps = 8;
+struct PinchInflation {
+  bool near = false;
+  double inflation = 0;
+  bool tight = false;
+};
+PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
+                          const BoxGrid& grid, const std::vector<std::vector<ConvexPiece>>& pieces, double r,
+                          double inflation, const std::optional<Box>& free_box) {
   const double window = std::ldexp(inflation, 10), touch = c.radius + r;
   const double inner = touch - window, outer = touch + window;
   const Point v = c.center;
+  PinchInflation out{false, inflation, false};
+  // a material in the window at distance d (clears(reach): d >= reach): the inflation it allows
+  auto allow = [&](auto clears) {
+    if (!clears(touch)) return;  // overlapping: a door narrower than 2r, closed however grown
+    while (!out.tight && !clears(touch + 4 * out.inflation)) {
+      if (out.inflation == std::ldexp(inflation, -kPinchSteps)) out.tight = true;
+      else out.inflation /= 2;
+    }
+  };
   if (free_box) {
-    for (double gap : {v.x - free_box->xmin, free_box->xmax - v.x, v.y - free_box->ymin, free_box->ymax - v.y})
-      if (gap >= c.radius - window && gap < c.radius + window) return true;
+    // the box's side at distance d from v bounds the centre: it clears `reach` when d >= reach - r
+    const std::pair<double, double> sides[] = {
+        {v.x, free_box->xmin}, {free_box->xmax, v.x}, {v.y, free_box->ymin}, {free_box->ymax, v.y}};
+    for (const auto& [high, low] : sides) {
+      const double gap = high - low;
+      if (!(gap >= c.radius - window && gap < c.radius + window)) continue;
+      out.near = true;
+      allow([&, high = high, low = low](double reach) {
+        using rational::Q;
+        return Q(high) - Q(low) >= Q(reach) - Q(r);
+      });
+    }
   }
   auto far = [&](const Box& b) {
     return b.xmin - v.x > outer || v.x - b.xmax > outer || b.ymin - v.y > outer || v.y - b.ymax > outer;
   };
   // the material's distance d from v, against the window: d < outer, and inner <= d (inner > 0)
   auto in_window = [&](auto clears) { return !clears(outer) && (!(inner > 0) || clears(inner)); };
-  bool near = false;
+  auto consider = [&](auto clears) {
+    if (!in_window(clears)) return;
+    out.near = true;
+    allow(clears);
+  };
   for_obstacles_near(grid, v, outer, [&](std::size_t j) {
-    if (near || far(boxes[j])) return;
+    if (far(boxes[j])) return;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
-      near = !c.owns(j, {}) && in_window([&](double reach) {
-               return detail::segment_clears_circle(obstacles[j].circle, reach, v, v);
-             });
+      if (!c.owns(j, {}))
+        consider([&](double reach) { return detail::segment_clears_circle(obstacles[j].circle, reach, v, v); });
       return;
     }
-    for (const ConvexPiece& piece : pieces[j]) {
-      if (far(piece.box) || c.owns(j, *piece.vertices, piece.edges)) continue;
-      if (in_window([&](double reach) { return clears(piece, reach, v); }))
-        return void(near = true);
-    }
+    for (const ConvexPiece& piece : pieces[j])
+      if (!far(piece.box) && !c.owns(j, *piece.vertices, piece.edges))
+        consider([&](double reach) { return clears(piece, reach, v); });
   });
-  return near;
+  return out;
 }
 
 // An isolated circle has no material within (its ring + r) of its centre, and its ring inside
@@ -425,6 +458,16 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
     extend(boxes.back(), o);
   }
   const BoxGrid grid(boxes);
+  // isolated, or near a pinch and grown there by its own inflation (the graph's, or less)
+  auto certify = [&](DiskCircle& c) {
+    if (!(inflation > 0)) return;
+    c.isolated = isolated(c, obstacles, boxes, grid, pieces, r, free_box);
+    if (isolation_rules_out_pinch(c, inflation)) return;
+    const PinchInflation pinch = near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
+    c.near_pinch = pinch.near;
+    c.tight = pinch.tight;
+    c.grown = c.radius + pinch.inflation;
+  };
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
     if (o.kind == Obstacle::Kind::circle) {
@@ -434,9 +477,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
       c.grown = c.radius + inflation;
       c.full = true;
       c.obstacle = i;
-      c.isolated = inflation > 0 && isolated(c, obstacles, boxes, grid, pieces, r, free_box);
-      c.near_pinch = inflation > 0 && !isolation_rules_out_pinch(c, inflation) &&
-                     near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
+      certify(c);
       out.push_back(c);
       continue;
     }
@@ -455,9 +496,7 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
         c.cone_width = std::atan2(c.cone_from.x * c.cone_to.y - c.cone_from.y * c.cone_to.x,
                                   c.cone_from.x * c.cone_to.x + c.cone_from.y * c.cone_to.y);
         c.obstacle = i;
-        c.isolated = inflation > 0 && isolated(c, obstacles, boxes, grid, pieces, r, free_box);
-        c.near_pinch = inflation > 0 && !isolation_rules_out_pinch(c, inflation) &&
-                       near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
+        certify(c);
         out.push_back(c);
       }
     };
@@ -476,7 +515,7 @@ struct TangentGraph::Impl {
   TangentGraph::SegmentTest segment_free;
   TangentMemo memo;  // after tree
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
-  bool near_pinch = false;  // any circle's
+  bool tight = false;  // any circle's
   std::vector<std::vector<TangentGraph::FreeTangent>> free;  // per list, once adopted (else empty)
   // Per list: its partners as one list (flat_partners), kLarge when it is searched by region,
   // nullptr until decided; and how often flat_partners was asked for it before that.
@@ -495,7 +534,7 @@ struct TangentGraph::Impl {
     if (circles.size() >= (std::size_t(1) << 29)) throw std::length_error("tangent graph: too many circles");
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
     for (std::size_t i = 0; i < circles.size(); ++i) arc_state[i].store(0);
-    near_pinch = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.near_pinch; });
+    tight = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.tight; });
     flat = std::make_unique<std::atomic<const std::vector<std::uint32_t>*>[]>(2 * circles.size());
     asked = std::make_unique<std::atomic<std::uint8_t>[]>(2 * circles.size());
     for (std::size_t l = 0; l < 2 * circles.size(); ++l) flat[l].store(nullptr), asked[l].store(0);
@@ -594,7 +633,7 @@ TangentGraph::~TangentGraph() = default;
 std::size_t TangentGraph::size() const { return impl_->circles.size(); }
 const DiskCircle& TangentGraph::circle(std::size_t i) const { return impl_->circles[i]; }
 
-bool TangentGraph::near_pinch() const { return impl_->near_pinch; }
+bool TangentGraph::tight() const { return impl_->tight; }
 
 std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const {
   std::vector<std::uint32_t> out;

@@ -255,11 +255,12 @@ bool true_disk(const ConfigurationSpace& cs) {
   return false;
 }
 
-// The grown circles close a passage exactly 2r wide that a route must bend to enter, and the
-// true ones (searched only when the grown ones find nothing) open it only where their rounded
-// tangent points happen to be exact: near such a passage a route is not proven the shortest.
+// The grown circles close a passage exactly 2r wide (or a hair wider: a tight circle's) that a
+// route must bend to enter, and the true ones (searched only when the grown ones find nothing)
+// open it only where their rounded tangent points happen to be exact: beside such a passage a
+// route is not proven the shortest.
 PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
-  if (tangent_graph_of(cs).near_pinch()) {
+  if (tangent_graph_of(cs).tight()) {
     r.optimal = false, r.optimum_unproven = true;
     r.unproven_reason = "a passage exactly 2r wide is near, which the search can go round";
   }

@@ -6,7 +6,8 @@
 // normals of the vertex's two edges). Internal (not installed): the visibility planner uses it.
 //
 // The graph works on circles grown by a tiny `inflation` (2^-40 of the scene's coordinate scale,
-// far above double rounding): tangent points rounded to doubles then stay outside the true
+// far above double rounding; a circle beside a door a hair wider than 2r by a quarter of that
+// hair, down to 2^-48 of the scale): tangent points rounded to doubles then stay outside the true
 // circles, and a tangent segment is kept exactly when the C-space's exact test finds that
 // rounded segment free. Segment tests run on an edge's first use and are kept (thread-safe; no
 // answer depends on what was computed before).
@@ -47,6 +48,12 @@ struct DiskCircle {
   // next to it may be exactly 2r wide (or within the inflation of that). The grown circles close
   // such a passage; a circle that is not near a pinch has none beside it.
   bool near_pinch = false;
+  // Certified (exactly): beside it some material not its own leaves a door of at least 2r but
+  // narrower than 2r plus four times the least inflation (2^-8 of the graph's): exactly 2r among
+  // them. The circle is grown by that least inflation (else by a quarter of the narrowest door's
+  // excess over 2r, at most the graph's inflation, which keeps every door beside it open), and
+  // the grown circles still close such a door.
+  bool tight = false;
 
   // Is this obstacle material the circle's own: its circle obstacle, or a convex piece (of
   // obstacle `of`) with the circle's vertex among its own? The isolation certificate and the
@@ -87,9 +94,9 @@ class TangentGraph {
 
   std::size_t size() const;
   const DiskCircle& circle(std::size_t i) const;
-  // Is any circle near a pinch? Then a search on these (grown) circles may miss a passage
-  // exactly 2r wide, and its route is not proven the shortest.
-  bool near_pinch() const;
+  // Is any circle tight (DiskCircle::tight)? Then a search on these (grown) circles may miss a
+  // passage exactly 2r wide, and its route is not proven the shortest.
+  bool tight() const;
 
   // Partners of (circle i, side): packed as (j << 1) | (side_j > 0), tangent at both ends,
   // ascending. Computed on each call (tests, and prepare's budget): a search looks at them
