@@ -192,7 +192,7 @@ TEST_CASE("every planner holds a time limit that has passed: timeout, on both C-
   }
 }
 
-TEST_CASE("an optimum near a passage exactly 2r wide is marked unproven, not reported as certain", "[solve][door]") {
+TEST_CASE("an optimum through a passage exactly 2r wide is proven, as beside a wider one", "[solve][door]") {
   // two walls with a door between them, exactly 2r = 1 wide, then 1/8 wider (data/door.wkt)
   for (double extra : {0.0, 0.125}) {
     WorldOptions o;
@@ -206,16 +206,17 @@ TEST_CASE("an optimum near a passage exactly 2r wide is marked unproven, not rep
     INFO("door 1 + " << extra);
     REQUIRE(s.ok());
     REQUIRE(s.optimal_length);
-    REQUIRE(s.optimal_proven == (extra > 0));
-    REQUIRE(s.optimal_unproven_reason.empty() == (extra > 0));
+    REQUIRE(s.optimal_proven);
+    REQUIRE(s.optimal_unproven_reason.empty());
   }
 }
 
-TEST_CASE("the corners' fallback polyline is not reported as the proven optimum", "[solve][door]") {
+TEST_CASE("a door 2r + 1e-11 wide, the only route: the shortest path through it, proven", "[solve][door]") {
   // a door 2r + 1e-11 wide between two triangles' tips, walls from their backs past the bounds
-  // (a vertex-vertex door of issue 33's door family, the only route): the true disk's route search finds no
-  // route, and the corner graph's polyline (12.000473) was reported as the optimum with gap 0,
-  // 2.8e-5 longer than an independent reference's shortest path (12.000139)
+  // (a vertex-vertex door of issue 33's door family, the only route): the grown circles closed it,
+  // and the corners' polyline (12.000473) was reported as the optimum with gap 0, 2.8e-5 longer
+  // than an independent reference's shortest path (12.000139); now the circles beside it are grown
+  // by a quarter of its excess over 2r
   WorldOptions o;
   o.robot_radius = 0.625;
   o.bounds = Box{-15, -15, 15, 15};
@@ -230,6 +231,6 @@ TEST_CASE("the corners' fallback polyline is not reported as the proven optimum"
   REQUIRE(s.ok());
   REQUIRE(s.validation->valid);
   REQUIRE(s.optimal_length);
-  REQUIRE_FALSE(s.optimal_proven);
-  REQUIRE_THAT(s.optimal_unproven_reason, Catch::Contains("fallback"));
+  REQUIRE(s.optimal_proven);
+  REQUIRE(path_length(s.path) <= 12.000139362 * (1 + 1e-9));
 }

@@ -386,8 +386,8 @@ const std::pair<Point, Point> kDoorQueries[] = {
 
 }  // namespace
 
-TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not claim a route round it is the "
-          "shortest, and a wider door it goes through, within the length of a valid path through it",
+TEST_CASE("a door exactly 2r wide, approached at an angle: visibility goes through it (its contacts), as through a "
+          "wider door, within the length of a valid path through it, and proves it",
           "[true disk][optimal][door]") {
   const double r = 0.5;
   for (double widening : {0.0, 0.125}) {
@@ -410,19 +410,16 @@ TEST_CASE("a door exactly 2r wide, approached at an angle: visibility does not c
           REQUIRE(plan.status == PlanStatus::ok);
           REQUIRE(validate(w, q, plan.path).valid);
           REQUIRE(reference_check(w.obstacles(), r, plan.path).valid);
-          if (widening == 0) {
-            REQUIRE_FALSE(plan.optimal);  // the route may go round a door the grown circles close
-          } else {
-            REQUIRE(plan.optimal);
-            REQUIRE(path_length(plan.path) <= path_length(through));
-          }
+          REQUIRE(plan.optimal);
+          REQUIRE(path_length(plan.path) <= path_length(through));
         }
       }
     }
   }
 }
 
-TEST_CASE("near a pinch: a corner exactly 2r from the bounds is, one 1/8 farther is not", "[true disk][door]") {
+TEST_CASE("near a pinch: a corner exactly 2r from the bounds is tight, one 1/8 farther is not, and both are proven",
+          "[true disk][door]") {
   for (double below : {0.0, 0.125}) {
     WorldOptions o;
     o.robot_radius = 0.5;
@@ -434,7 +431,7 @@ TEST_CASE("near a pinch: a corner exactly 2r from the bounds is, one 1/8 farther
     const PlanResult plan = VisibilityPlanner().plan({q.start, q.goal, &w.cspace()});
     REQUIRE(plan.status == PlanStatus::ok);
     REQUIRE(validate(w, q, plan.path).valid);
-    REQUIRE(plan.optimal == (below != 0));
+    REQUIRE(plan.optimal);
   }
 }
 

@@ -260,11 +260,40 @@ class TangentMemo {
 
 }  // namespace
 
+namespace {
+
+// Two circles that touch exactly (a door exactly 2r wide between them: each is the other's
+// contact) have one inner tangent, of length 0, at the contact point: the route turns from one to
+// the other there, along the door's line. The grown circles overlap: tangent() finds none.
+bool touching_tangent(const DiskCircle& a, const DiskCircle& b, Tangent& out) {
+  auto contact_with = [](const DiskCircle& c, Point other) -> const DiskContact* {
+    for (const DiskContact& k : *c.contacts)
+      if (k.other_center && *k.other_center == other && k.line) return &k;
+    return nullptr;
+  };
+  const DiskContact* at_a = contact_with(a, b.center);
+  const DiskContact* at_b = contact_with(b, a.center);
+  if (!at_a || !at_b || !in_cone(a, at_a->dir) || !in_cone(b, at_b->dir)) return false;
+  out.from_point = out.to_point = at_a->point;
+  out.from_dir = at_a->dir;
+  out.to_dir = at_b->dir;
+  out.length = 0;
+  return true;
+}
+
+}  // namespace
+
+bool TangentGraph::touching(const DiskCircle& a, const DiskCircle& b) {
+  Tangent t;
+  return a.contacts && b.contacts && touching_tangent(a, b, t);
+}
+
 bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out) {
   const double dx = b.center.x - a.center.x, dy = b.center.y - a.center.y;
   const double l2 = dx * dx + dy * dy;
   const double k = side_b * b.grown - side_a * a.grown;
   const double d = l2 - k * k;
+  if (d < 0 && side_a == -side_b && a.contacts && b.contacts) return touching_tangent(a, b, out);
   if (!(l2 > 0) || d < 0) return false;
   const double root = std::sqrt(d);
   // n: the unit normal of the tangent line, centres at signed distance side * radius from it
@@ -297,6 +326,128 @@ double TangentGraph::sweep_between(const DiskCircle& c, int side, Point from_dir
   }
   if (sweeps_backwards(c, side, from_dir, to_dir)) return -1;
   return std::max(std::atan2(cross, dot), 0.0);
+}
+
+struct ExactLine {
+  rational::Q a, b, c;  // a x + b y = c, (a, b) != 0
+};
+
+bool same_line(const ExactLine& p, const ExactLine& q) {
+  return p.a * q.b == p.b * q.a && p.a * q.c == p.c * q.a && p.b * q.c == p.c * q.b;
+}
+
+std::optional<Point> snap_onto(const ExactLine& line, Point near) {
+  using rational::Q;
+  // step the steeper axis's coordinate ulp by ulp away from `near`, solving for the other: on a
+  // line of a small rational slope (axis-parallel, Pythagorean) one of the first few is a double
+  constexpr int kTries = 256;
+  const bool by_y = CGAL::abs(line.a) >= CGAL::abs(line.b);  // x = (c - b y) / a
+  const Q& along = by_y ? line.a : line.b;
+  const Q& other = by_y ? line.b : line.a;
+  const double start = by_y ? near.y : near.x;
+  if (!std::isfinite(start)) return std::nullopt;
+  double up = start, down = start;
+  for (int k = 0; k < kTries; ++k) {
+    for (double t : {up, down}) {
+      const Q solved = (line.c - other * Q(t)) / along;
+      const double d = CGAL::to_double(solved);
+      if (std::isfinite(d) && Q(d) == solved) return by_y ? Point{d, t} : Point{t, d};
+      if (up == down) break;
+    }
+    up = std::nextafter(up, INFINITY), down = std::nextafter(down, -INFINITY);
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// Is `angle` within a hair of the contact's (radians)? A route's tangent points are computed
+// in doubles on grown circles: at a contact they lie within ~2^-40 of it.
+constexpr double kAtContact = 1e-7;
+double angle_apart(double a, double b) {
+  const double d = std::remainder(a - b, kTwoPi);
+  return std::abs(d);
+}
+
+// The sub-arcs' vertices, each circumscribing the arc of c between two cuts (arc_polyline: the
+// first on the tangent line at its start, the last at its end), at least two next to a contact.
+// A vertex next to a contact is put exactly on its line.
+bool append_piece(std::vector<Point>& out, const DiskCircle& c, int side, double from, double swept, double h,
+                  const DiskContact* at_start, const DiskContact* at_end) {
+  if (at_start || at_end) h = std::min(h, swept / 4);
+  std::vector<Point> v = arc_polyline(c, side, from, swept, h);
+  if (v.empty()) return !at_start && !at_end;
+  if (at_start) {
+    const std::optional<Point> p = snap_onto(*at_start->line, v.front());
+    if (!p) return false;
+    v.front() = *p;
+  }
+  if (at_end) {
+    const std::optional<Point> p = snap_onto(*at_end->line, v.back());
+    if (!p) return false;
+    v.back() = *p;
+  }
+  out.insert(out.end(), v.begin(), v.end());
+  return true;
+}
+
+// The vertex one piece from a tangent point, along the tangent line through it (travelling
+// `direction` = +1 onwards, -1 back), `step` away.
+Point along_tangent(const DiskCircle& c, int side, Point touch, double step, double direction) {
+  const double dx = touch.x - c.center.x, dy = touch.y - c.center.y, l = std::hypot(dx, dy);
+  // the direction of travel there: the radius turned a quarter towards the side
+  const double ux = -side * dy / l, uy = side * dx / l;
+  return Point{touch.x + direction * step * ux, touch.y + direction * step * uy};
+}
+
+}  // namespace
+
+std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, double from, double swept, double h,
+                                                const Point* arrive, const Point* leave) {
+  // the contacts the arc meets: at its start, inside it (by how far along), at its end
+  const DiskContact* at_start = nullptr;
+  const DiskContact* at_end = nullptr;
+  std::vector<std::pair<double, const DiskContact*>> inside;
+  if (c.contacts && swept > 1e-15)
+    for (const DiskContact& k : *c.contacts) {
+      if (!k.line) continue;
+      if (angle_apart(k.angle, from) < kAtContact) at_start = &k;
+      else if (angle_apart(k.angle, from + side * swept) < kAtContact) at_end = &k;
+      else {
+        double along = std::remainder(side * (k.angle - from), kTwoPi);
+        if (along < 0) along += kTwoPi;
+        if (along < swept) inside.push_back({along, &k});
+      }
+    }
+  std::sort(inside.begin(), inside.end());
+  std::vector<Point> out;
+  // an arc that only touches the circle at a contact (a route along the door's line, turning
+  // from one circle to the next there): no vertex of its own, the pieces either side lie on the line
+  if ((at_start || at_end) && inside.empty() && swept < 2 * kAtContact) return out;
+  double at = 0;
+  const DiskContact* previous = at_start;
+  for (const auto& [cut, contact] : inside) {
+    if (!append_piece(out, c, side, from + side * at, cut - at, h, previous, contact)) return std::nullopt;
+    at = cut, previous = contact;
+  }
+  if (!append_piece(out, c, side, from + side * at, swept - at, h, previous, at_end)) return std::nullopt;
+  if (out.size() < 2 || (!arrive && !leave)) return out;
+  // the end vertices on the tangent lines through the rounded tangent points themselves (along
+  // the segments that arrive and leave): in a passage exactly 2r wide those lines are the only
+  // free ones, and a vertex found by angle is a hair off (a contact's vertex is on its line)
+  // (a piece's half-angle as append_piece and arc_polyline make it)
+  auto step_of = [&](double part, bool next_to_contact) {
+    const double hp = next_to_contact ? std::min(h, part / 4) : h;
+    const int n = static_cast<int>(std::min(std::ceil(part / (2 * hp)), 1e7));
+    return c.grown * std::tan(part / (2 * std::max(n, 1)));
+  };
+  const double first_part = inside.empty() ? swept : inside.front().first;
+  const double last_part = inside.empty() ? swept : swept - inside.back().first;
+  if (arrive && !at_start)
+    out.front() = along_tangent(c, side, *arrive, step_of(first_part, !inside.empty() || at_end), 1);
+  if (leave && !at_end)
+    out.back() = along_tangent(c, side, *leave, step_of(last_part, !inside.empty() || at_start), -1);
+  return out;
 }
 
 std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h) {
@@ -373,38 +524,128 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
 // a door stays open by half of it. None: tight, some door is narrower than 2r plus 4 times the
 // least inflation (exactly 2r among them), and the grown circles close it.
 constexpr int kPinchSteps = 8;
+
+// An edge a tight circle touches along its length: the circles at its ends run along the same
+// line (a path through the door may follow it to them).
+struct EdgeContact {
+  std::size_t obstacle;
+  Point p, q;
+  std::shared_ptr<const ExactLine> line;
+};
+
 struct PinchInflation {
   bool near = false;
   double inflation = 0;
   bool tight = false;
+  bool unresolved = false;
+  std::vector<DiskContact> contacts;
+  std::vector<EdgeContact> edges;
 };
+
+using rational::Q;
+
+// The contact with material at M (exact), the nearest point to the centre c of material at
+// distance rho + r: the point where the circle of radius rho touches the door, and the line
+// through it perpendicular to M - c.
+DiskContact contact_towards(Point c, const Q& mx, const Q& my, const Q& rho, const Q& distance) {
+  const Q nx = mx - Q(c.x), ny = my - Q(c.y);
+  const Q px = Q(c.x) + rho / distance * nx, py = Q(c.y) + rho / distance * ny;
+  DiskContact k;
+  k.point = {CGAL::to_double(px), CGAL::to_double(py)};
+  k.dir = unit({CGAL::to_double(nx), CGAL::to_double(ny)});
+  k.angle = std::atan2(k.dir.y, k.dir.x);
+  k.line = std::make_shared<const ExactLine>(ExactLine{nx, ny, nx * px + ny * py});
+  return k;
+}
+
+// The circle's true radius, exactly: r round a vertex, R + r round a circle obstacle.
+Q true_radius(const DiskCircle& c, const std::vector<Obstacle>& obstacles, double r) {
+  return c.full ? Q(obstacles[c.obstacle].circle.radius) + Q(r) : Q(r);
+}
+
+// Where the circle touches a tight material exactly (appended to `out`); false when it does not
+// touch it (the door is a hair wider than 2r) or the piece is too large to look at edge by edge.
+bool touch_circle(const DiskCircle& c, const Circle& other, const Q& rho, double r, PinchInflation& out) {
+  const Q distance = rho + Q(other.radius) + Q(r);
+  const Q dx = Q(other.center.x) - Q(c.center.x), dy = Q(other.center.y) - Q(c.center.y);
+  if (dx * dx + dy * dy != distance * distance) return false;
+  const Q to_surface = distance - Q(other.radius);  // M: the obstacle's nearest point
+  DiskContact k = contact_towards(c.center, Q(c.center.x) + to_surface / distance * dx,
+                                  Q(c.center.y) + to_surface / distance * dy, rho, to_surface);
+  k.other_center = other.center;
+  out.contacts.push_back(std::move(k));
+  return true;
+}
+
+bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, double r, PinchInflation& out) {
+  if (piece.edges) return false;
+  const std::vector<Point>& v = *piece.vertices;
+  const Q distance = rho + Q(r), cx(c.center.x), cy(c.center.y);
+  bool touched = false;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Point p = v[k], q = v[(k + 1) % v.size()];
+    const Q ex = Q(q.x) - Q(p.x), ey = Q(q.y) - Q(p.y), l2 = ex * ex + ey * ey;
+    if (l2 == 0) continue;
+    Q t = ((cx - Q(p.x)) * ex + (cy - Q(p.y)) * ey) / l2;
+    if (t < 0) t = 0;
+    if (t > 1) t = 1;
+    const Q mx = Q(p.x) + t * ex, my = Q(p.y) + t * ey;
+    if ((mx - cx) * (mx - cx) + (my - cy) * (my - cy) != distance * distance) continue;
+    DiskContact contact = contact_towards(c.center, mx, my, rho, distance);
+    const bool at_end = t == 0 || t == 1;
+    if (at_end) contact.other_center = t == 0 ? p : q;
+    else out.edges.push_back({c.obstacle, p, q, contact.line});  // (the obstacle is set by the caller)
+    touched = true;
+    const bool seen = std::any_of(out.contacts.begin(), out.contacts.end(), [&](const DiskContact& o) {
+      return o.point.x == contact.point.x && o.point.y == contact.point.y;
+    });
+    if (!seen) out.contacts.push_back(std::move(contact));
+  }
+  return touched;
+}
+
 PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
                           const BoxGrid& grid, const std::vector<std::vector<ConvexPiece>>& pieces, double r,
                           double inflation, const std::optional<Box>& free_box) {
   const double window = std::ldexp(inflation, 10), touch = c.radius + r;
-  const double inner = touch - window, outer = touch + window;
+  const double inner = touch - window, outer = touch + window, least = std::ldexp(inflation, -kPinchSteps);
   const Point v = c.center;
-  PinchInflation out{false, inflation, false};
-  // a material in the window at distance d (clears(reach): d >= reach): the inflation it allows
-  auto allow = [&](auto clears) {
+  const Q rho = true_radius(c, obstacles, r);
+  PinchInflation out{false, inflation, false, false, {}, {}};
+  // (a vertex of a point robot, radius 0, has no contact line: a door there is left unresolved)
+  const bool may_touch = rho > 0;
+  // a material in the window at distance d (clears(reach): d >= reach): the inflation it allows,
+  // and where it touches the circle when it leaves less than the least
+  auto allow = [&](auto clears, auto touches) {
     if (!clears(touch)) return;  // overlapping: a door narrower than 2r, closed however grown
-    while (!out.tight && !clears(touch + 4 * out.inflation)) {
-      if (out.inflation == std::ldexp(inflation, -kPinchSteps)) out.tight = true;
-      else out.inflation /= 2;
-    }
+    while (out.inflation > least && !clears(touch + 4 * out.inflation)) out.inflation /= 2;
+    if (clears(touch + 4 * least)) return;
+    out.tight = true;
+    if (!may_touch || !touches()) out.unresolved = true;
   };
   if (free_box) {
-    // the box's side at distance d from v bounds the centre: it clears `reach` when d >= reach - r
-    const std::pair<double, double> sides[] = {
-        {v.x, free_box->xmin}, {free_box->xmax, v.x}, {v.y, free_box->ymin}, {free_box->ymax, v.y}};
-    for (const auto& [high, low] : sides) {
-      const double gap = high - low;
+    // the box's side bounds the centre: at distance d from v it clears `reach` when d >= reach - r
+    struct Side {
+      double high, low;
+      bool vertical;  // the side is x = const
+      double at;      // its coordinate
+    };
+    const Side sides[] = {{v.x, free_box->xmin, true, free_box->xmin}, {free_box->xmax, v.x, true, free_box->xmax},
+                          {v.y, free_box->ymin, false, free_box->ymin}, {free_box->ymax, v.y, false, free_box->ymax}};
+    for (const Side& side : sides) {
+      const double gap = side.high - side.low;
       if (!(gap >= c.radius - window && gap < c.radius + window)) continue;
       out.near = true;
-      allow([&, high = high, low = low](double reach) {
-        using rational::Q;
-        return Q(high) - Q(low) >= Q(reach) - Q(r);
-      });
+      allow([&](double reach) { return Q(side.high) - Q(side.low) >= Q(reach) - Q(r); },
+            [&] {
+              if (Q(side.high) - Q(side.low) != rho) return false;
+              const Q mx = side.vertical ? Q(side.at) : Q(v.x), my = side.vertical ? Q(v.y) : Q(side.at);
+              // (M a virtual r beyond the side: the contact is on it)
+              const Q nx = mx - Q(v.x), ny = my - Q(v.y);
+              DiskContact k = contact_towards(v, Q(v.x) + nx, Q(v.y) + ny, rho, rho);
+              out.contacts.push_back(std::move(k));
+              return true;
+            });
     }
   }
   auto far = [&](const Box& b) {
@@ -412,23 +653,56 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
   };
   // the material's distance d from v, against the window: d < outer, and inner <= d (inner > 0)
   auto in_window = [&](auto clears) { return !clears(outer) && (!(inner > 0) || clears(inner)); };
-  auto consider = [&](auto clears) {
+  auto consider = [&](auto clears, auto touches) {
     if (!in_window(clears)) return;
     out.near = true;
-    allow(clears);
+    allow(clears, touches);
   };
   for_obstacles_near(grid, v, outer, [&](std::size_t j) {
     if (far(boxes[j])) return;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
       if (!c.owns(j, {}))
-        consider([&](double reach) { return detail::segment_clears_circle(obstacles[j].circle, reach, v, v); });
+        consider([&](double reach) { return detail::segment_clears_circle(obstacles[j].circle, reach, v, v); },
+                 [&] { return touch_circle(c, obstacles[j].circle, rho, r, out); });
       return;
     }
     for (const ConvexPiece& piece : pieces[j])
       if (!far(piece.box) && !c.owns(j, *piece.vertices, piece.edges))
-        consider([&](double reach) { return clears(piece, reach, v); });
+        consider([&](double reach) { return clears(piece, reach, v); },
+                 [&] {
+                   const std::size_t before = out.edges.size();
+                   const bool touched = touch_piece(c, piece, rho, r, out);
+                   for (std::size_t e = before; e < out.edges.size(); ++e) out.edges[e].obstacle = j;
+                   return touched;
+                 });
   });
   return out;
+}
+
+// The circles at the ends of an edge a tight circle touches run along the door's line: each gets
+// a contact where that line touches it (the foot of its centre on the line, exactly).
+void add_edge_ends(const std::vector<DiskCircle>& circles, const std::vector<EdgeContact>& edges,
+                   std::vector<std::vector<DiskContact>>& contacts, double r) {
+  for (const EdgeContact& e : edges)
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const DiskCircle& c = circles[i];
+      if (c.full || c.obstacle != e.obstacle || !((c.center == e.p) || (c.center == e.q))) continue;
+      const ExactLine& l = *e.line;
+      const Q cx(c.center.x), cy(c.center.y), n2 = l.a * l.a + l.b * l.b;
+      const Q off = (l.a * cx + l.b * cy - l.c) / n2;  // the centre is off * (a, b) from the line
+      const Q px = cx - off * l.a, py = cy - off * l.b;
+      DiskContact k;
+      k.point = {CGAL::to_double(px), CGAL::to_double(py)};
+      k.dir = unit({CGAL::to_double(px - cx), CGAL::to_double(py - cy)});
+      k.angle = std::atan2(k.dir.y, k.dir.x);
+      k.line = e.line;
+      // (at distance r from the line: it is the edge's offset line, so always; kept exact)
+      if ((px - cx) * (px - cx) + (py - cy) * (py - cy) != Q(r) * Q(r)) continue;
+      const bool seen = std::any_of(contacts[i].begin(), contacts[i].end(), [&](const DiskContact& o) {
+        return o.point.x == k.point.x && o.point.y == k.point.y;
+      });
+      if (!seen) contacts[i].push_back(std::move(k));
+    }
 }
 
 // An isolated circle has no material within (its ring + r) of its centre, and its ring inside
@@ -458,15 +732,22 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
     extend(boxes.back(), o);
   }
   const BoxGrid grid(boxes);
-  // isolated, or near a pinch and grown there by its own inflation (the graph's, or less)
+  // isolated, or near a pinch and grown there by its own inflation (the graph's, or less), and
+  // its contacts when tight
+  std::vector<std::vector<DiskContact>> contacts;  // per circle, while they are made
+  std::vector<EdgeContact> edges;                  // the tight circles' edge contacts
   auto certify = [&](DiskCircle& c) {
+    contacts.emplace_back();
     if (!(inflation > 0)) return;
     c.isolated = isolated(c, obstacles, boxes, grid, pieces, r, free_box);
     if (isolation_rules_out_pinch(c, inflation)) return;
-    const PinchInflation pinch = near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
+    PinchInflation pinch = near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
     c.near_pinch = pinch.near;
     c.tight = pinch.tight;
+    c.unresolved = pinch.unresolved;
     c.grown = c.radius + pinch.inflation;
+    contacts.back() = std::move(pinch.contacts);
+    edges.insert(edges.end(), pinch.edges.begin(), pinch.edges.end());
   };
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
@@ -505,6 +786,9 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
       for (const Ring& h : p.holes) ring_circles(h);
     }
   }
+  add_edge_ends(out, edges, contacts, r);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!contacts[i].empty()) out[i].contacts = std::make_shared<const std::vector<DiskContact>>(std::move(contacts[i]));
   return out;
 }
 
@@ -515,7 +799,7 @@ struct TangentGraph::Impl {
   TangentGraph::SegmentTest segment_free;
   TangentMemo memo;  // after tree
   std::unique_ptr<std::atomic<std::uint8_t>[]> arc_state;  // 0 unknown, 1 all free, 2 not
-  bool tight = false;  // any circle's
+  bool tight = false, unresolved = false;  // any circle's
   std::vector<std::vector<TangentGraph::FreeTangent>> free;  // per list, once adopted (else empty)
   // Per list: its partners as one list (flat_partners), kLarge when it is searched by region,
   // nullptr until decided; and how often flat_partners was asked for it before that.
@@ -535,6 +819,7 @@ struct TangentGraph::Impl {
     arc_state = std::make_unique<std::atomic<std::uint8_t>[]>(circles.size());
     for (std::size_t i = 0; i < circles.size(); ++i) arc_state[i].store(0);
     tight = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.tight; });
+    unresolved = std::any_of(circles.begin(), circles.end(), [](const DiskCircle& d) { return d.unresolved; });
     flat = std::make_unique<std::atomic<const std::vector<std::uint32_t>*>[]>(2 * circles.size());
     asked = std::make_unique<std::atomic<std::uint8_t>[]>(2 * circles.size());
     for (std::size_t l = 0; l < 2 * circles.size(); ++l) flat[l].store(nullptr), asked[l].store(0);
@@ -564,11 +849,35 @@ struct TangentGraph::Impl {
 
   static std::size_t slot(std::size_t i, int side) { return 2 * i + (side > 0); }
 
-  // A tangent's segment, tested exactly.
+  // A tangent's segment, tested exactly. One along a door's line (both ends at contacts on the
+  // same line, or the zero-length tangent between two touching circles) is tested as a route
+  // through it is made: a piece exactly on the line, a little beyond both ends.
   bool tangent_free(std::size_t i, int side, std::uint32_t partner, RecentBlockers* recent = nullptr) const {
     Tangent t;
-    tangent(circles[i], side, circles[partner >> 1], (partner & 1) ? 1 : -1, t);
+    const int side_j = (partner & 1) ? 1 : -1;
+    tangent(circles[i], side, circles[partner >> 1], side_j, t);
+    if (const std::optional<bool> along = along_door(circles[i], side, circles[partner >> 1], t))
+      return *along;
     return segment_free(t.from_point, t.to_point, nullptr, recent);
+  }
+  // nullopt: the tangent is not along a door's line
+  std::optional<bool> along_door(const DiskCircle& a, int side, const DiskCircle& b, const Tangent& t) const {
+    if (!a.contacts || !b.contacts) return std::nullopt;
+    const DiskContact* ka = contact_at(a, t.from_dir);
+    const DiskContact* kb = ka ? contact_at(b, t.to_dir) : nullptr;
+    if (!kb || !same_line(*ka->line, *kb->line)) return std::nullopt;
+    // the direction of travel along the line (leaving a turning `side`)
+    const Point u{-side * ka->dir.y, side * ka->dir.x};
+    const double step = std::ldexp(std::min(a.radius, b.radius), -12);
+    const std::optional<Point> p = snap_onto(*ka->line, {ka->point.x - step * u.x, ka->point.y - step * u.y});
+    const std::optional<Point> q = snap_onto(*ka->line, {kb->point.x + step * u.x, kb->point.y + step * u.y});
+    return p && q && segment_free(*p, *q, nullptr, nullptr);
+  }
+  static const DiskContact* contact_at(const DiskCircle& c, Point dir) {
+    for (const DiskContact& k : *c.contacts)
+      if (k.line && std::abs(dir.x * k.dir.y - dir.y * k.dir.x) < kAtContact && dir.x * k.dir.x + dir.y * k.dir.y > 0)
+        return &k;
+    return nullptr;
   }
 
   // f(leaf) for every leaf under `region` that may hold partners of (i, side), until f returns
@@ -634,6 +943,7 @@ std::size_t TangentGraph::size() const { return impl_->circles.size(); }
 const DiskCircle& TangentGraph::circle(std::size_t i) const { return impl_->circles[i]; }
 
 bool TangentGraph::tight() const { return impl_->tight; }
+bool TangentGraph::unresolved() const { return impl_->unresolved; }
 
 std::vector<std::uint32_t> TangentGraph::partners(std::size_t i, int side) const {
   std::vector<std::uint32_t> out;
@@ -755,14 +1065,31 @@ bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) 
   if (!(swept > 1e-15) || c.isolated) return true;
   std::uint8_t state = impl_->arc_state[i].load(std::memory_order_relaxed);
   if (!state) {
-    const std::vector<Point> whole = c.full ? arc_polyline(c, 1, 0, kTwoPi, kArcStep)
-                                            : arc_polyline(c, 1, c.cone_start, c.cone_width, kArcStep);
-    std::vector<Point> ring = whole;
-    if (c.full && !ring.empty()) ring.push_back(ring.front());
-    state = impl_->polyline_free(i, ring) ? 1 : 2;
+    std::optional<std::vector<Point>> ring = c.full ? turn_polyline(c, 1, 0, kTwoPi, kArcStep)
+                                                    : turn_polyline(c, 1, c.cone_start, c.cone_width, kArcStep);
+    if (ring && c.full && !ring->empty()) ring->push_back(ring->front());
+    state = ring && impl_->polyline_free(i, *ring) ? 1 : 2;
     impl_->arc_state[i].store(state, std::memory_order_relaxed);
   }
-  return state == 1 || impl_->polyline_free(i, arc_polyline(c, side, from, swept, kArcStep));
+  if (state == 1) return true;
+  const std::optional<std::vector<Point>> arc = turn_polyline(c, side, from, swept, kArcStep);
+  return arc && impl_->polyline_free(i, *arc);
+}
+
+std::optional<bool> TangentGraph::point_tangent_along_door(std::size_t i, int side, Point dir, Point end,
+                                                           bool end_first) const {
+  const DiskCircle& c = impl_->circles[i];
+  if (!c.contacts) return std::nullopt;
+  const DiskContact* k = Impl::contact_at(c, dir);
+  if (!k) return std::nullopt;
+  const ExactLine& l = *k->line;
+  using rational::Q;
+  if (l.a * Q(end.x) + l.b * Q(end.y) != l.c) return std::nullopt;
+  // beyond the contact, away from `end`: onwards when the end comes first
+  const Point u{-side * k->dir.y, side * k->dir.x};
+  const double step = std::ldexp(c.radius, -12) * (end_first ? 1 : -1);
+  const std::optional<Point> p = snap_onto(l, {k->point.x + step * u.x, k->point.y + step * u.y});
+  return p && impl_->segment_free(end, *p, nullptr, nullptr);
 }
 
 bool TangentGraph::arc_piece_free(std::size_t i, Point a, Point b) const {

@@ -328,8 +328,10 @@ class DiskAStar {
     const State& p = states_[o.parent];
     if (free_list(p)) return true;  // a prepared graph offers free tangents only
     ++tests_;
-    return o.parent != 0 ? graph_.visible(p.circle, p.side, o.k, &recent_of(o.parent))
-                         : segment_free(cs_, a.tangent.from_point, a.tangent.to_point, near_start_);
+    if (o.parent != 0) return graph_.visible(p.circle, p.side, o.k, &recent_of(o.parent));
+    if (const std::optional<bool> along = graph_.point_tangent_along_door(a.circle, a.side, a.tangent.to_dir, start_, true))
+      return *along;
+    return segment_free(cs_, a.tangent.from_point, a.tangent.to_point, near_start_);
   }
 
   // The cells that blocked state u's latest tangents: its tangents leave one point of one
@@ -337,6 +339,13 @@ class DiskAStar {
   RecentBlockers& recent_of(std::uint32_t u) {
     if (w_.recent.size() <= u) w_.recent.resize(states_.size());
     return w_.recent[u];
+  }
+
+  bool goal_free(const State& s, const Tangent& t) {
+    if (s.circle != kNone)
+      if (const std::optional<bool> along = graph_.point_tangent_along_door(s.circle, s.side, t.from_dir, goal_, false))
+        return *along;
+    return segment_free(cs_, t.from_point, goal_, near_goal_);
   }
 
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
@@ -360,7 +369,7 @@ class DiskAStar {
       const double g = s.g + here.grown * swept + t.length;
       if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(states_[u], swept))) {
         ++tests_;
-        if (segment_free(cs_, t.from_point, goal_, near_goal_)) offer_goal(u, g, t, swept);
+        if (goal_free(s, t)) offer_goal(u, g, t, swept);
       }
     } else if (s.circle == kNone && start_ == goal_) {
       offer_goal(u, 0, Tangent{start_, goal_, {}, {}, 0}, 0);
@@ -634,7 +643,10 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
     Tangent t;
     const double dx = next.center.x - previous.center.x, dy = next.center.y - previous.center.y;
     const double l2 = dx * dx + dy * dy, k = side * next.radius - previous_side * previous.radius;
+    // touching exactly (a door exactly 2r wide): the tangent of length 0 at the contact, exact
+    const bool door = side == -previous_side && previous.radius > 0 && TangentGraph::touching(previous, next);
     const bool touching = !TangentGraph::tangent(previous, previous_side, next, side, t);
+    if (door) t.length = 0;
     if (touching) {
       // the true circles touch or overlap where the grown ones did not: no chord is shorter
       t.length = distance(previous.center, next.center);
@@ -643,7 +655,7 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
     // tangent(): the root of d = l2 - k^2, d rounded by at most 8u (l2 + k^2) (the differences
     // of exact coordinates, the squares, the subtraction); |sqrt(d') - sqrt(d)| is at most
     // min(sqrt(e), e / sqrt(d')): the length's error, and the normal's angle's times the distance
-    const double e_d = 8 * u * (l2 + k * k);
+    const double e_d = door ? 0 : 8 * u * (l2 + k * k);
     const double e_root = std::min(std::sqrt(e_d), t.length > 0 ? e_d / t.length : INFINITY) + 4 * u * t.length;
     const double e_angle = l2 > 0 ? e_root / std::sqrt(l2) + 16 * u : 0;  // (plus atan2's and the normal's own)
     if (previous.radius > 0) {
@@ -676,34 +688,15 @@ double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double 
   return std::min(0.1, std::sqrt(3 * 0.9 * tolerance * route.length / turned));
 }
 
-namespace {
-
-// A turn's circumscribed vertices, the first and last put on the tangent lines through the
-// rounded tangent points themselves (along the segments that arrive and leave): in a passage
-// exactly 2r wide those lines are the only free ones, and a vertex found by angle is a hair off.
-std::vector<Point> turn_polyline(const DiskCircle& c, const DiskRoute::Turn& t, double h) {
-  std::vector<Point> v = arc_polyline(c, t.side, t.from, t.swept, h);
-  if (v.size() < 2) return v;
-  const double half = t.swept / (2 * v.size()), step = c.grown * std::tan(half);
-  auto along = [&](Point touch, double direction) {
-    const double dx = touch.x - c.center.x, dy = touch.y - c.center.y, l = std::hypot(dx, dy);
-    // the direction of travel there: the radius turned a quarter towards the side
-    const double ux = -t.side * dy / l, uy = t.side * dx / l;
-    return Point{touch.x + direction * step * ux, touch.y + direction * step * uy};
-  };
-  v.front() = along(t.arrive, 1);
-  v.back() = along(t.leave, -1);
-  return v;
-}
-
-}  // namespace
-
-std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
-                                  double h, std::vector<std::uint32_t>* round_of) {
+std::optional<std::vector<Point>> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start,
+                                                 Point goal, double h, std::vector<std::uint32_t>* round_of) {
   std::vector<Point> out{start};
   if (round_of) round_of->clear();
   for (const DiskRoute::Turn& t : route.turns) {
-    const std::vector<Point> arc = turn_polyline(graph.circle(t.circle), t, h);
+    const std::optional<std::vector<Point>> made =
+        turn_polyline(graph.circle(t.circle), t.side, t.from, t.swept, h, &t.arrive, &t.leave);
+    if (!made) return std::nullopt;
+    const std::vector<Point>& arc = *made;
     if (round_of && !arc.empty()) {
       round_of->push_back(0);  // the tangent segment into the arc
       round_of->insert(round_of->end(), arc.size() - 1, static_cast<std::uint32_t>(t.circle + 1));

@@ -40,9 +40,11 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
 // Arcs circumscribed by tangent pieces of half-angle <= h: start, arc vertices, goal.
 // round_of (optional): per segment, k + 1 when it is a piece of the arc round circle k (the
 // exact test: TangentGraph::arc_piece_free, none inside an isolated circle's ring), 0 for a
-// tangent segment (the exact test: the C-space's).
-std::vector<Point> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal,
-                                  double h, std::vector<std::uint32_t>* round_of = nullptr);
+// tangent segment (the exact test: the C-space's). Through a door exactly 2r wide the pieces
+// next to it lie exactly on its line (turn_polyline); nullopt when that line holds no double there.
+std::optional<std::vector<Point>> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start,
+                                                 Point goal, double h,
+                                                 std::vector<std::uint32_t>* round_of = nullptr);
 // The half-angle that keeps route_polyline within `tolerance` (relative) of the route's length.
 double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double tolerance);
 // The route as tangent segments and CIRCULARSTRING-style arcs (tiny arcs as one vertex).

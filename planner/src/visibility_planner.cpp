@@ -178,7 +178,9 @@ std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, c
     return ++tests, graph.arc_piece_free(k, a, b);
   };
   for (int tries = 0; tries < 3; ++tries, h /= 4) {
-    std::vector<Point> path = route_polyline(graph, route, start, goal, h, &round_of);
+    const std::optional<std::vector<Point>> made = route_polyline(graph, route, start, goal, h, &round_of);
+    if (!made) return std::nullopt;
+    const std::vector<Point>& path = *made;
     bool free = true;
     for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
       if (stop && (i & 63) == 0 && stop()) return stopped = true, std::nullopt;
@@ -255,14 +257,13 @@ bool true_disk(const ConfigurationSpace& cs) {
   return false;
 }
 
-// The grown circles close a passage exactly 2r wide (or a hair wider: a tight circle's) that a
-// route must bend to enter, and the true ones (searched only when the grown ones find nothing)
-// open it only where their rounded tangent points happen to be exact: beside such a passage a
-// route is not proven the shortest.
+// A door a hair wider than 2r (below 2^-46 of the scale), or exactly 2r on a line with no double
+// near it, is closed by the grown circles and not made exact by a contact: beside it a route is
+// not proven the shortest.
 PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
-  if (tangent_graph_of(cs).tight()) {
+  if (tangent_graph_of(cs).unresolved()) {
     r.optimal = false, r.optimum_unproven = true;
-    r.unproven_reason = "a passage exactly 2r wide is near, which the search can go round";
+    r.unproven_reason = "a passage within 2^-46 of the scale of 2r wide is near, which the search can go round";
   }
   return r;
 }

@@ -166,17 +166,16 @@ def test_the_module_prints_nothing(capfd):
 # ---- statuses and the report ----
 
 def test_an_optimum_not_proven_says_so():
-    # a door 2r + 1e-11 wide, the only route: the corners' fallback (tests/test_solve.cpp's scene)
-    x = 0.625000000005
-    world = psoplan.World([f"POLYGON(({-x} 0, {-x - 2} -2, {-x - 2} 2, {-x} 0))",
-                           f"POLYGON(({x + 2} -2, {x + 2} 2, {x} 0, {x + 2} -2))",
-                           f"POLYGON(({-60 - x} -0.5, {-1.5 - x} -0.5, {-1.5 - x} 0.5, {-60 - x} 0.5, {-60 - x} -0.5))",
-                           f"POLYGON(({1.5 + x} -0.5, {60 + x} -0.5, {60 + x} 0.5, {1.5 + x} 0.5, {1.5 + x} -0.5))"],
+    # a door two ulps wider than 2r between two triangles' tips: within 2^-46 of the scale of 2r
+    # the grown circles close it, and it is no exact contact; the route goes round, unproven
+    x = 0.6250000000000001
+    world = psoplan.World([f"POLYGON(({-x!r} 0, {-x - 2!r} -2, {-x - 2!r} 2, {-x!r} 0))",
+                           f"POLYGON(({x + 2!r} -2, {x + 2!r} 2, {x!r} 0, {x + 2!r} -2))"],
                           robot_radius=0.625, bounds=(-15, -15, 15, 15))
     plan = world.plan((-0.522934456485949, -5.977168188550474), (0.522934456485949, 5.977168188550474),
                       planner="visibility")
     assert plan.ok and plan.valid and plan.optimal_length is not None
-    assert plan.optimal_proven is False and "fallback" in plan.optimal_unproven_reason
+    assert plan.optimal_proven is False and "2r wide" in plan.optimal_unproven_reason
     proven = psoplan.World([SQUARE], robot_radius=0.25).plan((0, 0), (3, 3), planner="visibility")
     assert proven.optimal_proven is True and proven.optimal_unproven_reason is None
 

@@ -30,6 +30,27 @@ bool has_vertex(const PieceEdges& edges, Point p);
 
 class RecentBlockers;  // cspace_graphs.h
 
+// A line in exact rationals, a x + b y = c (tangent_graph.cpp).
+struct ExactLine;
+// A double point exactly on the line, the nearest to `near` found within a few hundred ulps of
+// it (along the line's steeper axis), or nullopt: the line holds none there.
+std::optional<Point> snap_onto(const ExactLine& line, Point near);
+// Is it the same line?
+bool same_line(const ExactLine& a, const ExactLine& b);
+
+// Where a tight circle's true circle touches material not its own, exactly (a door exactly 2r
+// wide), or where a circle's own edge runs along such a door's line: the point, and the line
+// tangent to the circle there, the only line a path through the point can follow.
+struct DiskContact {
+  Point point;  // rounded
+  Point dir;    // unit, from the centre towards the point
+  double angle = 0;  // dir's
+  std::shared_ptr<const ExactLine> line;
+  // the material is a circle obstacle or a vertex: its centre (a door between two circles),
+  // else (an edge, the bounds) none
+  std::optional<Point> other_center;
+};
+
 struct DiskCircle {
   Point center;
   double radius = 0;       // the true radius: r, or R + r
@@ -54,6 +75,12 @@ struct DiskCircle {
   // excess over 2r, at most the graph's inflation, which keeps every door beside it open), and
   // the grown circles still close such a door.
   bool tight = false;
+  // A tight circle's doors (and those of the circles at the ends of a door's edge), each
+  // exactly: nullptr for most circles. Shared by the circle's copies.
+  std::shared_ptr<const std::vector<DiskContact>> contacts;
+  // A tight circle beside a door it could not make exact (a door a hair wider than 2r, or a
+  // line with no double near the point): a route beside it is not proven the shortest.
+  bool unresolved = false;
 
   // Is this obstacle material the circle's own: its circle obstacle, or a convex piece (of
   // obstacle `of`) with the circle's vertex among its own? The isolation certificate and the
@@ -94,9 +121,12 @@ class TangentGraph {
 
   std::size_t size() const;
   const DiskCircle& circle(std::size_t i) const;
-  // Is any circle tight (DiskCircle::tight)? Then a search on these (grown) circles may miss a
-  // passage exactly 2r wide, and its route is not proven the shortest.
+  // Is any circle tight (DiskCircle::tight)? Its doors exactly 2r wide are searched through its
+  // contacts (a zero-length tangent, arcs with a piece on the door's line, tangents along it).
   bool tight() const;
+  // Is any circle unresolved (DiskCircle::unresolved)? Then a search on these circles may miss a
+  // passage a hair wider than 2r, and its route is not proven the shortest.
+  bool unresolved() const;
 
   // Partners of (circle i, side): packed as (j << 1) | (side_j > 0), tangent at both ends,
   // ascending. Computed on each call (tests, and prepare's budget): a search looks at them
@@ -175,12 +205,21 @@ class TangentGraph {
   // The tangent from circle i (side) to circle j (side_j); false when there is none, or an end
   // falls outside its circle's cone. A point is a circle of radius 0 (pass a DiskCircle).
   static bool tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out);
+  // Do the two circles touch exactly (each the other's contact: a door exactly 2r wide between
+  // them)? Then tangent() gives their inner tangents as one of length 0 at the contact point.
+  static bool touching(const DiskCircle& a, const DiskCircle& b);
   // The angle swept turning `side` round c from direction from_dir to to_dir (unit vectors from
   // the centre; radians, >= 0), or -1 when that runs backwards through a vertex's cone (both
   // directions must lie in it: tangent() checks). One atan2, none for a backward turn.
   static double sweep_between(const DiskCircle& c, int side, Point from_dir, Point to_dir);
   // sweep_between(...) < 0, without its atan2.
   static bool sweeps_backwards(const DiskCircle& c, int side, Point from_dir, Point to_dir);
+  // A tangent between circle i, touched in direction `dir` (from its centre), and a point `end`
+  // (the start or the goal: before the circle when `end_first`), when it runs along a door's
+  // line: `end` exactly on the line of i's contact there. Then it is tested as a route along it is
+  // made: from `end` to a double exactly on the line a little beyond the contact. nullopt: it is
+  // not along a door's line (the caller tests the rounded tangent as usual).
+  std::optional<bool> point_tangent_along_door(std::size_t i, int side, Point dir, Point end, bool end_first) const;
   // Is the arc free (exactly, as the circumscribed polyline with half-angle <= h that stands
   // for it)? Kept per circle when the whole exposed arc is free.
   bool arc_free(std::size_t i, int side, double from, double swept) const;
@@ -194,6 +233,15 @@ class TangentGraph {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The polyline that stands for an arc round circle c in a route: arc_polyline's vertices, but
+// where a contact of c lies inside the arc it is split there, the vertices either side of the
+// contact put exactly on its line (a path through a door exactly 2r wide runs along that line),
+// and the first and last vertices on the tangent lines through `arrive` and `leave` (the rounded
+// tangent points, if given), or exactly on a contact's line when the arc starts or ends at it.
+// nullopt: a contact's line holds no double near where a vertex must go.
+std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, double from, double swept, double h,
+                                                const Point* arrive = nullptr, const Point* leave = nullptr);
 
 // The vertices of a polyline circumscribing the arc of c (grown radius) from angle `from`,
 // sweeping `swept` radians towards `side`, each piece tangent to the circle, half-angle <= h:
