@@ -56,6 +56,11 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases.sh $<TARGET_FILE:psoplan>
                    ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/cli ${case})
 endforeach()
+# Doors a hair either side of 2r (issue 33): every width and feature pair, planned by visibility and
+# checked against tests/doors/door_family.py's own reference optimum (bench/doors.py: the full family).
+add_test(NAME doors.family
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doors/door_family.py --psoplan $<TARGET_FILE:psoplan>
+                 --check --quick)
 # Every figure kind: valid SVG 1.1, drawn without warnings, and as its reviewed reference PNG
 # (tests/figures/check_figures.sh ... --update writes new references to review).
 add_test(NAME figures.reference_images
