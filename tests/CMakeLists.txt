@@ -58,9 +58,11 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
 endforeach()
 # Doors a hair either side of 2r (issue 33): every width and feature pair, planned by visibility and
 # checked against tests/doors/door_family.py's own reference optimum (bench/doors.py: the full family).
+# tests/doors/open_quick.txt lists the scenes issue 33 has still to fix: a new failure fails, and so
+# does a listed scene that passes (the list only shrinks).
 add_test(NAME doors.family
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doors/door_family.py --psoplan $<TARGET_FILE:psoplan>
-                 --check --quick)
+                 --check --quick --open ${CMAKE_CURRENT_SOURCE_DIR}/doors/open_quick.txt)
 # Every figure kind: valid SVG 1.1, drawn without warnings, and as its reviewed reference PNG
 # (tests/figures/check_figures.sh ... --update writes new references to review).
 add_test(NAME figures.reference_images

@@ -284,8 +284,12 @@ bool touching_tangent(const DiskCircle& a, const DiskCircle& b, Tangent& out) {
 }  // namespace
 
 bool TangentGraph::touching(const DiskCircle& a, const DiskCircle& b) {
-  Tangent t;
-  return a.contacts && b.contacts && touching_tangent(a, b, t);
+  if (!a.contacts || !b.contacts) return false;
+  for (const DiskContact& k : *a.contacts)
+    if (k.other_center && *k.other_center == b.center && k.exact)
+      for (const DiskContact& o : *b.contacts)
+        if (o.other_center && *o.other_center == a.center && o.exact) return true;
+  return false;
 }
 
 bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out) {
@@ -565,10 +569,41 @@ Q true_radius(const DiskCircle& c, const std::vector<Obstacle>& obstacles, doubl
 
 // Where the circle touches a tight material exactly (appended to `out`); false when it does not
 // touch it (the door is a hair wider than 2r) or the piece is too large to look at edge by edge.
+// A door a hair wider than 2r on the segment from the centre c to M (the material's nearest
+// point, `clear` beyond the door's far side, at squared distance d2 > (rho + clear)^2): the line
+// across it through c + t (M - c), a rational t with both sides of the door clear, exactly.
+std::optional<DiskContact> across_door(Point c, const Q& mx, const Q& my, const Q& rho, const Q& clear, const Q& d2) {
+  const long double d = std::sqrt(static_cast<long double>(CGAL::to_double(d2)));
+  const long double mid = (CGAL::to_double(rho) + (d - CGAL::to_double(clear))) / (2 * d);
+  const Q nx = mx - Q(c.x), ny = my - Q(c.y);
+  for (double t = static_cast<double>(mid), k = 0; k < 8; ++k, t = std::nextafter(t, k < 4 ? 1.0 : 0.0)) {
+    const Q qt(t);
+    if (!(qt * qt * d2 >= rho * rho) || !((1 - qt) * (1 - qt) * d2 >= clear * clear)) continue;
+    const Q px = Q(c.x) + qt * nx, py = Q(c.y) + qt * ny;
+    DiskContact k2;
+    k2.point = {CGAL::to_double(px), CGAL::to_double(py)};
+    k2.dir = unit({CGAL::to_double(nx), CGAL::to_double(ny)});
+    k2.angle = std::atan2(k2.dir.y, k2.dir.x);
+    k2.line = std::make_shared<const ExactLine>(ExactLine{nx, ny, nx * px + ny * py});
+    k2.exact = false;
+    return k2;
+  }
+  return std::nullopt;
+}
+
 bool touch_circle(const DiskCircle& c, const Circle& other, const Q& rho, double r, PinchInflation& out) {
   const Q distance = rho + Q(other.radius) + Q(r);
   const Q dx = Q(other.center.x) - Q(c.center.x), dy = Q(other.center.y) - Q(c.center.y);
-  if (dx * dx + dy * dy != distance * distance) return false;
+  const Q d2 = dx * dx + dy * dy;
+  if (d2 > distance * distance) {  // a hair wider than 2r: across it, towards the other centre
+    std::optional<DiskContact> k =
+        across_door(c.center, Q(other.center.x), Q(other.center.y), rho, Q(other.radius) + Q(r), d2);
+    if (!k) return false;
+    k->other_center = other.center;
+    out.contacts.push_back(std::move(*k));
+    return true;
+  }
+  if (d2 != distance * distance) return false;
   const Q to_surface = distance - Q(other.radius);  // M: the obstacle's nearest point
   DiskContact k = contact_towards(c.center, Q(c.center.x) + to_surface / distance * dx,
                                   Q(c.center.y) + to_surface / distance * dy, rho, to_surface);
@@ -590,9 +625,20 @@ bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, do
     if (t < 0) t = 0;
     if (t > 1) t = 1;
     const Q mx = Q(p.x) + t * ex, my = Q(p.y) + t * ey;
-    if ((mx - cx) * (mx - cx) + (my - cy) * (my - cy) != distance * distance) continue;
-    DiskContact contact = contact_towards(c.center, mx, my, rho, distance);
+    const Q d2 = (mx - cx) * (mx - cx) + (my - cy) * (my - cy);
     const bool at_end = t == 0 || t == 1;
+    if (d2 > distance * distance) {  // a hair wider than 2r (the nearest such edge): across it
+      if (d2 >= (distance + Q(std::ldexp(CGAL::to_double(distance), -40))) * (distance + Q(std::ldexp(CGAL::to_double(distance), -40))))
+        continue;  // (not the edge that makes the door tight)
+      std::optional<DiskContact> k = across_door(c.center, mx, my, rho, Q(r), d2);
+      if (!k) continue;
+      if (at_end) k->other_center = t == 0 ? p : q;
+      touched = true;
+      out.contacts.push_back(std::move(*k));
+      continue;
+    }
+    if (d2 != distance * distance) continue;
+    DiskContact contact = contact_towards(c.center, mx, my, rho, distance);
     if (at_end) contact.other_center = t == 0 ? p : q;
     else out.edges.push_back({c.obstacle, p, q, contact.line});  // (the obstacle is set by the caller)
     touched = true;
@@ -617,7 +663,11 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
   // a material in the window at distance d (clears(reach): d >= reach): the inflation it allows,
   // and where it touches the circle when it leaves less than the least
   auto allow = [&](auto clears, auto touches) {
-    if (!clears(touch)) return;  // overlapping: a door narrower than 2r, closed however grown
+    if (!clears(touch)) {  // overlapping: a door narrower than 2r, closed however grown
+      // (but a point robot's vertex on another obstacle's boundary is a door too: unresolved)
+      if (!may_touch) out.tight = out.unresolved = true;
+      return;
+    }
     while (out.inflation > least && !clears(touch + 4 * out.inflation)) out.inflation /= 2;
     if (clears(touch + 4 * least)) return;
     out.tight = true;
@@ -638,11 +688,13 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
       out.near = true;
       allow([&](double reach) { return Q(side.high) - Q(side.low) >= Q(reach) - Q(r); },
             [&] {
-              if (Q(side.high) - Q(side.low) != rho) return false;
+              // (a hair wider than 2r: the side itself is the line across the door, clear of the circle)
+              const bool exact = Q(side.high) - Q(side.low) == rho;
               const Q mx = side.vertical ? Q(side.at) : Q(v.x), my = side.vertical ? Q(v.y) : Q(side.at);
               // (M a virtual r beyond the side: the contact is on it)
               const Q nx = mx - Q(v.x), ny = my - Q(v.y);
               DiskContact k = contact_towards(v, Q(v.x) + nx, Q(v.y) + ny, rho, rho);
+              k.exact = exact;
               out.contacts.push_back(std::move(k));
               return true;
             });

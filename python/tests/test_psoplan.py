@@ -166,14 +166,11 @@ def test_the_module_prints_nothing(capfd):
 # ---- statuses and the report ----
 
 def test_an_optimum_not_proven_says_so():
-    # a door two ulps wider than 2r between two triangles' tips: within 2^-46 of the scale of 2r
-    # the grown circles close it, and it is no exact contact; the route goes round, unproven
-    x = 0.6250000000000001
-    world = psoplan.World([f"POLYGON(({-x!r} 0, {-x - 2!r} -2, {-x - 2!r} 2, {-x!r} 0))",
-                           f"POLYGON(({x + 2!r} -2, {x + 2!r} 2, {x!r} 0, {x + 2!r} -2))"],
-                          robot_radius=0.625, bounds=(-15, -15, 15, 15))
-    plan = world.plan((-0.522934456485949, -5.977168188550474), (0.522934456485949, 5.977168188550474),
-                      planner="visibility")
+    # a point robot and two squares touching at a corner: the door there (of width 0) is one the
+    # grown circles close and no contact line makes exact; the route goes round, unproven
+    world = psoplan.World(["POLYGON((0 0, 1 0, 1 1, 0 1, 0 0))", "POLYGON((1 -1, 2 -1, 2 0, 1 0, 1 -1))",
+                           psoplan.Circle(10, 10, 1)], robot_radius=0)
+    plan = world.plan((0.2, -1), (1.5, 0.8), planner="visibility")
     assert plan.ok and plan.valid and plan.optimal_length is not None
     assert plan.optimal_proven is False and "2r wide" in plan.optimal_unproven_reason
     proven = psoplan.World([SQUARE], robot_radius=0.25).plan((0, 0), (3, 3), planner="visibility")

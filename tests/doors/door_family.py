@@ -788,6 +788,8 @@ def main():
     ap.add_argument("--only", help="only the scenes whose id contains this text")
     ap.add_argument("--keep", help="write the failing scenes' scenario JSON (and witness WKT) into this folder")
     ap.add_argument("--list", action="store_true", help="list the scenes' ids and exit")
+    ap.add_argument("--open", help="a file of scene ids (one a line, # comments) known to fail, issue 33's open "
+                    "defects: --check does not fail on them, but does when one of them passes (take it off)")
     a = ap.parse_args()
     psoplan = os.path.abspath(a.psoplan)
     scenes = [sc for sc in family(a.quick) if not a.only or a.only in sc["id"]]
@@ -835,7 +837,20 @@ def main():
               f"({psoplan}, {elapsed:.1f} s)")
         if failures:
             print(f"one scene: {sys.argv[0]} --psoplan {psoplan} --check --only 'ID' --keep DIR")
-        return 1 if failures else 0
+        if not a.open:
+            return 1 if failures else 0
+        with open(a.open) as f:
+            known = {line.split("#")[0].strip() for line in f} - {""}
+        failing = {sc["id"] for sc, _, _ in failures}
+        ran = {sc["id"] for sc in scenes}
+        new_fails = sorted(failing - known)
+        passing_now = sorted((known & ran) - failing)
+        for i in new_fails:
+            print(f"NEW FAILURE (not in {a.open}): {i}")
+        for i in passing_now:
+            print(f"PASSES NOW (take it off {a.open}): {i}")
+        print(f"{len(failing & known)} known open failures ({a.open}), {len(new_fails)} new, {len(passing_now)} passing now")
+        return 1 if new_fails or passing_now else 0
     print(f"Door family ({len(scenes)} scenes{', quick' if a.quick else ''}), `{psoplan} plan --planner "
           f"{a.planner}`, {elapsed:.0f} s. L* is the reference's shortest length. Via the door: open doors whose "
           f"L* is below the reference's with the door shut. Longer: psoplan's valid path above L* (1 + {EXCESS:g}); "

@@ -40,7 +40,8 @@ bool same_line(const ExactLine& a, const ExactLine& b);
 
 // Where a tight circle's true circle touches material not its own, exactly (a door exactly 2r
 // wide), or where a circle's own edge runs along such a door's line: the point, and the line
-// tangent to the circle there, the only line a path through the point can follow.
+// tangent to the circle there, the only line a path through the point can follow. A door a hair
+// wider than 2r (too little for the circles to be grown apart) has one too: a line across it.
 struct DiskContact {
   Point point;  // rounded
   Point dir;    // unit, from the centre towards the point
@@ -49,6 +50,9 @@ struct DiskContact {
   // the material is a circle obstacle or a vertex: its centre (a door between two circles),
   // else (an edge, the bounds) none
   std::optional<Point> other_center;
+  // touching exactly (a door exactly 2r wide); else a door a hair wider: the line then runs
+  // through a rational point inside the door, across it, a hair off the true circles
+  bool exact = true;
 };
 
 struct DiskCircle {
@@ -78,8 +82,9 @@ struct DiskCircle {
   // A tight circle's doors (and those of the circles at the ends of a door's edge), each
   // exactly: nullptr for most circles. Shared by the circle's copies.
   std::shared_ptr<const std::vector<DiskContact>> contacts;
-  // A tight circle beside a door it could not make exact (a door a hair wider than 2r, or a
-  // line with no double near the point): a route beside it is not proven the shortest.
+  // A tight circle beside a door it could not make exact (a vertex of a point robot, a piece of
+  // many vertices, a door wider than 2r by less than a double can resolve): a route beside it is
+  // not proven the shortest.
   bool unresolved = false;
 
   // Is this obstacle material the circle's own: its circle obstacle, or a convex piece (of
