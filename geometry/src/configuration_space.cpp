@@ -553,12 +553,40 @@ const TangentGraph& tangent_graph_of(const ConfigurationSpace& cs, bool exact_ra
   return CSpaceGraphs::tangent_graph(cs, exact_radius);
 }
 
+namespace {
+
+// Does some corner lie on (or at a vertex of) the cells of two obstacles? A corner is free, so
+// a cell of another obstacle that does not clear it exactly has it on its boundary.
+bool corners_touch(const ConfigurationSpace& cs) {
+  const std::vector<ConvexCell>& cells = cs.cells();
+  std::vector<Box> boxes;
+  for (const ConvexCell& c : cells) boxes.push_back(c.box);
+  const BoxGrid grid(boxes);
+  for (const ConfigurationSpace::Corner& corner : cs.corners()) {
+    const Point p = corner.p;
+    std::optional<std::size_t> first;
+    bool touch = false;
+    grid.query({p.x, p.y, p.x, p.y}, [&](std::uint32_t k) {
+      const ConvexCell& c = cells[k];
+      if (touch || !inside_closed(c.box, p) || c.vertices.empty()) return;
+      if (detail::segment_clears_piece(c.vertices, 0, p, p)) return;
+      if (!first) first = c.obstacle;
+      else if (*first != c.obstacle) touch = true;
+    });
+    if (touch) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 const CornerGraph& CSpaceGraphs::corner_graph(const ConfigurationSpace& cs) {
   const auto& impl_ = cs.impl_;
   std::call_once(impl_->graph_once, [&cs, &impl_] {
     // the Impl, not cs: it stays put when the ConfigurationSpace is moved
     const ConfigurationSpace::Impl* impl = impl_.get();
-    impl_->graph = std::make_unique<CornerGraph>(cs.corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); });
+    impl_->graph = std::make_unique<CornerGraph>(
+        cs.corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); }, corners_touch(cs));
   });
   return *impl_->graph;
 }

@@ -47,6 +47,7 @@ struct CornerGraph::Impl {
   std::vector<std::uint32_t> order;  // corners permuted into k-d tree leaves
   std::vector<KdNode> nodes;
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;
+  bool corners_touch = false;
 
   Impl(const std::vector<ConfigurationSpace::Corner>& all, std::function<bool(Point, Point)> test)
       : corners(all), segment_free(std::move(test)) {
@@ -130,8 +131,11 @@ struct CornerGraph::Impl {
 };
 
 CornerGraph::CornerGraph(const std::vector<ConfigurationSpace::Corner>& corners,
-                         std::function<bool(Point, Point)> segment_free)
-    : impl_(std::make_unique<Impl>(corners, std::move(segment_free))) {}
+                         std::function<bool(Point, Point)> segment_free, bool corners_touch)
+    : impl_(std::make_unique<Impl>(corners, std::move(segment_free))) {
+  impl_->corners_touch = corners_touch;
+}
+bool CornerGraph::corners_touch() const { return impl_->corners_touch; }
 CornerGraph::~CornerGraph() = default;
 
 std::size_t CornerGraph::size() const { return impl_->corners.size(); }

@@ -1,6 +1,8 @@
 #include "psoplan/geometry/tangent_graph.h"
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
@@ -406,8 +408,52 @@ Point along_tangent(const DiskCircle& c, int side, Point touch, double step, dou
 
 }  // namespace
 
+namespace {
+
+// A part of a turn's arc, circumscribed on its own with half-angle <= h: between two cuts (a
+// contact, or where a blocked piece was refined), from `from` (angle) sweeping `swept`.
+struct ArcPart {
+  double from, swept, h;
+  const DiskContact* at_start;
+  const DiskContact* at_end;
+};
+
+// The parts' vertices, one after the other (and for each vertex, its part); nullopt when a
+// contact's line holds no double where a vertex must go.
+std::optional<std::vector<Point>> part_vertices(const DiskCircle& c, int side, const std::vector<ArcPart>& parts,
+                                                std::vector<std::uint32_t>& part_of) {
+  std::vector<Point> out;
+  part_of.clear();
+  for (std::uint32_t k = 0; k < parts.size(); ++k) {
+    const ArcPart& p = parts[k];
+    if (!append_piece(out, c, side, p.from, p.swept, p.h, p.at_start, p.at_end)) return std::nullopt;
+    part_of.resize(out.size(), k);
+  }
+  return out;
+}
+
+// The point of the grown circle nearest the line through a and b (a piece tangent to it).
+Point touching_point(const DiskCircle& c, Point a, Point b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? ((c.center.x - a.x) * dx + (c.center.y - a.y) * dy) / l2 : 0;
+  const double fx = a.x + t * dx - c.center.x, fy = a.y + t * dy - c.center.y, l = std::hypot(fx, fy);
+  if (!(l > 0)) return a;
+  return {c.center.x + c.grown * fx / l, c.center.y + c.grown * fy / l};
+}
+
+// The step from a tangent point to the part's end vertex on its tangent line (a piece's
+// half-angle as append_piece and arc_polyline make it).
+double end_step(const DiskCircle& c, const ArcPart& p) {
+  const double hp = p.at_start || p.at_end ? std::min(p.h, p.swept / 4) : p.h;
+  const int n = static_cast<int>(std::min(std::ceil(p.swept / (2 * hp)), 1e7));
+  return c.grown * std::tan(p.swept / (2 * std::max(n, 1)));
+}
+
+}  // namespace
+
 std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, double from, double swept, double h,
-                                                const Point* arrive, const Point* leave) {
+                                                const Point* arrive, const Point* leave, const PieceTest& piece_free,
+                                                double least_h) {
   // the contacts the arc meets: at its start, inside it (by how far along), at its end
   const DiskContact* at_start = nullptr;
   const DiskContact* at_end = nullptr;
@@ -424,34 +470,69 @@ std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, d
       }
     }
   std::sort(inside.begin(), inside.end());
-  std::vector<Point> out;
   // an arc that only touches the circle at a contact (a route along the door's line, turning
   // from one circle to the next there): no vertex of its own, the pieces either side lie on the line
-  if ((at_start || at_end) && inside.empty() && swept < 2 * kAtContact) return out;
+  if ((at_start || at_end) && inside.empty() && swept < 2 * kAtContact) return std::vector<Point>{};
+  std::vector<ArcPart> parts;
   double at = 0;
   const DiskContact* previous = at_start;
   for (const auto& [cut, contact] : inside) {
-    if (!append_piece(out, c, side, from + side * at, cut - at, h, previous, contact)) return std::nullopt;
+    parts.push_back({from + side * at, cut - at, h, previous, contact});
     at = cut, previous = contact;
   }
-  if (!append_piece(out, c, side, from + side * at, swept - at, h, previous, at_end)) return std::nullopt;
-  if (out.size() < 2 || (!arrive && !leave)) return out;
-  // the end vertices on the tangent lines through the rounded tangent points themselves (along
-  // the segments that arrive and leave): in a passage exactly 2r wide those lines are the only
-  // free ones, and a vertex found by angle is a hair off (a contact's vertex is on its line)
-  // (a piece's half-angle as append_piece and arc_polyline make it)
-  auto step_of = [&](double part, bool next_to_contact) {
-    const double hp = next_to_contact ? std::min(h, part / 4) : h;
-    const int n = static_cast<int>(std::min(std::ceil(part / (2 * hp)), 1e7));
-    return c.grown * std::tan(part / (2 * std::max(n, 1)));
-  };
-  const double first_part = inside.empty() ? swept : inside.front().first;
-  const double last_part = inside.empty() ? swept : swept - inside.back().first;
-  if (arrive && !at_start)
-    out.front() = along_tangent(c, side, *arrive, step_of(first_part, !inside.empty() || at_end), 1);
-  if (leave && !at_end)
-    out.back() = along_tangent(c, side, *leave, step_of(last_part, !inside.empty() || at_start), -1);
-  return out;
+  parts.push_back({from + side * at, swept - at, h, previous, at_end});
+  std::vector<std::uint32_t> part_of;
+  std::set<std::array<double, 4>> known_free;  // pieces tested free (a refinement keeps most)
+  for (;;) {
+    std::optional<std::vector<Point>> out = part_vertices(c, side, parts, part_of);
+    if (!out) return std::nullopt;
+    // the end vertices on the tangent lines through the rounded tangent points themselves (along
+    // the segments that arrive and leave): in a passage exactly 2r wide those lines are the only
+    // free ones, and a vertex found by angle is a hair off (a contact's vertex is on its line)
+    if (out->size() >= 2) {
+      if (arrive && !at_start) out->front() = along_tangent(c, side, *arrive, end_step(c, parts.front()), 1);
+      if (leave && !at_end) out->back() = along_tangent(c, side, *leave, end_step(c, parts.back()), -1);
+    }
+    if (!piece_free) return out;
+    // each blocked piece's parts are cut in two, each with a quarter of the half-angle (its
+    // vertices then stick out a sixteenth as far): a door a hair wider than 2r beside the arc
+    // leaves room only for pieces that hug it there
+    std::vector<char> refine(parts.size(), 0);
+    bool blocked = false;
+    const std::vector<Point>& v = *out;
+    for (std::size_t k = 0; k + 1 < v.size(); ++k) {
+      const std::array<double, 4> piece{v[k].x, v[k].y, v[k + 1].x, v[k + 1].y};
+      if (known_free.count(piece)) continue;
+      if (piece_free(v[k], v[k + 1])) {
+        known_free.insert(piece);
+        continue;
+      }
+      // where the piece touches the grown circle: if that point is blocked, so is the arc there
+      // (a finer polyline passes no nearer), and it is not refined
+      if (!piece_free(touching_point(c, v[k], v[k + 1]), touching_point(c, v[k], v[k + 1]))) return std::nullopt;
+      blocked = true;
+      refine[part_of[k]] = refine[part_of[k + 1]] = 1;
+    }
+    if (v.size() == 1 && !piece_free(v[0], v[0])) blocked = true, refine[0] = 1;
+    if (!blocked) return out;
+    std::vector<ArcPart> finer;
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const ArcPart& p = parts[k];
+      if (!refine[k]) {
+        finer.push_back(p);
+        continue;
+      }
+      if (!(p.h / 4 >= least_h) || !(p.swept > 1e-12)) return std::nullopt;  // blocked, as fine as it goes
+      const double half = p.swept / 2;
+      finer.push_back({p.from, half, p.h / 4, p.at_start, nullptr});
+      finer.push_back({p.from + side * half, half, p.h / 4, nullptr, p.at_end});
+    }
+    parts = std::move(finer);
+  }
+}
+
+double least_half_angle(const DiskCircle& c) {
+  return c.grown > c.radius ? std::sqrt((c.grown - c.radius) / (2 * c.grown)) : 0;
 }
 
 std::vector<Point> arc_polyline(const DiskCircle& c, int side, double from, double swept, double h) {
@@ -1124,8 +1205,11 @@ bool TangentGraph::arc_free(std::size_t i, int side, double from, double swept) 
     impl_->arc_state[i].store(state, std::memory_order_relaxed);
   }
   if (state == 1) return true;
-  const std::optional<std::vector<Point>> arc = turn_polyline(c, side, from, swept, kArcStep);
-  return arc && impl_->polyline_free(i, *arc);
+  // refined where a piece is blocked: an arc past a door a hair wider than 2r is free, though
+  // pieces of kArcStep stick out into the door's far side
+  const DiskCircle* round = impl_->skippable(i);
+  const PieceTest piece_free = [&](Point a, Point b) { return impl_->segment_free(a, b, round, nullptr); };
+  return turn_polyline(c, side, from, swept, kArcStep, nullptr, nullptr, piece_free, least_half_angle(c)).has_value();
 }
 
 std::optional<bool> TangentGraph::point_tangent_along_door(std::size_t i, int side, Point dir, Point end,

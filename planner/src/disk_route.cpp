@@ -689,17 +689,21 @@ double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double 
 }
 
 std::optional<std::vector<Point>> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start,
-                                                 Point goal, double h, std::vector<std::uint32_t>* round_of) {
+                                                 Point goal, double h, std::vector<std::uint32_t>* round_of,
+                                                 const ArcPieceTest* refine) {
   std::vector<Point> out{start};
   if (round_of) round_of->clear();
   for (const DiskRoute::Turn& t : route.turns) {
+    const DiskCircle& c = graph.circle(t.circle);
+    PieceTest piece_free;
+    if (refine) piece_free = [&](Point a, Point b) { return (*refine)(t.circle, a, b); };
     const std::optional<std::vector<Point>> made =
-        turn_polyline(graph.circle(t.circle), t.side, t.from, t.swept, h, &t.arrive, &t.leave);
+        turn_polyline(c, t.side, t.from, t.swept, h, &t.arrive, &t.leave, piece_free, least_half_angle(c));
     if (!made) return std::nullopt;
     const std::vector<Point>& arc = *made;
     if (round_of && !arc.empty()) {
       round_of->push_back(0);  // the tangent segment into the arc
-      round_of->insert(round_of->end(), arc.size() - 1, static_cast<std::uint32_t>(t.circle + 1));
+      round_of->insert(round_of->end(), arc.size() - 1, refine ? kArcPieceTested : static_cast<std::uint32_t>(t.circle + 1));
     }
     out.insert(out.end(), arc.begin(), arc.end());
   }

@@ -3,6 +3,7 @@
 // exactly valid polyline and curve that stand for it. Internal to the planner library.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,9 +43,15 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
 // exact test: TangentGraph::arc_piece_free, none inside an isolated circle's ring), 0 for a
 // tangent segment (the exact test: the C-space's). Through a door exactly 2r wide the pieces
 // next to it lie exactly on its line (turn_polyline); nullopt when that line holds no double there.
+// With `refine` (the exact test of a piece of the arc round circle k), each arc is cut finer
+// where a piece is blocked (turn_polyline); its pieces are then tested already (round_of:
+// kArcPieceTested), and nullopt when one stays blocked.
+using ArcPieceTest = std::function<bool(std::size_t, Point, Point)>;
+inline constexpr std::uint32_t kArcPieceTested = 0xffffffffu;
 std::optional<std::vector<Point>> route_polyline(const TangentGraph& graph, const DiskRoute& route, Point start,
                                                  Point goal, double h,
-                                                 std::vector<std::uint32_t>* round_of = nullptr);
+                                                 std::vector<std::uint32_t>* round_of = nullptr,
+                                                 const ArcPieceTest* refine = nullptr);
 // The half-angle that keeps route_polyline within `tolerance` (relative) of the route's length.
 double half_angle_for(const TangentGraph& graph, const DiskRoute& route, double tolerance);
 // The route as tangent segments and CIRCULARSTRING-style arcs (tiny arcs as one vertex).

@@ -171,22 +171,34 @@ std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, c
                                                  double h, long long& tests,
                                                  const std::function<bool()>& stop, bool& stopped) {
   std::vector<std::uint32_t> round_of;
-  auto piece_free = [&](std::size_t i, Point a, Point b) {
-    if (!round_of[i]) return ++tests, cs.segment_free(a, b);
-    const std::size_t k = round_of[i] - 1;
+  auto arc_piece_free = [&](std::size_t k, Point a, Point b) {
     if (graph.circle(k).isolated && h <= kIsolationHalfAngle) return true;  // inside its ring
     return ++tests, graph.arc_piece_free(k, a, b);
   };
-  for (int tries = 0; tries < 3; ++tries, h /= 4) {
-    const std::optional<std::vector<Point>> made = route_polyline(graph, route, start, goal, h, &round_of);
-    if (!made) return std::nullopt;
-    const std::vector<Point>& path = *made;
-    bool free = true;
-    for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
-      if (stop && (i & 63) == 0 && stop()) return stopped = true, std::nullopt;
-      free = piece_free(i, path[i], path[i + 1]);
+  auto piece_free = [&](std::size_t i, Point a, Point b) {
+    if (!round_of[i]) return ++tests, cs.segment_free(a, b);
+    if (round_of[i] == kArcPieceTested) return true;
+    return arc_piece_free(round_of[i] - 1, a, b);
+  };
+  const ArcPieceTest refine = arc_piece_free;
+  // each try as it is, then with its arcs cut finer where a piece is blocked (beside a door a
+  // hair wider than 2r: there only pieces that hug the arc are free)
+  for (int tries = 0; tries < 6; ++tries) {
+    const bool refined = tries & 1;
+    const std::optional<std::vector<Point>> made =
+        route_polyline(graph, route, start, goal, h, &round_of, refined ? &refine : nullptr);
+    if (made) {
+      const std::vector<Point>& path = *made;
+      bool free = true;
+      for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
+        if (stop && (i & 63) == 0 && stop()) return stopped = true, std::nullopt;
+        free = piece_free(i, path[i], path[i + 1]);
+      }
+      if (free) return path;
+    } else if (!refined) {
+      return std::nullopt;  // a contact's line holds no double where a vertex must go
     }
-    if (free) return path;
+    if (refined) h /= 4;
   }
   return std::nullopt;
 }
@@ -313,7 +325,14 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   if (std::optional<std::vector<Point>> path = search.run()) {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
-    result.optimal = !disk;  // the corner graph's optimum is the true one only without arcs
+    // the corner graph's optimum is the true one only without arcs, and where obstacles touch
+    // only if no path bends through the contact
+    result.optimal = !disk && !corner_graph_of(*problem.cspace).corners_touch();
+    if (!disk && !result.optimal) {
+      result.optimum_unproven = true;
+      result.unproven_reason = "obstacles touch (a point robot): a path through the contact may bend there in a way "
+                               "the corners' search leaves out";
+    }
     if (disk) {
       result.optimum_unproven = true;
       result.unproven_reason = "the true disk's route search found no route: the path is the corners' fallback "

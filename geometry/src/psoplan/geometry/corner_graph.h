@@ -22,8 +22,9 @@ class CornerGraph {
  public:
   // Usually made by corner_graph_of(cspace) (cspace_graphs.h); segment_free is the C-space's exact test.
   // `corners` is used in place: it must outlive the graph (the C-space owns both).
+  // corners_touch: see below.
   CornerGraph(const std::vector<ConfigurationSpace::Corner>& corners,
-              std::function<bool(Point, Point)> segment_free);
+              std::function<bool(Point, Point)> segment_free, bool corners_touch = false);
   ~CornerGraph();
   CornerGraph(const CornerGraph&) = delete;
   CornerGraph& operator=(const CornerGraph&) = delete;
@@ -39,6 +40,10 @@ class CornerGraph {
   bool tangent_at(std::size_t corner, Point p) const;
   // Every corner whose line towards p is tangent at that corner (start and goal edges).
   void tangent_towards(Point p, std::vector<std::uint32_t>& out) const;
+  // Does some corner lie on the boundary of another obstacle's cell (obstacles that touch, with
+  // r = 0)? A path through the contact may bend there in ways the bitangent pairs leave out: its
+  // shortest path is then not proven.
+  bool corners_touch() const;
 
  private:
   struct Impl;

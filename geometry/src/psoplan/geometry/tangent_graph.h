@@ -245,8 +245,17 @@ class TangentGraph {
 // and the first and last vertices on the tangent lines through `arrive` and `leave` (the rounded
 // tangent points, if given), or exactly on a contact's line when the arc starts or ends at it.
 // nullopt: a contact's line holds no double near where a vertex must go.
+// With `piece_free` (an exact test of a piece), every piece is tested, and where one is blocked
+// the arc is cut there into finer parts (a quarter of the half-angle each time: the vertices
+// stick out a sixteenth as far) until all are free, or nullopt when a part would need a
+// half-angle below `least_h`.
+using PieceTest = std::function<bool(Point, Point)>;
 std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, double from, double swept, double h,
-                                                const Point* arrive = nullptr, const Point* leave = nullptr);
+                                                const Point* arrive = nullptr, const Point* leave = nullptr,
+                                                const PieceTest& piece_free = {}, double least_h = 0);
+// The least half-angle a refined arc of c goes down to: its pieces then stick out at most a
+// quarter of the circle's inflation (a piece still blocked there passes within it of material).
+double least_half_angle(const DiskCircle& c);
 
 // The vertices of a polyline circumscribing the arc of c (grown radius) from angle `from`,
 // sweeping `swept` radians towards `side`, each piece tangent to the circle, half-angle <= h:
