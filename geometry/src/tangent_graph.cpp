@@ -693,7 +693,9 @@ bool touch_circle(const DiskCircle& c, const Circle& other, const Q& rho, double
   return true;
 }
 
-bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, double r, PinchInflation& out) {
+// (tight_reach: the distance within which the piece leaves the door tight)
+bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, double r, const Q& tight_reach,
+                 PinchInflation& out) {
   if (piece.edges) return false;
   const std::vector<Point>& v = *piece.vertices;
   const Q distance = rho + Q(r), cx(c.center.x), cy(c.center.y);
@@ -708,14 +710,13 @@ bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, do
     const Q mx = Q(p.x) + t * ex, my = Q(p.y) + t * ey;
     const Q d2 = (mx - cx) * (mx - cx) + (my - cy) * (my - cy);
     const bool at_end = t == 0 || t == 1;
-    if (d2 > distance * distance) {  // a hair wider than 2r (the nearest such edge): across it
-      if (d2 >= (distance + Q(std::ldexp(CGAL::to_double(distance), -40))) * (distance + Q(std::ldexp(CGAL::to_double(distance), -40))))
-        continue;  // (not the edge that makes the door tight)
-      std::optional<DiskContact> k = across_door(c.center, mx, my, rho, Q(r), d2);
-      if (!k) continue;
-      if (at_end) k->other_center = t == 0 ? p : q;
+    if (d2 > distance * distance) {  // a hair wider than 2r: across it, if this edge is what makes it tight
+      if (d2 >= tight_reach * tight_reach) continue;
+      std::optional<DiskContact> across = across_door(c.center, mx, my, rho, Q(r), d2);
+      if (!across) continue;
+      if (at_end) across->other_center = t == 0 ? p : q;
       touched = true;
-      out.contacts.push_back(std::move(*k));
+      out.contacts.push_back(std::move(*across));
       continue;
     }
     if (d2 != distance * distance) continue;
@@ -804,7 +805,7 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
         consider([&](double reach) { return clears(piece, reach, v); },
                  [&] {
                    const std::size_t before = out.edges.size();
-                   const bool touched = touch_piece(c, piece, rho, r, out);
+                   const bool touched = touch_piece(c, piece, rho, r, Q(touch + 4 * least), out);
                    for (std::size_t e = before; e < out.edges.size(); ++e) out.edges[e].obstacle = j;
                    return touched;
                  });
