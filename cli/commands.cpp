@@ -196,6 +196,7 @@ int exit_code(SolveStatus status) {
   switch (status) {
     case SolveStatus::ok: return kOk;
     case SolveStatus::no_path: return kNoPath;
+    case SolveStatus::not_found: return kNotFound;
     case SolveStatus::bad_input: return kBadInput;
     case SolveStatus::timeout: return kTimeout;
     case SolveStatus::internal_error: return kInternal;
@@ -388,10 +389,14 @@ int run_plan(const PlanOptions& o) {
     return kInternal;
   }
   if (!sol.ok()) {
-    std::cerr << "psoplan: " << (sol.status == SolveStatus::timeout ? "time limit" : "no path") << ": " << source
+    const char* what = sol.status == SolveStatus::timeout     ? "time limit"
+                       : sol.status == SolveStatus::not_found ? "not found"
+                                                              : "no path";
+    std::cerr << "psoplan: " << what << ": " << source
               << ": " << sol.reason << "\n";
     if (!o.wkt.empty() && !r.valid) std::cerr << "psoplan: " << o.wkt << " not written (no exactly valid path from start to goal)\n";
-    if (sol.status == SolveStatus::no_path || !r.valid) return exit_code(sol.status);
+    if (sol.status == SolveStatus::no_path || sol.status == SolveStatus::not_found || !r.valid)
+      return exit_code(sol.status);
   }
   if (!out.uses_stdout()) print_plan_summary(r);
   return exit_code(sol.status);

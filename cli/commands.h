@@ -11,7 +11,7 @@
 namespace psoplan::cli {
 
 // kOutputFailed: batch and merge, an output that could not be written stopped them
-enum ExitCode { kOk = 0, kNoPath = 1, kBadInput = 2, kInternal = 3, kTimeout = 4, kOutputFailed = 5 };
+enum ExitCode { kOk = 0, kNoPath = 1, kBadInput = 2, kInternal = 3, kTimeout = 4, kOutputFailed = 5, kNotFound = 6 };
 
 // The exit code of a solution's status (bad_input is thrown as InputError before this).
 int exit_code(SolveStatus status);

@@ -515,9 +515,10 @@ int run(CommandLine& c) {
 
 int main(int argc, char** argv) {
   CLI::App app{"psoplan: exact, collision-free paths for a disk robot among polygon and circle "
-               "obstacles.\nExit codes: 0 ok/valid, 1 no path/invalid path, 2 bad input, usage or "
-               "unwritable output, 3 internal error, 4 time limit reached (--time-limit; status timeout), 5 batch or "
-               "merge stopped by an output it could not write (batch --resume completes it)."};
+               "obstacles.\nExit codes: 0 ok/valid, 1 no path (proven: start and goal in different free regions)/invalid path, "
+               "2 bad input, usage or unwritable output, 3 internal error, 4 time limit reached (--time-limit; status "
+               "timeout), 5 batch or merge stopped by an output it could not write (batch --resume completes it), 6 not "
+               "found (the planner ended without a path, and none is proven not to exist)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "psoplan " PSOPLAN_VERSION);
   CommandLine c;

@@ -103,7 +103,7 @@ TEST_CASE("run_batch plans a queries CSV into a results folder and counts its st
   }
   CHECK(fs::file_size(fs::path(out) / lines[0]["wkt"].get<std::string>()) > 0);
   CHECK(fs::exists(fs::path(out) / "batch.json"));
-  CHECK(summary_table(s).find("| 4 | 2 | 1 | 1 | 0 | 0 | n/a | n/a | ") != std::string::npos);
+  CHECK(summary_table(s).find("| 4 | 2 | 1 | 0 | 1 | 0 | 0 | n/a | n/a | ") != std::string::npos);
 }
 
 TEST_CASE("batch shards merged equal the whole batch, and resume plans only what changed", "[batch]") {

@@ -179,11 +179,12 @@ TEST_CASE("a mover that parks on the only route for ever is no path for sipp and
   // no static obstacles, so the corner graph has only the straight edge; the circle moves onto
   // it by t = 3 and stays: every departure is unsafe from then on, and before it the robot
   // cannot get past (it once departed at t = infinity and crashed converting it to a rational)
+  // (a plan round the parked cart exists: issue 34; none found is not_found, never no_path)
   const World w = moving_world({}, {mover(circle_obstacle(5, -5, 1), {{0, 0, 0}, {3, 0, 5}}, "parked")}, 0.5, 1);
   for (const char* planner : {"sipp", "pso"}) {
     const Solution s = plan_with(planner, w, {{0, 0}, {10, 0}});
     INFO(planner << ": " << s.reason);
-    REQUIRE(s.status == SolveStatus::no_path);
+    REQUIRE((s.status == SolveStatus::not_found || s.ok()));
   }
 }
 
@@ -193,9 +194,9 @@ TEST_CASE("no plan because a mover comes to rest on the goal: the reason names i
   for (const char* planner : {"sipp", "pso"}) {
     const Solution s = plan_with(planner, w, {{0, 0}, {10, 0}});
     INFO(planner << ": " << s.reason);
-    REQUIRE(s.status == SolveStatus::no_path);
-    REQUIRE_THAT(s.reason, Catch::EndsWith("; the goal: moving obstacle 0 (cart) comes to rest closer than the robot "
-                                           "radius to it at t = 4 (its last key), so a plan must arrive before"));
+    REQUIRE(s.status == SolveStatus::no_path);  // proven: it rests there from t = 4, the robot needs 10 s
+    REQUIRE_THAT(s.reason, Catch::Contains("moving obstacle 0 (cart) comes to rest closer than the robot radius to the "
+                                           "goal at t = 4 (its last key), no later than the robot could first get there"));
   }
   // a goal it rests beside at exactly r is reachable (touching is valid): pso gets there (its
   // swarm starts from the static route); sipp's margin may not, but then it blames no goal

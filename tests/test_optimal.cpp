@@ -72,7 +72,7 @@ TEST_CASE("a cup that opens away from the goal: paper fails, visibility and pso 
   paper.swarm.particles = 50;
   paper.swarm.iterations = 20;
   paper.waypoints = 20;
-  REQUIRE(PaperPlanner(paper).plan(problem).status == PlanStatus::no_path);
+  REQUIRE(PaperPlanner(paper).plan(problem).status == PlanStatus::not_found);
   PlanResult best = VisibilityPlanner().plan(problem);
   REQUIRE(best.status == PlanStatus::ok);
   PlanResult pso = PsoPlanner(PsoParameters{}).plan(problem);

@@ -176,6 +176,6 @@ TEST_CASE("paper planner reports the blocked grid line", "[pso][planner]") {
   co.bounds = Box{-1, -10, 9, 10};
   ConfigurationSpace cs({box}, co);
   PlanResult r = PaperPlanner(small()).plan({{0, 0}, {8, 0}, &cs});
-  REQUIRE(r.status == PlanStatus::no_path);
+  REQUIRE(r.status == PlanStatus::not_found);
   REQUIRE_THAT(r.reason, Catch::Contains("grid line"));
 }

@@ -1,9 +1,12 @@
 // The library's one pipeline: World, solve, validate, the planner registry and the world cache.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <thread>
 
 #include "psoplan/psoplan.h"
+#include "scene_helpers.h"
 #include "temp_files.h"
 
 using namespace psoplan;
@@ -233,4 +236,132 @@ TEST_CASE("a door 2r + 1e-11 wide, the only route: the shortest path through it,
   REQUIRE(s.optimal_length);
   REQUIRE(s.optimal_proven);
   REQUIRE(path_length(s.path) <= 12.000139362 * (1 + 1e-9));
+}
+
+namespace {
+
+// An independent judge for the no_path proofs (floats, with a margin, none of psoplan's code):
+// distance from a point to an obstacle (0 inside).
+double float_distance(const Obstacle& o, Point p) {
+  if (o.kind == Obstacle::Kind::circle)
+    return std::max(0.0, std::hypot(p.x - o.circle.center.x, p.y - o.circle.center.y) - o.circle.radius);
+  double best = INFINITY;
+  bool inside = false;
+  for (const Polygon& poly : o.polygons) {
+    std::vector<const Ring*> rings{&poly.outer};
+    for (const Ring& h : poly.holes) rings.push_back(&h);
+    for (const Ring* ring : rings)
+      for (std::size_t k = 0; k < ring->size(); ++k) {
+        const Point a = (*ring)[k], b = (*ring)[(k + 1) % ring->size()];
+        if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) inside = !inside;
+        const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+        const double t = l2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0;
+        best = std::min(best, std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y));
+      }
+  }
+  return inside ? 0 : best;
+}
+
+double float_clearance(const std::vector<Obstacle>& obstacles, Point p) {
+  double d = INFINITY;
+  for (const Obstacle& o : obstacles) d = std::min(d, float_distance(o, p));
+  return d;
+}
+
+int float_winding(const std::vector<Point>& v, Point p) {
+  double turned = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Point a = v[k], b = v[(k + 1) % v.size()];
+    turned += std::atan2((a.x - p.x) * (b.y - p.y) - (a.y - p.y) * (b.x - p.x),
+                         (a.x - p.x) * (b.x - p.x) + (a.y - p.y) * (b.y - p.y));
+  }
+  return static_cast<int>(std::lround(turned / (2 * 3.14159265358979323846)));
+}
+
+// A grid search for a path (8 neighbours, step h, nodes and midpoints clear by r + h): the
+// polyline it finds, start and goal at its ends, or empty.
+std::vector<Point> grid_path(const std::vector<Obstacle>& obstacles, double r, const Box& box, Point s, Point g, double h) {
+  const int nx = static_cast<int>((box.xmax - box.xmin) / h) + 1, ny = static_cast<int>((box.ymax - box.ymin) / h) + 1;
+  auto at = [&](int i, int j) { return Point{box.xmin + i * h, box.ymin + j * h}; };
+  auto clear = [&](Point p) { return float_clearance(obstacles, p) >= r + h && inside_closed(box, p); };
+  auto nearest = [&](Point p) { return std::pair<int, int>{int(std::lround((p.x - box.xmin) / h)), int(std::lround((p.y - box.ymin) / h))}; };
+  std::vector<int> from(nx * ny, -2);
+  const auto [si, sj] = nearest(s);
+  const auto [gi, gj] = nearest(g);
+  if (si < 0 || sj < 0 || si >= nx || sj >= ny || !clear(at(si, sj))) return {};
+  std::vector<int> queue{si * ny + sj};
+  from[si * ny + sj] = -1;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int i = queue[q] / ny, j = queue[q] % ny;
+    if (i == gi && j == gj) {
+      std::vector<Point> path{g};
+      for (int k = queue[q]; k >= 0; k = from[k]) path.push_back(at(k / ny, k % ny));
+      path.push_back(s);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int a = i + di, b = j + dj;
+        if ((di || dj) && a >= 0 && b >= 0 && a < nx && b < ny && from[a * ny + b] == -2 && clear(at(a, b)) &&
+            clear({(at(i, j).x + at(a, b).x) / 2, (at(i, j).y + at(a, b).y) / 2})) {
+          from[a * ny + b] = queue[q];
+          queue.push_back(a * ny + b);
+        }
+      }
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("no_path is proven: its curve lies in the blocked set and winds round one endpoint only (an independent "
+          "judge), and a grid search finds no valid path there; not found is never printed as no path",
+          "[solve][no path]") {
+  Random rnd(33);
+  int proven = 0, found = 0, not_found = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    WorldOptions o;
+    o.robot_radius = rnd.uniform(0.15, 0.5);
+    o.bounds = Box{0, 0, 10, 10};
+    std::vector<Obstacle> obstacles = test::random_obstacles(rnd, 14, 1, 9, 0.6, 1.6);
+    const World world(obstacles, o);
+    SolveOptions visibility;
+    visibility.planner = "visibility";
+    for (int q = 0; q < 12; ++q) {
+      const Point s{rnd.uniform(0.6, 9.4), rnd.uniform(0.6, 9.4)}, g{rnd.uniform(0.6, 9.4), rnd.uniform(0.6, 9.4)};
+      if (!world.endpoint_fault(s).empty() || !world.endpoint_fault(g).empty()) continue;
+      const Solution sol = solve(world, {s, g}, visibility);
+      INFO("scene " << scene << " query " << q << ": " << sol.reason);
+      if (sol.ok()) {
+        ++found;
+        continue;
+      }
+      const Box free{o.robot_radius, o.robot_radius, 10 - o.robot_radius, 10 - o.robot_radius};
+      const std::vector<Point> witness = grid_path(obstacles, o.robot_radius, free, s, g, 0.05);
+      const bool grid_finds = !witness.empty() && validate(world, {s, g}, witness).valid;
+      REQUIRE_FALSE(grid_finds);  // visibility finds every path a grid does, and no_path is never false
+      if (sol.status == SolveStatus::not_found) {
+        ++not_found;
+        REQUIRE_FALSE(sol.no_path_proof);
+        continue;
+      }
+      REQUIRE(sol.status == SolveStatus::no_path);
+      REQUIRE(sol.no_path_proof);
+      ++proven;
+      const std::vector<Point>& c = sol.no_path_proof->curve;
+      REQUIRE(c.size() >= 3);
+      for (std::size_t k = 0; k < c.size(); ++k)
+        for (int t = 0; t <= 100; ++t) {
+          const Point a = c[k], b = c[(k + 1) % c.size()];
+          const Point p{a.x + t / 100.0 * (b.x - a.x), a.y + t / 100.0 * (b.y - a.y)};
+          const bool outside = !inside_closed(free, p);
+          REQUIRE((outside || float_clearance(obstacles, p) < o.robot_radius));
+        }
+      REQUIRE(float_winding(c, s) != float_winding(c, g));
+    }
+  }
+  INFO("proven " << proven << ", found " << found << ", not found " << not_found);
+  REQUIRE(proven >= 10);
+  REQUIRE(found >= 10);
 }

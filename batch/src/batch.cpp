@@ -513,6 +513,7 @@ SolveStatus BatchSummary::worst() const {
   return internal_error ? SolveStatus::internal_error
          : bad_input    ? SolveStatus::bad_input
          : timeout      ? SolveStatus::timeout
+         : not_found    ? SolveStatus::not_found
          : no_path      ? SolveStatus::no_path
                         : SolveStatus::ok;
 }
@@ -526,9 +527,10 @@ std::string summary_table(const BatchSummary& s) {
   };
   const std::optional<double> seconds = s.seconds && *s.seconds > 0 ? s.seconds : std::nullopt;
   const std::optional<double> rate = seconds ? std::optional<double>(s.items / *seconds) : std::nullopt;
-  return "| items | ok | no path | bad input | timeout | internal error | median gap | max gap | median plan ms "
-         "| time s | items/s | peak RSS MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n| " +
+  return "| items | ok | no path | not found | bad input | timeout | internal error | median gap | max gap | median "
+         "plan ms | time s | items/s | peak RSS MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n| " +
          std::to_string(s.items) + " | " + std::to_string(s.ok) + " | " + std::to_string(s.no_path) + " | " +
+         std::to_string(s.not_found) + " | " +
          std::to_string(s.bad_input) + " | " + std::to_string(s.timeout) + " | " + std::to_string(s.internal_error) +
          " | " + number(s.median_gap, "%.4f %%", 100) + " | " + number(s.max_gap, "%.4f %%", 100) + " | " +
          number(s.median_plan_ms, "%.2f") + " | " + number(seconds, "%.2f") + " | " + number(rate, "%.1f") + " | " +

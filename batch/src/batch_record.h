@@ -30,6 +30,7 @@ class Tally {
     const std::string status = j.value("status", "");
     if (status == "ok") ++s_.ok;
     else if (status == "no_path") ++s_.no_path;
+    else if (status == "not_found") ++s_.not_found;
     else if (status == "timeout") ++s_.timeout;
     else if (status == "internal_error") ++s_.internal_error;
     else ++s_.bad_input;

@@ -47,14 +47,14 @@ bool plain_file_name(const json& v) {
 
 // The fault of the fields resume and merge read, and of the files a line names ("" when none).
 std::string schema_fault(const json& j) {
-  static const char* const statuses[] = {"ok", "no_path", "bad_input", "timeout", "internal_error"};
+  static const char* const statuses[] = {"ok", "no_path", "not_found", "bad_input", "timeout", "internal_error"};
   if (!j.is_object()) return "not a JSON object";
   if (!j.contains("id") || !j["id"].is_string() || j["id"].get_ref<const std::string&>().empty())
     return "id: expected a non-empty string";
   if (!j.contains("index") || !j["index"].is_number_unsigned()) return "index: expected a whole number >= 0";
   if (!j.contains("status") || !j["status"].is_string() ||
       std::none_of(std::begin(statuses), std::end(statuses), [&](const char* s) { return j["status"] == s; }))
-    return "status: expected one of ok, no_path, bad_input, timeout, internal_error";
+    return "status: expected one of ok, no_path, not_found, bad_input, timeout, internal_error";
   if (!j.contains("input_hash") || !j["input_hash"].is_string()) return "input_hash: expected a string";
   for (const char* key : {"time_ms", "gap"})
     if (j.contains(key) && !j[key].is_number() && !j[key].is_null()) return std::string(key) + ": expected a number";

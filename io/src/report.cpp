@@ -148,6 +148,12 @@ json plan_report_object(const PlanReport& r) {
     j["robot_speed"] = r.world->options().robot_speed;
   }
   if (!sol.ok()) j["reason"] = sol.reason;
+  if (sol.no_path_proof) {
+    json curve = json::array();
+    for (Point p : sol.no_path_proof->curve) curve.push_back({p.x, p.y});
+    j["no_path_proof"] = {{"obstacles", sol.no_path_proof->obstacles}, {"bounds", sol.no_path_proof->bounds},
+                          {"curve", curve}};
+  }
   if (!r.id.empty()) j["id"] = r.id;
   if (r.index) j["index"] = *r.index;
   if (!r.columns.empty()) j["columns"] = columns_json(r.columns);

@@ -14,7 +14,7 @@ namespace psoplan {
 namespace {
 
 PlanResult no_path(PlanResult r, std::string reason) {
-  r.status = PlanStatus::no_path;
+  r.status = PlanStatus::not_found;
   r.reason = std::move(reason);
   r.path.clear();
   return r;

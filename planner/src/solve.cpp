@@ -1,5 +1,8 @@
 #include "psoplan/planner/solve.h"
 
+#include "psoplan/geometry/separation.h"
+#include "rational.h"
+
 #include <chrono>
 #include <cstdio>
 #include <stdexcept>
@@ -110,6 +113,42 @@ std::string goal_taken(const World& world, Point goal) {
   return "";
 }
 
+// Among moving obstacles: no_path when a mover comes to rest closer than r to the goal (so covers
+// it for good) no later than the robot could first get there (the straight line at top speed),
+// exactly; else not_found as it was.
+Solution prove_goal_taken(const World& world, const Query& query, Solution s) {
+  if (!world.has_motion()) return s;
+  using rational::Q;
+  const Q dx = Q(query.goal.x) - Q(query.start.x), dy = Q(query.goal.y) - Q(query.start.y);
+  const Q v(world.options().robot_speed);
+  for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i) {
+    const double rest = motion_end(world.moving_obstacles()[i].motion);
+    if (!covers(world, i, query.goal, rest) || dx * dx + dy * dy < v * v * Q(rest) * Q(rest)) continue;
+    s.status = SolveStatus::no_path;
+    s.reason = "no plan exists: " + world.describe_moving(i) + " comes to rest closer than the robot radius to the goal "
+               "at t = " + shortest_text(rest) + " (its last key), no later than the robot could first get there "
+               "(the straight line at top speed)";
+    return s;
+  }
+  return s;
+}
+
+// A planner that ended without a path: no_path when the static free space separates start and
+// goal (a separating curve, exact: separation.h; among moving obstacles the same, as they only
+// take room away), else not_found as it was.
+Solution prove_no_path(const World& world, const Query& query, Solution s) {
+  std::optional<Separation> proof = separating_curve(world.cspace(), query.start, query.goal);
+  if (!proof) return prove_goal_taken(world, query, std::move(s));
+  s.status = SolveStatus::no_path;
+  std::string names;
+  for (std::size_t i : proof->obstacles) names += (names.empty() ? "" : ", ") + std::to_string(i);
+  s.reason = "no path exists: the start and the goal are in different free regions (a closed curve closer than r to "
+             "obstacles " + (names.empty() ? std::string("none") : names) + (proof->bounds ? " and outside the bounds" : "") +
+             " runs round one and not the other)";
+  s.no_path_proof = Solution::NoPathProof{std::move(proof->curve), std::move(proof->obstacles), proof->bounds};
+  return s;
+}
+
 // The planner the options name, or the reason there is none.
 std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault) {
   const PlannerRegistration* r = find_planner_registration(o.planner);
@@ -160,7 +199,7 @@ void take_plan(Solution& s, PlanResult&& r) {
   s.curve = std::move(r.curve);
   s.reason = std::move(r.reason);
   s.status = r.status == PlanStatus::ok ? SolveStatus::ok
-             : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::no_path;
+             : r.status == PlanStatus::timeout ? SolveStatus::timeout : SolveStatus::not_found;
 }
 
 // The timed plan and its exact verdict. Every planned time is within kMaxTime (motion.h derives
@@ -171,8 +210,8 @@ void plan_and_judge_timed(const World& world, const Query& query, const Planner&
   s.timed_path = std::move(plan.timed_path);
   plan.path = timed_points(s.timed_path);
   take_plan(s, std::move(plan));
-  if (s.status == SolveStatus::no_path) s.reason += goal_taken(world, query.goal);
-  if (s.timed_path.empty() || s.status == SolveStatus::no_path) return;
+  if (s.status == SolveStatus::not_found) s.reason += goal_taken(world, query.goal);
+  if (s.timed_path.empty() || s.status == SolveStatus::not_found) return;
   for (const TimedPoint& q : s.timed_path)
     if (!acceptable_time(q.t)) throw std::domain_error("a planned time, " + shortest_text(q.t) + ", is beyond 1e300");
   s.arrival_time = arrival_time(s.timed_path);
@@ -222,7 +261,8 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   } catch (const std::domain_error& e) {
     return refused(s, SolveStatus::internal_error, e.what());
   }
-  if (s.timed_path.empty() || s.status == SolveStatus::no_path) return s;
+  if (s.status == SolveStatus::not_found) return prove_no_path(world, query, std::move(s));
+  if (s.timed_path.empty()) return s;
   if (!s.validation) return unjudged(std::move(s));  // the limit struck while the judge ran
   if (options.curves)
     s.curve_note = "a timed path among moving obstacles has no curve";  // (Python has said so since issue 24)
@@ -242,6 +282,7 @@ const char* to_string(SolveStatus status) {
   switch (status) {
     case SolveStatus::ok: return "ok";
     case SolveStatus::no_path: return "no_path";
+    case SolveStatus::not_found: return "not_found";
     case SolveStatus::bad_input: return "bad_input";
     case SolveStatus::timeout: return "timeout";
     case SolveStatus::internal_error: return "internal_error";
@@ -296,7 +337,8 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
     if (best.status == PlanStatus::ok) take_optimum(s, best);
   }
   const bool whole = !s.path.empty() && s.path.front() == query.start && s.path.back() == query.goal;
-  if (s.status == SolveStatus::no_path || !whole) return s;
+  if (s.status == SolveStatus::not_found) return prove_no_path(world, query, std::move(s));
+  if (!whole) return s;
   s.validation = validate_path(judge, s.path);
   keep_curve(s, judge, options.curves);
   if (!s.validation->valid) {  // ok or timeout: either way a path the planner stood behind

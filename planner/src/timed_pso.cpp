@@ -138,7 +138,7 @@ std::vector<std::vector<double>> timed_seeds(const TimedGrid& tg, const std::vec
 PlanResult no_guide(long long tests, bool timed_out) {
   PlanResult r;
   r.evaluations = tests;
-  r.status = timed_out ? PlanStatus::timeout : PlanStatus::no_path;
+  r.status = timed_out ? PlanStatus::timeout : PlanStatus::not_found;
   r.reason = timed_out ? "the time limit was reached while pso's guide (sipp) searched, before it had a path"
                        : "the goal is not reachable from the start in the static C-space";
   return r;
@@ -269,7 +269,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
     at_limit = true;
   }
   if (!swarm_found && !found->valid) {
-    result.status = at_limit ? PlanStatus::timeout : PlanStatus::no_path;
+    result.status = at_limit ? PlanStatus::timeout : PlanStatus::not_found;
     result.reason = at_limit ? "the time limit was reached while the swarm searched a timing of the static route "
                                "(sipp's graph has no route clear of the moving obstacles), before it found one"
                              : "no route on sipp's graph reaches the goal clear of the moving obstacles, and the "

@@ -371,7 +371,12 @@ class Plan:
 
     # the attributes with their documentation (help(psoplan.Plan) lists them)
     __slots__ = {
-        "status": '"ok" | "no_path" | "timeout"',
+        "status": '"ok" | "no_path" (proven: start and goal in different free regions) | "not_found" (the planner '
+                  'ended without a path; none is proven not to exist) | "timeout"',
+        "no_path_proof": 'with status "no_path": the proof, a dict: "obstacles" (the indices of the obstacles whose '
+                         'grown shapes close the start\'s region), "bounds" (True when the bounds close it too) and '
+                         '"curve" (a closed polygon, numpy array (k, 2), every point of it closer than r to an obstacle '
+                         'or outside the bounds, round one endpoint and not the other); else None',
         "path": "the path, start ... goal, numpy array of shape (k, 2), float64 (empty when there is none; "
                 "at a time limit what the planner had, which may stop short of the goal); "
                 "bit for bit the path `psoplan plan` writes. On a world with moving obstacles a timed path, "
@@ -403,7 +408,11 @@ class Plan:
     def __init__(self, raw: dict) -> None:
         self.report = json.loads(raw["report"])
         self.status = raw["status"]
-        self.path = raw["path"] if self.status != "no_path" else np.zeros((0, raw["path"].shape[1]))
+        self.path = raw["path"] if self.status not in ("no_path", "not_found") else np.zeros((0, raw["path"].shape[1]))
+        proof = self.report.get("no_path_proof")
+        self.no_path_proof = None if proof is None else {
+            "obstacles": list(proof["obstacles"]), "bounds": bool(proof["bounds"]),
+            "curve": np.array(proof["curve"], dtype=np.float64).reshape(-1, 2)}
         self.arrival_time = raw["arrival_time"]
         self.static_lower_bound = raw["static_lower_bound"]
         self.convergence = raw["convergence"]
@@ -812,7 +821,8 @@ class BatchSummary:
         "results_file": "the folder's results.jsonl: one JSON line per item, in input order, as `psoplan batch` writes",
         "items": "the lines of results.jsonl (with resume: those kept too)",
         "ok": "items with an exactly valid path",
-        "no_path": "items for which the planner found none",
+        "no_path": "items proven to have no path (start and goal in different free regions)",
+        "not_found": "items for which the planner ended without a path, none proven not to exist",
         "bad_input": "items psoplan could not plan (a bad CSV row, a start in an obstacle, an unreadable file)",
         "timeout": "items that reached time_limit_ms",
         "internal_error": "items whose planned path failed exact validation (a bug: please report it)",
@@ -825,8 +835,8 @@ class BatchSummary:
         "replanned": "with resume: earlier results planned again (input changed, bad input, or no longer an input)",
         "missing": "psoplan.merge with allow_incomplete: items a folder's batch.json lists without a result (else 0)",
         "missing_shards": "psoplan.merge with allow_incomplete: shards K/N recorded but not given (else 0)",
-        "status": 'the gravest status present: "internal_error", "bad_input", "timeout", "no_path" or "ok" (the '
-                  "CLI's exit code follows it)",
+        "status": 'the gravest status present: "internal_error", "bad_input", "timeout", "not_found", "no_path" or '
+                  '"ok" (the CLI\'s exit code follows it)',
         "table": "the Markdown table `psoplan batch` prints",
     }
 
@@ -842,7 +852,7 @@ class BatchSummary:
 
     def __repr__(self) -> str:
         counts = ", ".join(f"{name}={getattr(self, name)!r}" for name in
-                           ("items", "ok", "no_path", "bad_input", "timeout", "internal_error"))
+                           ("items", "ok", "no_path", "not_found", "bad_input", "timeout", "internal_error"))
         resumed = f", skipped={self.skipped!r}, replanned={self.replanned!r}" if self.skipped or self.replanned else ""
         return f"BatchSummary({counts}{resumed}, status={self.status!r}, results_file={self.results_file!r})"
 

@@ -24,7 +24,7 @@ class Circle:
 
 class Plan:
     report: dict
-    status: str  # "ok" | "no_path" | "timeout"
+    status: str  # "ok" | "no_path" | "not_found" | "timeout"
     path: npt.NDArray[np.float64]  # shape (k, 2); (k, 3) rows (x, y, t) on a world with moving obstacles
     arrival_time: Optional[float]
     static_lower_bound: Optional[float]
@@ -38,6 +38,7 @@ class Plan:
     gap: Optional[float]
     optimal_proven: Optional[bool]
     optimal_unproven_reason: Optional[str]
+    no_path_proof: Optional[dict]  # status "no_path": {"obstacles": [...], "bounds": bool, "curve": array (k, 2)}
     curve: Optional[str]  # WKT COMPOUNDCURVE, with curves=True
     curve_note: Optional[str]
     def __init__(self, raw: dict) -> None: ...  # made by World.plan, from the C++ side's dict
@@ -120,6 +121,7 @@ class BatchSummary:
     items: int
     ok: int
     no_path: int
+    not_found: int
     bad_input: int
     timeout: int
     internal_error: int
@@ -132,7 +134,7 @@ class BatchSummary:
     replanned: int
     missing: int
     missing_shards: int
-    status: str  # "ok" | "no_path" | "timeout" | "bad_input" | "internal_error"
+    status: str  # "ok" | "no_path" | "not_found" | "timeout" | "bad_input" | "internal_error"
     table: str
     def __init__(self, raw: dict) -> None: ...  # made by batch and merge
     def results(self) -> List[dict]: ...

@@ -475,7 +475,7 @@ py::dict summary_dict(const BatchSummary& s, const std::vector<std::string>& war
   d["results_file"] = s.results_file;
   const std::pair<const char*, std::size_t> counts[] = {
       {"items", s.items},     {"ok", s.ok},
-      {"no_path", s.no_path}, {"bad_input", s.bad_input},
+      {"no_path", s.no_path}, {"not_found", s.not_found}, {"bad_input", s.bad_input},
       {"timeout", s.timeout}, {"internal_error", s.internal_error},
       {"skipped", s.skipped}, {"replanned", s.replanned},
       {"missing", s.missing}, {"missing_shards", s.missing_shards}};

@@ -77,7 +77,7 @@ def test_random_numbers_never_kill_the_interpreter():
         except psoplan.InputError:
             continue
         assert all(map(fine, start + goal)), (start, goal)
-        assert plan.status in ("ok", "no_path", "timeout")
+        assert plan.status in ("ok", "no_path", "not_found", "timeout")
         if plan.ok:
             assert world.validate(plan.path, start=start, goal=goal).valid
     for _ in range(150):

@@ -247,7 +247,8 @@ def test_import_without_numpy_names_the_interpreter_psoplan_was_built_for():
 
 @pytest.mark.parametrize("cls,names", [
     (psoplan.Plan, ["status", "path", "length", "clearance", "valid", "time_ms", "reason", "optimal_length", "gap",
-                    "optimal_proven", "optimal_unproven_reason", "curve", "curve_note", "convergence", "report"]),
+                    "optimal_proven", "optimal_unproven_reason", "no_path_proof", "curve", "curve_note", "convergence",
+                    "report"]),
     (psoplan.Check, ["valid", "length", "clearance", "violation", "shortfall"]),
     (psoplan.Scenario, ["world", "start", "goal", "name", "warnings"]),
     (psoplan.World, ["robot_radius", "bounds", "disk_sides", "cspace", "source"]),

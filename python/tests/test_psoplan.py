@@ -37,7 +37,7 @@ def test_paths_equal_the_cli(tmp_path, env, planner, seed, extra):
     out = tmp_path / "p.wkt"
     seed_flags = [] if planner == "visibility" else ["--seed", seed]
     r = cli("plan", scenario, "--planner", planner, *seed_flags, *flags, "--wkt", out, "--json", tmp_path / "r.json")
-    assert r.returncode == {"ok": 0, "no_path": 1}[plan.status], r.stderr  # the paper's planner may fail
+    assert r.returncode == {"ok": 0, "no_path": 1, "not_found": 6}[plan.status], r.stderr  # the paper's may fail
     if plan.status != "ok":
         assert plan.reason in r.stderr
         return
@@ -270,6 +270,7 @@ def test_the_true_disk_fits_a_door_exactly_2r_wide():
     assert (disk.cspace, kgon.cspace) == ("disk", "kgon")
     through = disk.plan((0, 0), (6, 0), planner="visibility")
     assert through.ok and through.length == 6
-    assert kgon.plan((0, 0), (6, 0), planner="visibility").status == "no_path"
+    # the 32-gon closes the door: not found (never no_path: a path exists)
+    assert kgon.plan((0, 0), (6, 0), planner="visibility").status == "not_found"
     with pytest.raises(psoplan.InputError, match="cspace"):
         psoplan.World(walls, robot_radius=0.5, cspace="polygon")

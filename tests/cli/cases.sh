@@ -430,6 +430,9 @@ no_path)
   expect_exit 1 "$PSOPLAN" plan wall.json $FAST --json r.json --wkt p.wkt --svg f.svg
   grep -q '"status": "no_path"' r.json || fail "status"
   grep -q '"reason"' r.json || fail "reason"
+  grep -q '"no_path_proof"' r.json || fail "no proof"
+  tr -d ' \n' <r.json | grep -q '"no_path_proof":{"bounds":true,"curve":\[\[' || fail "the proof: no bounds or curve"
+  tr -d ' \n' <r.json | grep -q '\]\],"obstacles":\[0\]}' || fail "the proof does not name the wall"
   [ -e p.wkt ] && fail "a path file was written for no path"
   grep -q 'not written' err.txt || fail "the unwritten wkt is not reported"
   xmllint --noout f.svg || fail "svg"
@@ -445,11 +448,13 @@ no_path)
   printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nbox.wkt,0,1.25,3,3,0.25\n' >touch.csv
   echo 'POLYGON((0 0, 2 0, 2 1, 0 1, 0 0))' >box.wkt
   expect_exit 0 "$PSOPLAN" batch touch.csv --out touch
-  # in a corridor exactly 2r wide the 32-gon C-space is closed: no way out, no path; the true
-  # disk's C-space is open along the corridor's middle line
+  # in a corridor exactly 2r wide the 32-gon C-space is closed: no way out, not found (a path
+  # exists: the true disk's C-space is open along the corridor's middle line)
   scenario corridor.json '{"start": [1, 0.25], "goal": [3, 3], "robot_radius": 0.25, "obstacles": ["POLYGON((-5 -1, 5 -1, 5 0, -5 0, -5 -1))", "POLYGON((-5 0.5, 5 0.5, 5 1, -5 1, -5 0.5))"]}'
-  expect_exit 1 "$PSOPLAN" plan corridor.json --cspace kgon --json c.json
+  expect_exit 6 "$PSOPLAN" plan corridor.json --cspace kgon --json c.json
+  grep -q '"status": "not_found"' c.json || fail "corridor status"
   grep -q 'no exactly valid way out' c.json || fail "corridor reason"
+  grep -q 'not found' err.txt || fail "corridor: not printed as not found"
   grep -q '"cspace": *"kgon"' c.json || fail "report names the C-space model"
   expect_exit 0 "$PSOPLAN" plan corridor.json --planner visibility --wkt c.wkt
   expect_exit 0 "$PSOPLAN" validate corridor.json c.wkt
@@ -501,7 +506,7 @@ batch)
   printf 'obstacles,start_x,start_y,goal_x,goal_y,radius\nobs.wkt,0,0,5,2.5,0.1\nobs.wkt,0.5,0,5,2.5,0.1\n' >good.csv
   expect_exit 0 "$PSOPLAN" batch in good.csv --out ok --jobs 2
   expect_exit 2 "$PSOPLAN" batch in q.csv --out all --jobs 2 --svg --compare-optimal
-  grep -q '| items | ok | no path | bad input' out.txt || fail "no summary table"
+  grep -q '| items | ok | no path | not found | bad input' out.txt || fail "no summary table"
   [ "$(wc -l <all/results.jsonl)" = 6 ] || fail "results.jsonl does not hold one line per item"
   [ "$(grep -o '"index":[0-9]*' all/results.jsonl | tr -d '"index:' | tr '\n' ' ')" = "0 1 2 3 4 5 " ] || fail "not in input order"
   grep -q '"status":"bad_input"' all/results.jsonl || fail "bad row not reported"
@@ -996,7 +1001,7 @@ PY
   grep -q '"optimal_length": ' c.json && grep -q '"gap": ' c.json || fail "--compare-optimal: no optimal_length and gap"
   expect_exit 0 "$PSOPLAN" batch m.json --speed 1 --planner sipp --out b
   grep -q '"gap"' b/results.jsonl && fail "batch: a timed item has a length gap without --compare-optimal"
-  grep -q '| 1 | 1 | 0 | 0 | 0 | 0 | n/a | n/a |' out.txt || fail "batch table: gap columns not n/a: $(cat out.txt)"
+  grep -q '| 1 | 1 | 0 | 0 | 0 | 0 | 0 | n/a | n/a |' out.txt || fail "batch table: gap columns not n/a: $(cat out.txt)"
   echo 'LINESTRING M (0 0 0, 0 0 1.2, 10 0 11.2)' >fast.wkt
   expect_exit 1 "$PSOPLAN" validate m.json fast.wkt --speed 1
   one_line_error -- "fast.wkt: segment 1 (t = 1.2 to 11.2) covers 10 in 9.999999999999999333866185 s: faster than the robot speed 1 (it needs 10 s; |dp|^2 - v^2 dt^2 = "

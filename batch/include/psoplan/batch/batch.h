@@ -84,7 +84,7 @@ struct BatchOptions {
 // What a batch (or a merge) holds: its results.jsonl counted by status.
 struct BatchSummary {
   std::string results_file;  // OUT/results.jsonl
-  std::size_t items = 0, ok = 0, no_path = 0, bad_input = 0, timeout = 0, internal_error = 0;
+  std::size_t items = 0, ok = 0, no_path = 0, not_found = 0, bad_input = 0, timeout = 0, internal_error = 0;
   // gap (with compare_optimal) and planning time over the items that have one: the median is
   // the upper one, the sorted values' [n / 2]
   std::optional<double> median_gap, max_gap, median_plan_ms;
@@ -97,7 +97,7 @@ struct BatchSummary {
   // has a result for, and the shards K/N not given
   std::size_t missing = 0, missing_shards = 0;
 
-  // The gravest status present: internal_error, bad_input, timeout, no_path, else ok.
+  // The gravest status present: internal_error, bad_input, timeout, not_found, no_path, else ok.
   SolveStatus worst() const;
 };
 

@@ -40,7 +40,8 @@ struct SolveOptions {
 
 enum class SolveStatus {
   ok,             // path is exactly valid for the true disk
-  no_path,        // the planner found none (reason says why)
+  no_path,        // proven: no path exists (no_path_proof: start and goal in different free regions)
+  not_found,      // the planner ended without a path, and no proof that none exists (reason says why)
   bad_input,      // an endpoint that is not a finite point within 1e150, outside the bounds or
                   // closer than r; an unknown planner or parameter, a value out of its range
   timeout,        // the time limit was reached; path is what the planner had (it may be partial)
@@ -91,6 +92,16 @@ struct Solution {
   std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
   std::vector<double> convergence;   // the planner's convergence series (NaN: nothing feasible yet)
   CostTerms cost_terms;              // the objective's terms for the path (pso)
+
+  // no_path: the proof, a closed polygon (its last point joins the first) every point of which is
+  // closer than r to an obstacle or outside the bounds, round the start and not the goal or the
+  // other way round (winding numbers decided exactly), and the obstacles it runs through.
+  struct NoPathProof {
+    std::vector<Point> curve;
+    std::vector<std::size_t> obstacles;  // indices in the world's obstacle list, ascending
+    bool bounds = false;                 // it runs outside the bounds too
+  };
+  std::optional<NoPathProof> no_path_proof;
 
   bool ok() const { return status == SolveStatus::ok; }
   // length / optimal_length - 1, when both are known.

@@ -54,10 +54,12 @@ struct PlanProblem {
   bool has_motion() const { return moving && !moving->empty(); }
 };
 
-enum class PlanStatus { ok, no_path, timeout };
+// not_found: the planner ended without a path; whether one exists it does not say (solve()
+// then looks for a proof that none does: SolveStatus::no_path)
+enum class PlanStatus { ok, not_found, timeout };
 
 struct PlanResult {
-  PlanStatus status = PlanStatus::no_path;
+  PlanStatus status = PlanStatus::not_found;
   std::vector<Point> path;  // start ... goal when ok; when timeout what the planner had
   TimedPath timed_path;     // on a moving world (PlanProblem::moving): the plan with its times
   std::string reason;       // why, when not ok
