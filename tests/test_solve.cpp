@@ -316,7 +316,7 @@ std::vector<Point> grid_path(const std::vector<Obstacle>& obstacles, double r, c
 }  // namespace
 
 TEST_CASE("no_path is proven: its curve lies in the blocked set and winds round one endpoint only (an independent "
-          "judge), and a grid search finds no valid path there; not found is never printed as no path",
+          "judge), and a grid search finds no valid path there",
           "[solve][no path]") {
   Random rnd(33);
   int proven = 0, found = 0, not_found = 0;
