@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(psoplan VERSION 0.3.0 LANGUAGES CXX)
+project(psoplan VERSION 0.4.0 LANGUAGES CXX)
 include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)

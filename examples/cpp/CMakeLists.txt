@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(psoplan 0.3 REQUIRED)
+find_package(psoplan 0.4 REQUIRED)
 add_compile_options(-Wall -Wextra -Werror)
 
 foreach(example plan_scenario validate_path many_threads draw_plan batch_queries moving_obstacles)

@@ -43,14 +43,14 @@ done
 # find_package, with a message that names this version and where to read what changed
 mkdir -p old-program
 # (this prefix alone: a psoplan installed elsewhere, say an older one in /usr/local, would answer)
-printf 'cmake_minimum_required(VERSION 3.18)\nproject(old NONE)\nfind_package(psoplan 0.2 REQUIRED PATHS "%s" NO_DEFAULT_PATH)\n' \
+printf 'cmake_minimum_required(VERSION 3.18)\nproject(old NONE)\nfind_package(psoplan 0.3 REQUIRED PATHS "%s" NO_DEFAULT_PATH)\n' \
   "$WORK/prefix" >old-program/CMakeLists.txt
 version=$(sed -n 's/^#define PSOPLAN_VERSION "\(.*\)"$/\1/p' prefix/include/psoplan/version.h)
-[ -n "$version" ] && [ "$version" != 0.2.0 ] || fail "version.h: PSOPLAN_VERSION is '$version'"
-cmake -S old-program -B old-program/build >old.log 2>&1 && fail "find_package(psoplan 0.2) accepted psoplan $version"
+[ -n "$version" ] && [ "$version" != 0.3.0 ] || fail "version.h: PSOPLAN_VERSION is '$version'"
+cmake -S old-program -B old-program/build >old.log 2>&1 && fail "find_package(psoplan 0.3) accepted psoplan $version"
 tr -s ' \n' '  ' <old.log >old.txt  # CMake wraps its messages
-grep -q "psoplan $version .* does not meet the request for psoplan 0.2: " old.txt && grep -q 'docs/changes.md' old.txt ||
-  { cat old.log >&2; fail "find_package(psoplan 0.2): no message naming $version and docs/changes.md"; }
+grep -q "psoplan $version .* does not meet the request for psoplan 0.3: " old.txt && grep -q 'docs/changes.md' old.txt ||
+  { cat old.log >&2; fail "find_package(psoplan 0.3): no message naming $version and docs/changes.md"; }
 cmake -S "$SOURCE/examples/cpp" -B examples -DCMAKE_PREFIX_PATH="$WORK/prefix" >configure.log 2>&1 ||
   { cat configure.log >&2; fail "the examples do not configure against the package"; }
 cmake --build examples -j 2 >build.log 2>&1 || { tail -30 build.log >&2; fail "the examples do not build"; }

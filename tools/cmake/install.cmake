@@ -27,7 +27,7 @@ install(EXPORT psoplanTargets NAMESPACE psoplan:: DESTINATION ${config_dir})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/psoplanConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/psoplanConfig.cmake INSTALL_DESTINATION ${config_dir})
 # the rule is CMake's SameMinorVersion; psoplanConfigVersion.cmake applies it and, when it refuses
-# a request (a program written for 0.2 asking this 0.3), says what to read
+# a request (a program written for 0.3 asking this 0.4), says what to read
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/psoplanConfigVersionRule.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 configure_file(${PROJECT_SOURCE_DIR}/tools/cmake/psoplanConfigVersion.cmake.in

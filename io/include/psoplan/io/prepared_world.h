@@ -19,9 +19,10 @@
 namespace psoplan {
 
 // 2: the obstacles' fingerprints; 3: the free tangents; 4: the checksum covers the whole file,
-// header too (it covered the payload alone). (A change to what the tangent graph is
+// header too (it covered the payload alone); 5: circles beside narrow doors grown by their own
+// inflation, with contacts (issue 33). (A change to what the tangent graph is
 // made of, its circles or its inflation, must raise it too: the ids would name other tangents.)
-inline constexpr std::uint32_t kPreparedWorldVersion = 4;
+inline constexpr std::uint32_t kPreparedWorldVersion = 5;
 
 // The world's C-space (built now if it was not) as a prepared world's bytes.
 std::string prepared_world_bytes(const World& world);
