@@ -365,3 +365,25 @@ TEST_CASE("no_path is proven: its curve lies in the blocked set and winds round 
   REQUIRE(proven >= 10);
   REQUIRE(found >= 10);
 }
+
+TEST_CASE("an optimum not proven has a lower bound no valid path beats: the straight line's, not its route's",
+          "[solve][door]") {
+  // a point robot, two squares touching at a corner (a door of width 0 the search cannot make
+  // exact): visibility goes round (3.558); the path through the corner (2.224) is valid
+  WorldOptions o;
+  o.robot_radius = 0;
+  const World world({make_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), make_polygon({{1, -1}, {2, -1}, {2, 0}, {1, 0}}),
+                     make_circle({10, 10}, 1)},
+                    o);
+  SolveOptions visibility;
+  visibility.planner = "visibility";
+  const Query q{{0.2, -1}, {1.5, 0.8}};
+  const Solution s = solve(world, q, visibility);
+  REQUIRE(s.ok());
+  REQUIRE_FALSE(s.optimal_proven);
+  const std::vector<Point> through{q.start, {1, 0}, q.goal};
+  REQUIRE(validate(world, q, through).valid);
+  REQUIRE(path_length(s.path) > path_length(through) + 1);
+  REQUIRE(s.optimal_bounds);
+  REQUIRE(s.optimal_bounds->lower <= path_length(through));
+}

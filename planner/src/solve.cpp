@@ -162,6 +162,8 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
 
 // The optimum a visibility result stands for: the true-disk route's bounds, or the polyline;
 // marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits).
+// A route not proven the shortest bounds the optimum from above only: its bounds' lower end is
+// then the straight line's length (rounded down), which no path beats.
 void take_optimum(Solution& s, const PlanResult& best) {
   s.optimal_proven = !best.optimum_unproven;
   s.optimal_unproven_reason = best.unproven_reason;
@@ -170,6 +172,11 @@ void take_optimum(Solution& s, const PlanResult& best) {
     s.optimal_length = (best.route_length->lower + best.route_length->upper) / 2;
   } else {
     s.optimal_length = path_length(best.path);
+  }
+  if (s.optimal_bounds && best.optimum_unproven && !best.path.empty()) {
+    const Point a = best.path.front(), b = best.path.back();
+    const double straight = std::hypot(b.x - a.x, b.y - a.y) * (1 - 0x1p-50);  // (hypot: within 1 ulp)
+    s.optimal_bounds->lower = std::min(s.optimal_bounds->lower, straight);
   }
 }
 
