@@ -15,7 +15,7 @@ usage="usage: sbatch --array=0-(N-1) tools/slurm_batch.sh INPUT OUT_DIR [flags],
 psoplan=${PSOPLAN:-$(command -v psoplan || echo build/cli/psoplan)}
 
 # Runs psoplan; a run that printed its summary table ran to its end: items without a path
-# (exit 1), bad input items (2) or timeouts (4) are results, not a failed job, so the jobs that
+# (exit 1, or 6: not found), bad input items (2) or timeouts (4) are results, not a failed job, so the jobs that
 # depend on this one (afterok) still run. Usage errors, crashes and an output that
 # could not be written (exit 5: the batch stopped, no table) fail the job.
 run_to_summary() {
@@ -26,7 +26,7 @@ run_to_summary() {
   rc=${PIPESTATUS[0]}
   set -e
   if [ "$rc" != 0 ] && [ "$rc" != 3 ] && grep -q '^| items |' "$summary"; then
-    echo "slurm_batch: psoplan exited $rc (some items have no path, bad input or a timeout: see results.jsonl)"
+    echo "slurm_batch: psoplan exited $rc (some items have no path, none found, bad input or a timeout: see results.jsonl)"
     rc=0
   fi
   rm -f "$summary"
