@@ -31,7 +31,7 @@ class Blockers {
   // (start, goal: anchors and witnesses are kept off their line, so that the crossings counted
   // against their segment are proper ones)
   Blockers(const ConfigurationSpace& cs, Point start, Point goal)
-      : cs_(cs), r_(cs.options().robot_radius), free_box_(cs.free_box()), s_(start), g_(goal) {
+      : r_(cs.options().robot_radius), free_box_(cs.free_box()), s_(start), g_(goal) {
     for (const ConvexCell& cell : cs.cells()) {
       Blocker b;
       b.obstacle = cell.obstacle;
@@ -170,7 +170,6 @@ class Blockers {
     return false;
   }
 
-  const ConfigurationSpace& cs_;
   double r_;
   std::optional<Box> free_box_;
   Point s_, g_;

@@ -267,12 +267,14 @@ namespace {
 // Two circles that touch exactly (a door exactly 2r wide between them: each is the other's
 // contact) have one inner tangent, of length 0, at the contact point: the route turns from one to
 // the other there, along the door's line. The grown circles overlap: tangent() finds none.
+// c's contact with the circle or vertex centred at `other`, if any.
+const DiskContact* contact_with(const DiskCircle& c, Point other) {
+  for (const DiskContact& k : *c.contacts)
+    if (k.other_center && *k.other_center == other && k.line) return &k;
+  return nullptr;
+}
+
 bool touching_tangent(const DiskCircle& a, const DiskCircle& b, Tangent& out) {
-  auto contact_with = [](const DiskCircle& c, Point other) -> const DiskContact* {
-    for (const DiskContact& k : *c.contacts)
-      if (k.other_center && *k.other_center == other && k.line) return &k;
-    return nullptr;
-  };
   const DiskContact* at_a = contact_with(a, b.center);
   const DiskContact* at_b = contact_with(b, a.center);
   if (!at_a || !at_b || !in_cone(a, at_a->dir) || !in_cone(b, at_b->dir)) return false;
@@ -287,11 +289,9 @@ bool touching_tangent(const DiskCircle& a, const DiskCircle& b, Tangent& out) {
 
 bool TangentGraph::touching(const DiskCircle& a, const DiskCircle& b) {
   if (!a.contacts || !b.contacts) return false;
-  for (const DiskContact& k : *a.contacts)
-    if (k.other_center && *k.other_center == b.center && k.exact)
-      for (const DiskContact& o : *b.contacts)
-        if (o.other_center && *o.other_center == a.center && o.exact) return true;
-  return false;
+  const DiskContact* at_a = contact_with(a, b.center);
+  const DiskContact* at_b = contact_with(b, a.center);
+  return at_a && at_b && at_a->exact && at_b->exact;
 }
 
 bool TangentGraph::tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side_b, Tangent& out) {
@@ -397,13 +397,16 @@ bool append_piece(std::vector<Point>& out, const DiskCircle& c, int side, double
   return true;
 }
 
+// The direction of travel round a circle turning `side` where the radius points along `dir`:
+// the radius turned a quarter towards the side.
+Point travel_direction(Point dir, int side) { return {-side * dir.y, side * dir.x}; }
+
 // The vertex one piece from a tangent point, along the tangent line through it (travelling
 // `direction` = +1 onwards, -1 back), `step` away.
 Point along_tangent(const DiskCircle& c, int side, Point touch, double step, double direction) {
   const double dx = touch.x - c.center.x, dy = touch.y - c.center.y, l = std::hypot(dx, dy);
-  // the direction of travel there: the radius turned a quarter towards the side
-  const double ux = -side * dy / l, uy = side * dx / l;
-  return Point{touch.x + direction * step * ux, touch.y + direction * step * uy};
+  const Point u = travel_direction({dx / l, dy / l}, side);
+  return Point{touch.x + direction * step * u.x, touch.y + direction * step * u.y};
 }
 
 }  // namespace
@@ -509,7 +512,8 @@ std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, d
       }
       // where the piece touches the grown circle: if that point is blocked, so is the arc there
       // (a finer polyline passes no nearer), and it is not refined
-      if (!piece_free(touching_point(c, v[k], v[k + 1]), touching_point(c, v[k], v[k + 1]))) return std::nullopt;
+      const Point touch = touching_point(c, v[k], v[k + 1]);
+      if (!piece_free(touch, touch)) return std::nullopt;
       blocked = true;
       refine[part_of[k]] = refine[part_of[k + 1]] = 1;
     }
@@ -598,7 +602,7 @@ bool isolated(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const
   return clear;
 }
 
-// The certificate of DiskCircle::near_pinch and the circle's own inflation there. Near a pinch:
+// The circle's own inflation near a pinch, and whether it is tight. Near a pinch:
 // some material not the circle's own (see isolated), or the free box's edge, lies at a distance
 // from the centre inside [radius + r - w, radius + r + w). Each side of the window is an exact
 // test; the window itself is wide (2^10 inflations, far above rounding), so a passage exactly 2r
@@ -619,7 +623,6 @@ struct EdgeContact {
 };
 
 struct PinchInflation {
-  bool near = false;
   double inflation = 0;
   bool tight = false;
   bool unresolved = false;
@@ -629,18 +632,30 @@ struct PinchInflation {
 
 using rational::Q;
 
-// The contact with material at M (exact), the nearest point to the centre c of material at
-// distance rho + r: the point where the circle of radius rho touches the door, and the line
-// through it perpendicular to M - c.
-DiskContact contact_towards(Point c, const Q& mx, const Q& my, const Q& rho, const Q& distance) {
-  const Q nx = mx - Q(c.x), ny = my - Q(c.y);
-  const Q px = Q(c.x) + rho / distance * nx, py = Q(c.y) + rho / distance * ny;
+// The contact at the point (px, py), exact, whose line runs through it perpendicular to
+// (nx, ny), the direction from the circle's centre towards the door.
+DiskContact contact_through(const Q& px, const Q& py, const Q& nx, const Q& ny, bool exact) {
   DiskContact k;
   k.point = {CGAL::to_double(px), CGAL::to_double(py)};
   k.dir = unit({CGAL::to_double(nx), CGAL::to_double(ny)});
   k.angle = std::atan2(k.dir.y, k.dir.x);
   k.line = std::make_shared<const ExactLine>(ExactLine{nx, ny, nx * px + ny * py});
+  k.exact = exact;
   return k;
+}
+
+// The contact with material at M (exact), the nearest point to the centre c of material at
+// distance rho + r: the point where the circle of radius rho touches the door, and the line
+// through it perpendicular to M - c.
+DiskContact contact_towards(Point c, const Q& mx, const Q& my, const Q& rho, const Q& distance) {
+  const Q nx = mx - Q(c.x), ny = my - Q(c.y);
+  return contact_through(Q(c.x) + rho / distance * nx, Q(c.y) + rho / distance * ny, nx, ny, true);
+}
+
+// Appends the contact unless one at the same point is there already.
+void add_contact(std::vector<DiskContact>& contacts, DiskContact k) {
+  const bool seen = std::any_of(contacts.begin(), contacts.end(), [&](const DiskContact& o) { return o.point == k.point; });
+  if (!seen) contacts.push_back(std::move(k));
 }
 
 // The circle's true radius, exactly: r round a vertex, R + r round a circle obstacle.
@@ -648,8 +663,6 @@ Q true_radius(const DiskCircle& c, const std::vector<Obstacle>& obstacles, doubl
   return c.full ? Q(obstacles[c.obstacle].circle.radius) + Q(r) : Q(r);
 }
 
-// Where the circle touches a tight material exactly (appended to `out`); false when it does not
-// touch it (the door is a hair wider than 2r) or the piece is too large to look at edge by edge.
 // A door a hair wider than 2r on the segment from the centre c to M (the material's nearest
 // point, `clear` beyond the door's far side, at squared distance d2 > (rho + clear)^2): the line
 // across it through c + t (M - c), a rational t with both sides of the door clear, exactly.
@@ -660,18 +673,14 @@ std::optional<DiskContact> across_door(Point c, const Q& mx, const Q& my, const 
   for (double t = static_cast<double>(mid), k = 0; k < 8; ++k, t = std::nextafter(t, k < 4 ? 1.0 : 0.0)) {
     const Q qt(t);
     if (!(qt * qt * d2 >= rho * rho) || !((1 - qt) * (1 - qt) * d2 >= clear * clear)) continue;
-    const Q px = Q(c.x) + qt * nx, py = Q(c.y) + qt * ny;
-    DiskContact k2;
-    k2.point = {CGAL::to_double(px), CGAL::to_double(py)};
-    k2.dir = unit({CGAL::to_double(nx), CGAL::to_double(ny)});
-    k2.angle = std::atan2(k2.dir.y, k2.dir.x);
-    k2.line = std::make_shared<const ExactLine>(ExactLine{nx, ny, nx * px + ny * py});
-    k2.exact = false;
-    return k2;
+    return contact_through(Q(c.x) + qt * nx, Q(c.y) + qt * ny, nx, ny, false);
   }
   return std::nullopt;
 }
 
+// Where the circle touches a tight material exactly, or a line across a door a hair wider than 2r
+// (appended to `out`); false when there is none (a door wider than a double can split) or the
+// piece is too large to look at edge by edge.
 bool touch_circle(const DiskCircle& c, const Circle& other, const Q& rho, double r, PinchInflation& out) {
   const Q distance = rho + Q(other.radius) + Q(r);
   const Q dx = Q(other.center.x) - Q(c.center.x), dy = Q(other.center.y) - Q(c.center.y);
@@ -693,9 +702,9 @@ bool touch_circle(const DiskCircle& c, const Circle& other, const Q& rho, double
   return true;
 }
 
-// (tight_reach: the distance within which the piece leaves the door tight)
-bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, double r, const Q& tight_reach,
-                 PinchInflation& out) {
+// (a piece of obstacle `obstacle`; tight_reach: the distance within which it leaves the door tight)
+bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, std::size_t obstacle, const Q& rho, double r,
+                 const Q& tight_reach, PinchInflation& out) {
   if (piece.edges) return false;
   const std::vector<Point>& v = *piece.vertices;
   const Q distance = rho + Q(r), cx(c.center.x), cy(c.center.y);
@@ -722,12 +731,9 @@ bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, const Q& rho, do
     if (d2 != distance * distance) continue;
     DiskContact contact = contact_towards(c.center, mx, my, rho, distance);
     if (at_end) contact.other_center = t == 0 ? p : q;
-    else out.edges.push_back({c.obstacle, p, q, contact.line});  // (the obstacle is set by the caller)
+    else out.edges.push_back({obstacle, p, q, contact.line});
     touched = true;
-    const bool seen = std::any_of(out.contacts.begin(), out.contacts.end(), [&](const DiskContact& o) {
-      return o.point.x == contact.point.x && o.point.y == contact.point.y;
-    });
-    if (!seen) out.contacts.push_back(std::move(contact));
+    add_contact(out.contacts, std::move(contact));
   }
   return touched;
 }
@@ -739,7 +745,7 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
   const double inner = touch - window, outer = touch + window, least = std::ldexp(inflation, -kPinchSteps);
   const Point v = c.center;
   const Q rho = true_radius(c, obstacles, r);
-  PinchInflation out{false, inflation, false, false, {}, {}};
+  PinchInflation out{inflation, false, false, {}, {}};
   // (a vertex of a point robot, radius 0, has no contact line: a door there is left unresolved)
   const bool may_touch = rho > 0;
   // a material in the window at distance d (clears(reach): d >= reach): the inflation it allows,
@@ -767,17 +773,13 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
     for (const Side& side : sides) {
       const double gap = side.high - side.low;
       if (!(gap >= c.radius - window && gap < c.radius + window)) continue;
-      out.near = true;
       allow([&](double reach) { return Q(side.high) - Q(side.low) >= Q(reach) - Q(r); },
             [&] {
               // (a hair wider than 2r: the side itself is the line across the door, clear of the circle)
               const bool exact = Q(side.high) - Q(side.low) == rho;
-              const Q mx = side.vertical ? Q(side.at) : Q(v.x), my = side.vertical ? Q(v.y) : Q(side.at);
-              // (M a virtual r beyond the side: the contact is on it)
-              const Q nx = mx - Q(v.x), ny = my - Q(v.y);
-              DiskContact k = contact_towards(v, Q(v.x) + nx, Q(v.y) + ny, rho, rho);
-              k.exact = exact;
-              out.contacts.push_back(std::move(k));
+              // the contact is the side's point nearest v, its line the side
+              const Q px = side.vertical ? Q(side.at) : Q(v.x), py = side.vertical ? Q(v.y) : Q(side.at);
+              out.contacts.push_back(contact_through(px, py, px - Q(v.x), py - Q(v.y), exact));
               return true;
             });
     }
@@ -788,9 +790,7 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
   // the material's distance d from v, against the window: d < outer, and inner <= d (inner > 0)
   auto in_window = [&](auto clears) { return !clears(outer) && (!(inner > 0) || clears(inner)); };
   auto consider = [&](auto clears, auto touches) {
-    if (!in_window(clears)) return;
-    out.near = true;
-    allow(clears, touches);
+    if (in_window(clears)) allow(clears, touches);
   };
   for_obstacles_near(grid, v, outer, [&](std::size_t j) {
     if (far(boxes[j])) return;
@@ -803,12 +803,7 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
     for (const ConvexPiece& piece : pieces[j])
       if (!far(piece.box) && !c.owns(j, *piece.vertices, piece.edges))
         consider([&](double reach) { return clears(piece, reach, v); },
-                 [&] {
-                   const std::size_t before = out.edges.size();
-                   const bool touched = touch_piece(c, piece, rho, r, Q(touch + 4 * least), out);
-                   for (std::size_t e = before; e < out.edges.size(); ++e) out.edges[e].obstacle = j;
-                   return touched;
-                 });
+                 [&] { return touch_piece(c, piece, j, rho, r, Q(touch + 4 * least), out); });
   });
   return out;
 }
@@ -825,17 +820,11 @@ void add_edge_ends(const std::vector<DiskCircle>& circles, const std::vector<Edg
       const Q cx(c.center.x), cy(c.center.y), n2 = l.a * l.a + l.b * l.b;
       const Q off = (l.a * cx + l.b * cy - l.c) / n2;  // the centre is off * (a, b) from the line
       const Q px = cx - off * l.a, py = cy - off * l.b;
-      DiskContact k;
-      k.point = {CGAL::to_double(px), CGAL::to_double(py)};
-      k.dir = unit({CGAL::to_double(px - cx), CGAL::to_double(py - cy)});
-      k.angle = std::atan2(k.dir.y, k.dir.x);
-      k.line = e.line;
       // (at distance r from the line: it is the edge's offset line, so always; kept exact)
       if ((px - cx) * (px - cx) + (py - cy) * (py - cy) != Q(r) * Q(r)) continue;
-      const bool seen = std::any_of(contacts[i].begin(), contacts[i].end(), [&](const DiskContact& o) {
-        return o.point.x == k.point.x && o.point.y == k.point.y;
-      });
-      if (!seen) contacts[i].push_back(std::move(k));
+      DiskContact k = contact_through(px, py, px - cx, py - cy, true);
+      k.line = e.line;  // (the same line: shared, as the door's)
+      add_contact(contacts[i], std::move(k));
     }
 }
 
@@ -876,7 +865,6 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
     c.isolated = isolated(c, obstacles, boxes, grid, pieces, r, free_box);
     if (isolation_rules_out_pinch(c, inflation)) return;
     PinchInflation pinch = near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
-    c.near_pinch = pinch.near;
     c.tight = pinch.tight;
     c.unresolved = pinch.unresolved;
     c.grown = c.radius + pinch.inflation;
@@ -1000,8 +988,7 @@ struct TangentGraph::Impl {
     const DiskContact* ka = contact_at(a, t.from_dir);
     const DiskContact* kb = ka ? contact_at(b, t.to_dir) : nullptr;
     if (!kb || !same_line(*ka->line, *kb->line)) return std::nullopt;
-    // the direction of travel along the line (leaving a turning `side`)
-    const Point u{-side * ka->dir.y, side * ka->dir.x};
+    const Point u = travel_direction(ka->dir, side);  // along the line, leaving a
     const double step = std::ldexp(std::min(a.radius, b.radius), -12);
     const std::optional<Point> p = snap_onto(*ka->line, {ka->point.x - step * u.x, ka->point.y - step * u.y});
     const std::optional<Point> q = snap_onto(*ka->line, {kb->point.x + step * u.x, kb->point.y + step * u.y});
@@ -1223,7 +1210,7 @@ std::optional<bool> TangentGraph::point_tangent_along_door(std::size_t i, int si
   using rational::Q;
   if (l.a * Q(end.x) + l.b * Q(end.y) != l.c) return std::nullopt;
   // beyond the contact, away from `end`: onwards when the end comes first
-  const Point u{-side * k->dir.y, side * k->dir.x};
+  const Point u = travel_direction(k->dir, side);
   const double step = std::ldexp(c.radius, -12) * (end_first ? 1 : -1);
   const std::optional<Point> p = snap_onto(l, {k->point.x + step * u.x, k->point.y + step * u.y});
   return p && impl_->segment_free(end, *p, nullptr, nullptr);

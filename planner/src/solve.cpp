@@ -162,6 +162,9 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
 
 // The optimum a visibility result stands for: the true-disk route's bounds, or the polyline;
 // marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits).
+// The straight line's length rounded down (distance is within an ulp): no path is shorter.
+double straight_line_below(Point a, Point b) { return distance(a, b) * (1 - 0x1p-50); }
+
 // A route not proven the shortest bounds the optimum from above only: its bounds' lower end is
 // then the straight line's length (rounded down), which no path beats.
 void take_optimum(Solution& s, const PlanResult& best) {
@@ -173,11 +176,8 @@ void take_optimum(Solution& s, const PlanResult& best) {
   } else {
     s.optimal_length = path_length(best.path);
   }
-  if (s.optimal_bounds && best.optimum_unproven && !best.path.empty()) {
-    const Point a = best.path.front(), b = best.path.back();
-    const double straight = std::hypot(b.x - a.x, b.y - a.y) * (1 - 0x1p-50);  // (hypot: within 1 ulp)
-    s.optimal_bounds->lower = std::min(s.optimal_bounds->lower, straight);
-  }
+  if (s.optimal_bounds && best.optimum_unproven && !best.path.empty())
+    s.optimal_bounds->lower = std::min(s.optimal_bounds->lower, straight_line_below(best.path.front(), best.path.back()));
 }
 
 // A planner returns a curve only when its path is that route's polyline; it is kept only when
@@ -234,7 +234,7 @@ std::optional<double> static_lower_bound(const PlanResult& best, const Query& qu
   if (best.status == PlanStatus::ok && !best.optimum_unproven)
     return (best.route_length ? best.route_length->lower : path_length(best.path)) / speed;
   if (best.status == PlanStatus::timeout) return std::nullopt;
-  return distance(query.start, query.goal) * (1 - 0x1p-50) / speed;
+  return straight_line_below(query.start, query.goal) / speed;
 }
 
 // On a world with moving obstacles: a planner that takes them plans a timed path, judged by the

@@ -272,7 +272,7 @@ bool true_disk(const ConfigurationSpace& cs) {
 // A door a hair wider than 2r (below 2^-46 of the scale), or exactly 2r on a line with no double
 // near it, is closed by the grown circles and not made exact by a contact: beside it a route is
 // not proven the shortest.
-PlanResult unproven_near_pinch(PlanResult r, const ConfigurationSpace& cs) {
+PlanResult unproven_beside_unresolved_door(PlanResult r, const ConfigurationSpace& cs) {
   if (tangent_graph_of(cs).unresolved()) {
     r.optimal = false, r.optimum_unproven = true;
     r.unproven_reason = "a passage within 2^-46 of the scale of 2r wide is near, which the search can go round";
@@ -319,7 +319,7 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   const bool disk = true_disk(*problem.cspace);
   if (disk)
     if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance))
-      return finish(unproven_near_pinch(std::move(*r), *problem.cspace));
+      return finish(unproven_beside_unresolved_door(std::move(*r), *problem.cspace));
   PlanResult result;
   LazyAStar search(*problem.cspace, problem.start, problem.goal, problem.deadline);
   if (std::optional<std::vector<Point>> path = search.run()) {

@@ -68,11 +68,6 @@ struct DiskCircle {
   // and that disk stays inside the bounds (the own pieces: see disk_circles). Every arc polyline round it with half-angle at most
   // that, inside its cone, is then free: no test needed.
   bool isolated = false;
-  // Certified (exactly, with a wide window): some material not its own, or the bounds, lies
-  // within [radius + r - w, radius + r + w) of the centre (w: 2^10 inflations), so a passage
-  // next to it may be exactly 2r wide (or within the inflation of that). The grown circles close
-  // such a passage; a circle that is not near a pinch has none beside it.
-  bool near_pinch = false;
   // Certified (exactly): beside it some material not its own leaves a door of at least 2r but
   // narrower than 2r plus four times the least inflation (2^-8 of the graph's): exactly 2r among
   // them. The circle is grown by that least inflation (else by a quarter of the narrowest door's
