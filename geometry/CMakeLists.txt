@@ -8,8 +8,7 @@ add_library(psoplan_geometry
   src/cspace_union.cpp
   src/disk_cspace.cpp
   src/configuration_space.cpp
-  src/corner_graph.cpp
-  src/tangent_graph.cpp
+  src/disk_circles.cpp
   src/margin_escape.cpp
   src/arc.cpp
   src/path_validator.cpp

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "psoplan/geometry/tangent_graph.h"
+#include "psoplan/search/tangent_graph.h"
 
 namespace psoplan::test {
 
@@ -13,7 +13,7 @@ inline std::vector<std::uint32_t> brute_partners(const TangentGraph& graph, std:
   Tangent t;
   for (std::size_t j = 0; j < graph.size(); ++j)
     for (int side_j : {-1, 1})
-      if (j != i && TangentGraph::tangent(graph.circle(i), side, graph.circle(j), side_j, t))
+      if (j != i && disk_tangent(graph.circle(i), side, graph.circle(j), side_j, t))
         all.push_back(static_cast<std::uint32_t>(j << 1 | (side_j > 0)));
   return all;
 }

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "psoplan/geometry.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/graphs.h"
 #include "psoplan/geometry/path_validator.h"
-#include "psoplan/geometry/tangent_graph.h"
+#include "psoplan/search/tangent_graph.h"
 #include "psoplan/planner/random.h"
 #include "brute_partners.h"
 #include "scene_helpers.h"
@@ -128,7 +128,7 @@ TEST_CASE("a convex ring refuses only tangents that tangent() refuses, and is no
           ++refused;
           Tangent t;
           for (int side : {-1, 1})
-            for (int side_j : {-1, 1}) REQUIRE_FALSE(TangentGraph::tangent(graph.circle(i), side, graph.circle(j), side_j, t));
+            for (int side_j : {-1, 1}) REQUIRE_FALSE(disk_tangent(graph.circle(i), side, graph.circle(j), side_j, t));
         }
       }
       INFO(c.name);

@@ -5,8 +5,8 @@
 #include <thread>
 
 #include "psoplan/geometry.h"
-#include "psoplan/geometry/corner_graph.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/corner_graph.h"
+#include "psoplan/search/graphs.h"
 #include "psoplan/geometry/predicates.h"
 #include "psoplan/planner.h"
 #include "psoplan/planner/planner.h"

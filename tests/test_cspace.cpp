@@ -17,7 +17,7 @@
 #include "cspace_union.h"
 #include "disk_polygon.h"
 #include "psoplan/geometry.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/graphs.h"
 #include "psoplan/geometry/path_validator.h"
 #include "psoplan/io/wkt.h"
 #include "psoplan/planner/random.h"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "psoplan/geometry.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/graphs.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/prepared_world.h"
 #include "psoplan/planner.h"
@@ -206,21 +206,21 @@ TEST_CASE("searched region by region (no prepared world) and with every free tan
 
 TEST_CASE("tangent ids that name no tangent of the graph are refused", "[prepared]") {
   World w = world(0.15);
-  std::string bytes = w.cspace().tangents_bytes(1);
+  std::string bytes = prepared_tangents_bytes(w.cspace(), 1);
   REQUIRE(bytes.size() > 12);
   ConfigurationSpace fine = ConfigurationSpace::from_cells_bytes(w.obstacles(), w.cspace_options(), w.cspace().cells_bytes());
-  REQUIRE_NOTHROW(fine.adopt_tangents_bytes(bytes));
+  REQUIRE_NOTHROW(adopt_prepared_tangents(fine, bytes));
   // the last list's last id made another circle's
   const std::uint32_t bogus = 0xfffffff0u;
   std::memcpy(bytes.data() + bytes.size() - 4, &bogus, 4);
   ConfigurationSpace damaged = ConfigurationSpace::from_cells_bytes(w.obstacles(), w.cspace_options(), w.cspace().cells_bytes());
-  REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(bytes), std::invalid_argument);
-  REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(bytes.substr(0, bytes.size() - 2)), std::invalid_argument);
+  REQUIRE_THROWS_AS(adopt_prepared_tangents(damaged, bytes), std::invalid_argument);
+  REQUIRE_THROWS_AS(adopt_prepared_tangents(damaged, bytes.substr(0, bytes.size() - 2)), std::invalid_argument);
   // a list count no bytes could hold is refused before anything is allocated for it
   std::string huge = bytes;
   const std::uint32_t lists = 0xffffffffu;
   std::memcpy(huge.data(), &lists, 4);
-  REQUIRE_THROWS_AS(damaged.adopt_tangents_bytes(huge), std::invalid_argument);
+  REQUIRE_THROWS_AS(adopt_prepared_tangents(damaged, huge), std::invalid_argument);
   // the k-gon model searches no tangents: nothing to keep
-  REQUIRE(world(0.15, CSpaceModel::kgon).cspace().tangents_bytes(1).empty());
+  REQUIRE(prepared_tangents_bytes(world(0.15, CSpaceModel::kgon).cspace(), 1).empty());
 }

@@ -5,9 +5,9 @@
 
 #include "psoplan/geometry.h"
 #include "detour_bound.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/graphs.h"
 #include "psoplan/geometry/path_validator.h"
-#include "psoplan/geometry/tangent_graph.h"
+#include "psoplan/search/tangent_graph.h"
 #include "psoplan/planner.h"
 #include "psoplan/planner/planner.h"
 #include "psoplan/planner/random.h"

@@ -15,12 +15,12 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <typeindex>
 
 #include "psoplan/geometry/box_grid.h"
-#include "psoplan/geometry/corner_graph.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/geometry/cspace_internals.h"
+#include "psoplan/geometry/disk_circles.h"
 #include "psoplan/geometry/path_validator.h"
-#include "psoplan/geometry/tangent_graph.h"
 #include "convex_cells.h"
 #include "cspace_union.h"
 #include "disk_cspace.h"
@@ -252,13 +252,17 @@ struct ConfigurationSpace::Impl {
     }
   }
   bool point_free(Point p) const;
-  bool segment_free(Point a, Point b, const DiskCircle* round = nullptr, RecentBlockers* recent = nullptr) const;
+  bool segment_free(Point a, Point b, const DiskCircle* round = nullptr, CellsFirst* first = nullptr) const;
 
-  mutable std::once_flag union_once, disk_once, corners_once, graph_once, tangent_once[2];
-  mutable std::unique_ptr<TangentGraph> tangents[2];
-  std::vector<std::vector<std::uint32_t>> free_tangents;  // adopted, for the grown graph on its creation
+  mutable std::once_flag union_once, disk_once, corners_once;
   mutable std::vector<ConfigurationSpace::Corner> corners;
-  mutable std::unique_ptr<CornerGraph> graph;
+  // the layer above's caches (cspace_internals.h): one per (type, key), each made once
+  struct CacheSlot {
+    std::once_flag made;
+    std::shared_ptr<void> value;
+  };
+  mutable std::mutex caches_mutex;
+  mutable std::map<std::pair<std::type_index, int>, std::unique_ptr<CacheSlot>> caches;
   mutable std::vector<Polygon> exact_union;
   mutable detail::DiskCSpaceUnion disk_union;
 };
@@ -450,7 +454,7 @@ bool ConfigurationSpace::Impl::point_free(Point p) const {
   return true;
 }
 
-bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* round, RecentBlockers* recent) const {
+bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* round, CellsFirst* first) const {
   if (a == b && !round) return point_free(a);
   if (bounds_empty) return false;
   if (free_box && !(inside_closed(*free_box, a) && inside_closed(*free_box, b)))
@@ -459,14 +463,14 @@ bool ConfigurationSpace::Impl::segment_free(Point a, Point b, const DiskCircle* 
     return !(round && round->owns(c.obstacle, c.piece, edges_of(c))) && blocks(c, a, b);
   };
   // one blocking cell decides, whichever it is: the recent ones first, then the index
-  if (recent)
-    for (std::size_t k = 0; k < recent->size(); ++k)
-      if (blocked_by(cells[(*recent)[k]])) {
-        recent->blocked_by((*recent)[k], k);
-        return false;
-      }
+  auto note_at = [first](std::uint32_t cell, std::size_t k) {
+    if (first) first->found = true, first->blocker = cell, first->blocker_at = k;
+  };
+  if (first)
+    for (std::size_t k = 0; k < first->count; ++k)
+      if (blocked_by(cells[first->cells[k]])) return note_at(first->cells[k], k), false;
   auto note = [&](const ConvexCell& c) {
-    if (recent) recent->blocked_by(static_cast<std::uint32_t>(&c - cells.data()), recent->size());
+    if (first) note_at(static_cast<std::uint32_t>(&c - cells.data()), first->count);
   };
   if (scan()) {
     for (const ConvexCell& c : cells)
@@ -537,26 +541,45 @@ const std::vector<ConfigurationSpace::Corner>& ConfigurationSpace::corners() con
   return impl_->corners;
 }
 
-struct CSpaceGraphs {
-  static const CornerGraph& corner_graph(const ConfigurationSpace& cs);
-  static const TangentGraph& tangent_graph(const ConfigurationSpace& cs, bool exact_radius);
-  static bool segment_free(const ConfigurationSpace& cs, Point a, Point b, RecentBlockers& recent) {
-    return cs.impl_->segment_free(a, b, nullptr, &recent);
+// The functions of cspace_internals.h that reach inside: its friend.
+struct CSpaceInternals {
+  using Impl = ConfigurationSpace::Impl;
+  static const Impl* impl(const ConfigurationSpace& cs) { return cs.impl_.get(); }
+
+  static std::shared_ptr<void> cache(const ConfigurationSpace& cs, std::type_index type, int key,
+                                     const std::function<std::shared_ptr<void>()>& make) {
+    Impl& impl = *cs.impl_;
+    Impl::CacheSlot* slot;
+    {
+      const std::lock_guard<std::mutex> lock(impl.caches_mutex);
+      std::unique_ptr<Impl::CacheSlot>& s = impl.caches[{type, key}];
+      if (!s) s = std::make_unique<Impl::CacheSlot>();
+      slot = s.get();
+    }
+    // made outside the lock: a cache that is slow to make holds up only the threads that want it
+    std::call_once(slot->made, [&] { slot->value = make(); });
+    return slot->value;
   }
 };
 
-const CornerGraph& corner_graph_of(const ConfigurationSpace& cs) { return CSpaceGraphs::corner_graph(cs); }
-bool segment_free(const ConfigurationSpace& cs, Point a, Point b, RecentBlockers& recent) {
-  return CSpaceGraphs::segment_free(cs, a, b, recent);
-}
-const TangentGraph& tangent_graph_of(const ConfigurationSpace& cs, bool exact_radius) {
-  return CSpaceGraphs::tangent_graph(cs, exact_radius);
+ExactSegmentTest exact_segment_test(const ConfigurationSpace& cs) {
+  // the Impl, not cs: it stays put when the ConfigurationSpace is moved
+  const CSpaceInternals::Impl* impl = CSpaceInternals::impl(cs);
+  return [impl](Point a, Point b, const DiskCircle* round, CellsFirst* first) {
+    return impl->segment_free(a, b, round, first);
+  };
 }
 
-namespace {
+const detail::PieceEdges* piece_edges(const ConfigurationSpace& cs, std::size_t cell) {
+  const CSpaceInternals::Impl* impl = CSpaceInternals::impl(cs);
+  return impl->piece_edges.empty() ? nullptr : impl->piece_edges[cell].get();
+}
 
-// Does some corner lie on (or at a vertex of) the cells of two obstacles? A corner is free, so
-// a cell of another obstacle that does not clear it exactly has it on its boundary.
+std::shared_ptr<void> cspace_cache(const ConfigurationSpace& cs, std::type_index type, int key,
+                                   const std::function<std::shared_ptr<void>()>& make) {
+  return CSpaceInternals::cache(cs, type, key, make);
+}
+
 bool corners_touch(const ConfigurationSpace& cs) {
   const std::vector<ConvexCell>& cells = cs.cells();
   std::vector<Box> boxes;
@@ -578,96 +601,19 @@ bool corners_touch(const ConfigurationSpace& cs) {
   return false;
 }
 
-}  // namespace
-
-const CornerGraph& CSpaceGraphs::corner_graph(const ConfigurationSpace& cs) {
-  const auto& impl_ = cs.impl_;
-  std::call_once(impl_->graph_once, [&cs, &impl_] {
-    // the Impl, not cs: it stays put when the ConfigurationSpace is moved
-    const ConfigurationSpace::Impl* impl = impl_.get();
-    impl_->graph = std::make_unique<CornerGraph>(
-        cs.corners(), [impl](Point a, Point b) { return impl->segment_free(a, b); }, corners_touch(cs));
-  });
-  return *impl_->graph;
-}
-
-const TangentGraph& CSpaceGraphs::tangent_graph(const ConfigurationSpace& cs, bool exact_radius) {
-  const auto& impl_ = cs.impl_;
-  std::call_once(impl_->tangent_once[exact_radius], [&impl_, exact_radius] {
-    double scale = impl_->options.robot_radius;
-    for (const Obstacle& o : impl_->obstacles) {
-      Box b{INFINITY, INFINITY, -INFINITY, -INFINITY};
-      extend(b, o);
-      scale = std::max({scale, std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax)});
-    }
-    const double inflation = exact_radius ? 0 : std::ldexp(scale, -40);
-    std::vector<std::vector<ConvexPiece>> pieces(impl_->obstacles.size());
-    for (const ConvexCell& cell : impl_->cells)
-      if (!cell.piece.empty()) {
-        const std::size_t i = &cell - impl_->cells.data();
-        const detail::PieceEdges* edges = impl_->piece_edges.empty() ? nullptr : impl_->piece_edges[i].get();
-        ConvexPiece p{&cell.piece, {INFINITY, INFINITY, -INFINITY, -INFINITY}, edges};
-        for (Point q : cell.piece) extend(p.box, q);
-        pieces[cell.obstacle].push_back(p);
-      }
-    const ConfigurationSpace::Impl* impl = impl_.get();
-    impl_->tangents[exact_radius] = std::make_unique<TangentGraph>(
-        disk_circles(impl_->obstacles, pieces, impl_->options.robot_radius, inflation, impl_->free_box),
-        [impl](Point a, Point b, const DiskCircle* round, RecentBlockers* recent) {
-          return impl->segment_free(a, b, round, recent);
-        });
-    if (!exact_radius && !impl_->free_tangents.empty()) {
-      impl_->tangents[0]->adopt_free_partners(impl_->free_tangents);
-      impl_->free_tangents = {};
-    }
-  });
-  return *impl_->tangents[exact_radius];
-}
-
-namespace {
-
-bool searches_tangents(const std::vector<Obstacle>& obstacles, const CSpaceOptions& o) {
-  if (o.cspace != CSpaceModel::disk) return false;
-  return o.robot_radius > 0 || std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& ob) {
-           return ob.kind == Obstacle::Kind::circle;
-         });
-}
-
-// How many tangents the graph's partner lists hold, from a sample of 64 circles' lists.
-double estimated_tangents(const TangentGraph& graph) {
-  const std::size_t n = graph.size(), step = std::max<std::size_t>(1, n / 64);
-  std::size_t sampled = 0, entries = 0;
-  for (std::size_t i = 0; i < n; i += step, ++sampled)
-    entries += graph.partners(i, -1).size() + graph.partners(i, 1).size();
-  return sampled ? double(entries) * n / sampled : 0;
-}
-
-// Tangents tested when a world is prepared, at most (about 0.5 us each on one core): beyond,
-// on large open maps where the lists grow with the square of the circles, the file keeps the
-// cells only and searches test tangents as they meet them, as without a prepared world.
-constexpr double kTangentBudget = 16e6;
-
-}  // namespace
-
-std::string ConfigurationSpace::tangents_bytes(unsigned threads) const {
-  if (!searches_tangents(impl_->obstacles, impl_->options)) return "";
-  const TangentGraph& graph = tangent_graph_of(*this);
-  if (estimated_tangents(graph) > kTangentBudget) return "";
-  const std::vector<std::vector<std::uint32_t>> free = graph.free_partner_ids(threads);
+std::string id_lists_bytes(const std::vector<std::vector<std::uint32_t>>& lists) {
   CellWriter w;
-  w.count(free.size());
-  for (const std::vector<std::uint32_t>& list : free) w.ids(list);
+  w.count(lists.size());
+  for (const std::vector<std::uint32_t>& list : lists) w.ids(list);
   return std::move(w.bytes);
 }
 
-void ConfigurationSpace::adopt_tangents_bytes(std::string_view bytes) {
-  if (bytes.empty()) return;
-  CellReader r(bytes, "tangents");
-  std::vector<std::vector<std::uint32_t>> free(r.count(r.left() / 8));  // a list takes 8 bytes at least
-  for (std::vector<std::uint32_t>& list : free) list = r.ids();
-  if (r.left()) throw std::invalid_argument("tangents: bytes left over");
-  impl_->free_tangents = std::move(free);
-  tangent_graph_of(*this);  // made now, taking them: ids that name no tangent are refused here
+std::vector<std::vector<std::uint32_t>> id_lists_from_bytes(std::string_view bytes, const char* what) {
+  CellReader r(bytes, what);
+  std::vector<std::vector<std::uint32_t>> lists(r.count(r.left() / 8));  // a list takes 8 bytes at least
+  for (std::vector<std::uint32_t>& list : lists) list = r.ids();
+  if (r.left()) throw std::invalid_argument(std::string(what) + ": bytes left over");
+  return lists;
 }
 
 const std::vector<Polygon>& ConfigurationSpace::exact_union() const {

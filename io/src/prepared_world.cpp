@@ -13,6 +13,7 @@
 #include "psoplan/geometry/fnv1a.h"
 #include "psoplan/io/errors.h"
 #include "psoplan/io/files.h"
+#include "psoplan/search/graphs.h"
 
 namespace psoplan {
 namespace {
@@ -118,7 +119,7 @@ std::string prepared_world_bytes(const World& world) {
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   const std::string payload = std::string(reinterpret_cast<const char*>(obstacles.data()), obstacles.size() * 8) +
                               std::string(reinterpret_cast<const char*>(&cells_size), 8) + cells +
-                              world.cspace().tangents_bytes(threads);
+                              prepared_tangents_bytes(world.cspace(), threads);
   Header h = header_of(world);
   h.payload_size = payload.size();
   std::string out(kMagic, kMagicSize);
@@ -209,7 +210,7 @@ void load_prepared_world_bytes(World& world, const std::string& bytes, const std
     try {
       ConfigurationSpace c = ConfigurationSpace::from_cells_bytes(world.obstacles(), world.cspace_options(),
                                                                   rest.substr(8, cells_size));
-      c.adopt_tangents_bytes(rest.substr(8 + cells_size));
+      adopt_prepared_tangents(c, rest.substr(8 + cells_size));
       return c;
     } catch (const std::invalid_argument& e) {
       throw fault("payload", e.what());

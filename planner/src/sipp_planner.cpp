@@ -6,8 +6,8 @@
 #include <map>
 #include <queue>
 
-#include "psoplan/geometry/corner_graph.h"
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/corner_graph.h"
+#include "psoplan/search/graphs.h"
 #include "psoplan/geometry/timed_validator.h"
 #include "unsafe_times.h"
 

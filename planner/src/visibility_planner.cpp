@@ -10,9 +10,9 @@
 #include <queue>
 #include <vector>
 
-#include "psoplan/geometry/corner_graph.h"
-#include "psoplan/geometry/cspace_graphs.h"
-#include "psoplan/geometry/tangent_graph.h"
+#include "psoplan/search/corner_graph.h"
+#include "psoplan/search/graphs.h"
+#include "psoplan/search/tangent_graph.h"
 #include "disk_route.h"
 
 namespace psoplan {

@@ -107,21 +107,12 @@ class ConfigurationSpace {
   // world's fingerprint checks that). Throws std::invalid_argument for malformed bytes.
   static ConfigurationSpace from_cells_bytes(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options,
                                              std::string_view bytes);
-  // The true disk's tangent graph with every tangent tested exactly, once (on `threads`
-  // threads): which are free, as bytes, a prepared world's second payload. Empty unless the
-  // model is disk and the robot a disk (r > 0) or some obstacle a circle: the graph the
-  // visibility planner searches.
-  std::string tangents_bytes(unsigned threads) const;
-  // Takes tangents_bytes() of a C-space made from the same obstacles and options (the prepared
-  // world's fingerprint checks that), before the first search: searches then offer free
-  // tangents only and test none. Throws std::invalid_argument for malformed bytes.
-  void adopt_tangents_bytes(std::string_view bytes);
 
  private:
   ConfigurationSpace(const std::vector<Obstacle>& obstacles, const CSpaceOptions& options, const std::string_view* cells);
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  friend struct CSpaceGraphs;  // the planners' visibility graphs (internal: cspace_graphs.h)
+  friend struct CSpaceInternals;  // what the planners' search reaches (internal: cspace_internals.h)
 };
 
 }  // namespace psoplan

@@ -1,6 +1,6 @@
 #include "disk_route.h"
 
-#include "psoplan/geometry/cspace_graphs.h"
+#include "psoplan/search/graphs.h"
 #include "detour_bound.h"
 
 #include <algorithm>
@@ -293,15 +293,15 @@ class DiskAStar {
     a.circle = partner >> 1;
     a.side = (partner & 1) ? 1 : -1;
     if (o.parent == 0) {
-      TangentGraph::tangent(start_circle_, 1, graph_.circle(a.circle), a.side, a.tangent);
+      disk_tangent(start_circle_, 1, graph_.circle(a.circle), a.side, a.tangent);
       a.swept = 0;
       a.g = a.tangent.length;
       return a;
     }
     const DiskCircle& here = graph_.circle(p.circle);
     if (free) a.tangent = (*free)[o.k].tangent;
-    else TangentGraph::tangent(here, p.side, graph_.circle(a.circle), a.side, a.tangent);
-    a.swept = swept ? *swept : TangentGraph::sweep_between(here, p.side, p.dir, a.tangent.from_dir);
+    else disk_tangent(here, p.side, graph_.circle(a.circle), a.side, a.tangent);
+    a.swept = swept ? *swept : sweep_between(here, p.side, p.dir, a.tangent.from_dir);
     a.g = p.g + here.grown * a.swept + a.tangent.length;
     return a;
   }
@@ -364,8 +364,8 @@ class DiskAStar {
     const DiskCircle goal = point_circle(goal_);
     Tangent t;
     // the goal first: its edge is tested now (otherwise it is taken again and again)
-    if (TangentGraph::tangent(here, s.side, goal, 1, t)) {
-      const double swept = s.circle == kNone ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
+    if (disk_tangent(here, s.side, goal, 1, t)) {
+      const double swept = s.circle == kNone ? 0 : sweep_between(here, s.side, s.dir, t.from_dir);
       const double g = s.g + here.grown * swept + t.length;
       if (swept >= 0 && g < states_[1].g && (s.circle == kNone || arc_ok(states_[u], swept))) {
         ++tests_;
@@ -391,8 +391,8 @@ class DiskAStar {
     for (std::uint32_t partner : partners) {
       if (graph_.known(s.circle, s.side, partner) == TangentGraph::Known::blocked) continue;
       if (w_.taken_set.contains(taken_key(list, partner))) continue;
-      if (!TangentGraph::tangent(here, s.side, graph_.circle(partner >> 1), (partner & 1) ? 1 : -1, t)) continue;
-      if (TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
+      if (!disk_tangent(here, s.side, graph_.circle(partner >> 1), (partner & 1) ? 1 : -1, t)) continue;
+      if (sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
       const double bound = s.g + t.length + h(t.to_point);
       if (!(bound < states_[1].g)) continue;  // cannot beat the goal's offer
       offers.push_back({bound, u, partner});
@@ -473,14 +473,14 @@ class DiskAStar {
           if (state == TangentGraph::Known::blocked || state == TangentGraph::Known::absent) continue;
         }
         if (w_.taken_set.contains(taken_key(list, partner))) continue;
-        if (!TangentGraph::tangent(here, side_here, graph_.circle(j), side, t)) {
+        if (!disk_tangent(here, side_here, graph_.circle(j), side, t)) {
           if (!from_start) graph_.note_absent(s.circle, s.side, partner);
           continue;
         }
-        if (!from_start && TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
+        if (!from_start && sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
         // offered at its cost, as arrival() computes it (no offer from a region goes back to the
         // queue at its cost)
-        const double swept = from_start ? 0 : TangentGraph::sweep_between(here, s.side, s.dir, t.from_dir);
+        const double swept = from_start ? 0 : sweep_between(here, s.side, s.dir, t.from_dir);
         const double f = (s.g + here.grown * swept + t.length) + h(t.to_point);
         if (!(f < states_[1].g)) continue;  // cannot beat the goal's offer
         add({f, u, partner});
@@ -500,7 +500,7 @@ class DiskAStar {
     std::vector<Offer>& v = w_.sorted[w_.sorted_used];
     for (std::uint32_t k = 0; k < free.size(); ++k) {
       const Tangent& t = free[k].tangent;
-      if (taken_here[k] || TangentGraph::sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
+      if (taken_here[k] || sweeps_backwards(here, s.side, s.dir, t.from_dir)) continue;
       const double bound = s.g + t.length + h(t.to_point);
       if (!(bound < states_[1].g)) continue;
       v.push_back({bound, u, k});
@@ -528,7 +528,7 @@ class DiskAStar {
     const DiskCircle& c = graph_.circle(circle);
     for (std::uint32_t a : expanded_at_[2 * circle + (side > 0)]) {
       State& e = states_[a];
-      const double swept = TangentGraph::sweep_between(c, side, e.dir, dir);
+      const double swept = sweep_between(c, side, e.dir, dir);
       if (swept >= 0 && e.g + c.grown * swept <= g && arc_ok(e, swept)) return true;
     }
     return false;
@@ -644,8 +644,8 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
     const double dx = next.center.x - previous.center.x, dy = next.center.y - previous.center.y;
     const double l2 = dx * dx + dy * dy, k = side * next.radius - previous_side * previous.radius;
     // touching exactly (a door exactly 2r wide): the tangent of length 0 at the contact, exact
-    const bool door = side == -previous_side && previous.radius > 0 && TangentGraph::touching(previous, next);
-    const bool touching = !TangentGraph::tangent(previous, previous_side, next, side, t);
+    const bool door = side == -previous_side && previous.radius > 0 && circles_touch(previous, next);
+    const bool touching = !disk_tangent(previous, previous_side, next, side, t);
     if (door) t.length = 0;
     if (touching) {
       // the true circles touch or overlap where the grown ones did not: no chord is shorter
@@ -659,7 +659,7 @@ LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route
     const double e_root = std::min(std::sqrt(e_d), t.length > 0 ? e_d / t.length : INFINITY) + 4 * u * t.length;
     const double e_angle = l2 > 0 ? e_root / std::sqrt(l2) + 16 * u : 0;  // (plus atan2's and the normal's own)
     if (previous.radius > 0) {
-      const double s = TangentGraph::sweep_between(previous, previous_side, arrive, t.from_dir);
+      const double s = sweep_between(previous, previous_side, arrive, t.from_dir);
       add(previous.radius * std::max(s, 0.0));
       error += previous.radius * (e_angle + arrive_error + 4 * u * std::max(s, 0.0));
     }

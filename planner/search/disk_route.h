@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
-#include "psoplan/geometry/tangent_graph.h"
+#include "psoplan/search/tangent_graph.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan {

@@ -1,4 +1,4 @@
-#include "psoplan/geometry/corner_graph.h"
+#include "psoplan/search/corner_graph.h"
 
 #include <algorithm>
 #include <atomic>
