@@ -49,8 +49,8 @@ World idle_mover_world() {
 struct CountingStop {
   long long yes_from;
   long long asked = 0;
-  std::function<bool()> rule() {
-    return [this] { return ++asked >= yes_from; };
+  Stop rule() {
+    return Stop(std::nullopt, [this] { return ++asked >= yes_from; });
   }
 };
 

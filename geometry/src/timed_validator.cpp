@@ -326,8 +326,8 @@ ValidationResult validate_timed_path(const TimedValidationProblem& problem, cons
 }
 
 std::optional<ValidationResult> validate_timed_path_until(const TimedValidationProblem& problem, const TimedPath& path,
-                                                          const StopRule& stop) {
-  StopPoll poll(&stop);
+                                                          const Stop& stop) {
+  StopPoll poll(stop);
   try {
     return judge_timed_path(problem, path, &poll);
   } catch (const Stopped&) {

@@ -1,6 +1,7 @@
 #include "disk_route.h"
 
 #include "psoplan/search/graphs.h"
+#include "psoplan/search/lazy_astar.h"
 #include "detour_bound.h"
 
 #include <algorithm>
@@ -95,10 +96,9 @@ struct State {
 // offers are still taken in the order of their cost.
 class DiskAStar {
  public:
-  DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal,
-            std::optional<std::chrono::steady_clock::time_point> deadline)
-      : cs_(cs), graph_(graph), start_(start), goal_(goal), start_circle_(point_circle(start)), deadline_(deadline),
-        w_(acquire()),
+  DiskAStar(const ConfigurationSpace& cs, const TangentGraph& graph, Point start, Point goal)
+      : test_(exact_segment_test(cs)), graph_(graph), start_(start), goal_(goal), start_circle_(point_circle(start)),
+        w_(acquire()), open_(w_.open),
         taken_(w_.taken), expanded_at_(w_.expanded_at), states_(w_.states), streams_(w_.streams),
         swept_kept_(w_.swept_kept) {
     if (taken_.size() < 2 * graph.size()) taken_.resize(2 * graph.size());
@@ -128,59 +128,60 @@ class DiskAStar {
   DiskAStar& operator=(const DiskAStar&) = delete;
 
   long long tests() const { return tests_; }
-  bool timed_out() const { return timed_out_; }
 
-  // The route, or nullopt: none exists, or the deadline passed first (timed_out()).
-  std::optional<DiskRoute> run() {
-    long long pops = 0;
-    expand(0);
-    while (!w_.open.empty()) {
-      // the clock on the first pop and every 16th (a pop may build a circle's partner list, tens
-      // of microseconds on a large map): a limit already passed stops the search at once
-      if (deadline_ && (pops++ & 15) == 0 && std::chrono::steady_clock::now() >= *deadline_) {
-        timed_out_ = true;
-        return std::nullopt;
-      }
-      const Head head = pop();
-      const Offer& o = head.offer;
-      if (is_region(head)) {
-        refine(head);
-        continue;
-      }
-      if (o.k == kGoalOffer) {
-        if (o.f != states_[1].g) continue;  // a stale offer
-        return route();
-      }
-      if (taken(o)) continue;
-      // (an offer back at its cost brings its arc's sweep: one atan2 per offer, not two)
-      const Arrival a = arrival(o, head.stream == kExact ? &swept_kept_[head.swept] : nullptr);
-      if (o.parent != 0 && head.stream != kExact) {  // offered at a lower bound: now its cost
-        const double f = a.g + h(a.tangent.to_point);
-        if (!(f < states_[1].g)) continue;
-        // back in the queue at its cost (f >= the bound: rounding is monotone), unless it would
-        // come up next anyway (cheaper than the queue's cheapest): then it is taken now
-        const Offer exact{f, o.parent, o.k};
-        if (f > o.f && !w_.open.empty() && exact > w_.open.front().offer) {
-          if (dominated(a.circle, a.side, a.tangent.to_dir, a.g)) continue;  // (and never worth taking)
-          push({exact, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
-          swept_kept_.push_back(a.swept);
-          continue;
-        }
-      }
-      // (an offer from a region is queued at its cost: dominated, it is dropped before its tests,
-      // as it would be had it gone back to the queue)
-      if (o.parent != 0 && head.stream < kSorted && w_.by_region[head.stream] &&
-          dominated(a.circle, a.side, a.tangent.to_dir, a.g))
-        continue;
-      // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
-      // leaves the arrival to a later parent whose arc is free
-      if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) continue;
-      if (!edge_free(o, a)) continue;  // a blocked tangent: no parent can save it
-      const std::uint32_t u = take(o, a);
-      if (dominated(u)) continue;
-      expand(u);
+  // The route, or nullopt: none exists. Throws Stopped when `stop` says so.
+  std::optional<DiskRoute> run(const Stop& stop) {
+    if (!lazy_astar(*this, stop)) return std::nullopt;
+    return route();
+  }
+
+ private:
+  struct Head;
+
+ public:
+  // (lazy_astar's environment: an entry is a Head, and the one taken is expanded as the state
+  // take() made of it)
+  using Entry = Head;
+  OpenQueue<Head>& open() { return open_; }
+  void begin() { expand(0); }
+  void expand(const Head&) { expand(taken_state_); }
+  Taken take(const Head& head) {
+    if (head.stream < kExact && !is_region(head)) next_of(head.stream);  // (a region: refine() does it)
+    const Offer& o = head.offer;
+    if (is_region(head)) {
+      refine(head);
+      return Taken::skip;
     }
-    return std::nullopt;
+    if (o.k == kGoalOffer) return o.f != states_[1].g ? Taken::skip : Taken::goal;  // (or a stale offer)
+    if (taken(o)) return Taken::skip;
+    // (an offer back at its cost brings its arc's sweep: one atan2 per offer, not two)
+    const Arrival a = arrival(o, head.stream == kExact ? &swept_kept_[head.swept] : nullptr);
+    if (o.parent != 0 && head.stream != kExact) {  // offered at a lower bound: now its cost
+      const double f = a.g + h(a.tangent.to_point);
+      if (!(f < states_[1].g)) return Taken::skip;
+      // back in the queue at its cost (f >= the bound: rounding is monotone), unless it would
+      // come up next anyway (cheaper than the queue's cheapest): then it is taken now
+      const Offer exact{f, o.parent, o.k};
+      if (f > o.f && !open_.empty() && exact > open_.top().offer) {
+        if (dominated(a.circle, a.side, a.tangent.to_dir, a.g)) return Taken::skip;  // (and never worth taking)
+        push({exact, kExact, static_cast<std::uint32_t>(swept_kept_.size())});
+        swept_kept_.push_back(a.swept);
+        return Taken::skip;
+      }
+    }
+    // (an offer from a region is queued at its cost: dominated, it is dropped before its tests,
+    // as it would be had it gone back to the queue)
+    if (o.parent != 0 && head.stream < kSorted && w_.by_region[head.stream] &&
+        dominated(a.circle, a.side, a.tangent.to_dir, a.g))
+      return Taken::skip;
+    // the arc is tested before the arrival counts as taken: an offer whose arc is blocked
+    // leaves the arrival to a later parent whose arc is free
+    if (o.parent != 0 && !arc_ok(states_[o.parent], a.swept)) return Taken::skip;
+    if (!edge_free(o, a)) return Taken::skip;  // a blocked tangent: no parent can save it
+    const std::uint32_t u = take(o, a);
+    if (dominated(u)) return Taken::skip;
+    taken_state_ = u;
+    return Taken::expand;
   }
 
  private:
@@ -246,13 +247,6 @@ class DiskAStar {
     std::pop_heap(v.begin(), v.end(), std::greater<Offer>());
     push({v.back(), i});
     v.pop_back();
-  }
-  Head pop() {
-    std::pop_heap(w_.open.begin(), w_.open.end(), std::greater<Head>());
-    const Head h = w_.open.back();
-    w_.open.pop_back();
-    if (h.stream < kExact && !is_region(h)) next_of(h.stream);  // (a region: refine() does it)
-    return h;
   }
 
   // (sqrt, not hypot: a third of an expansion's time went to hypot; coordinates are at most
@@ -331,7 +325,7 @@ class DiskAStar {
     if (o.parent != 0) return graph_.visible(p.circle, p.side, o.k, &recent_of(o.parent));
     if (const std::optional<bool> along = graph_.point_tangent_along_door(a.circle, a.side, a.tangent.to_dir, start_, true))
       return *along;
-    return segment_free(cs_, a.tangent.from_point, a.tangent.to_point, near_start_);
+    return near_start_.segment_free(test_, a.tangent.from_point, a.tangent.to_point);
   }
 
   // The cells that blocked state u's latest tangents: its tangents leave one point of one
@@ -345,7 +339,7 @@ class DiskAStar {
     if (s.circle != kNone)
       if (const std::optional<bool> along = graph_.point_tangent_along_door(s.circle, s.side, t.from_dir, goal_, false))
         return *along;
-    return segment_free(cs_, t.from_point, goal_, near_goal_);
+    return near_goal_.segment_free(test_, t.from_point, goal_);
   }
 
   void offer_goal(std::uint32_t u, double g, const Tangent& t, double swept) {
@@ -554,13 +548,11 @@ class DiskAStar {
     return r;
   }
 
-  const ConfigurationSpace& cs_;
+  const ExactSegmentTest test_;  // the C-space's
   const TangentGraph& graph_;
   const Point start_, goal_;
   const DiskCircle start_circle_;  // the start as a circle of radius 0
   double magnitude_ = 0;  // the largest coordinate of the start, the goal and the circles' disks
-  const std::optional<std::chrono::steady_clock::time_point> deadline_;
-  bool timed_out_ = false;
   // A thread's buffers, kept from one search to the next: made per search, the flags and lists
   // (one per circle and side) were allocated and zeroed whole for every query. A search leaves
   // them empty, clearing only what it touched.
@@ -587,12 +579,11 @@ class DiskAStar {
     s->in_use = true;
     return *s;
   }
-  void push(const Head& h) {
-    w_.open.push_back(h);
-    std::push_heap(w_.open.begin(), w_.open.end(), std::greater<Head>());
-  }
+  void push(const Head& h) { open_.push(h); }
   std::unique_ptr<Scratch> own_;
   Scratch& w_;
+  OpenQueue<Head> open_;  // over w_.open
+  std::uint32_t taken_state_ = 0;  // the state take() made of the entry it said to expand
   std::vector<std::vector<char>>& taken_;  // by list_of, for prepared lists, each empty until used
   std::vector<std::vector<std::uint32_t>>& expanded_at_;  // by (circle, side)
   std::vector<State>& states_;  // 0: start, 1: goal
@@ -612,13 +603,16 @@ DiskCircle true_circle(DiskCircle c) {
 }  // namespace
 
 std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
-                                             Point goal, long long& tests,
-                                             std::optional<std::chrono::steady_clock::time_point> deadline,
-                                             bool& timed_out) {
-  DiskAStar search(cs, graph, start, goal, deadline);
-  std::optional<DiskRoute> route = search.run();
+                                             Point goal, long long& tests, const Stop& stop, bool& timed_out) {
+  DiskAStar search(cs, graph, start, goal);
+  std::optional<DiskRoute> route;
+  timed_out = false;
+  try {
+    route = search.run(stop);
+  } catch (const Stopped&) {
+    timed_out = true;
+  }
   tests += search.tests();
-  timed_out = search.timed_out();
   return route;
 }
 

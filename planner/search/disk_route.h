@@ -1,7 +1,7 @@
 #pragma once
 // The shortest route for the true disk: A* over the tangent graph (tangent_graph.h), and the
 // exactly valid polyline and curve that stand for it. Internal to the planner library.
-#include <chrono>
+#include "psoplan/geometry/stop.h"
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -28,12 +28,10 @@ struct DiskRoute {
 
 // Lazy A*: a state is the tangent segment the route arrived by; its exact test, and the test of
 // the arc before it (when not its circle's whole exposed arc is free), run when the offer is
-// first taken from the queue. `tests` counts segment and arc tests. At the deadline (checked on
-// the first pop and every 16th) it stops with nullopt and `timed_out` set.
+// first taken from the queue. `tests` counts segment and arc tests. When `stop` says so (asked
+// as lazy_astar asks it) it ends with nullopt and `timed_out` set.
 std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
-                                             Point goal, long long& tests,
-                                             std::optional<std::chrono::steady_clock::time_point> deadline,
-                                             bool& timed_out);
+                                             Point goal, long long& tests, const Stop& stop, bool& timed_out);
 
 // The route on the true circles (radius r, R + r): its exact length lies in [lower, upper].
 LengthBounds true_route_length(const TangentGraph& graph, const DiskRoute& route, Point start, Point goal);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "psoplan/geometry/motion.h"
-#include "psoplan/geometry/stop_poll.h"
+#include "psoplan/geometry/stop.h"
 
 namespace psoplan {
 

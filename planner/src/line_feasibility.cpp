@@ -95,7 +95,7 @@ bool reaches_into(const Material& m, Point apex, Point a, Point b) {
 //   convex set meeting the triangle but not its sides would lie inside it); every segment
 //   apex-P(s) is within 2e of the triangle.
 LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const GridLine& line,
-                                 const std::function<bool()>& stop) {
+                                 const Stop& stop) {
   const CSpaceOptions& o = cs.options();
   const double r = o.robot_radius;
   if (o.cspace != CSpaceModel::disk || !(r > 0) || !(line.lo <= line.hi)) return;
@@ -114,7 +114,7 @@ LineFeasibility::LineFeasibility(const ConfigurationSpace& cs, Point apex, const
   for (const ConvexCell& cell : cs.cells()) {
     // on a map of thousands of cells this loop is a grid line's largest cost: a time limit is
     // asked here too
-    if (stop && (seen++ & 63) == 0 && stop()) {
+    if (stop.active() && (seen++ & 63) == 0 && stop.reached()) {
       stopped_ = true;
       usable_ = false;
       intervals_.clear();

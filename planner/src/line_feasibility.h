@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/stop.h"
 #include "psoplan/planner/grid_lines.h"
 
 namespace psoplan {
@@ -22,10 +23,10 @@ class LineFeasibility {
  public:
   enum class Verdict : std::uint8_t { free, blocked, unsure };
 
-  // Usable on the true disk with r > 0; otherwise every verdict is unsure. `stop` (a time
-  // limit), asked every 64 cells, may end the set-up early: then stopped() and nothing is proven.
+  // Usable on the true disk with r > 0; otherwise every verdict is unsure. `stop`, asked
+  // every 64 cells, may end the set-up early: then stopped() and nothing is proven.
   LineFeasibility(const ConfigurationSpace& cs, Point apex, const GridLine& line,
-                  const std::function<bool()>& stop = {});
+                  const Stop& stop = Stop());
   bool stopped() const { return stopped_; }
 
   // The segment from the apex to line.at(s), s in [line.lo, line.hi]: at distance >= r from

@@ -150,16 +150,15 @@ std::optional<SwarmResult> search_line(const SwarmParameters& swarm, const PlanP
   const ConfigurationSpace& cs = *problem.cspace;
   // a time limit is asked within a line too (its set-up and every swarm iteration): on a large
   // map one line takes milliseconds
-  const std::function<bool()> past_deadline = problem.stop_rule();
-  const LineFeasibility seen_from_previous(cs, path.back(), line, past_deadline);
+  const LineFeasibility seen_from_previous(cs, path.back(), line, problem.stop);
   const GridLine none{{}, {}, 1, 0};  // (an empty line: no verdicts to prove)
-  const LineFeasibility seen_from_goal(cs, problem.goal, last ? line : none, past_deadline);
+  const LineFeasibility seen_from_goal(cs, problem.goal, last ? line : none, problem.stop);
   if (seen_from_previous.stopped() || seen_from_goal.stopped()) return std::nullopt;
   const CandidateScore exact{cs, line, path.back(), problem.goal, last, seen_from_previous, seen_from_goal,
                              cs.free_box()};
   std::vector<std::int32_t> beaten;
   return SwarmOptimizer(swarm).minimise_batched({line.lo}, {line.hi}, scores_with_pbest_filter(exact, beaten),
-                                              random, {}, past_deadline, line_recorder(problem.trace, i, line, path));
+                                              random, {}, problem.stop, line_recorder(problem.trace, i, line, path));
 }
 
 }  // namespace
@@ -169,7 +168,6 @@ std::optional<SwarmResult> search_line(const SwarmParameters& swarm, const PlanP
 // per waypoint). Invalid candidates (inside the C-space, or seen from wp_{i-1} through it)
 // score +infinity; on the last line the candidate must also see the goal.
 PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
-  const auto t0 = std::chrono::steady_clock::now();
   const ConfigurationSpace& cs = *problem.cspace;
   PlanResult result;
   const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
@@ -177,14 +175,13 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   std::vector<std::vector<Score>> histories;  // per line searched, for the convergence series
   auto finish = [&](PlanResult r) {
     r.convergence = summed_convergence(histories);
-    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
   Random random(p_.seed);
   std::vector<Point> path{problem.start};
   const std::size_t n = result.grid_lines.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (problem.past_deadline()) return finish(timed_out(result, path, i, n));
+    if (problem.stop.reached()) return finish(timed_out(result, path, i, n));
     const GridLine& line = result.grid_lines[i];
     if (!(line.lo <= line.hi))
       return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));

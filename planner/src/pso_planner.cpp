@@ -70,11 +70,11 @@ double clearance_reward(const std::vector<Point>& path, const ConfigurationSpace
 // take 2 x 10^10 tests). Stopped (`stop`), it keeps the rest of the path as it was: valid.
 constexpr std::size_t kShortcutReach = 256;
 std::vector<Point> shortcut(const std::vector<Point>& path, const ConfigurationSpace& cs, long long& tests,
-                            const std::function<bool()>& stop, bool& stopped) {
+                            const Stop& stop, bool& stopped) {
   std::vector<Point> out{path.front()};
   std::size_t i = 0;
   while (i + 1 < path.size()) {
-    if (stop && stop()) {
+    if (stop.reached()) {
       stopped = true;
       out.insert(out.end(), path.begin() + i + 1, path.end());
       return out;
@@ -232,7 +232,7 @@ bool swarm_improves(const PsoParameters& p, const PlanProblem& problem, const st
   const std::vector<std::vector<double>> seeds = starts_off_guide(grid, p.swarm.particles, random);
   const std::vector<double> lo(grid.lines.size(), 0.0), hi(grid.lines.size(), 1.0);
   const SwarmResult swarm = SwarmOptimizer(p.swarm).minimise(lo, hi, fitness, random, seeds,
-                                                             problem.stop_rule(),
+                                                             problem.stop,
                                                              swarm_recorder(grid, problem.trace));
   if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
   result.evaluations += swarm.evaluations;
@@ -257,21 +257,16 @@ PlanResult without_swarm(PlanResult guide) {
 }  // namespace
 
 PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
-  const auto t0 = std::chrono::steady_clock::now();
   const ConfigurationSpace& cs = *problem.cspace;
-  auto finish = [&](PlanResult r) {
-    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return r;
-  };
-  if (problem.has_motion()) return finish(plan_timed_pso(p_, problem));
+  if (problem.has_motion()) return plan_timed_pso(p_, problem);
   PlanProblem guided = problem;
   guided.wants_coarse_path = true;  // the swarm's lines cross the coarse route (below)
   PlanResult guide = VisibilityPlanner().plan(guided);
-  if (guide.status != PlanStatus::ok) return finish(without_swarm(std::move(guide)));  // no_path, or a time limit
-  if (problem.past_deadline()) {  // the guide ended at the limit: its path, and no swarm
+  if (guide.status != PlanStatus::ok) return without_swarm(std::move(guide));  // not found, or a time limit
+  if (problem.stop.reached()) {  // the guide ended at the limit: its path, and no swarm
     guide.status = PlanStatus::timeout;
     guide.reason = "the time limit was reached when the guide route was found (the path is the guide's)";
-    return finish(without_swarm(std::move(guide)));
+    return without_swarm(std::move(guide));
   }
   const Objective objective{p_, cs, p_.clearance_cap_for(cs.options().robot_radius)};
   PlanResult result;
@@ -293,7 +288,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   // (the guide is the optimum already: taut, and too finely cut to shortcut cheaply)
   if (p_.tighten && objective.length_only() && swarm_won) {
     bool stopped = false;
-    best_path = shortcut(best_path, cs, result.evaluations, problem.stop_rule(), stopped);
+    best_path = shortcut(best_path, cs, result.evaluations, problem.stop, stopped);
     if (stopped && result.reason.empty())
       result.reason = "the time limit was reached while the swarm's path was shortcut (the rest of it is as the swarm left it)";
   }
@@ -307,7 +302,7 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   result.path = best_path;
   result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;
   result.cost_terms = {{"length", length}, {"turning", turned}, {"clearance_reward", reward}, {"cost", cost}};
-  return finish(result);
+  return result;
 }
 
 }  // namespace psoplan

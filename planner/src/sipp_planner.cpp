@@ -9,6 +9,7 @@
 #include "psoplan/search/corner_graph.h"
 #include "psoplan/search/graphs.h"
 #include "psoplan/geometry/timed_validator.h"
+#include "psoplan/search/lazy_astar.h"
 #include "unsafe_times.h"
 
 namespace psoplan {
@@ -63,45 +64,39 @@ class SafeIntervalSearch {
  public:
   explicit SafeIntervalSearch(const PlanProblem& p)
       : p_(p), cs_(*p.cspace), graph_(corner_graph_of(cs_)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
-        r_(cs_.options().robot_radius), v_(p.robot_speed), stop_(p.stop_rule()), poll_(&stop_) {
+        r_(cs_.options().robot_radius), v_(p.robot_speed), poll_(p.stop) {
     graph_.tangent_towards(p.start, start_partners_);
     if (p.has_motion()) places_ = waiting_places(cs_);
     safe_.resize(n_ + 2 + places_.size());
   }
 
   long long tests() const { return tests_; }
-  bool timed_out() const { return timed_out_; }
 
-  // The earliest arrival; nullopt with timed_out() when the stop rule ended the search (asked
-  // every 16th pop and, through unsafe_departures, along each motion's pieces: one edge's
+  // The earliest arrival, or nullopt. Throws Stopped when the problem's stop says so (asked as
+  // lazy_astar asks it and, through unsafe_departures, along each motion's pieces: one edge's
   // unsafe times among long motions can take longer than the limit).
   std::optional<TimedPath> run() {
-    try {
-      return search();
-    } catch (const Stopped&) {
-      timed_out_ = true;
-      return std::nullopt;
-    }
-  }
-
- private:
-  using Entry = std::pair<double, std::uint32_t>;  // (arrival + heuristic, state)
-
-  std::optional<TimedPath> search() {
     const std::vector<TimeInterval>& at_start = safe(start_);
     if (at_start.empty() || at_start[0].lo > 0) return std::nullopt;  // (solve checks t = 0)
-    push({start_, 0, 0, kNone, 0});
-    for (unsigned pops = 0; !open_.empty(); ++pops) {
-      if ((pops & 15) == 0 && stop_ && stop_()) throw Stopped{};
-      const auto [f, s] = open_.top();
-      open_.pop();
-      const State here = states_[s];
-      if (best_.at(key(here.place, here.interval)) != s) continue;  // stale
-      if (here.place == goal_) return path_to(s);
-      expand(s);
-    }
-    return std::nullopt;
+    if (!lazy_astar(*this, p_.stop)) return std::nullopt;
+    return path_to(goal_state_);
   }
+
+  // (lazy_astar's environment)
+  using Entry = std::pair<double, std::uint32_t>;  // (arrival + heuristic, state)
+  OpenQueue<Entry>& open() { return open_; }
+  void begin() { push({start_, 0, 0, kNone, 0}); }
+  Taken take(const Entry& e) {
+    const std::uint32_t s = e.second;
+    const State& here = states_[s];
+    if (best_.at(key(here.place, here.interval)) != s) return Taken::skip;  // stale
+    if (here.place != goal_) return Taken::expand;
+    goal_state_ = s;
+    return Taken::goal;
+  }
+  void expand(const Entry& e) { expand(e.second); }
+
+ private:
 
   Point at(std::uint32_t v) const {
     if (v < n_) return graph_.point(v);
@@ -224,8 +219,7 @@ class SafeIntervalSearch {
   const CornerGraph& graph_;
   const std::uint32_t n_, start_, goal_;
   const double r_, v_;
-  const StopRule stop_;  // the problem's deadline (and stop), empty without them
-  StopPoll poll_;
+  StopPoll poll_;  // the problem's stop, along the motions' pieces
   std::vector<Point> places_;  // waiting_places: ids n_ + 2 ...
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
   std::map<std::uint64_t, TimeSet> edges_;
@@ -233,9 +227,10 @@ class SafeIntervalSearch {
   std::map<std::uint64_t, std::uint32_t> best_;
   std::vector<State> states_;
   std::vector<std::uint32_t> start_partners_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::vector<Entry> heap_;
+  OpenQueue<Entry> open_{heap_};
+  std::uint32_t goal_state_ = kNone;
   long long tests_ = 0;
-  bool timed_out_ = false;
 };
 
 BoundParameters<SippParameters> sipp_parameters() { return {}; }
@@ -244,9 +239,14 @@ BoundParameters<SippParameters> sipp_parameters() { return {}; }
 
 std::optional<TimedPath> earliest_arrival(const PlanProblem& problem, long long& tests, bool& timed_out) {
   SafeIntervalSearch search(problem);
-  std::optional<TimedPath> path = search.run();
+  std::optional<TimedPath> path;
+  timed_out = false;
+  try {
+    path = search.run();
+  } catch (const Stopped&) {
+    timed_out = true;
+  }
   tests = search.tests();
-  timed_out = search.timed_out();
   return path;
 }
 
@@ -267,7 +267,6 @@ ParameterList SippPlanner::parameters(double robot_radius) const {
 void SippPlanner::prepare(const ConfigurationSpace& cspace) const { corner_graph_of(cspace); }
 
 PlanResult SippPlanner::plan(const PlanProblem& problem) const {
-  const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
   // a static world: the same search without movers, A* on the corner graph (an untimed path)
   static const std::vector<MovingObstacle> none;
@@ -284,7 +283,6 @@ PlanResult SippPlanner::plan(const PlanProblem& problem) const {
   } else {
     result.reason = "no route on the corner graph, with waits at its places, reaches the goal clear of the moving obstacles";
   }
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 

@@ -196,10 +196,14 @@ void keep_curve(Solution& s, const ValidationProblem& judge, bool wanted) {
   s.curve.clear();
 }
 
-void take_plan(Solution& s, PlanResult&& r) {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The plan and how long it took (every planner timed here, the same way).
+void take_plan(Solution& s, PlanResult&& r, double plan_ms) {
   s.path = std::move(r.path);
   s.evaluations = r.evaluations;
-  s.plan_ms = r.time_ms;
+  s.plan_ms = plan_ms;
   s.grid_lines = std::move(r.grid_lines);
   s.convergence = std::move(r.convergence);
   s.cost_terms = std::move(r.cost_terms);
@@ -213,17 +217,19 @@ void take_plan(Solution& s, PlanResult&& r) {
 // why); one beyond would be refused by validate, so it is checked here as the judge's input.
 void plan_and_judge_timed(const World& world, const Query& query, const Planner& planner, const PlanProblem& problem,
                           Solution& s) {
+  const Clock::time_point t0 = Clock::now();
   PlanResult plan = planner.plan(problem);
+  const double plan_ms = ms_since(t0);
   s.timed_path = std::move(plan.timed_path);
   plan.path = timed_points(s.timed_path);
-  take_plan(s, std::move(plan));
+  take_plan(s, std::move(plan), plan_ms);
   if (s.status == SolveStatus::not_found) s.reason += goal_taken(world, query.goal);
   if (s.timed_path.empty() || s.status == SolveStatus::not_found) return;
   for (const TimedPoint& q : s.timed_path)
     if (!acceptable_time(q.t)) throw std::domain_error("a planned time, " + shortest_text(q.t) + ", is beyond 1e300");
   s.arrival_time = arrival_time(s.timed_path);
   // the judge within the limit as well: among long motions it can take longer than the planning
-  s.validation = validate_timed_path_until(timed_truth(world, query), s.timed_path, problem.stop_rule());
+  s.validation = validate_timed_path_until(timed_truth(world, query), s.timed_path, problem.stop);
 }
 
 // No plan arrives before this: the static optimum's certified lower length over v, when the
@@ -329,17 +335,18 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   // a world's one-time set-up too, made once here rather than inside the first query's limit
   if (world.has_motion()) world.cspace().exact_union();
   if (options.time_limit_ms)
-    problem.deadline = std::chrono::steady_clock::now() +
-                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                           std::chrono::duration<double, std::milli>(*options.time_limit_ms));
+    problem.stop = Stop(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double, std::milli>(*options.time_limit_ms)));
   if (world.has_motion()) return solve_timed(world, query, options, *planner, problem, std::move(s));
+  const Clock::time_point t0 = Clock::now();
   PlanResult plan = plan_with_margin_escape(*planner, problem, judge);
+  const double plan_ms = ms_since(t0);
   const bool optimum_is_the_plan = find_planner_info(options.planner)->capabilities.returns_optimum;
   if (optimum_is_the_plan && plan.status == PlanStatus::ok) take_optimum(s, plan);
-  take_plan(s, std::move(plan));
+  take_plan(s, std::move(plan), plan_ms);
   if (options.compare_optimal && !optimum_is_the_plan) {
     PlanProblem exact = problem;
-    exact.deadline.reset();  // the optimum is measured whole (it is fast: see docs/benchmarks.md)
+    exact.stop = Stop();  // the optimum is measured whole (it is fast: see docs/benchmarks.md)
     PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), exact, judge);
     if (best.status == PlanStatus::ok) take_optimum(s, best);
   }

@@ -99,16 +99,16 @@ void Particles::move(const SwarmParameters& p, double w, Random& random) {
 SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                                      const Fitness& fitness, Random& random,
                                      const std::vector<std::vector<double>>& seeds,
-                                     const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
+                                     const Stop& stop, const SwarmObserver& observe) const {
   return minimise_inline(lo, hi, [&fitness](const std::vector<double>& u, const Score&) { return fitness(u); },
-                         random, seeds, should_stop, observe);
+                         random, seeds, stop, observe);
 }
 
 SwarmResult SwarmOptimizer::minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                                      const BoundedFitness& fitness, Random& random,
                                      const std::vector<std::vector<double>>& seeds,
-                                     const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
-  return minimise_inline(lo, hi, fitness, random, seeds, should_stop, observe);
+                                     const Stop& stop, const SwarmObserver& observe) const {
+  return minimise_inline(lo, hi, fitness, random, seeds, stop, observe);
 }
 
 }  // namespace psoplan

@@ -60,8 +60,7 @@ std::vector<double> guide_genes(const TimedGrid& tg, const TimedPath& guide) {
 // the swarm asks its stop rule only between iterations (Stopped is thrown when it says stop).
 class TimedFeasibility {
  public:
-  TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius), stop_(p.stop_rule()),
-                                           poll_(&stop_) {}
+  TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius), poll_(p.stop) {}
 
   // The exact test alone: the swarm's best is checked with it before it replaces the guide (the
   // filter's boxes and band are rounded). Segments from `first` on.
@@ -87,7 +86,6 @@ class TimedFeasibility {
  private:
   const PlanProblem& p_;
   double r_;
-  const StopRule stop_;
   mutable StopPoll poll_;
 };
 
@@ -255,7 +253,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   const SwarmResult swarm =
       SwarmOptimizer(p.swarm).minimise(lo, hi, timed_fitness(tg, feasible, objective, stopped), random,
                                        timed_seeds(tg, guide_genes(tg, *guide), p.swarm.particles, random),
-                                       problem.stop_rule());
+                                       problem.stop);
   bool at_limit = swarm.stopped || stopped;
   PlanResult result;
   result.evaluations = tests + swarm.evaluations;

@@ -13,6 +13,7 @@
 #include "psoplan/search/corner_graph.h"
 #include "psoplan/search/graphs.h"
 #include "psoplan/search/tangent_graph.h"
+#include "psoplan/search/lazy_astar.h"
 #include "disk_route.h"
 
 namespace psoplan {
@@ -35,11 +36,10 @@ constexpr const char* kSearchTimedOut = "the time limit was reached during the v
 // and kept in the graph for later queries). If it is blocked, w takes its best expanded
 // partner whose edge is free. The Euclidean heuristic is consistent, so a node's cost is final
 // when it is taken with a free edge, and the goal's is the optimum.
-class LazyAStar {
+class CornerSearch {
  public:
-  LazyAStar(const ConfigurationSpace& cs, Point start, Point goal,
-            std::optional<std::chrono::steady_clock::time_point> deadline)
-      : cs_(cs), graph_(corner_graph_of(cs)), deadline_(deadline), n_(graph_.size()), start_(n_), goal_(n_ + 1),
+  CornerSearch(const ConfigurationSpace& cs, Point start, Point goal)
+      : cs_(cs), graph_(corner_graph_of(cs)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
         g_(n_ + 2, kInf), parent_(n_ + 2, kNone), slot_(n_ + 2, kNone), closed_(n_ + 2, 0),
         from_start_(n_ + 2, 0), known_free_(n_ + 2, 0) {
     at_[0] = start;
@@ -49,30 +49,10 @@ class LazyAStar {
   }
 
   long long tests() const { return tests_; }
-  bool timed_out() const { return timed_out_; }
 
-  // The path, or nullopt when the goal is unreachable or the deadline passed (timed_out()).
-  std::optional<std::vector<Point>> run() {
-    g_[start_] = 0;
-    open_.push({h(start_), start_});
-    for (unsigned pops = 0; !open_.empty(); ++pops) {
-      // the clock on the first pop and every 16th (a pop may test a few segments exactly)
-      if (deadline_ && (pops & 15) == 0 && std::chrono::steady_clock::now() >= *deadline_) {
-        timed_out_ = true;
-        return std::nullopt;
-      }
-      auto [f, u] = open_.top();
-      open_.pop();
-      if (closed_[u] || f != g_[u] + h(u)) continue;  // stale
-      if (u != start_ && u != goal_ && !known_free_[u] && !edge_free(parent_[u], u, slot_[u])) {
-        reparent(u);
-        continue;
-      }
-      closed_[u] = 1;
-      if (u == goal_) break;
-      expand(u);
-    }
-    if (!closed_[goal_]) return std::nullopt;
+  // The path, or nullopt when the goal is unreachable; throws Stopped when `stop` says so.
+  std::optional<std::vector<Point>> run(const Stop& stop) {
+    if (!lazy_astar(*this, stop)) return std::nullopt;
     std::vector<Point> reversed;
     for (std::uint32_t v = goal_;; v = parent_[v]) {
       reversed.push_back(at(v));
@@ -81,9 +61,27 @@ class LazyAStar {
     return std::vector<Point>(reversed.rbegin(), reversed.rend());
   }
 
+  // (lazy_astar's environment)
+  using Entry = std::pair<double, std::uint32_t>;  // (f, node)
+  OpenQueue<Entry>& open() { return open_; }
+  void begin() {
+    g_[start_] = 0;
+    open_.push({h(start_), start_});
+  }
+  Taken take(const Entry& e) {
+    const auto [f, u] = e;
+    if (closed_[u] || f != g_[u] + h(u)) return Taken::skip;  // stale
+    if (u != start_ && u != goal_ && !known_free_[u] && !edge_free(parent_[u], u, slot_[u])) {
+      reparent(u);
+      return Taken::skip;
+    }
+    closed_[u] = 1;
+    return u == goal_ ? Taken::goal : Taken::expand;
+  }
+  void expand(const Entry& e) { expand(e.second); }
+
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  using Entry = std::pair<double, std::uint32_t>;  // (f, node)
   using Option = std::pair<double, std::pair<std::uint32_t, std::uint32_t>>;  // (g, (node, slot))
 
   Point at(std::uint32_t v) const { return v < n_ ? graph_.point(v) : at_[v - n_]; }
@@ -149,7 +147,6 @@ class LazyAStar {
 
   const ConfigurationSpace& cs_;
   const CornerGraph& graph_;
-  const std::optional<std::chrono::steady_clock::time_point> deadline_;
   const std::uint32_t n_, start_, goal_;
   Point at_[2];
   std::vector<double> g_;
@@ -157,19 +154,19 @@ class LazyAStar {
   std::vector<char> closed_, from_start_, known_free_;  // known_free_: parent edge tested free
   std::vector<std::uint32_t> start_partners_;
   std::vector<Option> options_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::vector<Entry> heap_;
+  OpenQueue<Entry> open_{heap_};
   long long tests_ = 0;
-  bool timed_out_ = false;
 };
 
 
 // The route as an exactly valid polyline: arcs circumscribed within the tolerance, each piece
 // tested exactly; finer pieces if the first try is blocked (they hug the arcs the search tested).
-// `stop` (a time limit), asked every 64 pieces, may end it: nullopt with `stopped` set.
+// `stop`, asked every 64 pieces, may end it: nullopt with `stopped` set.
 std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, const TangentGraph& graph,
                                                  const DiskRoute& route, Point start, Point goal,
                                                  double h, long long& tests,
-                                                 const std::function<bool()>& stop, bool& stopped) {
+                                                 const Stop& stop, bool& stopped) {
   std::vector<std::uint32_t> round_of;
   auto arc_piece_free = [&](std::size_t k, Point a, Point b) {
     if (graph.circle(k).isolated && h <= kIsolationHalfAngle) return true;  // inside its ring
@@ -191,7 +188,7 @@ std::optional<std::vector<Point>> valid_polyline(const ConfigurationSpace& cs, c
       const std::vector<Point>& path = *made;
       bool free = true;
       for (std::size_t i = 0; free && i + 1 < path.size(); ++i) {
-        if (stop && (i & 63) == 0 && stop()) return stopped = true, std::nullopt;
+        if (stop.active() && (i & 63) == 0 && stop.reached()) return stopped = true, std::nullopt;
         free = piece_free(i, path[i], path[i + 1]);
       }
       if (free) return path;
@@ -212,7 +209,7 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
     const TangentGraph& graph = tangent_graph_of(cs, exact_radius);
     bool timed_out = false;
     std::optional<DiskRoute> route =
-        shortest_disk_route(cs, graph, problem.start, problem.goal, result.evaluations, problem.deadline, timed_out);
+        shortest_disk_route(cs, graph, problem.start, problem.goal, result.evaluations, problem.stop, timed_out);
     if (timed_out) {
       result.status = PlanStatus::timeout;
       result.reason = kSearchTimedOut;
@@ -225,16 +222,15 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
     constexpr double kCoarseHalfAngle = 0.2;  // a quarter turn in four pieces, 2 % beyond r at worst
     bool stopped = false;
     std::optional<std::vector<Point>> coarse;
-    const std::function<bool()> past_deadline = problem.stop_rule();
     // (stopped too: a route of 250,000 arcs round a polygon of a million vertices takes 0.5 s)
-    if (problem.deadline || problem.wants_coarse_path)
+    if (problem.stop.active() || problem.wants_coarse_path)
       coarse = valid_polyline(cs, graph, *route, problem.start, problem.goal, kCoarseHalfAngle, result.evaluations,
-                              past_deadline, stopped);
+                              problem.stop, stopped);
     std::optional<std::vector<Point>> path;
     // the tolerance's half-angle is first order (tan h - h ~ h^3 / 3): halve it until it holds
     for (double h = half_angle_for(graph, *route, tolerance), tries = 0; tries < 8; h /= 2, ++tries) {
       std::optional<std::vector<Point>> finer = valid_polyline(cs, graph, *route, problem.start, problem.goal, h,
-                                                               result.evaluations, past_deadline, stopped);
+                                                               result.evaluations, problem.stop, stopped);
       if (stopped) break;  // keeping the finest valid one so far, or the coarse one
       path = std::move(finer);
       if (!path || path_length(*path) <= length.lower * (1 + tolerance)) break;
@@ -311,18 +307,20 @@ void VisibilityPlanner::prepare(const ConfigurationSpace& cspace) const {
 }
 
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto finish = [&](PlanResult r) {
-    r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return r;
-  };
   const bool disk = true_disk(*problem.cspace);
   if (disk)
     if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance))
-      return finish(unproven_beside_unresolved_door(std::move(*r), *problem.cspace));
+      return unproven_beside_unresolved_door(std::move(*r), *problem.cspace);
   PlanResult result;
-  LazyAStar search(*problem.cspace, problem.start, problem.goal, problem.deadline);
-  if (std::optional<std::vector<Point>> path = search.run()) {
+  CornerSearch search(*problem.cspace, problem.start, problem.goal);
+  std::optional<std::vector<Point>> path;
+  bool timed_out = false;
+  try {
+    path = search.run(problem.stop);
+  } catch (const Stopped&) {
+    timed_out = true;
+  }
+  if (path) {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
     // the corner graph's optimum is the true one only without arcs, and where obstacles touch
@@ -338,15 +336,13 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
       result.unproven_reason = "the true disk's route search found no route: the path is the corners' fallback "
                                "polyline, not proven the shortest";
     }
-  } else if (search.timed_out()) {
+  } else if (timed_out) {
     result.status = PlanStatus::timeout;
     result.reason = kSearchTimedOut;
   } else {
     result.reason = "the goal is not reachable from the start in the C-space";
   }
   result.evaluations = search.tests();
-  result.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 

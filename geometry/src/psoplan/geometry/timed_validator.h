@@ -12,7 +12,7 @@
 
 #include "psoplan/geometry/motion.h"
 #include "psoplan/geometry/path_validator.h"
-#include "psoplan/geometry/stop_poll.h"
+#include "psoplan/geometry/stop.h"
 
 namespace psoplan {
 
@@ -26,10 +26,10 @@ struct TimedValidationProblem {
 // and bounds, then the moving obstacle met first). Coordinates and times must be finite
 // (callers check them: validate() throws InputError).
 ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path);
-// The same judge, asking `stop` (empty: never) every few exact piece tests: nullopt when it said
+// The same judge, asking `stop` every few exact piece tests: nullopt when it said
 // stop before the verdict (a long motion makes many pieces: solve() holds a time limit so).
 std::optional<ValidationResult> validate_timed_path_until(const TimedValidationProblem& problem, const TimedPath& path,
-                                                          const StopRule& stop);
+                                                          const Stop& stop);
 
 // Is the robot, moving straight from a to b (a.t <= b.t, the speed not checked), at distance
 // >= r from `obstacle` throughout [a.t, b.t]? Exact. For planners: the same test the judge makes.

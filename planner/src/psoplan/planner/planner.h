@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
+#include "psoplan/geometry/stop.h"
 #include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/swarm_trace.h"
 #include "psoplan/planner/parameters.h"
@@ -24,20 +25,9 @@ namespace psoplan {
 struct PlanProblem {
   Point start, goal;
   const ConfigurationSpace* cspace = nullptr;
-  // A wall-clock limit: a planner that reaches it stops with status timeout and what it had.
-  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
-  // Besides the deadline, a caller's own rule, asked wherever the deadline is (tests: "stop at
-  // the Nth question", which shows where and how often a planner asks, without timing it).
-  std::function<bool()> stop = {};
-  bool past_deadline() const {
-    return (deadline && std::chrono::steady_clock::now() >= *deadline) || (stop && stop());
-  }
-  // past_deadline for the loops that take a stop rule (swarms, line set-up, arc cutting, a
-  // motion's pieces): empty without a deadline or a stop, so that they do not ask at all
-  std::function<bool()> stop_rule() const {
-    if (!deadline && !stop) return {};
-    return [this] { return past_deadline(); };
-  }
+  // When to end (solve: the time limit; tests: a rule of their own): a planner that is told to
+  // stop ends with status timeout and what it had. Every loop of a plan asks this one.
+  Stop stop = Stop();
   SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
   // The caller uses a route's coarse polyline (PlanResult::coarse_path: pso's guide); without a
   // deadline or this, visibility makes only the fine one.
@@ -64,7 +54,6 @@ struct PlanResult {
   TimedPath timed_path;     // on a moving world (PlanProblem::moving): the plan with its times
   std::string reason;       // why, when not ok
   long long evaluations = 0;  // fitness evaluations
-  double time_ms = 0;
   std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
   std::vector<double> convergence;   // best feasible cost after each PSO iteration (NaN: none yet)
   CostTerms cost_terms;              // the objective's terms for the returned path

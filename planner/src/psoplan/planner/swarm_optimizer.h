@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "psoplan/geometry/stop.h"
 #include "psoplan/planner/parameters.h"
 #include "psoplan/planner/planner.h"
 #include "psoplan/planner/random.h"
@@ -60,7 +61,7 @@ struct SwarmResult {
   Score score;               // f(gbest)
   long long evaluations = 0;
   std::vector<Score> history;  // f(gbest) after each iteration
-  bool stopped = false;        // should_stop ended it before it_max (or the stall rule)
+  bool stopped = false;        // the stop ended it before it_max (or the stall rule)
 };
 
 namespace detail {
@@ -96,20 +97,20 @@ class SwarmOptimizer {
  public:
   explicit SwarmOptimizer(const SwarmParameters& parameters) : p_(parameters) {}
   // `seeds` replace the first particles' initial positions (e.g. a known route);
-  // `should_stop` (optional) is asked after each iteration (a time limit).
+  // `stop` is asked after each iteration.
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                        const Fitness& fitness, Random& random,
                        const std::vector<std::vector<double>>& seeds = {},
-                       const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
+                       const Stop& stop = Stop(), const SwarmObserver& observe = {}) const;
   SwarmResult minimise(const std::vector<double>& lo, const std::vector<double>& hi,
                        const BoundedFitness& fitness, Random& random,
                        const std::vector<std::vector<double>>& seeds = {},
-                       const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
+                       const Stop& stop = Stop(), const SwarmObserver& observe = {}) const;
   // The same, with the fitness called directly (inlined): for millions of cheap evaluations.
   template <class F>
   SwarmResult minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi, F&& fitness,
                               Random& random, const std::vector<std::vector<double>>& seeds = {},
-                              const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
+                              const Stop& stop = Stop(), const SwarmObserver& observe = {}) const;
   // The same, with each iteration's evaluations asked at once, so a fitness can filter them in
   // one loop: score_all(x, n, d, pbest, scores) sets scores[i] to the BoundedFitness of the
   // position x[i*d .. i*d + d) against pbest[i], for i < n. The swarm runs exactly as with one
@@ -118,7 +119,7 @@ class SwarmOptimizer {
   template <class ScoreAll>
   SwarmResult minimise_batched(const std::vector<double>& lo, const std::vector<double>& hi, ScoreAll&& score_all,
                                Random& random, const std::vector<std::vector<double>>& seeds = {},
-                               const std::function<bool()>& should_stop = {}, const SwarmObserver& observe = {}) const;
+                               const Stop& stop = Stop(), const SwarmObserver& observe = {}) const;
 
  private:
   SwarmParameters p_;
@@ -128,7 +129,7 @@ template <class F>
 SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const std::vector<double>& hi,
                                             F&& fitness, Random& random,
                                             const std::vector<std::vector<double>>& seeds,
-                                            const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
+                                            const Stop& stop, const SwarmObserver& observe) const {
   std::vector<double> position(lo.size());
   auto score_all = [&](const double* x, std::size_t n, std::size_t d, const Score* pbest, Score* scores) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -136,7 +137,7 @@ SwarmResult SwarmOptimizer::minimise_inline(const std::vector<double>& lo, const
       scores[i] = fitness(static_cast<const std::vector<double>&>(position), pbest[i]);
     }
   };
-  return minimise_batched(lo, hi, score_all, random, seeds, should_stop, observe);
+  return minimise_batched(lo, hi, score_all, random, seeds, stop, observe);
 }
 
 // Algorithm 1 as printed, with two readings written down in docs/planners.md:
@@ -149,7 +150,7 @@ template <class ScoreAll>
 SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, const std::vector<double>& hi,
                                              ScoreAll&& score_all, Random& random,
                                              const std::vector<std::vector<double>>& seeds,
-                                             const std::function<bool()>& should_stop, const SwarmObserver& observe) const {
+                                             const Stop& stop, const SwarmObserver& observe) const {
   detail::Particles swarm(p_, lo, hi, random, seeds);
   SwarmResult result;
   result.best.assign(swarm.x.begin(), swarm.x.begin() + swarm.d);
@@ -166,7 +167,7 @@ SwarmResult SwarmOptimizer::minimise_batched(const std::vector<double>& lo, cons
     result.history.push_back(result.score);
     stalled = detail::improved(result.score, before) ? 0 : stalled + 1;
     if (p_.stall_iterations > 0 && stalled >= p_.stall_iterations) break;
-    if (should_stop && it + 1 < p_.iterations && should_stop()) {
+    if (stop.active() && it + 1 < p_.iterations && stop.reached()) {
       result.stopped = true;
       break;
     }
