@@ -12,7 +12,11 @@ add_library(psoplan_geometry
   src/tangent_graph.cpp
   src/margin_escape.cpp
   src/arc.cpp
-  src/path_validator.cpp
+  src/exact_distance.cpp
+  src/polyline_judge.cpp
+  src/curve_judge.cpp
+  src/piece_clearance.cpp
+  src/violation_message.cpp
   src/predicates.cpp
   src/motion.cpp
   src/timed_validator.cpp

@@ -16,7 +16,7 @@ namespace psoplan {
 
 // A spatial index of obstacles and of their long polygons' edges, for validate_path: with it, a
 // segment is tested only against what lies near it, with the same verdict, clearance and
-// violation as the test against every obstacle (path_validator.cpp says why). Made from the
+// violation as the test against every obstacle (polyline_judge.cpp says why). Made from the
 // obstacles as written (not the C-space), once per obstacle list: a World keeps one
 // (judge_index_of, world_index.h). The obstacles must outlive it unchanged.
 class JudgeIndex {
