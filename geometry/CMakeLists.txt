@@ -22,7 +22,8 @@ add_library(psoplan_geometry
   src/contact_times.cpp
   src/departures.cpp
   src/world.cpp
-  src/separation.cpp)
+  src/separation.cpp
+  src/trapped_start.cpp)
 target_include_directories(psoplan_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE src)
 target_link_libraries(psoplan_geometry PRIVATE CGAL::CGAL)
 # the internal headers, for the libraries built on this one (privately) and the tests

@@ -208,6 +208,71 @@ TEST_CASE("no plan because a mover comes to rest on the goal: the reason names i
   REQUIRE_THAT(plan_with("sipp", beside, {{0, 0}, {10, 0}}).reason, !Catch::Contains("the goal:"));
 }
 
+// Every sampled point within v t of the start is closer than r to the mover at t (the exact
+// reference judge, one point at a time): a check of the proof's claim beside it.
+bool samples_all_covered(const World& w, Point start, double t) {
+  const double rho = w.options().robot_speed * t;
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j) {
+      const Point q{start.x + rho * i / 20, start.y + rho * j / 20};
+      if (distance(q, start) > rho) continue;
+      const TimedPoint at{q.x, q.y, t};
+      if (!test::first_contact(w.moving_obstacles()[0], w.robot_radius(), at, at)) return false;
+    }
+  return true;
+}
+
+TEST_CASE("no plan because a mover overruns the start before the robot can get away: proven, exact at the edge") {
+  const Query q{{0, 0}, {10, 0}};
+  // a circle (R = 1) that reaches the start at t = 0.5; by then the robot (r = 0.5, v = 1) is
+  // within 0.5 of it, all of that closer than R + r = 1.5 to the circle's centre
+  const World onto = moving_world({}, {mover(circle_obstacle(3, 0, 1), {{0, 0, 0}, {0.5, -3, 0}}, "ram")}, 0.5, 1);
+  // a 10 x 10 box sliding over the start by t = 1: the start 5 deep inside it
+  const World box =
+      moving_world({}, {mover(square_obstacle(1, -5, 11, 5), {{0, 0, 0}, {1, -6, 0}}, "wall")}, 0.5, 1);
+  for (const World* w : {&onto, &box})
+    for (const char* planner : {"sipp", "pso"}) {
+      const Solution s = plan_with(planner, *w, q);
+      INFO(planner << ": " << s.reason);
+      REQUIRE(s.status == SolveStatus::no_path);
+      REQUIRE_THAT(s.reason, Catch::Contains("comes closer than the robot radius to every point the robot can reach"));
+    }
+  REQUIRE(samples_all_covered(onto, q.start, 0.5));
+  REQUIRE(samples_all_covered(box, q.start, 1));
+  // the circle stopping at exactly 1 from the start: running straight away, the robot is at
+  // exactly R + r from its centre at t = 0.5 (touching is valid): no proof, and a plan exists
+  const World edge = moving_world({}, {mover(circle_obstacle(3, 0, 1), {{0, 0, 0}, {0.5, -2, 0}}, "ram")}, 0.5, 1);
+  REQUIRE_FALSE(samples_all_covered(edge, q.start, 0.5));
+  const Solution e = plan_with("pso", edge, {{0, 0}, {-10, 0}});
+  INFO(e.reason);
+  REQUIRE(e.status != SolveStatus::no_path);
+  // arriving a while later, the robot is gone: no proof either
+  const World late = moving_world({}, {mover(circle_obstacle(3, 0, 1), {{0, 0, 0}, {3, -3, 0}}, "ram")}, 0.5, 1);
+  REQUIRE(plan_with("sipp", late, q).status != SolveStatus::no_path);
+}
+
+TEST_CASE("the static lower bound is below every valid plan: with the K-gon C-space the straight line's") {
+  // the K-gon's shortest path round the box is longer than the true disk's: it bounds no plan
+  // judged on the true disk (an earlier version reported it)
+  std::vector<MovingObstacle> far{mover(circle_obstacle(50, 50, 1), {{0, 0, 0}, {1, 1, 0}}, "far")};
+  WorldOptions o;
+  o.robot_radius = 0.5;
+  o.robot_speed = 2;
+  const World disk({square_obstacle(4, -1, 6, 1)}, o, {}, "test", far);
+  o.cspace = CSpaceModel::kgon;
+  o.disk_sides = 8;
+  const World kgon({square_obstacle(4, -1, 6, 1)}, o, {}, "test", far);
+  const Query q{{0, 0}, {10, 0}};
+  const Solution d = plan_with("sipp", disk, q), k = plan_with("sipp", kgon, q);
+  REQUIRE(d.ok());
+  REQUIRE(k.ok());
+  REQUIRE(*d.static_lower_bound > 5.0);  // the proven optimum round the box, over v = 2
+  REQUIRE(*d.static_lower_bound <= *d.arrival_time);
+  REQUIRE(*k.static_lower_bound <= *d.static_lower_bound);
+  REQUIRE(*k.static_lower_bound <= 5.0);  // the straight line's 10, over v = 2, rounded down
+  REQUIRE(*k.static_lower_bound > 5.0 * (1 - 1e-12));
+}
+
 TEST_CASE("sipp plans random moving circles among static boxes, every plan exactly valid") {
   Random rnd(7);
   for (int scene = 0; scene < 12; ++scene) {

@@ -1,6 +1,7 @@
 #include "psoplan/planner/solve.h"
 
 #include "psoplan/geometry/separation.h"
+#include "psoplan/geometry/trapped_start.h"
 #include "rational.h"
 
 #include <chrono>
@@ -113,6 +114,23 @@ std::string goal_taken(const World& world, Point goal) {
   return "";
 }
 
+// Among moving obstacles: no_path when a mover, at one of its key times t, comes closer than r to
+// every point the robot can reach from the start by t, the goal not among them (exact:
+// trapped_start.h); else not_found as it was.
+Solution prove_start_overrun(const World& world, const Query& query, Solution s) {
+  for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i) {
+    const std::optional<double> t = start_overrun(world.moving_obstacles()[i], world.robot_radius(),
+                                                  world.options().robot_speed, query.start, query.goal);
+    if (!t) continue;
+    s.status = SolveStatus::no_path;
+    s.reason = "no plan exists: at t = " + shortest_text(*t) + " " + world.describe_moving(i) +
+               " comes closer than the robot radius to every point the robot can reach from the start by then "
+               "(at top speed), and the goal is farther";
+    return s;
+  }
+  return s;
+}
+
 // Among moving obstacles: no_path when a mover comes to rest closer than r to the goal (so covers
 // it for good) no later than the robot could first get there (the straight line at top speed),
 // exactly; else not_found as it was.
@@ -130,7 +148,7 @@ Solution prove_goal_taken(const World& world, const Query& query, Solution s) {
                "(the straight line at top speed)";
     return s;
   }
-  return s;
+  return prove_start_overrun(world, query, std::move(s));
 }
 
 // A planner that ended without a path: no_path when the static free space separates start and
@@ -164,6 +182,19 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
 // marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits).
 // The straight line's length rounded down (distance is within an ulp): no path is shorter.
 double straight_line_below(Point a, Point b) { return distance(a, b) * (1 - 0x1p-50); }
+
+// A polyline's length rounded down: each of its n pieces' lengths is within an ulp, and their
+// sum within n ulps of the sum of those (a relative bound: every term is >= 0).
+double polyline_length_below(const std::vector<Point>& path) {
+  const double pieces = path.size() > 1 ? double(path.size() - 1) : 0;
+  return path_length(path) * (1 - (2 * pieces + 2) * 0x1p-52);
+}
+
+// length / speed rounded down (the quotient is rounded to nearest, within half an ulp).
+double time_below(double length, double speed) {
+  const double t = length / speed;
+  return t > 0 ? std::nextafter(t, 0.0) : t;
+}
 
 // A route not proven the shortest bounds the optimum from above only: its bounds' lower end is
 // then the straight line's length (rounded down), which no path beats.
@@ -236,11 +267,13 @@ void plan_and_judge_timed(const World& world, const Query& query, const Planner&
 // optimum is proven; else (a passage exactly 2r wide may be near, which the static search can go
 // round, or the search found no route, which is not a proof) the straight line's, rounded down.
 // None when the time limit struck first.
-std::optional<double> static_lower_bound(const PlanResult& best, const Query& query, double speed) {
-  if (best.status == PlanStatus::ok && !best.optimum_unproven)
-    return (best.route_length ? best.route_length->lower : path_length(best.path)) / speed;
+std::optional<double> static_lower_bound(const PlanResult& best, const Query& query, double speed, bool kgon) {
   if (best.status == PlanStatus::timeout) return std::nullopt;
-  return straight_line_below(query.start, query.goal) / speed;
+  double length = straight_line_below(query.start, query.goal);
+  // (the K-gon's optimum is no bound: its C-space is larger than the true disk's)
+  if (best.status == PlanStatus::ok && !best.optimum_unproven && !kgon)
+    length = best.route_length ? best.route_length->lower : polyline_length_below(best.path);
+  return time_below(length, speed);
 }
 
 // On a world with moving obstacles: a planner that takes them plans a timed path, judged by the
@@ -268,7 +301,8 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     const double upper = best.route_length ? best.route_length->upper : path_length(best.path);
     if (!best.optimum_unproven) problem.static_time_upper = upper / problem.robot_speed;
   }
-  s.static_lower_bound = static_lower_bound(best, query, problem.robot_speed);
+  s.static_lower_bound =
+      static_lower_bound(best, query, problem.robot_speed, world.cspace_options().cspace == CSpaceModel::kgon);
   try {  // a number the timed code cannot take (finite_guard.h: never expected) is a bug, not a signal
     plan_and_judge_timed(world, query, planner, problem, s);
   } catch (const std::domain_error& e) {
