@@ -305,7 +305,7 @@ bool sampled_valid(const World& w, const TimedPath& path, double dt) {
 // The straight path at top speed from start to goal.
 TimedPath straight_at_top_speed(const Scene& sc) {
   const Query& q = sc.query;
-  return {{q.start.x, q.start.y, 0}, {q.goal.x, q.goal.y, distance(q.start, q.goal) / sc.world->options().robot_speed}};
+  return {{q.start.x, q.start.y, 0}, {q.goal.x, q.goal.y, distance(q.start, q.goal) / *sc.world->options().robot_speed}};
 }
 
 // The grazing cases and the fast crosser.

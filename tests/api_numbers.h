@@ -51,6 +51,9 @@ inline std::string show(double v) {
   return o.str();
 }
 
+// "none" for a value not given.
+inline std::string show(const std::optional<double>& v) { return v ? show(*v) : "none"; }
+
 // The World's options from the feed; `expect_ok` says whether they are all in range.
 inline WorldOptions world_options(NumberFeed& f, bool& expect_ok) {
   WorldOptions o;
@@ -62,9 +65,10 @@ inline WorldOptions world_options(NumberFeed& f, bool& expect_ok) {
     expect_ok = expect_ok && fine(b.xmin) && fine(b.ymin) && fine(b.xmax) && fine(b.ymax) && b.xmin < b.xmax &&
                 b.ymin < b.ymax;
   }
-  if (f.flag()) {  // a speed: 0 is "not given", else it must lie in [1e-100, 1e150] (motion.h)
-    o.robot_speed = f.next();
-    expect_ok = expect_ok && (o.robot_speed == 0 || (o.robot_speed >= 1e-100 && o.robot_speed <= 1e150));
+  if (f.flag()) {  // a speed given (0 too) must lie in [1e-100, 1e150] (motion.h)
+    const double v = f.next();
+    o.robot_speed = v;
+    expect_ok = expect_ok && v >= 1e-100 && v <= 1e150;
   }
   return o;
 }

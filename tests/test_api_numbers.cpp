@@ -140,6 +140,26 @@ TEST_CASE("a robot speed outside [1e-100, 1e150] is refused by World, naming the
   REQUIRE(speed_fault(1).empty());
 }
 
+// 0.4: robot_speed is optional. Unset is "no speed"; an explicit 0 is a speed out of range (in
+// 0.3 it meant "none"), on a static world as on a moving one.
+TEST_CASE("WorldOptions::robot_speed: unset is no speed, an explicit 0 is refused", "[world][input][timed]") {
+  REQUIRE_FALSE(WorldOptions().robot_speed);
+  REQUIRE_FALSE(unit_square_world().options().robot_speed);
+  const std::string zero =
+      "robot speed must be a finite number in [1e-100, 1e150], not 0 (see docs/formats.md, Speeds and times)";
+  WorldOptions o;
+  o.robot_radius = 0.2;
+  o.robot_speed = 0;
+  REQUIRE_THROWS_WITH(World({make_polygon({{1, 1}, {2, 1}, {2, 2}, {1, 2}})}, o), zero);
+  REQUIRE_THROWS_WITH(moving_world_at(0), zero);
+  REQUIRE_THROWS_WITH(moving_world_at(-0.0), "robot speed must be a finite number in [1e-100, 1e150], not -0 "
+                                             "(see docs/formats.md, Speeds and times)");
+  o.robot_speed.reset();
+  REQUIRE_FALSE(World({}, o).options().robot_speed);
+  o.robot_speed = 2;
+  REQUIRE(World({}, o).options().robot_speed == 2);  // a static world may give one (validate judges it)
+}
+
 TEST_CASE("at the slowest speed every planned time is one validate accepts", "[solve][validate][timed]") {
   // 1e60 at 1e-100 takes 1e160 s: beyond the old limit of 1e150, within kMaxTime = 1e300
   const World world = moving_world_at(kMinSpeed);

@@ -70,7 +70,7 @@ TEST_CASE("A scenario's obstacles with a motion become the world's moving obstac
 TEST_CASE("robot_speed comes from the scenario or the overrides, and a static scenario may give one", "[motion_io]") {
   REQUIRE(parse_problem("scene.json", scenario(kSquare, R"("robot_speed": 2.5,)")).world.options().robot_speed == 2.5);
   REQUIRE_FALSE(parse_problem("scene.json", scenario(kSquare, R"("robot_speed": 2.5,)")).world.has_motion());
-  REQUIRE(parse_problem("scene.json", scenario(kSquare, "")).world.options().robot_speed == 0);
+  REQUIRE_FALSE(parse_problem("scene.json", scenario(kSquare, "")).world.options().robot_speed);
   LoadOptions faster;
   faster.overrides.robot_speed = 4;
   REQUIRE(parse_problem("scene.json", scenario(kMover), faster).world.options().robot_speed == 4);

@@ -186,7 +186,7 @@ bool wait_needed(const World& w, const Query& q, const TimedPath& path, std::siz
   for (std::size_t j = k + 2; j < path.size(); ++j) {
     TimedPoint next = path[j];
     next.t = out.back().t + (path[j].t - path[j - 1].t);
-    while (!within_speed(out.back(), next, w.options().robot_speed)) next.t = std::nextafter(next.t, 1e300);
+    while (!within_speed(out.back(), next, *w.options().robot_speed)) next.t = std::nextafter(next.t, 1e300);
     out.push_back(next);
   }
   return !validate(w, q, out).valid || arrival_time(out) > arrival_time(path);

@@ -138,6 +138,25 @@ TEST_CASE("A queries CSV's map may be a moving scenario and --movers joins every
   }
 }
 
+// 0.4: WorldOptions::robot_speed is optional; 0.3 read a 0 in the options as "none" and took the
+// map's speed, where 0 is now a speed out of range like -1.
+TEST_CASE("A WorldCache takes the map's speed when the options give none, and refuses a speed of 0", "[moving_maps]") {
+  const std::string dir = fresh_dir("moving_maps_speed");
+  write(dir + "/walls.wkt", kWalls);
+  write(dir + "/scene.json", std::string(R"({"robot_speed": 1.5, "obstacles": ["walls.wkt", )") + kCart + "]}");
+  WorldCache cache(4, "--speed");
+  WorldOptions o;
+  o.robot_radius = 0.25;
+  REQUIRE(cache.get(dir + "/scene.json", o)->options().robot_speed == 1.5);
+  REQUIRE_FALSE(cache.get(dir + "/walls.wkt", o)->options().robot_speed);  // a static map: none
+  o.robot_speed = 2;
+  REQUIRE(cache.get(dir + "/scene.json", o)->options().robot_speed == 2);  // the options' in place of the map's
+  o.robot_speed = 0;
+  REQUIRE_THROWS_WITH(cache.get(dir + "/scene.json", o), "--speed 0: must be a finite number > 0 (at most 1e150)");
+  o.robot_speed = -1;
+  REQUIRE_THROWS_WITH(cache.get(dir + "/scene.json", o), "--speed -1: must be a finite number > 0 (at most 1e150)");
+}
+
 TEST_CASE("A movers file holds moving obstacles only, and needs CSV rows to join", "[moving_maps]") {
   const std::string dir = fresh_dir("moving_maps_movers_bad");
   auto fault = [&](const std::string& text) {

@@ -22,7 +22,7 @@ MovingObstacle mover(Obstacle shape, Motion motion, std::string name = "") {
 // The independent judge of tests/timed_reference_judge.h agrees that a planned path is valid.
 void require_reference_valid(const World& w, const Solution& s) {
   const test::TimedReferenceVerdict v = test::timed_reference_check(w.obstacles(), w.moving_obstacles(),
-                                                                   w.robot_radius(), w.options().robot_speed,
+                                                                   w.robot_radius(), *w.options().robot_speed,
                                                                    s.timed_path);
   REQUIRE(v.kind == test::TimedReferenceVerdict::Kind::valid);
 }
@@ -54,7 +54,7 @@ Solution sipp_plan(const World& w, const Query& q) {
 // The earliest arrival of "wait at the start until tau, then straight at top speed", over tau on
 // a grid of `step`, judged exactly: an upper bound on the earliest arrival (up to the step).
 std::optional<double> wait_then_go(const World& w, Query q, double step, double horizon) {
-  const double T = distance(q.start, q.goal) / w.options().robot_speed;
+  const double T = distance(q.start, q.goal) / *w.options().robot_speed;
   for (double tau = 0; tau <= horizon; tau += step) {
     TimedPath p{{q.start.x, q.start.y, 0}};
     if (tau > 0) p.push_back({q.start.x, q.start.y, tau});

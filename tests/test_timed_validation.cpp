@@ -342,8 +342,11 @@ TEST_CASE("a World refuses a bad motion naming the moving obstacle, and movers n
     REQUIRE(std::string(e.what()) ==
             "moving obstacle 1 (door): motion[1]: time 1 is not after 1 (times must increase strictly)");
   }
-  o.robot_speed = 0;
-  REQUIRE_THROWS_AS(World({}, o, {}, "", {decoy()}), std::invalid_argument);
+  o.robot_speed.reset();
+  REQUIRE_THROWS_WITH(World({}, o, {}, "", {decoy()}),
+                      "a world with moving obstacles needs the robot's speed (robot_speed > 0)");
+  o.robot_speed = 0;  // a speed out of range, not "none"
+  REQUIRE_THROWS_WITH(World({}, o, {}, "", {decoy()}), Catch::StartsWith("robot speed must be a finite number in "));
   o.robot_speed = 1, o.robot_radius = 0;
   REQUIRE_THROWS_AS(World({}, o, {}, "", {decoy()}), std::invalid_argument);
   o.robot_radius = 1, o.robot_speed = std::nan("");

@@ -173,7 +173,7 @@ class BatchRunner {
     options.bounds = bounds;
     options.disk_sides = o_.disk_sides;
     options.cspace = o_.cspace;
-    options.robot_speed = o_.overrides.robot_speed.value_or(0);
+    options.robot_speed = o_.overrides.robot_speed;
     std::vector<std::string> warnings;
     try {
       std::shared_ptr<const World> world = worlds_.get(file, options, &warnings);

@@ -278,7 +278,7 @@ void require_finite_path(const TimedPath& path) {
 // stop.
 ValidationResult judge_timed_path(const TimedValidationProblem& problem, const TimedPath& path, StopPoll* poll) {
   require_finite_path(path);
-  require_finite(problem.robot_speed, "robot speed");
+  if (problem.robot_speed) require_finite(*problem.robot_speed, "robot speed");
   ValidationResult result = validate_path(problem.statics, timed_points(path));
   result.timed = true;
   result.arrival_time = arrival_time(path);
@@ -299,7 +299,7 @@ ValidationResult judge_timed_path(const TimedValidationProblem& problem, const T
   for (std::size_t s = 0; s < segments; ++s) {
     const TimedPoint a = path[s], b = path.size() < 2 ? path[s] : path[s + 1];
     std::optional<Violation> fast;
-    if (problem.robot_speed > 0) fast = speed_violation(s, a, b, problem.robot_speed);
+    if (problem.robot_speed) fast = speed_violation(s, a, b, *problem.robot_speed);
     if (!fast && statics && statics->segment == s) {
       result.violation = statics;
       return result;

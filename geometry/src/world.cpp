@@ -94,13 +94,13 @@ World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::
   }
   if (!names.empty() && names.size() != obstacles.size())
     throw std::invalid_argument("one obstacle name per obstacle, or none");
-  // 0: not given (a static world); any other speed must be one the timed code can compute with
-  if (options.robot_speed != 0)
-    if (std::string f = speed_fault(options.robot_speed); !f.empty()) throw std::invalid_argument("robot speed " + f);
+  // a speed given (also 0) must be one the timed code can compute with
+  if (options.robot_speed)
+    if (std::string f = speed_fault(*options.robot_speed); !f.empty()) throw std::invalid_argument("robot speed " + f);
   for (std::size_t i = 0; i < moving.size(); ++i)
     if (std::string f = motion_fault(moving[i].motion); !f.empty())
       throw std::invalid_argument(psoplan::describe_moving(i, moving[i].name) + ": " + f);
-  if (!moving.empty() && !(options.robot_speed > 0))
+  if (!moving.empty() && !options.robot_speed)
     throw std::invalid_argument("a world with moving obstacles needs the robot's speed (robot_speed > 0)");
   // touching at distance 0 is not decided along a moving obstacle (as along arcs)
   if (!moving.empty() && !(options.robot_radius > 0))

@@ -145,7 +145,7 @@ json plan_report_object(const PlanReport& r) {
     j["waypoints"] = has_path ? timed_points_json(sol.timed_path) : json::array();
     j["arrival_time"] = has_path ? optional_number(sol.arrival_time) : json(nullptr);
     j["static_lower_bound"] = optional_number(sol.static_lower_bound);
-    j["robot_speed"] = r.world->options().robot_speed;
+    j["robot_speed"] = *r.world->options().robot_speed;  // (a world with motion has one)
   }
   if (!sol.ok()) j["reason"] = sol.reason;
   if (sol.no_path_proof) {

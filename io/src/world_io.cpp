@@ -70,7 +70,7 @@ Problem parse_problem(const std::string& path, const std::string& text, const Lo
   check_values(s, o);
   WorldOptions w;
   w.robot_radius = s.robot_radius.value_or(0);
-  w.robot_speed = s.robot_speed.value_or(0);
+  w.robot_speed = s.robot_speed;
   w.bounds = s.bounds;
   w.disk_sides = o.disk_sides;
   w.cspace = o.cspace;
@@ -166,29 +166,30 @@ std::string world_key(const std::string& file, const WorldOptions& o) {
   std::ostringstream text;
   text.precision(17);
   text << std::filesystem::absolute(file).lexically_normal().string() << '|' << o.robot_radius << '|'
-       << o.disk_sides << '|' << to_string(o.cspace) << '|' << o.robot_speed;
+       << o.disk_sides << '|' << to_string(o.cspace) << '|';
+  if (o.robot_speed) text << *o.robot_speed;
   if (o.bounds) text << '|' << o.bounds->xmin << ',' << o.bounds->ymin << ',' << o.bounds->xmax << ',' << o.bounds->ymax;
   return text.str();
 }
 
 // The speed of a moving world: the options' (the caller's), else the one its map or movers
-// file gives (two that differ are an error); 0 when none does.
-double speed_of(const WorldOptions& o, const ScenarioFile& map, const std::optional<MoversFile>& movers) {
-  if (o.robot_speed > 0) return o.robot_speed;
+// file gives (two that differ are an error); nullopt when none does.
+std::optional<double> speed_of(const WorldOptions& o, const ScenarioFile& map, const std::optional<MoversFile>& movers) {
+  if (o.robot_speed) return o.robot_speed;
   if (map.robot_speed && (!(*map.robot_speed > 0) || !acceptable_magnitude(*map.robot_speed)))
     bad(map.source, "robot_speed", "must be a finite number > 0 (at most 1e150)");
   const std::optional<double> own = map.robot_speed, theirs = movers ? movers->robot_speed : std::nullopt;
   if (own && theirs && *own != *theirs)
     bad(movers->file, "robot_speed", "differs from the map " + map.source + "'s robot_speed (give one, or the speed for all)");
-  return own ? *own : theirs.value_or(0);
+  return own ? own : theirs;
 }
 
 // The world of a map file (see WorldCache): its obstacles and the movers.
 World map_world(const std::string& file, WorldOptions options, const std::optional<MoversFile>& movers,
                 const std::string& speed_option, std::vector<std::string>* warnings) {
-  if (options.robot_speed != 0 && !(options.robot_speed > 0 && acceptable_magnitude(options.robot_speed))) {
+  if (options.robot_speed && !(*options.robot_speed > 0 && acceptable_magnitude(*options.robot_speed))) {
     std::ostringstream speed;
-    speed << options.robot_speed;
+    speed << *options.robot_speed;
     throw InputError(speed_option + " " + speed.str() + ": must be a finite number > 0 (at most 1e150)");
   }
   if (kind_from_extension(file) == FileKind::csv)
@@ -200,7 +201,7 @@ World map_world(const std::string& file, WorldOptions options, const std::option
   if (!map.moving.empty()) {
     const std::string moves = map.moving.front().name + " moves";
     options.robot_speed = speed_of(options, map, movers);
-    if (!(options.robot_speed > 0))
+    if (!options.robot_speed)
       bad(file, "robot_speed", "missing (" + moves + ": give the robot's top speed in the map" +
                                    (movers ? " or in " + movers->file : std::string()) + ", or with " + speed_option + ")");
     if (!(options.robot_radius > 0))

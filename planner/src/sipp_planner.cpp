@@ -63,7 +63,7 @@ class SafeIntervalSearch {
  public:
   explicit SafeIntervalSearch(const PlanProblem& p)
       : p_(p), cs_(*p.cspace), graph_(corner_graph_of(cs_)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
-        r_(cs_.options().robot_radius), v_(p.robot_speed), stop_(p.stop_rule()), poll_(&stop_) {
+        r_(cs_.options().robot_radius), v_(*p.robot_speed), stop_(p.stop_rule()), poll_(&stop_) {
     graph_.tangent_towards(p.start, start_partners_);
     if (p.has_motion()) places_ = waiting_places(cs_);
     safe_.resize(n_ + 2 + places_.size());

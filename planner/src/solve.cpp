@@ -120,7 +120,7 @@ Solution prove_goal_taken(const World& world, const Query& query, Solution s) {
   if (!world.has_motion()) return s;
   using rational::Q;
   const Q dx = Q(query.goal.x) - Q(query.start.x), dy = Q(query.goal.y) - Q(query.start.y);
-  const Q v(world.options().robot_speed);
+  const Q v(*world.options().robot_speed);  // (a world with motion has one)
   for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i) {
     const double rest = motion_end(world.moving_obstacles()[i].motion);
     if (!covers(world, i, query.goal, rest) || dx * dx + dy * dy < v * v * Q(rest) * Q(rest)) continue;
@@ -250,6 +250,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     return refused(s, SolveStatus::bad_input, "start: at t = 0 closer than the robot radius to " + world.describe_moving(*i));
   problem.moving = &world.moving_obstacles();
   problem.robot_speed = world.options().robot_speed;
+  const double v = *problem.robot_speed;  // (a world with motion has one)
   // the static optimum, within the limit too (it stands for the lower bound: none when stopped)
   PlanProblem statics = problem;
   statics.moving = nullptr;
@@ -260,9 +261,9 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     // (when a passage exactly 2r wide may be near, the route is not proven the shortest: pso may
     // not take a guide that arrives by its time for optimal)
     const double upper = best.route_length ? best.route_length->upper : path_length(best.path);
-    if (!best.optimum_unproven) problem.static_time_upper = upper / problem.robot_speed;
+    if (!best.optimum_unproven) problem.static_time_upper = upper / v;
   }
-  s.static_lower_bound = static_lower_bound(best, query, problem.robot_speed);
+  s.static_lower_bound = static_lower_bound(best, query, v);
   try {  // a number the timed code cannot take (finite_guard.h: never expected) is a bug, not a signal
     plan_and_judge_timed(world, query, planner, problem, s);
   } catch (const std::domain_error& e) {

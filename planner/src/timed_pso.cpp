@@ -168,7 +168,7 @@ std::optional<Guide> timed_guide(const PlanProblem& problem, long long& tests, b
   PlanResult route = VisibilityPlanner().plan(statics);
   tests += route.evaluations;
   if (route.status != PlanStatus::ok) return timed_out = route.status == PlanStatus::timeout, std::nullopt;
-  return Guide{at_top_speed(route.coarse_path.empty() ? route.path : route.coarse_path, problem.robot_speed), false};
+  return Guide{at_top_speed(route.coarse_path.empty() ? route.path : route.coarse_path, *problem.robot_speed), false};
 }
 
 std::vector<Point> without_waits(const TimedPath& path) {
@@ -246,7 +246,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
     return guide_only(*guide, objective, tests);
   }
   // the waits reach the guide's arrival (sipp's), or twice the route's time (the static route)
-  const TimedGrid tg{grid_across(problem, without_waits(*guide), p.waypoints), problem.robot_speed,
+  const TimedGrid tg{grid_across(problem, without_waits(*guide), p.waypoints), *problem.robot_speed,
                      std::max(arrival_time(*guide) * (found->valid ? 1 : 2), 1e-9)};
   const TimedFeasibility feasible(problem);
   Random random(p.seed);
@@ -278,7 +278,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   }
   if (!swarm_found || (found->valid && objective.cost(*guide) <= objective.cost(best))) best = *guide;
   try {  // (at the limit: the plan as it is, exactly valid already)
-    if (!at_limit) best = drop_needless_waits(std::move(best), feasible, problem.robot_speed);
+    if (!at_limit) best = drop_needless_waits(std::move(best), feasible, *problem.robot_speed);
   } catch (const Stopped&) {
     at_limit = true;
   }

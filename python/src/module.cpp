@@ -111,9 +111,7 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
   }
   std::vector<MovingObstacle> moving = moving_obstacles(moving_items, warnings);
   WorldOptions o = options(r, bounds, sides, cspace);
-  // the library reads 0 as "no speed given"; given from Python, 0 is a speed out of range
-  if (robot_speed && *robot_speed == 0) throw InputError("World: robot speed " + speed_fault(0));
-  o.robot_speed = robot_speed.value_or(0);
+  o.robot_speed = robot_speed;  // None: not given (0 is a speed out of range, the World says)
   auto world = as_input_error("World", [&] {
     return std::make_shared<World>(std::move(obstacles), o, std::move(names), "python", std::move(moving));
   });
@@ -567,10 +565,7 @@ PYBIND11_MODULE(_psoplan, m) {
       .def_property_readonly("obstacle_count", [](const World& w) { return w.obstacles().size(); })
       .def_property_readonly("source", &World::source)
       .def_property_readonly("moving_count", [](const World& w) { return w.moving_obstacles().size(); })
-      .def_property_readonly("robot_speed", [](const World& w) -> std::optional<double> {
-        if (!(w.options().robot_speed > 0)) return std::nullopt;  // 0: not given
-        return w.options().robot_speed;
-      })
+      .def_property_readonly("robot_speed", [](const World& w) { return w.options().robot_speed; })
       // as `psoplan plan --cspace-wkt` / `--kgon-cspace-wkt` write them
       // (the text, and what was drawn otherwise than by the disk: Python warns with it)
       .def("cspace_wkt", [](const World& w) {

@@ -35,6 +35,16 @@ def test_a_moving_world_has_its_movers_and_speed():
     assert "moving" not in repr(static) and "robot_speed" not in repr(static)
 
 
+def test_a_speed_of_0_is_refused_not_taken_for_none():
+    # None is "no speed"; 0 is a speed out of range, on a static world as on a moving one
+    assert psoplan.World([BOX], robot_radius=0.5, robot_speed=None).robot_speed is None
+    assert psoplan.World([BOX], robot_radius=0.5, robot_speed=2).robot_speed == 2.0
+    for moving in ([], [CROSSING]):
+        with pytest.raises(psoplan.InputError, match=r"^World: robot speed must be a finite number in \[1e-100, 1e150\], "
+                                                     r"not 0 \(see docs/formats\.md, Speeds and times\)$"):
+            psoplan.World([BOX], robot_radius=0.5, moving=moving, robot_speed=0)
+
+
 def test_every_shape_form_moves():
     shapely = pytest.importorskip("shapely.geometry")
     motion = [[0, 0, 0], [12, 0, 12]]
@@ -457,11 +467,13 @@ def test_batch_takes_movers_for_every_csv_row(tmp_path):
     with pytest.raises(psoplan.InputError, match=r"^movers .*: adds moving obstacles to queries CSV rows"):
         psoplan.batch([str(tmp_path / "q.csv"), MOVING], str(tmp_path / "o2"), obstacles=str(tmp_path / "walls.wkt"),
                       movers=str(tmp_path / "movers.json"))
-    # a speed given for every row is checked there too (it would otherwise yield to the file's)
-    bad = psoplan.batch(str(tmp_path / "q.csv"), str(tmp_path / "o3"), planner="sipp", robot_speed=-1,
-                        obstacles=str(tmp_path / "walls.wkt"), movers=str(tmp_path / "movers.json"))
-    assert bad.bad_input == 1 and bad.results()[0]["message"].endswith(
-        "q.csv:1: robot_speed -1: must be a finite number > 0 (at most 1e150)")
+    # a speed given for every row is checked there too (it would otherwise yield to the file's);
+    # 0 as well (0.3 took it for "none" and used the movers file's speed)
+    for speed in (-1, 0):
+        bad = psoplan.batch(str(tmp_path / "q.csv"), str(tmp_path / f"o3_{speed}"), planner="sipp", robot_speed=speed,
+                            obstacles=str(tmp_path / "walls.wkt"), movers=str(tmp_path / "movers.json"))
+        assert bad.bad_input == 1 and bad.results()[0]["message"].endswith(
+            f"q.csv:1: robot_speed {speed}: must be a finite number > 0 (at most 1e150)")
 
 
 def test_a_scenarios_figures_carry_its_name_not_its_file_name(tmp_path):

@@ -26,9 +26,9 @@ struct WorldOptions {
   // cells decide alone (see configuration_space.h)
   CSpaceModel cspace = CSpaceModel::disk;
   // The robot's top speed v, in [kMinSpeed, kMaxSpeed] = [1e-100, 1e150] (motion.h: why): needed
-  // when the world has moving obstacles, where
-  // paths are timed; 0 when not given.
-  double robot_speed = 0;
+  // when the world has moving obstacles, where paths are timed; nullopt when not given (an
+  // explicit 0 does not mean "none": it is a speed out of range, refused).
+  std::optional<double> robot_speed = std::nullopt;
 };
 
 class World {
@@ -37,7 +37,7 @@ class World {
   // them with psoplan/io. `names` (optional, one per obstacle) name them in messages, e.g.
   // "obs.wkt:4"; `source` names where the world came from (a file). `moving` are the
   // obstacles on known courses (motion.h): they are not in the C-space, which holds the static
-  // ones; a world with any needs options.robot_speed > 0. Throws std::invalid_argument for
+  // ones; a world with any needs options.robot_speed given. Throws std::invalid_argument for
   // options out of range, a name list of the wrong length or a bad motion (naming the obstacle).
   World(std::vector<Obstacle> obstacles, const WorldOptions& options,
         std::vector<std::string> names = {}, std::string source = "",

@@ -19,7 +19,7 @@ namespace psoplan {
 struct TimedValidationProblem {
   ValidationProblem statics;  // the static obstacles, r (> 0), the bounds, start and goal
   const std::vector<MovingObstacle>* moving = nullptr;
-  double robot_speed = 0;  // v > 0; 0 on a static world without a speed: no speed test
+  std::optional<double> robot_speed = std::nullopt;  // v > 0; nullopt on a static world without a speed: no speed test
 };
 
 // The first violation in segment order (within a segment: timing, speed, the static obstacles

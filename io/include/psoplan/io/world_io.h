@@ -118,7 +118,7 @@ World world_from_wkt(const std::vector<std::string>& polygons, const std::vector
 // Worlds of map files shared by the queries that name the same (file, radius, bounds, disk
 // sides, speed): each read and built once, by the first query that needs it, while others wait.
 // A map file is a polygon or GeoJSON file, or a scenario JSON: its obstacles, static and
-// moving, its "robot_speed" where the options give none (0) and its "bounds" where they give
+// moving, its "robot_speed" where the options give none and its "bounds" where they give
 // none; its start, goal and robot_radius are the query's business and not read. The movers
 // (use_movers) join every world.
 // Only the `capacity` most recently used are kept; one needed again later is rebuilt, with the

@@ -43,9 +43,10 @@ struct PlanProblem {
   // deadline or this, visibility makes only the fine one.
   bool wants_coarse_path = false;
   // A world with moving obstacles (only for planners that take them): the obstacles, the robot's
-  // top speed, and the static lower bound's length (the visibility optimum) when known.
+  // top speed (given whenever `moving` is: the World requires it), and the static lower bound's
+  // length (the visibility optimum) when known.
   const std::vector<MovingObstacle>* moving = nullptr;
-  double robot_speed = 0;
+  std::optional<double> robot_speed = std::nullopt;
   // The static shortest path's time at top speed, its certified upper bound (solve: the proven
   // visibility optimum's upper length bound over v; no plan arrives before the lower one,
   // Solution::static_lower_bound): a plan that arrives by then is the earliest within the

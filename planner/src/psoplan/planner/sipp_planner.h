@@ -30,6 +30,7 @@ class SippPlanner : public Planner {
 
 // The search alone, for other planners (pso seeds a particle with it): the timed path, or
 // nullopt (then `timed_out` says whether the deadline ended it). `tests` counts exact segment tests.
+// `problem` must give the robot speed.
 std::optional<TimedPath> earliest_arrival(const PlanProblem& problem, long long& tests, bool& timed_out);
 
 }  // namespace psoplan
