@@ -135,6 +135,8 @@ std::string file_stem(const std::string& path) {
   return path.substr(start, dot == std::string::npos || dot < start ? std::string::npos : dot - start);
 }
 
+bool wants_swarm_figure(const PlanOptions& o) { return !o.swarm_svg.empty() || !o.swarm_strip.empty(); }
+
 // The planner's capabilities, once the figures asked of it are ones it can draw: a swarm
 // figure needs a planner that runs a swarm, a convergence plot one with a series. (An unknown
 // planner passes: solve says it is unknown.)
@@ -142,7 +144,7 @@ PlannerCapabilities capabilities_for_figures(const PlanOptions& o) {
   const PlannerInfo* planner = find_planner_info(o.solve.planner);
   if (!planner) return {};
   const PlannerCapabilities& can = planner->capabilities;
-  if ((!o.swarm_svg.empty() || !o.swarm_strip.empty()) && !can.runs_swarm)
+  if (wants_swarm_figure(o) && !can.runs_swarm)
     throw InputError(std::string(o.swarm_svg.empty() ? "--swarm-strip" : "--swarm-svg") + ": the " + planner->name +
                      " planner runs no swarm to draw (use --planner " + planners_that(&PlannerCapabilities::runs_swarm) + ")");
   if (!o.convergence_svg.empty() && !can.has_convergence)
@@ -225,10 +227,16 @@ struct PlanRun {
   FigureStyle style;
   std::vector<std::uint64_t> seeds;
   SolveOptions solve_options;  // the first seed's (and what the other seeds' runs repeat)
-  SwarmTrace trace;
+  PlanTrace trace;             // the first seed's, when an output asked for it (plan_wants_trace)
   Solution sol;
   bool valid = false;  // a path runs from start to goal and is exactly valid (ok, or a timeout's)
 };
+
+// The outputs made from the plan's trace: the report (its "convergence"), the convergence plot,
+// the swarm figures, and the grid lines drawn in the path figure.
+bool plan_wants_trace(const PlanOptions& o) {
+  return !o.json.empty() || !o.convergence_svg.empty() || wants_swarm_figure(o) || (o.show_grid && !o.svg.empty());
+}
 
 void solve_first(PlanRun& r) {
   const PlanOptions& o = r.o;
@@ -237,10 +245,11 @@ void solve_first(PlanRun& r) {
   // the optimum line of a pso convergence plot: the visibility optimum, which --compare-optimal computes
   if (!o.convergence_svg.empty() && o.convergence_optimum == "auto" && r.can.convergence_is_path_cost)
     r.solve_options.compare_optimal = true;
-  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) r.solve_options.swarm_trace = &r.trace;
+  r.trace.record_swarm = wants_swarm_figure(o);
+  if (plan_wants_trace(o)) r.solve_options.trace = &r.trace;
   if (!o.world_file.empty()) load_prepared_world(r.problem.world, o.world_file, "--cspace");
   r.sol = solve(r.problem.world, r.problem.query(), r.solve_options);
-  r.solve_options.swarm_trace = nullptr;  // (the other seeds' runs record nothing)
+  r.solve_options.trace = nullptr;  // (the other seeds' runs trace into their own)
   if (r.sol.status == SolveStatus::bad_input) throw InputError(r.problem.world.source() + ": " + r.sol.reason);
   r.valid = r.sol.validation && r.sol.validation->valid;
 }
@@ -249,11 +258,14 @@ void add_convergence(const PlanRun& r, Outputs& out) {
   const PlanOptions& o = r.o;
   const Solution& sol = r.sol;
   ConvergenceFigure cf;
-  cf.runs.push_back(sol.convergence);
-  for (std::size_t i = 1; i < r.seeds.size(); ++i) {  // the other seeds' runs
+  cf.runs.push_back(r.trace.convergence);
+  PlanTrace series;  // the other seeds' runs: their series alone (the swarm figures are the first seed's)
+  for (std::size_t i = 1; i < r.seeds.size(); ++i) {
     SolveOptions again = r.solve_options;
     again.seed = r.seeds[i];
-    cf.runs.push_back(solve(r.problem.world, r.problem.query(), again).convergence);
+    again.trace = &series;
+    solve(r.problem.world, r.problem.query(), again);
+    cf.runs.push_back(series.convergence);
   }
   cf.optimum = convergence_optimum(o, r.can, sol);
   cf.log_scale = o.convergence_log;
@@ -270,10 +282,11 @@ void add_convergence(const PlanRun& r, Outputs& out) {
 void add_swarm(const PlanRun& r, Outputs& out) {
   const PlanOptions& o = r.o;
   const Problem& p = r.problem;
-  SwarmFigure sf{&p.world, p.start, p.goal, &p.world.cspace(), &r.trace, o.show_grid ? &r.sol.grid_lines : nullptr,
+  SwarmFigure sf{&p.world, p.start, p.goal, &p.world.cspace(), &r.trace.swarm,
+                 o.show_grid ? &r.trace.grid_lines : nullptr,
                  o.figure.title ? *o.figure.title : p.name + " \xE2\x80\x94 the " + r.sol.planner + " swarm at work", r.style};
   // a straight guide: only a cost besides length gives the swarm something to search
-  const std::string hint = r.trace.skipped == SwarmSkip::straight_guide
+  const std::string hint = r.trace.swarm.skipped == SwarmSkip::straight_guide
                                ? " (--clearance-weight or --smoothness-weight gives the swarm a cost to trade against length)"
                                : "";
   std::vector<std::string> animation_warnings, strip_warnings;
@@ -287,7 +300,7 @@ void add_path_figure(const PlanRun& r, Outputs& out) {
   const PlanOptions& o = r.o;
   const Problem& p = r.problem;
   Figure f = plan_figure(p.world, p.query(), p.name, r.sol, r.style);  // batch --svg draws the same
-  if (o.show_grid) f.grid = &r.sol.grid_lines;
+  if (o.show_grid) f.grid = &r.trace.grid_lines;
   if (o.figure.title) f.title = *o.figure.title;
   for (FigurePath& path : f.paths) path.mark_vertices = o.show_grid;
   std::vector<std::string> warnings;
@@ -329,7 +342,7 @@ Outputs plan_outputs(const PlanRun& r) {
   warn_no_curve(r);
   if (r.valid) out.add(o.wkt, solution_path_wkt(sol, r.problem.world));
   if (!o.convergence_svg.empty()) add_convergence(r, out);
-  if (!o.swarm_svg.empty() || !o.swarm_strip.empty()) add_swarm(r, out);
+  if (wants_swarm_figure(o)) add_swarm(r, out);
   // the C-space the world's model decides with: the true disk's curves, or the k-gon's polygons
   if (!o.cspace_wkt.empty()) {
     out.add(o.cspace_wkt, cs.options().cspace == CSpaceModel::disk ? format_curve_polygons(cs.disk_union())
@@ -340,6 +353,7 @@ Outputs plan_outputs(const PlanRun& r) {
   if (!o.svg.empty()) add_path_figure(r, out);
   add_plan_motion_figures(r, out);
   PlanReport report{&sol, &r.problem.world, r.problem.name, r.problem.query(), r.problem.world.source()};
+  report.trace = &r.trace;
   out.add(o.json, plan_report_json(report));
   return out;
 }

@@ -100,6 +100,7 @@ TEST_CASE("run_batch plans a queries CSV into a results folder and counts its st
     CHECK(lines[i]["status"] == statuses[i]);
     CHECK(lines[i]["columns"].value("label", "") == std::string(1, static_cast<char>('a' + i)));  // the extra column, carried
     CHECK(lines[i].contains("wkt") == (i < 2));
+    CHECK(lines[i].contains("convergence") == (i < 2));  // pso's series, from each item's own trace
   }
   CHECK(fs::file_size(fs::path(out) / lines[0]["wkt"].get<std::string>()) > 0);
   CHECK(fs::exists(fs::path(out) / "batch.json"));
@@ -159,6 +160,10 @@ TEST_CASE("run_batch refuses bad options and inputs before it writes anything", 
   o.solve.planner = "pso";
   o.solve.time_limit_ms = -1;
   CHECK_THROWS_AS(run_batch(o), InputError);
+  o.solve.time_limit_ms.reset();
+  PlanTrace trace;  // one trace for items on several threads: refused (each item has its own)
+  o.solve.trace = &trace;
+  CHECK_THROWS_WITH(run_batch(o), Catch::Contains("trace: a batch plans on several threads"));
   CHECK(!fs::exists(out));
   CHECK(parse_shard("1/4").index == 1);
   CHECK(parse_shard("1/4").count == 4);

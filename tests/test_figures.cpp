@@ -194,27 +194,28 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
     if (std::string(planner) == "paper") o.parameters["waypoints"] = std::int64_t{5};
     else o.parameters["clearance_weight"] = 2.0;  // so that the swarm runs
     const Solution plain = solve(world, s.query(), o);
-    SwarmTrace trace;
-    trace.keep = 7;
-    o.swarm_trace = &trace;
+    PlanTrace trace;
+    trace.record_swarm = true;
+    trace.swarm.keep = 7;
+    o.trace = &trace;
     const Solution traced = solve(world, s.query(), o);
     INFO(traced.reason);
     REQUIRE(traced.ok());
     REQUIRE(plain.path == traced.path);
     REQUIRE(plain.evaluations == traced.evaluations);
-    REQUIRE_FALSE(trace.snapshots.empty());
-    for (const SwarmSnapshot& shot : trace.snapshots) {
+    REQUIRE_FALSE(trace.swarm.snapshots.empty());
+    for (const SwarmSnapshot& shot : trace.swarm.snapshots) {
       REQUIRE(shot.particles.size() == 7);
       REQUIRE(shot.iteration < 12);
       REQUIRE_FALSE(shot.best.empty());
       REQUIRE(shot.best.front() == *s.start);
     }
     if (std::string(planner) == "paper") {
-      REQUIRE(trace.per_line);
-      REQUIRE(trace.snapshots.size() == 5 * 12);  // every line, every iteration
+      REQUIRE(trace.swarm.per_line);
+      REQUIRE(trace.swarm.snapshots.size() == 5 * 12);  // every line, every iteration
       // each particle lies on its stage's grid line, and the path so far ends at that line's gbest
-      for (const SwarmSnapshot& shot : trace.snapshots) {
-        const GridLine& line = traced.grid_lines[shot.stage];
+      for (const SwarmSnapshot& shot : trace.swarm.snapshots) {
+        const GridLine& line = trace.grid_lines[shot.stage];
         for (const auto& p : shot.particles) {
           REQUIRE(p.size() == 1);
           const double along = (p[0].x - line.origin.x) * line.direction.y - (p[0].y - line.origin.y) * line.direction.x;
@@ -223,12 +224,12 @@ TEST_CASE("swarm trace: recording changes no plan, and the paper's planner is tr
         REQUIRE(shot.best.size() == static_cast<std::size_t>(shot.stage) + 2);
       }
       // the last snapshot of each line's gbest is the plan's waypoint on it
-      REQUIRE(trace.snapshots.back().best.back() == traced.path[traced.path.size() - 2]);
+      REQUIRE(trace.swarm.snapshots.back().best.back() == traced.path[traced.path.size() - 2]);
     } else {
-      REQUIRE_FALSE(trace.per_line);
-      for (const SwarmSnapshot& shot : trace.snapshots) REQUIRE(shot.best.back() == *s.goal);
+      REQUIRE_FALSE(trace.swarm.per_line);
+      for (const SwarmSnapshot& shot : trace.swarm.snapshots) REQUIRE(shot.best.back() == *s.goal);
     }
-    SwarmFigure f{&world, s.start, s.goal, &world.cspace(), &trace, nullptr, "swarm", {}};
+    SwarmFigure f{&world, s.start, s.goal, &world.cspace(), &trace.swarm, nullptr, "swarm", {}};
     const std::string strip = render_swarm_strip(f), animation = render_swarm_animation(f);
     REQUIRE(count(strip, ">iteration ") == 3);  // 0, 5 and the last (11): 20 is past it
     REQUIRE(strip.find(">iteration 11 (the last)<") != std::string::npos);
@@ -426,13 +427,14 @@ TEST_CASE("swarm figures of a run without a swarm say why, and warn", "[figures]
   for (const Problem* scenario : {&s, &straight}) {
     const World& world = scenario->world;
     SolveOptions o;  // pso, only length counts: the guide is optimal (a straight line: trivially)
-    SwarmTrace trace;
-    o.swarm_trace = &trace;
+    PlanTrace trace;
+    trace.record_swarm = true;
+    o.trace = &trace;
     REQUIRE(solve(world, scenario->query(), o).ok());
-    REQUIRE(trace.snapshots.empty());
+    REQUIRE(trace.swarm.snapshots.empty());
     const bool is_straight = scenario == &straight;
-    REQUIRE(trace.skipped == (is_straight ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide));
-    SwarmFigure f{&world, scenario->start, scenario->goal, &world.cspace(), &trace, nullptr, "swarm", {}};
+    REQUIRE(trace.swarm.skipped == (is_straight ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide));
+    SwarmFigure f{&world, scenario->start, scenario->goal, &world.cspace(), &trace.swarm, nullptr, "swarm", {}};
     f.style.width = parse_figure_length("85mm", "--width");
     for (int strip = 0; strip < 2; ++strip) {
       std::vector<std::string> warnings;
@@ -449,11 +451,12 @@ TEST_CASE("swarm figures of a run without a swarm say why, and warn", "[figures]
   const World& world = s.world;
   SolveOptions o;
   o.parameters = {{"clearance_weight", 2.0}, {"iterations", std::int64_t{5}}};
-  SwarmTrace trace;
-  o.swarm_trace = &trace;
+  PlanTrace trace;
+  trace.record_swarm = true;
+  o.trace = &trace;
   REQUIRE(solve(world, s.query(), o).ok());
-  REQUIRE(trace.skipped == SwarmSkip::none);
+  REQUIRE(trace.swarm.skipped == SwarmSkip::none);
   std::vector<std::string> warnings;
-  render_swarm_strip(SwarmFigure{&world, s.start, s.goal, &world.cspace(), &trace, nullptr, "swarm", {}}, &warnings);
+  render_swarm_strip(SwarmFigure{&world, s.start, s.goal, &world.cspace(), &trace.swarm, nullptr, "swarm", {}}, &warnings);
   REQUIRE(warnings.empty());
 }

@@ -192,14 +192,15 @@ TEST_CASE("pso runs no swarm on a guide of more bends than it can search, and ke
   WorldOptions o;
   o.robot_radius = 1;
   const World world({make_polygon(regular_gon(30000, 1000, {0, 0}))}, o, {"gon"}, "gon");
-  SwarmTrace trace;
+  PlanTrace trace;
   SolveOptions options;
   options.parameters["clearance_weight"] = 1.0;  // a cost besides length: the swarm is not skipped for that
-  options.swarm_trace = &trace;
+  options.trace = &trace;
   const Solution s = solve(world, {{-1500, 0}, {1500, 0}}, options);
   REQUIRE(s.status == SolveStatus::ok);
-  REQUIRE(trace.skipped == SwarmSkip::long_guide);
-  REQUIRE(trace.snapshots.empty());
+  REQUIRE(trace.swarm.skipped == SwarmSkip::long_guide);
+  REQUIRE(trace.swarm.snapshots.empty());
+  REQUIRE(trace.convergence.size() == 1);  // no iteration: the guide's cost alone
   REQUIRE(s.validation);
   REQUIRE(s.validation->valid);
   // a time limit reached once the guide is found: its path, status timeout

@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "psoplan/geometry/timed_validator.h"
+#include "psoplan/planner/plan_trace.h"
 #include "psoplan/planner/planner.h"
 #include "psoplan/planner/solve.h"
-#include "psoplan/planner/swarm_trace.h"
 #include "scene_helpers.h"
 
 namespace psoplan {
@@ -164,12 +164,14 @@ TEST_CASE("pso returns sipp's route without a swarm when it arrives at the stati
   REQUIRE(sipp.ok());
   REQUIRE(*sipp.arrival_time <= *sipp.static_lower_bound * (1 + 1e-12));
   o.planner = "pso";
-  SwarmTrace trace;
-  o.swarm_trace = &trace;
+  PlanTrace trace;
+  o.trace = &trace;
   const Solution pso = solve(w, q, o);
   REQUIRE(pso.ok());
   REQUIRE(pso.evaluations == sipp.evaluations);  // no swarm evaluation
-  REQUIRE(trace.skipped == SwarmSkip::optimal_guide);
+  REQUIRE(trace.swarm.skipped == SwarmSkip::optimal_guide);
+  REQUIRE(trace.convergence.size() == 1);  // no iteration: the guide's cost alone
+  REQUIRE(trace.grid_lines.empty());
   REQUIRE(pso.timed_path.size() == sipp.timed_path.size());
   for (std::size_t i = 0; i < pso.timed_path.size(); ++i) {
     REQUIRE(pso.timed_path[i].p() == sipp.timed_path[i].p());
@@ -177,6 +179,9 @@ TEST_CASE("pso returns sipp's route without a swarm when it arrives at the stati
   }
   o.parameters["swarm_on_optimal_guide"] = true;  // the swarm on request, as on static worlds
   REQUIRE(solve(w, q, o).evaluations > sipp.evaluations);
+  REQUIRE(trace.swarm.skipped == SwarmSkip::none);  // (the trace afresh: the swarm ran)
+  REQUIRE(trace.convergence.size() > 1);
+  REQUIRE_FALSE(trace.grid_lines.empty());
 }
 
 // The plan with its wait at point k + 1 taken out, each later segment as long as before (rounded

@@ -97,7 +97,10 @@ TEST_CASE("pso cost terms: a clearance weight buys clearance with length", "[pso
   PsoParameters wide;
   wide.clearance_weight = 20;
   wide.clearance_cap = 0.5;
-  PlanResult safe = PsoPlanner(wide).plan(problem);
+  PlanTrace safe_trace;
+  PlanProblem traced = problem;
+  traced.trace = &safe_trace;
+  PlanResult safe = PsoPlanner(wide).plan(traced);
   REQUIRE(taut.status == PlanStatus::ok);
   REQUIRE(safe.status == PlanStatus::ok);
   ValidationProblem vp{&obs, 0.2, o.bounds, problem.start, problem.goal};
@@ -111,8 +114,11 @@ TEST_CASE("pso cost terms: a clearance weight buys clearance with length", "[pso
     return std::nan("");
   };
   REQUIRE(term(safe, "clearance_reward") > term(taut, "clearance_reward"));
-  REQUIRE(safe.convergence.size() <= static_cast<std::size_t>(wide.swarm.iterations));
-  REQUIRE(safe.convergence.back() <= safe.convergence.front());
+  const std::vector<double>& series = safe_trace.convergence;
+  REQUIRE_FALSE(series.empty());
+  REQUIRE(series.size() <= static_cast<std::size_t>(wide.swarm.iterations));
+  REQUIRE(series.back() <= series.front());
+  REQUIRE(safe_trace.grid_lines.size() >= static_cast<std::size_t>(wide.waypoints));  // (one per bend at least)
 }
 
 TEST_CASE("the lazy visibility search over the corner graph equals a brute-force shortest path",
@@ -190,11 +196,14 @@ TEST_CASE("pso's particle 0 is the guide exactly: feasible from the first iterat
     const double start = path_length(model == CSpaceModel::disk ? guide.coarse_path : guide.path);
     PsoParameters run_anyway;  // (by default the swarm is skipped: only length counts, the guide is optimal)
     run_anyway.swarm_on_optimal_guide = true;
-    const PlanResult r = PsoPlanner(run_anyway).plan(problem);
+    PlanTrace trace;
+    PlanProblem traced = problem;
+    traced.trace = &trace;
+    const PlanResult r = PsoPlanner(run_anyway).plan(traced);
     INFO(to_string(model));
     REQUIRE(r.status == PlanStatus::ok);
-    REQUIRE_FALSE(r.convergence.empty());
-    REQUIRE(r.convergence.front() == Approx(start).epsilon(1e-12));
+    REQUIRE_FALSE(trace.convergence.empty());
+    REQUIRE(trace.convergence.front() == Approx(start).epsilon(1e-12));
   }
 }
 
@@ -217,24 +226,31 @@ TEST_CASE("pso skips its swarm only when length alone counts and the guide is pr
       REQUIRE(guide.coarse_path.size() < guide.path.size());
     }
     // skipped: the guide itself, no evaluation beyond the guide's tests, one convergence value
-    const PlanResult skipped = PsoPlanner(PsoParameters{}).plan(problem);
+    PlanTrace trace;
+    PlanProblem traced = problem;
+    traced.trace = &trace;
+    const PlanResult skipped = PsoPlanner(PsoParameters{}).plan(traced);
     REQUIRE(skipped.status == PlanStatus::ok);
     REQUIRE(skipped.path == guide.path);
     REQUIRE(skipped.evaluations == guide.evaluations);
-    REQUIRE(skipped.convergence == std::vector<double>{path_length(guide.path)});
+    REQUIRE(trace.convergence == std::vector<double>{path_length(guide.path)});
+    REQUIRE(trace.grid_lines.empty());  // (no swarm, no lines)
+    REQUIRE(trace.swarm.skipped == SwarmSkip::optimal_guide);
     // run anyway: the swarm works, and finds nothing shorter than the arc tolerance allows
     PsoParameters anyway;
     anyway.swarm_on_optimal_guide = true;
-    const PlanResult ran = PsoPlanner(anyway).plan(problem);
+    trace = PlanTrace{};
+    const PlanResult ran = PsoPlanner(anyway).plan(traced);
     REQUIRE(ran.status == PlanStatus::ok);
     REQUIRE(ran.evaluations > guide.evaluations);
-    REQUIRE(ran.convergence.size() > 1);
+    REQUIRE(trace.convergence.size() > 1);
     REQUIRE(path_length(ran.path) >= path_length(guide.path) * (1 - 1e-9));
     // a weight: the swarm always runs
     PsoParameters smooth;
     smooth.smoothness_weight = 0.1;
-    const PlanResult weighted = PsoPlanner(smooth).plan(problem);
+    trace = PlanTrace{};
+    const PlanResult weighted = PsoPlanner(smooth).plan(traced);
     REQUIRE(weighted.status == PlanStatus::ok);
-    REQUIRE(weighted.convergence.size() > 1);
+    REQUIRE(trace.convergence.size() > 1);
   }
 }

@@ -130,10 +130,13 @@ TEST_CASE("every planner's reported path passes the independent judge, none beat
       REQUIRE(path_length(a.path) >= optimum);
     }
     // the default swarm's particle 0 is the guide itself, so it is feasible from the start
-    const Solution p = solve(world, query, SolveOptions{});
+    PlanTrace trace;
+    SolveOptions traced;
+    traced.trace = &trace;
+    solve(world, query, traced);
     // (the coarse form of the route: a few pieces per arc, at most 2 % beyond r round them)
-    if (!p.convergence.empty()) REQUIRE(p.convergence.front() >= optimum);
-    if (!p.convergence.empty()) REQUIRE(p.convergence.front() <= optimum * 1.02);
+    if (!trace.convergence.empty()) REQUIRE(trace.convergence.front() >= optimum);
+    if (!trace.convergence.empty()) REQUIRE(trace.convergence.front() <= optimum * 1.02);
   }
   REQUIRE(solved >= 5);
 }
@@ -160,13 +163,14 @@ std::vector<Scene> planner_scenes() {
   return scenes;
 }
 
-// What a planner's capabilities promise about a plan it returned (ok) with a trace attached.
-void require_capabilities(const PlannerCapabilities& can, const Solution& s, const SwarmTrace& trace) {
-  REQUIRE(s.convergence.empty() == !can.has_convergence);
-  REQUIRE((trace.snapshots.empty() && trace.skipped == SwarmSkip::none) == !can.runs_swarm);
+// What a planner's capabilities promise about a plan it returned (ok) with a trace attached
+// that asked for the swarm too.
+void require_capabilities(const PlannerCapabilities& can, const Solution& s, const PlanTrace& trace) {
+  REQUIRE(trace.convergence.empty() == !can.has_convergence);
+  REQUIRE((trace.swarm.snapshots.empty() && trace.swarm.skipped == SwarmSkip::none) == !can.runs_swarm);
   // a series of the path's cost (the length alone, by default) never goes below the optimum
   if (can.convergence_is_path_cost)
-    for (double c : s.convergence)
+    for (double c : trace.convergence)
       if (!std::isnan(c)) REQUIRE(c >= s.optimal_bounds->lower);
   // the certified optimum: within the arc tolerance (1e-9, relative) of the route's bounds
   if (can.returns_optimum) REQUIRE(path_length(s.path) <= s.optimal_bounds->upper * (1 + 1e-9) * (1 + 1e-14));
@@ -194,8 +198,9 @@ TEST_CASE("every registered planner: exactly valid, the same path per seed, neve
       o.parameters = quick_parameters(r.info);
       o.seed = 3;
       o.compare_optimal = true;  // the certified bounds on the optimum, whatever the planner
-      SwarmTrace trace;
-      o.swarm_trace = &trace;
+      PlanTrace trace;
+      trace.record_swarm = true;
+      o.trace = &trace;
       const Solution a = solve(world, q, o);
       REQUIRE(a.ok());
       REQUIRE(a.validation->valid);
@@ -204,7 +209,7 @@ TEST_CASE("every registered planner: exactly valid, the same path per seed, neve
       REQUIRE(a.optimal_bounds);
       REQUIRE(path_length(a.path) >= a.optimal_bounds->lower);
       require_capabilities(can, a, trace);
-      o.swarm_trace = nullptr;
+      o.trace = nullptr;
       REQUIRE(solve(world, q, o).path == a.path);  // same seed, same path
       if (can.honours_time_limit) {
         o.time_limit_ms = 4.9e-324;  // passed before the plan starts

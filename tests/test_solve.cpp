@@ -75,6 +75,73 @@ TEST_CASE("solve says what happened: ok, no_path, bad_input, timeout", "[solve]"
   REQUIRE(cut.plan_ms < 1000);
 }
 
+namespace {
+
+// Equal, NaN for NaN (a series is NaN while nothing is feasible yet).
+bool same_series(const std::vector<double>& a, const std::vector<double>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); });
+}
+
+}  // namespace
+
+TEST_CASE("a plan's trace: grid lines and the series only into a trace, the swarm only when it asks, each solve "
+          "starting it afresh", "[solve][trace]") {
+  const World world = square_world();
+  const Query q{{0, 0}, {3, 3}};
+  for (const char* planner : {"pso", "paper"}) {
+    INFO(planner);
+    SolveOptions o;
+    o.planner = planner;
+    o.parameters = test::quick_parameters(*find_planner_info(planner));
+    if (std::string(planner) == "pso") o.parameters["clearance_weight"] = 1.0;  // so that the swarm runs
+    const Solution plain = solve(world, q, o);
+    PlanTrace trace;
+    o.trace = &trace;
+    const Solution traced = solve(world, q, o);
+    REQUIRE(traced.ok());
+    REQUIRE(traced.path == plain.path);  // a trace changes no plan
+    REQUIRE(traced.evaluations == plain.evaluations);
+    REQUIRE_FALSE(trace.grid_lines.empty());
+    REQUIRE_FALSE(trace.convergence.empty());
+    REQUIRE(trace.swarm.snapshots.empty());  // not asked for
+    // the report has the series only from the trace
+    PlanReport report{&traced, &world, "square", q};
+    REQUIRE(plan_report_json(report).find("\"convergence\"") == std::string::npos);
+    report.trace = &trace;
+    REQUIRE(plan_report_json(report).find("\"convergence\"") != std::string::npos);
+
+    PlanTrace with_swarm;
+    with_swarm.record_swarm = true;
+    o.trace = &with_swarm;
+    REQUIRE(solve(world, q, o).path == plain.path);
+    REQUIRE(same_series(with_swarm.convergence, trace.convergence));
+    REQUIRE(with_swarm.grid_lines.size() == trace.grid_lines.size());
+    REQUIRE_FALSE(with_swarm.swarm.snapshots.empty());
+    // the same trace again: solve empties what it recorded, keeps what it asks for
+    const std::size_t shots = with_swarm.swarm.snapshots.size();
+    REQUIRE(solve(world, q, o).ok());
+    REQUIRE(with_swarm.record_swarm);
+    REQUIRE(with_swarm.swarm.snapshots.size() == shots);
+    REQUIRE(same_series(with_swarm.convergence, trace.convergence));
+    // a refused query leaves it empty
+    REQUIRE(solve(world, {{1.5, 1.5}, {3, 3}}, o).status == SolveStatus::bad_input);
+    REQUIRE(with_swarm.grid_lines.empty());
+    REQUIRE(with_swarm.convergence.empty());
+    REQUIRE(with_swarm.swarm.snapshots.empty());
+  }
+  // visibility samples no lines and has no series: its trace stays empty
+  SolveOptions o;
+  o.planner = "visibility";
+  PlanTrace trace;
+  trace.record_swarm = true;
+  o.trace = &trace;
+  REQUIRE(solve(world, q, o).ok());
+  REQUIRE(trace.grid_lines.empty());
+  REQUIRE(trace.convergence.empty());
+  REQUIRE(trace.swarm.snapshots.empty());
+}
+
 TEST_CASE("solve's parameters: integers stay integers, defaults resolved, the seed flows", "[solve][registry]") {
   const World world = square_world(0.25);
   SolveOptions o;

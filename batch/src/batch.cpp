@@ -211,9 +211,15 @@ class BatchRunner {
                                                    ? shared_world(item, item.obstacles, item.radius, item.bounds)
                                                    : load_scenario_item(item, name, query);
     const std::string source = item.scenario.empty() ? item.id : item.scenario;
-    const Solution sol = solve(*world, query, o_.solve);
+    // the line reports the plan's convergence series, which only a trace records: one per item
+    // (the items plan on several threads), without the swarm's snapshots
+    PlanTrace trace;
+    SolveOptions traced = o_.solve;
+    traced.trace = &trace;
+    const Solution sol = solve(*world, query, traced);
     if (sol.status == SolveStatus::bad_input) throw InputError(item.id + ": " + sol.reason);
     PlanReport report{&sol, world.get(), name, query, source};
+    report.trace = &trace;
     report.id = item.id;
     report.index = item.index;
     report.columns = item.columns;
@@ -336,7 +342,9 @@ void check_options(const BatchOptions& o) {
                      ": expected K/N with 0 <= K < N");
   if (o.disk_sides < 3 || o.disk_sides > 4096)
     throw InputError(n.disk_sides + " " + std::to_string(o.disk_sides) + ": disk sides must be 3 ... 4096");
-  if (o.solve.swarm_trace) throw InputError("swarm_trace: a batch plans on several threads and records no swarm");
+  if (o.solve.trace)
+    throw InputError("trace: a batch plans on several threads and traces each item itself (its convergence series "
+                     "goes into results.jsonl); leave it null");
   if (const std::string fault = solve_options_fault(o.solve); !fault.empty()) throw InputError(fault);
 }
 

@@ -17,9 +17,13 @@ int main(int argc, char** argv) {
     const psoplan::World& world = problem.world;
     psoplan::SolveOptions options;  // pso with its defaults
     if (argc > 2) options.seed = std::strtoull(argv[2], nullptr, 10);
+    psoplan::PlanTrace trace;  // the report's "convergence" series is recorded only into a trace
+    options.trace = &trace;
     const psoplan::Query query = problem.query();
     const psoplan::Solution solution = psoplan::solve(world, query, options);
-    std::cout << psoplan::plan_report_json({&solution, &world, problem.name, query});
+    psoplan::PlanReport report{&solution, &world, problem.name, query};
+    report.trace = &trace;
+    std::cout << psoplan::plan_report_json(report);
     if (argc > 3 && solution.ok())
       psoplan::write_files_atomically({{argv[3], psoplan::format_linestring(solution.path)}});
     return solution.ok() ? 0 : 1;

@@ -5,7 +5,7 @@
 // target psoplan::psoplan (find_package(psoplan)) links everything it declares.
 //   geometry.h: World (obstacles, robot radius, bounds, the lazily built C-space), the verdicts;
 //   planner.h: solve / validate (statuses that say what happened), planner_infos (every planner
-//     and its parameters), the paper's grid lines, a swarm's trace;
+//     and its parameters), the paper's grid lines, a plan's trace (grid lines, convergence, swarm);
 //   io.h: the file formats: scenarios, polygon and GeoJSON files, WKT, prepared worlds, reports;
 //   figures.h: SVG figures of a world and its paths, of convergence, of a swarm at work;
 //   batch/batch.h: many queries on worker threads into a results folder (resume, shards, merge).

@@ -122,7 +122,7 @@ json plan_report_object(const PlanReport& r) {
     for (const auto& [k, v] : sol.cost_terms) terms[k] = v;
     j["cost_terms"] = terms;
   }
-  if (!sol.convergence.empty()) j["convergence"] = sol.convergence;  // NaN (no feasible yet) -> null
+  if (r.trace && !r.trace->convergence.empty()) j["convergence"] = r.trace->convergence;  // NaN (no feasible yet) -> null
   if (sol.optimal_length) j["optimal_length"] = *sol.optimal_length;
   if (sol.optimal_bounds) j["optimal_bounds"] = {sol.optimal_bounds->lower, sol.optimal_bounds->upper};
   if (sol.optimal_length && !sol.optimal_proven) {  // (only then)

@@ -59,4 +59,10 @@ GuideGrid grid_across(const PlanProblem& problem, const std::vector<Point>& rout
   return grid;
 }
 
+void trace_swarm_run(PlanTrace& trace, const GuideGrid& grid, const std::vector<Score>& history) {
+  trace.grid_lines = grid.lines;
+  trace.convergence.clear();
+  for (const Score& sc : history) trace.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
+}
+
 }  // namespace psoplan

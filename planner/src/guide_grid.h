@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "psoplan/planner/grid_lines.h"
+#include "psoplan/planner/plan_trace.h"
 #include "psoplan/planner/planner.h"
+#include "psoplan/planner/swarm_optimizer.h"
 
 namespace psoplan {
 
@@ -28,5 +30,9 @@ struct GuideGrid {
 // The swarm searches a band around the guide: wide enough to trade length for clearance,
 // narrow enough that a random particle is not hopelessly infeasible.
 GuideGrid grid_across(const PlanProblem& problem, const std::vector<Point>& route, int waypoints);
+
+// Into the trace, after a swarm ran on `grid`: its lines, and its convergence series (gbest's
+// cost after each iteration, NaN while no position was feasible).
+void trace_swarm_run(PlanTrace& trace, const GuideGrid& grid, const std::vector<Score>& history);
 
 }  // namespace psoplan

@@ -128,9 +128,11 @@ auto scores_with_pbest_filter(const CandidateScore& exact, std::vector<std::int3
   };
 }
 
-// For figures: the first particles on line i, and the path to gbest (none without a trace).
-SwarmObserver line_recorder(SwarmTrace* trace, std::size_t i, const GridLine& line, const std::vector<Point>& path) {
-  if (!trace) return {};
+// For figures: the first particles on line i, and the path to gbest (none unless the trace asks
+// for them).
+SwarmObserver line_recorder(PlanTrace* plan_trace, std::size_t i, const GridLine& line, const std::vector<Point>& path) {
+  if (!plan_trace || !plan_trace->record_swarm) return {};
+  SwarmTrace* trace = &plan_trace->swarm;
   trace->per_line = true;
   return [trace, i, &line, &path](int iteration, const double* s, std::size_t count, std::size_t,
                                   const std::vector<double>& gbest) {
@@ -173,25 +175,26 @@ PlanResult PaperPlanner::plan(const PlanProblem& problem) const {
   const ConfigurationSpace& cs = *problem.cspace;
   PlanResult result;
   const Box clip = grid_clip_box(problem.start, problem.goal, cs.free_box(), cs.extent());
-  result.grid_lines = make_grid_lines(problem.start, problem.goal, p_.waypoints, clip);
-  std::vector<std::vector<Score>> histories;  // per line searched, for the convergence series
+  const std::vector<GridLine> lines = make_grid_lines(problem.start, problem.goal, p_.waypoints, clip);
+  if (problem.trace) problem.trace->grid_lines = lines;
+  std::vector<std::vector<Score>> histories;  // per line searched, for the trace's convergence series
   auto finish = [&](PlanResult r) {
-    r.convergence = summed_convergence(histories);
+    if (problem.trace) problem.trace->convergence = summed_convergence(histories);
     r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
   Random random(p_.seed);
   std::vector<Point> path{problem.start};
-  const std::size_t n = result.grid_lines.size();
+  const std::size_t n = lines.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (problem.past_deadline()) return finish(timed_out(result, path, i, n));
-    const GridLine& line = result.grid_lines[i];
+    const GridLine& line = lines[i];
     if (!(line.lo <= line.hi))
       return finish(no_path(result, "grid line " + std::to_string(i + 1) + " lies outside the bounds"));
     std::optional<SwarmResult> best = search_line(p_.swarm, problem, i, i + 1 == n, line, path, random);
     if (!best) return finish(timed_out(result, path, i, n));
     result.evaluations += best->evaluations;
-    histories.push_back(std::move(best->history));
+    if (problem.trace) histories.push_back(std::move(best->history));
     if (best->stopped) return finish(timed_out(result, path, i, n));
     if (!best->score.feasible())
       return finish(no_path(result, "no valid waypoint on grid line " + std::to_string(i + 1) + " of " +

@@ -209,9 +209,11 @@ std::vector<std::vector<double>> starts_off_guide(const GuideGrid& grid, int par
   return seeds;
 }
 
-// For figures: the first particles' paths, and gbest's, after every iteration (none without a trace).
-SwarmObserver swarm_recorder(const GuideGrid& grid, SwarmTrace* trace) {
-  if (!trace) return {};
+// For figures: the first particles' paths, and gbest's, after every iteration (none unless the
+// trace asks for them).
+SwarmObserver swarm_recorder(const GuideGrid& grid, PlanTrace* plan_trace) {
+  if (!plan_trace || !plan_trace->record_swarm) return {};
+  SwarmTrace* trace = &plan_trace->swarm;
   return [&grid, trace](int iteration, const double* x, std::size_t n, std::size_t d, const std::vector<double>& gbest) {
     SwarmSnapshot shot{0, iteration, {}, grid.path_at(gbest)};
     for (std::size_t j = 0; j < n && j < static_cast<std::size_t>(trace->keep); ++j)
@@ -220,12 +222,12 @@ SwarmObserver swarm_recorder(const GuideGrid& grid, SwarmTrace* trace) {
   };
 }
 
-// Runs the swarm over grid lines across `route` into `result` (its lines, evaluations,
-// convergence, and at a time limit its reason); true when its best path replaces `best_path`.
+// Runs the swarm over grid lines across `route` into `result` (its evaluations, and at a time
+// limit its reason) and the trace (its lines and convergence); true when its best path replaces
+// `best_path`.
 bool swarm_improves(const PsoParameters& p, const PlanProblem& problem, const std::vector<Point>& route,
                     const Objective& objective, PlanResult& result, std::vector<Point>& best_path) {
   const GuideGrid grid = grid_across(problem, route, p.waypoints);
-  result.grid_lines = grid.lines;
   std::vector<char> segment_free;
   const BoundedFitness fitness = path_fitness(grid, objective, segment_free);
   Random random(p.seed);
@@ -236,7 +238,7 @@ bool swarm_improves(const PsoParameters& p, const PlanProblem& problem, const st
                                                              swarm_recorder(grid, problem.trace));
   if (swarm.stopped) result.reason = "the time limit was reached during the swarm (the path is its best so far)";
   result.evaluations += swarm.evaluations;
-  for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
+  if (problem.trace) trace_swarm_run(*problem.trace, grid, swarm.history);
   std::vector<Point> candidate = grid.path_at(swarm.best);
   if (!swarm.score.feasible() || objective.cost(best_path) < objective.cost(candidate)) return false;
   best_path = std::move(candidate);
@@ -286,8 +288,8 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   const bool nothing_to_find =
       objective.length_only() && (route.size() <= 2 || (guide.optimal && !p_.swarm_on_optimal_guide));
   if ((nothing_to_find || long_guide) && problem.trace)
-    problem.trace->skipped = nothing_to_find ? (route.size() <= 2 ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide)
-                                             : SwarmSkip::long_guide;
+    problem.trace->swarm.skipped = nothing_to_find ? (route.size() <= 2 ? SwarmSkip::straight_guide : SwarmSkip::optimal_guide)
+                                                   : SwarmSkip::long_guide;
   const bool swarm_won =
       !nothing_to_find && !long_guide && swarm_improves(p_, problem, route, objective, result, best_path);
   // (the guide is the optimum already: taut, and too finely cut to shortcut cheaply)
@@ -302,7 +304,8 @@ PlanResult PsoPlanner::plan(const PlanProblem& problem) const {
   const double length = path_length(best_path), turned = turning(best_path);
   const double reward = clearance_reward(best_path, cs, objective.cap);
   const double cost = objective.with_reward(objective.length_and_turning(length, turned), reward);
-  if (nothing_to_find || long_guide) result.convergence = {cost};  // no iteration: the guide's cost
+  if ((nothing_to_find || long_guide) && problem.trace)
+    problem.trace->convergence = {cost};  // no iteration: the guide's cost
   if (!swarm_won) result.curve = std::move(guide.curve);  // the path is the guide's route
   result.path = best_path;
   result.status = result.reason.empty() ? PlanStatus::ok : PlanStatus::timeout;

@@ -200,8 +200,6 @@ void take_plan(Solution& s, PlanResult&& r) {
   s.path = std::move(r.path);
   s.evaluations = r.evaluations;
   s.plan_ms = r.time_ms;
-  s.grid_lines = std::move(r.grid_lines);
-  s.convergence = std::move(r.convergence);
   s.cost_terms = std::move(r.cost_terms);
   s.curve = std::move(r.curve);
   s.reason = std::move(r.reason);
@@ -309,6 +307,7 @@ std::string solve_options_fault(const SolveOptions& options) {
 }
 
 Solution solve(const World& world, const Query& query, const SolveOptions& options) {
+  if (options.trace) options.trace->clear_recorded();  // (a refused query leaves it empty too)
   Solution s;
   s.planner = options.planner;
   s.seed = options.seed;
@@ -323,7 +322,7 @@ Solution solve(const World& world, const Query& query, const SolveOptions& optio
   }
   const ValidationProblem judge = truth(world, query);
   PlanProblem problem{query.start, query.goal, &world.cspace()};
-  problem.trace = options.swarm_trace;
+  problem.trace = options.trace;
   planner->prepare(world.cspace());  // the world's one-time graphs: outside the time limit
   // sipp's waiting places (sipp's own and pso's guide) are read off the grown obstacles' union:
   // a world's one-time set-up too, made once here rather than inside the first query's limit

@@ -219,12 +219,12 @@ TimedPath drop_needless_waits(TimedPath path, const TimedFeasibility& feasible, 
   return path;
 }
 
-PlanResult guide_only(const TimedPath& guide, const TimedObjective& objective, long long tests) {
+PlanResult guide_only(const TimedPath& guide, const TimedObjective& objective, long long tests, PlanTrace* trace) {
   PlanResult result;
   result.evaluations = tests;
   result.timed_path = guide;
   result.status = PlanStatus::ok;
-  result.convergence = {objective.cost(guide)};  // no iteration: the guide's cost
+  if (trace) trace->convergence = {objective.cost(guide)};  // no iteration: the guide's cost
   result.cost_terms = {{"arrival_time", arrival_time(guide)}, {"length", path_length(timed_points(guide))},
                        {"cost", objective.cost(guide)}};
   return result;
@@ -242,8 +242,8 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   // a guide at the lower bound is as early as any plan, and at top speed on a shortest route: as
   // short as any too
   if (found->valid && !p.swarm_on_optimal_guide && arrives_by_static_optimum(*guide, problem)) {
-    if (problem.trace) problem.trace->skipped = SwarmSkip::optimal_guide;
-    return guide_only(*guide, objective, tests);
+    if (problem.trace) problem.trace->swarm.skipped = SwarmSkip::optimal_guide;
+    return guide_only(*guide, objective, tests, problem.trace);
   }
   // the waits reach the guide's arrival (sipp's), or twice the route's time (the static route)
   const TimedGrid tg{grid_across(problem, without_waits(*guide), p.waypoints), problem.robot_speed,
@@ -259,8 +259,7 @@ PlanResult plan_timed_pso(const PsoParameters& p, const PlanProblem& problem) {
   bool at_limit = swarm.stopped || stopped;
   PlanResult result;
   result.evaluations = tests + swarm.evaluations;
-  result.grid_lines = tg.grid.lines;
-  for (const Score& sc : swarm.history) result.convergence.push_back(sc.feasible() ? sc.cost : std::nan(""));
+  if (problem.trace) trace_swarm_run(*problem.trace, tg.grid, swarm.history);
   TimedPath best = tg.path_at(swarm.best);
   bool swarm_found = false;
   try {  // (at the limit, a best not yet shown exactly valid is not returned)

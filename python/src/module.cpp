@@ -262,6 +262,10 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   o.time_limit_ms = time_limit_ms;
   o.compare_optimal = compare_optimal;
   o.curves = curves;
+  // Plan.convergence and the report's "convergence", as in 0.3: the trace's series costs next to
+  // nothing; its swarm snapshots, which do, are not asked for
+  PlanTrace trace;
+  o.trace = &trace;
   const Query q{to_point(start), to_point(goal)};
   Solution s;
   {
@@ -270,7 +274,9 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   }
   if (s.status == SolveStatus::bad_input) throw InputError(s.reason);
   if (s.status == SolveStatus::internal_error) throw std::runtime_error("psoplan internal error (please report it): " + s.reason);
-  const std::string report = plan_report_json({&s, world.get(), world->source(), q});
+  PlanReport plan_report{&s, world.get(), world->source(), q};
+  plan_report.trace = &trace;
+  const std::string report = plan_report_json(plan_report);
   py::dict d;
   d["status"] = to_string(s.status);
   // a world with moving obstacles plans timed paths: (x, y, t) rows
@@ -278,7 +284,7 @@ py::dict plan(const std::shared_ptr<World>& world, std::tuple<double, double> st
   d["arrival_time"] = s.arrival_time ? py::cast(*s.arrival_time) : py::none();
   d["static_lower_bound"] = s.static_lower_bound ? py::cast(*s.static_lower_bound) : py::none();
   d["report"] = report;
-  d["convergence"] = py::array_t<double>(static_cast<py::ssize_t>(s.convergence.size()), s.convergence.data());
+  d["convergence"] = py::array_t<double>(static_cast<py::ssize_t>(trace.convergence.size()), trace.convergence.data());
   // the COMPOUNDCURVE that `psoplan plan --curves --wkt` writes, or why there is none
   const bool curved = !s.curve.empty() && s.validation && s.validation->valid;
   d["curve"] = curved ? py::cast(format_curve(s.curve)) : py::none();

@@ -207,6 +207,9 @@ def test_planner_capabilities_say_what_each_plan_holds():
                  if k in {q["name"] for q in p["parameters"]}}
         plan = world.plan((0, 0), (3, 3), planner=p["name"], compare_optimal=True, **small)
         assert plan.ok and (len(plan.convergence) > 0) == can["has_convergence"]
+        # every plan asks for its trace's series: the array and the report's are one
+        assert ("convergence" in plan.report) == can["has_convergence"]
+        assert [None if np.isnan(c) else c for c in plan.convergence] == plan.report.get("convergence", [])
         if can["returns_optimum"]:
             assert plan.gap <= 1e-9
         assert can["takes_moving_obstacles"] == (p["name"] in ("pso", "sipp"))

@@ -58,6 +58,7 @@ for scenario in "$SOURCE"/data/env*.json; do
   for seed in 1 7; do
     examples/plan_scenario "$scenario" $seed lib.wkt >report.json || fail "plan_scenario $scenario"
     grep -q '"status": "ok"' report.json || fail "plan_scenario report"
+    grep -q '"convergence": \[' report.json || fail "plan_scenario report: no convergence series (its trace)"
     prefix/bin/psoplan plan "$scenario" --seed $seed --wkt cli.wkt >/dev/null || fail "installed psoplan plan"
     cmp -s lib.wkt cli.wkt || fail "$scenario seed $seed: the library's path differs from psoplan plan's"
     examples/validate_path "$scenario" cli.wkt >verdict.txt || fail "validate_path"

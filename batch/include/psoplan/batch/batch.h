@@ -55,8 +55,8 @@ struct BatchOptions {
   // of *.json scenarios, queries *.csv (see expand_batch_inputs in psoplan/io/batch_input.h).
   std::vector<std::string> inputs;
   std::string out_dir;  // created when missing
-  // planner, its parameters, seed, time limit, compare_optimal (swarm_trace must stay null:
-  // the items plan on several threads)
+  // planner, its parameters, seed, time limit, compare_optimal (trace must stay null: the
+  // items plan on several threads, each with a trace of its own for its report's convergence)
   SolveOptions solve;
   FileOverrides overrides;  // start, goal, radius for every item (--start --goal --radius)
   int disk_sides = 32;          // 3 ... 4096

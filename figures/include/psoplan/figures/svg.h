@@ -97,9 +97,9 @@ struct ConvergenceFigure {
 };
 std::string render_convergence_svg(const ConvergenceFigure& figure, std::vector<std::string>* warnings = nullptr);
 
-// The swarm at work (plan --swarm-svg, --swarm-strip), from a planner's SwarmTrace: pso's kept
-// particles as paths and gbest's path; the paper's planner line by line, its particles on the
-// line and the path so far ending at gbest.
+// The swarm at work (plan --swarm-svg, --swarm-strip), from a plan's trace (PlanTrace::swarm, its
+// grid_lines for `grid`): pso's kept particles as paths and gbest's path; the paper's planner
+// line by line, its particles on the line and the path so far ending at gbest.
 struct SwarmFigure {
   const World* world = nullptr;
   std::optional<Point> start, goal;

@@ -23,6 +23,9 @@ struct PlanReport {
   std::string id = "";
   std::optional<std::size_t> index = std::nullopt;
   std::vector<std::pair<std::string, std::string>> columns = {};
+  // The plan's trace (SolveOptions::trace), when it had one: its convergence series is reported
+  // ("convergence"); without it the report has none.
+  const PlanTrace* trace = nullptr;
 };
 
 // The solution's path as WKT (wkt.h): on a world with moving obstacles the timed path as

@@ -10,11 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "psoplan/planner/swarm_trace.h"
 #include "psoplan/geometry/validation.h"
 #include "psoplan/geometry/world.h"
-#include "psoplan/planner/grid_lines.h"
 #include "psoplan/planner/parameters.h"
+#include "psoplan/planner/plan_trace.h"
 
 namespace psoplan {
 
@@ -34,8 +33,9 @@ struct SolveOptions {
   bool compare_optimal = false;  // also run visibility: optimal_length and gap
   // Keep the true-disk route's curve (Solution::curve), judged exactly as a curve first.
   bool curves = false;
-  // When set, pso and paper record a few particles and gbest per iteration into it (figures).
-  SwarmTrace* swarm_trace = nullptr;
+  // When set, the plan records its grid lines and convergence series into it, and with
+  // trace->record_swarm its swarm's snapshots (plan_trace.h); null: nothing is recorded.
+  PlanTrace* trace = nullptr;
 };
 
 enum class SolveStatus {
@@ -89,9 +89,7 @@ struct Solution {
   std::uint64_t seed = 0;
   long long evaluations = 0;  // fitness evaluations (segment tests for visibility)
   double plan_ms = 0;         // planning, without building the C-space
-  std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
-  std::vector<double> convergence;   // the planner's convergence series (NaN: nothing feasible yet)
-  CostTerms cost_terms;              // the objective's terms for the path (pso)
+  CostTerms cost_terms;       // the objective's terms for the path (pso)
 
   // no_path: the proof, a closed polygon (its last point joins the first) every point of which is
   // closer than r to an obstacle or outside the bounds, round the start and not the goal or the

@@ -1,7 +1,7 @@
 #pragma once
 // What a swarm did, for figures (psoplan plan --swarm-svg / --swarm-strip): a few particles and
-// gbest, iteration by iteration, as points and paths in the world. A planner records only when
-// asked (PlanProblem::trace); without a trace the swarm does no extra work.
+// gbest, iteration by iteration, as points and paths in the world: part of a PlanTrace
+// (plan_trace.h), recorded only when it asks (record_swarm); else the swarm does no extra work.
 #include <cstddef>
 #include <vector>
 

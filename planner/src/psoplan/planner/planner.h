@@ -14,9 +14,8 @@
 #include <vector>
 
 #include "psoplan/geometry/configuration_space.h"
-#include "psoplan/planner/grid_lines.h"
-#include "psoplan/planner/swarm_trace.h"
 #include "psoplan/planner/parameters.h"
+#include "psoplan/planner/plan_trace.h"
 #include "psoplan/planner/solve.h"
 
 namespace psoplan {
@@ -38,7 +37,9 @@ struct PlanProblem {
     if (!deadline && !stop) return {};
     return [this] { return past_deadline(); };
   }
-  SwarmTrace* trace = nullptr;  // when set, pso and paper record their swarms into it
+  // When set (SolveOptions::trace), pso and paper record their grid lines and convergence series
+  // into it, and their swarms when it asks (record_swarm); null: they do no work for it.
+  PlanTrace* trace = nullptr;
   // The caller uses a route's coarse polyline (PlanResult::coarse_path: pso's guide); without a
   // deadline or this, visibility makes only the fine one.
   bool wants_coarse_path = false;
@@ -65,9 +66,7 @@ struct PlanResult {
   std::string reason;       // why, when not ok
   long long evaluations = 0;  // fitness evaluations
   double time_ms = 0;
-  std::vector<GridLine> grid_lines;  // the lines the planner sampled on, for figures
-  std::vector<double> convergence;   // best feasible cost after each PSO iteration (NaN: none yet)
-  CostTerms cost_terms;              // the objective's terms for the returned path
+  CostTerms cost_terms;       // the objective's terms for the returned path
   // The true-disk route (visibility on model disk): its arcs, and bounds on its exact length.
   CurvedPath curve;
   std::optional<LengthBounds> route_length;
