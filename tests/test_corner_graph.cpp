@@ -28,6 +28,21 @@ bool tangent(const ConfigurationSpace::Corner& v, Point w) {
   return true;
 }
 
+// The reference for a touching corner, written again: on (or at a vertex of) the closed cells of
+// two obstacles, by exact orientations against each cell's edges (counter-clockwise).
+bool touching(const ConfigurationSpace& cs, Point p) {
+  std::optional<std::size_t> first;
+  for (const ConvexCell& c : cs.cells()) {
+    bool on = c.vertices.size() >= 3;
+    for (std::size_t k = 0; on && k < c.vertices.size(); ++k)
+      on = orientation_exact(c.vertices[k], c.vertices[(k + 1) % c.vertices.size()], p) >= 0;
+    if (!on) continue;
+    if (!first) first = c.obstacle;
+    else if (*first != c.obstacle) return true;
+  }
+  return false;
+}
+
 ConfigurationSpace make_cspace(const std::vector<Obstacle>& obs, int sides) {
   CSpaceOptions o;
   o.robot_radius = 0.1;
@@ -47,10 +62,13 @@ TEST_CASE("corner graph: partners are exactly the bitangent pairs, symmetric", "
     const CornerGraph& graph = corner_graph_of(cs);
     REQUIRE(graph.size() == corners.size());
     long long pairs = 0;
+    std::vector<char> touches;  // (a touching corner is tangent to every line: corner_graph.h)
+    for (const ConfigurationSpace::Corner& c : corners) touches.push_back(touching(cs, c.p));
+    auto tangent_at = [&](std::size_t v, Point w) { return touches[v] || tangent(corners[v], w); };
     for (std::size_t u = 0; u < corners.size(); ++u) {
       std::vector<std::uint32_t> expected;
       for (std::size_t w = 0; w < corners.size(); ++w)
-        if (w != u && tangent(corners[u], corners[w].p) && tangent(corners[w], corners[u].p))
+        if (w != u && tangent_at(u, corners[w].p) && tangent_at(w, corners[u].p))
           expected.push_back(static_cast<std::uint32_t>(w));
       INFO("scene " << scene << " corner " << u);
       REQUIRE(graph.partners(u) == expected);

@@ -436,7 +436,8 @@ TEST_CASE("no_path is proven: its curve lies in the blocked set and winds round 
 TEST_CASE("an optimum not proven has a lower bound no valid path beats: the straight line's, not its route's",
           "[solve][door]") {
   // a point robot, two squares touching at a corner (a door of width 0 the search cannot make
-  // exact): visibility goes round (3.558); the path through the corner (2.224) is valid
+  // exact): the path through the corner (2.224) is valid; visibility went round (3.558) and now
+  // turns at the corner itself, but does not prove it the shortest
   WorldOptions o;
   o.robot_radius = 0;
   const World world({make_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), make_polygon({{1, -1}, {2, -1}, {2, 0}, {1, 0}}),
@@ -450,7 +451,38 @@ TEST_CASE("an optimum not proven has a lower bound no valid path beats: the stra
   REQUIRE_FALSE(s.optimal_proven);
   const std::vector<Point> through{q.start, {1, 0}, q.goal};
   REQUIRE(validate(world, q, through).valid);
-  REQUIRE(path_length(s.path) > path_length(through) + 1);
+  REQUIRE(path_length(s.path) <= path_length(through) * (1 + 1e-9));
   REQUIRE(s.optimal_bounds);
+  REQUIRE(s.optimal_bounds->lower <= distance(q.start, q.goal));
   REQUIRE(s.optimal_bounds->lower <= path_length(through));
+}
+
+TEST_CASE("a point robot through a seam, past a circle tangent to an edge, through a vertex on a circle: the "
+          "shortest path, its optimum never overstated",
+          "[solve][door]") {
+  // doors of width 0 (r = 0): each witness path is valid (it touches the obstacles, at distance
+  // exactly 0), and no other route comes near its length (the ways round are metres longer).
+  // Before, visibility went round all three, and claimed the detour proven past the circle.
+  WorldOptions o;
+  o.robot_radius = 0;
+  const Obstacle left = make_polygon({{-4, -1}, {0, -1}, {0, 1}, {-4, 1}});
+  const Obstacle circle = make_circle({2, 0}, 2);  // tangent to x = 0 at the origin
+  const Obstacle triangle = make_polygon({{0, 0}, {-4, 2}, {-4, -2}});  // its apex on the circle
+  const Query q{{-1, -3}, {-1, 3}};
+  SolveOptions visibility;
+  visibility.planner = "visibility";
+  auto check = [&](const char* name, const World& world, const std::vector<Point>& witness) {
+    INFO(name);
+    REQUIRE(validate(world, q, witness).valid);
+    const double best = path_length(witness);
+    const Solution s = solve(world, q, visibility);
+    REQUIRE(s.ok());
+    REQUIRE(path_length(s.path) <= best * (1 + 1e-9));
+    if (s.optimal_bounds) REQUIRE(s.optimal_bounds->lower <= best);
+    if (s.optimal_proven && s.optimal_length) REQUIRE(*s.optimal_length <= best * (1 + 1e-9));
+  };
+  check("a seam between two boxes that share an edge", World({left, make_polygon({{0, -1}, {4, -1}, {4, 1}, {0, 1}})}, o),
+        {q.start, {0, -1}, {0, 1}, q.goal});
+  check("past a circle tangent to the box's edge", World({left, circle}, o), {q.start, {0, -1}, {0, 1}, q.goal});
+  check("through the triangle's apex on the circle", World({triangle, circle}, o), {q.start, {0, 0}, q.goal});
 }

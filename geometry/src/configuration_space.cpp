@@ -580,11 +580,12 @@ std::shared_ptr<void> cspace_cache(const ConfigurationSpace& cs, std::type_index
   return CSpaceInternals::cache(cs, type, key, make);
 }
 
-bool corners_touch(const ConfigurationSpace& cs) {
+std::vector<char> touching_corners(const ConfigurationSpace& cs) {
   const std::vector<ConvexCell>& cells = cs.cells();
   std::vector<Box> boxes;
   for (const ConvexCell& c : cells) boxes.push_back(c.box);
   const BoxGrid grid(boxes);
+  std::vector<char> touching;
   for (const ConfigurationSpace::Corner& corner : cs.corners()) {
     const Point p = corner.p;
     std::optional<std::size_t> first;
@@ -596,9 +597,9 @@ bool corners_touch(const ConfigurationSpace& cs) {
       if (!first) first = c.obstacle;
       else if (*first != c.obstacle) touch = true;
     });
-    if (touch) return true;
+    touching.push_back(touch);
   }
-  return false;
+  return touching;
 }
 
 std::string id_lists_bytes(const std::vector<std::vector<std::uint32_t>>& lists) {

@@ -60,6 +60,18 @@ bool touching_tangent(const DiskCircle& a, const DiskCircle& b, Tangent& out) {
   return true;
 }
 
+// A point (a point robot's vertex, not grown: at a door of width 0) on the true circle c,
+// c's exact contact there: the tangent between them has length 0, at the point, whichever way
+// the route turns round c, from the point to c or back.
+bool point_on_circle(const DiskCircle& point, const DiskCircle& c, Tangent& out) {
+  const DiskContact* k = contact_with(c, point.center);
+  if (!k || !k->exact || !(k->point == point.center) || !in_cone(c, k->dir)) return false;
+  out.from_point = out.to_point = point.center;
+  out.from_dir = out.to_dir = k->dir;
+  out.length = 0;
+  return true;
+}
+
 }  // namespace
 
 bool circles_touch(const DiskCircle& a, const DiskCircle& b) {
@@ -74,7 +86,11 @@ bool disk_tangent(const DiskCircle& a, int side_a, const DiskCircle& b, int side
   const double l2 = dx * dx + dy * dy;
   const double k = side_b * b.grown - side_a * a.grown;
   const double d = l2 - k * k;
-  if (d < 0 && side_a == -side_b && a.contacts && b.contacts) return touching_tangent(a, b, out);
+  if (d < 0) {
+    if (a.grown == 0 && b.contacts) return point_on_circle(a, b, out);
+    if (b.grown == 0 && a.contacts) return point_on_circle(b, a, out);
+    if (side_a == -side_b && a.contacts && b.contacts) return touching_tangent(a, b, out);
+  }
   if (!(l2 > 0) || d < 0) return false;
   const double root = std::sqrt(d);
   // n: the unit normal of the tangent line, centres at signed distance side * radius from it
@@ -234,6 +250,9 @@ double end_step(const DiskCircle& c, const ArcPart& p) {
 std::optional<std::vector<Point>> turn_polyline(const DiskCircle& c, int side, double from, double swept, double h,
                                                 const Point* arrive, const Point* leave, const PieceTest& piece_free,
                                                 double least_h) {
+  // a circle of radius 0 not grown (a point robot's vertex at a door of width 0): the route
+  // turns at the vertex itself
+  if (c.grown == 0) return std::vector<Point>{c.center};
   // the contacts the arc meets: at its start, inside it (by how far along), at its end
   const DiskContact* at_start = nullptr;
   const DiskContact* at_end = nullptr;
@@ -397,6 +416,7 @@ struct EdgeContact {
   std::size_t obstacle;
   Point p, q;
   std::shared_ptr<const ExactLine> line;
+  Point away;  // unit, from the edge towards the door (across the line)
 };
 
 struct PinchInflation {
@@ -508,11 +528,25 @@ bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, std::size_t obst
     if (d2 != distance * distance) continue;
     DiskContact contact = contact_towards(c.center, mx, my, rho, distance);
     if (at_end) contact.other_center = t == 0 ? p : q;
-    else out.edges.push_back({obstacle, p, q, contact.line});
+    else out.edges.push_back({obstacle, p, q, contact.line, {-contact.dir.x, -contact.dir.y}});
     touched = true;
     add_contact(out.contacts, std::move(contact));
   }
   return touched;
+}
+
+// Is v strictly inside the circle, or the convex piece (counter-clockwise; one of many vertices,
+// searched through its edge grid, is not looked at: false)? Exact.
+bool strictly_inside(const Circle& circle, Point v) {
+  const Q dx = Q(v.x) - Q(circle.center.x), dy = Q(v.y) - Q(circle.center.y), R(circle.radius);
+  return dx * dx + dy * dy < R * R;
+}
+bool strictly_inside(const ConvexPiece& piece, Point v) {
+  if (piece.edges) return false;
+  const std::vector<Point>& p = *piece.vertices;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (orientation(p[k], p[(k + 1) % p.size()], v) <= 0) return false;
+  return p.size() >= 3;
 }
 
 PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
@@ -526,11 +560,13 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
   // (a vertex of a point robot, radius 0, has no contact line: a door there is left unresolved)
   const bool may_touch = rho > 0;
   // a material in the window at distance d (clears(reach): d >= reach): the inflation it allows,
-  // and where it touches the circle when it leaves less than the least
-  auto allow = [&](auto clears, auto touches) {
+  // and where it touches the circle when it leaves less than the least (buried(): the centre is
+  // strictly inside it, exactly)
+  auto allow = [&](auto clears, auto touches, auto buried) {
     if (!clears(touch)) {  // overlapping: a door narrower than 2r, closed however grown
-      // (but a point robot's vertex on another obstacle's boundary is a door too: unresolved)
-      if (!may_touch) out.tight = out.unresolved = true;
+      // (but a point robot's vertex on another obstacle's boundary is a door too, of width 0:
+      // unresolved; strictly inside one, no path comes near it)
+      if (!may_touch && !buried()) out.tight = out.unresolved = true;
       return;
     }
     while (out.inflation > least && !clears(touch + 4 * out.inflation)) out.inflation /= 2;
@@ -558,7 +594,8 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
               const Q px = side.vertical ? Q(side.at) : Q(v.x), py = side.vertical ? Q(v.y) : Q(side.at);
               out.contacts.push_back(contact_through(px, py, px - Q(v.x), py - Q(v.y), exact));
               return true;
-            });
+            },
+            [] { return false; });
     }
   }
   auto far = [&](const Box& b) {
@@ -566,21 +603,23 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
   };
   // the material's distance d from v, against the window: d < outer, and inner <= d (inner > 0)
   auto in_window = [&](auto clears) { return !clears(outer) && (!(inner > 0) || clears(inner)); };
-  auto consider = [&](auto clears, auto touches) {
-    if (in_window(clears)) allow(clears, touches);
+  auto consider = [&](auto clears, auto touches, auto buried) {
+    if (in_window(clears)) allow(clears, touches, buried);
   };
   for_obstacles_near(grid, v, outer, [&](std::size_t j) {
     if (far(boxes[j])) return;
     if (obstacles[j].kind == Obstacle::Kind::circle) {
       if (!c.owns(j, {}))
         consider([&](double reach) { return detail::segment_clears_circle(obstacles[j].circle, reach, v, v); },
-                 [&] { return touch_circle(c, obstacles[j].circle, rho, r, out); });
+                 [&] { return touch_circle(c, obstacles[j].circle, rho, r, out); },
+                 [&] { return strictly_inside(obstacles[j].circle, v); });
       return;
     }
     for (const ConvexPiece& piece : pieces[j])
       if (!far(piece.box) && !c.owns(j, *piece.vertices, piece.edges))
         consider([&](double reach) { return clears(piece, reach, v); },
-                 [&] { return touch_piece(c, piece, j, rho, r, Q(touch + 4 * least), out); });
+                 [&] { return touch_piece(c, piece, j, rho, r, Q(touch + 4 * least), out); },
+                 [&] { return strictly_inside(piece, v); });
   });
   return out;
 }
@@ -601,6 +640,10 @@ void add_edge_ends(const std::vector<DiskCircle>& circles, const std::vector<Edg
       if ((px - cx) * (px - cx) + (py - cy) * (py - cy) != Q(r) * Q(r)) continue;
       DiskContact k = contact_through(px, py, px - cx, py - cy, true);
       k.line = e.line;  // (the same line: shared, as the door's)
+      if (r == 0) {  // (the centre on the line: the direction is the edge's, towards the door)
+        k.dir = e.away;
+        k.angle = std::atan2(k.dir.y, k.dir.x);
+      }
       add_contact(contacts[i], std::move(k));
     }
 }
@@ -644,7 +687,9 @@ std::vector<DiskCircle> disk_circles(const std::vector<Obstacle>& obstacles,
     PinchInflation pinch = near_pinch(c, obstacles, boxes, grid, pieces, r, inflation, free_box);
     c.tight = pinch.tight;
     c.unresolved = pinch.unresolved;
-    c.grown = c.radius + pinch.inflation;
+    // (a point robot's vertex at a door of width 0, a point the route can turn at exactly: not
+    // grown, which would close the door; unresolved all the same)
+    c.grown = c.radius == 0 && pinch.tight ? 0 : c.radius + pinch.inflation;
     contacts.back() = std::move(pinch.contacts);
     edges.insert(edges.end(), pinch.edges.begin(), pinch.edges.end());
   };

@@ -47,10 +47,11 @@ struct CornerGraph::Impl {
   std::vector<std::uint32_t> order;  // corners permuted into k-d tree leaves
   std::vector<KdNode> nodes;
   std::unique_ptr<std::atomic<PartnerList*>[]> lists;
-  bool corners_touch = false;
+  std::vector<char> touching;  // per corner (empty: none)
 
-  Impl(const std::vector<ConfigurationSpace::Corner>& all, std::function<bool(Point, Point)> test)
-      : corners(all), segment_free(std::move(test)) {
+  Impl(const std::vector<ConfigurationSpace::Corner>& all, std::function<bool(Point, Point)> test,
+       std::vector<char> touching_corners)
+      : corners(all), segment_free(std::move(test)), touching(std::move(touching_corners)) {
     lists = std::make_unique<std::atomic<PartnerList*>[]>(corners.size());
     for (std::size_t i = 0; i < corners.size(); ++i) lists[i].store(nullptr);
     order.resize(corners.size());
@@ -84,7 +85,10 @@ struct CornerGraph::Impl {
     return id;
   }
 
+  bool touches(std::uint32_t corner) const { return !touching.empty() && touching[corner]; }
+
   bool tangent(std::uint32_t corner, Point w) const {
+    if (touches(corner)) return true;
     const ConfigurationSpace::Corner& c = corners[corner];
     for (const auto& [prev, next] : c.neighbours)
       if (orientation(c.p, w, prev) * orientation(c.p, w, next) < 0) return false;
@@ -94,6 +98,7 @@ struct CornerGraph::Impl {
   // Every point of the box sees one cell's previous and next vertex of u strictly on opposite
   // sides: no corner in it can be tangent from u.
   bool region_excluded(std::uint32_t u, const Box& box) const {
+    if (touches(u)) return false;
     const ConfigurationSpace::Corner& c = corners[u];
     for (const auto& [prev, next] : c.neighbours)
       for (double s : {1.0, -1.0})
@@ -131,11 +136,8 @@ struct CornerGraph::Impl {
 };
 
 CornerGraph::CornerGraph(const std::vector<ConfigurationSpace::Corner>& corners,
-                         std::function<bool(Point, Point)> segment_free, bool corners_touch)
-    : impl_(std::make_unique<Impl>(corners, std::move(segment_free))) {
-  impl_->corners_touch = corners_touch;
-}
-bool CornerGraph::corners_touch() const { return impl_->corners_touch; }
+                         std::function<bool(Point, Point)> segment_free, std::vector<char> touching)
+    : impl_(std::make_unique<Impl>(corners, std::move(segment_free), std::move(touching))) {}
 CornerGraph::~CornerGraph() = default;
 
 std::size_t CornerGraph::size() const { return impl_->corners.size(); }

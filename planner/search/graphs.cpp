@@ -73,7 +73,7 @@ const CornerGraph& corner_graph_of(const ConfigurationSpace& cs) {
   return cspace_cache<CornerGraph>(cs, 0, [&cs] {
     const ExactSegmentTest test = exact_segment_test(cs);
     return std::make_unique<CornerGraph>(
-        cs.corners(), [test](Point a, Point b) { return test(a, b, nullptr, nullptr); }, corners_touch(cs));
+        cs.corners(), [test](Point a, Point b) { return test(a, b, nullptr, nullptr); }, touching_corners(cs));
   });
 }
 

@@ -323,14 +323,9 @@ PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
   if (path) {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
-    // the corner graph's optimum is the true one only without arcs, and where obstacles touch
-    // only if no path bends through the contact
-    result.optimal = !disk && !corner_graph_of(*problem.cspace).corners_touch();
-    if (!disk && !result.optimal) {
-      result.optimum_unproven = true;
-      result.unproven_reason = "obstacles touch (a point robot): a path through the contact may bend there in a way "
-                               "the corners' search leaves out";
-    }
+    // the corner graph's optimum is the true one without arcs (where obstacles touch too: its
+    // touching corners pair with every corner, corner_graph.h)
+    result.optimal = !disk;
     if (disk) {
       result.optimum_unproven = true;
       result.unproven_reason = "the true disk's route search found no route: the path is the corners' fallback "

@@ -42,9 +42,10 @@ ExactSegmentTest exact_segment_test(const ConfigurationSpace& cs);
 // cells()[cell]'s edge grid when its piece has many vertices, else nullptr.
 const detail::PieceEdges* piece_edges(const ConfigurationSpace& cs, std::size_t cell);
 
-// Does some corner lie on (or at a vertex of) the cells of two obstacles? Then the corners'
-// shortest path may miss a passage through the touching point (its optimum is not proven).
-bool corners_touch(const ConfigurationSpace& cs);
+// Per corner (cs.corners()): does it lie on (or at a vertex of) the cells of two obstacles? A
+// path through the touching point (a point robot between obstacles that touch, a seam between
+// two that share an edge) may bend there in any direction.
+std::vector<char> touching_corners(const ConfigurationSpace& cs);
 
 // A prepared world's byte form of lists of ids (counts as uint64, ids as uint32, host order), and
 // back: std::invalid_argument for malformed bytes, its message beginning with `what`.

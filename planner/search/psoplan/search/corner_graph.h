@@ -22,9 +22,10 @@ class CornerGraph {
  public:
   // Usually made by corner_graph_of(cspace) (cspace_graphs.h); segment_free is the C-space's exact test.
   // `corners` is used in place: it must outlive the graph (the C-space owns both).
-  // corners_touch: see below.
+  // touching (one per corner, or empty: none): the corners on the cells of two obstacles
+  // (touching_corners, cspace_internals.h).
   CornerGraph(const std::vector<ConfigurationSpace::Corner>& corners,
-              std::function<bool(Point, Point)> segment_free, bool corners_touch = false);
+              std::function<bool(Point, Point)> segment_free, std::vector<char> touching = {});
   ~CornerGraph();
   CornerGraph(const CornerGraph&) = delete;
   CornerGraph& operator=(const CornerGraph&) = delete;
@@ -32,7 +33,12 @@ class CornerGraph {
   std::size_t size() const;  // number of corners
   Point point(std::size_t corner) const;
 
-  // Corners w such that the line from `corner` to w is tangent at both ends, ascending.
+  // Corners w such that the line from `corner` to w is tangent at both ends, ascending. A
+  // touching corner is tangent to every line: where obstacles touch (a point robot between them,
+  // a seam between two that share an edge), the free space is pinched to the point or the seam,
+  // and a shortest path may bend there in any direction (into the seam, through the point), so
+  // its pairs are every corner tangent at the other end. The graph so holds every shortest path
+  // that bends at corners: its optimum is the true one.
   const std::vector<std::uint32_t>& partners(std::size_t corner) const;
   // Exact: is the segment from `corner` to its k-th partner free? Tested once, then kept.
   bool visible(std::size_t corner, std::size_t k) const;
@@ -40,10 +46,6 @@ class CornerGraph {
   bool tangent_at(std::size_t corner, Point p) const;
   // Every corner whose line towards p is tangent at that corner (start and goal edges).
   void tangent_towards(Point p, std::vector<std::uint32_t>& out) const;
-  // Does some corner lie on the boundary of another obstacle's cell (obstacles that touch, with
-  // r = 0)? A path through the contact may bend there in ways the bitangent pairs leave out: its
-  // shortest path is then not proven.
-  bool corners_touch() const;
 
  private:
   struct Impl;
