@@ -87,8 +87,18 @@ struct CornerGraph::Impl {
 
   bool touches(std::uint32_t corner) const { return !touching.empty() && touching[corner]; }
 
+  // A touching corner's pairs: every w whose direction from it enters none of its cells (a
+  // segment that does is blocked; any other may be a shortest path's, through the pinch).
+  bool leaves_freely(const ConfigurationSpace::Corner& c, Point w) const {
+    for (const auto& [prev, next] : c.neighbours) {
+      const int turn = orientation(c.p, prev, next);  // the cell's cone at c: from prev's side to next's
+      if (turn != 0 && orientation(c.p, prev, w) == turn && orientation(c.p, next, w) == -turn) return false;
+    }
+    return true;
+  }
+
   bool tangent(std::uint32_t corner, Point w) const {
-    if (touches(corner)) return true;
+    if (touches(corner)) return leaves_freely(corners[corner], w);
     const ConfigurationSpace::Corner& c = corners[corner];
     for (const auto& [prev, next] : c.neighbours)
       if (orientation(c.p, w, prev) * orientation(c.p, w, next) < 0) return false;
@@ -98,8 +108,15 @@ struct CornerGraph::Impl {
   // Every point of the box sees one cell's previous and next vertex of u strictly on opposite
   // sides: no corner in it can be tangent from u.
   bool region_excluded(std::uint32_t u, const Box& box) const {
-    if (touches(u)) return false;
     const ConfigurationSpace::Corner& c = corners[u];
+    if (touches(u)) {  // the box certainly inside one cell's cone at u (leaves_freely)
+      for (const auto& [prev, next] : c.neighbours) {
+        const int turn = orientation(c.p, prev, next);
+        if (turn != 0 && certainly_positive(box, c.p, prev, -turn) && certainly_positive(box, c.p, next, turn))
+          return true;
+      }
+      return false;
+    }
     for (const auto& [prev, next] : c.neighbours)
       for (double s : {1.0, -1.0})
         if (certainly_positive(box, c.p, prev, s) && certainly_positive(box, c.p, next, -s)) return true;

@@ -72,8 +72,13 @@ constexpr double kTangentBudget = 16e6;
 const CornerGraph& corner_graph_of(const ConfigurationSpace& cs) {
   return cspace_cache<CornerGraph>(cs, 0, [&cs] {
     const ExactSegmentTest test = exact_segment_test(cs);
+    // where the corners' shortest path is the optimum claimed (the K-gon, or a point robot among
+    // polygons), its touching corners pair freely (corner_graph.h); on the true disk's C-space
+    // (sipp's graph, the tangent search's fallback, neither claiming an optimum) they keep the
+    // bitangent rule: its grown cells' collinear edges touch everywhere on a grid map
     return std::make_unique<CornerGraph>(
-        cs.corners(), [test](Point a, Point b) { return test(a, b, nullptr, nullptr); }, touching_corners(cs));
+        cs.corners(), [test](Point a, Point b) { return test(a, b, nullptr, nullptr); },
+        searches_tangents(cs) ? std::vector<char>{} : touching_corners(cs));
   });
 }
 

@@ -33,12 +33,12 @@ class CornerGraph {
   std::size_t size() const;  // number of corners
   Point point(std::size_t corner) const;
 
-  // Corners w such that the line from `corner` to w is tangent at both ends, ascending. A
-  // touching corner is tangent to every line: where obstacles touch (a point robot between them,
-  // a seam between two that share an edge), the free space is pinched to the point or the seam,
-  // and a shortest path may bend there in any direction (into the seam, through the point), so
-  // its pairs are every corner tangent at the other end. The graph so holds every shortest path
-  // that bends at corners: its optimum is the true one.
+  // Corners w such that the line from `corner` to w is tangent at both ends, ascending. At a
+  // touching corner the line need only leave freely (enter none of the corner's cells): where
+  // obstacles touch (a point robot between them, a seam between two that share an edge), the free
+  // space is pinched to the point or the seam, and a shortest path may bend there in any
+  // direction that is free (into the seam, through the point). The graph so holds every shortest
+  // path that bends at corners: its optimum is the true one.
   const std::vector<std::uint32_t>& partners(std::size_t corner) const;
   // Exact: is the segment from `corner` to its k-th partner free? Tested once, then kept.
   bool visible(std::size_t corner, std::size_t k) const;
