@@ -629,6 +629,7 @@ TEST_CASE("the index's segment test (a grid, or the R-tree for crowded cells) ag
       int disagreements = 0, blocked = 0;
       // (the recent blockers as a search uses them: segments from one point, then from anywhere)
       RecentBlockers recent_a, recent_b;
+      const ExactSegmentTest test_a = exact_segment_test(a), test_b = exact_segment_test(b);
       const Point from = {coordinate(rnd), coordinate(rnd)};
       for (int k = 0; k < 4000; ++k) {
         Point p = k % 2 ? corners[corner(rnd)] : Point{coordinate(rnd), coordinate(rnd)};
@@ -638,8 +639,8 @@ TEST_CASE("the index's segment test (a grid, or the R-tree for crowded cells) ag
         if (k % 7 == 0) q.x = p.x;
         const bool free = a.segment_free(p, q);
         disagreements += free != b.segment_free(p, q);
-        disagreements += free != segment_free(a, p, q, recent_a);
-        disagreements += free != segment_free(b, p, q, recent_b);
+        disagreements += free != recent_a.segment_free(test_a, p, q);
+        disagreements += free != recent_b.segment_free(test_b, p, q);
         blocked += !free;
       }
       REQUIRE(recent_a.size() == RecentBlockers::kKept);

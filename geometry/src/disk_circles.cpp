@@ -535,18 +535,10 @@ bool touch_piece(const DiskCircle& c, const ConvexPiece& piece, std::size_t obst
   return touched;
 }
 
-// Is v strictly inside the circle, or the convex piece (counter-clockwise; one of many vertices,
-// searched through its edge grid, is not looked at: false)? Exact.
-bool strictly_inside(const Circle& circle, Point v) {
-  const Q dx = Q(v.x) - Q(circle.center.x), dy = Q(v.y) - Q(circle.center.y), R(circle.radius);
-  return dx * dx + dy * dy < R * R;
-}
+// Is v strictly inside the convex piece (one of many vertices, searched through its edge grid,
+// is not looked at: false)? Exact.
 bool strictly_inside(const ConvexPiece& piece, Point v) {
-  if (piece.edges) return false;
-  const std::vector<Point>& p = *piece.vertices;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (orientation(p[k], p[(k + 1) % p.size()], v) <= 0) return false;
-  return p.size() >= 3;
+  return !piece.edges && detail::strictly_inside_convex(*piece.vertices, v);
 }
 
 PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obstacles, const std::vector<Box>& boxes,
@@ -612,7 +604,8 @@ PinchInflation near_pinch(const DiskCircle& c, const std::vector<Obstacle>& obst
       if (!c.owns(j, {}))
         consider([&](double reach) { return detail::segment_clears_circle(obstacles[j].circle, reach, v, v); },
                  [&] { return touch_circle(c, obstacles[j].circle, rho, r, out); },
-                 [&] { return strictly_inside(obstacles[j].circle, v); });
+                 // (a circle's clears(0) is false only strictly inside it)
+                 [] { return true; });
       return;
     }
     for (const ConvexPiece& piece : pieces[j])

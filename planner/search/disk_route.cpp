@@ -129,9 +129,11 @@ class DiskAStar {
 
   long long tests() const { return tests_; }
 
-  // The route, or nullopt: none exists. Throws Stopped when `stop` says so.
-  std::optional<DiskRoute> run(const Stop& stop) {
-    if (!lazy_astar(*this, stop)) return std::nullopt;
+  // The route, or nullopt: none exists, or `stop` ended the search (`stopped`).
+  std::optional<DiskRoute> run(const Stop& stop, bool& stopped) {
+    const SearchEnd end = lazy_astar(*this, stop);
+    stopped = end == SearchEnd::stopped;
+    if (end != SearchEnd::goal) return std::nullopt;
     return route();
   }
 
@@ -605,13 +607,7 @@ DiskCircle true_circle(DiskCircle c) {
 std::optional<DiskRoute> shortest_disk_route(const ConfigurationSpace& cs, const TangentGraph& graph, Point start,
                                              Point goal, long long& tests, const Stop& stop, bool& timed_out) {
   DiskAStar search(cs, graph, start, goal);
-  std::optional<DiskRoute> route;
-  timed_out = false;
-  try {
-    route = search.run(stop);
-  } catch (const Stopped&) {
-    timed_out = true;
-  }
+  std::optional<DiskRoute> route = search.run(stop, timed_out);
   tests += search.tests();
   return route;
 }

@@ -45,14 +45,6 @@ TangentGraph& grown_graph(const ConfigurationSpace& cs) {
   return cspace_cache<TangentGraph>(cs, kGrownCircles, [&cs] { return make_tangent_graph(cs, false); });
 }
 
-bool searches_tangents(const ConfigurationSpace& cs) {
-  const CSpaceOptions& o = cs.options();
-  if (o.cspace != CSpaceModel::disk) return false;
-  return o.robot_radius > 0 || std::any_of(cs.obstacles().begin(), cs.obstacles().end(), [](const Obstacle& ob) {
-           return ob.kind == Obstacle::Kind::circle;
-         });
-}
-
 // How many tangents the graph's partner lists hold, from a sample of 64 circles' lists.
 double estimated_tangents(const TangentGraph& graph) {
   const std::size_t n = graph.size(), step = std::max<std::size_t>(1, n / 64);
@@ -68,6 +60,14 @@ double estimated_tangents(const TangentGraph& graph) {
 constexpr double kTangentBudget = 16e6;
 
 }  // namespace
+
+bool searches_tangents(const ConfigurationSpace& cs) {
+  const CSpaceOptions& o = cs.options();
+  if (o.cspace != CSpaceModel::disk) return false;
+  return o.robot_radius > 0 || std::any_of(cs.obstacles().begin(), cs.obstacles().end(), [](const Obstacle& ob) {
+           return ob.kind == Obstacle::Kind::circle;
+         });
+}
 
 const CornerGraph& corner_graph_of(const ConfigurationSpace& cs) {
   return cspace_cache<CornerGraph>(cs, 0, [&cs] {
@@ -98,10 +98,6 @@ void adopt_prepared_tangents(const ConfigurationSpace& cs, std::string_view byte
   if (bytes.empty()) return;
   const std::vector<std::vector<std::uint32_t>> free = id_lists_from_bytes(bytes, "tangents");
   grown_graph(cs).adopt_free_partners(free);  // ids that name no tangent are refused here
-}
-
-bool segment_free(const ConfigurationSpace& cs, Point a, Point b, RecentBlockers& recent) {
-  return recent.segment_free(exact_segment_test(cs), a, b);
 }
 
 }  // namespace psoplan

@@ -3,7 +3,6 @@
 #include "line_feasibility.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <cmath>

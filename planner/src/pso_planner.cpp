@@ -1,7 +1,6 @@
 #include "psoplan/planner/pso_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>

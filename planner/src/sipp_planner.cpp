@@ -1,10 +1,8 @@
 #include "psoplan/planner/sipp_planner.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <queue>
 
 #include "psoplan/search/corner_graph.h"
 #include "psoplan/search/graphs.h"
@@ -72,20 +70,24 @@ class SafeIntervalSearch {
 
   long long tests() const { return tests_; }
 
-  // The earliest arrival, or nullopt. Throws Stopped when the problem's stop says so (asked as
-  // lazy_astar asks it and, through unsafe_departures, along each motion's pieces: one edge's
-  // unsafe times among long motions can take longer than the limit).
-  std::optional<TimedPath> run() {
-    const std::vector<TimeInterval>& at_start = safe(start_);
-    if (at_start.empty() || at_start[0].lo > 0) return std::nullopt;  // (solve checks t = 0)
-    if (!lazy_astar(*this, p_.stop)) return std::nullopt;
+  // The earliest arrival, or nullopt: none on the graph, or the problem's stop ended the search
+  // (`stopped`; asked as lazy_astar asks it and, through unsafe_departures, along each motion's
+  // pieces: one edge's unsafe times among long motions can take longer than the limit).
+  std::optional<TimedPath> run(bool& stopped) {
+    const SearchEnd end = lazy_astar(*this, p_.stop);
+    stopped = end == SearchEnd::stopped;
+    if (end != SearchEnd::goal) return std::nullopt;
     return path_to(goal_state_);
   }
 
   // (lazy_astar's environment)
   using Entry = std::pair<double, std::uint32_t>;  // (arrival + heuristic, state)
   OpenQueue<Entry>& open() { return open_; }
-  void begin() { push({start_, 0, 0, kNone, 0}); }
+  void begin() {
+    const std::vector<TimeInterval>& at_start = safe(start_);
+    if (at_start.empty() || at_start[0].lo > 0) return;  // nothing to search (solve checks t = 0)
+    push({start_, 0, 0, kNone, 0});
+  }
   Taken take(const Entry& e) {
     const std::uint32_t s = e.second;
     const State& here = states_[s];
@@ -239,13 +241,7 @@ BoundParameters<SippParameters> sipp_parameters() { return {}; }
 
 std::optional<TimedPath> earliest_arrival(const PlanProblem& problem, long long& tests, bool& timed_out) {
   SafeIntervalSearch search(problem);
-  std::optional<TimedPath> path;
-  timed_out = false;
-  try {
-    path = search.run();
-  } catch (const Stopped&) {
-    timed_out = true;
-  }
+  std::optional<TimedPath> path = search.run(timed_out);
   tests = search.tests();
   return path;
 }

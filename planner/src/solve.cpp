@@ -178,8 +178,6 @@ std::unique_ptr<Planner> make_planner(const SolveOptions& o, std::string& fault)
   return fault.empty() ? r->make(o.parameters, o.seed) : nullptr;
 }
 
-// The optimum a visibility result stands for: the true-disk route's bounds, or the polyline;
-// marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits).
 // The straight line's length rounded down (distance is within an ulp): no path is shorter.
 double straight_line_below(Point a, Point b) { return distance(a, b) * (1 - 0x1p-50); }
 
@@ -196,7 +194,9 @@ double time_below(double length, double speed) {
   return t > 0 ? std::nextafter(t, 0.0) : t;
 }
 
-// A route not proven the shortest bounds the optimum from above only: its bounds' lower end is
+// The optimum a visibility result stands for: the true-disk route's bounds, or the polyline;
+// marked unproven when a passage exactly 2r wide is near (docs/exactness.md, Known limits). A
+// route not proven the shortest bounds the optimum from above only: its bounds' lower end is
 // then the straight line's length (rounded down), which no path beats.
 void take_optimum(Solution& s, const PlanResult& best) {
   s.optimal_proven = !best.optimum_unproven;

@@ -1,7 +1,6 @@
 #include "timed_pso.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 

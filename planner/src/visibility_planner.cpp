@@ -1,13 +1,11 @@
 #include "psoplan/planner/visibility_planner.h"
 
-#include <chrono>
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <vector>
 
 #include "psoplan/search/corner_graph.h"
@@ -50,9 +48,11 @@ class CornerSearch {
 
   long long tests() const { return tests_; }
 
-  // The path, or nullopt when the goal is unreachable; throws Stopped when `stop` says so.
-  std::optional<std::vector<Point>> run(const Stop& stop) {
-    if (!lazy_astar(*this, stop)) return std::nullopt;
+  // The path, or nullopt when the goal is unreachable or `stop` ended the search (`stopped`).
+  std::optional<std::vector<Point>> run(const Stop& stop, bool& stopped) {
+    const SearchEnd end = lazy_astar(*this, stop);
+    stopped = end == SearchEnd::stopped;
+    if (end != SearchEnd::goal) return std::nullopt;
     std::vector<Point> reversed;
     for (std::uint32_t v = goal_;; v = parent_[v]) {
       reversed.push_back(at(v));
@@ -256,15 +256,6 @@ std::optional<PlanResult> plan_disk(const PlanProblem& problem, double tolerance
   return std::nullopt;
 }
 
-bool true_disk(const ConfigurationSpace& cs) {
-  if (cs.options().cspace != CSpaceModel::disk) return false;
-  if (cs.options().robot_radius > 0) return true;
-  const TangentGraph& g = tangent_graph_of(cs);
-  for (std::size_t i = 0; i < g.size(); ++i)
-    if (g.circle(i).full) return true;  // a point robot among circles
-  return false;
-}
-
 // A door a hair wider than 2r (below 2^-46 of the scale), or exactly 2r on a line with no double
 // near it, is closed by the grown circles and not made exact by a contact: beside it a route is
 // not proven the shortest.
@@ -302,25 +293,19 @@ ParameterList VisibilityPlanner::parameters(double robot_radius) const {
 }
 
 void VisibilityPlanner::prepare(const ConfigurationSpace& cspace) const {
-  if (true_disk(cspace)) tangent_graph_of(cspace);
+  if (searches_tangents(cspace)) tangent_graph_of(cspace);
   else corner_graph_of(cspace);
 }
 
 PlanResult VisibilityPlanner::plan(const PlanProblem& problem) const {
-  const bool disk = true_disk(*problem.cspace);
+  const bool disk = searches_tangents(*problem.cspace);
   if (disk)
     if (std::optional<PlanResult> r = plan_disk(problem, p_.arc_tolerance))
       return unproven_beside_unresolved_door(std::move(*r), *problem.cspace);
   PlanResult result;
   CornerSearch search(*problem.cspace, problem.start, problem.goal);
-  std::optional<std::vector<Point>> path;
   bool timed_out = false;
-  try {
-    path = search.run(problem.stop);
-  } catch (const Stopped&) {
-    timed_out = true;
-  }
-  if (path) {
+  if (std::optional<std::vector<Point>> path = search.run(problem.stop, timed_out)) {
     result.path = std::move(*path);
     result.status = PlanStatus::ok;
     // the corner graph's optimum is the true one without arcs (where obstacles touch too: its

@@ -16,6 +16,11 @@
 
 namespace psoplan {
 
+// Does the visibility planner search the true disk's tangent graph on this C-space (model disk,
+// and a robot of radius r > 0 or some circle obstacle)? Else the corners' graph is its search,
+// and the corners' shortest path its optimum.
+bool searches_tangents(const ConfigurationSpace& cs);
+
 // The bitangent visibility graph of cs.corners(), filled lazily by the queries that use it.
 const CornerGraph& corner_graph_of(const ConfigurationSpace& cs);
 // The true disk's tangent graph, on circles grown by 2^-40 of the obstacles' coordinate scale;
@@ -60,8 +65,5 @@ class RecentBlockers {
   std::array<std::uint32_t, kKept> cells_{};
   std::size_t size_ = 0;
 };
-
-// cs.segment_free(a, b), the same answer, trying `recent`'s cells first.
-bool segment_free(const ConfigurationSpace& cs, Point a, Point b, RecentBlockers& recent);
 
 }  // namespace psoplan

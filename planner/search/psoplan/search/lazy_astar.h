@@ -13,7 +13,7 @@
 //                                   dominated, its edge blocked: it may offer again, at its cost
 //                                   or from another parent), expand it, or the goal is reached
 //   void expand(const Entry&);      the entry just taken (Taken::expand): its offers
-// and lazy_astar returns whether the goal was reached (the environment holds the route).
+// and lazy_astar says how the search ended (at the goal, the environment holds the route).
 #include <algorithm>
 #include <functional>
 #include <vector>
@@ -48,29 +48,37 @@ class OpenQueue {
 
 enum class Taken { skip, expand, goal };
 
+// How a search ended: at the goal, with nothing left to take, or told to stop (by `stop`, or by
+// a Stopped that the environment's own loops throw, such as a motion's pieces polled deep inside
+// an expansion: caught here, the one place every search ends).
+enum class SearchEnd { goal, exhausted, stopped };
+
 // How often the loop asks the stop: on the first pop and every 16th (a pop may test a few
 // segments exactly, or build a circle's partner list: tens of microseconds on a large map), so
 // a limit already passed stops a search at once.
 inline constexpr unsigned kPopsPerStopQuestion = 16;
 
-// Throws Stopped when `stop` says so (the caller reports its timeout).
 template <class Env>
-bool lazy_astar(Env& env, const Stop& stop) {
-  OpenQueue<typename Env::Entry>& open = env.open();
-  env.begin();
-  for (unsigned pops = 0; !open.empty(); ++pops) {
-    if (stop.active() && pops % kPopsPerStopQuestion == 0) stop.check();
-    const typename Env::Entry e = open.pop();
-    switch (env.take(e)) {
-      case Taken::skip:
-        continue;
-      case Taken::goal:
-        return true;
-      case Taken::expand:
-        env.expand(e);
+SearchEnd lazy_astar(Env& env, const Stop& stop) {
+  try {
+    OpenQueue<typename Env::Entry>& open = env.open();
+    env.begin();
+    for (unsigned pops = 0; !open.empty(); ++pops) {
+      if (stop.active() && pops % kPopsPerStopQuestion == 0) stop.check();
+      const typename Env::Entry e = open.pop();
+      switch (env.take(e)) {
+        case Taken::skip:
+          continue;
+        case Taken::goal:
+          return SearchEnd::goal;
+        case Taken::expand:
+          env.expand(e);
+      }
     }
+    return SearchEnd::exhausted;
+  } catch (const Stopped&) {
+    return SearchEnd::stopped;
   }
-  return false;
 }
 
 }  // namespace psoplan
