@@ -32,10 +32,12 @@ add_executable(psoplan_tests
   test_motion_io.cpp
   test_moving_maps.cpp
   test_moving_figures.cpp
-  test_departures.cpp)
+  test_departures.cpp
+  test_moving_targets.cpp)
 # Tests may reach every library's internal headers (psoplan_internal: the planners, predicates,
 # the disk polygon, the Minkowski-sum check, the figures' text measure in figures/src/svg_drawing.h).
-target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}" PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}" PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           PSOPLAN_MOVING34_DIR="${CMAKE_CURRENT_SOURCE_DIR}/moving34")
 # gmpxx: the independent rational judge of tests/reference_check.h
 target_link_libraries(psoplan_tests PRIVATE psoplan::psoplan psoplan_internal CGAL::CGAL Catch2::Catch2
                                             nlohmann_json::nlohmann_json gmpxx gmp)

@@ -204,4 +204,24 @@ inline TimedReferenceVerdict timed_reference_check(const std::vector<Obstacle>& 
   return verdict;
 }
 
+// Issue 34's target convention for what follows arrival (not today's judge, which takes the robot
+// off the floor at its last point): the robot stays at its goal, as AA-SIPP(m)'s agents and every
+// fleet's robots do, unless a scenario says "after_arrival": "leave". Judged here by holding the
+// path's last point until one second after the last motion key of any mover (nothing moves after
+// that, so a robot clear then stays clear): the path with that wait appended.
+inline TimedPath held_at_goal(TimedPath path, const std::vector<MovingObstacle>& moving) {
+  if (path.empty()) return path;
+  double last_key = path.back().t;
+  for (const MovingObstacle& o : moving) last_key = std::max(last_key, o.motion.back().t);
+  if (last_key + 1 > path.back().t) path.push_back({path.back().x, path.back().y, last_key + 1});
+  return path;
+}
+
+// timed_reference_check under the stay-at-goal convention (held_at_goal).
+inline TimedReferenceVerdict timed_reference_check_staying(const std::vector<Obstacle>& statics,
+                                                           const std::vector<MovingObstacle>& moving, double r,
+                                                           double v, const TimedPath& path) {
+  return timed_reference_check(statics, moving, r, v, held_at_goal(path, moving));
+}
+
 }  // namespace psoplan::test
