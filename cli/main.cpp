@@ -95,6 +95,7 @@ std::uint64_t parse_seed(const std::string& s) {
 struct CommonFlags {
   std::string start, goal, cspace = "disk";
   std::optional<double> radius, speed;
+  std::string after_arrival;
 };
 
 // --start --goal --radius --speed (every subcommand that reads scenarios) and, where the C-space
@@ -107,6 +108,11 @@ void add_overrides(CLI::App* app, CommonOptions& o, CommonFlags& f, bool disk_si
                   "the robot's top speed v in [1e-100, 1e150] (overrides the scenario's robot_speed; a scenario with moving obstacles "
                   "needs one: timed paths move no faster)")
       ->check(kPositive);
+  app->add_option("--after-arrival", f.after_arrival,
+                  "among moving obstacles, what the robot does once at its goal: stay (the default: plans and "
+                  "the judge hold the goal until every mover's last key) or leave (off the floor at its arrival); "
+                  "overrides the scenario's after_arrival")
+      ->check(CLI::IsMember({"stay", "leave"}));
   if (!disk_sides) return;
   app->add_option("--disk-sides", o.disk_sides,
                   "sides of the polygon that contains the disk: the C-space's certified filter (--cspace disk) "
@@ -128,6 +134,7 @@ void finish_common(CommonOptions& o, const CommonFlags& f) {
   o.overrides.goal = parse_point(f.goal, "--goal");
   o.overrides.robot_radius = f.radius;
   o.overrides.robot_speed = f.speed;
+  if (!f.after_arrival.empty()) o.overrides.after_arrival = after_arrival_from(f.after_arrival);
   o.cspace = f.cspace == "kgon" ? CSpaceModel::kgon : CSpaceModel::disk;
 }
 
@@ -404,7 +411,7 @@ void add_prepare_validate_render(CLI::App& app, CommandLine& c) {
   add_common(c.prepare_cmd, c.prepare.common, c.prepare_flags, true);
   c.prepare_cmd->add_option("-o,--out", c.prepare.out, "the prepared world file to write")->required();
   // a prepared world is the static C-space: no endpoints, and moving obstacles are left out
-  for (const char* unused : {"--start", "--goal", "--speed"})
+  for (const char* unused : {"--start", "--goal", "--speed", "--after-arrival"})
     c.prepare_cmd->remove_option(c.prepare_cmd->get_option(unused));
 
   c.validate_cmd = app.add_subcommand("validate", "check a WKT path (LINESTRING or curve) exactly against the true disk");

@@ -179,7 +179,7 @@ TimedCase grazing_a_corner(Random& rnd) {
 }
 
 struct Tally {
-  int valid = 0, too_fast = 0, statics = 0, moving = 0, several_met = 0, constructed = 0;
+  int valid = 0, too_fast = 0, statics = 0, moving = 0, several_met = 0, constructed = 0, held_hits = 0;
 };
 
 // A time the validator writes exactly ("p/q", or "p/q - sqrt(p/q)", "p/q + sqrt(p/q)"), to 256
@@ -193,15 +193,20 @@ double exact_time_value(const std::string& text) {
   return (text[op + 1] == '-' ? mpf_class(a - root) : mpf_class(a + root)).get_d();
 }
 
-void compare(const TimedCase& c, Tally& tally) {
+// Under either convention: a robot that stays at its goal is judged by the reference on the path
+// held there until past the last key (held_at_goal), one that leaves on the path as it is.
+void compare(const TimedCase& c, AfterArrival after, Tally& tally) {
   WorldOptions o;
-  o.robot_radius = c.r, o.robot_speed = c.v;
+  o.robot_radius = c.r, o.robot_speed = c.v, o.after_arrival = after;
   const World world(c.statics, o, {}, "random", c.moving);
   const ValidationResult got = validate(world, {c.path.front().p(), c.path.back().p()}, c.path);
-  const TimedReferenceVerdict want = timed_reference_check(c.statics, c.moving, c.r, c.v, c.path);
+  const bool stays = after == AfterArrival::stay;
+  const TimedReferenceVerdict want = stays ? timed_reference_check_staying(c.statics, c.moving, c.r, c.v, c.path)
+                                           : timed_reference_check(c.statics, c.moving, c.r, c.v, c.path);
   using Kind = TimedReferenceVerdict::Kind;
   REQUIRE(got.valid == (want.kind == Kind::valid));
-  if (c.expect_valid) {
+  if (want.kind == Kind::moving_obstacle && stays) tally.held_hits += want.segment + 1 == c.path.size();
+  if (c.expect_valid && !stays) {
     REQUIRE(got.valid == *c.expect_valid);
     ++tally.constructed;
   }
@@ -246,15 +251,23 @@ TEST_CASE("the timed judge agrees with an independent rational judge on seeded r
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     Random rnd(seed);
     INFO("random case, seed " << seed);
-    compare(random_case(rnd), tally);
+    TimedCase c = random_case(rnd);
+    if (seed % 2 == 0 && rnd.uniform() < 0.5) {  // one that stays: a mover near its goal after it arrives
+      const TimedPoint goal = c.path.back();
+      Motion later = random_motion(rnd, goal.t);
+      for (MotionKey& k : later) k.t += goal.t;
+      c.moving.push_back({random_shape(rnd, goal.x + rnd.uniform(-3, 3), goal.y + rnd.uniform(-3, 3)), later, "late"});
+    }
+    compare(c, seed % 2 ? AfterArrival::leave : AfterArrival::stay, tally);
   }
   INFO("valid " << tally.valid << ", too_fast " << tally.too_fast << ", static " << tally.statics << ", moving "
                 << tally.moving << " (" << tally.several_met << " meeting several)");
-  REQUIRE(tally.valid >= 60);
+  REQUIRE(tally.valid >= 45);  // (half the cases hold their goal after arriving: fewer are valid)
   REQUIRE(tally.moving >= 60);
   REQUIRE(tally.too_fast >= 5);
   REQUIRE(tally.statics >= 5);
   REQUIRE(tally.several_met >= 10);
+  REQUIRE(tally.held_hits >= 5);  // cases hit while they hold the goal, after arriving
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   WARN("300 random timed cases in " << seconds << " s: valid " << tally.valid << ", too_fast " << tally.too_fast
                                       << ", static " << tally.statics << ", moving " << tally.moving << " ("
@@ -268,9 +281,9 @@ TEST_CASE("the timed judge agrees with the rational judge where a mover passes a
   for (std::uint64_t seed = 1; seed <= 150; ++seed) {
     Random rnd(1000 + seed);
     INFO("grazing from above, seed " << seed);
-    compare(grazing_from_above(rnd), tally);
+    compare(grazing_from_above(rnd), AfterArrival::leave, tally);
     INFO("grazing a corner, seed " << seed);
-    compare(grazing_a_corner(rnd), tally);
+    compare(grazing_a_corner(rnd), AfterArrival::leave, tally);
   }
   INFO("valid " << tally.valid << ", moving " << tally.moving << ", built to a verdict " << tally.constructed);
   REQUIRE(tally.valid >= 100);

@@ -23,11 +23,13 @@ MovingObstacle mover(Obstacle shape, Motion motion, std::string name = "") {
 MovingObstacle decoy() { return mover(make_circle({100, 100}, 1), {{0, 0, 0}}, "decoy"); }
 
 World moving_world(std::vector<MovingObstacle> moving, double r = 1, double v = 1,
-                   std::vector<Obstacle> statics = {}, std::optional<Box> bounds = std::nullopt) {
+                   std::vector<Obstacle> statics = {}, std::optional<Box> bounds = std::nullopt,
+                   AfterArrival after = AfterArrival::stay) {
   WorldOptions o;
   o.robot_radius = r;
   o.robot_speed = v;
   o.bounds = bounds;
+  o.after_arrival = after;
   return World(std::move(statics), o, {}, "test", std::move(moving));
 }
 
@@ -204,10 +206,22 @@ TEST_CASE("a time that is not finite and an untimed path on a moving world are i
   REQUIRE_THROWS_AS(validate(world, q, CurvedPath{{{0, 0}, false}, {{1, 0}, false}}), InputError);
 }
 
-TEST_CASE("the goal is judged at the arrival time and the robot is gone after it", "[timed]") {
+TEST_CASE("the goal is judged at the arrival time and, with after_arrival leave, the robot is gone after it", "[timed]") {
   // a circle that comes down onto the goal (10, 0) between t = 4.95 and t = 5 and stays there
-  const World world = moving_world({decoy(), mover(make_circle({10, 0}, 0.5), {{4.95, 0, 50}, {5, 0, 0}})}, 1, 4);
+  const std::vector<MovingObstacle> onto_goal{decoy(), mover(make_circle({10, 0}, 0.5), {{4.95, 0, 50}, {5, 0, 0}})};
+  const World world = moving_world(onto_goal, 1, 4, {}, std::nullopt, AfterArrival::leave);
   REQUIRE(judge(world, {{0, 0, 0}, {10, 0, 4.9}}).valid);
+  // a robot that stays there (the default) is hit after it arrived: the hold is the last segment
+  const ValidationResult stays = judge(moving_world(onto_goal, 1, 4), {{0, 0, 0}, {10, 0, 4.9}});
+  REQUIRE_FALSE(stays.valid);
+  REQUIRE(stays.violation->kind == Kind::moving_obstacle);
+  REQUIRE(stays.violation->at_goal);
+  REQUIRE(stays.violation->segment == 1);
+  REQUIRE(stays.violation->obstacle == 1);
+  REQUIRE(stays.violation->time_from >= 4.9);
+  REQUIRE(stays.violation->time_to <= 5);
+  REQUIRE_THAT(stays.violation->message(), Catch::StartsWith("staying at the goal after arriving, the robot comes closer "
+                                                             "than r to moving obstacle 1 between t = "));
   const ValidationResult at5 = judge(world, {{0, 0, 0}, {10, 0, 5}});
   REQUIRE_FALSE(at5.valid);
   REQUIRE(at5.violation->kind == Kind::moving_obstacle);
@@ -215,9 +229,15 @@ TEST_CASE("the goal is judged at the arrival time and the robot is gone after it
   REQUIRE(at5.violation->time_from < 5);
   REQUIRE(at5.violation->time_to == 5);
   // a circle that crosses the goal after the robot arrived
-  const World after = moving_world({mover(make_circle({10, 0}, 0.5), {{6, 0, 50}, {8, 0, -50}})}, 1, 4);
+  const std::vector<MovingObstacle> crossing{mover(make_circle({10, 0}, 0.5), {{6, 0, 50}, {8, 0, -50}})};
+  const World after = moving_world(crossing, 1, 4, {}, std::nullopt, AfterArrival::leave);
   REQUIRE(judge(after, {{0, 0, 0}, {10, 0, 5}}).valid);
   REQUIRE_FALSE(judge(after, {{0, 0, 0}, {10, 0, 5}, {10, 0, 7}}).valid);  // waiting there: met
+  const ValidationResult held = judge(moving_world(crossing, 1, 4), {{0, 0, 0}, {10, 0, 5}});
+  REQUIRE_FALSE(held.valid);  // staying there: met too
+  REQUIRE(held.violation->at_goal);
+  REQUIRE(held.violation->time_from > 6);
+  REQUIRE(held.violation->time_to < 8);
 }
 
 TEST_CASE("the start is judged at t = 0 and not before", "[timed]") {

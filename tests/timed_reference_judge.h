@@ -204,9 +204,9 @@ inline TimedReferenceVerdict timed_reference_check(const std::vector<Obstacle>& 
   return verdict;
 }
 
-// Issue 34's target convention for what follows arrival (not today's judge, which takes the robot
-// off the floor at its last point): the robot stays at its goal, as AA-SIPP(m)'s agents and every
-// fleet's robots do, unless a scenario says "after_arrival": "leave". Judged here by holding the
+// What follows arrival, AfterArrival::stay (the default since issue 34): the robot stays at its
+// goal, as AA-SIPP(m)'s agents and every fleet's robots do, unless a scenario says
+// "after_arrival": "leave". Judged here, independently of hold_at_goal, by holding the
 // path's last point until one second after the last motion key of any mover (nothing moves after
 // that, so a robot clear then stays clear): the path with that wait appended.
 inline TimedPath held_at_goal(TimedPath path, const std::vector<MovingObstacle>& moving) {

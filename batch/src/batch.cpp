@@ -174,6 +174,7 @@ class BatchRunner {
     options.disk_sides = o_.disk_sides;
     options.cspace = o_.cspace;
     options.robot_speed = o_.overrides.robot_speed;
+    options.after_arrival = o_.overrides.after_arrival.value_or(AfterArrival::stay);
     std::vector<std::string> warnings;
     try {
       std::shared_ptr<const World> world = worlds_.get(file, options, &warnings);
@@ -258,6 +259,7 @@ json settings_json(const BatchOptions& o) {
                  {"goal", v.goal ? point_json(*v.goal) : json(nullptr)},
                  {"radius", v.robot_radius ? json(*v.robot_radius) : json(nullptr)}};
   if (v.robot_speed) overrides["speed"] = *v.robot_speed;  // (only when given: batch.json as before without)
+  if (v.after_arrival) overrides["after_arrival"] = after_arrival_name(*v.after_arrival);
   return {{"psoplan_version", PSOPLAN_VERSION},
           {"planner", p.planner},
           {"parameters", parameters},

@@ -17,6 +17,14 @@ std::string number(double v) {
 
 }  // namespace
 
+const char* after_arrival_name(AfterArrival a) { return a == AfterArrival::leave ? "leave" : "stay"; }
+
+std::optional<AfterArrival> after_arrival_from(const std::string& word) {
+  if (word == "stay") return AfterArrival::stay;
+  if (word == "leave") return AfterArrival::leave;
+  return std::nullopt;
+}
+
 std::string speed_fault(double v) {
   if (acceptable_speed(v)) return "";
   return "must be a finite number in [1e-100, 1e150], not " + shortest_text(v) +

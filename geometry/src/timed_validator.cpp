@@ -315,6 +315,14 @@ ValidationResult judge_timed_path(const TimedValidationProblem& problem, const T
     result.violation = statics;
     return result;
   }
+  if (problem.after_arrival == AfterArrival::stay && !path.empty()) {
+    const auto [a, b] = hold_at_goal(path, *problem.moving);
+    if (std::optional<Violation> hit = mover_violation(movers, segments, a, b, r, r2, poll)) {
+      hit->at_goal = true;
+      result.violation = std::move(hit);
+      return result;
+    }
+  }
   result.valid = true;
   return result;
 }
@@ -333,6 +341,12 @@ std::optional<ValidationResult> validate_timed_path_until(const TimedValidationP
   } catch (const Stopped&) {
     return std::nullopt;
   }
+}
+
+std::pair<TimedPoint, TimedPoint> hold_at_goal(const TimedPath& path, const std::vector<MovingObstacle>& moving) {
+  TimedPoint until = path.back();
+  for (const MovingObstacle& m : moving) until.t = std::max(until.t, motion_end(m.motion));
+  return {path.back(), until};
 }
 
 bool within_speed(TimedPoint a, TimedPoint b, double v) { return speed_excess(a, b, v) <= 0; }

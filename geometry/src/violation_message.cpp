@@ -57,7 +57,8 @@ std::string Violation::message(const std::string& obstacle_name) const {
     case Kind::moving_obstacle: {
       const std::string name = obstacle_name.empty() ? "moving obstacle " + std::to_string(obstacle) : obstacle_name;
       // the interval's ends as they are (rounded outward): 12 digits could round them inward
-      return "segment " + std::to_string(segment) + " comes closer than r to " + name + " between t = " +
+      const std::string who = at_goal ? "staying at the goal after arriving, the robot" : "segment " + std::to_string(segment);
+      return who + " comes closer than r to " + name + " between t = " +
              shortest_text(time_from) + " and t = " + shortest_text(time_to) + ": squared-distance shortfall " +
              shortfall;
     }

@@ -94,6 +94,8 @@ World::World(std::vector<Obstacle> obstacles, const WorldOptions& options, std::
   }
   if (!names.empty() && names.size() != obstacles.size())
     throw std::invalid_argument("one obstacle name per obstacle, or none");
+  if (options.after_arrival != AfterArrival::stay && options.after_arrival != AfterArrival::leave)
+    throw std::invalid_argument("after_arrival must be AfterArrival::stay or AfterArrival::leave");
   // a speed given (also 0) must be one the timed code can compute with
   if (options.robot_speed)
     if (std::string f = speed_fault(*options.robot_speed); !f.empty()) throw std::invalid_argument("robot speed " + f);

@@ -35,6 +35,7 @@ json violation_json(const Violation& v, const World& w) {
     j["time_interval"] = {v.time_from, v.time_to};
     j["piece_exact"] = v.piece_exact;
     j["time_interval_exact"] = {v.time_exact.first, v.time_exact.second};
+    if (v.at_goal) j["at_goal"] = true;  // hit while staying at the goal after arriving
   }
   if (v.kind == Violation::Kind::too_fast) {
     j["segment"] = v.segment;
@@ -146,6 +147,7 @@ json plan_report_object(const PlanReport& r) {
     j["arrival_time"] = has_path ? optional_number(sol.arrival_time) : json(nullptr);
     j["static_lower_bound"] = optional_number(sol.static_lower_bound);
     j["robot_speed"] = *r.world->options().robot_speed;  // (a world with motion has one)
+    j["after_arrival"] = after_arrival_name(r.world->options().after_arrival);
   }
   if (!sol.ok()) j["reason"] = sol.reason;
   if (sol.no_path_proof) {
@@ -166,6 +168,7 @@ std::string validation_report_json(const std::string& name, const World& world, 
          {"length", v.length}, {"clearance", clearance(v)}};
   if (!endpoints_from_path.empty()) j["endpoints_from_path"] = endpoints_from_path;
   if (v.timed) j["timed"] = true, j["arrival_time"] = v.arrival_time;
+  if (v.timed && world.has_motion()) j["after_arrival"] = after_arrival_name(world.options().after_arrival);
   if (v.violation) j["violation"] = violation_json(*v.violation, world);
   return dump(j, false);
 }

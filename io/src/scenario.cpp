@@ -148,7 +148,7 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
                      (starts_like_wkt(text) ? " (the file holds WKT: name a polygon file .wkt)" : ""));
   }
   if (!doc.is_object()) bad(path, "top level", "expected a JSON object");
-  static const std::vector<std::string> known{"name", "start", "goal", "robot_radius", "robot_speed", "bounds", "obstacles"};
+  static const std::vector<std::string> known{"name", "start", "goal", "robot_radius", "robot_speed", "after_arrival", "bounds", "obstacles"};
   ScenarioFile s;
   for (const auto& [key, value] : doc.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
@@ -163,6 +163,11 @@ ScenarioFile from_json(const std::string& path, const std::string& text) {
   if (doc.contains("goal")) s.goal = point(doc["goal"], path, "goal");
   if (doc.contains("robot_radius")) s.robot_radius = finite_number(doc["robot_radius"], path, "robot_radius");
   if (doc.contains("robot_speed")) s.robot_speed = finite_number(doc["robot_speed"], path, "robot_speed");
+  if (doc.contains("after_arrival")) {
+    const json& a = doc["after_arrival"];
+    s.after_arrival = a.is_string() ? after_arrival_from(a.get<std::string>()) : std::nullopt;
+    if (!s.after_arrival) bad(path, "after_arrival", "expected \"stay\" or \"leave\", found " + a.dump());
+  }
   if (doc.contains("bounds")) {
     std::vector<double> b = numbers(doc["bounds"], 4, path, "bounds");
     if (!(b[0] < b[2] && b[1] < b[3])) bad(path, "bounds", "expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");

@@ -16,6 +16,7 @@ struct ScenarioFile {
   std::optional<Point> start, goal;
   std::optional<double> robot_radius;
   std::optional<double> robot_speed;
+  std::optional<AfterArrival> after_arrival;  // "after_arrival": "stay" | "leave"
   std::optional<Box> bounds;
   std::vector<Obstacle> obstacles;  // normalised
   std::vector<std::string> obstacle_names;  // "obstacles[3]" or "file.wkt:4", one per obstacle

@@ -28,6 +28,7 @@ void apply(const FileOverrides& o, ScenarioFile& s) {
   if (o.robot_radius) s.robot_radius = o.robot_radius;
   if (o.bounds) s.bounds = o.bounds;
   if (o.robot_speed) s.robot_speed = o.robot_speed;
+  if (o.after_arrival) s.after_arrival = o.after_arrival;
 }
 
 // A scenario with moving obstacles: the speed its timed paths are judged by, and a radius > 0
@@ -71,6 +72,7 @@ Problem parse_problem(const std::string& path, const std::string& text, const Lo
   WorldOptions w;
   w.robot_radius = s.robot_radius.value_or(0);
   w.robot_speed = s.robot_speed;
+  w.after_arrival = s.after_arrival.value_or(AfterArrival::stay);
   w.bounds = s.bounds;
   w.disk_sides = o.disk_sides;
   w.cspace = o.cspace;
@@ -168,6 +170,7 @@ std::string world_key(const std::string& file, const WorldOptions& o) {
   text << std::filesystem::absolute(file).lexically_normal().string() << '|' << o.robot_radius << '|'
        << o.disk_sides << '|' << to_string(o.cspace) << '|';
   if (o.robot_speed) text << *o.robot_speed;
+  text << '|' << after_arrival_name(o.after_arrival);
   if (o.bounds) text << '|' << o.bounds->xmin << ',' << o.bounds->ymin << ',' << o.bounds->xmax << ',' << o.bounds->ymax;
   return text.str();
 }
@@ -197,6 +200,10 @@ World map_world(const std::string& file, WorldOptions options, const std::option
   ScenarioFile map = parse_scenario_file(file, read_text_file(file));
   if (warnings) warnings->insert(warnings->end(), map.warnings.begin(), map.warnings.end());
   if (!options.bounds) options.bounds = map.bounds;
+  if (map.after_arrival && *map.after_arrival != options.after_arrival)
+    bad(file, "after_arrival", std::string("\"") + after_arrival_name(*map.after_arrival) + "\" here, but the queries run with \"" +
+                                   after_arrival_name(options.after_arrival) + "\" (give --after-arrival " +
+                                   after_arrival_name(*map.after_arrival) + ")");
   if (movers) map.moving.insert(map.moving.end(), movers->moving.begin(), movers->moving.end());
   if (!map.moving.empty()) {
     const std::string moves = map.moving.front().name + " moves";

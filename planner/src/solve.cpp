@@ -57,7 +57,7 @@ void check_validation_input(const Query& q, const std::vector<Vertex>& path, Poi
 }
 
 TimedValidationProblem timed_truth(const World& world, const Query& q) {
-  return {truth(world, q), &world.moving_obstacles(), world.options().robot_speed};
+  return {truth(world, q), &world.moving_obstacles(), world.options().robot_speed, world.options().after_arrival};
 }
 
 // The time limit struck while the exact judge checked the plan: no verdict, so no path.
@@ -132,8 +132,9 @@ Solution prove_start_overrun(const World& world, const Query& query, Solution s)
 }
 
 // Among moving obstacles: no_path when a mover comes to rest closer than r to the goal (so covers
-// it for good) no later than the robot could first get there (the straight line at top speed),
-// exactly; else not_found as it was.
+// it for good) and the robot stays at its goal after arriving, or it leaves and the mover rests
+// there no later than the robot could first get there (the straight line at top speed), exactly;
+// else not_found as it was.
 Solution prove_goal_taken(const World& world, const Query& query, Solution s) {
   if (!world.has_motion()) return s;
   using rational::Q;
@@ -141,11 +142,15 @@ Solution prove_goal_taken(const World& world, const Query& query, Solution s) {
   const Q v(*world.options().robot_speed);  // (a world with motion has one)
   for (std::size_t i = 0; i < world.moving_obstacles().size(); ++i) {
     const double rest = motion_end(world.moving_obstacles()[i].motion);
-    if (!covers(world, i, query.goal, rest) || dx * dx + dy * dy < v * v * Q(rest) * Q(rest)) continue;
+    if (!covers(world, i, query.goal, rest)) continue;
+    // a robot that stays at its goal is there when the mover comes to rest, whenever it arrived
+    const bool stays = world.options().after_arrival == AfterArrival::stay;
+    if (!stays && dx * dx + dy * dy < v * v * Q(rest) * Q(rest)) continue;
     s.status = SolveStatus::no_path;
     s.reason = "no plan exists: " + world.describe_moving(i) + " comes to rest closer than the robot radius to the goal "
-               "at t = " + shortest_text(rest) + " (its last key), no later than the robot could first get there "
-               "(the straight line at top speed)";
+               "at t = " + shortest_text(rest) + " (its last key), " +
+               (stays ? std::string("where the robot stays after arriving")
+                      : "no later than the robot could first get there (the straight line at top speed)");
     return s;
   }
   return prove_start_overrun(world, query, std::move(s));
@@ -287,6 +292,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     return refused(s, SolveStatus::bad_input, "start: at t = 0 closer than the robot radius to " + world.describe_moving(*i));
   problem.moving = &world.moving_obstacles();
   problem.robot_speed = world.options().robot_speed;
+  problem.after_arrival = world.options().after_arrival;
   const double v = *problem.robot_speed;  // (a world with motion has one)
   // the static optimum, within the limit too (it stands for the lower bound: none when stopped)
   PlanProblem statics = problem;

@@ -59,7 +59,8 @@ std::vector<double> guide_genes(const TimedGrid& tg, const TimedPath& guide) {
 // the swarm asks its stop rule only between iterations (Stopped is thrown when it says stop).
 class TimedFeasibility {
  public:
-  TimedFeasibility(const PlanProblem& p) : p_(p), r_(p.cspace->options().robot_radius), poll_(p.stop) {}
+  TimedFeasibility(const PlanProblem& p)
+      : p_(p), r_(p.cspace->options().robot_radius), stays_(p.after_arrival == AfterArrival::stay), poll_(p.stop) {}
 
   // The exact test alone: the swarm's best is checked with it before it replaces the guide (the
   // filter's boxes and band are rounded). Segments from `first` on.
@@ -69,11 +70,24 @@ class TimedFeasibility {
       for (const MovingObstacle& m : *p_.moving)
         if (!timed_segment_clears(m, r_, path[i], path[i + 1], &poll_)) return false;
     }
+    if (!stays_) return true;
+    const auto [arrived, until] = hold_at_goal(path, *p_.moving);
+    for (const MovingObstacle& m : *p_.moving)
+      if (!timed_segment_clears(m, r_, arrived, until, &poll_)) return false;
     return true;
   }
 
-  bool clears(TimedPoint a, TimedPoint b) const {
-    if (!p_.cspace->segment_free(a.p(), b.p())) return false;
+  // Is the goal clear from the path's arrival for as long as the robot stays there (filtered)?
+  bool holds_goal(const TimedPath& path) const {
+    if (!stays_) return true;
+    const auto [arrived, until] = hold_at_goal(path, *p_.moving);
+    return clears_movers(arrived, until);
+  }
+
+  bool clears(TimedPoint a, TimedPoint b) const { return p_.cspace->segment_free(a.p(), b.p()) && clears_movers(a, b); }
+
+ private:
+  bool clears_movers(TimedPoint a, TimedPoint b) const {
     for (const MovingObstacle& m : *p_.moving) {
       const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6, &poll_), band = 1e-7 * (1 + r_ + d);
       if (d >= r_ + band) continue;
@@ -82,9 +96,9 @@ class TimedFeasibility {
     return true;
   }
 
- private:
   const PlanProblem& p_;
   double r_;
+  bool stays_;
   mutable StopPoll poll_;
 };
 
@@ -103,6 +117,7 @@ Fitness timed_fitness(const TimedGrid& tg, const TimedFeasibility& feasible, con
     double blocked = 0;
     try {
       for (std::size_t i = 0; i + 1 < path.size(); ++i) blocked += !feasible.clears(path[i], path[i + 1]);
+      blocked += !feasible.holds_goal(path);
     } catch (const Stopped&) {
       stopped = true;
       return detail::kWorstScore;

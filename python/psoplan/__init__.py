@@ -536,18 +536,22 @@ class World:
         A fault raises InputError naming the entry (moving[2].motion[1]: ...).
     robot_speed: the robot's top speed v > 0; required with moving obstacles (with them, r > 0
         too), where plans and validated paths are timed: (k, 3) arrays of (x, y, t).
+    after_arrival: among moving obstacles, "stay" (the default: the robot stays at its goal, and
+        plans and validate hold it there until every mover's last key) or "leave" (it leaves the
+        floor at its arrival), as the scenario format's "after_arrival".
     """
 
     __slots__ = ("_world",)
 
     def __init__(self, obstacles: Iterable[Any] = (), robot_radius: float = 0.0, bounds: Optional[Sequence[float]] = None,
                  disk_sides: int = 32, cspace: str = "disk", moving: Iterable[Any] = (),
-                 robot_speed: Optional[float] = None) -> None:
+                 robot_speed: Optional[float] = None, after_arrival: str = "stay") -> None:
         items = _obstacle_items(obstacles)
         self._world, ignored = _psoplan.make_world(items, _real(robot_radius, "robot_radius"), _bounds(bounds),
                                                    _integer(disk_sides, "disk_sides"), _text(cspace, "cspace"),
                                                    _moving_items(moving),
-                                                   None if robot_speed is None else _real(robot_speed, "robot_speed"))
+                                                   None if robot_speed is None else _real(robot_speed, "robot_speed"),
+                                                   _text(after_arrival, "after_arrival"))
         _warn(ignored)
 
     @classmethod
@@ -598,6 +602,11 @@ class World:
     def robot_speed(self) -> Optional[float]:
         """The robot's top speed v, or None when not given."""
         return self._world.robot_speed
+
+    @property
+    def after_arrival(self) -> str:
+        """What the robot does at its goal among moving obstacles: "stay" or "leave"."""
+        return self._world.after_arrival
 
     @property
     def moving_count(self) -> int:

@@ -102,7 +102,7 @@ std::vector<MovingObstacle> moving_obstacles(const std::vector<MovingItem>& item
 py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
                            const std::optional<std::tuple<double, double, double, double>>& bounds, std::int64_t sides,
                            const std::string& cspace, const std::vector<MovingItem>& moving_items,
-                           std::optional<double> robot_speed) {
+                           std::optional<double> robot_speed, const std::string& after_arrival) {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> names, warnings;
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -112,6 +112,9 @@ py::tuple world_from_items(const std::vector<ObstacleItem>& items, double r,
   std::vector<MovingObstacle> moving = moving_obstacles(moving_items, warnings);
   WorldOptions o = options(r, bounds, sides, cspace);
   o.robot_speed = robot_speed;  // None: not given (0 is a speed out of range, the World says)
+  const std::optional<AfterArrival> after = after_arrival_from(after_arrival);
+  if (!after) throw InputError("World: after_arrival must be \"stay\" or \"leave\", not \"" + after_arrival + "\"");
+  o.after_arrival = *after;
   auto world = as_input_error("World", [&] {
     return std::make_shared<World>(std::move(obstacles), o, std::move(names), "python", std::move(moving));
   });
@@ -572,6 +575,7 @@ PYBIND11_MODULE(_psoplan, m) {
       .def_property_readonly("source", &World::source)
       .def_property_readonly("moving_count", [](const World& w) { return w.moving_obstacles().size(); })
       .def_property_readonly("robot_speed", [](const World& w) { return w.options().robot_speed; })
+      .def_property_readonly("after_arrival", [](const World& w) { return std::string(after_arrival_name(w.options().after_arrival)); })
       // as `psoplan plan --cspace-wkt` / `--kgon-cspace-wkt` write them
       // (the text, and what was drawn otherwise than by the disk: Python warns with it)
       .def("cspace_wkt", [](const World& w) {

@@ -485,3 +485,27 @@ def test_a_scenarios_figures_carry_its_name_not_its_file_name(tmp_path):
     scenario = psoplan.load_scenario(str(path))
     for figure in (scenario.svg(), scenario.svg(time=1), scenario.animation_svg(), scenario.instants_svg()):
         assert "Crossing at noon" in figure and "file_stem" not in figure
+
+
+# ---- after arrival (issue 34) ----
+
+# a circle that crosses the goal (10, 0) between t = 18 and t = 22, after the straight line arrives
+LATE = {"circle": (10, 10, 0.5), "motion": [[10, 0, 0], [30, 0, -20]], "name": "cart"}
+
+
+def test_a_robot_stays_at_its_goal_unless_the_world_says_leave():
+    stays = psoplan.World([], robot_radius=0.5, moving=[LATE], robot_speed=1)
+    leaves = psoplan.World([], robot_radius=0.5, moving=[LATE], robot_speed=1, after_arrival="leave")
+    assert (stays.after_arrival, leaves.after_arrival) == ("stay", "leave")
+    straight = [[0, 0, 0], [10, 0, 10]]
+    held = stays.validate(straight)
+    assert not held.valid
+    assert held.violation.startswith("staying at the goal after arriving, the robot comes closer than r to moving "
+                                     "obstacle 0 (cart) between t = 1")
+    assert held.report["violation"]["at_goal"] is True
+    assert leaves.validate(straight).valid
+    plan = stays.plan((0, 0), (10, 0), planner="sipp")
+    assert plan.ok and stays.validate(plan.path).valid and plan.report["after_arrival"] == "stay"
+    assert leaves.plan((0, 0), (10, 0), planner="sipp").report["arrival_time"] == pytest.approx(10)
+    with pytest.raises(psoplan.InputError, match=r'^World: after_arrival must be "stay" or "leave", not "park"$'):
+        psoplan.World([], robot_radius=0.5, moving=[LATE], robot_speed=1, after_arrival="park")

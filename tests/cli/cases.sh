@@ -959,6 +959,33 @@ moving_validate)
   one_line_error -- "slow.json: robot_speed: missing (obstacles\[0\] moves: give the robot's top speed in the scenario or with --speed V)"
   expect_exit 0 "$PSOPLAN" validate slow.json wait.wkt --speed 1
   ;;
+after_arrival)
+  # issue 34: a robot stays at its goal after arriving (the default) or leaves ("after_arrival":
+  # "leave", --after-arrival leave); a circle crosses the goal (10, 0) between t = 18 and 22
+  scenario a.json '{"start": [0, 0], "goal": [10, 0], "robot_radius": 0.5, "robot_speed": 1,
+    "obstacles": [{"circle": [10, 10, 0.5], "motion": [[10, 0, 0], [30, 0, -20]], "name": "cart"}]}'
+  echo 'LINESTRING M (0 0 0, 10 0 10)' >straight.wkt
+  expect_exit 1 "$PSOPLAN" validate a.json straight.wkt --json v.json
+  one_line_error -- "psoplan: invalid: straight.wkt: staying at the goal after arriving, the robot comes closer than r to moving obstacle 0 (cart) between t = 18.99"
+  grep -q '"at_goal": true' v.json && grep -q '"after_arrival": "stay"' v.json || fail "json: no at_goal / after_arrival"
+  expect_exit 0 "$PSOPLAN" validate a.json straight.wkt --after-arrival leave --json l.json
+  grep -q '"after_arrival": "leave"' l.json || fail "json: after_arrival leave not said"
+  scenario leave.json "$(sed 's/"robot_speed": 1,/"robot_speed": 1, "after_arrival": "leave",/' a.json)"
+  expect_exit 0 "$PSOPLAN" validate leave.json straight.wkt
+  expect_exit 1 "$PSOPLAN" validate leave.json straight.wkt --after-arrival stay  # the flag replaces the file's
+  for planner in sipp "pso $FAST"; do  # plans that hold the goal: they wait for the cart or go on
+    expect_exit 0 "$PSOPLAN" plan a.json --planner $planner --wkt p.wkt --json p.json
+    grep -q '"after_arrival": "stay"' p.json || fail "$planner: the report does not say after_arrival"
+    expect_exit 0 "$PSOPLAN" validate a.json p.wkt
+    expect_exit 0 "$PSOPLAN" plan a.json --planner $planner --after-arrival leave --json q.json
+    grep -q '"arrival_time": 10[,.]' q.json || fail "$planner: leaving, the straight line (10) is not the plan: $(cat q.json)"
+  done
+  scenario bad.json "$(sed 's/"robot_speed": 1,/"robot_speed": 1, "after_arrival": "park",/' a.json)"
+  expect_exit 2 "$PSOPLAN" plan bad.json
+  one_line_error -- 'psoplan: error: bad.json: after_arrival: expected "stay" or "leave", found "park"'
+  expect_exit 2 "$PSOPLAN" plan a.json --after-arrival park
+  "$PSOPLAN" plan --help | grep -q -- '--after-arrival' || fail "plan --help does not list --after-arrival"
+  ;;
 numbers_printed)
   # issue 32, items 8, 12-14: a speed is a number in [1e-100, 1e150] (1e-308 killed plan with
   # SIGFPE); numbers print as the JSON writes them (beyond 1e62 they were cut to 63 digits); a

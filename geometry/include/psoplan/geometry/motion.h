@@ -6,6 +6,7 @@
 // never decreases; between two points the robot moves straight at constant velocity (two points
 // at one place: it waits).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,15 @@ struct MovingObstacle {
   Motion motion;      // at least one key
   std::string name;   // how messages name it, e.g. "obstacles[4]" (may be empty)
 };
+
+// What a robot does after it arrives, among moving obstacles. stay: it stays at its goal for
+// ever (the MAPF convention, AA-SIPP(m)'s and a fleet's: a robot parked at its goal is there
+// for the others), so a plan is judged until every mover's last key, after which nothing moves;
+// leave: it leaves the floor at its arrival, and nothing after that time is judged.
+enum class AfterArrival { stay, leave };
+// "stay" / "leave", and back (nullopt for any other word).
+const char* after_arrival_name(AfterArrival a);
+std::optional<AfterArrival> after_arrival_from(const std::string& word);
 
 struct TimedPoint {
   double x = 0, y = 0, t = 0;

@@ -52,6 +52,9 @@ struct Violation {
   // too_fast: the same segment's earliest moving_obstacle violation, when it has one too (a path
   // both too fast and in a mover's way is told both; message() and violation_message say it)
   std::vector<Violation> also;
+  // moving_obstacle: the robot is hit while it stays at its goal after arriving (AfterArrival::stay):
+  // `segment` is then the number of the path's segments, the hold from the arrival to the last key.
+  bool at_goal = false;
   // `obstacle_name` (optional) names the obstacle, e.g. "obstacle 3 (file.wkt:4)".
   std::string message(const std::string& obstacle_name = "") const;
 };

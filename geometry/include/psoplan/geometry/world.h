@@ -29,6 +29,8 @@ struct WorldOptions {
   // when the world has moving obstacles, where paths are timed; nullopt when not given (an
   // explicit 0 does not mean "none": it is a speed out of range, refused).
   std::optional<double> robot_speed = std::nullopt;
+  // Among moving obstacles: does the robot stay at its goal after arriving (motion.h)?
+  AfterArrival after_arrival = AfterArrival::stay;
 };
 
 class World {

@@ -20,10 +20,12 @@ struct TimedValidationProblem {
   ValidationProblem statics;  // the static obstacles, r (> 0), the bounds, start and goal
   const std::vector<MovingObstacle>* moving = nullptr;
   std::optional<double> robot_speed = std::nullopt;  // v > 0; nullopt on a static world without a speed: no speed test
+  AfterArrival after_arrival = AfterArrival::stay;   // stay: the goal is held until every mover's last key
 };
 
 // The first violation in segment order (within a segment: timing, speed, the static obstacles
-// and bounds, then the moving obstacle met first). Coordinates and times must be finite
+// and bounds, then the moving obstacle met first); with AfterArrival::stay, after the segments,
+// the hold at the goal (hold_at_goal). Coordinates and times must be finite
 // (callers check them: validate() throws InputError).
 ValidationResult validate_timed_path(const TimedValidationProblem& problem, const TimedPath& path);
 // The same judge, asking `stop` every few exact piece tests: nullopt when it said
@@ -36,6 +38,11 @@ std::optional<ValidationResult> validate_timed_path_until(const TimedValidationP
 // `poll` (optional) ticks per exact piece test (throws Stopped when its rule says stop).
 bool timed_segment_clears(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b,
                           StopPoll* poll = nullptr);
+
+// The robot staying at the path's last point from its arrival until every mover's last key
+// (after which nothing moves): a wait segment, the judge's last with AfterArrival::stay (when
+// the movers end before the arrival, a wait of length 0 at the arrival).
+std::pair<TimedPoint, TimedPoint> hold_at_goal(const TimedPath& path, const std::vector<MovingObstacle>& moving);
 
 // Is |b - a|^2 <= v^2 (b.t - a.t)^2, exactly (the judge's speed test)?
 bool within_speed(TimedPoint a, TimedPoint b, double v);

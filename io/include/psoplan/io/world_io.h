@@ -25,6 +25,7 @@ struct FileOverrides {
   std::optional<double> robot_radius;
   std::optional<Box> bounds;
   std::optional<double> robot_speed;  // the robot's top speed (> 0): WorldOptions::robot_speed
+  std::optional<AfterArrival> after_arrival;  // WorldOptions::after_arrival
 };
 
 // What a caller needs of a file beyond its obstacles: a missing one is bad input.

@@ -38,6 +38,8 @@ struct PlanProblem {
   // length (the visibility optimum) when known.
   const std::vector<MovingObstacle>* moving = nullptr;
   std::optional<double> robot_speed = std::nullopt;
+  // stay: a plan must hold the goal, once there, until every mover's last key (motion.h)
+  AfterArrival after_arrival = AfterArrival::stay;
   // The static shortest path's time at top speed, its certified upper bound (solve: the proven
   // visibility optimum's upper length bound over v; no plan arrives before the lower one,
   // Solution::static_lower_bound): a plan that arrives by then is the earliest within the
