@@ -7,6 +7,7 @@ add_library(psoplan_planner
   search/tangent_graph.cpp
   search/disk_route.cpp
   search/unsafe_times.cpp
+  search/waiting_places.cpp
   src/grid_lines.cpp
   src/swarm_optimizer.cpp
   src/paper_planner.cpp

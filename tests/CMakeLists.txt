@@ -33,7 +33,8 @@ add_executable(psoplan_tests
   test_moving_maps.cpp
   test_moving_figures.cpp
   test_departures.cpp
-  test_moving_targets.cpp)
+  test_moving_targets.cpp
+  test_waiting_places.cpp)
 # Tests may reach every library's internal headers (psoplan_internal: the planners, predicates,
 # the disk polygon, the Minkowski-sum check, the figures' text measure in figures/src/svg_drawing.h).
 target_compile_definitions(psoplan_tests PRIVATE PSOPLAN_TEST_TMP="${PSOPLAN_TEST_TMP}" PSOPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -50,7 +51,7 @@ foreach(case plan_outputs json_stdout same_seed_same_path polygon_file_direct ov
         validate_verdicts validate_bad_paths validate_curves bad_scenarios no_path unwritable_output render planners hardening batch help
         scenario_kinds output_collisions usage_errors report_fields validate_detail batch_inputs batch_output
         batch_settings gis_input readme_examples cspace_curves paper_reference prepared_world figure_flags
-        batch_obstacles_flag validate_endpoints_from_path validate_crossing cli_messages moving_validate moving_plan moving_plan_refused
+        batch_obstacles_flag validate_endpoints_from_path validate_crossing cli_messages moving_validate after_arrival moving_plan moving_plan_refused
         moving_figures moving_maps moving_plan_figure numbers_printed
         batch_write_faults batch_resume_checks merge_incomplete moving_time_limit
         cspace_long_edges huge_convex_polygon)

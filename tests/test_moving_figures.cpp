@@ -424,7 +424,13 @@ TEST_CASE("each moving obstacle's course is drawn through its keys with their ti
 }
 
 TEST_CASE("a timed plan's path figure is titled by its arrival, says it shows t = 0, and labels the path's stops") {
-  const World w = crossing_world();
+  // a wall x in [4, 5] whose gap y in [-1, 1] a box closes until it slides up out of it between
+  // t = 6 and t = 8: the robot must wait somewhere before it
+  WorldOptions door_options;
+  door_options.robot_radius = 0.4;
+  door_options.robot_speed = 1;
+  const World w({square_obstacle(4, 1, 5, 10), square_obstacle(4, -10, 5, -1)}, door_options, {}, "crossing",
+                {{square_obstacle(4, -1, 5, 1), {{6, 0, 0}, {8, 0, 3}}, "obstacles[2]"}});
   SolveOptions options;
   options.planner = "sipp";
   const Query q{{0, 0}, {10, 0}};
@@ -442,9 +448,11 @@ TEST_CASE("a timed plan's path figure is titled by its arrival, says it shows t 
   REQUIRE(svg.find("length") == std::string::npos);
   REQUIRE(svg.find(">moving obstacle, at t = 0<") != std::string::npos);
   const std::vector<std::string> labels = time_labels(svg);
-  REQUIRE(sol.timed_path[1].p() == sol.timed_path[0].p());  // sipp waits at the start: its stop says until when
+  std::size_t k = 0;  // sipp waits for the door: its stop says from when until when
+  while (k + 1 < sol.timed_path.size() && sol.timed_path[k + 1].p() != sol.timed_path[k].p()) ++k;
+  REQUIRE(k + 1 < sol.timed_path.size());
   char wait[64];
-  std::snprintf(wait, sizeof wait, "0\xE2\x80\x93%.4g s", sol.timed_path[1].t);
+  std::snprintf(wait, sizeof wait, "%.4g\xE2\x80\x93%.4g s", sol.timed_path[k].t, sol.timed_path[k + 1].t);
   REQUIRE(std::find(labels.begin(), labels.end(), std::string(wait)) != labels.end());
   require_valid_svg(svg, "plan_figure");
   // a static plan keeps its length

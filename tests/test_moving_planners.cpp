@@ -27,10 +27,12 @@ void require_reference_valid(const World& w, const Solution& s) {
   REQUIRE(v.kind == test::TimedReferenceVerdict::Kind::valid);
 }
 
-World moving_world(std::vector<Obstacle> statics, std::vector<MovingObstacle> movers, double r, double v) {
+World moving_world(std::vector<Obstacle> statics, std::vector<MovingObstacle> movers, double r, double v,
+                   AfterArrival after = AfterArrival::stay) {
   WorldOptions o;
   o.robot_radius = r;
   o.robot_speed = v;
+  o.after_arrival = after;
   return World(std::move(statics), o, {}, "test", std::move(movers));
 }
 
@@ -87,11 +89,11 @@ TEST_CASE("sipp passes a door that slides open by waiting in front of it") {
       moving_world(walls, {mover(square_obstacle(4, -1, 5, 1), {{6, 0, 0}, {8, 0, 3}}, "door")}, 0.4, 1);
   const Query q{{0, 0}, {9, 0}};
   const Solution s = sipp_plan(w, q);
-  // the disk (its centre at y >= -0.6, above the lower wall) passes under the door's box once
-  // the box's bottom is at y >= -0.2: offset 0.8, at t = 6 + 2 * 0.8 / 3; then from the door's
-  // face (x = 4 - 0.4) to the goal is 5.4 at least
+  // the disk's centre is in the gap (x in [4, 5], y >= -0.6: above the lower wall) only once the
+  // box's bottom is at y >= -0.2, offset 0.8, at t = 6 + 2 * 0.8 / 3; from x = 4 to the goal is 5
+  // at least (before that it may come as near as the box's corner allows)
   const double open = 6 + 2 * 0.8 / 3;
-  REQUIRE(*s.arrival_time >= open + 5.4 - 1e-6);
+  REQUIRE(*s.arrival_time >= open + 5 - 1e-6);
   REQUIRE(*s.arrival_time <= *wait_then_go(w, q, 0.01, 30) + 1e-6);
 }
 
@@ -190,13 +192,26 @@ TEST_CASE("a mover that parks on the only route for ever is no path for sipp and
 
 TEST_CASE("no plan because a mover comes to rest on the goal: the reason names it and when") {
   // the cart reaches the goal (10, 0) at t = 4 and stays; the robot needs 10 s to get there
-  const World w = moving_world({}, {mover(circle_obstacle(10, 8, 1), {{0, 0, 0}, {4, 0, -8}}, "cart")}, 0.5, 1);
+  const std::vector<MovingObstacle> cart{mover(circle_obstacle(10, 8, 1), {{0, 0, 0}, {4, 0, -8}}, "cart")};
   for (const char* planner : {"sipp", "pso"}) {
-    const Solution s = plan_with(planner, w, {{0, 0}, {10, 0}});
+    const Solution s = plan_with(planner, moving_world({}, cart, 0.5, 1, AfterArrival::leave), {{0, 0}, {10, 0}});
     INFO(planner << ": " << s.reason);
     REQUIRE(s.status == SolveStatus::no_path);  // proven: it rests there from t = 4, the robot needs 10 s
     REQUIRE_THAT(s.reason, Catch::Contains("moving obstacle 0 (cart) comes to rest closer than the robot radius to the "
                                            "goal at t = 4 (its last key), no later than the robot could first get there"));
+  }
+  // a robot that stays at its goal has no plan when a mover comes to rest there at any time: at
+  // t = 20 here, long after the straight line arrives (10)
+  const std::vector<MovingObstacle> late{mover(circle_obstacle(10, 8, 1), {{16, 0, 0}, {20, 0, -8}}, "cart")};
+  for (const char* planner : {"sipp", "pso"}) {
+    const Solution stays = plan_with(planner, moving_world({}, late, 0.5, 1), {{0, 0}, {10, 0}});
+    INFO(planner << ": " << stays.reason);
+    REQUIRE(stays.status == SolveStatus::no_path);
+    REQUIRE_THAT(stays.reason, Catch::Contains("comes to rest closer than the robot radius to the goal at t = 20 (its "
+                                               "last key), where the robot stays after arriving"));
+    const Solution leaves = plan_with(planner, moving_world({}, late, 0.5, 1, AfterArrival::leave), {{0, 0}, {10, 0}});
+    REQUIRE(leaves.ok());
+    REQUIRE(*leaves.arrival_time < 20);
   }
   // a goal it rests beside at exactly r is reachable (touching is valid): pso gets there (its
   // swarm starts from the static route); sipp's margin may not, but then it blames no goal

@@ -1,6 +1,7 @@
 #include "unsafe_times.h"
 
 #include "psoplan/geometry/departures.h"
+#include "rational.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,12 +66,15 @@ bool inside(const Obstacle& o, Vec p) {
   return false;
 }
 
-// One piece of the motion: [ka, kb] (either end may be infinite), the offset linear in it.
+// One piece of the motion: [ka, kb] (either end may be infinite), the offset linear in it,
+// computed from its value at `base` (ka, or a time near the robot: near_window).
 struct MotionPiece {
   double ka, kb;
   Vec at_ka, velocity;
   MotionSpan span;  // the same exactly, from the keys (for the certificates)
-  Vec offset(double t) const { return at_ka + ((std::isfinite(ka) ? t - ka : 0) * velocity); }
+  double base = ka;
+  Vec at_base = at_ka;
+  Vec offset(double t) const { return at_base + ((std::isfinite(base) ? t - base : 0) * velocity); }
 };
 
 // Piece i of a motion with n keys: i = 0 before the first key, 0 < i < n between keys i - 1 and
@@ -140,14 +144,73 @@ std::optional<TimeInterval> below(const std::function<double(double)>& g, double
   return TimeInterval{from, to};
 }
 
-double scale_of(const MovingObstacle& m, Point a, Point b, double r) {
+// The magnitude of the numbers that do not move: r, the edge's ends, the shape as written.
+double static_scale(const MovingObstacle& m, Point a, Point b, double r) {
   Box box{a.x, a.y, a.x, a.y};
   extend(box, b);
   extend(box, m.shape);
   double s = r;
   for (double v : {box.xmin, box.xmax, box.ymin, box.ymax}) s = std::max(s, std::fabs(v));
+  return s;
+}
+
+// ... and of every offset: what the quick box filter (piece_apart) is rounded against.
+double motion_scale(const MovingObstacle& m, Point a, Point b, double r) {
+  double s = static_scale(m, a, b, r);
   for (const MotionKey& k : m.motion) s = std::max({s, std::fabs(k.dx), std::fabs(k.dy)});
   return s;
+}
+
+Box shape_box(const Obstacle& o) {
+  Box box{0, 0, 0, 0};
+  bool first = true;
+  auto take = [&](Point p) {
+    if (first) box = {p.x, p.y, p.x, p.y}, first = false;
+    else extend(box, p);
+  };
+  if (o.kind == Obstacle::Kind::circle) {
+    take({o.circle.center.x - o.circle.radius, o.circle.center.y - o.circle.radius});
+    take({o.circle.center.x + o.circle.radius, o.circle.center.y + o.circle.radius});
+  }
+  for (const Polygon& poly : o.polygons)
+    for (Point q : poly.outer) take(q);
+  return box;
+}
+
+// The offset at t in [ka, kb] of a finite piece, interpolated from its keys in rationals and
+// rounded once: so small where the obstacle is near, whatever the keys' size.
+Vec exact_offset(const MotionSpan& s, double t) {
+  using rational::Q;
+  const Q u = (Q(t) - Q(s.ka)) / (Q(s.kb) - Q(s.ka));
+  return {CGAL::to_double(Q(s.at_ka.x) + (Q(s.at_kb.x) - Q(s.at_ka.x)) * u),
+          CGAL::to_double(Q(s.at_ka.y) + (Q(s.at_kb.y) - Q(s.at_ka.y)) * u)};
+}
+
+// The times t of [lo, hi] at which lo_bound <= at + (t - t0) * v <= hi_bound (one axis of a
+// linear motion), widened by far more than their rounding; nullopt when none.
+std::optional<TimeInterval> axis_window(double at, double t0, double v, double lo_bound, double hi_bound, double lo,
+                                        double hi) {
+  if (v == 0) return lo_bound <= at && at <= hi_bound ? std::optional<TimeInterval>({lo, hi}) : std::nullopt;
+  double t1 = t0 + (lo_bound - at) / v, t2 = t0 + (hi_bound - at) / v;
+  if (t1 > t2) std::swap(t1, t2);
+  const double slack = 1e-9 * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) +
+                               (std::fabs(lo_bound) + std::fabs(hi_bound) + std::fabs(at)) / std::fabs(v));
+  const double from = std::max(lo, t1 - slack), to = std::min(hi, t2 + slack);
+  return from <= to ? std::optional<TimeInterval>({from, to}) : std::nullopt;
+}
+
+// Where a finite piece's obstacle comes near the edge ab: the times of [ka, kb] at which its
+// box comes within `reach` of ab's box (per axis: a linear condition), nullopt when never.
+// Outside, the robot on the edge is farther than reach from it: no departure there meets it.
+std::optional<TimeInterval> near_window(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b,
+                                        double reach) {
+  const Box s = shape_box(m.shape);
+  const double ex0 = std::min(a.x, b.x) - reach, ex1 = std::max(a.x, b.x) + reach;
+  const double ey0 = std::min(a.y, b.y) - reach, ey1 = std::max(a.y, b.y) + reach;
+  const std::optional<TimeInterval> x =
+      axis_window(piece.at_ka.x, piece.ka, piece.velocity.x, ex0 - s.xmax, ex1 - s.xmin, piece.ka, piece.kb);
+  if (!x) return std::nullopt;
+  return axis_window(piece.at_ka.y, piece.ka, piece.velocity.y, ey0 - s.ymax, ey1 - s.ymin, x->lo, x->hi);
 }
 
 // The departures in [lo, hi] at which the robot meets one feature, certified: the rounded
@@ -246,19 +309,7 @@ double segment_box_distance(Vec p, Vec q, double xlo, double ylo, double xhi, do
 // Are the obstacle's positions during the piece (its shape's box swept over the offsets at the
 // piece's ends: the offset is linear in between) farther than `reach` from the box of ab?
 bool piece_apart(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b, double reach) {
-  Box shape{0, 0, 0, 0};
-  bool first = true;
-  auto take = [&](Point p) {
-    if (first) shape = {p.x, p.y, p.x, p.y}, first = false;
-    else extend(shape, p);
-  };
-  if (m.shape.kind == Obstacle::Kind::circle) {
-    const Circle& c = m.shape.circle;
-    take({c.center.x - c.radius, c.center.y - c.radius});
-    take({c.center.x + c.radius, c.center.y + c.radius});
-  }
-  for (const Polygon& poly : m.shape.polygons)
-    for (Point q : poly.outer) take(q);
+  const Box shape = shape_box(m.shape);
   const Vec o1 = piece.at_ka, o2 = std::isfinite(piece.kb) && std::isfinite(piece.ka) ? piece.offset(piece.kb) : o1;
   const double xlo = shape.xmin + std::min(o1.x, o2.x), xhi = shape.xmax + std::max(o1.x, o2.x);
   const double ylo = shape.ymin + std::min(o1.y, o2.y), yhi = shape.ymax + std::max(o1.y, o2.y);
@@ -307,22 +358,120 @@ TimeSet safe_times(const TimeSet& unsafe) {
   return safe;
 }
 
-TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration, StopPoll* poll) {
-  const double scale = scale_of(m, a, b, r);
-  const double threshold = r + kUnsafeMargin * scale;
+// A finite moving piece narrowed to the departures whose edge meets the obstacle's near window
+// (near_window, within reach), and re-based there: its offsets then computed from the exact
+// offset at the window's start. False when no departure of [lo, hi] comes near.
+bool narrow_to_near(const MovingObstacle& m, MotionPiece& piece, Point a, Point b, double duration, double reach,
+                    double& lo, double& hi) {
+  if (!std::isfinite(piece.ka) || !std::isfinite(piece.kb) || (piece.velocity.x == 0 && piece.velocity.y == 0))
+    return true;
+  const std::optional<TimeInterval> near = near_window(m, piece, a, b, reach);
+  if (!near) return false;
+  lo = std::max(lo, near->lo - duration), hi = std::min(hi, near->hi);
+  if (!(lo <= hi)) return false;
+  piece.base = near->lo, piece.at_base = exact_offset(piece.span, near->lo);
+  return true;
+}
+
+// The magnitude of what the rounded search computes with on the piece's departures [lo, hi]:
+// the edge, the shape, the offsets there and the motion over those times (rounding in t moves
+// the obstacle by |v| ulp(t)), so that a key far away in time or space does not widen the margin.
+double local_scale(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b, double r, double lo,
+                   double hi, double duration) {
+  const double speed = std::fabs(piece.velocity.x) + std::fabs(piece.velocity.y);
+  const Vec o1 = piece.offset(lo), o2 = piece.offset(hi + duration);
+  return std::max({static_scale(m, a, b, r), std::fabs(o1.x), std::fabs(o1.y), std::fabs(o2.x), std::fabs(o2.y),
+                   speed > 0 ? speed * (std::fabs(lo) + std::fabs(hi) + duration) : 0.0});
+}
+
+namespace {
+
+// The box the shape sweeps over piece i (between its offsets at the piece's ends).
+Box swept_box(const Box& shape, const MotionPiece& piece) {
+  const Vec o1 = piece.at_ka, o2 = std::isfinite(piece.kb) && std::isfinite(piece.ka) ? piece.offset(piece.kb) : o1;
+  return {shape.xmin + std::min(o1.x, o2.x), shape.ymin + std::min(o1.y, o2.y), shape.xmax + std::max(o1.x, o2.x),
+          shape.ymax + std::max(o1.y, o2.y)};
+}
+
+Box box_union(const Box& a, const Box& b) {
+  return {std::min(a.xmin, b.xmin), std::min(a.ymin, b.ymin), std::max(a.xmax, b.xmax), std::max(a.ymax, b.ymax)};
+}
+
+bool boxes_meet(const Box& a, const Box& b) {
+  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
+}
+
+}  // namespace
+
+MotionIndex::MotionIndex(const MovingObstacle& m) : pieces_(m.motion.size() + 1), nodes_(4 * pieces_) {
+  const Box shape = shape_box(m.shape);
+  std::vector<Box> swept;
+  for (std::size_t i = 0; i < pieces_; ++i) swept.push_back(swept_box(shape, piece_of(m.motion, i)));
+  build(0, 0, pieces_, swept);
+}
+
+void MotionIndex::build(std::size_t node, std::size_t lo, std::size_t hi, const std::vector<Box>& swept) {
+  if (hi - lo == 1) {
+    nodes_[node] = swept[lo];
+    return;
+  }
+  const std::size_t mid = (lo + hi) / 2;
+  build(2 * node + 1, lo, mid, swept);
+  build(2 * node + 2, mid, hi, swept);
+  nodes_[node] = box_union(nodes_[2 * node + 1], nodes_[2 * node + 2]);
+}
+
+void MotionIndex::collect(std::size_t node, std::size_t lo, std::size_t hi, const Box& query,
+                          std::vector<std::size_t>& out) const {
+  if (!boxes_meet(nodes_[node], query)) return;
+  if (hi - lo == 1) return out.push_back(lo);
+  const std::size_t mid = (lo + hi) / 2;
+  collect(2 * node + 1, lo, mid, query, out);
+  collect(2 * node + 2, mid, hi, query, out);
+}
+
+std::vector<std::size_t> MotionIndex::near(Point a, Point b, double reach) const {
+  const Box query{std::min(a.x, b.x) - reach, std::min(a.y, b.y) - reach, std::max(a.x, b.x) + reach,
+                  std::max(a.y, b.y) + reach};
+  std::vector<std::size_t> out;
+  collect(0, 0, pieces_, query, out);
+  return out;
+}
+
+namespace {
+
+// The pieces of m whose departures tau >= 0 matter (those that end at or after t = 0), or, with
+// an index, those of them that come within reach of the edge too.
+template <class Visit>
+void for_departure_pieces(const MovingObstacle& m, const MotionIndex* index, Point a, Point b, double reach,
+                          Visit&& visit) {
+  if (!index) return for_pieces_within(m.motion, 0, kInf, visit);
+  for (std::size_t i : index->near(a, b, reach))
+    if (i == m.motion.size() || m.motion[i].t >= 0) visit(piece_of(m.motion, i));
+}
+
+}  // namespace
+
+TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration, StopPoll* poll,
+                          const MotionIndex* index) {
+  const double quick_reach = 2 * (r + kUnsafeMargin * motion_scale(m, a, b, r));
+  // a box within this of the edge's is near: beyond twice r, by the edge's and shape's size
+  const double near_reach = 2 * r + static_scale(m, a, b, r);
   const Vec velocity = duration > 0 ? (1 / duration) * (vec(b) - vec(a)) : Vec{0, 0};
   TimeSet out;
   // departures tau >= 0: the pieces that end at or after t = 0
-  for_pieces_within(m.motion, 0, kInf, [&](const MotionPiece& piece) {
+  for_departure_pieces(m, index, a, b, quick_reach, [&](MotionPiece piece) {
     // departures whose edge overlaps the piece: tau in [ka - duration, kb], and tau >= 0; past
     // the last key the obstacle stands still, so one unit past it decides every later tau
     double lo = std::max(0.0, piece.ka - duration), hi = piece.kb;
     const bool open_end = !std::isfinite(hi);
     if (open_end) hi = std::max(lo, piece.ka) + 1;
-    if (!(lo <= hi) || piece_apart(m, piece, a, b, 2 * threshold)) {
+    if (!(lo <= hi) || piece_apart(m, piece, a, b, quick_reach) ||
+        !narrow_to_near(m, piece, a, b, duration, near_reach, lo, hi)) {
       if (poll) poll->tick();
       return;
     }
+    const double threshold = r + kUnsafeMargin * local_scale(m, piece, a, b, r, lo, hi, duration);
     TimeSet here;
     const EdgeView view{vec(a), velocity, duration, piece};
     const Departure dep{a, b, duration};

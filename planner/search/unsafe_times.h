@@ -21,6 +21,24 @@ using TimeSet = std::vector<TimeInterval>;  // sorted, disjoint
 
 inline constexpr double kUnsafeMargin = 1e-9;
 
+// A mover's pieces (before its first key, between keys, after its last) in a tree of the boxes
+// its shape sweeps over them: an edge asks only the pieces whose box comes near it, so a mover
+// far from the route, or 20,000 keys that never come near, cost a few box tests. Built once per
+// search (O(keys)).
+class MotionIndex {
+ public:
+  explicit MotionIndex(const MovingObstacle& m);
+  // The pieces (0 before the first key ... keys after the last) whose swept box comes within
+  // `reach` of the box of a and b, in time order (rounded: reach must hold a margin over it).
+  std::vector<std::size_t> near(Point a, Point b, double reach) const;
+
+ private:
+  void build(std::size_t node, std::size_t lo, std::size_t hi, const std::vector<Box>& swept);
+  void collect(std::size_t node, std::size_t lo, std::size_t hi, const Box& query, std::vector<std::size_t>& out) const;
+  std::size_t pieces_;
+  std::vector<Box> nodes_;  // node k's children: 2k + 1, 2k + 2; node 0 covers every piece
+};
+
 // The departure times tau >= 0 at which a robot of radius r leaving a at tau and moving straight
 // to b, arriving at tau + duration (duration 0 and a == b: standing at a at tau), comes closer
 // than r to the obstacle at some time of [tau, tau + duration].
@@ -32,8 +50,9 @@ inline constexpr double kUnsafeMargin = 1e-9;
 // polygon's interior adds the gaps between those intervals in which the robot is inside.
 // `poll` (optional) ticks per piece of the motion: a long motion is a long loop, which a time
 // limit must be able to end (Stopped).
+// `index` (optional, made from `obstacle`) visits only the pieces that come near the edge.
 TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Point b, double duration,
-                          StopPoll* poll = nullptr);
+                          StopPoll* poll = nullptr, const MotionIndex* index = nullptr);
 
 // The least distance, rounded, from the robot moving straight from a to b (a.t <= b.t) to the
 // obstacle as it moves (0 when the robot is inside it): a filter for the swarm's fitness, which

@@ -9,45 +9,13 @@
 #include "psoplan/geometry/timed_validator.h"
 #include "psoplan/search/lazy_astar.h"
 #include "unsafe_times.h"
+#include "waiting_places.h"
 
 namespace psoplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-
-// Places to wait out of the way: the C-space's pocket corners (the vertices of the grown
-// obstacles' union where its boundary turns away from the obstacle: the back of a niche), each
-// moved a little into free space along the corner's bisector until the exact point test says it
-// is free, and the free box's corners. Only among moving obstacles: a static shortest path
-// never bends there.
-std::vector<Point> waiting_places(const ConfigurationSpace& cs) {
-  std::vector<Point> places;
-  const double r = std::max(cs.options().robot_radius, 1e-12);
-  auto nudge = [&](Point v, Point d) {
-    for (double s = 1e-3 * r; s <= r; s *= 10)
-      if (const Point p{v.x + s * d.x, v.y + s * d.y}; cs.point_free(p)) return places.push_back(p);
-  };
-  auto ring_pockets = [&](const Ring& ring) {
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const Point a = ring[(i + ring.size() - 1) % ring.size()], v = ring[i], b = ring[(i + 1) % ring.size()];
-      const double ux = v.x - a.x, uy = v.y - a.y, wx = b.x - v.x, wy = b.y - v.y;
-      const double lu = std::hypot(ux, uy), lw = std::hypot(wx, wy);
-      if (!(lu > 0 && lw > 0) || ux * wy - uy * wx >= 0) continue;  // a turn round the obstacle
-      // the obstacle lies left of the ring: free space is to the right of both edges
-      const double dx = uy / lu + wy / lw, dy = -ux / lu - wx / lw, l = std::hypot(dx, dy);
-      if (l > 0) nudge(v, {dx / l, dy / l});
-    }
-  };
-  for (const Polygon& p : cs.exact_union()) {
-    ring_pockets(p.outer);
-    for (const Ring& h : p.holes) ring_pockets(h);
-  }
-  if (const std::optional<Box> b = cs.free_box())
-    for (Point c : {Point{b->xmin, b->ymin}, Point{b->xmax, b->ymin}, Point{b->xmax, b->ymax}, Point{b->xmin, b->ymax}})
-      nudge(c, {(b->xmin + b->xmax) / 2 - c.x, (b->ymin + b->ymax) / 2 - c.y});
-  return places;
-}
 
 // One search state: a place, one of its safe intervals, the earliest arrival found there, and
 // how: the state it came from and the departure time from that state's place.
@@ -64,8 +32,11 @@ class SafeIntervalSearch {
       : p_(p), cs_(*p.cspace), graph_(corner_graph_of(cs_)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
         r_(cs_.options().robot_radius), v_(*p.robot_speed), poll_(p.stop) {
     graph_.tangent_towards(p.start, start_partners_);
-    if (p.has_motion()) places_ = waiting_places(cs_);
+    if (p.has_motion()) places_ = static_waiting_places(cs_);
     safe_.resize(n_ + 2 + places_.size());
+    if (p.has_motion()) met_.assign(p.moving->size(), false), given_corners_.assign(p.moving->size(), false);
+    if (p.moving)
+      for (const MovingObstacle& m : *p.moving) indexes_.emplace_back(m);
   }
 
   long long tests() const { return tests_; }
@@ -73,10 +44,22 @@ class SafeIntervalSearch {
   // The earliest arrival, or nullopt: none on the graph, or the problem's stop ended the search
   // (`stopped`; asked as lazy_astar asks it and, through unsafe_departures, along each motion's
   // pieces: one edge's unsafe times among long motions can take longer than the limit).
+  //
+  // The graph grows with what the robot meets: after a search, every mover that came closer than
+  // r to an edge or place it tested and has no corners in the graph yet gets them
+  // (mover_corner_places), and the search runs again on the larger graph (the unsafe times
+  // already found are kept), until a search meets no new mover or arrives by the static optimum.
   std::optional<TimedPath> run(bool& stopped) {
-    const SearchEnd end = lazy_astar(*this, p_.stop);
-    stopped = end == SearchEnd::stopped;
-    if (end != SearchEnd::goal) return std::nullopt;
+    for (;;) {
+      const SearchEnd end = lazy_astar(*this, p_.stop);
+      stopped = end == SearchEnd::stopped;
+      if (stopped) return std::nullopt;
+      const bool found = end == SearchEnd::goal;
+      if (found && p_.static_time_upper && states_[goal_state_].arrival <= *p_.static_time_upper) break;
+      if (!add_met_corners()) break;
+      reset();
+    }
+    if (goal_state_ == kNone) return std::nullopt;
     return path_to(goal_state_);
   }
 
@@ -92,13 +75,19 @@ class SafeIntervalSearch {
     const std::uint32_t s = e.second;
     const State& here = states_[s];
     if (best_.at(key(here.place, here.interval)) != s) return Taken::skip;  // stale
-    if (here.place != goal_) return Taken::expand;
+    if (here.place != goal_ || !final_arrival(here)) return Taken::expand;
     goal_state_ = s;
     return Taken::goal;
   }
   void expand(const Entry& e) { expand(e.second); }
 
  private:
+  // Is an arrival at the goal the plan's end? A robot that stays there needs the goal's last
+  // safe interval (safe for ever); one that leaves the floor, any. Else the goal is a place to
+  // pass through (and come back to once the mover that comes there has gone).
+  bool final_arrival(const State& at_goal) {
+    return p_.after_arrival == AfterArrival::leave || !std::isfinite(safe(goal_)[at_goal.interval].hi);
+  }
 
   Point at(std::uint32_t v) const {
     if (v < n_) return graph_.point(v);
@@ -109,29 +98,44 @@ class SafeIntervalSearch {
   double h(std::uint32_t v) const { return distance(at(v), p_.goal) / v_; }
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
 
-  const std::vector<TimeInterval>& safe(std::uint32_t v) {
-    if (!safe_[v]) {
-      TimeSet unsafe;
-      for (const MovingObstacle& m : *p_.moving) {
-        TimeSet u = unsafe_departures(m, r_, at(v), at(v), 0, &poll_);
-        unsafe.insert(unsafe.end(), u.begin(), u.end());
-      }
-      safe_[v] = safe_times(unsafe);
+  // Every mover's unsafe departures along u -> w (u == w: standing), noting the movers met.
+  TimeSet unsafe_along(std::uint32_t u, std::uint32_t w) {
+    TimeSet unsafe;
+    for (std::size_t i = 0; i < p_.moving->size(); ++i) {
+      TimeSet e = unsafe_departures((*p_.moving)[i], r_, at(u), at(w), u == w ? 0 : duration(u, w), &poll_, &indexes_[i]);
+      if (!e.empty()) met_[i] = true;
+      unsafe.insert(unsafe.end(), e.begin(), e.end());
     }
+    return unsafe;
+  }
+
+  const std::vector<TimeInterval>& safe(std::uint32_t v) {
+    if (!safe_[v]) safe_[v] = safe_times(unsafe_along(v, v));
     return *safe_[v];
   }
 
   const TimeSet& unsafe_edge(std::uint32_t u, std::uint32_t w) {
     auto [it, fresh] = edges_.try_emplace(key(u, w));
-    if (fresh) {
-      TimeSet unsafe;
-      for (const MovingObstacle& m : *p_.moving) {
-        TimeSet e = unsafe_departures(m, r_, at(u), at(w), duration(u, w), &poll_);
-        unsafe.insert(unsafe.end(), e.begin(), e.end());
-      }
-      it->second = merged(std::move(unsafe));
-    }
+    if (fresh) it->second = merged(unsafe_along(u, w));
     return it->second;
+  }
+
+  // The corners of the movers met and not yet given theirs, as places; false when none is new.
+  bool add_met_corners() {
+    bool added = false;
+    for (std::size_t i = 0; i < met_.size(); ++i) {
+      if (!met_[i] || given_corners_[i]) continue;
+      given_corners_[i] = added = true;
+      for (Point q : mover_corner_places(cs_, (*p_.moving)[i])) places_.push_back(q);
+    }
+    safe_.resize(n_ + 2 + places_.size());
+    return added;
+  }
+
+  // A fresh search on the grown graph (the unsafe times and segment tests found are kept).
+  void reset() {
+    states_.clear(), best_.clear(), heap_.clear();
+    goal_state_ = kNone;
   }
 
   void push(const State& s) {
@@ -185,7 +189,7 @@ class SafeIntervalSearch {
 
   void expand(std::uint32_t s) {
     const std::uint32_t u = states_[s].place;
-    if (u >= n_ + 2) return expand_place(s, u);
+    if (u >= n_ + 1) return expand_place(s, u);  // a waiting place, or the goal passed through
     for (std::size_t k = 0; k < places_.size(); ++k)
       if (free_edge(u, place(k))) move(s, place(k));
     if (u == start_) {
@@ -222,7 +226,9 @@ class SafeIntervalSearch {
   const std::uint32_t n_, start_, goal_;
   const double r_, v_;
   StopPoll poll_;  // the problem's stop, along the motions' pieces
-  std::vector<Point> places_;  // waiting_places: ids n_ + 2 ...
+  std::vector<Point> places_;  // static_waiting_places, then met movers' corners: ids n_ + 2 ...
+  std::vector<MotionIndex> indexes_;  // per mover: its pieces by place
+  std::vector<bool> met_, given_corners_;  // per mover: came closer than r to a tested edge; has its corners
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
   std::map<std::uint64_t, TimeSet> edges_;
   std::map<std::uint64_t, bool> free_;
@@ -251,7 +257,8 @@ PlannerRegistration sipp_registration() {
   can.honours_time_limit = can.takes_moving_obstacles = true;
   return bound_registration<SippPlanner>(
       {"sipp",
-       "earliest arrival among moving obstacles: safe-interval A* over the static corner graph, waits at its places",
+       "earliest arrival among moving obstacles: safe-interval A* over the static corner graph and the corners of the "
+       "movers it meets, waits at its places",
        can, {}},
       sipp_parameters());
 }
