@@ -46,6 +46,7 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from aa_sipp_m import blocked_rectangles, cell_box_wkt, check_cover, linestring_m, moving_circle, timed_points  # noqa: E402
 
