@@ -1,5 +1,5 @@
 // sipp's places among moving obstacles (planner/search/waiting_places.h): where walls meet the
-// bounds, and a mover's corners at the poses where it stands or turns, each checked against
+// bounds, and a mover's corners at the poses where it stands, each checked against
 // what it must be (free, beyond r, and where the grown shape's corner is).
 #include <catch2/catch.hpp>
 
@@ -43,15 +43,15 @@ TEST_CASE("a niche whose back wall is the bounds has waiting places at its back 
   for (Point p : places) REQUIRE(w.cspace().point_free(p));
 }
 
-TEST_CASE("a mover's corners stand where its grown shape turns, at each pose it rests or turns at") {
+TEST_CASE("a mover's corners stand where its grown shape turns, at each pose it stands at") {
   WorldOptions o;
   o.robot_radius = 0.4;
   const World w({}, o);
-  // a unit box that waits at (0, 0) until t = 1, goes to (5, 0) by t = 2, turns up to (5, 5) by
-  // t = 3 and rests: three poses, four corners each
-  const MovingObstacle cart{square(0, 0, 1, 1), {{0, 0, 0}, {1, 0, 0}, {2, 5, 0}, {3, 5, 5}}, "cart"};
+  // a unit box that stands at (0, 0) until t = 0, goes to (3, 0) by t = 1, waits there until
+  // t = 2, turns up to (5, 5) by t = 3 and rests: three poses, four corners each (a turn is none)
+  const MovingObstacle cart{square(0, 0, 1, 1), {{0, 0, 0}, {1, 3, 0}, {2, 3, 0}, {3, 5, 5}}, "cart"};
   const std::vector<Point> places = mover_corner_places(w.cspace(), cart);
-  REQUIRE(places.size() == 16);  // keys 0 (first), 1 (it waits until then), 2 (it turns), 3 (last)
+  REQUIRE(places.size() == 12);  // keys 0 (first), 1 (it waits from then), 3 (last)
   for (const MotionKey& k : cart.motion) {
     for (double cx : {k.dx - 0.4, k.dx + 1.4})
       for (double cy : {k.dy - 0.4, k.dy + 1.4}) {

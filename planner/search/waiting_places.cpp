@@ -65,16 +65,12 @@ void bound_meetings(const ConfigurationSpace& cs, const Box& b, std::vector<Poin
   }
 }
 
-// The keys at which the mover stands or turns: the first and the last, a key where it waits
-// (the same offset as a neighbour), a key where its course bends; at most `most` of them.
+// The keys at which the mover stands: the first (it holds there before) and the last (for
+// ever after), and a key where it waits (the same offset as the next); at most `most` of them.
 std::vector<std::size_t> pose_keys(const Motion& m, std::size_t most) {
   std::vector<std::size_t> keys{0};
-  for (std::size_t i = 1; i + 1 < m.size() && keys.size() + 1 < most; ++i) {
-    const double ux = m[i].dx - m[i - 1].dx, uy = m[i].dy - m[i - 1].dy;
-    const double wx = m[i + 1].dx - m[i].dx, wy = m[i + 1].dy - m[i].dy;
-    const bool waits = (ux == 0 && uy == 0) || (wx == 0 && wy == 0);
-    if (waits || ux * wy - uy * wx != 0 || ux * wx + uy * wy < 0) keys.push_back(i);
-  }
+  for (std::size_t i = 1; i + 1 < m.size() && keys.size() + 1 < most; ++i)
+    if (m[i + 1].dx == m[i].dx && m[i + 1].dy == m[i].dy) keys.push_back(i);
   if (m.size() > 1) keys.push_back(m.size() - 1);
   return keys;
 }

@@ -16,9 +16,8 @@ namespace psoplan {
 // whose back wall is the bounds), each moved a little into free space.
 std::vector<Point> static_waiting_places(const ConfigurationSpace& cs);
 
-// The corners of a mover's shape grown by r at the poses where it stands or turns (its keys:
-// the first, the last, where it waits and where its course bends; at most `max_poses` of them,
-// the first and last always), as a route round a parked cart needs them: a polygon's convex
+// The corners of a mover's shape grown by r at the poses where it stands (its keys: the first,
+// the last, and where it waits; at most `max_poses` of them, the first and last always), as a route round a parked cart needs them: a polygon's convex
 // vertices each moved out along its bisector to where both edges' offset lines meet, a
 // circle's circumscribed octagon, each a little farther out than r; only those free of the
 // static obstacles.

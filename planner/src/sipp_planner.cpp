@@ -1,5 +1,6 @@
 #include "psoplan/planner/sipp_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -32,11 +33,13 @@ class SafeIntervalSearch {
       : p_(p), cs_(*p.cspace), graph_(corner_graph_of(cs_)), n_(graph_.size()), start_(n_), goal_(n_ + 1),
         r_(cs_.options().robot_radius), v_(*p.robot_speed), poll_(p.stop) {
     graph_.tangent_towards(p.start, start_partners_);
-    if (p.has_motion()) places_ = static_waiting_places(cs_);
-    safe_.resize(n_ + 2 + places_.size());
-    if (p.has_motion()) met_.assign(p.moving->size(), false), given_corners_.assign(p.moving->size(), false);
-    if (p.moving)
-      for (const MovingObstacle& m : *p.moving) indexes_.emplace_back(m);
+    safe_.resize(n_ + 2), links_.resize(n_ + 2);
+    if (!p.has_motion()) return;
+    met_.assign(p.moving->size(), false), given_corners_.assign(p.moving->size(), false);
+    for (const MovingObstacle& m : *p.moving) indexes_.emplace_back(m);
+    link_nearest(goal_);  // (a goal passed through is left like a place)
+    add_route(p.static_route);
+    add_places(static_waiting_places(cs_));
   }
 
   long long tests() const { return tests_; }
@@ -126,10 +129,53 @@ class SafeIntervalSearch {
     for (std::size_t i = 0; i < met_.size(); ++i) {
       if (!met_[i] || given_corners_[i]) continue;
       given_corners_[i] = added = true;
-      for (Point q : mover_corner_places(cs_, (*p_.moving)[i])) places_.push_back(q);
+      add_places(mover_corner_places(cs_, (*p_.moving)[i]));
     }
-    safe_.resize(n_ + 2 + places_.size());
     return added;
+  }
+
+  std::uint32_t new_place(Point q) {
+    places_.push_back(q);
+    safe_.emplace_back(), links_.emplace_back();
+    return place(places_.size() - 1);
+  }
+
+  void link(std::uint32_t u, std::uint32_t w) {
+    if (std::find(links_[u].begin(), links_[u].end(), w) != links_[u].end()) return;
+    links_[u].push_back(w), links_[w].push_back(u);
+  }
+
+  // Node u linked (both ways) to the nearest nodes it sees, kLinks of them, among the 4 kLinks
+  // nearest: a place is a detour's end or a wait beside the way, near the places it joins (a
+  // search that tried every pair would test every place against every node it expands).
+  static constexpr std::size_t kLinks = 24;
+  void link_nearest(std::uint32_t u) {
+    std::vector<std::pair<double, std::uint32_t>> near;
+    const std::uint32_t all = n_ + 2 + static_cast<std::uint32_t>(places_.size());
+    for (std::uint32_t w = 0; w < all; ++w)
+      if (w != u) near.push_back({distance(at(u), at(w)), w});
+    const std::size_t tried = std::min(near.size(), 4 * kLinks);
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(tried), near.end());
+    std::size_t linked = 0;
+    for (std::size_t k = 0; k < tried && linked < kLinks; ++k)
+      if (free_edge(u, near[k].second)) link(u, near[k].second), ++linked;
+  }
+
+  void add_places(const std::vector<Point>& points) {
+    for (Point q : points) link_nearest(new_place(q));
+  }
+
+  // The static optimum's route (exactly valid, through doors exactly 2r wide that the corners
+  // cannot pass) as places linked in its order: the robot may follow it and wait at its bends.
+  void add_route(const std::vector<Point>& route) {
+    std::uint32_t previous = start_;
+    for (std::size_t i = 1; i + 1 < route.size(); ++i) {
+      const std::uint32_t here = new_place(route[i]);
+      link_nearest(here);
+      if (free_edge(previous, here)) link(previous, here);
+      previous = here;
+    }
+    if (route.size() >= 2 && free_edge(previous, goal_)) link(previous, goal_);
   }
 
   // A fresh search on the grown graph (the unsafe times and segment tests found are kept).
@@ -181,17 +227,11 @@ class SafeIntervalSearch {
     return it->second;
   }
 
-  // A waiting place sees every place (not only tangent ones): it is a detour's end.
-  void expand_place(std::uint32_t s, std::uint32_t u) {
-    for (std::uint32_t w = 0; w < n_ + 2 + places_.size(); ++w)
-      if (w != u && w != start_ && free_edge(u, w)) move(s, w);
-  }
-
   void expand(std::uint32_t s) {
     const std::uint32_t u = states_[s].place;
-    if (u >= n_ + 1) return expand_place(s, u);  // a waiting place, or the goal passed through
-    for (std::size_t k = 0; k < places_.size(); ++k)
-      if (free_edge(u, place(k))) move(s, place(k));
+    for (std::size_t k = 0; k < links_[u].size(); ++k)  // (by index: a move may not add links, but keep it safe)
+      if (links_[u][k] != start_) move(s, links_[u][k]);
+    if (u >= n_ + 1) return;  // a place, or the goal passed through: its links are its edges
     if (u == start_) {
       for (std::uint32_t w : start_partners_)
         if (free_edge(u, w)) move(s, w);
@@ -226,7 +266,8 @@ class SafeIntervalSearch {
   const std::uint32_t n_, start_, goal_;
   const double r_, v_;
   StopPoll poll_;  // the problem's stop, along the motions' pieces
-  std::vector<Point> places_;  // static_waiting_places, then met movers' corners: ids n_ + 2 ...
+  std::vector<Point> places_;  // the static route's bends, static_waiting_places, then met movers' corners: ids n_ + 2 ...
+  std::vector<std::vector<std::uint32_t>> links_;  // per node: the places' edges at it (link_nearest, add_route)
   std::vector<MotionIndex> indexes_;  // per mover: its pieces by place
   std::vector<bool> met_, given_corners_;  // per mover: came closer than r to a tested edge; has its corners
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;

@@ -297,6 +297,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
   // the static optimum, within the limit too (it stands for the lower bound: none when stopped)
   PlanProblem statics = problem;
   statics.moving = nullptr;
+  statics.wants_coarse_path = true;
   PlanResult best = plan_with_margin_escape(*optimum_planner_registration()->make({}, 0), statics, truth(world, query));
   if (best.status == PlanStatus::ok) {
     // a timed plan's headline is its arrival against this bound; the length gap only when asked
@@ -305,6 +306,7 @@ Solution solve_timed(const World& world, const Query& query, const SolveOptions&
     // not take a guide that arrives by its time for optimal)
     const double upper = best.route_length ? best.route_length->upper : path_length(best.path);
     if (!best.optimum_unproven) problem.static_time_upper = upper / v;
+    problem.static_route = best.coarse_path.empty() ? best.path : best.coarse_path;
   }
   s.static_lower_bound = static_lower_bound(best, query, v, world.cspace_options().cspace == CSpaceModel::kgon);
   try {  // a number the timed code cannot take (finite_guard.h: never expected) is a bug, not a signal

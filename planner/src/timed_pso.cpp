@@ -174,6 +174,7 @@ struct Guide {
 std::optional<Guide> timed_guide(const PlanProblem& problem, long long& tests, bool& timed_out) {
   if (std::optional<TimedPath> earliest = earliest_arrival(problem, tests, timed_out)) return Guide{*earliest, true};
   if (timed_out) return std::nullopt;
+  if (!problem.static_route.empty()) return Guide{at_top_speed(problem.static_route, *problem.robot_speed), false};
   PlanProblem statics = problem;
   statics.moving = nullptr;
   statics.wants_coarse_path = true;

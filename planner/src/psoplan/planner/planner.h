@@ -45,6 +45,9 @@ struct PlanProblem {
   // Solution::static_lower_bound): a plan that arrives by then is the earliest within the
   // bounds' width (pso then runs no swarm).
   std::optional<double> static_time_upper = std::nullopt;
+  // The static optimum's route, exactly valid (its coarse polyline), when solve found one: sipp
+  // takes its bends as places, pso its fallback guide.
+  std::vector<Point> static_route;
   bool has_motion() const { return moving && !moving->empty(); }
 };
 
