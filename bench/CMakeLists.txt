@@ -37,3 +37,7 @@ target_link_libraries(map_queries PRIVATE psoplan::psoplan)
 
 add_executable(moving_bench moving_bench.cpp)
 target_link_libraries(moving_bench PRIVATE psoplan::psoplan psoplan_internal)
+
+# lattice_reference: a brute-force space-time lattice, every edge exact (issue 34's best-known arrival)
+add_executable(lattice_reference lattice_reference.cpp)
+target_link_libraries(lattice_reference PRIVATE psoplan::psoplan psoplan_internal)
