@@ -66,7 +66,7 @@ std::optional<double> wait_then_go(const World& w, Query q, double step, double 
   return std::nullopt;
 }
 
-TEST_CASE("sipp waits for a circle crossing the straight route and arrives as early as waiting can") {
+TEST_CASE("sipp dodges a circle crossing the straight route and arrives no later than waiting can") {
   // the mover crosses x = 5 upwards at speed 1; the straight route meets it at t = 5
   const World w = moving_world({}, {mover(circle_obstacle(5, -6, 1), {{0, 0, 0}, {12, 0, 12}})}, 0.5, 1);
   const Query q{{0, 0}, {10, 0}};
@@ -78,7 +78,9 @@ TEST_CASE("sipp waits for a circle crossing the straight route and arrives as ea
   const std::optional<double> upper = wait_then_go(w, q, 0.01, 30);
   REQUIRE(upper);
   REQUIRE(*s.arrival_time <= *upper + 1e-6);
-  REQUIRE(*s.arrival_time >= *upper - 0.011);  // and no earlier than the grid's best by more than a step
+  // going round behind the circle (by its corners and step-aside places) beats waiting for it:
+  // 10.56 against 13.12
+  REQUIRE(*s.arrival_time < *upper - 1);
 }
 
 TEST_CASE("sipp passes a door that slides open by waiting in front of it") {

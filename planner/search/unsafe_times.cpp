@@ -1,7 +1,6 @@
 #include "unsafe_times.h"
 
 #include "psoplan/geometry/departures.h"
-#include "rational.h"
 
 #include <algorithm>
 #include <cmath>
@@ -177,13 +176,12 @@ Box shape_box(const Obstacle& o) {
   return box;
 }
 
-// The offset at t in [ka, kb] of a finite piece, interpolated from its keys in rationals and
-// rounded once: so small where the obstacle is near, whatever the keys' size.
-Vec exact_offset(const MotionSpan& s, double t) {
-  using rational::Q;
-  const Q u = (Q(t) - Q(s.ka)) / (Q(s.kb) - Q(s.ka));
-  return {CGAL::to_double(Q(s.at_ka.x) + (Q(s.at_kb.x) - Q(s.at_ka.x)) * u),
-          CGAL::to_double(Q(s.at_ka.y) + (Q(s.at_kb.y) - Q(s.at_ka.y)) * u)};
+// The offset at t in [ka, kb] of a finite piece, interpolated from the key nearer t: its
+// rounding is that of the offsets and the motion between that key and t, which local_scale
+// counts (a key far from t in time does not enter).
+Vec nearer_key_offset(const MotionPiece& piece, double t) {
+  const Vec from_kb = vec(piece.span.at_kb) + ((t - piece.kb) * piece.velocity);
+  return t - piece.ka <= piece.kb - t ? piece.at_ka + ((t - piece.ka) * piece.velocity) : from_kb;
 }
 
 // The times t of [lo, hi] at which lo_bound <= at + (t - t0) * v <= hi_bound (one axis of a
@@ -369,19 +367,27 @@ bool narrow_to_near(const MovingObstacle& m, MotionPiece& piece, Point a, Point 
   if (!near) return false;
   lo = std::max(lo, near->lo - duration), hi = std::min(hi, near->hi);
   if (!(lo <= hi)) return false;
-  piece.base = near->lo, piece.at_base = exact_offset(piece.span, near->lo);
+  piece.base = near->lo, piece.at_base = nearer_key_offset(piece, near->lo);
   return true;
 }
 
 // The magnitude of what the rounded search computes with on the piece's departures [lo, hi]:
-// the edge, the shape, the offsets there and the motion over those times (rounding in t moves
-// the obstacle by |v| ulp(t)), so that a key far away in time or space does not widen the margin.
+// the edge, the shape, the offsets there, the motion over those times (rounding in t moves the
+// obstacle by |v| ulp(t)) and from the key its base was taken from (nearer_key_offset), so that
+// a key far away in time or space does not widen the margin.
 double local_scale(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b, double r, double lo,
                    double hi, double duration) {
   const double speed = std::fabs(piece.velocity.x) + std::fabs(piece.velocity.y);
   const Vec o1 = piece.offset(lo), o2 = piece.offset(hi + duration);
-  return std::max({static_scale(m, a, b, r), std::fabs(o1.x), std::fabs(o1.y), std::fabs(o2.x), std::fabs(o2.y),
-                   speed > 0 ? speed * (std::fabs(lo) + std::fabs(hi) + duration) : 0.0});
+  double s = std::max({static_scale(m, a, b, r), std::fabs(o1.x), std::fabs(o1.y), std::fabs(o2.x), std::fabs(o2.y),
+                       speed > 0 ? speed * (std::fabs(lo) + std::fabs(hi) + duration) : 0.0});
+  if (std::isfinite(piece.ka) && std::isfinite(piece.kb) && speed > 0) {
+    const bool from_ka = piece.base - piece.ka <= piece.kb - piece.base;
+    const Point key = from_ka ? piece.span.at_ka : piece.span.at_kb;
+    const double since = std::fabs(piece.base - (from_ka ? piece.ka : piece.kb));
+    s = std::max({s, std::fabs(key.x), std::fabs(key.y), speed * since});
+  }
+  return s;
 }
 
 namespace {

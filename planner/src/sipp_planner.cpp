@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "psoplan/search/corner_graph.h"
 #include "psoplan/search/graphs.h"
@@ -40,6 +41,8 @@ class SafeIntervalSearch {
     link_nearest(goal_);  // (a goal passed through is left like a place)
     add_route(p.static_route);
     add_places(static_waiting_places(cs_));
+    first_added_ = n_ + 2 + static_cast<std::uint32_t>(places_.size());
+    blocked_.assign(first_added_, false);
   }
 
   long long tests() const { return tests_; }
@@ -50,16 +53,25 @@ class SafeIntervalSearch {
   //
   // The graph grows with what the robot meets: after a search, every mover that came closer than
   // r to an edge or place it tested and has no corners in the graph yet gets them
-  // (mover_corner_places), and the search runs again on the larger graph (the unsafe times
-  // already found are kept), until a search meets no new mover or arrives by the static optimum.
+  // (mover_corner_places), the first nodes whose way a mover blocked get places to step aside
+  // to, and the search runs again on the larger graph (the unsafe times already found are kept),
+  // until a search adds nothing, arrives by the static optimum or no earlier than the one before
+  // (whose plan is kept: the graph only grows, so a later search never arrives later), or kRounds
+  // searches have run.
+  static constexpr int kRounds = 6;
   std::optional<TimedPath> run(bool& stopped) {
-    for (;;) {
+    for (int round = 1;; ++round) {
       const SearchEnd end = lazy_astar(*this, p_.stop);
       stopped = end == SearchEnd::stopped;
       if (stopped) return std::nullopt;
       const bool found = end == SearchEnd::goal;
       if (found && p_.static_time_upper && states_[goal_state_].arrival <= *p_.static_time_upper) break;
-      if (!add_met_corners()) break;
+      // a round whose places made the plan no earlier ends the growing
+      if (found && !(states_[goal_state_].arrival < best_arrival_)) break;
+      if (found) best_arrival_ = states_[goal_state_].arrival;
+      if (round == kRounds) break;
+      const bool corners = add_met_corners();
+      if (!add_step_aside_places() && !corners) break;
       reset();
     }
     if (goal_state_ == kNone) return std::nullopt;
@@ -119,8 +131,41 @@ class SafeIntervalSearch {
 
   const TimeSet& unsafe_edge(std::uint32_t u, std::uint32_t w) {
     auto [it, fresh] = edges_.try_emplace(key(u, w));
-    if (fresh) it->second = merged(unsafe_along(u, w));
+    if (fresh) {
+      it->second = merged(unsafe_along(u, w));
+      if (!it->second.empty() && u < first_added_ && !blocked_[u]) blocked_[u] = true, blocked_order_.push_back(u);
+    }
     return it->second;
+  }
+
+  // Places to step aside to round a node where the plan found waits for a mover, and one whose way
+  // a mover blocked (in the order the search met them): 8 directions at 2r and 4r (those free of
+  // the static obstacles), for kStepAsideNodes nodes of each kind a round at most, each once.
+  // True when any was added.
+  static constexpr std::size_t kStepAsideNodes = 8;
+  bool add_step_aside_places() {
+    std::vector<std::uint32_t> waits;
+    for (std::uint32_t k = goal_state_; k != kNone && states_[k].parent != kNone; k = states_[k].parent)
+      if (states_[k].departure > states_[states_[k].parent].arrival) waits.push_back(states_[states_[k].parent].place);
+    const std::size_t before = places_.size();
+    for (const std::vector<std::uint32_t>* nodes : {&waits, &blocked_order_}) {
+      std::size_t given = 0;
+      for (std::uint32_t u : *nodes)
+        if (given < kStepAsideNodes && stepped_.insert(u).second) ++given, step_aside_round(u);
+    }
+    return places_.size() > before;
+  }
+
+  // The places round node u at 2r and 4r, in 8 directions, those free of the static obstacles.
+  void step_aside_round(std::uint32_t u) {
+    const Point c = at(u);
+    std::vector<Point> ring;
+    for (double d : {2 * r_, 4 * r_})
+      for (int k = 0; k < 8; ++k) {
+        const Point q{c.x + d * std::cos(k * 0.7853981633974483), c.y + d * std::sin(k * 0.7853981633974483)};
+        if (cs_.point_free(q)) ring.push_back(q);
+      }
+    add_places(ring);
   }
 
   // The corners of the movers met and not yet given theirs, as places; false when none is new.
@@ -148,7 +193,7 @@ class SafeIntervalSearch {
   // Node u linked (both ways) to the nearest nodes it sees, kLinks of them, among the 4 kLinks
   // nearest: a place is a detour's end or a wait beside the way, near the places it joins (a
   // search that tried every pair would test every place against every node it expands).
-  static constexpr std::size_t kLinks = 24;
+  static constexpr std::size_t kLinks = 12;
   void link_nearest(std::uint32_t u) {
     std::vector<std::pair<double, std::uint32_t>> near;
     const std::uint32_t all = n_ + 2 + static_cast<std::uint32_t>(places_.size());
@@ -166,16 +211,26 @@ class SafeIntervalSearch {
   }
 
   // The static optimum's route (exactly valid, through doors exactly 2r wide that the corners
-  // cannot pass) as places linked in its order: the robot may follow it and wait at its bends.
+  // cannot pass) as places linked in its order, its bends and points every 2r along it (at most
+  // kRoutePlaces in all): the robot may follow it and wait on the way, not only at corners.
+  static constexpr std::size_t kRoutePlaces = 64;
   void add_route(const std::vector<Point>& route) {
+    if (route.size() < 2) return;
+    const double step = std::max(2 * r_, path_length(route) / kRoutePlaces);
     std::uint32_t previous = start_;
-    for (std::size_t i = 1; i + 1 < route.size(); ++i) {
-      const std::uint32_t here = new_place(route[i]);
-      link_nearest(here);
+    auto follow = [&](Point q) {
+      const std::uint32_t here = q == p_.goal ? goal_ : new_place(q);
+      if (here != goal_) link_nearest(here);
       if (free_edge(previous, here)) link(previous, here);
       previous = here;
+    };
+    for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+      const Point a = route[i], b = route[i + 1];
+      const int pieces = static_cast<int>(std::min(1e6, std::ceil(distance(a, b) / step)));
+      for (int k = 1; k < pieces; ++k) follow({a.x + (b.x - a.x) * k / pieces, a.y + (b.y - a.y) * k / pieces});
+      follow(b);
     }
-    if (route.size() >= 2 && free_edge(previous, goal_)) link(previous, goal_);
+    if (previous != goal_ && free_edge(previous, goal_)) link(previous, goal_);
   }
 
   // A fresh search on the grown graph (the unsafe times and segment tests found are kept).
@@ -266,10 +321,17 @@ class SafeIntervalSearch {
   const std::uint32_t n_, start_, goal_;
   const double r_, v_;
   StopPoll poll_;  // the problem's stop, along the motions' pieces
-  std::vector<Point> places_;  // the static route's bends, static_waiting_places, then met movers' corners: ids n_ + 2 ...
+  // the static route's points, static_waiting_places, then met movers' corners and step-aside
+  // places: ids n_ + 2 ...
+  std::vector<Point> places_;
   std::vector<std::vector<std::uint32_t>> links_;  // per node: the places' edges at it (link_nearest, add_route)
   std::vector<MotionIndex> indexes_;  // per mover: its pieces by place
   std::vector<bool> met_, given_corners_;  // per mover: came closer than r to a tested edge; has its corners
+  std::vector<bool> blocked_;  // per node: an edge from it was unsafe at some departure
+  std::vector<std::uint32_t> blocked_order_;  // those nodes as met (of the first graph and the route)
+  std::set<std::uint32_t> stepped_;  // the nodes given their step-aside places
+  double best_arrival_ = kInf;  // the last round's arrival
+  std::uint32_t first_added_ = 0;  // the first id of a place added by a search (corners, step-aside)
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
   std::map<std::uint64_t, TimeSet> edges_;
   std::map<std::uint64_t, bool> free_;
