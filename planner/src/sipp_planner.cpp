@@ -38,9 +38,13 @@ class SafeIntervalSearch {
     if (!p.has_motion()) return;
     met_.assign(p.moving->size(), false), given_corners_.assign(p.moving->size(), false);
     for (const MovingObstacle& m : *p.moving) indexes_.emplace_back(m);
-    link_nearest(goal_);  // (a goal passed through is left like a place)
-    add_route(p.static_route);
-    add_places(static_waiting_places(cs_));
+    try {
+      link_nearest(goal_);  // (a goal passed through is left like a place)
+      add_route(p.static_route);
+      add_places(static_waiting_places(cs_));
+    } catch (const Stopped&) {
+      set_up_stopped_ = true;  // (run says so)
+    }
     first_added_ = n_ + 2 + static_cast<std::uint32_t>(places_.size());
     blocked_.assign(first_added_, false);
   }
@@ -57,25 +61,37 @@ class SafeIntervalSearch {
   // to, and the search runs again on the larger graph (the unsafe times already found are kept),
   // until a search adds nothing, arrives by the static optimum or no earlier than the one before
   // (whose plan is kept: the graph only grows, so a later search never arrives later), or kRounds
-  // searches have run.
+  // searches have run. Stopped on the way, it returns the plan of the last search that had one
+  // (and says `stopped`).
   static constexpr int kRounds = 6;
   std::optional<TimedPath> run(bool& stopped) {
+    std::optional<TimedPath> best;
+    stopped = set_up_stopped_;
+    if (stopped) return best;
     for (int round = 1;; ++round) {
       const SearchEnd end = lazy_astar(*this, p_.stop);
-      stopped = end == SearchEnd::stopped;
-      if (stopped) return std::nullopt;
-      const bool found = end == SearchEnd::goal;
-      if (found && p_.static_time_upper && states_[goal_state_].arrival <= *p_.static_time_upper) break;
-      // a round whose places made the plan no earlier ends the growing
-      if (found && !(states_[goal_state_].arrival < best_arrival_)) break;
-      if (found) best_arrival_ = states_[goal_state_].arrival;
-      if (round == kRounds) break;
-      const bool corners = add_met_corners();
-      if (!add_step_aside_places() && !corners) break;
+      if (end == SearchEnd::stopped) return stopped = true, best;
+      if (end == SearchEnd::goal) {
+        const double arrival = states_[goal_state_].arrival;
+        if (best && !(arrival < best_arrival_)) break;  // the round's places made it no earlier
+        best = path_to(goal_state_), best_arrival_ = arrival;
+        if (p_.static_time_upper && arrival <= *p_.static_time_upper) break;
+      }
+      if (round == kRounds || !grow()) break;
       reset();
     }
-    if (goal_state_ == kNone) return std::nullopt;
-    return path_to(goal_state_);
+    return best;
+  }
+
+  // The met movers' corners and the step-aside places, asking the stop along their segment tests
+  // (the limit ends the growing: false, as when nothing was added).
+  bool grow() {
+    try {
+      const bool corners = add_met_corners();
+      return add_step_aside_places() || corners;
+    } catch (const Stopped&) {
+      return false;
+    }
   }
 
   // (lazy_astar's environment)
@@ -202,8 +218,10 @@ class SafeIntervalSearch {
     const std::size_t tried = std::min(near.size(), 4 * kLinks);
     std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(tried), near.end());
     std::size_t linked = 0;
-    for (std::size_t k = 0; k < tried && linked < kLinks; ++k)
+    for (std::size_t k = 0; k < tried && linked < kLinks; ++k) {
+      poll_.tick();
       if (free_edge(u, near[k].second)) link(u, near[k].second), ++linked;
+    }
   }
 
   void add_places(const std::vector<Point>& points) {
@@ -312,7 +330,38 @@ class SafeIntervalSearch {
       if (depart > path.back().t) path.push_back({from.x, from.y, depart});
       path.push_back(arrival_at({from.x, from.y, depart}, to, v_, v_));
     }
-    return path;
+    return straightened(std::move(path));
+  }
+
+  // Is the straight move a -> b (its times kept) within the speed and clear of every obstacle,
+  // static and moving, exactly?
+  bool clear_move(TimedPoint a, TimedPoint b) {
+    if (!within_speed(a, b, v_) || !cs_.segment_free(a.p(), b.p())) return false;
+    for (const MovingObstacle& m : *p_.moving)
+      if (!timed_segment_clears(m, r_, a, b, &poll_)) return false;
+    return true;
+  }
+
+  // The path with the bends it does not need taken out: from each kept point, the farthest later
+  // point of the same move (no wait between) reached straight with the times kept, decided
+  // exactly. The arrival is the same; a route through many places becomes a few segments. (The
+  // stop, striking on the way, leaves the path as it was: valid.)
+  TimedPath straightened(TimedPath path) {
+    if (p_.moving->empty() || path.size() < 3) return path;
+    TimedPath out{path.front()};
+    try {
+      for (std::size_t i = 0; i + 1 < path.size();) {
+        std::size_t j = i + 1;
+        while (j + 1 < path.size() && path[j].p() != path[j + 1].p() && path[i].p() != path[i + 1].p() &&
+               clear_move(path[i], path[j + 1]))
+          ++j;
+        out.push_back(path[j]);
+        i = j;
+      }
+    } catch (const Stopped&) {
+      return path;
+    }
+    return out;
   }
 
   const PlanProblem& p_;
@@ -331,6 +380,7 @@ class SafeIntervalSearch {
   std::vector<std::uint32_t> blocked_order_;  // those nodes as met (of the first graph and the route)
   std::set<std::uint32_t> stepped_;  // the nodes given their step-aside places
   double best_arrival_ = kInf;  // the last round's arrival
+  bool set_up_stopped_ = false;  // the stop struck while the first places were linked
   std::uint32_t first_added_ = 0;  // the first id of a place added by a search (corners, step-aside)
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
   std::map<std::uint64_t, TimeSet> edges_;
@@ -382,12 +432,16 @@ PlanResult SippPlanner::plan(const PlanProblem& problem) const {
   if (std::optional<TimedPath> path = earliest_arrival(search, result.evaluations, timed_out)) {
     if (problem.has_motion()) result.timed_path = std::move(*path);
     else result.path = timed_points(*path);
-    result.status = PlanStatus::ok;
+    result.status = timed_out ? PlanStatus::timeout : PlanStatus::ok;
+    if (timed_out)
+      result.reason = "the time limit was reached while sipp's graph grew (the plan is the earliest of the searches "
+                      "before, exactly valid)";
   } else if (timed_out) {
     result.status = PlanStatus::timeout;
     result.reason = "the time limit was reached during the safe-interval search, before it had a path";
   } else {
-    result.reason = "no route on the corner graph, with waits at its places, reaches the goal clear of the moving obstacles";
+    result.reason = "no route on sipp's graph (the corners, its places and the corners of the movers it met), with waits "
+                    "at its places, reaches the goal clear of the moving obstacles";
   }
   return result;
 }

@@ -72,9 +72,9 @@ examples/many_threads 120 3 || fail "many_threads"
 # the umbrella alone: World, solve and a figure
 examples/draw_plan "$SOURCE/data/env1.json" figure.svg || fail "draw_plan"
 grep -q '<polyline\|<path' figure.svg && grep -q '</svg>' figure.svg || fail "draw_plan drew no path"
-# a moving obstacle: sipp waits for it (arrives after the static bound 10), the too-early path is judged invalid
+# a moving obstacle: sipp goes round it (arrives after the static bound 10), the too-early path is judged invalid
 examples/moving_obstacles >moving.txt || fail "moving_obstacles"
-grep -Eq '^arrives at 1[1-9]\.[0-9]+ \(no plan before 10\)$' moving.txt || fail "moving_obstacles: $(tail -2 moving.txt)"
+grep -Eq '^arrives at 1[0-9]\.[0-9]+ \(no plan before 10\)$' moving.txt || fail "moving_obstacles: $(tail -2 moving.txt)"
 grep -q 'comes closer than r to moving obstacle 0 (cart) between t = ' moving.txt || fail "moving_obstacles: no violation: $(tail -1 moving.txt)"
 # the library's batch: its results.jsonl is the CLI's, but for the times
 examples/batch_queries "$SOURCE/data/queries.csv" lib-batch >lib-batch.txt || fail "batch_queries"
