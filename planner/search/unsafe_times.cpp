@@ -153,10 +153,9 @@ double static_scale(const MovingObstacle& m, Point a, Point b, double r) {
   return s;
 }
 
-// ... and of every offset: what the quick box filter (piece_apart) is rounded against.
-double motion_scale(const MovingObstacle& m, Point a, Point b, double r) {
-  double s = static_scale(m, a, b, r);
-  for (const MotionKey& k : m.motion) s = std::max({s, std::fabs(k.dx), std::fabs(k.dy)});
+double largest_key_offset(const Motion& motion) {
+  double s = 0;
+  for (const MotionKey& k : motion) s = std::max({s, std::fabs(k.dx), std::fabs(k.dy)});
   return s;
 }
 
@@ -409,7 +408,8 @@ bool boxes_meet(const Box& a, const Box& b) {
 
 }  // namespace
 
-MotionIndex::MotionIndex(const MovingObstacle& m) : pieces_(m.motion.size() + 1), nodes_(4 * pieces_) {
+MotionIndex::MotionIndex(const MovingObstacle& m)
+    : pieces_(m.motion.size() + 1), largest_offset_(largest_key_offset(m.motion)), nodes_(4 * pieces_) {
   const Box shape = shape_box(m.shape);
   std::vector<Box> swept;
   for (std::size_t i = 0; i < pieces_; ++i) swept.push_back(swept_box(shape, piece_of(m.motion, i)));
@@ -460,7 +460,9 @@ void for_departure_pieces(const MovingObstacle& m, const MotionIndex* index, Poi
 
 TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration, StopPoll* poll,
                           const MotionIndex* index) {
-  const double quick_reach = 2 * (r + kUnsafeMargin * motion_scale(m, a, b, r));
+  // the quick box filter (piece_apart, the index) is rounded against every offset's size
+  const double offsets = index ? index->largest_offset() : largest_key_offset(m.motion);
+  const double quick_reach = 2 * (r + kUnsafeMargin * std::max(static_scale(m, a, b, r), offsets));
   // a box within this of the edge's is near: beyond twice r, by the edge's and shape's size
   const double near_reach = 2 * r + static_scale(m, a, b, r);
   const Vec velocity = duration > 0 ? (1 / duration) * (vec(b) - vec(a)) : Vec{0, 0};

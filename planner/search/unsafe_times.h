@@ -31,11 +31,14 @@ class MotionIndex {
   // The pieces (0 before the first key ... keys after the last) whose swept box comes within
   // `reach` of the box of a and b, in time order (rounded: reach must hold a margin over it).
   std::vector<std::size_t> near(Point a, Point b, double reach) const;
+  // The largest |dx|, |dy| of the motion's keys (what motion_scale would walk every key for).
+  double largest_offset() const { return largest_offset_; }
 
  private:
   void build(std::size_t node, std::size_t lo, std::size_t hi, const std::vector<Box>& swept);
   void collect(std::size_t node, std::size_t lo, std::size_t hi, const Box& query, std::vector<std::size_t>& out) const;
   std::size_t pieces_;
+  double largest_offset_ = 0;
   std::vector<Box> nodes_;  // node k's children: 2k + 1, 2k + 2; node 0 covers every piece
 };
 

@@ -158,7 +158,7 @@ class SafeIntervalSearch {
   // a mover blocked (in the order the search met them): 8 directions at 2r and 4r (those free of
   // the static obstacles), for kStepAsideNodes nodes of each kind a round at most, each once.
   // True when any was added.
-  static constexpr std::size_t kStepAsideNodes = 8;
+  static constexpr std::size_t kStepAsideNodes = 4;
   bool add_step_aside_places() {
     std::vector<std::uint32_t> waits;
     for (std::uint32_t k = goal_state_; k != kNone && states_[k].parent != kNone; k = states_[k].parent)
@@ -334,11 +334,15 @@ class SafeIntervalSearch {
   }
 
   // Is the straight move a -> b (its times kept) within the speed and clear of every obstacle,
-  // static and moving, exactly?
+  // static and moving, exactly? (A mover farther than r by a clear band, in doubles over the
+  // pieces of [a.t, b.t] only, needs no exact test: a long motion far away costs little.)
   bool clear_move(TimedPoint a, TimedPoint b) {
     if (!within_speed(a, b, v_) || !cs_.segment_free(a.p(), b.p())) return false;
-    for (const MovingObstacle& m : *p_.moving)
+    for (const MovingObstacle& m : *p_.moving) {
+      const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6, &poll_);
+      if (d >= r_ + 1e-7 * (1 + r_ + d)) continue;
       if (!timed_segment_clears(m, r_, a, b, &poll_)) return false;
+    }
     return true;
   }
 
