@@ -1,6 +1,7 @@
 #include "psoplan/geometry/departures.h"
 
 #include <CGAL/Interval_nt.h>
+#include <type_traits>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/squared_distance_2.h>
 
@@ -69,6 +70,46 @@ typename K::FT squared_distance_to(const ObstacleFeature& f, const typename K::P
   return CGAL::squared_distance(S(p, q), S(u, w));
 }
 
+// In intervals, a lower bound on the same squared distance from decisions the intervals can
+// make (CGAL's segment distance asks whether near-parallel segments cross, which they cannot
+// tell: an axis-aligned box beside an axis-aligned move): 0 when the segments may cross, else
+// the least over each end of its bound to the other segment, the least of its squared
+// distances to that segment's ends and to its line (the segment's distance is one of those).
+template <class IKernel>
+typename IKernel::FT squared_distance_below(const ObstacleFeature& f, const typename IKernel::Point_2& p,
+                                            const typename IKernel::Point_2& q, bool single) {
+  using FT = typename IKernel::FT;
+  using P2 = typename IKernel::Point_2;
+  const P2 u = point_of<IKernel>(f.u), w = point_of<IKernel>(f.w);
+  auto to_segment = [](const P2& x, const P2& a, const P2& b) {
+    const FT ends = CGAL::min(CGAL::squared_distance(x, a), CGAL::squared_distance(x, b));
+    const FT l2 = CGAL::squared_distance(a, b);
+    if (!(l2 > 0)) return ends;  // a segment of length 0 (uncertain: throws, the rationals decide)
+    const FT c = (b.x() - a.x()) * (x.y() - a.y()) - (b.y() - a.y()) * (x.x() - a.x());
+    return CGAL::min(ends, c * c / l2);
+  };
+  const bool point_feature = f.u == f.w;
+  if (single) return point_feature ? CGAL::squared_distance(p, u) : to_segment(p, u, w);
+  if (point_feature) return to_segment(u, p, q);
+  auto apart = [](const P2& a, const P2& b, const P2& c, const P2& d) {  // c, d strictly on one side of ab
+    const auto oc = CGAL::orientation(a, b, c), od = CGAL::orientation(a, b, d);
+    return CGAL::is_certain(oc) && CGAL::is_certain(od) && CGAL::get_certain(oc) != CGAL::COLLINEAR &&
+           CGAL::get_certain(oc) == CGAL::get_certain(od);
+  };
+  if (!apart(p, q, u, w) && !apart(u, w, p, q)) return FT(0);
+  return CGAL::min(CGAL::min(to_segment(p, u, w), to_segment(q, u, w)), CGAL::min(to_segment(u, p, q), to_segment(w, p, q)));
+}
+
+// The squared distance the certificates compare: exact in rationals, a lower bound in intervals.
+template <class K>
+typename K::FT certified_squared_distance(const ObstacleFeature& f, const typename K::Point_2& p,
+                                          const typename K::Point_2& q, bool single) {
+  if constexpr (std::is_same_v<K, IK>)
+    return squared_distance_below<K>(f, p, q, single);
+  else
+    return squared_distance_to<K>(f, p, q, single);
+}
+
 template <class K>
 typename K::FT reach2(const ObstacleFeature& f, double r) {
   using FT = typename K::FT;
@@ -112,7 +153,7 @@ bool clears_at(const ObstacleFeature& f, const MotionSpan& span, const Departure
   const FT t = FT(tau);
   const auto [s0, s1] = m.overlap(t);
   if (s0 > s1) return true;
-  return squared_distance_to<K>(f, m.at(t, s0), m.at(t, s1), d.duration == 0) >= reach2<K>(f, r);
+  return certified_squared_distance<K>(f, m.at(t, s0), m.at(t, s1), d.duration == 0) >= reach2<K>(f, r);
 }
 
 // Standing still (duration 0): the departures are the instants of [lo, hi] in the span, and the
@@ -124,7 +165,7 @@ bool clear_standing(const ObstacleFeature& f, const MotionSpan& span, const Depa
   const double from = std::max(lo, span.ka), to = std::min(hi, span.kb);
   if (from > to) return true;
   const RelativeMotion<K> m{span, d};
-  return squared_distance_to<K>(f, m.at(FT(from), FT(0)), m.at(FT(to), FT(0)), from == to) >= reach2<K>(f, r);
+  return certified_squared_distance<K>(f, m.at(FT(from), FT(0)), m.at(FT(to), FT(0)), from == to) >= reach2<K>(f, r);
 }
 
 template <class K>
@@ -149,19 +190,20 @@ bool clear_over(const ObstacleFeature& f, const MotionSpan& span, const Departur
     const auto& q = image[(i + 1) % image.size()];
     const int o = CGAL::orientation(p, q, u);
     if (o != 0) mixed = mixed || (turns != 0 && o != turns), turns = o;
-    const FT dist = squared_distance_to<K>(f, p, q, false);
+    const FT dist = certified_squared_distance<K>(f, p, q, false);
     if (first || dist < least) least = dist, first = false;
   }
   if (turns != 0 && !mixed) return false;
   return least >= reach2<K>(f, r);
 }
 
-// The filtered answer: intervals, then rationals when the intervals cannot decide.
+// The filtered answer: intervals, then rationals when the intervals cannot decide or say "not
+// clear" (their distances are lower bounds: certified_squared_distance).
 template <class F>
 bool filtered(F&& decide) {
   try {
     CGAL::Protect_FPU_rounding<true> rounding;
-    return decide(IK());
+    if (decide(IK())) return true;
   } catch (const CGAL::Uncertain_conversion_exception&) {
   }
   return decide(QK());
