@@ -61,8 +61,10 @@ class SafeIntervalSearch {
   // to, and the search runs again on the larger graph (the unsafe times already found are kept),
   // until a search adds nothing, arrives by the static optimum or no earlier than the one before
   // (whose plan is kept: the graph only grows, so a later search never arrives later), or kRounds
-  // searches have run. Stopped on the way, it returns the plan of the last search that had one
-  // (and says `stopped`).
+  // searches have run, or the searches after the first have computed the unsafe times of half as
+  // many edges again as the first (four times as many while none has a plan: in a crowd every
+  // place added meets many movers, each edge of it costs milliseconds). Stopped on the way (or over that budget), it returns the plan of
+  // the last search that had one (and says `stopped` when the problem's stop struck).
   static constexpr int kRounds = 6;
   std::optional<TimedPath> run(bool& stopped) {
     std::optional<TimedPath> best;
@@ -70,7 +72,7 @@ class SafeIntervalSearch {
     if (stopped) return best;
     for (int round = 1;; ++round) {
       const SearchEnd end = lazy_astar(*this, p_.stop);
-      if (end == SearchEnd::stopped) return stopped = true, best;
+      if (end == SearchEnd::stopped) return stopped = !over_budget_, best;
       if (end == SearchEnd::goal) {
         const double arrival = states_[goal_state_].arrival;
         if (best && !(arrival < best_arrival_)) break;  // the round's places made it no earlier
@@ -78,6 +80,8 @@ class SafeIntervalSearch {
         if (p_.static_time_upper && arrival <= *p_.static_time_upper) break;
       }
       if (round == kRounds || !grow()) break;
+      // (with a plan, growing may cost half the first search's edges again; without, four times)
+      if (round == 1) edge_budget_ = best ? edges_.size() * 3 / 2 + 300 : edges_.size() * 5 + 1000;
       reset();
     }
     return best;
@@ -147,6 +151,11 @@ class SafeIntervalSearch {
 
   const TimeSet& unsafe_edge(std::uint32_t u, std::uint32_t w) {
     auto [it, fresh] = edges_.try_emplace(key(u, w));
+    if (fresh && edges_.size() > edge_budget_) {  // (lazy_astar ends the search: run keeps the plan it had)
+      edges_.erase(it);
+      over_budget_ = true;
+      throw Stopped();
+    }
     if (fresh) {
       it->second = merged(unsafe_along(u, w));
       if (!it->second.empty() && u < first_added_ && !blocked_[u]) blocked_[u] = true, blocked_order_.push_back(u);
@@ -384,6 +393,8 @@ class SafeIntervalSearch {
   std::vector<std::uint32_t> blocked_order_;  // those nodes as met (of the first graph and the route)
   std::set<std::uint32_t> stepped_;  // the nodes given their step-aside places
   double best_arrival_ = kInf;  // the last round's arrival
+  std::size_t edge_budget_ = std::numeric_limits<std::size_t>::max();  // (run: after the first search)
+  bool over_budget_ = false;
   bool set_up_stopped_ = false;  // the stop struck while the first places were linked
   std::uint32_t first_added_ = 0;  // the first id of a place added by a search (corners, step-aside)
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
