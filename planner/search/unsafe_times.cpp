@@ -459,7 +459,7 @@ void for_departure_pieces(const MovingObstacle& m, const MotionIndex* index, Poi
 }  // namespace
 
 TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, double duration, StopPoll* poll,
-                          const MotionIndex* index) {
+                          const MotionIndex* index, std::size_t* searched) {
   // the quick box filter (piece_apart, the index) is rounded against every offset's size
   const double offsets = index ? index->largest_offset() : largest_key_offset(m.motion);
   const double quick_reach = 2 * (r + kUnsafeMargin * std::max(static_scale(m, a, b, r), offsets));
@@ -479,6 +479,7 @@ TimeSet unsafe_departures(const MovingObstacle& m, double r, Point a, Point b, d
       if (poll) poll->tick();
       return;
     }
+    if (searched) ++*searched;
     const double threshold = r + kUnsafeMargin * local_scale(m, piece, a, b, r, lo, hi, duration);
     TimeSet here;
     const EdgeView view{vec(a), velocity, duration, piece};

@@ -53,9 +53,10 @@ class MotionIndex {
 // polygon's interior adds the gaps between those intervals in which the robot is inside.
 // `poll` (optional) ticks per piece of the motion: a long motion is a long loop, which a time
 // limit must be able to end (Stopped).
-// `index` (optional, made from `obstacle`) visits only the pieces that come near the edge.
+// `index` (optional, made from `obstacle`) visits only the pieces that come near the edge;
+// `searched` (optional) counts the pieces searched (near the edge: the costly ones).
 TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Point b, double duration,
-                          StopPoll* poll = nullptr, const MotionIndex* index = nullptr);
+                          StopPoll* poll = nullptr, const MotionIndex* index = nullptr, std::size_t* searched = nullptr);
 
 // The least distance, rounded, from the robot moving straight from a to b (a.t <= b.t) to the
 // obstacle as it moves (0 when the robot is inside it): a filter for the swarm's fitness, which

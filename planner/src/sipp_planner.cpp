@@ -61,11 +61,12 @@ class SafeIntervalSearch {
   // to, and the search runs again on the larger graph (the unsafe times already found are kept),
   // until a search adds nothing, arrives by the static optimum or no earlier than the one before
   // (whose plan is kept: the graph only grows, so a later search never arrives later), or kRounds
-  // searches have run, or the searches after the first have computed the unsafe times of half as
-  // many edges again as the first (four times as many while none has a plan: in a crowd every
-  // place added meets many movers, each edge of it costs milliseconds). Stopped on the way (or over that budget), it returns the plan of
+  // searches have run, or the searches after the first have searched the unsafe times of
+  // kGrowthWork times as many motion pieces near their edges as the first, and kGrowthWorkFloor
+  // more (the costly part: in a crowd each place added meets many movers). Stopped on the way (or over that budget), it returns the plan of
   // the last search that had one (and says `stopped` when the problem's stop struck).
   static constexpr int kRounds = 6;
+  static constexpr std::size_t kGrowthWork = 4, kGrowthWorkFloor = 20000;
   std::optional<TimedPath> run(bool& stopped) {
     std::optional<TimedPath> best;
     stopped = set_up_stopped_;
@@ -80,8 +81,7 @@ class SafeIntervalSearch {
         if (p_.static_time_upper && arrival <= *p_.static_time_upper) break;
       }
       if (round == kRounds || !grow()) break;
-      // (with a plan, growing may cost half the first search's edges again; without, four times)
-      if (round == 1) edge_budget_ = best ? edges_.size() * 3 / 2 + 300 : edges_.size() * 5 + 1000;
+      if (round == 1) work_budget_ = kGrowthWork * pieces_searched_ + kGrowthWorkFloor;
       reset();
     }
     return best;
@@ -137,7 +137,8 @@ class SafeIntervalSearch {
   TimeSet unsafe_along(std::uint32_t u, std::uint32_t w) {
     TimeSet unsafe;
     for (std::size_t i = 0; i < p_.moving->size(); ++i) {
-      TimeSet e = unsafe_departures((*p_.moving)[i], r_, at(u), at(w), u == w ? 0 : duration(u, w), &poll_, &indexes_[i]);
+      TimeSet e = unsafe_departures((*p_.moving)[i], r_, at(u), at(w), u == w ? 0 : duration(u, w), &poll_, &indexes_[i],
+                                    &pieces_searched_);
       if (!e.empty()) met_[i] = true;
       unsafe.insert(unsafe.end(), e.begin(), e.end());
     }
@@ -151,7 +152,7 @@ class SafeIntervalSearch {
 
   const TimeSet& unsafe_edge(std::uint32_t u, std::uint32_t w) {
     auto [it, fresh] = edges_.try_emplace(key(u, w));
-    if (fresh && edges_.size() > edge_budget_) {  // (lazy_astar ends the search: run keeps the plan it had)
+    if (fresh && pieces_searched_ > work_budget_) {  // (lazy_astar ends the search: run keeps the plan it had)
       edges_.erase(it);
       over_budget_ = true;
       throw Stopped();
@@ -393,7 +394,8 @@ class SafeIntervalSearch {
   std::vector<std::uint32_t> blocked_order_;  // those nodes as met (of the first graph and the route)
   std::set<std::uint32_t> stepped_;  // the nodes given their step-aside places
   double best_arrival_ = kInf;  // the last round's arrival
-  std::size_t edge_budget_ = std::numeric_limits<std::size_t>::max();  // (run: after the first search)
+  std::size_t pieces_searched_ = 0;  // the motion pieces near an edge, whose unsafe times were searched
+  std::size_t work_budget_ = std::numeric_limits<std::size_t>::max();  // (run: after the first search)
   bool over_budget_ = false;
   bool set_up_stopped_ = false;  // the stop struck while the first places were linked
   std::uint32_t first_added_ = 0;  // the first id of a place added by a search (corners, step-aside)
