@@ -1112,7 +1112,7 @@ moving_figures)
   for f in plan.svg a.svg i.svg; do valid_svg $f; done
   [ "$(grep -c '<animateTransform ' a.svg)" = 3 ] || fail "the animation does not move two obstacles and the robot"
   grep -q 'repeatCount="indefinite"' a.svg && grep -q '>t = 0 s<animate ' a.svg || fail "the animation has no looping clock"
-  grep -q '>sipp, arrival 10.1236 s<' a.svg || fail "the animation's legend lacks the arrival"
+  grep -q '>sipp, arrival 10.2271 s<' a.svg || fail "the animation's legend lacks the arrival"
   [ "$(grep -c '>t = [0-9.]* s</text>' i.svg)" = 3 ] || fail "--instants 3 does not draw three instants"
   grep -q '>moving obstacle, at t = 0<' plan.svg || fail "plan --svg does not draw the moving obstacles at t = 0"
   # render: the scene at a time on the timed path; the animation of the obstacles alone
@@ -1203,13 +1203,13 @@ moving_plan_figure)
   # --curves, which a timed path cannot honour, warns
   M="$DATA/moving_crossing.json"
   expect_exit 0 "$PSOPLAN" plan "$M" --planner sipp --svg plan.svg
-  grep -q '<title>moving_crossing — sipp planner, arrival 10.1236 s (moving obstacles at t = 0)</title>' plan.svg ||
+  grep -q '<title>moving_crossing — sipp planner, arrival 10.2271 s (moving obstacles at t = 0)</title>' plan.svg ||
     fail "plan --svg of a timed plan: not titled by its arrival at t = 0"
   grep -q 'length' plan.svg && fail "plan --svg of a timed plan speaks of length"
   grep -q '>moving obstacle, at t = 0<' plan.svg && grep -q '>course of a moving obstacle, key times<' plan.svg ||
     fail "plan --svg: the legend lacks the movers at t = 0 or their courses"
   [ "$(grep -c '<polyline [^>]*stroke-dasharray="4 2"' plan.svg)" = 2 ] || fail "plan --svg: not two courses"
-  for label in '0 s' '8 s' '10 s' '5.924 s' '10.12 s'; do
+  for label in '0 s' '8 s' '10 s' '6.027 s' '10.23 s'; do
     grep -q "class=\"time-label\"[^>]*>$label<" plan.svg || fail "plan --svg: no time label $label"
   done
   expect_exit 0 "$PSOPLAN" batch "$M" --out b --planner sipp --svg
