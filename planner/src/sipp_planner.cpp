@@ -63,8 +63,9 @@ class SafeIntervalSearch {
   // (whose plan is kept: the graph only grows, so a later search never arrives later), or kRounds
   // searches have run, or the searches after the first have searched the unsafe times of
   // kGrowthWork times as many motion pieces near their edges as the first, and kGrowthWorkFloor
-  // more (the costly part: in a crowd each place added meets many movers). Stopped on the way (or over that budget), it returns the plan of
-  // the last search that had one (and says `stopped` when the problem's stop struck).
+  // more (the costly part: in a crowd each place added meets many movers). Stopped on the way
+  // (or over that budget), it returns the plan of the last search that had one (and says
+  // `stopped` when the problem's stop struck).
   static constexpr int kRounds = 6;
   static constexpr std::size_t kGrowthWork = 4, kGrowthWorkFloor = 20000;
   std::optional<TimedPath> run(bool& stopped) {
@@ -80,7 +81,10 @@ class SafeIntervalSearch {
         best = path_to(goal_state_), best_arrival_ = arrival;
         if (p_.static_time_upper && arrival <= *p_.static_time_upper) break;
       }
-      if (round == kRounds || !grow()) break;
+      if (round == kRounds || !grow()) {
+        stopped = grow_stopped_;
+        break;
+      }
       if (round == 1) work_budget_ = kGrowthWork * pieces_searched_ + kGrowthWorkFloor;
       reset();
     }
@@ -94,6 +98,7 @@ class SafeIntervalSearch {
       const bool corners = add_met_corners();
       return add_step_aside_places() || corners;
     } catch (const Stopped&) {
+      grow_stopped_ = true;
       return false;
     }
   }
@@ -396,7 +401,7 @@ class SafeIntervalSearch {
   double best_arrival_ = kInf;  // the last round's arrival
   std::size_t pieces_searched_ = 0;  // the motion pieces near an edge, whose unsafe times were searched
   std::size_t work_budget_ = std::numeric_limits<std::size_t>::max();  // (run: after the first search)
-  bool over_budget_ = false;
+  bool over_budget_ = false, grow_stopped_ = false;
   bool set_up_stopped_ = false;  // the stop struck while the first places were linked
   std::uint32_t first_added_ = 0;  // the first id of a place added by a search (corners, step-aside)
   std::vector<std::optional<std::vector<TimeInterval>>> safe_;
