@@ -47,7 +47,7 @@ struct PlanProblem {
   std::optional<double> static_time_upper = std::nullopt;
   // The static optimum's route, exactly valid (its coarse polyline), when solve found one: sipp
   // takes its bends as places, pso its fallback guide.
-  std::vector<Point> static_route;
+  std::vector<Point> static_route = {};
   bool has_motion() const { return moving && !moving->empty(); }
 };
 
