@@ -7,15 +7,13 @@
 #include <cmath>
 
 #include "psoplan/geometry/world.h"
+#include "scene_helpers.h"
 #include "waiting_places.h"
 
 using namespace psoplan;
+using test::square_obstacle;
 
 namespace {
-
-Obstacle square(double x0, double y0, double x1, double y1) {
-  return make_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
-}
 
 // The distance from p to the axis-aligned box, 0 inside.
 double box_distance(Point p, double x0, double y0, double x1, double y1) {
@@ -30,7 +28,7 @@ TEST_CASE("a niche whose back wall is the bounds has waiting places at its back 
   WorldOptions o;
   o.robot_radius = 0.5;
   o.bounds = Box{0, 0, 20, 4};
-  const World w({square(-1, 1.2, 9, 5), square(11, 1.2, 21, 5)}, o);
+  const World w({square_obstacle(-1, 1.2, 9, 5), square_obstacle(11, 1.2, 21, 5)}, o);
   const std::vector<Point> places = static_waiting_places(w.cspace());
   // the niche's back corners, where the walls' grown sides meet the free box's top (y = 3.5)
   for (double x : {9.5, 10.5}) {
@@ -49,7 +47,7 @@ TEST_CASE("a mover's corners stand where its grown shape turns, at each pose it 
   const World w({}, o);
   // a unit box that stands at (0, 0) until t = 0, goes to (3, 0) by t = 1, waits there until
   // t = 2, turns up to (5, 5) by t = 3 and rests: three poses, four corners each (a turn is none)
-  const MovingObstacle cart{square(0, 0, 1, 1), {{0, 0, 0}, {1, 3, 0}, {2, 3, 0}, {3, 5, 5}}, "cart"};
+  const MovingObstacle cart{square_obstacle(0, 0, 1, 1), {{0, 0, 0}, {1, 3, 0}, {2, 3, 0}, {3, 5, 5}}, "cart"};
   const std::vector<Point> places = mover_corner_places(w.cspace(), cart);
   REQUIRE(places.size() == 12);  // keys 0 (first), 1 (it waits from then), 3 (last)
   for (const MotionKey& k : cart.motion) {
@@ -67,6 +65,6 @@ TEST_CASE("a mover's corners stand where its grown shape turns, at each pose it 
   const std::vector<Point> octagon = mover_corner_places(w.cspace(), ball);
   REQUIRE(octagon.size() == 8);
   for (Point p : octagon) REQUIRE(std::hypot(p.x, p.y) > 1.4);
-  const World walled({square(1.5, -0.5, 3, 0.5)}, o);
+  const World walled({square_obstacle(1.5, -0.5, 3, 0.5)}, o);
   REQUIRE(mover_corner_places(walled.cspace(), ball).size() == 7);
 }

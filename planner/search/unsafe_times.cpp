@@ -1,5 +1,6 @@
 #include "unsafe_times.h"
 
+#include "psoplan/geometry/box_grid.h"
 #include "psoplan/geometry/departures.h"
 
 #include <algorithm>
@@ -160,18 +161,8 @@ double largest_key_offset(const Motion& motion) {
 }
 
 Box shape_box(const Obstacle& o) {
-  Box box{0, 0, 0, 0};
-  bool first = true;
-  auto take = [&](Point p) {
-    if (first) box = {p.x, p.y, p.x, p.y}, first = false;
-    else extend(box, p);
-  };
-  if (o.kind == Obstacle::Kind::circle) {
-    take({o.circle.center.x - o.circle.radius, o.circle.center.y - o.circle.radius});
-    take({o.circle.center.x + o.circle.radius, o.circle.center.y + o.circle.radius});
-  }
-  for (const Polygon& poly : o.polygons)
-    for (Point q : poly.outer) take(q);
+  Box box{kInf, kInf, -kInf, -kInf};
+  extend(box, o);
   return box;
 }
 
@@ -303,19 +294,23 @@ double segment_box_distance(Vec p, Vec q, double xlo, double ylo, double xhi, do
   return least;
 }
 
+// The box the shape sweeps over piece i (between its offsets at the piece's ends).
+Box swept_box(const Box& shape, const MotionPiece& piece) {
+  const Vec o1 = piece.at_ka, o2 = std::isfinite(piece.kb) && std::isfinite(piece.ka) ? piece.offset(piece.kb) : o1;
+  return {shape.xmin + std::min(o1.x, o2.x), shape.ymin + std::min(o1.y, o2.y), shape.xmax + std::max(o1.x, o2.x),
+          shape.ymax + std::max(o1.y, o2.y)};
+}
+
 // Are the obstacle's positions during the piece (its shape's box swept over the offsets at the
 // piece's ends: the offset is linear in between) farther than `reach` from the box of ab?
 bool piece_apart(const MovingObstacle& m, const MotionPiece& piece, Point a, Point b, double reach) {
-  const Box shape = shape_box(m.shape);
-  const Vec o1 = piece.at_ka, o2 = std::isfinite(piece.kb) && std::isfinite(piece.ka) ? piece.offset(piece.kb) : o1;
-  const double xlo = shape.xmin + std::min(o1.x, o2.x), xhi = shape.xmax + std::max(o1.x, o2.x);
-  const double ylo = shape.ymin + std::min(o1.y, o2.y), yhi = shape.ymax + std::max(o1.y, o2.y);
-  const double gx = std::max({0.0, xlo - std::max(a.x, b.x), std::min(a.x, b.x) - xhi});
-  const double gy = std::max({0.0, ylo - std::max(a.y, b.y), std::min(a.y, b.y) - yhi});
+  const Box s = swept_box(shape_box(m.shape), piece);
+  const double gx = std::max({0.0, s.xmin - std::max(a.x, b.x), std::min(a.x, b.x) - s.xmax});
+  const double gy = std::max({0.0, s.ymin - std::max(a.y, b.y), std::min(a.y, b.y) - s.ymax});
   if (gx > reach || gy > reach) return true;
   // a slanted edge's box is large: the segment itself against the swept box (its rounding, a
   // few ulps of the coordinates, is far below reach - r)
-  return segment_box_distance(vec(a), vec(b), xlo, ylo, xhi, yhi) > reach;
+  return segment_box_distance(vec(a), vec(b), s.xmin, s.ymin, s.xmax, s.ymax) > reach;
 }
 
 }  // namespace
@@ -332,6 +327,14 @@ double timed_segment_distance(const MovingObstacle& m, TimedPoint a, TimedPoint 
     least = std::min(least, relative_distance(m.shape, at(from), at(to)));
   });
   return least;
+}
+
+std::optional<bool> clearance_beyond_band(const MovingObstacle& m, double r, TimedPoint a, TimedPoint b,
+                                          StopPoll* poll) {
+  const double d = timed_segment_distance(m, a, b, 2 * r + 1e-6, poll), band = 1e-7 * (1 + r + d);
+  if (d >= r + band) return true;
+  if (d < r - band) return false;
+  return std::nullopt;
 }
 
 TimeSet merged(TimeSet set) {
@@ -355,9 +358,11 @@ TimeSet safe_times(const TimeSet& unsafe) {
   return safe;
 }
 
+namespace {
+
 // A finite moving piece narrowed to the departures whose edge meets the obstacle's near window
-// (near_window, within reach), and re-based there: its offsets then computed from the exact
-// offset at the window's start. False when no departure of [lo, hi] comes near.
+// (near_window, within reach), and re-based there: its offsets then computed from the offset
+// at the window's start (nearer_key_offset). False when no departure of [lo, hi] comes near.
 bool narrow_to_near(const MovingObstacle& m, MotionPiece& piece, Point a, Point b, double duration, double reach,
                     double& lo, double& hi) {
   if (!std::isfinite(piece.ka) || !std::isfinite(piece.kb) || (piece.velocity.x == 0 && piece.velocity.y == 0))
@@ -389,23 +394,6 @@ double local_scale(const MovingObstacle& m, const MotionPiece& piece, Point a, P
   return s;
 }
 
-namespace {
-
-// The box the shape sweeps over piece i (between its offsets at the piece's ends).
-Box swept_box(const Box& shape, const MotionPiece& piece) {
-  const Vec o1 = piece.at_ka, o2 = std::isfinite(piece.kb) && std::isfinite(piece.ka) ? piece.offset(piece.kb) : o1;
-  return {shape.xmin + std::min(o1.x, o2.x), shape.ymin + std::min(o1.y, o2.y), shape.xmax + std::max(o1.x, o2.x),
-          shape.ymax + std::max(o1.y, o2.y)};
-}
-
-Box box_union(const Box& a, const Box& b) {
-  return {std::min(a.xmin, b.xmin), std::min(a.ymin, b.ymin), std::max(a.xmax, b.xmax), std::max(a.ymax, b.ymax)};
-}
-
-bool boxes_meet(const Box& a, const Box& b) {
-  return a.xmin <= b.xmax && b.xmin <= a.xmax && a.ymin <= b.ymax && b.ymin <= a.ymax;
-}
-
 }  // namespace
 
 MotionIndex::MotionIndex(const MovingObstacle& m)
@@ -424,7 +412,8 @@ void MotionIndex::build(std::size_t node, std::size_t lo, std::size_t hi, const 
   const std::size_t mid = (lo + hi) / 2;
   build(2 * node + 1, lo, mid, swept);
   build(2 * node + 2, mid, hi, swept);
-  nodes_[node] = box_union(nodes_[2 * node + 1], nodes_[2 * node + 2]);
+  nodes_[node] = nodes_[2 * node + 1];
+  extend(nodes_[node], nodes_[2 * node + 2]);
 }
 
 void MotionIndex::collect(std::size_t node, std::size_t lo, std::size_t hi, const Box& query,

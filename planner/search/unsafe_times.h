@@ -7,6 +7,7 @@
 // its feature, else the whole range is unsafe. So the sets contain the exact unsafe sets; the
 // plan is judged by the exact timed test all the same (solve()).
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "psoplan/geometry/motion.h"
@@ -66,6 +67,13 @@ TimeSet unsafe_departures(const MovingObstacle& obstacle, double r, Point a, Poi
 // `poll` (optional) ticks per piece.
 double timed_segment_distance(const MovingObstacle& obstacle, TimedPoint a, TimedPoint b,
                               double reach = std::numeric_limits<double>::infinity(), StopPoll* poll = nullptr);
+
+// The rounded verdict on the robot moving straight from a to b against the obstacle, where
+// timed_segment_distance decides it: true when it stays farther than r by a clear band, false
+// when it comes nearer by that band, nullopt in between (the exact test, timed_segment_clears,
+// decides there). The planners' filter in front of the exact test.
+std::optional<bool> clearance_beyond_band(const MovingObstacle& obstacle, double r, TimedPoint a, TimedPoint b,
+                                          StopPoll* poll = nullptr);
 
 // The union of sets, sorted and merged.
 TimeSet merged(TimeSet set);

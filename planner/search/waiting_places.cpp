@@ -116,6 +116,16 @@ std::vector<Point> static_waiting_places(const ConfigurationSpace& cs) {
   return places;
 }
 
+std::vector<Point> step_aside_places(const ConfigurationSpace& cs, Point c) {
+  std::vector<Point> ring;
+  const double r = cs.options().robot_radius;
+  for (double d : {2 * r, 4 * r})
+    for (int k = 0; k < 8; ++k)
+      if (const Point q{c.x + d * std::cos(k * kPi / 4), c.y + d * std::sin(k * kPi / 4)}; cs.point_free(q))
+        ring.push_back(q);
+  return ring;
+}
+
 std::vector<Point> mover_corner_places(const ConfigurationSpace& cs, const MovingObstacle& m, std::size_t max_poses) {
   std::vector<Point> corners, places;
   for (std::size_t k : pose_keys(m.motion, std::max<std::size_t>(max_poses, 2)))

@@ -23,4 +23,7 @@ std::vector<Point> static_waiting_places(const ConfigurationSpace& cs);
 // static obstacles.
 std::vector<Point> mover_corner_places(const ConfigurationSpace& cs, const MovingObstacle& m, std::size_t max_poses = 16);
 
+// Places to step aside to round c: 8 directions at 2r and 4r, those free of the static obstacles.
+std::vector<Point> step_aside_places(const ConfigurationSpace& cs, Point c);
+
 }  // namespace psoplan

@@ -170,8 +170,8 @@ class SafeIntervalSearch {
   }
 
   // Places to step aside to round a node where the plan found waits for a mover, and one whose way
-  // a mover blocked (in the order the search met them): 8 directions at 2r and 4r (those free of
-  // the static obstacles), for kStepAsideNodes nodes of each kind a round at most, each once.
+  // a mover blocked (in the order the search met them): step_aside_places, for kStepAsideNodes
+  // nodes of each kind a round at most, each once.
   // True when any was added.
   static constexpr std::size_t kStepAsideNodes = 4;
   bool add_step_aside_places() {
@@ -182,21 +182,9 @@ class SafeIntervalSearch {
     for (const std::vector<std::uint32_t>* nodes : {&waits, &blocked_order_}) {
       std::size_t given = 0;
       for (std::uint32_t u : *nodes)
-        if (given < kStepAsideNodes && stepped_.insert(u).second) ++given, step_aside_round(u);
+        if (given < kStepAsideNodes && stepped_.insert(u).second) ++given, add_places(step_aside_places(cs_, at(u)));
     }
     return places_.size() > before;
-  }
-
-  // The places round node u at 2r and 4r, in 8 directions, those free of the static obstacles.
-  void step_aside_round(std::uint32_t u) {
-    const Point c = at(u);
-    std::vector<Point> ring;
-    for (double d : {2 * r_, 4 * r_})
-      for (int k = 0; k < 8; ++k) {
-        const Point q{c.x + d * std::cos(k * 0.7853981633974483), c.y + d * std::sin(k * 0.7853981633974483)};
-        if (cs_.point_free(q)) ring.push_back(q);
-      }
-    add_places(ring);
   }
 
   // The corners of the movers met and not yet given theirs, as places; false when none is new.
@@ -350,12 +338,12 @@ class SafeIntervalSearch {
 
   // Is the straight move a -> b (its times kept) within the speed and clear of every obstacle,
   // static and moving, exactly? (A mover farther than r by a clear band, in doubles over the
-  // pieces of [a.t, b.t] only, needs no exact test: a long motion far away costs little.)
+  // pieces of [a.t, b.t] only, clearance_beyond_band, needs no exact test.)
   bool clear_move(TimedPoint a, TimedPoint b) {
     if (!within_speed(a, b, v_) || !cs_.segment_free(a.p(), b.p())) return false;
     for (const MovingObstacle& m : *p_.moving) {
-      const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6, &poll_);
-      if (d >= r_ + 1e-7 * (1 + r_ + d)) continue;
+      const std::optional<bool> rounded = clearance_beyond_band(m, r_, a, b, &poll_);
+      if (rounded && *rounded) continue;  // (only the filter's "clear" is taken; else exactly)
       if (!timed_segment_clears(m, r_, a, b, &poll_)) return false;
     }
     return true;

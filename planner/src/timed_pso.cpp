@@ -89,9 +89,8 @@ class TimedFeasibility {
  private:
   bool clears_movers(TimedPoint a, TimedPoint b) const {
     for (const MovingObstacle& m : *p_.moving) {
-      const double d = timed_segment_distance(m, a, b, 2 * r_ + 1e-6, &poll_), band = 1e-7 * (1 + r_ + d);
-      if (d >= r_ + band) continue;
-      if (d < r_ - band || !timed_segment_clears(m, r_, a, b, &poll_)) return false;
+      const std::optional<bool> rounded = clearance_beyond_band(m, r_, a, b, &poll_);
+      if (rounded ? !*rounded : !timed_segment_clears(m, r_, a, b, &poll_)) return false;
     }
     return true;
   }
